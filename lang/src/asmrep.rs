@@ -1,0 +1,181 @@
+//! The lowered rules, the AsmRep `S = (B, P, L)` of the paper (§3.2).
+//!
+//! A plain serde struct in millimetres with every default made explicit, so that the compiler
+//! never has to know which values were written and which were implied. Its JSON form is the
+//! exchange format for tools and structured-output models (`asmc check --emit asmrep`,
+//! `asmc fmt --from-json`, `asmc schema asmrep`).
+
+use schemars::JsonSchema;
+use serde::{Deserialize, Serialize};
+
+/// The AsmRep JSON format tag.
+pub const ASMREP_FORMAT: &str = "asmrep/1";
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct AsmRep {
+    /// Always `"asmrep/1"`.
+    pub format: String,
+    /// Unit of every length in this document; always `"mm"`.
+    pub length_unit: LengthUnit,
+    pub block: Block,
+    pub pattern: Pattern,
+    pub layout: Layout,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+pub enum LengthUnit {
+    #[serde(rename = "mm")]
+    Millimetre,
+}
+
+/// B = (d_unit, id): the unit laid, by its nominal dimensions.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Block {
+    /// The stdlib format the size came from (`"NF"`), if any; informative only.
+    pub format: Option<String>,
+    /// l_u: length along the wall, mm.
+    pub length: f64,
+    /// w_u: width across the wall, mm.
+    pub width: f64,
+    /// h_u: height, mm.
+    pub height: f64,
+    /// Material id, free text (`"clay brick"`).
+    pub material: Option<String>,
+}
+
+/// P = (τ, α, d_joint): the bond.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Pattern {
+    pub bond: Bond,
+    /// α ∈ [0, 1): course c is shifted by frac(c·α)·m_x.
+    pub offset: f64,
+    /// j_h, mm.
+    pub head_joint: f64,
+    /// j_b, mm.
+    pub bed_joint: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Bond {
+    /// Every course in the same phase (α = 0): continuous vertical head joints.
+    Stack,
+    /// Stretchers, each course shifted by α of a module.
+    Running,
+}
+
+/// L = (λ_align, λ_anchor, δ, C_edge): where the grid is referenced and how ends are treated.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Layout {
+    pub align: Align,
+    /// For `opening_center`: the opening (IFC GlobalId or name) whose centre line is used;
+    /// `null` means the first opening along the wall.
+    pub opening: Option<String>,
+    pub anchor: Anchor,
+    /// Grid (tile both ways from x_ref) or linear (tile away from x_ref in one direction).
+    /// Defaults to grid for centre lines and linear for `finish_face`.
+    pub mode: Mode,
+    /// δ, mm: added to x_ref (for `finish_face`, positive moves away from the face into the wall).
+    pub shift: f64,
+    pub edge: Edge,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Align {
+    /// x_ref = L/2.
+    WallCenter,
+    /// x_ref = the centre of an opening.
+    OpeningCenter,
+    /// x_ref = the face of the reference structure (ElemRep R), projected on the wall axis.
+    FinishFace,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Anchor {
+    /// A unit's centre lies on x_ref.
+    UnitCenter,
+    /// A unit's end face lies on x_ref.
+    UnitEdge,
+    /// A head joint's centre lies on x_ref.
+    JointCenter,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Mode {
+    Grid,
+    Linear,
+}
+
+/// C_edge = (s_min, J_range, ε_adj).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Edge {
+    /// s_min, mm: no cut unit is shorter.
+    pub min_cut: f64,
+    /// J_range, mm: every head joint stays inside it.
+    pub joint_range: LengthRange,
+    /// ε_adj, mm: remainders up to this are absorbed by widening head joints.
+    pub absorb: f64,
+}
+
+/// A closed range `min ..= max` of lengths in mm.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct LengthRange {
+    pub min: f64,
+    pub max: f64,
+}
+
+impl Block {
+    /// Horizontal module m_x = l_u + j_h.
+    pub fn module_x(&self, pattern: &Pattern) -> f64 {
+        self.length + pattern.head_joint
+    }
+
+    /// Vertical module m_z = h_u + j_b.
+    pub fn module_z(&self, pattern: &Pattern) -> f64 {
+        self.height + pattern.bed_joint
+    }
+}
+
+/// The JSON Schema of the AsmRep JSON form, as `asmc schema asmrep` prints it.
+pub fn json_schema() -> serde_json::Value {
+    serde_json::to_value(schemars::schema_for!(AsmRep)).expect("a schema is plain JSON")
+}
+
+/// Where each lowered value was written, keyed by its dotted JSON path (`"layout.align"`,
+/// `"pattern.head_joint"`, `"layout.edge.joint_range"`). Lets later stages (the compiler's
+/// wall-dependent checks) point their diagnostics at the rule that caused them. A value that
+/// was implied by a default maps to the span of its enclosing block, or is absent.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct RuleSpans {
+    spans: std::collections::BTreeMap<String, crate::diagnostic::Span>,
+}
+
+impl RuleSpans {
+    pub fn insert(&mut self, path: impl Into<String>, span: crate::diagnostic::Span) {
+        self.spans.insert(path.into(), span);
+    }
+
+    /// The span of `path`, else of its nearest recorded parent (`layout.edge.absorb` →
+    /// `layout.edge` → `layout`), else the start of the file.
+    pub fn get(&self, path: &str) -> crate::diagnostic::Span {
+        let mut key = path;
+        loop {
+            if let Some(span) = self.spans.get(key) {
+                return *span;
+            }
+            match key.rfind('.') {
+                Some(dot) => key = &key[..dot],
+                None => return crate::diagnostic::Span::default(),
+            }
+        }
+    }
+}

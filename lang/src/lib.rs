@@ -1,0 +1,17 @@
+//! asmrep: the `.asm` rule language, the IFC reader and the IR compiler.
+//!
+//! The modules follow the data: text → [`syntax`] → [`check`] → [`asmrep`] (the lowered rules)
+//! and IFC → [`elem`] (the ElemRep); both → `compile` → `spec` (the task spec). Everything
+//! here is pure and deterministic; only `bin/asmc` touches files and the terminal.
+
+pub mod asmrep;
+pub mod diagnostic;
+pub mod elem;
+pub mod output;
+pub mod report;
+pub mod source;
+
+pub use asmrep::AsmRep;
+pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};
+pub use elem::ElemRep;
+pub use source::{LineIndex, SourceFile};

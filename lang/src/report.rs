@@ -1,0 +1,162 @@
+//! Rendering diagnostics for people (ariadne) and for tools (JSON with 1-based lines and
+//! character columns). The LSP has its own conversion, in `lsp/`.
+
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::source::{LineIndex, SourceFile};
+use ariadne::{CharSet, Config, IndexType, Label, Report, ReportKind, Source};
+use serde::Serialize;
+
+/// Renders `diagnostics` of one file as ariadne reports. `color` only on a terminal.
+pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
+    let mut out = Vec::new();
+    let config = Config::default()
+        .with_index_type(IndexType::Byte)
+        .with_color(color)
+        .with_char_set(if color { CharSet::Unicode } else { CharSet::Ascii });
+    let name = file.name.as_str();
+    for diagnostic in diagnostics {
+        let kind = match diagnostic.severity {
+            Severity::Error => ReportKind::Error,
+            Severity::Warning => ReportKind::Warning,
+            Severity::Info => ReportKind::Advice,
+        };
+        let clamp = |s: crate::diagnostic::Span| {
+            let end = s.end.min(file.text.len());
+            s.start.min(end)..end
+        };
+        let mut report = Report::build(kind, (name, clamp(diagnostic.span)))
+            .with_config(config)
+            .with_code(diagnostic.code)
+            .with_message(&diagnostic.message)
+            .with_label(
+                Label::new((name, clamp(diagnostic.span)))
+                    .with_message(&diagnostic.message)
+                    .with_order(-1),
+            );
+        for label in &diagnostic.labels {
+            report = report.with_label(Label::new((name, clamp(label.span))).with_message(&label.message));
+        }
+        for fix in &diagnostic.fixes {
+            report = report.with_help(&fix.message);
+        }
+        if let Some(hint) = &diagnostic.hint {
+            report = report.with_note(hint);
+        }
+        // Writing into a Vec cannot fail.
+        let _ = report
+            .finish()
+            .write((name, Source::from(file.text.as_str())), &mut out);
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// One diagnostic in the CLI's `--format json` shape.
+#[derive(Debug, Serialize)]
+pub struct JsonDiagnostic {
+    pub code: &'static str,
+    pub severity: Severity,
+    pub message: String,
+    pub line: usize,
+    pub column: usize,
+    pub end_line: usize,
+    pub end_column: usize,
+    pub labels: Vec<JsonLabel>,
+    pub fixes: Vec<JsonFix>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hint: Option<String>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct JsonLabel {
+    pub message: String,
+    pub line: usize,
+    pub column: usize,
+    pub end_line: usize,
+    pub end_column: usize,
+}
+
+#[derive(Debug, Serialize)]
+pub struct JsonFix {
+    pub message: String,
+    pub edits: Vec<JsonEdit>,
+}
+
+#[derive(Debug, Serialize)]
+pub struct JsonEdit {
+    pub line: usize,
+    pub column: usize,
+    pub end_line: usize,
+    pub end_column: usize,
+    pub text: String,
+}
+
+/// The `{"file": …, "diagnostics": […]}` entry of one file.
+#[derive(Debug, Serialize)]
+pub struct JsonFileReport {
+    pub file: String,
+    pub diagnostics: Vec<JsonDiagnostic>,
+}
+
+pub fn to_json(file: &SourceFile, diagnostics: &[Diagnostic]) -> JsonFileReport {
+    let index = LineIndex::new(&file.text);
+    let text = file.text.as_str();
+    let range = |span| {
+        let (s, e) = index.span_start_end(text, span);
+        (s.line, s.column, e.line, e.column)
+    };
+    let diagnostics = diagnostics
+        .iter()
+        .map(|d| {
+            let (line, column, end_line, end_column) = range(d.span);
+            JsonDiagnostic {
+                code: d.code,
+                severity: d.severity,
+                message: d.message.clone(),
+                line,
+                column,
+                end_line,
+                end_column,
+                labels: d
+                    .labels
+                    .iter()
+                    .map(|l| {
+                        let (line, column, end_line, end_column) = range(l.span);
+                        JsonLabel {
+                            message: l.message.clone(),
+                            line,
+                            column,
+                            end_line,
+                            end_column,
+                        }
+                    })
+                    .collect(),
+                fixes: d
+                    .fixes
+                    .iter()
+                    .map(|f| JsonFix {
+                        message: f.message.clone(),
+                        edits: f
+                            .edits
+                            .iter()
+                            .map(|e| {
+                                let (line, column, end_line, end_column) = range(e.span);
+                                JsonEdit {
+                                    line,
+                                    column,
+                                    end_line,
+                                    end_column,
+                                    text: e.text.clone(),
+                                }
+                            })
+                            .collect(),
+                    })
+                    .collect(),
+                hint: d.hint.clone(),
+            }
+        })
+        .collect();
+    JsonFileReport {
+        file: file.name.clone(),
+        diagnostics,
+    }
+}
