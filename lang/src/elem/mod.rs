@@ -1,5 +1,231 @@
 //! The geometric input: the ElemRep, read from IFC (STEP Part 21) or from its own JSON form.
+//!
+//! [`step`] reads and indexes the Part 21 text, [`ifc`] reads the IFC subset we need out of
+//! it and extracts one [`ElemRep`] per wall; [`rep`] is the ElemRep itself.
 
+// Errors are the cold path here (at most one per unreadable wall or file); returning the
+// Diagnostic by value keeps `?` plain across the whole reader, at the price of a wider Result.
+#![allow(clippy::result_large_err)]
+
+pub mod ifc;
+pub mod json;
 pub mod rep;
+pub mod step;
+pub mod table;
 
+pub use ifc::{ExtractError, ExtractOptions, Extraction};
+pub use json::{from_json, to_json};
 pub use rep::{ElemFile, ElemRep, ElemWarning, Opening, Reference, Wall};
+pub use table::to_table;
+
+use crate::diagnostic::Diagnostic;
+use crate::source::SourceFile;
+use std::path::Path;
+
+/// A model read by [`load`].
+#[derive(Debug)]
+pub struct Loaded {
+    pub elem: ElemFile,
+    /// Warnings, and errors for walls that could not be read (the others are in `elem`).
+    pub diagnostics: Vec<Diagnostic>,
+    /// The input as text, for rendering `diagnostics`; only kept when there are any.
+    pub source: Option<SourceFile>,
+}
+
+impl Loaded {
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(Diagnostic::is_error)
+    }
+}
+
+/// Why [`load`] produced no walls.
+#[derive(Debug)]
+pub enum LoadError {
+    /// The file cannot be read (exit code 2).
+    Io(std::io::Error),
+    /// The input is broken as a whole (exit code 1).
+    Input {
+        source: SourceFile,
+        diagnostics: Vec<Diagnostic>,
+    },
+    /// `--wall` matched no wall (a usage error, exit code 2); `available` lists them.
+    NoSuchWall { query: String, available: Vec<String> },
+    /// `--reference` matched no element (a usage error, exit code 2).
+    NoSuchReference { query: String },
+}
+
+impl std::fmt::Display for LoadError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LoadError::Io(e) => write!(f, "{e}"),
+            LoadError::Input { source, diagnostics } => {
+                write!(
+                    f,
+                    "{}: {} error(s)",
+                    source.name,
+                    diagnostics.iter().filter(|d| d.is_error()).count()
+                )
+            }
+            LoadError::NoSuchWall { query, available } => {
+                write!(f, "no wall has the id, name or STEP id `{query}`")?;
+                if available.is_empty() {
+                    write!(f, "; the model has no walls")
+                } else {
+                    const SHOWN: usize = 20;
+                    write!(
+                        f,
+                        "; the walls are: {}",
+                        available
+                            .iter()
+                            .take(SHOWN)
+                            .cloned()
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    )?;
+                    if available.len() > SHOWN {
+                        write!(f, " and {} more", available.len() - SHOWN)?;
+                    }
+                    Ok(())
+                }
+            }
+            LoadError::NoSuchReference { query } => write!(
+                f,
+                "no column, wall, slab or member has the id, name or STEP id `{query}` (or it has no body)"
+            ),
+        }
+    }
+}
+
+/// Reads the walls of `path`: an IFC model (STEP text), or an ElemRep JSON file (an
+/// [`ElemFile`] or a single [`ElemRep`], recognised by its first non-blank byte `{`), so that
+/// geometry that did not come from IFC can be used too. `options.wall` selects walls in both;
+/// `options.reference` and the tolerance only apply to IFC.
+pub fn load(path: &Path, options: &ExtractOptions) -> Result<Loaded, LoadError> {
+    let name = path.display().to_string();
+    let looks_like_json = {
+        use std::io::Read;
+        let mut head = [0u8; 256];
+        let n = std::fs::File::open(path)
+            .and_then(|mut f| f.read(&mut head))
+            .map_err(LoadError::Io)?;
+        head[..n].iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{')
+    };
+    if looks_like_json {
+        let text = std::fs::read_to_string(path).map_err(LoadError::Io)?;
+        let elem = from_json(&text).map_err(|d| LoadError::Input {
+            source: SourceFile::new(name.clone(), text.clone()),
+            diagnostics: vec![d],
+        })?;
+        let elem = match &options.wall {
+            Some(query) => select_walls(elem, query)?,
+            None => elem,
+        };
+        return Ok(Loaded {
+            elem,
+            diagnostics: Vec::new(),
+            source: None,
+        });
+    }
+    let step = match step::StepFile::open(path) {
+        Ok(step) => step,
+        Err(step::ReadError::Io(e)) => return Err(LoadError::Io(e)),
+        Err(step::ReadError::Syntax { bytes, diagnostic }) => {
+            return Err(LoadError::Input {
+                source: source_file(name, &bytes),
+                diagnostics: vec![*diagnostic],
+            })
+        }
+    };
+    match ifc::extract(&step, options) {
+        Ok(Extraction { elem, diagnostics }) => Ok(Loaded {
+            elem,
+            source: (!diagnostics.is_empty()).then(|| source_file(name, step.bytes())),
+            diagnostics,
+        }),
+        Err(ExtractError::Input(d)) => Err(LoadError::Input {
+            source: source_file(name, step.bytes()),
+            diagnostics: vec![*d],
+        }),
+        Err(ExtractError::NoSuchWall { query, available }) => Err(LoadError::NoSuchWall { query, available }),
+        Err(ExtractError::NoSuchReference { query }) => Err(LoadError::NoSuchReference { query }),
+    }
+}
+
+/// Keeps the walls whose id or name is `query`.
+pub fn select_walls(mut elem: ElemFile, query: &str) -> Result<ElemFile, LoadError> {
+    let available = elem
+        .walls
+        .iter()
+        .map(|w| match &w.wall.name {
+            Some(n) => format!("{} ({n})", w.wall.id),
+            None => w.wall.id.clone(),
+        })
+        .collect();
+    elem.walls
+        .retain(|w| w.wall.id == query || w.wall.name.as_deref() == Some(query));
+    if elem.walls.is_empty() {
+        return Err(LoadError::NoSuchWall {
+            query: query.to_string(),
+            available,
+        });
+    }
+    Ok(elem)
+}
+
+/// The file as text for rendering diagnostics, byte offsets preserved: a file that is not
+/// UTF-8 (STEP is 8-bit) has its non-ASCII bytes shown as `?`.
+pub fn source_file(name: String, bytes: &[u8]) -> SourceFile {
+    let text = match std::str::from_utf8(bytes) {
+        Ok(s) => s.to_string(),
+        Err(_) => bytes
+            .iter()
+            .map(|&b| if b.is_ascii() { char::from(b) } else { '?' })
+            .collect(),
+    };
+    SourceFile::new(name, text)
+}
+
+/// The stable diagnostic codes of reading IFC (errors `E3…`, warnings `W3…`).
+pub mod codes {
+    /// The file is not STEP text at all.
+    pub const NOT_STEP: &str = "E301";
+    /// The file ends inside a comment, string, instance or section.
+    pub const TRUNCATED: &str = "E302";
+    /// Malformed STEP syntax (in the structure or in an instance's parameters).
+    pub const SYNTAX: &str = "E303";
+    /// FILE_SCHEMA is missing or names a schema that is not IFC2X3, IFC4 or IFC4X3.
+    pub const UNKNOWN_SCHEMA: &str = "E304";
+    /// A reference to an entity number that is not in the file.
+    pub const DANGLING_REFERENCE: &str = "E305";
+    /// An attribute holds the wrong kind of value or refers to the wrong entity type.
+    pub const BAD_ATTRIBUTE: &str = "E306";
+    /// A cycle in the PlacementRelTo chain.
+    pub const PLACEMENT_CYCLE: &str = "E307";
+    /// A wall without a usable body representation.
+    pub const NO_BODY: &str = "E308";
+    /// Geometry we cannot read (an unsupported placement, curve or solid where one is needed).
+    pub const UNSUPPORTED_GEOMETRY: &str = "E309";
+    /// An ElemRep JSON file that does not parse or describes an impossible wall.
+    pub const BAD_ELEM_JSON: &str = "E310";
+    /// Complex instances `#n=(A()B())` were skipped.
+    pub const COMPLEX_SKIPPED: &str = "W301";
+    /// The wall's footprint is not a rectangle along its axis (mitred or irregular ends):
+    /// axis, body and quantities disagree on the length.
+    pub const NOT_A_BOX: &str = "W302";
+    /// The wall's body is clipped (half-space, boolean difference): its top or ends are not flat.
+    pub const CLIPPED_BODY: &str = "W303";
+    /// The wall's axis is curved or a polyline.
+    pub const CURVED_AXIS: &str = "W304";
+    /// The material layers and the body disagree on the thickness.
+    pub const THICKNESS_MISMATCH: &str = "W305";
+    /// An opening does not pass through the wall, or lies outside it.
+    pub const PARTIAL_OPENING: &str = "W306";
+    /// The project has no length unit; metres assumed.
+    pub const NO_LENGTH_UNIT: &str = "W307";
+    /// The reference chosen with `--reference` does not touch an end of the wall.
+    pub const REFERENCE_NOT_TOUCHING: &str = "W308";
+    /// The wall has no axis representation; the frame comes from the body.
+    pub const NO_AXIS: &str = "W309";
+    /// A representation item we do not read was ignored.
+    pub const IGNORED_ITEM: &str = "W310";
+}

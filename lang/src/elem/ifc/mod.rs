@@ -1,0 +1,415 @@
+//! The IFC subset (IFC2X3, IFC4, IFC4X3 where the names coincide) and the extraction of one
+//! [`ElemRep`] per wall.
+//!
+//! Decisions (see also [`wall`] and [`reference`]):
+//! * Wall ids are IFC GlobalIds; a wall is selected by GlobalId, Name or STEP id (`#44`).
+//! * All output lengths and global coordinates are millimetres whatever the file's unit.
+//! * Walls come in file order (STEP id), their openings in the order of their voiding
+//!   relationships; numbers are rounded to 1 nm (directions to 1e-12) so that the JSON is
+//!   stable across platforms.
+//! * A wall that cannot be read is an error that names it, and the other walls are still
+//!   reported. A wall that is not a straight box is reported with a warning.
+
+pub mod attr;
+pub mod material;
+pub mod placement;
+pub mod reference;
+pub mod relations;
+pub mod shape;
+pub mod units;
+pub mod wall;
+
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::elem::codes;
+use crate::elem::rep::{ElemFile, ElemRep, ElemWarning, Reference, Wall};
+use crate::elem::step::StepFile;
+use attr::{ent, Ent};
+use nalgebra::{Matrix4, Point3, Vector3};
+use reference::{candidate_id, Candidate, CandidateIndex};
+use relations::Relations;
+use std::collections::HashMap;
+use wall::{global_id, Bounds};
+
+/// Default distance within which an element touches a wall end (mm).
+pub const DEFAULT_TOUCH_TOLERANCE: f64 = 20.0;
+
+/// The wall entity types, in their IFC spelling.
+pub const WALL_CLASSES: &[(&str, &str)] = &[
+    ("IFCWALL", "IfcWall"),
+    ("IFCWALLSTANDARDCASE", "IfcWallStandardCase"),
+    ("IFCWALLELEMENTEDCASE", "IfcWallElementedCase"),
+];
+
+/// The element types that can be a wall's reference structure (walls too).
+pub const REFERENCE_CLASSES: &[(&str, &str)] = &[
+    ("IFCCOLUMN", "IfcColumn"),
+    ("IFCCOLUMNSTANDARDCASE", "IfcColumnStandardCase"),
+    ("IFCSLAB", "IfcSlab"),
+    ("IFCSLABSTANDARDCASE", "IfcSlabStandardCase"),
+    ("IFCSLABELEMENTEDCASE", "IfcSlabElementedCase"),
+    ("IFCMEMBER", "IfcMember"),
+    ("IFCMEMBERSTANDARDCASE", "IfcMemberStandardCase"),
+];
+
+/// What to extract.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ExtractOptions {
+    /// Only the walls with this GlobalId, Name or STEP id (`#44`).
+    pub wall: Option<String>,
+    /// Use this element (GlobalId, Name or `#id`) as every wall's reference instead of
+    /// searching for one.
+    pub reference: Option<String>,
+    /// How far (mm) an element's face may be from a wall end and still touch it.
+    pub touch_tolerance: f64,
+}
+
+impl Default for ExtractOptions {
+    fn default() -> Self {
+        ExtractOptions {
+            wall: None,
+            reference: None,
+            touch_tolerance: DEFAULT_TOUCH_TOLERANCE,
+        }
+    }
+}
+
+/// The walls that could be read, and every diagnostic (errors for walls that could not).
+#[derive(Debug, Clone)]
+pub struct Extraction {
+    pub elem: ElemFile,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+impl Extraction {
+    pub fn has_errors(&self) -> bool {
+        self.diagnostics.iter().any(Diagnostic::is_error)
+    }
+}
+
+/// Why nothing could be extracted.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ExtractError {
+    /// The model as a whole is unreadable (an unknown schema).
+    Input(Box<Diagnostic>),
+    /// `--wall` matched nothing; `available` lists the walls there are.
+    NoSuchWall { query: String, available: Vec<String> },
+    /// `--reference` matched no element.
+    NoSuchReference { query: String },
+}
+
+/// The reading context: the file, its unit and the placement cache.
+pub struct Model<'f> {
+    pub step: &'f StepFile,
+    /// One file length unit in mm.
+    pub mm: f64,
+    /// One file plane-angle unit in radians.
+    pub angle_rad: f64,
+    placements: HashMap<u32, Matrix4<f64>>,
+}
+
+/// `IFC4`, `IFC2X3` or `IFC4X3` for the schema names we read, with their addenda.
+pub fn schema_family(name: &str) -> Option<&'static str> {
+    let upper = name.to_ascii_uppercase();
+    if upper.starts_with("IFC2X3") {
+        Some("IFC2X3")
+    } else if upper.starts_with("IFC4X3") {
+        Some("IFC4X3")
+    } else if upper == "IFC4" || upper.starts_with("IFC4_") {
+        Some("IFC4")
+    } else {
+        None
+    }
+}
+
+/// Extracts the walls of `step`.
+pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, ExtractError> {
+    let schema = schema_family(step.schema()).ok_or_else(|| {
+        ExtractError::Input(Box::new(
+            Diagnostic::error(
+                codes::UNKNOWN_SCHEMA,
+                step.schema_span(),
+                format!("the schema `{}` is not one this reader knows", step.schema()),
+            )
+            .with_hint("IFC2X3, IFC4 and IFC4X3 models are read; export the model in one of them"),
+        ))
+    })?;
+    let mut diagnostics = Vec::new();
+    let units = match units::project_units(step, &mut diagnostics) {
+        Ok(u) => u,
+        Err(e) => return Err(ExtractError::Input(Box::new(e))),
+    };
+    if let Some(first) = step.complex_instances().next() {
+        let count = step.complex_instances().count();
+        diagnostics.push(
+            Diagnostic::warning(
+                codes::COMPLEX_SKIPPED,
+                first.head_span(),
+                format!("{count} complex instance(s) `#n=(A(…)B(…))` skipped: none is needed to read walls, openings or references"),
+            )
+            .with_hint("walls, openings or units written as complex instances would be reported as errors where used"),
+        );
+    }
+    let relations = Relations::read(step, &mut diagnostics);
+    let mut model = Model {
+        step,
+        mm: units.mm(),
+        angle_rad: units.angle_rad,
+        placements: HashMap::new(),
+    };
+
+    let wall_names: Vec<&str> = WALL_CLASSES.iter().map(|c| c.0).collect();
+    let mut walls = Vec::new();
+    let mut available = Vec::new();
+    for inst in step.instances_of(&wall_names) {
+        let wall = match ent(step, inst.id, None) {
+            Ok(w) => w,
+            Err(e) => {
+                diagnostics.push(e);
+                continue;
+            }
+        };
+        let id = global_id(&wall);
+        let name = wall.string(2);
+        let selected = options.wall.as_deref().is_none_or(|q| {
+            q == id || name.as_deref() == Some(q) || q.strip_prefix('#') == Some(&inst.id.to_string())
+        });
+        available.push(match &name {
+            Some(n) => format!("{id} ({n}, #{})", inst.id),
+            None => format!("{id} (#{})", inst.id),
+        });
+        if selected {
+            walls.push(wall);
+        }
+    }
+    if let (Some(query), true) = (&options.wall, walls.is_empty()) {
+        return Err(ExtractError::NoSuchWall {
+            query: query.clone(),
+            available,
+        });
+    }
+
+    let mut extracted = Vec::new();
+    let mut notes: Vec<(Diagnostic, Option<String>, u32)> = Vec::new();
+    for wall in &walls {
+        match model.wall(wall, &relations) {
+            Ok(geometry) => {
+                let id = global_id(wall);
+                for w in &geometry.warnings {
+                    notes.push((w.clone(), Some(id.clone()), wall.id()));
+                }
+                extracted.push((wall.id(), wall_rep(wall, &geometry), geometry));
+            }
+            Err(e) => diagnostics.push(e),
+        }
+    }
+
+    let index = CandidateIndex::new(model.candidates(&mut diagnostics));
+    let chosen = match &options.reference {
+        Some(query) => Some(
+            index
+                .find(query)
+                .cloned()
+                .ok_or_else(|| ExtractError::NoSuchReference { query: query.clone() })?,
+        ),
+        None => None,
+    };
+    let mut reps = Vec::with_capacity(extracted.len());
+    for (step_id, mut rep, geometry) in extracted {
+        let size = [geometry.length, geometry.thickness, geometry.height];
+        rep.reference = match &chosen {
+            Some(c) => c.against(&geometry.frame, size, options.touch_tolerance).map(|(r, touching)| {
+                if !touching {
+                    let d = Diagnostic::warning(
+                        codes::REFERENCE_NOT_TOUCHING,
+                        step.get(c.step_id).map_or(Default::default(), |i| i.head_span()),
+                        format!(
+                            "the chosen reference {} does not touch an end of wall {} within {} mm (its nearest face is {} mm from the end)",
+                            c.global_id,
+                            rep.wall.id,
+                            wall::mm(options.touch_tolerance),
+                            wall::mm(r.offset)
+                        ),
+                    );
+                    notes.push((d, Some(rep.wall.id.clone()), step_id));
+                }
+                r
+            }),
+            None => index.touching(step_id, &geometry.frame, size, options.touch_tolerance),
+        };
+        reps.push(rounded(rep));
+    }
+
+    let mut warnings: Vec<ElemWarning> = diagnostics
+        .iter()
+        .filter(|d| d.severity == Severity::Warning)
+        .map(|d| elem_warning(step, d, None, None))
+        .collect();
+    for (d, wall, entity) in notes {
+        warnings.push(elem_warning(step, &d, wall, Some(entity)));
+        diagnostics.push(d);
+    }
+    Ok(Extraction {
+        elem: ElemFile {
+            schema: schema.to_string(),
+            length_unit_m: units.length_m,
+            walls: reps,
+            warnings,
+        },
+        diagnostics,
+    })
+}
+
+fn elem_warning(step: &StepFile, d: &Diagnostic, wall: Option<String>, entity: Option<u32>) -> ElemWarning {
+    let entity = entity.or_else(|| {
+        let text = step.bytes().get(d.span.start..d.span.end)?;
+        let digits: String = text
+            .strip_prefix(b"#")?
+            .iter()
+            .take_while(|b| b.is_ascii_digit())
+            .map(|&b| char::from(b))
+            .collect();
+        digits.parse().ok()
+    });
+    ElemWarning {
+        code: d.code.to_string(),
+        message: d.message.clone(),
+        wall,
+        entity: entity.map(|id| format!("#{id}")),
+        line: Some(step.line_of(d.span.start)),
+    }
+}
+
+fn class_name(table: &[(&str, &'static str)], step_name: &str) -> &'static str {
+    table
+        .iter()
+        .find(|c| c.0 == step_name)
+        .map_or("IfcProduct", |c| c.1)
+}
+
+fn wall_rep(wall: &Ent<'_>, g: &wall::WallGeometry) -> ElemRep {
+    ElemRep {
+        wall: Wall {
+            id: global_id(wall),
+            name: wall.string(2),
+            ifc_class: class_name(WALL_CLASSES, wall.ty()).to_string(),
+            origin: g.frame.origin.coords.into(),
+            x_axis: g.frame.x.into(),
+            y_axis: g.frame.y.into(),
+            z_axis: g.frame.z.into(),
+            length: g.length,
+            height: g.height,
+            thickness: g.thickness,
+        },
+        openings: g.openings.clone(),
+        reference: None,
+    }
+}
+
+impl<'f> Model<'f> {
+    /// Every element that could be a reference, in world coordinates. One that cannot be read
+    /// is reported as a warning (it is only a candidate) and left out.
+    fn candidates(&mut self, diagnostics: &mut Vec<Diagnostic>) -> Vec<Candidate> {
+        let names: Vec<&str> = WALL_CLASSES
+            .iter()
+            .chain(REFERENCE_CLASSES)
+            .map(|c| c.0)
+            .collect();
+        let mut out = Vec::new();
+        for inst in self.step.instances_of(&names) {
+            match self.candidate(inst.id) {
+                Ok(Some(c)) => out.push(c),
+                Ok(None) => {}
+                Err(mut e) if !inst.type_name.starts_with("IFCWALL") => {
+                    e.severity = Severity::Warning;
+                    e.message = format!("not considered as a reference structure: {}", e.message);
+                    diagnostics.push(e);
+                }
+                // A wall's own error is already reported by its extraction.
+                Err(_) => {}
+            }
+        }
+        out
+    }
+
+    fn candidate(&mut self, id: u32) -> Result<Option<Candidate>, crate::diagnostic::Diagnostic> {
+        let element = ent(self.step, id, None)?;
+        let Some(body) = self.body(&element)? else {
+            return Ok(None);
+        };
+        let placement = self.object_placement(&element, 5)?;
+        let own = Bounds::of(body.vertices().map(|v| v.coords));
+        let Some(own) = own else { return Ok(None) };
+        let centroid = placement.transform_point(&Point3::from(own.centre()));
+        let is_wall = element.ty().starts_with("IFCWALL");
+        let local_axis = if is_wall {
+            self.axis(&element)?
+                .and_then(|a| {
+                    let (s, e) = (*a.curve.points.first()?, *a.curve.points.last()?);
+                    let d = e - s;
+                    (d.norm() > 0.0).then(|| Vector3::new(d.x, d.y, 0.0).normalize())
+                })
+                .unwrap_or(Vector3::x())
+        } else {
+            body.solids
+                .iter()
+                .find_map(|s| s.extrusion)
+                .filter(|e| e.norm() > 0.0)
+                .map_or(Vector3::z(), |e| e.normalize())
+        };
+        let axis = placement.transform_vector(&local_axis).normalize();
+        let vertices = body.vertices().map(|v| placement.transform_point(v)).collect();
+        let class = class_name(
+            if is_wall { WALL_CLASSES } else { REFERENCE_CLASSES },
+            element.ty(),
+        );
+        Ok(Candidate::new(
+            candidate_id(&element),
+            class,
+            vertices,
+            centroid,
+            axis,
+        ))
+    }
+}
+
+/// Lengths rounded to 1e-6 mm, directions to 1e-12, −0 written as 0: stable output.
+fn rounded(mut rep: ElemRep) -> ElemRep {
+    let len = |x: &mut f64| *x = round_to(*x, 1e6);
+    let dir = |v: &mut [f64; 3]| v.iter_mut().for_each(|x| *x = round_to(*x, 1e12));
+    let w = &mut rep.wall;
+    w.origin.iter_mut().for_each(len);
+    dir(&mut w.x_axis);
+    dir(&mut w.y_axis);
+    dir(&mut w.z_axis);
+    [&mut w.length, &mut w.height, &mut w.thickness]
+        .into_iter()
+        .for_each(len);
+    for o in &mut rep.openings {
+        [&mut o.x_min, &mut o.x_max, &mut o.z_min, &mut o.z_max]
+            .into_iter()
+            .for_each(len);
+    }
+    if let Some(Reference {
+        centroid,
+        axis,
+        offset,
+        face_x,
+        ..
+    }) = &mut rep.reference
+    {
+        centroid.iter_mut().for_each(len);
+        dir(axis);
+        len(offset);
+        len(face_x);
+    }
+    rep
+}
+
+fn round_to(x: f64, per_unit: f64) -> f64 {
+    let r = (x * per_unit).round() / per_unit;
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}

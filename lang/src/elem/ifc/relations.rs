@@ -1,0 +1,88 @@
+//! The objectified relationships extraction follows, read in one pass each: voids (wall →
+//! openings), fills (opening → window or door), material associations, type definitions,
+//! spatial containment and aggregation.
+//!
+//! Only the ids are kept; the related instances are decoded when they are used, so that a
+//! dangling reference is reported where it matters, naming the relationship.
+
+use super::attr::ent;
+use crate::diagnostic::Diagnostic;
+use crate::elem::step::StepFile;
+use std::collections::HashMap;
+
+/// `(related id, relationship id)`.
+pub type Related = (u32, u32);
+
+#[derive(Debug, Default)]
+pub struct Relations {
+    /// Element → its openings (IfcRelVoidsElement), in relationship order.
+    pub voids: HashMap<u32, Vec<Related>>,
+    /// Opening → the element filling it (IfcRelFillsElement).
+    pub fills: HashMap<u32, Related>,
+    /// Object or type → its material select (IfcRelAssociatesMaterial).
+    pub material: HashMap<u32, Related>,
+    /// Object → its type object (IfcRelDefinesByType).
+    pub types: HashMap<u32, Related>,
+    /// Element → the spatial structure containing it (IfcRelContainedInSpatialStructure).
+    pub container: HashMap<u32, Related>,
+    /// Whole → its parts (IfcRelAggregates), e.g. a wall made of layered part walls.
+    pub parts: HashMap<u32, Vec<Related>>,
+}
+
+impl Relations {
+    /// Reads every relationship of the six kinds. A malformed one is reported in `errors` and
+    /// skipped, so that it only affects the elements it relates.
+    pub fn read(step: &StepFile, errors: &mut Vec<Diagnostic>) -> Relations {
+        let mut r = Relations::default();
+        // (entity, relating attribute, related attribute, related is a list, relating is the key)
+        let kinds: [(&str, usize, usize); 6] = [
+            ("IFCRELVOIDSELEMENT", 4, 5),
+            ("IFCRELFILLSELEMENT", 4, 5),
+            ("IFCRELASSOCIATESMATERIAL", 5, 4),
+            ("IFCRELDEFINESBYTYPE", 5, 4),
+            ("IFCRELCONTAINEDINSPATIALSTRUCTURE", 5, 4),
+            ("IFCRELAGGREGATES", 4, 5),
+        ];
+        for (name, relating_at, related_at) in kinds {
+            for inst in step.instances_of(&[name]) {
+                let mut read = || -> Result<(), Diagnostic> {
+                    let rel = ent(step, inst.id, None)?;
+                    let relating = rel
+                        .opt_ref(relating_at, "Relating")?
+                        .ok_or_else(|| rel.error(relating_at, "the relating object", "is required"))?;
+                    let related: Vec<u32> = match rel.attr(related_at, "Related")? {
+                        crate::elem::step::Value::List(_) => rel
+                            .refs(related_at, "RelatedObjects")?
+                            .into_iter()
+                            .map(|(id, _)| id)
+                            .collect(),
+                        _ => rel.opt_ref(related_at, "Related")?.into_iter().collect(),
+                    };
+                    for id in related {
+                        match name {
+                            "IFCRELVOIDSELEMENT" => r.voids.entry(relating).or_default().push((id, inst.id)),
+                            "IFCRELFILLSELEMENT" => {
+                                r.fills.entry(relating).or_insert((id, inst.id));
+                            }
+                            "IFCRELASSOCIATESMATERIAL" => {
+                                r.material.entry(id).or_insert((relating, inst.id));
+                            }
+                            "IFCRELDEFINESBYTYPE" => {
+                                r.types.entry(id).or_insert((relating, inst.id));
+                            }
+                            "IFCRELCONTAINEDINSPATIALSTRUCTURE" => {
+                                r.container.entry(id).or_insert((relating, inst.id));
+                            }
+                            _ => r.parts.entry(relating).or_default().push((id, inst.id)),
+                        }
+                    }
+                    Ok(())
+                };
+                if let Err(e) = read() {
+                    errors.push(e);
+                }
+            }
+        }
+        r
+    }
+}

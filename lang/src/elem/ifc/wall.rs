@@ -1,0 +1,415 @@
+//! One wall: its frame, size and openings.
+//!
+//! The frame (paper §3.1, `E`): origin at the start of the wall's axis, moved across the
+//! thickness to the face where the material layers start and down to the bottom of the body;
+//! x along the axis, y across the thickness (x, y, z right-handed), z up. The wall occupies
+//! x ∈ [0, length], y ∈ [0, thickness], z ∈ [0, height]. Lengths:
+//! * length: the axis (its chord for a curved or polyline axis; the body's extent without an
+//!   axis), checked against the body;
+//! * thickness: the sum of the material layers, checked against the body (the body's extent
+//!   without layers);
+//! * height: the body's extent along z (extrusion depth × its z component for an extrusion).
+//!
+//! Every disagreement is a warning that says what differs and which value was used.
+
+use super::attr::Ent;
+use super::relations::Relations;
+use super::shape::Body;
+use super::Model;
+use crate::diagnostic::Diagnostic;
+use crate::elem::codes;
+use crate::elem::rep::Opening;
+use nalgebra::{Matrix4, Point2, Point3, Vector3};
+
+/// Differences below this are floating-point noise, not geometry (mm).
+pub const LENGTH_TOLERANCE: f64 = 0.5;
+
+/// An orthonormal frame in world coordinates (mm).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Frame {
+    pub origin: Point3<f64>,
+    pub x: Vector3<f64>,
+    pub y: Vector3<f64>,
+    pub z: Vector3<f64>,
+}
+
+impl Frame {
+    /// World point → frame coordinates.
+    pub fn local(&self, p: &Point3<f64>) -> Vector3<f64> {
+        let d = p - self.origin;
+        Vector3::new(d.dot(&self.x), d.dot(&self.y), d.dot(&self.z))
+    }
+}
+
+/// An axis-aligned box.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Bounds {
+    pub min: Vector3<f64>,
+    pub max: Vector3<f64>,
+}
+
+impl Bounds {
+    pub fn of(points: impl IntoIterator<Item = Vector3<f64>>) -> Option<Bounds> {
+        let mut it = points.into_iter();
+        let first = it.next()?;
+        Some(it.fold(
+            Bounds {
+                min: first,
+                max: first,
+            },
+            |b, p| Bounds {
+                min: b.min.inf(&p),
+                max: b.max.sup(&p),
+            },
+        ))
+    }
+
+    pub fn size(&self) -> Vector3<f64> {
+        self.max - self.min
+    }
+
+    pub fn centre(&self) -> Vector3<f64> {
+        (self.min + self.max) / 2.0
+    }
+}
+
+/// What [`Model::wall`] found.
+#[derive(Debug, Clone)]
+pub struct WallGeometry {
+    pub frame: Frame,
+    pub length: f64,
+    pub height: f64,
+    pub thickness: f64,
+    pub openings: Vec<Opening>,
+    pub warnings: Vec<Diagnostic>,
+}
+
+pub const OPENING_TYPES: &[&str] = &["IFCOPENINGELEMENT", "IFCOPENINGSTANDARDCASE"];
+
+impl<'f> Model<'f> {
+    pub fn wall(&mut self, wall: &Ent<'f>, relations: &Relations) -> Result<WallGeometry, Diagnostic> {
+        let mut warnings = Vec::new();
+        let placement = self.object_placement(wall, 5)?;
+        let body = self.required_body(wall)?;
+        warnings.extend(body.ignored.iter().cloned());
+        let label = wall_label(wall);
+
+        // The axis frame in the wall's own coordinates: origin at the axis start.
+        let axis = self.axis(wall)?;
+        let chord = axis.as_ref().and_then(|a| {
+            let (start, end) = (*a.curve.points.first()?, *a.curve.points.last()?);
+            ((end - start).norm() > LENGTH_TOLERANCE).then_some((start, end))
+        });
+        let (start, direction) = match chord {
+            Some((start, end)) => (start, (end - start).normalize()),
+            None => (Point2::origin(), nalgebra::Vector2::x()),
+        };
+        let across = nalgebra::Vector2::new(-direction.y, direction.x);
+        let to_axis = |p: &Point3<f64>| {
+            let d = Point2::new(p.x, p.y) - start;
+            Vector3::new(d.dot(&direction), d.dot(&across), p.z)
+        };
+        let extent = Bounds::of(body.vertices().map(to_axis))
+            .ok_or_else(|| self.no_body(wall, "its body has no solids"))?;
+
+        let length = match (&axis, chord) {
+            (Some(a), Some((s, e))) => {
+                if a.curve.curved || !is_straight(&a.curve.points) {
+                    let developed: f64 = a.curve.points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+                    warnings.push(
+                        Diagnostic::warning(
+                            codes::CURVED_AXIS,
+                            a.item,
+                            format!(
+                                "{label}: its axis is not a straight line (developed length {} mm): the frame follows \
+                                 the chord from its start to its end, length {} mm",
+                                mm(developed),
+                                mm((e - s).norm())
+                            ),
+                        )
+                        .with_hint("a curved or bent wall cannot be laid as one straight course; split it into straight walls"),
+                    );
+                }
+                (e - s).norm()
+            }
+            _ => {
+                warnings.push(Diagnostic::warning(
+                    codes::NO_AXIS,
+                    wall.inst.head_span(),
+                    format!(
+                        "{label}: it has no usable Axis representation: the frame follows its placement's x axis and \
+                         the length is the body's extent, {} mm",
+                        mm(extent.size().x)
+                    ),
+                ));
+                extent.size().x
+            }
+        };
+        let (x0, x_start) = if chord.is_some() {
+            (0.0, 0.0)
+        } else {
+            (extent.min.x, extent.min.x)
+        };
+        let mut differences = Vec::new();
+        if chord.is_some()
+            && ((extent.min.x - x0).abs() > LENGTH_TOLERANCE
+                || (extent.max.x - (x0 + length)).abs() > LENGTH_TOLERANCE)
+        {
+            differences.push(format!(
+                "the body spans {} to {} mm along the axis ({} mm), the axis 0 to {} mm",
+                mm(extent.min.x),
+                mm(extent.max.x),
+                mm(extent.size().x),
+                mm(length)
+            ));
+        }
+        let box_volume = extent.size().x * extent.size().y * extent.size().z;
+        if let [solid] = body.solids.as_slice() {
+            if let Some(volume) = solid.volume.filter(|v| *v < box_volume * (1.0 - 1e-6)) {
+                differences.push(format!(
+                    "its footprint is not a rectangle (the solid fills {:.1} % of its bounding box)",
+                    100.0 * volume / box_volume
+                ));
+            }
+        }
+        if body
+            .solids
+            .iter()
+            .filter_map(|s| s.extrusion)
+            .any(|e| e.x.hypot(e.y) > 1e-6 * e.norm())
+        {
+            differences.push("it is extruded at a slant, not vertically".to_string());
+        }
+        if !differences.is_empty() {
+            warnings.push(
+                Diagnostic::warning(
+                    codes::NOT_A_BOX,
+                    wall.inst.head_span(),
+                    format!(
+                        "{label} is not a straight rectangular box: {}; the length used is {} mm ({})",
+                        differences.join("; "),
+                        mm(length),
+                        if chord.is_some() { "the axis" } else { "the body" }
+                    ),
+                )
+                .with_hint("mitred or irregular ends: check the wall's ends before laying the end units"),
+            );
+        }
+        if body.clipped {
+            warnings.push(
+                Diagnostic::warning(
+                    codes::CLIPPED_BODY,
+                    wall.inst.head_span(),
+                    format!(
+                        "{label}: its body is clipped (a half-space or boolean difference, e.g. a gable or a sloped top): \
+                         the height used, {} mm, is that of the unclipped body",
+                        mm(extent.size().z)
+                    ),
+                )
+                .with_hint("courses near the clipped part would overhang it; lay that part by hand or model the wall as a box"),
+            );
+        }
+
+        // Thickness and the wall's extent across the axis.
+        let layers = self.layers(wall, relations)?;
+        let body_thickness = extent.size().y;
+        let (y_min, thickness) = match layers {
+            Some(l) => {
+                let (low, high) = l.usage.map_or((extent.min.y, extent.min.y + l.thickness), |u| {
+                    u.span(l.thickness)
+                });
+                if (l.thickness - body_thickness).abs() > LENGTH_TOLERANCE
+                    || (low - extent.min.y).abs() > LENGTH_TOLERANCE
+                    || (high - extent.max.y).abs() > LENGTH_TOLERANCE
+                {
+                    warnings.push(Diagnostic::warning(
+                        codes::THICKNESS_MISMATCH,
+                        wall.inst.head_span(),
+                        format!(
+                            "{label}: its material layers ({} mm, at {} to {} mm across the axis) and its body ({} mm, at {} to {} mm) \
+                             disagree: the layers are used",
+                            mm(l.thickness),
+                            mm(low),
+                            mm(high),
+                            mm(body_thickness),
+                            mm(extent.min.y),
+                            mm(extent.max.y)
+                        ),
+                    ));
+                }
+                (low, l.thickness)
+            }
+            None => (extent.min.y, body_thickness),
+        };
+        let height = extent.size().z;
+
+        let local_origin = Point3::new(start.x, start.y, extent.min.z)
+            + Vector3::new(direction.x, direction.y, 0.0) * x_start
+            + Vector3::new(across.x, across.y, 0.0) * y_min;
+        let frame = Frame {
+            origin: placement.transform_point(&local_origin),
+            x: placement.transform_vector(&Vector3::new(direction.x, direction.y, 0.0)),
+            y: placement.transform_vector(&Vector3::new(across.x, across.y, 0.0)),
+            z: placement.transform_vector(&Vector3::z()),
+        };
+
+        let mut openings = Vec::new();
+        for &(opening_id, rel_id) in relations.voids.get(&wall.id()).map_or(&[][..], Vec::as_slice) {
+            if let Some(o) = self.opening(
+                opening_id,
+                rel_id,
+                &frame,
+                [length, thickness, height],
+                relations,
+                &mut warnings,
+                &label,
+            )? {
+                openings.push(o);
+            }
+        }
+        Ok(WallGeometry {
+            frame,
+            length,
+            height,
+            thickness,
+            openings,
+            warnings,
+        })
+    }
+
+    /// The body, or the error a wall (or opening) without one gets.
+    pub fn required_body(&self, element: &Ent<'f>) -> Result<Body, Diagnostic> {
+        match self.body(element)? {
+            Some(body) if body.solids.iter().any(|s| !s.vertices.is_empty()) => Ok(body),
+            Some(_) => Err(self.no_body(
+                element,
+                "its Body representation has no solid this reader can use",
+            )),
+            None => Err(self.no_body(element, "it has no Body representation")),
+        }
+    }
+
+    fn no_body(&self, element: &Ent<'f>, why: &str) -> Diagnostic {
+        Diagnostic::error(codes::NO_BODY, element.inst.head_span(), format!("{}: {why}", wall_label(element))).with_hint(
+            "without a body its size cannot be known; export the element with its 3D geometry (a Body representation)",
+        )
+    }
+
+    /// One opening as a box in wall-local x and z, clamped to the wall (`size` = length,
+    /// thickness, height). `None` (with a warning) if it does not meet the wall at all.
+    #[allow(clippy::too_many_arguments)]
+    fn opening(
+        &mut self,
+        opening_id: u32,
+        rel_id: u32,
+        frame: &Frame,
+        size: [f64; 3],
+        relations: &Relations,
+        warnings: &mut Vec<Diagnostic>,
+        wall_label: &str,
+    ) -> Result<Option<Opening>, Diagnostic> {
+        let rel = super::attr::ent(self.step, rel_id, None)?;
+        let opening = super::attr::ent(self.step, opening_id, Some((&rel, rel.attr_span(5))))?;
+        let placement: Matrix4<f64> = self.object_placement(&opening, 5)?;
+        let body = self.required_body(&opening)?;
+        warnings.extend(body.ignored.iter().cloned());
+        let local = Bounds::of(
+            body.vertices()
+                .map(|v| frame.local(&placement.transform_point(v))),
+        )
+        .ok_or_else(|| self.no_body(&opening, "its body has no vertices"))?;
+        let [length, thickness, height] = size;
+        let clamp = |lo: f64, hi: f64, max: f64| (lo.max(0.0), hi.min(max));
+        let (x_min, x_max) = clamp(local.min.x, local.max.x, length);
+        let (y_min, y_max) = clamp(local.min.y, local.max.y, thickness);
+        let (z_min, z_max) = clamp(local.min.z, local.max.z, height);
+        let label = format!("opening {} of {wall_label}", element_label(&opening));
+        if x_max - x_min <= LENGTH_TOLERANCE || y_max - y_min <= 0.0 || z_max - z_min <= LENGTH_TOLERANCE {
+            warnings.push(Diagnostic::warning(
+                codes::PARTIAL_OPENING,
+                opening.inst.head_span(),
+                format!("{label} lies outside the wall: it is left out"),
+            ));
+            return Ok(None);
+        }
+        if y_min > LENGTH_TOLERANCE || y_max < thickness - LENGTH_TOLERANCE {
+            warnings.push(Diagnostic::warning(
+                codes::PARTIAL_OPENING,
+                opening.inst.head_span(),
+                format!(
+                    "{label} does not pass through the wall: it spans {} to {} mm of the {} mm thickness \
+                     (a recess?); it is reported as a full opening",
+                    mm(y_min),
+                    mm(y_max),
+                    mm(thickness)
+                ),
+            ));
+        }
+        let filling = match relations.fills.get(&opening.id()) {
+            Some(&(element, fill_rel)) => {
+                let rel = super::attr::ent(self.step, fill_rel, None)?;
+                let element = super::attr::ent(self.step, element, Some((&rel, rel.attr_span(5))))?;
+                Some(global_id(&element))
+            }
+            None => None,
+        };
+        Ok(Some(Opening {
+            id: global_id(&opening),
+            name: opening.string(2),
+            filling,
+            x_min,
+            x_max,
+            z_min,
+            z_max,
+        }))
+    }
+}
+
+/// Are all points on the line through the first and the last (within the tolerance)?
+fn is_straight(points: &[Point2<f64>]) -> bool {
+    let (Some(&a), Some(&b)) = (points.first(), points.last()) else {
+        return true;
+    };
+    let d = (b - a).normalize();
+    points.iter().all(|p| (p - a).perp(&d).abs() <= LENGTH_TOLERANCE)
+}
+
+/// A length for a message: at most three decimals, no trailing zeros.
+pub fn mm(x: f64) -> String {
+    trimmed(x, 3)
+}
+
+/// `x` with at most `places` decimals, without trailing zeros (and never `-0`).
+pub fn trimmed(x: f64, places: usize) -> String {
+    let s = format!("{x:.places$}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_string()
+    } else {
+        s.to_string()
+    }
+}
+
+/// The IFC GlobalId (attribute 1 of every IfcRoot), or `#id` if it has none.
+pub fn global_id(element: &Ent<'_>) -> String {
+    element.string(0).unwrap_or_else(|| format!("#{}", element.id()))
+}
+
+/// `'Wall-A' (#44)` or `#44` for messages.
+pub fn element_label(element: &Ent<'_>) -> String {
+    match element.string(2) {
+        Some(name) if !name.is_empty() => format!("'{name}' (#{})", element.id()),
+        _ => format!("#{}", element.id()),
+    }
+}
+
+fn wall_label(element: &Ent<'_>) -> String {
+    let kind = if element.ty().starts_with("IFCWALL") {
+        "wall"
+    } else if OPENING_TYPES.contains(&element.ty()) {
+        "opening"
+    } else {
+        "element"
+    };
+    format!("{kind} {}", element_label(element))
+}

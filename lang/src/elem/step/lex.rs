@@ -1,0 +1,170 @@
+//! Byte-level scanning of ISO 10303-21 text: whitespace, comments, strings and the end of an
+//! entity instance. Everything works on offsets into the whole file, so that every position
+//! can be reported as a span, and nothing allocates.
+
+/// Why scanning stopped: a byte offset and what was expected there.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ScanError {
+    pub offset: usize,
+    pub kind: ScanErrorKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ScanErrorKind {
+    /// A `/*` without its `*/`.
+    UnterminatedComment,
+    /// A `'` without its closing `'`.
+    UnterminatedString,
+    /// A `"` binary without its closing `"`.
+    UnterminatedBinary,
+    /// An entity instance without its final `;`.
+    UnterminatedEntity,
+}
+
+impl ScanErrorKind {
+    pub fn describe(self) -> &'static str {
+        match self {
+            ScanErrorKind::UnterminatedComment => "this comment is never closed with `*/`",
+            ScanErrorKind::UnterminatedString => "this string is never closed with `'`",
+            ScanErrorKind::UnterminatedBinary => "this binary value is never closed with `\"`",
+            ScanErrorKind::UnterminatedEntity => "this entity instance never ends with `;`",
+        }
+    }
+}
+
+/// Skips spaces, line breaks, tabs and `/* … */` comments from `pos`; returns the next offset.
+pub fn skip_trivia(bytes: &[u8], mut pos: usize) -> Result<usize, ScanError> {
+    loop {
+        while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
+            pos += 1;
+        }
+        if bytes.get(pos) == Some(&b'/') && bytes.get(pos + 1) == Some(&b'*') {
+            pos = comment_end(bytes, pos)?;
+        } else {
+            return Ok(pos);
+        }
+    }
+}
+
+/// `start` is at `/*`; returns the offset after the closing `*/`.
+fn comment_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
+    memchr::memmem::find(&bytes[start + 2..], b"*/")
+        .map(|i| start + 2 + i + 2)
+        .ok_or(ScanError {
+            offset: start,
+            kind: ScanErrorKind::UnterminatedComment,
+        })
+}
+
+/// `start` is at the opening `'`; returns the offset after the closing one. `''` inside a
+/// string is an escaped quote, not its end.
+pub fn string_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
+    let mut pos = start + 1;
+    loop {
+        match memchr::memchr(b'\'', &bytes[pos..]) {
+            Some(i) if bytes.get(pos + i + 1) == Some(&b'\'') => pos += i + 2,
+            Some(i) => return Ok(pos + i + 1),
+            None => {
+                return Err(ScanError {
+                    offset: start,
+                    kind: ScanErrorKind::UnterminatedString,
+                })
+            }
+        }
+    }
+}
+
+/// `start` is at the opening `"`; returns the offset after the closing one.
+pub fn binary_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
+    memchr::memchr(b'"', &bytes[start + 1..])
+        .map(|i| start + 1 + i + 1)
+        .ok_or(ScanError {
+            offset: start,
+            kind: ScanErrorKind::UnterminatedBinary,
+        })
+}
+
+/// The offset of the `;` that ends the instance whose parameters start at `pos`: the first
+/// one outside strings, binaries and comments. Only these can hide a `;`, so this looks at
+/// little more than those three delimiters, which keeps indexing fast.
+pub fn instance_end(bytes: &[u8], entity_start: usize, mut pos: usize) -> Result<usize, ScanError> {
+    loop {
+        let Some(i) = memchr::memchr3(b';', b'\'', b'/', &bytes[pos..]) else {
+            return Err(ScanError {
+                offset: entity_start,
+                kind: ScanErrorKind::UnterminatedEntity,
+            });
+        };
+        pos += i;
+        match bytes[pos] {
+            b';' => return Ok(pos),
+            b'\'' => pos = string_end(bytes, pos)?,
+            _ if bytes.get(pos + 1) == Some(&b'*') => pos = comment_end(bytes, pos)?,
+            _ => pos += 1,
+        }
+        // A binary `"…"` cannot contain `;`, `'` or `/` (it is hexadecimal), so it needs no case.
+    }
+}
+
+/// Characters of a STEP keyword (entity or type name): letters, digits, `_`, and the `!` of
+/// user-defined keywords.
+pub fn is_keyword_byte(b: u8) -> bool {
+    b.is_ascii_alphanumeric() || b == b'_' || b == b'!'
+}
+
+/// The end of the keyword starting at `pos`.
+pub fn keyword_end(bytes: &[u8], mut pos: usize) -> usize {
+    while pos < bytes.len() && is_keyword_byte(bytes[pos]) {
+        pos += 1;
+    }
+    pos
+}
+
+/// Does `bytes[pos..]` start with `word` (case-insensitively) not followed by a keyword byte?
+pub fn at_keyword(bytes: &[u8], pos: usize, word: &[u8]) -> bool {
+    bytes.len() >= pos + word.len()
+        && bytes[pos..pos + word.len()].eq_ignore_ascii_case(word)
+        && !bytes.get(pos + word.len()).is_some_and(|&b| is_keyword_byte(b))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn trivia_skips_comments_and_whitespace() {
+        let text = b"  /* a ; ' */\n /**/x";
+        assert_eq!(skip_trivia(text, 0), Ok(text.len() - 1));
+    }
+
+    #[test]
+    fn strings_keep_doubled_quotes() {
+        let text = b"'it''s';";
+        assert_eq!(string_end(text, 0), Ok(7));
+    }
+
+    #[test]
+    fn instance_end_ignores_semicolons_in_strings_and_comments() {
+        let text = b"#1=A('a;b',/* ; */ 1.);";
+        assert_eq!(instance_end(text, 0, 4), Ok(text.len() - 1));
+    }
+
+    #[test]
+    fn unterminated_things_are_errors_at_their_start() {
+        assert_eq!(
+            instance_end(b"#1=A('abc", 0, 4).unwrap_err().kind,
+            ScanErrorKind::UnterminatedString
+        );
+        assert_eq!(
+            skip_trivia(b"  /* never", 0).unwrap_err(),
+            ScanError {
+                offset: 2,
+                kind: ScanErrorKind::UnterminatedComment
+            }
+        );
+        assert_eq!(
+            instance_end(b"#1=A(1,2", 0, 4).unwrap_err().kind,
+            ScanErrorKind::UnterminatedEntity
+        );
+    }
+}

@@ -1,0 +1,606 @@
+//! An ISO 10303-21 ("STEP Part 21") reader for IFC files.
+//!
+//! Reading is split so that a large model costs one pass over its bytes: [`StepFile::parse`]
+//! checks the header and builds an index from entity id to the bytes of its instance (and its
+//! type), without decoding any parameter; [`StepFile::get`] and [`Instance::args`] then decode
+//! only the instances the extractor asks for, lazily and without allocating (see [`value`]).
+//! Large files are memory-mapped ([`StepFile::open`]).
+//!
+//! It accepts what real files contain: comments anywhere whitespace may be, `''` and `\X2\…\X0\`
+//! escapes, typed parameters, `$`, `*`, enumerations, reals like `0.` and `1.E-05`, forward
+//! references, gaps in the numbering, several DATA sections, and complex instances
+//! `#n=(A(…)B(…))`, which are indexed but not decoded (the IFC subset we read has none).
+
+pub mod lex;
+pub mod value;
+
+use crate::diagnostic::{Diagnostic, Span};
+use crate::elem::codes;
+use lex::{ScanError, ScanErrorKind};
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+use std::path::Path;
+use std::sync::OnceLock;
+pub use value::{Items, List, StepStr, SyntaxError, Value};
+
+/// The bytes of a file: mapped for large files (no copy, paged in as the index is built),
+/// read for small ones.
+enum Bytes {
+    Mapped(memmap2::Mmap),
+    Owned(Vec<u8>),
+}
+
+impl std::ops::Deref for Bytes {
+    type Target = [u8];
+    fn deref(&self) -> &[u8] {
+        match self {
+            Bytes::Mapped(m) => m,
+            Bytes::Owned(v) => v,
+        }
+    }
+}
+
+/// Files from this size on are memory-mapped rather than read.
+const MAP_THRESHOLD: u64 = 1 << 20;
+
+/// Type id of a complex instance in the index.
+const COMPLEX: u32 = u32::MAX;
+
+/// One indexed instance: where its text is. Offsets are `u32` to keep the index at 20 bytes
+/// an instance (files over 4 GiB are refused with a clear error).
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    id: u32,
+    ty: u32,
+    /// Offset of the `#`.
+    start: u32,
+    /// Offset of the parameter list's `(`.
+    args: u32,
+    /// Offset of the final `;`.
+    end: u32,
+}
+
+/// How ids map to index entries: a dense table when the numbering has few gaps (the usual
+/// case, O(1) lookups), otherwise binary search over the sorted entries.
+enum Lookup {
+    Dense(Vec<u32>),
+    Sorted,
+}
+
+/// Why a file could not be read at all.
+#[derive(Debug)]
+pub enum ReadError {
+    Io(std::io::Error),
+    /// The bytes are not a readable STEP file; the diagnostic points into them.
+    Syntax {
+        bytes: Vec<u8>,
+        diagnostic: Box<Diagnostic>,
+    },
+}
+
+/// A parsed and indexed STEP file.
+pub struct StepFile {
+    bytes: Bytes,
+    schema: String,
+    schema_span: Span,
+    entries: Vec<Entry>,
+    lookup: Lookup,
+    /// Upper-case type names, by type id.
+    types: Vec<String>,
+    line_starts: OnceLock<Vec<u32>>,
+}
+
+/// One instance of the DATA section.
+#[derive(Debug, Clone, Copy)]
+pub struct Instance<'a> {
+    pub id: u32,
+    /// Upper-case entity name (`IFCWALL`); empty for a complex instance.
+    pub type_name: &'a str,
+    /// From `#` to `;` inclusive.
+    pub span: Span,
+    bytes: &'a [u8],
+    args: usize,
+}
+
+impl<'a> Instance<'a> {
+    pub fn is_complex(&self) -> bool {
+        self.type_name.is_empty()
+    }
+
+    /// The instance's parameter list (for a complex instance, the list of its partial
+    /// instances).
+    pub fn args(&self) -> Result<List<'a>, SyntaxError> {
+        List::at(self.bytes, self.args)
+    }
+
+    /// The span of `#id=TYPE`, for messages that point at the instance as a whole.
+    pub fn head_span(&self) -> Span {
+        Span::new(self.span.start, self.args)
+    }
+}
+
+impl StepFile {
+    /// Reads (or maps) and indexes `path`.
+    pub fn open(path: &Path) -> Result<StepFile, ReadError> {
+        let file = std::fs::File::open(path).map_err(ReadError::Io)?;
+        let len = file.metadata().map_err(ReadError::Io)?.len();
+        let bytes = if len >= MAP_THRESHOLD {
+            // SAFETY: the map is read-only and private to this process; a file truncated by
+            // another process while we read it could fault, which is the accepted trade-off
+            // of every memory-mapping reader (the alternative costs a full copy).
+            Bytes::Mapped(unsafe { memmap2::Mmap::map(&file) }.map_err(ReadError::Io)?)
+        } else {
+            let mut v = Vec::with_capacity(len as usize);
+            std::io::Read::read_to_end(&mut &file, &mut v).map_err(ReadError::Io)?;
+            Bytes::Owned(v)
+        };
+        Self::index(bytes).map_err(|(bytes, diagnostic)| ReadError::Syntax {
+            bytes: bytes.to_vec(),
+            diagnostic: Box::new(diagnostic),
+        })
+    }
+
+    /// Indexes `bytes` (a whole file).
+    pub fn parse(bytes: Vec<u8>) -> Result<StepFile, Box<Diagnostic>> {
+        Self::index(Bytes::Owned(bytes)).map_err(|(_, d)| Box::new(d))
+    }
+
+    fn index(bytes: Bytes) -> Result<StepFile, (Bytes, Diagnostic)> {
+        match Indexer::run(&bytes) {
+            Ok(indexed) => Ok(StepFile {
+                bytes,
+                schema: indexed.schema,
+                schema_span: indexed.schema_span,
+                entries: indexed.entries,
+                lookup: indexed.lookup,
+                types: indexed.types,
+                line_starts: OnceLock::new(),
+            }),
+            Err(d) => Err((bytes, d)),
+        }
+    }
+
+    pub fn bytes(&self) -> &[u8] {
+        &self.bytes
+    }
+
+    /// The first name of FILE_SCHEMA, as written (`IFC4`, `IFC2X3`, `IFC4X3_ADD2`).
+    pub fn schema(&self) -> &str {
+        &self.schema
+    }
+
+    pub fn schema_span(&self) -> Span {
+        self.schema_span
+    }
+
+    /// Number of instances in the DATA section(s).
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    pub fn get(&self, id: u32) -> Option<Instance<'_>> {
+        let at = match &self.lookup {
+            Lookup::Dense(table) => *table.get(id as usize).filter(|&&i| i != u32::MAX)? as usize,
+            Lookup::Sorted => self.entries.binary_search_by_key(&id, |e| e.id).ok()?,
+        };
+        Some(self.instance(&self.entries[at]))
+    }
+
+    fn instance(&self, e: &Entry) -> Instance<'_> {
+        Instance {
+            id: e.id,
+            type_name: if e.ty == COMPLEX {
+                ""
+            } else {
+                &self.types[e.ty as usize]
+            },
+            span: Span::new(e.start as usize, e.end as usize + 1),
+            bytes: &self.bytes,
+            args: e.args as usize,
+        }
+    }
+
+    /// Every instance whose type is one of `names` (upper case), in id order.
+    pub fn instances_of<'s>(&'s self, names: &[&str]) -> impl Iterator<Item = Instance<'s>> + 's {
+        let wanted: Vec<bool> = self.types.iter().map(|t| names.contains(&t.as_str())).collect();
+        self.entries
+            .iter()
+            .filter(move |e| e.ty != COMPLEX && wanted[e.ty as usize])
+            .map(|e| self.instance(e))
+    }
+
+    /// The complex instances, in id order.
+    pub fn complex_instances(&self) -> impl Iterator<Item = Instance<'_>> + '_ {
+        self.entries
+            .iter()
+            .filter(|e| e.ty == COMPLEX)
+            .map(|e| self.instance(e))
+    }
+
+    /// The 1-based line of a byte offset. The line table is built on first use, so files
+    /// read without any message never pay for it.
+    pub fn line_of(&self, offset: usize) -> usize {
+        let starts = self.line_starts.get_or_init(|| {
+            std::iter::once(0)
+                .chain(memchr::memchr_iter(b'\n', &self.bytes).map(|i| i as u32 + 1))
+                .collect()
+        });
+        starts.partition_point(|&s| s as usize <= offset)
+    }
+}
+
+/// Builds the index in one pass.
+struct Indexer<'a> {
+    bytes: &'a [u8],
+    entries: Vec<Entry>,
+    types: Vec<String>,
+    type_ids: HashMap<Box<[u8]>, u32, BuildHasherDefault<FxHasher>>,
+}
+
+struct Indexed {
+    schema: String,
+    schema_span: Span,
+    entries: Vec<Entry>,
+    lookup: Lookup,
+    types: Vec<String>,
+}
+
+fn scan_error(e: ScanError, bytes_len: usize) -> Diagnostic {
+    let truncated = matches!(
+        e.kind,
+        ScanErrorKind::UnterminatedEntity
+            | ScanErrorKind::UnterminatedString
+            | ScanErrorKind::UnterminatedComment
+    );
+    let d = Diagnostic::error(
+        codes::TRUNCATED,
+        Span::new(e.offset, (e.offset + 1).min(bytes_len)),
+        e.kind.describe(),
+    );
+    if truncated {
+        d.with_hint(
+            "the file ends before this is closed: it was probably cut off while being written or copied; \
+             export it again",
+        )
+    } else {
+        d
+    }
+}
+
+impl<'a> Indexer<'a> {
+    fn run(bytes: &'a [u8]) -> Result<Indexed, Diagnostic> {
+        if bytes.len() > u32::MAX as usize {
+            return Err(Diagnostic::error(
+                codes::NOT_STEP,
+                Span::at(0),
+                "files over 4 GiB are not supported",
+            ));
+        }
+        let mut ix = Indexer {
+            bytes,
+            entries: Vec::with_capacity(bytes.len() / 64),
+            types: Vec::new(),
+            type_ids: HashMap::default(),
+        };
+        let mut pos = ix.trivia(0)?;
+        if !bytes[pos..].starts_with(b"ISO-10303-21") {
+            let end = (pos + 1).min(bytes.len());
+            return Err(Diagnostic::error(
+                codes::NOT_STEP,
+                Span::new(pos.min(end), end),
+                "this is not a STEP (ISO 10303-21) file: it does not start with `ISO-10303-21;`",
+            )
+            .with_hint("IFC models must be exported as .ifc (STEP text); .ifcXML, .ifcZIP and other formats are not read"));
+        }
+        pos = ix.expect_semicolon(pos + "ISO-10303-21".len())?;
+        let (schema, schema_span, after_header) = ix.header(pos)?;
+        pos = after_header;
+        loop {
+            pos = ix.trivia(pos)?;
+            if lex::at_keyword(bytes, pos, b"DATA") {
+                let section = lex::instance_end(bytes, pos, pos).map_err(|e| scan_error(e, bytes.len()))?;
+                pos = ix.data(section + 1)?;
+            } else if bytes[pos..].starts_with(b"END-ISO-10303-21") {
+                break;
+            } else if pos >= bytes.len() {
+                return Err(Diagnostic::error(
+                    codes::TRUNCATED,
+                    Span::at(bytes.len()),
+                    "the file ends without `END-ISO-10303-21;`",
+                )
+                .with_hint("the file was probably cut off while being written or copied; export it again"));
+            } else {
+                return Err(ix.unexpected(pos, "expected `DATA;` or `END-ISO-10303-21;`"));
+            }
+        }
+        let (entries, lookup) = ix.finish()?;
+        Ok(Indexed {
+            schema,
+            schema_span,
+            entries,
+            lookup,
+            types: ix.types,
+        })
+    }
+
+    fn trivia(&self, pos: usize) -> Result<usize, Diagnostic> {
+        lex::skip_trivia(self.bytes, pos).map_err(|e| scan_error(e, self.bytes.len()))
+    }
+
+    fn unexpected(&self, pos: usize, message: &str) -> Diagnostic {
+        let end = lex::keyword_end(self.bytes, pos)
+            .max(pos + 1)
+            .min(self.bytes.len());
+        if end == self.bytes.len() {
+            // What is there runs to the end of the file: it was cut off, not miswritten.
+            return Diagnostic::error(
+                codes::TRUNCATED,
+                Span::new(pos.min(end), end),
+                "the file ends here, unfinished",
+            )
+            .with_hint("the file was probably cut off while being written or copied; export it again");
+        }
+        Diagnostic::error(codes::SYNTAX, Span::new(pos.min(end), end), message)
+    }
+
+    fn expect_semicolon(&self, pos: usize) -> Result<usize, Diagnostic> {
+        let pos = self.trivia(pos)?;
+        if self.bytes.get(pos) == Some(&b';') {
+            Ok(pos + 1)
+        } else {
+            Err(self.unexpected(pos, "expected `;`"))
+        }
+    }
+
+    /// The HEADER section; returns the schema name, its span and the offset after `ENDSEC;`.
+    fn header(&self, pos: usize) -> Result<(String, Span, usize), Diagnostic> {
+        let bytes = self.bytes;
+        let mut pos = self.trivia(pos)?;
+        if !lex::at_keyword(bytes, pos, b"HEADER") {
+            return Err(self.unexpected(pos, "expected `HEADER;`"));
+        }
+        pos = self.expect_semicolon(pos + 6)?;
+        let mut schema = None;
+        loop {
+            pos = self.trivia(pos)?;
+            if pos >= bytes.len() {
+                return Err(Diagnostic::error(
+                    codes::TRUNCATED,
+                    Span::at(bytes.len()),
+                    "the file ends inside its HEADER section",
+                ));
+            }
+            if lex::at_keyword(bytes, pos, b"ENDSEC") {
+                pos = self.expect_semicolon(pos + 6)?;
+                break;
+            }
+            let name_end = lex::keyword_end(bytes, pos);
+            if name_end == pos {
+                return Err(self.unexpected(pos, "expected a header entity such as FILE_SCHEMA(…);"));
+            }
+            let end = lex::instance_end(bytes, pos, name_end).map_err(|e| scan_error(e, bytes.len()))?;
+            if bytes[pos..name_end].eq_ignore_ascii_case(b"FILE_SCHEMA") {
+                schema = Some(self.file_schema(pos, name_end)?);
+            }
+            pos = end + 1;
+        }
+        let (name, span) = schema.ok_or_else(|| {
+            Diagnostic::error(
+                codes::UNKNOWN_SCHEMA,
+                Span::new(0, 12),
+                "the header has no FILE_SCHEMA",
+            )
+            .with_hint("an IFC file names its schema in the header, e.g. FILE_SCHEMA(('IFC4'));")
+        })?;
+        Ok((name, span, pos))
+    }
+
+    /// `FILE_SCHEMA(('IFC4'))`: the first schema name.
+    fn file_schema(&self, start: usize, name_end: usize) -> Result<(String, Span), Diagnostic> {
+        let open = self.trivia(name_end)?;
+        let syntax = |e: SyntaxError| Diagnostic::error(codes::SYNTAX, e.span, e.message);
+        if self.bytes.get(open) != Some(&b'(') {
+            return Err(self.unexpected(open, "expected `(` after FILE_SCHEMA"));
+        }
+        let args = List::at(self.bytes, open).map_err(syntax)?;
+        let first = args.iter().next().transpose().map_err(syntax)?;
+        if let Some((Value::List(names), _)) = first {
+            if let Some((Value::String(s), span)) = names.iter().next().transpose().map_err(syntax)? {
+                return Ok((s.decode(), span));
+            }
+        }
+        Err(Diagnostic::error(
+            codes::UNKNOWN_SCHEMA,
+            Span::new(start, args.span().end),
+            "FILE_SCHEMA names no schema",
+        )
+        .with_hint("write the schema as FILE_SCHEMA(('IFC4'));"))
+    }
+
+    /// One DATA section from `pos` (after `DATA;`); returns the offset after its `ENDSEC;`.
+    fn data(&mut self, mut pos: usize) -> Result<usize, Diagnostic> {
+        let bytes = self.bytes;
+        loop {
+            pos = self.trivia(pos)?;
+            match bytes.get(pos) {
+                Some(b'#') => pos = self.instance(pos)? + 1,
+                Some(_) if lex::at_keyword(bytes, pos, b"ENDSEC") => return self.expect_semicolon(pos + 6),
+                Some(_) => {
+                    return Err(self.unexpected(pos, "expected an entity instance `#id = …;` or `ENDSEC;`"))
+                }
+                None => {
+                    return Err(Diagnostic::error(
+                        codes::TRUNCATED,
+                        Span::at(bytes.len()),
+                        "the file ends inside its DATA section, without `ENDSEC;`",
+                    )
+                    .with_hint(
+                        "the file was probably cut off while being written or copied; export it again",
+                    ))
+                }
+            }
+        }
+    }
+
+    /// Indexes the instance at `start` (its `#`); returns the offset of its `;`.
+    fn instance(&mut self, start: usize) -> Result<usize, Diagnostic> {
+        let bytes = self.bytes;
+        let mut pos = start + 1;
+        let mut id: u64 = 0;
+        while let Some(d) = bytes.get(pos).filter(|b| b.is_ascii_digit()) {
+            id = id * 10 + u64::from(d - b'0');
+            if id >= u64::from(u32::MAX) {
+                return Err(self.unexpected(start, "entity numbers above 4294967294 are not supported"));
+            }
+            pos += 1;
+        }
+        if pos == start + 1 {
+            return Err(self.unexpected(start, "expected an entity number after `#`"));
+        }
+        pos = self.trivia(pos)?;
+        if bytes.get(pos) != Some(&b'=') {
+            return Err(self.unexpected(pos, "expected `=` after the entity number"));
+        }
+        pos = self.trivia(pos + 1)?;
+        let (ty, args) = if bytes.get(pos) == Some(&b'(') {
+            (COMPLEX, pos)
+        } else {
+            let name_end = lex::keyword_end(bytes, pos);
+            if name_end == pos {
+                return Err(self.unexpected(pos, "expected an entity name such as IFCWALL"));
+            }
+            let open = self.trivia(name_end)?;
+            if bytes.get(open) != Some(&b'(') {
+                return Err(self.unexpected(open, "expected `(` after the entity name"));
+            }
+            (self.type_id(&bytes[pos..name_end]), open)
+        };
+        let end = lex::instance_end(bytes, start, args).map_err(|e| scan_error(e, bytes.len()))?;
+        self.entries.push(Entry {
+            id: id as u32,
+            ty,
+            start: start as u32,
+            args: args as u32,
+            end: end as u32,
+        });
+        Ok(end)
+    }
+
+    fn type_id(&mut self, name: &[u8]) -> u32 {
+        if let Some(&id) = self.type_ids.get(name) {
+            return id;
+        }
+        let id = self.types.len() as u32;
+        self.types
+            .push(String::from_utf8_lossy(name).to_ascii_uppercase());
+        self.type_ids.insert(name.into(), id);
+        id
+    }
+
+    /// Sorts the entries by id if the file did not, refuses duplicate ids, and picks the
+    /// lookup table.
+    fn finish(&mut self) -> Result<(Vec<Entry>, Lookup), Diagnostic> {
+        let mut entries = std::mem::take(&mut self.entries);
+        if !entries.windows(2).all(|w| w[0].id < w[1].id) {
+            entries.sort_by_key(|e| (e.id, e.start));
+            if let Some(w) = entries.windows(2).find(|w| w[0].id == w[1].id) {
+                let first = Span::new(w[0].start as usize, w[0].args as usize);
+                return Err(Diagnostic::error(
+                    codes::SYNTAX,
+                    Span::new(w[1].start as usize, w[1].args as usize),
+                    format!("#{} is defined twice", w[1].id),
+                )
+                .with_label(first, "first defined here")
+                .with_hint("every entity number must be unique; the exporting tool wrote a broken file"));
+            }
+        }
+        let max_id = entries.last().map_or(0, |e| e.id as usize);
+        let lookup = if max_id <= 2 * entries.len() + 1024 {
+            let mut table = vec![u32::MAX; max_id + 1];
+            for (i, e) in entries.iter().enumerate() {
+                table[e.id as usize] = i as u32;
+            }
+            Lookup::Dense(table)
+        } else {
+            Lookup::Sorted
+        };
+        Ok((entries, lookup))
+    }
+}
+
+/// The multiplicative hash of rustc (FxHash): type names are short and trusted enough, and
+/// the default SipHash would cost more than the rest of indexing an instance.
+#[derive(Default)]
+struct FxHasher(u64);
+
+impl Hasher for FxHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0u8; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.0 = (self.0.rotate_left(5) ^ u64::from_le_bytes(word)).wrapping_mul(0x517c_c1b7_2722_0a95);
+        }
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn file(data: &str) -> String {
+        format!("ISO-10303-21;\nHEADER;\nFILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n{data}\nENDSEC;\nEND-ISO-10303-21;\n")
+    }
+
+    #[test]
+    fn indexes_instances_with_gaps_and_forward_references() {
+        let step =
+            StepFile::parse(file("#10=IFCA(#2,'x;y');\n/* c */ #2 = ifcb ( ) ;\n#5=(IFCC()IFCD());").into())
+                .unwrap();
+        assert_eq!(step.schema(), "IFC4");
+        assert_eq!(step.len(), 3);
+        let a = step.get(10).unwrap();
+        assert_eq!(a.type_name, "IFCA");
+        assert_eq!(a.args().unwrap().len(), 2);
+        assert_eq!(step.get(2).unwrap().type_name, "IFCB");
+        assert!(step.get(5).unwrap().is_complex());
+        assert!(step.get(3).is_none());
+        assert_eq!(
+            step.instances_of(&["IFCA", "IFCB"])
+                .map(|i| i.id)
+                .collect::<Vec<_>>(),
+            vec![2, 10]
+        );
+        assert_eq!(step.line_of(a.span.start), 6);
+    }
+
+    #[test]
+    fn sparse_ids_use_binary_search() {
+        let step = StepFile::parse(file("#1=IFCA();#4000000000=IFCB();").into()).unwrap();
+        assert_eq!(step.get(4_000_000_000).unwrap().type_name, "IFCB");
+        assert!(step.get(2).is_none());
+    }
+
+    #[test]
+    fn broken_files_are_errors() {
+        let code = |text: &str| StepFile::parse(text.into()).err().map(|d| d.code);
+        assert_eq!(code("PK\u{3}\u{4}zipped"), Some(codes::NOT_STEP));
+        assert_eq!(code(""), Some(codes::NOT_STEP));
+        let full = file("#1=IFCA('abc');");
+        assert_eq!(code(&full[..full.len() - 25]), Some(codes::TRUNCATED));
+        assert_eq!(code(&full[..full.find("abc").unwrap()]), Some(codes::TRUNCATED));
+        assert_eq!(code(&file("#1=IFCA();#1=IFCB();")), Some(codes::SYNTAX));
+        assert_eq!(code(&file("#1 IFCA();")), Some(codes::SYNTAX));
+        assert_eq!(
+            code(&full.replace("FILE_SCHEMA(('IFC4'));", "")),
+            Some(codes::UNKNOWN_SCHEMA)
+        );
+    }
+}

@@ -1,0 +1,426 @@
+//! Decoding the parameters of one entity instance, lazily: a list is a byte range that is
+//! walked when asked for, strings stay raw until [`StepStr::decode`], so reading an attribute
+//! allocates nothing.
+
+use super::lex::{self, ScanError};
+use crate::diagnostic::Span;
+
+/// One parameter value, borrowing from the file's bytes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Value<'a> {
+    /// `$`: not given.
+    Null,
+    /// `*`: derived from a supertype's attribute.
+    Derived,
+    Integer(i64),
+    Real(f64),
+    String(StepStr<'a>),
+    /// `.NAME.`, without the dots.
+    Enum(&'a str),
+    /// `#123`.
+    Ref(u32),
+    /// `"…"`, hexadecimal, without the quotes.
+    Binary(&'a [u8]),
+    List(List<'a>),
+    /// A typed parameter `IFCLABEL('x')`: the type name and its own parameter list.
+    Typed(&'a str, List<'a>),
+}
+
+impl<'a> Value<'a> {
+    /// What this value is, for messages ("a string", "a reference").
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Value::Null => "`$` (not given)",
+            Value::Derived => "`*` (derived)",
+            Value::Integer(_) => "an integer",
+            Value::Real(_) => "a real number",
+            Value::String(_) => "a string",
+            Value::Enum(_) => "an enumeration",
+            Value::Ref(_) => "a reference",
+            Value::Binary(_) => "a binary",
+            Value::List(_) => "a list",
+            Value::Typed(..) => "a typed value",
+        }
+    }
+
+    /// A number, integers included; a typed value (`IFCLENGTHMEASURE(2.5)`) gives its content.
+    pub fn as_f64(&self) -> Option<f64> {
+        match *self {
+            Value::Real(x) => Some(x),
+            Value::Integer(i) => Some(i as f64),
+            Value::Typed(_, list) => match list.iter().next() {
+                Some(Ok((inner, _))) => inner.as_f64(),
+                _ => None,
+            },
+            _ => None,
+        }
+    }
+}
+
+/// The raw text of a STEP string, between its quotes, still escaped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StepStr<'a>(pub &'a [u8]);
+
+impl StepStr<'_> {
+    /// Decodes `''`, `\\`, `\S\c` (ISO 8859-1 upper half), `\X\hh`, `\X2\…\X0\` (UTF-16) and
+    /// `\X4\…\X0\` (UCS-4). Code-page switches `\Px\` are dropped; a malformed escape is kept
+    /// as written, since a name is better shown oddly than not at all.
+    pub fn decode(&self) -> String {
+        let raw = self.0;
+        let mut out = String::with_capacity(raw.len());
+        let mut i = 0;
+        while i < raw.len() {
+            let rest = &raw[i..];
+            if rest.starts_with(b"''") {
+                out.push('\'');
+                i += 2;
+            } else if rest.starts_with(b"\\\\") {
+                out.push('\\');
+                i += 2;
+            } else if rest.len() >= 4 && rest.starts_with(b"\\S\\") {
+                out.push(char::from(rest[3].wrapping_add(128)));
+                i += 4;
+            } else if rest.len() >= 5 && rest[0] == b'\\' && rest[1] == b'P' && rest[3] == b'\\' {
+                i += 4;
+            } else if let Some((text, used)) = decode_hex_escape(rest) {
+                out.push_str(&text);
+                i += used;
+            } else {
+                // Multi-byte UTF-8 written directly (not allowed by the standard, common in files).
+                let len = utf8_len(raw[i]).min(raw.len() - i);
+                match std::str::from_utf8(&raw[i..i + len]) {
+                    Ok(s) => out.push_str(s),
+                    Err(_) => out.push(char::from(raw[i])),
+                }
+                i += len.max(1);
+            }
+        }
+        out
+    }
+}
+
+fn utf8_len(first: u8) -> usize {
+    match first {
+        0xC0..=0xDF => 2,
+        0xE0..=0xEF => 3,
+        0xF0..=0xF7 => 4,
+        _ => 1,
+    }
+}
+
+/// `\X\hh`, `\X2\hhhh…\X0\` or `\X4\hhhhhhhh…\X0\` at the start of `rest`: the text and the
+/// bytes used.
+fn decode_hex_escape(rest: &[u8]) -> Option<(String, usize)> {
+    let hex = |s: &[u8]| {
+        std::str::from_utf8(s)
+            .ok()
+            .and_then(|s| u32::from_str_radix(s, 16).ok())
+    };
+    if rest.starts_with(b"\\X\\") && rest.len() >= 5 {
+        let c = char::from_u32(hex(&rest[3..5])?)?;
+        return Some((c.to_string(), 5));
+    }
+    let width = if rest.starts_with(b"\\X2\\") {
+        4
+    } else if rest.starts_with(b"\\X4\\") {
+        8
+    } else {
+        return None;
+    };
+    let body_end = memchr::memmem::find(&rest[4..], b"\\X0\\")? + 4;
+    let body = &rest[4..body_end];
+    if body.len() % width != 0 {
+        return None;
+    }
+    let units: Vec<u32> = body.chunks(width).map(hex).collect::<Option<_>>()?;
+    let text = if width == 4 {
+        let units: Vec<u16> = units.iter().map(|&u| u as u16).collect();
+        String::from_utf16(&units).ok()?
+    } else {
+        units
+            .iter()
+            .map(|&u| char::from_u32(u))
+            .collect::<Option<String>>()?
+    };
+    Some((text, body_end + 4))
+}
+
+/// A parenthesised parameter list: the offsets just after its `(` and of its `)`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct List<'a> {
+    bytes: &'a [u8],
+    start: usize,
+    end: usize,
+}
+
+impl<'a> List<'a> {
+    /// `open` is the offset of a `(`; finds its `)`.
+    pub fn at(bytes: &'a [u8], open: usize) -> Result<Self, SyntaxError> {
+        let end = list_end(bytes, open)?;
+        Ok(List {
+            bytes,
+            start: open + 1,
+            end,
+        })
+    }
+
+    /// The span of the whole list, parentheses included.
+    pub fn span(&self) -> Span {
+        Span::new(self.start - 1, self.end + 1)
+    }
+
+    pub fn iter(&self) -> Items<'a> {
+        Items {
+            bytes: self.bytes,
+            pos: self.start,
+            end: self.end,
+            first: true,
+        }
+    }
+
+    /// Number of items (walks the list).
+    pub fn len(&self) -> usize {
+        self.iter().count()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.iter().next().is_none()
+    }
+}
+
+/// A malformed parameter: where, and what was wrong.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SyntaxError {
+    pub span: Span,
+    pub message: String,
+}
+
+impl From<ScanError> for SyntaxError {
+    fn from(e: ScanError) -> Self {
+        SyntaxError {
+            span: Span::new(e.offset, e.offset + 1),
+            message: e.kind.describe().to_string(),
+        }
+    }
+}
+
+fn syntax(offset: usize, message: impl Into<String>) -> SyntaxError {
+    SyntaxError {
+        span: Span::new(offset, offset + 1),
+        message: message.into(),
+    }
+}
+
+/// The offset of the `)` matching the `(` at `open`.
+fn list_end(bytes: &[u8], open: usize) -> Result<usize, SyntaxError> {
+    let mut depth = 0usize;
+    let mut pos = open;
+    loop {
+        let Some(i) = memchr::memchr3(b'(', b')', b'\'', &bytes[pos..]) else {
+            return Err(syntax(open, "this `(` is never closed"));
+        };
+        pos += i;
+        match bytes[pos] {
+            b'(' => depth += 1,
+            b')' => {
+                depth -= 1;
+                if depth == 0 {
+                    return Ok(pos);
+                }
+            }
+            _ => {
+                pos = lex::string_end(bytes, pos)?;
+                continue;
+            }
+        }
+        pos += 1;
+    }
+}
+
+/// The items of a [`List`], each with its span.
+#[derive(Debug, Clone)]
+pub struct Items<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+    end: usize,
+    first: bool,
+}
+
+impl<'a> Iterator for Items<'a> {
+    type Item = Result<(Value<'a>, Span), SyntaxError>;
+
+    fn next(&mut self) -> Option<Self::Item> {
+        if self.pos >= self.end {
+            return None;
+        }
+        let step = (|| {
+            let mut pos = lex::skip_trivia(self.bytes, self.pos)?;
+            if pos >= self.end {
+                return Ok(None);
+            }
+            if !self.first {
+                if self.bytes[pos] != b',' {
+                    return Err(syntax(pos, "expected `,` between values"));
+                }
+                pos = lex::skip_trivia(self.bytes, pos + 1)?;
+                if pos >= self.end {
+                    return Err(syntax(pos, "expected a value after `,`"));
+                }
+            }
+            let (value, span) = parse_value(self.bytes, pos, self.end)?;
+            self.pos = span.end;
+            self.first = false;
+            Ok(Some((value, span)))
+        })();
+        if !matches!(step, Ok(Some(_))) {
+            // Stop after the end or the first error: a consumer that goes on gets `None`.
+            self.pos = self.end;
+        }
+        step.transpose()
+    }
+}
+
+/// Parses the value starting at `pos` (after trivia), which must end before `limit`.
+fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Span), SyntaxError> {
+    let text = |a: usize, b: usize| std::str::from_utf8(&bytes[a..b]).unwrap_or("");
+    let Some(&first) = bytes.get(pos).filter(|_| pos < limit) else {
+        return Err(syntax(pos, "expected a value"));
+    };
+    let (value, end) = match first {
+        b'$' => (Value::Null, pos + 1),
+        b'*' => (Value::Derived, pos + 1),
+        b'#' => {
+            let end = digits_end(bytes, pos + 1);
+            let id = text(pos + 1, end)
+                .parse::<u32>()
+                .map_err(|_| syntax(pos, "expected an entity number after `#`"))?;
+            (Value::Ref(id), end)
+        }
+        b'\'' => {
+            let end = lex::string_end(bytes, pos)?;
+            (Value::String(StepStr(&bytes[pos + 1..end - 1])), end)
+        }
+        b'"' => {
+            let end = lex::binary_end(bytes, pos)?;
+            (Value::Binary(&bytes[pos + 1..end - 1]), end)
+        }
+        b'.' if bytes
+            .get(pos + 1)
+            .is_some_and(|b| b.is_ascii_alphabetic() || *b == b'_') =>
+        {
+            let end = lex::keyword_end(bytes, pos + 1);
+            if bytes.get(end) != Some(&b'.') {
+                return Err(syntax(pos, "an enumeration value must end with `.`"));
+            }
+            (Value::Enum(text(pos + 1, end)), end + 1)
+        }
+        b'(' => {
+            let list = List::at(bytes, pos)?;
+            (Value::List(list), list.end + 1)
+        }
+        b'+' | b'-' | b'.' | b'0'..=b'9' => parse_number(bytes, pos)?,
+        b if b.is_ascii_alphabetic() => {
+            let name_end = lex::keyword_end(bytes, pos);
+            let open = lex::skip_trivia(bytes, name_end)?;
+            if bytes.get(open) != Some(&b'(') {
+                return Err(syntax(open, "expected `(` after a type name"));
+            }
+            let list = List::at(bytes, open)?;
+            (Value::Typed(text(pos, name_end), list), list.end + 1)
+        }
+        _ => {
+            return Err(syntax(
+                pos,
+                format!("unexpected character `{}`", char::from(first)),
+            ))
+        }
+    };
+    if end > limit {
+        return Err(syntax(pos, "this value runs past the end of its list"));
+    }
+    Ok((value, Span::new(pos, end)))
+}
+
+fn digits_end(bytes: &[u8], mut pos: usize) -> usize {
+    while pos < bytes.len() && bytes[pos].is_ascii_digit() {
+        pos += 1;
+    }
+    pos
+}
+
+fn parse_number(bytes: &[u8], pos: usize) -> Result<(Value<'_>, usize), SyntaxError> {
+    let mut end = pos;
+    let mut real = false;
+    while end < bytes.len() {
+        match bytes[end] {
+            b'0'..=b'9' | b'+' | b'-' => {}
+            b'.' | b'E' | b'e' => real = true,
+            _ => break,
+        }
+        end += 1;
+    }
+    let text = std::str::from_utf8(&bytes[pos..end]).unwrap_or("");
+    let value = if real {
+        text.parse::<f64>().ok().map(Value::Real)
+    } else {
+        text.parse::<i64>().ok().map(Value::Integer)
+    };
+    value
+        .map(|v| (v, end))
+        .ok_or_else(|| syntax(pos, format!("`{text}` is not a number")))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn values(text: &str) -> Vec<Value<'_>> {
+        let list = List::at(text.as_bytes(), 0).unwrap();
+        list.iter().map(|r| r.unwrap().0).collect()
+    }
+
+    #[test]
+    fn every_kind_of_parameter() {
+        let v = values("($,*,12,-0.5,1.E-05,0.,'a''b',.T.,#7,(),(1,2),IFCLABEL('x'),\"0F\")");
+        assert_eq!(v[0], Value::Null);
+        assert_eq!(v[1], Value::Derived);
+        assert_eq!(v[2], Value::Integer(12));
+        assert_eq!(v[3], Value::Real(-0.5));
+        assert_eq!(v[4], Value::Real(1e-5));
+        assert_eq!(v[5], Value::Real(0.0));
+        assert_eq!(v[6], Value::String(StepStr(b"a''b")));
+        assert_eq!(v[7], Value::Enum("T"));
+        assert_eq!(v[8], Value::Ref(7));
+        assert!(matches!(v[9], Value::List(l) if l.is_empty()));
+        assert!(matches!(v[10], Value::List(l) if l.len() == 2));
+        assert!(matches!(v[11], Value::Typed("IFCLABEL", l) if l.len() == 1));
+        assert_eq!(v[12], Value::Binary(b"0F"));
+    }
+
+    #[test]
+    fn comments_and_spaces_between_parameters() {
+        let v = values("( 1 , /* two */ 2 ,\n 3 )");
+        assert_eq!(v, vec![Value::Integer(1), Value::Integer(2), Value::Integer(3)]);
+    }
+
+    #[test]
+    fn malformed_lists_are_errors_not_panics() {
+        for text in ["(1,,2)", "(1 2)", "(1,)", "(#x)", "(.T)", "(?)"] {
+            let list = List::at(text.as_bytes(), 0).unwrap();
+            assert!(list.iter().any(|r| r.is_err()), "{text}");
+        }
+        assert!(List::at(b"(1,(2)", 0).is_err());
+    }
+
+    #[test]
+    fn string_escapes_decode() {
+        let s = |raw: &str| StepStr(raw.as_bytes()).decode();
+        assert_eq!(s("it''s"), "it's");
+        assert_eq!(s("\\X2\\00FC\\X0\\ber"), "über");
+        assert_eq!(s("\\X\\E9t\\X\\E9"), "été");
+        assert_eq!(s("\\S\\i"), "é");
+        assert_eq!(s("\\X4\\0001F600\\X0\\"), "😀");
+        assert_eq!(s("back\\\\slash"), "back\\slash");
+        assert_eq!(s("\\X2\\00F"), "\\X2\\00F");
+    }
+}
