@@ -2,6 +2,8 @@
 //!
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
+mod elem;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -18,6 +20,8 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The ElemRep (wall frame, size, openings, reference structure) of each wall of an IFC model.
+    Elem(elem::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
         /// Which format: `asmrep`.
@@ -34,6 +38,7 @@ enum SchemaFormat {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Elem(args) => elem::run(args),
         Command::Schema {
             format: SchemaFormat::Asmrep,
         } => {

@@ -27,7 +27,9 @@ impl ScanErrorKind {
             ScanErrorKind::UnterminatedComment => "this comment is never closed with `*/`",
             ScanErrorKind::UnterminatedString => "this string is never closed with `'`",
             ScanErrorKind::UnterminatedBinary => "this binary value is never closed with `\"`",
-            ScanErrorKind::UnterminatedEntity => "this entity instance never ends with `;`",
+            ScanErrorKind::UnterminatedEntity => {
+                "the file ends inside this entity instance: it has no final `;`"
+            }
         }
     }
 }

@@ -331,7 +331,7 @@ fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Spa
         _ => {
             return Err(syntax(
                 pos,
-                format!("unexpected character `{}`", char::from(first)),
+                format!("expected a value, found `{}`", char::from(first)),
             ))
         }
     };
