@@ -3,16 +3,18 @@
 
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
-use crate::elem::step::{Instance, List, StepFile, SyntaxError, Value};
+use crate::elem::step::{parameter_at, split_parameters, Instance, List, StepFile, SyntaxError, Value};
 
 /// The most attributes we decode of one instance; later ones are never read by the subset.
 const MAX_ATTRS: usize = 16;
 
-/// An instance with its first attributes decoded (in place, no allocation).
+/// An instance with the positions of its first attributes; each is decoded when asked for,
+/// so that a malformed attribute we never read does not matter, and nothing is copied.
 #[derive(Clone, Copy)]
 pub struct Ent<'f> {
     pub inst: Instance<'f>,
-    attrs: [(Value<'f>, Span); MAX_ATTRS],
+    starts: [u32; MAX_ATTRS],
+    close: u32,
     len: usize,
 }
 
@@ -25,7 +27,7 @@ pub fn syntax_error(inst: &Instance<'_>, e: SyntaxError) -> Diagnostic {
     .with_label(inst.head_span(), "in this instance")
 }
 
-/// Decodes instance `id`; `from` is the referring attribute, for the message if it is missing.
+/// Finds instance `id`; `from` is the referring attribute, for the message if it is missing.
 pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, Span)>) -> Result<Ent<'f>, Diagnostic> {
     let Some(inst) = step.get(id) else {
         return Err(match from {
@@ -52,17 +54,15 @@ pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, Span)>) -> R
         )
         .with_label(inst.head_span(), "defined here"));
     }
-    let args = inst.args().map_err(|e| syntax_error(&inst, e))?;
-    let mut attrs = [(Value::Null, Span::default()); MAX_ATTRS];
-    let mut len = 0;
-    for item in args.iter() {
-        let item = item.map_err(|e| syntax_error(&inst, e))?;
-        if len < MAX_ATTRS {
-            attrs[len] = item;
-        }
-        len += 1;
-    }
-    Ok(Ent { inst, attrs, len })
+    let mut starts = [0u32; MAX_ATTRS];
+    let (len, close) = split_parameters(inst.bytes(), inst.args_offset(), &mut starts)
+        .map_err(|e| syntax_error(&inst, e))?;
+    Ok(Ent {
+        inst,
+        starts,
+        close: close as u32,
+        len,
+    })
 }
 
 impl<'f> Ent<'f> {
@@ -94,13 +94,24 @@ impl<'f> Ent<'f> {
         .with_label(self.inst.head_span(), "in this instance")
     }
 
-    /// The span of attribute `index`, or of the whole instance if it has fewer attributes.
+    /// The span of attribute `index`, or of the whole instance if it cannot be read.
     pub fn attr_span(&self, index: usize) -> Span {
-        if index < self.len.min(MAX_ATTRS) {
-            self.attrs[index].1
-        } else {
-            self.inst.span
+        self.attr_with_span(index)
+            .map_or(self.inst.span, |(_, span)| span)
+    }
+
+    fn attr_with_span(&self, index: usize) -> Result<(Value<'f>, Span), SyntaxError> {
+        if index >= self.len.min(MAX_ATTRS) {
+            return Err(SyntaxError {
+                span: self.inst.span,
+                message: String::new(),
+            });
         }
+        parameter_at(
+            self.inst.bytes(),
+            self.starts[index] as usize,
+            self.close as usize,
+        )
     }
 
     pub fn attr(&self, index: usize, name: &str) -> Result<Value<'f>, Diagnostic> {
@@ -111,7 +122,9 @@ impl<'f> Ent<'f> {
                 format_args!("is missing: the instance has only {} attributes", self.len),
             ));
         }
-        Ok(self.attrs[index].0)
+        self.attr_with_span(index)
+            .map(|(value, _)| value)
+            .map_err(|e| syntax_error(&self.inst, e))
     }
 
     /// A reference, or `None` for `$`.
@@ -190,7 +203,7 @@ impl<'f> Ent<'f> {
 
     /// A string attribute, decoded; `None` for `$` or a value of another kind.
     pub fn string(&self, index: usize) -> Option<String> {
-        match self.attrs.get(index).filter(|_| index < self.len)?.0 {
+        match self.attr_with_span(index).ok()?.0 {
             Value::String(s) => Some(s.decode()),
             Value::Typed(_, list) => match list.iter().next() {
                 Some(Ok((Value::String(s), _))) => Some(s.decode()),
@@ -252,10 +265,48 @@ impl<'f> Ent<'f> {
             .collect()
     }
 
-    /// The numbers of a list attribute (coordinates, direction ratios).
-    pub fn reals(&self, index: usize, name: &str) -> Result<Vec<f64>, Diagnostic> {
+    /// The 2 or 3 numbers of a list attribute (coordinates, direction ratios), without
+    /// allocating: `[x, y, 0]` for two.
+    pub fn xyz(&self, index: usize, name: &str) -> Result<[f64; 3], Diagnostic> {
         let list = self.list(index, name)?;
-        self.numbers_of(list, name)
+        self.xyz_of(list, name)
+    }
+
+    /// Like [`Ent::xyz`] for `list`, an item of one of this instance's attributes.
+    pub fn xyz_of(&self, list: List<'f>, name: &str) -> Result<[f64; 3], Diagnostic> {
+        let mut out = [0.0; 3];
+        let mut n = 0;
+        for item in list.iter() {
+            let (value, span) = item.map_err(|e| syntax_error(&self.inst, e))?;
+            let x = value.as_f64().ok_or_else(|| {
+                Diagnostic::error(
+                    codes::BAD_ATTRIBUTE,
+                    span,
+                    format!(
+                        "{}: {name} should hold numbers, found {}",
+                        self.name(),
+                        value.kind()
+                    ),
+                )
+            })?;
+            if n == 3 {
+                return Err(Diagnostic::error(
+                    codes::BAD_ATTRIBUTE,
+                    list.span(),
+                    format!("{}: {name} should have 2 or 3 values", self.name()),
+                ));
+            }
+            out[n] = x;
+            n += 1;
+        }
+        if n < 2 {
+            return Err(Diagnostic::error(
+                codes::BAD_ATTRIBUTE,
+                list.span(),
+                format!("{}: {name} should have 2 or 3 values, has {n}", self.name()),
+            ));
+        }
+        Ok(out)
     }
 
     /// The numbers of `list`, an item of one of this instance's attributes.

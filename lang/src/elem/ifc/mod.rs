@@ -203,7 +203,23 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         }
     }
 
-    let index = CandidateIndex::new(model.candidates(&mut diagnostics));
+    // Extracted walls are candidates from their geometry; the others are read here.
+    let mut candidates = model.candidates(&mut diagnostics, |id| {
+        extracted.binary_search_by_key(&id, |e| e.0).is_ok()
+    });
+    for (step_id, rep, geometry) in &extracted {
+        let ids = (*step_id, rep.wall.id.clone(), rep.wall.name.clone());
+        let class = class_name(WALL_CLASSES, step.get(*step_id).map_or("", |i| i.type_name));
+        candidates.extend(Candidate::new(
+            ids,
+            class,
+            geometry.body_world.clone(),
+            geometry.centroid,
+            geometry.frame.x,
+        ));
+    }
+    candidates.sort_by_key(|c| c.step_id);
+    let index = CandidateIndex::new(candidates);
     let chosen = match &options.reference {
         Some(query) => Some(
             index
@@ -306,16 +322,21 @@ fn wall_rep(wall: &Ent<'_>, g: &wall::WallGeometry) -> ElemRep {
 }
 
 impl<'f> Model<'f> {
-    /// Every element that could be a reference, in world coordinates. One that cannot be read
-    /// is reported as a warning (it is only a candidate) and left out.
-    fn candidates(&mut self, diagnostics: &mut Vec<Diagnostic>) -> Vec<Candidate> {
+    /// Every element that could be a reference (but those `known` already), in world
+    /// coordinates. One that cannot be read is reported as a warning (it is only a candidate)
+    /// and left out.
+    fn candidates(
+        &mut self,
+        diagnostics: &mut Vec<Diagnostic>,
+        known: impl Fn(u32) -> bool,
+    ) -> Vec<Candidate> {
         let names: Vec<&str> = WALL_CLASSES
             .iter()
             .chain(REFERENCE_CLASSES)
             .map(|c| c.0)
             .collect();
         let mut out = Vec::new();
-        for inst in self.step.instances_of(&names) {
+        for inst in self.step.instances_of(&names).filter(|i| !known(i.id)) {
             match self.candidate(inst.id) {
                 Ok(Some(c)) => out.push(c),
                 Ok(None) => {}

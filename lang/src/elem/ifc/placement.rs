@@ -21,16 +21,8 @@ impl<'f> Model<'f> {
                 "belong to an entity that is not an IFCCARTESIANPOINT",
             ));
         }
-        let c = point.reals(0, "Coordinates")?;
-        match c.as_slice() {
-            [x, y] => Ok(Point3::new(x * self.mm, y * self.mm, 0.0)),
-            [x, y, z] => Ok(Point3::new(x * self.mm, y * self.mm, z * self.mm)),
-            _ => Err(point.error(
-                0,
-                "Coordinates",
-                format_args!("should have 2 or 3 coordinates, has {}", c.len()),
-            )),
-        }
+        let [x, y, z] = point.xyz(0, "Coordinates")?;
+        Ok(Point3::new(x * self.mm, y * self.mm, z * self.mm))
     }
 
     pub fn point_ref(&self, owner: &Ent<'f>, index: usize, name: &str) -> Result<Point3<f64>, Diagnostic> {
@@ -53,18 +45,7 @@ impl<'f> Model<'f> {
         let Some(dir) = owner.opt_follow(self.step, index, name, &["IFCDIRECTION"])? else {
             return Ok(None);
         };
-        let r = dir.reals(0, "DirectionRatios")?;
-        let v = match r.as_slice() {
-            [x, y] => Vector3::new(*x, *y, 0.0),
-            [x, y, z] => Vector3::new(*x, *y, *z),
-            _ => {
-                return Err(dir.error(
-                    0,
-                    "DirectionRatios",
-                    format_args!("should have 2 or 3 ratios, has {}", r.len()),
-                ))
-            }
-        };
+        let v = Vector3::from(dir.xyz(0, "DirectionRatios")?);
         if v.norm() < DEGENERATE {
             return Err(dir.error(0, "DirectionRatios", "are all zero: a direction needs a length"));
         }

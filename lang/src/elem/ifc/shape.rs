@@ -78,7 +78,7 @@ impl<'f> Model<'f> {
         for (id, span) in shape.refs(2, "Representations")? {
             let rep = shape.follow_item(self.step, id, span)?;
             if rep.is(SHAPE_REPRESENTATIONS)
-                && rep.string(1).is_some_and(|s| s.eq_ignore_ascii_case(identifier))
+                && matches!(rep.attr(1, "RepresentationIdentifier")?, Value::String(s) if s.is(identifier))
             {
                 return Ok(Some(rep));
             }
@@ -513,18 +513,8 @@ impl<'f> Model<'f> {
                     format!("{}: CoordList should hold coordinate lists", list.name()),
                 ));
             };
-            let c = list.numbers_of(xyz, "CoordList")?;
-            points.push(match c.as_slice() {
-                [x, y] => Point3::new(x * self.mm, y * self.mm, 0.0),
-                [x, y, z] => Point3::new(x * self.mm, y * self.mm, z * self.mm),
-                _ => {
-                    return Err(Diagnostic::error(
-                        codes::BAD_ATTRIBUTE,
-                        span,
-                        format!("{}: a point needs 2 or 3 coordinates", list.name()),
-                    ))
-                }
-            });
+            let [x, y, z] = list.xyz_of(xyz, "CoordList")?;
+            points.push(Point3::new(x * self.mm, y * self.mm, z * self.mm));
         }
         Ok(points)
     }

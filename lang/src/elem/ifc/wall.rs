@@ -82,6 +82,10 @@ pub struct WallGeometry {
     pub thickness: f64,
     pub openings: Vec<Opening>,
     pub warnings: Vec<Diagnostic>,
+    /// The body's vertices and centre (of its bounding box in the wall's own coordinates),
+    /// world mm: what makes this wall another wall's possible reference.
+    pub body_world: Vec<Point3<f64>>,
+    pub centroid: Point3<f64>,
 }
 
 pub const OPENING_TYPES: &[&str] = &["IFCOPENINGELEMENT", "IFCOPENINGSTANDARDCASE"];
@@ -90,9 +94,11 @@ impl<'f> Model<'f> {
     pub fn wall(&mut self, wall: &Ent<'f>, relations: &Relations) -> Result<WallGeometry, Diagnostic> {
         let mut warnings = Vec::new();
         let placement = self.object_placement(wall, 5)?;
-        let body = self.required_body(wall)?;
+        let body = self
+            .required_body(wall)
+            .map_err(|e| self.explain_parts(e, wall, relations))?;
         warnings.extend(body.ignored.iter().cloned());
-        let label = wall_label(wall);
+        let label = format!("{}{}", wall_label(wall), self.storey_of(wall, relations));
 
         // The axis frame in the wall's own coordinates: origin at the axis start.
         let axis = self.axis(wall)?;
@@ -267,6 +273,7 @@ impl<'f> Model<'f> {
                 openings.push(o);
             }
         }
+        let own = Bounds::of(body.vertices().map(|v| v.coords)).expect("the body has vertices");
         Ok(WallGeometry {
             frame,
             length,
@@ -274,6 +281,8 @@ impl<'f> Model<'f> {
             thickness,
             openings,
             warnings,
+            body_world: body.vertices().map(|v| placement.transform_point(v)).collect(),
+            centroid: placement.transform_point(&Point3::from(own.centre())),
         })
     }
 
@@ -287,6 +296,31 @@ impl<'f> Model<'f> {
             )),
             None => Err(self.no_body(element, "it has no Body representation")),
         }
+    }
+
+    /// A wall without a body that aggregates parts (an elemented or layered wall): say where
+    /// its geometry is.
+    fn explain_parts(&self, error: Diagnostic, wall: &Ent<'f>, relations: &Relations) -> Diagnostic {
+        match relations.parts.get(&wall.id()) {
+            Some(parts) if error.code == codes::NO_BODY => {
+                let ids: Vec<String> = parts.iter().map(|(id, _)| format!("#{id}")).collect();
+                error.with_hint(format!(
+                    "its geometry is in the parts it aggregates ({}); select a part that is a wall, or export the wall as one element",
+                    ids.join(", ")
+                ))
+            }
+            _ => error,
+        }
+    }
+
+    /// ` on 'Level 1'` when the element is contained in a named spatial structure element.
+    fn storey_of(&self, element: &Ent<'f>, relations: &Relations) -> String {
+        relations
+            .container
+            .get(&element.id())
+            .and_then(|&(structure, _)| super::attr::ent(self.step, structure, None).ok())
+            .and_then(|s| s.string(2))
+            .map_or(String::new(), |name| format!(" on '{name}'"))
     }
 
     fn no_body(&self, element: &Ent<'f>, why: &str) -> Diagnostic {

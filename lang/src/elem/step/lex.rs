@@ -87,25 +87,23 @@ pub fn binary_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
 }
 
 /// The offset of the `;` that ends the instance whose parameters start at `pos`: the first
-/// one outside strings, binaries and comments. Only these can hide a `;`, so this looks at
-/// little more than those three delimiters, which keeps indexing fast.
+/// one outside strings, binaries and comments (only these can hide a `;`).
 pub fn instance_end(bytes: &[u8], entity_start: usize, mut pos: usize) -> Result<usize, ScanError> {
-    loop {
-        let Some(i) = memchr::memchr3(b';', b'\'', b'/', &bytes[pos..]) else {
-            return Err(ScanError {
-                offset: entity_start,
-                kind: ScanErrorKind::UnterminatedEntity,
-            });
-        };
-        pos += i;
-        match bytes[pos] {
+    // A plain loop: the three delimiters are close together in IFC text (strings are
+    // everywhere), where a vectorised search pays its set-up cost on every few bytes.
+    while let Some(&b) = bytes.get(pos) {
+        match b {
             b';' => return Ok(pos),
             b'\'' => pos = string_end(bytes, pos)?,
-            _ if bytes.get(pos + 1) == Some(&b'*') => pos = comment_end(bytes, pos)?,
+            b'/' if bytes.get(pos + 1) == Some(&b'*') => pos = comment_end(bytes, pos)?,
+            // A binary `"…"` cannot contain `;`, `'` or `/` (it is hexadecimal): no case.
             _ => pos += 1,
         }
-        // A binary `"…"` cannot contain `;`, `'` or `/` (it is hexadecimal), so it needs no case.
     }
+    Err(ScanError {
+        offset: entity_start,
+        kind: ScanErrorKind::UnterminatedEntity,
+    })
 }
 
 /// Characters of a STEP keyword (entity or type name): letters, digits, `_`, and the `!` of

@@ -21,7 +21,7 @@ use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 use std::path::Path;
 use std::sync::OnceLock;
-pub use value::{Items, List, StepStr, SyntaxError, Value};
+pub use value::{parameter_at, split_parameters, Items, List, StepStr, SyntaxError, Value};
 
 /// The bytes of a file: mapped for large files (no copy, paged in as the index is built),
 /// read for small ones.
@@ -111,6 +111,16 @@ impl<'a> Instance<'a> {
     /// instances).
     pub fn args(&self) -> Result<List<'a>, SyntaxError> {
         List::at(self.bytes, self.args)
+    }
+
+    /// The whole file's bytes (offsets in values and spans are into them).
+    pub fn bytes(&self) -> &'a [u8] {
+        self.bytes
+    }
+
+    /// Offset of the parameter list's `(`.
+    pub fn args_offset(&self) -> usize {
+        self.args
     }
 
     /// The span of `#id=TYPE`, for messages that point at the instance as a whole.

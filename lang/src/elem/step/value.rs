@@ -62,6 +62,15 @@ impl<'a> Value<'a> {
 pub struct StepStr<'a>(pub &'a [u8]);
 
 impl StepStr<'_> {
+    /// Is this string `text` (ASCII, compared case-insensitively)? Without decoding when the
+    /// raw text has no escapes, which is the case for identifiers like `'Body'`.
+    pub fn is(&self, text: &str) -> bool {
+        if self.0.contains(&b'\\') || self.0.contains(&b'\'') {
+            return self.decode().eq_ignore_ascii_case(text);
+        }
+        self.0.eq_ignore_ascii_case(text.as_bytes())
+    }
+
     /// Decodes `''`, `\\`, `\S\c` (ISO 8859-1 upper half), `\X\hh`, `\X2\…\X0\` (UTF-16) and
     /// `\X4\…\X0\` (UCS-4). Code-page switches `\Px\` are dropped; a malformed escape is kept
     /// as written, since a name is better shown oddly than not at all.
@@ -280,6 +289,77 @@ impl<'a> Iterator for Items<'a> {
     }
 }
 
+/// Finds where each top-level parameter of the list opened at `open` starts, in one pass over
+/// its bytes, without decoding anything: `starts` receives the first offsets (later ones are
+/// counted, not kept). Returns the number of parameters and the offset of the closing `)`.
+pub fn split_parameters(
+    bytes: &[u8],
+    open: usize,
+    starts: &mut [u32],
+) -> Result<(usize, usize), SyntaxError> {
+    let mut depth = 0usize;
+    let mut count = 0usize;
+    let mut pos = open;
+    loop {
+        let Some(&b) = bytes.get(pos) else {
+            return Err(syntax(open, "this `(` is never closed"));
+        };
+        match b {
+            b'(' => {
+                depth += 1;
+                if depth == 1 {
+                    if let Some(s) = starts.first_mut() {
+                        *s = (pos + 1) as u32;
+                    }
+                    count = 1;
+                }
+            }
+            b')' => {
+                depth -= 1;
+                if depth == 0 {
+                    // `()` has no parameter, not one empty one.
+                    if count == 1 && lex::skip_trivia(bytes, open + 1)? == pos {
+                        count = 0;
+                    }
+                    return Ok((count, pos));
+                }
+            }
+            b',' if depth == 1 => {
+                if let Some(s) = starts.get_mut(count) {
+                    *s = (pos + 1) as u32;
+                }
+                count += 1;
+            }
+            b'\'' => {
+                pos = lex::string_end(bytes, pos)?;
+                continue;
+            }
+            b'"' => {
+                pos = lex::binary_end(bytes, pos)?;
+                continue;
+            }
+            b'/' if bytes.get(pos + 1) == Some(&b'*') => {
+                pos = lex::skip_trivia(bytes, pos)?;
+                continue;
+            }
+            _ => {}
+        }
+        pos += 1;
+    }
+}
+
+/// The parameter starting at `start` (a [`split_parameters`] offset) of a list closing at
+/// `close`: its value, which must be followed by `,` or the `)`.
+pub fn parameter_at(bytes: &[u8], start: usize, close: usize) -> Result<(Value<'_>, Span), SyntaxError> {
+    let pos = lex::skip_trivia(bytes, start)?;
+    let (value, span) = parse_value(bytes, pos, close)?;
+    let after = lex::skip_trivia(bytes, span.end)?;
+    if after < close && bytes[after] != b',' {
+        return Err(syntax(after, "expected `,` between values"));
+    }
+    Ok((value, span))
+}
+
 /// Parses the value starting at `pos` (after trivia), which must end before `limit`.
 fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Span), SyntaxError> {
     let text = |a: usize, b: usize| std::str::from_utf8(&bytes[a..b]).unwrap_or("");
@@ -410,6 +490,25 @@ mod tests {
             assert!(list.iter().any(|r| r.is_err()), "{text}");
         }
         assert!(List::at(b"(1,(2)", 0).is_err());
+    }
+
+    #[test]
+    fn parameters_split_in_one_pass() {
+        let text = b"(1,'a,b',(2,3),/* , */ #4,IFCLABEL('x'))";
+        let mut starts = [0u32; 8];
+        let (n, close) = split_parameters(text, 0, &mut starts).unwrap();
+        assert_eq!((n, close), (5, text.len() - 1));
+        let values: Vec<Value<'_>> = starts[..n]
+            .iter()
+            .map(|&s| parameter_at(text, s as usize, close).unwrap().0)
+            .collect();
+        assert_eq!(values[0], Value::Integer(1));
+        assert_eq!(values[3], Value::Ref(4));
+        assert_eq!(split_parameters(b"( )", 0, &mut starts).unwrap().0, 0);
+        let (n, close) = split_parameters(b"(1 2,)", 0, &mut starts).unwrap();
+        assert_eq!(n, 2);
+        assert!(parameter_at(b"(1 2,)", starts[0] as usize, close).is_err());
+        assert!(parameter_at(b"(1 2,)", starts[1] as usize, close).is_err());
     }
 
     #[test]
