@@ -188,36 +188,43 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         });
     }
 
-    let mut extracted = Vec::new();
+    // Each wall's ElemRep, frame and size; extracted walls become reference candidates from
+    // the geometry just computed (the other candidates are read below).
+    let mut extracted: Vec<(u32, ElemRep, wall::Frame, [f64; 3])> = Vec::new();
+    let mut wall_candidates = Vec::new();
     let mut notes: Vec<(Diagnostic, Option<String>, u32)> = Vec::new();
     for wall in &walls {
         match model.wall(wall, &relations) {
-            Ok(geometry) => {
+            Ok(mut geometry) => {
                 let id = global_id(wall);
                 for w in &geometry.warnings {
                     notes.push((w.clone(), Some(id.clone()), wall.id()));
                 }
-                extracted.push((wall.id(), wall_rep(wall, &geometry), geometry));
+                let rep = wall_rep(wall, &mut geometry);
+                let ids = (wall.id(), id, rep.wall.name.clone());
+                let class = class_name(WALL_CLASSES, wall.ty());
+                let vertices = std::mem::take(&mut geometry.body_world);
+                wall_candidates.extend(Candidate::new(
+                    ids,
+                    class,
+                    vertices,
+                    geometry.centroid,
+                    geometry.frame.x,
+                ));
+                let size = [geometry.length, geometry.thickness, geometry.height];
+                extracted.push((wall.id(), rep, geometry.frame, size));
             }
             Err(e) => diagnostics.push(e),
         }
     }
 
-    // Extracted walls are candidates from their geometry; the others are read here.
+    // What the walls needed is not needed for their references: free it before the peak.
+    drop(walls);
+    drop(relations);
     let mut candidates = model.candidates(&mut diagnostics, |id| {
         extracted.binary_search_by_key(&id, |e| e.0).is_ok()
     });
-    for (step_id, rep, geometry) in &extracted {
-        let ids = (*step_id, rep.wall.id.clone(), rep.wall.name.clone());
-        let class = class_name(WALL_CLASSES, step.get(*step_id).map_or("", |i| i.type_name));
-        candidates.extend(Candidate::new(
-            ids,
-            class,
-            geometry.body_world.clone(),
-            geometry.centroid,
-            geometry.frame.x,
-        ));
-    }
+    candidates.append(&mut wall_candidates);
     candidates.sort_by_key(|c| c.step_id);
     let index = CandidateIndex::new(candidates);
     let chosen = match &options.reference {
@@ -229,11 +236,10 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         ),
         None => None,
     };
-    let mut reps = Vec::with_capacity(extracted.len());
-    for (step_id, mut rep, geometry) in extracted {
-        let size = [geometry.length, geometry.thickness, geometry.height];
+    for (step_id, rep, frame, size) in &mut extracted {
+        let (step_id, size) = (*step_id, *size);
         rep.reference = match &chosen {
-            Some(c) => c.against(&geometry.frame, size, options.touch_tolerance).map(|(r, touching)| {
+            Some(c) => c.against(frame, size, options.touch_tolerance).map(|(r, touching)| {
                 if !touching {
                     let d = Diagnostic::warning(
                         codes::REFERENCE_NOT_TOUCHING,
@@ -250,10 +256,10 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                 }
                 r
             }),
-            None => index.touching(step_id, &geometry.frame, size, options.touch_tolerance),
+            None => index.touching(step_id, frame, size, options.touch_tolerance),
         };
-        reps.push(rounded(rep));
     }
+    let reps: Vec<ElemRep> = extracted.into_iter().map(|e| rounded(e.1)).collect();
 
     let mut warnings: Vec<ElemWarning> = diagnostics
         .iter()
@@ -302,7 +308,8 @@ fn class_name(table: &[(&str, &'static str)], step_name: &str) -> &'static str {
         .map_or("IfcProduct", |c| c.1)
 }
 
-fn wall_rep(wall: &Ent<'_>, g: &wall::WallGeometry) -> ElemRep {
+/// The ElemRep of a wall; takes the openings out of `g`.
+fn wall_rep(wall: &Ent<'_>, g: &mut wall::WallGeometry) -> ElemRep {
     ElemRep {
         wall: Wall {
             id: global_id(wall),
@@ -316,7 +323,7 @@ fn wall_rep(wall: &Ent<'_>, g: &wall::WallGeometry) -> ElemRep {
             height: g.height,
             thickness: g.thickness,
         },
-        openings: g.openings.clone(),
+        openings: std::mem::take(&mut g.openings),
         reference: None,
     }
 }

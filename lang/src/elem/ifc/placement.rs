@@ -148,7 +148,9 @@ impl<'f> Model<'f> {
             next = p.opt_follow(self.step, 0, "PlacementRelTo", &[])?;
             chain.push(p);
         }
-        for p in chain.iter().rev() {
+        // Only parents are cached: they are what other placements share; leaves (most
+        // placements) are used once, and caching them all would cost memory on large models.
+        for (i, p) in chain.iter().enumerate().rev() {
             let relative = p.follow(
                 self.step,
                 1,
@@ -156,7 +158,9 @@ impl<'f> Model<'f> {
                 &["IFCAXIS2PLACEMENT3D", "IFCAXIS2PLACEMENT2D"],
             )?;
             base *= self.axis_placement(&relative)?;
-            self.placements.insert(p.id(), base);
+            if i > 0 {
+                self.placements.insert(p.id(), base);
+            }
         }
         Ok(base)
     }

@@ -92,28 +92,29 @@ impl Candidate {
 /// Candidates bucketed by the grid cells (world x, y) their bounds cover.
 pub struct CandidateIndex {
     candidates: Vec<Candidate>,
-    cells: HashMap<(i64, i64), Vec<usize>>,
+    cells: HashMap<(i32, i32), Vec<u32>>,
     /// Candidates too large for the grid (a slab over the whole building), checked always.
-    large: Vec<usize>,
+    large: Vec<u32>,
 }
 
-const CELL: f64 = 4000.0;
+/// Grid cell size (mm): about a storey-height wall's length, so a wall covers few cells.
+const CELL: f64 = 8000.0;
 const MAX_CELLS: i64 = 256;
 
-fn cell_range(min: f64, max: f64) -> std::ops::RangeInclusive<i64> {
-    ((min / CELL).floor() as i64)..=((max / CELL).floor() as i64)
+fn cell_range(min: f64, max: f64) -> std::ops::RangeInclusive<i32> {
+    ((min / CELL).floor() as i32)..=((max / CELL).floor() as i32)
 }
 
 impl CandidateIndex {
     pub fn new(candidates: Vec<Candidate>) -> Self {
-        let mut cells: HashMap<(i64, i64), Vec<usize>> = HashMap::new();
+        let mut cells: HashMap<(i32, i32), Vec<u32>> = HashMap::new();
         let mut large = Vec::new();
-        for (i, c) in candidates.iter().enumerate() {
+        for (i, c) in (0u32..).zip(&candidates) {
             let (xs, ys) = (
                 cell_range(c.bounds.min.x, c.bounds.max.x),
                 cell_range(c.bounds.min.y, c.bounds.max.y),
             );
-            if (xs.end() - xs.start() + 1) * (ys.end() - ys.start() + 1) > MAX_CELLS {
+            if i64::from(xs.end() - xs.start() + 1) * i64::from(ys.end() - ys.start() + 1) > MAX_CELLS {
                 large.push(i);
                 continue;
             }
@@ -150,7 +151,7 @@ impl CandidateIndex {
             wall_bounds.min.add_scalar(-tolerance),
             wall_bounds.max.add_scalar(tolerance),
         );
-        let mut near: Vec<usize> = self.large.clone();
+        let mut near: Vec<u32> = self.large.clone();
         if (cell_range(lo.x, hi.x).count() * cell_range(lo.y, hi.y).count()) as i64 <= MAX_CELLS * 4 {
             for x in cell_range(lo.x, hi.x) {
                 for y in cell_range(lo.y, hi.y) {
@@ -158,13 +159,13 @@ impl CandidateIndex {
                 }
             }
         } else {
-            near.extend(0..self.candidates.len());
+            near.extend((0u32..).take(self.candidates.len()));
         }
         near.sort_unstable();
         near.dedup();
         let mut best: Option<(f64, bool, u32, Reference)> = None;
         for i in near {
-            let c = &self.candidates[i];
+            let c = &self.candidates[i as usize];
             let overlaps_box = (0..3).all(|k| c.bounds.min[k] <= hi[k] && c.bounds.max[k] >= lo[k]);
             if c.step_id == wall || !overlaps_box {
                 continue;

@@ -231,7 +231,12 @@ impl<'f> Model<'f> {
         let to_product = transform * position;
         let sweep = direction * depth;
         let mut vertices = Vec::with_capacity(profile.curve.points.len() * 2);
-        for p in &profile.curve.points {
+        // A closed polyline repeats its first point: one copy is enough.
+        let points = match profile.curve.points.as_slice() {
+            [first, rest @ .., last] if first == last => &profile.curve.points[..rest.len() + 1],
+            all => all,
+        };
+        for p in points {
             let base = Point3::new(p.x, p.y, 0.0);
             vertices.push(to_product.transform_point(&base));
             vertices.push(to_product.transform_point(&(base + sweep)));

@@ -44,27 +44,104 @@ impl std::ops::Deref for Bytes {
 const MAP_THRESHOLD: u64 = 1 << 20;
 
 /// Type id of a complex instance in the index.
-const COMPLEX: u32 = u32::MAX;
+const COMPLEX: u16 = u16::MAX;
 
-/// One indexed instance: where its text is. Offsets are `u32` to keep the index at 20 bytes
-/// an instance (files over 4 GiB are refused with a clear error).
-#[derive(Debug, Clone, Copy)]
-struct Entry {
-    id: u32,
-    ty: u32,
+/// Where one instance's text is: 12 bytes an instance, so that the index of a large model
+/// stays small next to its text (files over 4 GiB are refused with a clear error).
+#[derive(Debug, Clone, Copy, Default)]
+struct Slot {
     /// Offset of the `#`.
     start: u32,
-    /// Offset of the parameter list's `(`.
-    args: u32,
-    /// Offset of the final `;`.
-    end: u32,
+    /// From the `#` to the final `;`; 0 for an empty slot of the dense table.
+    len: u32,
+    ty: u16,
+    /// From the `#` to the parameter list's `(`.
+    args: u16,
 }
 
-/// How ids map to index entries: a dense table when the numbering has few gaps (the usual
-/// case, O(1) lookups), otherwise binary search over the sorted entries.
-enum Lookup {
-    Dense(Vec<u32>),
-    Sorted,
+impl Slot {
+    fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+}
+
+/// Id → slot. Dense (indexed by id, O(1)) while the numbering ascends with few gaps, the usual
+/// case, built as the file is read; sparse (sorted by id, binary search) otherwise.
+enum Table {
+    Dense { slots: Vec<Slot>, count: usize },
+    Sparse(Vec<(u32, Slot)>),
+}
+
+impl Table {
+    fn push(&mut self, id: u32, slot: Slot) {
+        if let Table::Dense { slots, count } = self {
+            let at = id as usize;
+            if at >= slots.len() && at <= 2 * *count + 1024 {
+                slots.resize(at, Slot::default());
+                slots.push(slot);
+                *count += 1;
+                return;
+            }
+            // Descending, repeated or far-flung ids: switch to the general form.
+            let pairs = slots
+                .iter()
+                .enumerate()
+                .filter(|(_, s)| !s.is_empty())
+                .map(|(i, s)| (i as u32, *s))
+                .collect();
+            *self = Table::Sparse(pairs);
+        }
+        if let Table::Sparse(pairs) = self {
+            pairs.push((id, slot));
+        }
+    }
+
+    /// Sorts a sparse table; a repeated id is an error naming both instances.
+    fn finish(&mut self) -> Result<(), Diagnostic> {
+        let Table::Sparse(pairs) = self else {
+            return Ok(());
+        };
+        pairs.sort_by_key(|(id, s)| (*id, s.start));
+        if let Some(w) = pairs.windows(2).find(|w| w[0].0 == w[1].0) {
+            let span = |s: &Slot| Span::new(s.start as usize, s.start as usize + s.args as usize);
+            return Err(Diagnostic::error(
+                codes::SYNTAX,
+                span(&w[1].1),
+                format!("#{} is defined twice", w[1].0),
+            )
+            .with_label(span(&w[0].1), "first defined here")
+            .with_hint("every entity number must be unique; the exporting tool wrote a broken file"));
+        }
+        Ok(())
+    }
+
+    fn get(&self, id: u32) -> Option<Slot> {
+        match self {
+            Table::Dense { slots, .. } => slots.get(id as usize).copied().filter(|s| !s.is_empty()),
+            Table::Sparse(pairs) => pairs.binary_search_by_key(&id, |p| p.0).ok().map(|i| pairs[i].1),
+        }
+    }
+
+    fn len(&self) -> usize {
+        match self {
+            Table::Dense { count, .. } => *count,
+            Table::Sparse(pairs) => pairs.len(),
+        }
+    }
+
+    /// Every instance in id order.
+    fn iter(&self) -> Box<dyn Iterator<Item = (u32, Slot)> + '_> {
+        match self {
+            Table::Dense { slots, .. } => Box::new(
+                slots
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, s)| !s.is_empty())
+                    .map(|(i, s)| (i as u32, *s)),
+            ),
+            Table::Sparse(pairs) => Box::new(pairs.iter().copied()),
+        }
+    }
 }
 
 /// Why a file could not be read at all.
@@ -83,8 +160,7 @@ pub struct StepFile {
     bytes: Bytes,
     schema: String,
     schema_span: Span,
-    entries: Vec<Entry>,
-    lookup: Lookup,
+    table: Table,
     /// Upper-case type names, by type id.
     types: Vec<String>,
     line_starts: OnceLock<Vec<u32>>,
@@ -138,7 +214,11 @@ impl StepFile {
             // SAFETY: the map is read-only and private to this process; a file truncated by
             // another process while we read it could fault, which is the accepted trade-off
             // of every memory-mapping reader (the alternative costs a full copy).
-            Bytes::Mapped(unsafe { memmap2::Mmap::map(&file) }.map_err(ReadError::Io)?)
+            // Populated: the whole file is read anyway, and one call faults it in faster than
+            // a page fault every 4 KiB.
+            Bytes::Mapped(
+                unsafe { memmap2::MmapOptions::new().populate().map(&file) }.map_err(ReadError::Io)?,
+            )
         } else {
             let mut v = Vec::with_capacity(len as usize);
             std::io::Read::read_to_end(&mut &file, &mut v).map_err(ReadError::Io)?;
@@ -161,8 +241,7 @@ impl StepFile {
                 bytes,
                 schema: indexed.schema,
                 schema_span: indexed.schema_span,
-                entries: indexed.entries,
-                lookup: indexed.lookup,
+                table: indexed.table,
                 types: indexed.types,
                 line_starts: OnceLock::new(),
             }),
@@ -185,50 +264,47 @@ impl StepFile {
 
     /// Number of instances in the DATA section(s).
     pub fn len(&self) -> usize {
-        self.entries.len()
+        self.table.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.entries.is_empty()
+        self.table.len() == 0
     }
 
     pub fn get(&self, id: u32) -> Option<Instance<'_>> {
-        let at = match &self.lookup {
-            Lookup::Dense(table) => *table.get(id as usize).filter(|&&i| i != u32::MAX)? as usize,
-            Lookup::Sorted => self.entries.binary_search_by_key(&id, |e| e.id).ok()?,
-        };
-        Some(self.instance(&self.entries[at]))
+        self.table.get(id).map(|slot| self.instance(id, slot))
     }
 
-    fn instance(&self, e: &Entry) -> Instance<'_> {
+    fn instance(&self, id: u32, s: Slot) -> Instance<'_> {
+        let start = s.start as usize;
         Instance {
-            id: e.id,
-            type_name: if e.ty == COMPLEX {
+            id,
+            type_name: if s.ty == COMPLEX {
                 ""
             } else {
-                &self.types[e.ty as usize]
+                &self.types[s.ty as usize]
             },
-            span: Span::new(e.start as usize, e.end as usize + 1),
+            span: Span::new(start, start + s.len as usize + 1),
             bytes: &self.bytes,
-            args: e.args as usize,
+            args: start + s.args as usize,
         }
     }
 
     /// Every instance whose type is one of `names` (upper case), in id order.
     pub fn instances_of<'s>(&'s self, names: &[&str]) -> impl Iterator<Item = Instance<'s>> + 's {
         let wanted: Vec<bool> = self.types.iter().map(|t| names.contains(&t.as_str())).collect();
-        self.entries
+        self.table
             .iter()
-            .filter(move |e| e.ty != COMPLEX && wanted[e.ty as usize])
-            .map(|e| self.instance(e))
+            .filter(move |(_, s)| s.ty != COMPLEX && wanted[s.ty as usize])
+            .map(|(id, s)| self.instance(id, s))
     }
 
     /// The complex instances, in id order.
     pub fn complex_instances(&self) -> impl Iterator<Item = Instance<'_>> + '_ {
-        self.entries
+        self.table
             .iter()
-            .filter(|e| e.ty == COMPLEX)
-            .map(|e| self.instance(e))
+            .filter(|(_, s)| s.ty == COMPLEX)
+            .map(|(id, s)| self.instance(id, s))
     }
 
     /// The 1-based line of a byte offset. The line table is built on first use, so files
@@ -246,16 +322,15 @@ impl StepFile {
 /// Builds the index in one pass.
 struct Indexer<'a> {
     bytes: &'a [u8],
-    entries: Vec<Entry>,
+    table: Table,
     types: Vec<String>,
-    type_ids: HashMap<Box<[u8]>, u32, BuildHasherDefault<FxHasher>>,
+    type_ids: HashMap<Box<[u8]>, u16, BuildHasherDefault<FxHasher>>,
 }
 
 struct Indexed {
     schema: String,
     schema_span: Span,
-    entries: Vec<Entry>,
-    lookup: Lookup,
+    table: Table,
     types: Vec<String>,
 }
 
@@ -292,7 +367,10 @@ impl<'a> Indexer<'a> {
         }
         let mut ix = Indexer {
             bytes,
-            entries: Vec::with_capacity(bytes.len() / 64),
+            table: Table::Dense {
+                slots: Vec::with_capacity(bytes.len() / 64),
+                count: 0,
+            },
             types: Vec::new(),
             type_ids: HashMap::default(),
         };
@@ -327,12 +405,11 @@ impl<'a> Indexer<'a> {
                 return Err(ix.unexpected(pos, "expected `DATA;` or `END-ISO-10303-21;`"));
             }
         }
-        let (entries, lookup) = ix.finish()?;
+        ix.table.finish()?;
         Ok(Indexed {
             schema,
             schema_span,
-            entries,
-            lookup,
+            table: ix.table,
             types: ix.types,
         })
     }
@@ -487,58 +564,41 @@ impl<'a> Indexer<'a> {
             if bytes.get(open) != Some(&b'(') {
                 return Err(self.unexpected(open, "expected `(` after the entity name"));
             }
-            (self.type_id(&bytes[pos..name_end]), open)
+            (self.type_id(&bytes[pos..name_end], pos)?, open)
         };
         let end = lex::instance_end(bytes, start, args).map_err(|e| scan_error(e, bytes.len()))?;
-        self.entries.push(Entry {
-            id: id as u32,
-            ty,
-            start: start as u32,
-            args: args as u32,
-            end: end as u32,
-        });
+        let Ok(args) = u16::try_from(args - start) else {
+            return Err(self.unexpected(start, "this entity's name is too long"));
+        };
+        self.table.push(
+            id as u32,
+            Slot {
+                start: start as u32,
+                len: (end - start) as u32,
+                ty,
+                args,
+            },
+        );
         Ok(end)
     }
 
-    fn type_id(&mut self, name: &[u8]) -> u32 {
+    fn type_id(&mut self, name: &[u8], at: usize) -> Result<u16, Diagnostic> {
         if let Some(&id) = self.type_ids.get(name) {
-            return id;
+            return Ok(id);
         }
-        let id = self.types.len() as u32;
+        let id = u16::try_from(self.types.len())
+            .ok()
+            .filter(|&id| id < COMPLEX)
+            .ok_or_else(|| {
+                self.unexpected(
+                    at,
+                    "more than 65534 different entity types: this is not an IFC file",
+                )
+            })?;
         self.types
             .push(String::from_utf8_lossy(name).to_ascii_uppercase());
         self.type_ids.insert(name.into(), id);
-        id
-    }
-
-    /// Sorts the entries by id if the file did not, refuses duplicate ids, and picks the
-    /// lookup table.
-    fn finish(&mut self) -> Result<(Vec<Entry>, Lookup), Diagnostic> {
-        let mut entries = std::mem::take(&mut self.entries);
-        if !entries.windows(2).all(|w| w[0].id < w[1].id) {
-            entries.sort_by_key(|e| (e.id, e.start));
-            if let Some(w) = entries.windows(2).find(|w| w[0].id == w[1].id) {
-                let first = Span::new(w[0].start as usize, w[0].args as usize);
-                return Err(Diagnostic::error(
-                    codes::SYNTAX,
-                    Span::new(w[1].start as usize, w[1].args as usize),
-                    format!("#{} is defined twice", w[1].id),
-                )
-                .with_label(first, "first defined here")
-                .with_hint("every entity number must be unique; the exporting tool wrote a broken file"));
-            }
-        }
-        let max_id = entries.last().map_or(0, |e| e.id as usize);
-        let lookup = if max_id <= 2 * entries.len() + 1024 {
-            let mut table = vec![u32::MAX; max_id + 1];
-            for (i, e) in entries.iter().enumerate() {
-                table[e.id as usize] = i as u32;
-            }
-            Lookup::Dense(table)
-        } else {
-            Lookup::Sorted
-        };
-        Ok((entries, lookup))
+        Ok(id)
     }
 }
 

@@ -76,6 +76,11 @@ impl StepStr<'_> {
     /// as written, since a name is better shown oddly than not at all.
     pub fn decode(&self) -> String {
         let raw = self.0;
+        if !raw.iter().any(|&b| b == b'\\' || b == b'\'') {
+            if let Ok(plain) = std::str::from_utf8(raw) {
+                return plain.to_string();
+            }
+        }
         let mut out = String::with_capacity(raw.len());
         let mut i = 0;
         while i < raw.len() {
@@ -362,7 +367,7 @@ pub fn parameter_at(bytes: &[u8], start: usize, close: usize) -> Result<(Value<'
 
 /// Parses the value starting at `pos` (after trivia), which must end before `limit`.
 fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Span), SyntaxError> {
-    let text = |a: usize, b: usize| std::str::from_utf8(&bytes[a..b]).unwrap_or("");
+    let text = |a: usize, b: usize| ascii(&bytes[a..b]);
     let Some(&first) = bytes.get(pos).filter(|_| pos < limit) else {
         return Err(syntax(pos, "expected a value"));
     };
@@ -421,6 +426,13 @@ fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Spa
     Ok((value, Span::new(pos, end)))
 }
 
+/// A slice the scanner has checked to be ASCII (digits, letters, `_`, signs, dots) as text.
+fn ascii(bytes: &[u8]) -> &str {
+    debug_assert!(bytes.is_ascii());
+    // Checked again in release builds only when it is not ASCII, which the callers exclude.
+    std::str::from_utf8(bytes).unwrap_or("")
+}
+
 fn digits_end(bytes: &[u8], mut pos: usize) -> usize {
     while pos < bytes.len() && bytes[pos].is_ascii_digit() {
         pos += 1;
@@ -439,7 +451,7 @@ fn parse_number(bytes: &[u8], pos: usize) -> Result<(Value<'_>, usize), SyntaxEr
         }
         end += 1;
     }
-    let text = std::str::from_utf8(&bytes[pos..end]).unwrap_or("");
+    let text = ascii(&bytes[pos..end]);
     let value = if real {
         text.parse::<f64>().ok().map(Value::Real)
     } else {
