@@ -27,13 +27,29 @@ pub fn syntax_error(inst: &Instance<'_>, e: SyntaxError) -> Diagnostic {
     .with_label(inst.head_span(), "in this instance")
 }
 
-/// Finds instance `id`; `from` is the referring attribute, for the message if it is missing.
-pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, Span)>) -> Result<Ent<'f>, Diagnostic> {
+/// Where a reference was written, for the message if its target is missing. An attribute's
+/// span is only worked out then, not on every lookup.
+#[derive(Clone, Copy)]
+pub enum At {
+    Attr(usize),
+    Span(Span),
+}
+
+/// Finds instance `id`; `from` is the referring instance and where in it, for the message if
+/// it is missing.
+pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, At)>) -> Result<Ent<'f>, Diagnostic> {
+    let from = from.map(|(referrer, at)| {
+        let span = move || match at {
+            At::Attr(i) => referrer.attr_span(i),
+            At::Span(s) => s,
+        };
+        (referrer, span)
+    });
     let Some(inst) = step.get(id) else {
         return Err(match from {
             Some((referrer, span)) => Diagnostic::error(
                 codes::DANGLING_REFERENCE,
-                span,
+                span(),
                 format!("{} refers to #{id}, which is not in the file", referrer.name()),
             )
             .with_label(referrer.inst.head_span(), "in this instance")
@@ -46,7 +62,7 @@ pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, Span)>) -> R
         });
     };
     if inst.is_complex() {
-        let span = from.map_or(inst.head_span(), |(_, s)| s);
+        let span = from.map_or(inst.head_span(), |(_, s)| s());
         return Err(Diagnostic::error(
             codes::BAD_ATTRIBUTE,
             span,
@@ -152,7 +168,7 @@ impl<'f> Ent<'f> {
         let Some(id) = self.opt_ref(index, name)? else {
             return Ok(None);
         };
-        let target = ent(step, id, Some((self, self.attr_span(index))))?;
+        let target = ent(step, id, Some((self, At::Attr(index))))?;
         if !types.is_empty() && !target.is(types) {
             return Err(self
                 .error(
@@ -179,7 +195,7 @@ impl<'f> Ent<'f> {
 
     /// Follows one reference of a list (`span` is the item's).
     pub fn follow_item(&self, step: &'f StepFile, id: u32, span: Span) -> Result<Ent<'f>, Diagnostic> {
-        ent(step, id, Some((self, span)))
+        ent(step, id, Some((self, At::Span(span))))
     }
 
     pub fn opt_real(&self, index: usize, name: &str) -> Result<Option<f64>, Diagnostic> {

@@ -2,7 +2,7 @@
 //! OffsetFromReferenceLine) over an IfcMaterialLayerSet of IfcMaterialLayers, on the wall or
 //! (for the layer set alone) on its type.
 
-use super::attr::{ent, Ent};
+use super::attr::{ent, At, Ent};
 use super::relations::Relations;
 use super::Model;
 use crate::diagnostic::Diagnostic;
@@ -50,7 +50,7 @@ impl<'f> Model<'f> {
                 continue;
             };
             let rel = ent(self.step, rel_id, None)?;
-            let material = ent(self.step, material, Some((&rel, rel.attr_span(5))))?;
+            let material = ent(self.step, material, Some((&rel, At::Attr(5))))?;
             if material.is(&["IFCMATERIALLAYERSETUSAGE"]) {
                 let set = material.follow(self.step, 0, "ForLayerSet", LAYER_SETS)?;
                 let direction = material.opt_enum(1, "LayerSetDirection")?;

@@ -492,7 +492,7 @@ impl<'f> Model<'f> {
                     let p = self.point(&super::attr::ent(
                         self.step,
                         id,
-                        Some((curve, curve.attr_span(index))),
+                        Some((curve, super::attr::At::Attr(index))),
                     )?)?;
                     return Ok(Trim::Point(Point2::new(p.x, p.y)));
                 }

@@ -98,7 +98,11 @@ impl<'f> Model<'f> {
             .required_body(wall)
             .map_err(|e| self.explain_parts(e, wall, relations))?;
         warnings.extend(body.ignored.iter().cloned());
-        let label = format!("{}{}", wall_label(wall), self.storey_of(wall, relations));
+        let label = WallLabel {
+            step: self.step,
+            wall: *wall,
+            relations,
+        };
 
         // The axis frame in the wall's own coordinates: origin at the axis start.
         let axis = self.axis(wall)?;
@@ -313,16 +317,6 @@ impl<'f> Model<'f> {
         }
     }
 
-    /// ` on 'Level 1'` when the element is contained in a named spatial structure element.
-    fn storey_of(&self, element: &Ent<'f>, relations: &Relations) -> String {
-        relations
-            .container
-            .get(&element.id())
-            .and_then(|&(structure, _)| super::attr::ent(self.step, structure, None).ok())
-            .and_then(|s| s.string(2))
-            .map_or(String::new(), |name| format!(" on '{name}'"))
-    }
-
     fn no_body(&self, element: &Ent<'f>, why: &str) -> Diagnostic {
         Diagnostic::error(codes::NO_BODY, element.inst.head_span(), format!("{}: {why}", wall_label(element))).with_hint(
             "without a body its size cannot be known; export the element with its 3D geometry (a Body representation)",
@@ -340,10 +334,10 @@ impl<'f> Model<'f> {
         size: [f64; 3],
         relations: &Relations,
         warnings: &mut Vec<Diagnostic>,
-        wall_label: &str,
+        wall_label: &WallLabel<'_, 'f>,
     ) -> Result<Option<Opening>, Diagnostic> {
         let rel = super::attr::ent(self.step, rel_id, None)?;
-        let opening = super::attr::ent(self.step, opening_id, Some((&rel, rel.attr_span(5))))?;
+        let opening = super::attr::ent(self.step, opening_id, Some((&rel, super::attr::At::Attr(5))))?;
         let placement: Matrix4<f64> = self.object_placement(&opening, 5)?;
         let body = self.required_body(&opening)?;
         warnings.extend(body.ignored.iter().cloned());
@@ -357,7 +351,7 @@ impl<'f> Model<'f> {
         let (x_min, x_max) = clamp(local.min.x, local.max.x, length);
         let (y_min, y_max) = clamp(local.min.y, local.max.y, thickness);
         let (z_min, z_max) = clamp(local.min.z, local.max.z, height);
-        let label = format!("opening {} of {wall_label}", element_label(&opening));
+        let label = OpeningLabel(&opening, wall_label);
         if x_max - x_min <= LENGTH_TOLERANCE || y_max - y_min <= 0.0 || z_max - z_min <= LENGTH_TOLERANCE {
             warnings.push(Diagnostic::warning(
                 codes::PARTIAL_OPENING,
@@ -382,7 +376,7 @@ impl<'f> Model<'f> {
         let filling = match relations.fills.get(&opening.id()) {
             Some(&(element, fill_rel)) => {
                 let rel = super::attr::ent(self.step, fill_rel, None)?;
-                let element = super::attr::ent(self.step, element, Some((&rel, rel.attr_span(5))))?;
+                let element = super::attr::ent(self.step, element, Some((&rel, super::attr::At::Attr(5))))?;
                 Some(global_id(&element))
             }
             None => None,
@@ -434,6 +428,38 @@ pub fn element_label(element: &Ent<'_>) -> String {
     match element.string(2) {
         Some(name) if !name.is_empty() => format!("'{name}' (#{})", element.id()),
         _ => format!("#{}", element.id()),
+    }
+}
+
+/// `wall 'Wall-A' (#44) on 'Level 1'`, written only when a message needs it.
+struct WallLabel<'a, 'f> {
+    step: &'f crate::elem::step::StepFile,
+    wall: Ent<'f>,
+    relations: &'a Relations,
+}
+
+impl std::fmt::Display for WallLabel<'_, '_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", wall_label(&self.wall))?;
+        let storey = self
+            .relations
+            .container
+            .get(&self.wall.id())
+            .and_then(|&(structure, _)| super::attr::ent(self.step, structure, None).ok())
+            .and_then(|s| s.string(2));
+        match storey {
+            Some(name) => write!(f, " on '{name}'"),
+            None => Ok(()),
+        }
+    }
+}
+
+/// `opening 'O-1' (#70) of wall …`.
+struct OpeningLabel<'a, 'b, 'f>(&'a Ent<'f>, &'a WallLabel<'b, 'f>);
+
+impl std::fmt::Display for OpeningLabel<'_, '_, '_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "opening {} of {}", element_label(self.0), self.1)
     }
 }
 

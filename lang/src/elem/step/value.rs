@@ -306,6 +306,10 @@ pub fn split_parameters(
     let mut count = 0usize;
     let mut pos = open;
     loop {
+        // Most bytes are none of the seven that matter here: skip them by table.
+        while bytes.get(pos).is_some_and(|&b| !SPLIT_BYTES[usize::from(b)]) {
+            pos += 1;
+        }
         let Some(&b) = bytes.get(pos) else {
             return Err(syntax(open, "this `(` is never closed"));
         };
@@ -353,6 +357,18 @@ pub fn split_parameters(
     }
 }
 
+/// The bytes [`split_parameters`] stops at.
+const SPLIT_BYTES: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut i = 0;
+    let special = b"(),'\"/";
+    while i < special.len() {
+        table[special[i] as usize] = true;
+        i += 1;
+    }
+    table
+};
+
 /// The parameter starting at `start` (a [`split_parameters`] offset) of a list closing at
 /// `close`: its value, which must be followed by `,` or the `)`.
 pub fn parameter_at(bytes: &[u8], start: usize, close: usize) -> Result<(Value<'_>, Span), SyntaxError> {
@@ -376,9 +392,11 @@ fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Spa
         b'*' => (Value::Derived, pos + 1),
         b'#' => {
             let end = digits_end(bytes, pos + 1);
-            let id = text(pos + 1, end)
-                .parse::<u32>()
-                .map_err(|_| syntax(pos, "expected an entity number after `#`"))?;
+            let id = bytes[pos + 1..end]
+                .iter()
+                .try_fold(0u32, |n, d| n.checked_mul(10)?.checked_add(u32::from(d - b'0')))
+                .filter(|_| end > pos + 1)
+                .ok_or_else(|| syntax(pos, "expected an entity number after `#`"))?;
             (Value::Ref(id), end)
         }
         b'\'' => {
@@ -428,9 +446,9 @@ fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Spa
 
 /// A slice the scanner has checked to be ASCII (digits, letters, `_`, signs, dots) as text.
 fn ascii(bytes: &[u8]) -> &str {
-    debug_assert!(bytes.is_ascii());
-    // Checked again in release builds only when it is not ASCII, which the callers exclude.
-    std::str::from_utf8(bytes).unwrap_or("")
+    assert!(bytes.is_ascii(), "callers only pass scanned ASCII");
+    // SAFETY: ASCII (just checked, cheaply, without UTF-8 decoding) is valid UTF-8.
+    unsafe { std::str::from_utf8_unchecked(bytes) }
 }
 
 fn digits_end(bytes: &[u8], mut pos: usize) -> usize {
