@@ -40,6 +40,18 @@ fn status_bytes(field: &str) -> Option<u64> {
     Some(kb * 1024)
 }
 
+/// CPU time (user + system) of this process in seconds, from /proc/self/stat (Linux), so
+/// that throughput can be stated per core even on a machine busy with other work.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the command name, which is in parentheses and may contain spaces.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+    // USER_HZ is 100 on every Linux this runs on (sysconf would need libc).
+    Some(ticks / 100.0)
+}
+
 fn report_peak_memory(path: &Path) {
     let size = std::fs::metadata(path).map_or(0, |m| m.len());
     // Writing 5 to clear_refs resets VmHWM to the current RSS (Linux ≥ 4.0).
@@ -48,16 +60,22 @@ fn report_peak_memory(path: &Path) {
         eprintln!("elem: peak memory not measured (needs Linux /proc)");
         return;
     };
-    let start = std::time::Instant::now();
+    let (start, cpu_start) = (std::time::Instant::now(), cpu_seconds());
     read_and_extract(path);
     let elapsed = start.elapsed().as_secs_f64();
+    let cpu = cpu_seconds()
+        .zip(cpu_start)
+        .map_or(f64::NAN, |(end, start)| end - start);
     let peak = status_bytes("VmHWM:").unwrap_or(before);
     let added = peak.saturating_sub(before);
     eprintln!(
-        "elem: {:.1} MB, {WALLS} walls; one run {:.3} s ({:.0} MB/s); peak memory added {:.1} MB = {:.2} x the file size",
+        "elem: {:.1} MB, {WALLS} walls; one run {:.3} s wall clock ({:.0} MB/s), {:.2} s CPU ({:.0} MB/s per core); \
+         peak memory added {:.1} MB = {:.2} x the file size",
         size as f64 / 1e6,
         elapsed,
         size as f64 / 1e6 / elapsed,
+        cpu,
+        size as f64 / 1e6 / cpu,
         added as f64 / 1e6,
         added as f64 / size as f64
     );
