@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The extension's offline checks: type-check, lint, bundle, grammar assertions, packaging.
+# With a built asm-lsp (ASM_LSP=path), the .vsix carries it under server/.
+set -euo pipefail
+cd "$(dirname "$0")"
+npm ci --no-audit --no-fund
+npm run -s typecheck
+npm run -s lint
+npm run -s bundle
+npm run -s test:grammar
+rm -rf server && mkdir -p server
+if [ -n "${ASM_LSP:-}" ]; then
+  cp "$ASM_LSP" server/
+fi
+npm run -s package
+unzip -l asmrep.vsix | grep -E 'extension/(dist/extension.js|syntaxes/|server/)'
