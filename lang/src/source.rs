@@ -80,6 +80,11 @@ impl LineIndex {
         (self.line_col(text, span.start), self.line_col(text, span.end))
     }
 
+    /// The byte offset where 0-based `line` starts, if the text has that line.
+    pub fn line_start(&self, line: usize) -> Option<usize> {
+        self.line_starts.get(line).copied()
+    }
+
     pub fn line_count(&self) -> usize {
         self.line_starts.len()
     }

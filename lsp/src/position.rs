@@ -1,0 +1,170 @@
+//! The one place where byte offsets of `lang` meet LSP positions.
+//!
+//! `lang` speaks byte spans; the protocol speaks 0-based lines and a character offset whose
+//! unit is negotiated at `initialize` (UTF-16 unless client and server agree on another).
+//! Every feature converts through [`PositionMap`], never by hand.
+
+use asmrep::{LineIndex, Span};
+use tower_lsp_server::ls_types::{Position, PositionEncodingKind, Range};
+
+/// The unit of `Position::character`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Encoding {
+    Utf8,
+    #[default]
+    Utf16,
+    Utf32,
+}
+
+impl Encoding {
+    /// The server's choice from the client's offer: UTF-8 when offered (no conversion), else
+    /// UTF-16, which every client must support.
+    pub fn negotiate(offered: Option<&[PositionEncodingKind]>) -> Encoding {
+        match offered {
+            Some(kinds) if kinds.contains(&PositionEncodingKind::UTF8) => Encoding::Utf8,
+            _ => Encoding::Utf16,
+        }
+    }
+
+    pub fn kind(self) -> PositionEncodingKind {
+        match self {
+            Encoding::Utf8 => PositionEncodingKind::UTF8,
+            Encoding::Utf16 => PositionEncodingKind::UTF16,
+            Encoding::Utf32 => PositionEncodingKind::UTF32,
+        }
+    }
+
+    fn width(self, c: char) -> usize {
+        match self {
+            Encoding::Utf8 => c.len_utf8(),
+            Encoding::Utf16 => c.len_utf16(),
+            Encoding::Utf32 => 1,
+        }
+    }
+}
+
+/// A text with its line index, converting in both directions.
+pub struct PositionMap<'a> {
+    text: &'a str,
+    index: &'a LineIndex,
+    encoding: Encoding,
+}
+
+impl<'a> PositionMap<'a> {
+    pub fn new(text: &'a str, index: &'a LineIndex, encoding: Encoding) -> Self {
+        PositionMap {
+            text,
+            index,
+            encoding,
+        }
+    }
+
+    pub fn position(&self, offset: usize) -> Position {
+        let mut offset = offset.min(self.text.len());
+        while !self.text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let (line, start) = self.index.line_of(offset);
+        let character: usize = self.text[start..offset]
+            .chars()
+            .map(|c| self.encoding.width(c))
+            .sum();
+        Position {
+            line: line as u32,
+            character: character as u32,
+        }
+    }
+
+    pub fn range(&self, span: Span) -> Range {
+        Range {
+            start: self.position(span.start),
+            end: self.position(span.end),
+        }
+    }
+
+    /// The byte offset of a position. Past the end of its line it means the line's end (as the
+    /// protocol says); past the last line, the end of the text; inside a UTF-16 surrogate pair,
+    /// the character's start.
+    pub fn offset(&self, position: Position) -> usize {
+        let Some(start) = self.index.line_start(position.line as usize) else {
+            return self.text.len();
+        };
+        let line_end = self.text[start..]
+            .find('\n')
+            .map_or(self.text.len(), |i| start + i);
+        let mut units = 0usize;
+        for (i, c) in self.text[start..line_end].char_indices() {
+            let width = self.encoding.width(c);
+            if units + width > position.character as usize {
+                return start + i;
+            }
+            units += width;
+        }
+        line_end
+    }
+
+    pub fn span(&self, range: Range) -> Span {
+        let start = self.offset(range.start);
+        Span::new(start, self.offset(range.end).max(start))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn pos(line: u32, character: u32) -> Position {
+        Position { line, character }
+    }
+
+    #[test]
+    fn utf16_counts_surrogate_pairs_as_two() {
+        let text = "a = \"🧱\" x\nb";
+        let index = LineIndex::new(text);
+        let map = PositionMap::new(text, &index, Encoding::Utf16);
+        let x = text.find(" x").unwrap() + 1;
+        assert_eq!(map.position(x), pos(0, 9));
+        assert_eq!(map.offset(pos(0, 9)), x);
+        // The second half of the surrogate pair means the emoji itself.
+        assert_eq!(map.offset(pos(0, 6)), text.find('🧱').unwrap());
+        assert_eq!(map.position(text.len()), pos(1, 1));
+    }
+
+    #[test]
+    fn positions_past_the_line_clamp_to_its_end() {
+        let text = "ab\ncd\n";
+        let index = LineIndex::new(text);
+        let map = PositionMap::new(text, &index, Encoding::Utf16);
+        assert_eq!(map.offset(pos(0, 99)), 2);
+        assert_eq!(map.offset(pos(7, 0)), text.len());
+    }
+
+    #[test]
+    fn utf8_and_utf32_units() {
+        let text = "ßé = 1";
+        let index = LineIndex::new(text);
+        let eq = text.find('=').unwrap();
+        assert_eq!(
+            PositionMap::new(text, &index, Encoding::Utf8).position(eq),
+            pos(0, 5)
+        );
+        assert_eq!(
+            PositionMap::new(text, &index, Encoding::Utf32).position(eq),
+            pos(0, 3)
+        );
+    }
+
+    proptest! {
+        #[test]
+        fn offset_of_position_round_trips_on_char_boundaries(text in "\\PC{0,40}(\n\\PC{0,20}){0,3}", pick in 0usize..200) {
+            let index = LineIndex::new(&text);
+            for encoding in [Encoding::Utf8, Encoding::Utf16, Encoding::Utf32] {
+                let map = PositionMap::new(&text, &index, encoding);
+                let boundaries: Vec<usize> = text.char_indices().map(|(i, _)| i).chain([text.len()]).collect();
+                let offset = boundaries[pick % boundaries.len()];
+                prop_assert_eq!(map.offset(map.position(offset)), offset);
+            }
+        }
+    }
+}
