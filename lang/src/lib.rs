@@ -7,6 +7,7 @@
 pub mod asmrep;
 pub mod diagnostic;
 pub mod elem;
+pub mod formalize;
 pub mod output;
 pub mod report;
 pub mod source;

@@ -1,0 +1,4 @@
+//! Task formalization from 2D drawings (paper §3.2): a vision-language model reads a shop
+//! drawing and writes `.asm` rules, which are checked at once and sent back until clean.
+
+pub mod client;
