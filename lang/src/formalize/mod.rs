@@ -2,3 +2,4 @@
 //! drawing and writes `.asm` rules, which are checked at once and sent back until clean.
 
 pub mod client;
+pub mod extract;
