@@ -10,6 +10,7 @@ pub mod elem;
 pub mod output;
 pub mod report;
 pub mod source;
+pub mod syntax;
 
 pub use asmrep::AsmRep;
 pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};
