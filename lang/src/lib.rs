@@ -5,11 +5,13 @@
 //! here is pure and deterministic; only `bin/asmc` touches files and the terminal.
 
 pub mod asmrep;
+pub mod check;
 pub mod diagnostic;
 pub mod elem;
 pub mod output;
 pub mod report;
 pub mod source;
+pub mod stdlib;
 pub mod syntax;
 
 pub use asmrep::AsmRep;

@@ -190,7 +190,6 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
             body.clone().map(Rest::Block),
             value.clone().or_not().map(Rest::Bare),
         )))
-        .then_ignore(terminator)
         .map_with(|((key, name), rest), e| {
             let entry_span = span(e.span());
             let (eq, value, body) = match rest {
@@ -221,6 +220,7 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
                 body,
             }
         })
+        .then_ignore(terminator)
         .boxed();
 
     let use_item = just(Token::Use)
@@ -228,13 +228,13 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
             string.map(UseTarget::File),
             path.clone().map(UseTarget::Path),
         )))
-        .then_ignore(terminator)
         .map_with(|target, e| {
             Item::Use(Use {
                 span: span(e.span()),
                 target,
             })
-        });
+        })
+        .then_ignore(terminator);
 
     let skip_line = choice((
         none_of([Token::Newline, Token::RBrace, Token::LBrace])
@@ -257,11 +257,11 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
 
     let header = select! { Token::Ident("asmrep") = e => span(e.span()) }
         .then(number.or_not())
-        .then_ignore(terminator)
         .map_with(|(_, version), e| Header {
             span: span(e.span()),
             version,
-        });
+        })
+        .then_ignore(terminator);
     let stray_close = just(Token::RBrace).validate(|_, e, emitter| {
         emitter.emit(Rich::custom(e.span(), STRAY_CLOSE));
         Item::Error {

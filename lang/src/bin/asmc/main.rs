@@ -2,6 +2,10 @@
 //!
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
+mod check;
+mod explain;
+mod fmt;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -18,6 +22,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Check rule files: every problem, with its location and a fix where one is clear.
+    Check(check::Args),
+    /// Rewrite rule files in the canonical layout (comments kept).
+    Fmt(fmt::Args),
+    /// Explain a diagnostic code (`asmc explain E0201`), or list them all.
+    Explain(explain::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
         /// Which format: `asmrep`.
@@ -34,6 +44,9 @@ enum SchemaFormat {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Check(args) => check::run(args),
+        Command::Fmt(args) => fmt::run(args),
+        Command::Explain(args) => explain::run(args),
         Command::Schema {
             format: SchemaFormat::Asmrep,
         } => {

@@ -1,0 +1,98 @@
+//! `asmc check [--format human|json] [--emit asmrep] FILE…`
+
+use asmrep::check::{analyze, Analysis, FsLoader, StdlibOnly};
+use asmrep::report::{render_human, to_json};
+use asmrep::SourceFile;
+use std::io::{IsTerminal, Read};
+use std::process::ExitCode;
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Format {
+    Human,
+    Json,
+}
+
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Emit {
+    Asmrep,
+}
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Rule files to check; `-` reads standard input.
+    #[arg(required = true)]
+    files: Vec<String>,
+    /// How to print the diagnostics.
+    #[arg(long, value_enum, default_value = "human")]
+    format: Format,
+    /// Print the lowered rules as JSON on standard output (when there is no error).
+    #[arg(long, value_enum)]
+    emit: Option<Emit>,
+}
+
+/// Reads a rule file, or standard input for `-`, with the loader its imports need.
+pub fn read(name: &str) -> Result<(SourceFile, Analysis), String> {
+    if name == "-" {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| format!("<stdin>: {e}"))?;
+        let file = SourceFile::new("<stdin>", text);
+        let analysis = analyze(&file, &StdlibOnly);
+        Ok((file, analysis))
+    } else {
+        let text = std::fs::read_to_string(name).map_err(|e| format!("{name}: {e}"))?;
+        let file = SourceFile::new(name, text);
+        let analysis = analyze(&file, &FsLoader);
+        Ok((file, analysis))
+    }
+}
+
+pub fn run(args: Args) -> ExitCode {
+    let mut reports = Vec::new();
+    let mut errors = false;
+    let mut io_error = false;
+    let color = std::io::stderr().is_terminal();
+    for name in &args.files {
+        let (file, analysis) = match read(name) {
+            Ok(read) => read,
+            Err(message) => {
+                eprintln!("error: {message}");
+                io_error = true;
+                continue;
+            }
+        };
+        errors |= analysis.has_errors();
+        match args.format {
+            Format::Human => eprint!("{}", render_human(&file, &analysis.diagnostics, color)),
+            Format::Json => reports.push(to_json(&file, &analysis.diagnostics)),
+        }
+        if args.emit == Some(Emit::Asmrep) {
+            match &analysis.asmrep {
+                Some(rep) => println!(
+                    "{}",
+                    serde_json::to_string_pretty(rep).expect("an AsmRep is plain JSON")
+                ),
+                None if !analysis.has_errors() => {
+                    eprintln!("error: {name} defines presets only; it has no rules (block, pattern, layout) to emit");
+                    errors = true;
+                }
+                None => {}
+            }
+        }
+    }
+    if args.format == Format::Json {
+        let json = serde_json::json!({ "files": reports });
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&json).expect("diagnostics are plain JSON")
+        );
+    }
+    if io_error {
+        ExitCode::from(2)
+    } else if errors {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    }
+}

@@ -1,0 +1,114 @@
+//! `asmc fmt [--check] FILE…` and `asmc fmt --from-json FILE.json`.
+
+use asmrep::check::{analyze, StdlibOnly};
+use asmrep::output::write_atomic;
+use asmrep::report::render_human;
+use asmrep::syntax::{format, format_asmrep};
+use asmrep::{AsmRep, SourceFile};
+use std::io::{IsTerminal, Read, Write};
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Rule files to format in place; `-` reads standard input and writes standard output.
+    #[arg(required_unless_present = "from_json")]
+    files: Vec<String>,
+    /// Change nothing; name the files that would change and exit 1 if there are any.
+    #[arg(long)]
+    check: bool,
+    /// Print the `.asm` form of an AsmRep JSON file (as `asmc check --emit asmrep` writes it).
+    #[arg(long, value_name = "FILE.json", conflicts_with_all = ["files", "check"])]
+    from_json: Option<String>,
+}
+
+fn read(name: &str) -> Result<String, String> {
+    if name == "-" {
+        let mut text = String::new();
+        std::io::stdin()
+            .read_to_string(&mut text)
+            .map_err(|e| format!("<stdin>: {e}"))?;
+        Ok(text)
+    } else {
+        std::fs::read_to_string(name).map_err(|e| format!("{name}: {e}"))
+    }
+}
+
+pub fn run(args: Args) -> ExitCode {
+    if let Some(json) = &args.from_json {
+        return from_json(json);
+    }
+    let color = std::io::stderr().is_terminal();
+    let mut status = 0u8;
+    for name in &args.files {
+        let text = match read(name) {
+            Ok(text) => text,
+            Err(message) => {
+                eprintln!("error: {message}");
+                status = 2;
+                continue;
+            }
+        };
+        let formatted = match format(&text) {
+            Ok(formatted) => formatted,
+            Err(diagnostics) => {
+                let shown = if name == "-" { "<stdin>" } else { name };
+                eprint!(
+                    "{}",
+                    render_human(&SourceFile::new(shown, text), &diagnostics, color)
+                );
+                status = status.max(1);
+                continue;
+            }
+        };
+        if name == "-" {
+            if args.check {
+                if formatted != text {
+                    println!("<stdin>");
+                    status = status.max(1);
+                }
+            } else {
+                print!("{formatted}");
+            }
+        } else if formatted != text {
+            if args.check {
+                println!("{name}");
+                status = status.max(1);
+            } else if let Err(e) = write_atomic(std::path::Path::new(name), formatted.as_bytes()) {
+                eprintln!("error: {name}: {e}");
+                status = 2;
+            }
+        }
+    }
+    ExitCode::from(status)
+}
+
+fn from_json(name: &str) -> ExitCode {
+    let text = match read(name) {
+        Ok(text) => text,
+        Err(message) => {
+            eprintln!("error: {message}");
+            return ExitCode::from(2);
+        }
+    };
+    let rep: AsmRep = match serde_json::from_str(&text) {
+        Ok(rep) => rep,
+        Err(e) => {
+            eprintln!("error: {name}: not an AsmRep: {e} (see `asmc schema asmrep`)");
+            return ExitCode::from(1);
+        }
+    };
+    let asm = format_asmrep(&rep);
+    // The JSON may hold rules that are not valid (an offset of 2): say so rather than print
+    // a file that would not check.
+    let file = SourceFile::new(format!("{name} (as .asm)"), asm);
+    let analysis = analyze(&file, &StdlibOnly);
+    if analysis.has_errors() {
+        eprint!(
+            "{}",
+            render_human(&file, &analysis.diagnostics, std::io::stderr().is_terminal())
+        );
+        return ExitCode::from(1);
+    }
+    let _ = std::io::stdout().write_all(file.text.as_bytes());
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,628 @@
+//! Name resolution: the modules of one analysis (the file, its imports, the stdlib modules
+//! it names), their definitions, `use`, and the lookup of a name from a module.
+
+use super::eval::Evaluated;
+use super::schema::SectionKind;
+use super::suggest::nearest;
+use super::{Analysis, Definition, Loader, Reference, Symbols};
+use crate::diagnostic::{Diagnostic, Edit, Span};
+use crate::source::{LineIndex, SourceFile};
+use crate::stdlib;
+use crate::syntax::parse;
+use crate::syntax::tree::{Entry, File, Item, Path, UseTarget};
+use std::collections::{BTreeMap, HashMap};
+use std::rc::Rc;
+
+pub(super) type ModuleId = usize;
+/// A definition: its module and its item index there.
+pub(super) type DefId = (ModuleId, usize);
+
+pub(super) struct Module {
+    pub name: String,
+    pub text: String,
+    pub tree: Rc<File>,
+    pub diagnostics: Vec<Diagnostic>,
+    pub defs: BTreeMap<String, usize>,
+    /// Names brought in by `use`: the definition or module, and the `use` item's index.
+    pub scope: BTreeMap<String, (Target, usize)>,
+}
+
+#[derive(Clone, Copy)]
+pub(super) enum Target {
+    Def(DefId),
+    Module(ModuleId),
+}
+
+pub(super) struct Checker<'l> {
+    loader: &'l dyn Loader,
+    pub modules: Vec<Module>,
+    by_name: HashMap<String, ModuleId>,
+    /// Canonical names of the files being imported, outermost first: a cycle's witness.
+    loading: Vec<String>,
+    pub memo: HashMap<DefId, Option<Evaluated>>,
+    pub evaluating: Vec<DefId>,
+    /// `use` items of module 0 that something referred to.
+    used: std::collections::HashSet<(ModuleId, usize)>,
+    pub symbols: Symbols,
+}
+
+impl<'l> Checker<'l> {
+    pub fn new(loader: &'l dyn Loader) -> Self {
+        Checker {
+            loader,
+            modules: Vec::new(),
+            by_name: HashMap::new(),
+            loading: Vec::new(),
+            memo: HashMap::new(),
+            evaluating: Vec::new(),
+            used: Default::default(),
+            symbols: Symbols::default(),
+        }
+    }
+
+    pub fn emit(&mut self, module: ModuleId, diagnostic: Diagnostic) {
+        self.modules[module].diagnostics.push(diagnostic);
+    }
+
+    pub fn run(mut self, file: &SourceFile) -> Analysis {
+        let canonical = self.loader.canonical(&file.name);
+        self.loading.push(canonical.clone());
+        let main = self.add_module(file.name.clone(), file.text.clone());
+        self.by_name.insert(canonical, main);
+        self.process(main);
+        let tree = self.modules[main].tree.clone();
+        let (asmrep, spans) = self.check_rules(main, &tree);
+        self.report_unused_uses(main, &tree);
+        let mut diagnostics = std::mem::take(&mut self.modules[main].diagnostics);
+        diagnostics
+            .sort_by(|a, b| (a.span.start, a.span.end, a.code).cmp(&(b.span.start, b.span.end, b.code)));
+        diagnostics.dedup();
+        let has_errors = diagnostics.iter().any(Diagnostic::is_error);
+        Analysis {
+            tree: (*tree).clone(),
+            diagnostics,
+            asmrep: if has_errors { None } else { asmrep },
+            spans,
+            symbols: self.symbols,
+        }
+    }
+
+    fn add_module(&mut self, name: String, text: String) -> ModuleId {
+        let (tree, diagnostics) = parse(&text);
+        self.modules.push(Module {
+            name,
+            text,
+            tree: Rc::new(tree),
+            diagnostics,
+            defs: BTreeMap::new(),
+            scope: BTreeMap::new(),
+        });
+        self.modules.len() - 1
+    }
+
+    /// Collects a module's definitions, resolves its `use`s, and checks every definition.
+    fn process(&mut self, module: ModuleId) {
+        let tree = self.modules[module].tree.clone();
+        for (index, item) in tree.items.iter().enumerate() {
+            match item {
+                Item::Entry(entry) => {
+                    if let Some(name) = &entry.name {
+                        self.declare(module, index, entry, name.text.clone());
+                    }
+                }
+                Item::Use(u) => self.resolve_use(module, index, u),
+                Item::Error { .. } => {}
+            }
+        }
+        for (index, item) in tree.items.iter().enumerate() {
+            if let Item::Entry(entry) = item {
+                if entry.name.is_some() && SectionKind::from_name(&entry.key.text).is_some() {
+                    self.definition((module, index));
+                }
+            }
+        }
+    }
+
+    fn declare(&mut self, module: ModuleId, index: usize, entry: &Entry, name: String) {
+        let name_span = entry.name.as_ref().map_or(entry.key.span, |n| n.span);
+        let Some(kind) = SectionKind::from_name(&entry.key.text) else {
+            let kinds = ["block", "pattern", "layout", "edge"];
+            let mut d = Diagnostic::error(
+                "E0101",
+                entry.key.span,
+                format!("`{}` is not a kind of definition", entry.key.text),
+            )
+            .with_hint("a definition is `block NAME { … }`, `pattern NAME { … }`, `layout NAME { … }` or `edge NAME { … }`");
+            if let Some(best) = nearest(&entry.key.text, kinds) {
+                d = d.with_fix(
+                    format!("replace with `{best}`"),
+                    vec![Edit {
+                        span: entry.key.span,
+                        text: best.into(),
+                    }],
+                );
+            }
+            self.emit(module, d);
+            return;
+        };
+        if let Some(&first) = self.modules[module].defs.get(&name) {
+            let first_span = match &self.modules[module].tree.items[first] {
+                Item::Entry(e) => e.name.as_ref().map_or(e.span, |n| n.span),
+                other => other.span(),
+            };
+            let d = Diagnostic::error("E0108", name_span, format!("`{name}` is defined twice"))
+                .with_label(first_span, "first defined here")
+                .with_hint("rename one of the two definitions");
+            self.emit(module, d);
+            return;
+        }
+        if module == 0 {
+            self.symbols.definitions.push(Definition {
+                name: name.clone(),
+                kind,
+                span: name_span,
+                entry_span: entry.span,
+            });
+        }
+        self.modules[module].defs.insert(name, index);
+    }
+
+    fn resolve_use(&mut self, module: ModuleId, index: usize, u: &crate::syntax::tree::Use) {
+        match &u.target {
+            UseTarget::File(path) => self.import_file(module, index, u.span, &path.value, path.span),
+            UseTarget::Path(path) => {
+                let Some(std_module) = self.std_module_of(module, path) else {
+                    return;
+                };
+                let segments = &path.segments;
+                match segments.len() {
+                    2 => {
+                        let alias = segments[1].text.clone();
+                        self.bring_into_scope(module, alias, Target::Module(std_module), index, path.span);
+                    }
+                    _ => {
+                        let Some(def) = self.lookup_in(module, std_module, &segments[2], path.span) else {
+                            return;
+                        };
+                        if segments.len() > 3 {
+                            let d = Diagnostic::error(
+                                "E0105",
+                                Span::new(segments[3].span.start, path.span.end),
+                                format!("`{}` has no parts", path.to_text()),
+                            );
+                            self.emit(module, d);
+                        }
+                        self.record_reference(module, segments[2].span, def);
+                        self.bring_into_scope(
+                            module,
+                            segments[2].text.clone(),
+                            Target::Def(def),
+                            index,
+                            path.span,
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    fn bring_into_scope(&mut self, module: ModuleId, name: String, target: Target, index: usize, span: Span) {
+        if self.modules[module].scope.contains_key(&name) || self.modules[module].defs.contains_key(&name) {
+            let d = Diagnostic::error("E0108", span, format!("`{name}` is already defined or imported"))
+                .with_hint("import a name once, and do not define one with the same name");
+            self.emit(module, d);
+            return;
+        }
+        self.modules[module].scope.insert(name, (target, index));
+    }
+
+    /// The stdlib module a `std::MODULE…` path names (loading it), or a reported error.
+    fn std_module_of(&mut self, module: ModuleId, path: &Path) -> Option<ModuleId> {
+        let segments = &path.segments;
+        if segments[0].text != "std" {
+            let d = Diagnostic::error(
+                "E0105",
+                path.span,
+                format!("`{}` is not something that can be used", path.to_text()),
+            )
+            .with_hint("use a module of the standard library (`use std::formats::NF`) or a file in quotes (`use \"common.asm\"`)");
+            self.emit(module, d);
+            return None;
+        }
+        let Some(name) = segments.get(1) else {
+            let d = Diagnostic::error("E0105", path.span, "`std` alone names no module")
+                .with_hint(format!("the modules are {}", std_module_list()));
+            self.emit(module, d);
+            return None;
+        };
+        match stdlib::module(&name.text) {
+            Some(m) => Some(self.load_std(m)),
+            None => {
+                let mut d = Diagnostic::error(
+                    "E0105",
+                    name.span,
+                    format!("the standard library has no module `{}`", name.text),
+                )
+                .with_hint(format!("the modules are {}", std_module_list()));
+                if let Some(best) = nearest(&name.text, stdlib::MODULES.iter().map(|m| m.name)) {
+                    d = d.with_fix(
+                        format!("replace with `{best}`"),
+                        vec![Edit {
+                            span: name.span,
+                            text: best.into(),
+                        }],
+                    );
+                }
+                self.emit(module, d);
+                None
+            }
+        }
+    }
+
+    fn load_std(&mut self, m: &'static stdlib::StdModule) -> ModuleId {
+        let key = m.path();
+        if let Some(&id) = self.by_name.get(&key) {
+            return id;
+        }
+        let id = self.add_module(key.clone(), m.text.to_string());
+        self.by_name.insert(key, id);
+        self.process(id);
+        id
+    }
+
+    fn import_file(&mut self, module: ModuleId, index: usize, use_span: Span, import: &str, at: Span) {
+        let from = self.modules[module].name.clone();
+        let file = match self.loader.load(&from, import) {
+            Ok(file) => file,
+            Err(reason) => {
+                let d =
+                    Diagnostic::error("E0106", at, format!("`{import}` cannot be read")).with_hint(reason);
+                self.emit(module, d);
+                return;
+            }
+        };
+        if let Some(position) = self.loading.iter().position(|n| *n == file.name) {
+            let mut chain: Vec<String> = self.loading[position..].iter().map(|n| short_name(n)).collect();
+            chain.push(short_name(&file.name));
+            let d = Diagnostic::error(
+                "E0107",
+                at,
+                format!("importing `{import}` here closes a cycle: {}", chain.join(" → ")),
+            )
+            .with_hint("move the shared definitions into a file that imports neither");
+            self.emit(module, d);
+            return;
+        }
+        let id = match self.by_name.get(&file.name) {
+            Some(&id) => id,
+            None => {
+                let id = self.add_module(file.name.clone(), file.text);
+                self.by_name.insert(file.name.clone(), id);
+                self.loading.push(file.name.clone());
+                self.process(id);
+                self.loading.pop();
+                id
+            }
+        };
+        self.report_import_errors(module, id, import, at);
+        let tree = self.modules[id].tree.clone();
+        if tree.entries().any(|e| e.name.is_none()) {
+            let d = Diagnostic::warning(
+                "W0102",
+                use_span,
+                format!("the rules in `{import}` are not used; only its named definitions are"),
+            )
+            .with_hint("name them (`pattern NAME { … }`) to use them here, or move them to this file");
+            self.emit(module, d);
+        }
+        let names: Vec<(String, usize)> = self.modules[id]
+            .defs
+            .iter()
+            .map(|(n, &i)| (n.clone(), i))
+            .collect();
+        if names.is_empty() {
+            self.used.insert((module, index));
+        }
+        for (name, item) in names {
+            self.bring_into_scope(module, name, Target::Def((id, item)), index, use_span);
+        }
+    }
+
+    fn report_import_errors(&mut self, module: ModuleId, id: ModuleId, import: &str, at: Span) {
+        let imported = &self.modules[id];
+        let errors: Vec<&Diagnostic> = imported.diagnostics.iter().filter(|d| d.is_error()).collect();
+        let Some(first) = errors.iter().min_by_key(|d| d.span.start) else {
+            return;
+        };
+        let line = LineIndex::new(&imported.text)
+            .line_col(&imported.text, first.span.start)
+            .line;
+        let count = match errors.len() {
+            1 => "an error".to_string(),
+            n => format!("{n} errors"),
+        };
+        let d = Diagnostic::error(
+            "E0111",
+            at,
+            format!(
+                "`{import}` has {count}; the first, on line {line}: {}",
+                first.message
+            ),
+        )
+        .with_hint(format!("run `asmc check` on {}", imported.name));
+        self.emit(module, d);
+    }
+
+    /// Looks up the definition `path` names from `module`, expecting a definition of `kind`.
+    pub fn resolve(&mut self, module: ModuleId, path: &Path, kind: SectionKind) -> Option<DefId> {
+        let segments = &path.segments;
+        let found = if segments[0].text == "std" {
+            let std_module = self.std_module_of(module, path)?;
+            let Some(name) = segments.get(2) else {
+                let d = Diagnostic::error(
+                    "E0104",
+                    path.span,
+                    format!("`{}` is a module; name one of its definitions", path.to_text()),
+                )
+                .with_hint(format!(
+                    "for example `{}::{}`",
+                    path.to_text(),
+                    self.first_def(std_module)
+                ));
+                self.emit(module, d);
+                return None;
+            };
+            self.lookup_in(module, std_module, name, path.span)?
+        } else if segments.len() == 1 {
+            let name = &segments[0];
+            if let Some(&index) = self.modules[module].defs.get(&name.text) {
+                (module, index)
+            } else if let Some(&(target, use_index)) = self.modules[module].scope.get(&name.text) {
+                self.used.insert((module, use_index));
+                match target {
+                    Target::Def(def) => def,
+                    Target::Module(_) => {
+                        let d = Diagnostic::error(
+                            "E0104",
+                            path.span,
+                            format!("`{}` is a module; name one of its definitions", name.text),
+                        );
+                        self.emit(module, d);
+                        return None;
+                    }
+                }
+            } else {
+                self.unknown_name(module, name, kind);
+                return None;
+            }
+        } else {
+            let alias = &segments[0];
+            match self.modules[module].scope.get(&alias.text).copied() {
+                Some((Target::Module(m), use_index)) => {
+                    self.used.insert((module, use_index));
+                    self.lookup_in(module, m, &segments[1], path.span)?
+                }
+                _ => {
+                    let d = Diagnostic::error(
+                        "E0105",
+                        alias.span,
+                        format!("no module `{}` is in use", alias.text),
+                    )
+                    .with_hint(format!(
+                        "write `std::{}` or add `use std::{}`",
+                        path.to_text(),
+                        alias.text
+                    ));
+                    self.emit(module, d);
+                    return None;
+                }
+            }
+        };
+        let def_kind = self.def_kind(found);
+        if def_kind != Some(kind) {
+            let what = def_kind.map_or("something else", SectionKind::name);
+            let d = Diagnostic::error(
+                "E0110",
+                path.span,
+                format!(
+                    "`{}` is a {what}, but a {} is needed here",
+                    path.to_text(),
+                    kind.name()
+                ),
+            );
+            self.emit(module, d);
+            return None;
+        }
+        let last = segments.last().expect("a path has a segment");
+        self.record_reference(module, last.span, found);
+        Some(found)
+    }
+
+    fn first_def(&self, module: ModuleId) -> String {
+        self.modules[module]
+            .defs
+            .keys()
+            .next()
+            .cloned()
+            .unwrap_or_default()
+    }
+
+    pub fn def_kind(&self, (module, index): DefId) -> Option<SectionKind> {
+        match &self.modules[module].tree.items[index] {
+            Item::Entry(e) => SectionKind::from_name(&e.key.text),
+            _ => None,
+        }
+    }
+
+    fn lookup_in(
+        &mut self,
+        module: ModuleId,
+        target: ModuleId,
+        name: &crate::syntax::tree::Ident,
+        _path_span: Span,
+    ) -> Option<DefId> {
+        if let Some(&index) = self.modules[target].defs.get(&name.text) {
+            return Some((target, index));
+        }
+        let names: Vec<String> = self.modules[target].defs.keys().cloned().collect();
+        let mut d = Diagnostic::error(
+            "E0104",
+            name.span,
+            format!("`{}` has no `{}`", self.modules[target].name, name.text),
+        )
+        .with_hint(format!(
+            "it has {}",
+            names
+                .iter()
+                .map(|n| format!("`{n}`"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        ));
+        if let Some(best) = nearest(&name.text, names.iter().map(String::as_str)) {
+            d = d.with_fix(
+                format!("replace with `{best}`"),
+                vec![Edit {
+                    span: name.span,
+                    text: best.into(),
+                }],
+            );
+        }
+        self.emit(module, d);
+        None
+    }
+
+    fn unknown_name(&mut self, module: ModuleId, name: &crate::syntax::tree::Ident, kind: SectionKind) {
+        let m = &self.modules[module];
+        let mut candidates: Vec<String> = Vec::new();
+        for (n, &i) in &m.defs {
+            if self.def_kind((module, i)) == Some(kind) {
+                candidates.push(n.clone());
+            }
+        }
+        for (n, (target, _)) in &m.scope {
+            if matches!(target, Target::Def(def) if self.def_kind(*def) == Some(kind)) {
+                candidates.push(n.clone());
+            }
+        }
+        let mut d = Diagnostic::error(
+            "E0104",
+            name.span,
+            format!("no {} named `{}` is defined or imported", kind.name(), name.text),
+        );
+        if let Some(best) = nearest(&name.text, candidates.iter().map(String::as_str)) {
+            d = d.with_fix(
+                format!("replace with `{best}`"),
+                vec![Edit {
+                    span: name.span,
+                    text: best.into(),
+                }],
+            );
+        } else if kind == SectionKind::Block {
+            // The likely intent: a standard format that was not imported.
+            let formats = stdlib::module("formats").map_or("", |m| m.text);
+            let std_names = crate::syntax::parse(formats).0;
+            let known: Vec<String> = std_names
+                .entries()
+                .filter_map(|e| e.name.as_ref().map(|n| n.text.clone()))
+                .collect();
+            if let Some(best) = nearest(&name.text, known.iter().map(String::as_str)) {
+                d = d.with_fix(
+                    format!("use the standard format `{best}`"),
+                    vec![
+                        Edit {
+                            span: Span::at(self.use_insertion_point(module)),
+                            text: format!("use std::formats::{best}\n"),
+                        },
+                        Edit {
+                            span: name.span,
+                            text: best.into(),
+                        },
+                    ],
+                );
+            }
+        }
+        self.emit(
+            module,
+            d.with_hint("define it at the top level, or import it with `use`"),
+        );
+    }
+
+    /// Where a new `use` line goes: after the header and the existing `use` lines.
+    fn use_insertion_point(&self, module: ModuleId) -> usize {
+        let m = &self.modules[module];
+        let after = m
+            .tree
+            .uses()
+            .map(|u| u.span.end)
+            .max()
+            .or(m.tree.header.as_ref().map(|h| h.span.end));
+        match after {
+            Some(end) => m.text[end..].find('\n').map_or(m.text.len(), |i| end + i + 1),
+            None => 0,
+        }
+    }
+
+    fn record_reference(&mut self, module: ModuleId, span: Span, (def_module, index): DefId) {
+        if module != 0 {
+            return;
+        }
+        let m = &self.modules[def_module];
+        if let Item::Entry(e) = &m.tree.items[index] {
+            if let (Some(name), Some(kind)) = (&e.name, SectionKind::from_name(&e.key.text)) {
+                self.symbols.references.push(Reference {
+                    span,
+                    file: m.name.clone(),
+                    name: name.text.clone(),
+                    kind,
+                    target: name.span,
+                });
+            }
+        }
+    }
+
+    fn report_unused_uses(&mut self, module: ModuleId, tree: &File) {
+        let text = self.modules[module].text.clone();
+        for (index, item) in tree.items.iter().enumerate() {
+            let Item::Use(u) = item else { continue };
+            let resolved = self.modules[module].scope.values().any(|(_, i)| *i == index);
+            if resolved && !self.used.contains(&(module, index)) {
+                let d = Diagnostic::warning("W0101", u.span, "this import is never used").with_fix(
+                    "remove the line",
+                    vec![Edit {
+                        span: line_span(&text, u.span),
+                        text: String::new(),
+                    }],
+                );
+                self.emit(module, d);
+            }
+        }
+    }
+}
+
+fn std_module_list() -> String {
+    let names: Vec<String> = stdlib::MODULES
+        .iter()
+        .map(|m| format!("`std::{}`", m.name))
+        .collect();
+    names.join(", ")
+}
+
+fn short_name(path: &str) -> String {
+    std::path::Path::new(path)
+        .file_name()
+        .map_or_else(|| path.to_string(), |n| n.to_string_lossy().into_owned())
+}
+
+/// The whole line(s) of `span` with the line end, when nothing else is on them; else `span`.
+pub(super) fn line_span(text: &str, span: Span) -> Span {
+    let start = text[..span.start].rfind('\n').map_or(0, |i| i + 1);
+    let rest = &text[span.end..];
+    let line_end = rest.find('\n').map_or(text.len(), |i| span.end + i + 1);
+    let before_blank = text[start..span.start].trim().is_empty();
+    let after = text[span.end..line_end].trim();
+    if before_blank && (after.is_empty() || after.starts_with('#')) {
+        Span::new(start, line_end)
+    } else {
+        span
+    }
+}

@@ -1,0 +1,506 @@
+//! The rules of a rule file: its top-level sections, the checks that relate fields to each
+//! other (the design's contradictions), and the lowering to the AsmRep with every default
+//! made explicit. The defaults live in [`super::schema`]; this is where they are applied.
+
+use super::eval::{Evaluated, Set, Typed};
+use super::resolve::{line_span, Checker, ModuleId};
+use super::schema::{self, DefaultRule, EnumValue, Literal, SectionKind};
+use super::suggest::nearest;
+use crate::asmrep::{self, AsmRep, RuleSpans, ASMREP_FORMAT};
+use crate::diagnostic::{Diagnostic, Edit, Span};
+use crate::syntax::number::Rational;
+use crate::syntax::tree::{Entry, File, Item};
+
+const TOP_LEVEL: [SectionKind; 3] = [SectionKind::Block, SectionKind::Pattern, SectionKind::Layout];
+
+impl Checker<'_> {
+    /// Checks and lowers the rules of `module`; a library (definitions only) has none.
+    pub fn check_rules(&mut self, module: ModuleId, tree: &File) -> (Option<AsmRep>, RuleSpans) {
+        let mut sections: Vec<(SectionKind, &Entry, Option<Evaluated>)> = Vec::new();
+        for item in &tree.items {
+            let Item::Entry(entry) = item else { continue };
+            if entry.name.is_some() {
+                continue;
+            }
+            let kind = match SectionKind::from_name(&entry.key.text) {
+                Some(kind) if kind.spec().parent.is_none() => kind,
+                found => {
+                    self.unknown_section(module, entry, found);
+                    continue;
+                }
+            };
+            if let Some((_, first, _)) = sections.iter().find(|(k, ..)| *k == kind) {
+                let d = Diagnostic::error(
+                    "E0112",
+                    entry.key.span,
+                    format!("the rules have a second `{}`", kind.name()),
+                )
+                .with_label(first.key.span, "the first one is here")
+                .with_hint("merge the two into one section");
+                self.emit(module, d);
+                continue;
+            }
+            let evaluated = self.section(module, kind, entry, None);
+            sections.push((kind, entry, evaluated));
+        }
+        let mut spans = RuleSpans::default();
+        if sections.is_empty() && !self.modules[module].defs.is_empty() {
+            return (None, spans);
+        }
+        let at = tree.header.as_ref().map_or(Span::at(0), |h| h.span);
+        let mut found: [Option<Evaluated>; 3] = [None, None, None];
+        let mut complete = true;
+        for (slot, kind) in TOP_LEVEL.iter().enumerate() {
+            match sections.iter_mut().find(|(k, ..)| k == kind) {
+                Some((_, entry, evaluated)) => {
+                    spans.insert(kind.spec().json_path, entry.span);
+                    found[slot] = evaluated.take();
+                    complete &= found[slot].is_some();
+                }
+                None => {
+                    let d = Diagnostic::error(
+                        "E0301",
+                        at,
+                        format!("the rules have no `{}` section", kind.name()),
+                    )
+                    .with_hint(format!(
+                        "add `{} {{ … }}`: {}",
+                        kind.name(),
+                        kind.spec().meaning
+                    ));
+                    self.emit(module, d);
+                    complete = false;
+                }
+            }
+        }
+        let [Some(block), Some(pattern), Some(layout)] = found else {
+            return (None, spans);
+        };
+        if !complete {
+            return (None, spans);
+        }
+        let rep = self.lower(module, &block, &pattern, &layout, &mut spans);
+        (rep, spans)
+    }
+
+    fn unknown_section(&mut self, module: ModuleId, entry: &Entry, found: Option<SectionKind>) {
+        let key = &entry.key;
+        let mut d = match found {
+            Some(kind) => Diagnostic::error(
+                "E0101",
+                key.span,
+                format!(
+                    "`{}` goes inside `{}`",
+                    key.text,
+                    kind.spec().parent.map_or("", SectionKind::name)
+                ),
+            )
+            .with_hint("or name it to make it a definition: `edge NAME { … }`"),
+            None => Diagnostic::error("E0101", key.span, format!("`{}` is not a section", key.text)),
+        };
+        if found.is_none() {
+            if let Some(best) = nearest(&key.text, TOP_LEVEL.iter().map(|k| k.name())) {
+                d = d.with_fix(
+                    format!("replace with `{best}`"),
+                    vec![Edit {
+                        span: key.span,
+                        text: best.into(),
+                    }],
+                );
+            } else if let Some(field) = schema::FIELDS.iter().find(|f| f.name == key.text) {
+                d = d.with_hint(format!(
+                    "`{}` is a field: it goes inside `{} {{ … }}`",
+                    key.text,
+                    field.section.name()
+                ));
+            } else {
+                d = d.with_hint("the sections are `block`, `pattern` and `layout`");
+            }
+        }
+        self.emit(module, d);
+    }
+
+    /// Reports a required field that was not written; `true` when it is there.
+    fn require(&mut self, module: ModuleId, section: &Evaluated, field: &str) -> bool {
+        if section.get(field).is_some() || section.written.contains(&field) {
+            return true;
+        }
+        let spec = section.kind.field(field).expect("a field of the table");
+        let choices = match spec.ty {
+            schema::FieldType::Enum(e) => format!(" ({})", e.list()),
+            _ => String::new(),
+        };
+        let message = match spec.default {
+            DefaultRule::RequiredUnless(other) => {
+                format!(
+                    "the `{}` does not say its `{field}` or `{other}`",
+                    section.kind.name()
+                )
+            }
+            _ => format!("the `{}` does not say its `{field}`", section.kind.name()),
+        };
+        // Point at the section's first line, not the whole block.
+        let text = &self.modules[module].text;
+        let line_end = text[section.span.start..section.span.end]
+            .find('\n')
+            .map_or(section.span.end, |i| section.span.start + i);
+        let d = Diagnostic::error("E0301", Span::new(section.span.start, line_end), message)
+            .with_hint(format!("add `{field} = …`: {}{choices}", spec.meaning));
+        self.emit(module, d);
+        false
+    }
+
+    /// Lowers the three sections, running every check whose inputs are valid (so one bad
+    /// value does not hide an unrelated contradiction); the AsmRep only if everything is.
+    fn lower(
+        &mut self,
+        module: ModuleId,
+        block: &Evaluated,
+        pattern: &Evaluated,
+        layout: &Evaluated,
+        spans: &mut RuleSpans,
+    ) -> Option<AsmRep> {
+        let no_edge = Evaluated::empty(SectionKind::Edge, layout.span);
+        let edge = match layout.get("edge").map(|s| &s.value) {
+            Some(Typed::Section(edge)) => edge.as_ref(),
+            _ => &no_edge,
+        };
+        for section in [block, pattern, layout, edge] {
+            for set in &section.fields {
+                for path in set.field.json_paths {
+                    spans.insert(*path, set.span);
+                }
+            }
+        }
+        let has_unit = block.get("unit").is_some() || self.require(module, block, "size");
+        let has_bond = self.require(module, pattern, "bond");
+        let has_align = self.require(module, layout, "align");
+        let has_anchor = self.require(module, layout, "anchor");
+        let written_ok = |section: &Evaluated| section.written.iter().all(|w| section.get(w).is_some());
+        let mut complete = has_unit
+            && has_bond
+            && has_align
+            && has_anchor
+            && [block, pattern, layout, edge].into_iter().all(written_ok);
+
+        let size_set = block.get("size").or(block.get("unit"));
+        let size = size_set.and_then(|set| match &set.value {
+            Typed::Size(size) => Some(*size),
+            Typed::Format(format) => match format.get("size").map(|s| &s.value) {
+                Some(Typed::Size(size)) => Some(*size),
+                _ => None,
+            },
+            _ => None,
+        });
+        let length = size.map(|[l, _, _]| l);
+        let material = match block.get("material").map(|s| &s.value) {
+            Some(Typed::Text(t)) => Some(t.clone()),
+            _ => None,
+        };
+
+        let bond = enum_of(pattern, "bond");
+        let offset = match bond {
+            Some(bond) => self.implied_ratio(module, pattern, bond, "offset"),
+            None => None,
+        };
+        let head_joint = length_or(pattern, "head_joint");
+        let bed_joint = length_or(pattern, "bed_joint");
+
+        let align = enum_of(layout, "align");
+        let anchor = enum_of(layout, "anchor");
+        let mode = match (layout.get("mode").map(|s| &s.value), align) {
+            (Some(Typed::Enum(v)), _) => Some(v.name),
+            (_, Some(align)) => match implied(align, "mode") {
+                Some(Literal::Enum(name)) => Some(name),
+                _ => None,
+            },
+            _ => None,
+        };
+        let shift = length_or(layout, "shift");
+        let opening = match layout.get("opening") {
+            Some(Set {
+                value: Typed::Text(t),
+                span,
+                ..
+            }) => {
+                if let Some(align) = align.filter(|a| a.name != "opening_center") {
+                    self.opening_without_opening_center(module, layout, *span, align);
+                }
+                Some(t.clone())
+            }
+            _ => None,
+        };
+
+        let min_cut = match edge.get("min_cut").map(|s| &s.value) {
+            Some(Typed::Length(v)) => Some(*v),
+            _ => length.and_then(|l| l.checked_mul(schema::DEFAULT_MIN_CUT_OF_LENGTH.rational()?)),
+        };
+        let range = match edge.get("joint_range").map(|s| &s.value) {
+            Some(Typed::Range(a, b)) => Some((*a, *b)),
+            _ => head_joint.and_then(|head| {
+                let below = head.checked_sub(schema::JOINT_TOLERANCE_BELOW.rational()?)?;
+                let min = if below.is_negative() {
+                    Rational::ZERO
+                } else {
+                    below
+                };
+                Some((min, head.checked_add(schema::JOINT_TOLERANCE_ABOVE.rational()?)?))
+            }),
+        };
+        // What the two head joints nearest a wall end can take together.
+        let slack = match (head_joint, range) {
+            (Some(head), Some((_, max))) => max
+                .checked_sub(head)
+                .and_then(|d| d.checked_mul(Rational::integer(schema::ABSORB_JOINTS))),
+            _ => None,
+        };
+        let absorb = match edge.get("absorb").map(|s| &s.value) {
+            Some(Typed::Length(v)) => Some(*v),
+            _ => slack.and_then(|slack| {
+                let capped = schema::DEFAULT_ABSORB.rational()?.min(slack);
+                Some(if capped.is_negative() {
+                    Rational::ZERO
+                } else {
+                    capped
+                })
+            }),
+        };
+
+        if let (Some(head), Some((min, max))) = (head_joint, range) {
+            if head < min || head > max {
+                complete = false;
+                self.head_joint_outside_range(module, pattern, edge, layout, head, (min, max));
+            } else if let (Some(absorb), Some(slack), Some(set)) = (absorb, slack, edge.get("absorb")) {
+                if absorb > slack {
+                    complete = false;
+                    self.absorb_too_large(module, pattern, edge, set, (absorb, slack, head, max));
+                }
+            }
+        }
+        if let (Some(min_cut), Some(length), Some(set), Some(size_set)) =
+            (min_cut, length, edge.get("min_cut"), size_set)
+        {
+            if min_cut > length {
+                complete = false;
+                let d = Diagnostic::error(
+                    "E0307",
+                    set.span,
+                    format!("the minimum cut of {min_cut} mm is longer than the unit ({length} mm)"),
+                )
+                .with_label(size_set.span, "the unit is set here")
+                .with_hint("a cut is a piece of one unit: make the minimum cut shorter than the unit");
+                self.emit(module, d);
+            }
+        }
+        if !complete {
+            return None;
+        }
+        let [length, width, height] = size?;
+        let (range_min, range_max) = range?;
+        Some(AsmRep {
+            format: ASMREP_FORMAT.into(),
+            length_unit: asmrep::LengthUnit::Millimetre,
+            block: asmrep::Block {
+                format: block.format.clone(),
+                length: length.to_f64(),
+                width: width.to_f64(),
+                height: height.to_f64(),
+                material,
+            },
+            pattern: asmrep::Pattern {
+                bond: from_name(bond?.name)?,
+                offset: offset?.to_f64(),
+                head_joint: head_joint?.to_f64(),
+                bed_joint: bed_joint?.to_f64(),
+            },
+            layout: asmrep::Layout {
+                align: from_name(align?.name)?,
+                opening,
+                anchor: from_name(anchor?.name)?,
+                mode: from_name(mode?)?,
+                shift: shift?.to_f64(),
+                edge: asmrep::Edge {
+                    min_cut: min_cut?.to_f64(),
+                    joint_range: asmrep::LengthRange {
+                        min: range_min.to_f64(),
+                        max: range_max.to_f64(),
+                    },
+                    absorb: absorb?.to_f64(),
+                },
+            },
+        })
+    }
+
+    fn opening_without_opening_center(
+        &mut self,
+        module: ModuleId,
+        layout: &Evaluated,
+        span: Span,
+        align: &EnumValue,
+    ) {
+        let text = &self.modules[module].text;
+        let mut d = Diagnostic::warning(
+            "W0301",
+            span,
+            format!(
+                "`opening` only matters with `align = opening_center`, not `{}`",
+                align.name
+            ),
+        )
+        .with_fix(
+            "remove the line",
+            vec![Edit {
+                span: line_span(text, span),
+                text: String::new(),
+            }],
+        );
+        if let Some(align_set) = layout.get("align") {
+            d = d.with_label(align_set.span, "the layout line is set here");
+        }
+        self.emit(module, d);
+    }
+
+    fn head_joint_outside_range(
+        &mut self,
+        module: ModuleId,
+        pattern: &Evaluated,
+        edge: &Evaluated,
+        layout: &Evaluated,
+        head: Rational,
+        (min, max): (Rational, Rational),
+    ) {
+        let head_set = pattern.get("head_joint");
+        let range_set = edge.get("joint_range");
+        let primary = range_set.or(head_set).map_or(layout.span, |s| s.span);
+        let mut d = Diagnostic::error(
+            "E0306",
+            primary,
+            format!("the head joint of {head} mm is outside the joint range {min} mm .. {max} mm"),
+        )
+        .with_hint(
+            "every head joint must stay inside the joint range: widen the range or change the head joint",
+        );
+        if let (Some(head_set), Some(_)) = (head_set, range_set) {
+            d = d.with_label(head_set.span, "head joint set here");
+        }
+        self.emit(module, d);
+    }
+
+    fn absorb_too_large(
+        &mut self,
+        module: ModuleId,
+        pattern: &Evaluated,
+        edge: &Evaluated,
+        set: &Set,
+        (absorb, slack, head, max): (Rational, Rational, Rational, Rational),
+    ) {
+        let mut d = Diagnostic::error(
+            "E0308",
+            set.span,
+            format!(
+                "absorbing {absorb} mm needs more than the joint range allows: the two head joints nearest a wall end can take {slack} mm together"
+            ),
+        )
+        .with_hint(format!(
+            "each of the two joints may widen from {head} mm to at most {max} mm; lower `absorb` to {slack} mm or raise the joint range's maximum"
+        ));
+        if let Some(range) = edge.get("joint_range") {
+            d = d.with_label(range.span, "joint range set here");
+        }
+        if let Some(head) = pattern.get("head_joint") {
+            d = d.with_label(head.span, "head joint set here");
+        }
+        self.emit(module, d);
+    }
+
+    /// A ratio field whose default comes from an enum value, with the value's contradictions.
+    fn implied_ratio(
+        &mut self,
+        module: ModuleId,
+        section: &Evaluated,
+        by: &'static EnumValue,
+        field: &str,
+    ) -> Option<Rational> {
+        let implied_value = implied(by, field).and_then(Literal::rational);
+        let Some(set) = section.get(field) else {
+            return implied_value;
+        };
+        let Typed::Ratio(value) = set.value else {
+            return None;
+        };
+        let by_field = section
+            .fields
+            .iter()
+            .find(|s| matches!(s.value, Typed::Enum(v) if std::ptr::eq(v, by)));
+        if let (true, Some(expected)) = (by.fixes.contains(&field), implied_value) {
+            if value != expected {
+                let literal = implied(by, field).map(Literal::to_asm).unwrap_or_default();
+                let mut d = Diagnostic::error(
+                    "E0305",
+                    set.value_span,
+                    format!("a {} bond has {field} {literal}, not {value}", by.name),
+                )
+                .with_fix(
+                    format!("set {field} to {literal}"),
+                    vec![Edit {
+                        span: set.value_span,
+                        text: literal.clone(),
+                    }],
+                )
+                .with_hint(format!("{}: {}", by.name, by.meaning));
+                if let Some(b) = by_field {
+                    d = d.with_label(b.span, "the bond is set here");
+                }
+                self.emit(module, d);
+                return None;
+            }
+        }
+        for (name, literal, why) in by.discourages {
+            if *name == field && literal.rational() == Some(value) {
+                let mut d = Diagnostic::warning(
+                    "W0302",
+                    set.value_span,
+                    format!("{field} {} with a {} bond", literal.to_asm(), by.name),
+                )
+                .with_hint(*why);
+                if let Some(b) = by_field {
+                    d = d.with_label(b.span, "the bond is set here");
+                }
+                self.emit(module, d);
+            }
+        }
+        Some(value)
+    }
+}
+
+fn implied(value: &EnumValue, field: &str) -> Option<Literal> {
+    value
+        .implies
+        .iter()
+        .find(|(name, _)| *name == field)
+        .map(|(_, lit)| *lit)
+}
+
+fn enum_of(section: &Evaluated, field: &str) -> Option<&'static EnumValue> {
+    match section.get(field).map(|s| &s.value) {
+        Some(Typed::Enum(v)) => Some(v),
+        _ => None,
+    }
+}
+
+/// A length field, or its default from the table.
+fn length_or(section: &Evaluated, field: &str) -> Option<Rational> {
+    match section.get(field).map(|s| &s.value) {
+        Some(Typed::Length(v)) => Some(*v),
+        Some(_) => None,
+        None => match section.kind.field(field)?.default {
+            DefaultRule::Value(literal) => literal.rational(),
+            _ => None,
+        },
+    }
+}
+
+/// The AsmRep enum variant of a table value: the serde name is the value's name.
+fn from_name<T: serde::de::DeserializeOwned>(name: &str) -> Option<T> {
+    serde_json::from_value(serde_json::Value::String(name.into())).ok()
+}

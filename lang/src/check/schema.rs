@@ -1,0 +1,621 @@
+//! What the checker knows about the language, in one table: every section and field (its type,
+//! unit, paper symbol, meaning, default, allowed range) and every enum value (its meaning and
+//! the defaults it implies). The checker, the formatter, `asmc fmt --from-json`, the language
+//! server's hover and completion and a model's prompt all read this table; adding a bond is
+//! one entry in [`BOND`] (plus its variant in [`crate::asmrep::Bond`], whose serde name must be
+//! the value's name — a test keeps the two in step).
+
+use crate::syntax::number::Rational;
+
+/// The table's entries are statics: two are equal when they are the same entry.
+macro_rules! identity_eq {
+    ($($t:ty),*) => {$(
+        impl PartialEq for $t {
+            fn eq(&self, other: &Self) -> bool {
+                std::ptr::eq(self, other)
+            }
+        }
+        impl Eq for $t {}
+    )*};
+}
+identity_eq!(FieldSpec, EnumSpec, EnumValue, SectionSpec);
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+pub enum SectionKind {
+    Block,
+    Pattern,
+    Layout,
+    Edge,
+}
+
+#[derive(Debug)]
+pub struct SectionSpec {
+    pub kind: SectionKind,
+    pub name: &'static str,
+    /// The dotted path of the section in the AsmRep JSON.
+    pub json_path: &'static str,
+    /// The section it is nested in; `None` for the top level.
+    pub parent: Option<SectionKind>,
+    pub meaning: &'static str,
+}
+
+pub static SECTIONS: &[SectionSpec] = &[
+    SectionSpec {
+        kind: SectionKind::Block,
+        name: "block",
+        json_path: "block",
+        parent: None,
+        meaning: "B: the unit laid — its size (l x w x h) and material",
+    },
+    SectionSpec {
+        kind: SectionKind::Pattern,
+        name: "pattern",
+        json_path: "pattern",
+        parent: None,
+        meaning: "P: the bond — its type, the course-to-course offset and the joints",
+    },
+    SectionSpec {
+        kind: SectionKind::Layout,
+        name: "layout",
+        json_path: "layout",
+        parent: None,
+        meaning: "L: the layout line the grid is set out from, the anchor on it, and the edge policy",
+    },
+    SectionSpec {
+        kind: SectionKind::Edge,
+        name: "edge",
+        json_path: "layout.edge",
+        parent: Some(SectionKind::Layout),
+        meaning: "C_edge: what happens at the wall ends — the shortest cut, the joint tolerance, the remainder absorbed",
+    },
+];
+
+impl SectionKind {
+    pub fn spec(self) -> &'static SectionSpec {
+        SECTIONS
+            .iter()
+            .find(|s| s.kind == self)
+            .expect("every kind has a spec")
+    }
+
+    pub fn name(self) -> &'static str {
+        self.spec().name
+    }
+
+    pub fn from_name(name: &str) -> Option<SectionKind> {
+        SECTIONS.iter().find(|s| s.name == name).map(|s| s.kind)
+    }
+
+    /// The fields of this section, in canonical order.
+    pub fn fields(self) -> impl Iterator<Item = &'static FieldSpec> {
+        FIELDS.iter().filter(move |f| f.section == self)
+    }
+
+    pub fn field(self, name: &str) -> Option<&'static FieldSpec> {
+        self.fields().find(|f| f.name == name)
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FieldType {
+    /// A length with its unit: `10 mm`, `7-5/8 in`.
+    Length,
+    /// A plain number, decimal or fraction: `0.5`, `1/2`.
+    Ratio,
+    /// Three lengths, `l x w x h`.
+    Size,
+    /// Two lengths, `min .. max`.
+    LengthRange,
+    /// Free text in quotes.
+    Text,
+    /// One of a fixed set of bare words.
+    Enum(&'static EnumSpec),
+    /// A named unit format, a `block` definition (`NF`, `std::formats::NF`).
+    Format,
+    /// A nested section, written `name { … }` or `name = definition`.
+    Section(SectionKind),
+}
+
+impl FieldType {
+    /// How a message names what is expected.
+    pub fn expectation(self) -> String {
+        match self {
+            FieldType::Length => "a length with its unit, like `10 mm`".into(),
+            FieldType::Ratio => "a ratio without unit, like `1/2` or `0.5`".into(),
+            FieldType::Size => "a size, like `240 mm x 115 mm x 71 mm`".into(),
+            FieldType::LengthRange => "a range of lengths, like `8 mm .. 14 mm`".into(),
+            FieldType::Text => "a text in quotes, like `\"clay brick\"`".into(),
+            FieldType::Enum(e) => format!("one of {}", e.list()),
+            FieldType::Format => "a unit format, like `NF` or `std::formats::NF`".into(),
+            FieldType::Section(kind) => format!("a `{} {{ … }}` section or the name of one", kind.name()),
+        }
+    }
+}
+
+/// Values a field may take beyond its type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Bounds {
+    Any,
+    /// ≥ 0 (joints, cuts, tolerances).
+    NonNegative,
+    /// > 0 (unit dimensions).
+    Positive,
+    /// In [0, 1) (the offset ratio α).
+    UnitInterval,
+}
+
+/// A constant in the table, written as the `.asm` text would write it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Literal {
+    /// Millimetres `num / den`.
+    Length(i128, i128),
+    Ratio(i128, i128),
+    Enum(&'static str),
+}
+
+impl Literal {
+    pub fn rational(self) -> Option<Rational> {
+        match self {
+            Literal::Length(n, d) | Literal::Ratio(n, d) => Rational::new(n, d),
+            Literal::Enum(_) => None,
+        }
+    }
+
+    /// In `.asm` syntax: `10 mm`, `1/2`, `grid`.
+    pub fn to_asm(self) -> String {
+        match self {
+            Literal::Length(n, d) => format!("{} mm", Rational::new(n, d).unwrap_or(Rational::ZERO)),
+            Literal::Ratio(n, 1) => n.to_string(),
+            Literal::Ratio(n, d) => format!("{n}/{d}"),
+            Literal::Enum(name) => name.to_string(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum DefaultRule {
+    Required,
+    /// Required unless the named sibling field is given (`unit` or `size`).
+    RequiredUnless(&'static str),
+    /// Optional; lowered as `null`.
+    Null,
+    Value(Literal),
+    /// Implied by the value of the named enum field (see [`EnumValue::implies`]).
+    FromEnum(&'static str),
+    /// Computed from other fields when lowering; the text says how.
+    Computed(&'static str),
+    /// A nested section: each of its fields has its own default.
+    Section,
+}
+
+impl DefaultRule {
+    /// The default in words, for docs and hover.
+    pub fn describe(self) -> String {
+        match self {
+            DefaultRule::Required => "required".into(),
+            DefaultRule::RequiredUnless(other) => format!("required unless `{other}` is given"),
+            DefaultRule::Null => "none".into(),
+            DefaultRule::Value(v) => v.to_asm(),
+            DefaultRule::FromEnum(field) => format!("set by `{field}`"),
+            DefaultRule::Computed(how) => how.into(),
+            DefaultRule::Section => "the defaults of its fields".into(),
+        }
+    }
+}
+
+#[derive(Debug)]
+pub struct FieldSpec {
+    pub section: SectionKind,
+    pub name: &'static str,
+    pub ty: FieldType,
+    pub bounds: Bounds,
+    pub default: DefaultRule,
+    /// The dotted AsmRep JSON paths this field sets.
+    pub json_paths: &'static [&'static str],
+    /// The symbol of the paper's formalism (`α`, `j_h`), empty if none.
+    pub symbol: &'static str,
+    pub meaning: &'static str,
+}
+
+#[derive(Debug)]
+pub struct EnumSpec {
+    pub name: &'static str,
+    pub values: &'static [EnumValue],
+}
+
+impl EnumSpec {
+    pub fn value(&'static self, name: &str) -> Option<&'static EnumValue> {
+        self.values.iter().find(|v| v.name == name)
+    }
+
+    /// `a`, `b` or `c`.
+    pub fn list(&self) -> String {
+        let names: Vec<String> = self.values.iter().map(|v| format!("`{}`", v.name)).collect();
+        match names.split_last() {
+            Some((last, init)) if !init.is_empty() => format!("{} or {last}", init.join(", ")),
+            _ => names.join(""),
+        }
+    }
+}
+
+#[derive(Debug)]
+pub struct EnumValue {
+    pub name: &'static str,
+    pub meaning: &'static str,
+    /// Defaults this value sets for its section's fields when they are not written.
+    pub implies: &'static [(&'static str, Literal)],
+    /// Implied values that are not defaults but facts: writing another value contradicts it
+    /// (a stack bond has offset 0).
+    pub fixes: &'static [&'static str],
+    /// Values that are legal but almost certainly a slip (a running bond with offset 0).
+    pub discourages: &'static [(&'static str, Literal, &'static str)],
+}
+
+pub static BOND: EnumSpec = EnumSpec {
+    name: "bond",
+    values: &[
+        EnumValue {
+            name: "stack",
+            meaning: "every course in the same phase: continuous vertical head joints (α = 0)",
+            implies: &[("offset", Literal::Ratio(0, 1))],
+            fixes: &["offset"],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "running",
+            meaning: "stretchers, each course shifted by α of a module (α = 1/2 unless given)",
+            implies: &[("offset", Literal::Ratio(1, 2))],
+            fixes: &[],
+            discourages: &[(
+                "offset",
+                Literal::Ratio(0, 1),
+                "a running bond with offset 0 lays every course in the same phase, which is a stack bond",
+            )],
+        },
+    ],
+};
+
+pub static ALIGN: EnumSpec = EnumSpec {
+    name: "align",
+    values: &[
+        EnumValue {
+            name: "wall_center",
+            meaning: "the layout line is the wall's centre line (x_ref = L/2); the grid tiles both ways",
+            implies: &[("mode", Literal::Enum("grid"))],
+            fixes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "opening_center",
+            meaning: "the layout line is an opening's centre line (see `opening`); the grid tiles both ways",
+            implies: &[("mode", Literal::Enum("grid"))],
+            fixes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "finish_face",
+            meaning: "the layout line is the finish face of the structure the wall is laid against; the units run away from it",
+            implies: &[("mode", Literal::Enum("linear"))],
+            fixes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+pub static ANCHOR: EnumSpec = EnumSpec {
+    name: "anchor",
+    values: &[
+        EnumValue {
+            name: "unit_center",
+            meaning: "a unit's centre lies on the layout line",
+            implies: &[],
+            fixes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "unit_edge",
+            meaning: "a unit's end face lies on the layout line",
+            implies: &[],
+            fixes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "joint_center",
+            meaning: "the centre of a head joint lies on the layout line",
+            implies: &[],
+            fixes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+pub static MODE: EnumSpec = EnumSpec {
+    name: "mode",
+    values: &[
+        EnumValue {
+            name: "grid",
+            meaning: "tile both ways from the layout line, clipped to the wall",
+            implies: &[],
+            fixes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "linear",
+            meaning: "tile in one direction, away from the layout line, clipped to the wall",
+            implies: &[],
+            fixes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+/// Every enum of the language, for tools that list them.
+pub static ENUMS: &[&EnumSpec] = &[&BOND, &ALIGN, &ANCHOR, &MODE];
+
+/// How many head joints at a wall end share the remainder that `absorb` lets them take: the
+/// two nearest the end, as in the design's worked example (5 mm → 2.5 mm each). So `absorb`
+/// may be at most `ABSORB_JOINTS × (joint_range.max − head_joint)`.
+pub const ABSORB_JOINTS: i128 = 2;
+
+/// The default tolerance of the head joint below and above its nominal width.
+pub const JOINT_TOLERANCE_BELOW: Literal = Literal::Length(2, 1);
+pub const JOINT_TOLERANCE_ABOVE: Literal = Literal::Length(4, 1);
+/// The remainder absorbed by default (capped to what the joint range allows).
+pub const DEFAULT_ABSORB: Literal = Literal::Length(5, 1);
+/// The shortest cut by default, as a fraction of the unit length.
+pub const DEFAULT_MIN_CUT_OF_LENGTH: Literal = Literal::Ratio(1, 4);
+
+pub static FIELDS: &[FieldSpec] = &[
+    FieldSpec {
+        section: SectionKind::Block,
+        name: "unit",
+        ty: FieldType::Format,
+        bounds: Bounds::Any,
+        default: DefaultRule::RequiredUnless("size"),
+        json_paths: &["block.format", "block.length", "block.width", "block.height"],
+        symbol: "d_unit",
+        meaning: "the unit format, by name (`NF`, `std::formats::DF`): its size, and the name kept in the AsmRep",
+    },
+    FieldSpec {
+        section: SectionKind::Block,
+        name: "size",
+        ty: FieldType::Size,
+        bounds: Bounds::Positive,
+        default: DefaultRule::RequiredUnless("unit"),
+        json_paths: &["block.length", "block.width", "block.height"],
+        symbol: "d_unit",
+        meaning: "the unit's actual dimensions: length along the wall x width across it x height",
+    },
+    FieldSpec {
+        section: SectionKind::Block,
+        name: "material",
+        ty: FieldType::Text,
+        bounds: Bounds::Any,
+        default: DefaultRule::Null,
+        json_paths: &["block.material"],
+        symbol: "id",
+        meaning: "the material, as free text (`\"clay brick\"`)",
+    },
+    FieldSpec {
+        section: SectionKind::Pattern,
+        name: "bond",
+        ty: FieldType::Enum(&BOND),
+        bounds: Bounds::Any,
+        default: DefaultRule::Required,
+        json_paths: &["pattern.bond"],
+        symbol: "τ",
+        meaning: "the bond type",
+    },
+    FieldSpec {
+        section: SectionKind::Pattern,
+        name: "offset",
+        ty: FieldType::Ratio,
+        bounds: Bounds::UnitInterval,
+        default: DefaultRule::FromEnum("bond"),
+        json_paths: &["pattern.offset"],
+        symbol: "α",
+        meaning: "the row-wise offset ratio: course c is shifted by frac(c·α) of a module, in [0, 1)",
+    },
+    FieldSpec {
+        section: SectionKind::Pattern,
+        name: "head_joint",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Value(Literal::Length(10, 1)),
+        json_paths: &["pattern.head_joint"],
+        symbol: "j_h",
+        meaning: "the nominal width of the vertical joints between the units of a course",
+    },
+    FieldSpec {
+        section: SectionKind::Pattern,
+        name: "bed_joint",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Value(Literal::Length(12, 1)),
+        json_paths: &["pattern.bed_joint"],
+        symbol: "j_b",
+        meaning: "the thickness of the horizontal joints between courses",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "align",
+        ty: FieldType::Enum(&ALIGN),
+        bounds: Bounds::Any,
+        default: DefaultRule::Required,
+        json_paths: &["layout.align"],
+        symbol: "λ_align",
+        meaning: "the layout line the grid is set out from",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "opening",
+        ty: FieldType::Text,
+        bounds: Bounds::Any,
+        default: DefaultRule::Null,
+        json_paths: &["layout.opening"],
+        symbol: "",
+        meaning: "for `opening_center`: the opening (IFC GlobalId or name) whose centre line is used; the first opening along the wall if not given",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "anchor",
+        ty: FieldType::Enum(&ANCHOR),
+        bounds: Bounds::Any,
+        default: DefaultRule::Required,
+        json_paths: &["layout.anchor"],
+        symbol: "λ_anchor",
+        meaning: "which feature of a unit or joint lies on the layout line",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "mode",
+        ty: FieldType::Enum(&MODE),
+        bounds: Bounds::Any,
+        default: DefaultRule::FromEnum("align"),
+        json_paths: &["layout.mode"],
+        symbol: "",
+        meaning: "how the grid is tiled from the layout line",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "shift",
+        ty: FieldType::Length,
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Length(0, 1)),
+        json_paths: &["layout.shift"],
+        symbol: "δ",
+        meaning: "moves the layout line along the wall (for `finish_face`, positive is away from the face): finish thickness or a design shift",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "edge",
+        ty: FieldType::Section(SectionKind::Edge),
+        bounds: Bounds::Any,
+        default: DefaultRule::Section,
+        json_paths: &["layout.edge"],
+        symbol: "C_edge",
+        meaning: "the edge policy at the wall ends",
+    },
+    FieldSpec {
+        section: SectionKind::Edge,
+        name: "min_cut",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed("a quarter of the unit length"),
+        json_paths: &["layout.edge.min_cut"],
+        symbol: "s_min",
+        meaning: "no cut unit is shorter than this",
+    },
+    FieldSpec {
+        section: SectionKind::Edge,
+        name: "joint_range",
+        ty: FieldType::LengthRange,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed("head_joint - 2 mm .. head_joint + 4 mm (not below 0 mm)"),
+        json_paths: &["layout.edge.joint_range"],
+        symbol: "J_range",
+        meaning: "every head joint stays inside this range, also where remainders are absorbed",
+    },
+    FieldSpec {
+        section: SectionKind::Edge,
+        name: "absorb",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed("5 mm, or less if the joint range allows less"),
+        json_paths: &["layout.edge.absorb"],
+        symbol: "ε_adj",
+        meaning: "a remainder at a wall end up to this is absorbed by widening the two nearest head joints",
+    },
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_enum_value_is_a_variant_of_the_asmrep() {
+        for value in BOND.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Bond>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+        for value in ALIGN.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Align>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+        for value in ANCHOR.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Anchor>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+        for value in MODE.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Mode>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+    }
+
+    #[test]
+    fn every_asmrep_variant_has_a_table_entry() {
+        let schema = crate::asmrep::json_schema();
+        let defs = &schema["$defs"];
+        for (name, spec) in [
+            ("Bond", &BOND),
+            ("Align", &ALIGN),
+            ("Anchor", &ANCHOR),
+            ("Mode", &MODE),
+        ] {
+            let variants = collect_enum(&defs[name]);
+            let mut table: Vec<String> = spec.values.iter().map(|v| v.name.to_string()).collect();
+            table.sort();
+            assert_eq!(variants, table, "{name}");
+        }
+    }
+
+    fn collect_enum(schema: &serde_json::Value) -> Vec<String> {
+        let mut out = Vec::new();
+        if let Some(values) = schema["enum"].as_array() {
+            out.extend(values.iter().filter_map(|v| v.as_str().map(String::from)));
+        }
+        if let Some(one_of) = schema["oneOf"].as_array() {
+            for alt in one_of {
+                out.extend(collect_enum(alt));
+                if let Some(c) = alt["const"].as_str() {
+                    out.push(c.into());
+                }
+            }
+        }
+        out.sort();
+        out
+    }
+
+    #[test]
+    fn implied_fields_exist_in_their_section() {
+        for field in FIELDS {
+            if let FieldType::Enum(spec) = field.ty {
+                for value in spec.values {
+                    for (name, _) in value.implies {
+                        assert!(
+                            field.section.field(name).is_some(),
+                            "{} implies {name}",
+                            value.name
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
