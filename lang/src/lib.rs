@@ -5,12 +5,15 @@
 //! here is pure and deterministic; only `bin/asmc` touches files and the terminal.
 
 pub mod asmrep;
+pub mod check;
 pub mod diagnostic;
 pub mod elem;
 pub mod formalize;
 pub mod output;
 pub mod report;
 pub mod source;
+pub mod stdlib;
+pub mod syntax;
 
 pub use asmrep::AsmRep;
 pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};
