@@ -5,11 +5,14 @@
 //! here is pure and deterministic; only `bin/asmc` touches files and the terminal.
 
 pub mod asmrep;
+pub mod compile;
 pub mod diagnostic;
 pub mod elem;
 pub mod output;
 pub mod report;
 pub mod source;
+pub mod spec;
+pub mod verify;
 
 pub use asmrep::AsmRep;
 pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};

@@ -2,6 +2,10 @@
 //!
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
+mod compile;
+mod inputs;
+mod verify;
+
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
@@ -24,6 +28,10 @@ enum Command {
         #[arg(value_enum)]
         format: SchemaFormat,
     },
+    /// Compile rules and walls into task specifications (one per wall).
+    Compile(compile::Args),
+    /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
+    Verify(verify::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -43,5 +51,7 @@ fn main() -> ExitCode {
             );
             ExitCode::SUCCESS
         }
+        Command::Compile(args) => compile::run(args),
+        Command::Verify(args) => verify::run(args),
     }
 }

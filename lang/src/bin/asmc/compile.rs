@@ -1,0 +1,195 @@
+//! `asmc compile`: rules + geometry → one task spec per wall.
+
+use crate::inputs::{self, Failure};
+use asmrep::compile::{self, input};
+use asmrep::spec::{self, SpecDiagnostic};
+use rayon::prelude::*;
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+use std::process::ExitCode;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The rules: AsmRep JSON (`RULES.json`).
+    rules: PathBuf,
+    /// The geometry as ElemRep or ElemFile JSON (what `asmc elem` prints).
+    #[arg(long)]
+    elem: Option<PathBuf>,
+    /// The geometry as an IFC model.
+    #[arg(long)]
+    ifc: Option<PathBuf>,
+    /// The wall to compile, by IFC GlobalId or name (needed when the model has several).
+    #[arg(long)]
+    wall: Option<String>,
+    /// Compile every wall of the model, in parallel, into --out-dir.
+    #[arg(long)]
+    all: bool,
+    /// Write the spec here (default: standard output).
+    #[arg(short, long, conflicts_with = "out_dir")]
+    output: Option<PathBuf>,
+    /// Write one `<wall id>.json` per wall into this directory.
+    #[arg(long)]
+    out_dir: Option<PathBuf>,
+}
+
+/// One wall's result, reported in the model's order whatever order the threads finish in.
+struct WallResult {
+    diagnostics: Vec<asmrep::Diagnostic>,
+    written: Result<Option<PathBuf>, String>,
+}
+
+pub fn run(args: Args) -> ExitCode {
+    match compile_walls(&args) {
+        Ok(code) => code,
+        Err(failure) => ExitCode::from(failure.code()),
+    }
+}
+
+fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
+    let rules = inputs::read_rules(&args.rules)?;
+    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref())?;
+    let chosen = inputs::choose_walls(&model, args.wall.as_deref(), args.all)?;
+    if chosen.len() > 1 && args.out_dir.is_none() {
+        eprintln!("error: several walls need --out-dir DIR (one spec file per wall)");
+        return Err(Failure::Usage);
+    }
+    if let Some(dir) = &args.out_dir {
+        std::fs::create_dir_all(dir).map_err(|e| {
+            eprintln!("error: cannot create {}: {e}", dir.display());
+            Failure::Usage
+        })?;
+    }
+    let names = file_names(&model, &chosen);
+    let progress = Progress::new(chosen.len());
+    let one_wall = |(&wall, name): (&usize, &String)| {
+        let elem = &model.walls[wall];
+        let compiled = compile::compile(&rules.rules, &rules.spans, elem);
+        let written = match &compiled.layout {
+            Some(layout) if !compiled.has_errors() => {
+                let source = spec::Source::new(
+                    &rules.file.name,
+                    rules.file.text.as_bytes(),
+                    &model.name,
+                    &model.bytes,
+                    &elem.wall.id,
+                );
+                let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
+                let write = |w: &mut dyn Write| spec::write(w, &source, &rules.rules, layout, &diagnostics);
+                let target = match (&args.out_dir, &args.output) {
+                    (Some(dir), _) => Some(dir.join(name)),
+                    (None, Some(path)) => Some(path.clone()),
+                    (None, None) => None,
+                };
+                match &target {
+                    Some(path) => asmrep::output::write_atomic_with(path, write)
+                        .map(|()| target.clone())
+                        .map_err(|e| format!("cannot write {}: {e}", path.display())),
+                    None => write(&mut std::io::stdout().lock())
+                        .map(|()| None)
+                        .map_err(|e| format!("cannot write the spec: {e}")),
+                }
+            }
+            _ => Ok(None),
+        };
+        progress.tick();
+        WallResult {
+            diagnostics: compiled.diagnostics,
+            written,
+        }
+    };
+    let results: Vec<WallResult> = if chosen.len() > 1 {
+        chosen.par_iter().zip(names.par_iter()).map(one_wall).collect()
+    } else {
+        chosen.iter().zip(names.iter()).map(one_wall).collect()
+    };
+    progress.done();
+
+    let (mut input_errors, mut io_errors) = (0, 0);
+    for (result, &wall) in results.iter().zip(&chosen) {
+        let id = &model.walls[wall].wall.id;
+        if chosen.len() > 1 && !result.diagnostics.is_empty() {
+            eprintln!("wall {id}:");
+        }
+        inputs::print_diagnostics(&rules.file, &result.diagnostics);
+        if result.diagnostics.iter().any(|d| d.is_error()) {
+            input_errors += 1;
+            eprintln!("wall {id}: not compiled (errors above)");
+        }
+        if let Err(e) = &result.written {
+            io_errors += 1;
+            eprintln!("error: wall {id}: {e}");
+        }
+    }
+    if chosen.len() > 1 {
+        eprintln!(
+            "compiled {} of {} walls into {}",
+            chosen.len() - input_errors - io_errors,
+            chosen.len(),
+            args.out_dir
+                .as_ref()
+                .map_or(String::new(), |d| d.display().to_string())
+        );
+    }
+    Ok(if io_errors > 0 {
+        ExitCode::from(2)
+    } else if input_errors > 0 {
+        ExitCode::from(1)
+    } else {
+        ExitCode::SUCCESS
+    })
+}
+
+/// Output file names, unique even when two sanitised ids collide (`-2`, `-3`, … in model order).
+fn file_names(model: &inputs::Model, chosen: &[usize]) -> Vec<String> {
+    let mut seen = std::collections::HashMap::new();
+    chosen
+        .iter()
+        .map(|&w| {
+            let name = input::spec_file_name(&model.walls[w].wall.id);
+            let count = seen.entry(name.clone()).or_insert(0);
+            *count += 1;
+            match *count {
+                1 => name,
+                n => format!("{}-{n}.json", name.trim_end_matches(".json")),
+            }
+        })
+        .collect()
+}
+
+/// A progress bar on standard error, only when it is a terminal and there are several walls.
+struct Progress {
+    total: usize,
+    done: AtomicUsize,
+    shown: bool,
+}
+
+impl Progress {
+    fn new(total: usize) -> Progress {
+        Progress {
+            total,
+            done: AtomicUsize::new(0),
+            shown: total > 1 && std::io::stderr().is_terminal(),
+        }
+    }
+
+    fn tick(&self) {
+        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if self.shown {
+            let width = 30;
+            let filled = done * width / self.total;
+            eprint!(
+                "\r[{}{}] {done}/{} walls",
+                "#".repeat(filled),
+                " ".repeat(width - filled),
+                self.total
+            );
+        }
+    }
+
+    fn done(&self) {
+        if self.shown {
+            eprintln!();
+        }
+    }
+}

@@ -1,0 +1,59 @@
+//! `asmc verify`: re-check a task spec on its own.
+
+use asmrep::spec::TaskSpec;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The task spec (what `asmc compile` wrote).
+    spec: PathBuf,
+}
+
+/// Beyond this many failures the rest are counted, not printed.
+const SHOWN: usize = 50;
+
+pub fn run(args: Args) -> ExitCode {
+    let text = match std::fs::read_to_string(&args.spec) {
+        Ok(text) => text,
+        Err(e) => {
+            eprintln!("error: cannot read {}: {e}", args.spec.display());
+            return ExitCode::from(2);
+        }
+    };
+    let spec: TaskSpec = match serde_json::from_str(&text) {
+        Ok(spec) => spec,
+        Err(e) => {
+            eprintln!(
+                "error: {}:{}:{}: not a task spec: {e}",
+                args.spec.display(),
+                e.line(),
+                e.column()
+            );
+            return ExitCode::from(1);
+        }
+    };
+    let report = asmrep::verify::verify(&spec);
+    for f in report.failures.iter().take(SHOWN) {
+        eprintln!("error[{}]: {}", f.code, f.message);
+    }
+    if report.failures.len() > SHOWN {
+        eprintln!("… and {} more failures", report.failures.len() - SHOWN);
+    }
+    let s = &report.summary;
+    let summary = format!(
+        "{} units ({} whole, {} cut) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
+        s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
+    );
+    if report.failures.is_empty() {
+        println!("{}: ok: {summary}", args.spec.display());
+        ExitCode::SUCCESS
+    } else {
+        println!(
+            "{}: {} failures; {summary}",
+            args.spec.display(),
+            report.failures.len()
+        );
+        ExitCode::from(1)
+    }
+}

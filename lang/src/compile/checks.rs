@@ -1,0 +1,504 @@
+//! The compiler's diagnostics: every check that needs the wall, and the preconditions the
+//! compiler relies on. Same [`Diagnostic`] type as the rule checker's; each points at the rule
+//! that caused it (through [`RuleSpans`]). Codes E05xx / W05xx are the compiler's.
+//!
+//! Preconditions repeat only what the compiler needs to terminate with a sane result (finite,
+//! positive lengths, α ∈ [0, 1), j_h ∈ J_range), because rules may arrive as JSON that no checker
+//! has seen.
+
+use super::edge::Outcome;
+use super::grid::CourseGrid;
+use super::openings::{LocalOpening, Sliver};
+use super::{Course, Unit, EPS};
+use crate::asmrep::{AsmRep, RuleSpans, ASMREP_FORMAT};
+use crate::diagnostic::Diagnostic;
+use crate::elem::{ElemRep, Opening, Wall};
+
+/// More units than this in one wall is a unit or geometry mistake (metres read as mm); refusing
+/// it keeps the compiler from exhausting memory.
+const MAX_UNITS: f64 = 50e6;
+
+/// A length for messages: `12 mm`, `12.5 mm`.
+fn mm(v: f64) -> String {
+    let rounded = (v * 10.0).round() / 10.0;
+    if rounded == rounded.trunc() {
+        format!("{} mm", rounded as i64)
+    } else {
+        format!("{rounded:.1} mm")
+    }
+}
+
+/// Course numbers for messages: `3, 5, 7–9`, at most a dozen spelled out.
+fn course_list(courses: impl IntoIterator<Item = usize>) -> String {
+    let mut ranges: Vec<(usize, usize)> = Vec::new();
+    for c in courses {
+        match ranges.last_mut() {
+            Some(last) if last.1 + 1 == c => last.1 = c,
+            Some(last) if last.1 == c => {}
+            _ => ranges.push((c, c)),
+        }
+    }
+    let shown: Vec<String> = ranges
+        .iter()
+        .take(12)
+        .map(|&(a, b)| {
+            if a == b {
+                a.to_string()
+            } else {
+                format!("{a}–{b}")
+            }
+        })
+        .collect();
+    let more = if ranges.len() > 12 { ", …" } else { "" };
+    format!("{}{more}", shown.join(", "))
+}
+
+pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mut Vec<Diagnostic>) {
+    let mut bad = |path: &str, problem: String| {
+        out.push(
+            Diagnostic::error("E0502", spans.get(path), format!("`{path}` {problem}"))
+                .with_hint("fix the rule; `asmc check` explains every rule value"),
+        );
+    };
+    if rules.format != ASMREP_FORMAT {
+        bad(
+            "format",
+            format!("is {:?}; this compiler reads {ASMREP_FORMAT:?}", rules.format),
+        );
+    }
+    let b = &rules.block;
+    let p = &rules.pattern;
+    let e = &rules.layout.edge;
+    for (path, v) in [
+        ("block.length", b.length),
+        ("block.width", b.width),
+        ("block.height", b.height),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            bad(
+                path,
+                format!("is {v}: a unit dimension must be a positive length"),
+            );
+        }
+    }
+    for (path, v) in [
+        ("pattern.head_joint", p.head_joint),
+        ("pattern.bed_joint", p.bed_joint),
+        ("layout.edge.min_cut", e.min_cut),
+        ("layout.edge.absorb", e.absorb),
+        ("layout.edge.joint_range", e.joint_range.min),
+        ("layout.edge.joint_range", e.joint_range.max),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            bad(path, format!("is {v}: it must be a length of 0 or more"));
+        }
+    }
+    if !rules.layout.shift.is_finite() {
+        bad("layout.shift", "is not a finite length".into());
+    }
+    if !(p.offset.is_finite() && (0.0..1.0).contains(&p.offset)) {
+        bad(
+            "pattern.offset",
+            format!("is {}: the row offset ratio must lie in [0, 1)", p.offset),
+        );
+    }
+    let range = e.joint_range;
+    if range.min.is_finite() && range.max.is_finite() && p.head_joint.is_finite() {
+        if range.min > range.max {
+            bad(
+                "layout.edge.joint_range",
+                format!("runs backwards: {} .. {}", mm(range.min), mm(range.max)),
+            );
+        } else if !(range.min - EPS..=range.max + EPS).contains(&p.head_joint) {
+            bad(
+                "pattern.head_joint",
+                format!(
+                    "is {}, outside joint_range {} .. {}: every head joint would be out of range",
+                    mm(p.head_joint),
+                    mm(range.min),
+                    mm(range.max)
+                ),
+            );
+        }
+    }
+    wall_preconditions(rules, spans, &elem.wall, out);
+}
+
+fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagnostic>) {
+    let dims = [
+        ("length", wall.length),
+        ("height", wall.height),
+        ("thickness", wall.thickness),
+    ];
+    let mut usable = true;
+    for (name, v) in dims {
+        if !(v.is_finite() && v > 0.0) {
+            usable = false;
+            out.push(
+                Diagnostic::error(
+                    "E0503",
+                    Default::default(),
+                    format!("wall {} has {name} {v}: it must be a positive length", wall.id),
+                )
+                .with_hint("check the model's wall (or the ElemRep JSON)"),
+            );
+        }
+    }
+    let b = &rules.block;
+    if !(usable && b.width.is_finite() && b.height.is_finite() && b.length.is_finite()) {
+        return;
+    }
+    if b.width > wall.thickness + EPS {
+        out.push(
+            Diagnostic::error(
+                "E0508",
+                spans.get("block.width"),
+                format!(
+                    "the unit is wider than the wall: {} units in a {} wall {}",
+                    mm(b.width),
+                    mm(wall.thickness),
+                    wall.id
+                ),
+            )
+            .with_hint("choose a unit no wider than the wall, or check the wall's thickness"),
+        );
+    } else if b.width < wall.thickness - EPS {
+        out.push(Diagnostic::warning(
+            "W0509",
+            spans.get("block.width"),
+            format!(
+                "the unit ({}) is narrower than wall {} ({}): one leaf is laid, centred in the thickness",
+                mm(b.width),
+                wall.id,
+                mm(wall.thickness)
+            ),
+        ));
+    }
+    if b.height > wall.height + EPS {
+        out.push(Diagnostic::error(
+            "E0510",
+            spans.get("block.height"),
+            format!(
+                "no course fits: the unit ({}) is taller than wall {} ({})",
+                mm(b.height),
+                wall.id,
+                mm(wall.height)
+            ),
+        ));
+    }
+    let module_x = b.length + rules.pattern.head_joint;
+    let module_z = b.height + rules.pattern.bed_joint;
+    let estimate = (wall.length / module_x + 2.0) * (wall.height / module_z + 1.0);
+    if module_x > 0.0 && module_z > 0.0 && estimate > MAX_UNITS {
+        out.push(
+            Diagnostic::error(
+                "E0520",
+                spans.get("block"),
+                format!(
+                    "wall {} would take about {estimate:.0} units: more than this compiler lays in one wall",
+                    wall.id
+                ),
+            )
+            .with_hint("are the model's lengths in mm? (the ElemRep JSON is in mm)"),
+        );
+    }
+}
+
+pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnostic {
+    Diagnostic::error(
+        "E0507",
+        spans.get("layout.align"),
+        format!("`align = finish_face` needs a reference structure, and wall {wall} has none"),
+    )
+    .with_hint(
+        "lay out from `wall_center` or `opening_center`, or model the column or wall it is laid against",
+    )
+}
+
+pub fn no_opening_for_center(spans: &RuleSpans, wall: &str) -> Diagnostic {
+    Diagnostic::error(
+        "E0504",
+        spans.get("layout.align"),
+        format!("`align = opening_center` needs an opening, and wall {wall} has none"),
+    )
+    .with_hint("lay out from `wall_center` instead, or check that the model's opening voids this wall")
+}
+
+pub fn unknown_opening(spans: &RuleSpans, wanted: &str, elem: &ElemRep) -> Diagnostic {
+    let known: Vec<String> = elem
+        .openings
+        .iter()
+        .map(|o| match &o.name {
+            Some(name) => format!("{} ({name})", o.id),
+            None => o.id.clone(),
+        })
+        .collect();
+    Diagnostic::error(
+        "E0505",
+        spans.get("layout.opening"),
+        format!("wall {} has no opening {wanted:?}", elem.wall.id),
+    )
+    .with_hint(format!("its openings are: {}", known.join(", ")))
+}
+
+pub fn first_opening_chosen(spans: &RuleSpans, elem: &ElemRep, index: usize) -> Diagnostic {
+    let o = &elem.openings[index];
+    Diagnostic::warning(
+        "W0506",
+        spans.get("layout.align"),
+        format!(
+            "wall {} has {} openings; the layout line is the centre of the first along the wall, {} at x = {} .. {}",
+            elem.wall.id,
+            elem.openings.len(),
+            o.name.as_deref().unwrap_or(&o.id),
+            mm(o.x_min),
+            mm(o.x_max)
+        ),
+    )
+    .with_hint(format!("name the opening in the layout: `opening = \"{}\"`", o.name.as_deref().unwrap_or(&o.id)))
+}
+
+pub fn bad_opening(wall: &Wall, o: &Opening) -> Diagnostic {
+    Diagnostic::error(
+        "E0517",
+        Default::default(),
+        format!(
+            "opening {} of wall {} has impossible bounds: x {} .. {}, z {} .. {}",
+            o.id, wall.id, o.x_min, o.x_max, o.z_min, o.z_max
+        ),
+    )
+    .with_hint("an opening needs x_min < x_max and z_min < z_max (wall-local mm)")
+}
+
+pub fn opening_outside(wall: &Wall, o: &Opening) -> Diagnostic {
+    Diagnostic::warning(
+        "W0518",
+        Default::default(),
+        format!("opening {} lies outside wall {} and is ignored", o.id, wall.id),
+    )
+}
+
+/// What the layout produced, for the checks that run after it.
+pub struct LayoutFacts<'a> {
+    pub grid: &'a CourseGrid,
+    pub openings: &'a [LocalOpening],
+    pub outcomes: &'a [Outcome],
+    pub slivers: &'a [Sliver],
+    pub courses: &'a [Course],
+    pub units: &'a [Unit],
+}
+
+pub fn after_layout(
+    rules: &AsmRep,
+    spans: &RuleSpans,
+    elem: &ElemRep,
+    facts: &LayoutFacts,
+    out: &mut Vec<Diagnostic>,
+) {
+    let joint = rules.pattern.bed_joint;
+    let on_line = |gap: f64| gap.abs() <= EPS || (gap - joint).abs() <= EPS;
+    let top_gap = elem.wall.height - facts.grid.top();
+    if facts.grid.count > 0 && !on_line(top_gap) {
+        out.push(
+            Diagnostic::warning(
+                "W0511",
+                spans.get("pattern.bed_joint"),
+                format!(
+                    "the top course does not reach the top of wall {}: {} courses end at {}, leaving {} below {}",
+                    elem.wall.id,
+                    facts.grid.count,
+                    mm(facts.grid.top()),
+                    mm(top_gap),
+                    mm(elem.wall.height)
+                ),
+            )
+            .with_label(spans.get("block.height"), "the course module is the unit height plus the bed joint")
+            .with_hint("fill the gap at the top (a packed joint), or adjust the bed joint to divide the height"),
+        );
+    }
+    for o in facts.openings {
+        opening_lines(rules, spans, elem, facts.grid, o, out);
+    }
+    slivers(rules, spans, facts, out);
+    edge_failures(spans, facts.outcomes, out);
+    unsupported(spans, facts, out);
+}
+
+/// A sill or head off the course lines leaves a gap between the opening and the courses.
+fn opening_lines(
+    rules: &AsmRep,
+    spans: &RuleSpans,
+    elem: &ElemRep,
+    grid: &CourseGrid,
+    o: &LocalOpening,
+    out: &mut Vec<Diagnostic>,
+) {
+    let joint = rules.pattern.bed_joint;
+    let on_line = |gap: f64| gap.abs() <= EPS || (gap - joint).abs() <= EPS;
+    let lines = |z: f64| {
+        let below = (z / grid.module).floor() * grid.module;
+        format!(
+            "the nearest course lines are {} and {}",
+            mm(below),
+            mm(below + grid.module)
+        )
+    };
+    if o.z_min > EPS {
+        // The highest course entirely below the sill.
+        let under = (0..grid.count)
+            .rev()
+            .map(|c| grid.band(c))
+            .find(|b| b.1 <= o.z_min + EPS);
+        let top = under.map_or(0.0, |b| b.1);
+        let gap = o.z_min - top;
+        if !on_line(gap) {
+            out.push(
+                Diagnostic::warning(
+                    "W0512",
+                    spans.get("pattern.bed_joint"),
+                    format!(
+                        "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a {} gap",
+                        o.id,
+                        mm(o.z_min),
+                        mm(top),
+                        mm(gap)
+                    ),
+                )
+                .with_hint(lines(o.z_min)),
+            );
+        }
+    }
+    if o.z_max < elem.wall.height - EPS {
+        let over = (0..grid.count)
+            .map(|c| grid.band(c))
+            .find(|b| b.0 >= o.z_max - EPS);
+        if let Some((bottom, _)) = over {
+            let gap = bottom - o.z_max;
+            if !on_line(gap) {
+                out.push(
+                    Diagnostic::warning(
+                        "W0513",
+                        spans.get("pattern.bed_joint"),
+                        format!(
+                            "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a {} gap over the lintel",
+                            o.id,
+                            mm(o.z_max),
+                            mm(bottom),
+                            mm(gap)
+                        ),
+                    )
+                    .with_hint(lines(o.z_max)),
+                );
+            }
+        }
+    }
+}
+
+fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
+    if facts.slivers.is_empty() {
+        return;
+    }
+    let mut places: Vec<String> = facts
+        .slivers
+        .iter()
+        .take(8)
+        .map(|s| {
+            format!(
+                "course {} at x = {} .. {} ({})",
+                s.course,
+                mm(s.x_min),
+                mm(s.x_max),
+                mm(s.x_max - s.x_min)
+            )
+        })
+        .collect();
+    if facts.slivers.len() > 8 {
+        places.push(format!("and {} more", facts.slivers.len() - 8));
+    }
+    out.push(
+        Diagnostic::warning(
+            "W0514",
+            spans.get("layout.edge.min_cut"),
+            format!(
+                "{} pieces shorter than min_cut {} were dropped beside openings: {}",
+                facts.slivers.len(),
+                mm(rules.layout.edge.min_cut),
+                places.join("; ")
+            ),
+        )
+        .with_label(
+            spans.get("layout.align"),
+            "the layout line fixes where the jambs cut the courses",
+        )
+        .with_hint("the gaps they leave are listed in the spec; shifting the layout line moves the cuts"),
+    );
+}
+
+fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnostic>) {
+    let divided = outcomes.iter().enumerate().filter(|(_, o)| {
+        matches!(
+            o,
+            Outcome::Divided {
+                had_whole_units: true,
+                ..
+            }
+        )
+    });
+    let divided: Vec<usize> = divided.map(|(c, _)| c).collect();
+    if !divided.is_empty() {
+        out.push(
+            Diagnostic::warning(
+                "W0515",
+                spans.get("layout.edge"),
+                format!(
+                    "the edge policy cannot resolve both remainders within joint_range in course {}: the wall is too short for them, so each such course was divided into equal cut units",
+                    course_list(divided)
+                ),
+            )
+            .with_hint("widen joint_range, raise absorb or lower min_cut"),
+        );
+    }
+    let short: Vec<usize> = outcomes
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| matches!(o, Outcome::TooShort { .. }))
+        .map(|(c, _)| c)
+        .collect();
+    if let Some(Outcome::TooShort { length }) = short.first().map(|&c| outcomes[c]) {
+        out.push(Diagnostic::warning(
+            "W0516",
+            spans.get("layout.edge.min_cut"),
+            format!(
+                "no unit fits in course {}: the {} to lay is shorter than min_cut, so it stays empty",
+                course_list(short),
+                mm(length)
+            ),
+        ));
+    }
+}
+
+fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
+    let floating: Vec<&Unit> = facts.courses[1.min(facts.courses.len())..]
+        .iter()
+        .flat_map(|c| &facts.units[c.units.start as usize..c.units.end as usize])
+        .filter(|u| u.supports.is_empty() && u.lintel.is_none())
+        .collect();
+    if let Some(first) = floating.first() {
+        out.push(
+            Diagnostic::warning(
+                "W0519",
+                spans.get("layout.edge.min_cut"),
+                format!(
+                    "{} units rest on nothing (over a dropped sliver), the first c{}u{} in course {} at x = {} .. {}",
+                    floating.len(),
+                    first.course,
+                    first.index,
+                    first.course,
+                    mm(first.x[0]),
+                    mm(first.x[1])
+                ),
+            )
+            .with_hint("they need support (a filled joint) before they are laid"),
+        );
+    }
+}

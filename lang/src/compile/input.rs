@@ -1,0 +1,205 @@
+//! The compiler's inputs in their JSON forms: rules as the AsmRep JSON (what structured-output
+//! models and `asmc check --emit asmrep` produce) and geometry as ElemRep / ElemFile JSON.
+//!
+//! JSON rules get [`RuleSpans`] too, so the compiler's diagnostics point at the rule in the
+//! JSON file just as they do in a `.asm` file.
+
+use crate::asmrep::{AsmRep, RuleSpans};
+use crate::diagnostic::{Diagnostic, Span};
+use crate::elem::{ElemFile, ElemRep};
+use crate::source::{LineCol, LineIndex, SourceFile};
+
+/// Reads AsmRep JSON. A malformed file is one error at the place serde stopped.
+pub fn rules_from_json(file: &SourceFile) -> Result<(AsmRep, RuleSpans), Box<Diagnostic>> {
+    match serde_json::from_str::<AsmRep>(&file.text) {
+        Ok(rules) => {
+            let mut spans = RuleSpans::default();
+            index_object_paths(&file.text, &mut spans);
+            Ok((rules, spans))
+        }
+        Err(e) => {
+            let index = LineIndex::new(&file.text);
+            let at = index.offset(
+                &file.text,
+                LineCol {
+                    line: e.line(),
+                    column: e.column(),
+                },
+            );
+            let end = (at + 1).min(file.text.len());
+            Err(Box::new(
+                Diagnostic::error(
+                    "E0530",
+                    Span::new(at.min(end), end),
+                    format!("not an AsmRep JSON document: {e}"),
+                )
+                .with_hint("`asmc schema asmrep` prints the JSON Schema of this format"),
+            ))
+        }
+    }
+}
+
+/// Reads geometry JSON: an ElemFile (`asmc elem` output, any number of walls) or one ElemRep.
+pub fn walls_from_json(text: &str) -> Result<Vec<ElemRep>, String> {
+    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
+    if value.get("walls").is_some() {
+        serde_json::from_value::<ElemFile>(value)
+            .map(|f| f.walls)
+            .map_err(|e| format!("not an ElemFile: {e}"))
+    } else {
+        serde_json::from_value::<ElemRep>(value)
+            .map(|w| vec![w])
+            .map_err(|e| format!("neither an ElemFile nor an ElemRep: {e}"))
+    }
+}
+
+/// The wall whose IFC GlobalId or name is `id_or_name` (ids first: names need not be unique).
+pub fn select_wall(walls: &[ElemRep], id_or_name: &str) -> Option<usize> {
+    walls.iter().position(|w| w.wall.id == id_or_name).or_else(|| {
+        walls
+            .iter()
+            .position(|w| w.wall.name.as_deref() == Some(id_or_name))
+    })
+}
+
+/// A file name for a wall's spec: its id with every character that is awkward in a file name
+/// replaced by `_` (IFC GlobalIds may contain `$`).
+pub fn spec_file_name(wall_id: &str) -> String {
+    let safe: String = wall_id
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    format!("{safe}.json")
+}
+
+/// Records, for every object member of a (valid) JSON text, the span of `"key": value` under
+/// its dotted path.
+fn index_object_paths(text: &str, spans: &mut RuleSpans) {
+    let mut scanner = Scanner {
+        bytes: text.as_bytes(),
+        at: 0,
+    };
+    scanner.value("", spans);
+}
+
+struct Scanner<'a> {
+    bytes: &'a [u8],
+    at: usize,
+}
+
+impl Scanner<'_> {
+    fn skip_ws(&mut self) {
+        while self.at < self.bytes.len() && self.bytes[self.at].is_ascii_whitespace() {
+            self.at += 1;
+        }
+    }
+
+    fn peek(&self) -> Option<u8> {
+        self.bytes.get(self.at).copied()
+    }
+
+    /// Skips a string starting at its quote; returns its raw contents.
+    fn string(&mut self) -> &str {
+        let start = self.at + 1;
+        self.at += 1;
+        while let Some(b) = self.peek() {
+            self.at += 1;
+            match b {
+                b'\\' => self.at += 1,
+                b'"' => break,
+                _ => {}
+            }
+        }
+        std::str::from_utf8(&self.bytes[start..self.at.saturating_sub(1).max(start)]).unwrap_or("")
+    }
+
+    fn value(&mut self, path: &str, spans: &mut RuleSpans) {
+        self.skip_ws();
+        match self.peek() {
+            Some(b'{') => {
+                self.at += 1;
+                loop {
+                    self.skip_ws();
+                    match self.peek() {
+                        Some(b'"') => {
+                            let key_start = self.at;
+                            let key = self.string().to_string();
+                            self.skip_ws();
+                            self.at += 1; // ':'
+                            let child = if path.is_empty() {
+                                key
+                            } else {
+                                format!("{path}.{key}")
+                            };
+                            self.value(&child, spans);
+                            spans.insert(child, Span::new(key_start, self.at));
+                        }
+                        Some(b',') => self.at += 1,
+                        Some(b'}') => {
+                            self.at += 1;
+                            return;
+                        }
+                        _ => return,
+                    }
+                }
+            }
+            Some(b'[') => {
+                self.at += 1;
+                loop {
+                    self.skip_ws();
+                    match self.peek() {
+                        Some(b']') => {
+                            self.at += 1;
+                            return;
+                        }
+                        Some(b',') => self.at += 1,
+                        None => return,
+                        _ => self.value(path, spans),
+                    }
+                }
+            }
+            Some(b'"') => {
+                self.string();
+            }
+            Some(_) => {
+                while let Some(b) = self.peek() {
+                    if matches!(b, b',' | b'}' | b']') || b.is_ascii_whitespace() {
+                        break;
+                    }
+                    self.at += 1;
+                }
+            }
+            None => {}
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn json_rules_get_spans_for_every_member() {
+        let text = super::super::tests::RULES_B;
+        let (rules, spans) = rules_from_json(&SourceFile::new("rules.json", text)).unwrap();
+        assert_eq!(rules.block.length, 240.0);
+        let span = spans.get("layout.edge.min_cut");
+        assert_eq!(&text[span.start..span.end], "\"min_cut\": 60");
+        let span = spans.get("layout.align");
+        assert_eq!(&text[span.start..span.end], "\"align\": \"wall_center\"");
+    }
+
+    #[test]
+    fn a_malformed_rules_file_is_one_located_error() {
+        let file = SourceFile::new("rules.json", "{\n  \"format\": \"asmrep/1\",\n  \"block\": 3\n}");
+        let d = rules_from_json(&file).unwrap_err();
+        assert_eq!(d.code, "E0530");
+        assert!(d.span.start > 20, "{:?}", d.span);
+    }
+}

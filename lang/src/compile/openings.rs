@@ -1,0 +1,185 @@
+//! Step 5, opening subtraction: courses that meet an opening are split at its jambs.
+//!
+//! A course band meets an opening when their z-intervals overlap with positive height; the
+//! course is then cut over the opening's whole x-span, even where the opening covers only part
+//! of the band (a sill or head off the course lines; reported by [`super::checks`]). Pieces of
+//! at least s_min stay as cut units; shorter ones are dropped and reported. A jamb, like a wall
+//! end, carries no joint: a piece cut at a jamb ends flush with it.
+
+use super::EPS;
+use crate::diagnostic::Diagnostic;
+use crate::elem::ElemRep;
+
+/// An opening as a wall-local box, mm, clipped to the wall.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalOpening {
+    pub id: String,
+    pub x_min: f64,
+    pub x_max: f64,
+    pub z_min: f64,
+    pub z_max: f64,
+}
+
+impl LocalOpening {
+    /// Whether the opening's interior meets the height band `[z0, z1]`.
+    pub fn meets_band(&self, z0: f64, z1: f64) -> bool {
+        self.z_min < z1 - EPS && self.z_max > z0 + EPS
+    }
+
+    pub fn overlaps_x(&self, x0: f64, x1: f64) -> bool {
+        self.x_min < x1 - EPS && self.x_max > x0 + EPS
+    }
+}
+
+/// The ElemRep's openings that lie in the wall, clipped to it, in the ElemRep's order. Openings
+/// with impossible bounds are errors; openings outside the wall are reported and ignored.
+pub fn local_openings(elem: &ElemRep, diagnostics: &mut Vec<Diagnostic>) -> Vec<LocalOpening> {
+    let wall = &elem.wall;
+    let mut out = Vec::with_capacity(elem.openings.len());
+    for o in &elem.openings {
+        let bounds = [o.x_min, o.x_max, o.z_min, o.z_max];
+        if bounds.iter().any(|v| !v.is_finite()) || o.x_min >= o.x_max || o.z_min >= o.z_max {
+            diagnostics.push(super::checks::bad_opening(wall, o));
+            continue;
+        }
+        let clipped = LocalOpening {
+            id: o.id.clone(),
+            x_min: o.x_min.max(0.0),
+            x_max: o.x_max.min(wall.length),
+            z_min: o.z_min.max(0.0),
+            z_max: o.z_max.min(wall.height),
+        };
+        if clipped.x_min >= clipped.x_max - EPS || clipped.z_min >= clipped.z_max - EPS {
+            diagnostics.push(super::checks::opening_outside(wall, o));
+            continue;
+        }
+        out.push(clipped);
+    }
+    out
+}
+
+/// The x-spans `[x0, x1]` cut out of the course band `[z0, z1]`, merged where openings touch
+/// or overlap, in increasing x. `out` is cleared first.
+pub fn course_cuts(openings: &[LocalOpening], z0: f64, z1: f64, out: &mut Vec<(f64, f64)>) {
+    out.clear();
+    out.extend(
+        openings
+            .iter()
+            .filter(|o| o.meets_band(z0, z1))
+            .map(|o| (o.x_min, o.x_max)),
+    );
+    out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut merged = 0;
+    for i in 0..out.len() {
+        if merged > 0 && out[i].0 <= out[merged - 1].1 + EPS {
+            out[merged - 1].1 = out[merged - 1].1.max(out[i].1);
+        } else {
+            out[merged] = out[i];
+            merged += 1;
+        }
+    }
+    out.truncate(merged);
+}
+
+/// A piece shorter than s_min that was dropped beside an opening.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Sliver {
+    pub course: usize,
+    pub x_min: f64,
+    pub x_max: f64,
+}
+
+/// Subtracts `cuts` (merged, increasing) from `pieces` (increasing, disjoint), appending the
+/// fragments of at least `min_cut` to `kept` and the shorter ones to `slivers`.
+pub fn subtract(
+    course: usize,
+    pieces: &[(f64, f64)],
+    cuts: &[(f64, f64)],
+    min_cut: f64,
+    kept: &mut Vec<(f64, f64)>,
+    slivers: &mut Vec<Sliver>,
+) {
+    let mut first_cut = 0;
+    for &(x0, x1) in pieces {
+        while first_cut < cuts.len() && cuts[first_cut].1 <= x0 + EPS {
+            first_cut += 1;
+        }
+        let mut from = x0;
+        let mut was_cut = false;
+        for &(c0, c1) in cuts[first_cut..].iter().take_while(|c| c.0 < x1 - EPS) {
+            was_cut = true;
+            if c0 > from + EPS {
+                keep_or_drop(course, from, c0, min_cut, kept, slivers);
+            }
+            from = from.max(c1);
+        }
+        if !was_cut {
+            kept.push((x0, x1));
+        } else if x1 > from + EPS {
+            keep_or_drop(course, from, x1, min_cut, kept, slivers);
+        }
+    }
+}
+
+fn keep_or_drop(
+    course: usize,
+    x0: f64,
+    x1: f64,
+    min_cut: f64,
+    kept: &mut Vec<(f64, f64)>,
+    slivers: &mut Vec<Sliver>,
+) {
+    if x1 - x0 >= min_cut - EPS {
+        kept.push((x0, x1));
+    } else {
+        slivers.push(Sliver {
+            course,
+            x_min: x0,
+            x_max: x1,
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_unit_across_a_jamb_keeps_its_long_part_and_drops_its_sliver() {
+        let mut kept = Vec::new();
+        let mut slivers = Vec::new();
+        let pieces = [(1260.0, 1500.0), (1460.0, 1700.0), (2680.0, 2920.0)];
+        let cuts = [(1500.0, 2700.0)];
+        subtract(3, &pieces, &cuts, 60.0, &mut kept, &mut slivers);
+        assert_eq!(kept, vec![(1260.0, 1500.0), (2700.0, 2920.0)]);
+        assert_eq!(
+            slivers,
+            vec![Sliver {
+                course: 3,
+                x_min: 1460.0,
+                x_max: 1500.0
+            }]
+        );
+    }
+
+    #[test]
+    fn touching_openings_merge_into_one_cut() {
+        let o = |x_min: f64, x_max: f64| LocalOpening {
+            id: "o".into(),
+            x_min,
+            x_max,
+            z_min: 0.0,
+            z_max: 2000.0,
+        };
+        let mut cuts = Vec::new();
+        course_cuts(
+            &[o(2000.0, 2500.0), o(1000.0, 2000.0), o(3000.0, 3100.0)],
+            0.0,
+            71.0,
+            &mut cuts,
+        );
+        assert_eq!(cuts, vec![(1000.0, 2500.0), (3000.0, 3100.0)]);
+        course_cuts(&[o(2000.0, 2500.0)], 2000.0, 2071.0, &mut cuts);
+        assert!(cuts.is_empty(), "a course on the head does not meet the opening");
+    }
+}

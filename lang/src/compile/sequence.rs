@@ -1,0 +1,69 @@
+//! Step 6, sequencing: what carries each unit, and the order to lay them.
+//!
+//! A unit is carried by the units of the course below whose x-extents overlap its own (by more
+//! than a rounding error); where the course below was cut away by an opening, it rests on that
+//! opening's lintel instead. The order is course by course from the base, and inside a course by
+//! increasing distance of the unit's centre from the layout line, ties to the smaller x: units
+//! near the line first, so tolerances run out to the ends. Every carrying unit lies in a lower
+//! course, so this order never lays a unit before its supports.
+
+use super::openings::LocalOpening;
+use super::{Course, Unit, EPS};
+
+/// Fills each unit's `supports` (indices into `supports_out`) and `lintel`.
+pub fn supports(
+    courses: &[Course],
+    openings: &[LocalOpening],
+    units: &mut [Unit],
+    supports_out: &mut Vec<u32>,
+) {
+    for pair in courses.windows(2) {
+        let (below, above) = (&pair[0], &pair[1]);
+        let carriers: Vec<usize> = (0..openings.len())
+            .filter(|&o| openings[o].meets_band(below.z_min, below.z_max))
+            .collect();
+        let mut first = below.units.start as usize;
+        for a in above.units.start as usize..above.units.end as usize {
+            let (x0, x1) = (units[a].x[0], units[a].x[1]);
+            while first < below.units.end as usize && units[first].x[1] <= x0 + EPS {
+                first += 1;
+            }
+            let start = supports_out.len() as u32;
+            let mut b = first;
+            while b < below.units.end as usize && units[b].x[0] < x1 - EPS {
+                supports_out.push(b as u32);
+                b += 1;
+            }
+            units[a].supports = start..supports_out.len() as u32;
+            units[a].lintel = carriers
+                .iter()
+                .find(|&&o| openings[o].overlaps_x(x0, x1))
+                .map(|&o| o as u32);
+        }
+    }
+}
+
+/// The laying order: indices into `units`.
+pub fn order(courses: &[Course], units: &[Unit], x_ref: f64, out: &mut Vec<u32>) {
+    for course in courses {
+        let (start, end) = (course.units.start as usize, course.units.end as usize);
+        let centre = |i: usize| (units[i].x[0] + units[i].x[1]) / 2.0;
+        // Units are sorted by x, so distances fall to the line and rise after it: merge the two
+        // runs outwards from the line.
+        let split = start + units[start..end].partition_point(|u| (u.x[0] + u.x[1]) / 2.0 < x_ref);
+        let (mut left, mut right) = (split, split);
+        while left > start || right < end {
+            let take_left = match (left > start, right < end) {
+                (true, true) => x_ref - centre(left - 1) <= centre(right) - x_ref + EPS,
+                (l, _) => l,
+            };
+            if take_left {
+                left -= 1;
+                out.push(left as u32);
+            } else {
+                out.push(right as u32);
+                right += 1;
+            }
+        }
+    }
+}

@@ -1,0 +1,602 @@
+//! The task spec `T = (U, π)`: the compiler's output, as JSON.
+//!
+//! [`TaskSpec`] is the serde struct of the format (what `asmc verify` and `asmc render` read);
+//! [`write`] is the writer of compiled layouts: hand-rolled, streaming, and deterministic, so
+//! that the same inputs give the same bytes and snapshots stay stable.
+//!
+//! Conventions, stated in every spec's header as well:
+//! * lengths in metres (wall-local values too), printed rounded to [`LENGTH_DECIMALS`] decimals
+//!   (1 µm); unit quaternions and axis directions rounded to [`DIRECTION_DECIMALS`] decimals;
+//!   trailing zeros dropped, −0 printed as 0. The embedded `asmrep` block keeps its own unit, mm.
+//! * `position` is a unit's centroid in IFC world coordinates, `orientation` its rotation as a
+//!   quaternion (x, y, z, w) with w ≥ 0; `local` is its box in the wall frame, `size` its
+//!   (length, width, height) in its own frame.
+//! * The layout is pretty-printed one record per line: a unit, a gap, a diagnostic, or the ids
+//!   of one course in `sequence`.
+//!
+//! Additions to the shape of issue 4, both needed for a spec to be checkable on its own:
+//! `local` has `y_min`/`y_max` too, and `gaps` lists the empty stretches of each course that
+//! are neither head joints nor openings.
+
+use crate::asmrep::AsmRep;
+use crate::compile::{Facing, GapKind, UnitKind, WallLayout};
+use crate::diagnostic::{Diagnostic, Severity};
+use crate::source::{LineIndex, SourceFile};
+use serde::{Deserialize, Serialize};
+use std::io::{self, Write};
+
+pub const FORMAT: &str = "asmrep.taskspec/1";
+/// Decimals of every length, in metres: 1 µm.
+pub const LENGTH_DECIMALS: u32 = 6;
+/// Decimals of quaternion components and axis directions.
+pub const DIRECTION_DECIMALS: u32 = 9;
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TaskSpec {
+    pub format: String,
+    pub length_unit: String,
+    pub quaternion: String,
+    pub frame: String,
+    pub source: Source,
+    pub asmrep: AsmRep,
+    pub wall: SpecWall,
+    pub units: Vec<SpecUnit>,
+    pub sequence: Vec<String>,
+    pub gaps: Vec<SpecGap>,
+    pub diagnostics: Vec<SpecDiagnostic>,
+}
+
+/// Where the spec came from: file names as given, and the SHA-256 of their bytes.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Source {
+    pub rules: String,
+    pub rules_sha256: String,
+    pub model: String,
+    pub model_sha256: String,
+    pub wall_id: String,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecWall {
+    pub id: String,
+    pub origin: [f64; 3],
+    pub x_axis: [f64; 3],
+    pub y_axis: [f64; 3],
+    pub z_axis: [f64; 3],
+    pub length: f64,
+    pub height: f64,
+    pub thickness: f64,
+    pub openings: Vec<SpecOpening>,
+    pub layout_line_x: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecOpening {
+    pub id: String,
+    pub x_min: f64,
+    pub x_max: f64,
+    pub z_min: f64,
+    pub z_max: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SpecKind {
+    Whole,
+    Cut,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecUnit {
+    pub id: String,
+    pub course: u32,
+    pub kind: SpecKind,
+    pub size: [f64; 3],
+    pub position: [f64; 3],
+    pub orientation: [f64; 4],
+    pub local: LocalBox,
+    pub supports: Vec<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub lintel: Option<String>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LocalBox {
+    pub x_min: f64,
+    pub x_max: f64,
+    pub y_min: f64,
+    pub y_max: f64,
+    pub z_min: f64,
+    pub z_max: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SpecGapKind {
+    Jamb,
+    End,
+    Shift,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecGap {
+    pub course: u32,
+    pub kind: SpecGapKind,
+    pub x_min: f64,
+    pub x_max: f64,
+}
+
+impl Source {
+    pub fn new(rules: &str, rules_bytes: &[u8], model: &str, model_bytes: &[u8], wall_id: &str) -> Source {
+        Source {
+            rules: rules.to_string(),
+            rules_sha256: sha256_hex(rules_bytes),
+            model: model.to_string(),
+            model_sha256: sha256_hex(model_bytes),
+            wall_id: wall_id.to_string(),
+        }
+    }
+}
+
+/// A compile diagnostic as the spec carries it: located in the rules file when it points at a
+/// rule (1-based line, character column).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecDiagnostic {
+    pub code: String,
+    pub severity: Severity,
+    pub message: String,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub line: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub column: Option<usize>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hint: Option<String>,
+}
+
+impl SpecDiagnostic {
+    pub fn from_diagnostics(rules: &SourceFile, diagnostics: &[Diagnostic]) -> Vec<SpecDiagnostic> {
+        let index = LineIndex::new(&rules.text);
+        diagnostics
+            .iter()
+            .map(|d| {
+                let at = (!d.span.is_empty()).then(|| index.line_col(&rules.text, d.span.start));
+                SpecDiagnostic {
+                    code: d.code.to_string(),
+                    severity: d.severity,
+                    message: d.message.clone(),
+                    line: at.map(|p| p.line),
+                    column: at.map(|p| p.column),
+                    hint: d.hint.clone(),
+                }
+            })
+            .collect()
+    }
+}
+
+/// The SHA-256 of `bytes`, lowercase hex.
+pub fn sha256_hex(bytes: &[u8]) -> String {
+    use sha2::Digest;
+    let digest = sha2::Sha256::digest(bytes);
+    let mut hex = String::with_capacity(64);
+    for b in digest {
+        hex.push(char::from_digit((b >> 4) as u32, 16).expect("a nibble"));
+        hex.push(char::from_digit((b & 15) as u32, 16).expect("a nibble"));
+    }
+    hex
+}
+
+/// The unit id `c{course}u{index}`.
+pub fn unit_id(course: u32, index: u32) -> String {
+    format!("c{course}u{index}")
+}
+
+/// A byte buffer that is flushed to the writer in large blocks: the writer sees few calls, and
+/// the buffer stays small however large the wall.
+struct Out<'a, W: Write + ?Sized> {
+    w: &'a mut W,
+    buf: Vec<u8>,
+}
+
+const FLUSH_AT: usize = 1 << 16;
+
+impl<W: Write + ?Sized> Out<'_, W> {
+    fn raw(&mut self, s: &[u8]) {
+        self.buf.extend_from_slice(s);
+    }
+
+    fn flush_if_full(&mut self) -> io::Result<()> {
+        if self.buf.len() >= FLUSH_AT {
+            self.w.write_all(&self.buf)?;
+            self.buf.clear();
+        }
+        Ok(())
+    }
+
+    fn finish(mut self) -> io::Result<()> {
+        self.w.write_all(&self.buf)?;
+        self.buf.clear();
+        self.w.flush()
+    }
+
+    fn uint(&mut self, mut v: u64) {
+        let mut digits = [0u8; 20];
+        let mut i = digits.len();
+        loop {
+            i -= 1;
+            digits[i] = b'0' + (v % 10) as u8;
+            v /= 10;
+            if v == 0 {
+                break;
+            }
+        }
+        self.buf.extend_from_slice(&digits[i..]);
+    }
+
+    /// `value` rounded to `decimals` decimals, trailing zeros dropped, −0 as 0.
+    fn fixed(&mut self, value: f64, decimals: u32) {
+        let scaled = (value * 10f64.powi(decimals as i32)).round();
+        if !scaled.is_finite() || scaled.abs() >= 9e18 {
+            // Not representable: write JSON null so that readers fail loudly, not silently.
+            self.raw(b"null");
+            return;
+        }
+        let n = scaled as i64;
+        if n < 0 {
+            self.raw(b"-");
+        }
+        let n = n.unsigned_abs();
+        let unit = 10u64.pow(decimals);
+        self.uint(n / unit);
+        let mut frac = n % unit;
+        if frac != 0 {
+            let mut width = decimals;
+            while frac % 10 == 0 {
+                frac /= 10;
+                width -= 1;
+            }
+            self.raw(b".");
+            let mut digits = [b'0'; 20];
+            let mut i = width as usize;
+            while frac > 0 {
+                i -= 1;
+                digits[i] = b'0' + (frac % 10) as u8;
+                frac /= 10;
+            }
+            self.buf.extend_from_slice(&digits[..width as usize]);
+        }
+    }
+
+    /// A length given in mm, written in metres.
+    fn metres(&mut self, mm: f64) {
+        self.fixed(mm / 1000.0, LENGTH_DECIMALS);
+    }
+
+    fn metres3(&mut self, v: [f64; 3]) {
+        self.raw(b"[");
+        for (i, c) in v.iter().enumerate() {
+            if i > 0 {
+                self.raw(b",");
+            }
+            self.metres(*c);
+        }
+        self.raw(b"]");
+    }
+
+    fn directions(&mut self, v: &[f64]) {
+        self.raw(b"[");
+        for (i, c) in v.iter().enumerate() {
+            if i > 0 {
+                self.raw(b",");
+            }
+            self.fixed(*c, DIRECTION_DECIMALS);
+        }
+        self.raw(b"]");
+    }
+
+    fn string(&mut self, s: &str) {
+        // serde_json's escaping, so that every string is valid JSON.
+        serde_json::to_writer(&mut self.buf, s).expect("writing to a Vec cannot fail");
+    }
+
+    fn key(&mut self, indent: &[u8], name: &str) {
+        self.raw(indent);
+        self.string(name);
+        self.raw(b": ");
+    }
+
+    fn unit_id(&mut self, course: u32, index: u32) {
+        self.raw(b"\"c");
+        self.uint(course as u64);
+        self.raw(b"u");
+        self.uint(index as u64);
+        self.raw(b"\"");
+    }
+}
+
+/// Writes the spec of `layout`, compiled from `rules`. Streams: memory use does not grow with
+/// the number of units.
+pub fn write<W: Write + ?Sized>(
+    w: &mut W,
+    source: &Source,
+    rules: &AsmRep,
+    layout: &WallLayout,
+    diagnostics: &[SpecDiagnostic],
+) -> io::Result<()> {
+    let mut o = Out {
+        w,
+        buf: Vec::with_capacity(FLUSH_AT + 4096),
+    };
+    o.raw(b"{\n");
+    for (name, value) in [
+        ("format", FORMAT),
+        ("length_unit", "m"),
+        ("quaternion", "xyzw"),
+        ("frame", "IFC world, z up"),
+    ] {
+        o.key(b"  ", name);
+        o.string(value);
+        o.raw(b",\n");
+    }
+    o.raw(b"  \"source\": ");
+    o.buf.extend_from_slice(&serde_json::to_vec(source)?);
+    o.raw(b",\n  \"asmrep\": ");
+    o.buf.extend_from_slice(&serde_json::to_vec(rules)?);
+    o.raw(b",\n");
+    write_wall(&mut o, layout);
+    write_units(&mut o, layout)?;
+    write_sequence(&mut o, layout)?;
+    write_gaps(&mut o, layout);
+    o.raw(b"  \"diagnostics\": [");
+    for (i, d) in diagnostics.iter().enumerate() {
+        o.raw(if i == 0 { b"\n    " } else { b",\n    " });
+        o.buf.extend_from_slice(&serde_json::to_vec(d)?);
+    }
+    o.raw(if diagnostics.is_empty() {
+        b"]\n}\n"
+    } else {
+        b"\n  ]\n}\n"
+    });
+    o.finish()
+}
+
+fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+    let frame = &layout.frame;
+    let [x, y, z] = frame.axes();
+    o.raw(b"  \"wall\": {\n");
+    o.key(b"    ", "id");
+    o.string(&layout.wall_id);
+    o.raw(b",\n");
+    o.key(b"    ", "origin");
+    o.metres3(frame.origin());
+    for (name, axis) in [("x_axis", x), ("y_axis", y), ("z_axis", z)] {
+        o.raw(b",\n");
+        o.key(b"    ", name);
+        o.directions(&axis);
+    }
+    for (name, v) in [
+        ("length", layout.length),
+        ("height", layout.height),
+        ("thickness", layout.thickness),
+    ] {
+        o.raw(b",\n");
+        o.key(b"    ", name);
+        o.metres(v);
+    }
+    o.raw(b",\n");
+    o.key(b"    ", "openings");
+    o.raw(b"[");
+    for (i, op) in layout.openings.iter().enumerate() {
+        o.raw(if i == 0 {
+            b"\n      {\"id\":"
+        } else {
+            b",\n      {\"id\":"
+        });
+        o.string(&op.id);
+        for (name, v) in [
+            (",\"x_min\":", op.x_min),
+            (",\"x_max\":", op.x_max),
+            (",\"z_min\":", op.z_min),
+            (",\"z_max\":", op.z_max),
+        ] {
+            o.raw(name.as_bytes());
+            o.metres(v);
+        }
+        o.raw(b"}");
+    }
+    o.raw(if layout.openings.is_empty() {
+        b"],\n"
+    } else {
+        b"\n    ],\n"
+    });
+    o.key(b"    ", "layout_line_x");
+    o.metres(layout.layout_line_x);
+    o.raw(b"\n  },\n");
+}
+
+/// The quaternion of a unit with `facing`, written once per spec.
+fn orientation_json(layout: &WallLayout, facing: Facing) -> Vec<u8> {
+    let q = match facing {
+        Facing::Stretcher => layout.frame.to_world.rotation,
+        Facing::Header => {
+            layout.frame.to_world.rotation
+                * nalgebra::UnitQuaternion::from_axis_angle(
+                    &nalgebra::Vector3::z_axis(),
+                    std::f64::consts::FRAC_PI_2,
+                )
+        }
+    };
+    let mut out = Vec::new();
+    let mut o = Out {
+        w: &mut io::sink(),
+        buf: Vec::new(),
+    };
+    o.directions(&[q.i, q.j, q.k, q.w]);
+    out.extend_from_slice(&o.buf);
+    out
+}
+
+fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
+    let stretcher = orientation_json(layout, Facing::Stretcher);
+    let header = orientation_json(layout, Facing::Header);
+    let axes = layout.frame.axes();
+    let x_axis = axes[0];
+    o.raw(b"  \"units\": [");
+    let mut first = true;
+    for course in &layout.courses {
+        let units = &layout.units[course.units.start as usize..course.units.end as usize];
+        let Some(sample) = units.first() else { continue };
+        // Every unit of a course shares y and z: lift the course's axis point once, then move
+        // along the wall axis per unit.
+        let c = sample.centre();
+        let base = layout.frame.point_to_world([0.0, c[1], c[2]]);
+        for u in units {
+            o.raw(if first {
+                b"\n    {\"id\":"
+            } else {
+                b",\n    {\"id\":"
+            });
+            first = false;
+            o.unit_id(u.course, u.index);
+            o.raw(b",\"course\":");
+            o.uint(u.course as u64);
+            o.raw(match u.kind {
+                UnitKind::Whole => b",\"kind\":\"whole\",\"size\":",
+                UnitKind::Cut => b",\"kind\":\"cut\",\"size\":",
+            });
+            o.metres3(u.size());
+            let xc = (u.x[0] + u.x[1]) / 2.0;
+            o.raw(b",\"position\":");
+            o.metres3([
+                base[0] + xc * x_axis[0],
+                base[1] + xc * x_axis[1],
+                base[2] + xc * x_axis[2],
+            ]);
+            o.raw(b",\"orientation\":");
+            o.raw(match u.facing {
+                Facing::Stretcher => &stretcher,
+                Facing::Header => &header,
+            });
+            for (name, v) in [
+                (&b",\"local\":{\"x_min\":"[..], u.x[0]),
+                (b",\"x_max\":", u.x[1]),
+                (b",\"y_min\":", u.y[0]),
+                (b",\"y_max\":", u.y[1]),
+                (b",\"z_min\":", u.z[0]),
+                (b",\"z_max\":", u.z[1]),
+            ] {
+                o.raw(name);
+                o.metres(v);
+            }
+            o.raw(b"},\"supports\":[");
+            for (i, &s) in layout.supports[u.supports.start as usize..u.supports.end as usize]
+                .iter()
+                .enumerate()
+            {
+                if i > 0 {
+                    o.raw(b",");
+                }
+                let s = &layout.units[s as usize];
+                o.unit_id(s.course, s.index);
+            }
+            o.raw(b"]");
+            if let Some(lintel) = u.lintel {
+                o.raw(b",\"lintel\":");
+                o.string(&layout.openings[lintel as usize].id);
+            }
+            o.raw(b"}");
+            o.flush_if_full()?;
+        }
+    }
+    o.raw(if first { b"],\n" } else { b"\n  ],\n" });
+    Ok(())
+}
+
+fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
+    o.raw(b"  \"sequence\": [");
+    let mut course = None;
+    for (i, &u) in layout.sequence.iter().enumerate() {
+        let u = &layout.units[u as usize];
+        if course != Some(u.course) {
+            o.raw(if i == 0 { b"\n    " } else { b",\n    " });
+            course = Some(u.course);
+        } else {
+            o.raw(b",");
+        }
+        o.unit_id(u.course, u.index);
+        o.flush_if_full()?;
+    }
+    o.raw(if layout.sequence.is_empty() {
+        b"],\n"
+    } else {
+        b"\n  ],\n"
+    });
+    Ok(())
+}
+
+fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+    o.raw(b"  \"gaps\": [");
+    for (i, g) in layout.gaps.iter().enumerate() {
+        o.raw(if i == 0 {
+            b"\n    {\"course\":"
+        } else {
+            b",\n    {\"course\":"
+        });
+        o.uint(g.course as u64);
+        o.raw(match g.kind {
+            GapKind::Jamb => b",\"kind\":\"jamb\",\"x_min\":",
+            GapKind::End => b",\"kind\":\"end\",\"x_min\":",
+            GapKind::Shift => b",\"kind\":\"shift\",\"x_min\":",
+        });
+        o.metres(g.x_min);
+        o.raw(b",\"x_max\":");
+        o.metres(g.x_max);
+        o.raw(b"}");
+    }
+    o.raw(if layout.gaps.is_empty() {
+        b"],\n"
+    } else {
+        b"\n  ],\n"
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn fixed(v: f64, d: u32) -> String {
+        let mut o = Out {
+            w: &mut io::sink(),
+            buf: Vec::new(),
+        };
+        o.fixed(v, d);
+        String::from_utf8(o.buf).unwrap()
+    }
+
+    #[test]
+    fn numbers_are_rounded_to_fixed_decimals_without_trailing_zeros_or_negative_zero() {
+        assert_eq!(fixed(0.24, 6), "0.24");
+        assert_eq!(fixed(11.3240381056766, 6), "11.324038");
+        assert_eq!(fixed(-0.0000001, 6), "0");
+        assert_eq!(fixed(-2.5, 6), "-2.5");
+        assert_eq!(fixed(6.0, 6), "6");
+        assert_eq!(fixed(0.000001, 6), "0.000001");
+        assert_eq!(fixed(0.25881904510252074, 9), "0.258819045");
+        assert_eq!(fixed(f64::NAN, 6), "null");
+    }
+
+    #[test]
+    fn sha256_of_nothing_is_the_known_digest() {
+        assert_eq!(
+            sha256_hex(b""),
+            "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855"
+        );
+    }
+}
