@@ -9,6 +9,7 @@ pub mod compile;
 pub mod diagnostic;
 pub mod elem;
 pub mod output;
+pub mod render;
 pub mod report;
 pub mod source;
 pub mod spec;

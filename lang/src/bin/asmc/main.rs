@@ -4,6 +4,7 @@
 
 mod compile;
 mod inputs;
+mod render;
 mod verify;
 
 use clap::{Parser, Subcommand};
@@ -32,6 +33,8 @@ enum Command {
     Compile(compile::Args),
     /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
     Verify(verify::Args),
+    /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
+    Render(render::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -53,5 +56,6 @@ fn main() -> ExitCode {
         }
         Command::Compile(args) => compile::run(args),
         Command::Verify(args) => verify::run(args),
+        Command::Render(args) => render::run(args),
     }
 }

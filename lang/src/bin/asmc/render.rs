@@ -1,0 +1,65 @@
+//! `asmc render`: compile one wall and draw its elevation (the paper's Figure 3) as SVG.
+
+use crate::inputs::{self, Failure};
+use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The rules: AsmRep JSON (`RULES.json`).
+    rules: PathBuf,
+    /// The geometry as ElemRep or ElemFile JSON.
+    #[arg(long)]
+    elem: Option<PathBuf>,
+    /// The geometry as an IFC model.
+    #[arg(long)]
+    ifc: Option<PathBuf>,
+    /// The wall to draw, by IFC GlobalId or name (needed when the model has several).
+    #[arg(long)]
+    wall: Option<String>,
+    /// Where to write the SVG.
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+pub fn run(args: Args) -> ExitCode {
+    match render(&args) {
+        Ok(code) => code,
+        Err(failure) => ExitCode::from(failure.code()),
+    }
+}
+
+fn render(args: &Args) -> Result<ExitCode, Failure> {
+    let rules = inputs::read_rules(&args.rules)?;
+    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref())?;
+    let wall = inputs::choose_walls(&model, args.wall.as_deref(), false)?[0];
+    let elem = &model.walls[wall];
+    let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
+    inputs::print_diagnostics(&rules.file, &compiled.diagnostics);
+    let Some(layout) = compiled
+        .layout
+        .filter(|_| !compiled.diagnostics.iter().any(|d| d.is_error()))
+    else {
+        eprintln!("wall {}: not drawn (errors above)", elem.wall.id);
+        return Err(Failure::Input);
+    };
+    // Drawn from the spec itself, exactly as `asmc compile` would write it.
+    let source = spec::Source::new(
+        &rules.file.name,
+        rules.file.text.as_bytes(),
+        &model.name,
+        &model.bytes,
+        &elem.wall.id,
+    );
+    let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
+    let mut bytes = Vec::new();
+    spec::write(&mut bytes, &source, &rules.rules, &layout, &diagnostics).expect("writing to memory");
+    let task: TaskSpec = serde_json::from_slice(&bytes).expect("the writer writes task specs");
+    let svg = asmrep::render::elevation_svg(&task);
+    asmrep::output::write_atomic(&args.output, svg.as_bytes()).map_err(|e| {
+        eprintln!("error: cannot write {}: {e}", args.output.display());
+        Failure::Usage
+    })?;
+    Ok(ExitCode::SUCCESS)
+}

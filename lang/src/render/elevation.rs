@@ -1,0 +1,272 @@
+//! The wall elevation (the paper's Figure 3) as SVG: every unit to scale in the wall's (x, z)
+//! plane, cut units in red, each labelled with its place in the laying sequence; the openings,
+//! the layout line, the wall's dimensions and a legend with bond, layout and counts.
+//!
+//! Drawn from a [`TaskSpec`] alone, so any spec can be drawn. One SVG user unit is one
+//! millimetre of wall; coordinates are printed with one decimal, so the output is deterministic.
+
+use crate::asmrep::{Align, Anchor, Bond, Mode};
+use crate::spec::{SpecKind, TaskSpec};
+use std::fmt::Write as _;
+
+const MARGIN: f64 = 300.0;
+const LEGEND_HEIGHT: f64 = 420.0;
+const FONT: f64 = 24.0;
+const WHOLE_FILL: &str = "#e9d3b0";
+const CUT_FILL: &str = "#e04a3a";
+
+/// A millimetre value with one decimal, without a trailing `.0`, −0 as 0.
+fn n(v: f64) -> String {
+    let r = (v * 10.0).round() / 10.0;
+    if r == 0.0 {
+        "0".into()
+    } else if r == r.trunc() {
+        format!("{}", r as i64)
+    } else {
+        format!("{r:.1}")
+    }
+}
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+fn bond_name(bond: Bond) -> &'static str {
+    match bond {
+        Bond::Stack => "stack",
+        Bond::Running => "running",
+    }
+}
+
+fn align_name(align: Align) -> &'static str {
+    match align {
+        Align::WallCenter => "wall_center",
+        Align::OpeningCenter => "opening_center",
+        Align::FinishFace => "finish_face",
+    }
+}
+
+fn anchor_name(anchor: Anchor) -> &'static str {
+    match anchor {
+        Anchor::UnitCenter => "unit_center",
+        Anchor::UnitEdge => "unit_edge",
+        Anchor::JointCenter => "joint_center",
+    }
+}
+
+fn mode_name(mode: Mode) -> &'static str {
+    match mode {
+        Mode::Grid => "grid",
+        Mode::Linear => "linear",
+    }
+}
+
+pub fn elevation_svg(spec: &TaskSpec) -> String {
+    let m = |metres: f64| metres * 1000.0;
+    let (length, height) = (m(spec.wall.length), m(spec.wall.height));
+    // SVG y grows downwards: a wall-local z is drawn at y = height − z.
+    let y = |z: f64| height - z;
+    let (width_total, height_total) = (length + 2.0 * MARGIN, height + 2.0 * MARGIN + LEGEND_HEIGHT);
+    let mut s = String::with_capacity(256 + spec.units.len() * 200);
+    let _ = writeln!(
+        s,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="{} {} {} {}" width="{}" height="{}" font-family="sans-serif">"#,
+        n(-MARGIN),
+        n(-MARGIN),
+        n(width_total),
+        n(height_total),
+        n(width_total / 5.0),
+        n(height_total / 5.0)
+    );
+    let _ = writeln!(s, "<title>wall {} elevation</title>", escape(&spec.wall.id));
+    let _ = writeln!(
+        s,
+        r##"<rect x="0" y="0" width="{}" height="{}" fill="#f6f6f6" stroke="#333" stroke-width="4"/>"##,
+        n(length),
+        n(height)
+    );
+
+    let _ = writeln!(s, r#"<g id="openings">"#);
+    for o in &spec.wall.openings {
+        let (x0, x1, z0, z1) = (m(o.x_min), m(o.x_max), m(o.z_min), m(o.z_max));
+        let _ = writeln!(
+            s,
+            r##"<rect x="{}" y="{}" width="{}" height="{}" fill="#cfe3f5" stroke="#2a6bb0" stroke-width="4"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#2a6bb0" stroke-width="2"/><line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#2a6bb0" stroke-width="2"/><text x="{}" y="{}" font-size="{}" text-anchor="middle" fill="#2a6bb0">{}</text>"##,
+            n(x0),
+            n(y(z1)),
+            n(x1 - x0),
+            n(z1 - z0),
+            n(x0),
+            n(y(z1)),
+            n(x1),
+            n(y(z0)),
+            n(x0),
+            n(y(z0)),
+            n(x1),
+            n(y(z1)),
+            n((x0 + x1) / 2.0),
+            n(y((z0 + z1) / 2.0) - 2.0 * FONT),
+            n(FONT * 1.5),
+            escape(&o.id)
+        );
+    }
+    let _ = writeln!(s, "</g>");
+
+    let mut step = std::collections::HashMap::with_capacity(spec.sequence.len());
+    for (i, id) in spec.sequence.iter().enumerate() {
+        step.insert(id.as_str(), i + 1);
+    }
+    let _ = writeln!(
+        s,
+        r##"<g id="units" stroke="#444" stroke-width="1.5" font-size="{}" text-anchor="middle">"##,
+        n(FONT)
+    );
+    for u in &spec.units {
+        let l = &u.local;
+        let (x0, x1, z0, z1) = (m(l.x_min), m(l.x_max), m(l.z_min), m(l.z_max));
+        let fill = match u.kind {
+            SpecKind::Whole => WHOLE_FILL,
+            SpecKind::Cut => CUT_FILL,
+        };
+        let _ = write!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"><title>{} {} {} mm</title></rect>"#,
+            n(x0),
+            n(y(z1)),
+            n(x1 - x0),
+            n(z1 - z0),
+            escape(&u.id),
+            match u.kind {
+                SpecKind::Whole => "whole",
+                SpecKind::Cut => "cut",
+            },
+            n(m(u.size[0]))
+        );
+        if let Some(k) = step.get(u.id.as_str()) {
+            let _ = write!(
+                s,
+                r#"<text x="{}" y="{}" stroke="none">{k}</text>"#,
+                n((x0 + x1) / 2.0),
+                n(y((z0 + z1) / 2.0) + FONT * 0.35)
+            );
+        }
+        s.push('\n');
+    }
+    let _ = writeln!(s, "</g>");
+
+    let line = m(spec.wall.layout_line_x);
+    let _ = writeln!(
+        s,
+        r##"<g id="layout-line"><line x1="{x}" y1="{}" x2="{x}" y2="{}" stroke="#1a8f3c" stroke-width="5" stroke-dasharray="40 20"/><text x="{x}" y="{}" font-size="{}" text-anchor="middle" fill="#1a8f3c">layout line x = {} mm</text></g>"##,
+        n(-60.0),
+        n(height + 60.0),
+        n(-80.0),
+        n(FONT * 1.5),
+        n(line),
+        x = n(line)
+    );
+
+    dimensions(&mut s, length, height);
+    legend(&mut s, spec, length, height);
+    s.push_str("</svg>\n");
+    s
+}
+
+/// Dimension lines: the length under the wall, the height to its left.
+fn dimensions(s: &mut String, length: f64, height: f64) {
+    let below = height + 140.0;
+    let left = -140.0;
+    let _ = writeln!(
+        s,
+        r##"<g id="dimensions" stroke="#333" stroke-width="2" font-size="{f}" fill="#333"><line x1="0" y1="{b}" x2="{l}" y2="{b}"/><line x1="0" y1="{t0}" x2="0" y2="{t1}"/><line x1="{l}" y1="{t0}" x2="{l}" y2="{t1}"/><text x="{lm}" y="{bt}" text-anchor="middle" stroke="none">{l} mm</text><line x1="{left}" y1="0" x2="{left}" y2="{h}"/><line x1="{u0}" y1="0" x2="{u1}" y2="0"/><line x1="{u0}" y1="{h}" x2="{u1}" y2="{h}"/><text x="{lt}" y="{hm}" text-anchor="middle" stroke="none" transform="rotate(-90 {lt} {hm})">{h} mm</text></g>"##,
+        f = n(FONT * 1.5),
+        b = n(below),
+        l = n(length),
+        t0 = n(below - 25.0),
+        t1 = n(below + 25.0),
+        lm = n(length / 2.0),
+        bt = n(below + 60.0),
+        left = n(left),
+        h = n(height),
+        u0 = n(left - 25.0),
+        u1 = n(left + 25.0),
+        lt = n(left - 30.0),
+        hm = n(height / 2.0),
+    );
+}
+
+fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
+    let r = &spec.asmrep;
+    let whole = spec.units.iter().filter(|u| u.kind == SpecKind::Whole).count();
+    let cut = spec.units.len() - whole;
+    let courses = spec.units.iter().map(|u| u.course).max().map_or(0, |c| c + 1);
+    let mut layout = format!(
+        "layout: {}, anchor {}, {} mode, shift {} mm",
+        align_name(r.layout.align),
+        anchor_name(r.layout.anchor),
+        mode_name(r.layout.mode),
+        n(r.layout.shift)
+    );
+    if let Some(opening) = &r.layout.opening {
+        let _ = write!(layout, ", opening {opening}");
+    }
+    let lines = [
+        format!(
+            "wall {} — {} × {} × {} mm",
+            spec.wall.id,
+            n(length),
+            n(height),
+            n(spec.wall.thickness * 1000.0)
+        ),
+        format!(
+            "bond: {} (offset {}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
+            bond_name(r.pattern.bond),
+            r.pattern.offset,
+            n(r.block.length),
+            n(r.block.width),
+            n(r.block.height),
+            n(r.pattern.head_joint),
+            n(r.pattern.bed_joint)
+        ),
+        layout,
+        format!(
+            "edge: min cut {} mm, joints {} .. {} mm, absorb {} mm",
+            n(r.layout.edge.min_cut),
+            n(r.layout.edge.joint_range.min),
+            n(r.layout.edge.joint_range.max),
+            n(r.layout.edge.absorb)
+        ),
+        format!(
+            "{} units: {whole} whole, {cut} cut, in {courses} courses; numbers give the laying order",
+            spec.units.len()
+        ),
+    ];
+    let top = height + 260.0;
+    let _ = writeln!(
+        s,
+        r##"<g id="legend" font-size="{}" fill="#222">"##,
+        n(FONT * 1.6)
+    );
+    let _ = writeln!(
+        s,
+        r##"<rect x="0" y="{}" width="60" height="36" fill="{WHOLE_FILL}" stroke="#444"/><text x="80" y="{}">whole</text><rect x="260" y="{}" width="60" height="36" fill="{CUT_FILL}" stroke="#444"/><text x="340" y="{}">cut</text><rect x="500" y="{}" width="60" height="36" fill="#cfe3f5" stroke="#2a6bb0"/><text x="580" y="{}">opening</text>"##,
+        n(top),
+        n(top + 30.0),
+        n(top),
+        n(top + 30.0),
+        n(top),
+        n(top + 30.0)
+    );
+    for (i, text) in lines.iter().enumerate() {
+        let _ = writeln!(
+            s,
+            r#"<text x="0" y="{}">{}</text>"#,
+            n(top + 90.0 + i as f64 * 50.0),
+            escape(text)
+        );
+    }
+    let _ = writeln!(s, "</g>");
+}

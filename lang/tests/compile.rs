@@ -1,0 +1,60 @@
+//! Golden-file tests of the compiler: one folder per case under `tests/compile/`, holding
+//! `rules.json` (AsmRep JSON) and `elem.json` (ElemRep or ElemFile JSON; its first wall).
+//!
+//! A case that compiles snapshots its task spec (`spec.snap`) and its elevation drawing
+//! (`elevation.snap`, SVG); the spec must pass the
+//! independent verifier, and compiling again must give the same bytes. A case whose inputs
+//! have errors snapshots its diagnostics (`diagnostics.snap`) instead.
+
+use asmrep::compile::{compile, input};
+use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use asmrep::SourceFile;
+use std::path::Path;
+
+fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> {
+    let (rules, spans) = input::rules_from_json(rules_file).map_err(|d| d.message)?;
+    let walls = input::walls_from_json(&String::from_utf8_lossy(model))?;
+    let compiled = compile(&rules, &spans, &walls[0]);
+    if compiled.has_errors() {
+        return Err(asmrep::report::render_human(
+            rules_file,
+            &compiled.diagnostics,
+            false,
+        ));
+    }
+    let layout = compiled.layout.expect("no errors, so a layout");
+    let source = spec::Source::new(
+        "rules.json",
+        rules_file.text.as_bytes(),
+        "elem.json",
+        model,
+        &walls[0].wall.id,
+    );
+    let diagnostics = SpecDiagnostic::from_diagnostics(rules_file, &compiled.diagnostics);
+    let mut out = Vec::new();
+    spec::write(&mut out, &source, &rules, &layout, &diagnostics).expect("writing to memory");
+    Ok(out)
+}
+
+fn run_case(dir: &Path) {
+    let rules_text = std::fs::read_to_string(dir.join("rules.json")).expect("a case has rules.json");
+    let rules_file = SourceFile::new("rules.json", rules_text);
+    let model = std::fs::read(dir.join("elem.json")).expect("a case has elem.json");
+    let result = spec_bytes(&rules_file, &model);
+    insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
+        match &result {
+            Ok(bytes) => {
+                let text = String::from_utf8(bytes.clone()).expect("the spec is UTF-8");
+                let parsed: TaskSpec = serde_json::from_str(&text).expect("the spec parses as a TaskSpec");
+                let report = asmrep::verify::verify(&parsed);
+                assert!(report.failures.is_empty(), "verify fails: {:#?}", report.failures);
+                assert_eq!(spec_bytes(&rules_file, &model).as_ref(), Ok(bytes), "compiling twice differs");
+                insta::assert_snapshot!("spec", text);
+                insta::assert_snapshot!("elevation", asmrep::render::elevation_svg(&parsed));
+            }
+            Err(diagnostics) => insta::assert_snapshot!("diagnostics", diagnostics),
+        }
+    });
+}
+
+include!(concat!(env!("OUT_DIR"), "/cases_compile.rs"));
