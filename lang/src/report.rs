@@ -50,6 +50,28 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
     String::from_utf8_lossy(&out).into_owned()
 }
 
+/// Like [`render_human`], except that diagnostics with an empty span — about an input other
+/// than `file`, such as the geometry the compiler read — are plain `error[CODE]: message` lines
+/// (with their hint) before the located ones, instead of pointing at the start of `file`.
+pub fn render_human_or_plain(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
+    let (located, plain): (Vec<Diagnostic>, Vec<Diagnostic>) =
+        diagnostics.iter().cloned().partition(|d| !d.span.is_empty());
+    let mut out = String::new();
+    for d in &plain {
+        let severity = match d.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Info => "info",
+        };
+        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
+        if let Some(hint) = &d.hint {
+            out.push_str(&format!("  = hint: {hint}\n"));
+        }
+    }
+    out.push_str(&render_human(file, &located, color));
+    out
+}
+
 /// One diagnostic in the CLI's `--format json` shape.
 #[derive(Debug, Serialize)]
 pub struct JsonDiagnostic {

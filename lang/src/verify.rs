@@ -388,8 +388,6 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
     for o in &spec.wall.openings {
         if overlap([mm(o.z_min), mm(o.z_max)], [z0, z1]) > TOL {
             pieces.push((mm(o.x_min).max(0.0), mm(o.x_max).min(length), Piece::Opening));
-            r.summary.opening_area +=
-                (mm(o.x_max).min(length) - mm(o.x_min).max(0.0)) * rules.block.height / 1e6;
         }
     }
     for (g, gap) in spec.gaps.iter().enumerate().filter(|(_, g)| g.course == course) {
@@ -449,6 +447,9 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             _ => {}
         }
         covered += x1 - x0.max(cursor.0);
+        if piece == Piece::Opening {
+            r.summary.opening_area += (x1 - x0) * rules.block.height / 1e6;
+        }
         cursor = (cursor.0.max(x1), Some(piece));
     }
     if length - cursor.0 > TOL {

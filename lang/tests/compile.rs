@@ -16,7 +16,7 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
     let walls = input::walls_from_json(&String::from_utf8_lossy(model))?;
     let compiled = compile(&rules, &spans, &walls[0]);
     if compiled.has_errors() {
-        return Err(asmrep::report::render_human(
+        return Err(asmrep::report::render_human_or_plain(
             rules_file,
             &compiled.diagnostics,
             false,

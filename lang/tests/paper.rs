@@ -200,7 +200,7 @@ fn opening_center_layout_is_symmetric_about_the_openings_centre_line() {
     };
     // Within 1500 mm of the line, away from the wall ends' treatment, every unit has its mirror
     // image in the same course: jamb cuts included.
-    let reach = 1500_000;
+    let reach = 1_500_000;
     for k in 0..c.courses.len() {
         let units = course(&c, k);
         let near: Vec<(i64, i64)> = units

@@ -357,7 +357,7 @@ fn opening_lines(
                     "W0512",
                     spans.get("pattern.bed_joint"),
                     format!(
-                        "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a {} gap",
+                        "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a gap of {}",
                         o.id,
                         mm(o.z_min),
                         mm(top),
@@ -380,7 +380,7 @@ fn opening_lines(
                         "W0513",
                         spans.get("pattern.bed_joint"),
                         format!(
-                            "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a {} gap over the lintel",
+                            "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a gap of {} over the lintel",
                             o.id,
                             mm(o.z_max),
                             mm(bottom),
@@ -398,22 +398,45 @@ fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec
     if facts.slivers.is_empty() {
         return;
     }
-    let mut places: Vec<String> = facts
-        .slivers
+    // One line per place: the courses where the same sliver was dropped, beside which opening.
+    let mut places: Vec<(i64, i64, Vec<usize>)> = Vec::new();
+    for s in facts.slivers {
+        let key = (
+            (s.x_min * 1000.0).round() as i64,
+            (s.x_max * 1000.0).round() as i64,
+        );
+        match places.iter_mut().find(|p| (p.0, p.1) == key) {
+            Some(place) => place.2.push(s.course),
+            None => places.push((key.0, key.1, vec![s.course])),
+        }
+    }
+    let beside = |x_min: f64, x_max: f64| {
+        facts
+            .openings
+            .iter()
+            .min_by(|a, b| {
+                let d = |o: &LocalOpening| (o.x_min - x_max).abs().min((o.x_max - x_min).abs());
+                d(a).total_cmp(&d(b))
+            })
+            .map_or(String::new(), |o| format!(" beside {}", o.id))
+    };
+    let mut lines: Vec<String> = places
         .iter()
-        .take(8)
-        .map(|s| {
+        .take(6)
+        .map(|(a, b, courses)| {
+            let (x_min, x_max) = (*a as f64 / 1000.0, *b as f64 / 1000.0);
             format!(
-                "course {} at x = {} .. {} ({})",
-                s.course,
-                mm(s.x_min),
-                mm(s.x_max),
-                mm(s.x_max - s.x_min)
+                "{} at x = {} .. {}{} in course {}",
+                mm(x_max - x_min),
+                mm(x_min),
+                mm(x_max),
+                beside(x_min, x_max),
+                course_list(courses.iter().copied())
             )
         })
         .collect();
-    if facts.slivers.len() > 8 {
-        places.push(format!("and {} more", facts.slivers.len() - 8));
+    if places.len() > 6 {
+        lines.push(format!("and {} more places", places.len() - 6));
     }
     out.push(
         Diagnostic::warning(
@@ -423,7 +446,7 @@ fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec
                 "{} pieces shorter than min_cut {} were dropped beside openings: {}",
                 facts.slivers.len(),
                 mm(rules.layout.edge.min_cut),
-                places.join("; ")
+                lines.join("; ")
             ),
         )
         .with_label(

@@ -124,20 +124,8 @@ pub fn choose_walls(model: &Model, wall: Option<&str>, all: bool) -> Result<Vec<
 /// geometry) as plain lines.
 pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
     let color = std::io::stderr().is_terminal();
-    let (located, plain): (Vec<Diagnostic>, Vec<Diagnostic>) =
-        diagnostics.iter().cloned().partition(|d| !d.span.is_empty());
-    for d in &plain {
-        let severity = match d.severity {
-            asmrep::Severity::Error => "error",
-            asmrep::Severity::Warning => "warning",
-            asmrep::Severity::Info => "info",
-        };
-        eprintln!("{severity}[{}]: {}", d.code, d.message);
-        if let Some(hint) = &d.hint {
-            eprintln!("  = hint: {hint}");
-        }
-    }
-    if !located.is_empty() {
-        eprint!("{}", asmrep::report::render_human(file, &located, color));
-    }
+    eprint!(
+        "{}",
+        asmrep::report::render_human_or_plain(file, diagnostics, color)
+    );
 }
