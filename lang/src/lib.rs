@@ -6,14 +6,18 @@
 
 pub mod asmrep;
 pub mod check;
+pub mod compile;
 pub mod diagnostic;
 pub mod elem;
 pub mod formalize;
 pub mod output;
+pub mod render;
 pub mod report;
 pub mod source;
+pub mod spec;
 pub mod stdlib;
 pub mod syntax;
+pub mod verify;
 
 pub use asmrep::AsmRep;
 pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};

@@ -3,8 +3,12 @@
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
 mod check;
+mod compile;
 mod explain;
 mod fmt;
+mod inputs;
+mod render;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -34,6 +38,12 @@ enum Command {
         #[arg(value_enum)]
         format: SchemaFormat,
     },
+    /// Compile rules and walls into task specifications (one per wall).
+    Compile(compile::Args),
+    /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
+    Verify(verify::Args),
+    /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
+    Render(render::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -56,5 +66,8 @@ fn main() -> ExitCode {
             );
             ExitCode::SUCCESS
         }
+        Command::Compile(args) => compile::run(args),
+        Command::Verify(args) => verify::run(args),
+        Command::Render(args) => render::run(args),
     }
 }
