@@ -4,6 +4,7 @@
 
 mod check;
 mod compile;
+mod elem;
 mod explain;
 mod fmt;
 mod inputs;
@@ -32,6 +33,8 @@ enum Command {
     Fmt(fmt::Args),
     /// Explain a diagnostic code (`asmc explain E0201`), or list them all.
     Explain(explain::Args),
+    /// The ElemRep (wall frame, size, openings, reference structure) of each wall of an IFC model.
+    Elem(elem::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
         /// Which format: `asmrep`.
@@ -57,6 +60,7 @@ fn main() -> ExitCode {
         Command::Check(args) => check::run(args),
         Command::Fmt(args) => fmt::run(args),
         Command::Explain(args) => explain::run(args),
+        Command::Elem(args) => elem::run(args),
         Command::Schema {
             format: SchemaFormat::Asmrep,
         } => {
