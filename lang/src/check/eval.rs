@@ -280,7 +280,14 @@ impl Checker<'_> {
                         field.name
                     ),
                 )
-                .with_label(first, format!("`{other}` set here"));
+                .with_label(first, format!("`{other}` set here"))
+                .with_fix(
+                    format!("remove this `{}`", field.name),
+                    vec![Edit {
+                        span: line_span(&self.modules[module].text, entry.span),
+                        text: String::new(),
+                    }],
+                );
                 self.emit(module, d);
                 continue;
             }
@@ -400,7 +407,9 @@ impl Checker<'_> {
 
     fn value(&mut self, module: ModuleId, field: &'static FieldSpec, value: &Value) -> Option<Typed> {
         match (field.ty, &value.kind) {
-            (FieldType::Length, ValueKind::Quantity { .. }) => self.length(module, value).map(Typed::Length),
+            (FieldType::Length, ValueKind::Quantity { .. }) => {
+                self.length(module, value, "mm").map(Typed::Length)
+            }
             (FieldType::Ratio, ValueKind::Quantity { number, unit }) => {
                 if let Some(unit) = unit {
                     let d = Diagnostic::error(
@@ -421,9 +430,10 @@ impl Checker<'_> {
                 number.value.map(Typed::Ratio)
             }
             (FieldType::Size, ValueKind::Size(parts)) if parts.len() == 3 => {
-                let l = self.length(module, &parts[0]);
-                let w = self.length(module, &parts[1]);
-                let h = self.length(module, &parts[2]);
+                let unit = sibling_unit(parts);
+                let l = self.length(module, &parts[0], unit);
+                let w = self.length(module, &parts[1], unit);
+                let h = self.length(module, &parts[2], unit);
                 Some(Typed::Size([l?, w?, h?]))
             }
             (FieldType::Size, ValueKind::Size(_) | ValueKind::Quantity { .. }) => {
@@ -437,7 +447,8 @@ impl Checker<'_> {
                 None
             }
             (FieldType::LengthRange, ValueKind::Range(min, max)) => {
-                let (min_v, max_v) = (self.length(module, min), self.length(module, max));
+                let unit = sibling_unit([min.as_ref(), max.as_ref()]);
+                let (min_v, max_v) = (self.length(module, min, unit), self.length(module, max, unit));
                 let (min_v, max_v) = (min_v?, max_v?);
                 if min_v > max_v {
                     let text = &self.modules[module].text;
@@ -478,7 +489,7 @@ impl Checker<'_> {
                     "E0103",
                     word.span,
                     format!(
-                        "`{}` is not a {}; it is one of {}",
+                        "`{}` is not a valid `{}`; it is one of {}",
                         word.text,
                         spec.name,
                         spec.list()
@@ -510,7 +521,8 @@ impl Checker<'_> {
     }
 
     /// A length in exact millimetres, reporting a missing or unknown unit.
-    pub fn length(&mut self, module: ModuleId, value: &Value) -> Option<Rational> {
+    /// (The fix for a missing unit adds `fix_unit`.)
+    pub fn length(&mut self, module: ModuleId, value: &Value, fix_unit: &str) -> Option<Rational> {
         let ValueKind::Quantity { number, unit } = &value.kind else {
             if !matches!(value.kind, ValueKind::Error) {
                 let d = Diagnostic::error(
@@ -523,7 +535,7 @@ impl Checker<'_> {
             return None;
         };
         let Some(unit) = unit else {
-            self.missing_unit(module, number);
+            self.missing_unit(module, number, fix_unit);
             return None;
         };
         let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text) else {
@@ -553,13 +565,13 @@ impl Checker<'_> {
         converted
     }
 
-    fn missing_unit(&mut self, module: ModuleId, number: &NumberLit) {
+    fn missing_unit(&mut self, module: ModuleId, number: &NumberLit, unit: &str) {
         let d = Diagnostic::error("E0201", number.span, format!("`{}` needs a unit", number.text))
             .with_fix(
-                "add `mm`",
+                format!("add `{unit}`"),
                 vec![Edit {
                     span: Span::at(number.span.end),
-                    text: " mm".into(),
+                    text: format!(" {unit}"),
                 }],
             )
             .with_hint("every length says its unit: mm, cm, m, in or ft");
@@ -605,6 +617,16 @@ impl Checker<'_> {
         match problem {
             Some((code, message)) => {
                 let mut d = Diagnostic::error(code, value.span, message);
+                if let (Bounds::NonNegative, ValueKind::Quantity { number, .. }) = (field.bounds, &value.kind)
+                {
+                    d = d.with_fix(
+                        "remove the minus sign",
+                        vec![Edit {
+                            span: Span::new(number.span.start, number.span.start + 1),
+                            text: String::new(),
+                        }],
+                    );
+                }
                 if field.bounds == Bounds::UnitInterval {
                     d = d.with_hint("1/2 shifts every other course by half a unit; 0 is a stack bond");
                 }
@@ -614,4 +636,18 @@ impl Checker<'_> {
             None => Some(()),
         }
     }
+}
+
+/// The unit the other lengths of a size or range are written in, for the fix of one without
+/// (`7-5/8 in x 3-5/8 x 2-1/4 in` → `in`); millimetres if none has a known unit.
+fn sibling_unit<'v>(parts: impl IntoIterator<Item = &'v Value>) -> &'static str {
+    parts
+        .into_iter()
+        .find_map(|p| match &p.kind {
+            ValueKind::Quantity { unit: Some(u), .. } => {
+                UNITS.iter().find(|(n, ..)| *n == u.text).map(|(n, ..)| *n)
+            }
+            _ => None,
+        })
+        .unwrap_or("mm")
 }

@@ -31,6 +31,8 @@ pub(super) struct Module {
 pub(super) enum Target {
     Def(DefId),
     Module(ModuleId),
+    /// A `use` that failed (already reported): its name is known, so its uses stay quiet.
+    Unresolved,
 }
 
 pub(super) struct Checker<'l> {
@@ -172,6 +174,7 @@ impl<'l> Checker<'l> {
             UseTarget::File(path) => self.import_file(module, index, u.span, &path.value, path.span),
             UseTarget::Path(path) => {
                 let Some(std_module) = self.std_module_of(module, path) else {
+                    self.poison(module, path, index);
                     return;
                 };
                 let segments = &path.segments;
@@ -181,7 +184,8 @@ impl<'l> Checker<'l> {
                         self.bring_into_scope(module, alias, Target::Module(std_module), index, path.span);
                     }
                     _ => {
-                        let Some(def) = self.lookup_in(module, std_module, &segments[2], path.span) else {
+                        let Some(def) = self.lookup_in(module, std_module, &segments[2]) else {
+                            self.poison(module, path, index);
                             return;
                         };
                         if segments.len() > 3 {
@@ -204,6 +208,15 @@ impl<'l> Checker<'l> {
                 }
             }
         }
+    }
+
+    fn poison(&mut self, module: ModuleId, path: &Path, index: usize) {
+        let name = path.segments.last().expect("a path has a segment").text.clone();
+        self.modules[module]
+            .scope
+            .entry(name)
+            .or_insert((Target::Unresolved, index));
+        self.used.insert((module, index));
     }
 
     fn bring_into_scope(&mut self, module: ModuleId, name: String, target: Target, index: usize, span: Span) {
@@ -372,7 +385,7 @@ impl<'l> Checker<'l> {
                 self.emit(module, d);
                 return None;
             };
-            self.lookup_in(module, std_module, name, path.span)?
+            self.lookup_in(module, std_module, name)?
         } else if segments.len() == 1 {
             let name = &segments[0];
             if let Some(&index) = self.modules[module].defs.get(&name.text) {
@@ -381,6 +394,7 @@ impl<'l> Checker<'l> {
                 self.used.insert((module, use_index));
                 match target {
                     Target::Def(def) => def,
+                    Target::Unresolved => return None,
                     Target::Module(_) => {
                         let d = Diagnostic::error(
                             "E0104",
@@ -398,9 +412,10 @@ impl<'l> Checker<'l> {
         } else {
             let alias = &segments[0];
             match self.modules[module].scope.get(&alias.text).copied() {
+                Some((Target::Unresolved, _)) => return None,
                 Some((Target::Module(m), use_index)) => {
                     self.used.insert((module, use_index));
-                    self.lookup_in(module, m, &segments[1], path.span)?
+                    self.lookup_in(module, m, &segments[1])?
                 }
                 _ => {
                     let d = Diagnostic::error(
@@ -459,7 +474,6 @@ impl<'l> Checker<'l> {
         module: ModuleId,
         target: ModuleId,
         name: &crate::syntax::tree::Ident,
-        _path_span: Span,
     ) -> Option<DefId> {
         if let Some(&index) = self.modules[target].defs.get(&name.text) {
             return Some((target, index));
@@ -527,7 +541,7 @@ impl<'l> Checker<'l> {
                 .collect();
             if let Some(best) = nearest(&name.text, known.iter().map(String::as_str)) {
                 d = d.with_fix(
-                    format!("use the standard format `{best}`"),
+                    format!("import `std::formats::{best}`"),
                     vec![
                         Edit {
                             span: Span::at(self.use_insertion_point(module)),
@@ -582,6 +596,11 @@ impl<'l> Checker<'l> {
 
     fn report_unused_uses(&mut self, module: ModuleId, tree: &File) {
         let text = self.modules[module].text.clone();
+        // With errors in the file, an import may look unused only because the name that
+        // would use it is misspelt.
+        if self.modules[module].diagnostics.iter().any(Diagnostic::is_error) {
+            return;
+        }
         for (index, item) in tree.items.iter().enumerate() {
             let Item::Use(u) = item else { continue };
             let resolved = self.modules[module].scope.values().any(|(_, i)| *i == index);

@@ -17,6 +17,8 @@ impl Checker<'_> {
     /// Checks and lowers the rules of `module`; a library (definitions only) has none.
     pub fn check_rules(&mut self, module: ModuleId, tree: &File) -> (Option<AsmRep>, RuleSpans) {
         let mut sections: Vec<(SectionKind, &Entry, Option<Evaluated>)> = Vec::new();
+        // A misspelt section is most likely the missing one: do not report it twice.
+        let mut unknown_sections = false;
         for item in &tree.items {
             let Item::Entry(entry) = item else { continue };
             if entry.name.is_some() {
@@ -25,6 +27,7 @@ impl Checker<'_> {
             let kind = match SectionKind::from_name(&entry.key.text) {
                 Some(kind) if kind.spec().parent.is_none() => kind,
                 found => {
+                    unknown_sections = true;
                     self.unknown_section(module, entry, found);
                     continue;
                 }
@@ -57,6 +60,7 @@ impl Checker<'_> {
                     found[slot] = evaluated.take();
                     complete &= found[slot].is_some();
                 }
+                None if unknown_sections => complete = false,
                 None => {
                     let d = Diagnostic::error(
                         "E0301",
@@ -172,7 +176,7 @@ impl Checker<'_> {
                 }
             }
         }
-        let has_unit = block.get("unit").is_some() || self.require(module, block, "size");
+        let has_unit = block.written.contains(&"unit") || self.require(module, block, "size");
         let has_bond = self.require(module, pattern, "bond");
         let has_align = self.require(module, layout, "align");
         let has_anchor = self.require(module, layout, "anchor");
@@ -401,8 +405,12 @@ impl Checker<'_> {
                 "absorbing {absorb} mm needs more than the joint range allows: the two head joints nearest a wall end can take {slack} mm together"
             ),
         )
+        .with_fix(format!("lower `absorb` to {slack} mm"), vec![Edit {
+            span: set.value_span,
+            text: format!("{slack} mm"),
+        }])
         .with_hint(format!(
-            "each of the two joints may widen from {head} mm to at most {max} mm; lower `absorb` to {slack} mm or raise the joint range's maximum"
+            "each of the two joints may widen from {head} mm to at most {max} mm; lower `absorb` or raise the joint range's maximum"
         ));
         if let Some(range) = edge.get("joint_range") {
             d = d.with_label(range.span, "joint range set here");
@@ -435,10 +443,14 @@ impl Checker<'_> {
         if let (true, Some(expected)) = (by.fixes.contains(&field), implied_value) {
             if value != expected {
                 let literal = implied(by, field).map(Literal::to_asm).unwrap_or_default();
+                let written = match value.denom() {
+                    1 => value.numer().to_string(),
+                    d => format!("{}/{d}", value.numer()),
+                };
                 let mut d = Diagnostic::error(
                     "E0305",
                     set.value_span,
-                    format!("a {} bond has {field} {literal}, not {value}", by.name),
+                    format!("a {} bond has {field} {literal}, not {written}", by.name),
                 )
                 .with_fix(
                     format!("set {field} to {literal}"),

@@ -320,6 +320,20 @@ fn syntax_error(error: &Rich<'_, Token<'_>, SimpleSpan>, text_len: usize) -> Dia
             format!("the file ends too early{expected}"),
         )
         .with_hint("the file looks cut off: finish the last line or remove it"),
+        // After a complete value only the line end may follow: one fact per line.
+        Some(token) if expected.contains("the end of the line") => Diagnostic::error(
+            "E0001",
+            at,
+            format!("unexpected {} after the value", token.describe()),
+        )
+        .with_fix(
+            format!("remove {}", token.describe()),
+            vec![Edit {
+                span: at,
+                text: String::new(),
+            }],
+        )
+        .with_hint("a line holds one fact: `name = value`"),
         Some(token) => Diagnostic::error("E0001", at, format!("unexpected {}{expected}", token.describe())),
     }
 }
@@ -379,7 +393,7 @@ fn validate_items(items: &[Item], text: &str, out: &mut Vec<Diagnostic>) {
                         out.push(
                             Diagnostic::error(
                                 "E0004",
-                                Span::new(entry.key.span.start, value.span.start),
+                                entry.key.span,
                                 format!("`{}` needs `=` before its value", entry.key.text),
                             )
                             .with_fix(

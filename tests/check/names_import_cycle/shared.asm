@@ -1,0 +1,7 @@
+asmrep 1
+
+use "input.asm"
+
+pattern half {
+    bond = running
+}

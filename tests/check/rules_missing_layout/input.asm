@@ -1,0 +1,15 @@
+asmrep 1
+
+use std::formats::NF
+
+block {
+    unit     = NF
+    material = "clay brick"
+}
+
+pattern {
+    bond       = running
+    offset     = 1/2
+    head_joint = 10 mm
+    bed_joint  = 12 mm
+}
