@@ -80,12 +80,16 @@ impl<'l> Checker<'l> {
             .sort_by(|a, b| (a.span.start, a.span.end, a.code).cmp(&(b.span.start, b.span.end, b.code)));
         diagnostics.dedup();
         let has_errors = diagnostics.iter().any(Diagnostic::is_error);
+        // Hand the tree over without copying it: the modules held the only other reference.
+        let Checker { modules, symbols, .. } = self;
+        drop(modules);
+        let tree = Rc::try_unwrap(tree).unwrap_or_else(|shared| (*shared).clone());
         Analysis {
-            tree: (*tree).clone(),
+            tree,
             diagnostics,
             asmrep: if has_errors { None } else { asmrep },
             spans,
-            symbols: self.symbols,
+            symbols,
         }
     }
 

@@ -1,0 +1,144 @@
+//! The shipped rule files: the design's sketch (verbatim), the paper's four configurations and
+//! the stdlib check clean and are already in the canonical layout; the formatter is idempotent
+//! on every `.asm` under `tests/`; `.asm` → AsmRep JSON → `.asm` → AsmRep JSON is the identity
+//! for every example and every stdlib preset. The lowered AsmRep of each example is a snapshot.
+
+use asmrep::check::{analyze, analyze_path, StdlibOnly};
+use asmrep::syntax::{format, format_asmrep};
+use asmrep::{AsmRep, SourceFile};
+use std::path::{Path, PathBuf};
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn asm_files(dir: &Path) -> Vec<PathBuf> {
+    let mut out = Vec::new();
+    let mut stack = vec![dir.to_path_buf()];
+    while let Some(dir) = stack.pop() {
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                stack.push(path);
+            } else if path.extension().is_some_and(|e| e == "asm") {
+                out.push(path);
+            }
+        }
+    }
+    out.sort();
+    out
+}
+
+fn shipped() -> Vec<PathBuf> {
+    let mut files = asm_files(&workspace().join("examples"));
+    files.extend(asm_files(&workspace().join("stdlib")));
+    assert!(files.len() >= 7, "{files:?}");
+    files
+}
+
+#[test]
+fn the_design_sketch_is_the_designs_example_verbatim() {
+    let design =
+        std::fs::read_to_string(workspace().join("../shared/design.md")).expect("../shared beside the repo");
+    let start = design.find("asmrep 1 ").expect("the sketch");
+    let end = start + design[start..].find("```").expect("the sketch's end");
+    let sketch = std::fs::read_to_string(workspace().join("examples/design_sketch.asm")).unwrap();
+    assert_eq!(sketch, &design[start..end]);
+}
+
+#[test]
+fn every_example_and_stdlib_file_checks_clean() {
+    for path in shipped() {
+        let (_, analysis) = analyze_path(&path).unwrap();
+        assert_eq!(analysis.diagnostics, vec![], "{}", path.display());
+        let is_library = path.parent().unwrap().ends_with("stdlib");
+        assert_eq!(analysis.asmrep.is_some(), !is_library, "{}", path.display());
+    }
+}
+
+#[test]
+fn fmt_leaves_the_shipped_files_unchanged() {
+    for path in shipped() {
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(format(&text).unwrap(), text, "{}", path.display());
+    }
+}
+
+#[test]
+fn fmt_twice_equals_fmt_once_on_every_test_input() {
+    let mut formatted = 0;
+    for path in asm_files(&workspace().join("tests")).into_iter().chain(shipped()) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        if let Ok(once) = format(&text) {
+            formatted += 1;
+            assert_eq!(format(&once).unwrap(), once, "{}", path.display());
+        }
+    }
+    assert!(formatted > 40, "only {formatted} inputs formatted");
+}
+
+/// Lowers `text`, requiring it to be clean.
+fn lower(name: &str, text: &str) -> AsmRep {
+    let analysis = analyze(&SourceFile::new(name, text), &StdlibOnly);
+    assert_eq!(analysis.diagnostics, vec![], "{name}:\n{text}");
+    analysis.asmrep.unwrap_or_else(|| panic!("{name} has rules"))
+}
+
+fn assert_round_trip(name: &str, text: &str) {
+    let rep = lower(name, text);
+    let json = serde_json::to_string(&rep).unwrap();
+    let back: AsmRep = serde_json::from_str(&json).unwrap();
+    let asm = format_asmrep(&back);
+    let again = lower(&format!("{name} (from JSON)"), &asm);
+    assert_eq!(serde_json::to_string(&again).unwrap(), json, "{name}:\n{asm}");
+    assert_eq!(
+        format(&asm).unwrap(),
+        asm,
+        "format_asmrep writes the canonical layout"
+    );
+}
+
+#[test]
+fn json_round_trip_of_every_example() {
+    for path in asm_files(&workspace().join("examples")) {
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_round_trip(&path.display().to_string(), &text);
+    }
+}
+
+/// The names a stdlib module defines.
+fn presets(module: &str) -> Vec<String> {
+    let text = asmrep::stdlib::module(module).unwrap().text;
+    let (tree, _) = asmrep::syntax::parse(text);
+    tree.entries()
+        .filter_map(|e| e.name.as_ref().map(|n| n.text.clone()))
+        .collect()
+}
+
+#[test]
+fn json_round_trip_of_every_stdlib_preset() {
+    let layout = "layout {\n    align  = wall_center\n    anchor = unit_center\n}\n";
+    let formats = presets("formats");
+    let bonds = presets("bonds");
+    assert!(formats.len() >= 8 && bonds.len() >= 4);
+    for format in &formats {
+        let text = format!(
+            "asmrep 1\n\nblock = std::formats::{format}\n\npattern = std::bonds::running\n\n{layout}"
+        );
+        assert_round_trip(format, &text);
+    }
+    for bond in &bonds {
+        let text =
+            format!("asmrep 1\n\nblock = std::formats::NF\n\npattern = std::bonds::{bond}\n\n{layout}");
+        assert_round_trip(bond, &text);
+    }
+}
+
+#[test]
+fn the_lowered_examples() {
+    for path in asm_files(&workspace().join("examples")) {
+        let (_, analysis) = analyze_path(&path).unwrap();
+        let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+        insta::assert_json_snapshot!(name, analysis.asmrep.unwrap());
+    }
+}

@@ -1,0 +1,169 @@
+//! The meaning of rule files: defaults, exact units, presets and overrides, imports, the
+//! rule spans and the resolved names the language server will use.
+
+use asmrep::check::{analyze, Analysis, MemoryLoader, StdlibOnly};
+use asmrep::SourceFile;
+
+fn check(text: &str) -> Analysis {
+    analyze(&SourceFile::new("rules.asm", text), &StdlibOnly)
+}
+
+fn codes(analysis: &Analysis) -> Vec<&'static str> {
+    analysis.diagnostics.iter().map(|d| d.code).collect()
+}
+
+const LAYOUT: &str = "layout {\n    align  = wall_center\n    anchor = unit_center\n}\n";
+
+#[test]
+fn inches_are_converted_exactly() {
+    let text = format!("asmrep 1\nuse std::formats::US_modular\nblock {{\n    unit = US_modular\n}}\npattern {{\n    bond = running\n    head_joint = 3/8 in\n}}\n{LAYOUT}");
+    let rep = check(&text).asmrep.unwrap();
+    assert_eq!(
+        (rep.block.length, rep.block.width, rep.block.height),
+        (193.675, 92.075, 57.15)
+    );
+    assert_eq!(rep.pattern.head_joint, 9.525);
+    assert_eq!(rep.block.format.as_deref(), Some("US_modular"));
+    // Defaults follow the written head joint: 9.525 - 2 .. 9.525 + 4, a quarter unit cut.
+    assert_eq!(
+        (rep.layout.edge.joint_range.min, rep.layout.edge.joint_range.max),
+        (7.525, 13.525)
+    );
+    assert_eq!(rep.layout.edge.min_cut, 48.41875);
+}
+
+#[test]
+fn presets_with_overrides() {
+    let text = format!("asmrep 1\nblock = std::formats::DF with {{ material = \"clinker\" }}\npattern = std::bonds::third_running with {{ head_joint = 12 mm }}\n{LAYOUT}");
+    let rep = check(&text).asmrep.unwrap();
+    assert_eq!(rep.block.format.as_deref(), Some("DF"));
+    assert_eq!(rep.block.material.as_deref(), Some("clinker"));
+    assert_eq!(rep.block.height, 52.0);
+    assert_eq!(rep.pattern.offset, 1.0 / 3.0);
+    assert_eq!(rep.pattern.head_joint, 12.0);
+    assert_eq!(
+        (rep.layout.edge.joint_range.min, rep.layout.edge.joint_range.max),
+        (10.0, 16.0)
+    );
+}
+
+#[test]
+fn a_named_block_with_its_own_size_is_its_own_format() {
+    let text = format!(
+        "asmrep 1\nuse std::formats::NF\nblock custom = NF with {{ size = 250 mm x 120 mm x 65 mm }}\npattern half {{\n    bond = running\n}}\nblock = custom\npattern = half\n{LAYOUT}"
+    );
+    let analysis = check(&text);
+    assert_eq!(codes(&analysis), Vec::<&str>::new());
+    let rep = analysis.asmrep.unwrap();
+    assert_eq!(rep.block.format.as_deref(), Some("custom"));
+    assert_eq!(rep.block.length, 250.0);
+    assert_eq!(rep.pattern.offset, 0.5);
+    let names: Vec<&str> = analysis
+        .symbols
+        .definitions
+        .iter()
+        .map(|d| d.name.as_str())
+        .collect();
+    assert_eq!(names, ["custom", "half"]);
+    let nf = analysis
+        .symbols
+        .references
+        .iter()
+        .find(|r| r.name == "NF")
+        .unwrap();
+    assert_eq!(nf.file, "std::formats");
+}
+
+#[test]
+fn defaults_are_explicit_and_absorb_is_capped_by_the_joint_range() {
+    let text = "asmrep 1\nblock {\n    size = 240 mm x 115 mm x 71 mm\n}\npattern {\n    bond = running\n}\nlayout {\n    align = finish_face\n    anchor = unit_edge\n    edge {\n        joint_range = 9 mm .. 11 mm\n    }\n}\n";
+    let rep = check(text).asmrep.unwrap();
+    assert_eq!(rep.layout.mode, asmrep::asmrep::Mode::Linear);
+    assert_eq!(rep.layout.shift, 0.0);
+    assert_eq!(rep.pattern.bed_joint, 12.0);
+    // Two joints may each widen by 1 mm: 2 mm, not the usual 5 mm.
+    assert_eq!(rep.layout.edge.absorb, 2.0);
+}
+
+#[test]
+fn rule_spans_point_at_the_rule_or_its_section() {
+    let text = include_str!("../../examples/design_sketch.asm");
+    let analysis = check(text);
+    let at = |path: &str| {
+        let span = analysis.spans.get(path);
+        &text[span.start..span.end]
+    };
+    assert_eq!(at("layout.align"), "align  = opening_center");
+    assert_eq!(at("pattern.head_joint"), "head_joint = 10 mm");
+    assert_eq!(at("layout.edge.joint_range"), "joint_range = 8 mm .. 14 mm");
+    assert_eq!(at("block.length"), "unit     = NF");
+    // Implied by a default: the enclosing section.
+    assert!(at("layout.mode").starts_with("layout {"));
+}
+
+#[test]
+fn imports_are_relative_and_shared_files_load_once() {
+    let mut loader = MemoryLoader::default();
+    loader.files.insert(
+        "site/common/bonds.asm".into(),
+        "asmrep 1\nuse \"joints.asm\"\npattern site_bond = wide with { offset = 1/4 }\n".into(),
+    );
+    loader.files.insert(
+        "site/common/joints.asm".into(),
+        "asmrep 1\npattern wide {\n    bond = running\n    head_joint = 12 mm\n}\n".into(),
+    );
+    loader.files.insert(
+        "site/common/blocks.asm".into(),
+        "asmrep 1\nuse \"joints.asm\"\nblock site_unit = std::formats::NF\n".into(),
+    );
+    let text = format!("asmrep 1\nuse \"common/bonds.asm\"\nuse \"common/blocks.asm\"\nblock = site_unit\npattern = site_bond\n{LAYOUT}");
+    let analysis = analyze(&SourceFile::new("site/wall.asm", text), &loader);
+    // `blocks.asm` imports `joints.asm` without using it: that is its own warning, not ours.
+    assert_eq!(codes(&analysis), Vec::<&str>::new());
+    let rep = analysis.asmrep.unwrap();
+    assert_eq!((rep.pattern.offset, rep.pattern.head_joint), (0.25, 12.0));
+}
+
+#[test]
+fn import_cycles_are_reported_not_followed() {
+    let mut loader = MemoryLoader::default();
+    loader.files.insert(
+        "a.asm".into(),
+        "asmrep 1\nuse \"b.asm\"\npattern a_bond {\n    bond = stack\n}\n".into(),
+    );
+    loader.files.insert(
+        "b.asm".into(),
+        "asmrep 1\nuse \"a.asm\"\npattern b_bond {\n    bond = stack\n}\n".into(),
+    );
+    let text = loader.files["a.asm"].clone();
+    let analysis = analyze(&SourceFile::new("a.asm", text), &loader);
+    assert_eq!(codes(&analysis), ["E0111"]);
+    assert!(
+        analysis.diagnostics[0].message.contains("a.asm → b.asm → a.asm"),
+        "{}",
+        analysis.diagnostics[0].message
+    );
+}
+
+#[test]
+fn every_problem_is_reported_in_one_run() {
+    let text = "asmrep 1\nblock {\n    size = 240 x 115 mm x 71 mm\n    colour = \"red\"\n}\npattern {\n    bond = stack\n    offset = 1/2\n    head_joint = 16 mm\n}\nlayout {\n    align = wall_centre\n    anchor = unit_center\n    edge {\n        min_cut = 300 mm\n    }\n}\n";
+    let analysis = check(text);
+    assert_eq!(codes(&analysis), ["E0201", "E0102", "E0305", "E0103"]);
+    assert!(analysis.asmrep.is_none());
+}
+
+#[test]
+fn a_library_checks_clean_without_rules() {
+    let analysis = check("asmrep 1\npattern mine {\n    bond = running\n}\n");
+    assert_eq!(codes(&analysis), Vec::<&str>::new());
+    assert!(analysis.asmrep.is_none());
+}
+
+#[test]
+fn files_on_stdin_cannot_import_files() {
+    let analysis = check(&format!(
+        "asmrep 1\nuse \"other.asm\"\nblock = std::formats::NF\npattern = std::bonds::stack\n{LAYOUT}"
+    ));
+    assert_eq!(codes(&analysis), ["E0106"]);
+}
