@@ -50,6 +50,10 @@ pub static CODES: &[CodeInfo] = &[
         title: "the file ends in the middle of a fact (it looks cut off)",
     },
     CodeInfo {
+        code: "E0011",
+        title: "sections nested far deeper than the language needs",
+    },
+    CodeInfo {
         code: "W0001",
         title: "the file does not start with the `asmrep 1` header",
     },

@@ -65,6 +65,11 @@ pub struct Lexed<'src> {
 
 const UNITS: [&str; 5] = ["mm", "cm", "m", "in", "ft"];
 
+/// Sections nest two or three deep (`layout { edge { … } }`, `with { … }`); braces beyond this
+/// depth are turned into error tokens, so that no input can make the recursive parser, the
+/// checker or the formatter run out of stack.
+pub const MAX_DEPTH: usize = 16;
+
 fn is_ident_start(b: u8) -> bool {
     b.is_ascii_alphabetic() || b == b'_'
 }
@@ -79,6 +84,7 @@ pub fn lex(text: &str) -> Lexed<'_> {
     let mut comments = Vec::new();
     let mut diagnostics = Vec::new();
     let mut i = 0;
+    let mut depth = 0usize;
     while i < bytes.len() {
         let start = i;
         let b = bytes[i];
@@ -104,11 +110,28 @@ pub fn lex(text: &str) -> Lexed<'_> {
             }
             b'{' => {
                 i += 1;
-                Token::LBrace
+                depth += 1;
+                if depth > MAX_DEPTH {
+                    if depth == MAX_DEPTH + 1 {
+                        diagnostics.push(Diagnostic::error(
+                            "E0011",
+                            Span::new(start, i),
+                            format!("sections are nested more than {MAX_DEPTH} deep here"),
+                        ));
+                    }
+                    Token::Error("{")
+                } else {
+                    Token::LBrace
+                }
             }
             b'}' => {
                 i += 1;
-                Token::RBrace
+                depth = depth.saturating_sub(1);
+                if depth >= MAX_DEPTH {
+                    Token::Error("}")
+                } else {
+                    Token::RBrace
+                }
             }
             b'=' => {
                 i += 1;

@@ -1,0 +1,177 @@
+//! No input makes the checker or the formatter panic or hang: random bytes, random token
+//! soup, and random edits of the shipped files. For each input the invariants below hold;
+//! each input runs on its own thread with a deadline, so a hang fails the test.
+
+use asmrep::check::{analyze, StdlibOnly};
+use asmrep::report::{render_human, to_json};
+use asmrep::syntax::format;
+use asmrep::SourceFile;
+use proptest::prelude::*;
+use std::time::Duration;
+
+const DEADLINE: Duration = Duration::from_secs(20);
+
+fn invariants(text: String) {
+    let file = SourceFile::new("fuzz.asm", text.clone());
+    let analysis = analyze(&file, &StdlibOnly);
+    for d in &analysis.diagnostics {
+        for span in std::iter::once(d.span)
+            .chain(d.labels.iter().map(|l| l.span))
+            .chain(d.fixes.iter().flat_map(|f| f.edits.iter().map(|e| e.span)))
+        {
+            assert!(
+                span.start <= span.end && span.end <= text.len(),
+                "{span:?} in {} bytes",
+                text.len()
+            );
+            assert!(text.is_char_boundary(span.start) && text.is_char_boundary(span.end));
+        }
+    }
+    let positions: Vec<usize> = analysis.diagnostics.iter().map(|d| d.span.start).collect();
+    assert!(
+        positions.windows(2).all(|w| w[0] <= w[1]),
+        "diagnostics are sorted"
+    );
+    if analysis.asmrep.is_some() {
+        assert!(!analysis.has_errors());
+    }
+    render_human(&file, &analysis.diagnostics, false);
+    to_json(&file, &analysis.diagnostics);
+    if let Ok(once) = format(&text) {
+        assert_eq!(format(&once).as_ref(), Ok(&once), "fmt is idempotent");
+        if let Some(rep) = &analysis.asmrep {
+            let again = analyze(&SourceFile::new("fuzz.asm", once), &StdlibOnly);
+            assert_eq!(again.asmrep.as_ref(), Some(rep), "fmt keeps the meaning");
+        }
+    }
+}
+
+fn within_deadline(text: String) {
+    let (done, wait) = std::sync::mpsc::channel();
+    let shown = text.clone();
+    let worker = std::thread::spawn(move || {
+        invariants(text);
+        let _ = done.send(());
+    });
+    if wait.recv_timeout(DEADLINE).is_err() && !worker.is_finished() {
+        panic!("no answer within {DEADLINE:?} for {shown:?}");
+    }
+    if let Err(panic) = worker.join() {
+        std::panic::resume_unwind(panic);
+    }
+}
+
+const PIECES: &[&str] = &[
+    "asmrep",
+    " 1",
+    "use",
+    "std",
+    "::",
+    "formats",
+    "bonds",
+    "NF",
+    "block",
+    "pattern",
+    "layout",
+    "edge",
+    "{",
+    "}",
+    "=",
+    "\n",
+    " ",
+    "    ",
+    "unit",
+    "size",
+    "bond",
+    "running",
+    "stack",
+    "offset",
+    "head_joint",
+    "joint_range",
+    "min_cut",
+    "absorb",
+    "align",
+    "anchor",
+    "wall_center",
+    "10",
+    "-3",
+    "1/2",
+    "7-5/8",
+    "0.5",
+    "mm",
+    "in",
+    "x",
+    "×",
+    "..",
+    "with",
+    "\"",
+    "\"clay\"",
+    "#",
+    "# c\n",
+    "\\",
+    "é",
+    "2DF",
+    "10mm",
+    "1/0",
+    "99999999999999999999999999999999999999999",
+];
+
+fn shipped() -> Vec<String> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut texts = Vec::new();
+    for dir in ["examples", "stdlib"] {
+        for entry in std::fs::read_dir(root.join(dir)).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "asm") {
+                texts.push(std::fs::read_to_string(path).unwrap());
+            }
+        }
+    }
+    texts.sort();
+    texts
+}
+
+/// Applies `edits` (position as a fraction of the length, bytes to delete, piece to insert).
+fn edit(mut text: String, edits: &[(f64, usize, usize)]) -> String {
+    for &(at, delete, piece) in edits {
+        let mut start = ((text.len() as f64) * at) as usize;
+        while !text.is_char_boundary(start) {
+            start -= 1;
+        }
+        let mut end = (start + delete).min(text.len());
+        while !text.is_char_boundary(end) {
+            end += 1;
+        }
+        text.replace_range(start..end, PIECES[piece % PIECES.len()]);
+    }
+    text
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    #[test]
+    fn random_bytes(bytes in prop::collection::vec(any::<u8>(), 0..600)) {
+        within_deadline(String::from_utf8_lossy(&bytes).into_owned());
+    }
+
+    #[test]
+    fn random_token_soup(pieces in prop::collection::vec(0..PIECES.len(), 0..300)) {
+        within_deadline(pieces.iter().map(|&i| PIECES[i]).collect());
+    }
+
+    #[test]
+    fn random_edits_of_valid_files(
+        file in 0usize..16,
+        edits in prop::collection::vec((0.0..1.0f64, 0usize..12, 0usize..64), 1..8),
+    ) {
+        let texts = shipped();
+        within_deadline(edit(texts[file % texts.len()].clone(), &edits));
+    }
+}
+
+#[test]
+fn deeply_nested_braces_do_not_overflow_the_stack() {
+    within_deadline("block {\n".repeat(2000));
+    within_deadline(format!("pattern = a{}\n", " with { b = c".repeat(500)));
+}
