@@ -2,7 +2,10 @@
 //!
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
+mod check;
 mod compile;
+mod explain;
+mod fmt;
 mod inputs;
 mod render;
 mod verify;
@@ -23,6 +26,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// Check rule files: every problem, with its location and a fix where one is clear.
+    Check(check::Args),
+    /// Rewrite rule files in the canonical layout (comments kept).
+    Fmt(fmt::Args),
+    /// Explain a diagnostic code (`asmc explain E0201`), or list them all.
+    Explain(explain::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
         /// Which format: `asmrep`.
@@ -45,6 +54,9 @@ enum SchemaFormat {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     match cli.command {
+        Command::Check(args) => check::run(args),
+        Command::Fmt(args) => fmt::run(args),
+        Command::Explain(args) => explain::run(args),
         Command::Schema {
             format: SchemaFormat::Asmrep,
         } => {

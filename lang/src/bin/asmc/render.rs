@@ -7,7 +7,7 @@ use std::process::ExitCode;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rules: AsmRep JSON (`RULES.json`).
+    /// The rules: a `.asm` rule file, or the AsmRep JSON form (`RULES.json`).
     rules: PathBuf,
     /// The geometry as ElemRep or ElemFile JSON.
     #[arg(long)]
