@@ -397,9 +397,16 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             SpecGapKind::Jamb | SpecGapKind::End => {
                 width < rules.pattern.head_joint + rules.layout.edge.min_cut + TOL
             }
+            // Linear mode leaves the wall between the face and the shifted line empty: such a gap
+            // runs from the line towards the nearer wall end.
             SpecGapKind::Shift => {
                 let line = mm(spec.wall.layout_line_x);
-                (mm(gap.x_min) - line).abs() <= TOL || (mm(gap.x_max) - line).abs() <= TOL
+                let towards_start = line <= length / 2.0;
+                if towards_start {
+                    (mm(gap.x_max) - line).abs() <= TOL
+                } else {
+                    (mm(gap.x_min) - line).abs() <= TOL
+                }
             }
         };
         if !ok || width <= 0.0 {

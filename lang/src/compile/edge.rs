@@ -225,8 +225,13 @@ fn lay_ends(
     }
 }
 
+/// The fewest pieces no longer than the unit that fill `length` with head joints between them.
+pub fn fewest_pieces(length: f64, r: &EdgeRules) -> usize {
+    ((length + r.joint) / (r.unit + r.joint) - EPS).ceil().max(1.0) as usize
+}
+
 /// `count` equal pieces filling `[from, to]` with head joints `joint` between them.
-fn equal_pieces(from: f64, to: f64, count: usize, joint: f64, out: &mut Vec<(f64, f64)>) {
+pub fn equal_pieces(from: f64, to: f64, count: usize, joint: f64, out: &mut Vec<(f64, f64)>) {
     let piece = (to - from - (count - 1) as f64 * joint) / count as f64;
     for i in 0..count {
         let u0 = from + i as f64 * (piece + joint);
@@ -238,7 +243,7 @@ fn equal_pieces(from: f64, to: f64, count: usize, joint: f64, out: &mut Vec<(f64
 
 fn divide_evenly(run: &Run, r: &EdgeRules, had_whole_units: bool, out: &mut Vec<(f64, f64)>) -> Outcome {
     let length = run.end - run.start;
-    let pieces = ((length + r.joint) / (r.unit + r.joint) - EPS).ceil().max(1.0) as usize;
+    let pieces = fewest_pieces(length, r);
     let piece = (length - (pieces - 1) as f64 * r.joint) / pieces as f64;
     if piece < r.min_cut - EPS {
         return Outcome::TooShort { length };

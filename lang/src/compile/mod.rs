@@ -218,6 +218,7 @@ fn lay_wall(
             &mut kept,
             &mut slivers,
         );
+        openings::fill_piers(c, wall.length, &cuts, &edge_rules, &mut kept, &mut slivers);
         let first = units.len() as u32;
         units.extend(kept.iter().enumerate().map(|(i, &(x0, x1))| Unit {
             course: c as u32,
@@ -302,12 +303,11 @@ fn course_gaps(
         let at_end = next_unit.is_none() && next_cut.is_none();
         if span.0 > cursor + EPS && !(left_is_unit && is_unit) {
             let beside_opening = (!left_is_unit && cursor > EPS) || (!is_unit && !at_end);
-            let kind = if beside_opening {
-                GapKind::Jamb
-            } else if line.starts_at_line
-                && (cursor - line.x_ref).abs().min((span.0 - line.x_ref).abs()) <= EPS
-            {
+            let touches_line = (cursor - line.x_ref).abs().min((span.0 - line.x_ref).abs()) <= EPS;
+            let kind = if line.starts_at_line && touches_line {
                 GapKind::Shift
+            } else if beside_opening {
+                GapKind::Jamb
             } else {
                 GapKind::End
             };

@@ -121,6 +121,49 @@ pub fn subtract(
     }
 }
 
+/// A pier between two openings (or an opening and a wall end) where every piece was dropped,
+/// though it is at least s_min wide: lay it as the fewest equal cut units no longer than the
+/// unit, instead of leaving a gap a unit fits in. (Two slivers either side of a head joint in a
+/// narrow pier would otherwise leave up to 2·s_min + j_h empty.) The slivers it replaces are
+/// taken back out of `slivers`.
+pub fn fill_piers(
+    course: usize,
+    length: f64,
+    cuts: &[(f64, f64)],
+    rules: &super::edge::EdgeRules,
+    kept: &mut Vec<(f64, f64)>,
+    slivers: &mut Vec<Sliver>,
+) {
+    if cuts.is_empty() {
+        return;
+    }
+    let bounds = std::iter::once(0.0)
+        .chain(cuts.iter().flat_map(|c| [c.0, c.1]))
+        .chain(std::iter::once(length));
+    let bounds: Vec<f64> = bounds.collect();
+    let mut added = false;
+    for pier in bounds.chunks(2) {
+        let (a, b) = (pier[0], pier[1]);
+        // Only stretches with a jamb on both sides: a wall end next to a dropped piece is the
+        // edge policy's, which never leaves s_min free there.
+        let bounded = a > EPS && b < length - EPS;
+        if !bounded || b - a < rules.min_cut - EPS || kept.iter().any(|k| k.1 > a + EPS && k.0 < b - EPS) {
+            continue;
+        }
+        let before = kept.len();
+        super::edge::equal_pieces(a, b, super::edge::fewest_pieces(b - a, rules), rules.joint, kept);
+        if kept[before..].iter().all(|p| p.1 - p.0 >= rules.min_cut - EPS) {
+            slivers.retain(|s| !(s.course == course && s.x_min >= a - EPS && s.x_max <= b + EPS));
+            added = true;
+        } else {
+            kept.truncate(before);
+        }
+    }
+    if added {
+        kept.sort_by(|x, y| x.0.total_cmp(&y.0));
+    }
+}
+
 fn keep_or_drop(
     course: usize,
     x0: f64,
