@@ -1,5 +1,6 @@
-//! Golden-file tests of the compiler: one folder per case under `tests/compile/`, holding
-//! `rules.json` (AsmRep JSON) and `elem.json` (ElemRep or ElemFile JSON; its first wall).
+//! Golden-file tests of the compiler: one folder per case under `tests/compile/`, holding the
+//! rules (`rules.asm`, or `rules.json` in the AsmRep JSON form) and `elem.json` (ElemRep or
+//! ElemFile JSON; its first wall is compiled).
 //!
 //! A case that compiles snapshots its task spec (`spec.snap`) and its elevation drawing
 //! (`elevation.snap`, SVG); the spec must pass the
@@ -12,7 +13,21 @@ use asmrep::SourceFile;
 use std::path::Path;
 
 fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> {
-    let (rules, spans) = input::rules_from_json(rules_file).map_err(|d| d.message)?;
+    let (rules, spans) = if rules_file.name.ends_with(".asm") {
+        let analysis = asmrep::check::analyze(rules_file, &asmrep::check::StdlibOnly);
+        match analysis.asmrep {
+            Some(rules) => (rules, analysis.spans),
+            None => {
+                return Err(asmrep::report::render_human(
+                    rules_file,
+                    &analysis.diagnostics,
+                    false,
+                ))
+            }
+        }
+    } else {
+        input::rules_from_json(rules_file).map_err(|d| d.message)?
+    };
     let walls = input::walls_from_json(&String::from_utf8_lossy(model))?;
     let compiled = compile(&rules, &spans, &walls[0]);
     if compiled.has_errors() {
@@ -37,8 +52,13 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
 }
 
 fn run_case(dir: &Path) {
-    let rules_text = std::fs::read_to_string(dir.join("rules.json")).expect("a case has rules.json");
-    let rules_file = SourceFile::new("rules.json", rules_text);
+    let name = if dir.join("rules.asm").exists() {
+        "rules.asm"
+    } else {
+        "rules.json"
+    };
+    let rules_text = std::fs::read_to_string(dir.join(name)).expect("a case has rules.asm or rules.json");
+    let rules_file = SourceFile::new(name, rules_text);
     let model = std::fs::read(dir.join("elem.json")).expect("a case has elem.json");
     let result = spec_bytes(&rules_file, &model);
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
