@@ -9,6 +9,7 @@ pub mod check;
 pub mod compile;
 pub mod diagnostic;
 pub mod elem;
+pub mod export;
 pub mod formalize;
 pub mod output;
 pub mod render;

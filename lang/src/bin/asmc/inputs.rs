@@ -145,3 +145,21 @@ pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
         asmrep::report::render_human_or_plain(file, diagnostics, color)
     );
 }
+
+/// Reads a task spec (what `asmc compile` wrote), for `verify` and `export`.
+pub fn read_spec(path: &Path) -> Result<asmrep::spec::TaskSpec, Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        eprintln!("error: cannot read {}: {e}", path.display());
+        Failure::Usage
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        eprintln!(
+            "error: {}:{}:{}: not a task spec: {e}",
+            path.display(),
+            e.line(),
+            e.column()
+        );
+        eprintln!("  hint: a task spec is what `asmc compile` writes (format asmrep.taskspec/1)");
+        Failure::Input
+    })
+}

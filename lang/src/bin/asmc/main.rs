@@ -6,6 +6,7 @@ mod check;
 mod compile;
 mod elem;
 mod explain;
+mod export;
 mod fmt;
 mod inputs;
 mod render;
@@ -37,7 +38,7 @@ enum Command {
     Elem(elem::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
-        /// Which format: `asmrep`.
+        /// Which format: `asmrep` or `ros`.
         #[arg(value_enum)]
         format: SchemaFormat,
     },
@@ -45,33 +46,51 @@ enum Command {
     Compile(compile::Args),
     /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
     Verify(verify::Args),
+    /// Export a task spec for a simulator, a robot pipeline or the site: USD, ROS, CSV.
+    Export(export::Args),
     /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
     Render(render::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
 enum SchemaFormat {
+    /// The AsmRep JSON form of the rules.
     Asmrep,
+    /// The ROS hand-off document (`asmc export --format ros`).
+    Ros,
 }
 
 fn main() -> ExitCode {
+    restore_default_sigpipe();
     let cli = Cli::parse();
     match cli.command {
         Command::Check(args) => check::run(args),
         Command::Fmt(args) => fmt::run(args),
         Command::Explain(args) => explain::run(args),
         Command::Elem(args) => elem::run(args),
-        Command::Schema {
-            format: SchemaFormat::Asmrep,
-        } => {
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&asmrep::asmrep::json_schema()).expect("JSON")
-            );
+        Command::Schema { format } => {
+            match format {
+                SchemaFormat::Asmrep => println!(
+                    "{}",
+                    serde_json::to_string_pretty(&asmrep::asmrep::json_schema()).expect("JSON")
+                ),
+                SchemaFormat::Ros => print!("{}", asmrep::export::ros::ROS_SCHEMA),
+            }
             ExitCode::SUCCESS
         }
         Command::Compile(args) => compile::run(args),
         Command::Verify(args) => verify::run(args),
         Command::Render(args) => render::run(args),
+        Command::Export(args) => export::run(args),
+    }
+}
+
+/// `asmc … | head` should stop quietly when `head` has read enough, as other Unix tools do,
+/// instead of panicking on the closed pipe: Rust ignores SIGPIPE by default; restore it.
+fn restore_default_sigpipe() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to its default has no preconditions.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
     }
 }

@@ -1,6 +1,5 @@
 //! `asmc verify`: re-check a task spec on its own.
 
-use asmrep::spec::TaskSpec;
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -14,24 +13,9 @@ pub struct Args {
 const SHOWN: usize = 50;
 
 pub fn run(args: Args) -> ExitCode {
-    let text = match std::fs::read_to_string(&args.spec) {
-        Ok(text) => text,
-        Err(e) => {
-            eprintln!("error: cannot read {}: {e}", args.spec.display());
-            return ExitCode::from(2);
-        }
-    };
-    let spec: TaskSpec = match serde_json::from_str(&text) {
+    let spec = match crate::inputs::read_spec(&args.spec) {
         Ok(spec) => spec,
-        Err(e) => {
-            eprintln!(
-                "error: {}:{}:{}: not a task spec: {e}",
-                args.spec.display(),
-                e.line(),
-                e.column()
-            );
-            return ExitCode::from(1);
-        }
+        Err(failure) => return ExitCode::from(failure.code()),
     };
     let report = asmrep::verify::verify(&spec);
     for f in report.failures.iter().take(SHOWN) {

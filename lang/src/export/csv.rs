@@ -1,0 +1,87 @@
+//! The cut list and material take-off, as a mason reads it: one row per unit in laying order,
+//! then the totals per kind and size. Lengths in millimetres (what the saw and the tape
+//! measure say), rounded to 0.1 mm; the header comment names the wall and the rules.
+
+use super::{cut_length, in_sequence, kind_name};
+use crate::spec::{SpecKind, TaskSpec};
+use std::collections::BTreeMap;
+use std::fmt::Write as _;
+
+pub fn to_csv(spec: &TaskSpec) -> String {
+    let mut out = String::new();
+    let units = in_sequence(spec);
+    let _ = writeln!(
+        out,
+        "# asmrep cut list: wall {}, rules {}; lengths in mm",
+        spec.wall.id, spec.source.rules
+    );
+    out.push_str("sequence,id,course,kind,length_mm,width_mm,height_mm,cut_length_mm\n");
+    // (kind, l, w, h in 0.1 mm) → count; BTreeMap for a stable order: whole before cut, small to large.
+    let mut totals: BTreeMap<(u8, i64, i64, i64), usize> = BTreeMap::new();
+    for (index, unit) in units.iter().enumerate() {
+        let [l, w, h] = unit.size.map(tenths_of_mm);
+        let cut = cut_length(unit).map(|c| mm(tenths_of_mm(c))).unwrap_or_default();
+        let _ = writeln!(
+            out,
+            "{index},{},{},{},{},{},{},{cut}",
+            unit.id,
+            unit.course,
+            kind_name(unit.kind),
+            mm(l),
+            mm(w),
+            mm(h)
+        );
+        *totals.entry((kind_rank(unit.kind), l, w, h)).or_default() += 1;
+    }
+    out.push('\n');
+    out.push_str("# totals per kind and size\n");
+    out.push_str("kind,length_mm,width_mm,height_mm,count\n");
+    for ((rank, l, w, h), count) in &totals {
+        let kind = kind_name(if *rank == 0 {
+            SpecKind::Whole
+        } else {
+            SpecKind::Cut
+        });
+        let _ = writeln!(out, "{kind},{},{},{},{count}", mm(*l), mm(*w), mm(*h));
+    }
+    let count_of = |kind: SpecKind| units.iter().filter(|u| u.kind == kind).count();
+    let _ = writeln!(out, "all whole,,,,{}", count_of(SpecKind::Whole));
+    let _ = writeln!(out, "all cut,,,,{}", count_of(SpecKind::Cut));
+    let _ = writeln!(out, "all units,,,,{}", units.len());
+    out
+}
+
+fn kind_rank(kind: SpecKind) -> u8 {
+    match kind {
+        SpecKind::Whole => 0,
+        SpecKind::Cut => 1,
+    }
+}
+
+/// Metres to a whole number of tenths of a millimetre.
+fn tenths_of_mm(metres: f64) -> i64 {
+    (metres * 10_000.0).round() as i64
+}
+
+fn mm(tenths: i64) -> String {
+    let sign = if tenths < 0 { "-" } else { "" };
+    let tenths = tenths.unsigned_abs();
+    if tenths % 10 == 0 {
+        format!("{sign}{}", tenths / 10)
+    } else {
+        format!("{sign}{}.{}", tenths / 10, tenths % 10)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lengths_print_in_mm_to_a_tenth() {
+        assert_eq!(mm(tenths_of_mm(0.24)), "240");
+        assert_eq!(mm(tenths_of_mm(0.1352)), "135.2");
+        assert_eq!(mm(tenths_of_mm(0.00004)), "0");
+        assert_eq!(mm(-5), "-0.5");
+    }
+}

@@ -1,0 +1,49 @@
+//! Handing a task spec to robots and people: a USD stage for Isaac Sim ([`usda`]), a
+//! `geometry_msgs/PoseArray`-shaped document for ROS 2 / MoveIt ([`ros`]), and a cut list with
+//! the material take-off for the site ([`csv`]).
+//!
+//! Every export reads only the [`TaskSpec`], so a spec can be exported wherever it was made,
+//! and states its units and frame conventions in its own header or metadata. Units are exported
+//! in sequence order: index `i` of every export is the `i`-th unit to lay.
+
+pub mod csv;
+pub mod ros;
+pub mod usda;
+
+use crate::spec::{SpecUnit, TaskSpec};
+
+/// The units of `spec` in laying order. Unknown ids in `sequence` (a hand-edited spec) are
+/// skipped; `asmc verify` is where such a spec is rejected.
+pub fn in_sequence(spec: &TaskSpec) -> Vec<&SpecUnit> {
+    let by_id: std::collections::HashMap<&str, &SpecUnit> =
+        spec.units.iter().map(|u| (u.id.as_str(), u)).collect();
+    spec.sequence
+        .iter()
+        .filter_map(|id| by_id.get(id.as_str()).copied())
+        .collect()
+}
+
+/// The spec's name of a unit kind.
+pub fn kind_name(kind: crate::spec::SpecKind) -> &'static str {
+    match kind {
+        crate::spec::SpecKind::Whole => "whole",
+        crate::spec::SpecKind::Cut => "cut",
+    }
+}
+
+/// A unit's cut length in metres: its length when it is a cut unit.
+pub fn cut_length(unit: &SpecUnit) -> Option<f64> {
+    (unit.kind == crate::spec::SpecKind::Cut).then_some(unit.size[0])
+}
+
+/// `value` rounded to `decimals` decimals (the spec's precision for values an export derives
+/// itself), −0 as 0.
+pub fn rounded(value: f64, decimals: u32) -> f64 {
+    let scale = 10f64.powi(decimals as i32);
+    let r = (value * scale).round() / scale;
+    if r == 0.0 {
+        0.0
+    } else {
+        r
+    }
+}

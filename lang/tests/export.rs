@@ -1,0 +1,136 @@
+//! End-to-end tests of `asmc export`: one folder per case under `tests/export/`, whose
+//! `case.json` names a rule file and a model (workspace-relative). The harness runs the real
+//! binary — `asmc elem`, `asmc compile`, `asmc export` in every format — snapshots each export,
+//! and checks them against the spec they came from: the CSV's totals against the spec's counts,
+//! the ROS document's poses and metadata against the units in laying order.
+
+use asmrep::spec::{SpecKind, TaskSpec};
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn asmc(args: &[&str]) -> String {
+    let output = Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .args(args)
+        .output()
+        .expect("asmc runs");
+    assert!(
+        output.status.success(),
+        "asmc {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).expect("UTF-8 output")
+}
+
+fn workspace() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .canonicalize()
+        .unwrap()
+}
+
+fn run_case(dir: &Path) {
+    let case: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("case.json")).unwrap()).unwrap();
+    let root = workspace();
+    let rules = root.join(case["rules"].as_str().unwrap());
+    let model = root.join(case["model"].as_str().unwrap());
+    let scratch = std::env::temp_dir().join(format!(
+        "asmrep-export-{}-{}",
+        std::process::id(),
+        dir.file_name().unwrap().to_string_lossy()
+    ));
+    std::fs::create_dir_all(&scratch).unwrap();
+    let elem = scratch.join("elem.json");
+    std::fs::write(&elem, asmc(&["elem", model.to_str().unwrap()])).unwrap();
+    let spec_path = scratch.join("spec.json");
+    asmc(&[
+        "compile",
+        rules.to_str().unwrap(),
+        "--elem",
+        elem.to_str().unwrap(),
+        "-o",
+        spec_path.to_str().unwrap(),
+    ]);
+    let spec: TaskSpec = serde_json::from_str(&std::fs::read_to_string(&spec_path).unwrap()).unwrap();
+    let export = |format: &str| asmc(&["export", spec_path.to_str().unwrap(), "--format", format]);
+    let (usda, ros, ros_yaml, csv) = (export("usda"), export("ros"), export("ros-yaml"), export("csv"));
+
+    check_csv_totals(&csv, &spec);
+    check_ros(&ros, &spec);
+    assert_eq!(
+        usda.matches("def Xform \"Unit_").count(),
+        spec.units.len(),
+        "one Xform per unit"
+    );
+    assert!(
+        usda.contains("metersPerUnit = 1")
+            && usda.contains("upAxis = \"Z\"")
+            && usda.contains("defaultPrim = \"Wall\"")
+    );
+
+    // The machine-dependent paths in the headers are replaced before snapshotting.
+    let stable = |text: &str| {
+        text.replace(spec_path.parent().unwrap().to_str().unwrap(), "<scratch>")
+            .replace(root.to_str().unwrap(), "<root>")
+    };
+    insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
+        insta::assert_snapshot!("usda", stable(&usda));
+        insta::assert_snapshot!("ros", stable(&ros));
+        insta::assert_snapshot!("ros_yaml", stable(&ros_yaml));
+        insta::assert_snapshot!("csv", stable(&csv));
+    });
+    std::fs::remove_dir_all(&scratch).unwrap();
+}
+
+/// The totals rows add up to the spec's counts per kind, and each size row counts the units
+/// of that size.
+fn check_csv_totals(csv: &str, spec: &TaskSpec) {
+    let (rows, totals) = csv.split_once("\n\n").expect("rows, a blank line, then totals");
+    assert_eq!(rows.lines().skip(2).count(), spec.units.len(), "one row per unit");
+    let count = |prefix: &str| -> usize {
+        totals
+            .lines()
+            .filter(|l| l.starts_with(prefix))
+            .map(|l| l.rsplit(',').next().unwrap().parse::<usize>().unwrap())
+            .sum()
+    };
+    let whole = spec.units.iter().filter(|u| u.kind == SpecKind::Whole).count();
+    let cut = spec.units.len() - whole;
+    assert_eq!(count("whole,"), whole);
+    assert_eq!(count("cut,"), cut);
+    assert_eq!(count("all whole,"), whole);
+    assert_eq!(count("all cut,"), cut);
+    assert_eq!(count("all units,"), spec.units.len());
+}
+
+/// Poses in sequence order, metadata keyed by the same index, supports as indices of earlier
+/// poses.
+fn check_ros(ros: &str, spec: &TaskSpec) {
+    let doc: serde_json::Value = serde_json::from_str(ros).unwrap();
+    let poses = doc["poses"].as_array().unwrap();
+    let units = doc["units"].as_array().unwrap();
+    assert_eq!(poses.len(), spec.sequence.len());
+    assert_eq!(units.len(), poses.len());
+    for (i, id) in spec.sequence.iter().enumerate() {
+        let unit = spec.units.iter().find(|u| &u.id == id).unwrap();
+        assert_eq!(units[i]["id"], id.as_str());
+        assert_eq!(units[i]["index"], i);
+        assert_eq!(poses[i]["position"]["z"].as_f64().unwrap(), unit.position[2]);
+        assert_eq!(
+            poses[i]["orientation"]["w"].as_f64().unwrap(),
+            unit.orientation[3]
+        );
+        for support in units[i]["supports"].as_array().unwrap() {
+            assert!(
+                support.as_u64().unwrap() < i as u64,
+                "a support is laid before the unit it carries"
+            );
+        }
+        assert_eq!(
+            units[i]["supports"].as_array().unwrap().len(),
+            unit.supports.len()
+        );
+    }
+}
+
+include!(concat!(env!("OUT_DIR"), "/cases_export.rs"));
