@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The main job on the shipped examples: check the paper's four rule configurations, read the
+# wall from the IFC model, compile each configuration against it, verify every spec
+# independently, draw the elevations, and export each spec for Isaac Sim, ROS and the site.
+# Everything lands in out/ (or the folder given as $1).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out="${1:-out}"
+mkdir -p "$out"
+
+cargo build --release --quiet --bin asmc
+asmc=target/release/asmc
+model=examples/wall_opening_column.ifc
+
+echo "== check the rules"
+$asmc check examples/*.asm
+
+echo "== the wall, from $model"
+$asmc elem "$model" --format table
+$asmc elem "$model" > "$out/elem.json"
+
+for rules in examples/[a-d]_*.asm; do
+  name=$(basename "$rules" .asm)
+  echo "== $name"
+  # Wall-dependent warnings (course lines, dropped slivers) are printed, and kept in the spec.
+  $asmc compile "$rules" --elem "$out/elem.json" -o "$out/$name.json" 2> "$out/$name.warnings.txt" \
+    || { cat "$out/$name.warnings.txt"; exit 1; }
+  grep -E '^\[[EW][0-9]+\]' "$out/$name.warnings.txt" | sed 's/^/   /' || true
+  $asmc verify "$out/$name.json"
+  $asmc render "$rules" --elem "$out/elem.json" -o "$out/$name.svg" 2>/dev/null
+  $asmc export "$out/$name.json" --format usda --with-wall -o "$out/$name.usda"
+  $asmc export "$out/$name.json" --format ros -o "$out/$name.ros.json"
+  $asmc export "$out/$name.json" --format csv -o "$out/$name.csv"
+done
+
+echo "== done: specs, elevations (.svg), USD stages, ROS documents and cut lists in $out/"
