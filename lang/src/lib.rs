@@ -5,11 +5,20 @@
 //! here is pure and deterministic; only `bin/asmc` touches files and the terminal.
 
 pub mod asmrep;
+pub mod check;
+pub mod compile;
 pub mod diagnostic;
 pub mod elem;
+pub mod export;
+pub mod formalize;
 pub mod output;
+pub mod render;
 pub mod report;
 pub mod source;
+pub mod spec;
+pub mod stdlib;
+pub mod syntax;
+pub mod verify;
 
 pub use asmrep::AsmRep;
 pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};

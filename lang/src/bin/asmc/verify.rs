@@ -1,0 +1,43 @@
+//! `asmc verify`: re-check a task spec on its own.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The task spec (what `asmc compile` wrote).
+    spec: PathBuf,
+}
+
+/// Beyond this many failures the rest are counted, not printed.
+const SHOWN: usize = 50;
+
+pub fn run(args: Args) -> ExitCode {
+    let spec = match crate::inputs::read_spec(&args.spec) {
+        Ok(spec) => spec,
+        Err(failure) => return ExitCode::from(failure.code()),
+    };
+    let report = asmrep::verify::verify(&spec);
+    for f in report.failures.iter().take(SHOWN) {
+        eprintln!("error[{}]: {}", f.code, f.message);
+    }
+    if report.failures.len() > SHOWN {
+        eprintln!("… and {} more failures", report.failures.len() - SHOWN);
+    }
+    let s = &report.summary;
+    let summary = format!(
+        "{} units ({} whole, {} cut) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
+        s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
+    );
+    if report.failures.is_empty() {
+        println!("{}: ok: {summary}", args.spec.display());
+        ExitCode::SUCCESS
+    } else {
+        println!(
+            "{}: {} failures; {summary}",
+            args.spec.display(),
+            report.failures.len()
+        );
+        ExitCode::from(1)
+    }
+}
