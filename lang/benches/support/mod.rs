@@ -50,26 +50,13 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
         let angle = ((i * 37) % 360) as f64 * std::f64::consts::PI / 180.0;
         let (x, y) = ((i % 100) as f64 * 12000.0, (i / 100) as f64 * 12000.0);
         let (c, sn) = (angle.cos(), angle.sin());
-        let [p, d, a, pl] = [id(), id(), id(), id()];
+        let [p, d, a, pl] = std::array::from_fn(|_| id());
         let _ = write!(
             s,
             "#{p}=IFCCARTESIANPOINT(({x:.1},{y:.1},0.));\n#{d}=IFCDIRECTION(({c},{sn},0.));\n\
              #{a}=IFCAXIS2PLACEMENT3D(#{p},#12,#{d});\n#{pl}=IFCLOCALPLACEMENT(#10,#{a});\n"
         );
-        let [fp, fc, pr, ex, br, ap, ac, ar, sh, wall, us, ram] = [
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-            id(),
-        ];
+        let [fp, fc, pr, ex, br, ap, ac, ar, sh, wall, us, ram] = std::array::from_fn(|_| id());
         let _ = write!(
             s,
             "#{fp}=IFCCARTESIANPOINTLIST2D((({z},{z}),({length:.1},{z}),({length:.1},{thickness:.1}),({z},{thickness:.1}),({z},{z})));\n\
@@ -93,7 +80,7 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
                 "#{prop}=IFCPROPERTYSINGLEVALUE('Property{k}','Generated property {k} of wall {i}',IFCLABEL('value {k}; with text'),$);"
             );
         }
-        let [pset, rdp] = [id(), id()];
+        let [pset, rdp] = std::array::from_fn(|_| id());
         let list: Vec<String> = props.iter().map(|p| format!("#{p}")).collect();
         let _ = write!(
             s,
@@ -105,8 +92,7 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
         );
         // A window opening relative to the wall, overshooting both faces.
         let (ox, oz, ow, oh) = (1000.0 + (i % 7) as f64 * 250.0, 900.0, 1200.0, 1250.0);
-        let [op, oa, ol, ofp, ofc, opr, oex, obr, osh, opening, rv] =
-            [id(), id(), id(), id(), id(), id(), id(), id(), id(), id(), id()];
+        let [op, oa, ol, ofp, ofc, opr, oex, obr, osh, opening, rv] = std::array::from_fn(|_| id());
         let _ = write!(
             s,
             "#{op}=IFCCARTESIANPOINT(({ox:.1},-50.,{oz:.1}));\n#{oa}=IFCAXIS2PLACEMENT3D(#{op},$,$);\n\
@@ -121,7 +107,7 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
             g1 = guid(1_000_000 + 4 * i),
             g2 = guid(1_000_000 + 4 * i + 1),
         );
-        let [wa, wl, window, rf] = [id(), id(), id(), id()];
+        let [wa, wl, window, rf] = std::array::from_fn(|_| id());
         let _ = write!(
             s,
             "#{wa}=IFCAXIS2PLACEMENT3D(#5,$,$);\n#{wl}=IFCLOCALPLACEMENT(#{ol},#{wa});\n\
@@ -132,8 +118,7 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
         );
         contained.push(window);
         if i % 2 == 0 {
-            let [cp, ca, cl, c2, cpa, cpr, cex, cbr, csh, column] =
-                [id(), id(), id(), id(), id(), id(), id(), id(), id(), id()];
+            let [cp, ca, cl, c2, cpa, cpr, cex, cbr, csh, column] = std::array::from_fn(|_| id());
             let _ = write!(
                 s,
                 "#{cp}=IFCCARTESIANPOINT(({cx:.1},120.,0.));\n#{ca}=IFCAXIS2PLACEMENT3D(#{cp},$,$);\n\

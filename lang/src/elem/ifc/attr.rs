@@ -293,18 +293,7 @@ impl<'f> Ent<'f> {
         let mut out = [0.0; 3];
         let mut n = 0;
         for item in list.iter() {
-            let (value, span) = item.map_err(|e| syntax_error(&self.inst, e))?;
-            let x = value.as_f64().ok_or_else(|| {
-                Diagnostic::error(
-                    codes::BAD_ATTRIBUTE,
-                    span,
-                    format!(
-                        "{}: {name} should hold numbers, found {}",
-                        self.name(),
-                        value.kind()
-                    ),
-                )
-            })?;
+            let x = self.number(item, name)?;
             if n == 3 {
                 return Err(Diagnostic::error(
                     codes::BAD_ATTRIBUTE,
@@ -327,22 +316,23 @@ impl<'f> Ent<'f> {
 
     /// The numbers of `list`, an item of one of this instance's attributes.
     pub fn numbers_of(&self, list: List<'f>, name: &str) -> Result<Vec<f64>, Diagnostic> {
-        list.iter()
-            .map(|item| {
-                let (value, span) = item.map_err(|e| syntax_error(&self.inst, e))?;
-                value.as_f64().ok_or_else(|| {
-                    Diagnostic::error(
-                        codes::BAD_ATTRIBUTE,
-                        span,
-                        format!(
-                            "{}: {name} should hold numbers, found {}",
-                            self.name(),
-                            value.kind()
-                        ),
-                    )
-                })
-            })
-            .collect()
+        list.iter().map(|item| self.number(item, name)).collect()
+    }
+
+    /// One item of a list of numbers.
+    fn number(&self, item: Result<(Value<'f>, Span), SyntaxError>, name: &str) -> Result<f64, Diagnostic> {
+        let (value, span) = item.map_err(|e| syntax_error(&self.inst, e))?;
+        value.as_f64().ok_or_else(|| {
+            Diagnostic::error(
+                codes::BAD_ATTRIBUTE,
+                span,
+                format!(
+                    "{}: {name} should hold numbers, found {}",
+                    self.name(),
+                    value.kind()
+                ),
+            )
+        })
     }
 }
 
