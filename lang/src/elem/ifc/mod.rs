@@ -105,7 +105,11 @@ pub struct Model<'f> {
     /// One file plane-angle unit in radians.
     pub angle_rad: f64,
     placements: HashMap<u32, Matrix4<f64>>,
+    directions: DirectionCache,
 }
+
+/// Normalised IfcDirections by id, direct-mapped: fixed size, a cache rather than a table.
+type DirectionCache = Box<[std::cell::Cell<(u32, Vector3<f64>)>]>;
 
 /// `IFC4`, `IFC2X3` or `IFC4X3` for the schema names we read, with their addenda.
 pub fn schema_family(name: &str) -> Option<&'static str> {
@@ -155,6 +159,9 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         mm: units.mm(),
         angle_rad: units.angle_rad,
         placements: HashMap::new(),
+        directions: (0..256)
+            .map(|_| std::cell::Cell::new((u32::MAX, Vector3::zeros())))
+            .collect(),
     };
 
     let wall_names: Vec<&str> = WALL_CLASSES.iter().map(|c| c.0).collect();

@@ -2,7 +2,7 @@
 //! IfcAxis2Placement3D/2D, and the points and directions they are made of. Every length is
 //! converted to millimetres as it is read, so everything downstream is in mm.
 
-use super::attr::Ent;
+use super::attr::{ent, At, Ent};
 use super::Model;
 use crate::diagnostic::Diagnostic;
 use crate::elem::codes;
@@ -42,14 +42,23 @@ impl<'f> Model<'f> {
         index: usize,
         name: &str,
     ) -> Result<Option<Vector3<f64>>, Diagnostic> {
-        let Some(dir) = owner.opt_follow(self.step, index, name, &["IFCDIRECTION"])? else {
+        let Some(id) = owner.opt_ref(index, name)? else {
             return Ok(None);
         };
+        // Exporters share a few directions ((0,0,1), (1,0,0)) among thousands of placements.
+        let slot = &self.directions[id as usize % self.directions.len()];
+        let (cached, v) = slot.get();
+        if cached == id {
+            return Ok(Some(v));
+        }
+        let dir = owner.follow(self.step, index, name, &["IFCDIRECTION"])?;
         let v = Vector3::from(dir.xyz(0, "DirectionRatios")?);
         if v.norm() < DEGENERATE {
             return Err(dir.error(0, "DirectionRatios", "are all zero: a direction needs a length"));
         }
-        Ok(Some(v.normalize()))
+        let v = v.normalize();
+        slot.set((id, v));
+        Ok(Some(v))
     }
 
     /// IfcAxis2Placement3D or 2D as a rigid transform (mm).
@@ -102,17 +111,20 @@ impl<'f> Model<'f> {
     /// The global transform of an IfcLocalPlacement (or `$`: identity), following
     /// PlacementRelTo to the root. A cycle is an error naming its members, not a hang.
     pub fn object_placement(&mut self, owner: &Ent<'f>, index: usize) -> Result<Matrix4<f64>, Diagnostic> {
-        let Some(first) = owner.opt_follow(self.step, index, "ObjectPlacement", &[])? else {
+        let Some(first) = owner.opt_ref(index, "ObjectPlacement")? else {
             return Ok(Matrix4::identity());
         };
         let mut chain: Vec<Ent<'f>> = Vec::new();
         let mut base = Matrix4::identity();
-        let mut next = Some(first);
-        while let Some(p) = next.take() {
-            if let Some(known) = self.placements.get(&p.id()) {
+        // (placement id, the instance referring to it, where): looked up in the cache before
+        // it is decoded, since most chains end in a shared storey or wall placement.
+        let mut next = Some((first, *owner, At::Attr(index)));
+        while let Some((id, referrer, at)) = next.take() {
+            if let Some(known) = self.placements.get(&id) {
                 base = *known;
                 break;
             }
+            let p = ent(self.step, id, Some((&referrer, at)))?;
             if let Some(at) = chain.iter().position(|c| c.id() == p.id()) {
                 let members: Vec<String> = chain[at..].iter().map(|c| format!("#{}", c.id())).collect();
                 let mut d = Diagnostic::error(
@@ -145,7 +157,7 @@ impl<'f> Model<'f> {
                     .with_hint("grid and linear placements are not read; export with local placements")
                     .with_label(owner.inst.head_span(), "placing this element"));
             }
-            next = p.opt_follow(self.step, 0, "PlacementRelTo", &[])?;
+            next = p.opt_ref(0, "PlacementRelTo")?.map(|id| (id, p, At::Attr(0)));
             chain.push(p);
         }
         // Only parents are cached: they are what other placements share; leaves (most
