@@ -81,6 +81,18 @@ pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, At)>) -> Res
     })
 }
 
+/// Instance `id`, related by relationship `rel` (attribute `index`): the relationship is
+/// only decoded if `id` is missing, to say which relationship refers to it.
+pub fn related<'f>(step: &'f StepFile, id: u32, rel: u32, index: usize) -> Result<Ent<'f>, Diagnostic> {
+    match ent(step, id, None) {
+        Ok(found) => Ok(found),
+        Err(_) => {
+            let rel = ent(step, rel, None)?;
+            ent(step, id, Some((&rel, At::Attr(index))))
+        }
+    }
+}
+
 impl<'f> Ent<'f> {
     /// `#44 IFCWALL`.
     pub fn name(&self) -> String {

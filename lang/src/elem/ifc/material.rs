@@ -2,7 +2,7 @@
 //! OffsetFromReferenceLine) over an IfcMaterialLayerSet of IfcMaterialLayers, on the wall or
 //! (for the layer set alone) on its type.
 
-use super::attr::{ent, At, Ent};
+use super::attr::{related, Ent};
 use super::relations::Relations;
 use super::Model;
 use crate::diagnostic::Diagnostic;
@@ -49,12 +49,16 @@ impl<'f> Model<'f> {
             let Some(&(material, rel_id)) = relations.material.get(&owner) else {
                 continue;
             };
-            let rel = ent(self.step, rel_id, None)?;
-            let material = ent(self.step, material, Some((&rel, At::Attr(5))))?;
+            let material = related(self.step, material, rel_id, 5)?;
             if material.is(&["IFCMATERIALLAYERSETUSAGE"]) {
-                let set = material.follow(self.step, 0, "ForLayerSet", LAYER_SETS)?;
                 let direction = material.opt_enum(1, "LayerSetDirection")?;
-                let thickness = self.layer_sum(&set)?;
+                let thickness = match material
+                    .opt_ref(0, "ForLayerSet")?
+                    .and_then(|id| self.layer_sums.get(id))
+                {
+                    Some(sum) => sum,
+                    None => self.layer_sum(&material.follow(self.step, 0, "ForLayerSet", LAYER_SETS)?)?,
+                };
                 // AXIS3 layers are stacked vertically (slabs): they say nothing across a wall.
                 let usage = (direction != Some("AXIS3"))
                     .then(|| -> Result<Usage, Diagnostic> {
@@ -82,6 +86,7 @@ impl<'f> Model<'f> {
             let layer = set.follow_item(self.step, id, span)?;
             sum += layer.real(1, "LayerThickness")? * self.mm;
         }
+        self.layer_sums.set(set.id(), sum);
         Ok(sum)
     }
 }

@@ -105,11 +105,34 @@ pub struct Model<'f> {
     /// One file plane-angle unit in radians.
     pub angle_rad: f64,
     placements: HashMap<u32, Matrix4<f64>>,
-    directions: DirectionCache,
+    /// Normalised IfcDirections.
+    directions: IdCache<Vector3<f64>>,
+    /// Total thickness of IfcMaterialLayerSets (mm).
+    layer_sums: IdCache<f64>,
 }
 
-/// Normalised IfcDirections by id, direct-mapped: fixed size, a cache rather than a table.
-type DirectionCache = Box<[std::cell::Cell<(u32, Vector3<f64>)>]>;
+/// A direct-mapped cache by instance id: fixed size, for the few instances (directions, layer
+/// sets) that thousands of others share; a miss just decodes again.
+pub struct IdCache<T: Copy>(Box<[std::cell::Cell<(u32, T)>]>);
+
+impl<T: Copy + Default> IdCache<T> {
+    fn new() -> Self {
+        IdCache(
+            (0..256)
+                .map(|_| std::cell::Cell::new((u32::MAX, T::default())))
+                .collect(),
+        )
+    }
+
+    pub fn get(&self, id: u32) -> Option<T> {
+        let (cached, value) = self.0[id as usize % self.0.len()].get();
+        (cached == id).then_some(value)
+    }
+
+    pub fn set(&self, id: u32, value: T) {
+        self.0[id as usize % self.0.len()].set((id, value));
+    }
+}
 
 /// `IFC4`, `IFC2X3` or `IFC4X3` for the schema names we read, with their addenda.
 pub fn schema_family(name: &str) -> Option<&'static str> {
@@ -159,9 +182,8 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         mm: units.mm(),
         angle_rad: units.angle_rad,
         placements: HashMap::new(),
-        directions: (0..256)
-            .map(|_| std::cell::Cell::new((u32::MAX, Vector3::zeros())))
-            .collect(),
+        directions: IdCache::new(),
+        layer_sums: IdCache::new(),
     };
 
     let wall_names: Vec<&str> = WALL_CLASSES.iter().map(|c| c.0).collect();

@@ -46,9 +46,7 @@ impl<'f> Model<'f> {
             return Ok(None);
         };
         // Exporters share a few directions ((0,0,1), (1,0,0)) among thousands of placements.
-        let slot = &self.directions[id as usize % self.directions.len()];
-        let (cached, v) = slot.get();
-        if cached == id {
+        if let Some(v) = self.directions.get(id) {
             return Ok(Some(v));
         }
         let dir = owner.follow(self.step, index, name, &["IFCDIRECTION"])?;
@@ -57,7 +55,7 @@ impl<'f> Model<'f> {
             return Err(dir.error(0, "DirectionRatios", "are all zero: a direction needs a length"));
         }
         let v = v.normalize();
-        slot.set((id, v));
+        self.directions.set(id, v);
         Ok(Some(v))
     }
 

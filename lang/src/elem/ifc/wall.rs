@@ -336,8 +336,7 @@ impl<'f> Model<'f> {
         warnings: &mut Vec<Diagnostic>,
         wall_label: &WallLabel<'_, 'f>,
     ) -> Result<Option<Opening>, Diagnostic> {
-        let rel = super::attr::ent(self.step, rel_id, None)?;
-        let opening = super::attr::ent(self.step, opening_id, Some((&rel, super::attr::At::Attr(5))))?;
+        let opening = super::attr::related(self.step, opening_id, rel_id, 5)?;
         let placement: Matrix4<f64> = self.object_placement(&opening, 5)?;
         let body = self.required_body(&opening)?;
         warnings.extend(body.ignored.iter().cloned());
@@ -375,8 +374,7 @@ impl<'f> Model<'f> {
         }
         let filling = match relations.fills.get(&opening.id()) {
             Some(&(element, fill_rel)) => {
-                let rel = super::attr::ent(self.step, fill_rel, None)?;
-                let element = super::attr::ent(self.step, element, Some((&rel, super::attr::At::Attr(5))))?;
+                let element = super::attr::related(self.step, element, fill_rel, 5)?;
                 Some(global_id(&element))
             }
             None => None,
