@@ -72,28 +72,45 @@ impl<'f> Model<'f> {
     /// The product's IfcShapeRepresentation whose RepresentationIdentifier is `identifier`
     /// (case-insensitive), in any context.
     pub fn representation(&self, product: &Ent<'f>, identifier: &str) -> Result<Option<Ent<'f>>, Diagnostic> {
+        let [rep] = self.representations(product, [identifier])?;
+        Ok(rep)
+    }
+
+    /// The product's representations with these identifiers, found in one pass.
+    pub fn representations<const N: usize>(
+        &self,
+        product: &Ent<'f>,
+        identifiers: [&str; N],
+    ) -> Result<[Option<Ent<'f>>; N], Diagnostic> {
+        let mut found = [None; N];
         let Some(shape) = product.opt_follow(self.step, 6, "Representation", &[])? else {
-            return Ok(None);
+            return Ok(found);
         };
         for (id, span) in shape.refs(2, "Representations")? {
             let rep = shape.follow_item(self.step, id, span)?;
-            if rep.is(SHAPE_REPRESENTATIONS)
-                && matches!(rep.attr(1, "RepresentationIdentifier")?, Value::String(s) if s.is(identifier))
-            {
-                return Ok(Some(rep));
+            if !rep.is(SHAPE_REPRESENTATIONS) {
+                continue;
+            }
+            if let Value::String(s) = rep.attr(1, "RepresentationIdentifier")? {
+                if let Some(k) = identifiers.iter().position(|i| s.is(i)) {
+                    found[k].get_or_insert(rep);
+                }
             }
         }
-        Ok(None)
+        Ok(found)
     }
 
     /// The product's body (`Body` representation), or `None` if it has none.
     pub fn body(&self, product: &Ent<'f>) -> Result<Option<Body>, Diagnostic> {
-        let Some(rep) = self.representation(product, "Body")? else {
-            return Ok(None);
-        };
+        let [rep] = self.representations(product, ["Body"])?;
+        rep.map(|rep| self.body_of(&rep)).transpose()
+    }
+
+    /// The body a `Body` representation describes.
+    pub fn body_of(&self, rep: &Ent<'f>) -> Result<Body, Diagnostic> {
         let mut body = Body::default();
-        self.items(&rep, &Matrix4::identity(), &mut body)?;
-        Ok(Some(body))
+        self.items(rep, &Matrix4::identity(), &mut body)?;
+        Ok(body)
     }
 
     fn items(&self, rep: &Ent<'f>, transform: &Matrix4<f64>, body: &mut Body) -> Result<(), Diagnostic> {
@@ -565,9 +582,12 @@ impl<'f> Model<'f> {
 
     /// The product's `Axis` representation: its first curve item.
     pub fn axis(&self, product: &Ent<'f>) -> Result<Option<Axis>, Diagnostic> {
-        let Some(rep) = self.representation(product, "Axis")? else {
-            return Ok(None);
-        };
+        let [rep] = self.representations(product, ["Axis"])?;
+        rep.map_or(Ok(None), |rep| self.axis_of(&rep))
+    }
+
+    /// The axis an `Axis` representation describes: its first curve item.
+    pub fn axis_of(&self, rep: &Ent<'f>) -> Result<Option<Axis>, Diagnostic> {
         let Some(&(id, span)) = rep.refs(3, "Items")?.first() else {
             return Ok(None);
         };

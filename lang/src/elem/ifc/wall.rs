@@ -94,8 +94,9 @@ impl<'f> Model<'f> {
     pub fn wall(&mut self, wall: &Ent<'f>, relations: &Relations) -> Result<WallGeometry, Diagnostic> {
         let mut warnings = Vec::new();
         let placement = self.object_placement(wall, 5)?;
+        let [body_rep, axis_rep] = self.representations(wall, ["Body", "Axis"])?;
         let body = self
-            .required_body(wall)
+            .checked_body(wall, body_rep.map(|rep| self.body_of(&rep)).transpose()?)
             .map_err(|e| self.explain_parts(e, wall, relations))?;
         warnings.extend(body.ignored.iter().cloned());
         let label = WallLabel {
@@ -105,7 +106,7 @@ impl<'f> Model<'f> {
         };
 
         // The axis frame in the wall's own coordinates: origin at the axis start.
-        let axis = self.axis(wall)?;
+        let axis = axis_rep.map_or(Ok(None), |rep| self.axis_of(&rep))?;
         let chord = axis.as_ref().and_then(|a| {
             let (start, end) = (*a.curve.points.first()?, *a.curve.points.last()?);
             ((end - start).norm() > LENGTH_TOLERANCE).then_some((start, end))
@@ -292,7 +293,13 @@ impl<'f> Model<'f> {
 
     /// The body, or the error a wall (or opening) without one gets.
     pub fn required_body(&self, element: &Ent<'f>) -> Result<Body, Diagnostic> {
-        match self.body(element)? {
+        let body = self.body(element)?;
+        self.checked_body(element, body)
+    }
+
+    /// `body` if it has a solid with vertices, else the error saying what is missing.
+    fn checked_body(&self, element: &Ent<'f>, body: Option<Body>) -> Result<Body, Diagnostic> {
+        match body {
             Some(body) if body.solids.iter().any(|s| !s.vertices.is_empty()) => Ok(body),
             Some(_) => Err(self.no_body(
                 element,
