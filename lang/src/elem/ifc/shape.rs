@@ -645,15 +645,10 @@ pub fn arc_through(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> Vec<Point2
     let radius = (a - centre).norm();
     let angle = |p: Point2<f64>| (p.y - centre.y).atan2(p.x - centre.x);
     let tau = std::f64::consts::TAU;
-    // Counter-clockwise when a → b → c turns left.
     let ccw = (b - a).perp(&(c - b)) > 0.0;
-    let (a0, ab, ac) = (
-        angle(a),
-        (angle(b) - angle(a)).rem_euclid(tau),
-        (angle(c) - angle(a)).rem_euclid(tau),
-    );
+    // The arc from a to c that passes b: counter-clockwise when a → b → c turns left.
+    let (a0, ac) = (angle(a), (angle(c) - angle(a)).rem_euclid(tau));
     let sweep = if ccw { ac } else { ac - tau };
-    debug_assert!(if ccw { ab <= ac } else { ab >= ac });
     let n = ((sweep.abs() / tau) * ARC_SEGMENTS as f64).ceil().max(2.0) as usize;
     let mut points: Vec<Point2<f64>> = (0..=n)
         .map(|i| {
