@@ -89,3 +89,53 @@ fn an_explicit_reference_that_does_not_touch_is_a_warning() {
     assert_eq!(json["walls"][0]["reference"]["ifc_class"], "IfcWall");
     assert!(json["walls"][0]["reference"]["offset"].as_f64().unwrap().abs() > 20.0);
 }
+
+#[test]
+fn compile_reads_the_ifc_model_as_elem_prints_it() {
+    let dir = std::env::temp_dir().join(format!("asmc-elem-compile-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let rules = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/c_running_opening_center.asm");
+    let (elem, from_ifc, from_elem) = (
+        dir.join("elem.json"),
+        dir.join("ifc.json"),
+        dir.join("elem-spec.json"),
+    );
+    let path = |p: &Path| p.to_str().unwrap().to_string();
+    assert_eq!(
+        asmc(&["elem", &path(&example()), "-o", &path(&elem)])
+            .status
+            .code(),
+        Some(0)
+    );
+    let ifc_run = asmc(&[
+        "compile",
+        &path(&rules),
+        "--ifc",
+        &path(&example()),
+        "-o",
+        &path(&from_ifc),
+    ]);
+    assert_eq!(
+        ifc_run.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&ifc_run.stderr)
+    );
+    let elem_run = asmc(&[
+        "compile",
+        &path(&rules),
+        "--elem",
+        &path(&elem),
+        "-o",
+        &path(&from_elem),
+    ]);
+    assert_eq!(elem_run.status.code(), Some(0));
+    let read = |p: &Path| {
+        let mut spec: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(p).unwrap()).unwrap();
+        spec.as_object_mut().unwrap().remove("source");
+        spec
+    };
+    // The same walls, whichever way they came: only the spec's source (file, hash) differs.
+    assert_eq!(read(&from_ifc), read(&from_elem));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -75,14 +75,7 @@ pub struct Model {
 pub fn read_model(elem: Option<&PathBuf>, ifc: Option<&PathBuf>) -> Result<Model, Failure> {
     let path = match (elem, ifc) {
         (Some(path), None) => path,
-        (None, Some(path)) => {
-            eprintln!(
-                "error: {}: reading IFC directly comes with the IFC reader; convert it with `asmc elem` \
-                 and pass --elem",
-                path.display()
-            );
-            return Err(Failure::Usage);
-        }
+        (None, Some(path)) => return read_ifc(path),
         _ => {
             eprintln!("error: give the geometry with exactly one of --elem ELEM.json or --ifc MODEL.ifc");
             return Err(Failure::Usage);
@@ -101,6 +94,42 @@ pub fn read_model(elem: Option<&PathBuf>, ifc: Option<&PathBuf>) -> Result<Model
         name: path.display().to_string(),
         bytes,
         walls,
+    })
+}
+
+/// The walls of an IFC model, through the IFC reader (as `asmc elem` reads them). A wall it
+/// cannot read is reported and left out; the others can still be compiled.
+fn read_ifc(path: &Path) -> Result<Model, Failure> {
+    use asmrep::elem::{self, ExtractOptions, LoadError};
+    let color = std::io::stderr().is_terminal();
+    let loaded = elem::load(path, &ExtractOptions::default()).map_err(|e| match e {
+        LoadError::Io(e) => {
+            eprintln!("error: cannot read model {}: {e}", path.display());
+            Failure::Usage
+        }
+        LoadError::Input { source, diagnostics } => {
+            eprint!("{}", asmrep::report::render_human(&source, &diagnostics, color));
+            Failure::Input
+        }
+        other => {
+            eprintln!("error: {other}");
+            Failure::Usage
+        }
+    })?;
+    if let Some(source) = &loaded.source {
+        eprint!(
+            "{}",
+            asmrep::report::render_human(source, &loaded.diagnostics, color)
+        );
+    }
+    let bytes = std::fs::read(path).map_err(|e| {
+        eprintln!("error: cannot read model {}: {e}", path.display());
+        Failure::Usage
+    })?;
+    Ok(Model {
+        name: path.display().to_string(),
+        bytes,
+        walls: loaded.elem.walls,
     })
 }
 
