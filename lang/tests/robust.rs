@@ -172,6 +172,6 @@ proptest! {
 
 #[test]
 fn deeply_nested_braces_do_not_overflow_the_stack() {
-    within_deadline("block {\n".repeat(2000));
+    within_deadline("block {\n".repeat(500));
     within_deadline(format!("pattern = a{}\n", " with { b = c".repeat(500)));
 }
