@@ -111,7 +111,7 @@ fn presets(module: &str) -> Vec<String> {
     let text = asmrep::stdlib::module(module).unwrap().text;
     let (tree, _) = asmrep::syntax::parse(text);
     tree.entries()
-        .filter_map(|e| e.name.as_ref().map(|n| n.text.clone()))
+        .filter_map(|e| e.name.as_ref().map(|n| n.text.to_string()))
         .collect()
 }
 

@@ -134,7 +134,7 @@ impl Checker<'_> {
         }
         let kind = SectionKind::from_name(&entry.key.text)?;
         self.evaluating.push(def);
-        let name = entry.name.as_ref().map(|n| n.text.clone());
+        let name = entry.name.as_ref().map(|n| n.text.to_string());
         let result = self.section(module, kind, entry, name.as_deref());
         self.evaluating.pop();
         self.memo.insert(def, result.clone());
@@ -322,7 +322,7 @@ impl Checker<'_> {
                     text: best.into(),
                 }],
             );
-        } else if let Some(home) = super::schema::FIELDS.iter().find(|f| f.name == key.text) {
+        } else if let Some(home) = super::schema::FIELDS.iter().find(|f| f.name == key.text.as_str()) {
             d = d.with_hint(format!("`{}` belongs in `{}`", key.text, home.section.name()));
         } else {
             d = d.with_hint(format!(
@@ -538,7 +538,7 @@ impl Checker<'_> {
             self.missing_unit(module, number, fix_unit);
             return None;
         };
-        let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text) else {
+        let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text.as_str()) else {
             let mut diag = Diagnostic::error(
                 "E0202",
                 unit.span,
@@ -644,9 +644,10 @@ fn sibling_unit<'v>(parts: impl IntoIterator<Item = &'v Value>) -> &'static str 
     parts
         .into_iter()
         .find_map(|p| match &p.kind {
-            ValueKind::Quantity { unit: Some(u), .. } => {
-                UNITS.iter().find(|(n, ..)| *n == u.text).map(|(n, ..)| *n)
-            }
+            ValueKind::Quantity { unit: Some(u), .. } => UNITS
+                .iter()
+                .find(|(n, ..)| *n == u.text.as_str())
+                .map(|(n, ..)| *n),
             _ => None,
         })
         .unwrap_or("mm")

@@ -69,7 +69,7 @@ impl<'l> Checker<'l> {
     pub fn run(mut self, file: &SourceFile) -> Analysis {
         let canonical = self.loader.canonical(&file.name);
         self.loading.push(canonical.clone());
-        let main = self.add_module(file.name.clone(), file.text.clone());
+        let main = self.add_module(file.name.clone(), file.text.to_string());
         self.by_name.insert(canonical, main);
         self.process(main);
         let tree = self.modules[main].tree.clone();
@@ -113,7 +113,7 @@ impl<'l> Checker<'l> {
             match item {
                 Item::Entry(entry) => {
                     if let Some(name) = &entry.name {
-                        self.declare(module, index, entry, name.text.clone());
+                        self.declare(module, index, entry, name.text.to_string());
                     }
                 }
                 Item::Use(u) => self.resolve_use(module, index, u),
@@ -184,7 +184,7 @@ impl<'l> Checker<'l> {
                 let segments = &path.segments;
                 match segments.len() {
                     2 => {
-                        let alias = segments[1].text.clone();
+                        let alias = segments[1].text.to_string();
                         self.bring_into_scope(module, alias, Target::Module(std_module), index, path.span);
                     }
                     _ => {
@@ -203,7 +203,7 @@ impl<'l> Checker<'l> {
                         self.record_reference(module, segments[2].span, def);
                         self.bring_into_scope(
                             module,
-                            segments[2].text.clone(),
+                            segments[2].text.to_string(),
                             Target::Def(def),
                             index,
                             path.span,
@@ -215,7 +215,12 @@ impl<'l> Checker<'l> {
     }
 
     fn poison(&mut self, module: ModuleId, path: &Path, index: usize) {
-        let name = path.segments.last().expect("a path has a segment").text.clone();
+        let name = path
+            .segments
+            .last()
+            .expect("a path has a segment")
+            .text
+            .to_string();
         self.modules[module]
             .scope
             .entry(name)
@@ -392,9 +397,9 @@ impl<'l> Checker<'l> {
             self.lookup_in(module, std_module, name)?
         } else if segments.len() == 1 {
             let name = &segments[0];
-            if let Some(&index) = self.modules[module].defs.get(&name.text) {
+            if let Some(&index) = self.modules[module].defs.get(name.text.as_str()) {
                 (module, index)
-            } else if let Some(&(target, use_index)) = self.modules[module].scope.get(&name.text) {
+            } else if let Some(&(target, use_index)) = self.modules[module].scope.get(name.text.as_str()) {
                 self.used.insert((module, use_index));
                 match target {
                     Target::Def(def) => def,
@@ -415,7 +420,7 @@ impl<'l> Checker<'l> {
             }
         } else {
             let alias = &segments[0];
-            match self.modules[module].scope.get(&alias.text).copied() {
+            match self.modules[module].scope.get(alias.text.as_str()).copied() {
                 Some((Target::Unresolved, _)) => return None,
                 Some((Target::Module(m), use_index)) => {
                     self.used.insert((module, use_index));
@@ -479,7 +484,7 @@ impl<'l> Checker<'l> {
         target: ModuleId,
         name: &crate::syntax::tree::Ident,
     ) -> Option<DefId> {
-        if let Some(&index) = self.modules[target].defs.get(&name.text) {
+        if let Some(&index) = self.modules[target].defs.get(name.text.as_str()) {
             return Some((target, index));
         }
         let names: Vec<String> = self.modules[target].defs.keys().cloned().collect();
@@ -541,7 +546,7 @@ impl<'l> Checker<'l> {
             let std_names = crate::syntax::parse(formats).0;
             let known: Vec<String> = std_names
                 .entries()
-                .filter_map(|e| e.name.as_ref().map(|n| n.text.clone()))
+                .filter_map(|e| e.name.as_ref().map(|n| n.text.to_string()))
                 .collect();
             if let Some(best) = nearest(&name.text, known.iter().map(String::as_str)) {
                 d = d.with_fix(
@@ -590,7 +595,7 @@ impl<'l> Checker<'l> {
                 self.symbols.references.push(Reference {
                     span,
                     file: m.name.clone(),
-                    name: name.text.clone(),
+                    name: name.text.to_string(),
                     kind,
                     target: name.span,
                 });
@@ -599,7 +604,7 @@ impl<'l> Checker<'l> {
     }
 
     fn report_unused_uses(&mut self, module: ModuleId, tree: &File) {
-        let text = self.modules[module].text.clone();
+        let text = self.modules[module].text.to_string();
         // With errors in the file, an import may look unused only because the name that
         // would use it is misspelt.
         if self.modules[module].diagnostics.iter().any(Diagnostic::is_error) {

@@ -111,7 +111,7 @@ impl Checker<'_> {
                         text: best.into(),
                     }],
                 );
-            } else if let Some(field) = schema::FIELDS.iter().find(|f| f.name == key.text) {
+            } else if let Some(field) = schema::FIELDS.iter().find(|f| f.name == key.text.as_str()) {
                 d = d.with_hint(format!(
                     "`{}` is a field: it goes inside `{} {{ … }}`",
                     key.text,

@@ -59,14 +59,10 @@ pub fn format_file(file: &File, text: &str) -> String {
         );
     }
     let mut previous_was_section = file.header.is_some();
+    let width = name_width(&file.items);
     for item in &file.items {
         let is_section = matches!(item, Item::Entry(e) if e.body.is_some() || is_multiline_value(e, file));
-        printer.item(
-            item,
-            0,
-            &name_width(&file.items),
-            previous_was_section || is_section,
-        );
+        printer.item(item, 0, width, previous_was_section || is_section);
         previous_was_section = is_section;
     }
     printer.leading_comments(text.len(), 0, false);
@@ -79,9 +75,11 @@ fn is_multiline_value(entry: &Entry, file: &File) -> bool {
 
 /// A preset's override stays on its line when it is one plain fact without comments.
 fn inline_overrides(body: &Body, comments: &[Comment]) -> bool {
-    let no_comments = !comments
-        .iter()
-        .any(|c| c.span.start >= body.span.start && c.span.start < body.span.end);
+    // Comments are in source order: the first one at or after the body's start decides.
+    let first_after = comments.partition_point(|c| c.span.start < body.span.start);
+    let no_comments = comments
+        .get(first_after)
+        .is_none_or(|c| c.span.start >= body.span.end);
     no_comments
         && body.items.len() == 1
         && matches!(&body.items[0], Item::Entry(e) if e.body.is_none()
@@ -91,7 +89,7 @@ fn inline_overrides(body: &Body, comments: &[Comment]) -> bool {
 fn entry_name(entry: &Entry) -> String {
     match &entry.name {
         Some(name) => format!("{} {}", entry.key.text, name.text),
-        None => entry.key.text.clone(),
+        None => entry.key.text.to_string(),
     }
 }
 
@@ -172,7 +170,7 @@ impl Printer<'_> {
         self.out.push('\n');
     }
 
-    fn item(&mut self, item: &Item, depth: usize, width: &usize, force_blank: bool) {
+    fn item(&mut self, item: &Item, depth: usize, width: usize, force_blank: bool) {
         self.leading_comments(item.span().start, depth, force_blank);
         match item {
             Item::Use(u) => {
@@ -182,7 +180,7 @@ impl Printer<'_> {
                 };
                 self.line(depth, &format!("use {target}"), end);
             }
-            Item::Entry(entry) => self.entry(entry, depth, *width),
+            Item::Entry(entry) => self.entry(entry, depth, width),
             // Only reached through format_file on a tree with syntax errors: keep the text.
             Item::Error { span, .. } => {
                 let raw = self.text[span.start..span.end].trim_end().to_string();
@@ -230,7 +228,7 @@ impl Printer<'_> {
         self.at_start = true;
         let width = name_width(&body.items);
         for item in &body.items {
-            self.item(item, depth + 1, &width, false);
+            self.item(item, depth + 1, width, false);
         }
         let close = body.close.map_or(self.text.len(), |c| c.start);
         let before = self.out.len();
@@ -252,7 +250,7 @@ pub fn value_text(value: &Value) -> String {
     match &value.kind {
         ValueKind::Quantity { number, unit } => match unit {
             Some(unit) => format!("{} {}", number.text, unit.text),
-            None => number.text.clone(),
+            None => number.text.to_string(),
         },
         ValueKind::Text(s) => quote(&s.value),
         ValueKind::Path(p) => p.to_text(),

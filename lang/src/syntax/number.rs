@@ -29,6 +29,10 @@ impl Rational {
         if den == 0 {
             return None;
         }
+        // Most lengths are whole millimetres: skip the (slow, 128-bit) reduction.
+        if den == 1 {
+            return Some(Rational { num, den });
+        }
         let g = gcd(num, den).max(1);
         let sign = if den < 0 { -1 } else { 1 };
         Some(Rational {
@@ -50,6 +54,9 @@ impl Rational {
     }
 
     pub fn checked_add(self, other: Rational) -> Option<Rational> {
+        if self.den == 1 && other.den == 1 {
+            return Some(Rational::integer(self.num.checked_add(other.num)?));
+        }
         let g = gcd(self.den, other.den);
         let den = (self.den / g).checked_mul(other.den)?;
         let num = self
@@ -67,6 +74,9 @@ impl Rational {
     }
 
     pub fn checked_mul(self, other: Rational) -> Option<Rational> {
+        if self.den == 1 && other.den == 1 {
+            return Some(Rational::integer(self.num.checked_mul(other.num)?));
+        }
         let g1 = gcd(self.num, other.den).max(1);
         let g2 = gcd(other.num, self.den).max(1);
         Rational::new(

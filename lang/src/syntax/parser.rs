@@ -10,32 +10,47 @@ use super::lexer::{lex, Token};
 use super::number::parse_number;
 use super::tree::*;
 use crate::diagnostic::{Diagnostic, Edit, Span};
-use chumsky::error::{Rich, RichPattern, RichReason};
+use chumsky::error::{EmptyErr, LabelError, Rich, RichPattern};
 use chumsky::input::{Input as _, MappedInput};
 use chumsky::prelude::*;
 
 type TokenInput<'src> = MappedInput<'src, Token<'src>, SimpleSpan, &'src [(Token<'src>, SimpleSpan)]>;
-type Extra<'src> = extra::Err<Rich<'src, Token<'src>, SimpleSpan>>;
+type RichError<'src> = Rich<'src, Token<'src>, SimpleSpan>;
+
+/// The items of a block, with the blank lines (`None`) dropped as they are collected.
+struct Items(Vec<Item>);
+
+impl FromIterator<Option<Item>> for Items {
+    fn from_iter<T: IntoIterator<Item = Option<Item>>>(iter: T) -> Self {
+        Items(iter.into_iter().flatten().collect())
+    }
+}
 
 /// The one language version this checker reads.
 pub const LANGUAGE_VERSION: &str = "1";
-
-/// The message of the error a `}` that closes nothing raises (mapped to E0006).
-const STRAY_CLOSE: &str = "stray }";
 
 fn span(s: SimpleSpan) -> Span {
     Span::new(s.start, s.end)
 }
 
 /// Parses `text` into a tree; never fails, every problem is a diagnostic.
+///
+/// The parse runs first with errors that cost nothing (the common case, a file being edited
+/// that is mostly right, stays fast); only when it finds a problem does it run again with
+/// chumsky's rich errors, for the messages. Both runs build the same tree.
 pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
     let lexed = lex(text);
     let mut diagnostics = lexed.diagnostics;
     let eoi = SimpleSpan::from(text.len()..text.len());
-    let (output, errors) = file_parser()
-        .parse(lexed.tokens.as_slice().split_token_span(eoi))
-        .into_output_errors();
-    diagnostics.extend(errors.iter().map(|e| syntax_error(e, text.len())));
+    let input = || lexed.tokens.as_slice().split_token_span(eoi);
+    let (fast, fast_errors) = file_parser::<EmptyErr>().parse(input()).into_output_errors();
+    let output = if fast_errors.is_empty() {
+        fast
+    } else {
+        let (output, errors) = file_parser::<RichError>().parse(input()).into_output_errors();
+        diagnostics.extend(errors.iter().map(|e| syntax_error(e, text.len())));
+        output
+    };
     let (header, items) = output.unwrap_or((None, Vec::new()));
     let file = File {
         header,
@@ -68,13 +83,19 @@ fn unescape(raw: &str) -> String {
     out
 }
 
-fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, Vec<Item>), Extra<'src>> {
+fn file_parser<'src, Err>(
+) -> impl Parser<'src, TokenInput<'src>, (Option<Header>, Vec<Item>), extra::Err<Err>>
+where
+    Err: chumsky::error::Error<'src, TokenInput<'src>>
+        + LabelError<'src, TokenInput<'src>, &'static str>
+        + 'src,
+{
     let newline = just(Token::Newline);
     // A fact ends at the line end, before a `}` on the same line, or at the end of the file.
     let terminator = choice((newline.ignored(), just(Token::RBrace).rewind().ignored(), end()))
         .labelled("the end of the line");
 
-    let ident = select! { Token::Ident(s) = e => Ident { span: span(e.span()), text: s.to_string() } }
+    let ident = select! { Token::Ident(s) = e => Ident { span: span(e.span()), text: Name::new(s) } }
         .labelled("a name");
     let path = ident
         .separated_by(just(Token::ColonColon))
@@ -87,7 +108,7 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
         .boxed();
     let number = select! { Token::Number(s) = e => NumberLit {
         span: span(e.span()),
-        text: s.to_string(),
+        text: Name::new(s),
         value: parse_number(s),
     }}
     .labelled("a number");
@@ -99,8 +120,8 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
 
     let items = choice((newline.to(None), item.clone().map(Some)))
         .repeated()
-        .collect::<Vec<Option<Item>>>()
-        .map(|items| items.into_iter().flatten().collect::<Vec<Item>>());
+        .collect::<Items>()
+        .map(|items| items.0);
 
     body.define(
         just(Token::LBrace)
@@ -211,14 +232,14 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
                 }
                 (name, ..) => (name, value),
             };
-            Entry {
+            Box::new(Entry {
                 span: entry_span,
                 key,
                 name,
                 eq,
                 value,
                 body,
-            }
+            })
         })
         .then_ignore(terminator)
         .boxed();
@@ -262,17 +283,15 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
             version,
         })
         .then_ignore(terminator);
-    let stray_close = just(Token::RBrace).validate(|_, e, emitter| {
-        emitter.emit(Rich::custom(e.span(), STRAY_CLOSE));
-        Item::Error {
-            span: span(e.span()),
-            body: None,
-        }
+    // Reported by `validate`: a top-level error item that is just `}`.
+    let stray_close = just(Token::RBrace).map_with(|_, e| Item::Error {
+        span: span(e.span()),
+        body: None,
     });
     let top_items = choice((newline.to(None), stray_close.map(Some), item.map(Some)))
         .repeated()
-        .collect::<Vec<Option<Item>>>()
-        .map(|items| items.into_iter().flatten().collect::<Vec<Item>>());
+        .collect::<Items>()
+        .map(|items| items.0);
 
     newline
         .repeated()
@@ -284,15 +303,6 @@ fn file_parser<'src>() -> impl Parser<'src, TokenInput<'src>, (Option<Header>, V
 fn syntax_error(error: &Rich<'_, Token<'_>, SimpleSpan>, text_len: usize) -> Diagnostic {
     let at = span(*error.span());
     let found = error.found();
-    if matches!(error.reason(), RichReason::Custom(m) if m == STRAY_CLOSE) {
-        return Diagnostic::error("E0006", at, "this `}` closes nothing").with_fix(
-            "remove the `}`",
-            vec![Edit {
-                span: at,
-                text: String::new(),
-            }],
-        );
-    }
     if let Some(Token::Error(s)) = found {
         return Diagnostic::error("E0009", at, format!("`{s}` is not part of the rule language"))
             .with_hint("lines are `name = value`; comments start with `#`");
@@ -378,6 +388,21 @@ fn validate(file: &File, text: &str, out: &mut Vec<Diagnostic>) {
                 ),
             ),
         },
+    }
+    for item in &file.items {
+        if let Item::Error { span, body: None } = item {
+            if &text[span.start..span.end] == "}" {
+                out.push(
+                    Diagnostic::error("E0006", *span, "this `}` closes nothing").with_fix(
+                        "remove the `}`",
+                        vec![Edit {
+                            span: *span,
+                            text: String::new(),
+                        }],
+                    ),
+                );
+            }
+        }
     }
     validate_items(&file.items, text, out);
 }

@@ -1,0 +1,70 @@
+//! Parse + check throughput on generated rule files of 2,000 and 10,000 lines (target: at least
+//! 20 MB/s, so that the language server can re-check on every keystroke), and the formatter.
+
+use asmrep::check::{analyze, StdlibOnly};
+use asmrep::SourceFile;
+use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion, Throughput};
+use std::hint::black_box;
+
+/// A rule file of about `lines` lines: named definitions of every kind (with comments, as a
+/// person or a model writes them), then rules that use some of them.
+fn generate(lines: usize) -> String {
+    let mut text = String::from("asmrep 1\n\nuse std::formats::NF\nuse std::bonds\n\n");
+    let mut i = 0;
+    while text.lines().count() + 30 < lines {
+        text.push_str(&format!(
+            "# Bond {i}, as drawn on sheet {i}.\npattern bond_{i} {{\n    bond       = running\n    offset     = 1/3\n    head_joint = 10 mm\n    bed_joint  = 12 mm\n}}\n\n\
+             block unit_{i} {{\n    size     = 240 mm x 115 mm x 71 mm     # actual size\n    material = \"clay brick\"\n}}\n\n\
+             layout layout_{i} {{\n    align  = wall_center\n    anchor = unit_center\n    shift  = 5 mm\n    edge {{\n        min_cut     = 60 mm\n        joint_range = 8 mm .. 14 mm\n        absorb      = 5 mm\n    }}\n}}\n\n\
+             pattern variant_{i} = bonds::third_running with {{ head_joint = 3/8 in }}\n\n"
+        ));
+        i += 1;
+    }
+    text.push_str("block nf_unit = NF\n\nblock = unit_0 with { material = \"clinker\" }\n\npattern = bond_0\n\nlayout = layout_0\n");
+    text
+}
+
+fn text_10k() -> String {
+    generate(10_000)
+}
+
+fn parse_check(c: &mut Criterion) {
+    let mut group = c.benchmark_group("parse_check");
+    for lines in [2_000, 10_000] {
+        let file = SourceFile::new("generated.asm", generate(lines));
+        let analysis = analyze(&file, &StdlibOnly);
+        assert!(
+            analysis.diagnostics.is_empty(),
+            "{:?}",
+            &analysis.diagnostics[..1]
+        );
+        assert!(analysis.asmrep.is_some());
+        group.throughput(Throughput::Bytes(file.text.len() as u64));
+        group.bench_with_input(BenchmarkId::new("lines", lines), &file, |b, file| {
+            b.iter(|| analyze(black_box(file), &StdlibOnly))
+        });
+    }
+    group.finish();
+
+    let mut group = c.benchmark_group("parse");
+    group.throughput(Throughput::Bytes(text_10k().len() as u64));
+    let text = text_10k();
+    group.bench_function("lines/10000", |b| {
+        b.iter(|| asmrep::syntax::parse(black_box(&text)))
+    });
+    group.bench_function("lex/lines/10000", |b| {
+        b.iter(|| asmrep::syntax::lexer::lex(black_box(&text)).tokens.len())
+    });
+    group.finish();
+
+    let mut group = c.benchmark_group("format");
+    let text = generate(10_000);
+    group.throughput(Throughput::Bytes(text.len() as u64));
+    group.bench_function("lines/10000", |b| {
+        b.iter(|| asmrep::syntax::format(black_box(&text)))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, parse_check);
+criterion_main!(benches);
