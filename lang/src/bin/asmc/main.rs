@@ -3,8 +3,13 @@
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
 mod check;
+mod compile;
+mod elem;
 mod explain;
 mod fmt;
+mod inputs;
+mod render;
+mod verify;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -28,12 +33,20 @@ enum Command {
     Fmt(fmt::Args),
     /// Explain a diagnostic code (`asmc explain E0201`), or list them all.
     Explain(explain::Args),
+    /// The ElemRep (wall frame, size, openings, reference structure) of each wall of an IFC model.
+    Elem(elem::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
         /// Which format: `asmrep`.
         #[arg(value_enum)]
         format: SchemaFormat,
     },
+    /// Compile rules and walls into task specifications (one per wall).
+    Compile(compile::Args),
+    /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
+    Verify(verify::Args),
+    /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
+    Render(render::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -47,6 +60,7 @@ fn main() -> ExitCode {
         Command::Check(args) => check::run(args),
         Command::Fmt(args) => fmt::run(args),
         Command::Explain(args) => explain::run(args),
+        Command::Elem(args) => elem::run(args),
         Command::Schema {
             format: SchemaFormat::Asmrep,
         } => {
@@ -56,5 +70,8 @@ fn main() -> ExitCode {
             );
             ExitCode::SUCCESS
         }
+        Command::Compile(args) => compile::run(args),
+        Command::Verify(args) => verify::run(args),
+        Command::Render(args) => render::run(args),
     }
 }
