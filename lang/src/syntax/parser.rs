@@ -95,7 +95,7 @@ where
     let terminator = choice((newline.ignored(), just(Token::RBrace).rewind().ignored(), end()))
         .labelled("the end of the line");
 
-    let ident = select! { Token::Ident(s) = e => Ident { span: span(e.span()), text: Name::new(s) } }
+    let ident = select! { Token::Ident(s) = e => Ident { span: span(e.span()), text: s.to_string() } }
         .labelled("a name");
     let path = ident
         .separated_by(just(Token::ColonColon))
@@ -108,7 +108,7 @@ where
         .boxed();
     let number = select! { Token::Number(s) = e => NumberLit {
         span: span(e.span()),
-        text: Name::new(s),
+        text: s.to_string(),
         value: parse_number(s),
     }}
     .labelled("a number");

@@ -85,7 +85,7 @@ pub struct Body {
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Ident {
     pub span: Span,
-    pub text: Name,
+    pub text: String,
 }
 
 /// `std::formats::NF`: one or more names joined by `::`.
@@ -135,7 +135,7 @@ pub enum ValueKind {
 pub struct NumberLit {
     pub span: Span,
     /// As written, for the formatter.
-    pub text: Name,
+    pub text: String,
     /// `None` when the literal does not fit (`1/0`, 40 digits).
     pub value: Option<Rational>,
 }
@@ -170,75 +170,5 @@ impl File {
             Item::Use(u) => Some(u),
             _ => None,
         })
-    }
-}
-
-/// A name or literal as written: short texts (nearly all of them) are stored inline, so the
-/// parser does not allocate for every word of the file.
-#[derive(Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Name {
-    Inline { len: u8, bytes: [u8; Name::INLINE] },
-    Heap(Box<str>),
-}
-
-impl Name {
-    const INLINE: usize = 22;
-
-    pub fn new(text: &str) -> Name {
-        if text.len() <= Name::INLINE {
-            let mut bytes = [0; Name::INLINE];
-            bytes[..text.len()].copy_from_slice(text.as_bytes());
-            Name::Inline {
-                len: text.len() as u8,
-                bytes,
-            }
-        } else {
-            Name::Heap(text.into())
-        }
-    }
-
-    pub fn as_str(&self) -> &str {
-        match self {
-            // Only ever filled from a `&str`, cut at its end.
-            Name::Inline { len, bytes } => std::str::from_utf8(&bytes[..*len as usize]).unwrap_or_default(),
-            Name::Heap(text) => text,
-        }
-    }
-}
-
-impl std::ops::Deref for Name {
-    type Target = str;
-    fn deref(&self) -> &str {
-        self.as_str()
-    }
-}
-
-impl std::fmt::Debug for Name {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        std::fmt::Debug::fmt(self.as_str(), f)
-    }
-}
-
-impl std::fmt::Display for Name {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.as_str())
-    }
-}
-
-impl PartialEq<str> for Name {
-    fn eq(&self, other: &str) -> bool {
-        self.as_str() == other
-    }
-}
-
-impl PartialEq<&str> for Name {
-    fn eq(&self, other: &&str) -> bool {
-        self.as_str() == *other
-    }
-}
-
-impl From<&str> for Name {
-    fn from(text: &str) -> Name {
-        Name::new(text)
     }
 }
