@@ -58,12 +58,17 @@ pub fn format_file(file: &File, text: &str) -> String {
                 .map_or(header.span.start + 6, |v| v.span.end),
         );
     }
+    // A blank line after the header, around top-level sections, and after the `use` lines.
     let mut previous_was_section = file.header.is_some();
-    let width = name_width(&file.items);
-    for item in &file.items {
+    let mut previous_was_use = false;
+    let widths = name_widths(&file.items, text, &file.comments);
+    for (item, width) in file.items.iter().zip(widths) {
         let is_section = matches!(item, Item::Entry(e) if e.body.is_some() || is_multiline_value(e, file));
-        printer.item(item, 0, width, previous_was_section || is_section);
+        let is_use = matches!(item, Item::Use(_));
+        let blank = previous_was_section || is_section || (previous_was_use && !is_use);
+        printer.item(item, 0, width, blank);
         previous_was_section = is_section;
+        previous_was_use = is_use;
     }
     printer.leading_comments(text.len(), 0, false);
     printer.out
@@ -93,16 +98,54 @@ fn entry_name(entry: &Entry) -> String {
     }
 }
 
-/// The width the `=` of a block's facts is aligned to.
-fn name_width(items: &[Item]) -> usize {
-    items
-        .iter()
-        .filter_map(|item| match item {
-            Item::Entry(e) if e.body.is_none() => Some(entry_name(e).chars().count()),
-            _ => None,
-        })
-        .max()
-        .unwrap_or(0)
+/// For each item, the width its `=` is aligned to: facts on consecutive lines line up; a
+/// blank line, a section or a `use` starts a new group.
+fn name_widths(items: &[Item], text: &str, comments: &[Comment]) -> Vec<usize> {
+    let one_line_fact = |item: &Item| match item {
+        Item::Entry(e) if e.body.is_none() => match &e.value {
+            Some(Value {
+                kind: ValueKind::Preset { overrides, .. },
+                ..
+            }) => inline_overrides(overrides, comments),
+            _ => true,
+        },
+        _ => false,
+    };
+    let mut widths = vec![0; items.len()];
+    let mut group_start = 0;
+    for i in 0..=items.len() {
+        let breaks = i == items.len()
+            || !one_line_fact(&items[i])
+            || (i > 0 && has_blank_line(text, items[i - 1].span().end, items[i].span().start));
+        if breaks {
+            let group = group_start..i;
+            let width = items[group.clone()]
+                .iter()
+                .filter_map(|item| match item {
+                    Item::Entry(e) => Some(entry_name(e).chars().count()),
+                    _ => None,
+                })
+                .max()
+                .unwrap_or(0);
+            widths[group].fill(width);
+            group_start = if i < items.len() && one_line_fact(&items[i]) {
+                i
+            } else {
+                i + 1
+            };
+        }
+    }
+    widths
+}
+
+/// Whether an empty line lies between two offsets (the lines they are on do not count).
+fn has_blank_line(text: &str, from: usize, to: usize) -> bool {
+    let between = &text[from.min(to)..to];
+    let mut lines = between.split('\n');
+    lines.next();
+    let mut inner: Vec<&str> = lines.collect();
+    inner.pop();
+    inner.iter().any(|line| line.trim().is_empty())
 }
 
 struct Printer<'a> {
@@ -226,8 +269,8 @@ impl Printer<'_> {
     /// The items of a body after its `{` line, and the closing `}` line.
     fn body_rest(&mut self, body: &Body, depth: usize) {
         self.at_start = true;
-        let width = name_width(&body.items);
-        for item in &body.items {
+        let widths = name_widths(&body.items, self.text, self.comments);
+        for (item, width) in body.items.iter().zip(widths) {
             self.item(item, depth + 1, width, false);
         }
         let close = body.close.map_or(self.text.len(), |c| c.start);

@@ -1,0 +1,6 @@
+asmrep 1
+
+# written on Windows
+block {
+    unit = NF   # not imported: the formatter does not resolve names
+}
