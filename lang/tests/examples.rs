@@ -142,3 +142,15 @@ fn the_lowered_examples() {
         insta::assert_json_snapshot!(name, analysis.asmrep.unwrap());
     }
 }
+
+#[test]
+fn the_readme_example_checks_clean_and_its_table_lists_every_field() {
+    let readme = std::fs::read_to_string(workspace().join("README.md")).unwrap();
+    let start = readme.find("```\nasmrep 1").expect("the README's example") + 4;
+    let end = start + readme[start..].find("```").unwrap();
+    lower("README.md", &readme[start..end]);
+    for field in asmrep::check::schema::FIELDS {
+        let row = format!("| `{}.{}` |", field.section.spec().json_path, field.name);
+        assert!(readme.contains(&row), "README lacks {row}");
+    }
+}
