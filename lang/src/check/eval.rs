@@ -4,7 +4,7 @@
 
 use super::resolve::{line_span, Checker, DefId, ModuleId};
 use super::schema::{Bounds, EnumValue, FieldSpec, FieldType, SectionKind};
-use super::suggest::nearest;
+use super::suggest::replacement;
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::syntax::number::Rational;
 use crate::syntax::tree::{Body, Entry, Item, NumberLit, Value, ValueKind};
@@ -314,14 +314,8 @@ impl Checker<'_> {
             key.span,
             format!("`{}` is not a field of `{}`", key.text, kind.name()),
         );
-        if let Some(best) = nearest(&key.text, names.iter().copied()) {
-            d = d.with_fix(
-                format!("replace with `{best}`"),
-                vec![Edit {
-                    span: key.span,
-                    text: best.into(),
-                }],
-            );
+        if let Some(fix) = replacement(key, names.iter().copied()) {
+            d.fixes.push(fix);
         } else if let Some(home) = super::schema::FIELDS.iter().find(|f| f.name == key.text.as_str()) {
             d = d.with_hint(format!("`{}` belongs in `{}`", key.text, home.section.name()));
         } else {
@@ -495,14 +489,8 @@ impl Checker<'_> {
                         spec.list()
                     ),
                 );
-                if let Some(best) = nearest(&word.text, spec.values.iter().map(|v| v.name)) {
-                    d = d.with_fix(
-                        format!("replace with `{best}`"),
-                        vec![Edit {
-                            span: word.span,
-                            text: best.into(),
-                        }],
-                    );
+                if let Some(fix) = replacement(word, spec.values.iter().map(|v| v.name)) {
+                    d.fixes.push(fix);
                 }
                 if spec.name == "bond"
                     && crate::stdlib::module("bonds")
@@ -545,14 +533,8 @@ impl Checker<'_> {
                 format!("`{}` is not a unit of length", unit.text),
             )
             .with_hint("the units are mm, cm, m, in and ft");
-            if let Some(best) = nearest(&unit.text, UNITS.iter().map(|u| u.0)) {
-                diag = diag.with_fix(
-                    format!("replace with `{best}`"),
-                    vec![Edit {
-                        span: unit.span,
-                        text: best.into(),
-                    }],
-                );
+            if let Some(fix) = replacement(unit, UNITS.iter().map(|u| u.0)) {
+                diag.fixes.push(fix);
             }
             self.emit(module, diag);
             return None;

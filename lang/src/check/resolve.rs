@@ -3,7 +3,7 @@
 
 use super::eval::Evaluated;
 use super::schema::SectionKind;
-use super::suggest::nearest;
+use super::suggest::{nearest, replacement};
 use super::{Analysis, Definition, Loader, Reference, Symbols};
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::source::{LineIndex, SourceFile};
@@ -139,14 +139,8 @@ impl<'l> Checker<'l> {
                 format!("`{}` is not a kind of definition", entry.key.text),
             )
             .with_hint("a definition is `block NAME { … }`, `pattern NAME { … }`, `layout NAME { … }` or `edge NAME { … }`");
-            if let Some(best) = nearest(&entry.key.text, kinds) {
-                d = d.with_fix(
-                    format!("replace with `{best}`"),
-                    vec![Edit {
-                        span: entry.key.span,
-                        text: best.into(),
-                    }],
-                );
+            if let Some(fix) = replacement(&entry.key, kinds) {
+                d.fixes.push(fix);
             }
             self.emit(module, d);
             return;
@@ -266,14 +260,8 @@ impl<'l> Checker<'l> {
                     format!("the standard library has no module `{}`", name.text),
                 )
                 .with_hint(format!("the modules are {}", std_module_list()));
-                if let Some(best) = nearest(&name.text, stdlib::MODULES.iter().map(|m| m.name)) {
-                    d = d.with_fix(
-                        format!("replace with `{best}`"),
-                        vec![Edit {
-                            span: name.span,
-                            text: best.into(),
-                        }],
-                    );
+                if let Some(fix) = replacement(name, stdlib::MODULES.iter().map(|m| m.name)) {
+                    d.fixes.push(fix);
                 }
                 self.emit(module, d);
                 None
@@ -501,14 +489,8 @@ impl<'l> Checker<'l> {
                 .collect::<Vec<_>>()
                 .join(", ")
         ));
-        if let Some(best) = nearest(&name.text, names.iter().map(String::as_str)) {
-            d = d.with_fix(
-                format!("replace with `{best}`"),
-                vec![Edit {
-                    span: name.span,
-                    text: best.into(),
-                }],
-            );
+        if let Some(fix) = replacement(name, names.iter().map(String::as_str)) {
+            d.fixes.push(fix);
         }
         self.emit(module, d);
         None
@@ -532,14 +514,8 @@ impl<'l> Checker<'l> {
             name.span,
             format!("no {} named `{}` is defined or imported", kind.name(), name.text),
         );
-        if let Some(best) = nearest(&name.text, candidates.iter().map(String::as_str)) {
-            d = d.with_fix(
-                format!("replace with `{best}`"),
-                vec![Edit {
-                    span: name.span,
-                    text: best.into(),
-                }],
-            );
+        if let Some(fix) = replacement(name, candidates.iter().map(String::as_str)) {
+            d.fixes.push(fix);
         } else if kind == SectionKind::Block {
             // The likely intent: a standard format that was not imported.
             let formats = stdlib::module("formats").map_or("", |m| m.text);

@@ -5,7 +5,7 @@
 use super::eval::{Evaluated, Set, Typed};
 use super::resolve::{line_span, Checker, ModuleId};
 use super::schema::{self, DefaultRule, EnumValue, Literal, SectionKind};
-use super::suggest::nearest;
+use super::suggest::replacement;
 use crate::asmrep::{self, AsmRep, RuleSpans, ASMREP_FORMAT};
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::syntax::number::Rational;
@@ -103,14 +103,8 @@ impl Checker<'_> {
             None => Diagnostic::error("E0101", key.span, format!("`{}` is not a section", key.text)),
         };
         if found.is_none() {
-            if let Some(best) = nearest(&key.text, TOP_LEVEL.iter().map(|k| k.name())) {
-                d = d.with_fix(
-                    format!("replace with `{best}`"),
-                    vec![Edit {
-                        span: key.span,
-                        text: best.into(),
-                    }],
-                );
+            if let Some(fix) = replacement(key, TOP_LEVEL.iter().map(|k| k.name())) {
+                d.fixes.push(fix);
             } else if let Some(field) = schema::FIELDS.iter().find(|f| f.name == key.text.as_str()) {
                 d = d.with_hint(format!(
                     "`{}` is a field: it goes inside `{} {{ … }}`",

@@ -1,5 +1,8 @@
 //! "Did you mean …": the nearest valid name by edit distance.
 
+use crate::diagnostic::{Edit, Fix};
+use crate::syntax::tree::Ident;
+
 /// Levenshtein distance over characters.
 pub fn edit_distance(a: &str, b: &str) -> usize {
     let b: Vec<char> = b.chars().collect();
@@ -34,6 +37,18 @@ pub fn nearest<'a>(word: &str, candidates: impl IntoIterator<Item = &'a str>) ->
         .filter(|(d, ..)| *d <= limit)
         .min()
         .map(|(.., c)| c)
+}
+
+/// The fix that replaces `word` with the nearest of `candidates`, if one is near enough.
+pub fn replacement<'a>(word: &Ident, candidates: impl IntoIterator<Item = &'a str>) -> Option<Fix> {
+    let best = nearest(&word.text, candidates)?;
+    Some(Fix {
+        message: format!("replace with `{best}`"),
+        edits: vec![Edit {
+            span: word.span,
+            text: best.into(),
+        }],
+    })
 }
 
 #[cfg(test)]
