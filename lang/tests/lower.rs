@@ -137,7 +137,7 @@ fn import_cycles_are_reported_not_followed() {
     );
     let text = loader.files["a.asm"].clone();
     let analysis = analyze(&SourceFile::new("a.asm", text), &loader);
-    assert_eq!(codes(&analysis), ["E0111"]);
+    assert_eq!(codes(&analysis), ["E0107"]);
     assert!(
         analysis.diagnostics[0].message.contains("a.asm → b.asm → a.asm"),
         "{}",

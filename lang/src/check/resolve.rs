@@ -25,6 +25,8 @@ pub(super) struct Module {
     pub defs: BTreeMap<String, usize>,
     /// Names brought in by `use`: the definition or module, and the `use` item's index.
     pub scope: BTreeMap<String, (Target, usize)>,
+    /// The import cycle this module closes, as `a.asm → b.asm → a.asm`, if any.
+    pub cycle: Option<String>,
 }
 
 #[derive(Clone, Copy)]
@@ -102,6 +104,7 @@ impl<'l> Checker<'l> {
             diagnostics,
             defs: BTreeMap::new(),
             scope: BTreeMap::new(),
+            cycle: None,
         });
         self.modules.len() - 1
     }
@@ -301,6 +304,7 @@ impl<'l> Checker<'l> {
             )
             .with_hint("move the shared definitions into a file that imports neither");
             self.emit(module, d);
+            self.modules[module].cycle = Some(chain.join(" → "));
             return;
         }
         let id = match self.by_name.get(&file.name) {
@@ -340,6 +344,17 @@ impl<'l> Checker<'l> {
 
     fn report_import_errors(&mut self, module: ModuleId, id: ModuleId, import: &str, at: Span) {
         let imported = &self.modules[id];
+        // A cycle is this file's problem too: say so, rather than "the import has errors".
+        if let Some(cycle) = &imported.cycle {
+            let d = Diagnostic::error(
+                "E0107",
+                at,
+                format!("`{import}` imports back: the imports form a cycle, {cycle}"),
+            )
+            .with_hint("move the shared definitions into a file that imports neither");
+            self.emit(module, d);
+            return;
+        }
         let errors: Vec<&Diagnostic> = imported.diagnostics.iter().filter(|d| d.is_error()).collect();
         let Some(first) = errors.iter().min_by_key(|d| d.span.start) else {
             return;

@@ -300,6 +300,22 @@ mod tests {
     }
 
     #[test]
+    fn braces_beyond_the_depth_limit_become_error_tokens() {
+        let text = "{".repeat(MAX_DEPTH + 2) + &"}".repeat(MAX_DEPTH + 2);
+        let lexed = lex(&text);
+        assert_eq!(
+            lexed.diagnostics.iter().map(|d| d.code).collect::<Vec<_>>(),
+            ["E0011"]
+        );
+        let errors = lexed
+            .tokens
+            .iter()
+            .filter(|(t, _)| matches!(t, Token::Error(_)))
+            .count();
+        assert_eq!(errors, 4, "two `{{` and their two `}}`");
+    }
+
+    #[test]
     fn an_unclosed_string_is_reported_with_a_fix() {
         let lexed = lex("material = \"clay\n");
         assert_eq!(lexed.diagnostics[0].code, "E0002");

@@ -49,6 +49,10 @@ pub fn read(name: &str) -> Result<(SourceFile, Analysis), String> {
 }
 
 pub fn run(args: Args) -> ExitCode {
+    if args.emit.is_some() && args.files.len() != 1 {
+        eprintln!("error: --emit asmrep takes exactly one file (it prints one JSON document)");
+        return ExitCode::from(2);
+    }
     let mut reports = Vec::new();
     let mut errors = false;
     let mut io_error = false;
