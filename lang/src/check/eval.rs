@@ -111,13 +111,19 @@ impl Checker<'_> {
     /// Checks a definition once (later uses get the memo); a definition built from itself is
     /// reported and yields nothing.
     pub fn definition(&mut self, def: DefId) -> Option<Evaluated> {
-        if let Some(done) = self.memo.get(&def) {
-            return done.clone();
+        self.check_definition(def);
+        self.memo.get(&def).cloned().flatten()
+    }
+
+    /// Checks a definition once, keeping the result for its uses.
+    pub fn check_definition(&mut self, def: DefId) {
+        if self.memo.contains_key(&def) {
+            return;
         }
         let (module, index) = def;
         let tree = self.modules[module].tree.clone();
         let Item::Entry(entry) = &tree.items[index] else {
-            return None;
+            return;
         };
         if self.evaluating.contains(&def) {
             let d = Diagnostic::error(
@@ -130,15 +136,16 @@ impl Checker<'_> {
             )
             .with_hint("a definition may use another one, but not, through others, itself");
             self.emit(module, d);
-            return None;
+            return;
         }
-        let kind = SectionKind::from_name(&entry.key.text)?;
+        let Some(kind) = SectionKind::from_name(&entry.key.text) else {
+            return;
+        };
         self.evaluating.push(def);
         let name = entry.name.as_ref().map(|n| n.text.to_string());
         let result = self.section(module, kind, entry, name.as_deref());
         self.evaluating.pop();
-        self.memo.insert(def, result.clone());
-        result
+        self.memo.insert(def, result);
     }
 
     /// A section written as `kind { … }`, `kind = NAME` or `kind = NAME with { … }`.

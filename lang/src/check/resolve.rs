@@ -11,7 +11,7 @@ use crate::stdlib;
 use crate::syntax::parse;
 use crate::syntax::tree::{Entry, File, Item, Path, UseTarget};
 use std::collections::{BTreeMap, HashMap};
-use std::rc::Rc;
+use std::sync::{Arc, OnceLock};
 
 pub(super) type ModuleId = usize;
 /// A definition: its module and its item index there.
@@ -20,7 +20,7 @@ pub(super) type DefId = (ModuleId, usize);
 pub(super) struct Module {
     pub name: String,
     pub text: String,
-    pub tree: Rc<File>,
+    pub tree: Arc<File>,
     pub diagnostics: Vec<Diagnostic>,
     pub defs: BTreeMap<String, usize>,
     /// Names brought in by `use`: the definition or module, and the `use` item's index.
@@ -85,7 +85,7 @@ impl<'l> Checker<'l> {
         // Hand the tree over without copying it: the modules held the only other reference.
         let Checker { modules, symbols, .. } = self;
         drop(modules);
-        let tree = Rc::try_unwrap(tree).unwrap_or_else(|shared| (*shared).clone());
+        let tree = Arc::try_unwrap(tree).unwrap_or_else(|shared| (*shared).clone());
         Analysis {
             tree,
             diagnostics,
@@ -97,10 +97,20 @@ impl<'l> Checker<'l> {
 
     fn add_module(&mut self, name: String, text: String) -> ModuleId {
         let (tree, diagnostics) = parse(&text);
+        self.add_parsed(name, text, Arc::new(tree), diagnostics)
+    }
+
+    fn add_parsed(
+        &mut self,
+        name: String,
+        text: String,
+        tree: Arc<File>,
+        diagnostics: Vec<Diagnostic>,
+    ) -> ModuleId {
         self.modules.push(Module {
             name,
             text,
-            tree: Rc::new(tree),
+            tree,
             diagnostics,
             defs: BTreeMap::new(),
             scope: BTreeMap::new(),
@@ -126,7 +136,7 @@ impl<'l> Checker<'l> {
         for (index, item) in tree.items.iter().enumerate() {
             if let Item::Entry(entry) = item {
                 if entry.name.is_some() && SectionKind::from_name(&entry.key.text).is_some() {
-                    self.definition((module, index));
+                    self.check_definition((module, index));
                 }
             }
         }
@@ -277,7 +287,8 @@ impl<'l> Checker<'l> {
         if let Some(&id) = self.by_name.get(&key) {
             return id;
         }
-        let id = self.add_module(key.clone(), m.text.to_string());
+        let (tree, diagnostics) = std_tree(m);
+        let id = self.add_parsed(key.clone(), m.text.to_string(), tree, diagnostics);
         self.by_name.insert(key, id);
         self.process(id);
         id
@@ -616,6 +627,26 @@ impl<'l> Checker<'l> {
             }
         }
     }
+}
+
+/// A stdlib module's tree, parsed once per process: it is the same for every analysis, and
+/// re-checking on every keystroke should not re-read it.
+fn std_tree(m: &'static stdlib::StdModule) -> (Arc<File>, Vec<Diagnostic>) {
+    static TREES: OnceLock<Vec<(Arc<File>, Vec<Diagnostic>)>> = OnceLock::new();
+    let trees = TREES.get_or_init(|| {
+        stdlib::MODULES
+            .iter()
+            .map(|m| {
+                let (tree, diagnostics) = parse(m.text);
+                (Arc::new(tree), diagnostics)
+            })
+            .collect()
+    });
+    let index = stdlib::MODULES
+        .iter()
+        .position(|other| std::ptr::eq(other, m))
+        .unwrap_or(0);
+    trees[index].clone()
 }
 
 fn std_module_list() -> String {

@@ -195,14 +195,29 @@ pub fn parse_number(text: &str) -> Option<Rational> {
         Some(rest) => (true, rest),
         None => (false, text),
     };
-    let value = if let Some((whole, frac)) = body.split_once('-') {
-        let (n, d) = frac.split_once('/')?;
-        let whole = Rational::integer(parse_digits(whole)?);
-        whole.checked_add(Rational::new(parse_digits(n)?, parse_digits(d)?)?)?
-    } else if let Some((n, d)) = body.split_once('/') {
-        Rational::new(parse_digits(n)?, parse_digits(d)?)?
-    } else {
-        parse_decimal(body)?
+    // One pass for the separators: this runs for every number of every keystroke's re-check.
+    let (mut dash, mut slash) = (None, None);
+    for (i, b) in body.bytes().enumerate() {
+        match b {
+            b'-' if dash.is_none() => dash = Some(i),
+            b'/' if slash.is_none() => slash = Some(i),
+            _ => {}
+        }
+    }
+    let value = match (dash, slash) {
+        (Some(dash), Some(slash)) if dash < slash => {
+            let whole = Rational::integer(parse_digits(&body[..dash])?);
+            let frac = Rational::new(
+                parse_digits(&body[dash + 1..slash])?,
+                parse_digits(&body[slash + 1..])?,
+            )?;
+            whole.checked_add(frac)?
+        }
+        (None, Some(slash)) => {
+            Rational::new(parse_digits(&body[..slash])?, parse_digits(&body[slash + 1..])?)?
+        }
+        (None, None) => parse_decimal(body)?,
+        _ => return None,
     };
     if negative {
         Rational::new(value.num.checked_neg()?, value.den)
@@ -212,10 +227,15 @@ pub fn parse_number(text: &str) -> Option<Rational> {
 }
 
 fn parse_digits(digits: &str) -> Option<i128> {
-    if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+    if digits.is_empty() {
         return None;
     }
-    digits.parse().ok()
+    digits.bytes().try_fold(0i128, |n, b| {
+        if !b.is_ascii_digit() {
+            return None;
+        }
+        n.checked_mul(10)?.checked_add(i128::from(b - b'0'))
+    })
 }
 
 fn parse_decimal(text: &str) -> Option<Rational> {
@@ -223,7 +243,10 @@ fn parse_decimal(text: &str) -> Option<Rational> {
         Some(rest) => (true, rest),
         None => (false, text),
     };
-    let (whole, frac) = text.split_once('.').unwrap_or((text, ""));
+    let (whole, frac) = match text.bytes().position(|b| b == b'.') {
+        Some(dot) => (&text[..dot], &text[dot + 1..]),
+        None => (text, ""),
+    };
     let mut num = parse_digits(whole)?;
     let mut den: i128 = 1;
     for b in frac.bytes() {
