@@ -113,6 +113,13 @@ fn a_missing_file_is_an_io_error() {
     assert_eq!(code(&out), 2);
     let out = asmc(&["check"], None);
     assert_eq!(code(&out), 2, "usage error");
+    let dir = scratch("binary");
+    let binary = dir.join("rules.asm");
+    std::fs::write(&binary, b"asmrep 1\n\xff\xfe\n").unwrap();
+    let out = asmc(&["check", &binary.display().to_string()], None);
+    assert_eq!(code(&out), 1, "not text is an error in the input");
+    assert!(String::from_utf8_lossy(&out.stderr).contains("not UTF-8"));
+    std::fs::remove_dir_all(dir).unwrap();
 }
 
 #[test]

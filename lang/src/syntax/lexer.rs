@@ -83,7 +83,8 @@ pub fn lex(text: &str) -> Lexed<'_> {
     let mut tokens = Vec::with_capacity(text.len() / 4);
     let mut comments = Vec::new();
     let mut diagnostics = Vec::new();
-    let mut i = 0;
+    // A byte-order mark (as Windows editors write) is not part of the text.
+    let mut i = if text.starts_with('\u{feff}') { 3 } else { 0 };
     let mut depth = 0usize;
     while i < bytes.len() {
         let start = i;
@@ -288,6 +289,14 @@ mod tests {
         assert_eq!(
             kinds("2DF 8..14 -3"),
             vec![Ident("2DF"), Number("8"), DotDot, Number("14"), Number("-3")]
+        );
+    }
+
+    #[test]
+    fn a_byte_order_mark_is_skipped() {
+        assert_eq!(
+            kinds("\u{feff}asmrep 1"),
+            vec![Token::Ident("asmrep"), Token::Number("1")]
         );
     }
 

@@ -30,18 +30,58 @@ pub struct Args {
     emit: Option<Emit>,
 }
 
-/// Reads a rule file, or standard input for `-`, with the loader its imports need.
-pub fn read(name: &str) -> Result<(SourceFile, Analysis), String> {
+/// Why a file could not be read: it is not text (an error in the input, exit 1), or it could
+/// not be read at all (an I/O error, exit 2).
+pub enum Unreadable {
+    NotText(String),
+    Io(String),
+}
+
+fn unreadable(name: &str, e: std::io::Error) -> Unreadable {
+    if e.kind() == std::io::ErrorKind::InvalidData {
+        Unreadable::NotText(format!("{name} is not UTF-8 text"))
+    } else {
+        Unreadable::Io(format!("{name}: {e}"))
+    }
+}
+
+impl Unreadable {
+    /// Reports it; the exit code it calls for.
+    pub fn report(self) -> u8 {
+        match self {
+            Unreadable::NotText(message) => {
+                eprintln!("error: {message}");
+                1
+            }
+            Unreadable::Io(message) => {
+                eprintln!("error: {message}");
+                2
+            }
+        }
+    }
+}
+
+/// The text of a file, or of standard input for `-`.
+pub fn read_text(name: &str) -> Result<String, Unreadable> {
     if name == "-" {
         let mut text = String::new();
         std::io::stdin()
             .read_to_string(&mut text)
-            .map_err(|e| format!("<stdin>: {e}"))?;
+            .map_err(|e| unreadable("<stdin>", e))?;
+        Ok(text)
+    } else {
+        std::fs::read_to_string(name).map_err(|e| unreadable(name, e))
+    }
+}
+
+/// Reads and checks a rule file, with the loader its imports need (none for standard input).
+fn read(name: &str) -> Result<(SourceFile, Analysis), Unreadable> {
+    let text = read_text(name)?;
+    if name == "-" {
         let file = SourceFile::new("<stdin>", text);
         let analysis = analyze(&file, &StdlibOnly);
         Ok((file, analysis))
     } else {
-        let text = std::fs::read_to_string(name).map_err(|e| format!("{name}: {e}"))?;
         let file = SourceFile::new(name, text);
         let analysis = analyze(&file, &FsLoader);
         Ok((file, analysis))
@@ -60,9 +100,11 @@ pub fn run(args: Args) -> ExitCode {
     for name in &args.files {
         let (file, analysis) = match read(name) {
             Ok(read) => read,
-            Err(message) => {
-                eprintln!("error: {message}");
-                io_error = true;
+            Err(unreadable) => {
+                match unreadable.report() {
+                    1 => errors = true,
+                    _ => io_error = true,
+                }
                 continue;
             }
         };

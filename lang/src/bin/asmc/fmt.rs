@@ -1,11 +1,12 @@
 //! `asmc fmt [--check] FILE…` and `asmc fmt --from-json FILE.json`.
 
+use crate::check::read_text;
 use asmrep::check::{analyze, StdlibOnly};
 use asmrep::output::write_atomic;
 use asmrep::report::render_human;
 use asmrep::syntax::{format, format_asmrep};
 use asmrep::{AsmRep, SourceFile};
-use std::io::{IsTerminal, Read, Write};
+use std::io::{IsTerminal, Write};
 use std::process::ExitCode;
 
 #[derive(clap::Args)]
@@ -21,18 +22,6 @@ pub struct Args {
     from_json: Option<String>,
 }
 
-fn read(name: &str) -> Result<String, String> {
-    if name == "-" {
-        let mut text = String::new();
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|e| format!("<stdin>: {e}"))?;
-        Ok(text)
-    } else {
-        std::fs::read_to_string(name).map_err(|e| format!("{name}: {e}"))
-    }
-}
-
 pub fn run(args: Args) -> ExitCode {
     if let Some(json) = &args.from_json {
         return from_json(json);
@@ -40,11 +29,10 @@ pub fn run(args: Args) -> ExitCode {
     let color = std::io::stderr().is_terminal();
     let mut status = 0u8;
     for name in &args.files {
-        let text = match read(name) {
+        let text = match read_text(name) {
             Ok(text) => text,
-            Err(message) => {
-                eprintln!("error: {message}");
-                status = 2;
+            Err(unreadable) => {
+                status = status.max(unreadable.report());
                 continue;
             }
         };
@@ -83,12 +71,9 @@ pub fn run(args: Args) -> ExitCode {
 }
 
 fn from_json(name: &str) -> ExitCode {
-    let text = match read(name) {
+    let text = match read_text(name) {
         Ok(text) => text,
-        Err(message) => {
-            eprintln!("error: {message}");
-            return ExitCode::from(2);
-        }
+        Err(unreadable) => return ExitCode::from(unreadable.report()),
     };
     let rep: AsmRep = match serde_json::from_str(&text) {
         Ok(rep) => rep,
