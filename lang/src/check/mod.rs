@@ -1,6 +1,6 @@
 //! Tree → AsmRep: name resolution (`use`, definitions, presets with `with { … }`, imports of
 //! the user's own files with cycles reported), types and units, the rule checks, and the
-//! lowering to the [`AsmRep`](crate::AsmRep) with every default made explicit.
+//! lowering to the [`AsmRep`] with every default made explicit.
 //!
 //! [`analyze`] reports every problem of a file in one run. Files are either *rule files*
 //! (with top-level `block`, `pattern` and `layout` sections: they lower to an AsmRep) or
