@@ -167,3 +167,14 @@ fn files_on_stdin_cannot_import_files() {
     ));
     assert_eq!(codes(&analysis), ["E0106"]);
 }
+
+#[test]
+fn no_fix_edits_the_name_a_contradiction_came_through() {
+    // The offset 1/2 comes from the stdlib preset: the error points at the preset's name, and
+    // offers no edit there (replacing `std::bonds::running` with `0` would be nonsense).
+    let analysis = check(&format!(
+        "asmrep 1\nblock = std::formats::NF\npattern = std::bonds::running with {{ bond = stack }}\n{LAYOUT}"
+    ));
+    assert_eq!(codes(&analysis), ["E0305"]);
+    assert!(analysis.diagnostics[0].fixes.is_empty());
+}

@@ -32,6 +32,9 @@ pub struct Set {
     pub span: Span,
     /// The value alone (`10 mm`).
     pub value_span: Span,
+    /// Set in another file (an import, the stdlib): the spans are those of the name that
+    /// brought it in, so a fix must not edit them.
+    pub inherited: bool,
 }
 
 /// A section with its fields checked. Spans are in the file being analysed: values that come
@@ -86,6 +89,7 @@ impl Evaluated {
         for set in &mut self.fields {
             set.span = span;
             set.value_span = span;
+            set.inherited = true;
             match &mut set.value {
                 Typed::Format(inner) | Typed::Section(inner) => {
                     let kind = inner.kind;
@@ -306,6 +310,7 @@ impl Checker<'_> {
                     value,
                     span: entry.span,
                     value_span,
+                    inherited: false,
                 };
                 section.set(set, definition);
             }

@@ -216,13 +216,14 @@ impl Checker<'_> {
         };
         let shift = length_or(layout, "shift");
         let opening = match layout.get("opening") {
-            Some(Set {
-                value: Typed::Text(t),
-                span,
-                ..
-            }) => {
+            Some(
+                set @ Set {
+                    value: Typed::Text(t),
+                    ..
+                },
+            ) => {
                 if let Some(align) = align.filter(|a| a.name != "opening_center") {
-                    self.opening_without_opening_center(module, layout, *span, align);
+                    self.opening_without_opening_center(module, layout, set, align);
                 }
                 Some(t.clone())
             }
@@ -333,25 +334,27 @@ impl Checker<'_> {
         &mut self,
         module: ModuleId,
         layout: &Evaluated,
-        span: Span,
+        set: &Set,
         align: &EnumValue,
     ) {
         let text = &self.modules[module].text;
         let mut d = Diagnostic::warning(
             "W0301",
-            span,
+            set.span,
             format!(
                 "`opening` only matters with `align = opening_center`, not `{}`",
                 align.name
             ),
-        )
-        .with_fix(
-            "remove the line",
-            vec![Edit {
-                span: line_span(text, span),
-                text: String::new(),
-            }],
         );
+        if !set.inherited {
+            d = d.with_fix(
+                "remove the line",
+                vec![Edit {
+                    span: line_span(text, set.span),
+                    text: String::new(),
+                }],
+            );
+        }
         if let Some(align_set) = layout.get("align") {
             d = d.with_label(align_set.span, "the layout line is set here");
         }
@@ -399,13 +402,18 @@ impl Checker<'_> {
                 "absorbing {absorb} mm needs more than the joint range allows: the two head joints nearest a wall end can take {slack} mm together"
             ),
         )
-        .with_fix(format!("lower `absorb` to {slack} mm"), vec![Edit {
-            span: set.value_span,
-            text: format!("{slack} mm"),
-        }])
         .with_hint(format!(
             "each of the two joints may widen from {head} mm to at most {max} mm; lower `absorb` or raise the joint range's maximum"
         ));
+        if !set.inherited {
+            d = d.with_fix(
+                format!("lower `absorb` to {slack} mm"),
+                vec![Edit {
+                    span: set.value_span,
+                    text: format!("{slack} mm"),
+                }],
+            );
+        }
         if let Some(range) = edge.get("joint_range") {
             d = d.with_label(range.span, "joint range set here");
         }
@@ -446,14 +454,16 @@ impl Checker<'_> {
                     set.value_span,
                     format!("a {} bond has {field} {literal}, not {written}", by.name),
                 )
-                .with_fix(
-                    format!("set {field} to {literal}"),
-                    vec![Edit {
-                        span: set.value_span,
-                        text: literal.clone(),
-                    }],
-                )
                 .with_hint(format!("{}: {}", by.name, by.meaning));
+                if !set.inherited {
+                    d = d.with_fix(
+                        format!("set {field} to {literal}"),
+                        vec![Edit {
+                            span: set.value_span,
+                            text: literal.clone(),
+                        }],
+                    );
+                }
                 if let Some(b) = by_field {
                     d = d.with_label(b.span, "the bond is set here");
                 }
