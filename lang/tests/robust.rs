@@ -3,6 +3,7 @@
 //! each input runs on its own thread with a deadline, so a hang fails the test.
 
 use asmrep::check::{analyze, StdlibOnly};
+use asmrep::diagnostic::apply_edits;
 use asmrep::report::{render_human, to_json};
 use asmrep::syntax::format;
 use asmrep::SourceFile;
@@ -37,6 +38,11 @@ fn invariants(text: String) {
     }
     render_human(&file, &analysis.diagnostics, false);
     to_json(&file, &analysis.diagnostics);
+    // A fix applied gives a text the checker reads too (a few per input, to stay quick).
+    for fix in analysis.diagnostics.iter().flat_map(|d| d.fixes.first()).take(4) {
+        let fixed = apply_edits(&text, &fix.edits);
+        analyze(&SourceFile::new("fuzz.asm", fixed), &StdlibOnly);
+    }
     if let Ok(once) = format(&text) {
         assert_eq!(format(&once).as_ref(), Ok(&once), "fmt is idempotent");
         if let Some(rep) = &analysis.asmrep {
