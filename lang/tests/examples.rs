@@ -111,7 +111,7 @@ fn presets(module: &str) -> Vec<String> {
     let text = asmrep::stdlib::module(module).unwrap().text;
     let (tree, _) = asmrep::syntax::parse(text);
     tree.entries()
-        .filter_map(|e| e.name.as_ref().map(|n| n.text.clone()))
+        .filter_map(|e| e.name.as_ref().map(|n| n.text.to_string()))
         .collect()
 }
 
@@ -140,5 +140,17 @@ fn the_lowered_examples() {
         let (_, analysis) = analyze_path(&path).unwrap();
         let name = path.file_stem().unwrap().to_string_lossy().into_owned();
         insta::assert_json_snapshot!(name, analysis.asmrep.unwrap());
+    }
+}
+
+#[test]
+fn the_readme_example_checks_clean_and_its_table_lists_every_field() {
+    let readme = std::fs::read_to_string(workspace().join("README.md")).unwrap();
+    let start = readme.find("```\nasmrep 1").expect("the README's example") + 4;
+    let end = start + readme[start..].find("```").unwrap();
+    lower("README.md", &readme[start..end]);
+    for field in asmrep::check::schema::FIELDS {
+        let row = format!("| `{}.{}` |", field.section.spec().json_path, field.name);
+        assert!(readme.contains(&row), "README lacks {row}");
     }
 }

@@ -4,7 +4,7 @@
 
 use super::resolve::{line_span, Checker, DefId, ModuleId};
 use super::schema::{Bounds, EnumValue, FieldSpec, FieldType, SectionKind};
-use super::suggest::nearest;
+use super::suggest::replacement;
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::syntax::number::Rational;
 use crate::syntax::tree::{Body, Entry, Item, NumberLit, Value, ValueKind};
@@ -32,6 +32,9 @@ pub struct Set {
     pub span: Span,
     /// The value alone (`10 mm`).
     pub value_span: Span,
+    /// Set in another file (an import, the stdlib): the spans are those of the name that
+    /// brought it in, so a fix must not edit them.
+    pub inherited: bool,
 }
 
 /// A section with its fields checked. Spans are in the file being analysed: values that come
@@ -86,6 +89,7 @@ impl Evaluated {
         for set in &mut self.fields {
             set.span = span;
             set.value_span = span;
+            set.inherited = true;
             match &mut set.value {
                 Typed::Format(inner) | Typed::Section(inner) => {
                     let kind = inner.kind;
@@ -98,8 +102,8 @@ impl Evaluated {
     }
 }
 
-/// Millimetres per unit, exactly.
-pub(super) const UNITS: [(&str, i128, i128); 5] = [
+/// The length units and how many millimetres each is, exactly.
+pub const UNITS: [(&str, i128, i128); 5] = [
     ("mm", 1, 1),
     ("cm", 10, 1),
     ("m", 1000, 1),
@@ -111,13 +115,19 @@ impl Checker<'_> {
     /// Checks a definition once (later uses get the memo); a definition built from itself is
     /// reported and yields nothing.
     pub fn definition(&mut self, def: DefId) -> Option<Evaluated> {
-        if let Some(done) = self.memo.get(&def) {
-            return done.clone();
+        self.check_definition(def);
+        self.memo.get(&def).cloned().flatten()
+    }
+
+    /// Checks a definition once, keeping the result for its uses.
+    pub fn check_definition(&mut self, def: DefId) {
+        if self.memo.contains_key(&def) {
+            return;
         }
         let (module, index) = def;
         let tree = self.modules[module].tree.clone();
         let Item::Entry(entry) = &tree.items[index] else {
-            return None;
+            return;
         };
         if self.evaluating.contains(&def) {
             let d = Diagnostic::error(
@@ -130,15 +140,16 @@ impl Checker<'_> {
             )
             .with_hint("a definition may use another one, but not, through others, itself");
             self.emit(module, d);
-            return None;
+            return;
         }
-        let kind = SectionKind::from_name(&entry.key.text)?;
+        let Some(kind) = SectionKind::from_name(&entry.key.text) else {
+            return;
+        };
         self.evaluating.push(def);
-        let name = entry.name.as_ref().map(|n| n.text.clone());
+        let name = entry.name.as_ref().map(|n| n.text.to_string());
         let result = self.section(module, kind, entry, name.as_deref());
         self.evaluating.pop();
-        self.memo.insert(def, result.clone());
-        result
+        self.memo.insert(def, result);
     }
 
     /// A section written as `kind { … }`, `kind = NAME` or `kind = NAME with { … }`.
@@ -299,6 +310,7 @@ impl Checker<'_> {
                     value,
                     span: entry.span,
                     value_span,
+                    inherited: false,
                 };
                 section.set(set, definition);
             }
@@ -314,15 +326,9 @@ impl Checker<'_> {
             key.span,
             format!("`{}` is not a field of `{}`", key.text, kind.name()),
         );
-        if let Some(best) = nearest(&key.text, names.iter().copied()) {
-            d = d.with_fix(
-                format!("replace with `{best}`"),
-                vec![Edit {
-                    span: key.span,
-                    text: best.into(),
-                }],
-            );
-        } else if let Some(home) = super::schema::FIELDS.iter().find(|f| f.name == key.text) {
+        if let Some(fix) = replacement(key, names.iter().copied()) {
+            d.fixes.push(fix);
+        } else if let Some(home) = super::schema::FIELDS.iter().find(|f| f.name == key.text.as_str()) {
             d = d.with_hint(format!("`{}` belongs in `{}`", key.text, home.section.name()));
         } else {
             d = d.with_hint(format!(
@@ -495,14 +501,8 @@ impl Checker<'_> {
                         spec.list()
                     ),
                 );
-                if let Some(best) = nearest(&word.text, spec.values.iter().map(|v| v.name)) {
-                    d = d.with_fix(
-                        format!("replace with `{best}`"),
-                        vec![Edit {
-                            span: word.span,
-                            text: best.into(),
-                        }],
-                    );
+                if let Some(fix) = replacement(word, spec.values.iter().map(|v| v.name)) {
+                    d.fixes.push(fix);
                 }
                 if spec.name == "bond"
                     && crate::stdlib::module("bonds")
@@ -538,21 +538,15 @@ impl Checker<'_> {
             self.missing_unit(module, number, fix_unit);
             return None;
         };
-        let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text) else {
+        let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text.as_str()) else {
             let mut diag = Diagnostic::error(
                 "E0202",
                 unit.span,
                 format!("`{}` is not a unit of length", unit.text),
             )
             .with_hint("the units are mm, cm, m, in and ft");
-            if let Some(best) = nearest(&unit.text, UNITS.iter().map(|u| u.0)) {
-                diag = diag.with_fix(
-                    format!("replace with `{best}`"),
-                    vec![Edit {
-                        span: unit.span,
-                        text: best.into(),
-                    }],
-                );
+            if let Some(fix) = replacement(unit, UNITS.iter().map(|u| u.0)) {
+                diag.fixes.push(fix);
             }
             self.emit(module, diag);
             return None;
@@ -644,9 +638,10 @@ fn sibling_unit<'v>(parts: impl IntoIterator<Item = &'v Value>) -> &'static str 
     parts
         .into_iter()
         .find_map(|p| match &p.kind {
-            ValueKind::Quantity { unit: Some(u), .. } => {
-                UNITS.iter().find(|(n, ..)| *n == u.text).map(|(n, ..)| *n)
-            }
+            ValueKind::Quantity { unit: Some(u), .. } => UNITS
+                .iter()
+                .find(|(n, ..)| *n == u.text.as_str())
+                .map(|(n, ..)| *n),
             _ => None,
         })
         .unwrap_or("mm")

@@ -3,7 +3,7 @@
 
 use super::eval::Evaluated;
 use super::schema::SectionKind;
-use super::suggest::nearest;
+use super::suggest::{nearest, replacement};
 use super::{Analysis, Definition, Loader, Reference, Symbols};
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::source::{LineIndex, SourceFile};
@@ -11,7 +11,7 @@ use crate::stdlib;
 use crate::syntax::parse;
 use crate::syntax::tree::{Entry, File, Item, Path, UseTarget};
 use std::collections::{BTreeMap, HashMap};
-use std::rc::Rc;
+use std::sync::{Arc, OnceLock};
 
 pub(super) type ModuleId = usize;
 /// A definition: its module and its item index there.
@@ -20,11 +20,13 @@ pub(super) type DefId = (ModuleId, usize);
 pub(super) struct Module {
     pub name: String,
     pub text: String,
-    pub tree: Rc<File>,
+    pub tree: Arc<File>,
     pub diagnostics: Vec<Diagnostic>,
     pub defs: BTreeMap<String, usize>,
     /// Names brought in by `use`: the definition or module, and the `use` item's index.
     pub scope: BTreeMap<String, (Target, usize)>,
+    /// The import cycle this module closes, as `a.asm → b.asm → a.asm`, if any.
+    pub cycle: Option<String>,
 }
 
 #[derive(Clone, Copy)]
@@ -69,7 +71,7 @@ impl<'l> Checker<'l> {
     pub fn run(mut self, file: &SourceFile) -> Analysis {
         let canonical = self.loader.canonical(&file.name);
         self.loading.push(canonical.clone());
-        let main = self.add_module(file.name.clone(), file.text.clone());
+        let main = self.add_module(file.name.clone(), file.text.to_string());
         self.by_name.insert(canonical, main);
         self.process(main);
         let tree = self.modules[main].tree.clone();
@@ -83,7 +85,7 @@ impl<'l> Checker<'l> {
         // Hand the tree over without copying it: the modules held the only other reference.
         let Checker { modules, symbols, .. } = self;
         drop(modules);
-        let tree = Rc::try_unwrap(tree).unwrap_or_else(|shared| (*shared).clone());
+        let tree = Arc::try_unwrap(tree).unwrap_or_else(|shared| (*shared).clone());
         Analysis {
             tree,
             diagnostics,
@@ -95,13 +97,24 @@ impl<'l> Checker<'l> {
 
     fn add_module(&mut self, name: String, text: String) -> ModuleId {
         let (tree, diagnostics) = parse(&text);
+        self.add_parsed(name, text, Arc::new(tree), diagnostics)
+    }
+
+    fn add_parsed(
+        &mut self,
+        name: String,
+        text: String,
+        tree: Arc<File>,
+        diagnostics: Vec<Diagnostic>,
+    ) -> ModuleId {
         self.modules.push(Module {
             name,
             text,
-            tree: Rc::new(tree),
+            tree,
             diagnostics,
             defs: BTreeMap::new(),
             scope: BTreeMap::new(),
+            cycle: None,
         });
         self.modules.len() - 1
     }
@@ -113,7 +126,7 @@ impl<'l> Checker<'l> {
             match item {
                 Item::Entry(entry) => {
                     if let Some(name) = &entry.name {
-                        self.declare(module, index, entry, name.text.clone());
+                        self.declare(module, index, entry, name.text.to_string());
                     }
                 }
                 Item::Use(u) => self.resolve_use(module, index, u),
@@ -123,7 +136,7 @@ impl<'l> Checker<'l> {
         for (index, item) in tree.items.iter().enumerate() {
             if let Item::Entry(entry) = item {
                 if entry.name.is_some() && SectionKind::from_name(&entry.key.text).is_some() {
-                    self.definition((module, index));
+                    self.check_definition((module, index));
                 }
             }
         }
@@ -139,14 +152,8 @@ impl<'l> Checker<'l> {
                 format!("`{}` is not a kind of definition", entry.key.text),
             )
             .with_hint("a definition is `block NAME { … }`, `pattern NAME { … }`, `layout NAME { … }` or `edge NAME { … }`");
-            if let Some(best) = nearest(&entry.key.text, kinds) {
-                d = d.with_fix(
-                    format!("replace with `{best}`"),
-                    vec![Edit {
-                        span: entry.key.span,
-                        text: best.into(),
-                    }],
-                );
+            if let Some(fix) = replacement(&entry.key, kinds) {
+                d.fixes.push(fix);
             }
             self.emit(module, d);
             return;
@@ -184,7 +191,7 @@ impl<'l> Checker<'l> {
                 let segments = &path.segments;
                 match segments.len() {
                     2 => {
-                        let alias = segments[1].text.clone();
+                        let alias = segments[1].text.to_string();
                         self.bring_into_scope(module, alias, Target::Module(std_module), index, path.span);
                     }
                     _ => {
@@ -203,7 +210,7 @@ impl<'l> Checker<'l> {
                         self.record_reference(module, segments[2].span, def);
                         self.bring_into_scope(
                             module,
-                            segments[2].text.clone(),
+                            segments[2].text.to_string(),
                             Target::Def(def),
                             index,
                             path.span,
@@ -215,7 +222,12 @@ impl<'l> Checker<'l> {
     }
 
     fn poison(&mut self, module: ModuleId, path: &Path, index: usize) {
-        let name = path.segments.last().expect("a path has a segment").text.clone();
+        let name = path
+            .segments
+            .last()
+            .expect("a path has a segment")
+            .text
+            .to_string();
         self.modules[module]
             .scope
             .entry(name)
@@ -261,14 +273,8 @@ impl<'l> Checker<'l> {
                     format!("the standard library has no module `{}`", name.text),
                 )
                 .with_hint(format!("the modules are {}", std_module_list()));
-                if let Some(best) = nearest(&name.text, stdlib::MODULES.iter().map(|m| m.name)) {
-                    d = d.with_fix(
-                        format!("replace with `{best}`"),
-                        vec![Edit {
-                            span: name.span,
-                            text: best.into(),
-                        }],
-                    );
+                if let Some(fix) = replacement(name, stdlib::MODULES.iter().map(|m| m.name)) {
+                    d.fixes.push(fix);
                 }
                 self.emit(module, d);
                 None
@@ -281,7 +287,8 @@ impl<'l> Checker<'l> {
         if let Some(&id) = self.by_name.get(&key) {
             return id;
         }
-        let id = self.add_module(key.clone(), m.text.to_string());
+        let (tree, diagnostics) = std_tree(m);
+        let id = self.add_parsed(key.clone(), m.text.to_string(), tree, diagnostics);
         self.by_name.insert(key, id);
         self.process(id);
         id
@@ -308,6 +315,7 @@ impl<'l> Checker<'l> {
             )
             .with_hint("move the shared definitions into a file that imports neither");
             self.emit(module, d);
+            self.modules[module].cycle = Some(chain.join(" → "));
             return;
         }
         let id = match self.by_name.get(&file.name) {
@@ -347,6 +355,17 @@ impl<'l> Checker<'l> {
 
     fn report_import_errors(&mut self, module: ModuleId, id: ModuleId, import: &str, at: Span) {
         let imported = &self.modules[id];
+        // A cycle is this file's problem too: say so, rather than "the import has errors".
+        if let Some(cycle) = &imported.cycle {
+            let d = Diagnostic::error(
+                "E0107",
+                at,
+                format!("`{import}` imports back: the imports form a cycle, {cycle}"),
+            )
+            .with_hint("move the shared definitions into a file that imports neither");
+            self.emit(module, d);
+            return;
+        }
         let errors: Vec<&Diagnostic> = imported.diagnostics.iter().filter(|d| d.is_error()).collect();
         let Some(first) = errors.iter().min_by_key(|d| d.span.start) else {
             return;
@@ -392,9 +411,9 @@ impl<'l> Checker<'l> {
             self.lookup_in(module, std_module, name)?
         } else if segments.len() == 1 {
             let name = &segments[0];
-            if let Some(&index) = self.modules[module].defs.get(&name.text) {
+            if let Some(&index) = self.modules[module].defs.get(name.text.as_str()) {
                 (module, index)
-            } else if let Some(&(target, use_index)) = self.modules[module].scope.get(&name.text) {
+            } else if let Some(&(target, use_index)) = self.modules[module].scope.get(name.text.as_str()) {
                 self.used.insert((module, use_index));
                 match target {
                     Target::Def(def) => def,
@@ -415,7 +434,7 @@ impl<'l> Checker<'l> {
             }
         } else {
             let alias = &segments[0];
-            match self.modules[module].scope.get(&alias.text).copied() {
+            match self.modules[module].scope.get(alias.text.as_str()).copied() {
                 Some((Target::Unresolved, _)) => return None,
                 Some((Target::Module(m), use_index)) => {
                     self.used.insert((module, use_index));
@@ -479,7 +498,7 @@ impl<'l> Checker<'l> {
         target: ModuleId,
         name: &crate::syntax::tree::Ident,
     ) -> Option<DefId> {
-        if let Some(&index) = self.modules[target].defs.get(&name.text) {
+        if let Some(&index) = self.modules[target].defs.get(name.text.as_str()) {
             return Some((target, index));
         }
         let names: Vec<String> = self.modules[target].defs.keys().cloned().collect();
@@ -496,14 +515,8 @@ impl<'l> Checker<'l> {
                 .collect::<Vec<_>>()
                 .join(", ")
         ));
-        if let Some(best) = nearest(&name.text, names.iter().map(String::as_str)) {
-            d = d.with_fix(
-                format!("replace with `{best}`"),
-                vec![Edit {
-                    span: name.span,
-                    text: best.into(),
-                }],
-            );
+        if let Some(fix) = replacement(name, names.iter().map(String::as_str)) {
+            d.fixes.push(fix);
         }
         self.emit(module, d);
         None
@@ -527,21 +540,15 @@ impl<'l> Checker<'l> {
             name.span,
             format!("no {} named `{}` is defined or imported", kind.name(), name.text),
         );
-        if let Some(best) = nearest(&name.text, candidates.iter().map(String::as_str)) {
-            d = d.with_fix(
-                format!("replace with `{best}`"),
-                vec![Edit {
-                    span: name.span,
-                    text: best.into(),
-                }],
-            );
+        if let Some(fix) = replacement(name, candidates.iter().map(String::as_str)) {
+            d.fixes.push(fix);
         } else if kind == SectionKind::Block {
             // The likely intent: a standard format that was not imported.
             let formats = stdlib::module("formats").map_or("", |m| m.text);
             let std_names = crate::syntax::parse(formats).0;
             let known: Vec<String> = std_names
                 .entries()
-                .filter_map(|e| e.name.as_ref().map(|n| n.text.clone()))
+                .filter_map(|e| e.name.as_ref().map(|n| n.text.to_string()))
                 .collect();
             if let Some(best) = nearest(&name.text, known.iter().map(String::as_str)) {
                 d = d.with_fix(
@@ -590,7 +597,7 @@ impl<'l> Checker<'l> {
                 self.symbols.references.push(Reference {
                     span,
                     file: m.name.clone(),
-                    name: name.text.clone(),
+                    name: name.text.to_string(),
                     kind,
                     target: name.span,
                 });
@@ -599,7 +606,7 @@ impl<'l> Checker<'l> {
     }
 
     fn report_unused_uses(&mut self, module: ModuleId, tree: &File) {
-        let text = self.modules[module].text.clone();
+        let text = self.modules[module].text.to_string();
         // With errors in the file, an import may look unused only because the name that
         // would use it is misspelt.
         if self.modules[module].diagnostics.iter().any(Diagnostic::is_error) {
@@ -620,6 +627,26 @@ impl<'l> Checker<'l> {
             }
         }
     }
+}
+
+/// A stdlib module's tree, parsed once per process: it is the same for every analysis, and
+/// re-checking on every keystroke should not re-read it.
+fn std_tree(m: &'static stdlib::StdModule) -> (Arc<File>, Vec<Diagnostic>) {
+    static TREES: OnceLock<Vec<(Arc<File>, Vec<Diagnostic>)>> = OnceLock::new();
+    let trees = TREES.get_or_init(|| {
+        stdlib::MODULES
+            .iter()
+            .map(|m| {
+                let (tree, diagnostics) = parse(m.text);
+                (Arc::new(tree), diagnostics)
+            })
+            .collect()
+    });
+    let index = stdlib::MODULES
+        .iter()
+        .position(|other| std::ptr::eq(other, m))
+        .unwrap_or(0);
+    trees[index].clone()
 }
 
 fn std_module_list() -> String {

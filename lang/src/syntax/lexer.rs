@@ -83,7 +83,8 @@ pub fn lex(text: &str) -> Lexed<'_> {
     let mut tokens = Vec::with_capacity(text.len() / 4);
     let mut comments = Vec::new();
     let mut diagnostics = Vec::new();
-    let mut i = 0;
+    // A byte-order mark (as Windows editors write) is not part of the text.
+    let mut i = if text.starts_with('\u{feff}') { 3 } else { 0 };
     let mut depth = 0usize;
     while i < bytes.len() {
         let start = i;
@@ -292,11 +293,35 @@ mod tests {
     }
 
     #[test]
+    fn a_byte_order_mark_is_skipped() {
+        assert_eq!(
+            kinds("\u{feff}asmrep 1"),
+            vec![Token::Ident("asmrep"), Token::Number("1")]
+        );
+    }
+
+    #[test]
     fn comments_are_kept_aside() {
         let lexed = lex("a = 1 # one\n# two\n");
         assert_eq!(lexed.comments.len(), 2);
         assert_eq!(lexed.comments[0].text, "# one");
         assert_eq!(kinds("a # x\n"), vec![Token::Ident("a"), Token::Newline]);
+    }
+
+    #[test]
+    fn braces_beyond_the_depth_limit_become_error_tokens() {
+        let text = "{".repeat(MAX_DEPTH + 2) + &"}".repeat(MAX_DEPTH + 2);
+        let lexed = lex(&text);
+        assert_eq!(
+            lexed.diagnostics.iter().map(|d| d.code).collect::<Vec<_>>(),
+            ["E0011"]
+        );
+        let errors = lexed
+            .tokens
+            .iter()
+            .filter(|(t, _)| matches!(t, Token::Error(_)))
+            .count();
+        assert_eq!(errors, 4, "two `{{` and their two `}}`");
     }
 
     #[test]

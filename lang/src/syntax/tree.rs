@@ -22,12 +22,12 @@ pub struct Header {
     pub version: Option<NumberLit>,
 }
 
-// Entries are nearly every item; boxing them would cost an allocation per line.
-#[allow(clippy::large_enum_variant)]
+/// Entries are boxed: the parser moves items through many combinator layers, and a small
+/// item keeps those moves cheap.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Item {
     Use(Use),
-    Entry(Entry),
+    Entry(Box<Entry>),
     /// A line the parser could not read (already reported). A `{ … }` block on it is kept so
     /// that the lines inside are still checked for syntax, and the block's `}` is not stray.
     Error {
@@ -151,7 +151,7 @@ impl Body {
     /// The entries of the body, skipping lines that did not parse.
     pub fn entries(&self) -> impl Iterator<Item = &Entry> {
         self.items.iter().filter_map(|item| match item {
-            Item::Entry(e) => Some(e),
+            Item::Entry(e) => Some(&**e),
             _ => None,
         })
     }
@@ -160,7 +160,7 @@ impl Body {
 impl File {
     pub fn entries(&self) -> impl Iterator<Item = &Entry> {
         self.items.iter().filter_map(|item| match item {
-            Item::Entry(e) => Some(e),
+            Item::Entry(e) => Some(&**e),
             _ => None,
         })
     }
