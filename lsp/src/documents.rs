@@ -1,0 +1,91 @@
+//! The open documents: their text, version and the analysis of exactly that text.
+//!
+//! A document and its analysis are replaced together, under one lock, so a request always sees
+//! an analysis of the text it asks about, and diagnostics are published only for the version
+//! they were computed from (a newer edit makes the older result stale, and it is dropped).
+
+use asmrep::check::Analysis;
+use asmrep::{LineIndex, SourceFile};
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+use tower_lsp_server::ls_types::Uri;
+
+/// One open document, analysed.
+pub struct Document {
+    pub uri: Uri,
+    pub version: i32,
+    pub source: SourceFile,
+    pub line_index: LineIndex,
+    pub analysis: Analysis,
+}
+
+impl Document {
+    pub fn new(uri: Uri, version: i32, text: String) -> Document {
+        let name = path_of(&uri).map_or_else(|| uri.to_string(), |p| p.display().to_string());
+        let source = SourceFile::new(name, text);
+        let analysis = crate::analysis::analyze(&source, path_of(&uri).is_some());
+        let line_index = LineIndex::new(&source.text);
+        Document {
+            uri,
+            version,
+            source,
+            line_index,
+            analysis,
+        }
+    }
+
+    pub fn text(&self) -> &str {
+        &self.source.text
+    }
+}
+
+/// The file path behind a `file:` URI.
+pub fn path_of(uri: &Uri) -> Option<PathBuf> {
+    uri.to_file_path().map(|p| p.into_owned())
+}
+
+#[derive(Default)]
+pub struct Documents {
+    open: Mutex<HashMap<Uri, Arc<Document>>>,
+}
+
+impl Documents {
+    pub fn get(&self, uri: &Uri) -> Option<Arc<Document>> {
+        self.open
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .get(uri)
+            .cloned()
+    }
+
+    /// Stores `document` unless a newer version is already there; returns whether it was stored.
+    pub fn store(&self, document: Document) -> Option<Arc<Document>> {
+        let mut open = self.open.lock().unwrap_or_else(|e| e.into_inner());
+        if open
+            .get(&document.uri)
+            .is_some_and(|d| d.version > document.version)
+        {
+            return None;
+        }
+        let document = Arc::new(document);
+        open.insert(document.uri.clone(), Arc::clone(&document));
+        Some(document)
+    }
+
+    /// Whether `version` is still the current one of `uri` (for dropping stale results).
+    pub fn is_current(&self, uri: &Uri, version: i32) -> bool {
+        self.get(uri).is_some_and(|d| d.version == version)
+    }
+
+    pub fn close(&self, uri: &Uri) {
+        self.open.lock().unwrap_or_else(|e| e.into_inner()).remove(uri);
+    }
+
+    pub fn all(&self) -> Vec<Arc<Document>> {
+        let open = self.open.lock().unwrap_or_else(|e| e.into_inner());
+        let mut all: Vec<_> = open.values().cloned().collect();
+        all.sort_by(|a, b| a.uri.as_str().cmp(b.uri.as_str()));
+        all
+    }
+}
