@@ -16,6 +16,9 @@ pub struct Document {
     pub uri: Uri,
     pub version: i32,
     pub source: SourceFile,
+    /// The name imports of this file are known by (its canonical path), to match references
+    /// from other documents.
+    pub canonical: String,
     pub line_index: LineIndex,
     pub analysis: Analysis,
 }
@@ -26,10 +29,12 @@ impl Document {
         let source = SourceFile::new(name, text);
         let analysis = crate::analysis::analyze(&source, path_of(&uri).is_some());
         let line_index = LineIndex::new(&source.text);
+        let canonical = canonical_name(&source.name);
         Document {
             uri,
             version,
             source,
+            canonical,
             line_index,
             analysis,
         }
@@ -38,6 +43,11 @@ impl Document {
     pub fn text(&self) -> &str {
         &self.source.text
     }
+}
+
+/// A file's name as the checker's loader reports imports: canonical when it exists on disk.
+pub fn canonical_name(name: &str) -> String {
+    asmrep::check::Loader::canonical(&asmrep::check::FsLoader, name)
 }
 
 /// The file path behind a `file:` URI.

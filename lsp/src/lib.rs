@@ -3,6 +3,7 @@
 //! one place ([`position`]).
 
 mod analysis;
+pub mod config;
 pub mod documents;
 pub mod features;
 pub mod position;
@@ -12,5 +13,7 @@ use tower_lsp_server::{ClientSocket, LspService};
 
 /// The service, for stdio (`main.rs`) and for in-process tests.
 pub fn service() -> (LspService<server::Backend>, ClientSocket) {
-    LspService::new(server::Backend::new)
+    LspService::build(server::Backend::new)
+        .custom_method("asmrep/preview", server::Backend::preview)
+        .finish()
 }

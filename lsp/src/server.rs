@@ -1,12 +1,19 @@
 //! The protocol layer: capabilities, document synchronisation, and the dispatch of each
 //! request to its pure feature function under a panic guard.
 
-use crate::documents::{Document, Documents};
+use crate::config::{self, PreviewSettings};
+use crate::documents::{path_of, Document, Documents};
 use crate::features;
+use crate::features::lookup::Files;
+use crate::features::navigation::Place;
+use crate::features::preview::{Model, PreviewParams, PreviewResult};
 use crate::position::{Encoding, PositionMap};
 use asmrep::LineIndex;
+use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::OnceLock;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, OnceLock};
+use std::time::SystemTime;
 use tower_lsp_server::jsonrpc::{Error, Result};
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer};
@@ -15,6 +22,10 @@ pub struct Backend {
     client: Client,
     documents: Documents,
     encoding: OnceLock<Encoding>,
+    /// The workspace root, for the client's relative `preview.model` path.
+    root: OnceLock<Option<PathBuf>>,
+    settings: Mutex<PreviewSettings>,
+    models: Models,
 }
 
 impl Backend {
@@ -23,6 +34,9 @@ impl Backend {
             client,
             documents: Documents::default(),
             encoding: OnceLock::new(),
+            root: OnceLock::new(),
+            settings: Mutex::default(),
+            models: Models::default(),
         }
     }
 
@@ -32,7 +46,7 @@ impl Backend {
 
     /// Runs a feature; a panic inside it is logged and answered as an internal error, and the
     /// server goes on serving.
-    async fn guarded<T>(&self, feature: &str, run: impl FnOnce() -> T) -> Result<T> {
+    pub async fn guarded<T>(&self, feature: &str, run: impl FnOnce() -> T) -> Result<T> {
         match catch_unwind(AssertUnwindSafe(run)) {
             Ok(value) => Ok(value),
             Err(panic) => {
@@ -51,8 +65,8 @@ impl Backend {
         }
     }
 
-    /// Analyses a new text of a document and publishes its diagnostics, unless a newer version
-    /// arrived meanwhile.
+    /// Analyses a new text of a document and publishes its diagnostics (the checker's, then
+    /// the compiler's on the associated wall), unless a newer version arrived meanwhile.
     async fn update(&self, uri: Uri, version: i32, text: String) {
         let encoding = self.encoding();
         let analysed = self
@@ -62,9 +76,17 @@ impl Backend {
         let Some(document) = self.documents.store(document) else {
             return;
         };
+        let model = self.model_of(&document);
         let Ok(diagnostics) = self
             .guarded("diagnostics", || {
-                features::diagnostics::diagnostics(&document, encoding)
+                let association = model
+                    .as_ref()
+                    .map(|(m, wall)| (&**m, wall.as_deref()))
+                    .map_err(Clone::clone);
+                let wall = features::preview::wall_diagnostics(&document, association);
+                let mut all = features::diagnostics::diagnostics(&document, encoding);
+                all.extend(features::diagnostics::to_lsp(&document, &wall, encoding));
+                all
             })
             .await
         else {
@@ -77,11 +99,151 @@ impl Backend {
         }
     }
 
-    fn document(&self, uri: &Uri) -> Result<std::sync::Arc<Document>> {
+    /// Analyses every open document again (settings, imports or models changed).
+    async fn refresh_all(&self) {
+        for document in self.documents.all() {
+            self.update(
+                document.uri.clone(),
+                document.version,
+                document.text().to_string(),
+            )
+            .await;
+        }
+    }
+
+    fn document(&self, uri: &Uri) -> Result<Arc<Document>> {
         self.documents
             .get(uri)
             .ok_or_else(|| Error::invalid_params(format!("{} is not open", uri.as_str())))
     }
+
+    /// A document and the byte offset of a position in it.
+    fn at(&self, at: &TextDocumentPositionParams) -> Result<(Arc<Document>, usize)> {
+        let document = self.document(&at.text_document.uri)?;
+        let offset =
+            PositionMap::new(document.text(), &document.line_index, self.encoding()).offset(at.position);
+        Ok((document, offset))
+    }
+
+    /// The model associated with a document, read (and cached until the file changes).
+    fn model_of(&self, document: &Document) -> std::result::Result<(Arc<Model>, Option<String>), String> {
+        let settings = self.settings.lock().unwrap_or_else(|e| e.into_inner()).clone();
+        let root = self.root.get().cloned().flatten();
+        let path = path_of(&document.uri);
+        let association = config::associate(path.as_deref(), &settings, root.as_deref())?;
+        let model = self.models.load(&association.model)?;
+        Ok((model, association.wall))
+    }
+
+    /// A place as a location: in an open document, a file on disk, or the read-only copy of a
+    /// stdlib module.
+    fn location(&self, place: &Place) -> Option<Location> {
+        let open = self
+            .documents
+            .all()
+            .into_iter()
+            .find(|d| d.canonical == place.file);
+        let (uri, text) = match (&open, place.is_stdlib()) {
+            (Some(document), _) => (document.uri.clone(), document.text().to_string()),
+            (None, true) => {
+                let module = asmrep::stdlib::module(place.file.trim_start_matches("std::"))?;
+                (
+                    Uri::from_file_path(stdlib_file(module)?)?,
+                    module.text.to_string(),
+                )
+            }
+            (None, false) => (
+                Uri::from_file_path(&place.file)?,
+                std::fs::read_to_string(&place.file).ok()?,
+            ),
+        };
+        let index = LineIndex::new(&text);
+        let range = PositionMap::new(&text, &index, self.encoding()).range(place.span);
+        Some(Location { uri, range })
+    }
+
+    /// `asmrep/preview`: the document's wall as SVG, with the counts.
+    pub async fn preview(&self, params: PreviewParams) -> Result<PreviewResult> {
+        let document = self.document(&params.text_document.uri)?;
+        let model = self.model_of(&document);
+        self.guarded("preview", || {
+            let association = model
+                .as_ref()
+                .map(|(m, wall)| (&**m, wall.as_deref()))
+                .map_err(Clone::clone);
+            features::preview::preview(&document, association)
+        })
+        .await
+    }
+}
+
+/// The geometry files read so far, kept while their size and modification time stay the same.
+#[derive(Default)]
+struct Models {
+    read: Mutex<HashMap<PathBuf, (Stamp, Arc<Model>)>>,
+}
+
+/// A file's modification time and size.
+type Stamp = (Option<SystemTime>, u64);
+
+impl Models {
+    fn load(&self, path: &Path) -> std::result::Result<Arc<Model>, String> {
+        let meta = std::fs::metadata(path).map_err(|e| format!("the model {}: {e}", path.display()))?;
+        let stamp = (meta.modified().ok(), meta.len());
+        let mut read = self.read.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some((read_at, model)) = read.get(path) {
+            if *read_at == stamp {
+                return Ok(Arc::clone(model));
+            }
+        }
+        if path.extension().and_then(|e| e.to_str()) != Some("json") {
+            return Err(format!(
+                "the model {}: this build previews ElemRep JSON models; convert an IFC model with `asmc elem`",
+                path.display()
+            ));
+        }
+        let bytes = std::fs::read(path).map_err(|e| format!("the model {}: {e}", path.display()))?;
+        let model = Arc::new(Model::from_json(path.display().to_string(), bytes)?);
+        read.insert(path.to_path_buf(), (stamp, Arc::clone(&model)));
+        Ok(model)
+    }
+}
+
+/// The texts of other files, for hover: open documents first (they may be unsaved), then disk.
+struct OpenFiles(Vec<Arc<Document>>);
+
+impl Files for OpenFiles {
+    fn text(&self, name: &str) -> Option<String> {
+        if let Some(text) = features::lookup::std_text(name) {
+            return Some(text.to_string());
+        }
+        match self.0.iter().find(|d| d.canonical == name) {
+            Some(document) => Some(document.text().to_string()),
+            None => std::fs::read_to_string(name).ok(),
+        }
+    }
+}
+
+/// The stdlib module as a read-only file, for editors to open on "go to definition": written
+/// once per stdlib content into the user's cache (`$XDG_CACHE_HOME/asmrep/std-HASH/`).
+fn stdlib_file(module: &asmrep::stdlib::StdModule) -> Option<PathBuf> {
+    let cache = std::env::var_os("XDG_CACHE_HOME")
+        .map(PathBuf::from)
+        .or_else(|| std::env::var_os("HOME").map(|h| PathBuf::from(h).join(".cache")))
+        .unwrap_or_else(std::env::temp_dir);
+    let all: String = asmrep::stdlib::MODULES.iter().map(|m| m.text).collect();
+    let dir = cache
+        .join("asmrep")
+        .join(format!("std-{}", &asmrep::spec::sha256_hex(all.as_bytes())[..16]));
+    let path = dir.join(format!("{}.asm", module.name));
+    if std::fs::read_to_string(&path).ok().as_deref() != Some(module.text) {
+        std::fs::create_dir_all(&dir).ok()?;
+        asmrep::output::write_atomic(&path, module.text.as_bytes()).ok()?;
+        let mut permissions = std::fs::metadata(&path).ok()?.permissions();
+        permissions.set_readonly(true);
+        std::fs::set_permissions(&path, permissions).ok()?;
+    }
+    Some(path)
 }
 
 /// Applies `changes` (incremental or whole-text) to `text`.
@@ -109,23 +271,24 @@ impl LanguageServer for Backend {
             .and_then(|g| g.position_encodings.as_deref());
         let encoding = Encoding::negotiate(offered);
         let _ = self.encoding.set(encoding);
+        #[allow(deprecated)] // `root_uri` is still what many clients send
+        let root = params
+            .workspace_folders
+            .as_ref()
+            .and_then(|f| f.first())
+            .map(|f| &f.uri)
+            .or(params.root_uri.as_ref())
+            .and_then(path_of);
+        let _ = self.root.set(root);
+        if let Some(options) = &params.initialization_options {
+            *self.settings.lock().unwrap_or_else(|e| e.into_inner()) = PreviewSettings::from_json(options);
+        }
         Ok(InitializeResult {
             server_info: Some(ServerInfo {
                 name: "asm-lsp".into(),
                 version: Some(env!("CARGO_PKG_VERSION").into()),
             }),
-            capabilities: ServerCapabilities {
-                position_encoding: Some(encoding.kind()),
-                text_document_sync: Some(TextDocumentSyncCapability::Kind(
-                    TextDocumentSyncKind::INCREMENTAL,
-                )),
-                document_formatting_provider: Some(OneOf::Left(true)),
-                code_action_provider: Some(CodeActionProviderCapability::Options(CodeActionOptions {
-                    code_action_kinds: Some(vec![CodeActionKind::QUICKFIX]),
-                    ..CodeActionOptions::default()
-                })),
-                ..ServerCapabilities::default()
-            },
+            capabilities: capabilities(encoding),
             ..InitializeResult::default()
         })
     }
@@ -180,6 +343,204 @@ impl LanguageServer for Backend {
             })
             .await?;
         Ok(Some(actions))
+    }
+
+    async fn did_change_configuration(&self, params: DidChangeConfigurationParams) {
+        *self.settings.lock().unwrap_or_else(|e| e.into_inner()) =
+            PreviewSettings::from_json(&params.settings);
+        self.refresh_all().await;
+    }
+
+    async fn did_change_watched_files(&self, _: DidChangeWatchedFilesParams) {
+        self.refresh_all().await;
+    }
+
+    async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
+        let (document, offset) = self.at(&params.text_document_position_params)?;
+        let files = OpenFiles(self.documents.all());
+        let encoding = self.encoding();
+        self.guarded("hover", || {
+            features::hover::hover(&document, offset, &files, encoding)
+        })
+        .await
+    }
+
+    async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
+        let (document, offset) = self.at(&params.text_document_position)?;
+        let items = self
+            .guarded("completion", || {
+                features::completion::completion(&document, offset)
+            })
+            .await?;
+        Ok(Some(CompletionResponse::Array(items)))
+    }
+
+    async fn goto_definition(&self, params: GotoDefinitionParams) -> Result<Option<GotoDefinitionResponse>> {
+        let (document, offset) = self.at(&params.text_document_position_params)?;
+        let place = self
+            .guarded("definition", || {
+                features::navigation::definition(&document, offset)
+            })
+            .await?;
+        Ok(place
+            .and_then(|p| self.location(&p))
+            .map(GotoDefinitionResponse::Scalar))
+    }
+
+    async fn references(&self, params: ReferenceParams) -> Result<Option<Vec<Location>>> {
+        let (document, offset) = self.at(&params.text_document_position)?;
+        let documents = self.documents.all();
+        let with_declaration = params.context.include_declaration;
+        let places = self
+            .guarded("references", || {
+                features::navigation::definition(&document, offset)
+                    .map(|target| features::navigation::references(&documents, &target, with_declaration))
+            })
+            .await?;
+        Ok(places.map(|places| places.iter().filter_map(|p| self.location(p)).collect()))
+    }
+
+    async fn prepare_rename(
+        &self,
+        params: TextDocumentPositionParams,
+    ) -> Result<Option<PrepareRenameResponse>> {
+        let (document, offset) = self.at(&params)?;
+        let encoding = self.encoding();
+        self.guarded("prepareRename", || {
+            let map = PositionMap::new(document.text(), &document.line_index, encoding);
+            let symbols = &document.analysis.symbols;
+            let touches = |span: asmrep::Span| span.start <= offset && offset <= span.end;
+            let renameable = symbols
+                .definitions
+                .iter()
+                .map(|d| d.span)
+                .find(|s| touches(*s))
+                .or_else(|| {
+                    symbols
+                        .references
+                        .iter()
+                        .find(|r| touches(r.span) && !r.file.starts_with("std::"))
+                        .map(|r| r.span)
+                });
+            renameable.map(|span| PrepareRenameResponse::Range(map.range(span)))
+        })
+        .await
+    }
+
+    async fn rename(&self, params: RenameParams) -> Result<Option<WorkspaceEdit>> {
+        let (document, offset) = self.at(&params.text_document_position)?;
+        let documents = self.documents.all();
+        let new_name = params.new_name;
+        let places = self
+            .guarded("rename", || {
+                let target = features::navigation::definition(&document, offset)
+                    .ok_or_else(|| "there is no named definition here".to_string())?;
+                features::navigation::rename(&documents, &target, &new_name)
+            })
+            .await?
+            .map_err(Error::invalid_params)?;
+        let mut changes: HashMap<Uri, Vec<TextEdit>> = HashMap::new();
+        for place in &places {
+            let location = self
+                .location(place)
+                .ok_or_else(|| Error::invalid_params(format!("{} cannot be read", place.file)))?;
+            changes.entry(location.uri).or_default().push(TextEdit {
+                range: location.range,
+                new_text: new_name.clone(),
+            });
+        }
+        Ok(Some(WorkspaceEdit {
+            changes: Some(changes),
+            ..WorkspaceEdit::default()
+        }))
+    }
+
+    async fn document_symbol(&self, params: DocumentSymbolParams) -> Result<Option<DocumentSymbolResponse>> {
+        let document = self.document(&params.text_document.uri)?;
+        let encoding = self.encoding();
+        let symbols = self
+            .guarded("documentSymbol", || {
+                features::outline::document_symbols(&document, encoding)
+            })
+            .await?;
+        Ok(Some(DocumentSymbolResponse::Nested(symbols)))
+    }
+
+    async fn folding_range(&self, params: FoldingRangeParams) -> Result<Option<Vec<FoldingRange>>> {
+        let document = self.document(&params.text_document.uri)?;
+        let encoding = self.encoding();
+        let ranges = self
+            .guarded("foldingRange", || {
+                features::outline::folding_ranges(&document, encoding)
+            })
+            .await?;
+        Ok(Some(ranges))
+    }
+
+    async fn semantic_tokens_full(
+        &self,
+        params: SemanticTokensParams,
+    ) -> Result<Option<SemanticTokensResult>> {
+        let document = self.document(&params.text_document.uri)?;
+        let encoding = self.encoding();
+        let data = self
+            .guarded("semanticTokens", || {
+                features::semantic_tokens::semantic_tokens(&document, encoding)
+            })
+            .await?;
+        Ok(Some(SemanticTokensResult::Tokens(SemanticTokens {
+            result_id: None,
+            data,
+        })))
+    }
+
+    async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
+        let document = self.document(&params.text_document.uri)?;
+        let encoding = self.encoding();
+        let hints = self
+            .guarded("inlayHint", || {
+                features::inlay_hints::inlay_hints(&document, params.range, encoding)
+            })
+            .await?;
+        Ok(Some(hints))
+    }
+}
+
+/// What the server can do.
+fn capabilities(encoding: Encoding) -> ServerCapabilities {
+    ServerCapabilities {
+        position_encoding: Some(encoding.kind()),
+        text_document_sync: Some(TextDocumentSyncCapability::Kind(
+            TextDocumentSyncKind::INCREMENTAL,
+        )),
+        hover_provider: Some(HoverProviderCapability::Simple(true)),
+        completion_provider: Some(CompletionOptions {
+            trigger_characters: Some(vec!["=".into(), ":".into(), " ".into()]),
+            ..CompletionOptions::default()
+        }),
+        definition_provider: Some(OneOf::Left(true)),
+        references_provider: Some(OneOf::Left(true)),
+        rename_provider: Some(OneOf::Right(RenameOptions {
+            prepare_provider: Some(true),
+            work_done_progress_options: WorkDoneProgressOptions::default(),
+        })),
+        document_symbol_provider: Some(OneOf::Left(true)),
+        folding_range_provider: Some(FoldingRangeProviderCapability::Simple(true)),
+        semantic_tokens_provider: Some(
+            SemanticTokensOptions {
+                legend: features::semantic_tokens::legend(),
+                full: Some(SemanticTokensFullOptions::Bool(true)),
+                ..SemanticTokensOptions::default()
+            }
+            .into(),
+        ),
+        inlay_hint_provider: Some(OneOf::Left(true)),
+        document_formatting_provider: Some(OneOf::Left(true)),
+        code_action_provider: Some(CodeActionProviderCapability::Options(CodeActionOptions {
+            code_action_kinds: Some(vec![CodeActionKind::QUICKFIX]),
+            ..CodeActionOptions::default()
+        })),
+        ..ServerCapabilities::default()
     }
 }
 

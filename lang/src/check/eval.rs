@@ -98,8 +98,8 @@ impl Evaluated {
     }
 }
 
-/// Millimetres per unit, exactly.
-pub(super) const UNITS: [(&str, i128, i128); 5] = [
+/// The length units and how many millimetres each is, exactly.
+pub const UNITS: [(&str, i128, i128); 5] = [
     ("mm", 1, 1),
     ("cm", 10, 1),
     ("m", 1000, 1),

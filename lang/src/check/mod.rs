@@ -15,7 +15,7 @@ mod rules;
 pub mod schema;
 mod suggest;
 
-pub use eval::{Evaluated, Set, Typed};
+pub use eval::{Evaluated, Set, Typed, UNITS};
 pub use suggest::{edit_distance, nearest};
 
 use crate::asmrep::{AsmRep, RuleSpans};

@@ -7,11 +7,20 @@ use tower_lsp_server::ls_types::{
     Diagnostic, DiagnosticRelatedInformation, DiagnosticSeverity, Location, NumberOrString,
 };
 
+/// The checker's diagnostics of the document.
 pub fn diagnostics(document: &Document, encoding: Encoding) -> Vec<Diagnostic> {
+    to_lsp(document, &document.analysis.diagnostics, encoding)
+}
+
+/// Diagnostics over the document's text (the checker's, the compiler's) in LSP form. The
+/// compiler's diagnostics about the geometry alone have no span: they show on the first line.
+pub fn to_lsp(
+    document: &Document,
+    diagnostics: &[asmrep::Diagnostic],
+    encoding: Encoding,
+) -> Vec<Diagnostic> {
     let map = PositionMap::new(document.text(), &document.line_index, encoding);
-    document
-        .analysis
-        .diagnostics
+    diagnostics
         .iter()
         .map(|d| Diagnostic {
             range: map.range(d.span),

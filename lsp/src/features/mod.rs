@@ -1,5 +1,46 @@
 //! One pure function per LSP feature, each over an analysed [`crate::documents::Document`].
 
 pub mod code_action;
+pub mod completion;
 pub mod diagnostics;
 pub mod formatting;
+pub mod hover;
+pub mod inlay_hints;
+pub mod lookup;
+pub mod navigation;
+pub mod outline;
+pub mod preview;
+pub mod semantic_tokens;
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use crate::documents::Document;
+    use std::str::FromStr;
+    use tower_lsp_server::ls_types::Uri;
+
+    /// An unsaved document (imports only from the stdlib).
+    pub fn doc(text: &str) -> Document {
+        Document::new(
+            Uri::from_str("untitled:test.asm").expect("a URI"),
+            1,
+            text.to_string(),
+        )
+    }
+
+    /// A document saved at `path`.
+    pub fn doc_at(path: &std::path::Path, text: &str) -> Document {
+        Document::new(
+            Uri::from_file_path(path).expect("an absolute path"),
+            1,
+            text.to_string(),
+        )
+    }
+
+    pub struct NoFiles;
+
+    impl super::lookup::Files for NoFiles {
+        fn text(&self, name: &str) -> Option<String> {
+            super::lookup::std_text(name).map(String::from)
+        }
+    }
+}

@@ -1,7 +1,7 @@
 //! `asmc render`: compile one wall and draw its elevation (the paper's Figure 3) as SVG.
 
 use crate::inputs::{self, Failure};
-use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use asmrep::spec::{self, SpecDiagnostic};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -44,7 +44,6 @@ fn render(args: &Args) -> Result<ExitCode, Failure> {
         eprintln!("wall {}: not drawn (errors above)", elem.wall.id);
         return Err(Failure::Input);
     };
-    // Drawn from the spec itself, exactly as `asmc compile` would write it.
     let source = spec::Source::new(
         &rules.file.name,
         rules.file.text.as_bytes(),
@@ -53,10 +52,7 @@ fn render(args: &Args) -> Result<ExitCode, Failure> {
         &elem.wall.id,
     );
     let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
-    let mut bytes = Vec::new();
-    spec::write(&mut bytes, &source, &rules.rules, &layout, &diagnostics).expect("writing to memory");
-    let task: TaskSpec = serde_json::from_slice(&bytes).expect("the writer writes task specs");
-    let svg = asmrep::render::elevation_svg(&task);
+    let svg = asmrep::render::wall_elevation_svg(&source, &rules.rules, &layout, &diagnostics);
     asmrep::output::write_atomic(&args.output, svg.as_bytes()).map_err(|e| {
         eprintln!("error: cannot write {}: {e}", args.output.display());
         Failure::Usage

@@ -1,0 +1,212 @@
+//! `textDocument/hover`: what a field means, its type, unit and default, the value in effect;
+//! what an enum value means; a definition's documentation and text (the stdlib's included).
+
+use super::lookup::{self, Files, Symbol};
+use crate::documents::Document;
+use crate::position::{Encoding, PositionMap};
+use asmrep::check::schema::{DefaultRule, FieldSpec, FieldType, SectionKind};
+use asmrep::Span;
+use tower_lsp_server::ls_types::{Hover, HoverContents, MarkupContent, MarkupKind};
+
+pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: Encoding) -> Option<Hover> {
+    let (span, markdown) = match lookup::symbol_at(document, offset)? {
+        Symbol::Field(span, field) => (span, field_doc(document, span, field)),
+        Symbol::EnumValue(span, value) => {
+            let mut text = format!("**{}**: {}", value.name, value.meaning);
+            for (field, literal) in value.implies {
+                text.push_str(&format!(
+                    "\n\nimplies `{field} = {}` unless written",
+                    literal.to_asm()
+                ));
+            }
+            (span, text)
+        }
+        Symbol::Reference(r) => {
+            let text = if r.file == document.source.name {
+                Some(document.text().to_string())
+            } else {
+                files.text(&r.file)
+            };
+            (
+                r.span,
+                definition_doc(r.kind, &r.name, &r.file, r.target, text.as_deref()),
+            )
+        }
+        Symbol::Definition(d) => (
+            d.span,
+            definition_doc(
+                d.kind,
+                &d.name,
+                &document.source.name,
+                d.span,
+                Some(document.text()),
+            ),
+        ),
+        Symbol::Section(span, kind) => (span, section_doc(kind)),
+        Symbol::Import(path) => (
+            path.span,
+            format!("imports the named definitions of `{}`", path.value),
+        ),
+        Symbol::StdModule(span, module) => {
+            let first_paragraph = module_doc(module.text);
+            (span, format!("**std::{}**\n\n{first_paragraph}", module.name))
+        }
+        Symbol::Quantity(value) => {
+            let mm = lookup::quantity_mm(value)?;
+            (value.span, format!("= {}", lookup::mm(mm.to_f64())))
+        }
+    };
+    let map = PositionMap::new(document.text(), &document.line_index, encoding);
+    Some(Hover {
+        contents: HoverContents::Markup(MarkupContent {
+            kind: MarkupKind::Markdown,
+            value: markdown,
+        }),
+        range: Some(map.range(span)),
+    })
+}
+
+fn field_doc(document: &Document, span: Span, field: &FieldSpec) -> String {
+    let symbol = if field.symbol.is_empty() {
+        String::new()
+    } else {
+        format!(" ({})", field.symbol)
+    };
+    let mut text = format!(
+        "**{}**{symbol}: {}\n\n`{}.{}`: {}",
+        field.name,
+        field.meaning,
+        field.section.name(),
+        field.name,
+        field.ty.expectation()
+    );
+    if field.ty == FieldType::Length || field.ty == FieldType::LengthRange {
+        text.push_str("; lengths are lowered to mm");
+    }
+    if !matches!(field.default, DefaultRule::Section) {
+        text.push_str(&format!("\n\ndefault: {}", field.default.describe()));
+    }
+    let placed = lookup::placed_entries(&document.analysis.tree);
+    let entry = placed.iter().find(|p| p.entry.key.span == span);
+    let effective = lookup::rules_json(document)
+        .filter(|_| entry.is_some_and(|p| p.in_rules))
+        .and_then(|rules| lookup::in_effect(&rules, field));
+    match effective {
+        Some(value) => text.push_str(&format!("\n\nin effect: `{value}`")),
+        None => {
+            let written = entry
+                .and_then(|p| p.entry.value.as_ref())
+                .and_then(lookup::quantity_mm);
+            if let Some(mm) = written {
+                text.push_str(&format!("\n\nwritten: `{}`", lookup::mm(mm.to_f64())));
+            }
+        }
+    }
+    text
+}
+
+fn section_doc(kind: SectionKind) -> String {
+    let spec = kind.spec();
+    let fields: Vec<String> = kind.fields().map(|f| format!("`{}`", f.name)).collect();
+    format!(
+        "**{}**: {}\n\nfields: {}",
+        spec.name,
+        spec.meaning,
+        fields.join(", ")
+    )
+}
+
+fn definition_doc(kind: SectionKind, name: &str, file: &str, at: Span, text: Option<&str>) -> String {
+    let mut doc = format!("**{} {name}** in `{file}`", kind.name());
+    if let Some(text) = text {
+        let comment = lookup::doc_comment(text, at.start);
+        if !comment.is_empty() {
+            doc.push_str(&format!("\n\n{comment}"));
+        }
+        if let Some(source) = lookup::definition_text(text, at) {
+            doc.push_str(&format!("\n\n```asmrep\n{source}\n```"));
+        }
+    }
+    doc
+}
+
+/// The first comment paragraph of a stdlib module.
+fn module_doc(text: &str) -> String {
+    let lines: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with('#'))
+        .take_while(|l| l.starts_with('#'))
+        .map(|l| l.trim_start_matches('#').trim())
+        .collect();
+    lines.join(" ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::features::tests::{doc, NoFiles};
+
+    fn hover_text(text: &str, at: &str, nth: usize) -> String {
+        let document = doc(text);
+        let offset = text.match_indices(at).nth(nth).expect("marker").0 + 1;
+        let hover = hover(&document, offset, &NoFiles, Encoding::Utf16).expect("a hover");
+        match hover.contents {
+            HoverContents::Markup(m) => m.value,
+            _ => unreachable!(),
+        }
+    }
+
+    const RULES: &str = "asmrep 1\nuse std::formats::NF\nblock {\n    unit = NF\n}\npattern = std::bonds::running with { bed_joint = 1/2 in }\nlayout {\n    align  = wall_center\n    anchor = unit_center\n}\n";
+
+    #[test]
+    fn field_hover_shows_meaning_type_default_and_value_in_effect() {
+        let text = hover_text(RULES, "bed_joint", 0);
+        assert!(text.contains("**bed_joint** (j_b)"), "{text}");
+        assert!(text.contains("a length with its unit"), "{text}");
+        assert!(text.contains("default: 12 mm"), "{text}");
+        assert!(text.contains("in effect: `12.7 mm`"), "{text}");
+        let unit = hover_text(RULES, "unit", 0);
+        assert!(
+            unit.contains("in effect: `NF: 240 mm x 115 mm x 71 mm`"),
+            "{unit}"
+        );
+    }
+
+    #[test]
+    fn enum_value_hover_shows_meaning_and_implied_defaults() {
+        let text = hover_text(RULES, "wall_center", 0);
+        assert!(
+            text.starts_with("**wall_center**: the layout line is the wall's centre line"),
+            "{text}"
+        );
+        assert!(text.contains("implies `mode = grid`"), "{text}");
+    }
+
+    #[test]
+    fn stdlib_reference_hover_shows_its_documentation_and_definition() {
+        let text = hover_text(RULES, "NF", 1);
+        assert!(text.starts_with("**block NF** in `std::formats`"), "{text}");
+        assert!(text.contains("DIN 105-100 Normalformat"), "{text}");
+        assert!(text.contains("size = 240 mm x 115 mm x 71 mm"), "{text}");
+        let preset = hover_text(RULES, "running", 0);
+        assert!(preset.contains("Running bond, half bond"), "{preset}");
+    }
+
+    #[test]
+    fn inches_show_in_mm_and_sections_list_their_fields() {
+        assert_eq!(hover_text(RULES, "in }", 0), "= 12.7 mm");
+        let section = hover_text(RULES, "layout", 0);
+        assert!(
+            section.contains("fields: `align`, `opening`, `anchor`"),
+            "{section}"
+        );
+    }
+
+    #[test]
+    fn values_in_a_definition_show_as_written_in_mm() {
+        let text = "asmrep 1\npattern p {\n    bond = stack\n    head_joint = 3/8 in\n}\n";
+        let hover = hover_text(text, "head_joint", 0);
+        assert!(hover.contains("written: `9.525 mm`"), "{hover}");
+        assert!(!hover.contains("in effect"), "{hover}");
+    }
+}

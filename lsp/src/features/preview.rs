@@ -1,0 +1,206 @@
+//! `asmrep/preview` and the wall-dependent diagnostics: the document's rules compiled against
+//! the model associated with it (see [`crate::config`]), drawn by the renderer of `asmc render`.
+
+use crate::documents::Document;
+use asmrep::compile::{self, input, Compiled, UnitKind};
+use asmrep::spec::{self, SpecDiagnostic};
+use asmrep::{ElemRep, SourceFile};
+use serde::{Deserialize, Serialize};
+
+/// The request's parameters: `{textDocument: {uri}}`.
+#[derive(Debug, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PreviewParams {
+    pub text_document: tower_lsp_server::ls_types::TextDocumentIdentifier,
+}
+
+/// The answer the extension's webview shows: the SVG and the counts, or why there is none.
+#[derive(Debug, Default, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct PreviewResult {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub svg: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub units: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cut: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub courses: Option<usize>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub message: Option<String>,
+}
+
+impl PreviewResult {
+    fn message(text: impl Into<String>) -> PreviewResult {
+        PreviewResult {
+            message: Some(text.into()),
+            ..PreviewResult::default()
+        }
+    }
+}
+
+/// A geometry file, read: its walls, and its bytes for the spec's provenance.
+pub struct Model {
+    pub name: String,
+    pub bytes: Vec<u8>,
+    pub walls: Vec<ElemRep>,
+}
+
+impl Model {
+    /// Reads ElemRep / ElemFile JSON.
+    pub fn from_json(name: String, bytes: Vec<u8>) -> Result<Model, String> {
+        let walls =
+            input::walls_from_json(&String::from_utf8_lossy(&bytes)).map_err(|e| format!("{name}: {e}"))?;
+        Ok(Model { name, bytes, walls })
+    }
+
+    /// The wall named by id or name, or the only one.
+    pub fn wall(&self, wanted: Option<&str>) -> Result<&ElemRep, String> {
+        match wanted.filter(|w| !w.is_empty()) {
+            Some(wanted) => input::select_wall(&self.walls, wanted)
+                .map(|i| &self.walls[i])
+                .ok_or_else(|| {
+                    format!(
+                        "{} has no wall {wanted:?}; its walls are {}",
+                        self.name,
+                        self.wall_list()
+                    )
+                }),
+            None if self.walls.len() == 1 => Ok(&self.walls[0]),
+            None => Err(format!(
+                "{} has {} walls: choose one with `wall` (one of {})",
+                self.name,
+                self.walls.len(),
+                self.wall_list()
+            )),
+        }
+    }
+
+    fn wall_list(&self) -> String {
+        let ids: Vec<String> = self
+            .walls
+            .iter()
+            .map(|w| match &w.wall.name {
+                Some(name) => format!("{} ({name})", w.wall.id),
+                None => w.wall.id.clone(),
+            })
+            .collect();
+        ids.join(", ")
+    }
+}
+
+/// The model and wall a document is compiled against, or why there is none.
+pub type Association<'a> = Result<(&'a Model, Option<&'a str>), String>;
+
+fn compiled<'m>(
+    document: &Document,
+    association: Association<'m>,
+) -> Result<(&'m Model, &'m ElemRep, Compiled), String> {
+    let (model, wall) = association?;
+    let analysis = &document.analysis;
+    let Some(rules) = &analysis.asmrep else {
+        return Err(if analysis.has_errors() {
+            "the rules have errors: fix them to see the wall".into()
+        } else {
+            "this file has no rules (only definitions): nothing to lay".into()
+        });
+    };
+    let elem = model.wall(wall)?;
+    Ok((model, elem, compile::compile(rules, &analysis.spans, elem)))
+}
+
+/// The compiler's diagnostics of the document's rules on its wall (none without a wall).
+pub fn wall_diagnostics(document: &Document, association: Association) -> Vec<asmrep::Diagnostic> {
+    compiled(document, association).map_or_else(|_| Vec::new(), |(_, _, c)| c.diagnostics)
+}
+
+pub fn preview(document: &Document, association: Association) -> PreviewResult {
+    let (model, elem, compiled) = match compiled(document, association) {
+        Ok(done) => done,
+        Err(why) => return PreviewResult::message(why),
+    };
+    let analysis = &document.analysis;
+    let Some(layout) = compiled.layout.as_ref().filter(|_| !compiled.has_errors()) else {
+        let first = compiled.diagnostics.iter().find(|d| d.is_error());
+        return PreviewResult::message(format!(
+            "wall {} cannot be laid: {}",
+            elem.wall.id,
+            first.map_or("the compiler stopped", |d| d.message.as_str())
+        ));
+    };
+    let rules = analysis.asmrep.as_ref().expect("compiled rules");
+    let file = SourceFile::new(document.source.name.clone(), document.text());
+    let source = spec::Source::new(
+        &file.name,
+        file.text.as_bytes(),
+        &model.name,
+        &model.bytes,
+        &elem.wall.id,
+    );
+    let diagnostics = SpecDiagnostic::from_diagnostics(&file, &compiled.diagnostics);
+    PreviewResult {
+        svg: Some(asmrep::render::wall_elevation_svg(
+            &source,
+            rules,
+            layout,
+            &diagnostics,
+        )),
+        units: Some(layout.units.len()),
+        cut: Some(layout.units.iter().filter(|u| u.kind == UnitKind::Cut).count()),
+        courses: Some(layout.courses.len()),
+        message: None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::features::tests::doc;
+
+    fn model(case: &str) -> Model {
+        let path = format!("{}/../tests/compile/{case}/elem.json", env!("CARGO_MANIFEST_DIR"));
+        Model::from_json(case.into(), std::fs::read(path).unwrap()).unwrap()
+    }
+
+    const RULES: &str = "asmrep 1\nuse std::formats::NF\nblock {\n    unit = NF\n}\npattern = std::bonds::running\nlayout {\n    align  = opening_center\n    anchor = joint_center\n}\n";
+
+    #[test]
+    fn preview_draws_the_wall_with_its_counts() {
+        let model = model("paper_c_running_opening_center");
+        let result = preview(&doc(RULES), Ok((&model, None)));
+        assert_eq!(result.message, None);
+        assert!(result.svg.as_deref().unwrap().starts_with("<svg"), "an SVG");
+        // 3000 mm of wall in 83 mm courses; units of every course, some cut at the ends.
+        assert_eq!(result.courses, Some(36));
+        assert!(
+            result.units.unwrap() > 36 * 20 && result.cut.unwrap() > 0,
+            "{result:?}"
+        );
+    }
+
+    #[test]
+    fn no_preview_says_why() {
+        let model = model("paper_c_running_opening_center");
+        let broken = preview(&doc("pattern {\n    bond = stak\n}\n"), Ok((&model, None)));
+        assert_eq!(
+            broken.message.as_deref(),
+            Some("the rules have errors: fix them to see the wall")
+        );
+        let unknown = preview(&doc(RULES), Ok((&model, Some("nope"))));
+        assert!(unknown
+            .message
+            .unwrap()
+            .contains("has no wall \"nope\"; its walls are 1Zmlh46q91mB9EyXQvK4hq (Wall-A)"));
+        let none = preview(&doc(RULES), Err("no model".into()));
+        assert_eq!(none, PreviewResult::message("no model"));
+    }
+
+    #[test]
+    fn wall_dependent_errors_become_diagnostics() {
+        let model = model("error_opening_center_without_openings");
+        let diagnostics = wall_diagnostics(&doc(RULES), Ok((&model, None)));
+        assert!(diagnostics.iter().any(|d| d.is_error()), "{diagnostics:?}");
+        let at = diagnostics[0].span;
+        assert_eq!(&RULES[at.start..at.end], "align  = opening_center");
+    }
+}
