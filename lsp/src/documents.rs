@@ -4,6 +4,7 @@
 //! an analysis of the text it asks about, and diagnostics are published only for the version
 //! they were computed from (a newer edit makes the older result stale, and it is dropped).
 
+pub use crate::analysis::OpenTexts;
 use asmrep::check::Analysis;
 use asmrep::{LineIndex, SourceFile};
 use std::collections::HashMap;
@@ -24,10 +25,11 @@ pub struct Document {
 }
 
 impl Document {
-    pub fn new(uri: Uri, version: i32, text: String) -> Document {
+    /// Analyses `text`; imports that are open in `open` are read from there.
+    pub fn new(uri: Uri, version: i32, text: String, open: &OpenTexts) -> Document {
         let name = path_of(&uri).map_or_else(|| uri.to_string(), |p| p.display().to_string());
         let source = SourceFile::new(name, text);
-        let analysis = crate::analysis::analyze(&source, path_of(&uri).is_some());
+        let analysis = crate::analysis::analyze(&source, path_of(&uri).is_some(), open);
         let line_index = LineIndex::new(&source.text);
         let canonical = canonical_name(&source.name);
         Document {
@@ -90,6 +92,14 @@ impl Documents {
 
     pub fn close(&self, uri: &Uri) {
         self.open.lock().unwrap_or_else(|e| e.into_inner()).remove(uri);
+    }
+
+    /// The texts of the open documents, by canonical path, for reading imports.
+    pub fn texts(&self) -> OpenTexts {
+        let open = self.open.lock().unwrap_or_else(|e| e.into_inner());
+        open.values()
+            .map(|d| (d.canonical.clone(), d.text().to_string()))
+            .collect()
     }
 
     pub fn all(&self) -> Vec<Arc<Document>> {

@@ -8,6 +8,7 @@ use crate::features::lookup::Files;
 use crate::features::navigation::Place;
 use crate::features::preview::{Model, PreviewParams, PreviewResult};
 use crate::position::{Encoding, PositionMap};
+use asmrep::syntax::tree::UseTarget;
 use asmrep::LineIndex;
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -68,9 +69,36 @@ impl Backend {
     /// Analyses a new text of a document and publishes its diagnostics (the checker's, then
     /// the compiler's on the associated wall), unless a newer version arrived meanwhile.
     async fn update(&self, uri: Uri, version: i32, text: String) {
+        self.analyse(uri.clone(), version, text).await;
+        // Files that import this one see its new text.
+        let importers: Vec<Arc<Document>> = self
+            .documents
+            .all()
+            .into_iter()
+            .filter(|d| {
+                d.uri != uri
+                    && d.analysis
+                        .tree
+                        .uses()
+                        .any(|u| matches!(u.target, UseTarget::File(_)))
+            })
+            .collect();
+        for document in importers {
+            self.analyse(
+                document.uri.clone(),
+                document.version,
+                document.text().to_string(),
+            )
+            .await;
+        }
+    }
+
+    /// Analyses one document's text and publishes its diagnostics (see [`Backend::update`]).
+    async fn analyse(&self, uri: Uri, version: i32, text: String) {
         let encoding = self.encoding();
+        let open = self.documents.texts();
         let analysed = self
-            .guarded("analysis", || Document::new(uri.clone(), version, text))
+            .guarded("analysis", || Document::new(uri.clone(), version, text, &open))
             .await;
         let Ok(document) = analysed else { return };
         let Some(document) = self.documents.store(document) else {
@@ -85,7 +113,12 @@ impl Backend {
                     .map_err(Clone::clone);
                 let wall = features::preview::wall_diagnostics(&document, association);
                 let mut all = features::diagnostics::diagnostics(&document, encoding);
-                all.extend(features::diagnostics::to_lsp(&document, &wall, encoding));
+                all.extend(features::diagnostics::to_lsp(
+                    &document,
+                    &wall,
+                    features::diagnostics::COMPILER,
+                    encoding,
+                ));
                 all
             })
             .await
@@ -102,7 +135,7 @@ impl Backend {
     /// Analyses every open document again (settings, imports or models changed).
     async fn refresh_all(&self) {
         for document in self.documents.all() {
-            self.update(
+            self.analyse(
                 document.uri.clone(),
                 document.version,
                 document.text().to_string(),

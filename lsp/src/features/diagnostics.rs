@@ -9,14 +9,19 @@ use tower_lsp_server::ls_types::{
 
 /// The checker's diagnostics of the document.
 pub fn diagnostics(document: &Document, encoding: Encoding) -> Vec<Diagnostic> {
-    to_lsp(document, &document.analysis.diagnostics, encoding)
+    to_lsp(document, &document.analysis.diagnostics, CHECKER, encoding)
 }
+
+/// The `source` of the checker's diagnostics, and of the compiler's on the associated wall.
+pub const CHECKER: &str = "asmrep";
+pub const COMPILER: &str = "asmrep compile";
 
 /// Diagnostics over the document's text (the checker's, the compiler's) in LSP form. The
 /// compiler's diagnostics about the geometry alone have no span: they show on the first line.
 pub fn to_lsp(
     document: &Document,
     diagnostics: &[asmrep::Diagnostic],
+    source: &str,
     encoding: Encoding,
 ) -> Vec<Diagnostic> {
     let map = PositionMap::new(document.text(), &document.line_index, encoding);
@@ -30,7 +35,7 @@ pub fn to_lsp(
                 Severity::Info => DiagnosticSeverity::INFORMATION,
             }),
             code: Some(NumberOrString::String(d.code.to_string())),
-            source: Some("asmrep".into()),
+            source: Some(source.into()),
             message: match &d.hint {
                 Some(hint) => format!("{}\n{hint}", d.message),
                 None => d.message.clone(),

@@ -24,6 +24,7 @@ pub(crate) mod tests {
             Uri::from_str("untitled:test.asm").expect("a URI"),
             1,
             text.to_string(),
+            &Default::default(),
         )
     }
 
@@ -33,6 +34,7 @@ pub(crate) mod tests {
             Uri::from_file_path(path).expect("an absolute path"),
             1,
             text.to_string(),
+            &Default::default(),
         )
     }
 
