@@ -109,3 +109,27 @@ impl Documents {
         all
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::str::FromStr;
+
+    #[test]
+    fn a_stale_analysis_is_dropped() {
+        let uri = Uri::from_str("untitled:a.asm").unwrap();
+        let documents = Documents::default();
+        let open = OpenTexts::default();
+        assert!(documents
+            .store(Document::new(uri.clone(), 2, "pattern {\n}\n".into(), &open))
+            .is_some());
+        assert!(documents
+            .store(Document::new(uri.clone(), 1, "old".into(), &open))
+            .is_none());
+        assert_eq!(documents.get(&uri).unwrap().text(), "pattern {\n}\n");
+        assert!(documents.is_current(&uri, 2) && !documents.is_current(&uri, 1));
+        assert!(documents
+            .store(Document::new(uri.clone(), 3, "new".into(), &open))
+            .is_some());
+    }
+}
