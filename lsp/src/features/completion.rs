@@ -21,8 +21,10 @@ pub fn completion(document: &Document, offset: usize) -> Vec<CompletionItem> {
     if line.contains('#') || line.matches('"').count() % 2 == 1 {
         return Vec::new();
     }
-    // The word being typed is the client's to filter on; what comes before it decides.
-    let before = line.trim_end_matches(|c: char| c.is_ascii_alphanumeric() || c == '_');
+    // The word being typed is the client's to filter on; what comes before it decides, from
+    // the last `{` on (`pattern = p with { head_joint = `).
+    let fact = line.rsplit('{').next().unwrap_or(line);
+    let before = fact.trim_end_matches(|c: char| c.is_ascii_alphanumeric() || c == '_');
     let frames = lookup::frames_at(&document.analysis.tree, offset);
     let section = frames.last().and_then(|f| f.kind);
 
@@ -267,6 +269,14 @@ mod tests {
         assert_eq!(
             labels("pattern = std::bonds::running with {\n    he|\n}\n"),
             ["bond", "offset", "head_joint", "bed_joint"]
+        );
+        assert_eq!(
+            labels("pattern = std::bonds::running with { he| }\n"),
+            ["bond", "offset", "head_joint", "bed_joint"]
+        );
+        assert_eq!(
+            labels("pattern = std::bonds::running with { bond = | }\n"),
+            ["stack", "running"]
         );
     }
 

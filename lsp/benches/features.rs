@@ -1,0 +1,112 @@
+//! Every feature function on a generated 2,000-line rule file (named definitions of every kind,
+//! then the rules using them): the budget is well under 50 ms per request. `analysis` is what
+//! each keystroke costs before diagnostics (the checker over the whole file); the others run on
+//! an analysed document, as the server answers requests.
+
+use asm_lsp::documents::{Document, OpenTexts};
+use asm_lsp::features::{self, lookup::Files};
+use asm_lsp::position::{Encoding, PositionMap};
+use criterion::{criterion_group, criterion_main, Criterion};
+use std::hint::black_box;
+use std::str::FromStr;
+use tower_lsp_server::ls_types::{Position, Range, Uri};
+
+/// About `lines` lines: groups of a block, a pattern and a layout definition, then the rules.
+fn generated(lines: usize) -> String {
+    let mut text = String::from("asmrep 1\nuse std::formats::NF\nuse std::bonds\n\n");
+    let mut i = 0;
+    while text.lines().count() + 10 < lines {
+        text.push_str(&format!(
+            "# Unit {i}, from the drawing's schedule.\nblock b{i} {{\n    size     = {l} mm x 115 mm x 71 mm\n    material = \"clay brick {i}\"\n}}\n\n\
+             pattern p{i} {{\n    bond       = running\n    offset     = 1/{d}\n    head_joint = 10 mm\n    bed_joint  = 12 mm\n}}\n\n\
+             layout l{i} {{\n    align  = wall_center\n    anchor = unit_center\n    shift  = {i} mm\n    edge {{\n        min_cut     = 60 mm\n        joint_range = 8 mm .. 14 mm\n        absorb      = 5 mm\n    }}\n}}\n\n",
+            l = 200 + i % 50,
+            d = 2 + i % 3,
+        ));
+        i += 1;
+    }
+    text.push_str(&format!(
+        "block {{\n    unit     = NF\n    material = \"clay brick\"\n}}\n\npattern = p{last} with {{ head_joint = 11 mm }}\n\n\
+         layout = l{last}\n",
+        last = i - 1
+    ));
+    text
+}
+
+struct StdOnly;
+
+impl Files for StdOnly {
+    fn text(&self, name: &str) -> Option<String> {
+        features::lookup::std_text(name).map(String::from)
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let text = generated(2000);
+    assert!(text.lines().count() >= 2000, "{} lines", text.lines().count());
+    let uri = Uri::from_str("untitled:bench.asm").unwrap();
+    let open = OpenTexts::default();
+    let document = Document::new(uri.clone(), 1, text.clone(), &open);
+    assert!(
+        !document.analysis.has_errors(),
+        "{:?}",
+        document.analysis.diagnostics.first()
+    );
+    let encoding = Encoding::Utf16;
+    let map = PositionMap::new(document.text(), &document.line_index, encoding);
+    let last_use = text.rfind("= p").unwrap() + 3;
+    let whole = Range {
+        start: Position::new(0, 0),
+        end: map.position(text.len()),
+    };
+    let in_pattern = text.find("    head_joint").unwrap();
+    let documents = vec![std::sync::Arc::new(Document::new(
+        uri.clone(),
+        1,
+        text.clone(),
+        &open,
+    ))];
+
+    let mut group = c.benchmark_group("features_2000_lines");
+    group.bench_function("analysis", |b| {
+        b.iter(|| Document::new(uri.clone(), 2, black_box(text.clone()), &open))
+    });
+    group.bench_function("diagnostics", |b| {
+        b.iter(|| features::diagnostics::diagnostics(black_box(&document), encoding))
+    });
+    group.bench_function("hover", |b| {
+        b.iter(|| features::hover::hover(&document, black_box(in_pattern + 6), &StdOnly, encoding))
+    });
+    group.bench_function("completion", |b| {
+        b.iter(|| features::completion::completion(&document, black_box(in_pattern)))
+    });
+    group.bench_function("definition", |b| {
+        b.iter(|| features::navigation::definition(&document, black_box(last_use)))
+    });
+    let target = features::navigation::definition(&document, last_use).unwrap();
+    group.bench_function("references", |b| {
+        b.iter(|| features::navigation::references(&documents, black_box(&target), true))
+    });
+    group.bench_function("document_symbols", |b| {
+        b.iter(|| features::outline::document_symbols(black_box(&document), encoding))
+    });
+    group.bench_function("folding_ranges", |b| {
+        b.iter(|| features::outline::folding_ranges(black_box(&document), encoding))
+    });
+    group.bench_function("semantic_tokens", |b| {
+        b.iter(|| features::semantic_tokens::semantic_tokens(black_box(&document), encoding))
+    });
+    group.bench_function("inlay_hints", |b| {
+        b.iter(|| features::inlay_hints::inlay_hints(black_box(&document), whole, encoding))
+    });
+    group.bench_function("formatting", |b| {
+        b.iter(|| features::formatting::formatting(black_box(&document), encoding))
+    });
+    group.bench_function("code_actions", |b| {
+        b.iter(|| features::code_action::code_actions(black_box(&document), whole, encoding))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
