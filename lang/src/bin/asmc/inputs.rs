@@ -27,24 +27,40 @@ pub struct Rules {
     pub spans: RuleSpans,
 }
 
+/// Reads rules: a `.asm` rule file (checked; its errors are reported) or, for `.json`, the
+/// AsmRep JSON form.
 pub fn read_rules(path: &Path) -> Result<Rules, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    if path.extension().and_then(|e| e.to_str()) == Some("json") {
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            eprintln!("error: cannot read rules {}: {e}", path.display());
+            Failure::Usage
+        })?;
+        let file = SourceFile::new(path.display().to_string(), text);
+        return match input::rules_from_json(&file) {
+            Ok((rules, spans)) => Ok(Rules { file, rules, spans }),
+            Err(d) => {
+                print_diagnostics(&file, &[*d]);
+                Err(Failure::Input)
+            }
+        };
+    }
+    let (file, analysis) = asmrep::check::analyze_path(path).map_err(|e| {
         eprintln!("error: cannot read rules {}: {e}", path.display());
         Failure::Usage
     })?;
-    let file = SourceFile::new(path.display().to_string(), text);
-    if path.extension().and_then(|e| e.to_str()) != Some("json") {
-        eprintln!(
-            "error: {}: this build reads rules in the AsmRep JSON form (RULES.json); `.asm` rules \
-             are compiled once the rule checker is part of asmc",
-            path.display()
-        );
-        return Err(Failure::Usage);
-    }
-    match input::rules_from_json(&file) {
-        Ok((rules, spans)) => Ok(Rules { file, rules, spans }),
-        Err(d) => {
-            print_diagnostics(&file, &[*d]);
+    print_diagnostics(&file, &analysis.diagnostics);
+    match analysis.asmrep {
+        Some(rules) => Ok(Rules {
+            file,
+            rules,
+            spans: analysis.spans,
+        }),
+        None if analysis.has_errors() => Err(Failure::Input),
+        None => {
+            eprintln!(
+                "error: {} defines presets only; it has no rules (block, pattern, layout) to compile",
+                path.display()
+            );
             Err(Failure::Input)
         }
     }
@@ -128,4 +144,22 @@ pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
         "{}",
         asmrep::report::render_human_or_plain(file, diagnostics, color)
     );
+}
+
+/// Reads a task spec (what `asmc compile` wrote), for `verify` and `export`.
+pub fn read_spec(path: &Path) -> Result<asmrep::spec::TaskSpec, Failure> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        eprintln!("error: cannot read {}: {e}", path.display());
+        Failure::Usage
+    })?;
+    serde_json::from_str(&text).map_err(|e| {
+        eprintln!(
+            "error: {}:{}:{}: not a task spec: {e}",
+            path.display(),
+            e.line(),
+            e.column()
+        );
+        eprintln!("  hint: a task spec is what `asmc compile` writes (format asmrep.taskspec/1)");
+        Failure::Input
+    })
 }
