@@ -3,7 +3,7 @@
 //!
 //! ```toml
 //! [preview]                       # for every rule file below this folder
-//! model = "models/house.json"     # ElemRep / ElemFile JSON (IFC once the reader is in)
+//! model = "models/house.ifc"      # an IFC model, or ElemRep / ElemFile JSON
 //! wall  = "Wall-A"                # IFC GlobalId or name; optional for one-wall models
 //!
 //! [preview.files."c.asm"]         # for one file, overriding [preview]

@@ -229,14 +229,7 @@ impl Models {
                 return Ok(Arc::clone(model));
             }
         }
-        if path.extension().and_then(|e| e.to_str()) != Some("json") {
-            return Err(format!(
-                "the model {}: this build previews ElemRep JSON models; convert an IFC model with `asmc elem`",
-                path.display()
-            ));
-        }
-        let bytes = std::fs::read(path).map_err(|e| format!("the model {}: {e}", path.display()))?;
-        let model = Arc::new(Model::from_json(path.display().to_string(), bytes)?);
+        let model = Arc::new(Model::read(path)?);
         read.insert(path.to_path_buf(), (stamp, Arc::clone(&model)));
         Ok(model)
     }

@@ -47,11 +47,26 @@ pub struct Model {
 }
 
 impl Model {
-    /// Reads ElemRep / ElemFile JSON.
-    pub fn from_json(name: String, bytes: Vec<u8>) -> Result<Model, String> {
-        let walls =
-            input::walls_from_json(&String::from_utf8_lossy(&bytes)).map_err(|e| format!("{name}: {e}"))?;
-        Ok(Model { name, bytes, walls })
+    /// Reads an IFC model or ElemRep / ElemFile JSON, every wall of it (as `asmc elem` does).
+    pub fn read(path: &std::path::Path) -> Result<Model, String> {
+        let name = path.display().to_string();
+        let loaded =
+            asmrep::elem::load(path, &asmrep::elem::ExtractOptions::default()).map_err(|e| match &e {
+                asmrep::elem::LoadError::Input { diagnostics, .. } => match diagnostics.first() {
+                    Some(first) => format!("the model {e}; the first: {}", first.message),
+                    None => format!("the model {e}"),
+                },
+                _ => format!("the model {name}: {e}"),
+            })?;
+        if loaded.elem.walls.is_empty() {
+            return Err(format!("the model {name} has no wall that can be read"));
+        }
+        let bytes = std::fs::read(path).map_err(|e| format!("the model {name}: {e}"))?;
+        Ok(Model {
+            name,
+            bytes,
+            walls: loaded.elem.walls,
+        })
     }
 
     /// The wall named by id or name, or the only one.
@@ -159,7 +174,7 @@ mod tests {
 
     fn model(case: &str) -> Model {
         let path = format!("{}/../tests/compile/{case}/elem.json", env!("CARGO_MANIFEST_DIR"));
-        Model::from_json(case.into(), std::fs::read(path).unwrap()).unwrap()
+        Model::read(std::path::Path::new(&path)).unwrap()
     }
 
     const RULES: &str = "asmrep 1\nuse std::formats::NF\nblock {\n    unit = NF\n}\npattern = std::bonds::running\nlayout {\n    align  = opening_center\n    anchor = joint_center\n}\n";
@@ -175,6 +190,28 @@ mod tests {
         assert!(
             result.units.unwrap() > 36 * 20 && result.cut.unwrap() > 0,
             "{result:?}"
+        );
+    }
+
+    #[test]
+    fn an_ifc_model_is_read_directly() {
+        let path = format!(
+            "{}/../tests/fixtures/ifc/bsi-wall-with-opening-and-window.ifc",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let model = Model::read(std::path::Path::new(&path)).unwrap();
+        let result = preview(&doc(RULES), Ok((&model, None)));
+        assert_eq!(result.message, None);
+        assert!(
+            result.svg.is_some() && result.units.unwrap() > 0 && result.courses.unwrap() > 0,
+            "{result:?}"
+        );
+        let missing = Model::read(std::path::Path::new("/nonexistent/model.ifc"))
+            .err()
+            .unwrap();
+        assert!(
+            missing.starts_with("the model /nonexistent/model.ifc: "),
+            "{missing}"
         );
     }
 
