@@ -72,35 +72,34 @@ impl Model {
     /// The wall named by id or name, or the only one.
     pub fn wall(&self, wanted: Option<&str>) -> Result<&ElemRep, String> {
         match wanted.filter(|w| !w.is_empty()) {
-            Some(wanted) => input::select_wall(&self.walls, wanted)
-                .map(|i| &self.walls[i])
-                .ok_or_else(|| {
-                    format!(
-                        "{} has no wall {wanted:?}; its walls are {}",
+            Some(wanted) => match input::select_wall(&self.walls, wanted) {
+                Some(i) => Ok(&self.walls[i]),
+                None => {
+                    let file = asmrep::elem::ElemFile {
+                        schema: String::new(),
+                        length_unit_m: 0.001,
+                        walls: self.walls.clone(),
+                        warnings: Vec::new(),
+                    };
+                    let why = asmrep::elem::select_walls(file, wanted).err();
+                    Err(format!(
+                        "{}: {}",
                         self.name,
-                        self.wall_list()
-                    )
-                }),
+                        why.map_or_else(String::new, |e| e.to_string())
+                    ))
+                }
+            },
             None if self.walls.len() == 1 => Ok(&self.walls[0]),
-            None => Err(format!(
-                "{} has {} walls: choose one with `wall` (one of {})",
-                self.name,
-                self.walls.len(),
-                self.wall_list()
-            )),
+            None => {
+                let ids: Vec<&str> = self.walls.iter().map(|w| w.wall.id.as_str()).collect();
+                Err(format!(
+                    "{} has {} walls: choose one with `wall` (one of {})",
+                    self.name,
+                    self.walls.len(),
+                    ids.join(", ")
+                ))
+            }
         }
-    }
-
-    fn wall_list(&self) -> String {
-        let ids: Vec<String> = self
-            .walls
-            .iter()
-            .map(|w| match &w.wall.name {
-                Some(name) => format!("{} ({name})", w.wall.id),
-                None => w.wall.id.clone(),
-            })
-            .collect();
-        ids.join(", ")
     }
 }
 
@@ -224,10 +223,11 @@ mod tests {
             Some("the rules have errors: fix them to see the wall")
         );
         let unknown = preview(&doc(RULES), Ok((&model, Some("nope"))));
-        assert!(unknown
-            .message
-            .unwrap()
-            .contains("has no wall \"nope\"; its walls are 1Zmlh46q91mB9EyXQvK4hq (Wall-A)"));
+        let why = unknown.message.unwrap();
+        assert!(why.ends_with(
+            "paper_c_running_opening_center/elem.json: no wall has the id, name or STEP id `nope`; \
+             the walls are: 1Zmlh46q91mB9EyXQvK4hq (Wall-A)"
+        ));
         let none = preview(&doc(RULES), Err("no model".into()));
         assert_eq!(none, PreviewResult::message("no model"));
     }
