@@ -2,6 +2,10 @@
 # The extension's offline checks: type-check, lint, bundle, grammar assertions, packaging.
 # With a built asm-lsp (ASM_LSP=path), the .vsix carries it under server/.
 set -euo pipefail
+# ASM_LSP may be relative to where this was called from (`ASM_LSP=target/release/asm-lsp`).
+if [ -n "${ASM_LSP:-}" ]; then
+  ASM_LSP="$(realpath "$ASM_LSP")"
+fi
 cd "$(dirname "$0")"
 npm ci --no-audit --no-fund
 npm run -s typecheck
