@@ -1,7 +1,8 @@
 //! Every feature function on a generated 2,000-line rule file (named definitions of every kind,
-//! then the rules using them): the budget is well under 50 ms per request. `analysis` is what
-//! each keystroke costs before diagnostics (the checker over the whole file); the others run on
-//! an analysed document, as the server answers requests.
+//! then the rules using them): the budget is well under 50 ms per request. A keystroke costs
+//! `analysis` (the checker over the whole file) + `diagnostics` + `wall_diagnostics` (the
+//! compiler on the associated wall); the others run on an analysed document, as the server
+//! answers requests.
 
 use asm_lsp::documents::{Document, OpenTexts};
 use asm_lsp::features::{self, lookup::Files};
@@ -104,6 +105,19 @@ fn bench(c: &mut Criterion) {
     });
     group.bench_function("code_actions", |b| {
         b.iter(|| features::code_action::code_actions(black_box(&document), whole, encoding))
+    });
+    // The wall-dependent part of each keystroke's diagnostics, and the preview, on the paper's
+    // configuration (c) wall: 6 m x 3 m with a window, about 800 units.
+    let model_path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/compile/paper_c_running_opening_center/elem.json"
+    );
+    let model = features::preview::Model::read(std::path::Path::new(model_path)).unwrap();
+    group.bench_function("wall_diagnostics", |b| {
+        b.iter(|| features::preview::wall_diagnostics(black_box(&document), Ok((&model, None))))
+    });
+    group.bench_function("preview", |b| {
+        b.iter(|| features::preview::preview(black_box(&document), Ok((&model, None))))
     });
     group.finish();
 }
