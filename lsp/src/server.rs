@@ -434,21 +434,8 @@ impl LanguageServer for Backend {
         let encoding = self.encoding();
         self.guarded("prepareRename", || {
             let map = PositionMap::new(document.text(), &document.line_index, encoding);
-            let symbols = &document.analysis.symbols;
-            let touches = |span: asmrep::Span| span.start <= offset && offset <= span.end;
-            let renameable = symbols
-                .definitions
-                .iter()
-                .map(|d| d.span)
-                .find(|s| touches(*s))
-                .or_else(|| {
-                    symbols
-                        .references
-                        .iter()
-                        .find(|r| touches(r.span) && !r.file.starts_with("std::"))
-                        .map(|r| r.span)
-                });
-            renameable.map(|span| PrepareRenameResponse::Range(map.range(span)))
+            features::navigation::prepare_rename(&document, offset)
+                .map(|span| PrepareRenameResponse::Range(map.range(span)))
         })
         .await
     }

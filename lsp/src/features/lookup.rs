@@ -79,20 +79,20 @@ pub fn frames_at(tree: &File, offset: usize) -> Vec<Frame<'_>> {
 pub fn placed_entries(tree: &File) -> Vec<Placed<'_>> {
     fn walk<'t>(items: &'t [Item], section: Option<SectionKind>, in_rules: bool, out: &mut Vec<Placed<'t>>) {
         for item in items {
+            // An unnamed top-level section is (part of) the rules; what is inside it too.
+            let item_in_rules = match item {
+                Item::Entry(entry) => in_rules || (section.is_none() && entry.name.is_none()),
+                _ => false,
+            };
             if let Item::Entry(entry) = item {
-                let in_rules = in_rules || (section.is_none() && entry.name.is_none());
                 out.push(Placed {
                     entry,
                     section,
-                    in_rules,
+                    in_rules: item_in_rules,
                 });
             }
             for (kind, body) in bodies(item) {
-                let nested_in_rules = match item {
-                    Item::Entry(e) => in_rules || (section.is_none() && e.name.is_none()),
-                    _ => false,
-                };
-                walk(&body.items, kind, nested_in_rules, out);
+                walk(&body.items, kind, item_in_rules, out);
             }
         }
     }

@@ -73,6 +73,16 @@ pub fn references(documents: &[Arc<Document>], target: &Place, with_declaration:
     found
 }
 
+/// The name at `offset` if it can be renamed: a definition of this file, or a reference to
+/// one outside the stdlib.
+pub fn prepare_rename(document: &Document, offset: usize) -> Option<Span> {
+    match lookup::symbol_at(document, offset)? {
+        Symbol::Definition(d) => Some(d.span),
+        Symbol::Reference(r) if !r.file.starts_with("std::") => Some(r.span),
+        _ => None,
+    }
+}
+
 /// Why a definition cannot be renamed, or the places to rewrite.
 pub fn rename(documents: &[Arc<Document>], target: &Place, new_name: &str) -> Result<Vec<Place>, String> {
     if target.is_stdlib() {
@@ -166,6 +176,25 @@ mod tests {
     #[test]
     fn the_stdlib_cannot_be_renamed() {
         let document = doc(TEXT);
+        let (use_p, def_p) = (TEXT.rfind("= p").unwrap() + 2, TEXT.find("p {").unwrap());
+        assert_eq!(
+            prepare_rename(&document, use_p),
+            Some(Span::new(use_p, use_p + 1))
+        );
+        assert_eq!(
+            prepare_rename(&document, def_p),
+            Some(Span::new(def_p, def_p + 1))
+        );
+        assert_eq!(
+            prepare_rename(&document, TEXT.rfind("NF").unwrap()),
+            None,
+            "a stdlib name"
+        );
+        assert_eq!(
+            prepare_rename(&document, TEXT.find("bond").unwrap()),
+            None,
+            "a field"
+        );
         let target = definition(&document, TEXT.rfind("NF").unwrap()).unwrap();
         assert!(rename(&[Arc::new(document)], &target, "X")
             .unwrap_err()
