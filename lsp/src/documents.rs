@@ -42,6 +42,34 @@ impl Document {
         }
     }
 
+    /// The text without an analysis, for when the checker failed on it: later incremental
+    /// changes still apply to the right text.
+    pub fn unchecked(uri: Uri, version: i32, text: String) -> Document {
+        let name = path_of(&uri).map_or_else(|| uri.to_string(), |p| p.display().to_string());
+        let source = SourceFile::new(name, text);
+        let tree = asmrep::syntax::tree::File {
+            header: None,
+            items: Vec::new(),
+            comments: Vec::new(),
+            span: asmrep::Span::default(),
+        };
+        let analysis = Analysis {
+            tree,
+            diagnostics: Vec::new(),
+            asmrep: None,
+            spans: Default::default(),
+            symbols: Default::default(),
+        };
+        Document {
+            line_index: LineIndex::new(&source.text),
+            canonical: canonical_name(&source.name),
+            uri,
+            version,
+            source,
+            analysis,
+        }
+    }
+
     pub fn text(&self) -> &str {
         &self.source.text
     }

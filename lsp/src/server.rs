@@ -98,9 +98,32 @@ impl Backend {
         let encoding = self.encoding();
         let open = self.documents.texts();
         let analysed = self
-            .guarded("analysis", || Document::new(uri.clone(), version, text, &open))
+            .guarded("analysis", || {
+                Document::new(uri.clone(), version, text.clone(), &open)
+            })
             .await;
-        let Ok(document) = analysed else { return };
+        let document = match analysed {
+            Ok(document) => document,
+            Err(error) => {
+                // Keep the text, so that the next edits apply to it, and say what happened.
+                if self
+                    .documents
+                    .store(Document::unchecked(uri.clone(), version, text))
+                    .is_some()
+                {
+                    let failed = tower_lsp_server::ls_types::Diagnostic {
+                        severity: Some(DiagnosticSeverity::ERROR),
+                        source: Some("asm-lsp".into()),
+                        message: format!("{}; this text is not checked (please report it)", error.message),
+                        ..Default::default()
+                    };
+                    self.client
+                        .publish_diagnostics(uri, vec![failed], Some(version))
+                        .await;
+                }
+                return;
+            }
+        };
         let Some(document) = self.documents.store(document) else {
             return;
         };
