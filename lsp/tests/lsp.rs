@@ -10,9 +10,12 @@
 //!   FILE with the position, range and any further params;
 //! * `{"apply": FILE}`: applies the previous answer's edits (a formatting result, the first code
 //!   action, or a rename's workspace edit) as the editor would, by incremental changes;
-//! * `{"notify": METHOD, "params": {…}}`.
+//! * `{"notify": METHOD, "params": {…}}`;
+//! * `{"write": FILE, "text": T}`: writes a file of the case folder, as another program would.
 //!
-//! The case folder is copied to a scratch folder first; its path shows as `$CASE`.
+//! The case folder is copied to a scratch folder first; `$CASE` in a step stands for its path,
+//! and its path shows as `$CASE` in the answers. After the session, every stdlib copy the
+//! server wrote for "go to definition" must be read-only.
 
 mod support;
 
@@ -79,7 +82,15 @@ impl Session {
             return None;
         }
         if let Some(method) = s("notify") {
-            self.client.notify(method, step["params"].clone());
+            let params = step["params"]
+                .to_string()
+                .replace("$CASE", &self.dir.display().to_string());
+            self.client
+                .notify(method, serde_json::from_str(&params).expect("JSON"));
+            return None;
+        }
+        if let Some(file) = s("write") {
+            std::fs::write(self.dir.join(file), s("text").expect("a text to write")).expect("written");
             return None;
         }
         let method = s("request").expect("a step is open, change, diagnostics, apply, notify or request");
@@ -182,6 +193,21 @@ fn normalized(answer: Value, dir: &Path) -> Value {
     serde_json::from_str(&text).expect("still JSON")
 }
 
+fn assert_stdlib_copies_read_only(dir: &Path) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    for entry in entries {
+        let path = entry.expect("an entry").path();
+        if path.is_dir() {
+            assert_stdlib_copies_read_only(&path);
+        } else {
+            let permissions = std::fs::metadata(&path).expect("metadata").permissions();
+            assert!(permissions.readonly(), "{} is writable", path.display());
+        }
+    }
+}
+
 fn copy_case(from: &Path, to: &Path) {
     for entry in std::fs::read_dir(from).expect("a case folder") {
         let path = entry.expect("an entry").path();
@@ -223,6 +249,7 @@ fn run_case(case: &Path) {
         transcript.push(entry);
     }
     assert_eq!(s.client.shutdown(), Some(0), "exit after shutdown is exit code 0");
+    assert_stdlib_copies_read_only(&dir.join(".cache"));
     insta::with_settings!({snapshot_path => case, prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_json_snapshot!("session", transcript);
     });
