@@ -112,12 +112,12 @@ fn bench(c: &mut Criterion) {
         env!("CARGO_MANIFEST_DIR"),
         "/../tests/compile/paper_c_running_opening_center/elem.json"
     );
-    let model = features::preview::Model::read(std::path::Path::new(model_path)).unwrap();
+    let model = features::preview::Model::read(std::path::Path::new(model_path), None).unwrap();
     group.bench_function("wall_diagnostics", |b| {
-        b.iter(|| features::preview::wall_diagnostics(black_box(&document), Ok((&model, None))))
+        b.iter(|| features::preview::wall_diagnostics(black_box(&document), Ok(&model)))
     });
     group.bench_function("preview", |b| {
-        b.iter(|| features::preview::preview(black_box(&document), Ok((&model, None))))
+        b.iter(|| features::preview::preview(black_box(&document), Ok(&model)))
     });
     group.finish();
 }

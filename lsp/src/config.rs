@@ -4,7 +4,7 @@
 //! ```toml
 //! [preview]                       # for every rule file below this folder
 //! model = "models/house.ifc"      # an IFC model, or ElemRep / ElemFile JSON
-//! wall  = "Wall-A"                # IFC GlobalId or name; optional for one-wall models
+//! wall  = "Wall-A"                # GlobalId, name or STEP id (`#44`); else the first wall
 //!
 //! [preview.files."c.asm"]         # for one file, overriding [preview]
 //! model = "models/opening.json"

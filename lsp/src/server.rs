@@ -130,10 +130,7 @@ impl Backend {
         let model = self.model_of(&document);
         let Ok(diagnostics) = self
             .guarded("diagnostics", || {
-                let association = model
-                    .as_ref()
-                    .map(|(m, wall)| (&**m, wall.as_deref()))
-                    .map_err(Clone::clone);
+                let association = model.as_deref().map_err(Clone::clone);
                 let wall = features::preview::wall_diagnostics(&document, association);
                 let mut all = features::diagnostics::diagnostics(&document, encoding);
                 all.extend(features::diagnostics::to_lsp(
@@ -182,13 +179,12 @@ impl Backend {
     }
 
     /// The model associated with a document, read (and cached until the file changes).
-    fn model_of(&self, document: &Document) -> std::result::Result<(Arc<Model>, Option<String>), String> {
+    fn model_of(&self, document: &Document) -> std::result::Result<Arc<Model>, String> {
         let settings = self.settings.lock().unwrap_or_else(|e| e.into_inner()).clone();
         let root = self.root.get().cloned().flatten();
         let path = path_of(&document.uri);
         let association = config::associate(path.as_deref(), &settings, root.as_deref())?;
-        let model = self.models.load(&association.model)?;
-        Ok((model, association.wall))
+        self.models.load(&association.model, association.wall.as_deref())
     }
 
     /// A place as a location: in an open document, a file on disk, or the read-only copy of a
@@ -223,37 +219,39 @@ impl Backend {
         let document = self.document(&params.text_document.uri)?;
         let model = self.model_of(&document);
         self.guarded("preview", || {
-            let association = model
-                .as_ref()
-                .map(|(m, wall)| (&**m, wall.as_deref()))
-                .map_err(Clone::clone);
+            let association = model.as_deref().map_err(Clone::clone);
             features::preview::preview(&document, association)
         })
         .await
     }
 }
 
-/// The geometry files read so far, kept while their size and modification time stay the same.
+/// The geometry files read so far (by path and wall), kept while their size and modification
+/// time stay the same.
 #[derive(Default)]
 struct Models {
-    read: Mutex<HashMap<PathBuf, (Stamp, Arc<Model>)>>,
+    read: Mutex<HashMap<ModelKey, (Stamp, Arc<Model>)>>,
 }
+
+/// A model file and the wall chosen in it.
+type ModelKey = (PathBuf, Option<String>);
 
 /// A file's modification time and size.
 type Stamp = (Option<SystemTime>, u64);
 
 impl Models {
-    fn load(&self, path: &Path) -> std::result::Result<Arc<Model>, String> {
+    fn load(&self, path: &Path, wall: Option<&str>) -> std::result::Result<Arc<Model>, String> {
         let meta = std::fs::metadata(path).map_err(|e| format!("the model {}: {e}", path.display()))?;
         let stamp = (meta.modified().ok(), meta.len());
         let mut read = self.read.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some((read_at, model)) = read.get(path) {
+        let key = (path.to_path_buf(), wall.map(String::from));
+        if let Some((read_at, model)) = read.get(&key) {
             if *read_at == stamp {
                 return Ok(Arc::clone(model));
             }
         }
-        let model = Arc::new(Model::read(path)?);
-        read.insert(path.to_path_buf(), (stamp, Arc::clone(&model)));
+        let model = Arc::new(Model::read(path, wall)?);
+        read.insert(key, (stamp, Arc::clone(&model)));
         Ok(model)
     }
 }

@@ -2,7 +2,7 @@
 //! the model associated with it (see [`crate::config`]), drawn by the renderer of `asmc render`.
 
 use crate::documents::Document;
-use asmrep::compile::{self, input, Compiled, UnitKind};
+use asmrep::compile::{self, Compiled, UnitKind};
 use asmrep::spec::{self, SpecDiagnostic};
 use asmrep::{ElemRep, SourceFile};
 use serde::{Deserialize, Serialize};
@@ -39,25 +39,31 @@ impl PreviewResult {
     }
 }
 
-/// A geometry file, read: its walls, and its bytes for the spec's provenance.
+/// A geometry file, read: the walls chosen (the first is previewed), and its bytes for the
+/// spec's provenance.
 pub struct Model {
     pub name: String,
     pub bytes: Vec<u8>,
+    /// Never empty.
     pub walls: Vec<ElemRep>,
 }
 
 impl Model {
-    /// Reads an IFC model or ElemRep / ElemFile JSON, every wall of it (as `asmc elem` does).
-    pub fn read(path: &std::path::Path) -> Result<Model, String> {
+    /// Reads an IFC model or ElemRep / ElemFile JSON as `asmc elem` does, keeping the walls
+    /// whose GlobalId, name or STEP id (`#44`) is `wall`, or every wall.
+    pub fn read(path: &std::path::Path, wall: Option<&str>) -> Result<Model, String> {
         let name = path.display().to_string();
-        let loaded =
-            asmrep::elem::load(path, &asmrep::elem::ExtractOptions::default()).map_err(|e| match &e {
-                asmrep::elem::LoadError::Input { diagnostics, .. } => match diagnostics.first() {
-                    Some(first) => format!("the model {e}; the first: {}", first.message),
-                    None => format!("the model {e}"),
-                },
-                _ => format!("the model {name}: {e}"),
-            })?;
+        let options = asmrep::elem::ExtractOptions {
+            wall: wall.filter(|w| !w.is_empty()).map(String::from),
+            ..asmrep::elem::ExtractOptions::default()
+        };
+        let loaded = asmrep::elem::load(path, &options).map_err(|e| match &e {
+            asmrep::elem::LoadError::Input { diagnostics, .. } => match diagnostics.first() {
+                Some(first) => format!("the model {e}; the first: {}", first.message),
+                None => format!("the model {e}"),
+            },
+            _ => format!("the model {name}: {e}"),
+        })?;
         if loaded.elem.walls.is_empty() {
             return Err(format!("the model {name} has no wall that can be read"));
         }
@@ -69,48 +75,20 @@ impl Model {
         })
     }
 
-    /// The wall named by id or name, or the only one.
-    pub fn wall(&self, wanted: Option<&str>) -> Result<&ElemRep, String> {
-        match wanted.filter(|w| !w.is_empty()) {
-            Some(wanted) => match input::select_wall(&self.walls, wanted) {
-                Some(i) => Ok(&self.walls[i]),
-                None => {
-                    let file = asmrep::elem::ElemFile {
-                        schema: String::new(),
-                        length_unit_m: 0.001,
-                        walls: self.walls.clone(),
-                        warnings: Vec::new(),
-                    };
-                    let why = asmrep::elem::select_walls(file, wanted).err();
-                    Err(format!(
-                        "{}: {}",
-                        self.name,
-                        why.map_or_else(String::new, |e| e.to_string())
-                    ))
-                }
-            },
-            None if self.walls.len() == 1 => Ok(&self.walls[0]),
-            None => {
-                let ids: Vec<&str> = self.walls.iter().map(|w| w.wall.id.as_str()).collect();
-                Err(format!(
-                    "{} has {} walls: choose one with `wall` (one of {})",
-                    self.name,
-                    self.walls.len(),
-                    ids.join(", ")
-                ))
-            }
-        }
+    /// The wall previewed and checked: the first chosen.
+    pub fn wall(&self) -> &ElemRep {
+        &self.walls[0]
     }
 }
 
-/// The model and wall a document is compiled against, or why there is none.
-pub type Association<'a> = Result<(&'a Model, Option<&'a str>), String>;
+/// The model a document is compiled against, or why there is none.
+pub type Association<'a> = Result<&'a Model, String>;
 
 fn compiled<'m>(
     document: &Document,
     association: Association<'m>,
 ) -> Result<(&'m Model, &'m ElemRep, Compiled), String> {
-    let (model, wall) = association?;
+    let model = association?;
     let analysis = &document.analysis;
     let Some(rules) = &analysis.asmrep else {
         return Err(if analysis.has_errors() {
@@ -119,7 +97,7 @@ fn compiled<'m>(
             "this file has no rules (only definitions): nothing to lay".into()
         });
     };
-    let elem = model.wall(wall)?;
+    let elem = model.wall();
     Ok((model, elem, compile::compile(rules, &analysis.spans, elem)))
 }
 
@@ -173,7 +151,7 @@ mod tests {
 
     fn model(case: &str) -> Model {
         let path = format!("{}/../tests/compile/{case}/elem.json", env!("CARGO_MANIFEST_DIR"));
-        Model::read(std::path::Path::new(&path)).unwrap()
+        Model::read(std::path::Path::new(&path), None).unwrap()
     }
 
     const RULES: &str = "asmrep 1\nuse std::formats::NF\nblock {\n    unit = NF\n}\npattern = std::bonds::running\nlayout {\n    align  = opening_center\n    anchor = joint_center\n}\n";
@@ -181,7 +159,7 @@ mod tests {
     #[test]
     fn preview_draws_the_wall_with_its_counts() {
         let model = model("paper_c_running_opening_center");
-        let result = preview(&doc(RULES), Ok((&model, None)));
+        let result = preview(&doc(RULES), Ok(&model));
         assert_eq!(result.message, None);
         assert!(result.svg.as_deref().unwrap().starts_with("<svg"), "an SVG");
         // 3000 mm of wall in 83 mm courses; units of every course, some cut at the ends.
@@ -198,14 +176,14 @@ mod tests {
             "{}/../tests/fixtures/ifc/bsi-wall-with-opening-and-window.ifc",
             env!("CARGO_MANIFEST_DIR")
         );
-        let model = Model::read(std::path::Path::new(&path)).unwrap();
-        let result = preview(&doc(RULES), Ok((&model, None)));
+        let model = Model::read(std::path::Path::new(&path), None).unwrap();
+        let result = preview(&doc(RULES), Ok(&model));
         assert_eq!(result.message, None);
         assert!(
             result.svg.is_some() && result.units.unwrap() > 0 && result.courses.unwrap() > 0,
             "{result:?}"
         );
-        let missing = Model::read(std::path::Path::new("/nonexistent/model.ifc"))
+        let missing = Model::read(std::path::Path::new("/nonexistent/model.ifc"), None)
             .err()
             .unwrap();
         assert!(
@@ -217,17 +195,27 @@ mod tests {
     #[test]
     fn no_preview_says_why() {
         let model = model("paper_c_running_opening_center");
-        let broken = preview(&doc("pattern {\n    bond = stak\n}\n"), Ok((&model, None)));
+        let broken = preview(&doc("pattern {\n    bond = stak\n}\n"), Ok(&model));
         assert_eq!(
             broken.message.as_deref(),
             Some("the rules have errors: fix them to see the wall")
         );
-        let unknown = preview(&doc(RULES), Ok((&model, Some("nope"))));
-        let why = unknown.message.unwrap();
-        assert!(why.ends_with(
-            "paper_c_running_opening_center/elem.json: no wall has the id, name or STEP id `nope`; \
+        let path = format!(
+            "{}/../tests/compile/paper_c_running_opening_center/elem.json",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        let why = Model::read(std::path::Path::new(&path), Some("nope"))
+            .err()
+            .unwrap();
+        assert!(
+            why.ends_with(
+                "paper_c_running_opening_center/elem.json: no wall has the id, name or STEP id `nope`; \
              the walls are: 1Zmlh46q91mB9EyXQvK4hq (Wall-A)"
-        ));
+            ),
+            "{why}"
+        );
+        let chosen = Model::read(std::path::Path::new(&path), Some("Wall-A")).unwrap();
+        assert_eq!(chosen.wall().wall.id, "1Zmlh46q91mB9EyXQvK4hq");
         let none = preview(&doc(RULES), Err("no model".into()));
         assert_eq!(none, PreviewResult::message("no model"));
     }
@@ -235,7 +223,7 @@ mod tests {
     #[test]
     fn wall_dependent_errors_become_diagnostics() {
         let model = model("error_opening_center_without_openings");
-        let diagnostics = wall_diagnostics(&doc(RULES), Ok((&model, None)));
+        let diagnostics = wall_diagnostics(&doc(RULES), Ok(&model));
         assert!(diagnostics.iter().any(|d| d.is_error()), "{diagnostics:?}");
         let at = diagnostics[0].span;
         assert_eq!(&RULES[at.start..at.end], "align  = opening_center");
