@@ -13,6 +13,7 @@ use asmrep::LineIndex;
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::{Arc, Mutex, OnceLock};
 use std::time::SystemTime;
 use tower_lsp_server::jsonrpc::{Error, Result};
@@ -27,10 +28,12 @@ pub struct Backend {
     root: OnceLock<Option<PathBuf>>,
     settings: Mutex<PreviewSettings>,
     models: Models,
+    /// Set by `shutdown`: the process's exit code depends on it.
+    shut_down: Arc<AtomicBool>,
 }
 
 impl Backend {
-    pub fn new(client: Client) -> Backend {
+    pub fn new(client: Client, shut_down: Arc<AtomicBool>) -> Backend {
         Backend {
             client,
             documents: Documents::default(),
@@ -38,6 +41,7 @@ impl Backend {
             root: OnceLock::new(),
             settings: Mutex::default(),
             models: Models::default(),
+            shut_down,
         }
     }
 
@@ -341,6 +345,7 @@ impl LanguageServer for Backend {
     }
 
     async fn shutdown(&self) -> Result<()> {
+        self.shut_down.store(true, Ordering::SeqCst);
         Ok(())
     }
 

@@ -128,6 +128,11 @@ impl Client {
     pub fn shutdown(mut self) -> Option<i32> {
         let answer = self.request("shutdown", Value::Null);
         assert_eq!(answer, Value::Null, "shutdown answers null");
+        self.exit()
+    }
+
+    /// `exit` alone; returns the exit code (1 without `shutdown` first).
+    pub fn exit(mut self) -> Option<i32> {
         self.notify("exit", Value::Null);
         let deadline = Instant::now() + TIMEOUT;
         loop {
