@@ -47,6 +47,7 @@ fn common_suffix(a: &str, b: &str) -> usize {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::features::tests::doc;
 
     #[test]
     fn prefix_and_suffix_stop_at_character_boundaries() {
@@ -54,5 +55,31 @@ mod tests {
         assert_eq!(common_prefix("aß", "a\u{e0}"), 1);
         assert_eq!(common_suffix("xßa", "yßa"), 3);
         assert_eq!(common_suffix("\u{e0}", "ß"), 0);
+    }
+
+    fn applied(text: &str, edits: &[TextEdit]) -> String {
+        let document = doc(text);
+        let map = PositionMap::new(text, &document.line_index, Encoding::Utf16);
+        let mut out = text.to_string();
+        for edit in edits.iter().rev() {
+            let span = map.span(edit.range);
+            out.replace_range(span.start..span.end, &edit.new_text);
+        }
+        out
+    }
+
+    #[test]
+    fn the_edit_gives_the_formatters_text_and_touches_only_the_changed_middle() {
+        let text = "asmrep 1\n\n# ü keeps its place\npattern {\n  bond=stack\n    head_joint   = 10 mm\n}\n";
+        let edits = formatting(&doc(text), Encoding::Utf16).expect("it parses");
+        assert_eq!(edits.len(), 1);
+        assert_eq!(edits[0].range.start.line, 4, "the lines before are kept");
+        let formatted = asmrep::syntax::format(text).unwrap();
+        assert_eq!(applied(text, &edits), formatted);
+        assert_eq!(formatting(&doc(&formatted), Encoding::Utf16), Some(Vec::new()));
+        assert_eq!(
+            formatting(&doc("pattern {\n  bond = = \n"), Encoding::Utf16),
+            None
+        );
     }
 }
