@@ -15,8 +15,9 @@
 //!   of one course in `sequence`.
 //!
 //! Additions to the shape of issue 4, both needed for a spec to be checkable on its own:
-//! `local` has `y_min`/`y_max` too, and `gaps` lists the empty stretches of each course that
-//! are neither head joints nor openings.
+//! `local` has `y_min`/`y_max` too, `gaps` lists the empty stretches of each course that are
+//! neither head joints nor openings, and `wall.reference_face_x` says where the reference face
+//! is (so a verifier can tell the stretch linear mode leaves empty).
 
 use crate::asmrep::AsmRep;
 use crate::compile::{Facing, GapKind, UnitKind, WallLayout};
@@ -71,6 +72,9 @@ pub struct SpecWall {
     pub thickness: f64,
     pub openings: Vec<SpecOpening>,
     pub layout_line_x: f64,
+    /// The face of the structure the wall is laid against (ElemRep R), wall-local x; `null`
+    /// when there is none. Linear mode leaves the wall between it and the layout line empty.
+    pub reference_face_x: Option<f64>,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -367,6 +371,21 @@ pub fn write<W: Write + ?Sized>(
     o.finish()
 }
 
+/// The spec of a compiled wall in memory, with its diagnostics located in `rules_file` (for
+/// tools and tests; `asmc compile` streams with [`write`]).
+pub fn to_vec(
+    source: &Source,
+    rules: &AsmRep,
+    rules_file: &SourceFile,
+    layout: &WallLayout,
+    diagnostics: &[Diagnostic],
+) -> Vec<u8> {
+    let diagnostics = SpecDiagnostic::from_diagnostics(rules_file, diagnostics);
+    let mut out = Vec::new();
+    write(&mut out, source, rules, layout, &diagnostics).expect("writing to memory cannot fail");
+    out
+}
+
 fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     let frame = &layout.frame;
     let [x, y, z] = frame.axes();
@@ -418,6 +437,12 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     });
     o.key(b"    ", "layout_line_x");
     o.metres(layout.layout_line_x);
+    o.raw(b",\n");
+    o.key(b"    ", "reference_face_x");
+    match layout.reference_face_x {
+        Some(x) => o.metres(x),
+        None => o.raw(b"null"),
+    }
     o.raw(b"\n  },\n");
 }
 

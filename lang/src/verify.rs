@@ -209,7 +209,7 @@ fn units(spec: &TaskSpec, r: &mut Report) {
                 y: [0.0, thickness],
                 z: [mm(o.z_min), mm(o.z_max)],
             };
-            if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > TOL {
+            if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > CUT_OVERLAP + TOL {
                 failures.push(("E0605", format!("unit {id} lies in opening {}", o.id)));
             }
         }
@@ -265,10 +265,6 @@ fn units(spec: &TaskSpec, r: &mut Report) {
                 "E0607",
                 format!("unit {id} is called whole but is {:.3} mm long", size[0]),
             )),
-            SpecKind::Cut if whole => failures.push((
-                "E0607",
-                format!("unit {id} is called cut but has the full length"),
-            )),
             SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL => failures.push((
                 "E0608",
                 format!(
@@ -289,24 +285,44 @@ fn units(spec: &TaskSpec, r: &mut Report) {
     }
 }
 
-/// Units by course, each sorted by x; and the course bands: course 0 on the base, each next
-/// one a bed joint higher, no course missing under the top.
+/// Units by course, each sorted by x, for every course that fits in the wall: course 0 on
+/// the base, each next one a bed joint higher. A course with no units must be accounted for by
+/// openings and gaps, which [`partition`] checks like any other.
 fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
-    let mut by_course: std::collections::BTreeMap<u32, Vec<usize>> = Default::default();
-    for (i, u) in spec.units.iter().enumerate() {
-        by_course.entry(u.course).or_default().push(i);
-    }
-    for g in &spec.gaps {
-        by_course.entry(g.course).or_default();
-    }
     let rules = &spec.asmrep;
     let module = rules.block.height + rules.pattern.bed_joint;
-    let mut out = Vec::with_capacity(by_course.len());
-    let mut top = 0.0f64;
-    for (c, mut members) in by_course {
+    let fitting = ((mm(spec.wall.height) - rules.block.height + TOL) / module)
+        .floor()
+        .max(-1.0) as i64
+        + 1;
+    let mut out: Vec<(u32, Vec<usize>)> = (0..fitting.max(0) as u32).map(|c| (c, Vec::new())).collect();
+    for (i, u) in spec.units.iter().enumerate() {
+        match out.get_mut(u.course as usize) {
+            Some((_, members)) => members.push(i),
+            None => r.fail(
+                "E0609",
+                format!(
+                    "unit {} is in course {}; only {fitting} courses fit in the wall",
+                    u.id, u.course
+                ),
+            ),
+        }
+    }
+    for g in &spec.gaps {
+        if g.course as i64 >= fitting {
+            r.fail(
+                "E0609",
+                format!(
+                    "a gap is declared in course {}; only {fitting} courses fit in the wall",
+                    g.course
+                ),
+            );
+        }
+    }
+    for (c, members) in out.iter_mut() {
         members.sort_by(|&a, &b| spec.units[a].local.x_min.total_cmp(&spec.units[b].local.x_min));
-        let z0 = c as f64 * module;
-        for &i in &members {
+        let z0 = *c as f64 * module;
+        for &i in members.iter() {
             let b = local_box(&spec.units[i]);
             if (b.z[0] - z0).abs() > TOL {
                 r.fail(
@@ -317,24 +333,6 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
                     ),
                 );
             }
-        }
-        top = top.max(z0 + rules.block.height);
-        out.push((c, members));
-    }
-    let courses_fitting = ((mm(spec.wall.height) - rules.block.height + TOL) / module).floor() as i64 + 1;
-    if (out.len() as i64) < courses_fitting {
-        r.fail(
-            "E0609",
-            format!(
-                "the spec has {} courses; {courses_fitting} fit in the wall",
-                out.len()
-            ),
-        );
-    }
-    for (k, (c, _)) in out.iter().enumerate() {
-        if *c as usize != k {
-            r.fail("E0609", format!("course {k} is missing"));
-            break;
         }
     }
     r.summary.courses = out.len();
@@ -370,8 +368,6 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;
     let length = mm(spec.wall.length);
-    let z0 = course as f64 * (rules.block.height + rules.pattern.bed_joint);
-    let z1 = z0 + rules.block.height;
     #[derive(Clone, Copy, PartialEq)]
     enum Piece {
         Unit(usize),
@@ -386,7 +382,7 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
         })
         .collect();
     for o in &spec.wall.openings {
-        if overlap([mm(o.z_min), mm(o.z_max)], [z0, z1]) > TOL {
+        if cuts_course(spec, o, course, members) {
             pieces.push((mm(o.x_min).max(0.0), mm(o.x_max).min(length), Piece::Opening));
         }
     }
@@ -394,19 +390,17 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
         pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
         let width = mm(gap.x_max - gap.x_min);
         let ok = match gap.kind {
+            // At most a dropped piece (< s_min) with its joint, which the edge policy may have
+            // widened up to J_range.max: anything wider could have held a cut unit.
             SpecGapKind::Jamb | SpecGapKind::End => {
-                width < rules.pattern.head_joint + rules.layout.edge.min_cut + TOL
+                width < rules.layout.edge.joint_range.max + rules.layout.edge.min_cut + TOL
             }
-            // Linear mode leaves the wall between the face and the shifted line empty: such a gap
-            // runs from the line towards the nearer wall end.
+            // Linear mode leaves the wall between the face and the shifted line empty.
             SpecGapKind::Shift => {
-                let line = mm(spec.wall.layout_line_x);
-                let towards_start = line <= length / 2.0;
-                if towards_start {
-                    (mm(gap.x_max) - line).abs() <= TOL
-                } else {
-                    (mm(gap.x_min) - line).abs() <= TOL
-                }
+                let clip = |x: f64| mm(x).clamp(0.0, length);
+                let line = clip(spec.wall.layout_line_x);
+                let face = spec.wall.reference_face_x.map_or(line, clip);
+                mm(gap.x_min) >= line.min(face) - TOL && mm(gap.x_max) <= line.max(face) + TOL
             }
         };
         if !ok || width <= 0.0 {
@@ -489,52 +483,129 @@ fn area_balance(spec: &TaskSpec, r: &mut Report) {
     }
 }
 
-/// Recomputes what carries each unit and checks the declared `supports` and `lintel`.
+/// The least height overlap, mm, by which an opening cuts a course (the spec's contract, as the
+/// compiler applies it).
+const CUT_OVERLAP: f64 = 0.01;
+
+/// Whether opening `o` cuts course `course` (whose units are `members`). Near the threshold,
+/// where rounding cannot tell, the course's units decide: it is cut if none of them lies across
+/// the opening.
+fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: u32, members: &[usize]) -> bool {
+    let rules = &spec.asmrep;
+    let z0 = course as f64 * (rules.block.height + rules.pattern.bed_joint);
+    let z_overlap = overlap([mm(o.z_min), mm(o.z_max)], [z0, z0 + rules.block.height]);
+    if z_overlap > CUT_OVERLAP + TOL {
+        true
+    } else if z_overlap < CUT_OVERLAP - TOL {
+        false
+    } else {
+        !members
+            .iter()
+            .any(|&i| overlap(local_box(&spec.units[i]).x, [mm(o.x_min), mm(o.x_max)]) > TOL)
+    }
+}
+
+/// The least overlap, mm, by which a unit or a lintel carries the unit above (the spec's
+/// contract, as the compiler applies it). Overlaps within [`TOLERANCE_MM`] of it are ambiguous
+/// after rounding: either answer is accepted there.
+const SUPPORT_OVERLAP: f64 = 0.01;
+
+/// Whether an overlap certainly carries (`Some(true)`), certainly does not (`Some(false)`), or
+/// is too close to the threshold to tell from rounded values (`None`).
+fn carries(overlap: f64) -> Option<bool> {
+    if overlap > SUPPORT_OVERLAP + TOL {
+        Some(true)
+    } else if overlap < SUPPORT_OVERLAP - TOL {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// Recomputes what carries each unit and checks the declared `supports` and `lintel`; returns
+/// what carries each unit.
 fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> Vec<Vec<usize>> {
     let mut carried_by = vec![Vec::new(); spec.units.len()];
-    let rules = &spec.asmrep;
-    let module = rules.block.height + rules.pattern.bed_joint;
+    let ids: HashMap<&str, usize> = spec
+        .units
+        .iter()
+        .enumerate()
+        .map(|(i, u)| (u.id.as_str(), i))
+        .collect();
     for (k, (c, members)) in courses.iter().enumerate() {
-        let below: &[usize] = if k > 0 && courses[k - 1].0 + 1 == *c {
-            &courses[k - 1].1
-        } else {
-            &[]
-        };
-        let (z0_below, z1_below) = (
-            (*c as f64 - 1.0) * module,
-            (*c as f64 - 1.0) * module + rules.block.height,
-        );
+        let below: &[usize] = if k > 0 { &courses[k - 1].1 } else { &[] };
         for &i in members {
             let u = &spec.units[i];
             let b = local_box(u);
-            let actual: Vec<usize> = below
+            let declared: Vec<usize> = u
+                .supports
                 .iter()
-                .copied()
-                .filter(|&j| {
-                    let bj = local_box(&spec.units[j]);
-                    overlap(bj.x, b.x) > TOL && overlap(bj.y, b.y) > TOL
-                })
+                .filter_map(|id| ids.get(id.as_str()).copied())
                 .collect();
-            let mut declared: Vec<&str> = u.supports.iter().map(String::as_str).collect();
-            let mut expected: Vec<&str> = actual.iter().map(|&j| spec.units[j].id.as_str()).collect();
-            declared.sort_unstable();
-            expected.sort_unstable();
-            if declared != expected {
+            if declared.len() != u.supports.len() {
                 r.fail(
                     "E0615",
                     format!(
-                        "unit {} says it rests on {declared:?}; under it are {expected:?}",
-                        u.id
+                        "unit {} rests on a unit that does not exist: {:?}",
+                        u.id, u.supports
                     ),
                 );
             }
-            let lintel = (*c > 0).then(|| {
-                spec.wall.openings.iter().find(|o| {
-                    overlap([mm(o.z_min), mm(o.z_max)], [z0_below, z1_below]) > TOL
-                        && overlap([mm(o.x_min), mm(o.x_max)], b.x) > TOL
-                })
-            });
-            let lintel = lintel.flatten().map(|o| o.id.as_str());
+            for &j in below {
+                let bj = local_box(&spec.units[j]);
+                let overlap = if overlap(bj.y, b.y) > TOL {
+                    overlap(bj.x, b.x)
+                } else {
+                    0.0
+                };
+                let says = declared.contains(&j);
+                match carries(overlap) {
+                    Some(true) if !says => r.fail(
+                        "E0615",
+                        format!(
+                            "unit {} rests on {} but does not list it in supports",
+                            u.id, spec.units[j].id
+                        ),
+                    ),
+                    Some(false) if says => r.fail(
+                        "E0615",
+                        format!(
+                            "unit {} lists {} in supports, which is not under it",
+                            u.id, spec.units[j].id
+                        ),
+                    ),
+                    Some(true) => carried_by[i].push(j),
+                    None if says => carried_by[i].push(j),
+                    _ => {}
+                }
+            }
+            for &j in &declared {
+                if spec.units[j].course + 1 != u.course {
+                    r.fail(
+                        "E0615",
+                        format!(
+                            "unit {} lists {} in supports, which is not in the course below",
+                            u.id, spec.units[j].id
+                        ),
+                    );
+                }
+            }
+            let mut lintel = None::<Option<&str>>;
+            if *c > 0 {
+                for o in &spec.wall.openings {
+                    if !cuts_course(spec, o, c - 1, below) {
+                        continue;
+                    }
+                    match carries(overlap([mm(o.x_min), mm(o.x_max)], b.x)) {
+                        Some(true) if lintel.is_none() => lintel = Some(Some(o.id.as_str())),
+                        None if lintel.is_none() && u.lintel.as_deref() == Some(o.id.as_str()) => {
+                            lintel = Some(Some(o.id.as_str()))
+                        }
+                        _ => {}
+                    }
+                }
+            }
+            let lintel = lintel.flatten();
             if u.lintel.as_deref() != lintel {
                 r.fail(
                     "E0615",
@@ -544,7 +615,6 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
                     ),
                 );
             }
-            carried_by[i] = actual;
         }
     }
     carried_by

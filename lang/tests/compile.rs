@@ -8,7 +8,7 @@
 //! have errors snapshots its diagnostics (`diagnostics.snap`) instead.
 
 use asmrep::compile::{compile, input};
-use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use asmrep::spec::{self, TaskSpec};
 use asmrep::SourceFile;
 use std::path::Path;
 
@@ -45,10 +45,13 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
         model,
         &walls[0].wall.id,
     );
-    let diagnostics = SpecDiagnostic::from_diagnostics(rules_file, &compiled.diagnostics);
-    let mut out = Vec::new();
-    spec::write(&mut out, &source, &rules, &layout, &diagnostics).expect("writing to memory");
-    Ok(out)
+    Ok(spec::to_vec(
+        &source,
+        &rules,
+        rules_file,
+        &layout,
+        &compiled.diagnostics,
+    ))
 }
 
 fn run_case(dir: &Path) {

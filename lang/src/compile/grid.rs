@@ -23,6 +23,8 @@ pub struct LayoutLine {
     pub starts_at_line: bool,
     /// Index of the opening whose centre is the line (`opening_center`).
     pub opening: Option<usize>,
+    /// The reference structure's face, wall-local x, when the wall has one.
+    pub face_x: Option<f64>,
 }
 
 /// Resolves x_ref from the rule's `align`, `opening`, `shift` and `mode`. `None` (with an error
@@ -61,6 +63,7 @@ pub fn layout_line(
         dir,
         starts_at_line: layout.mode == Mode::Linear && layout.align == Align::FinishFace,
         opening,
+        face_x: elem.reference.as_ref().map(|r| r.face_x),
     })
 }
 

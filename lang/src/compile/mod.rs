@@ -123,6 +123,8 @@ pub struct WallLayout {
     pub openings: Vec<LocalOpening>,
     /// x_ref after δ.
     pub layout_line_x: f64,
+    /// The reference structure's face, wall-local x, when the wall has one.
+    pub reference_face_x: Option<f64>,
     pub courses: Vec<Course>,
     pub units: Vec<Unit>,
     pub supports: Vec<u32>,
@@ -269,12 +271,21 @@ fn lay_wall(
         thickness: wall.thickness,
         openings,
         layout_line_x: line.x_ref,
+        reference_face_x: line.face_x,
         courses,
         units,
         supports,
         sequence: order,
         gaps,
     }
+}
+
+/// Whether `[x0, x1]` lies between the reference face and the layout line (both clipped to the
+/// wall): the stretch linear mode leaves empty.
+fn behind_line(line: &grid::LayoutLine, length: f64, x0: f64, x1: f64) -> bool {
+    let clip = |x: f64| x.clamp(0.0, length);
+    let (line_x, face) = (clip(line.x_ref), clip(line.face_x.unwrap_or(line.x_ref)));
+    x0 >= line_x.min(face) - EPS && x1 <= line_x.max(face) + EPS
 }
 
 /// The empty stretches of one course: the complement of its units (with the head joints
@@ -302,21 +313,35 @@ fn course_gaps(
         };
         let at_end = next_unit.is_none() && next_cut.is_none();
         if span.0 > cursor + EPS && !(left_is_unit && is_unit) {
-            let beside_opening = (!left_is_unit && cursor > EPS) || (!is_unit && !at_end);
-            let touches_line = (cursor - line.x_ref).abs().min((span.0 - line.x_ref).abs()) <= EPS;
-            let kind = if line.starts_at_line && touches_line {
-                GapKind::Shift
-            } else if beside_opening {
-                GapKind::Jamb
+            let opening_left = !left_is_unit && cursor > EPS;
+            let opening_right = !is_unit && !at_end;
+            // In linear mode the stretch behind the line is its own gap, even where a dropped
+            // piece beside an opening continues it.
+            let line_x = line.x_ref.clamp(0.0, length);
+            let split = line.starts_at_line && line_x > cursor + EPS && line_x < span.0 - EPS;
+            let stretches = if split {
+                [
+                    (cursor, line_x, opening_left, false),
+                    (line_x, span.0, false, opening_right),
+                ]
             } else {
-                GapKind::End
+                [(cursor, span.0, opening_left, opening_right); 2]
             };
-            gaps.push(Gap {
-                course,
-                kind,
-                x_min: cursor,
-                x_max: span.0,
-            });
+            for &(x_min, x_max, left, right) in &stretches[..if split { 2 } else { 1 }] {
+                let kind = if line.starts_at_line && behind_line(line, length, x_min, x_max) {
+                    GapKind::Shift
+                } else if left || right {
+                    GapKind::Jamb
+                } else {
+                    GapKind::End
+                };
+                gaps.push(Gap {
+                    course,
+                    kind,
+                    x_min,
+                    x_max,
+                });
+            }
         }
         if at_end {
             break;

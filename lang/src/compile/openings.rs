@@ -10,6 +10,11 @@ use super::EPS;
 use crate::diagnostic::Diagnostic;
 use crate::elem::ElemRep;
 
+/// The least height, mm, by which an opening must overlap a course band to cut it: a sill or
+/// head a few µm inside a band (rounding in the model) leaves the course whole. Well above the
+/// spec's 1 µm rounding; `asmc verify` uses the same contract.
+pub const CUT_OVERLAP: f64 = 0.01;
+
 /// An opening as a wall-local box, mm, clipped to the wall.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LocalOpening {
@@ -21,13 +26,10 @@ pub struct LocalOpening {
 }
 
 impl LocalOpening {
-    /// Whether the opening's interior meets the height band `[z0, z1]`.
+    /// Whether the opening cuts the course with height band `[z0, z1]`: their heights overlap
+    /// by more than [`CUT_OVERLAP`].
     pub fn meets_band(&self, z0: f64, z1: f64) -> bool {
-        self.z_min < z1 - EPS && self.z_max > z0 + EPS
-    }
-
-    pub fn overlaps_x(&self, x0: f64, x1: f64) -> bool {
-        self.x_min < x1 - EPS && self.x_max > x0 + EPS
+        self.z_max.min(z1) - self.z_min.max(z0) > CUT_OVERLAP
     }
 }
 

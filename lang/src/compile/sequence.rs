@@ -1,7 +1,7 @@
 //! Step 6, sequencing: what carries each unit, and the order to lay them.
 //!
-//! A unit is carried by the units of the course below whose x-extents overlap its own (by more
-//! than a rounding error); where the course below was cut away by an opening, it rests on that
+//! A unit is carried by the units of the course below whose x-extents overlap its own by more
+//! than [`SUPPORT_OVERLAP`]; where the course below was cut away by an opening, it rests on that
 //! opening's lintel instead. The order is course by course from the base, and inside a course by
 //! increasing distance of the unit's centre from the layout line, ties to the smaller x: units
 //! near the line first, so tolerances run out to the ends. Every carrying unit lies in a lower
@@ -9,6 +9,11 @@
 
 use super::openings::LocalOpening;
 use super::{Course, Unit, EPS};
+
+/// The least overlap, mm, for a unit or a lintel to carry the unit above: well above the spec's
+/// 1 µm rounding, so that units meeting end to end over a zero joint are not each other's
+/// support by accident of rounding. `asmc verify` uses the same contract.
+pub const SUPPORT_OVERLAP: f64 = 0.01;
 
 /// Fills each unit's `supports` (indices into `supports_out`) and `lintel`.
 pub fn supports(
@@ -25,19 +30,21 @@ pub fn supports(
         let mut first = below.units.start as usize;
         for a in above.units.start as usize..above.units.end as usize {
             let (x0, x1) = (units[a].x[0], units[a].x[1]);
-            while first < below.units.end as usize && units[first].x[1] <= x0 + EPS {
+            while first < below.units.end as usize && units[first].x[1] <= x0 + SUPPORT_OVERLAP {
                 first += 1;
             }
             let start = supports_out.len() as u32;
             let mut b = first;
-            while b < below.units.end as usize && units[b].x[0] < x1 - EPS {
+            while b < below.units.end as usize && units[b].x[0] < x1 - SUPPORT_OVERLAP {
                 supports_out.push(b as u32);
                 b += 1;
             }
             units[a].supports = start..supports_out.len() as u32;
             units[a].lintel = carriers
                 .iter()
-                .find(|&&o| openings[o].overlaps_x(x0, x1))
+                .find(|&&o| {
+                    openings[o].x_min < x1 - SUPPORT_OVERLAP && openings[o].x_max > x0 + SUPPORT_OVERLAP
+                })
                 .map(|&o| o as u32);
         }
     }

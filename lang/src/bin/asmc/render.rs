@@ -1,7 +1,7 @@
 //! `asmc render`: compile one wall and draw its elevation (the paper's Figure 3) as SVG.
 
 use crate::inputs::{self, Failure};
-use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use asmrep::spec::{self, TaskSpec};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -52,9 +52,7 @@ fn render(args: &Args) -> Result<ExitCode, Failure> {
         &model.bytes,
         &elem.wall.id,
     );
-    let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
-    let mut bytes = Vec::new();
-    spec::write(&mut bytes, &source, &rules.rules, &layout, &diagnostics).expect("writing to memory");
+    let bytes = spec::to_vec(&source, &rules.rules, &rules.file, &layout, &compiled.diagnostics);
     let task: TaskSpec = serde_json::from_slice(&bytes).expect("the writer writes task specs");
     let svg = asmrep::render::elevation_svg(&task);
     asmrep::output::write_atomic(&args.output, svg.as_bytes()).map_err(|e| {

@@ -1,0 +1,266 @@
+//! Property tests: for random walls, openings and rules, every compiled spec passes the
+//! independent verifier and compiling twice gives the same bytes; and the verifier rejects
+//! specs that are corrupted on purpose.
+
+use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Mode, RuleSpans};
+use asmrep::compile::compile;
+use asmrep::elem::{ElemRep, Opening, Reference, Wall};
+use asmrep::spec::{self, SpecKind, TaskSpec};
+use asmrep::verify::verify;
+use asmrep::SourceFile;
+use proptest::prelude::*;
+
+fn base_rules() -> AsmRep {
+    serde_json::from_str(
+        r#"{"format": "asmrep/1", "length_unit": "mm",
+            "block": {"format": null, "length": 240, "width": 115, "height": 71, "material": null},
+            "pattern": {"bond": "running", "offset": 0.5, "head_joint": 10, "bed_joint": 12},
+            "layout": {"align": "wall_center", "opening": null, "anchor": "unit_center", "mode": "grid",
+                       "shift": 0, "edge": {"min_cut": 60, "joint_range": {"min": 8, "max": 14}, "absorb": 5}}}"#,
+    )
+    .unwrap()
+}
+
+prop_compose! {
+    fn rules_strategy()(
+        length in 150.0..400.0f64,
+        width in 50.0..150.0f64,
+        height in 40.0..150.0f64,
+        head in 0.0..20.0f64,
+        bed in 0.0..20.0f64,
+        below in 0.0..5.0f64,
+        above in 0.0..6.0f64,
+        cut_share in 0.02..1.0f64,
+        absorb in 0.0..20.0f64,
+        stack in any::<bool>(),
+        offset in prop_oneof![Just(0.5), Just(1.0 / 3.0), Just(0.25), 0.0..1.0f64],
+        align in 0..3u8,
+        anchor in 0..3u8,
+        linear in any::<bool>(),
+        shift in -300.0..300.0f64,
+    ) -> AsmRep {
+        let mut r = base_rules();
+        r.block.length = length;
+        r.block.width = width;
+        r.block.height = height;
+        r.pattern.bond = if stack { Bond::Stack } else { Bond::Running };
+        r.pattern.offset = if stack { 0.0 } else { offset };
+        r.pattern.head_joint = head;
+        r.pattern.bed_joint = bed;
+        r.layout.edge.joint_range.min = (head - below).max(0.0);
+        r.layout.edge.joint_range.max = head + above;
+        // s_min at most half a unit less a joint, as masons cut: two slivers either side of a
+        // joint then always leave room for one cut unit.
+        r.layout.edge.min_cut = 1.0 + cut_share * ((length - head) / 2.0 - 1.0);
+        r.layout.edge.absorb = absorb;
+        r.layout.align = [Align::WallCenter, Align::OpeningCenter, Align::FinishFace][align as usize];
+        r.layout.anchor = [Anchor::UnitCenter, Anchor::UnitEdge, Anchor::JointCenter][anchor as usize];
+        r.layout.mode = if linear { Mode::Linear } else { Mode::Grid };
+        r.layout.shift = shift;
+        r
+    }
+}
+
+prop_compose! {
+    fn opening_strategy(length: f64, height: f64)(
+        x in -200.0..length,
+        w in 100.0..2000.0f64,
+        door in any::<bool>(),
+        z in 0.0..height,
+        h in 100.0..2500.0f64,
+        k in 0..1000u32,
+    ) -> Opening {
+        let z_min = if door { 0.0 } else { z };
+        Opening { id: format!("O-{k}"), name: Some(format!("Opening {k}")), filling: None, x_min: x, x_max: x + w, z_min, z_max: z_min + h }
+    }
+}
+
+fn elem_strategy() -> impl Strategy<Value = ElemRep> {
+    (
+        200.0..8000.0f64,
+        100.0..2000.0f64,
+        0.0..60.0f64,
+        0.0..360.0f64,
+        any::<bool>(),
+    )
+        .prop_flat_map(|(length, height, extra, angle, face_at_end)| {
+            (
+                Just((length, height, extra, angle, face_at_end)),
+                proptest::collection::vec(opening_strategy(length, height), 0..4),
+            )
+        })
+        .prop_map(|((length, height, extra, angle, face_at_end), openings)| {
+            let (s, c) = angle.to_radians().sin_cos();
+            let face_x = if face_at_end { length } else { 0.0 };
+            ElemRep {
+                wall: Wall {
+                    id: "W".into(),
+                    name: None,
+                    ifc_class: "IfcWall".into(),
+                    origin: [1000.0 * c, -2000.0 * s, 300.0],
+                    x_axis: [c, s, 0.0],
+                    y_axis: [-s, c, 0.0],
+                    z_axis: [0.0, 0.0, 1.0],
+                    length,
+                    height,
+                    // Set per case to the unit width plus `extra` (see `fit`).
+                    thickness: extra,
+                },
+                openings,
+                reference: Some(Reference {
+                    id: "C".into(),
+                    ifc_class: "IfcColumn".into(),
+                    centroid: [0.0, 0.0, 0.0],
+                    axis: [0.0, 0.0, 1.0],
+                    offset: 0.0,
+                    face_x,
+                }),
+            }
+        })
+}
+
+/// Makes the wall at least as thick as the unit (a thinner wall is an error case, tested in
+/// the golden files) and opening_center point at a wall with openings.
+fn fit(rules: &mut AsmRep, elem: &mut ElemRep) {
+    elem.wall.thickness += rules.block.width;
+    if rules.layout.align == Align::OpeningCenter && elem.openings.is_empty() {
+        rules.layout.align = Align::WallCenter;
+    }
+}
+
+/// The spec bytes, or `None` when the inputs have errors.
+fn spec_of(rules: &AsmRep, elem: &ElemRep) -> Option<Vec<u8>> {
+    let compiled = compile(rules, &RuleSpans::default(), elem);
+    if compiled.has_errors() {
+        return None;
+    }
+    let layout = compiled.layout?;
+    let source = spec::Source::new("rules.json", b"", "elem.json", b"", &elem.wall.id);
+    let rules_file = SourceFile::new("rules.json", "");
+    Some(spec::to_vec(
+        &source,
+        rules,
+        &rules_file,
+        &layout,
+        &compiled.diagnostics,
+    ))
+}
+
+fn parse(bytes: &[u8]) -> TaskSpec {
+    serde_json::from_slice(bytes).expect("the writer writes task specs")
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 160, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_compiled_spec_passes_verify_and_is_deterministic(mut rules in rules_strategy(), mut elem in elem_strategy()) {
+        fit(&mut rules, &mut elem);
+        let compiled = compile(&rules, &RuleSpans::default(), &elem);
+        // Random geometry may still be unusable (a unit taller than the wall): then the errors
+        // say so and there is no spec, which is the contract.
+        prop_assume!(!compiled.has_errors());
+        let bytes = spec_of(&rules, &elem).expect("no errors, so a spec");
+        let report = verify(&parse(&bytes));
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+        prop_assert_eq!(spec_of(&rules, &elem), Some(bytes));
+    }
+}
+
+/// The paper's wall with random rules: it has an opening and a reference face.
+fn paper_elem() -> ElemRep {
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../tests/compile/paper_b_running_wall_center/elem.json"
+    ))
+    .unwrap();
+    serde_json::from_str(&text).unwrap()
+}
+
+fn compiled_paper_spec(mut rules: AsmRep) -> TaskSpec {
+    let mut elem = paper_elem();
+    rules.block.width = 115.0;
+    elem.wall.thickness = 0.0;
+    fit(&mut rules, &mut elem);
+    let spec = parse(&spec_of(&rules, &elem).expect("the paper's wall compiles"));
+    assert!(verify(&spec).failures.is_empty());
+    spec
+}
+
+fn codes(spec: &TaskSpec) -> Vec<&'static str> {
+    verify(spec).failures.iter().map(|f| f.code).collect()
+}
+
+/// Moves unit `i` along the wall by `dx` mm, keeping its pose consistent with its box.
+fn move_unit(spec: &mut TaskSpec, i: usize, dx: f64) {
+    let axis = spec.wall.x_axis;
+    let u = &mut spec.units[i];
+    u.local.x_min += dx / 1000.0;
+    u.local.x_max += dx / 1000.0;
+    for (p, a) in u.position.iter_mut().zip(axis) {
+        *p += a * dx / 1000.0;
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    #[test]
+    fn verify_rejects_an_overlap(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let mut spec = compiled_paper_spec(rules);
+        // A unit whose left neighbour in the course is a unit a head joint away.
+        let neighbours: Vec<usize> = (1..spec.units.len())
+            .filter(|&i| {
+                let (a, b) = (&spec.units[i - 1], &spec.units[i]);
+                a.course == b.course && b.local.x_min - a.local.x_max < 0.03
+            })
+            .collect();
+        prop_assume!(!neighbours.is_empty());
+        let i = neighbours[pick.index(neighbours.len())];
+        let joint = (spec.units[i].local.x_min - spec.units[i - 1].local.x_max) * 1000.0;
+        move_unit(&mut spec, i, -(joint + 1.0));
+        prop_assert!(codes(&spec).contains(&"E0610"), "{:?}", codes(&spec));
+    }
+
+    #[test]
+    fn verify_rejects_a_unit_in_an_opening(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let mut spec = compiled_paper_spec(rules);
+        let o = spec.wall.openings[0].clone();
+        let i = pick.index(spec.units.len());
+        let u = &spec.units[i];
+        let (centre, z) = ((u.local.x_min + u.local.x_max) / 2.0, (u.local.z_min + u.local.z_max) / 2.0);
+        prop_assume!(z > o.z_min && z < o.z_max);
+        move_unit(&mut spec, i, ((o.x_min + o.x_max) / 2.0 - centre) * 1000.0);
+        prop_assert!(codes(&spec).contains(&"E0605"), "{:?}", codes(&spec));
+    }
+
+    #[test]
+    fn verify_rejects_a_sliver(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let mut spec = compiled_paper_spec(rules);
+        let cuts: Vec<usize> = (0..spec.units.len()).filter(|&i| spec.units[i].kind == SpecKind::Cut).collect();
+        prop_assume!(!cuts.is_empty());
+        let i = cuts[pick.index(cuts.len())];
+        let sliver = spec.asmrep.layout.edge.min_cut / 2.0 / 1000.0;
+        let u = &mut spec.units[i];
+        let dx = u.local.x_max - u.local.x_min - sliver;
+        u.local.x_max = u.local.x_min + sliver;
+        u.size[0] = sliver;
+        // The centre moves back by half the cut-off length.
+        move_unit(&mut spec, i, -dx / 2.0 * 1000.0);
+        spec.units[i].local.x_min += dx / 2.0;
+        spec.units[i].local.x_max += dx / 2.0;
+        prop_assert!(codes(&spec).contains(&"E0608"), "{:?}", codes(&spec));
+    }
+
+    #[test]
+    fn verify_rejects_a_unit_laid_before_its_support(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let mut spec = compiled_paper_spec(rules);
+        let carried: Vec<usize> = (0..spec.units.len()).filter(|&i| !spec.units[i].supports.is_empty()).collect();
+        let i = carried[pick.index(carried.len())];
+        let (unit, support) = (spec.units[i].id.clone(), spec.units[i].supports[0].clone());
+        let a = spec.sequence.iter().position(|s| *s == unit).unwrap();
+        let b = spec.sequence.iter().position(|s| *s == support).unwrap();
+        spec.sequence.swap(a, b);
+        prop_assert!(codes(&spec).contains(&"E0617"), "{:?}", codes(&spec));
+    }
+}
