@@ -1,0 +1,241 @@
+//! End-to-end tests of `asmc compile`, `asmc verify` and `asmc render`: files, exit codes, and
+//! what a user sees.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn asmc(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .args(args)
+        .output()
+        .expect("asmc runs")
+}
+
+fn workspace() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn paper_elem() -> String {
+    workspace()
+        .join("tests/compile/paper_c_running_opening_center/elem.json")
+        .display()
+        .to_string()
+}
+
+/// A fresh directory for one test.
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("asmc-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn s(p: &Path) -> String {
+    p.display().to_string()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn the_readme_run_compiles_verifies_and_renders_configuration_c() {
+    let dir = scratch("readme");
+    let rules = s(&workspace().join("examples/c_running_opening_center.asm"));
+    let spec = dir.join("c.json");
+    let out = asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(&spec)]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    assert!(
+        stderr(&out).contains("W0512"),
+        "the sill warning is shown: {}",
+        stderr(&out)
+    );
+    let verified = asmc(&["verify", &s(&spec)]);
+    assert_eq!(verified.status.code(), Some(0), "{}", stderr(&verified));
+    assert!(String::from_utf8_lossy(&verified.stdout).contains(": ok: "));
+    let svg = dir.join("c.svg");
+    let rendered = asmc(&["render", &rules, "--elem", &paper_elem(), "-o", &s(&svg)]);
+    assert_eq!(rendered.status.code(), Some(0), "{}", stderr(&rendered));
+    assert!(std::fs::read_to_string(&svg).unwrap().starts_with("<svg"));
+}
+
+#[test]
+fn compiling_twice_writes_identical_bytes() {
+    let dir = scratch("twice");
+    let rules = s(&workspace().join("tests/compile/paper_d_running_finish_face/rules.json"));
+    for name in ["1.json", "2.json"] {
+        let out = asmc(&[
+            "compile",
+            &rules,
+            "--elem",
+            &paper_elem(),
+            "-o",
+            &s(&dir.join(name)),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    }
+    assert_eq!(
+        std::fs::read(dir.join("1.json")).unwrap(),
+        std::fs::read(dir.join("2.json")).unwrap()
+    );
+}
+
+#[test]
+fn rules_with_errors_exit_1_and_write_nothing() {
+    let dir = scratch("bad-rules");
+    let rules = s(&workspace().join("tests/compile/error_head_joint_outside_joint_range/rules.json"));
+    let spec = dir.join("spec.json");
+    let out = asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(&spec)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("E0502"), "{}", stderr(&out));
+    assert!(!spec.exists());
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        0,
+        "no temporary left behind"
+    );
+}
+
+#[test]
+fn an_asm_file_with_errors_exits_1() {
+    let dir = scratch("bad-asm");
+    let rules = dir.join("bad.asm");
+    std::fs::write(&rules, "asmrep 1\nblock {\n    size = 240 x 115 mm x 71 mm\n}\n").unwrap();
+    let out = asmc(&["compile", &s(&rules), "--elem", &paper_elem()]);
+    assert_eq!(out.status.code(), Some(1), "{}", stderr(&out));
+}
+
+#[test]
+fn missing_files_and_unwritable_outputs_exit_2() {
+    let out = asmc(&["compile", "/nonexistent/rules.json", "--elem", &paper_elem()]);
+    assert_eq!(out.status.code(), Some(2));
+    let rules = s(&workspace().join("tests/compile/paper_b_running_wall_center/rules.json"));
+    let out = asmc(&["compile", &rules, "--elem", "/nonexistent/elem.json"]);
+    assert_eq!(out.status.code(), Some(2));
+    let out = asmc(&[
+        "compile",
+        &rules,
+        "--elem",
+        &paper_elem(),
+        "-o",
+        "/nonexistent-dir/spec.json",
+    ]);
+    assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
+    assert!(!stderr(&out).contains("panicked"));
+    let out = asmc(&["verify", "/nonexistent/spec.json"]);
+    assert_eq!(out.status.code(), Some(2));
+}
+
+/// An ElemFile of three walls; the second is too thin for the unit.
+fn three_walls(dir: &Path) -> PathBuf {
+    let one: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(paper_elem()).unwrap()).unwrap();
+    let mut walls = Vec::new();
+    for (i, thickness) in [115.0, 100.0, 115.0].into_iter().enumerate() {
+        let mut w = one.clone();
+        w["wall"]["id"] = format!("W${i}").into();
+        w["wall"]["thickness"] = thickness.into();
+        w["wall"]["length"] = (3000.0 + 500.0 * i as f64).into();
+        walls.push(w);
+    }
+    let model = serde_json::json!({"schema": "none", "length_unit_m": 0.001, "walls": walls, "warnings": []});
+    let path = dir.join("model.json");
+    std::fs::write(&path, serde_json::to_string_pretty(&model).unwrap()).unwrap();
+    path
+}
+
+#[test]
+fn all_compiles_every_wall_in_parallel_skips_the_bad_one_and_matches_sequential_runs() {
+    let dir = scratch("all");
+    let model = three_walls(&dir);
+    let rules = s(&workspace().join("tests/compile/paper_b_running_wall_center/rules.json"));
+    let out_dir = dir.join("specs");
+    let out = asmc(&[
+        "compile",
+        &rules,
+        "--elem",
+        &s(&model),
+        "--all",
+        "--out-dir",
+        &s(&out_dir),
+    ]);
+    assert_eq!(
+        out.status.code(),
+        Some(1),
+        "one wall has errors: {}",
+        stderr(&out)
+    );
+    assert!(
+        stderr(&out).contains("wall W$1: not compiled"),
+        "{}",
+        stderr(&out)
+    );
+    assert!(stderr(&out).contains("compiled 2 of 3 walls"), "{}", stderr(&out));
+    let mut written: Vec<String> = std::fs::read_dir(&out_dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    written.sort();
+    assert_eq!(written, vec!["W_0.json", "W_2.json"]);
+    for (id, file) in [("W$0", "W_0.json"), ("W$2", "W_2.json")] {
+        let single = dir.join(format!("single-{file}"));
+        let out = asmc(&[
+            "compile",
+            &rules,
+            "--elem",
+            &s(&model),
+            "--wall",
+            id,
+            "-o",
+            &s(&single),
+        ]);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        assert_eq!(
+            std::fs::read(&single).unwrap(),
+            std::fs::read(out_dir.join(file)).unwrap(),
+            "{id}"
+        );
+    }
+}
+
+#[test]
+fn a_model_with_several_walls_needs_wall_or_all() {
+    let dir = scratch("several");
+    let model = three_walls(&dir);
+    let rules = s(&workspace().join("tests/compile/paper_b_running_wall_center/rules.json"));
+    let out = asmc(&["compile", &rules, "--elem", &s(&model)]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("--wall"), "{}", stderr(&out));
+    let out = asmc(&["compile", &rules, "--elem", &s(&model), "--wall", "nope"]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("W$0"),
+        "the known walls are listed: {}",
+        stderr(&out)
+    );
+}
+
+#[test]
+fn verify_reports_a_corrupted_spec_and_exits_1() {
+    let dir = scratch("corrupt");
+    let rules = s(&workspace().join("tests/compile/paper_b_running_wall_center/rules.json"));
+    let spec = dir.join("spec.json");
+    assert_eq!(
+        asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(&spec)])
+            .status
+            .code(),
+        Some(0)
+    );
+    let mut value: serde_json::Value = serde_json::from_slice(&std::fs::read(&spec).unwrap()).unwrap();
+    let sequence = value["sequence"].as_array_mut().unwrap();
+    let last = sequence.len() - 1;
+    sequence.swap(0, last);
+    std::fs::write(&spec, serde_json::to_vec(&value).unwrap()).unwrap();
+    let out = asmc(&["verify", &s(&spec)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("E0617"), "{}", stderr(&out));
+    std::fs::write(&spec, "{\"format\": 3}").unwrap();
+    let out = asmc(&["verify", &s(&spec)]);
+    assert_eq!(out.status.code(), Some(1));
+    assert!(stderr(&out).contains("not a task spec"), "{}", stderr(&out));
+}
