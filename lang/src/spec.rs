@@ -211,7 +211,34 @@ struct Out<'a, W: Write + ?Sized> {
 
 const FLUSH_AT: usize = 1 << 16;
 
+/// "00" to "99", for writing two digits per division.
+static DIGIT_PAIRS: [u8; 200] = {
+    let mut pairs = [0u8; 200];
+    let mut i = 0;
+    while i < 100 {
+        pairs[2 * i] = b'0' + (i / 10) as u8;
+        pairs[2 * i + 1] = b'0' + (i % 10) as u8;
+        i += 1;
+    }
+    pairs
+};
+
+/// The decimal digits of `v` at the end of `digits`; returns where they start.
+#[inline]
+fn write_digits(digits: &mut [u8; 20], mut v: u64) -> usize {
+    let mut i = digits.len();
+    loop {
+        i -= 1;
+        digits[i] = b'0' + (v % 10) as u8;
+        v /= 10;
+        if v == 0 {
+            return i;
+        }
+    }
+}
+
 impl<W: Write + ?Sized> Out<'_, W> {
+    #[inline]
     fn raw(&mut self, s: &[u8]) {
         self.buf.extend_from_slice(s);
     }
@@ -230,57 +257,87 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.w.flush()
     }
 
-    fn uint(&mut self, mut v: u64) {
+    #[inline]
+    fn uint(&mut self, v: u64) {
         let mut digits = [0u8; 20];
-        let mut i = digits.len();
-        loop {
-            i -= 1;
-            digits[i] = b'0' + (v % 10) as u8;
-            v /= 10;
-            if v == 0 {
-                break;
-            }
-        }
-        self.buf.extend_from_slice(&digits[i..]);
+        let start = write_digits(&mut digits, v);
+        self.buf.extend_from_slice(&digits[start..]);
     }
 
-    /// `value` rounded to `decimals` decimals, trailing zeros dropped, −0 as 0.
-    fn fixed(&mut self, value: f64, decimals: u32) {
-        let scaled = (value * 10f64.powi(decimals as i32)).round();
-        if !scaled.is_finite() || scaled.abs() >= 9e18 {
-            // Not representable: write JSON null so that readers fail loudly, not silently.
+    /// Opens `N` bytes at the end of the buffer for in-place writing: digits are written where
+    /// they end up (no temporary to copy, no `memcpy` call per number). Close with `truncate`.
+    #[inline(always)]
+    fn open<const N: usize>(&mut self) -> usize {
+        let start = self.buf.len();
+        self.buf.resize(start + N, 0);
+        start
+    }
+
+    /// Writes the decimal digits of `v` at `at`; returns the position after them.
+    #[inline(always)]
+    fn digits_at(&mut self, at: usize, v: u64) -> usize {
+        let mut count = 1;
+        let mut bound = 10u64;
+        while count < 20 && v >= bound {
+            count += 1;
+            bound = bound.saturating_mul(10);
+        }
+        self.padded_at(at, v, count);
+        at + count
+    }
+
+    /// Writes `v` as exactly `width` digits (zero-padded) at `at`, two digits at a time.
+    #[inline(always)]
+    fn padded_at(&mut self, at: usize, mut v: u64, width: usize) {
+        let mut end = at + width;
+        while end >= at + 2 {
+            let pair = (v % 100) as usize * 2;
+            self.buf[end - 2] = DIGIT_PAIRS[pair];
+            self.buf[end - 1] = DIGIT_PAIRS[pair + 1];
+            v /= 100;
+            end -= 2;
+        }
+        if end > at {
+            self.buf[at] = b'0' + (v % 10) as u8;
+        }
+    }
+
+    /// `value` rounded to `D` decimals (half away from zero), trailing zeros dropped, −0 as 0.
+    #[inline]
+    fn fixed<const D: u32>(&mut self, value: f64) {
+        let unit = 10u64.pow(D);
+        let scaled = value * unit as f64;
+        if !scaled.is_finite() || scaled.abs() >= 4e15 {
+            // Not representable exactly: write JSON null so that readers fail loudly.
             self.raw(b"null");
             return;
         }
-        let n = scaled as i64;
-        if n < 0 {
-            self.raw(b"-");
+        // f64::round without the libm call: below 2^52 the fraction is exact.
+        let magnitude = scaled.abs();
+        let truncated = magnitude as u64;
+        let n = truncated + u64::from(magnitude - truncated as f64 >= 0.5);
+        let start = self.open::<40>();
+        let mut at = start;
+        if n != 0 && scaled < 0.0 {
+            self.buf[at] = b'-';
+            at += 1;
         }
-        let n = n.unsigned_abs();
-        let unit = 10u64.pow(decimals);
-        self.uint(n / unit);
-        let mut frac = n % unit;
+        at = self.digits_at(at, n / unit);
+        let frac = n % unit;
         if frac != 0 {
-            let mut width = decimals;
-            while frac % 10 == 0 {
-                frac /= 10;
-                width -= 1;
+            self.buf[at] = b'.';
+            self.padded_at(at + 1, frac, D as usize);
+            at += 1 + D as usize;
+            while self.buf[at - 1] == b'0' {
+                at -= 1;
             }
-            self.raw(b".");
-            let mut digits = [b'0'; 20];
-            let mut i = width as usize;
-            while frac > 0 {
-                i -= 1;
-                digits[i] = b'0' + (frac % 10) as u8;
-                frac /= 10;
-            }
-            self.buf.extend_from_slice(&digits[..width as usize]);
         }
+        self.buf.truncate(at);
     }
 
     /// A length given in mm, written in metres.
     fn metres(&mut self, mm: f64) {
-        self.fixed(mm / 1000.0, LENGTH_DECIMALS);
+        self.fixed::<LENGTH_DECIMALS>(mm / 1000.0);
     }
 
     fn metres3(&mut self, v: [f64; 3]) {
@@ -300,7 +357,7 @@ impl<W: Write + ?Sized> Out<'_, W> {
             if i > 0 {
                 self.raw(b",");
             }
-            self.fixed(*c, DIRECTION_DECIMALS);
+            self.fixed::<DIRECTION_DECIMALS>(*c);
         }
         self.raw(b"]");
     }
@@ -316,12 +373,26 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.raw(b": ");
     }
 
+    /// `"c{course}u{index}"` given the bytes of `"c{course}u` (shared by a course).
+    #[inline(always)]
+    fn unit_id_with(&mut self, prefix: &[u8], index: u32) {
+        self.raw(prefix);
+        let start = self.open::<24>();
+        let at = self.digits_at(start, index as u64);
+        self.buf[at] = b'"';
+        self.buf.truncate(at + 1);
+    }
+
+    #[inline]
     fn unit_id(&mut self, course: u32, index: u32) {
-        self.raw(b"\"c");
-        self.uint(course as u64);
-        self.raw(b"u");
-        self.uint(index as u64);
-        self.raw(b"\"");
+        let start = self.open::<48>();
+        self.buf[start] = b'"';
+        self.buf[start + 1] = b'c';
+        let at = self.digits_at(start + 2, course as u64);
+        self.buf[at] = b'u';
+        let at = self.digits_at(at + 1, index as u64);
+        self.buf[at] = b'"';
+        self.buf.truncate(at + 1);
     }
 }
 
@@ -458,30 +529,66 @@ fn orientation_json(layout: &WallLayout, facing: Facing) -> Vec<u8> {
                 )
         }
     };
-    let mut out = Vec::new();
+    bytes_of(|o| o.directions(&[q.i, q.j, q.k, q.w]))
+}
+
+/// The bytes of `fill` on a scratch buffer (for the parts of a unit record that a whole course
+/// shares).
+fn bytes_of(fill: impl FnOnce(&mut Out<io::Sink>)) -> Vec<u8> {
+    let mut sink = io::sink();
     let mut o = Out {
-        w: &mut io::sink(),
+        w: &mut sink,
         buf: Vec::new(),
     };
-    o.directions(&[q.i, q.j, q.k, q.w]);
-    out.extend_from_slice(&o.buf);
-    out
+    fill(&mut o);
+    o.buf
 }
 
 fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
     let stretcher = orientation_json(layout, Facing::Stretcher);
     let header = orientation_json(layout, Facing::Header);
-    let axes = layout.frame.axes();
-    let x_axis = axes[0];
+    let x_axis = layout.frame.axes()[0];
     o.raw(b"  \"units\": [");
     let mut first = true;
     for course in &layout.courses {
         let units = &layout.units[course.units.start as usize..course.units.end as usize];
         let Some(sample) = units.first() else { continue };
-        // Every unit of a course shares y and z: lift the course's axis point once, then move
-        // along the wall axis per unit.
+        // Most of a record is the same for every stretcher of a course (its size, y and z, its
+        // orientation): write those parts once per course. Every unit's centre lies on the
+        // course's axis line, lifted once, plus its x along the wall axis.
         let c = sample.centre();
         let base = layout.frame.point_to_world([0.0, c[1], c[2]]);
+        let size = sample.size();
+        let id_prefix = format!("\"c{}u", sample.course).into_bytes();
+        let below_prefix = format!("\"c{}u", sample.course.saturating_sub(1)).into_bytes();
+        let course_head = bytes_of(|p| {
+            p.raw(b",\"course\":");
+            p.uint(sample.course as u64);
+        });
+        let cut_size_tail = bytes_of(|p| {
+            p.raw(b",");
+            p.metres(size[1]);
+            p.raw(b",");
+            p.metres(size[2]);
+            p.raw(b"],\"position\":[");
+        });
+        let whole_size = bytes_of(|p| {
+            p.raw(b",\"kind\":\"whole\",\"size\":[");
+            p.metres(layout.unit_length);
+            p.raw(&cut_size_tail);
+        });
+        let local_tail = bytes_of(|p| {
+            for (name, v) in [
+                (&b",\"y_min\":"[..], sample.y[0]),
+                (b",\"y_max\":", sample.y[1]),
+                (b",\"z_min\":", sample.z[0]),
+                (b",\"z_max\":", sample.z[1]),
+            ] {
+                p.raw(name);
+                p.metres(v);
+            }
+            p.raw(b"},\"supports\":[");
+        });
         for u in units {
             o.raw(if first {
                 b"\n    {\"id\":"
@@ -489,38 +596,66 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
                 b",\n    {\"id\":"
             });
             first = false;
-            o.unit_id(u.course, u.index);
-            o.raw(b",\"course\":");
-            o.uint(u.course as u64);
-            o.raw(match u.kind {
-                UnitKind::Whole => b",\"kind\":\"whole\",\"size\":",
-                UnitKind::Cut => b",\"kind\":\"cut\",\"size\":",
-            });
-            o.metres3(u.size());
+            o.unit_id_with(&id_prefix, u.index);
+            let shared = u.facing == Facing::Stretcher && u.y == sample.y && u.z == sample.z;
+            o.raw(&course_head);
+            let own_size = u.size();
+            if shared && u.kind == UnitKind::Whole {
+                o.raw(&whole_size);
+            } else if shared {
+                o.raw(b",\"kind\":\"cut\",\"size\":[");
+                o.metres(own_size[0]);
+                o.raw(&cut_size_tail);
+            } else {
+                o.raw(match u.kind {
+                    UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
+                    UnitKind::Cut => b",\"kind\":\"cut\",\"size\":[",
+                });
+                o.metres(own_size[0]);
+                o.raw(b",");
+                o.metres(own_size[1]);
+                o.raw(b",");
+                o.metres(own_size[2]);
+                o.raw(b"],\"position\":[");
+            }
             let xc = (u.x[0] + u.x[1]) / 2.0;
-            o.raw(b",\"position\":");
-            o.metres3([
-                base[0] + xc * x_axis[0],
-                base[1] + xc * x_axis[1],
-                base[2] + xc * x_axis[2],
-            ]);
-            o.raw(b",\"orientation\":");
+            let position = if shared {
+                [
+                    base[0] + xc * x_axis[0],
+                    base[1] + xc * x_axis[1],
+                    base[2] + xc * x_axis[2],
+                ]
+            } else {
+                layout.frame.point_to_world(u.centre())
+            };
+            o.metres(position[0]);
+            o.raw(b",");
+            o.metres(position[1]);
+            o.raw(b",");
+            o.metres(position[2]);
+            o.raw(b"],\"orientation\":");
             o.raw(match u.facing {
                 Facing::Stretcher => &stretcher,
                 Facing::Header => &header,
             });
-            for (name, v) in [
-                (&b",\"local\":{\"x_min\":"[..], u.x[0]),
-                (b",\"x_max\":", u.x[1]),
-                (b",\"y_min\":", u.y[0]),
-                (b",\"y_max\":", u.y[1]),
-                (b",\"z_min\":", u.z[0]),
-                (b",\"z_max\":", u.z[1]),
-            ] {
-                o.raw(name);
-                o.metres(v);
+            o.raw(b",\"local\":{\"x_min\":");
+            o.metres(u.x[0]);
+            o.raw(b",\"x_max\":");
+            o.metres(u.x[1]);
+            if shared {
+                o.raw(&local_tail);
+            } else {
+                for (name, v) in [
+                    (&b",\"y_min\":"[..], u.y[0]),
+                    (b",\"y_max\":", u.y[1]),
+                    (b",\"z_min\":", u.z[0]),
+                    (b",\"z_max\":", u.z[1]),
+                ] {
+                    o.raw(name);
+                    o.metres(v);
+                }
+                o.raw(b"},\"supports\":[");
             }
-            o.raw(b"},\"supports\":[");
             for (i, &s) in layout.supports[u.supports.start as usize..u.supports.end as usize]
                 .iter()
                 .enumerate()
@@ -529,7 +664,11 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
                     o.raw(b",");
                 }
                 let s = &layout.units[s as usize];
-                o.unit_id(s.course, s.index);
+                if s.course + 1 == u.course {
+                    o.unit_id_with(&below_prefix, s.index);
+                } else {
+                    o.unit_id(s.course, s.index);
+                }
             }
             o.raw(b"]");
             if let Some(lintel) = u.lintel {
@@ -597,12 +736,11 @@ mod tests {
     use super::*;
 
     fn fixed(v: f64, d: u32) -> String {
-        let mut o = Out {
-            w: &mut io::sink(),
-            buf: Vec::new(),
+        let bytes = match d {
+            6 => bytes_of(|o| o.fixed::<6>(v)),
+            _ => bytes_of(|o| o.fixed::<9>(v)),
         };
-        o.fixed(v, d);
-        String::from_utf8(o.buf).unwrap()
+        String::from_utf8(bytes).unwrap()
     }
 
     #[test]

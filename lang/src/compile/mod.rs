@@ -120,6 +120,8 @@ pub struct WallLayout {
     pub length: f64,
     pub height: f64,
     pub thickness: f64,
+    /// l_u: the length of a whole unit (whole units are written with exactly this size).
+    pub unit_length: f64,
     pub openings: Vec<LocalOpening>,
     /// x_ref after δ.
     pub layout_line_x: f64,
@@ -269,6 +271,7 @@ fn lay_wall(
         length: wall.length,
         height: wall.height,
         thickness: wall.thickness,
+        unit_length: unit,
         openings,
         layout_line_x: line.x_ref,
         reference_face_x: line.face_x,

@@ -1,0 +1,188 @@
+//! Compile + serialise throughput and memory: one 100 m × 3 m wall with openings, and a model
+//! of 1,000 walls, on one core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
+//!
+//! Peak heap is measured with a counting allocator around one untimed run of each workload and
+//! printed before criterion's timings (`peak heap … bytes/unit`).
+
+use asmrep::asmrep::{AsmRep, RuleSpans};
+use asmrep::compile::compile;
+use asmrep::elem::{ElemRep, Opening, Wall};
+use asmrep::spec;
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+
+static CURRENT: AtomicUsize = AtomicUsize::new(0);
+static PEAK: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        let now = CURRENT.fetch_add(layout.size(), Ordering::Relaxed) + layout.size();
+        PEAK.fetch_max(now, Ordering::Relaxed);
+        unsafe { System.alloc(layout) }
+    }
+
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        CURRENT.fetch_sub(layout.size(), Ordering::Relaxed);
+        unsafe { System.dealloc(ptr, layout) }
+    }
+
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if new_size > layout.size() {
+            let now =
+                CURRENT.fetch_add(new_size - layout.size(), Ordering::Relaxed) + new_size - layout.size();
+            PEAK.fetch_max(now, Ordering::Relaxed);
+        } else {
+            CURRENT.fetch_sub(layout.size() - new_size, Ordering::Relaxed);
+        }
+        unsafe { System.realloc(ptr, layout, new_size) }
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+fn rules() -> AsmRep {
+    serde_json::from_str(
+        r#"{"format": "asmrep/1", "length_unit": "mm",
+            "block": {"format": "NF", "length": 240, "width": 115, "height": 71, "material": "clay brick"},
+            "pattern": {"bond": "running", "offset": 0.5, "head_joint": 10, "bed_joint": 12},
+            "layout": {"align": "wall_center", "opening": null, "anchor": "unit_center", "mode": "grid",
+                       "shift": 0, "edge": {"min_cut": 60, "joint_range": {"min": 8, "max": 14}, "absorb": 5}}}"#,
+    )
+    .unwrap()
+}
+
+fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
+    let angle = (id as f64 * 0.37).rem_euclid(std::f64::consts::TAU);
+    let (s, c) = angle.sin_cos();
+    let spacing = length / (openings as f64 + 1.0);
+    ElemRep {
+        wall: Wall {
+            id: format!("W{id}"),
+            name: None,
+            ifc_class: "IfcWall".into(),
+            origin: [id as f64 * 7000.0, 1000.0, 0.0],
+            x_axis: [c, s, 0.0],
+            y_axis: [-s, c, 0.0],
+            z_axis: [0.0, 0.0, 1.0],
+            length,
+            height: 3000.0,
+            thickness: 115.0,
+        },
+        openings: (0..openings)
+            .map(|k| {
+                let centre = spacing * (k as f64 + 1.0);
+                // Every fourth opening a door to the floor.
+                let z_min = if k % 4 == 3 { 0.0 } else { 900.0 };
+                Opening {
+                    id: format!("W{id}-O{k}"),
+                    name: None,
+                    filling: None,
+                    x_min: centre - 600.0,
+                    x_max: centre + 600.0,
+                    z_min,
+                    z_max: 2400.0,
+                }
+            })
+            .collect(),
+        reference: None,
+    }
+}
+
+/// Compiles and serialises `walls` into a discarding writer; returns the units laid.
+fn compile_all(rules: &AsmRep, walls: &[ElemRep]) -> usize {
+    let spans = RuleSpans::default();
+    let mut units = 0;
+    for elem in walls {
+        let compiled = compile(rules, &spans, elem);
+        let layout = compiled.layout.expect("the benchmark walls compile");
+        let source = spec::Source::new("rules.json", b"", "model.json", b"", &elem.wall.id);
+        spec::write(&mut std::io::sink(), &source, rules, &layout, &[]).unwrap();
+        units += layout.units.len();
+    }
+    units
+}
+
+/// Bytes the spec takes per unit, to relate throughput to output size.
+fn bytes_per_unit(rules: &AsmRep, elem: &ElemRep) -> f64 {
+    let compiled = compile(rules, &RuleSpans::default(), elem);
+    let layout = compiled.layout.unwrap();
+    let source = spec::Source::new("rules.json", b"", "model.json", b"", &elem.wall.id);
+    let mut out = Vec::new();
+    spec::write(&mut out, &source, rules, &layout, &[]).unwrap();
+    out.len() as f64 / layout.units.len() as f64
+}
+
+/// Runs `walls` once under the counting allocator; prints the peak heap per unit of the
+/// largest wall (walls are compiled one after another, so the peak is one wall's).
+fn peak_heap(label: &str, rules: &AsmRep, walls: &[ElemRep]) -> usize {
+    let base = CURRENT.load(Ordering::Relaxed);
+    PEAK.store(base, Ordering::Relaxed);
+    let units = compile_all(rules, walls);
+    let peak = PEAK.load(Ordering::Relaxed) - base;
+    let largest = walls
+        .iter()
+        .map(|w| compile_all(rules, std::slice::from_ref(w)))
+        .max()
+        .unwrap_or(1);
+    println!(
+        "{label}: {units} units, peak heap {peak} bytes, largest wall {largest} units: {:.1} bytes/unit (inputs excluded); spec {:.1} bytes/unit",
+        peak as f64 / largest as f64,
+        bytes_per_unit(rules, &walls[0])
+    );
+    units
+}
+
+/// This thread's CPU time in ns (Linux `/proc/thread-self/schedstat`), so that throughput can
+/// be stated per core-second even on a loaded machine; `None` elsewhere.
+fn cpu_ns() -> Option<u64> {
+    let text = std::fs::read_to_string("/proc/thread-self/schedstat").ok()?;
+    text.split_whitespace().next()?.parse().ok()
+}
+
+/// Units per second of CPU time over a few untimed repetitions.
+fn cpu_throughput(label: &str, rules: &AsmRep, walls: &[ElemRep], repetitions: usize) {
+    let (Some(start), wall_clock) = (cpu_ns(), std::time::Instant::now()) else {
+        return;
+    };
+    let units: usize = (0..repetitions).map(|_| compile_all(rules, walls)).sum();
+    let (Some(end), elapsed) = (cpu_ns(), wall_clock.elapsed()) else {
+        return;
+    };
+    let ns = (end - start) as f64;
+    println!(
+        "{label}: {:.1} ns of CPU per unit = {:.2} M units per CPU-second ({:.2} M units/s wall clock)",
+        ns / units as f64,
+        units as f64 / ns * 1e3,
+        units as f64 / elapsed.as_secs_f64() / 1e6
+    );
+}
+
+fn benches(c: &mut Criterion) {
+    let rules = rules();
+    let long = vec![wall(0, 100_000.0, 24)];
+    let model: Vec<ElemRep> = (0..1000)
+        .map(|i| wall(i, 2000.0 + (i % 11) as f64 * 1000.0, i % 3))
+        .collect();
+
+    let long_units = peak_heap("100 m wall", &rules, &long);
+    let model_units = peak_heap("1000 walls", &rules, &model);
+    cpu_throughput("100 m wall", &rules, &long, 200);
+    cpu_throughput("1000 walls", &rules, &model, 3);
+
+    let mut group = c.benchmark_group("compile+serialise");
+    group.sample_size(20);
+    group.throughput(Throughput::Elements(long_units as u64));
+    group.bench_function("100 m x 3 m wall, 24 openings", |b| {
+        b.iter(|| compile_all(&rules, &long))
+    });
+    group.throughput(Throughput::Elements(model_units as u64));
+    group.bench_function("1000 walls", |b| b.iter(|| compile_all(&rules, &model)));
+    group.finish();
+}
+
+criterion_group!(compile_benches, benches);
+criterion_main!(compile_benches);
