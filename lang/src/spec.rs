@@ -373,16 +373,6 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.raw(b": ");
     }
 
-    /// `"c{course}u{index}"` given the bytes of `"c{course}u` (shared by a course).
-    #[inline(always)]
-    fn unit_id_with(&mut self, prefix: &[u8], index: u32) {
-        self.raw(prefix);
-        let start = self.open::<24>();
-        let at = self.digits_at(start, index as u64);
-        self.buf[at] = b'"';
-        self.buf.truncate(at + 1);
-    }
-
     #[inline]
     fn unit_id(&mut self, course: u32, index: u32) {
         let start = self.open::<48>();
@@ -545,8 +535,15 @@ fn bytes_of(fill: impl FnOnce(&mut Out<io::Sink>)) -> Vec<u8> {
 }
 
 fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
-    let stretcher = orientation_json(layout, Facing::Stretcher);
-    let header = orientation_json(layout, Facing::Header);
+    // `],"orientation":[…],"local":{"x_min":`, per facing.
+    let middle = |facing| {
+        bytes_of(|p| {
+            p.raw(b"],\"orientation\":");
+            p.raw(&orientation_json(layout, facing));
+            p.raw(b",\"local\":{\"x_min\":");
+        })
+    };
+    let (stretcher, header) = (middle(Facing::Stretcher), middle(Facing::Header));
     let x_axis = layout.frame.axes()[0];
     o.raw(b"  \"units\": [");
     let mut first = true;
@@ -559,10 +556,11 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
         let c = sample.centre();
         let base = layout.frame.point_to_world([0.0, c[1], c[2]]);
         let size = sample.size();
-        let id_prefix = format!("\"c{}u", sample.course).into_bytes();
+        // `,\n    {"id":"c{course}u`: the record's start up to the unit's index.
+        let record_start = format!(",\n    {{\"id\":\"c{}u", sample.course).into_bytes();
         let below_prefix = format!("\"c{}u", sample.course.saturating_sub(1)).into_bytes();
         let course_head = bytes_of(|p| {
-            p.raw(b",\"course\":");
+            p.raw(b"\",\"course\":");
             p.uint(sample.course as u64);
         });
         let cut_size_tail = bytes_of(|p| {
@@ -572,7 +570,8 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             p.metres(size[2]);
             p.raw(b"],\"position\":[");
         });
-        let whole_size = bytes_of(|p| {
+        let whole_head = bytes_of(|p| {
+            p.raw(&course_head);
             p.raw(b",\"kind\":\"whole\",\"size\":[");
             p.metres(layout.unit_length);
             p.raw(&cut_size_tail);
@@ -590,23 +589,22 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             p.raw(b"},\"supports\":[");
         });
         for u in units {
-            o.raw(if first {
-                b"\n    {\"id\":"
-            } else {
-                b",\n    {\"id\":"
-            });
+            o.raw(&record_start[usize::from(first)..]);
             first = false;
-            o.unit_id_with(&id_prefix, u.index);
+            let start = o.open::<24>();
+            let at = o.digits_at(start, u.index as u64);
+            o.buf.truncate(at);
             let shared = u.facing == Facing::Stretcher && u.y == sample.y && u.z == sample.z;
-            o.raw(&course_head);
             let own_size = u.size();
             if shared && u.kind == UnitKind::Whole {
-                o.raw(&whole_size);
+                o.raw(&whole_head);
             } else if shared {
+                o.raw(&course_head);
                 o.raw(b",\"kind\":\"cut\",\"size\":[");
                 o.metres(own_size[0]);
                 o.raw(&cut_size_tail);
             } else {
+                o.raw(&course_head);
                 o.raw(match u.kind {
                     UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
                     UnitKind::Cut => b",\"kind\":\"cut\",\"size\":[",
@@ -633,12 +631,10 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             o.metres(position[1]);
             o.raw(b",");
             o.metres(position[2]);
-            o.raw(b"],\"orientation\":");
             o.raw(match u.facing {
                 Facing::Stretcher => &stretcher,
                 Facing::Header => &header,
             });
-            o.raw(b",\"local\":{\"x_min\":");
             o.metres(u.x[0]);
             o.raw(b",\"x_max\":");
             o.metres(u.x[1]);
@@ -665,7 +661,11 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
                 }
                 let s = &layout.units[s as usize];
                 if s.course + 1 == u.course {
-                    o.unit_id_with(&below_prefix, s.index);
+                    o.raw(&below_prefix);
+                    let start = o.open::<24>();
+                    let at = o.digits_at(start, s.index as u64);
+                    o.buf[at] = b'"';
+                    o.buf.truncate(at + 1);
                 } else {
                     o.unit_id(s.course, s.index);
                 }
