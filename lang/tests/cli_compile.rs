@@ -239,3 +239,72 @@ fn verify_reports_a_corrupted_spec_and_exits_1() {
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("not a task spec"), "{}", stderr(&out));
 }
+
+#[test]
+fn compiling_from_the_ifc_model_lays_the_same_units_as_the_hand_written_elemrep() {
+    let dir = scratch("ifc");
+    let rules = s(&workspace().join("examples/c_running_opening_center.asm"));
+    let ifc = s(&workspace().join("examples/wall_opening_column.ifc"));
+    let (from_ifc, from_json) = (dir.join("ifc.json"), dir.join("json.json"));
+    let out = asmc(&["compile", &rules, "--ifc", &ifc, "-o", &s(&from_ifc)]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let out = asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(&from_json)]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let read =
+        |p: &Path| -> asmrep::spec::TaskSpec { serde_json::from_slice(&std::fs::read(p).unwrap()).unwrap() };
+    let (a, b) = (read(&from_ifc), read(&from_json));
+    assert_eq!(a.sequence, b.sequence);
+    let boxes = |t: &asmrep::spec::TaskSpec| -> Vec<(String, [i64; 4])> {
+        let um = |m: f64| (m * 1e6).round() as i64;
+        t.units
+            .iter()
+            .map(|u| {
+                (
+                    u.id.clone(),
+                    [
+                        um(u.local.x_min),
+                        um(u.local.x_max),
+                        um(u.local.z_min),
+                        um(u.local.z_max),
+                    ],
+                )
+            })
+            .collect()
+    };
+    assert_eq!(boxes(&a), boxes(&b));
+    for (u, v) in a.units.iter().zip(&b.units) {
+        for k in 0..3 {
+            assert!(
+                (u.position[k] - v.position[k]).abs() < 2e-6,
+                "{} {:?} {:?}",
+                u.id,
+                u.position,
+                v.position
+            );
+        }
+    }
+}
+
+#[test]
+fn all_walls_of_an_ifc_model_compile_into_one_file_each() {
+    let dir = scratch("ifc-all");
+    let rules = s(&workspace().join("examples/b_running_wall_center.asm"));
+    let ifc = s(&workspace().join("tests/fixtures/ifc/corner_walls.ifc"));
+    let out = asmc(&["compile", &rules, "--ifc", &ifc, "--all", "--out-dir", &s(&dir)]);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let specs: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .collect();
+    assert!(specs.len() >= 2, "{specs:?}");
+    for spec in specs {
+        let verified = asmc(&["verify", &s(&spec)]);
+        assert_eq!(
+            verified.status.code(),
+            Some(0),
+            "{}: {}",
+            spec.display(),
+            stderr(&verified)
+        );
+    }
+}

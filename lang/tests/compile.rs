@@ -28,7 +28,15 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
     } else {
         input::rules_from_json(rules_file).map_err(|d| d.message)?
     };
-    let walls = input::walls_from_json(&String::from_utf8_lossy(model))?;
+    let walls = asmrep::elem::from_json(&String::from_utf8_lossy(model))
+        .map_err(|d| {
+            asmrep::report::render_human(
+                &SourceFile::new("elem.json", String::from_utf8_lossy(model)),
+                &[d],
+                false,
+            )
+        })?
+        .walls;
     let compiled = compile(&rules, &spans, &walls[0]);
     if compiled.has_errors() {
         return Err(asmrep::report::render_human_or_plain(

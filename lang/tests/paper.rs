@@ -24,7 +24,7 @@ fn inputs(name: &str) -> (AsmRep, ElemRep) {
     let text = std::fs::read_to_string(dir.join("rules.json")).unwrap();
     let (rules, _) = input::rules_from_json(&SourceFile::new("rules.json", text)).unwrap();
     let model = std::fs::read_to_string(dir.join("elem.json")).unwrap();
-    (rules, input::walls_from_json(&model).unwrap().remove(0))
+    (rules, asmrep::elem::from_json(&model).unwrap().walls.remove(0))
 }
 
 fn lay(rules: &AsmRep, elem: &ElemRep) -> WallLayout {

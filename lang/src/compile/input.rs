@@ -1,12 +1,12 @@
-//! The compiler's inputs in their JSON forms: rules as the AsmRep JSON (what structured-output
-//! models and `asmc check --emit asmrep` produce) and geometry as ElemRep / ElemFile JSON.
+//! The rules in their JSON form, the AsmRep JSON (what structured-output models and `asmc check
+//! --emit asmrep` produce), for the compiler; and the names of spec files. (Geometry JSON is
+//! read by [`crate::elem::from_json`].)
 //!
 //! JSON rules get [`RuleSpans`] too, so the compiler's diagnostics point at the rule in the
 //! JSON file just as they do in a `.asm` file.
 
 use crate::asmrep::{AsmRep, RuleSpans};
 use crate::diagnostic::{Diagnostic, Span};
-use crate::elem::{ElemFile, ElemRep};
 use crate::source::{LineCol, LineIndex, SourceFile};
 
 /// Reads AsmRep JSON. A malformed file is one error at the place serde stopped.
@@ -37,29 +37,6 @@ pub fn rules_from_json(file: &SourceFile) -> Result<(AsmRep, RuleSpans), Box<Dia
             ))
         }
     }
-}
-
-/// Reads geometry JSON: an ElemFile (`asmc elem` output, any number of walls) or one ElemRep.
-pub fn walls_from_json(text: &str) -> Result<Vec<ElemRep>, String> {
-    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
-    if value.get("walls").is_some() {
-        serde_json::from_value::<ElemFile>(value)
-            .map(|f| f.walls)
-            .map_err(|e| format!("not an ElemFile: {e}"))
-    } else {
-        serde_json::from_value::<ElemRep>(value)
-            .map(|w| vec![w])
-            .map_err(|e| format!("neither an ElemFile nor an ElemRep: {e}"))
-    }
-}
-
-/// The wall whose IFC GlobalId or name is `id_or_name` (ids first: names need not be unique).
-pub fn select_wall(walls: &[ElemRep], id_or_name: &str) -> Option<usize> {
-    walls.iter().position(|w| w.wall.id == id_or_name).or_else(|| {
-        walls
-            .iter()
-            .position(|w| w.wall.name.as_deref() == Some(id_or_name))
-    })
 }
 
 /// A file name for a wall's spec: its id with every character that is awkward in a file name

@@ -208,6 +208,39 @@ mod tests {
     }
 
     #[test]
+    fn openings_are_clipped_to_the_wall_and_those_outside_it_ignored() {
+        let mut elem: ElemRep = serde_json::from_str(
+            r#"{"wall": {"id": "W", "name": null, "ifc_class": "IfcWall", "origin": [0, 0, 0],
+                "x_axis": [1, 0, 0], "y_axis": [0, 1, 0], "z_axis": [0, 0, 1],
+                "length": 2000, "height": 1000, "thickness": 115}, "openings": []}"#,
+        )
+        .unwrap();
+        let opening = |id: &str, x_min: f64, x_max: f64| crate::elem::Opening {
+            id: id.into(),
+            name: None,
+            filling: None,
+            x_min,
+            x_max,
+            z_min: -50.0,
+            z_max: 800.0,
+        };
+        elem.openings = vec![
+            opening("A", -100.0, 300.0),
+            opening("B", 2500.0, 2600.0),
+            opening("C", 900.0, 800.0),
+        ];
+        let mut diagnostics = Vec::new();
+        let local = local_openings(&elem, &mut diagnostics);
+        assert_eq!(local.len(), 1);
+        assert_eq!(
+            (local[0].x_min, local[0].x_max, local[0].z_min),
+            (0.0, 300.0, 0.0)
+        );
+        let codes: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
+        assert_eq!(codes, vec!["W0518", "E0517"]);
+    }
+
+    #[test]
     fn touching_openings_merge_into_one_cut() {
         let o = |x_min: f64, x_max: f64| LocalOpening {
             id: "o".into(),

@@ -48,8 +48,12 @@ pub fn run(args: Args) -> ExitCode {
 
 fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
     let rules = inputs::read_rules(&args.rules)?;
-    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref())?;
-    let chosen = inputs::choose_walls(&model, args.wall.as_deref(), args.all)?;
+    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref(), args.wall.as_deref())?;
+    if args.wall.is_some() && args.all {
+        eprintln!("error: --wall and --all exclude each other");
+        return Err(Failure::Usage);
+    }
+    let chosen = inputs::choose_walls(&model, args.all)?;
     if chosen.len() > 1 && args.out_dir.is_none() {
         eprintln!("error: several walls need --out-dir DIR (one spec file per wall)");
         return Err(Failure::Usage);

@@ -2,6 +2,7 @@
 
 use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::compile::input;
+use asmrep::elem::{self, ExtractOptions, LoadError};
 use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -72,64 +73,72 @@ pub struct Model {
     pub walls: Vec<ElemRep>,
 }
 
-pub fn read_model(elem: Option<&PathBuf>, ifc: Option<&PathBuf>) -> Result<Model, Failure> {
+/// Reads the geometry: an IFC model (`--ifc`) or ElemRep JSON (`--elem`), keeping only the
+/// wall `wall` names when given. The reader's warnings are printed; walls it could not read are
+/// reported and left out.
+pub fn read_model(
+    elem: Option<&PathBuf>,
+    ifc: Option<&PathBuf>,
+    wall: Option<&str>,
+) -> Result<Model, Failure> {
     let path = match (elem, ifc) {
-        (Some(path), None) => path,
-        (None, Some(path)) => {
-            eprintln!(
-                "error: {}: reading IFC directly comes with the IFC reader; convert it with `asmc elem` \
-                 and pass --elem",
-                path.display()
-            );
-            return Err(Failure::Usage);
-        }
+        (Some(path), None) | (None, Some(path)) => path,
         _ => {
             eprintln!("error: give the geometry with exactly one of --elem ELEM.json or --ifc MODEL.ifc");
             return Err(Failure::Usage);
         }
     };
+    let options = ExtractOptions {
+        wall: wall.map(str::to_string),
+        ..ExtractOptions::default()
+    };
+    let color = std::io::stderr().is_terminal();
+    let loaded = match elem::load(path, &options) {
+        Ok(loaded) => loaded,
+        Err(LoadError::Input { source, diagnostics }) => {
+            eprint!("{}", asmrep::report::render_human(&source, &diagnostics, color));
+            return Err(Failure::Input);
+        }
+        Err(LoadError::Io(e)) => {
+            eprintln!("error: cannot read model {}: {e}", path.display());
+            return Err(Failure::Usage);
+        }
+        Err(e) => {
+            eprintln!("error: {}: {e}", path.display());
+            return Err(Failure::Usage);
+        }
+    };
+    if let Some(source) = &loaded.source {
+        eprint!(
+            "{}",
+            asmrep::report::render_human(source, &loaded.diagnostics, color)
+        );
+    }
     let bytes = std::fs::read(path).map_err(|e| {
         eprintln!("error: cannot read model {}: {e}", path.display());
         Failure::Usage
     })?;
-    let text = String::from_utf8_lossy(&bytes);
-    let walls = input::walls_from_json(&text).map_err(|e| {
-        eprintln!("error: {}: {e}", path.display());
-        Failure::Input
-    })?;
     Ok(Model {
         name: path.display().to_string(),
         bytes,
-        walls,
+        walls: loaded.elem.walls,
     })
 }
 
-/// The walls to compile: the one named, every one (`all`), or the only one.
-pub fn choose_walls(model: &Model, wall: Option<&str>, all: bool) -> Result<Vec<usize>, Failure> {
-    match (wall, all) {
-        (Some(_), true) => {
-            eprintln!("error: --wall and --all exclude each other");
-            Err(Failure::Usage)
+/// The walls to compile: every one (`all`), or the only one (the reader already kept just the
+/// one `--wall` named).
+pub fn choose_walls(model: &Model, all: bool) -> Result<Vec<usize>, Failure> {
+    match model.walls.len() {
+        0 => {
+            eprintln!("error: {} has no wall that could be read", model.name);
+            Err(Failure::Input)
         }
-        (Some(wanted), false) => match input::select_wall(&model.walls, wanted) {
-            Some(i) => Ok(vec![i]),
-            None => {
-                let known: Vec<&str> = model.walls.iter().map(|w| w.wall.id.as_str()).collect();
-                eprintln!(
-                    "error: {} has no wall {wanted:?}; its walls are: {}",
-                    model.name,
-                    known.join(", ")
-                );
-                Err(Failure::Usage)
-            }
-        },
-        (None, true) => Ok((0..model.walls.len()).collect()),
-        (None, false) if model.walls.len() == 1 => Ok(vec![0]),
-        (None, false) => {
+        1 => Ok(vec![0]),
+        _ if all => Ok((0..model.walls.len()).collect()),
+        n => {
             eprintln!(
-                "error: {} has {} walls: choose one with --wall ID_OR_NAME, or compile them all with --all",
-                model.name,
-                model.walls.len()
+                "error: {} has {n} walls: choose one with --wall ID_OR_NAME, or compile them all with --all",
+                model.name
             );
             Err(Failure::Usage)
         }

@@ -32,8 +32,8 @@ pub fn run(args: Args) -> ExitCode {
 
 fn render(args: &Args) -> Result<ExitCode, Failure> {
     let rules = inputs::read_rules(&args.rules)?;
-    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref())?;
-    let wall = inputs::choose_walls(&model, args.wall.as_deref(), false)?[0];
+    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref(), args.wall.as_deref())?;
+    let wall = inputs::choose_walls(&model, false)?[0];
     let elem = &model.walls[wall];
     let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
     inputs::print_diagnostics(&rules.file, &compiled.diagnostics);
