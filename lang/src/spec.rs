@@ -373,6 +373,20 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.raw(b": ");
     }
 
+    /// The rest of a unit's `local` box after `x_max`, and the opening of its `supports`.
+    fn local_yz(&mut self, y: [f64; 2], z: [f64; 2]) {
+        for (name, v) in [
+            (&b",\"y_min\":"[..], y[0]),
+            (b",\"y_max\":", y[1]),
+            (b",\"z_min\":", z[0]),
+            (b",\"z_max\":", z[1]),
+        ] {
+            self.raw(name);
+            self.metres(v);
+        }
+        self.raw(b"},\"supports\":[");
+    }
+
     #[inline]
     fn unit_id(&mut self, course: u32, index: u32) {
         let start = self.open::<48>();
@@ -576,18 +590,7 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             p.metres(layout.unit_length);
             p.raw(&cut_size_tail);
         });
-        let local_tail = bytes_of(|p| {
-            for (name, v) in [
-                (&b",\"y_min\":"[..], sample.y[0]),
-                (b",\"y_max\":", sample.y[1]),
-                (b",\"z_min\":", sample.z[0]),
-                (b",\"z_max\":", sample.z[1]),
-            ] {
-                p.raw(name);
-                p.metres(v);
-            }
-            p.raw(b"},\"supports\":[");
-        });
+        let local_tail = bytes_of(|p| p.local_yz(sample.y, sample.z));
         for u in units {
             o.raw(&record_start[usize::from(first)..]);
             first = false;
@@ -641,16 +644,7 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             if shared {
                 o.raw(&local_tail);
             } else {
-                for (name, v) in [
-                    (&b",\"y_min\":"[..], u.y[0]),
-                    (b",\"y_max\":", u.y[1]),
-                    (b",\"z_min\":", u.z[0]),
-                    (b",\"z_max\":", u.z[1]),
-                ] {
-                    o.raw(name);
-                    o.metres(v);
-                }
-                o.raw(b"},\"supports\":[");
+                o.local_yz(u.y, u.z);
             }
             for (i, &s) in layout.supports[u.supports.start as usize..u.supports.end as usize]
                 .iter()

@@ -34,6 +34,12 @@ fn s(p: &Path) -> String {
     p.display().to_string()
 }
 
+/// `asmc compile RULES --elem <the paper's wall> -o SPEC`, RULES relative to the workspace.
+fn compile_paper(rules: &str, spec: &Path) -> Output {
+    let rules = s(&workspace().join(rules));
+    asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(spec)])
+}
+
 fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
@@ -43,7 +49,7 @@ fn the_readme_run_compiles_verifies_and_renders_configuration_c() {
     let dir = scratch("readme");
     let rules = s(&workspace().join("examples/c_running_opening_center.asm"));
     let spec = dir.join("c.json");
-    let out = asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(&spec)]);
+    let out = compile_paper("examples/c_running_opening_center.asm", &spec);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(
         stderr(&out).contains("W0512"),
@@ -62,16 +68,11 @@ fn the_readme_run_compiles_verifies_and_renders_configuration_c() {
 #[test]
 fn compiling_twice_writes_identical_bytes() {
     let dir = scratch("twice");
-    let rules = s(&workspace().join("tests/compile/paper_d_running_finish_face/rules.json"));
     for name in ["1.json", "2.json"] {
-        let out = asmc(&[
-            "compile",
-            &rules,
-            "--elem",
-            &paper_elem(),
-            "-o",
-            &s(&dir.join(name)),
-        ]);
+        let out = compile_paper(
+            "tests/compile/paper_d_running_finish_face/rules.json",
+            &dir.join(name),
+        );
         assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     }
     assert_eq!(
@@ -83,9 +84,11 @@ fn compiling_twice_writes_identical_bytes() {
 #[test]
 fn rules_with_errors_exit_1_and_write_nothing() {
     let dir = scratch("bad-rules");
-    let rules = s(&workspace().join("tests/compile/error_head_joint_outside_joint_range/rules.json"));
     let spec = dir.join("spec.json");
-    let out = asmc(&["compile", &rules, "--elem", &paper_elem(), "-o", &s(&spec)]);
+    let out = compile_paper(
+        "tests/compile/error_head_joint_outside_joint_range/rules.json",
+        &spec,
+    );
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("E0502"), "{}", stderr(&out));
     assert!(!spec.exists());
@@ -112,14 +115,10 @@ fn missing_files_and_unwritable_outputs_exit_2() {
     let rules = s(&workspace().join("tests/compile/paper_b_running_wall_center/rules.json"));
     let out = asmc(&["compile", &rules, "--elem", "/nonexistent/elem.json"]);
     assert_eq!(out.status.code(), Some(2));
-    let out = asmc(&[
-        "compile",
-        &rules,
-        "--elem",
-        &paper_elem(),
-        "-o",
-        "/nonexistent-dir/spec.json",
-    ]);
+    let out = compile_paper(
+        "tests/compile/paper_b_running_wall_center/rules.json",
+        Path::new("/nonexistent-dir/spec.json"),
+    );
     assert_eq!(out.status.code(), Some(2), "{}", stderr(&out));
     assert!(!stderr(&out).contains("panicked"));
     let out = asmc(&["verify", "/nonexistent/spec.json"]);
