@@ -591,6 +591,14 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             p.raw(&cut_size_tail);
         });
         let local_tail = bytes_of(|p| p.local_yz(sample.y, sample.z));
+        // A wall whose axis is level puts every stretcher of a course at the same world height
+        // (base + x · axis has no z part): its z and what follows it are shared too.
+        let level = x_axis[2] == 0.0;
+        let level_tail = bytes_of(|p| {
+            p.raw(b",");
+            p.metres(base[2]);
+            p.raw(&stretcher);
+        });
         for u in units {
             o.raw(&record_start[usize::from(first)..]);
             first = false;
@@ -632,12 +640,16 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
             o.metres(position[0]);
             o.raw(b",");
             o.metres(position[1]);
-            o.raw(b",");
-            o.metres(position[2]);
-            o.raw(match u.facing {
-                Facing::Stretcher => &stretcher,
-                Facing::Header => &header,
-            });
+            if shared && level {
+                o.raw(&level_tail);
+            } else {
+                o.raw(b",");
+                o.metres(position[2]);
+                o.raw(match u.facing {
+                    Facing::Stretcher => &stretcher,
+                    Facing::Header => &header,
+                });
+            }
             o.metres(u.x[0]);
             o.raw(b",\"x_max\":");
             o.metres(u.x[1]);
