@@ -105,6 +105,33 @@ pub struct Model<'f> {
     /// One file plane-angle unit in radians.
     pub angle_rad: f64,
     placements: HashMap<u32, Matrix4<f64>>,
+    /// Normalised IfcDirections.
+    directions: IdCache<Vector3<f64>>,
+    /// Total thickness of IfcMaterialLayerSets (mm).
+    layer_sums: IdCache<f64>,
+}
+
+/// A direct-mapped cache by instance id: fixed size, for the few instances (directions, layer
+/// sets) that thousands of others share; a miss just decodes again.
+pub struct IdCache<T: Copy>(Box<[std::cell::Cell<(u32, T)>]>);
+
+impl<T: Copy + Default> IdCache<T> {
+    fn new() -> Self {
+        IdCache(
+            (0..256)
+                .map(|_| std::cell::Cell::new((u32::MAX, T::default())))
+                .collect(),
+        )
+    }
+
+    pub fn get(&self, id: u32) -> Option<T> {
+        let (cached, value) = self.0[id as usize % self.0.len()].get();
+        (cached == id).then_some(value)
+    }
+
+    pub fn set(&self, id: u32, value: T) {
+        self.0[id as usize % self.0.len()].set((id, value));
+    }
 }
 
 /// `IFC4`, `IFC2X3` or `IFC4X3` for the schema names we read, with their addenda.
@@ -155,6 +182,8 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         mm: units.mm(),
         angle_rad: units.angle_rad,
         placements: HashMap::new(),
+        directions: IdCache::new(),
+        layer_sums: IdCache::new(),
     };
 
     let wall_names: Vec<&str> = WALL_CLASSES.iter().map(|c| c.0).collect();
@@ -188,22 +217,45 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         });
     }
 
-    let mut extracted = Vec::new();
+    // Each wall's ElemRep, frame and size; extracted walls become reference candidates from
+    // the geometry just computed (the other candidates are read below).
+    let mut extracted: Vec<(u32, ElemRep, wall::Frame, [f64; 3])> = Vec::new();
+    let mut wall_candidates = Vec::new();
     let mut notes: Vec<(Diagnostic, Option<String>, u32)> = Vec::new();
     for wall in &walls {
         match model.wall(wall, &relations) {
-            Ok(geometry) => {
+            Ok(mut geometry) => {
                 let id = global_id(wall);
                 for w in &geometry.warnings {
                     notes.push((w.clone(), Some(id.clone()), wall.id()));
                 }
-                extracted.push((wall.id(), wall_rep(wall, &geometry), geometry));
+                let rep = wall_rep(wall, &mut geometry);
+                let ids = (wall.id(), id, rep.wall.name.clone());
+                let class = class_name(WALL_CLASSES, wall.ty());
+                let vertices = std::mem::take(&mut geometry.body_world);
+                wall_candidates.extend(Candidate::new(
+                    ids,
+                    class,
+                    vertices,
+                    geometry.centroid,
+                    geometry.frame.x,
+                ));
+                let size = [geometry.length, geometry.thickness, geometry.height];
+                extracted.push((wall.id(), rep, geometry.frame, size));
             }
             Err(e) => diagnostics.push(e),
         }
     }
 
-    let index = CandidateIndex::new(model.candidates(&mut diagnostics));
+    // What the walls needed is not needed for their references: free it before the peak.
+    drop(walls);
+    drop(relations);
+    let mut candidates = model.candidates(&mut diagnostics, |id| {
+        extracted.binary_search_by_key(&id, |e| e.0).is_ok()
+    });
+    candidates.append(&mut wall_candidates);
+    candidates.sort_by_key(|c| c.step_id);
+    let index = CandidateIndex::new(candidates);
     let chosen = match &options.reference {
         Some(query) => Some(
             index
@@ -213,11 +265,10 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         ),
         None => None,
     };
-    let mut reps = Vec::with_capacity(extracted.len());
-    for (step_id, mut rep, geometry) in extracted {
-        let size = [geometry.length, geometry.thickness, geometry.height];
+    for (step_id, rep, frame, size) in &mut extracted {
+        let (step_id, size) = (*step_id, *size);
         rep.reference = match &chosen {
-            Some(c) => c.against(&geometry.frame, size, options.touch_tolerance).map(|(r, touching)| {
+            Some(c) => c.against(frame, size, options.touch_tolerance).map(|(r, touching)| {
                 if !touching {
                     let d = Diagnostic::warning(
                         codes::REFERENCE_NOT_TOUCHING,
@@ -234,10 +285,10 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                 }
                 r
             }),
-            None => index.touching(step_id, &geometry.frame, size, options.touch_tolerance),
+            None => index.touching(step_id, frame, size, options.touch_tolerance),
         };
-        reps.push(rounded(rep));
     }
+    let reps: Vec<ElemRep> = extracted.into_iter().map(|e| rounded(e.1)).collect();
 
     let mut warnings: Vec<ElemWarning> = diagnostics
         .iter()
@@ -286,7 +337,8 @@ fn class_name(table: &[(&str, &'static str)], step_name: &str) -> &'static str {
         .map_or("IfcProduct", |c| c.1)
 }
 
-fn wall_rep(wall: &Ent<'_>, g: &wall::WallGeometry) -> ElemRep {
+/// The ElemRep of a wall; takes the openings out of `g`.
+fn wall_rep(wall: &Ent<'_>, g: &mut wall::WallGeometry) -> ElemRep {
     ElemRep {
         wall: Wall {
             id: global_id(wall),
@@ -300,22 +352,27 @@ fn wall_rep(wall: &Ent<'_>, g: &wall::WallGeometry) -> ElemRep {
             height: g.height,
             thickness: g.thickness,
         },
-        openings: g.openings.clone(),
+        openings: std::mem::take(&mut g.openings),
         reference: None,
     }
 }
 
 impl<'f> Model<'f> {
-    /// Every element that could be a reference, in world coordinates. One that cannot be read
-    /// is reported as a warning (it is only a candidate) and left out.
-    fn candidates(&mut self, diagnostics: &mut Vec<Diagnostic>) -> Vec<Candidate> {
+    /// Every element that could be a reference (but those `known` already), in world
+    /// coordinates. One that cannot be read is reported as a warning (it is only a candidate)
+    /// and left out.
+    fn candidates(
+        &mut self,
+        diagnostics: &mut Vec<Diagnostic>,
+        known: impl Fn(u32) -> bool,
+    ) -> Vec<Candidate> {
         let names: Vec<&str> = WALL_CLASSES
             .iter()
             .chain(REFERENCE_CLASSES)
             .map(|c| c.0)
             .collect();
         let mut out = Vec::new();
-        for inst in self.step.instances_of(&names) {
+        for inst in self.step.instances_of(&names).filter(|i| !known(i.id)) {
             match self.candidate(inst.id) {
                 Ok(Some(c)) => out.push(c),
                 Ok(None) => {}

@@ -2,7 +2,7 @@
 //! IfcAxis2Placement3D/2D, and the points and directions they are made of. Every length is
 //! converted to millimetres as it is read, so everything downstream is in mm.
 
-use super::attr::Ent;
+use super::attr::{ent, At, Ent};
 use super::Model;
 use crate::diagnostic::Diagnostic;
 use crate::elem::codes;
@@ -21,16 +21,8 @@ impl<'f> Model<'f> {
                 "belong to an entity that is not an IFCCARTESIANPOINT",
             ));
         }
-        let c = point.reals(0, "Coordinates")?;
-        match c.as_slice() {
-            [x, y] => Ok(Point3::new(x * self.mm, y * self.mm, 0.0)),
-            [x, y, z] => Ok(Point3::new(x * self.mm, y * self.mm, z * self.mm)),
-            _ => Err(point.error(
-                0,
-                "Coordinates",
-                format_args!("should have 2 or 3 coordinates, has {}", c.len()),
-            )),
-        }
+        let [x, y, z] = point.xyz(0, "Coordinates")?;
+        Ok(Point3::new(x * self.mm, y * self.mm, z * self.mm))
     }
 
     pub fn point_ref(&self, owner: &Ent<'f>, index: usize, name: &str) -> Result<Point3<f64>, Diagnostic> {
@@ -50,25 +42,21 @@ impl<'f> Model<'f> {
         index: usize,
         name: &str,
     ) -> Result<Option<Vector3<f64>>, Diagnostic> {
-        let Some(dir) = owner.opt_follow(self.step, index, name, &["IFCDIRECTION"])? else {
+        let Some(id) = owner.opt_ref(index, name)? else {
             return Ok(None);
         };
-        let r = dir.reals(0, "DirectionRatios")?;
-        let v = match r.as_slice() {
-            [x, y] => Vector3::new(*x, *y, 0.0),
-            [x, y, z] => Vector3::new(*x, *y, *z),
-            _ => {
-                return Err(dir.error(
-                    0,
-                    "DirectionRatios",
-                    format_args!("should have 2 or 3 ratios, has {}", r.len()),
-                ))
-            }
-        };
+        // Exporters share a few directions ((0,0,1), (1,0,0)) among thousands of placements.
+        if let Some(v) = self.directions.get(id) {
+            return Ok(Some(v));
+        }
+        let dir = owner.follow(self.step, index, name, &["IFCDIRECTION"])?;
+        let v = Vector3::from(dir.xyz(0, "DirectionRatios")?);
         if v.norm() < DEGENERATE {
             return Err(dir.error(0, "DirectionRatios", "are all zero: a direction needs a length"));
         }
-        Ok(Some(v.normalize()))
+        let v = v.normalize();
+        self.directions.set(id, v);
+        Ok(Some(v))
     }
 
     /// IfcAxis2Placement3D or 2D as a rigid transform (mm).
@@ -121,17 +109,20 @@ impl<'f> Model<'f> {
     /// The global transform of an IfcLocalPlacement (or `$`: identity), following
     /// PlacementRelTo to the root. A cycle is an error naming its members, not a hang.
     pub fn object_placement(&mut self, owner: &Ent<'f>, index: usize) -> Result<Matrix4<f64>, Diagnostic> {
-        let Some(first) = owner.opt_follow(self.step, index, "ObjectPlacement", &[])? else {
+        let Some(first) = owner.opt_ref(index, "ObjectPlacement")? else {
             return Ok(Matrix4::identity());
         };
         let mut chain: Vec<Ent<'f>> = Vec::new();
         let mut base = Matrix4::identity();
-        let mut next = Some(first);
-        while let Some(p) = next.take() {
-            if let Some(known) = self.placements.get(&p.id()) {
+        // (placement id, the instance referring to it, where): looked up in the cache before
+        // it is decoded, since most chains end in a shared storey or wall placement.
+        let mut next = Some((first, *owner, At::Attr(index)));
+        while let Some((id, referrer, at)) = next.take() {
+            if let Some(known) = self.placements.get(&id) {
                 base = *known;
                 break;
             }
+            let p = ent(self.step, id, Some((&referrer, at)))?;
             if let Some(at) = chain.iter().position(|c| c.id() == p.id()) {
                 let members: Vec<String> = chain[at..].iter().map(|c| format!("#{}", c.id())).collect();
                 let mut d = Diagnostic::error(
@@ -164,10 +155,12 @@ impl<'f> Model<'f> {
                     .with_hint("grid and linear placements are not read; export with local placements")
                     .with_label(owner.inst.head_span(), "placing this element"));
             }
-            next = p.opt_follow(self.step, 0, "PlacementRelTo", &[])?;
+            next = p.opt_ref(0, "PlacementRelTo")?.map(|id| (id, p, At::Attr(0)));
             chain.push(p);
         }
-        for p in chain.iter().rev() {
+        // Only parents are cached: they are what other placements share; leaves (most
+        // placements) are used once, and caching them all would cost memory on large models.
+        for (i, p) in chain.iter().enumerate().rev() {
             let relative = p.follow(
                 self.step,
                 1,
@@ -175,7 +168,9 @@ impl<'f> Model<'f> {
                 &["IFCAXIS2PLACEMENT3D", "IFCAXIS2PLACEMENT2D"],
             )?;
             base *= self.axis_placement(&relative)?;
-            self.placements.insert(p.id(), base);
+            if i > 0 {
+                self.placements.insert(p.id(), base);
+            }
         }
         Ok(base)
     }

@@ -72,28 +72,45 @@ impl<'f> Model<'f> {
     /// The product's IfcShapeRepresentation whose RepresentationIdentifier is `identifier`
     /// (case-insensitive), in any context.
     pub fn representation(&self, product: &Ent<'f>, identifier: &str) -> Result<Option<Ent<'f>>, Diagnostic> {
+        let [rep] = self.representations(product, [identifier])?;
+        Ok(rep)
+    }
+
+    /// The product's representations with these identifiers, found in one pass.
+    pub fn representations<const N: usize>(
+        &self,
+        product: &Ent<'f>,
+        identifiers: [&str; N],
+    ) -> Result<[Option<Ent<'f>>; N], Diagnostic> {
+        let mut found = [None; N];
         let Some(shape) = product.opt_follow(self.step, 6, "Representation", &[])? else {
-            return Ok(None);
+            return Ok(found);
         };
         for (id, span) in shape.refs(2, "Representations")? {
             let rep = shape.follow_item(self.step, id, span)?;
-            if rep.is(SHAPE_REPRESENTATIONS)
-                && rep.string(1).is_some_and(|s| s.eq_ignore_ascii_case(identifier))
-            {
-                return Ok(Some(rep));
+            if !rep.is(SHAPE_REPRESENTATIONS) {
+                continue;
+            }
+            if let Value::String(s) = rep.attr(1, "RepresentationIdentifier")? {
+                if let Some(k) = identifiers.iter().position(|i| s.is(i)) {
+                    found[k].get_or_insert(rep);
+                }
             }
         }
-        Ok(None)
+        Ok(found)
     }
 
     /// The product's body (`Body` representation), or `None` if it has none.
     pub fn body(&self, product: &Ent<'f>) -> Result<Option<Body>, Diagnostic> {
-        let Some(rep) = self.representation(product, "Body")? else {
-            return Ok(None);
-        };
+        let [rep] = self.representations(product, ["Body"])?;
+        rep.map(|rep| self.body_of(&rep)).transpose()
+    }
+
+    /// The body a `Body` representation describes.
+    pub fn body_of(&self, rep: &Ent<'f>) -> Result<Body, Diagnostic> {
         let mut body = Body::default();
-        self.items(&rep, &Matrix4::identity(), &mut body)?;
-        Ok(Some(body))
+        self.items(rep, &Matrix4::identity(), &mut body)?;
+        Ok(body)
     }
 
     fn items(&self, rep: &Ent<'f>, transform: &Matrix4<f64>, body: &mut Body) -> Result<(), Diagnostic> {
@@ -231,7 +248,12 @@ impl<'f> Model<'f> {
         let to_product = transform * position;
         let sweep = direction * depth;
         let mut vertices = Vec::with_capacity(profile.curve.points.len() * 2);
-        for p in &profile.curve.points {
+        // A closed polyline repeats its first point: one copy is enough.
+        let points = match profile.curve.points.as_slice() {
+            [first, rest @ .., last] if first == last => &profile.curve.points[..rest.len() + 1],
+            all => all,
+        };
+        for p in points {
             let base = Point3::new(p.x, p.y, 0.0);
             vertices.push(to_product.transform_point(&base));
             vertices.push(to_product.transform_point(&(base + sweep)));
@@ -487,7 +509,7 @@ impl<'f> Model<'f> {
                     let p = self.point(&super::attr::ent(
                         self.step,
                         id,
-                        Some((curve, curve.attr_span(index))),
+                        Some((curve, super::attr::At::Attr(index))),
                     )?)?;
                     return Ok(Trim::Point(Point2::new(p.x, p.y)));
                 }
@@ -513,18 +535,8 @@ impl<'f> Model<'f> {
                     format!("{}: CoordList should hold coordinate lists", list.name()),
                 ));
             };
-            let c = list.numbers_of(xyz, "CoordList")?;
-            points.push(match c.as_slice() {
-                [x, y] => Point3::new(x * self.mm, y * self.mm, 0.0),
-                [x, y, z] => Point3::new(x * self.mm, y * self.mm, z * self.mm),
-                _ => {
-                    return Err(Diagnostic::error(
-                        codes::BAD_ATTRIBUTE,
-                        span,
-                        format!("{}: a point needs 2 or 3 coordinates", list.name()),
-                    ))
-                }
-            });
+            let [x, y, z] = list.xyz_of(xyz, "CoordList")?;
+            points.push(Point3::new(x * self.mm, y * self.mm, z * self.mm));
         }
         Ok(points)
     }
@@ -570,9 +582,12 @@ impl<'f> Model<'f> {
 
     /// The product's `Axis` representation: its first curve item.
     pub fn axis(&self, product: &Ent<'f>) -> Result<Option<Axis>, Diagnostic> {
-        let Some(rep) = self.representation(product, "Axis")? else {
-            return Ok(None);
-        };
+        let [rep] = self.representations(product, ["Axis"])?;
+        rep.map_or(Ok(None), |rep| self.axis_of(&rep))
+    }
+
+    /// The axis an `Axis` representation describes: its first curve item.
+    pub fn axis_of(&self, rep: &Ent<'f>) -> Result<Option<Axis>, Diagnostic> {
         let Some(&(id, span)) = rep.refs(3, "Items")?.first() else {
             return Ok(None);
         };
@@ -630,15 +645,10 @@ pub fn arc_through(a: Point2<f64>, b: Point2<f64>, c: Point2<f64>) -> Vec<Point2
     let radius = (a - centre).norm();
     let angle = |p: Point2<f64>| (p.y - centre.y).atan2(p.x - centre.x);
     let tau = std::f64::consts::TAU;
-    // Counter-clockwise when a → b → c turns left.
     let ccw = (b - a).perp(&(c - b)) > 0.0;
-    let (a0, ab, ac) = (
-        angle(a),
-        (angle(b) - angle(a)).rem_euclid(tau),
-        (angle(c) - angle(a)).rem_euclid(tau),
-    );
+    // The arc from a to c that passes b: counter-clockwise when a → b → c turns left.
+    let (a0, ac) = (angle(a), (angle(c) - angle(a)).rem_euclid(tau));
     let sweep = if ccw { ac } else { ac - tau };
-    debug_assert!(if ccw { ab <= ac } else { ab >= ac });
     let n = ((sweep.abs() / tau) * ARC_SEGMENTS as f64).ceil().max(2.0) as usize;
     let mut points: Vec<Point2<f64>> = (0..=n)
         .map(|i| {

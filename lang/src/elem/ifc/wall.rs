@@ -82,6 +82,10 @@ pub struct WallGeometry {
     pub thickness: f64,
     pub openings: Vec<Opening>,
     pub warnings: Vec<Diagnostic>,
+    /// The body's vertices and centre (of its bounding box in the wall's own coordinates),
+    /// world mm: what makes this wall another wall's possible reference.
+    pub body_world: Vec<Point3<f64>>,
+    pub centroid: Point3<f64>,
 }
 
 pub const OPENING_TYPES: &[&str] = &["IFCOPENINGELEMENT", "IFCOPENINGSTANDARDCASE"];
@@ -90,12 +94,19 @@ impl<'f> Model<'f> {
     pub fn wall(&mut self, wall: &Ent<'f>, relations: &Relations) -> Result<WallGeometry, Diagnostic> {
         let mut warnings = Vec::new();
         let placement = self.object_placement(wall, 5)?;
-        let body = self.required_body(wall)?;
+        let [body_rep, axis_rep] = self.representations(wall, ["Body", "Axis"])?;
+        let body = self
+            .checked_body(wall, body_rep.map(|rep| self.body_of(&rep)).transpose()?)
+            .map_err(|e| self.explain_parts(e, wall, relations))?;
         warnings.extend(body.ignored.iter().cloned());
-        let label = wall_label(wall);
+        let label = WallLabel {
+            step: self.step,
+            wall: *wall,
+            relations,
+        };
 
         // The axis frame in the wall's own coordinates: origin at the axis start.
-        let axis = self.axis(wall)?;
+        let axis = axis_rep.map_or(Ok(None), |rep| self.axis_of(&rep))?;
         let chord = axis.as_ref().and_then(|a| {
             let (start, end) = (*a.curve.points.first()?, *a.curve.points.last()?);
             ((end - start).norm() > LENGTH_TOLERANCE).then_some((start, end))
@@ -267,6 +278,7 @@ impl<'f> Model<'f> {
                 openings.push(o);
             }
         }
+        let own = Bounds::of(body.vertices().map(|v| v.coords)).expect("the body has vertices");
         Ok(WallGeometry {
             frame,
             length,
@@ -274,18 +286,41 @@ impl<'f> Model<'f> {
             thickness,
             openings,
             warnings,
+            body_world: body.vertices().map(|v| placement.transform_point(v)).collect(),
+            centroid: placement.transform_point(&Point3::from(own.centre())),
         })
     }
 
     /// The body, or the error a wall (or opening) without one gets.
     pub fn required_body(&self, element: &Ent<'f>) -> Result<Body, Diagnostic> {
-        match self.body(element)? {
+        let body = self.body(element)?;
+        self.checked_body(element, body)
+    }
+
+    /// `body` if it has a solid with vertices, else the error saying what is missing.
+    fn checked_body(&self, element: &Ent<'f>, body: Option<Body>) -> Result<Body, Diagnostic> {
+        match body {
             Some(body) if body.solids.iter().any(|s| !s.vertices.is_empty()) => Ok(body),
             Some(_) => Err(self.no_body(
                 element,
                 "its Body representation has no solid this reader can use",
             )),
             None => Err(self.no_body(element, "it has no Body representation")),
+        }
+    }
+
+    /// A wall without a body that aggregates parts (an elemented or layered wall): say where
+    /// its geometry is.
+    fn explain_parts(&self, error: Diagnostic, wall: &Ent<'f>, relations: &Relations) -> Diagnostic {
+        match relations.parts.get(&wall.id()) {
+            Some(parts) if error.code == codes::NO_BODY => {
+                let ids: Vec<String> = parts.iter().map(|(id, _)| format!("#{id}")).collect();
+                error.with_hint(format!(
+                    "its geometry is in the parts it aggregates ({}); select a part that is a wall, or export the wall as one element",
+                    ids.join(", ")
+                ))
+            }
+            _ => error,
         }
     }
 
@@ -306,10 +341,9 @@ impl<'f> Model<'f> {
         size: [f64; 3],
         relations: &Relations,
         warnings: &mut Vec<Diagnostic>,
-        wall_label: &str,
+        wall_label: &WallLabel<'_, 'f>,
     ) -> Result<Option<Opening>, Diagnostic> {
-        let rel = super::attr::ent(self.step, rel_id, None)?;
-        let opening = super::attr::ent(self.step, opening_id, Some((&rel, rel.attr_span(5))))?;
+        let opening = super::attr::related(self.step, opening_id, rel_id, 5)?;
         let placement: Matrix4<f64> = self.object_placement(&opening, 5)?;
         let body = self.required_body(&opening)?;
         warnings.extend(body.ignored.iter().cloned());
@@ -323,7 +357,7 @@ impl<'f> Model<'f> {
         let (x_min, x_max) = clamp(local.min.x, local.max.x, length);
         let (y_min, y_max) = clamp(local.min.y, local.max.y, thickness);
         let (z_min, z_max) = clamp(local.min.z, local.max.z, height);
-        let label = format!("opening {} of {wall_label}", element_label(&opening));
+        let label = OpeningLabel(&opening, wall_label);
         if x_max - x_min <= LENGTH_TOLERANCE || y_max - y_min <= 0.0 || z_max - z_min <= LENGTH_TOLERANCE {
             warnings.push(Diagnostic::warning(
                 codes::PARTIAL_OPENING,
@@ -347,8 +381,7 @@ impl<'f> Model<'f> {
         }
         let filling = match relations.fills.get(&opening.id()) {
             Some(&(element, fill_rel)) => {
-                let rel = super::attr::ent(self.step, fill_rel, None)?;
-                let element = super::attr::ent(self.step, element, Some((&rel, rel.attr_span(5))))?;
+                let element = super::attr::related(self.step, element, fill_rel, 5)?;
                 Some(global_id(&element))
             }
             None => None,
@@ -400,6 +433,38 @@ pub fn element_label(element: &Ent<'_>) -> String {
     match element.string(2) {
         Some(name) if !name.is_empty() => format!("'{name}' (#{})", element.id()),
         _ => format!("#{}", element.id()),
+    }
+}
+
+/// `wall 'Wall-A' (#44) on 'Level 1'`, written only when a message needs it.
+struct WallLabel<'a, 'f> {
+    step: &'f crate::elem::step::StepFile,
+    wall: Ent<'f>,
+    relations: &'a Relations,
+}
+
+impl std::fmt::Display for WallLabel<'_, '_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}", wall_label(&self.wall))?;
+        let storey = self
+            .relations
+            .container
+            .get(&self.wall.id())
+            .and_then(|&(structure, _)| super::attr::ent(self.step, structure, None).ok())
+            .and_then(|s| s.string(2));
+        match storey {
+            Some(name) => write!(f, " on '{name}'"),
+            None => Ok(()),
+        }
+    }
+}
+
+/// `opening 'O-1' (#70) of wall …`.
+struct OpeningLabel<'a, 'b, 'f>(&'a Ent<'f>, &'a WallLabel<'b, 'f>);
+
+impl std::fmt::Display for OpeningLabel<'_, '_, '_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "opening {} of {}", element_label(self.0), self.1)
     }
 }
 

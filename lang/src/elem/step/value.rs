@@ -62,11 +62,25 @@ impl<'a> Value<'a> {
 pub struct StepStr<'a>(pub &'a [u8]);
 
 impl StepStr<'_> {
+    /// Is this string `text` (ASCII, compared case-insensitively)? Without decoding when the
+    /// raw text has no escapes, which is the case for identifiers like `'Body'`.
+    pub fn is(&self, text: &str) -> bool {
+        if self.0.contains(&b'\\') || self.0.contains(&b'\'') {
+            return self.decode().eq_ignore_ascii_case(text);
+        }
+        self.0.eq_ignore_ascii_case(text.as_bytes())
+    }
+
     /// Decodes `''`, `\\`, `\S\c` (ISO 8859-1 upper half), `\X\hh`, `\X2\…\X0\` (UTF-16) and
     /// `\X4\…\X0\` (UCS-4). Code-page switches `\Px\` are dropped; a malformed escape is kept
     /// as written, since a name is better shown oddly than not at all.
     pub fn decode(&self) -> String {
         let raw = self.0;
+        if !raw.iter().any(|&b| b == b'\\' || b == b'\'') {
+            if let Ok(plain) = std::str::from_utf8(raw) {
+                return plain.to_string();
+            }
+        }
         let mut out = String::with_capacity(raw.len());
         let mut i = 0;
         while i < raw.len() {
@@ -280,9 +294,96 @@ impl<'a> Iterator for Items<'a> {
     }
 }
 
+/// Finds where each top-level parameter of the list opened at `open` starts, in one pass over
+/// its bytes, without decoding anything: `starts` receives the first offsets (later ones are
+/// counted, not kept). Returns the number of parameters and the offset of the closing `)`.
+pub fn split_parameters(
+    bytes: &[u8],
+    open: usize,
+    starts: &mut [u32],
+) -> Result<(usize, usize), SyntaxError> {
+    let mut depth = 0usize;
+    let mut count = 0usize;
+    let mut pos = open;
+    loop {
+        // Most bytes are none of the seven that matter here: skip them by table.
+        while bytes.get(pos).is_some_and(|&b| !SPLIT_BYTES[usize::from(b)]) {
+            pos += 1;
+        }
+        let Some(&b) = bytes.get(pos) else {
+            return Err(syntax(open, "this `(` is never closed"));
+        };
+        match b {
+            b'(' => {
+                depth += 1;
+                if depth == 1 {
+                    if let Some(s) = starts.first_mut() {
+                        *s = (pos + 1) as u32;
+                    }
+                    count = 1;
+                }
+            }
+            b')' => {
+                depth -= 1;
+                if depth == 0 {
+                    // `()` has no parameter, not one empty one.
+                    if count == 1 && lex::skip_trivia(bytes, open + 1)? == pos {
+                        count = 0;
+                    }
+                    return Ok((count, pos));
+                }
+            }
+            b',' if depth == 1 => {
+                if let Some(s) = starts.get_mut(count) {
+                    *s = (pos + 1) as u32;
+                }
+                count += 1;
+            }
+            b'\'' => {
+                pos = lex::string_end(bytes, pos)?;
+                continue;
+            }
+            b'"' => {
+                pos = lex::binary_end(bytes, pos)?;
+                continue;
+            }
+            b'/' if bytes.get(pos + 1) == Some(&b'*') => {
+                pos = lex::skip_trivia(bytes, pos)?;
+                continue;
+            }
+            _ => {}
+        }
+        pos += 1;
+    }
+}
+
+/// The bytes [`split_parameters`] stops at.
+const SPLIT_BYTES: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut i = 0;
+    let special = b"(),'\"/";
+    while i < special.len() {
+        table[special[i] as usize] = true;
+        i += 1;
+    }
+    table
+};
+
+/// The parameter starting at `start` (a [`split_parameters`] offset) of a list closing at
+/// `close`: its value, which must be followed by `,` or the `)`.
+pub fn parameter_at(bytes: &[u8], start: usize, close: usize) -> Result<(Value<'_>, Span), SyntaxError> {
+    let pos = lex::skip_trivia(bytes, start)?;
+    let (value, span) = parse_value(bytes, pos, close)?;
+    let after = lex::skip_trivia(bytes, span.end)?;
+    if after < close && bytes[after] != b',' {
+        return Err(syntax(after, "expected `,` between values"));
+    }
+    Ok((value, span))
+}
+
 /// Parses the value starting at `pos` (after trivia), which must end before `limit`.
 fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Span), SyntaxError> {
-    let text = |a: usize, b: usize| std::str::from_utf8(&bytes[a..b]).unwrap_or("");
+    let text = |a: usize, b: usize| ascii(&bytes[a..b]);
     let Some(&first) = bytes.get(pos).filter(|_| pos < limit) else {
         return Err(syntax(pos, "expected a value"));
     };
@@ -291,9 +392,11 @@ fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Spa
         b'*' => (Value::Derived, pos + 1),
         b'#' => {
             let end = digits_end(bytes, pos + 1);
-            let id = text(pos + 1, end)
-                .parse::<u32>()
-                .map_err(|_| syntax(pos, "expected an entity number after `#`"))?;
+            let id = bytes[pos + 1..end]
+                .iter()
+                .try_fold(0u32, |n, d| n.checked_mul(10)?.checked_add(u32::from(d - b'0')))
+                .filter(|_| end > pos + 1)
+                .ok_or_else(|| syntax(pos, "expected an entity number after `#`"))?;
             (Value::Ref(id), end)
         }
         b'\'' => {
@@ -341,6 +444,13 @@ fn parse_value(bytes: &[u8], pos: usize, limit: usize) -> Result<(Value<'_>, Spa
     Ok((value, Span::new(pos, end)))
 }
 
+/// A slice the scanner has checked to be ASCII (digits, letters, `_`, signs, dots) as text.
+fn ascii(bytes: &[u8]) -> &str {
+    assert!(bytes.is_ascii(), "callers only pass scanned ASCII");
+    // SAFETY: ASCII (just checked, cheaply, without UTF-8 decoding) is valid UTF-8.
+    unsafe { std::str::from_utf8_unchecked(bytes) }
+}
+
 fn digits_end(bytes: &[u8], mut pos: usize) -> usize {
     while pos < bytes.len() && bytes[pos].is_ascii_digit() {
         pos += 1;
@@ -359,7 +469,7 @@ fn parse_number(bytes: &[u8], pos: usize) -> Result<(Value<'_>, usize), SyntaxEr
         }
         end += 1;
     }
-    let text = std::str::from_utf8(&bytes[pos..end]).unwrap_or("");
+    let text = ascii(&bytes[pos..end]);
     let value = if real {
         text.parse::<f64>().ok().map(Value::Real)
     } else {
@@ -410,6 +520,25 @@ mod tests {
             assert!(list.iter().any(|r| r.is_err()), "{text}");
         }
         assert!(List::at(b"(1,(2)", 0).is_err());
+    }
+
+    #[test]
+    fn parameters_split_in_one_pass() {
+        let text = b"(1,'a,b',(2,3),/* , */ #4,IFCLABEL('x'))";
+        let mut starts = [0u32; 8];
+        let (n, close) = split_parameters(text, 0, &mut starts).unwrap();
+        assert_eq!((n, close), (5, text.len() - 1));
+        let values: Vec<Value<'_>> = starts[..n]
+            .iter()
+            .map(|&s| parameter_at(text, s as usize, close).unwrap().0)
+            .collect();
+        assert_eq!(values[0], Value::Integer(1));
+        assert_eq!(values[3], Value::Ref(4));
+        assert_eq!(split_parameters(b"( )", 0, &mut starts).unwrap().0, 0);
+        let (n, close) = split_parameters(b"(1 2,)", 0, &mut starts).unwrap();
+        assert_eq!(n, 2);
+        assert!(parameter_at(b"(1 2,)", starts[0] as usize, close).is_err());
+        assert!(parameter_at(b"(1 2,)", starts[1] as usize, close).is_err());
     }
 
     #[test]
