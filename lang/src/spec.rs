@@ -197,11 +197,6 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     hex
 }
 
-/// The unit id `c{course}u{index}`.
-pub fn unit_id(course: u32, index: u32) -> String {
-    format!("c{course}u{index}")
-}
-
 /// A byte buffer that is flushed to the writer in large blocks: the writer sees few calls, and
 /// the buffer stays small however large the wall.
 struct Out<'a, W: Write + ?Sized> {
