@@ -11,6 +11,7 @@
 //! * `position` is a unit's centroid in IFC world coordinates, `orientation` its rotation as a
 //!   quaternion (x, y, z, w) with w ≥ 0; `local` is its box in the wall frame, `size` its
 //!   (length, width, height) in its own frame.
+//! * Unit ids are `c{course}u{index}`: course from the base, index along the course from x = 0.
 //! * The layout is pretty-printed one record per line: a unit, a gap, a diagnostic, or the ids
 //!   of one course in `sequence`.
 //!
