@@ -8,7 +8,7 @@
 //! have errors snapshots its diagnostics (`diagnostics.snap`) instead.
 
 use asmrep::compile::{compile, input};
-use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use asmrep::spec::{self, TaskSpec};
 use asmrep::SourceFile;
 use std::path::Path;
 
@@ -28,7 +28,15 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
     } else {
         input::rules_from_json(rules_file).map_err(|d| d.message)?
     };
-    let walls = input::walls_from_json(&String::from_utf8_lossy(model))?;
+    let walls = asmrep::elem::from_json(&String::from_utf8_lossy(model))
+        .map_err(|d| {
+            asmrep::report::render_human(
+                &SourceFile::new("elem.json", String::from_utf8_lossy(model)),
+                &[d],
+                false,
+            )
+        })?
+        .walls;
     let compiled = compile(&rules, &spans, &walls[0]);
     if compiled.has_errors() {
         return Err(asmrep::report::render_human_or_plain(
@@ -45,10 +53,13 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
         model,
         &walls[0].wall.id,
     );
-    let diagnostics = SpecDiagnostic::from_diagnostics(rules_file, &compiled.diagnostics);
-    let mut out = Vec::new();
-    spec::write(&mut out, &source, &rules, &layout, &diagnostics).expect("writing to memory");
-    Ok(out)
+    Ok(spec::to_vec(
+        &source,
+        &rules,
+        rules_file,
+        &layout,
+        &compiled.diagnostics,
+    ))
 }
 
 fn run_case(dir: &Path) {

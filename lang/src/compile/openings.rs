@@ -10,6 +10,11 @@ use super::EPS;
 use crate::diagnostic::Diagnostic;
 use crate::elem::ElemRep;
 
+/// The least height, mm, by which an opening must overlap a course band to cut it: a sill or
+/// head a few µm inside a band (rounding in the model) leaves the course whole. Well above the
+/// spec's 1 µm rounding; `asmc verify` uses the same contract.
+pub const CUT_OVERLAP: f64 = 0.01;
+
 /// An opening as a wall-local box, mm, clipped to the wall.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LocalOpening {
@@ -21,13 +26,10 @@ pub struct LocalOpening {
 }
 
 impl LocalOpening {
-    /// Whether the opening's interior meets the height band `[z0, z1]`.
+    /// Whether the opening cuts the course with height band `[z0, z1]`: their heights overlap
+    /// by more than [`CUT_OVERLAP`].
     pub fn meets_band(&self, z0: f64, z1: f64) -> bool {
-        self.z_min < z1 - EPS && self.z_max > z0 + EPS
-    }
-
-    pub fn overlaps_x(&self, x0: f64, x1: f64) -> bool {
-        self.x_min < x1 - EPS && self.x_max > x0 + EPS
+        self.z_max.min(z1) - self.z_min.max(z0) > CUT_OVERLAP
     }
 }
 
@@ -203,6 +205,39 @@ mod tests {
                 x_max: 1500.0
             }]
         );
+    }
+
+    #[test]
+    fn openings_are_clipped_to_the_wall_and_those_outside_it_ignored() {
+        let mut elem: ElemRep = serde_json::from_str(
+            r#"{"wall": {"id": "W", "name": null, "ifc_class": "IfcWall", "origin": [0, 0, 0],
+                "x_axis": [1, 0, 0], "y_axis": [0, 1, 0], "z_axis": [0, 0, 1],
+                "length": 2000, "height": 1000, "thickness": 115}, "openings": []}"#,
+        )
+        .unwrap();
+        let opening = |id: &str, x_min: f64, x_max: f64| crate::elem::Opening {
+            id: id.into(),
+            name: None,
+            filling: None,
+            x_min,
+            x_max,
+            z_min: -50.0,
+            z_max: 800.0,
+        };
+        elem.openings = vec![
+            opening("A", -100.0, 300.0),
+            opening("B", 2500.0, 2600.0),
+            opening("C", 900.0, 800.0),
+        ];
+        let mut diagnostics = Vec::new();
+        let local = local_openings(&elem, &mut diagnostics);
+        assert_eq!(local.len(), 1);
+        assert_eq!(
+            (local[0].x_min, local[0].x_max, local[0].z_min),
+            (0.0, 300.0, 0.0)
+        );
+        let codes: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
+        assert_eq!(codes, vec!["W0518", "E0517"]);
     }
 
     #[test]
