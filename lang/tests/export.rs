@@ -1,8 +1,9 @@
 //! End-to-end tests of `asmc export`: one folder per case under `tests/export/`, whose
 //! `case.json` names a rule file and a model (workspace-relative). The harness runs the real
 //! binary — `asmc elem`, `asmc compile`, `asmc export` in every format — snapshots each export,
-//! and checks them against the spec they came from: the CSV's totals against the spec's counts,
-//! the ROS document's poses and metadata against the units in laying order.
+//! checks that `asmc compile --format …` writes the same, and checks them against the spec they
+//! came from: the CSV's totals against the spec's counts, the ROS document's poses and metadata
+//! against the units in laying order.
 
 use asmrep::spec::{SpecKind, TaskSpec};
 use std::path::{Path, PathBuf};
@@ -55,6 +56,25 @@ fn run_case(dir: &Path) {
     let export = |format: &str| asmc(&["export", spec_path.to_str().unwrap(), "--format", format]);
     let (usda, ros, ros_yaml, csv) = (export("usda"), export("ros"), export("ros-yaml"), export("csv"));
 
+    for (format, exported) in [
+        ("usda", &usda),
+        ("ros", &ros),
+        ("ros-yaml", &ros_yaml),
+        ("csv", &csv),
+    ] {
+        let direct = asmc(&[
+            "compile",
+            rules.to_str().unwrap(),
+            "--elem",
+            elem.to_str().unwrap(),
+            "--format",
+            format,
+        ]);
+        assert_eq!(
+            &direct, exported,
+            "`compile --format {format}` equals `export --format {format}` of the spec"
+        );
+    }
     check_csv_totals(&csv, &spec);
     check_ros(&ros, &spec);
     assert_eq!(

@@ -2,7 +2,7 @@
 
 use crate::inputs::{self, Failure};
 use asmrep::compile::{self, input};
-use asmrep::spec::{self, SpecDiagnostic};
+use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -28,9 +28,15 @@ pub struct Args {
     /// Write the spec here (default: standard output).
     #[arg(short, long, conflicts_with = "out_dir")]
     output: Option<PathBuf>,
-    /// Write one `<wall id>.json` per wall into this directory.
+    /// Write one `<wall id>.json` per wall into this directory (`.usda`, `.ros.json`,
+    /// `.ros.yaml` or `.csv` with --format).
     #[arg(long)]
     out_dir: Option<PathBuf>,
+    /// Write an export of each spec instead of the spec itself (as `asmc export` does).
+    #[arg(long, value_enum)]
+    format: Option<crate::export::Format>,
+    #[command(flatten)]
+    export: crate::export::ExportOptions,
 }
 
 /// One wall's result, reported in the model's order whatever order the threads finish in.
@@ -64,7 +70,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
             Failure::Usage
         })?;
     }
-    let names = file_names(&model, &chosen);
+    let names = file_names(&model, &chosen, args.format);
     let progress = Progress::new(chosen.len());
     let one_wall = |(&wall, name): (&usize, &String)| {
         let elem = &model.walls[wall];
@@ -79,7 +85,16 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
                     &elem.wall.id,
                 );
                 let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
-                let write = |w: &mut dyn Write| spec::write(w, &source, &rules.rules, layout, &diagnostics);
+                let write = |w: &mut dyn Write| match args.format {
+                    None => spec::write(w, &source, &rules.rules, layout, &diagnostics),
+                    Some(format) => {
+                        // Exports read the spec as any reader would, so they see what the file says.
+                        let mut bytes = Vec::new();
+                        spec::write(&mut bytes, &source, &rules.rules, layout, &diagnostics)?;
+                        let task: TaskSpec = serde_json::from_slice(&bytes).map_err(std::io::Error::other)?;
+                        w.write_all(crate::export::render(&task, format, &args.export).as_bytes())
+                    }
+                };
                 let target = match (&args.out_dir, &args.output) {
                     (Some(dir), _) => Some(dir.join(name)),
                     (None, Some(path)) => Some(path.clone()),
@@ -145,17 +160,20 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
 }
 
 /// Output file names, unique even when two sanitised ids collide (`-2`, `-3`, … in model order).
-fn file_names(model: &inputs::Model, chosen: &[usize]) -> Vec<String> {
+fn file_names(model: &inputs::Model, chosen: &[usize], format: Option<crate::export::Format>) -> Vec<String> {
+    let extension = format.map_or("json", crate::export::Format::extension);
     let mut seen = std::collections::HashMap::new();
     chosen
         .iter()
         .map(|&w| {
-            let name = input::spec_file_name(&model.walls[w].wall.id);
-            let count = seen.entry(name.clone()).or_insert(0);
+            let stem = input::spec_file_name(&model.walls[w].wall.id)
+                .trim_end_matches(".json")
+                .to_string();
+            let count = seen.entry(stem.clone()).or_insert(0);
             *count += 1;
             match *count {
-                1 => name,
-                n => format!("{}-{n}.json", name.trim_end_matches(".json")),
+                1 => format!("{stem}.{extension}"),
+                n => format!("{stem}-{n}.{extension}"),
             }
         })
         .collect()

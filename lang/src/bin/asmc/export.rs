@@ -17,6 +17,18 @@ pub enum Format {
     Csv,
 }
 
+impl Format {
+    /// The file extension of the format, for `asmc compile --out-dir`.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Format::Usda => "usda",
+            Format::Ros => "ros.json",
+            Format::RosYaml => "ros.yaml",
+            Format::Csv => "csv",
+        }
+    }
+}
+
 /// The options every export format shares, for `asmc export` and `asmc compile --format`.
 #[derive(clap::Args, Clone)]
 pub struct ExportOptions {
