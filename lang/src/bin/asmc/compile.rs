@@ -11,17 +11,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rules: a `.asm` rule file, or the AsmRep JSON form (`RULES.json`).
-    rules: PathBuf,
-    /// The geometry as ElemRep or ElemFile JSON (what `asmc elem` prints).
-    #[arg(long)]
-    elem: Option<PathBuf>,
-    /// The geometry as an IFC model.
-    #[arg(long)]
-    ifc: Option<PathBuf>,
-    /// The wall to compile, by IFC GlobalId or name (needed when the model has several).
-    #[arg(long)]
-    wall: Option<String>,
+    #[command(flatten)]
+    inputs: inputs::RulesAndModel,
     /// Compile every wall of the model, in parallel, into --out-dir.
     #[arg(long)]
     all: bool,
@@ -53,9 +44,8 @@ pub fn run(args: Args) -> ExitCode {
 }
 
 fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
-    let rules = inputs::read_rules(&args.rules)?;
-    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref(), args.wall.as_deref())?;
-    if args.wall.is_some() && args.all {
+    let (rules, model) = args.inputs.read()?;
+    if args.inputs.wall.is_some() && args.all {
         eprintln!("error: --wall and --all exclude each other");
         return Err(Failure::Usage);
     }

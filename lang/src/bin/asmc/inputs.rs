@@ -7,6 +7,30 @@ use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
+/// The rules and the geometry, as `compile` and `render` take them.
+#[derive(clap::Args)]
+pub struct RulesAndModel {
+    /// The rules: a `.asm` rule file, or the AsmRep JSON form (`RULES.json`).
+    pub rules: PathBuf,
+    /// The geometry as ElemRep or ElemFile JSON (what `asmc elem` prints).
+    #[arg(long)]
+    pub elem: Option<PathBuf>,
+    /// The geometry as an IFC model.
+    #[arg(long)]
+    pub ifc: Option<PathBuf>,
+    /// The wall, by IFC GlobalId, name or `#id` (needed when the model has several).
+    #[arg(long)]
+    pub wall: Option<String>,
+}
+
+impl RulesAndModel {
+    pub fn read(&self) -> Result<(Rules, Model), Failure> {
+        let rules = read_rules(&self.rules)?;
+        let model = read_model(self.elem.as_ref(), self.ifc.as_ref(), self.wall.as_deref())?;
+        Ok((rules, model))
+    }
+}
+
 /// What went wrong before compiling: exit 1 (bad input) or 2 (usage, I/O).
 pub enum Failure {
     Input,

@@ -7,17 +7,8 @@ use std::process::ExitCode;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The rules: a `.asm` rule file, or the AsmRep JSON form (`RULES.json`).
-    rules: PathBuf,
-    /// The geometry as ElemRep or ElemFile JSON.
-    #[arg(long)]
-    elem: Option<PathBuf>,
-    /// The geometry as an IFC model.
-    #[arg(long)]
-    ifc: Option<PathBuf>,
-    /// The wall to draw, by IFC GlobalId or name (needed when the model has several).
-    #[arg(long)]
-    wall: Option<String>,
+    #[command(flatten)]
+    inputs: inputs::RulesAndModel,
     /// Where to write the SVG.
     #[arg(short, long)]
     output: PathBuf,
@@ -31,8 +22,7 @@ pub fn run(args: Args) -> ExitCode {
 }
 
 fn render(args: &Args) -> Result<ExitCode, Failure> {
-    let rules = inputs::read_rules(&args.rules)?;
-    let model = inputs::read_model(args.elem.as_ref(), args.ifc.as_ref(), args.wall.as_deref())?;
+    let (rules, model) = args.inputs.read()?;
     let wall = inputs::choose_walls(&model, false)?[0];
     let elem = &model.walls[wall];
     let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
