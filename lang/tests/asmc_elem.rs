@@ -83,7 +83,7 @@ fn an_explicit_reference_that_does_not_touch_is_a_warning() {
         "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    assert!(String::from_utf8_lossy(&out.stderr).contains("W308"));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("W0408"));
     let json: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(json["walls"].as_array().unwrap().len(), 1);
     assert_eq!(json["walls"][0]["reference"]["ifc_class"], "IfcWall");

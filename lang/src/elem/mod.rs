@@ -185,47 +185,48 @@ pub fn source_file(name: String, bytes: &[u8]) -> SourceFile {
     SourceFile::new(name, text)
 }
 
-/// The stable diagnostic codes of reading IFC (errors `E3…`, warnings `W3…`).
+/// The stable diagnostic codes of reading IFC: errors `E04…`, warnings `W04…` (the rule
+/// language has E00–E03, the compiler E05, the verifier E06).
 pub mod codes {
     /// The file is not STEP text at all.
-    pub const NOT_STEP: &str = "E301";
+    pub const NOT_STEP: &str = "E0401";
     /// The file ends inside a comment, string, instance or section.
-    pub const TRUNCATED: &str = "E302";
+    pub const TRUNCATED: &str = "E0402";
     /// Malformed STEP syntax (in the structure or in an instance's parameters).
-    pub const SYNTAX: &str = "E303";
+    pub const SYNTAX: &str = "E0403";
     /// FILE_SCHEMA is missing or names a schema that is not IFC2X3, IFC4 or IFC4X3.
-    pub const UNKNOWN_SCHEMA: &str = "E304";
+    pub const UNKNOWN_SCHEMA: &str = "E0404";
     /// A reference to an entity number that is not in the file.
-    pub const DANGLING_REFERENCE: &str = "E305";
+    pub const DANGLING_REFERENCE: &str = "E0405";
     /// An attribute holds the wrong kind of value or refers to the wrong entity type.
-    pub const BAD_ATTRIBUTE: &str = "E306";
+    pub const BAD_ATTRIBUTE: &str = "E0406";
     /// A cycle in the PlacementRelTo chain.
-    pub const PLACEMENT_CYCLE: &str = "E307";
+    pub const PLACEMENT_CYCLE: &str = "E0407";
     /// A wall without a usable body representation.
-    pub const NO_BODY: &str = "E308";
+    pub const NO_BODY: &str = "E0408";
     /// Geometry we cannot read (an unsupported placement, curve or solid where one is needed).
-    pub const UNSUPPORTED_GEOMETRY: &str = "E309";
+    pub const UNSUPPORTED_GEOMETRY: &str = "E0409";
     /// An ElemRep JSON file that does not parse or describes an impossible wall.
-    pub const BAD_ELEM_JSON: &str = "E310";
+    pub const BAD_ELEM_JSON: &str = "E0410";
     /// Complex instances `#n=(A()B())` were skipped.
-    pub const COMPLEX_SKIPPED: &str = "W301";
+    pub const COMPLEX_SKIPPED: &str = "W0401";
     /// The wall's footprint is not a rectangle along its axis (mitred or irregular ends):
     /// axis, body and quantities disagree on the length.
-    pub const NOT_A_BOX: &str = "W302";
+    pub const NOT_A_BOX: &str = "W0402";
     /// The wall's body is clipped (half-space, boolean difference): its top or ends are not flat.
-    pub const CLIPPED_BODY: &str = "W303";
+    pub const CLIPPED_BODY: &str = "W0403";
     /// The wall's axis is curved or a polyline.
-    pub const CURVED_AXIS: &str = "W304";
+    pub const CURVED_AXIS: &str = "W0404";
     /// The material layers and the body disagree on the thickness.
-    pub const THICKNESS_MISMATCH: &str = "W305";
+    pub const THICKNESS_MISMATCH: &str = "W0405";
     /// An opening does not pass through the wall, or lies outside it.
-    pub const PARTIAL_OPENING: &str = "W306";
+    pub const PARTIAL_OPENING: &str = "W0406";
     /// The project has no length unit; metres assumed.
-    pub const NO_LENGTH_UNIT: &str = "W307";
+    pub const NO_LENGTH_UNIT: &str = "W0407";
     /// The reference chosen with `--reference` does not touch an end of the wall.
-    pub const REFERENCE_NOT_TOUCHING: &str = "W308";
+    pub const REFERENCE_NOT_TOUCHING: &str = "W0408";
     /// The wall has no axis representation; the frame comes from the body.
-    pub const NO_AXIS: &str = "W309";
+    pub const NO_AXIS: &str = "W0409";
     /// A representation item we do not read was ignored.
-    pub const IGNORED_ITEM: &str = "W310";
+    pub const IGNORED_ITEM: &str = "W0410";
 }
