@@ -457,6 +457,20 @@ pub fn to_vec(
     out
 }
 
+/// The spec of a compiled wall as a reader of the file sees it: written, then read back, so
+/// that what is drawn or exported from it is exactly what the spec file holds (rounding
+/// included).
+pub fn to_task_spec(
+    source: &Source,
+    rules: &AsmRep,
+    layout: &WallLayout,
+    diagnostics: &[SpecDiagnostic],
+) -> TaskSpec {
+    let mut bytes = Vec::new();
+    write(&mut bytes, source, rules, layout, diagnostics).expect("writing to memory cannot fail");
+    serde_json::from_slice(&bytes).expect("the writer writes task specs")
+}
+
 fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     let frame = &layout.frame;
     let [x, y, z] = frame.axes();

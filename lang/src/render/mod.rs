@@ -6,7 +6,7 @@ pub use elevation::elevation_svg;
 
 use crate::asmrep::AsmRep;
 use crate::compile::WallLayout;
-use crate::spec::{self, SpecDiagnostic, TaskSpec};
+use crate::spec::{self, SpecDiagnostic};
 
 /// The elevation of a compiled wall, drawn from its task spec exactly as `asmc compile` writes
 /// it (so `asmc render` and the editor's preview show what the spec file holds).
@@ -16,8 +16,5 @@ pub fn wall_elevation_svg(
     layout: &WallLayout,
     diagnostics: &[SpecDiagnostic],
 ) -> String {
-    let mut bytes = Vec::new();
-    spec::write(&mut bytes, source, rules, layout, diagnostics).expect("writing to memory");
-    let task: TaskSpec = serde_json::from_slice(&bytes).expect("the writer writes task specs");
-    elevation_svg(&task)
+    elevation_svg(&spec::to_task_spec(source, rules, layout, diagnostics))
 }

@@ -2,7 +2,7 @@
 
 use crate::inputs::{self, Failure};
 use asmrep::compile::{self, input};
-use asmrep::spec::{self, SpecDiagnostic, TaskSpec};
+use asmrep::spec::{self, SpecDiagnostic};
 use rayon::prelude::*;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -78,10 +78,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
                 let write = |w: &mut dyn Write| match args.format {
                     None => spec::write(w, &source, &rules.rules, layout, &diagnostics),
                     Some(format) => {
-                        // Exports read the spec as any reader would, so they see what the file says.
-                        let mut bytes = Vec::new();
-                        spec::write(&mut bytes, &source, &rules.rules, layout, &diagnostics)?;
-                        let task: TaskSpec = serde_json::from_slice(&bytes).map_err(std::io::Error::other)?;
+                        let task = spec::to_task_spec(&source, &rules.rules, layout, &diagnostics);
                         w.write_all(crate::export::render(&task, format, &args.export).as_bytes())
                     }
                 };
