@@ -153,4 +153,76 @@ fn check_ros(ros: &str, spec: &TaskSpec) {
     }
 }
 
+#[test]
+fn bad_specs_and_outputs_exit_with_a_message_and_write_nothing() {
+    let scratch = std::env::temp_dir().join(format!("asmrep-export-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).unwrap();
+    let not_a_spec = scratch.join("rules.json");
+    std::fs::write(&not_a_spec, r#"{"format": "asmrep/1"}"#).unwrap();
+    let run = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_asmc"))
+            .args(args)
+            .output()
+            .unwrap()
+    };
+
+    let output = run(&["export", not_a_spec.to_str().unwrap(), "--format", "csv"]);
+    assert_eq!(
+        output.status.code(),
+        Some(1),
+        "a JSON file that is not a spec is bad input"
+    );
+    let message = String::from_utf8_lossy(&output.stderr);
+    assert!(
+        message.contains("not a task spec") && message.contains("asmc compile"),
+        "{message}"
+    );
+
+    let missing = scratch.join("missing.json");
+    assert_eq!(
+        run(&["export", missing.to_str().unwrap(), "--format", "csv"])
+            .status
+            .code(),
+        Some(2)
+    );
+
+    let unwritable = scratch.join("no-such-dir").join("out.csv");
+    // A good spec, so that only the output path can fail.
+    let case_path = workspace().join("tests/export/paper_a_stack_wall_center/case.json");
+    let case: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(case_path).unwrap()).unwrap();
+    let elem = scratch.join("elem.json");
+    std::fs::write(
+        &elem,
+        asmc(&[
+            "elem",
+            workspace()
+                .join(case["model"].as_str().unwrap())
+                .to_str()
+                .unwrap(),
+        ]),
+    )
+    .unwrap();
+    let rules = workspace().join(case["rules"].as_str().unwrap());
+    let spec_path = scratch.join("spec.json");
+    asmc(&[
+        "compile",
+        rules.to_str().unwrap(),
+        "--elem",
+        elem.to_str().unwrap(),
+        "-o",
+        spec_path.to_str().unwrap(),
+    ]);
+    let output = run(&[
+        "export",
+        spec_path.to_str().unwrap(),
+        "--format",
+        "usda",
+        "-o",
+        unwritable.to_str().unwrap(),
+    ]);
+    assert_eq!(output.status.code(), Some(2));
+    assert!(!unwritable.exists());
+    std::fs::remove_dir_all(&scratch).unwrap();
+}
+
 include!(concat!(env!("OUT_DIR"), "/cases_export.rs"));
