@@ -99,7 +99,8 @@ impl Documents {
             .cloned()
     }
 
-    /// Stores `document` unless a newer version is already there; returns whether it was stored.
+    /// Stores `document` unless a newer version is already there; the stored document, or `None`
+    /// when it was stale.
     pub fn store(&self, document: Document) -> Option<Arc<Document>> {
         let mut open = self.open.lock().unwrap_or_else(|e| e.into_inner());
         if open
