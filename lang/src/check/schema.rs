@@ -215,6 +215,8 @@ pub struct FieldSpec {
     /// The symbol of the paper's formalism (`α`, `j_h`), empty if none.
     pub symbol: &'static str,
     pub meaning: &'static str,
+    /// Where a shop drawing gives this value, for a reader (or a model) of the drawing.
+    pub drawn_as: &'static str,
 }
 
 #[derive(Debug)]
@@ -242,6 +244,9 @@ impl EnumSpec {
 pub struct EnumValue {
     pub name: &'static str,
     pub meaning: &'static str,
+    /// How a shop drawing shows this value: the convention a reader (or a model) looks for,
+    /// and the one `asmc draw` follows.
+    pub drawn_as: &'static str,
     /// Defaults this value sets for its section's fields when they are not written.
     pub implies: &'static [(&'static str, Literal)],
     /// Implied values that are not defaults but facts: writing another value contradicts it
@@ -257,6 +262,7 @@ pub static BOND: EnumSpec = EnumSpec {
         EnumValue {
             name: "stack",
             meaning: "every course in the same phase: continuous vertical head joints (α = 0)",
+            drawn_as: "head joints line up from course to course: continuous vertical joint lines run the full height; every course is drawn in the same phase",
             implies: &[("offset", Literal::Ratio(0, 1))],
             fixes: &["offset"],
             discourages: &[],
@@ -264,6 +270,7 @@ pub static BOND: EnumSpec = EnumSpec {
         EnumValue {
             name: "running",
             meaning: "stretchers, each course shifted by α of a module (α = 1/2 unless given)",
+            drawn_as: "head joints are staggered: each course is shifted against the one below, by half a unit for a half bond (joints of every second course line up), by a third or a quarter for third or quarter bond; the shift is the offset",
             implies: &[("offset", Literal::Ratio(1, 2))],
             fixes: &[],
             discourages: &[(
@@ -281,6 +288,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
         EnumValue {
             name: "wall_center",
             meaning: "the layout line is the wall's centre line (x_ref = L/2); the grid tiles both ways",
+            drawn_as: "a dash-dot centre-line symbol (℄ or \"CL\") at the middle of the wall's length, without an opening or structure on it",
             implies: &[("mode", Literal::Enum("grid"))],
             fixes: &[],
             discourages: &[],
@@ -288,6 +296,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
         EnumValue {
             name: "opening_center",
             meaning: "the layout line is an opening's centre line (see `opening`); the grid tiles both ways",
+            drawn_as: "a dash-dot centre-line symbol through the middle of an opening (window or door)",
             implies: &[("mode", Literal::Enum("grid"))],
             fixes: &[],
             discourages: &[],
@@ -295,6 +304,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
         EnumValue {
             name: "finish_face",
             meaning: "the layout line is the finish face of the structure the wall is laid against; the units run away from it",
+            drawn_as: "the line drawn on the face of a hatched structure (column, wall) that the wall is laid against; the first course starts there",
             implies: &[("mode", Literal::Enum("linear"))],
             fixes: &[],
             discourages: &[],
@@ -308,6 +318,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
         EnumValue {
             name: "unit_center",
             meaning: "a unit's centre lies on the layout line",
+            drawn_as: "the layout line runs through the middle of a unit; the anchor mark sits on a unit",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -315,6 +326,8 @@ pub static ANCHOR: EnumSpec = EnumSpec {
         EnumValue {
             name: "unit_edge",
             meaning: "a unit's end face lies on the layout line",
+            drawn_as:
+                "the layout line runs along the end face of a unit; the anchor mark sits on a unit's end",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -322,6 +335,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
         EnumValue {
             name: "joint_center",
             meaning: "the centre of a head joint lies on the layout line",
+            drawn_as: "the layout line runs through a head joint; the anchor mark sits in a joint",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -335,6 +349,7 @@ pub static MODE: EnumSpec = EnumSpec {
         EnumValue {
             name: "grid",
             meaning: "tile both ways from the layout line, clipped to the wall",
+            drawn_as: "units are set out both ways from the layout line",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -342,6 +357,7 @@ pub static MODE: EnumSpec = EnumSpec {
         EnumValue {
             name: "linear",
             meaning: "tile in one direction, away from the layout line, clipped to the wall",
+            drawn_as: "units are set out in one direction, away from the layout line",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -375,6 +391,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["block.format", "block.length", "block.width", "block.height"],
         symbol: "d_unit",
         meaning: "the unit format, by name (`NF`, `std::formats::DF`): its size, and the name kept in the AsmRep",
+        drawn_as: "a format name in the notes or title block (\"NF\", \"DF\", \"2DF\")",
     },
     FieldSpec {
         section: SectionKind::Block,
@@ -385,6 +402,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["block.length", "block.width", "block.height"],
         symbol: "d_unit",
         meaning: "the unit's actual dimensions: length along the wall x width across it x height",
+        drawn_as: "dimension lines on one unit (its length and height) and the width in a note or section; \"240 x 115 x 71\"",
     },
     FieldSpec {
         section: SectionKind::Block,
@@ -395,6 +413,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["block.material"],
         symbol: "id",
         meaning: "the material, as free text (`\"clay brick\"`)",
+        drawn_as: "the material in the notes (\"clay brick\", \"calcium silicate\")",
     },
     FieldSpec {
         section: SectionKind::Pattern,
@@ -405,6 +424,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["pattern.bond"],
         symbol: "τ",
         meaning: "the bond type",
+        drawn_as: "the pattern of the head joints in the elevation, or the bond named in the notes",
     },
     FieldSpec {
         section: SectionKind::Pattern,
@@ -415,6 +435,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["pattern.offset"],
         symbol: "α",
         meaning: "the row-wise offset ratio: course c is shifted by frac(c·α) of a module, in [0, 1)",
+        drawn_as: "how far a course's head joints are shifted against the course below, as a share of a unit plus joint (half, third, quarter)",
     },
     FieldSpec {
         section: SectionKind::Pattern,
@@ -425,6 +446,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["pattern.head_joint"],
         symbol: "j_h",
         meaning: "the nominal width of the vertical joints between the units of a course",
+        drawn_as: "a callout or dimension at a vertical joint between two units",
     },
     FieldSpec {
         section: SectionKind::Pattern,
@@ -435,6 +457,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["pattern.bed_joint"],
         symbol: "j_b",
         meaning: "the thickness of the horizontal joints between courses",
+        drawn_as: "a callout or dimension at a horizontal joint between two courses",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -445,6 +468,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.align"],
         symbol: "λ_align",
         meaning: "the layout line the grid is set out from",
+        drawn_as: "the layout-line symbol: a dash-dot line across the courses, labelled",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -455,6 +479,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.opening"],
         symbol: "",
         meaning: "for `opening_center`: the opening (IFC GlobalId or name) whose centre line is used; the first opening along the wall if not given",
+        drawn_as: "the opening's mark or name, when the wall has several openings",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -465,6 +490,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.anchor"],
         symbol: "λ_anchor",
         meaning: "which feature of a unit or joint lies on the layout line",
+        drawn_as: "the anchor mark on the layout line: on a unit's middle, a unit's end or a joint",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -475,6 +501,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.mode"],
         symbol: "",
         meaning: "how the grid is tiled from the layout line",
+        drawn_as: "whether the setting-out arrows point both ways from the layout line or one way",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -485,6 +512,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.shift"],
         symbol: "δ",
         meaning: "moves the layout line along the wall (for `finish_face`, positive is away from the face): finish thickness or a design shift",
+        drawn_as: "a dimension between the layout line and the first unit or joint set out from it",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -495,6 +523,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.edge"],
         symbol: "C_edge",
         meaning: "the edge policy at the wall ends",
+        drawn_as: "the edge-policy notes at the wall ends",
     },
     FieldSpec {
         section: SectionKind::Edge,
@@ -505,6 +534,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.edge.min_cut"],
         symbol: "s_min",
         meaning: "no cut unit is shorter than this",
+        drawn_as: "the note on the shortest cut piece (\"min. cut 60 mm\")",
     },
     FieldSpec {
         section: SectionKind::Edge,
@@ -515,6 +545,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.edge.joint_range"],
         symbol: "J_range",
         meaning: "every head joint stays inside this range, also where remainders are absorbed",
+        drawn_as: "the note on the head-joint tolerance (\"joints 8–14 mm\")",
     },
     FieldSpec {
         section: SectionKind::Edge,
@@ -525,6 +556,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.edge.absorb"],
         symbol: "ε_adj",
         meaning: "a remainder at a wall end up to this is absorbed by widening the two nearest head joints",
+        drawn_as: "the note on how much a wall end's remainder may be taken up in the joints",
     },
 ];
 

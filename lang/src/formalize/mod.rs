@@ -3,3 +3,5 @@
 
 pub mod client;
 pub mod extract;
+pub mod prompt;
+pub mod repair;

@@ -8,6 +8,7 @@ mod elem;
 mod explain;
 mod export;
 mod fmt;
+mod formalize;
 mod inputs;
 mod render;
 mod verify;
@@ -50,6 +51,9 @@ enum Command {
     Export(export::Args),
     /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
     Render(render::Args),
+    /// Read a shop drawing with a vision-language model and write its rule file, checked and
+    /// repaired until clean.
+    Formalize(formalize::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -82,6 +86,7 @@ fn main() -> ExitCode {
         Command::Verify(args) => verify::run(args),
         Command::Render(args) => render::run(args),
         Command::Export(args) => export::run(args),
+        Command::Formalize(args) => formalize::run(args),
     }
 }
 
