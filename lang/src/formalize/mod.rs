@@ -2,6 +2,7 @@
 //! drawing and writes `.asm` rules, which are checked at once and sent back until clean.
 
 pub mod client;
+pub mod eval;
 pub mod extract;
 pub mod prompt;
 pub mod repair;

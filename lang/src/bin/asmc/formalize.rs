@@ -41,14 +41,11 @@ impl Mode {
 
 /// Where the model is and how to talk to it; shared with `asmc eval`.
 #[derive(clap::Args)]
-pub struct ModelArgs {
+pub struct EndpointArgs {
     /// The API base URL, as OpenAI clients take it (`https://api.openai.com/v1`,
     /// `http://localhost:11434/v1`); requests go to `{endpoint}/chat/completions`.
     #[arg(long, env = "ASMREP_ENDPOINT")]
     pub endpoint: Option<String>,
-    /// The model name the endpoint knows (`gpt-4o`, `gemini-2.5-pro`, `qwen2.5vl:7b`).
-    #[arg(long, env = "ASMREP_MODEL")]
-    pub model: Option<String>,
     /// The environment variable that holds the API key (never pass a key on the command line:
     /// it would show in the shell's history and in `ps`).
     #[arg(long, value_name = "VAR", default_value = "ASMREP_API_KEY")]
@@ -67,10 +64,10 @@ pub struct ModelArgs {
     pub retries: u32,
 }
 
-impl ModelArgs {
-    /// The endpoint configuration, or why there is none (exit 2).
-    pub fn config(&self) -> Result<EndpointConfig, ExitCode> {
-        let (Some(endpoint), Some(model)) = (&self.endpoint, &self.model) else {
+impl EndpointArgs {
+    /// The endpoint configuration for `model`, or why there is none (exit 2).
+    pub fn config(&self, model: Option<&str>) -> Result<EndpointConfig, ExitCode> {
+        let (Some(endpoint), Some(model)) = (&self.endpoint, model) else {
             eprintln!(
                 "error: no model endpoint given\n  hint: pass --endpoint URL --model NAME, or set ASMREP_ENDPOINT and ASMREP_MODEL \
                  (e.g. --endpoint http://localhost:11434/v1 --model qwen2.5vl:7b for a local Ollama)"
@@ -78,7 +75,7 @@ impl ModelArgs {
             return Err(ExitCode::from(2));
         };
         let api_key = std::env::var(&self.api_key_env).ok().filter(|k| !k.is_empty());
-        let mut config = EndpointConfig::new(endpoint.as_str(), model.as_str(), api_key);
+        let mut config = EndpointConfig::new(endpoint.as_str(), model, api_key);
         config.timeout = Duration::from_secs_f64(self.timeout);
         config.retries = self.retries;
         Ok(config)
@@ -108,8 +105,11 @@ pub struct Args {
     /// Where to write the rules (`-` for standard output); default: the drawing's name with `.asm`.
     #[arg(short, long)]
     output: Option<PathBuf>,
+    /// The model name the endpoint knows (`gpt-4o`, `gemini-2.5-pro`, `qwen2.5vl:7b`).
+    #[arg(long, env = "ASMREP_MODEL")]
+    model: Option<String>,
     #[command(flatten)]
-    model: ModelArgs,
+    endpoint: EndpointArgs,
     /// Write the rules even if they still have errors, and over an existing file.
     #[arg(long)]
     force: bool,
@@ -124,7 +124,7 @@ pub struct Args {
 
 pub fn run(args: Args) -> ExitCode {
     if args.print_prompt {
-        print!("{}", system_prompt(args.model.mode.form()));
+        print!("{}", system_prompt(args.endpoint.mode.form()));
         return ExitCode::SUCCESS;
     }
     let Some(drawing_path) = &args.drawing else {
@@ -143,7 +143,7 @@ pub fn run(args: Args) -> ExitCode {
         );
         return ExitCode::from(2);
     }
-    let config = match args.model.config() {
+    let config = match args.endpoint.config(args.model.as_deref()) {
         Ok(config) => config,
         Err(code) => return code,
     };
@@ -152,7 +152,7 @@ pub fn run(args: Args) -> ExitCode {
         Err(code) => return code,
     };
     let model_name = config.model.clone();
-    let outcome = match formalize(&HttpChatModel::new(config), &drawing, &args.model.request()) {
+    let outcome = match formalize(&HttpChatModel::new(config), &drawing, &args.endpoint.request()) {
         Ok(outcome) => outcome,
         Err(e) => {
             eprintln!("error: {e}");
@@ -172,7 +172,7 @@ pub fn run(args: Args) -> ExitCode {
         args.force,
         &drawing.name,
         &model_name,
-        args.model.mode,
+        args.endpoint.mode,
     )
 }
 
