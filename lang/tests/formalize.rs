@@ -132,6 +132,8 @@ fn run_case(dir: &Path) {
         ));
         let check = asmc(&["check", &output_path.display().to_string()]);
         assert!(check.status.success(), "the written file checks clean");
+        let fmt = asmc(&["fmt", "--check", &output_path.display().to_string()]);
+        assert!(fmt.status.success(), "the written file is in the canonical layout");
     }
     let mode = case
         .args

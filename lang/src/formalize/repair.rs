@@ -161,7 +161,8 @@ fn parse_asmrep(json: &SourceFile) -> Result<AsmRep, Box<Diagnostic>> {
     })
 }
 
-/// The file as written: a header naming where it came from, then the rules.
+/// The file as written: a header naming where it came from, then the rules, in the canonical
+/// layout of `asmc fmt` (the model's comments kept) when they parse.
 pub fn written_text(outcome: &Outcome, drawing: &str, model: &str, form: AnswerForm) -> String {
     let mode = match form {
         AnswerForm::Text => "text",
@@ -175,10 +176,10 @@ pub fn written_text(outcome: &Outcome, drawing: &str, model: &str, form: AnswerF
     } else {
         format!("STILL HAS {errors} ERROR(S): run `asmc check` on it")
     };
+    let rules = crate::syntax::format(&outcome.file.text).unwrap_or_else(|_| outcome.file.text.clone());
     format!(
         "# Formalized by `asmc formalize` from the drawing `{drawing}` with the model `{model}`\n\
-         # ({mode} mode, {rounds}); {state}.\n{}",
-        outcome.file.text
+         # ({mode} mode, {rounds}); {state}.\n{rules}"
     )
 }
 
