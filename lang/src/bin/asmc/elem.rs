@@ -68,14 +68,8 @@ pub fn run(args: Args) -> ExitCode {
         Format::Json => elem::to_json(&loaded.elem),
         Format::Table => elem::to_table(&loaded.elem),
     };
-    match &args.output {
-        Some(path) => {
-            if let Err(e) = asmrep::output::write_atomic(path, text.as_bytes()) {
-                eprintln!("error: cannot write {}: {e}", path.display());
-                return ExitCode::from(2);
-            }
-        }
-        None => print!("{text}"),
+    if let Err(failure) = crate::inputs::write_output(args.output.as_deref(), &text) {
+        return ExitCode::from(failure.code());
     }
     if loaded.has_errors() {
         ExitCode::from(1)

@@ -79,17 +79,8 @@ pub fn run(args: Args) -> ExitCode {
         return ExitCode::from(2);
     }
     let text = render(&spec, args.format, &args.options);
-    match &args.output {
-        Some(path) => match asmrep::output::write_atomic(path, text.as_bytes()) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("error: cannot write {}: {e}", path.display());
-                ExitCode::from(2)
-            }
-        },
-        None => {
-            print!("{text}");
-            ExitCode::SUCCESS
-        }
+    match crate::inputs::write_output(args.output.as_deref(), &text) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => ExitCode::from(failure.code()),
     }
 }

@@ -1,4 +1,5 @@
-//! Reading the inputs shared by `compile` and `render`, and printing diagnostics.
+//! Reading the inputs shared by `compile` and `render`, printing diagnostics, and writing an
+//! output to a file or to standard output.
 
 use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::compile::input;
@@ -42,6 +43,21 @@ impl Failure {
         match self {
             Failure::Input => 1,
             Failure::Usage => 2,
+        }
+    }
+}
+
+/// Writes `text` to `output` (atomically) or, without one, to standard output; a file that
+/// cannot be written is a usage error.
+pub fn write_output(output: Option<&Path>, text: &str) -> Result<(), Failure> {
+    match output {
+        Some(path) => asmrep::output::write_atomic(path, text.as_bytes()).map_err(|e| {
+            eprintln!("error: cannot write {}: {e}", path.display());
+            Failure::Usage
+        }),
+        None => {
+            print!("{text}");
+            Ok(())
         }
     }
 }
