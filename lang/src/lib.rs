@@ -11,6 +11,7 @@ pub mod diagnostic;
 pub mod elem;
 pub mod export;
 pub mod formalize;
+pub mod grammar;
 pub mod output;
 pub mod render;
 pub mod report;

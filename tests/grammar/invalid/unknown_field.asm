@@ -1,0 +1,27 @@
+# Invalid: `colour` is not a field of `block`.
+asmrep 1
+
+use std::formats::NF
+
+block {
+    unit     = NF
+    material = "clay brick"
+    colour   = "red"
+}
+
+pattern {
+    bond       = running
+    offset     = 1/2
+    head_joint = 10 mm
+    bed_joint  = 12 mm
+}
+
+layout {
+    align  = opening_center
+    anchor = joint_center
+    edge {
+        min_cut     = 60 mm
+        joint_range = 8 mm .. 14 mm
+        absorb      = 5 mm
+    }
+}
