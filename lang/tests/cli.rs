@@ -1,5 +1,5 @@
-//! End-to-end tests of `asmc check`, `asmc fmt`, `asmc schema` and `asmc explain`: output
-//! shapes and exit codes (0 clean, 1 errors in the input, 2 usage or I/O).
+//! End-to-end tests of `asmc check`, `asmc fmt`, `asmc schema`, `asmc explain` and `asmc grammar`:
+//! output shapes and exit codes (0 clean, 1 errors in the input, 2 usage or I/O).
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -206,4 +206,49 @@ fn schema_and_explain() {
     let out = asmc(&["explain", "E0201"], None);
     assert_eq!(stdout(&out), "E0201: a length without its unit\n");
     assert_eq!(code(&asmc(&["explain", "E9999"], None)), 2);
+}
+
+#[test]
+fn grammar_writes_the_file_or_prints_it_and_refuses_an_unknown_format() {
+    let dir = scratch("grammar");
+    let path = dir.join("asm.gbnf");
+    let out = asmc(
+        &["grammar", "--format", "gbnf", "-o", &path.display().to_string()],
+        None,
+    );
+    assert_eq!(code(&out), 0, "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(out.stdout.is_empty());
+    let written = std::fs::read_to_string(&path).unwrap();
+    assert_eq!(written, asmrep::grammar::grammar().to_gbnf());
+    assert!(written.contains("\nroot ::= "));
+    let out = asmc(&["grammar", "--format", "lark"], None);
+    assert_eq!(code(&out), 0);
+    assert!(stdout(&out).contains("\nstart: "));
+
+    let out = asmc(
+        &["grammar", "--format", "nope", "-o", &path.display().to_string()],
+        None,
+    );
+    assert_eq!(code(&out), 2);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("nope"));
+    let unwritable = dir.join("no such folder").join("asm.gbnf");
+    let out = asmc(
+        &[
+            "grammar",
+            "--format",
+            "gbnf",
+            "-o",
+            &unwritable.display().to_string(),
+        ],
+        None,
+    );
+    assert_eq!(code(&out), 2);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("cannot write"));
+    assert!(!unwritable.exists());
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap(),
+        written,
+        "a refused run leaves the file"
+    );
+    std::fs::remove_dir_all(dir).unwrap();
 }

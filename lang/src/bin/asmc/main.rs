@@ -8,6 +8,7 @@ mod elem;
 mod explain;
 mod export;
 mod fmt;
+mod grammar;
 mod inputs;
 mod render;
 mod verify;
@@ -50,6 +51,8 @@ enum Command {
     Export(export::Args),
     /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
     Render(render::Args),
+    /// Print the grammar of the rule language (Lark or GBNF), for servers that constrain decoding.
+    Grammar(grammar::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -82,6 +85,7 @@ fn main() -> ExitCode {
         Command::Verify(args) => verify::run(args),
         Command::Render(args) => render::run(args),
         Command::Export(args) => export::run(args),
+        Command::Grammar(args) => grammar::run(args),
     }
 }
 
