@@ -133,7 +133,10 @@ fn run_case(dir: &Path) {
         let check = asmc(&["check", &output_path.display().to_string()]);
         assert!(check.status.success(), "the written file checks clean");
         let fmt = asmc(&["fmt", "--check", &output_path.display().to_string()]);
-        assert!(fmt.status.success(), "the written file is in the canonical layout");
+        assert!(
+            fmt.status.success(),
+            "the written file is in the canonical layout"
+        );
     }
     let mode = case
         .args
@@ -181,7 +184,10 @@ fn check_requests(requests: &[Recorded], mode: &str) {
                     "AsmRep"
                 );
             }
-            "grammar" => assert!(body["grammar"].as_str().unwrap().contains("root ::=")),
+            "grammar" => {
+                let gbnf = asmc(&["grammar", "--format", "gbnf"]).stdout;
+                assert_eq!(body["grammar"].as_str().unwrap().as_bytes(), gbnf.as_slice());
+            }
             other => panic!("unknown mode {other}"),
         }
         if let Some(previous) = i.checked_sub(1).map(|p| &requests[p]) {

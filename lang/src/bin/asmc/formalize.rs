@@ -18,6 +18,9 @@ pub enum Mode {
     Text,
     /// Structured output under the AsmRep JSON Schema, written as `.asm`.
     JsonSchema,
+    /// The model writes `.asm` under the language's GBNF grammar (`asmc grammar --format
+    /// gbnf`), for servers that constrain decoding (llama.cpp).
+    Grammar,
 }
 
 impl Mode {
@@ -25,6 +28,7 @@ impl Mode {
         match self {
             Mode::Text => AnswerForm::Text,
             Mode::JsonSchema => AnswerForm::JsonSchema,
+            Mode::Grammar => AnswerForm::Grammar,
         }
     }
 
@@ -35,6 +39,7 @@ impl Mode {
                 name: "asmrep".into(),
                 schema: strict_asmrep_schema(),
             },
+            Mode::Grammar => ResponseFormat::Grammar(asmrep::grammar::grammar().to_gbnf()),
         }
     }
 }
@@ -50,7 +55,7 @@ pub struct EndpointArgs {
     /// it would show in the shell's history and in `ps`).
     #[arg(long, value_name = "VAR", default_value = "ASMREP_API_KEY")]
     pub api_key_env: String,
-    /// How to ask: free text, JSON under the AsmRep schema.
+    /// How to ask: free text, JSON under the AsmRep schema, or text under the language's grammar.
     #[arg(long, value_enum, default_value = "text")]
     pub mode: Mode,
     /// Repair rounds after the first answer: each sends the checker's diagnostics back.

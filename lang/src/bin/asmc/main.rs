@@ -9,6 +9,7 @@ mod explain;
 mod export;
 mod fmt;
 mod formalize;
+mod grammar;
 mod inputs;
 mod render;
 mod verify;
@@ -54,6 +55,8 @@ enum Command {
     /// Read a shop drawing with a vision-language model and write its rule file, checked and
     /// repaired until clean.
     Formalize(formalize::Args),
+    /// Print the grammar of the rule language (Lark or GBNF), for servers that constrain decoding.
+    Grammar(grammar::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -87,6 +90,7 @@ fn main() -> ExitCode {
         Command::Render(args) => render::run(args),
         Command::Export(args) => export::run(args),
         Command::Formalize(args) => formalize::run(args),
+        Command::Grammar(args) => grammar::run(args),
     }
 }
 
