@@ -26,6 +26,17 @@ pub enum AnswerForm {
     Grammar,
 }
 
+impl AnswerForm {
+    /// As `--mode` names it.
+    pub fn name(self) -> &'static str {
+        match self {
+            AnswerForm::Text => "text",
+            AnswerForm::JsonSchema => "json-schema",
+            AnswerForm::Grammar => "grammar",
+        }
+    }
+}
+
 const EXAMPLE: &str = include_str!("../../../examples/design_sketch.asm");
 
 /// The system prompt for `form`.

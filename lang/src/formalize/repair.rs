@@ -164,11 +164,7 @@ fn parse_asmrep(json: &SourceFile) -> Result<AsmRep, Box<Diagnostic>> {
 /// The file as written: a header naming where it came from, then the rules, in the canonical
 /// layout of `asmc fmt` (the model's comments kept) when they parse.
 pub fn written_text(outcome: &Outcome, drawing: &str, model: &str, form: AnswerForm) -> String {
-    let mode = match form {
-        AnswerForm::Text => "text",
-        AnswerForm::JsonSchema => "json-schema",
-        AnswerForm::Grammar => "grammar",
-    };
+    let mode = form.name();
     let rounds = repairs_text(outcome.repairs);
     let errors = outcome.diagnostics.iter().filter(|d| d.is_error()).count();
     let state = if errors == 0 {
