@@ -74,6 +74,12 @@ impl WallFrame {
         [p.x, p.y, p.z]
     }
 
+    /// A world point (mm) in wall-local coordinates (mm).
+    pub fn point_to_local(&self, world: [f64; 3]) -> [f64; 3] {
+        let p = self.to_world.inverse_transform_point(&Point3::from(world));
+        [p.x, p.y, p.z]
+    }
+
     /// The orientation of a unit laid along the wall, as (x, y, z, w).
     pub fn quaternion_xyzw(&self) -> [f64; 4] {
         let q = self.to_world.rotation;
@@ -128,6 +134,8 @@ mod tests {
         let c = 0.75f64.sqrt();
         let frame = WallFrame::new(&wall([c, 0.5, 0.0], [-0.5, c, 0.0])).unwrap();
         let end = frame.point_to_world([6000.0, 0.0, 0.0]);
+        let back = frame.point_to_local(end);
+        assert!((back[0] - 6000.0).abs() < 1e-9 && back[1].abs() < 1e-9 && back[2].abs() < 1e-9);
         let expected = [10000.0 + 6000.0 * c, 5000.0 + 3000.0, 3000.0];
         for (a, b) in end.iter().zip(expected) {
             assert!((a - b).abs() < 1e-9, "{end:?} vs {expected:?}");

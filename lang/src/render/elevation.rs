@@ -5,6 +5,7 @@
 //! Drawn from a [`TaskSpec`] alone, so any spec can be drawn. One SVG user unit is one
 //! millimetre of wall; coordinates are printed with one decimal, so the output is deterministic.
 
+use super::escape;
 use crate::asmrep::{Align, Anchor, Bond, Mode};
 use crate::spec::{SpecKind, TaskSpec};
 use std::fmt::Write as _;
@@ -15,23 +16,9 @@ const FONT: f64 = 24.0;
 const WHOLE_FILL: &str = "#e9d3b0";
 const CUT_FILL: &str = "#e04a3a";
 
-/// A millimetre value with one decimal, without a trailing `.0`, −0 as 0.
+/// A millimetre value with one decimal.
 fn n(v: f64) -> String {
-    let r = (v * 10.0).round() / 10.0;
-    if r == 0.0 {
-        "0".into()
-    } else if r == r.trunc() {
-        format!("{}", r as i64)
-    } else {
-        format!("{r:.1}")
-    }
-}
-
-fn escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
+    super::number(v, 1)
 }
 
 fn bond_name(bond: Bond) -> &'static str {

@@ -322,7 +322,7 @@ fn length(mm: f64) -> String {
 }
 
 /// A ratio as a mason writes it: a small fraction when one is exactly this float (`1/3`).
-fn ratio(value: f64) -> String {
+pub(crate) fn ratio(value: f64) -> String {
     for den in 1..=16 {
         let num = (value * den as f64).round();
         if let Some(r) = Rational::new(num as i128, den) {
