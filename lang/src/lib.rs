@@ -8,6 +8,7 @@ pub mod asmrep;
 pub mod check;
 pub mod compile;
 pub mod diagnostic;
+pub mod draw;
 pub mod elem;
 pub mod export;
 pub mod formalize;
