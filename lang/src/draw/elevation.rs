@@ -1,0 +1,550 @@
+//! The elevation of the wall with the bond as the compiler lays it (the units of the
+//! [`WallLayout`], so the drawing shows exactly what the rules give on this wall), the openings,
+//! the reference structure, the layout line and the anchor mark, the joint callouts and the
+//! dimension chains.
+
+use super::dimension::{self, Axis, Point};
+use super::notes;
+use super::sheet::{scale_text, Extent, View};
+use super::svg::{text_width, Align, Svg, Text, CUT_FILL, HATCH, MEDIUM, THIN, WIDE};
+use super::{Note, Notes};
+use crate::asmrep::{Anchor, AsmRep};
+use crate::compile::{Unit, UnitKind, WallLayout, EPS};
+use crate::elem::ElemRep;
+use crate::render::number;
+
+/// ISO 128 long-dash dotted line (type 04), the line of axes and layout lines: dash, gap, dot,
+/// gap, mm.
+pub(super) const LAYOUT_LINE_DASHES: [f64; 4] = [6.0, 1.0, 0.5, 1.0];
+/// Radius of the layout line's tag, mm.
+const TAG: f64 = 3.2;
+/// Text size of labels and callouts, mm.
+const LABEL_TEXT: f64 = 2.5;
+/// How far the dimension chains lie below the wall base (the first and the overall), and left
+/// of the picture, mm.
+const CHAIN: f64 = 12.0;
+const OVERALL: f64 = 20.0;
+/// A structure whose centroid lies on its face has no measurable depth: draw it this wide, mm.
+const UNKNOWN_DEPTH: f64 = 240.0;
+/// Chain points closer than this (wall mm) are one point.
+const SAME_POINT: f64 = 0.05;
+
+/// An opening as drawn: its box, wall mm, and its label.
+pub(super) struct OpeningView {
+    pub x_min: f64,
+    pub x_max: f64,
+    pub z_min: f64,
+    pub z_max: f64,
+    pub label: String,
+    /// Whether its centre (plus the shift δ) is the layout line.
+    pub on_line: bool,
+}
+
+/// The reference structure as drawn: its extent along the wall (full height), its finish face,
+/// what it is.
+pub(super) struct Structure {
+    pub x_min: f64,
+    pub x_max: f64,
+    pub face_x: f64,
+    /// `column`, from `IfcColumn`.
+    pub kind: String,
+}
+
+/// Everything the elevation shows, wall-local mm.
+pub(super) struct Picture<'a> {
+    pub rules: &'a AsmRep,
+    pub layout: &'a WallLayout,
+    pub openings: Vec<OpeningView>,
+    pub structure: Option<Structure>,
+}
+
+impl<'a> Picture<'a> {
+    pub fn new(rules: &'a AsmRep, elem: &ElemRep, layout: &'a WallLayout) -> Picture<'a> {
+        let line_without_shift = layout.layout_line_x - rules.layout.shift;
+        let openings = layout
+            .openings
+            .iter()
+            .map(|o| {
+                let source = elem.openings.iter().find(|e| e.id == o.id);
+                OpeningView {
+                    x_min: o.x_min,
+                    x_max: o.x_max,
+                    z_min: o.z_min,
+                    z_max: o.z_max,
+                    label: source
+                        .and_then(|e| e.name.clone())
+                        .unwrap_or_else(|| o.id.clone()),
+                    on_line: source
+                        .is_some_and(|e| ((e.x_min + e.x_max) / 2.0 - line_without_shift).abs() <= EPS),
+                }
+            })
+            .collect();
+        let structure = elem.reference.as_ref().map(|r| {
+            let centre = layout.frame.point_to_local(r.centroid)[0];
+            let half = (centre - r.face_x).abs();
+            let away = if half > EPS {
+                (centre - r.face_x).signum()
+            } else if r.face_x > layout.length / 2.0 {
+                1.0
+            } else {
+                -1.0
+            };
+            let depth = if half > EPS { 2.0 * half } else { UNKNOWN_DEPTH };
+            let far = r.face_x + away * depth;
+            Structure {
+                x_min: r.face_x.min(far),
+                x_max: r.face_x.max(far),
+                face_x: r.face_x,
+                kind: words_of_class(&r.ifc_class),
+            }
+        });
+        Picture {
+            rules,
+            layout,
+            openings,
+            structure,
+        }
+    }
+
+    pub fn extent(&self) -> Extent {
+        let (mut x_min, mut x_max) = (0.0f64, self.layout.length);
+        if let Some(s) = &self.structure {
+            x_min = x_min.min(s.x_min);
+            x_max = x_max.max(s.x_max);
+        }
+        Extent {
+            x_min,
+            x_max,
+            height: self.layout.height,
+        }
+    }
+
+    /// The opening the layout line runs through (`opening_center`), if any.
+    pub fn line_opening(&self) -> Option<&OpeningView> {
+        self.openings.iter().find(|o| o.on_line)
+    }
+
+    pub fn draw(&self, svg: &mut Svg, view: &View, notes: Notes, wall_name: &str) {
+        // Lines first, text last, so that every label's halo clears the lines under it.
+        self.draw_structure(svg, view);
+        self.draw_units(svg, view);
+        self.draw_openings(svg, view);
+        self.draw_dimensions(svg, view);
+        self.draw_layout_line(svg, view, notes);
+        self.draw_anchor(svg, view, notes);
+        self.draw_callouts(svg, view);
+        self.draw_labels(svg, view);
+        let extent = self.extent();
+        let centre = (view.x(extent.x_min) + view.x(extent.x_max)) / 2.0;
+        let y = view.y(0.0) + OVERALL + 10.0;
+        let title = format!("ELEVATION — WALL {wall_name}");
+        let half = text_width(&title, 3.5) / 2.0;
+        svg.text_group("view-title");
+        svg.text(Text::at(centre, y, 3.5, Align::Middle), &title);
+        svg.text(
+            Text::at(centre + half + 3.0, y, LABEL_TEXT, Align::Start),
+            &scale_text(view.scale),
+        );
+        svg.end();
+        svg.group("view-title-rule", MEDIUM, "none");
+        svg.line(centre - half, y + 1.2, centre + half, y + 1.2);
+        svg.end();
+    }
+
+    fn draw_structure(&self, svg: &mut Svg, view: &View) {
+        let Some(s) = &self.structure else {
+            return;
+        };
+        let height = self.layout.height;
+        svg.group("reference-structure", WIDE, HATCH);
+        svg.rect(
+            view.x(s.x_min),
+            view.y(height),
+            view.len(s.x_max - s.x_min),
+            view.len(height),
+        );
+        svg.end();
+    }
+
+    fn draw_units(&self, svg: &mut Svg, view: &View) {
+        let rect = |svg: &mut Svg, u: &Unit| {
+            svg.rect(
+                view.x(u.x[0]),
+                view.y(u.z[1]),
+                view.len(u.x[1] - u.x[0]),
+                view.len(u.z[1] - u.z[0]),
+            )
+        };
+        svg.group("units", THIN, "none");
+        for u in self.layout.units.iter().filter(|u| u.kind == UnitKind::Whole) {
+            rect(svg, u);
+        }
+        svg.end();
+        svg.group("cut-units", THIN, CUT_FILL);
+        for u in self.layout.units.iter().filter(|u| u.kind == UnitKind::Cut) {
+            rect(svg, u);
+        }
+        svg.end();
+        svg.group("wall-outline", MEDIUM, "none");
+        svg.rect(
+            view.x(0.0),
+            view.y(self.layout.height),
+            view.len(self.layout.length),
+            view.len(self.layout.height),
+        );
+        svg.end();
+    }
+
+    fn draw_openings(&self, svg: &mut Svg, view: &View) {
+        if self.openings.is_empty() {
+            return;
+        }
+        svg.group("openings", WIDE, "#fff");
+        for o in &self.openings {
+            svg.rect(
+                view.x(o.x_min),
+                view.y(o.z_max),
+                view.len(o.x_max - o.x_min),
+                view.len(o.z_max - o.z_min),
+            );
+        }
+        svg.end();
+        svg.group("opening-crosses", THIN, "none");
+        for o in &self.openings {
+            let (x0, x1, y0, y1) = (view.x(o.x_min), view.x(o.x_max), view.y(o.z_max), view.y(o.z_min));
+            svg.line(x0, y0, x1, y1);
+            svg.line(x0, y1, x1, y0);
+        }
+        svg.end();
+    }
+
+    /// The names of the openings (inside, at the head) and of the reference structure.
+    fn draw_labels(&self, svg: &mut Svg, view: &View) {
+        svg.text_group("labels");
+        for o in &self.openings {
+            let x = view.x((o.x_min + o.x_max) / 2.0);
+            svg.text(
+                Text::at(x, view.y(o.z_max) + LABEL_TEXT * 1.6, LABEL_TEXT, Align::Middle).halo(),
+                &o.label,
+            );
+        }
+        if let Some(s) = &self.structure {
+            let height = self.layout.height;
+            svg.text(
+                Text::at(
+                    view.x((s.x_min + s.x_max) / 2.0) + LABEL_TEXT * 0.35,
+                    view.y(height / 2.0),
+                    LABEL_TEXT,
+                    Align::Middle,
+                )
+                .vertical()
+                .halo(),
+                &s.kind,
+            );
+        }
+        svg.end();
+    }
+
+    /// The dash-dot line at x_ref from its tag above the wall down through the first chain,
+    /// tagged `LL`; what it refers to written beside the tag when the layout is stated.
+    fn draw_layout_line(&self, svg: &mut Svg, view: &View, notes: Notes) {
+        let x = view.x(self.layout.layout_line_x);
+        let top = view.y(self.layout.height) - 9.0;
+        let bottom = view.y(0.0) + CHAIN + 2.0;
+        svg.dashed_line((x, top), (x, bottom), MEDIUM, &LAYOUT_LINE_DASHES);
+        let cy = top - TAG;
+        svg.group("layout-line-tag", MEDIUM, "#fff");
+        svg.circle(x, cy, TAG);
+        svg.end();
+        svg.text_group("layout-line-label");
+        svg.text(Text::at(x, cy + 1.05, 3.0, Align::Middle), "LL");
+        if notes.contains(Note::Layout) {
+            let label = format!("layout line: {}", notes::line_reference(self));
+            let right = x + TAG + 1.5;
+            let at = if right + text_width(&label, LABEL_TEXT) <= super::sheet::RIGHT - 2.0 {
+                Text::at(right, cy + 0.9, LABEL_TEXT, Align::Start)
+            } else {
+                Text::at(x - TAG - 1.5, cy + 0.9, LABEL_TEXT, Align::End)
+            };
+            svg.text(at.halo(), &label);
+        }
+        svg.end();
+    }
+
+    /// The foot of the layout line (a triangle under the base) and, on the bottom course, the
+    /// mark of what lies on the line.
+    fn draw_anchor(&self, svg: &mut Svg, view: &View, notes: Notes) {
+        let Some(course) = self.layout.courses.first() else {
+            return;
+        };
+        let line = self.layout.layout_line_x;
+        let (x, base) = (view.x(line), view.y(0.0));
+        let y = view.y((course.z_min + course.z_max) / 2.0);
+        svg.group("anchor-foot", THIN, "#000");
+        svg.path(&[(x, base), (x - 1.3, base + 2.2), (x + 1.3, base + 2.2)], true);
+        svg.end();
+        let anchor = self.rules.layout.anchor;
+        match anchor {
+            Anchor::UnitCenter => {
+                svg.group("anchor-mark", MEDIUM, "none");
+                svg.circle(x, y, 1.4);
+                svg.end();
+                svg.group("anchor-mark", THIN, "#000");
+                svg.circle(x, y, 0.35);
+                svg.end();
+            }
+            Anchor::JointCenter => {
+                svg.group("anchor-mark", THIN, "#000");
+                for side in [-1.0, 1.0] {
+                    let tip = x + side * 0.15;
+                    svg.path(
+                        &[(tip, y), (tip + side * 2.0, y - 1.1), (tip + side * 2.0, y + 1.1)],
+                        true,
+                    );
+                }
+                svg.end();
+            }
+            Anchor::UnitEdge => {
+                let side = self.edge_unit_side(line);
+                svg.group("anchor-mark", MEDIUM, "none");
+                svg.path(
+                    &[
+                        (x + side * 1.8, y - 1.5),
+                        (x, y - 1.5),
+                        (x, y + 1.5),
+                        (x + side * 1.8, y + 1.5),
+                    ],
+                    false,
+                );
+                svg.end();
+            }
+        }
+        if notes.contains(Note::Anchor) {
+            svg.text_group("anchor-label");
+            svg.text(
+                Text::at(x + 2.5, base + 4.6, LABEL_TEXT, Align::Start).halo(),
+                &format!("anchor: {} on LL", notes::anchor_words(anchor)),
+            );
+            svg.end();
+        }
+    }
+
+    /// +1 when the bottom-course unit whose end lies on the line is to its right, −1 when left.
+    fn edge_unit_side(&self, line: f64) -> f64 {
+        let Some(course) = self.layout.courses.first() else {
+            return 1.0;
+        };
+        let units = &self.layout.units[course.units.start as usize..course.units.end as usize];
+        let near = |x: f64| (x - line).abs() <= 0.5;
+        if units.iter().any(|u| near(u.x[0])) || !units.iter().any(|u| near(u.x[1])) {
+            1.0
+        } else {
+            -1.0
+        }
+    }
+
+    /// Leaders from a head joint (left part of the wall) and a bed joint (right part), in the
+    /// top courses, to their nominal widths written above the wall.
+    fn draw_callouts(&self, svg: &mut Svg, view: &View) {
+        let length = self.layout.length;
+        let line = self.layout.layout_line_x;
+        // Leaders start where the layout line's tag is not.
+        let target = |fractions: [f64; 2]| {
+            let clear = |f: f64| view.len((f * length - line).abs()) >= 25.0;
+            fractions.into_iter().find(|&f| clear(f)).unwrap_or(fractions[0]) * length
+        };
+        let pattern = &self.rules.pattern;
+        let callouts = [
+            (
+                self.head_joint_near(target([0.2, 0.4])),
+                1.0,
+                format!("head joint {} mm", number(pattern.head_joint, 1)),
+            ),
+            (
+                self.bed_joint_near(target([0.8, 0.6])),
+                -1.0,
+                format!("bed joint {} mm", number(pattern.bed_joint, 1)),
+            ),
+        ];
+        let knee_y = view.y(self.layout.height) - 4.5;
+        svg.group("callout-leaders", THIN, "none");
+        for (point, side, _) in &callouts {
+            if let Some((x, z)) = point {
+                let (px, py) = (view.x(*x), view.y(*z));
+                let knee = px + side * 4.0;
+                svg.path(&[(px, py), (knee, knee_y), (knee + side * 2.5, knee_y)], false);
+            }
+        }
+        svg.end();
+        svg.group("callout-dots", THIN, "#000");
+        for (point, ..) in &callouts {
+            if let Some((x, z)) = point {
+                svg.circle(view.x(*x), view.y(*z), 0.35);
+            }
+        }
+        svg.end();
+        svg.text_group("callout-text");
+        for (point, side, text) in &callouts {
+            if let Some((x, _)) = point {
+                let end = view.x(*x) + side * 7.5;
+                let align = if *side > 0.0 { Align::Start } else { Align::End };
+                svg.text(Text::at(end, knee_y + 0.9, LABEL_TEXT, align).halo(), text);
+            }
+        }
+        svg.end();
+    }
+
+    /// The centre of the head joint nearest `x` in the topmost course that has one.
+    fn head_joint_near(&self, x: f64) -> Option<(f64, f64)> {
+        let most = 3.0 * self.rules.pattern.head_joint.max(1.0);
+        self.layout.courses.iter().rev().find_map(|course| {
+            let units = &self.layout.units[course.units.start as usize..course.units.end as usize];
+            units
+                .windows(2)
+                .filter(|pair| {
+                    let gap = pair[1].x[0] - pair[0].x[1];
+                    gap > EPS && gap < most
+                })
+                .map(|pair| {
+                    (
+                        (pair[0].x[1] + pair[1].x[0]) / 2.0,
+                        (course.z_min + course.z_max) / 2.0,
+                    )
+                })
+                .min_by(|a, b| (a.0 - x).abs().total_cmp(&(b.0 - x).abs()))
+        })
+    }
+
+    /// A point of the bed joint under the top course, nearest `x`: the middle of an overlap of
+    /// a unit above it and a unit below (a unit's centre lies over a head joint in half bond).
+    fn bed_joint_near(&self, x: f64) -> Option<(f64, f64)> {
+        let courses = &self.layout.courses;
+        let [.., below, top] = courses.as_slice() else {
+            return None;
+        };
+        let of =
+            |c: &crate::compile::Course| &self.layout.units[c.units.start as usize..c.units.end as usize];
+        let z = (below.z_max + top.z_min) / 2.0;
+        of(top)
+            .iter()
+            .flat_map(|u| {
+                of(below).iter().filter_map(move |b| {
+                    let (from, to) = (u.x[0].max(b.x[0]), u.x[1].min(b.x[1]));
+                    (to - from > EPS).then_some((from + to) / 2.0)
+                })
+            })
+            .min_by(|a, b| (a - x).abs().total_cmp(&(b - x).abs()))
+            .map(|at| (at, z))
+    }
+
+    /// Below: the chain through the wall ends, the jambs, the layout line and a face inside the
+    /// wall, then the overall length. Left: the chain through sills and heads, then the height.
+    fn draw_dimensions(&self, svg: &mut Svg, view: &View) {
+        let (length, height) = (self.layout.length, self.layout.height);
+        let mut xs = vec![0.0, length, self.layout.layout_line_x];
+        for o in &self.openings {
+            xs.extend([o.x_min, o.x_max]);
+        }
+        if let Some(s) = &self.structure {
+            xs.push(s.face_x);
+        }
+        let xs = chain_values(xs, length);
+        let base = view.y(0.0);
+        let x = |v: f64| view.x(v);
+        wall_chain(svg, Axis::Horizontal, base + CHAIN, &xs, x, base);
+        if xs.len() > 2 {
+            wall_chain(svg, Axis::Horizontal, base + OVERALL, &[0.0, length], x, base);
+        }
+
+        let mut zs = vec![0.0, height];
+        for o in &self.openings {
+            zs.extend([o.z_min, o.z_max]);
+        }
+        let mut zs = chain_values(zs, height);
+        // Paper y grows downwards: the chain runs from the top of the wall to its base.
+        zs.reverse();
+        let left = view.x(self.extent().x_min);
+        let y = |v: f64| view.y(v);
+        wall_chain(svg, Axis::Vertical, left - CHAIN + 2.0, &zs, y, left);
+        if zs.len() > 2 {
+            wall_chain(svg, Axis::Vertical, left - OVERALL + 2.0, &[height, 0.0], y, left);
+        }
+    }
+}
+
+/// The chain through the wall coordinates `values` (mm, in paper order), placed on the paper by
+/// `to_paper`, its extension lines starting at paper `feature`, labelled with the wall lengths.
+fn wall_chain(
+    svg: &mut Svg,
+    axis: Axis,
+    at: f64,
+    values: &[f64],
+    to_paper: impl Fn(f64) -> f64,
+    feature: f64,
+) {
+    let points: Vec<Point> = values
+        .iter()
+        .map(|&v| Point {
+            along: to_paper(v),
+            feature,
+        })
+        .collect();
+    dimension::chain(svg, axis, at, &points, &segment_labels(values));
+}
+
+/// The values of a chain in `[0, end]`, sorted, without near-duplicates.
+fn chain_values(mut values: Vec<f64>, end: f64) -> Vec<f64> {
+    values.retain(|v| (-SAME_POINT..=end + SAME_POINT).contains(v));
+    values.sort_by(f64::total_cmp);
+    values.dedup_by(|a, b| (*a - *b).abs() <= SAME_POINT);
+    values
+}
+
+/// Each segment's length, wall mm, as written on it.
+fn segment_labels(values: &[f64]) -> Vec<String> {
+    values
+        .windows(2)
+        .map(|pair| number((pair[1] - pair[0]).abs(), 1))
+        .collect()
+}
+
+/// `IfcColumn` → `column`, `IfcCurtainWall` → `curtain wall`.
+fn words_of_class(class: &str) -> String {
+    let name = class.strip_prefix("Ifc").unwrap_or(class);
+    let mut words = String::with_capacity(name.len() + 4);
+    for (i, c) in name.chars().enumerate() {
+        if c.is_uppercase() && i > 0 {
+            words.push(' ');
+        }
+        words.extend(c.to_lowercase());
+    }
+    if words.is_empty() {
+        "structure".into()
+    } else {
+        words
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ifc_classes_read_as_words() {
+        assert_eq!(words_of_class("IfcColumn"), "column");
+        assert_eq!(words_of_class("IfcCurtainWall"), "curtain wall");
+        assert_eq!(words_of_class("Ifc"), "structure");
+    }
+
+    #[test]
+    fn chains_are_sorted_inside_the_wall_and_without_repeats() {
+        assert_eq!(
+            chain_values(vec![6000.0, 0.0, 3000.0, 6000.02, 1500.0, 7000.0, -10.0], 6000.0),
+            vec![0.0, 1500.0, 3000.0, 6000.0]
+        );
+        assert_eq!(
+            segment_labels(&[0.0, 1500.0, 5990.0, 6000.0]),
+            ["1500", "4490", "10"]
+        );
+    }
+}

@@ -1,0 +1,233 @@
+//! A small SVG writer in paper millimetres: pens of ISO 128 line widths, text in the embedded
+//! font, every number with two decimals (a hundredth of a paper millimetre is far below a pixel
+//! at any resolution we rasterise to), so the output is byte-identical for identical inputs.
+
+use super::raster::FONT_FAMILY;
+use crate::render::{escape, number};
+use std::fmt::Write as _;
+
+/// A paper length, mm, as written.
+pub(super) fn n(v: f64) -> String {
+    number(v, 2)
+}
+
+/// A line width, mm (ISO 128 series).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) struct Pen(pub f64);
+
+/// Hatching.
+pub(super) const HAIR: Pen = Pen(0.13);
+/// Unit outlines, dimension and extension lines, leaders.
+pub(super) const THIN: Pen = Pen(0.18);
+/// The wall's outline, dimension ticks, the layout line, inner lines of the title block.
+pub(super) const MEDIUM: Pen = Pen(0.35);
+/// Cut edges: openings and the reference structure.
+pub(super) const WIDE: Pen = Pen(0.5);
+/// The drawing frame and the title block's border.
+pub(super) const FRAME: Pen = Pen(0.7);
+
+/// The `id` of the 45° hatch pattern (see [`Svg::new`]).
+pub(super) const HATCH: &str = "url(#hatch)";
+/// The grey that marks a cut unit.
+pub(super) const CUT_FILL: &str = "#c8c8c8";
+
+/// Horizontal alignment of a text line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(super) enum Align {
+    Start,
+    Middle,
+    End,
+}
+
+/// One text line: where, how large (the font size, mm), aligned how, turned by 90° or not.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Text {
+    pub x: f64,
+    pub y: f64,
+    pub size: f64,
+    pub align: Align,
+    /// Reads bottom to top (a vertical dimension).
+    pub vertical: bool,
+    /// Drawn over a white halo so that lines behind it do not cut it.
+    pub halo: bool,
+}
+
+impl Text {
+    pub fn at(x: f64, y: f64, size: f64, align: Align) -> Text {
+        Text {
+            x,
+            y,
+            size,
+            align,
+            vertical: false,
+            halo: false,
+        }
+    }
+
+    pub fn halo(self) -> Text {
+        Text { halo: true, ..self }
+    }
+
+    pub fn vertical(self) -> Text {
+        Text {
+            vertical: true,
+            ..self
+        }
+    }
+}
+
+/// The width, mm, a line of text takes: an estimate from DejaVu Sans's mean advance (digits are
+/// 0.64 em, lower case about 0.55 em), enough to keep labels clear of each other.
+pub(super) fn text_width(text: &str, size: f64) -> f64 {
+    text.chars().count() as f64 * 0.6 * size
+}
+
+pub(super) struct Svg {
+    out: String,
+}
+
+impl Svg {
+    /// A sheet of `width` × `height` mm, white, with the hatch pattern defined.
+    pub fn new(width: f64, height: f64, title: &str) -> Svg {
+        let mut out = String::with_capacity(256 * 1024);
+        let _ = writeln!(
+            out,
+            r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}, sans-serif">"##,
+            w = n(width),
+            h = n(height)
+        );
+        let _ = writeln!(out, "<title>{}</title>", escape(title));
+        let _ = writeln!(
+            out,
+            r##"<defs><pattern id="hatch" patternUnits="userSpaceOnUse" width="1.5" height="1.5" patternTransform="rotate(45)"><line x1="0.75" y1="0" x2="0.75" y2="1.5" stroke="#000" stroke-width="{}"/></pattern></defs>"##,
+            n(HAIR.0)
+        );
+        let _ = writeln!(
+            out,
+            r##"<rect x="0" y="0" width="{}" height="{}" fill="#fff"/>"##,
+            n(width),
+            n(height)
+        );
+        Svg { out }
+    }
+
+    pub fn finish(mut self) -> String {
+        self.out.push_str("</svg>\n");
+        self.out
+    }
+
+    /// Opens a group of what `class` names, whose shapes are stroked with `pen` (black) and
+    /// filled with `fill`.
+    pub fn group(&mut self, class: &str, pen: Pen, fill: &str) {
+        let _ = writeln!(
+            self.out,
+            r##"<g class="{class}" stroke="#000" stroke-width="{}" fill="{fill}">"##,
+            n(pen.0)
+        );
+    }
+
+    /// Opens a group of text (black, no stroke).
+    pub fn text_group(&mut self, class: &str) {
+        let _ = writeln!(self.out, r##"<g class="{class}" fill="#000" stroke="none">"##);
+    }
+
+    pub fn end(&mut self) {
+        self.out.push_str("</g>\n");
+    }
+
+    pub fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        let _ = writeln!(
+            self.out,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
+            n(x1),
+            n(y1),
+            n(x2),
+            n(y2)
+        );
+    }
+
+    /// A line drawn with its own pen and dash pattern (lengths in mm), inside any group.
+    pub fn dashed_line(&mut self, (x1, y1): (f64, f64), (x2, y2): (f64, f64), pen: Pen, dashes: &[f64]) {
+        let dashes: Vec<String> = dashes.iter().map(|&d| n(d)).collect();
+        let _ = writeln!(
+            self.out,
+            r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#000" stroke-width="{}" stroke-dasharray="{}"/>"##,
+            n(x1),
+            n(y1),
+            n(x2),
+            n(y2),
+            n(pen.0),
+            dashes.join(" ")
+        );
+    }
+
+    pub fn rect(&mut self, x: f64, y: f64, width: f64, height: f64) {
+        let _ = writeln!(
+            self.out,
+            r#"<rect x="{}" y="{}" width="{}" height="{}"/>"#,
+            n(x),
+            n(y),
+            n(width),
+            n(height)
+        );
+    }
+
+    /// A rectangle with its own fill, inside any group.
+    pub fn filled_rect(&mut self, x: f64, y: f64, width: f64, height: f64, fill: &str) {
+        let _ = writeln!(
+            self.out,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"/>"#,
+            n(x),
+            n(y),
+            n(width),
+            n(height)
+        );
+    }
+
+    pub fn circle(&mut self, cx: f64, cy: f64, r: f64) {
+        let _ = writeln!(
+            self.out,
+            r#"<circle cx="{}" cy="{}" r="{}"/>"#,
+            n(cx),
+            n(cy),
+            n(r)
+        );
+    }
+
+    /// An open (`closed = false`) or closed outline through `points`.
+    pub fn path(&mut self, points: &[(f64, f64)], closed: bool) {
+        let mut d = String::with_capacity(points.len() * 16);
+        for (i, &(x, y)) in points.iter().enumerate() {
+            let _ = write!(d, "{}{} {}", if i == 0 { "M" } else { " L" }, n(x), n(y));
+        }
+        if closed {
+            d.push_str(" Z");
+        }
+        let _ = writeln!(self.out, r#"<path d="{d}"/>"#);
+    }
+
+    pub fn text(&mut self, at: Text, text: &str) {
+        let anchor = match at.align {
+            Align::Start => "start",
+            Align::Middle => "middle",
+            Align::End => "end",
+        };
+        let (x, y) = (n(at.x), n(at.y));
+        let _ = write!(
+            self.out,
+            r#"<text x="{x}" y="{y}" font-size="{}" text-anchor="{anchor}""#,
+            n(at.size)
+        );
+        if at.vertical {
+            let _ = write!(self.out, r#" transform="rotate(-90 {x} {y})""#);
+        }
+        if at.halo {
+            let _ = write!(
+                self.out,
+                r##" stroke="#fff" stroke-width="{}" stroke-linejoin="round" paint-order="stroke""##,
+                n(at.size * 0.25)
+            );
+        }
+        let _ = writeln!(self.out, ">{}</text>", escape(text));
+    }
+}
