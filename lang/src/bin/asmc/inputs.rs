@@ -1,13 +1,13 @@
-//! Reading the inputs shared by `compile` and `render`, and printing diagnostics.
+//! Reading the inputs shared by `compile`, `render` and `draw`, and printing diagnostics.
 
 use asmrep::asmrep::{AsmRep, RuleSpans};
-use asmrep::compile::input;
+use asmrep::compile::{input, WallLayout};
 use asmrep::elem::{self, ExtractOptions, LoadError};
 use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 
-/// The rules and the geometry, as `compile` and `render` take them.
+/// The rules and the geometry, as `compile`, `render` and `draw` take them.
 #[derive(clap::Args)]
 pub struct RulesAndModel {
     /// The rules: a `.asm` rule file, or the AsmRep JSON form (`RULES.json`).
@@ -165,6 +165,32 @@ pub fn choose_walls(model: &Model, all: bool) -> Result<Vec<usize>, Failure> {
                 model.name
             );
             Err(Failure::Usage)
+        }
+    }
+}
+
+/// The one wall of the model compiled with the rules, for `render` and `draw`.
+pub struct OneWall<'m> {
+    pub elem: &'m ElemRep,
+    pub layout: WallLayout,
+    pub diagnostics: Vec<Diagnostic>,
+}
+
+/// Compiles the model's one wall (see [`choose_walls`]) and prints the diagnostics; an error in
+/// them means no layout (exit 1).
+pub fn compile_one<'m>(rules: &Rules, model: &'m Model) -> Result<OneWall<'m>, Failure> {
+    let elem = &model.walls[choose_walls(model, false)?[0]];
+    let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
+    print_diagnostics(&rules.file, &compiled.diagnostics);
+    match compiled.layout {
+        Some(layout) if !compiled.has_errors() => Ok(OneWall {
+            elem,
+            layout,
+            diagnostics: compiled.diagnostics,
+        }),
+        _ => {
+            eprintln!("wall {}: not drawn (errors above)", elem.wall.id);
+            Err(Failure::Input)
         }
     }
 }

@@ -4,6 +4,7 @@
 
 mod check;
 mod compile;
+mod draw;
 mod elem;
 mod explain;
 mod export;
@@ -50,6 +51,8 @@ enum Command {
     Export(export::Args),
     /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
     Render(render::Args),
+    /// Draw the rules on a wall as a shop drawing (SVG or PNG) for a model to read back.
+    Draw(draw::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -81,6 +84,7 @@ fn main() -> ExitCode {
         Command::Compile(args) => compile::run(args),
         Command::Verify(args) => verify::run(args),
         Command::Render(args) => render::run(args),
+        Command::Draw(args) => draw::run(args),
         Command::Export(args) => export::run(args),
     }
 }

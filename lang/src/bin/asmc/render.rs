@@ -23,26 +23,16 @@ pub fn run(args: Args) -> ExitCode {
 
 fn render(args: &Args) -> Result<ExitCode, Failure> {
     let (rules, model) = args.inputs.read()?;
-    let wall = inputs::choose_walls(&model, false)?[0];
-    let elem = &model.walls[wall];
-    let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
-    inputs::print_diagnostics(&rules.file, &compiled.diagnostics);
-    let Some(layout) = compiled
-        .layout
-        .filter(|_| !compiled.diagnostics.iter().any(|d| d.is_error()))
-    else {
-        eprintln!("wall {}: not drawn (errors above)", elem.wall.id);
-        return Err(Failure::Input);
-    };
+    let wall = inputs::compile_one(&rules, &model)?;
     let source = spec::Source::new(
         &rules.file.name,
         rules.file.text.as_bytes(),
         &model.name,
         &model.bytes,
-        &elem.wall.id,
+        &wall.elem.wall.id,
     );
-    let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
-    let svg = asmrep::render::wall_elevation_svg(&source, &rules.rules, &layout, &diagnostics);
+    let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &wall.diagnostics);
+    let svg = asmrep::render::wall_elevation_svg(&source, &rules.rules, &wall.layout, &diagnostics);
     asmrep::output::write_atomic(&args.output, svg.as_bytes()).map_err(|e| {
         eprintln!("error: cannot write {}: {e}", args.output.display());
         Failure::Usage
