@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job on the shipped examples: check the paper's four rule configurations, read the
 # wall from the IFC model, compile each configuration against it, verify every spec
-# independently, draw the elevations, and export each spec for Isaac Sim, ROS and the site.
+# independently, draw the elevations and the shop drawings, and export each spec for Isaac Sim,
+# ROS and the site.
 # Everything lands in out/ (or the folder given as $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,9 +29,10 @@ for rules in examples/[a-d]_*.asm; do
   grep -E '^\[[EW][0-9]+\]' "$out/$name.warnings.txt" | sed 's/^/   /' || true
   $asmc verify "$out/$name.json"
   $asmc render "$rules" --elem "$out/elem.json" -o "$out/$name.svg" 2>/dev/null
+  $asmc draw "$rules" --elem "$out/elem.json" -o "$out/$name.drawing.png" 2>/dev/null
   $asmc export "$out/$name.json" --format usda --with-wall -o "$out/$name.usda"
   $asmc export "$out/$name.json" --format ros -o "$out/$name.ros.json"
   $asmc export "$out/$name.json" --format csv -o "$out/$name.csv"
 done
 
-echo "== done: specs, elevations (.svg), USD stages, ROS documents and cut lists in $out/"
+echo "== done: specs, elevations (.svg), shop drawings (.drawing.png), USD stages, ROS documents and cut lists in $out/"
