@@ -4,6 +4,7 @@
 
 mod check;
 mod compile;
+mod draw;
 mod elem;
 mod explain;
 mod export;
@@ -57,6 +58,8 @@ enum Command {
     Formalize(formalize::Args),
     /// Print the grammar of the rule language (Lark or GBNF), for servers that constrain decoding.
     Grammar(grammar::Args),
+    /// Draw the rules on a wall as a shop drawing (SVG or PNG) for a model to read back.
+    Draw(draw::Args),
 }
 
 #[derive(Clone, Copy, clap::ValueEnum)]
@@ -88,6 +91,7 @@ fn main() -> ExitCode {
         Command::Compile(args) => compile::run(args),
         Command::Verify(args) => verify::run(args),
         Command::Render(args) => render::run(args),
+        Command::Draw(args) => draw::run(args),
         Command::Export(args) => export::run(args),
         Command::Formalize(args) => formalize::run(args),
         Command::Grammar(args) => grammar::run(args),
