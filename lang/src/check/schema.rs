@@ -288,7 +288,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
         EnumValue {
             name: "wall_center",
             meaning: "the layout line is the wall's centre line (x_ref = L/2); the grid tiles both ways",
-            drawn_as: "a dash-dot centre-line symbol (℄ or \"CL\") at the middle of the wall's length, without an opening or structure on it",
+            drawn_as: "the layout line at the middle of the wall's length (the dimension chain along the bottom halves the length), with no opening or structure on it",
             implies: &[("mode", Literal::Enum("grid"))],
             fixes: &[],
             discourages: &[],
@@ -296,7 +296,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
         EnumValue {
             name: "opening_center",
             meaning: "the layout line is an opening's centre line (see `opening`); the grid tiles both ways",
-            drawn_as: "a dash-dot centre-line symbol through the middle of an opening (window or door)",
+            drawn_as: "the layout line through the middle of an opening (window or door): the chain along the bottom halves the opening's width",
             implies: &[("mode", Literal::Enum("grid"))],
             fixes: &[],
             discourages: &[],
@@ -304,7 +304,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
         EnumValue {
             name: "finish_face",
             meaning: "the layout line is the finish face of the structure the wall is laid against; the units run away from it",
-            drawn_as: "the line drawn on the face of a hatched structure (column, wall) that the wall is laid against; the first course starts there",
+            drawn_as: "the layout line on the face of the hatched structure (column, wall) the wall is laid against, or dimensioned from it; the units are set out from there",
             implies: &[("mode", Literal::Enum("linear"))],
             fixes: &[],
             discourages: &[],
@@ -318,7 +318,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
         EnumValue {
             name: "unit_center",
             meaning: "a unit's centre lies on the layout line",
-            drawn_as: "the layout line runs through the middle of a unit; the anchor mark sits on a unit",
+            drawn_as: "the anchor mark at the foot of the layout line is a circle: the line runs through the middle of a unit",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -327,7 +327,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
             name: "unit_edge",
             meaning: "a unit's end face lies on the layout line",
             drawn_as:
-                "the layout line runs along the end face of a unit; the anchor mark sits on a unit's end",
+                "the anchor mark is a bracket opening towards the unit: the line runs along a unit's end face",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -335,7 +335,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
         EnumValue {
             name: "joint_center",
             meaning: "the centre of a head joint lies on the layout line",
-            drawn_as: "the layout line runs through a head joint; the anchor mark sits in a joint",
+            drawn_as: "the anchor mark is two arrowheads meeting on the line: the line runs through the middle of a head joint",
             implies: &[],
             fixes: &[],
             discourages: &[],
@@ -468,7 +468,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.align"],
         symbol: "λ_align",
         meaning: "the layout line the grid is set out from",
-        drawn_as: "the layout-line symbol: a dash-dot line across the courses, labelled",
+        drawn_as: "the layout line: a dash-dot line across the courses with a circled tag (\"LL\"), and where it is",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -490,7 +490,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.anchor"],
         symbol: "λ_anchor",
         meaning: "which feature of a unit or joint lies on the layout line",
-        drawn_as: "the anchor mark on the layout line: on a unit's middle, a unit's end or a joint",
+        drawn_as: "the anchor mark at the foot of the layout line, on the bottom course",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -501,7 +501,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.mode"],
         symbol: "",
         meaning: "how the grid is tiled from the layout line",
-        drawn_as: "whether the setting-out arrows point both ways from the layout line or one way",
+        drawn_as: "whether the units are set out both ways from the layout line or one way from it (a note, or implied by the layout line)",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -512,7 +512,7 @@ pub static FIELDS: &[FieldSpec] = &[
         json_paths: &["layout.shift"],
         symbol: "δ",
         meaning: "moves the layout line along the wall (for `finish_face`, positive is away from the face): finish thickness or a design shift",
-        drawn_as: "a dimension between the layout line and the first unit or joint set out from it",
+        drawn_as: "a dimension between the layout line and the face or line it is set out from (in the chain along the bottom)",
     },
     FieldSpec {
         section: SectionKind::Layout,

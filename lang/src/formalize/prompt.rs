@@ -49,7 +49,10 @@ pub fn system_prompt(form: AnswerForm) -> String {
          shown them and asked for a corrected file.\n\n\
          Read the whole drawing: the elevation (how the units and joints are drawn), the \
          dimension lines and callouts, the symbols on it (layout line, anchor mark, hatched \
-         structures) and the title block with its notes. Write what the drawing shows. A fact \
+         structures) and the title block with its notes. Whole units are drawn as outlines, cut \
+         units shaded; openings are crossed; the structure the wall is laid against is hatched; \
+         a detail may show one unit in front and end view with its dimensions. Write what the \
+         drawing shows. A fact \
          that the drawing shows only as a picture (the bond, the layout line) counts as much as \
          one written in words. Leave out a field that the drawing does not give: its default \
          then applies. Never invent a value.\n\n",
