@@ -311,7 +311,7 @@ fn without_an_endpoint_or_with_a_bad_drawing_it_says_what_to_do() {
     let endpoint = ["--endpoint", "http://127.0.0.1:9/v1", "--model", "m", "-o", "-"];
     let bad = asmc(&[&["formalize", not_an_image.to_str().unwrap()], &endpoint[..]].concat());
     assert_eq!(bad.status.code(), Some(1));
-    assert!(String::from_utf8_lossy(&bad.stderr).contains("not a PNG or JPEG image"));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("not a PNG, JPEG or SVG image"));
     std::fs::remove_file(&not_an_image).unwrap();
 
     let missing = asmc(&[&["formalize", "no/such/drawing.png"], &endpoint[..]].concat());
@@ -342,4 +342,51 @@ fn dash_writes_the_rules_to_standard_output() {
     assert!(
         stdout.starts_with("# Formalized by `asmc formalize`") && stdout.contains("bond       = running")
     );
+}
+
+#[test]
+fn an_svg_drawing_is_sent_as_png() {
+    let answer = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/formalize/text_fenced_block_in_prose/answer.md"),
+    )
+    .unwrap();
+    let svg = std::env::temp_dir().join(format!("asmrep-formalize-{}-drawing.svg", std::process::id()));
+    std::fs::write(
+        &svg,
+        "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"40\" height=\"20\"><rect x=\"5\" y=\"5\" width=\"30\" height=\"10\"/></svg>\n",
+    )
+    .unwrap();
+    let server = MockModel::start(vec![Reply::answer(&answer)]);
+    let run = asmc(&[
+        "formalize",
+        svg.to_str().unwrap(),
+        "-o",
+        "-",
+        "--endpoint",
+        &server.base_url,
+        "--model",
+        "m",
+    ]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let [request] = server.requests().try_into().unwrap();
+    let url = request.body["messages"][1]["content"][1]["image_url"]["url"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let png = {
+        use base64::Engine as _;
+        base64::engine::general_purpose::STANDARD
+            .decode(
+                url.strip_prefix("data:image/png;base64,")
+                    .expect("a PNG data URL"),
+            )
+            .unwrap()
+    };
+    let pixmap = tiny_skia::Pixmap::decode_png(&png).expect("the PNG decodes");
+    assert_eq!(
+        (pixmap.width(), pixmap.height()),
+        (2048, 1024),
+        "the long side is 2048 px"
+    );
+    std::fs::remove_file(&svg).unwrap();
 }

@@ -1,6 +1,7 @@
 //! `asmc formalize DRAWING`: a vision-language model reads a shop drawing and writes its rule
 //! file; the checker's diagnostics go back to the model until the file is clean.
 
+use asmrep::draw::PngSize;
 use asmrep::formalize::client::{
     image_data_url, EndpointConfig, HttpChatModel, Message, Part, ResponseFormat,
 };
@@ -104,7 +105,7 @@ fn positive_seconds(text: &str) -> Result<f64, String> {
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The shop drawing: PNG or JPEG.
+    /// The shop drawing: PNG, JPEG or SVG (sent as PNG).
     #[arg(required_unless_present = "print_prompt")]
     drawing: Option<PathBuf>,
     /// Where to write the rules (`-` for standard output); default: the drawing's name with `.asm`.
@@ -221,24 +222,45 @@ fn report(
     ExitCode::from(1)
 }
 
-/// The drawing as the model is sent it.
+/// SVG drawings are sent rasterised at this size: models take PNG and JPEG, not SVG.
+const SVG_LONG_SIDE: u32 = 2048;
+
+/// The drawing as the model is sent it: PNG and JPEG as they are, SVG rasterised to PNG.
 fn read_drawing(path: &Path) -> Result<Drawing, ExitCode> {
     let bytes = std::fs::read(path).map_err(|e| {
         eprintln!("error: cannot read {}: {e}", path.display());
         ExitCode::from(2)
     })?;
-    let image_data_url = image_data_url(&bytes).ok_or_else(|| {
-        eprintln!(
-            "error: {}: not a PNG or JPEG image\n  hint: export the drawing as PNG",
-            path.display()
-        );
-        ExitCode::from(1)
-    })?;
+    let image_data_url = match image_data_url(&bytes) {
+        Some(url) => url,
+        None if looks_like_svg(&bytes) => {
+            let svg = String::from_utf8_lossy(&bytes);
+            let png = asmrep::draw::svg_to_png(&svg, PngSize::LongSide(SVG_LONG_SIDE)).map_err(|e| {
+                eprintln!("error: {}: {e}", path.display());
+                ExitCode::from(1)
+            })?;
+            image_data_url(&png).expect("the rasteriser writes PNG")
+        }
+        None => {
+            eprintln!(
+                "error: {}: not a PNG, JPEG or SVG image\n  hint: export the drawing as PNG",
+                path.display()
+            );
+            return Err(ExitCode::from(1));
+        }
+    };
     let name = path.file_name().map_or_else(
         || path.display().to_string(),
         |n| n.to_string_lossy().into_owned(),
     );
     Ok(Drawing { name, image_data_url })
+}
+
+/// An SVG file starts, after white space and perhaps an XML declaration, a doctype or comments,
+/// with `<svg`; the first kilobyte tells.
+fn looks_like_svg(bytes: &[u8]) -> bool {
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(1024)]);
+    head.trim_start().starts_with('<') && head.contains("<svg")
 }
 
 /// The conversation as JSON, with each image replaced by its size: the base64 text would drown
