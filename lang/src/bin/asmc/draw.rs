@@ -80,7 +80,7 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
         return Err(Failure::Usage);
     }
     let (rules, model) = args.inputs.read()?;
-    let wall = inputs::compile_one(&rules, &model)?;
+    let wall = inputs::compile_one(&rules, &model, inputs::Shown::All)?;
     let mut options = DrawOptions::new(args.difficulty);
     options.notes = args
         .hide_note

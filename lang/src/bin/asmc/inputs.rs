@@ -192,12 +192,25 @@ pub struct OneWall<'m> {
     pub diagnostics: Vec<Diagnostic>,
 }
 
+/// Whether [`compile_one`] shows the warnings too, or only errors.
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub enum Shown {
+    All,
+    Errors,
+}
+
 /// Compiles the model's one wall (see [`choose_walls`]) and prints the diagnostics; an error in
 /// them means no layout (exit 1).
-pub fn compile_one<'m>(rules: &Rules, model: &'m Model) -> Result<OneWall<'m>, Failure> {
+pub fn compile_one<'m>(rules: &Rules, model: &'m Model, shown: Shown) -> Result<OneWall<'m>, Failure> {
     let elem = &model.walls[choose_walls(model, false)?[0]];
     let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
-    print_diagnostics(&rules.file, &compiled.diagnostics);
+    let printed: Vec<Diagnostic> = compiled
+        .diagnostics
+        .iter()
+        .filter(|d| shown == Shown::All || d.is_error())
+        .cloned()
+        .collect();
+    print_diagnostics(&rules.file, &printed);
     match compiled.layout {
         Some(layout) if !compiled.has_errors() => Ok(OneWall {
             elem,

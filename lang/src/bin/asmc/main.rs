@@ -6,6 +6,7 @@ mod check;
 mod compile;
 mod draw;
 mod elem;
+mod eval;
 mod explain;
 mod export;
 mod fmt;
@@ -56,6 +57,9 @@ enum Command {
     /// Read a shop drawing with a vision-language model and write its rule file, checked and
     /// repaired until clean.
     Formalize(formalize::Args),
+    /// The extraction benchmark (the paper's Table 1): formalize generated drawings of known
+    /// rules N times per model and count the fields read right.
+    Eval(eval::Args),
     /// Print the grammar of the rule language (Lark or GBNF), for servers that constrain decoding.
     Grammar(grammar::Args),
     /// Draw the rules on a wall as a shop drawing (SVG or PNG) for a model to read back.
@@ -95,6 +99,7 @@ fn main() -> ExitCode {
         Command::Export(args) => export::run(args),
         Command::Formalize(args) => formalize::run(args),
         Command::Grammar(args) => grammar::run(args),
+        Command::Eval(args) => eval::run(args),
     }
 }
 

@@ -23,7 +23,7 @@ pub fn run(args: Args) -> ExitCode {
 
 fn render(args: &Args) -> Result<ExitCode, Failure> {
     let (rules, model) = args.inputs.read()?;
-    let wall = inputs::compile_one(&rules, &model)?;
+    let wall = inputs::compile_one(&rules, &model, inputs::Shown::All)?;
     let source = spec::Source::new(
         &rules.file.name,
         rules.file.text.as_bytes(),
