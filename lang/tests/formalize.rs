@@ -390,3 +390,45 @@ fn an_svg_drawing_is_sent_as_png() {
     );
     std::fs::remove_file(&svg).unwrap();
 }
+
+#[test]
+fn the_transcript_holds_the_conversation_with_images_shortened() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/formalize/text_misspelt_bond_repaired");
+    let answers = ["answer1.md", "answer2.md"].map(|f| std::fs::read_to_string(dir.join(f)).unwrap());
+    let server = MockModel::start(answers.iter().map(|a| Reply::answer(a)).collect());
+    let transcript =
+        std::env::temp_dir().join(format!("asmrep-formalize-{}-transcript.json", std::process::id()));
+    let drawing = drawing().display().to_string();
+    let run = asmc(&[
+        "formalize",
+        &drawing,
+        "-o",
+        "-",
+        "--endpoint",
+        &server.base_url,
+        "--model",
+        "m",
+        "--transcript",
+        transcript.to_str().unwrap(),
+    ]);
+    assert!(run.status.success());
+    let messages: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&transcript).unwrap()).unwrap();
+    let roles: Vec<&str> = messages
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["role"].as_str().unwrap())
+        .collect();
+    assert_eq!(roles, ["system", "user", "assistant", "user", "assistant"]);
+    assert!(messages[1]["content"][1]["image"]
+        .as_str()
+        .unwrap()
+        .starts_with("<data URL, "));
+    assert_eq!(messages[4]["content"][0]["text"], answers[1].as_str());
+    assert!(messages[3]["content"][0]["text"]
+        .as_str()
+        .unwrap()
+        .contains("E0103"));
+    std::fs::remove_file(&transcript).unwrap();
+}
