@@ -105,7 +105,9 @@ fn random_edits_never_crash_the_server() {
     let examples = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples");
     let mut pastes: Vec<String> = std::fs::read_dir(examples)
         .unwrap()
-        .map(|e| std::fs::read_to_string(e.unwrap().path()).unwrap())
+        .map(|e| e.unwrap().path())
+        .filter(|path| path.is_file())
+        .map(|path| std::fs::read_to_string(path).unwrap())
         .collect();
     pastes.sort();
     let dir = scratch("fuzz");
