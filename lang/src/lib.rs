@@ -6,6 +6,7 @@
 
 pub mod asmrep;
 pub mod check;
+pub mod codes;
 pub mod compile;
 pub mod diagnostic;
 pub mod draw;

@@ -204,7 +204,10 @@ fn schema_and_explain() {
     let schema: serde_json::Value = serde_json::from_str(&stdout(&out)).unwrap();
     assert_eq!(schema["title"], "AsmRep");
     let out = asmc(&["explain", "E0201"], None);
-    assert_eq!(stdout(&out), "E0201: a length without its unit\n");
+    assert_eq!(
+        stdout(&out),
+        "E0201: a length without its unit\nstage: rule language — types and units (E02xx)\n"
+    );
     assert_eq!(code(&asmc(&["explain", "E9999"], None)), 2);
 }
 

@@ -8,7 +8,6 @@
 //! AsmRep. Definitions are checked field by field wherever they are; the checks that relate
 //! fields to each other (head joint inside the joint range, …) run on the lowered rules.
 
-pub mod codes;
 mod eval;
 mod resolve;
 mod rules;

@@ -1,25 +1,32 @@
 //! `asmc explain [CODE]`
 
-use asmrep::check::codes::{explain, CODES};
+use asmrep::codes::{explain, STAGES};
 use std::process::ExitCode;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// A diagnostic code such as `E0201`; without one, every code is listed.
+    /// A diagnostic code such as `E0201`; without one, every code is listed by stage.
     code: Option<String>,
 }
 
 pub fn run(args: Args) -> ExitCode {
     match args.code {
         None => {
-            for info in CODES {
-                println!("{}  {}", info.code, info.title);
+            for (i, stage) in STAGES.iter().enumerate() {
+                if i > 0 {
+                    println!();
+                }
+                println!("{}", stage.heading());
+                for info in stage.codes {
+                    println!("  {}  {}", info.code, info.title);
+                }
             }
             ExitCode::SUCCESS
         }
         Some(code) => match explain(&code) {
-            Some(info) => {
+            Some((stage, info)) => {
                 println!("{}: {}", info.code, info.title);
+                println!("stage: {}", stage.heading());
                 ExitCode::SUCCESS
             }
             None => {
