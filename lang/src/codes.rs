@@ -1,6 +1,9 @@
 //! Every diagnostic code of asmrep, by the stage that reports it, with a one-line title: for
 //! the docs and for `asmc explain CODE`. Codes are stable: a code is never reused for another
 //! problem. A stage owns a range: `E04xx` errors and `W04xx` warnings are IFC reading's.
+//! Codes a stage names as constants (`elem::codes`) are listed by those constants.
+
+use crate::{elem, formalize};
 
 /// One stage of the pipeline and the codes it reports.
 pub struct Stage {
@@ -226,6 +229,270 @@ pub static STAGES: &[Stage] = &[
             },
         ],
     },
+    Stage {
+        name: "IFC reading",
+        range: "04",
+        codes: &[
+            CodeInfo {
+                code: elem::codes::NOT_STEP,
+                title: "the model is not IFC in STEP text (.ifcXML, .ifcZIP, …), or is over 4 GiB",
+            },
+            CodeInfo {
+                code: elem::codes::TRUNCATED,
+                title: "the model ends inside a comment, string, instance or section (it looks cut off)",
+            },
+            CodeInfo {
+                code: elem::codes::SYNTAX,
+                title: "malformed STEP text (an entity number defined twice, a bad parameter list)",
+            },
+            CodeInfo {
+                code: elem::codes::UNKNOWN_SCHEMA,
+                title: "the header names no schema, or one that is not IFC2X3, IFC4 or IFC4X3",
+            },
+            CodeInfo {
+                code: elem::codes::DANGLING_REFERENCE,
+                title: "a reference to an entity `#n` that is not in the file",
+            },
+            CodeInfo {
+                code: elem::codes::BAD_ATTRIBUTE,
+                title: "an attribute holds the wrong kind of value, or refers to a complex instance",
+            },
+            CodeInfo {
+                code: elem::codes::PLACEMENT_CYCLE,
+                title: "placements form a cycle: each is placed relative to the next",
+            },
+            CodeInfo {
+                code: elem::codes::NO_BODY,
+                title: "a wall or opening has no body this reader can use, so its size cannot be known",
+            },
+            CodeInfo {
+                code: elem::codes::UNSUPPORTED_GEOMETRY,
+                title: "a profile or curve of a type this reader does not support",
+            },
+            CodeInfo {
+                code: elem::codes::BAD_ELEM_JSON,
+                title: "an ElemRep JSON file that does not parse or describes an impossible wall",
+            },
+            CodeInfo {
+                code: elem::codes::COMPLEX_SKIPPED,
+                title: "complex instances `#n=(A(…)B(…))` were skipped",
+            },
+            CodeInfo {
+                code: elem::codes::NOT_A_BOX,
+                title: "a wall is not a straight box: its axis, body and quantities disagree on the length",
+            },
+            CodeInfo {
+                code: elem::codes::CLIPPED_BODY,
+                title: "a wall's body is clipped (a gable, a sloped top): the unclipped height is used",
+            },
+            CodeInfo {
+                code: elem::codes::CURVED_AXIS,
+                title: "a wall's axis is not a straight line: the frame follows its chord",
+            },
+            CodeInfo {
+                code: elem::codes::THICKNESS_MISMATCH,
+                title: "a wall's material layers and its body disagree on the thickness: the layers are used",
+            },
+            CodeInfo {
+                code: elem::codes::PARTIAL_OPENING,
+                title: "an opening lies outside the wall (left out), or does not pass through it (a recess)",
+            },
+            CodeInfo {
+                code: elem::codes::NO_LENGTH_UNIT,
+                title: "the model has no length unit: lengths are read as metres",
+            },
+            CodeInfo {
+                code: elem::codes::REFERENCE_NOT_TOUCHING,
+                title: "the reference chosen with `--reference` does not touch an end of the wall",
+            },
+            CodeInfo {
+                code: elem::codes::NO_AXIS,
+                title: "a wall has no usable axis: the frame follows its placement, the length its body",
+            },
+            CodeInfo {
+                code: elem::codes::IGNORED_ITEM,
+                title: "a representation item that is not read: that part of the shape is ignored",
+            },
+        ],
+    },
+    Stage {
+        name: "compiler",
+        range: "05",
+        codes: &[
+            CodeInfo {
+                code: "E0501",
+                title: "a wall's axes are not a right-handed orthonormal frame (or not finite numbers)",
+            },
+            CodeInfo {
+                code: "E0502",
+                title: "a rule value the compiler cannot lay out (a unit dimension of 0, an offset of 1, …)",
+            },
+            CodeInfo {
+                code: "E0503",
+                title: "a wall whose length, height or thickness is not a positive length",
+            },
+            CodeInfo {
+                code: "E0504",
+                title: "`align = opening_center` on a wall without an opening",
+            },
+            CodeInfo {
+                code: "E0505",
+                title: "`opening` names an opening the wall does not have",
+            },
+            CodeInfo {
+                code: "E0507",
+                title: "`align = finish_face` on a wall without a reference structure",
+            },
+            CodeInfo {
+                code: "E0508",
+                title: "the unit is wider than the wall",
+            },
+            CodeInfo {
+                code: "E0510",
+                title: "no course fits: the unit is taller than the wall",
+            },
+            CodeInfo {
+                code: "E0517",
+                title: "an opening with impossible bounds (x_min ≥ x_max or z_min ≥ z_max)",
+            },
+            CodeInfo {
+                code: "E0520",
+                title: "a wall that would take more units than the compiler lays (are its lengths in mm?)",
+            },
+            CodeInfo {
+                code: "E0530",
+                title: "the rules given as JSON are not an AsmRep document",
+            },
+            CodeInfo {
+                code: "W0506",
+                title: "several openings and none named in the layout: the first along the wall is used",
+            },
+            CodeInfo {
+                code: "W0509",
+                title: "the unit is narrower than the wall: one leaf is laid, centred in the thickness",
+            },
+            CodeInfo {
+                code: "W0511",
+                title: "the top course does not reach the top of the wall",
+            },
+            CodeInfo {
+                code: "W0512",
+                title: "the sill of an opening is not on a course line",
+            },
+            CodeInfo {
+                code: "W0513",
+                title: "the head of an opening is not on a course line: a gap is left over the lintel",
+            },
+            CodeInfo {
+                code: "W0514",
+                title: "pieces shorter than `min_cut` were dropped beside openings",
+            },
+            CodeInfo {
+                code: "W0515",
+                title: "a course too short for the edge policy is divided into equal cut units",
+            },
+            CodeInfo {
+                code: "W0516",
+                title: "no unit fits in a course: what is left to lay is shorter than `min_cut`",
+            },
+            CodeInfo {
+                code: "W0518",
+                title: "an opening lies outside the wall and is ignored",
+            },
+            CodeInfo {
+                code: "W0519",
+                title: "units rest on nothing (over a dropped sliver)",
+            },
+        ],
+    },
+    Stage {
+        name: "verifier",
+        range: "06",
+        codes: &[
+            CodeInfo {
+                code: "E0601",
+                title: "the spec's header is wrong (`format`, `length_unit`, `quaternion` or `source.wall_id`)",
+            },
+            CodeInfo {
+                code: "E0602",
+                title: "the wall's axes are not a right-handed orthonormal frame, or its size is not positive",
+            },
+            CodeInfo {
+                code: "E0603",
+                title: "two units have the same id",
+            },
+            CodeInfo {
+                code: "E0604",
+                title: "a unit sticks out of the wall, or its box is empty",
+            },
+            CodeInfo {
+                code: "E0605",
+                title: "a unit lies in an opening",
+            },
+            CodeInfo {
+                code: "E0606",
+                title: "a unit's size, position or orientation does not match its box and the wall",
+            },
+            CodeInfo {
+                code: "E0607",
+                title: "a unit that does not match the unit size (too long, wrong width or height, whole but cut)",
+            },
+            CodeInfo {
+                code: "E0608",
+                title: "a cut unit is a sliver, shorter than `min_cut`",
+            },
+            CodeInfo {
+                code: "E0609",
+                title: "a unit or gap in a course the wall cannot hold, or a unit off its course's height",
+            },
+            CodeInfo {
+                code: "E0610",
+                title: "units overlap in a course",
+            },
+            CodeInfo {
+                code: "E0611",
+                title: "a gap that could hold a unit, or is not what its kind allows",
+            },
+            CodeInfo {
+                code: "E0612",
+                title: "a head joint outside `joint_range`",
+            },
+            CodeInfo {
+                code: "E0613",
+                title: "part of a course is empty and not declared as a gap",
+            },
+            CodeInfo {
+                code: "E0614",
+                title: "units, joints, openings and gaps do not add up to the course or to the wall face",
+            },
+            CodeInfo {
+                code: "E0615",
+                title: "a unit's `supports` or `lintel` is not what is under it",
+            },
+            CodeInfo {
+                code: "E0616",
+                title: "the sequence lays a unit twice, never, or one that does not exist",
+            },
+            CodeInfo {
+                code: "E0617",
+                title: "the sequence lays a unit before one that carries it",
+            },
+        ],
+    },
+    Stage {
+        name: "formalization",
+        range: "07",
+        codes: &[
+            CodeInfo {
+                code: formalize::repair::INVALID_JSON,
+                title: "the model's answer is not valid JSON",
+            },
+            CodeInfo {
+                code: formalize::repair::NOT_AN_ASMREP,
+                title: "the model's answer is JSON but not an AsmRep (a field missing or of the wrong type)",
+            },
+        ],
+    },
 ];
 
 impl Stage {
@@ -252,26 +519,51 @@ pub fn explain(code: &str) -> Option<(&'static Stage, &'static CodeInfo)> {
 mod tests {
     use super::*;
     use std::collections::BTreeSet;
+    use std::path::Path;
 
     fn listed() -> BTreeSet<&'static str> {
         STAGES.iter().flat_map(|s| s.codes).map(|c| c.code).collect()
     }
 
-    /// Every code written in the language's sources is listed, and every listed code is used.
-    #[test]
-    fn the_list_matches_the_sources() {
-        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
-        let mut used = BTreeSet::new();
-        for dir in ["syntax", "check"] {
-            for entry in std::fs::read_dir(root.join(dir)).unwrap() {
-                let text = std::fs::read_to_string(entry.unwrap().path()).unwrap();
-                for (i, _) in text.match_indices("\"E0").chain(text.match_indices("\"W0")) {
-                    used.insert(text[i + 1..i + 6].to_string());
+    /// Adds the code literals (`"E0201"`, constants' values included) of every source file under
+    /// `dir` but this one to `used`.
+    fn codes_in_sources(dir: &Path, used: &mut BTreeSet<String>) {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                codes_in_sources(&path, used);
+            } else if path.extension().is_some_and(|e| e == "rs") && !path.ends_with("src/codes.rs") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                for w in text.as_bytes().windows(7) {
+                    if w[0] == b'"'
+                        && matches!(w[1], b'E' | b'W')
+                        && w[2..6].iter().all(u8::is_ascii_digit)
+                        && w[6] == b'"'
+                    {
+                        used.insert(String::from_utf8(w[1..6].to_vec()).unwrap());
+                    }
                 }
             }
         }
+    }
+
+    /// Every code written anywhere in the sources has a title here, and every listed code is
+    /// written somewhere: a new code without a title, or a title left behind, fails.
+    #[test]
+    fn the_list_matches_the_sources() {
+        let mut used = BTreeSet::new();
+        codes_in_sources(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut used);
         let listed: BTreeSet<String> = listed().into_iter().map(String::from).collect();
-        assert_eq!(used, listed);
+        let untitled: Vec<&String> = used.difference(&listed).collect();
+        let unused: Vec<&String> = listed.difference(&used).collect();
+        assert!(
+            untitled.is_empty(),
+            "codes in the sources without a title here: {untitled:?}"
+        );
+        assert!(
+            unused.is_empty(),
+            "codes listed here that no source writes: {unused:?}"
+        );
     }
 
     /// Each stage keeps to its range, the ranges and each stage's codes are in order, and no code
