@@ -4,7 +4,7 @@
 //! as [`Diagnostic`]s over byte spans of one source text. Rendering is elsewhere: ariadne in the
 //! CLI ([`crate::report`]), 1-based line/column JSON ([`crate::source::LineIndex`]), and LSP
 //! ranges in `lsp/`. Codes are stable: tools and tests key on them, so a code is never reused
-//! for a different problem.
+//! for a different problem. [`crate::codes`] lists every code with its title and stage.
 
 use serde::{Deserialize, Serialize};
 

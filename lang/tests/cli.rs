@@ -212,6 +212,75 @@ fn schema_and_explain() {
 }
 
 #[test]
+fn explain_knows_the_codes_of_every_stage() {
+    for (asked, explained) in [
+        (
+            "W0512",
+            "W0512: the sill of an opening is not on a course line\nstage: compiler (E05xx, W05xx)\n",
+        ),
+        (
+            "e0508",
+            "E0508: the unit is wider than the wall\nstage: compiler (E05xx, W05xx)\n",
+        ),
+        (
+            "W0403",
+            "W0403: a wall's body is clipped (a gable, a sloped top): the unclipped height is used\n\
+             stage: IFC reading (E04xx, W04xx)\n",
+        ),
+        (
+            "E0617",
+            "E0617: the sequence lays a unit before one that carries it\nstage: verifier (E06xx)\n",
+        ),
+        (
+            "E0702",
+            "E0702: the model's answer is JSON but not an AsmRep (a field missing or of the wrong type)\n\
+             stage: formalization (E07xx)\n",
+        ),
+    ] {
+        let out = asmc(&["explain", asked], None);
+        assert_eq!(code(&out), 0, "{asked}");
+        assert_eq!(stdout(&out), explained);
+    }
+    for unknown in ["E0599", "W0700", "E05", "0512"] {
+        let out = asmc(&["explain", unknown], None);
+        assert_eq!(code(&out), 2, "{unknown}");
+        assert!(out.stdout.is_empty());
+        assert!(String::from_utf8_lossy(&out.stderr).contains(unknown));
+    }
+
+    let out = asmc(&["explain"], None);
+    assert_eq!(code(&out), 0);
+    let listing = stdout(&out);
+    let blocks: Vec<&str> = listing.trim_end().split("\n\n").collect();
+    let headings: Vec<&str> = blocks.iter().map(|b| b.lines().next().unwrap()).collect();
+    assert_eq!(
+        headings,
+        [
+            "rule language — syntax (E00xx, W00xx)",
+            "rule language — names and imports (E01xx, W01xx)",
+            "rule language — types and units (E02xx)",
+            "rule language — rules (E03xx, W03xx)",
+            "IFC reading (E04xx, W04xx)",
+            "compiler (E05xx, W05xx)",
+            "verifier (E06xx)",
+            "formalization (E07xx)",
+        ]
+    );
+    // Each code sits under its stage's heading, as `  CODE  title`.
+    for (block, asked) in blocks.iter().zip([
+        "E0001", "W0101", "E0201", "W0302", "E0401", "W0519", "E0601", "E0701",
+    ]) {
+        assert!(
+            block
+                .lines()
+                .skip(1)
+                .any(|l| l.starts_with(&format!("  {asked}  "))),
+            "{asked} in {block}"
+        );
+    }
+}
+
+#[test]
 fn grammar_writes_the_file_or_prints_it_and_refuses_an_unknown_format() {
     let dir = scratch("grammar");
     let path = dir.join("asm.gbnf");
