@@ -185,8 +185,8 @@ pub fn source_file(name: String, bytes: &[u8]) -> SourceFile {
     SourceFile::new(name, text)
 }
 
-/// The stable diagnostic codes of reading IFC: errors `E04…`, warnings `W04…` (the rule
-/// language has E00–E03, the compiler E05, the verifier E06).
+/// The stable diagnostic codes of reading IFC: errors `E04…`, warnings `W04…` (the other
+/// stages' ranges, and every code's title, are in [`crate::codes`]).
 pub mod codes {
     /// The file is not STEP text at all.
     pub const NOT_STEP: &str = "E0401";
