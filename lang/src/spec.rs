@@ -219,17 +219,45 @@ static DIGIT_PAIRS: [u8; 200] = {
     pairs
 };
 
-/// The decimal digits of `v` at the end of `digits`; returns where they start.
-#[inline]
-fn write_digits(digits: &mut [u8; 20], mut v: u64) -> usize {
-    let mut i = digits.len();
-    loop {
-        i -= 1;
-        digits[i] = b'0' + (v % 10) as u8;
-        v /= 10;
-        if v == 0 {
-            return i;
-        }
+/// A scratch buffer for one number or unit id, written backwards from [`MID`] (the integer
+/// digits end there; a fraction follows it). Anything written is at most [`COPY`] bytes long
+/// and starts at or before `MID`, so `COPY` bytes from its start are always inside.
+type Window = [u8; MID + COPY];
+const MID: usize = 32;
+const COPY: usize = 32;
+
+/// Writes the decimal digits of `v` so that they end at `end`; returns where they start.
+#[inline(always)]
+fn digits_before(w: &mut Window, mut end: usize, mut v: u64) -> usize {
+    while v >= 100 {
+        let pair = (v % 100) as usize * 2;
+        v /= 100;
+        end -= 2;
+        w[end..end + 2].copy_from_slice(&DIGIT_PAIRS[pair..pair + 2]);
+    }
+    if v >= 10 {
+        let pair = v as usize * 2;
+        end -= 2;
+        w[end..end + 2].copy_from_slice(&DIGIT_PAIRS[pair..pair + 2]);
+    } else {
+        end -= 1;
+        w[end] = b'0' + v as u8;
+    }
+    end
+}
+
+/// Writes `v` as exactly `D` digits (zero-padded) from `at`.
+#[inline(always)]
+fn padded<const D: u32>(w: &mut Window, at: usize, mut v: u64) {
+    let mut end = at + D as usize;
+    for _ in 0..D / 2 {
+        let pair = (v % 100) as usize * 2;
+        v /= 100;
+        end -= 2;
+        w[end..end + 2].copy_from_slice(&DIGIT_PAIRS[pair..pair + 2]);
+    }
+    if D % 2 == 1 {
+        w[at] = b'0' + v as u8;
     }
 }
 
@@ -253,49 +281,20 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.w.flush()
     }
 
+    /// Appends `w[start..end]` (`end - start` ≤ [`COPY`]): a fixed-size copy, then a cut, is
+    /// cheaper than a copy of the exact, variable length.
+    #[inline(always)]
+    fn window(&mut self, w: &Window, start: usize, end: usize) {
+        let len = self.buf.len();
+        self.buf.extend_from_slice(&w[start..start + COPY]);
+        self.buf.truncate(len + (end - start));
+    }
+
     #[inline]
     fn uint(&mut self, v: u64) {
-        let mut digits = [0u8; 20];
-        let start = write_digits(&mut digits, v);
-        self.buf.extend_from_slice(&digits[start..]);
-    }
-
-    /// Opens `N` bytes at the end of the buffer for in-place writing: digits are written where
-    /// they end up (no temporary to copy, no `memcpy` call per number). Close with `truncate`.
-    #[inline(always)]
-    fn open<const N: usize>(&mut self) -> usize {
-        let start = self.buf.len();
-        self.buf.resize(start + N, 0);
-        start
-    }
-
-    /// Writes the decimal digits of `v` at `at`; returns the position after them.
-    #[inline(always)]
-    fn digits_at(&mut self, at: usize, v: u64) -> usize {
-        let mut count = 1;
-        let mut bound = 10u64;
-        while count < 20 && v >= bound {
-            count += 1;
-            bound = bound.saturating_mul(10);
-        }
-        self.padded_at(at, v, count);
-        at + count
-    }
-
-    /// Writes `v` as exactly `width` digits (zero-padded) at `at`, two digits at a time.
-    #[inline(always)]
-    fn padded_at(&mut self, at: usize, mut v: u64, width: usize) {
-        let mut end = at + width;
-        while end >= at + 2 {
-            let pair = (v % 100) as usize * 2;
-            self.buf[end - 2] = DIGIT_PAIRS[pair];
-            self.buf[end - 1] = DIGIT_PAIRS[pair + 1];
-            v /= 100;
-            end -= 2;
-        }
-        if end > at {
-            self.buf[at] = b'0' + (v % 10) as u8;
-        }
+        let mut w = [0; MID + COPY];
+        let start = digits_before(&mut w, MID, v);
+        self.window(&w, start, MID);
     }
 
     /// `value` rounded to `D` decimals (half away from zero), trailing zeros dropped, −0 as 0.
@@ -308,27 +307,28 @@ impl<W: Write + ?Sized> Out<'_, W> {
             self.raw(b"null");
             return;
         }
-        // f64::round without the libm call: below 2^52 the fraction is exact.
+        // f64::round without the libm call: below 2^52 the fraction is exact. Via i64, as the
+        // conversion to u64 takes several instructions.
         let magnitude = scaled.abs();
-        let truncated = magnitude as u64;
-        let n = truncated + u64::from(magnitude - truncated as f64 >= 0.5);
-        let start = self.open::<40>();
-        let mut at = start;
+        let truncated = magnitude as i64;
+        let n = (truncated + i64::from(magnitude - truncated as f64 >= 0.5)) as u64;
+        let (whole, frac) = (n / unit, n % unit);
+        let mut w = [0; MID + COPY];
+        let mut start = digits_before(&mut w, MID, whole);
         if n != 0 && scaled < 0.0 {
-            self.buf[at] = b'-';
-            at += 1;
+            start -= 1;
+            w[start] = b'-';
         }
-        at = self.digits_at(at, n / unit);
-        let frac = n % unit;
+        let mut end = MID;
         if frac != 0 {
-            self.buf[at] = b'.';
-            self.padded_at(at + 1, frac, D as usize);
-            at += 1 + D as usize;
-            while self.buf[at - 1] == b'0' {
-                at -= 1;
+            w[MID] = b'.';
+            padded::<D>(&mut w, MID + 1, frac);
+            end = MID + 1 + D as usize;
+            while w[end - 1] == b'0' {
+                end -= 1;
             }
         }
-        self.buf.truncate(at);
+        self.window(&w, start, end);
     }
 
     /// A length given in mm, written in metres.
@@ -383,16 +383,16 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.raw(b"},\"supports\":[");
     }
 
+    /// `"c{course}u{index}"`.
     #[inline]
     fn unit_id(&mut self, course: u32, index: u32) {
-        let start = self.open::<48>();
-        self.buf[start] = b'"';
-        self.buf[start + 1] = b'c';
-        let at = self.digits_at(start + 2, course as u64);
-        self.buf[at] = b'u';
-        let at = self.digits_at(at + 1, index as u64);
-        self.buf[at] = b'"';
-        self.buf.truncate(at + 1);
+        let mut w = [0; MID + COPY];
+        w[MID - 1] = b'"';
+        let at = digits_before(&mut w, MID - 1, index as u64);
+        w[at - 1] = b'u';
+        let at = digits_before(&mut w, at - 1, course as u64);
+        w[at - 2..at].copy_from_slice(b"\"c");
+        self.window(&w, at - 2, MID);
     }
 }
 
@@ -612,9 +612,7 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
         for u in units {
             o.raw(&record_start[usize::from(first)..]);
             first = false;
-            let start = o.open::<24>();
-            let at = o.digits_at(start, u.index as u64);
-            o.buf.truncate(at);
+            o.uint(u.index as u64);
             let shared = u.facing == Facing::Stretcher && u.y == sample.y && u.z == sample.z;
             let own_size = u.size();
             if shared && u.kind == UnitKind::Whole {
@@ -678,10 +676,8 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
                 let s = &layout.units[s as usize];
                 if s.course + 1 == u.course {
                     o.raw(&below_prefix);
-                    let start = o.open::<24>();
-                    let at = o.digits_at(start, s.index as u64);
-                    o.buf[at] = b'"';
-                    o.buf.truncate(at + 1);
+                    o.uint(s.index as u64);
+                    o.raw(b"\"");
                 } else {
                     o.unit_id(s.course, s.index);
                 }
@@ -750,6 +746,8 @@ fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::strategy::{Just, Strategy};
+    use proptest::{arbitrary::any, prop_oneof};
 
     fn fixed(v: f64, d: u32) -> String {
         let bytes = match d {
@@ -769,6 +767,79 @@ mod tests {
         assert_eq!(fixed(0.000001, 6), "0.000001");
         assert_eq!(fixed(0.25881904510252074, 9), "0.258819045");
         assert_eq!(fixed(f64::NAN, 6), "null");
+    }
+
+    /// The documented rule spelled with the standard library: `value × 10^d` rounded half away
+    /// from zero by `f64::round`, printed by `format!` with `d` decimals, trailing zeros and a
+    /// bare point dropped, −0 as 0; `null` where the scaled value is not below 4·10^15.
+    fn reference(value: f64, d: u32) -> String {
+        let scaled = value * 10f64.powi(d as i32);
+        if !scaled.is_finite() || scaled.abs() >= 4e15 {
+            return "null".into();
+        }
+        let n = scaled.round() as i64;
+        let unit = 10i64.pow(d);
+        let sign = if n < 0 { "-" } else { "" };
+        let (whole, frac) = (n.abs() / unit, n.abs() % unit);
+        let text = format!("{sign}{whole}.{frac:0width$}", width = d as usize);
+        text.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+
+    /// Values whose scaled form is near a rounding tie: `(k + 0.5 + ε) / 10^d`.
+    fn near_ties(d: u32) -> impl Strategy<Value = f64> {
+        let unit = 10f64.powi(d as i32);
+        let k = prop_oneof![-1e3f64..1e3, -1e9f64..1e9, -4e15f64..4e15];
+        (k, -2i32..=2).prop_map(move |(k, ulps)| {
+            let tie = (k.trunc() + 0.5) / unit;
+            let step = tie.abs().max(f64::MIN_POSITIVE) * f64::EPSILON;
+            tie + f64::from(ulps) * step
+        })
+    }
+
+    /// Lengths (m) and directions as the writer meets them, and the awkward rest: any f64
+    /// (NaN, infinities, subnormals), both zeros, values around the 4·10^15 limit.
+    fn values(d: u32) -> impl Strategy<Value = f64> {
+        let limit = 4e15 / 10f64.powi(d as i32);
+        prop_oneof![
+            -1e4f64..1e4,
+            -1.0f64..1.0,
+            any::<f64>(),
+            Just(0.0),
+            Just(-0.0),
+            -1e-5f64..1e-5,
+            (0.99 * limit)..(1.01 * limit),
+            -(1.01 * limit)..-(0.99 * limit),
+            near_ties(d),
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(20_000))]
+
+        #[test]
+        fn fixed_lengths_follow_the_documented_rounding(v in values(LENGTH_DECIMALS)) {
+            proptest::prop_assert_eq!(fixed(v, LENGTH_DECIMALS), reference(v, LENGTH_DECIMALS));
+        }
+
+        #[test]
+        fn fixed_directions_follow_the_documented_rounding(v in values(DIRECTION_DECIMALS)) {
+            proptest::prop_assert_eq!(fixed(v, DIRECTION_DECIMALS), reference(v, DIRECTION_DECIMALS));
+        }
+
+        /// Away from a tie (where `format!` rounds the exact binary value half to even, and we
+        /// round the scaled product half away from zero), the result is `format!`'s.
+        #[test]
+        fn fixed_agrees_with_format_away_from_ties(
+            v in prop_oneof![-1e4f64..1e4, -1.0f64..1.0, -1e-5f64..1e-5, -1e7f64..1e7]
+        ) {
+            let scaled = v * 1e6;
+            let tie_distance = (scaled.abs().fract() - 0.5).abs();
+            proptest::prop_assume!(scaled.abs() < 4e15 && tie_distance > 2.0 * scaled.abs() * f64::EPSILON);
+            let formatted = format!("{v:.6}");
+            let trimmed = formatted.trim_end_matches('0').trim_end_matches('.');
+            let expected = if trimmed == "-0" { "0" } else { trimmed };
+            proptest::prop_assert_eq!(fixed(v, LENGTH_DECIMALS), expected);
+        }
     }
 
     #[test]
