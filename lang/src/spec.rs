@@ -546,16 +546,24 @@ fn orientation_json(layout: &WallLayout, facing: Facing) -> Vec<u8> {
     bytes_of(|o| o.directions(&[q.i, q.j, q.k, q.w]))
 }
 
-/// The bytes of `fill` on a scratch buffer (for the parts of a unit record that a whole course
-/// shares).
+/// The bytes of `fill` on a scratch buffer (for the parts of a unit record that a wall shares).
 fn bytes_of(fill: impl FnOnce(&mut Out<io::Sink>)) -> Vec<u8> {
+    let mut bytes = Vec::new();
+    refill(&mut bytes, fill);
+    bytes
+}
+
+/// Replaces the contents of `bytes` with what `fill` writes, reusing its capacity (for the parts
+/// of a unit record that a course shares: no allocation per course).
+fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out<io::Sink>)) {
     let mut sink = io::sink();
     let mut o = Out {
         w: &mut sink,
-        buf: Vec::new(),
+        buf: std::mem::take(bytes),
     };
+    o.buf.clear();
     fill(&mut o);
-    o.buf
+    *bytes = o.buf;
 }
 
 fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
@@ -569,6 +577,9 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
     };
     let (stretcher, header) = (middle(Facing::Stretcher), middle(Facing::Header));
     let x_axis = layout.frame.axes()[0];
+    // The parts of a record that a course shares, rewritten for each course.
+    let [mut record_start, mut below_prefix, mut course_head, mut cut_size_tail] = <[Vec<u8>; 4]>::default();
+    let [mut whole_head, mut local_tail, mut level_tail] = <[Vec<u8>; 3]>::default();
     o.raw(b"  \"units\": [");
     let mut first = true;
     for course in &layout.courses {
@@ -581,30 +592,38 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
         let base = layout.frame.point_to_world([0.0, c[1], c[2]]);
         let size = sample.size();
         // `,\n    {"id":"c{course}u`: the record's start up to the unit's index.
-        let record_start = format!(",\n    {{\"id\":\"c{}u", sample.course).into_bytes();
-        let below_prefix = format!("\"c{}u", sample.course.saturating_sub(1)).into_bytes();
-        let course_head = bytes_of(|p| {
+        refill(&mut record_start, |p| {
+            p.raw(b",\n    {\"id\":\"c");
+            p.uint(sample.course as u64);
+            p.raw(b"u");
+        });
+        refill(&mut below_prefix, |p| {
+            p.raw(b"\"c");
+            p.uint(sample.course.saturating_sub(1) as u64);
+            p.raw(b"u");
+        });
+        refill(&mut course_head, |p| {
             p.raw(b"\",\"course\":");
             p.uint(sample.course as u64);
         });
-        let cut_size_tail = bytes_of(|p| {
+        refill(&mut cut_size_tail, |p| {
             p.raw(b",");
             p.metres(size[1]);
             p.raw(b",");
             p.metres(size[2]);
             p.raw(b"],\"position\":[");
         });
-        let whole_head = bytes_of(|p| {
+        refill(&mut whole_head, |p| {
             p.raw(&course_head);
             p.raw(b",\"kind\":\"whole\",\"size\":[");
             p.metres(layout.unit_length);
             p.raw(&cut_size_tail);
         });
-        let local_tail = bytes_of(|p| p.local_yz(sample.y, sample.z));
+        refill(&mut local_tail, |p| p.local_yz(sample.y, sample.z));
         // A wall whose axis is level puts every stretcher of a course at the same world height
         // (base + x · axis has no z part): its z and what follows it are shared too.
         let level = x_axis[2] == 0.0;
-        let level_tail = bytes_of(|p| {
+        refill(&mut level_tail, |p| {
             p.raw(b",");
             p.metres(base[2]);
             p.raw(&stretcher);
