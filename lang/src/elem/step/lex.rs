@@ -89,14 +89,13 @@ pub fn binary_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
 /// The offset of the `;` that ends the instance whose parameters start at `pos`: the first
 /// one outside strings, binaries and comments (only these can hide a `;`).
 pub fn instance_end(bytes: &[u8], entity_start: usize, mut pos: usize) -> Result<usize, ScanError> {
-    // A plain loop: the three delimiters are close together in IFC text (strings are
-    // everywhere), where a vectorised search pays its set-up cost on every few bytes.
-    while let Some(&b) = bytes.get(pos) {
-        match b {
+    // A binary `"…"` cannot contain `;`, `'` or `/` (it is hexadecimal): no case.
+    while let Some(at) = find3(bytes, pos, [b';', b'\'', b'/']) {
+        pos = at;
+        match bytes[pos] {
             b';' => return Ok(pos),
             b'\'' => pos = string_end(bytes, pos)?,
-            b'/' if bytes.get(pos + 1) == Some(&b'*') => pos = comment_end(bytes, pos)?,
-            // A binary `"…"` cannot contain `;`, `'` or `/` (it is hexadecimal): no case.
+            _ if bytes.get(pos + 1) == Some(&b'*') => pos = comment_end(bytes, pos)?,
             _ => pos += 1,
         }
     }
@@ -106,11 +105,45 @@ pub fn instance_end(bytes: &[u8], entity_start: usize, mut pos: usize) -> Result
     })
 }
 
+/// The first offset from `pos` that holds one of `targets`. Eight bytes at a time (SWAR): the
+/// delimiters are close together in IFC text (strings are everywhere), where a vectorised
+/// search pays its set-up cost every few bytes. In `x = word ^ target·0x01…01` a matching byte
+/// is zero, and `(x − 0x01…01) & !x` sets the high bit of every zero byte: the lowest set bit
+/// is always a true match (a borrow can only mark bytes above one).
+fn find3(bytes: &[u8], mut pos: usize, targets: [u8; 3]) -> Option<usize> {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    const HIGHS: u64 = 0x8080_8080_8080_8080;
+    let zero_bytes = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
+    let [a, b, c] = targets.map(|t| ONES * u64::from(t));
+    while let Some(chunk) = bytes.get(pos..pos + 8) {
+        let word = u64::from_le_bytes(chunk.try_into().expect("8 bytes"));
+        let found = zero_bytes(word ^ a) | zero_bytes(word ^ b) | zero_bytes(word ^ c);
+        if found != 0 {
+            return Some(pos + found.trailing_zeros() as usize / 8);
+        }
+        pos += 8;
+    }
+    let rest = bytes.get(pos..)?;
+    rest.iter().position(|b| targets.contains(b)).map(|i| pos + i)
+}
+
 /// Characters of a STEP keyword (entity or type name): letters, digits, `_`, and the `!` of
 /// user-defined keywords.
 pub fn is_keyword_byte(b: u8) -> bool {
-    b.is_ascii_alphanumeric() || b == b'_' || b == b'!'
+    KEYWORD_BYTES[usize::from(b)]
 }
+
+/// [`is_keyword_byte`] by table: names are most of the bytes the index looks at one by one.
+static KEYWORD_BYTES: [bool; 256] = {
+    let mut table = [false; 256];
+    let mut b = 0;
+    while b < 256 {
+        let c = b as u8;
+        table[b] = c.is_ascii_alphanumeric() || c == b'_' || c == b'!';
+        b += 1;
+    }
+    table
+};
 
 /// The end of the keyword starting at `pos`.
 pub fn keyword_end(bytes: &[u8], mut pos: usize) -> usize {
@@ -147,6 +180,24 @@ mod tests {
     fn instance_end_ignores_semicolons_in_strings_and_comments() {
         let text = b"#1=A('a;b',/* ; */ 1.);";
         assert_eq!(instance_end(text, 0, 4), Ok(text.len() - 1));
+    }
+
+    proptest::proptest! {
+        /// Whatever the bytes around them and wherever the 8-byte words fall, the first
+        /// delimiter is found (bytes one below or above a delimiter, and 0x80, catch a wrong
+        /// borrow or sign in the word trick).
+        #[test]
+        fn find3_finds_the_first_delimiter(
+            bytes in proptest::collection::vec(
+                proptest::sample::select(vec![b'a', b';', b':', b'<', b'\'', b'&', b'(', b'/', b'0', 0x80, 0xFF, 0]),
+                0..40,
+            ),
+            from in 0usize..40,
+        ) {
+            let targets = [b';', b'\'', b'/'];
+            let expected = bytes.iter().enumerate().skip(from).find(|(_, b)| targets.contains(b)).map(|(i, _)| i);
+            proptest::prop_assert_eq!(find3(&bytes, from, targets), expected);
+        }
     }
 
     #[test]
