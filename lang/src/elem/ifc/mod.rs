@@ -22,12 +22,11 @@ pub mod wall;
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::elem::codes;
 use crate::elem::rep::{ElemFile, ElemRep, ElemWarning, Reference, Wall};
-use crate::elem::step::StepFile;
+use crate::elem::step::{FxHashMap, StepFile};
 use attr::{ent, Ent};
 use nalgebra::{Matrix4, Point3, Vector3};
 use reference::{candidate_id, Candidate, CandidateIndex};
 use relations::Relations;
-use std::collections::HashMap;
 use wall::{global_id, Bounds};
 
 /// Default distance within which an element touches a wall end (mm).
@@ -104,7 +103,7 @@ pub struct Model<'f> {
     pub mm: f64,
     /// One file plane-angle unit in radians.
     pub angle_rad: f64,
-    placements: HashMap<u32, Matrix4<f64>>,
+    placements: FxHashMap<u32, Matrix4<f64>>,
     /// Normalised IfcDirections.
     directions: IdCache<Vector3<f64>>,
     /// Total thickness of IfcMaterialLayerSets (mm).
@@ -181,7 +180,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         step,
         mm: units.mm(),
         angle_rad: units.angle_rad,
-        placements: HashMap::new(),
+        placements: FxHashMap::default(),
         directions: IdCache::new(),
         layer_sums: IdCache::new(),
     };

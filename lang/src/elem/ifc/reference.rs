@@ -17,8 +17,8 @@
 
 use super::wall::{global_id, Bounds, Frame, LENGTH_TOLERANCE};
 use crate::elem::rep::Reference;
+use crate::elem::step::FxHashMap;
 use nalgebra::{Point3, Vector3};
-use std::collections::HashMap;
 
 /// An element that may be a wall's reference, read once for all walls.
 #[derive(Debug, Clone)]
@@ -92,7 +92,7 @@ impl Candidate {
 /// Candidates bucketed by the grid cells (world x, y) their bounds cover.
 pub struct CandidateIndex {
     candidates: Vec<Candidate>,
-    cells: HashMap<(i32, i32), Vec<u32>>,
+    cells: FxHashMap<(i32, i32), Vec<u32>>,
     /// Candidates too large for the grid (a slab over the whole building), checked always.
     large: Vec<u32>,
 }
@@ -107,7 +107,7 @@ fn cell_range(min: f64, max: f64) -> std::ops::RangeInclusive<i32> {
 
 impl CandidateIndex {
     pub fn new(candidates: Vec<Candidate>) -> Self {
-        let mut cells: HashMap<(i32, i32), Vec<u32>> = HashMap::new();
+        let mut cells: FxHashMap<(i32, i32), Vec<u32>> = FxHashMap::default();
         let mut large = Vec::new();
         for (i, c) in (0u32..).zip(&candidates) {
             let (xs, ys) = (

@@ -7,8 +7,8 @@
 
 use super::attr::ent;
 use crate::diagnostic::Diagnostic;
+use crate::elem::step::FxHashMap;
 use crate::elem::step::StepFile;
-use std::collections::HashMap;
 
 /// `(related id, relationship id)`.
 pub type Related = (u32, u32);
@@ -16,17 +16,17 @@ pub type Related = (u32, u32);
 #[derive(Debug, Default)]
 pub struct Relations {
     /// Element → its openings (IfcRelVoidsElement), in relationship order.
-    pub voids: HashMap<u32, Vec<Related>>,
+    pub voids: FxHashMap<u32, Vec<Related>>,
     /// Opening → the element filling it (IfcRelFillsElement).
-    pub fills: HashMap<u32, Related>,
+    pub fills: FxHashMap<u32, Related>,
     /// Object or type → its material select (IfcRelAssociatesMaterial).
-    pub material: HashMap<u32, Related>,
+    pub material: FxHashMap<u32, Related>,
     /// Object → its type object (IfcRelDefinesByType).
-    pub types: HashMap<u32, Related>,
+    pub types: FxHashMap<u32, Related>,
     /// Element → the spatial structure containing it (IfcRelContainedInSpatialStructure).
-    pub container: HashMap<u32, Related>,
+    pub container: FxHashMap<u32, Related>,
     /// Whole → its parts (IfcRelAggregates), e.g. a wall made of layered part walls.
-    pub parts: HashMap<u32, Vec<Related>>,
+    pub parts: FxHashMap<u32, Vec<Related>>,
 }
 
 impl Relations {
@@ -34,7 +34,7 @@ impl Relations {
     /// skipped, so that it only affects the elements it relates.
     pub fn read(step: &StepFile, errors: &mut Vec<Diagnostic>) -> Relations {
         let mut r = Relations::default();
-        // (entity, relating attribute, related attribute, related is a list, relating is the key)
+        // (entity, relating attribute, related attribute)
         let kinds: [(&str, usize, usize); 6] = [
             ("IFCRELVOIDSELEMENT", 4, 5),
             ("IFCRELFILLSELEMENT", 4, 5),
@@ -43,44 +43,47 @@ impl Relations {
             ("IFCRELCONTAINEDINSPATIALSTRUCTURE", 5, 4),
             ("IFCRELAGGREGATES", 4, 5),
         ];
-        for (name, relating_at, related_at) in kinds {
-            for inst in step.instances_of(&[name]) {
-                let mut read = || -> Result<(), Diagnostic> {
-                    let rel = ent(step, inst.id, None)?;
-                    let relating = rel
-                        .opt_ref(relating_at, "Relating")?
-                        .ok_or_else(|| rel.error(relating_at, "the relating object", "is required"))?;
-                    let related: Vec<u32> = match rel.attr(related_at, "Related")? {
-                        crate::elem::step::Value::List(_) => rel
-                            .refs(related_at, "RelatedObjects")?
-                            .into_iter()
-                            .map(|(id, _)| id)
-                            .collect(),
-                        _ => rel.opt_ref(related_at, "Related")?.into_iter().collect(),
-                    };
-                    for id in related {
-                        match name {
-                            "IFCRELVOIDSELEMENT" => r.voids.entry(relating).or_default().push((id, inst.id)),
-                            "IFCRELFILLSELEMENT" => {
-                                r.fills.entry(relating).or_insert((id, inst.id));
-                            }
-                            "IFCRELASSOCIATESMATERIAL" => {
-                                r.material.entry(id).or_insert((relating, inst.id));
-                            }
-                            "IFCRELDEFINESBYTYPE" => {
-                                r.types.entry(id).or_insert((relating, inst.id));
-                            }
-                            "IFCRELCONTAINEDINSPATIALSTRUCTURE" => {
-                                r.container.entry(id).or_insert((relating, inst.id));
-                            }
-                            _ => r.parts.entry(relating).or_default().push((id, inst.id)),
-                        }
-                    }
-                    Ok(())
+        let names = kinds.map(|k| k.0);
+        // One pass over the file's instances for all six kinds.
+        for inst in step.instances_of(&names) {
+            let Some(&(name, relating_at, related_at)) = kinds.iter().find(|k| k.0 == inst.type_name) else {
+                continue;
+            };
+            let mut read = || -> Result<(), Diagnostic> {
+                let rel = ent(step, inst.id, None)?;
+                let relating = rel
+                    .opt_ref(relating_at, "Relating")?
+                    .ok_or_else(|| rel.error(relating_at, "the relating object", "is required"))?;
+                let related: Vec<u32> = match rel.attr(related_at, "Related")? {
+                    crate::elem::step::Value::List(_) => rel
+                        .refs(related_at, "RelatedObjects")?
+                        .into_iter()
+                        .map(|(id, _)| id)
+                        .collect(),
+                    _ => rel.opt_ref(related_at, "Related")?.into_iter().collect(),
                 };
-                if let Err(e) = read() {
-                    errors.push(e);
+                for id in related {
+                    match name {
+                        "IFCRELVOIDSELEMENT" => r.voids.entry(relating).or_default().push((id, inst.id)),
+                        "IFCRELFILLSELEMENT" => {
+                            r.fills.entry(relating).or_insert((id, inst.id));
+                        }
+                        "IFCRELASSOCIATESMATERIAL" => {
+                            r.material.entry(id).or_insert((relating, inst.id));
+                        }
+                        "IFCRELDEFINESBYTYPE" => {
+                            r.types.entry(id).or_insert((relating, inst.id));
+                        }
+                        "IFCRELCONTAINEDINSPATIALSTRUCTURE" => {
+                            r.container.entry(id).or_insert((relating, inst.id));
+                        }
+                        _ => r.parts.entry(relating).or_default().push((id, inst.id)),
+                    }
                 }
+                Ok(())
+            };
+            if let Err(e) = read() {
+                errors.push(e);
             }
         }
         r

@@ -324,7 +324,7 @@ struct Indexer<'a> {
     bytes: &'a [u8],
     table: Table,
     types: Vec<String>,
-    type_ids: HashMap<Box<[u8]>, u16, BuildHasherDefault<FxHasher>>,
+    type_ids: FxHashMap<Box<[u8]>, u16>,
 }
 
 struct Indexed {
@@ -602,10 +602,14 @@ impl<'a> Indexer<'a> {
     }
 }
 
-/// The multiplicative hash of rustc (FxHash): type names are short and trusted enough, and
-/// the default SipHash would cost more than the rest of indexing an instance.
+/// A hash map with [`FxHasher`].
+pub type FxHashMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+
+/// The multiplicative hash of rustc (FxHash), for type names and entity ids: they are short
+/// and trusted enough, and the default SipHash would cost more than the rest of indexing an
+/// instance or of looking up a relationship.
 #[derive(Default)]
-struct FxHasher(u64);
+pub struct FxHasher(u64);
 
 impl Hasher for FxHasher {
     fn write(&mut self, bytes: &[u8]) {
@@ -618,6 +622,18 @@ impl Hasher for FxHasher {
         if !rest.is_empty() {
             self.add(rest.iter().fold(0, |word, &b| word << 8 | u64::from(b)));
         }
+    }
+
+    fn write_u32(&mut self, n: u32) {
+        self.add(u64::from(n));
+    }
+
+    fn write_u64(&mut self, n: u64) {
+        self.add(n);
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.add(n as u64);
     }
 
     fn finish(&self) -> u64 {
