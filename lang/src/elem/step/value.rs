@@ -471,13 +471,84 @@ fn parse_number(bytes: &[u8], pos: usize) -> Result<(Value<'_>, usize), SyntaxEr
     }
     let text = ascii(&bytes[pos..end]);
     let value = if real {
-        text.parse::<f64>().ok().map(Value::Real)
+        decimal_real(text.as_bytes())
+            .or_else(|| text.parse::<f64>().ok())
+            .map(Value::Real)
     } else {
         text.parse::<i64>().ok().map(Value::Integer)
     };
     value
         .map(|v| (v, end))
         .ok_or_else(|| syntax(pos, format!("`{text}` is not a number")))
+}
+
+/// The powers of ten that an f64 holds exactly.
+const EXACT_POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18,
+    1e19, 1e20, 1e21, 1e22,
+];
+
+/// `text` as an f64 when it is a plain decimal (`-12.5`, `0.`, `1.E-05`) of at most 19 digits,
+/// at most 2^53 without its point, and a power of ten within ±22: then `digits × 10^e` (or
+/// `digits / 10^−e`) is one correctly rounded operation on exact operands (Clinger's fast
+/// path), so the result is exactly what `str::parse` gives. `None` for anything else (more
+/// digits, a larger exponent, a malformed number), which `str::parse` then decides.
+fn decimal_real(text: &[u8]) -> Option<f64> {
+    let (negative, mut i) = match text.first()? {
+        b'-' => (true, 1),
+        b'+' => (false, 1),
+        _ => (false, 0),
+    };
+    let mut digits: u64 = 0;
+    let mut count = 0;
+    let mut exponent: i32 = 0;
+    let mut after_point = false;
+    while let Some(&b) = text.get(i) {
+        match b {
+            b'0'..=b'9' => {
+                count += 1;
+                if count > 19 {
+                    return None;
+                }
+                digits = digits * 10 + u64::from(b - b'0');
+                exponent -= i32::from(after_point);
+            }
+            b'.' if !after_point => after_point = true,
+            _ => break,
+        }
+        i += 1;
+    }
+    if count == 0 {
+        return None;
+    }
+    if let Some(b'E' | b'e') = text.get(i) {
+        let (negative_exponent, mut j) = match text.get(i + 1) {
+            Some(b'-') => (true, i + 2),
+            Some(b'+') => (false, i + 2),
+            _ => (false, i + 1),
+        };
+        let start = j;
+        let mut e: i32 = 0;
+        while let Some(&d) = text.get(j).filter(|d| d.is_ascii_digit() && j - start < 4) {
+            e = e * 10 + i32::from(d - b'0');
+            j += 1;
+        }
+        if j == start {
+            return None;
+        }
+        exponent += if negative_exponent { -e } else { e };
+        i = j;
+    }
+    if i != text.len() || digits > 1 << 53 {
+        return None;
+    }
+    let power = *EXACT_POWERS_OF_TEN.get(exponent.unsigned_abs() as usize)?;
+    let magnitude = if exponent < 0 {
+        digits as f64 / power
+    } else {
+        digits as f64 * power
+    };
+    Some(if negative { -magnitude } else { magnitude })
 }
 
 #[cfg(test)]
@@ -539,6 +610,61 @@ mod tests {
         assert_eq!(n, 2);
         assert!(parameter_at(b"(1 2,)", starts[0] as usize, close).is_err());
         assert!(parameter_at(b"(1 2,)", starts[1] as usize, close).is_err());
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(20_000))]
+
+        /// Where the fast path gives a value, it is `str::parse`'s to the bit (sign of zero
+        /// included); malformed or long numbers are left to `str::parse`.
+        #[test]
+        fn decimal_reals_are_exactly_what_str_parse_gives(
+            text in "[+-]?[0-9]{0,21}(\\.[0-9]{0,21})?([eE][+-]?[0-9]{0,5})?[.eE+-]?"
+        ) {
+            if let Some(fast) = decimal_real(text.as_bytes()) {
+                let parsed = text.parse::<f64>();
+                proptest::prop_assert_eq!(parsed.map(f64::to_bits), Ok(fast.to_bits()), "{}", text);
+            }
+        }
+
+        /// The reals exporters write (shortest round trip, fixed or exponent notation, STEP's
+        /// `1.E-05`) take the fast path whenever they fit it, and agree with `str::parse`.
+        #[test]
+        fn written_reals_parse_back_exactly(x in proptest::num::f64::NORMAL | proptest::num::f64::ZERO, decimals in 0usize..12) {
+            for text in [format!("{x:?}"), format!("{x:.decimals$}"), format!("{x:E}").replace('E', ".E")] {
+                let expected = text.parse::<f64>().map(f64::to_bits);
+                if let Some(fast) = decimal_real(text.as_bytes()) {
+                    proptest::prop_assert_eq!(expected.clone(), Ok(fast.to_bits()), "{}", text);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_fast_path_takes_the_usual_reals() {
+        for (text, value) in [
+            ("0.", 0.0),
+            ("-0.5", -0.5),
+            ("1.E-05", 1e-5),
+            ("5000.0", 5000.0),
+            ("+2.5e3", 2500.0),
+        ] {
+            assert_eq!(decimal_real(text.as_bytes()), Some(value), "{text}");
+        }
+        assert_eq!(decimal_real(b"-0.").map(f64::to_bits), Some((-0.0f64).to_bits()));
+        for text in [
+            "",
+            ".",
+            "-",
+            "1e",
+            "1.5.2",
+            "1e-",
+            "12345678901234567890.",
+            "1E23",
+            "1-2",
+        ] {
+            assert_eq!(decimal_real(text.as_bytes()), None, "{text}");
+        }
     }
 
     #[test]
