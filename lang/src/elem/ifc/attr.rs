@@ -3,7 +3,9 @@
 
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
-use crate::elem::step::{parameter_at, split_parameters, Instance, List, StepFile, SyntaxError, Value};
+use crate::elem::step::{
+    parameter_at, plain, split_parameters, Instance, List, StepFile, SyntaxError, Value,
+};
 
 /// The most attributes we decode of one instance; later ones are never read by the subset.
 const MAX_ATTRS: usize = 16;
@@ -142,6 +144,18 @@ impl<'f> Ent<'f> {
         )
     }
 
+    /// The file, where attribute `index` starts and where the instance's list closes: what
+    /// the [`plain`] fast paths read.
+    fn plain(&self, index: usize) -> Option<(&'f [u8], usize, usize)> {
+        (index < self.len.min(MAX_ATTRS)).then(|| {
+            (
+                self.inst.bytes(),
+                self.starts[index] as usize,
+                self.close as usize,
+            )
+        })
+    }
+
     pub fn attr(&self, index: usize, name: &str) -> Result<Value<'f>, Diagnostic> {
         if index >= self.len {
             return Err(self.error(
@@ -157,7 +171,11 @@ impl<'f> Ent<'f> {
 
     /// A reference, or `None` for `$`.
     pub fn opt_ref(&self, index: usize, name: &str) -> Result<Option<u32>, Diagnostic> {
-        match self.attr(index, name)? {
+        let value = match self.plain(index).and_then(|(b, s, c)| plain::reference(b, s, c)) {
+            Some(value) => value,
+            None => self.attr(index, name)?,
+        };
+        match value {
             Value::Ref(id) => Ok(Some(id)),
             Value::Null | Value::Derived => Ok(None),
             other => Err(self.error(
@@ -211,6 +229,9 @@ impl<'f> Ent<'f> {
     }
 
     pub fn opt_real(&self, index: usize, name: &str) -> Result<Option<f64>, Diagnostic> {
+        if let Some(x) = self.plain(index).and_then(|(b, s, c)| plain::real(b, s, c)) {
+            return Ok(Some(x));
+        }
         let value = self.attr(index, name)?;
         match value {
             Value::Null | Value::Derived => Ok(None),
@@ -274,6 +295,13 @@ impl<'f> Ent<'f> {
 
     /// The references of a list attribute, each with its span; `$` gives an empty list.
     pub fn refs(&self, index: usize, name: &str) -> Result<Vec<(u32, Span)>, Diagnostic> {
+        let mut refs = Vec::new();
+        if let Some(()) = self
+            .plain(index)
+            .and_then(|(b, s, c)| plain::references(b, s, c, &mut refs))
+        {
+            return Ok(refs);
+        }
         let Some(list) = self.opt_list(index, name)? else {
             return Ok(Vec::new());
         };
@@ -296,6 +324,13 @@ impl<'f> Ent<'f> {
     /// The 2 or 3 numbers of a list attribute (coordinates, direction ratios), without
     /// allocating: `[x, y, 0]` for two.
     pub fn xyz(&self, index: usize, name: &str) -> Result<[f64; 3], Diagnostic> {
+        let mut xyz = [0.0; 3];
+        if let Some(2..=3) = self
+            .plain(index)
+            .and_then(|(b, s, c)| plain::numbers(b, s, c, &mut xyz))
+        {
+            return Ok(xyz);
+        }
         let list = self.list(index, name)?;
         self.xyz_of(list, name)
     }
@@ -324,6 +359,31 @@ impl<'f> Ent<'f> {
             ));
         }
         Ok(out)
+    }
+
+    /// The coordinate lists of a list attribute (an IfcCartesianPointList's CoordList), each
+    /// as [`Ent::xyz`] gives it.
+    pub fn coordinates(&self, index: usize, name: &str) -> Result<Vec<[f64; 3]>, Diagnostic> {
+        let mut points = Vec::new();
+        if let Some(()) = self
+            .plain(index)
+            .and_then(|(b, s, c)| plain::coordinates(b, s, c, &mut points))
+        {
+            return Ok(points);
+        }
+        points.clear();
+        for item in self.list(index, name)?.iter() {
+            let (value, span) = item.map_err(|e| syntax_error(&self.inst, e))?;
+            let Value::List(xyz) = value else {
+                return Err(Diagnostic::error(
+                    codes::BAD_ATTRIBUTE,
+                    span,
+                    format!("{}: {name} should hold coordinate lists", self.name()),
+                ));
+            };
+            points.push(self.xyz_of(xyz, name)?);
+        }
+        Ok(points)
     }
 
     /// The numbers of `list`, an item of one of this instance's attributes.

@@ -524,21 +524,12 @@ impl<'f> Model<'f> {
 
     /// The points of an IfcCartesianPointList2D/3D (mm).
     pub fn point_list(&self, list: &Ent<'f>) -> Result<Vec<Point3<f64>>, Diagnostic> {
-        let coords = list.list(0, "CoordList")?;
-        let mut points = Vec::new();
-        for item in coords.iter() {
-            let (value, span) = item.map_err(|e| super::attr::syntax_error(&list.inst, e))?;
-            let Value::List(xyz) = value else {
-                return Err(Diagnostic::error(
-                    codes::BAD_ATTRIBUTE,
-                    span,
-                    format!("{}: CoordList should hold coordinate lists", list.name()),
-                ));
-            };
-            let [x, y, z] = list.xyz_of(xyz, "CoordList")?;
-            points.push(Point3::new(x * self.mm, y * self.mm, z * self.mm));
-        }
-        Ok(points)
+        let mm = self.mm;
+        Ok(list
+            .coordinates(0, "CoordList")?
+            .into_iter()
+            .map(|[x, y, z]| Point3::new(x * mm, y * mm, z * mm))
+            .collect())
     }
 
     /// IfcCartesianTransformationOperator3D (uniform or not) as a matrix (IFC's BaseAxis).

@@ -12,6 +12,7 @@
 //! `#n=(A(…)B(…))`, which are indexed but not decoded (the IFC subset we read has none).
 
 pub mod lex;
+pub mod plain;
 pub mod value;
 
 use crate::diagnostic::{Diagnostic, Span};

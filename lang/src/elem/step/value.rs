@@ -493,7 +493,7 @@ const EXACT_POWERS_OF_TEN: [f64; 23] = [
 /// `digits / 10^−e`) is one correctly rounded operation on exact operands (Clinger's fast
 /// path), so the result is exactly what `str::parse` gives. `None` for anything else (more
 /// digits, a larger exponent, a malformed number), which `str::parse` then decides.
-fn decimal_real(text: &[u8]) -> Option<f64> {
+pub(super) fn decimal_real(text: &[u8]) -> Option<f64> {
     let (negative, mut i) = match text.first()? {
         b'-' => (true, 1),
         b'+' => (false, 1),
