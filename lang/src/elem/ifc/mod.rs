@@ -392,7 +392,7 @@ impl<'f> Model<'f> {
         let Some(body) = self.body(&element)? else {
             return Ok(None);
         };
-        let placement = self.object_placement(&element, 5)?;
+        let placement = self.object_placement(&element, 5, false)?;
         let own = Bounds::of(body.vertices().map(|v| v.coords));
         let Some(own) = own else { return Ok(None) };
         let centroid = placement.transform_point(&Point3::from(own.centre()));

@@ -108,7 +108,14 @@ impl<'f> Model<'f> {
 
     /// The global transform of an IfcLocalPlacement (or `$`: identity), following
     /// PlacementRelTo to the root. A cycle is an error naming its members, not a hang.
-    pub fn object_placement(&mut self, owner: &Ent<'f>, index: usize) -> Result<Matrix4<f64>, Diagnostic> {
+    /// `shared`: other placements are expected relative to this one (a wall's, by its
+    /// openings), so it is cached like the parents on the way.
+    pub fn object_placement(
+        &mut self,
+        owner: &Ent<'f>,
+        index: usize,
+        shared: bool,
+    ) -> Result<Matrix4<f64>, Diagnostic> {
         let Some(first) = owner.opt_ref(index, "ObjectPlacement")? else {
             return Ok(Matrix4::identity());
         };
@@ -158,8 +165,9 @@ impl<'f> Model<'f> {
             next = p.opt_ref(0, "PlacementRelTo")?.map(|id| (id, p, At::Attr(0)));
             chain.push(p);
         }
-        // Only parents are cached: they are what other placements share; leaves (most
-        // placements) are used once, and caching them all would cost memory on large models.
+        // Only parents (and shared leaves) are cached: they are what other placements share;
+        // leaves (most placements) are used once, and caching them all would cost memory on
+        // large models.
         for (i, p) in chain.iter().enumerate().rev() {
             let relative = p.follow(
                 self.step,
@@ -168,7 +176,7 @@ impl<'f> Model<'f> {
                 &["IFCAXIS2PLACEMENT3D", "IFCAXIS2PLACEMENT2D"],
             )?;
             base *= self.axis_placement(&relative)?;
-            if i > 0 {
+            if i > 0 || shared {
                 self.placements.insert(p.id(), base);
             }
         }

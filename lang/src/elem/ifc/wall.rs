@@ -93,7 +93,8 @@ pub const OPENING_TYPES: &[&str] = &["IFCOPENINGELEMENT", "IFCOPENINGSTANDARDCAS
 impl<'f> Model<'f> {
     pub fn wall(&mut self, wall: &Ent<'f>, relations: &Relations) -> Result<WallGeometry, Diagnostic> {
         let mut warnings = Vec::new();
-        let placement = self.object_placement(wall, 5)?;
+        let has_openings = relations.voids.contains_key(&wall.id());
+        let placement = self.object_placement(wall, 5, has_openings)?;
         let [body_rep, axis_rep] = self.representations(wall, ["Body", "Axis"])?;
         let body = self
             .checked_body(wall, body_rep.map(|rep| self.body_of(&rep)).transpose()?)
@@ -344,7 +345,7 @@ impl<'f> Model<'f> {
         wall_label: &WallLabel<'_, 'f>,
     ) -> Result<Option<Opening>, Diagnostic> {
         let opening = super::attr::related(self.step, opening_id, rel_id, 5)?;
-        let placement: Matrix4<f64> = self.object_placement(&opening, 5)?;
+        let placement: Matrix4<f64> = self.object_placement(&opening, 5, false)?;
         let body = self.required_body(&opening)?;
         warnings.extend(body.ignored.iter().cloned());
         let local = Bounds::of(
