@@ -4,7 +4,7 @@
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
 use crate::elem::step::{
-    parameter_at, plain, split_parameters, Instance, List, StepFile, SyntaxError, Value,
+    lex, parameter_at, plain, split_parameters, Instance, List, StepFile, SyntaxError, Value,
 };
 
 /// The most attributes we decode of one instance; later ones are never read by the subset.
@@ -153,6 +153,14 @@ impl<'f> Ent<'f> {
                 self.starts[index] as usize,
                 self.close as usize,
             )
+        })
+    }
+
+    /// Is attribute `index` written as a list, `(…)`? Without decoding it (a malformed one is
+    /// reported by whatever reads it).
+    pub fn is_list(&self, index: usize) -> bool {
+        self.plain(index).is_some_and(|(bytes, start, _)| {
+            lex::skip_trivia(bytes, start).is_ok_and(|pos| bytes.get(pos) == Some(&b'('))
         })
     }
 

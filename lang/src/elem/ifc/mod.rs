@@ -196,18 +196,21 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                 continue;
             }
         };
-        let id = global_id(&wall);
-        let name = wall.string(2);
-        let selected = options.wall.as_deref().is_none_or(|q| {
-            q == id || name.as_deref() == Some(q) || q.strip_prefix('#') == Some(&inst.id.to_string())
-        });
-        available.push(match &name {
-            Some(n) => format!("{id} ({n}, #{})", inst.id),
-            None => format!("{id} (#{})", inst.id),
-        });
-        if selected {
-            walls.push(wall);
+        // Without `--wall` every wall is wanted, and nothing is listed.
+        if let Some(q) = options.wall.as_deref() {
+            let id = global_id(&wall);
+            let name = wall.string(2);
+            let selected =
+                q == id || name.as_deref() == Some(q) || q.strip_prefix('#') == Some(&inst.id.to_string());
+            available.push(match &name {
+                Some(n) => format!("{id} ({n}, #{})", inst.id),
+                None => format!("{id} (#{})", inst.id),
+            });
+            if !selected {
+                continue;
+            }
         }
+        walls.push(wall);
     }
     if let (Some(query), true) = (&options.wall, walls.is_empty()) {
         return Err(ExtractError::NoSuchWall {
@@ -224,12 +227,11 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
     for wall in &walls {
         match model.wall(wall, &relations) {
             Ok(mut geometry) => {
-                let id = global_id(wall);
-                for w in &geometry.warnings {
-                    notes.push((w.clone(), Some(id.clone()), wall.id()));
-                }
                 let rep = wall_rep(wall, &mut geometry);
-                let ids = (wall.id(), id, rep.wall.name.clone());
+                for w in &geometry.warnings {
+                    notes.push((w.clone(), Some(rep.wall.id.clone()), wall.id()));
+                }
+                let ids = (wall.id(), rep.wall.id.clone(), rep.wall.name.clone());
                 let class = class_name(WALL_CLASSES, wall.ty());
                 let vertices = std::mem::take(&mut geometry.body_world);
                 wall_candidates.extend(Candidate::new(

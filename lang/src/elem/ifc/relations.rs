@@ -54,13 +54,13 @@ impl Relations {
                 let relating = rel
                     .opt_ref(relating_at, "Relating")?
                     .ok_or_else(|| rel.error(relating_at, "the relating object", "is required"))?;
-                let related: Vec<u32> = match rel.attr(related_at, "Related")? {
-                    crate::elem::step::Value::List(_) => rel
-                        .refs(related_at, "RelatedObjects")?
+                let related: Vec<u32> = if rel.is_list(related_at) {
+                    rel.refs(related_at, "RelatedObjects")?
                         .into_iter()
                         .map(|(id, _)| id)
-                        .collect(),
-                    _ => rel.opt_ref(related_at, "Related")?.into_iter().collect(),
+                        .collect()
+                } else {
+                    rel.opt_ref(related_at, "Related")?.into_iter().collect()
                 };
                 for id in related {
                     match name {
