@@ -35,7 +35,16 @@ impl ScanErrorKind {
 }
 
 /// Skips spaces, line breaks, tabs and `/* … */` comments from `pos`; returns the next offset.
-pub fn skip_trivia(bytes: &[u8], mut pos: usize) -> Result<usize, ScanError> {
+#[inline]
+pub fn skip_trivia(bytes: &[u8], pos: usize) -> Result<usize, ScanError> {
+    // Most calls are at a token already: that is decided without a call or a loop.
+    match bytes.get(pos) {
+        Some(&b) if !b.is_ascii_whitespace() && b != b'/' => Ok(pos),
+        _ => skip_some_trivia(bytes, pos),
+    }
+}
+
+fn skip_some_trivia(bytes: &[u8], mut pos: usize) -> Result<usize, ScanError> {
     loop {
         while pos < bytes.len() && bytes[pos].is_ascii_whitespace() {
             pos += 1;
@@ -63,9 +72,9 @@ fn comment_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
 pub fn string_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
     let mut pos = start + 1;
     loop {
-        match memchr::memchr(b'\'', &bytes[pos..]) {
-            Some(i) if bytes.get(pos + i + 1) == Some(&b'\'') => pos += i + 2,
-            Some(i) => return Ok(pos + i + 1),
+        match find_any(bytes, pos, [b'\'']) {
+            Some(at) if bytes.get(at + 1) == Some(&b'\'') => pos = at + 2,
+            Some(at) => return Ok(at + 1),
             None => {
                 return Err(ScanError {
                     offset: start,
@@ -90,7 +99,7 @@ pub fn binary_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
 /// one outside strings, binaries and comments (only these can hide a `;`).
 pub fn instance_end(bytes: &[u8], entity_start: usize, mut pos: usize) -> Result<usize, ScanError> {
     // A binary `"…"` cannot contain `;`, `'` or `/` (it is hexadecimal): no case.
-    while let Some(at) = find3(bytes, pos, [b';', b'\'', b'/']) {
+    while let Some(at) = find_any(bytes, pos, [b';', b'\'', b'/']) {
         pos = at;
         match bytes[pos] {
             b';' => return Ok(pos),
@@ -110,14 +119,14 @@ pub fn instance_end(bytes: &[u8], entity_start: usize, mut pos: usize) -> Result
 /// search pays its set-up cost every few bytes. In `x = word ^ target·0x01…01` a matching byte
 /// is zero, and `(x − 0x01…01) & !x` sets the high bit of every zero byte: the lowest set bit
 /// is always a true match (a borrow can only mark bytes above one).
-fn find3(bytes: &[u8], mut pos: usize, targets: [u8; 3]) -> Option<usize> {
+pub fn find_any<const N: usize>(bytes: &[u8], mut pos: usize, targets: [u8; N]) -> Option<usize> {
     const ONES: u64 = 0x0101_0101_0101_0101;
     const HIGHS: u64 = 0x8080_8080_8080_8080;
     let zero_bytes = |x: u64| x.wrapping_sub(ONES) & !x & HIGHS;
-    let [a, b, c] = targets.map(|t| ONES * u64::from(t));
+    let spread = targets.map(|t| ONES * u64::from(t));
     while let Some(chunk) = bytes.get(pos..pos + 8) {
         let word = u64::from_le_bytes(chunk.try_into().expect("8 bytes"));
-        let found = zero_bytes(word ^ a) | zero_bytes(word ^ b) | zero_bytes(word ^ c);
+        let found = spread.iter().fold(0, |found, t| found | zero_bytes(word ^ t));
         if found != 0 {
             return Some(pos + found.trailing_zeros() as usize / 8);
         }
@@ -187,7 +196,7 @@ mod tests {
         /// delimiter is found (bytes one below or above a delimiter, and 0x80, catch a wrong
         /// borrow or sign in the word trick).
         #[test]
-        fn find3_finds_the_first_delimiter(
+        fn find_any_finds_the_first_delimiter(
             bytes in proptest::collection::vec(
                 proptest::sample::select(vec![b'a', b';', b':', b'<', b'\'', b'&', b'(', b'/', b'0', 0x80, 0xFF, 0]),
                 0..40,
@@ -196,7 +205,7 @@ mod tests {
         ) {
             let targets = [b';', b'\'', b'/'];
             let expected = bytes.iter().enumerate().skip(from).find(|(_, b)| targets.contains(b)).map(|(i, _)| i);
-            proptest::prop_assert_eq!(find3(&bytes, from, targets), expected);
+            proptest::prop_assert_eq!(find_any(&bytes, from, targets), expected);
         }
     }
 

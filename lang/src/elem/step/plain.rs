@@ -13,7 +13,7 @@
 //! [`parameter_at`]: super::parameter_at
 //! [`Items`]: super::Items
 
-use super::value::decimal_real;
+use super::value::decimal;
 use super::Value;
 use crate::diagnostic::Span;
 
@@ -30,39 +30,18 @@ fn ends_parameter(bytes: &[u8], pos: usize, close: usize) -> Option<()> {
     (pos == close || (pos < close && bytes[pos] == b',')).then_some(())
 }
 
-/// The number at `pos` and the offset after it: the general decoder's token (digits, signs,
-/// points, exponents), read by [`decimal_real`] or as an integer of up to 18 digits.
+/// The number at `pos` and the offset after it: [`decimal`]'s, if it is the general decoder's
+/// whole token (digits, signs, points, exponents); an integer is its value as an f64 (never
+/// −0, as `Value::Integer(0)` gives 0).
 fn number(bytes: &[u8], pos: usize) -> Option<(f64, usize)> {
-    let mut end = pos;
-    let mut real = false;
-    while let Some(&b) = bytes.get(end) {
-        match b {
-            b'0'..=b'9' | b'+' | b'-' => {}
-            b'.' | b'E' | b'e' => real = true,
-            _ => break,
-        }
-        end += 1;
-    }
-    let text = &bytes[pos..end];
-    let value = if real {
-        decimal_real(text)?
-    } else {
-        integer(text)? as f64
-    };
-    Some((value, end))
-}
-
-fn integer(text: &[u8]) -> Option<i64> {
-    let (negative, digits) = match text {
-        [b'-', rest @ ..] => (true, rest),
-        [b'+', rest @ ..] => (false, rest),
-        _ => (false, text),
-    };
-    if digits.is_empty() || digits.len() > 18 || !digits.iter().all(u8::is_ascii_digit) {
+    let (x, end, real) = decimal(bytes, pos)?;
+    if bytes
+        .get(end)
+        .is_some_and(|b| matches!(b, b'0'..=b'9' | b'+' | b'-' | b'.' | b'E' | b'e'))
+    {
         return None;
     }
-    let magnitude = digits.iter().fold(0i64, |n, d| n * 10 + i64::from(d - b'0'));
-    Some(if negative { -magnitude } else { magnitude })
+    Some((if real || x != 0.0 { x } else { 0.0 }, end))
 }
 
 /// `#id` at `pos` (up to nine digits, so that it cannot overflow) and the offset after it.

@@ -230,10 +230,10 @@ fn list_end(bytes: &[u8], open: usize) -> Result<usize, SyntaxError> {
     let mut depth = 0usize;
     let mut pos = open;
     loop {
-        let Some(i) = memchr::memchr3(b'(', b')', b'\'', &bytes[pos..]) else {
+        let Some(at) = lex::find_any(bytes, pos, [b'(', b')', b'\'']) else {
             return Err(syntax(open, "this `(` is never closed"));
         };
-        pos += i;
+        pos = at;
         match bytes[pos] {
             b'(' => depth += 1,
             b')' => {
@@ -494,43 +494,56 @@ const EXACT_POWERS_OF_TEN: [f64; 23] = [
 /// path), so the result is exactly what `str::parse` gives. `None` for anything else (more
 /// digits, a larger exponent, a malformed number), which `str::parse` then decides.
 pub(super) fn decimal_real(text: &[u8]) -> Option<f64> {
-    let (negative, mut i) = match text.first()? {
-        b'-' => (true, 1),
-        b'+' => (false, 1),
-        _ => (false, 0),
+    match decimal(text, 0)? {
+        (x, end, _) if end == text.len() => Some(x),
+        _ => None,
+    }
+}
+
+/// The decimal number of [`decimal_real`]'s fast path that starts at `pos`: its value, the
+/// offset after it, and whether it is written as a real (with a point or an exponent).
+pub(super) fn decimal(bytes: &[u8], pos: usize) -> Option<(f64, usize, bool)> {
+    let digit = |i: usize| bytes.get(i).map(|b| b.wrapping_sub(b'0')).filter(|d| *d < 10);
+    let (negative, mut i) = match bytes.get(pos) {
+        Some(b'-') => (true, pos + 1),
+        Some(b'+') => (false, pos + 1),
+        _ => (false, pos),
     };
+    // Wrapping: more than 19 digits may overflow, and are refused below.
     let mut digits: u64 = 0;
-    let mut count = 0;
-    let mut exponent: i32 = 0;
-    let mut after_point = false;
-    while let Some(&b) = text.get(i) {
-        match b {
-            b'0'..=b'9' => {
-                count += 1;
-                if count > 19 {
-                    return None;
-                }
-                digits = digits * 10 + u64::from(b - b'0');
-                exponent -= i32::from(after_point);
-            }
-            b'.' if !after_point => after_point = true,
-            _ => break,
-        }
+    let start = i;
+    while let Some(d) = digit(i) {
+        digits = digits.wrapping_mul(10).wrapping_add(u64::from(d));
         i += 1;
     }
-    if count == 0 {
+    let mut exponent: i32 = 0;
+    let mut real = false;
+    let mut count = i - start;
+    if bytes.get(i) == Some(&b'.') {
+        real = true;
+        i += 1;
+        let fraction = i;
+        while let Some(d) = digit(i) {
+            digits = digits.wrapping_mul(10).wrapping_add(u64::from(d));
+            i += 1;
+        }
+        exponent = -((i - fraction) as i32);
+        count += i - fraction;
+    }
+    if count == 0 || count > 19 || digits > 1 << 53 {
         return None;
     }
-    if let Some(b'E' | b'e') = text.get(i) {
-        let (negative_exponent, mut j) = match text.get(i + 1) {
+    if let Some(b'E' | b'e') = bytes.get(i) {
+        real = true;
+        let (negative_exponent, mut j) = match bytes.get(i + 1) {
             Some(b'-') => (true, i + 2),
             Some(b'+') => (false, i + 2),
             _ => (false, i + 1),
         };
         let start = j;
         let mut e: i32 = 0;
-        while let Some(&d) = text.get(j).filter(|d| d.is_ascii_digit() && j - start < 4) {
-            e = e * 10 + i32::from(d - b'0');
+        while let Some(d) = digit(j).filter(|_| j - start < 4) {
+            e = e * 10 + i32::from(d);
             j += 1;
         }
         if j == start {
@@ -539,16 +552,13 @@ pub(super) fn decimal_real(text: &[u8]) -> Option<f64> {
         exponent += if negative_exponent { -e } else { e };
         i = j;
     }
-    if i != text.len() || digits > 1 << 53 {
-        return None;
-    }
     let power = *EXACT_POWERS_OF_TEN.get(exponent.unsigned_abs() as usize)?;
     let magnitude = if exponent < 0 {
         digits as f64 / power
     } else {
         digits as f64 * power
     };
-    Some(if negative { -magnitude } else { magnitude })
+    Some((if negative { -magnitude } else { magnitude }, i, real))
 }
 
 #[cfg(test)]
