@@ -131,16 +131,28 @@ impl Table {
     }
 
     /// Every instance in id order.
-    fn iter(&self) -> Box<dyn Iterator<Item = (u32, Slot)> + '_> {
+    fn iter(&self) -> TableIter<'_> {
         match self {
-            Table::Dense { slots, .. } => Box::new(
-                slots
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, s)| !s.is_empty())
-                    .map(|(i, s)| (i as u32, *s)),
-            ),
-            Table::Sparse(pairs) => Box::new(pairs.iter().copied()),
+            Table::Dense { slots, .. } => TableIter::Dense(slots.iter().enumerate()),
+            Table::Sparse(pairs) => TableIter::Sparse(pairs.iter()),
+        }
+    }
+}
+
+/// [`Table::iter`]: a plain enum rather than a boxed iterator, so that the filters of
+/// [`StepFile::instances_of`] compile into one loop over the slots.
+enum TableIter<'a> {
+    Dense(std::iter::Enumerate<std::slice::Iter<'a, Slot>>),
+    Sparse(std::slice::Iter<'a, (u32, Slot)>),
+}
+
+impl Iterator for TableIter<'_> {
+    type Item = (u32, Slot);
+
+    fn next(&mut self) -> Option<(u32, Slot)> {
+        match self {
+            TableIter::Dense(slots) => slots.find(|(_, s)| !s.is_empty()).map(|(i, s)| (i as u32, *s)),
+            TableIter::Sparse(pairs) => pairs.next().copied(),
         }
     }
 }
