@@ -568,6 +568,8 @@ impl<'a> Indexer<'a> {
         pos = self.trivia(pos + 1)?;
         let (ty, args) = if bytes.get(pos) == Some(&b'(') {
             (COMPLEX, pos)
+        } else if let Some(known) = self.known_type(pos) {
+            known
         } else {
             let name_end = lex::keyword_end(bytes, pos);
             if name_end == pos {
@@ -593,6 +595,16 @@ impl<'a> Indexer<'a> {
             },
         );
         Ok(end)
+    }
+
+    /// A type name seen before and directly followed by `(` (the usual case): its id and the
+    /// offset of the `(`, without checking the name byte by byte, as the map only holds names
+    /// that were checked when first seen.
+    fn known_type(&self, pos: usize) -> Option<(u16, usize)> {
+        // Longer names take the general path, and a missing `(` does not send the search on.
+        let window = self.bytes.get(pos..(pos + 64).min(self.bytes.len()))?;
+        let open = pos + lex::find_any(window, 0, [b'('])?;
+        self.type_ids.get(&self.bytes[pos..open]).map(|&id| (id, open))
     }
 
     fn type_id(&mut self, name: &[u8], at: usize) -> Result<u16, Diagnostic> {
