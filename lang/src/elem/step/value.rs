@@ -333,28 +333,34 @@ pub fn split_parameters(
                     return Ok((count, pos));
                 }
             }
-            b',' if depth == 1 => {
-                if let Some(s) = starts.get_mut(count) {
-                    *s = (pos + 1) as u32;
+            b',' => {
+                if depth == 1 {
+                    if let Some(s) = starts.get_mut(count) {
+                        *s = (pos + 1) as u32;
+                    }
+                    count += 1;
                 }
-                count += 1;
             }
-            b'\'' => {
-                pos = lex::string_end(bytes, pos)?;
+            _ => {
+                pos = skip_quoted(bytes, pos)?;
                 continue;
             }
-            b'"' => {
-                pos = lex::binary_end(bytes, pos)?;
-                continue;
-            }
-            b'/' if bytes.get(pos + 1) == Some(&b'*') => {
-                pos = lex::skip_trivia(bytes, pos)?;
-                continue;
-            }
-            _ => {}
         }
         pos += 1;
     }
+}
+
+/// After a `'`, `"` or `/` at `pos` that [`split_parameters`] stopped at: the offset after the
+/// string, binary or comment it starts (or after a plain `/`). Out of line, so that the loop
+/// over parentheses and commas keeps its state in registers.
+#[inline(never)]
+fn skip_quoted(bytes: &[u8], pos: usize) -> Result<usize, SyntaxError> {
+    Ok(match bytes[pos] {
+        b'\'' => lex::string_end(bytes, pos)?,
+        b'"' => lex::binary_end(bytes, pos)?,
+        _ if bytes.get(pos + 1) == Some(&b'*') => lex::skip_trivia(bytes, pos)?,
+        _ => pos + 1,
+    })
 }
 
 /// The bytes [`split_parameters`] stops at.
