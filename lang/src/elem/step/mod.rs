@@ -337,7 +337,7 @@ struct Indexer<'a> {
     bytes: &'a [u8],
     table: Table,
     types: Vec<String>,
-    type_ids: FxHashMap<Box<[u8]>, u16>,
+    type_ids: TypeNames,
 }
 
 struct Indexed {
@@ -385,7 +385,7 @@ impl<'a> Indexer<'a> {
                 count: 0,
             },
             types: Vec::new(),
-            type_ids: HashMap::default(),
+            type_ids: TypeNames::default(),
         };
         let mut pos = ix.trivia(0)?;
         if !bytes[pos..].starts_with(b"ISO-10303-21") {
@@ -604,11 +604,11 @@ impl<'a> Indexer<'a> {
         // Longer names take the general path, and a missing `(` does not send the search on.
         let window = self.bytes.get(pos..(pos + 64).min(self.bytes.len()))?;
         let open = pos + lex::find_any(window, 0, [b'('])?;
-        self.type_ids.get(&self.bytes[pos..open]).map(|&id| (id, open))
+        self.type_ids.get(&self.bytes[pos..open]).map(|id| (id, open))
     }
 
     fn type_id(&mut self, name: &[u8], at: usize) -> Result<u16, Diagnostic> {
-        if let Some(&id) = self.type_ids.get(name) {
+        if let Some(id) = self.type_ids.get(name) {
             return Ok(id);
         }
         let id = u16::try_from(self.types.len())
@@ -622,9 +622,97 @@ impl<'a> Indexer<'a> {
             })?;
         self.types
             .push(String::from_utf8_lossy(name).to_ascii_uppercase());
-        self.type_ids.insert(name.into(), id);
+        self.type_ids.insert(name);
         Ok(id)
     }
+}
+
+/// Type ids by their name as written, for the index: open addressing on a hash of the name's
+/// length and its first and last eight bytes, a candidate compared eight bytes at a time. (A
+/// general hash map hashes every byte and calls memcmp, for every instance of the file.)
+#[derive(Default)]
+struct TypeNames {
+    /// The id + 1 of the name in each slot, 0 for none; a power of two long.
+    slots: Vec<u16>,
+    /// The names as written, by id.
+    names: Vec<Box<[u8]>>,
+}
+
+impl TypeNames {
+    fn get(&self, name: &[u8]) -> Option<u16> {
+        let mask = self.slots.len().checked_sub(1)?;
+        let mut at = Self::hash(name) & mask;
+        loop {
+            let id = self.slots[at].checked_sub(1)?;
+            if same_bytes(&self.names[usize::from(id)], name) {
+                return Some(id);
+            }
+            at = (at + 1) & mask;
+        }
+    }
+
+    /// Adds `name` (not there yet) with the next id.
+    fn insert(&mut self, name: &[u8]) {
+        self.names.push(name.into());
+        if self.names.len() * 2 > self.slots.len() {
+            self.slots = vec![0; (self.slots.len() * 2).max(64)];
+            for i in 0..self.names.len() {
+                self.place(i);
+            }
+        } else {
+            self.place(self.names.len() - 1);
+        }
+    }
+
+    fn place(&mut self, id: usize) {
+        let mask = self.slots.len() - 1;
+        let mut at = Self::hash(&self.names[id]) & mask;
+        while self.slots[at] != 0 {
+            at = (at + 1) & mask;
+        }
+        self.slots[at] = id as u16 + 1;
+    }
+
+    fn hash(name: &[u8]) -> usize {
+        let (first, last) = end_words(name);
+        let mixed = (first ^ last.rotate_left(29) ^ name.len() as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        (mixed >> 32) as usize
+    }
+}
+
+/// The first and the last eight bytes of `bytes` as words (one zero-padded word, twice, for
+/// fewer than eight).
+fn end_words(bytes: &[u8]) -> (u64, u64) {
+    match bytes.len() {
+        0..8 => {
+            let word = bytes.iter().rev().fold(0, |word, &b| word << 8 | u64::from(b));
+            (word, word)
+        }
+        n => (word_at(bytes, 0), word_at(bytes, n - 8)),
+    }
+}
+
+fn word_at(bytes: &[u8], at: usize) -> u64 {
+    u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"))
+}
+
+/// `a == b`, eight bytes at a time and without a call, for short names.
+fn same_bytes(a: &[u8], b: &[u8]) -> bool {
+    let n = a.len();
+    if n != b.len() {
+        return false;
+    }
+    if n < 8 {
+        return end_words(a) == end_words(b);
+    }
+    let mut at = 0;
+    while at + 8 < n {
+        if word_at(a, at) != word_at(b, at) {
+            return false;
+        }
+        at += 8;
+    }
+    word_at(a, n - 8) == word_at(b, n - 8)
 }
 
 /// A hash map with [`FxHasher`].
@@ -700,6 +788,26 @@ mod tests {
             vec![2, 10]
         );
         assert_eq!(step.line_of(a.span.start), 6);
+    }
+
+    proptest::proptest! {
+        /// Names that share lengths, first and last bytes (a small alphabet) are told apart,
+        /// and only names inserted are found.
+        #[test]
+        fn type_names_find_exactly_the_names_inserted(
+            names in proptest::collection::hash_set("[AB_]{0,20}", 0..200),
+            probes in proptest::collection::vec("[AB_]{0,20}", 0..50),
+        ) {
+            let mut table = TypeNames::default();
+            let mut ids = HashMap::new();
+            for (id, name) in names.iter().enumerate() {
+                table.insert(name.as_bytes());
+                ids.insert(name.as_bytes(), id as u16);
+            }
+            for name in names.iter().chain(&probes) {
+                proptest::prop_assert_eq!(table.get(name.as_bytes()), ids.get(name.as_bytes()).copied());
+            }
+        }
     }
 
     #[test]
