@@ -358,11 +358,11 @@ impl<'f> Model<'f> {
                     &["IFCCARTESIANPOINTLIST2D", "IFCCARTESIANPOINTLIST3D"],
                 )?;
                 let points: Vec<Point2<f64>> = self
-                    .point_list(&list)?
-                    .iter()
-                    .map(|p| Point2::new(p.x, p.y))
+                    .coordinates_mm(&list)?
+                    .map(|[x, y, _]| Point2::new(x, y))
                     .collect();
                 match curve.opt_list(1, "Segments")? {
+                    None if out.points.is_empty() => out.points = points,
                     None => out.points.extend(points),
                     Some(segments) => {
                         for segment in segments.iter() {
@@ -524,12 +524,16 @@ impl<'f> Model<'f> {
 
     /// The points of an IfcCartesianPointList2D/3D (mm).
     pub fn point_list(&self, list: &Ent<'f>) -> Result<Vec<Point3<f64>>, Diagnostic> {
+        Ok(self.coordinates_mm(list)?.map(Point3::from).collect())
+    }
+
+    /// The coordinates of an IfcCartesianPointList2D/3D in mm, `z` = 0 for 2D.
+    fn coordinates_mm(&self, list: &Ent<'f>) -> Result<impl Iterator<Item = [f64; 3]>, Diagnostic> {
         let mm = self.mm;
         Ok(list
             .coordinates(0, "CoordList")?
             .into_iter()
-            .map(|[x, y, z]| Point3::new(x * mm, y * mm, z * mm))
-            .collect())
+            .map(move |xyz| xyz.map(|c| c * mm)))
     }
 
     /// IfcCartesianTransformationOperator3D (uniform or not) as a matrix (IFC's BaseAxis).

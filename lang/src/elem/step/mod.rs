@@ -78,7 +78,9 @@ impl Table {
         if let Table::Dense { slots, count } = self {
             let at = id as usize;
             if at >= slots.len() && at <= 2 * *count + 1024 {
-                slots.resize(at, Slot::default());
+                if at > slots.len() {
+                    slots.resize(at, Slot::default());
+                }
                 slots.push(slot);
                 *count += 1;
                 return;
