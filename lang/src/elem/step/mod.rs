@@ -132,29 +132,31 @@ impl Table {
         }
     }
 
-    /// Every instance in id order.
-    fn iter(&self) -> TableIter<'_> {
+    /// The instances whose slot passes `keep`, in id order.
+    fn iter_where<F: FnMut(&Slot) -> bool>(&self, keep: F) -> TableIter<'_, F> {
         match self {
-            Table::Dense { slots, .. } => TableIter::Dense(slots.iter().enumerate()),
-            Table::Sparse(pairs) => TableIter::Sparse(pairs.iter()),
+            Table::Dense { slots, .. } => TableIter::Dense(slots.iter().enumerate(), keep),
+            Table::Sparse(pairs) => TableIter::Sparse(pairs.iter(), keep),
         }
     }
 }
 
-/// [`Table::iter`]: a plain enum rather than a boxed iterator, so that the filters of
-/// [`StepFile::instances_of`] compile into one loop over the slots.
-enum TableIter<'a> {
-    Dense(std::iter::Enumerate<std::slice::Iter<'a, Slot>>),
-    Sparse(std::slice::Iter<'a, (u32, Slot)>),
+/// [`Table::iter_where`]: a plain enum rather than a boxed iterator, with the filter inside
+/// the search, so that a scan for some types is one tight loop over the slots.
+enum TableIter<'a, F> {
+    Dense(std::iter::Enumerate<std::slice::Iter<'a, Slot>>, F),
+    Sparse(std::slice::Iter<'a, (u32, Slot)>, F),
 }
 
-impl Iterator for TableIter<'_> {
+impl<F: FnMut(&Slot) -> bool> Iterator for TableIter<'_, F> {
     type Item = (u32, Slot);
 
     fn next(&mut self) -> Option<(u32, Slot)> {
         match self {
-            TableIter::Dense(slots) => slots.find(|(_, s)| !s.is_empty()).map(|(i, s)| (i as u32, *s)),
-            TableIter::Sparse(pairs) => pairs.next().copied(),
+            TableIter::Dense(slots, keep) => slots
+                .find(|(_, s)| !s.is_empty() && keep(s))
+                .map(|(i, s)| (i as u32, *s)),
+            TableIter::Sparse(pairs, keep) => pairs.find(|(_, s)| keep(s)).copied(),
         }
     }
 }
@@ -309,16 +311,14 @@ impl StepFile {
     pub fn instances_of<'s>(&'s self, names: &[&str]) -> impl Iterator<Item = Instance<'s>> + 's {
         let wanted: Vec<bool> = self.types.iter().map(|t| names.contains(&t.as_str())).collect();
         self.table
-            .iter()
-            .filter(move |(_, s)| s.ty != COMPLEX && wanted[s.ty as usize])
+            .iter_where(move |s| s.ty != COMPLEX && wanted[s.ty as usize])
             .map(|(id, s)| self.instance(id, s))
     }
 
     /// The complex instances, in id order.
     pub fn complex_instances(&self) -> impl Iterator<Item = Instance<'_>> + '_ {
         self.table
-            .iter()
-            .filter(|(_, s)| s.ty == COMPLEX)
+            .iter_where(|s| s.ty == COMPLEX)
             .map(|(id, s)| self.instance(id, s))
     }
 
