@@ -219,10 +219,12 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         });
     }
 
-    // Each wall's ElemRep, frame and size; extracted walls become reference candidates from
-    // the geometry just computed (the other candidates are read below).
-    let mut extracted: Vec<(u32, ElemRep, wall::Frame, [f64; 3])> = Vec::new();
-    let mut wall_candidates = Vec::new();
+    // Each wall's ElemRep, and its step id, frame and size; extracted walls become reference
+    // candidates from the geometry just computed (the other candidates are read below). Sized
+    // for every wall up front: growing them would copy them, at the peak of memory.
+    let mut reps: Vec<ElemRep> = Vec::with_capacity(walls.len());
+    let mut extracted: Vec<(u32, wall::Frame, [f64; 3])> = Vec::with_capacity(walls.len());
+    let mut wall_candidates = Vec::with_capacity(walls.len());
     let mut notes: Vec<(Diagnostic, Option<String>, u32)> = Vec::new();
     for wall in &walls {
         match model.wall(wall, &relations) {
@@ -242,7 +244,8 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                     geometry.frame.x,
                 ));
                 let size = [geometry.length, geometry.thickness, geometry.height];
-                extracted.push((wall.id(), rep, geometry.frame, size));
+                reps.push(rep);
+                extracted.push((wall.id(), geometry.frame, size));
             }
             Err(e) => diagnostics.push(e),
         }
@@ -266,8 +269,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         ),
         None => None,
     };
-    for (step_id, rep, frame, size) in &mut extracted {
-        let (step_id, size) = (*step_id, *size);
+    for (rep, &(step_id, ref frame, size)) in reps.iter_mut().zip(&extracted) {
         rep.reference = match &chosen {
             Some(c) => c.against(frame, size, options.touch_tolerance).map(|(r, touching)| {
                 if !touching {
@@ -289,7 +291,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
             None => index.touching(step_id, frame, size, options.touch_tolerance),
         };
     }
-    let reps: Vec<ElemRep> = extracted.into_iter().map(|e| rounded(e.1)).collect();
+    reps.iter_mut().for_each(round);
 
     let mut warnings: Vec<ElemWarning> = diagnostics
         .iter()
@@ -431,7 +433,7 @@ impl<'f> Model<'f> {
 }
 
 /// Lengths rounded to 1e-6 mm, directions to 1e-12, −0 written as 0: stable output.
-fn rounded(mut rep: ElemRep) -> ElemRep {
+fn round(rep: &mut ElemRep) {
     let len = |x: &mut f64| *x = round_to(*x, 1e6);
     let dir = |v: &mut [f64; 3]| v.iter_mut().for_each(|x| *x = round_to(*x, 1e12));
     let w = &mut rep.wall;
@@ -460,7 +462,6 @@ fn rounded(mut rep: ElemRep) -> ElemRep {
         len(offset);
         len(face_x);
     }
-    rep
 }
 
 fn round_to(x: f64, per_unit: f64) -> f64 {
