@@ -302,16 +302,12 @@ impl<'f> Ent<'f> {
     }
 
     /// The references of a list attribute, each with its span; `$` gives an empty list.
-    pub fn refs(&self, index: usize, name: &str) -> Result<Vec<(u32, Span)>, Diagnostic> {
-        let mut refs = Vec::new();
-        if let Some(()) = self
-            .plain(index)
-            .and_then(|(b, s, c)| plain::references(b, s, c, &mut refs))
-        {
-            return Ok(refs);
+    pub fn refs(&self, index: usize, name: &str) -> Result<Refs<'f>, Diagnostic> {
+        if let Some(refs) = self.plain(index).and_then(|(b, s, c)| plain::references(b, s, c)) {
+            return Ok(Refs::Plain(refs));
         }
         let Some(list) = self.opt_list(index, name)? else {
-            return Ok(Vec::new());
+            return Ok(Refs::Decoded(Vec::new().into_iter()));
         };
         list.iter()
             .map(|item| match item.map_err(|e| syntax_error(&self.inst, e))? {
@@ -326,7 +322,8 @@ impl<'f> Ent<'f> {
                     ),
                 )),
             })
-            .collect()
+            .collect::<Result<Vec<_>, _>>()
+            .map(|refs| Refs::Decoded(refs.into_iter()))
     }
 
     /// The 2 or 3 numbers of a list attribute (coordinates, direction ratios), without
@@ -372,7 +369,8 @@ impl<'f> Ent<'f> {
     /// The coordinate lists of a list attribute (an IfcCartesianPointList's CoordList), each
     /// as [`Ent::xyz`] gives it.
     pub fn coordinates(&self, index: usize, name: &str) -> Result<Vec<[f64; 3]>, Diagnostic> {
-        let mut points = Vec::new();
+        // Room for a closed rectangle (five points), the commonest outline.
+        let mut points = Vec::with_capacity(5);
         if let Some(()) = self
             .plain(index)
             .and_then(|(b, s, c)| plain::coordinates(b, s, c, &mut points))
@@ -413,6 +411,24 @@ impl<'f> Ent<'f> {
                 ),
             )
         })
+    }
+}
+
+/// The references of a list attribute ([`Ent::refs`]): read as they are iterated when the
+/// list is plain, decoded up front otherwise.
+pub enum Refs<'f> {
+    Plain(plain::References<'f>),
+    Decoded(std::vec::IntoIter<(u32, Span)>),
+}
+
+impl Iterator for Refs<'_> {
+    type Item = (u32, Span);
+
+    fn next(&mut self) -> Option<(u32, Span)> {
+        match self {
+            Refs::Plain(refs) => refs.next(),
+            Refs::Decoded(refs) => refs.next(),
+        }
     }
 }
 

@@ -104,6 +104,8 @@ pub struct Model<'f> {
     /// One file plane-angle unit in radians.
     pub angle_rad: f64,
     placements: FxHashMap<u32, Matrix4<f64>>,
+    /// Scratch space of [`Model::object_placement`].
+    placement_chain: Vec<Ent<'f>>,
     /// Normalised IfcDirections.
     directions: IdCache<Vector3<f64>>,
     /// Total thickness of IfcMaterialLayerSets (mm).
@@ -181,6 +183,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         mm: units.mm(),
         angle_rad: units.angle_rad,
         placements: FxHashMap::default(),
+        placement_chain: Vec::new(),
         directions: IdCache::new(),
         layer_sums: IdCache::new(),
     };

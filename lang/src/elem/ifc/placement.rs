@@ -119,17 +119,38 @@ impl<'f> Model<'f> {
         let Some(first) = owner.opt_ref(index, "ObjectPlacement")? else {
             return Ok(Matrix4::identity());
         };
-        let mut chain: Vec<Ent<'f>> = Vec::new();
+        // The chain's vector is kept from call to call: every element has a placement.
+        let mut chain = std::mem::take(&mut self.placement_chain);
+        chain.clear();
+        let placement = self.follow_placements(owner, index, first, shared, &mut chain);
+        self.placement_chain = chain;
+        placement
+    }
+
+    /// [`Model::object_placement`] from the placement `first` that attribute `index` of `owner`
+    /// refers to, collecting the placements followed in `chain`.
+    fn follow_placements(
+        &mut self,
+        owner: &Ent<'f>,
+        index: usize,
+        first: u32,
+        shared: bool,
+        chain: &mut Vec<Ent<'f>>,
+    ) -> Result<Matrix4<f64>, Diagnostic> {
         let mut base = Matrix4::identity();
-        // (placement id, the instance referring to it, where): looked up in the cache before
-        // it is decoded, since most chains end in a shared storey or wall placement.
-        let mut next = Some((first, *owner, At::Attr(index)));
-        while let Some((id, referrer, at)) = next.take() {
+        // Looked up in the cache before it is decoded, since most chains end in a shared
+        // storey or wall placement.
+        let mut next = Some(first);
+        while let Some(id) = next.take() {
             if let Some(known) = self.placements.get(&id) {
                 base = *known;
                 break;
             }
-            let p = ent(self.step, id, Some((&referrer, at)))?;
+            let (referrer, at) = match chain.last() {
+                Some(previous) => (previous, At::Attr(0)),
+                None => (owner, At::Attr(index)),
+            };
+            let p = ent(self.step, id, Some((referrer, at)))?;
             if let Some(at) = chain.iter().position(|c| c.id() == p.id()) {
                 let members: Vec<String> = chain[at..].iter().map(|c| format!("#{}", c.id())).collect();
                 let mut d = Diagnostic::error(
@@ -162,7 +183,7 @@ impl<'f> Model<'f> {
                     .with_hint("grid and linear placements are not read; export with local placements")
                     .with_label(owner.inst.head_span(), "placing this element"));
             }
-            next = p.opt_ref(0, "PlacementRelTo")?.map(|id| (id, p, At::Attr(0)));
+            next = p.opt_ref(0, "PlacementRelTo")?;
             chain.push(p);
         }
         // Only parents (and shared leaves) are cached: they are what other placements share;

@@ -56,7 +56,6 @@ impl Relations {
                     .ok_or_else(|| rel.error(relating_at, "the relating object", "is required"))?;
                 let related: Vec<u32> = if rel.is_list(related_at) {
                     rel.refs(related_at, "RelatedObjects")?
-                        .into_iter()
                         .map(|(id, _)| id)
                         .collect()
                 } else {

@@ -583,7 +583,7 @@ impl<'f> Model<'f> {
 
     /// The axis an `Axis` representation describes: its first curve item.
     pub fn axis_of(&self, rep: &Ent<'f>) -> Result<Option<Axis>, Diagnostic> {
-        let Some(&(id, span)) = rep.refs(3, "Items")?.first() else {
+        let Some((id, span)) = rep.refs(3, "Items")?.next() else {
             return Ok(None);
         };
         let item = rep.follow_item(self.step, id, span)?;

@@ -145,9 +145,9 @@ pub fn coordinates(bytes: &[u8], start: usize, close: usize, out: &mut Vec<[f64;
     ends_parameter(bytes, pos + 1, close)
 }
 
-/// A list of references, appended to `out` with the span of each. On `None`, `out` may hold
-/// part of the list.
-pub fn references(bytes: &[u8], start: usize, close: usize, out: &mut Vec<(u32, Span)>) -> Option<()> {
+/// A list of references, each with its span: checked in one pass, then read as it is
+/// iterated, without a vector.
+pub fn references(bytes: &[u8], start: usize, close: usize) -> Option<References<'_>> {
     let open = spaces(bytes, start);
     if bytes.get(open) != Some(&b'(') {
         return None;
@@ -155,8 +155,7 @@ pub fn references(bytes: &[u8], start: usize, close: usize, out: &mut Vec<(u32, 
     let mut pos = spaces(bytes, open + 1);
     if bytes.get(pos) != Some(&b')') {
         loop {
-            let (id, end) = reference_at(bytes, pos)?;
-            out.push((id, Span::new(pos, end)));
+            let (_, end) = reference_at(bytes, pos)?;
             pos = spaces(bytes, end);
             match bytes.get(pos)? {
                 b',' => pos = spaces(bytes, pos + 1),
@@ -165,7 +164,27 @@ pub fn references(bytes: &[u8], start: usize, close: usize, out: &mut Vec<(u32, 
             }
         }
     }
-    ends_parameter(bytes, pos + 1, close)
+    ends_parameter(bytes, pos + 1, close)?;
+    Some(References { bytes, pos: open + 1 })
+}
+
+/// The items of a list that [`references`] has checked.
+#[derive(Debug, Clone)]
+pub struct References<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl Iterator for References<'_> {
+    type Item = (u32, Span);
+
+    fn next(&mut self) -> Option<(u32, Span)> {
+        let pos = spaces(self.bytes, self.pos);
+        let (id, end) = reference_at(self.bytes, pos)?;
+        let after = spaces(self.bytes, end);
+        self.pos = after + usize::from(self.bytes[after] == b',');
+        Some((id, Span::new(pos, end)))
+    }
 }
 
 #[cfg(test)]
@@ -271,8 +290,8 @@ mod tests {
                     });
                     prop_assert_eq!(expected, Some(points), "{}", text);
                 }
-                let mut refs = Vec::new();
-                if references(bytes, start, close, &mut refs).is_some() {
+                if let Some(refs) = references(bytes, start, close) {
+                    let refs: Vec<(u32, Span)> = refs.collect();
                     let expected: Option<Vec<(u32, Span)>> = list.and_then(|l| {
                         l.iter()
                             .map(|item| match item.ok()? {
@@ -303,11 +322,8 @@ mod tests {
         let mut points = Vec::new();
         assert_eq!(coordinates(text, at(4), close, &mut points), Some(()));
         assert_eq!(points, vec![[0.0, 0.0, 0.0], [5.0, 0.0, 1.0]]);
-        let mut refs = Vec::new();
-        assert_eq!(references(text, at(5), close, &mut refs), Some(()));
-        assert_eq!(refs.iter().map(|r| r.0).collect::<Vec<_>>(), vec![1, 22]);
-        let mut none = Vec::new();
-        assert_eq!(references(text, at(6), close, &mut none), Some(()));
-        assert!(none.is_empty());
+        let refs: Vec<u32> = references(text, at(5), close).unwrap().map(|r| r.0).collect();
+        assert_eq!(refs, vec![1, 22]);
+        assert_eq!(references(text, at(6), close).unwrap().count(), 0);
     }
 }
