@@ -20,6 +20,7 @@ pub struct Ent<'f> {
     len: usize,
 }
 
+#[cold]
 pub fn syntax_error(inst: &Instance<'_>, e: SyntaxError) -> Diagnostic {
     Diagnostic::error(
         codes::SYNTAX,
@@ -40,38 +41,10 @@ pub enum At {
 /// Finds instance `id`; `from` is the referring instance and where in it, for the message if
 /// it is missing.
 pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, At)>) -> Result<Ent<'f>, Diagnostic> {
-    let from = from.map(|(referrer, at)| {
-        let span = move || match at {
-            At::Attr(i) => referrer.attr_span(i),
-            At::Span(s) => s,
-        };
-        (referrer, span)
-    });
-    let Some(inst) = step.get(id) else {
-        return Err(match from {
-            Some((referrer, span)) => Diagnostic::error(
-                codes::DANGLING_REFERENCE,
-                span(),
-                format!("{} refers to #{id}, which is not in the file", referrer.name()),
-            )
-            .with_label(referrer.inst.head_span(), "in this instance")
-            .with_hint("the file is incomplete or was edited by hand; export it again"),
-            None => Diagnostic::error(
-                codes::DANGLING_REFERENCE,
-                Span::at(0),
-                format!("#{id} is not in the file"),
-            ),
-        });
+    let inst = match step.get(id) {
+        Some(inst) if !inst.is_complex() => inst,
+        found => return Err(unreadable(id, found, from)),
     };
-    if inst.is_complex() {
-        let span = from.map_or(inst.head_span(), |(_, s)| s());
-        return Err(Diagnostic::error(
-            codes::BAD_ATTRIBUTE,
-            span,
-            format!("#{id} is a complex instance, which this reader does not decode"),
-        )
-        .with_label(inst.head_span(), "defined here"));
-    }
     let mut starts = [0u32; MAX_ATTRS];
     let (len, close) = split_parameters(inst.bytes(), inst.args_offset(), &mut starts)
         .map_err(|e| syntax_error(&inst, e))?;
@@ -81,6 +54,42 @@ pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, At)>) -> Res
         close: close as u32,
         len,
     })
+}
+
+/// Why instance `id` cannot be an [`Ent`]: it is missing (`found` is `None`) or complex.
+/// `from` is where it is referred to.
+#[cold]
+fn unreadable<'f>(id: u32, found: Option<Instance<'f>>, from: Option<(&Ent<'f>, At)>) -> Diagnostic {
+    let from = from.map(|(referrer, at)| {
+        let span = match at {
+            At::Attr(i) => referrer.attr_span(i),
+            At::Span(s) => s,
+        };
+        (referrer, span)
+    });
+    let Some(inst) = found else {
+        return match from {
+            Some((referrer, span)) => Diagnostic::error(
+                codes::DANGLING_REFERENCE,
+                span,
+                format!("{} refers to #{id}, which is not in the file", referrer.name()),
+            )
+            .with_label(referrer.inst.head_span(), "in this instance")
+            .with_hint("the file is incomplete or was edited by hand; export it again"),
+            None => Diagnostic::error(
+                codes::DANGLING_REFERENCE,
+                Span::at(0),
+                format!("#{id} is not in the file"),
+            ),
+        };
+    };
+    let span = from.map_or(inst.head_span(), |(_, s)| s);
+    Diagnostic::error(
+        codes::BAD_ATTRIBUTE,
+        span,
+        format!("#{id} is a complex instance, which this reader does not decode"),
+    )
+    .with_label(inst.head_span(), "defined here")
 }
 
 /// Instance `id`, related by relationship `rel` (attribute `index`): the relationship is
@@ -114,6 +123,7 @@ impl<'f> Ent<'f> {
     }
 
     /// An error about attribute `index` (`name` as in the IFC schema).
+    #[cold]
     pub fn error(&self, index: usize, name: &str, message: impl std::fmt::Display) -> Diagnostic {
         let span = self.attr_span(index);
         Diagnostic::error(
@@ -433,6 +443,7 @@ impl Iterator for Refs<'_> {
 }
 
 /// `IFCLOCALPLACEMENT` or `one of IFCA, IFCB`.
+#[cold]
 fn one_of(types: &[&str]) -> String {
     match types {
         [one] => one.to_string(),
