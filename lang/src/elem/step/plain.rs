@@ -87,28 +87,37 @@ pub fn real(bytes: &[u8], start: usize, close: usize) -> Option<f64> {
     Some(x)
 }
 
-/// The list of numbers opened at `open` into `out`: how many, and the offset after its `)`.
-/// `None` for more numbers than `out` holds.
-fn numbers_in(bytes: &[u8], open: usize, out: &mut [f64]) -> Option<(usize, usize)> {
+/// Walks the plain list opened at `open`: `item` reads the item starting at the offset it is
+/// given and returns the offset after it. The offset after the list's `)`.
+fn items_in(bytes: &[u8], open: usize, mut item: impl FnMut(usize) -> Option<usize>) -> Option<usize> {
     if bytes.get(open) != Some(&b'(') {
         return None;
     }
     let mut pos = spaces(bytes, open + 1);
     if bytes.get(pos) == Some(&b')') {
-        return Some((0, pos + 1));
+        return Some(pos + 1);
     }
-    let mut n = 0;
     loop {
-        let (x, end) = number(bytes, pos)?;
-        *out.get_mut(n)? = x;
-        n += 1;
-        pos = spaces(bytes, end);
+        pos = spaces(bytes, item(pos)?);
         match bytes.get(pos)? {
             b',' => pos = spaces(bytes, pos + 1),
-            b')' => return Some((n, pos + 1)),
+            b')' => return Some(pos + 1),
             _ => return None,
         }
     }
+}
+
+/// The list of numbers opened at `open` into `out`: how many, and the offset after its `)`.
+/// `None` for more numbers than `out` holds.
+fn numbers_in(bytes: &[u8], open: usize, out: &mut [f64]) -> Option<(usize, usize)> {
+    let mut n = 0;
+    let end = items_in(bytes, open, |pos| {
+        let (x, end) = number(bytes, pos)?;
+        *out.get_mut(n)? = x;
+        n += 1;
+        Some(end)
+    })?;
+    Some((n, end))
 }
 
 /// A list of numbers into `out`; how many there are.
@@ -121,50 +130,21 @@ pub fn numbers(bytes: &[u8], start: usize, close: usize, out: &mut [f64]) -> Opt
 /// A list of lists of two or three numbers (`IfcCartesianPointList`'s CoordList), appended to
 /// `out` as `[x, y, z]` (`z` = 0 for two). On `None`, `out` may hold part of the list.
 pub fn coordinates(bytes: &[u8], start: usize, close: usize, out: &mut Vec<[f64; 3]>) -> Option<()> {
-    let open = spaces(bytes, start);
-    if bytes.get(open) != Some(&b'(') {
-        return None;
-    }
-    let mut pos = spaces(bytes, open + 1);
-    if bytes.get(pos) != Some(&b')') {
-        loop {
-            let mut xyz = [0.0; 3];
-            let (n, end) = numbers_in(bytes, pos, &mut xyz)?;
-            if n < 2 {
-                return None;
-            }
-            out.push(xyz);
-            pos = spaces(bytes, end);
-            match bytes.get(pos)? {
-                b',' => pos = spaces(bytes, pos + 1),
-                b')' => break,
-                _ => return None,
-            }
-        }
-    }
-    ends_parameter(bytes, pos + 1, close)
+    let end = items_in(bytes, spaces(bytes, start), |pos| {
+        let mut xyz = [0.0; 3];
+        let (n, end) = numbers_in(bytes, pos, &mut xyz)?;
+        out.push(xyz);
+        (n >= 2).then_some(end)
+    })?;
+    ends_parameter(bytes, end, close)
 }
 
 /// A list of references, each with its span: checked in one pass, then read as it is
 /// iterated, without a vector.
 pub fn references(bytes: &[u8], start: usize, close: usize) -> Option<References<'_>> {
     let open = spaces(bytes, start);
-    if bytes.get(open) != Some(&b'(') {
-        return None;
-    }
-    let mut pos = spaces(bytes, open + 1);
-    if bytes.get(pos) != Some(&b')') {
-        loop {
-            let (_, end) = reference_at(bytes, pos)?;
-            pos = spaces(bytes, end);
-            match bytes.get(pos)? {
-                b',' => pos = spaces(bytes, pos + 1),
-                b')' => break,
-                _ => return None,
-            }
-        }
-    }
-    ends_parameter(bytes, pos + 1, close)?;
+    let end = items_in(bytes, open, |pos| reference_at(bytes, pos).map(|(_, end)| end))?;
+    ends_parameter(bytes, end, close)?;
     Some(References { bytes, pos: open + 1 })
 }
 
