@@ -3,7 +3,9 @@
 
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
-use crate::elem::step::{parameter_at, split_parameters, Instance, List, StepFile, SyntaxError, Value};
+use crate::elem::step::{
+    lex, parameter_at, plain, split_parameters, Instance, List, StepFile, SyntaxError, Value,
+};
 
 /// The most attributes we decode of one instance; later ones are never read by the subset.
 const MAX_ATTRS: usize = 16;
@@ -18,6 +20,7 @@ pub struct Ent<'f> {
     len: usize,
 }
 
+#[cold]
 pub fn syntax_error(inst: &Instance<'_>, e: SyntaxError) -> Diagnostic {
     Diagnostic::error(
         codes::SYNTAX,
@@ -38,38 +41,10 @@ pub enum At {
 /// Finds instance `id`; `from` is the referring instance and where in it, for the message if
 /// it is missing.
 pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, At)>) -> Result<Ent<'f>, Diagnostic> {
-    let from = from.map(|(referrer, at)| {
-        let span = move || match at {
-            At::Attr(i) => referrer.attr_span(i),
-            At::Span(s) => s,
-        };
-        (referrer, span)
-    });
-    let Some(inst) = step.get(id) else {
-        return Err(match from {
-            Some((referrer, span)) => Diagnostic::error(
-                codes::DANGLING_REFERENCE,
-                span(),
-                format!("{} refers to #{id}, which is not in the file", referrer.name()),
-            )
-            .with_label(referrer.inst.head_span(), "in this instance")
-            .with_hint("the file is incomplete or was edited by hand; export it again"),
-            None => Diagnostic::error(
-                codes::DANGLING_REFERENCE,
-                Span::at(0),
-                format!("#{id} is not in the file"),
-            ),
-        });
+    let inst = match step.get(id) {
+        Some(inst) if !inst.is_complex() => inst,
+        found => return Err(unreadable(id, found, from)),
     };
-    if inst.is_complex() {
-        let span = from.map_or(inst.head_span(), |(_, s)| s());
-        return Err(Diagnostic::error(
-            codes::BAD_ATTRIBUTE,
-            span,
-            format!("#{id} is a complex instance, which this reader does not decode"),
-        )
-        .with_label(inst.head_span(), "defined here"));
-    }
     let mut starts = [0u32; MAX_ATTRS];
     let (len, close) = split_parameters(inst.bytes(), inst.args_offset(), &mut starts)
         .map_err(|e| syntax_error(&inst, e))?;
@@ -79,6 +54,42 @@ pub fn ent<'f>(step: &'f StepFile, id: u32, from: Option<(&Ent<'f>, At)>) -> Res
         close: close as u32,
         len,
     })
+}
+
+/// Why instance `id` cannot be an [`Ent`]: it is missing (`found` is `None`) or complex.
+/// `from` is where it is referred to.
+#[cold]
+fn unreadable<'f>(id: u32, found: Option<Instance<'f>>, from: Option<(&Ent<'f>, At)>) -> Diagnostic {
+    let from = from.map(|(referrer, at)| {
+        let span = match at {
+            At::Attr(i) => referrer.attr_span(i),
+            At::Span(s) => s,
+        };
+        (referrer, span)
+    });
+    let Some(inst) = found else {
+        return match from {
+            Some((referrer, span)) => Diagnostic::error(
+                codes::DANGLING_REFERENCE,
+                span,
+                format!("{} refers to #{id}, which is not in the file", referrer.name()),
+            )
+            .with_label(referrer.inst.head_span(), "in this instance")
+            .with_hint("the file is incomplete or was edited by hand; export it again"),
+            None => Diagnostic::error(
+                codes::DANGLING_REFERENCE,
+                Span::at(0),
+                format!("#{id} is not in the file"),
+            ),
+        };
+    };
+    let span = from.map_or(inst.head_span(), |(_, s)| s);
+    Diagnostic::error(
+        codes::BAD_ATTRIBUTE,
+        span,
+        format!("#{id} is a complex instance, which this reader does not decode"),
+    )
+    .with_label(inst.head_span(), "defined here")
 }
 
 /// Instance `id`, related by relationship `rel` (attribute `index`): the relationship is
@@ -112,6 +123,7 @@ impl<'f> Ent<'f> {
     }
 
     /// An error about attribute `index` (`name` as in the IFC schema).
+    #[cold]
     pub fn error(&self, index: usize, name: &str, message: impl std::fmt::Display) -> Diagnostic {
         let span = self.attr_span(index);
         Diagnostic::error(
@@ -142,6 +154,26 @@ impl<'f> Ent<'f> {
         )
     }
 
+    /// The file, where attribute `index` starts and where the instance's list closes: what
+    /// the [`plain`] fast paths read.
+    fn plain(&self, index: usize) -> Option<(&'f [u8], usize, usize)> {
+        (index < self.len.min(MAX_ATTRS)).then(|| {
+            (
+                self.inst.bytes(),
+                self.starts[index] as usize,
+                self.close as usize,
+            )
+        })
+    }
+
+    /// Is attribute `index` written as a list, `(…)`? Without decoding it (a malformed one is
+    /// reported by whatever reads it).
+    pub fn is_list(&self, index: usize) -> bool {
+        self.plain(index).is_some_and(|(bytes, start, _)| {
+            lex::skip_trivia(bytes, start).is_ok_and(|pos| bytes.get(pos) == Some(&b'('))
+        })
+    }
+
     pub fn attr(&self, index: usize, name: &str) -> Result<Value<'f>, Diagnostic> {
         if index >= self.len {
             return Err(self.error(
@@ -157,7 +189,11 @@ impl<'f> Ent<'f> {
 
     /// A reference, or `None` for `$`.
     pub fn opt_ref(&self, index: usize, name: &str) -> Result<Option<u32>, Diagnostic> {
-        match self.attr(index, name)? {
+        let value = match self.plain(index).and_then(|(b, s, c)| plain::reference(b, s, c)) {
+            Some(value) => value,
+            None => self.attr(index, name)?,
+        };
+        match value {
             Value::Ref(id) => Ok(Some(id)),
             Value::Null | Value::Derived => Ok(None),
             other => Err(self.error(
@@ -211,6 +247,9 @@ impl<'f> Ent<'f> {
     }
 
     pub fn opt_real(&self, index: usize, name: &str) -> Result<Option<f64>, Diagnostic> {
+        if let Some(x) = self.plain(index).and_then(|(b, s, c)| plain::real(b, s, c)) {
+            return Ok(Some(x));
+        }
         let value = self.attr(index, name)?;
         match value {
             Value::Null | Value::Derived => Ok(None),
@@ -273,9 +312,12 @@ impl<'f> Ent<'f> {
     }
 
     /// The references of a list attribute, each with its span; `$` gives an empty list.
-    pub fn refs(&self, index: usize, name: &str) -> Result<Vec<(u32, Span)>, Diagnostic> {
+    pub fn refs(&self, index: usize, name: &str) -> Result<Refs<'f>, Diagnostic> {
+        if let Some(refs) = self.plain(index).and_then(|(b, s, c)| plain::references(b, s, c)) {
+            return Ok(Refs::Plain(refs));
+        }
         let Some(list) = self.opt_list(index, name)? else {
-            return Ok(Vec::new());
+            return Ok(Refs::Decoded(Vec::new().into_iter()));
         };
         list.iter()
             .map(|item| match item.map_err(|e| syntax_error(&self.inst, e))? {
@@ -290,12 +332,20 @@ impl<'f> Ent<'f> {
                     ),
                 )),
             })
-            .collect()
+            .collect::<Result<Vec<_>, _>>()
+            .map(|refs| Refs::Decoded(refs.into_iter()))
     }
 
     /// The 2 or 3 numbers of a list attribute (coordinates, direction ratios), without
     /// allocating: `[x, y, 0]` for two.
     pub fn xyz(&self, index: usize, name: &str) -> Result<[f64; 3], Diagnostic> {
+        let mut xyz = [0.0; 3];
+        if let Some(2..=3) = self
+            .plain(index)
+            .and_then(|(b, s, c)| plain::numbers(b, s, c, &mut xyz))
+        {
+            return Ok(xyz);
+        }
         let list = self.list(index, name)?;
         self.xyz_of(list, name)
     }
@@ -326,6 +376,32 @@ impl<'f> Ent<'f> {
         Ok(out)
     }
 
+    /// The coordinate lists of a list attribute (an IfcCartesianPointList's CoordList), each
+    /// as [`Ent::xyz`] gives it.
+    pub fn coordinates(&self, index: usize, name: &str) -> Result<Vec<[f64; 3]>, Diagnostic> {
+        // Room for a closed rectangle (five points), the commonest outline.
+        let mut points = Vec::with_capacity(5);
+        if let Some(()) = self
+            .plain(index)
+            .and_then(|(b, s, c)| plain::coordinates(b, s, c, &mut points))
+        {
+            return Ok(points);
+        }
+        points.clear();
+        for item in self.list(index, name)?.iter() {
+            let (value, span) = item.map_err(|e| syntax_error(&self.inst, e))?;
+            let Value::List(xyz) = value else {
+                return Err(Diagnostic::error(
+                    codes::BAD_ATTRIBUTE,
+                    span,
+                    format!("{}: {name} should hold coordinate lists", self.name()),
+                ));
+            };
+            points.push(self.xyz_of(xyz, name)?);
+        }
+        Ok(points)
+    }
+
     /// The numbers of `list`, an item of one of this instance's attributes.
     pub fn numbers_of(&self, list: List<'f>, name: &str) -> Result<Vec<f64>, Diagnostic> {
         list.iter().map(|item| self.number(item, name)).collect()
@@ -348,7 +424,26 @@ impl<'f> Ent<'f> {
     }
 }
 
+/// The references of a list attribute ([`Ent::refs`]): read as they are iterated when the
+/// list is plain, decoded up front otherwise.
+pub enum Refs<'f> {
+    Plain(plain::References<'f>),
+    Decoded(std::vec::IntoIter<(u32, Span)>),
+}
+
+impl Iterator for Refs<'_> {
+    type Item = (u32, Span);
+
+    fn next(&mut self) -> Option<(u32, Span)> {
+        match self {
+            Refs::Plain(refs) => refs.next(),
+            Refs::Decoded(refs) => refs.next(),
+        }
+    }
+}
+
 /// `IFCLOCALPLACEMENT` or `one of IFCA, IFCB`.
+#[cold]
 fn one_of(types: &[&str]) -> String {
     match types {
         [one] => one.to_string(),

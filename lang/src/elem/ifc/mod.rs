@@ -22,12 +22,11 @@ pub mod wall;
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::elem::codes;
 use crate::elem::rep::{ElemFile, ElemRep, ElemWarning, Reference, Wall};
-use crate::elem::step::StepFile;
+use crate::elem::step::{FxHashMap, StepFile};
 use attr::{ent, Ent};
 use nalgebra::{Matrix4, Point3, Vector3};
 use reference::{candidate_id, Candidate, CandidateIndex};
 use relations::Relations;
-use std::collections::HashMap;
 use wall::{global_id, Bounds};
 
 /// Default distance within which an element touches a wall end (mm).
@@ -104,7 +103,9 @@ pub struct Model<'f> {
     pub mm: f64,
     /// One file plane-angle unit in radians.
     pub angle_rad: f64,
-    placements: HashMap<u32, Matrix4<f64>>,
+    placements: FxHashMap<u32, Matrix4<f64>>,
+    /// Scratch space of [`Model::object_placement`].
+    placement_chain: Vec<Ent<'f>>,
     /// Normalised IfcDirections.
     directions: IdCache<Vector3<f64>>,
     /// Total thickness of IfcMaterialLayerSets (mm).
@@ -181,7 +182,8 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         step,
         mm: units.mm(),
         angle_rad: units.angle_rad,
-        placements: HashMap::new(),
+        placements: FxHashMap::default(),
+        placement_chain: Vec::new(),
         directions: IdCache::new(),
         layer_sums: IdCache::new(),
     };
@@ -197,18 +199,21 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                 continue;
             }
         };
-        let id = global_id(&wall);
-        let name = wall.string(2);
-        let selected = options.wall.as_deref().is_none_or(|q| {
-            q == id || name.as_deref() == Some(q) || q.strip_prefix('#') == Some(&inst.id.to_string())
-        });
-        available.push(match &name {
-            Some(n) => format!("{id} ({n}, #{})", inst.id),
-            None => format!("{id} (#{})", inst.id),
-        });
-        if selected {
-            walls.push(wall);
+        // Without `--wall` every wall is wanted, and nothing is listed.
+        if let Some(q) = options.wall.as_deref() {
+            let id = global_id(&wall);
+            let name = wall.string(2);
+            let selected =
+                q == id || name.as_deref() == Some(q) || q.strip_prefix('#') == Some(&inst.id.to_string());
+            available.push(match &name {
+                Some(n) => format!("{id} ({n}, #{})", inst.id),
+                None => format!("{id} (#{})", inst.id),
+            });
+            if !selected {
+                continue;
+            }
         }
+        walls.push(wall);
     }
     if let (Some(query), true) = (&options.wall, walls.is_empty()) {
         return Err(ExtractError::NoSuchWall {
@@ -217,20 +222,21 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         });
     }
 
-    // Each wall's ElemRep, frame and size; extracted walls become reference candidates from
-    // the geometry just computed (the other candidates are read below).
-    let mut extracted: Vec<(u32, ElemRep, wall::Frame, [f64; 3])> = Vec::new();
-    let mut wall_candidates = Vec::new();
+    // Each wall's ElemRep, and its step id, frame and size; extracted walls become reference
+    // candidates from the geometry just computed (the other candidates are read below). Sized
+    // for every wall up front: growing them would copy them, at the peak of memory.
+    let mut reps: Vec<ElemRep> = Vec::with_capacity(walls.len());
+    let mut extracted: Vec<(u32, wall::Frame, [f64; 3])> = Vec::with_capacity(walls.len());
+    let mut wall_candidates = Vec::with_capacity(walls.len());
     let mut notes: Vec<(Diagnostic, Option<String>, u32)> = Vec::new();
     for wall in &walls {
         match model.wall(wall, &relations) {
             Ok(mut geometry) => {
-                let id = global_id(wall);
-                for w in &geometry.warnings {
-                    notes.push((w.clone(), Some(id.clone()), wall.id()));
-                }
                 let rep = wall_rep(wall, &mut geometry);
-                let ids = (wall.id(), id, rep.wall.name.clone());
+                for w in &geometry.warnings {
+                    notes.push((w.clone(), Some(rep.wall.id.clone()), wall.id()));
+                }
+                let ids = (wall.id(), rep.wall.id.clone(), rep.wall.name.clone());
                 let class = class_name(WALL_CLASSES, wall.ty());
                 let vertices = std::mem::take(&mut geometry.body_world);
                 wall_candidates.extend(Candidate::new(
@@ -241,7 +247,8 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                     geometry.frame.x,
                 ));
                 let size = [geometry.length, geometry.thickness, geometry.height];
-                extracted.push((wall.id(), rep, geometry.frame, size));
+                reps.push(rep);
+                extracted.push((wall.id(), geometry.frame, size));
             }
             Err(e) => diagnostics.push(e),
         }
@@ -265,8 +272,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         ),
         None => None,
     };
-    for (step_id, rep, frame, size) in &mut extracted {
-        let (step_id, size) = (*step_id, *size);
+    for (rep, &(step_id, ref frame, size)) in reps.iter_mut().zip(&extracted) {
         rep.reference = match &chosen {
             Some(c) => c.against(frame, size, options.touch_tolerance).map(|(r, touching)| {
                 if !touching {
@@ -288,7 +294,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
             None => index.touching(step_id, frame, size, options.touch_tolerance),
         };
     }
-    let reps: Vec<ElemRep> = extracted.into_iter().map(|e| rounded(e.1)).collect();
+    reps.iter_mut().for_each(round);
 
     let mut warnings: Vec<ElemWarning> = diagnostics
         .iter()
@@ -393,7 +399,7 @@ impl<'f> Model<'f> {
         let Some(body) = self.body(&element)? else {
             return Ok(None);
         };
-        let placement = self.object_placement(&element, 5)?;
+        let placement = self.object_placement(&element, 5, false)?;
         let own = Bounds::of(body.vertices().map(|v| v.coords));
         let Some(own) = own else { return Ok(None) };
         let centroid = placement.transform_point(&Point3::from(own.centre()));
@@ -430,7 +436,7 @@ impl<'f> Model<'f> {
 }
 
 /// Lengths rounded to 1e-6 mm, directions to 1e-12, −0 written as 0: stable output.
-fn rounded(mut rep: ElemRep) -> ElemRep {
+fn round(rep: &mut ElemRep) {
     let len = |x: &mut f64| *x = round_to(*x, 1e6);
     let dir = |v: &mut [f64; 3]| v.iter_mut().for_each(|x| *x = round_to(*x, 1e12));
     let w = &mut rep.wall;
@@ -459,7 +465,6 @@ fn rounded(mut rep: ElemRep) -> ElemRep {
         len(offset);
         len(face_x);
     }
-    rep
 }
 
 fn round_to(x: f64, per_unit: f64) -> f64 {

@@ -358,11 +358,11 @@ impl<'f> Model<'f> {
                     &["IFCCARTESIANPOINTLIST2D", "IFCCARTESIANPOINTLIST3D"],
                 )?;
                 let points: Vec<Point2<f64>> = self
-                    .point_list(&list)?
-                    .iter()
-                    .map(|p| Point2::new(p.x, p.y))
+                    .coordinates_mm(&list)?
+                    .map(|[x, y, _]| Point2::new(x, y))
                     .collect();
                 match curve.opt_list(1, "Segments")? {
+                    None if out.points.is_empty() => out.points = points,
                     None => out.points.extend(points),
                     Some(segments) => {
                         for segment in segments.iter() {
@@ -524,21 +524,16 @@ impl<'f> Model<'f> {
 
     /// The points of an IfcCartesianPointList2D/3D (mm).
     pub fn point_list(&self, list: &Ent<'f>) -> Result<Vec<Point3<f64>>, Diagnostic> {
-        let coords = list.list(0, "CoordList")?;
-        let mut points = Vec::new();
-        for item in coords.iter() {
-            let (value, span) = item.map_err(|e| super::attr::syntax_error(&list.inst, e))?;
-            let Value::List(xyz) = value else {
-                return Err(Diagnostic::error(
-                    codes::BAD_ATTRIBUTE,
-                    span,
-                    format!("{}: CoordList should hold coordinate lists", list.name()),
-                ));
-            };
-            let [x, y, z] = list.xyz_of(xyz, "CoordList")?;
-            points.push(Point3::new(x * self.mm, y * self.mm, z * self.mm));
-        }
-        Ok(points)
+        Ok(self.coordinates_mm(list)?.map(Point3::from).collect())
+    }
+
+    /// The coordinates of an IfcCartesianPointList2D/3D in mm, `z` = 0 for 2D.
+    fn coordinates_mm(&self, list: &Ent<'f>) -> Result<impl Iterator<Item = [f64; 3]>, Diagnostic> {
+        let mm = self.mm;
+        Ok(list
+            .coordinates(0, "CoordList")?
+            .into_iter()
+            .map(move |xyz| xyz.map(|c| c * mm)))
     }
 
     /// IfcCartesianTransformationOperator3D (uniform or not) as a matrix (IFC's BaseAxis).
@@ -588,7 +583,7 @@ impl<'f> Model<'f> {
 
     /// The axis an `Axis` representation describes: its first curve item.
     pub fn axis_of(&self, rep: &Ent<'f>) -> Result<Option<Axis>, Diagnostic> {
-        let Some(&(id, span)) = rep.refs(3, "Items")?.first() else {
+        let Some((id, span)) = rep.refs(3, "Items")?.next() else {
             return Ok(None);
         };
         let item = rep.follow_item(self.step, id, span)?;

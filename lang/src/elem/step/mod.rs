@@ -12,6 +12,7 @@
 //! `#n=(A(…)B(…))`, which are indexed but not decoded (the IFC subset we read has none).
 
 pub mod lex;
+pub mod plain;
 pub mod value;
 
 use crate::diagnostic::{Diagnostic, Span};
@@ -77,7 +78,9 @@ impl Table {
         if let Table::Dense { slots, count } = self {
             let at = id as usize;
             if at >= slots.len() && at <= 2 * *count + 1024 {
-                slots.resize(at, Slot::default());
+                if at > slots.len() {
+                    slots.resize(at, Slot::default());
+                }
                 slots.push(slot);
                 *count += 1;
                 return;
@@ -129,17 +132,31 @@ impl Table {
         }
     }
 
-    /// Every instance in id order.
-    fn iter(&self) -> Box<dyn Iterator<Item = (u32, Slot)> + '_> {
+    /// The instances whose slot passes `keep`, in id order.
+    fn iter_where<F: FnMut(&Slot) -> bool>(&self, keep: F) -> TableIter<'_, F> {
         match self {
-            Table::Dense { slots, .. } => Box::new(
-                slots
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, s)| !s.is_empty())
-                    .map(|(i, s)| (i as u32, *s)),
-            ),
-            Table::Sparse(pairs) => Box::new(pairs.iter().copied()),
+            Table::Dense { slots, .. } => TableIter::Dense(slots.iter().enumerate(), keep),
+            Table::Sparse(pairs) => TableIter::Sparse(pairs.iter(), keep),
+        }
+    }
+}
+
+/// [`Table::iter_where`]: a plain enum rather than a boxed iterator, with the filter inside
+/// the search, so that a scan for some types is one tight loop over the slots.
+enum TableIter<'a, F> {
+    Dense(std::iter::Enumerate<std::slice::Iter<'a, Slot>>, F),
+    Sparse(std::slice::Iter<'a, (u32, Slot)>, F),
+}
+
+impl<F: FnMut(&Slot) -> bool> Iterator for TableIter<'_, F> {
+    type Item = (u32, Slot);
+
+    fn next(&mut self) -> Option<(u32, Slot)> {
+        match self {
+            TableIter::Dense(slots, keep) => slots
+                .find(|(_, s)| !s.is_empty() && keep(s))
+                .map(|(i, s)| (i as u32, *s)),
+            TableIter::Sparse(pairs, keep) => pairs.find(|(_, s)| keep(s)).copied(),
         }
     }
 }
@@ -294,16 +311,14 @@ impl StepFile {
     pub fn instances_of<'s>(&'s self, names: &[&str]) -> impl Iterator<Item = Instance<'s>> + 's {
         let wanted: Vec<bool> = self.types.iter().map(|t| names.contains(&t.as_str())).collect();
         self.table
-            .iter()
-            .filter(move |(_, s)| s.ty != COMPLEX && wanted[s.ty as usize])
+            .iter_where(move |s| s.ty != COMPLEX && wanted[s.ty as usize])
             .map(|(id, s)| self.instance(id, s))
     }
 
     /// The complex instances, in id order.
     pub fn complex_instances(&self) -> impl Iterator<Item = Instance<'_>> + '_ {
         self.table
-            .iter()
-            .filter(|(_, s)| s.ty == COMPLEX)
+            .iter_where(|s| s.ty == COMPLEX)
             .map(|(id, s)| self.instance(id, s))
     }
 
@@ -324,7 +339,7 @@ struct Indexer<'a> {
     bytes: &'a [u8],
     table: Table,
     types: Vec<String>,
-    type_ids: HashMap<Box<[u8]>, u16, BuildHasherDefault<FxHasher>>,
+    type_ids: TypeNames,
 }
 
 struct Indexed {
@@ -372,7 +387,7 @@ impl<'a> Indexer<'a> {
                 count: 0,
             },
             types: Vec::new(),
-            type_ids: HashMap::default(),
+            type_ids: TypeNames::default(),
         };
         let mut pos = ix.trivia(0)?;
         if !bytes[pos..].starts_with(b"ISO-10303-21") {
@@ -555,6 +570,8 @@ impl<'a> Indexer<'a> {
         pos = self.trivia(pos + 1)?;
         let (ty, args) = if bytes.get(pos) == Some(&b'(') {
             (COMPLEX, pos)
+        } else if let Some(known) = self.known_type(pos) {
+            known
         } else {
             let name_end = lex::keyword_end(bytes, pos);
             if name_end == pos {
@@ -582,8 +599,18 @@ impl<'a> Indexer<'a> {
         Ok(end)
     }
 
+    /// A type name seen before and directly followed by `(` (the usual case): its id and the
+    /// offset of the `(`, without checking the name byte by byte, as the map only holds names
+    /// that were checked when first seen.
+    fn known_type(&self, pos: usize) -> Option<(u16, usize)> {
+        // Longer names take the general path, and a missing `(` does not send the search on.
+        let window = self.bytes.get(pos..(pos + 64).min(self.bytes.len()))?;
+        let open = pos + lex::find_any(window, 0, [b'('])?;
+        self.type_ids.get(&self.bytes[pos..open]).map(|id| (id, open))
+    }
+
     fn type_id(&mut self, name: &[u8], at: usize) -> Result<u16, Diagnostic> {
-        if let Some(&id) = self.type_ids.get(name) {
+        if let Some(id) = self.type_ids.get(name) {
             return Ok(id);
         }
         let id = u16::try_from(self.types.len())
@@ -597,27 +624,141 @@ impl<'a> Indexer<'a> {
             })?;
         self.types
             .push(String::from_utf8_lossy(name).to_ascii_uppercase());
-        self.type_ids.insert(name.into(), id);
+        self.type_ids.insert(name);
         Ok(id)
     }
 }
 
-/// The multiplicative hash of rustc (FxHash): type names are short and trusted enough, and
-/// the default SipHash would cost more than the rest of indexing an instance.
+/// Type ids by their name as written, for the index: open addressing on a hash of the name's
+/// length and its first and last eight bytes, a candidate compared eight bytes at a time. (A
+/// general hash map hashes every byte and calls memcmp, for every instance of the file.)
 #[derive(Default)]
-struct FxHasher(u64);
+struct TypeNames {
+    /// The id + 1 of the name in each slot, 0 for none; a power of two long.
+    slots: Vec<u16>,
+    /// The names as written, by id.
+    names: Vec<Box<[u8]>>,
+}
+
+impl TypeNames {
+    fn get(&self, name: &[u8]) -> Option<u16> {
+        let mask = self.slots.len().checked_sub(1)?;
+        let mut at = Self::hash(name) & mask;
+        loop {
+            let id = self.slots[at].checked_sub(1)?;
+            if same_bytes(&self.names[usize::from(id)], name) {
+                return Some(id);
+            }
+            at = (at + 1) & mask;
+        }
+    }
+
+    /// Adds `name` (not there yet) with the next id.
+    fn insert(&mut self, name: &[u8]) {
+        self.names.push(name.into());
+        if self.names.len() * 2 > self.slots.len() {
+            self.slots = vec![0; (self.slots.len() * 2).max(64)];
+            for i in 0..self.names.len() {
+                self.place(i);
+            }
+        } else {
+            self.place(self.names.len() - 1);
+        }
+    }
+
+    fn place(&mut self, id: usize) {
+        let mask = self.slots.len() - 1;
+        let mut at = Self::hash(&self.names[id]) & mask;
+        while self.slots[at] != 0 {
+            at = (at + 1) & mask;
+        }
+        self.slots[at] = id as u16 + 1;
+    }
+
+    fn hash(name: &[u8]) -> usize {
+        let (first, last) = end_words(name);
+        let mixed = (first ^ last.rotate_left(29) ^ name.len() as u64).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+        (mixed >> 32) as usize
+    }
+}
+
+/// The first and the last eight bytes of `bytes` as words (one zero-padded word, twice, for
+/// fewer than eight).
+fn end_words(bytes: &[u8]) -> (u64, u64) {
+    match bytes.len() {
+        0..8 => {
+            let word = bytes.iter().rev().fold(0, |word, &b| word << 8 | u64::from(b));
+            (word, word)
+        }
+        n => (word_at(bytes, 0), word_at(bytes, n - 8)),
+    }
+}
+
+fn word_at(bytes: &[u8], at: usize) -> u64 {
+    u64::from_le_bytes(bytes[at..at + 8].try_into().expect("8 bytes"))
+}
+
+/// `a == b`, eight bytes at a time and without a call, for short names.
+fn same_bytes(a: &[u8], b: &[u8]) -> bool {
+    let n = a.len();
+    if n != b.len() {
+        return false;
+    }
+    if n < 8 {
+        return end_words(a) == end_words(b);
+    }
+    let mut at = 0;
+    while at + 8 < n {
+        if word_at(a, at) != word_at(b, at) {
+            return false;
+        }
+        at += 8;
+    }
+    word_at(a, n - 8) == word_at(b, n - 8)
+}
+
+/// A hash map with [`FxHasher`].
+pub type FxHashMap<K, V> = HashMap<K, V, BuildHasherDefault<FxHasher>>;
+
+/// The multiplicative hash of rustc (FxHash), for type names and entity ids: they are short
+/// and trusted enough, and the default SipHash would cost more than the rest of indexing an
+/// instance or of looking up a relationship.
+#[derive(Default)]
+pub struct FxHasher(u64);
 
 impl Hasher for FxHasher {
     fn write(&mut self, bytes: &[u8]) {
-        for chunk in bytes.chunks(8) {
-            let mut word = [0u8; 8];
-            word[..chunk.len()].copy_from_slice(chunk);
-            self.0 = (self.0.rotate_left(5) ^ u64::from_le_bytes(word)).wrapping_mul(0x517c_c1b7_2722_0a95);
+        let mut words = bytes.chunks_exact(8);
+        for word in &mut words {
+            self.add(u64::from_le_bytes(word.try_into().expect("8 bytes")));
         }
+        // The last few bytes one by one: a copy of a variable length would be a memcpy call.
+        let rest = words.remainder();
+        if !rest.is_empty() {
+            self.add(rest.iter().fold(0, |word, &b| word << 8 | u64::from(b)));
+        }
+    }
+
+    fn write_u32(&mut self, n: u32) {
+        self.add(u64::from(n));
+    }
+
+    fn write_u64(&mut self, n: u64) {
+        self.add(n);
+    }
+
+    fn write_usize(&mut self, n: usize) {
+        self.add(n as u64);
     }
 
     fn finish(&self) -> u64 {
         self.0
+    }
+}
+
+impl FxHasher {
+    fn add(&mut self, word: u64) {
+        self.0 = (self.0.rotate_left(5) ^ word).wrapping_mul(0x517c_c1b7_2722_0a95);
     }
 }
 
@@ -649,6 +790,26 @@ mod tests {
             vec![2, 10]
         );
         assert_eq!(step.line_of(a.span.start), 6);
+    }
+
+    proptest::proptest! {
+        /// Names that share lengths, first and last bytes (a small alphabet) are told apart,
+        /// and only names inserted are found.
+        #[test]
+        fn type_names_find_exactly_the_names_inserted(
+            names in proptest::collection::hash_set("[AB_]{0,20}", 0..200),
+            probes in proptest::collection::vec("[AB_]{0,20}", 0..50),
+        ) {
+            let mut table = TypeNames::default();
+            let mut ids = HashMap::new();
+            for (id, name) in names.iter().enumerate() {
+                table.insert(name.as_bytes());
+                ids.insert(name.as_bytes(), id as u16);
+            }
+            for name in names.iter().chain(&probes) {
+                proptest::prop_assert_eq!(table.get(name.as_bytes()), ids.get(name.as_bytes()).copied());
+            }
+        }
     }
 
     #[test]

@@ -230,10 +230,10 @@ fn list_end(bytes: &[u8], open: usize) -> Result<usize, SyntaxError> {
     let mut depth = 0usize;
     let mut pos = open;
     loop {
-        let Some(i) = memchr::memchr3(b'(', b')', b'\'', &bytes[pos..]) else {
+        let Some(at) = lex::find_any(bytes, pos, [b'(', b')', b'\'']) else {
             return Err(syntax(open, "this `(` is never closed"));
         };
-        pos += i;
+        pos = at;
         match bytes[pos] {
             b'(' => depth += 1,
             b')' => {
@@ -333,28 +333,34 @@ pub fn split_parameters(
                     return Ok((count, pos));
                 }
             }
-            b',' if depth == 1 => {
-                if let Some(s) = starts.get_mut(count) {
-                    *s = (pos + 1) as u32;
+            b',' => {
+                if depth == 1 {
+                    if let Some(s) = starts.get_mut(count) {
+                        *s = (pos + 1) as u32;
+                    }
+                    count += 1;
                 }
-                count += 1;
             }
-            b'\'' => {
-                pos = lex::string_end(bytes, pos)?;
+            _ => {
+                pos = skip_quoted(bytes, pos)?;
                 continue;
             }
-            b'"' => {
-                pos = lex::binary_end(bytes, pos)?;
-                continue;
-            }
-            b'/' if bytes.get(pos + 1) == Some(&b'*') => {
-                pos = lex::skip_trivia(bytes, pos)?;
-                continue;
-            }
-            _ => {}
         }
         pos += 1;
     }
+}
+
+/// After a `'`, `"` or `/` at `pos` that [`split_parameters`] stopped at: the offset after the
+/// string, binary or comment it starts (or after a plain `/`). Out of line, so that the loop
+/// over parentheses and commas keeps its state in registers.
+#[inline(never)]
+fn skip_quoted(bytes: &[u8], pos: usize) -> Result<usize, SyntaxError> {
+    Ok(match bytes[pos] {
+        b'\'' => lex::string_end(bytes, pos)?,
+        b'"' => lex::binary_end(bytes, pos)?,
+        _ if bytes.get(pos + 1) == Some(&b'*') => lex::skip_trivia(bytes, pos)?,
+        _ => pos + 1,
+    })
 }
 
 /// The bytes [`split_parameters`] stops at.
@@ -471,13 +477,94 @@ fn parse_number(bytes: &[u8], pos: usize) -> Result<(Value<'_>, usize), SyntaxEr
     }
     let text = ascii(&bytes[pos..end]);
     let value = if real {
-        text.parse::<f64>().ok().map(Value::Real)
+        decimal_real(text.as_bytes())
+            .or_else(|| text.parse::<f64>().ok())
+            .map(Value::Real)
     } else {
         text.parse::<i64>().ok().map(Value::Integer)
     };
     value
         .map(|v| (v, end))
         .ok_or_else(|| syntax(pos, format!("`{text}` is not a number")))
+}
+
+/// The powers of ten that an f64 holds exactly.
+const EXACT_POWERS_OF_TEN: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18,
+    1e19, 1e20, 1e21, 1e22,
+];
+
+/// `text` as an f64 when it is a plain decimal (`-12.5`, `0.`, `1.E-05`) of at most 19 digits,
+/// at most 2^53 without its point, and a power of ten within ±22: then `digits × 10^e` (or
+/// `digits / 10^−e`) is one correctly rounded operation on exact operands (Clinger's fast
+/// path), so the result is exactly what `str::parse` gives. `None` for anything else (more
+/// digits, a larger exponent, a malformed number), which `str::parse` then decides.
+pub(super) fn decimal_real(text: &[u8]) -> Option<f64> {
+    match decimal(text, 0)? {
+        (x, end, _) if end == text.len() => Some(x),
+        _ => None,
+    }
+}
+
+/// The decimal number of [`decimal_real`]'s fast path that starts at `pos`: its value, the
+/// offset after it, and whether it is written as a real (with a point or an exponent).
+pub(super) fn decimal(bytes: &[u8], pos: usize) -> Option<(f64, usize, bool)> {
+    let digit = |i: usize| bytes.get(i).map(|b| b.wrapping_sub(b'0')).filter(|d| *d < 10);
+    let (negative, mut i) = match bytes.get(pos) {
+        Some(b'-') => (true, pos + 1),
+        Some(b'+') => (false, pos + 1),
+        _ => (false, pos),
+    };
+    // Wrapping: more than 19 digits may overflow, and are refused below.
+    let mut digits: u64 = 0;
+    let start = i;
+    while let Some(d) = digit(i) {
+        digits = digits.wrapping_mul(10).wrapping_add(u64::from(d));
+        i += 1;
+    }
+    let mut exponent: i32 = 0;
+    let mut real = false;
+    let mut count = i - start;
+    if bytes.get(i) == Some(&b'.') {
+        real = true;
+        i += 1;
+        let fraction = i;
+        while let Some(d) = digit(i) {
+            digits = digits.wrapping_mul(10).wrapping_add(u64::from(d));
+            i += 1;
+        }
+        exponent = -((i - fraction) as i32);
+        count += i - fraction;
+    }
+    if count == 0 || count > 19 || digits > 1 << 53 {
+        return None;
+    }
+    if let Some(b'E' | b'e') = bytes.get(i) {
+        real = true;
+        let (negative_exponent, mut j) = match bytes.get(i + 1) {
+            Some(b'-') => (true, i + 2),
+            Some(b'+') => (false, i + 2),
+            _ => (false, i + 1),
+        };
+        let start = j;
+        let mut e: i32 = 0;
+        while let Some(d) = digit(j).filter(|_| j - start < 4) {
+            e = e * 10 + i32::from(d);
+            j += 1;
+        }
+        if j == start {
+            return None;
+        }
+        exponent += if negative_exponent { -e } else { e };
+        i = j;
+    }
+    let power = *EXACT_POWERS_OF_TEN.get(exponent.unsigned_abs() as usize)?;
+    let magnitude = if exponent < 0 {
+        digits as f64 / power
+    } else {
+        digits as f64 * power
+    };
+    Some((if negative { -magnitude } else { magnitude }, i, real))
 }
 
 #[cfg(test)]
@@ -539,6 +626,61 @@ mod tests {
         assert_eq!(n, 2);
         assert!(parameter_at(b"(1 2,)", starts[0] as usize, close).is_err());
         assert!(parameter_at(b"(1 2,)", starts[1] as usize, close).is_err());
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(20_000))]
+
+        /// Where the fast path gives a value, it is `str::parse`'s to the bit (sign of zero
+        /// included); malformed or long numbers are left to `str::parse`.
+        #[test]
+        fn decimal_reals_are_exactly_what_str_parse_gives(
+            text in "[+-]?[0-9]{0,21}(\\.[0-9]{0,21})?([eE][+-]?[0-9]{0,5})?[.eE+-]?"
+        ) {
+            if let Some(fast) = decimal_real(text.as_bytes()) {
+                let parsed = text.parse::<f64>();
+                proptest::prop_assert_eq!(parsed.map(f64::to_bits), Ok(fast.to_bits()), "{}", text);
+            }
+        }
+
+        /// The reals exporters write (shortest round trip, fixed or exponent notation, STEP's
+        /// `1.E-05`) take the fast path whenever they fit it, and agree with `str::parse`.
+        #[test]
+        fn written_reals_parse_back_exactly(x in proptest::num::f64::NORMAL | proptest::num::f64::ZERO, decimals in 0usize..12) {
+            for text in [format!("{x:?}"), format!("{x:.decimals$}"), format!("{x:E}").replace('E', ".E")] {
+                let expected = text.parse::<f64>().map(f64::to_bits);
+                if let Some(fast) = decimal_real(text.as_bytes()) {
+                    proptest::prop_assert_eq!(expected.clone(), Ok(fast.to_bits()), "{}", text);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn the_fast_path_takes_the_usual_reals() {
+        for (text, value) in [
+            ("0.", 0.0),
+            ("-0.5", -0.5),
+            ("1.E-05", 1e-5),
+            ("5000.0", 5000.0),
+            ("+2.5e3", 2500.0),
+        ] {
+            assert_eq!(decimal_real(text.as_bytes()), Some(value), "{text}");
+        }
+        assert_eq!(decimal_real(b"-0.").map(f64::to_bits), Some((-0.0f64).to_bits()));
+        for text in [
+            "",
+            ".",
+            "-",
+            "1e",
+            "1.5.2",
+            "1e-",
+            "12345678901234567890.",
+            "1E23",
+            "1-2",
+        ] {
+            assert_eq!(decimal_real(text.as_bytes()), None, "{text}");
+        }
     }
 
     #[test]
