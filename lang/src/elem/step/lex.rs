@@ -58,7 +58,7 @@ fn skip_some_trivia(bytes: &[u8], mut pos: usize) -> Result<usize, ScanError> {
 }
 
 /// `start` is at `/*`; returns the offset after the closing `*/`.
-fn comment_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
+pub fn comment_end(bytes: &[u8], start: usize) -> Result<usize, ScanError> {
     memchr::memmem::find(&bytes[start + 2..], b"*/")
         .map(|i| start + 2 + i + 2)
         .ok_or(ScanError {

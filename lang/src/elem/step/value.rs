@@ -225,12 +225,13 @@ fn syntax(offset: usize, message: impl Into<String>) -> SyntaxError {
     }
 }
 
-/// The offset of the `)` matching the `(` at `open`.
+/// The offset of the `)` matching the `(` at `open`; parentheses inside strings and comments
+/// do not count.
 fn list_end(bytes: &[u8], open: usize) -> Result<usize, SyntaxError> {
     let mut depth = 0usize;
     let mut pos = open;
     loop {
-        let Some(at) = lex::find_any(bytes, pos, [b'(', b')', b'\'']) else {
+        let Some(at) = lex::find_any(bytes, pos, [b'(', b')', b'\'', b'/']) else {
             return Err(syntax(open, "this `(` is never closed"));
         };
         pos = at;
@@ -242,10 +243,15 @@ fn list_end(bytes: &[u8], open: usize) -> Result<usize, SyntaxError> {
                     return Ok(pos);
                 }
             }
-            _ => {
+            b'\'' => {
                 pos = lex::string_end(bytes, pos)?;
                 continue;
             }
+            _ if bytes.get(pos + 1) == Some(&b'*') => {
+                pos = lex::comment_end(bytes, pos)?;
+                continue;
+            }
+            _ => {}
         }
         pos += 1;
     }
@@ -598,6 +604,15 @@ mod tests {
     fn comments_and_spaces_between_parameters() {
         let v = values("( 1 , /* two */ 2 ,\n 3 )");
         assert_eq!(v, vec![Value::Integer(1), Value::Integer(2), Value::Integer(3)]);
+    }
+
+    #[test]
+    fn parentheses_in_comments_and_strings_do_not_close_a_nested_list() {
+        let v = values("((1, /* ) */ 2), 'a)b', (3 /* ( */))");
+        assert!(matches!(v[0], Value::List(l) if l.len() == 2), "{v:?}");
+        assert_eq!(v[1], Value::String(StepStr(b"a)b")));
+        assert!(matches!(v[2], Value::List(l) if l.len() == 1), "{v:?}");
+        assert_eq!(v.len(), 3);
     }
 
     #[test]
