@@ -291,10 +291,16 @@ fn units(spec: &TaskSpec, r: &mut Report) {
 fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
     let rules = &spec.asmrep;
     let module = rules.block.height + rules.pattern.bed_joint;
-    let fitting = ((mm(spec.wall.height) - rules.block.height + TOL) / module)
-        .floor()
-        .max(-1.0) as i64
-        + 1;
+    let count = |slack: f64| {
+        ((mm(spec.wall.height) - rules.block.height + slack) / module)
+            .floor()
+            .max(-1.0) as i64
+            + 1
+    };
+    let fitting = count(TOL);
+    // A top course that overshoots the wall by less than the tolerance may be laid or left out:
+    // the spec's rounding cannot tell which side of the top it is on.
+    let certain = count(-TOL);
     let mut out: Vec<(u32, Vec<usize>)> = (0..fitting.max(0) as u32).map(|c| (c, Vec::new())).collect();
     for (i, u) in spec.units.iter().enumerate() {
         match out.get_mut(u.course as usize) {
@@ -318,6 +324,13 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
                 ),
             );
         }
+    }
+    while out.len() as i64 > certain
+        && out
+            .last()
+            .is_some_and(|(c, members)| members.is_empty() && !spec.gaps.iter().any(|g| g.course == *c))
+    {
+        out.pop();
     }
     for (c, members) in out.iter_mut() {
         members.sort_by(|&a, &b| spec.units[a].local.x_min.total_cmp(&spec.units[b].local.x_min));

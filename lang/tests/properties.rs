@@ -205,6 +205,19 @@ fn move_unit(spec: &mut TaskSpec, i: usize, dx: f64) {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
 
+    /// The base of the corruption tests below: any rules on the paper's wall (an opening, a
+    /// reference face) compile to a spec that verifies.
+    #[test]
+    fn every_compiled_paper_spec_passes_verify(mut rules in rules_strategy()) {
+        let mut elem = paper_elem();
+        rules.block.width = 115.0;
+        elem.wall.thickness = 0.0;
+        fit(&mut rules, &mut elem);
+        let spec = parse(&spec_of(&rules, &elem).expect("the paper's wall compiles"));
+        let report = verify(&spec);
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+    }
+
     #[test]
     fn verify_rejects_an_overlap(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
         let mut spec = compiled_paper_spec(rules);
