@@ -27,6 +27,11 @@ pub use openings::LocalOpening;
 /// and far above f64 rounding on building-sized coordinates.
 pub const EPS: f64 = 1e-6;
 
+/// The narrowest gap that is reported, mm: the spec prints lengths to a micrometre
+/// ([`crate::spec::LENGTH_DECIMALS`] decimals of a metre), so a narrower one would read as a gap of
+/// no width.
+pub const MIN_GAP: f64 = 1e-3;
+
 /// Whether a unit is of its nominal length or cut.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum UnitKind {
@@ -315,7 +320,7 @@ fn course_gaps(
             (None, None) => ((length, length), false),
         };
         let at_end = next_unit.is_none() && next_cut.is_none();
-        if span.0 > cursor + EPS && !(left_is_unit && is_unit) {
+        if span.0 > cursor + MIN_GAP && !(left_is_unit && is_unit) {
             let opening_left = !left_is_unit && cursor > EPS;
             let opening_right = !is_unit && !at_end;
             // In linear mode the stretch behind the line is its own gap, even where a dropped
