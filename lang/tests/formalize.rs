@@ -319,15 +319,26 @@ fn without_an_endpoint_or_with_a_bad_drawing_it_says_what_to_do() {
     assert!(String::from_utf8_lossy(&missing.stderr).contains("cannot read no/such/drawing.png"));
 }
 
-#[test]
-fn dash_writes_the_rules_to_standard_output() {
-    let answer = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/formalize/text_fenced_block_in_prose/answer.md"),
-    )
-    .unwrap();
-    let server = MockModel::start(vec![Reply::answer(&answer)]);
-    let drawing = drawing().display().to_string();
-    let run = asmc(&[
+/// The answers in the files of a case folder of `tests/formalize`.
+fn answers_of(case: &str, files: &[&str]) -> Vec<String> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/formalize")
+        .join(case);
+    files
+        .iter()
+        .map(|f| std::fs::read_to_string(dir.join(f)).unwrap())
+        .collect()
+}
+
+/// `asmc formalize DRAWING -o - EXTRA…` against a server that gives `answers`.
+fn formalize_to_stdout(
+    drawing: &Path,
+    answers: &[String],
+    extra: &[&str],
+) -> (std::process::Output, Vec<Recorded>) {
+    let server = MockModel::start(answers.iter().map(|a| Reply::answer(a)).collect());
+    let drawing = drawing.display().to_string();
+    let args = [
         "formalize",
         &drawing,
         "-o",
@@ -336,7 +347,15 @@ fn dash_writes_the_rules_to_standard_output() {
         &server.base_url,
         "--model",
         "m",
-    ]);
+    ];
+    let run = asmc(&[&args[..], extra].concat());
+    (run, server.requests())
+}
+
+#[test]
+fn dash_writes_the_rules_to_standard_output() {
+    let answers = answers_of("text_fenced_block_in_prose", &["answer.md"]);
+    let (run, _) = formalize_to_stdout(&drawing(), &answers, &[]);
     assert!(run.status.success());
     let stdout = String::from_utf8(run.stdout).unwrap();
     assert!(
@@ -346,29 +365,16 @@ fn dash_writes_the_rules_to_standard_output() {
 
 #[test]
 fn an_svg_drawing_is_sent_as_png() {
-    let answer = std::fs::read_to_string(
-        Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/formalize/text_fenced_block_in_prose/answer.md"),
-    )
-    .unwrap();
     let svg = std::env::temp_dir().join(format!("asmrep-formalize-{}-drawing.svg", std::process::id()));
     std::fs::write(
         &svg,
         "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"40\" height=\"20\"><rect x=\"5\" y=\"5\" width=\"30\" height=\"10\"/></svg>\n",
     )
     .unwrap();
-    let server = MockModel::start(vec![Reply::answer(&answer)]);
-    let run = asmc(&[
-        "formalize",
-        svg.to_str().unwrap(),
-        "-o",
-        "-",
-        "--endpoint",
-        &server.base_url,
-        "--model",
-        "m",
-    ]);
+    let answers = answers_of("text_fenced_block_in_prose", &["answer.md"]);
+    let (run, requests) = formalize_to_stdout(&svg, &answers, &[]);
     assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-    let [request] = server.requests().try_into().unwrap();
+    let [request] = requests.try_into().unwrap();
     let url = request.body["messages"][1]["content"][1]["image_url"]["url"]
         .as_str()
         .unwrap()
@@ -393,24 +399,14 @@ fn an_svg_drawing_is_sent_as_png() {
 
 #[test]
 fn the_transcript_holds_the_conversation_with_images_shortened() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/formalize/text_misspelt_bond_repaired");
-    let answers = ["answer1.md", "answer2.md"].map(|f| std::fs::read_to_string(dir.join(f)).unwrap());
-    let server = MockModel::start(answers.iter().map(|a| Reply::answer(a)).collect());
+    let answers = answers_of("text_misspelt_bond_repaired", &["answer1.md", "answer2.md"]);
     let transcript =
         std::env::temp_dir().join(format!("asmrep-formalize-{}-transcript.json", std::process::id()));
-    let drawing = drawing().display().to_string();
-    let run = asmc(&[
-        "formalize",
-        &drawing,
-        "-o",
-        "-",
-        "--endpoint",
-        &server.base_url,
-        "--model",
-        "m",
-        "--transcript",
-        transcript.to_str().unwrap(),
-    ]);
+    let (run, _) = formalize_to_stdout(
+        &drawing(),
+        &answers,
+        &["--transcript", transcript.to_str().unwrap()],
+    );
     assert!(run.status.success());
     let messages: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&transcript).unwrap()).unwrap();
