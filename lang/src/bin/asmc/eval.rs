@@ -59,10 +59,7 @@ struct CaseFile {
 }
 
 pub fn run(args: Args) -> ExitCode {
-    match evaluate_cases(&args) {
-        Ok(code) => code,
-        Err(code) => code,
-    }
+    evaluate_cases(&args).unwrap_or_else(|code| code)
 }
 
 fn evaluate_cases(args: &Args) -> Result<ExitCode, ExitCode> {
