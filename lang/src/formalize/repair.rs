@@ -139,7 +139,10 @@ fn parse_asmrep(json: &SourceFile) -> Result<AsmRep, Box<Diagnostic>> {
                 column: e.column(),
             },
         );
-        let span = Span::new(at.min(json.text.len()), (at + 1).min(json.text.len()));
+        // The character serde stopped at, whole (a span must not end inside one).
+        let at = at.min(json.text.len());
+        let width = json.text[at..].chars().next().map_or(0, char::len_utf8);
+        let span = Span::new(at, at + width);
         let detail = e.to_string();
         let detail = detail
             .strip_suffix(&format!(" at line {} column {}", e.line(), e.column()))
@@ -184,5 +187,21 @@ pub fn repairs_text(repairs: u32) -> String {
     match repairs {
         1 => "1 repair round".to_string(),
         n => format!("{n} repair rounds"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_json_error_at_a_multibyte_character_spans_the_whole_character() {
+        let json = SourceFile::new("answer.json", "{\"format\": ü}");
+        let diagnostic = parse_asmrep(&json).unwrap_err();
+        assert_eq!(diagnostic.code, INVALID_JSON);
+        let text = &json.text[diagnostic.span.start..diagnostic.span.end];
+        assert_eq!(text, "ü");
+        // And it renders.
+        assert!(crate::report::render_human(&json, &[*diagnostic], false).contains("not valid JSON"));
     }
 }
