@@ -153,28 +153,27 @@ pub fn evaluate(
     progress: &mut dyn FnMut(&Case, &str, &Run),
 ) -> Result<Results, ModelError> {
     let mut done = Vec::new();
-    let mut failures_in_a_row = Vec::new();
+    let mut failures_in_a_row = 0;
     for (c, case) in cases.iter().enumerate() {
         for (m, (model_name, model)) in models.iter().enumerate() {
             for index in 1..=runs {
                 let run = match formalize(*model, &case.drawing, request) {
                     Ok(outcome) => {
-                        failures_in_a_row.clear();
+                        failures_in_a_row = 0;
                         Run {
                             case: c,
                             model: m,
                             index,
-                            rules: outcome
-                                .asmrep
-                                .filter(|_| outcome.diagnostics.iter().all(|d| !d.is_error())),
+                            // The checker lowers a file only when it has no error.
+                            rules: outcome.asmrep,
                             text: outcome.file.text,
                             repairs: outcome.repairs,
                             error: None,
                         }
                     }
                     Err(error) => {
-                        failures_in_a_row.push(error.clone());
-                        if failures_in_a_row.len() >= MAX_FAILURES_IN_A_ROW {
+                        failures_in_a_row += 1;
+                        if failures_in_a_row >= MAX_FAILURES_IN_A_ROW {
                             return Err(error);
                         }
                         Run {

@@ -100,8 +100,5 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
             })?
         }
     };
-    asmrep::output::write_atomic(&args.output, &bytes).map_err(|e| {
-        eprintln!("error: cannot write {}: {e}", args.output.display());
-        Failure::Usage
-    })
+    inputs::write_file(&args.output, &bytes)
 }

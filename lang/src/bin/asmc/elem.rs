@@ -68,7 +68,7 @@ pub fn run(args: Args) -> ExitCode {
         Format::Json => elem::to_json(&loaded.elem),
         Format::Table => elem::to_table(&loaded.elem),
     };
-    if let Err(failure) = crate::inputs::write_output(args.output.as_deref(), &text) {
+    if let Err(failure) = crate::inputs::write_output(args.output.as_deref(), text.as_bytes()) {
         return ExitCode::from(failure.code());
     }
     if loaded.has_errors() {

@@ -8,7 +8,6 @@ use asmrep::draw::{self, Difficulty, DrawOptions, Note, PngSize};
 use asmrep::formalize::client::{image_data_url, ChatModel, HttpChatModel};
 use asmrep::formalize::eval::{self, evaluate, Case, FIELDS};
 use asmrep::formalize::repair::{repairs_text, Drawing};
-use asmrep::output::write_atomic;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -235,8 +234,5 @@ fn create_dir(dir: &Path) -> Result<(), ExitCode> {
 }
 
 fn write(path: &Path, bytes: &[u8]) -> Result<(), ExitCode> {
-    write_atomic(path, bytes).map_err(|e| {
-        eprintln!("error: cannot write {}: {e}", path.display());
-        ExitCode::from(2)
-    })
+    inputs::write_file(path, bytes).map_err(|failure| ExitCode::from(failure.code()))
 }

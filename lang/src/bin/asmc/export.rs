@@ -79,7 +79,7 @@ pub fn run(args: Args) -> ExitCode {
         return ExitCode::from(2);
     }
     let text = render(&spec, args.format, &args.options);
-    match crate::inputs::write_output(args.output.as_deref(), &text) {
+    match crate::inputs::write_output(args.output.as_deref(), text.as_bytes()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => ExitCode::from(failure.code()),
     }

@@ -1,6 +1,7 @@
 //! `asmc formalize DRAWING`: a vision-language model reads a shop drawing and writes its rule
 //! file; the checker's diagnostics go back to the model until the file is clean.
 
+use crate::inputs;
 use asmrep::draw::PngSize;
 use asmrep::formalize::client::{
     image_data_url, EndpointConfig, HttpChatModel, Message, Part, ResponseFormat,
@@ -136,16 +137,17 @@ pub fn run(args: Args) -> ExitCode {
     let Some(drawing_path) = &args.drawing else {
         return ExitCode::from(2);
     };
-    let output = args
-        .output
-        .clone()
-        .unwrap_or_else(|| drawing_path.with_extension("asm"));
-    let to_stdout = output.as_os_str() == "-";
+    // `None` is standard output.
+    let output = match &args.output {
+        Some(path) if path.as_os_str() == "-" => None,
+        Some(path) => Some(path.clone()),
+        None => Some(drawing_path.with_extension("asm")),
+    };
     // Before the model is asked: a refusal afterwards would waste the call.
-    if !to_stdout && !args.force && output.exists() {
+    if let Some(path) = output.as_ref().filter(|p| !args.force && p.exists()) {
         eprintln!(
             "error: {} exists\n  hint: pass --force to overwrite it, or -o another path",
-            output.display()
+            path.display()
         );
         return ExitCode::from(2);
     }
@@ -166,15 +168,13 @@ pub fn run(args: Args) -> ExitCode {
         }
     };
     if let Some(path) = &args.transcript {
-        if let Err(e) = asmrep::output::write_atomic(path, transcript_json(&outcome.transcript).as_bytes()) {
-            eprintln!("error: cannot write {}: {e}", path.display());
-            return ExitCode::from(2);
+        if let Err(failure) = inputs::write_file(path, transcript_json(&outcome.transcript).as_bytes()) {
+            return ExitCode::from(failure.code());
         }
     }
     report(
         &outcome,
-        &output,
-        to_stdout,
+        output.as_deref(),
         args.force,
         &drawing.name,
         &model_name,
@@ -184,8 +184,7 @@ pub fn run(args: Args) -> ExitCode {
 
 fn report(
     outcome: &Outcome,
-    output: &Path,
-    to_stdout: bool,
+    output: Option<&Path>,
     force: bool,
     drawing: &str,
     model: &str,
@@ -197,17 +196,10 @@ fn report(
     let rounds = repairs_text(outcome.repairs);
     if clean || force {
         let text = written_text(outcome, drawing, model, mode.form());
-        if to_stdout {
-            print!("{text}");
-        } else if let Err(e) = asmrep::output::write_atomic(output, text.as_bytes()) {
-            eprintln!("error: cannot write {}: {e}", output.display());
-            return ExitCode::from(2);
+        if let Err(failure) = inputs::write_output(output, text.as_bytes()) {
+            return ExitCode::from(failure.code());
         }
-        let target = if to_stdout {
-            "standard output".to_string()
-        } else {
-            output.display().to_string()
-        };
+        let target = output.map_or_else(|| "standard output".to_string(), |p| p.display().to_string());
         if clean {
             eprintln!("{drawing}: rules written to {target}, clean after {rounds}");
             return ExitCode::SUCCESS;

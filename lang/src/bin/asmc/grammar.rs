@@ -27,7 +27,7 @@ pub fn run(args: Args) -> ExitCode {
         Format::Lark => grammar.to_lark(),
         Format::Gbnf => grammar.to_gbnf(),
     };
-    match crate::inputs::write_output(args.output.as_deref(), &text) {
+    match crate::inputs::write_output(args.output.as_deref(), text.as_bytes()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => ExitCode::from(failure.code()),
     }

@@ -47,19 +47,25 @@ impl Failure {
     }
 }
 
-/// Writes `text` to `output` (atomically) or, without one, to standard output; a file that
+/// Writes `bytes` to `output` (atomically) or, without one, to standard output; a file that
 /// cannot be written is a usage error.
-pub fn write_output(output: Option<&Path>, text: &str) -> Result<(), Failure> {
+pub fn write_output(output: Option<&Path>, bytes: &[u8]) -> Result<(), Failure> {
     match output {
-        Some(path) => asmrep::output::write_atomic(path, text.as_bytes()).map_err(|e| {
-            eprintln!("error: cannot write {}: {e}", path.display());
-            Failure::Usage
-        }),
+        Some(path) => write_file(path, bytes),
         None => {
-            print!("{text}");
+            use std::io::Write as _;
+            let _ = std::io::stdout().write_all(bytes);
             Ok(())
         }
     }
+}
+
+/// Writes `bytes` to `path` atomically; a file that cannot be written is a usage error.
+pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+    asmrep::output::write_atomic(path, bytes).map_err(|e| {
+        eprintln!("error: cannot write {}: {e}", path.display());
+        Failure::Usage
+    })
 }
 
 pub struct Rules {

@@ -33,9 +33,6 @@ fn render(args: &Args) -> Result<ExitCode, Failure> {
     );
     let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &wall.diagnostics);
     let svg = asmrep::render::wall_elevation_svg(&source, &rules.rules, &wall.layout, &diagnostics);
-    asmrep::output::write_atomic(&args.output, svg.as_bytes()).map_err(|e| {
-        eprintln!("error: cannot write {}: {e}", args.output.display());
-        Failure::Usage
-    })?;
+    inputs::write_file(&args.output, svg.as_bytes())?;
     Ok(ExitCode::SUCCESS)
 }
