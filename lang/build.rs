@@ -2,7 +2,7 @@
 //!
 //! Test cases are data: `tests/<suite>/<case>/` folders at the workspace root. For each suite
 //! this writes `$OUT_DIR/cases_<suite>.rs`, a list of test functions that call the suite's
-//! `run_case(&Path)`; the harness `lang/tests/<suite>.rs` includes it with
+//! `run_case(&Path)`; the harness `<crate>/tests/<suite>.rs` includes it with
 //! `include!(concat!(env!("OUT_DIR"), "/cases_<suite>.rs"))`. A new folder is a new test.
 
 use std::fmt::Write as _;

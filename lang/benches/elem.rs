@@ -25,7 +25,11 @@ fn model() -> PathBuf {
 }
 
 fn read_and_extract(path: &Path) -> usize {
-    let step = StepFile::open(path).expect("the generated model reads");
+    let file = std::fs::File::open(path).expect("the generated model opens");
+    // Mapped and populated, as `asmc` reads a model this large.
+    // SAFETY: read-only, private to this process; nothing truncates the file meanwhile.
+    let map = unsafe { memmap2::MmapOptions::new().populate().map(&file) }.expect("the model maps");
+    let step = StepFile::parse(map).expect("the generated model reads");
     let extraction = extract(&step, &ExtractOptions::default()).expect("the generated model extracts");
     assert!(!extraction.has_errors(), "{:?}", extraction.diagnostics.first());
     assert_eq!(extraction.elem.walls.len(), WALLS);

@@ -3,7 +3,7 @@
 //! problem. A stage owns a range: `E04xx` errors and `W04xx` warnings are IFC reading's.
 //! Codes a stage names as constants (`elem::codes`) are listed by those constants.
 
-use crate::{elem, formalize};
+use crate::elem;
 
 /// One stage of the pipeline and the codes it reports.
 pub struct Stage {
@@ -484,11 +484,11 @@ pub static STAGES: &[Stage] = &[
         range: "07",
         codes: &[
             CodeInfo {
-                code: formalize::repair::INVALID_JSON,
+                code: "E0701",
                 title: "the model's answer is not valid JSON",
             },
             CodeInfo {
-                code: formalize::repair::NOT_AN_ASMREP,
+                code: "E0702",
                 title: "the model's answer is JSON but not an AsmRep (a field missing or of the wrong type)",
             },
         ],
@@ -552,7 +552,11 @@ mod tests {
     #[test]
     fn the_list_matches_the_sources() {
         let mut used = BTreeSet::new();
-        codes_in_sources(&Path::new(env!("CARGO_MANIFEST_DIR")).join("src"), &mut used);
+        let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+        // Formalization reports its codes from its own crate.
+        for dir in [manifest.join("src"), manifest.join("../formalize/src")] {
+            codes_in_sources(&dir, &mut used);
+        }
         let listed: BTreeSet<String> = listed().into_iter().map(String::from).collect();
         let untitled: Vec<&String> = used.difference(&listed).collect();
         let unused: Vec<&String> = listed.difference(&used).collect();

@@ -1,8 +1,14 @@
 //! asmrep: the `.asm` rule language, the IFC reader and the IR compiler.
 //!
 //! The modules follow the data: text → [`syntax`] → [`check`] → [`asmrep`] (the lowered rules)
-//! and IFC → [`elem`] (the ElemRep); both → `compile` → `spec` (the task spec). Everything
-//! here is pure and deterministic; only `bin/asmc` touches files and the terminal.
+//! and IFC → [`elem`] (the ElemRep); both → `compile` → `spec` (the task spec), which
+//! [`verify`] re-checks and [`render`], [`draw`] and [`export`] turn into pictures and other
+//! formats.
+//!
+//! Everything here is pure and deterministic: inputs arrive as text or bytes, imports through
+//! the [`check::FileSystem`] a caller provides, and outputs leave as strings or through a
+//! `Write`. Files, the terminal, threads and the network belong to the crates around it: `asmc`
+//! (the CLI), `asmrep-formalize` (the model client) and `asm-lsp` (the language server).
 
 pub mod asmrep;
 pub mod check;
@@ -12,9 +18,7 @@ pub mod diagnostic;
 pub mod draw;
 pub mod elem;
 pub mod export;
-pub mod formalize;
 pub mod grammar;
-pub mod output;
 pub mod render;
 pub mod report;
 pub mod source;

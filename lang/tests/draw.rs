@@ -5,10 +5,12 @@
 //!
 //! Each case snapshots the SVG (`drawing.snap`), draws it twice to the same bytes, checks that
 //! every fact stated in words is on the sheet and every fact left to the picture is not written
-//! anywhere in it, and rasterises it to a PNG that decodes to the A3 size and is not blank.
+//! anywhere in it (`asmc draw`'s own tests rasterise sheets to PNG).
+
+mod support;
 
 use asmrep::asmrep::{Align, AsmRep, Bond};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note, PngSize};
+use asmrep::draw::{self, Difficulty, DrawOptions, Note};
 use asmrep::{elem, SourceFile};
 use std::path::{Path, PathBuf};
 
@@ -24,7 +26,7 @@ fn read_rules(path: &Path) -> (AsmRep, asmrep::asmrep::RuleSpans) {
         let file = SourceFile::new(path.display().to_string(), std::fs::read_to_string(path).unwrap());
         return asmrep::compile::input::rules_from_json(&file).expect("valid AsmRep JSON");
     }
-    let (_, analysis) = asmrep::check::analyze_path(path).expect("readable rules");
+    let (_, analysis) = support::analyze_file(path);
     assert!(!analysis.has_errors(), "{:?}", analysis.diagnostics);
     (analysis.asmrep.expect("rules"), analysis.spans)
 }
@@ -42,11 +44,10 @@ fn run_case(dir: &Path) {
     let root = workspace();
     let (rules, spans) = read_rules(&root.join(case["rules"].as_str().unwrap()));
     let geometry = case.get("ifc").or_else(|| case.get("elem")).expect("ifc or elem");
-    let loaded = elem::load(
+    let loaded = support::load_model(
         &root.join(geometry.as_str().unwrap()),
         &elem::ExtractOptions::default(),
-    )
-    .unwrap_or_else(|e| panic!("geometry: {e}"));
+    );
     let wall = &loaded.elem.walls[0];
     let compiled = asmrep::compile::compile(&rules, &spans, wall);
     assert!(!compiled.has_errors(), "{:?}", compiled.diagnostics);
@@ -67,7 +68,6 @@ fn run_case(dir: &Path) {
         "drawing twice differs"
     );
     check_facts(&svg, &rules, wall, options.notes);
-    check_png(&svg);
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!("drawing", svg);
     });
@@ -170,21 +170,6 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
         wall.reference.is_some()
     );
     assert_eq!(svg.contains(r#"class="openings""#), !wall.openings.is_empty());
-}
-
-/// At 30 dpi an A3 sheet is 496 × 351 px; white paper with black lines.
-fn check_png(svg: &str) {
-    let png = draw::svg_to_png(svg, PngSize::Dpi(30.0)).unwrap();
-    let pixmap = tiny_skia::Pixmap::decode_png(&png).expect("the PNG decodes");
-    assert_eq!((pixmap.width(), pixmap.height()), (496, 351));
-    let pixels = pixmap.pixels();
-    let dark = pixels.iter().filter(|p| p.red() < 128).count();
-    let white = pixels
-        .iter()
-        .filter(|p| p.red() == 255 && p.alpha() == 255)
-        .count();
-    assert!(dark > pixels.len() / 100, "lines are drawn: {dark} dark pixels");
-    assert!(white > pixels.len() / 2, "mostly paper: {white} white pixels");
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_draw.rs"));

@@ -4,6 +4,8 @@
 //! `X.ifc`), every wall frame, size, opening box and reference face must match it within
 //! 0.001 mm (directions within 1e-6, the truth's own rounding).
 
+mod support;
+
 use asmrep::elem::{self, ExtractOptions};
 use serde_json::Value;
 use std::path::Path;
@@ -19,7 +21,7 @@ fn run_case(dir: &Path) {
         reference: case["reference"].as_str().map(String::from),
         ..ExtractOptions::default()
     };
-    let loaded = elem::load(&model, &options).unwrap_or_else(|e| panic!("{}: {e}", model.display()));
+    let loaded = support::load_model(&model, &options);
     let json = elem::to_json(&loaded.elem);
     let rendered = match &loaded.source {
         Some(source) => {

@@ -3,10 +3,13 @@
 //! on every `.asm` under `tests/`; `.asm` → AsmRep JSON → `.asm` → AsmRep JSON is the identity
 //! for every example and every stdlib preset. The lowered AsmRep of each example is a snapshot.
 
-use asmrep::check::{analyze, analyze_path, StdlibOnly};
+mod support;
+
+use asmrep::check::{analyze, StdlibOnly};
 use asmrep::syntax::{format, format_asmrep};
 use asmrep::{AsmRep, SourceFile};
 use std::path::{Path, PathBuf};
+use support::analyze_file;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
@@ -36,20 +39,26 @@ fn shipped() -> Vec<PathBuf> {
     files
 }
 
+/// SHA-256 of the rule-file sketch in the project's design (`shared/design.md`, kept beside the
+/// repository, not in it): the shipped sketch must stay that example verbatim.
+const DESIGN_SKETCH_SHA256: &str = "ec9c007ebc72db70bbd9838680ce3bc837c3f55c79de26c6cc71c9879ec66268";
+
 #[test]
 fn the_design_sketch_is_the_designs_example_verbatim() {
-    let design =
-        std::fs::read_to_string(workspace().join("../shared/design.md")).expect("../shared beside the repo");
-    let start = design.find("asmrep 1 ").expect("the sketch");
-    let end = start + design[start..].find("```").expect("the sketch's end");
     let sketch = std::fs::read_to_string(workspace().join("examples/design_sketch.asm")).unwrap();
-    assert_eq!(sketch, &design[start..end]);
+    assert_eq!(asmrep::spec::sha256_hex(sketch.as_bytes()), DESIGN_SKETCH_SHA256);
+    // Where the design is at hand (a development checkout), the pinned hash is its example's.
+    if let Ok(design) = std::fs::read_to_string(workspace().join("../shared/design.md")) {
+        let start = design.find("asmrep 1 ").expect("the sketch");
+        let end = start + design[start..].find("```").expect("the sketch's end");
+        assert_eq!(sketch, &design[start..end]);
+    }
 }
 
 #[test]
 fn every_example_and_stdlib_file_checks_clean() {
     for path in shipped() {
-        let (_, analysis) = analyze_path(&path).unwrap();
+        let (_, analysis) = analyze_file(&path);
         assert_eq!(analysis.diagnostics, vec![], "{}", path.display());
         let is_library = path.parent().unwrap().ends_with("stdlib");
         assert_eq!(analysis.asmrep.is_some(), !is_library, "{}", path.display());
@@ -137,7 +146,7 @@ fn json_round_trip_of_every_stdlib_preset() {
 #[test]
 fn the_lowered_examples() {
     for path in asm_files(&workspace().join("examples")) {
-        let (_, analysis) = analyze_path(&path).unwrap();
+        let (_, analysis) = analyze_file(&path);
         let name = path.file_stem().unwrap().to_string_lossy().into_owned();
         insta::assert_json_snapshot!(name, analysis.asmrep.unwrap());
     }

@@ -5,8 +5,10 @@
 //! get a diagnostic, for the reason its first line gives. `tests/python/test_grammar.py` then
 //! runs real grammar engines (Lark, a GBNF engine) over both corpora and the shipped files.
 
-use asmrep::check::analyze_path;
+mod support;
+
 use std::path::Path;
+use support::analyze_file;
 
 #[test]
 fn lark() {
@@ -30,7 +32,7 @@ fn run_case(case: &Path) {
     let mut report = String::new();
     for path in &files {
         let name = path.file_name().unwrap().to_string_lossy();
-        let (file, analysis) = analyze_path(path).unwrap();
+        let (file, analysis) = analyze_file(path);
         if !invalid {
             assert_eq!(analysis.diagnostics, vec![], "{name}");
             continue;

@@ -2,40 +2,37 @@
 //! imports: relative to its file on disk, preferring the text of open documents (which may be
 //! unsaved), or only the standard library for unsaved buffers.
 
-use asmrep::check::{Analysis, FsLoader, Loader, StdlibOnly};
+use asmrep::check::{Analysis, FileLoader, FileSystem, StdlibOnly};
 use asmrep::SourceFile;
 use std::collections::HashMap;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The texts of the open documents, by canonical path.
 pub type OpenTexts = HashMap<String, String>;
 
 pub fn analyze(source: &SourceFile, on_disk: bool, open: &OpenTexts) -> Analysis {
     if on_disk {
-        asmrep::check::analyze(source, &OpenFirst { open })
+        asmrep::check::analyze(source, &FileLoader(OpenFirst { open }))
     } else {
         asmrep::check::analyze(source, &StdlibOnly)
     }
 }
 
-/// Imports as [`FsLoader`] finds them, read from the editor's buffer when the file is open.
+/// The disk as the editor sees it: the text of an open document (which may be unsaved) is
+/// read from its buffer, any other file from disk.
 struct OpenFirst<'a> {
     open: &'a OpenTexts,
 }
 
-impl Loader for OpenFirst<'_> {
-    fn load(&self, from: &str, import: &str) -> Result<SourceFile, String> {
-        let base = Path::new(from).parent().unwrap_or(Path::new(""));
-        if let Ok(path) = base.join(import).canonicalize() {
-            let name = path.display().to_string();
-            if let Some(text) = self.open.get(&name) {
-                return Ok(SourceFile::new(name, text.clone()));
-            }
+impl FileSystem for OpenFirst<'_> {
+    fn read_to_string(&self, path: &Path) -> std::io::Result<String> {
+        match self.open.get(&path.display().to_string()) {
+            Some(text) => Ok(text.clone()),
+            None => std::fs::read_to_string(path),
         }
-        FsLoader.load(from, import)
     }
 
-    fn canonical(&self, name: &str) -> String {
-        FsLoader.canonical(name)
+    fn canonicalize(&self, path: &Path) -> std::io::Result<PathBuf> {
+        std::fs::canonicalize(path)
     }
 }

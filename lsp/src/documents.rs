@@ -77,7 +77,7 @@ impl Document {
 
 /// A file's name as the checker's loader reports imports: canonical when it exists on disk.
 pub fn canonical_name(name: &str) -> String {
-    asmrep::check::Loader::canonical(&asmrep::check::FsLoader, name)
+    std::fs::canonicalize(name).map_or_else(|_| name.to_string(), |p| p.display().to_string())
 }
 
 /// The file path behind a `file:` URI.

@@ -289,7 +289,11 @@ fn stdlib_file(module: &asmrep::stdlib::StdModule) -> Option<PathBuf> {
     let path = dir.join(format!("{}.asm", module.name));
     if std::fs::read_to_string(&path).ok().as_deref() != Some(module.text) {
         std::fs::create_dir_all(&dir).ok()?;
-        asmrep::output::write_atomic(&path, module.text.as_bytes()).ok()?;
+        // Written whole under a name of its own, then renamed: another server starting at the
+        // same time never opens half a file.
+        let tmp = dir.join(format!(".{}.{}.tmp", module.name, std::process::id()));
+        std::fs::write(&tmp, module.text).ok()?;
+        std::fs::rename(&tmp, &path).ok()?;
         let mut permissions = std::fs::metadata(&path).ok()?.permissions();
         permissions.set_readonly(true);
         std::fs::set_permissions(&path, permissions).ok()?;

@@ -37,22 +37,38 @@ pub trait Loader {
     }
 }
 
-/// Imports relative to the importing file's directory, on the file system.
-pub struct FsLoader;
+/// What following `use "…"` needs of a file system: reading a file and naming it canonically.
+/// The core never touches the disk itself: `asmc` implements this on the disk, the language
+/// server over its open documents, tests in memory (Gleam's `FileSystemReader`).
+pub trait FileSystem {
+    fn read_to_string(&self, path: &Path) -> std::io::Result<String>;
+    /// The one name of `path`, resolving `..` and links, so that two imports of the same file
+    /// are recognised (for cycles); an error when there is no such file.
+    fn canonicalize(&self, path: &Path) -> std::io::Result<PathBuf>;
+}
 
-impl Loader for FsLoader {
+/// Imports relative to the importing file's directory, through a [`FileSystem`].
+pub struct FileLoader<F>(pub F);
+
+impl<F: FileSystem> Loader for FileLoader<F> {
     fn load(&self, from: &str, import: &str) -> Result<SourceFile, String> {
         let base = Path::new(from).parent().unwrap_or(Path::new(""));
         let path = base.join(import);
-        let canonical = path
-            .canonicalize()
+        let canonical = self
+            .0
+            .canonicalize(&path)
             .map_err(|e| format!("{}: {e}", path.display()))?;
-        let text = std::fs::read_to_string(&canonical).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = self
+            .0
+            .read_to_string(&canonical)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
         Ok(SourceFile::new(canonical.display().to_string(), text))
     }
 
     fn canonical(&self, name: &str) -> String {
-        std::fs::canonicalize(name).map_or_else(|_| name.to_string(), |p: PathBuf| p.display().to_string())
+        self.0
+            .canonicalize(Path::new(name))
+            .map_or_else(|_| name.to_string(), |p| p.display().to_string())
     }
 }
 
@@ -142,12 +158,4 @@ pub struct Reference {
 /// Parses and checks `file`; imports are read through `loader`.
 pub fn analyze(file: &SourceFile, loader: &dyn Loader) -> Analysis {
     resolve::Checker::new(loader).run(file)
-}
-
-/// Reads and checks the file at `path`, with imports relative to it.
-pub fn analyze_path(path: &Path) -> std::io::Result<(SourceFile, Analysis)> {
-    let text = std::fs::read_to_string(path)?;
-    let file = SourceFile::new(path.display().to_string(), text);
-    let analysis = analyze(&file, &FsLoader);
-    Ok((file, analysis))
 }

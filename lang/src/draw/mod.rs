@@ -27,18 +27,19 @@
 //! meeting on the line for a head joint's centre, a bracket whose back is on the line and which
 //! opens towards the unit for a unit edge.
 //!
-//! Pure and deterministic: the SVG is built as a string with fixed number formatting;
-//! [`svg_to_png`] rasterises it (or any SVG) with an embedded font.
+//! Pure and deterministic: the SVG is built as a string with fixed number formatting. `asmc`
+//! rasterises it to PNG with the one font the drawings name, [`FONT_FAMILY`], embedded.
 
 mod detail;
 mod dimension;
 mod elevation;
 mod notes;
-mod raster;
 mod sheet;
 mod svg;
 
-pub use raster::{svg_to_png, PngSize, RasterError, FONT_FAMILY, MAX_SIDE};
+/// The font family the drawings name; `asmc` embeds it to rasterise them, so that the same SVG
+/// gives the same pixels everywhere.
+pub const FONT_FAMILY: &str = "DejaVu Sans";
 
 use crate::asmrep::AsmRep;
 use crate::compile::WallLayout;

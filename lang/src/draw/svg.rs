@@ -2,7 +2,7 @@
 //! font, every number with two decimals (a hundredth of a paper millimetre is far below a pixel
 //! at any resolution we rasterise to), so the output is byte-identical for identical inputs.
 
-use super::raster::FONT_FAMILY;
+use super::FONT_FAMILY;
 use crate::render::{escape, number};
 use std::fmt::Write as _;
 

@@ -20,7 +20,6 @@ pub use table::to_table;
 
 use crate::diagnostic::Diagnostic;
 use crate::source::SourceFile;
-use std::path::Path;
 
 /// A model read by [`load`].
 #[derive(Debug)]
@@ -38,11 +37,9 @@ impl Loaded {
     }
 }
 
-/// Why [`load`] produced no walls.
+/// Why [`read`] produced no walls.
 #[derive(Debug)]
 pub enum LoadError {
-    /// The file cannot be read (exit code 2).
-    Io(std::io::Error),
     /// The input is broken as a whole (exit code 1).
     Input {
         source: SourceFile,
@@ -57,7 +54,6 @@ pub enum LoadError {
 impl std::fmt::Display for LoadError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            LoadError::Io(e) => write!(f, "{e}"),
             LoadError::Input { source, diagnostics } => {
                 write!(
                     f,
@@ -96,24 +92,21 @@ impl std::fmt::Display for LoadError {
     }
 }
 
-/// Reads the walls of `path`: an IFC model (STEP text), or an ElemRep JSON file (an
-/// [`ElemFile`] or a single [`ElemRep`], recognised by its first non-blank byte `{`), so that
-/// geometry that did not come from IFC can be used too. `options.wall` selects walls in both;
-/// `options.reference` and the tolerance only apply to IFC.
-pub fn load(path: &Path, options: &ExtractOptions) -> Result<Loaded, LoadError> {
-    let name = path.display().to_string();
-    let looks_like_json = {
-        use std::io::Read;
-        let mut head = [0u8; 256];
-        let n = std::fs::File::open(path)
-            .and_then(|mut f| f.read(&mut head))
-            .map_err(LoadError::Io)?;
-        head[..n].iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{')
-    };
-    if looks_like_json {
-        let text = std::fs::read_to_string(path).map_err(LoadError::Io)?;
+/// Reads the walls of the file `name` whose bytes are `bytes`: an IFC model (STEP text), or an
+/// ElemRep JSON file (an [`ElemFile`] or a single [`ElemRep`], recognised by its first
+/// non-blank byte `{`), so that geometry that did not come from IFC can be used too.
+/// `options.wall` selects walls in both; `options.reference` and the tolerance only apply to
+/// IFC. `bytes` may be a memory map: it is indexed where it lies.
+pub fn read(
+    name: &str,
+    bytes: impl AsRef<[u8]> + Send + Sync + 'static,
+    options: &ExtractOptions,
+) -> Result<Loaded, LoadError> {
+    let name = name.to_string();
+    if looks_like_json(bytes.as_ref()) {
+        let text = String::from_utf8_lossy(bytes.as_ref());
         let elem = from_json(&text).map_err(|d| LoadError::Input {
-            source: SourceFile::new(name.clone(), text.clone()),
+            source: SourceFile::new(name.clone(), text.to_string()),
             diagnostics: vec![d],
         })?;
         let elem = match &options.wall {
@@ -126,16 +119,10 @@ pub fn load(path: &Path, options: &ExtractOptions) -> Result<Loaded, LoadError> 
             source: None,
         });
     }
-    let step = match step::StepFile::open(path) {
-        Ok(step) => step,
-        Err(step::ReadError::Io(e)) => return Err(LoadError::Io(e)),
-        Err(step::ReadError::Syntax { bytes, diagnostic }) => {
-            return Err(LoadError::Input {
-                source: source_file(name, &bytes),
-                diagnostics: vec![*diagnostic],
-            })
-        }
-    };
+    let step = step::StepFile::index(bytes).map_err(|(bytes, diagnostic)| LoadError::Input {
+        source: source_file(name.clone(), bytes.as_ref()),
+        diagnostics: vec![*diagnostic],
+    })?;
     match ifc::extract(&step, options) {
         Ok(Extraction { elem, diagnostics }) => Ok(Loaded {
             elem,
@@ -149,6 +136,11 @@ pub fn load(path: &Path, options: &ExtractOptions) -> Result<Loaded, LoadError> 
         Err(ExtractError::NoSuchWall { query, available }) => Err(LoadError::NoSuchWall { query, available }),
         Err(ExtractError::NoSuchReference { query }) => Err(LoadError::NoSuchReference { query }),
     }
+}
+
+/// An ElemRep JSON file starts with `{` (after blanks); a STEP file never does.
+fn looks_like_json(bytes: &[u8]) -> bool {
+    bytes.iter().find(|b| !b.is_ascii_whitespace()) == Some(&b'{')
 }
 
 /// Keeps the walls whose id or name is `query`.

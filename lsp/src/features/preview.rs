@@ -43,7 +43,7 @@ impl PreviewResult {
 /// spec's provenance.
 pub struct Model {
     pub name: String,
-    pub bytes: Vec<u8>,
+    pub bytes: std::sync::Arc<[u8]>,
     /// Never empty.
     pub walls: Vec<ElemRep>,
 }
@@ -57,7 +57,10 @@ impl Model {
             wall: wall.filter(|w| !w.is_empty()).map(String::from),
             ..asmrep::elem::ExtractOptions::default()
         };
-        let loaded = asmrep::elem::load(path, &options).map_err(|e| match &e {
+        let bytes: std::sync::Arc<[u8]> = std::fs::read(path)
+            .map_err(|e| format!("the model {name}: {e}"))?
+            .into();
+        let loaded = asmrep::elem::read(&name, bytes.clone(), &options).map_err(|e| match &e {
             asmrep::elem::LoadError::Input { diagnostics, .. } => match diagnostics.first() {
                 Some(first) => format!("the model {e}; the first: {}", first.message),
                 None => format!("the model {e}"),
@@ -67,7 +70,6 @@ impl Model {
         if loaded.elem.walls.is_empty() {
             return Err(format!("the model {name} has no wall that can be read"));
         }
-        let bytes = std::fs::read(path).map_err(|e| format!("the model {name}: {e}"))?;
         Ok(Model {
             name,
             bytes,

@@ -4,7 +4,7 @@
 //! checks the header and builds an index from entity id to the bytes of its instance (and its
 //! type), without decoding any parameter; [`StepFile::get`] and [`Instance::args`] then decode
 //! only the instances the extractor asks for, lazily and without allocating (see [`value`]).
-//! Large files are memory-mapped ([`StepFile::open`]).
+//! The bytes can be a memory map the caller made ([`StepFile::index`] takes any byte owner).
 //!
 //! It accepts what real files contain: comments anywhere whitespace may be, `''` and `\X2\…\X0\`
 //! escapes, typed parameters, `$`, `*`, enumerations, reals like `0.` and `1.E-05`, forward
@@ -20,29 +20,12 @@ use crate::elem::codes;
 use lex::{ScanError, ScanErrorKind};
 use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
-use std::path::Path;
 use std::sync::OnceLock;
 pub use value::{parameter_at, split_parameters, Items, List, StepStr, SyntaxError, Value};
 
-/// The bytes of a file: mapped for large files (no copy, paged in as the index is built),
-/// read for small ones.
-enum Bytes {
-    Mapped(memmap2::Mmap),
-    Owned(Vec<u8>),
-}
-
-impl std::ops::Deref for Bytes {
-    type Target = [u8];
-    fn deref(&self) -> &[u8] {
-        match self {
-            Bytes::Mapped(m) => m,
-            Bytes::Owned(v) => v,
-        }
-    }
-}
-
-/// Files from this size on are memory-mapped rather than read.
-const MAP_THRESHOLD: u64 = 1 << 20;
+/// The bytes of a whole file, as the caller holds them: a `Vec`, or a memory map made by the
+/// caller (no copy; the core maps nothing itself).
+type Bytes = Box<dyn AsRef<[u8]> + Send + Sync>;
 
 /// Type id of a complex instance in the index.
 const COMPLEX: u16 = u16::MAX;
@@ -161,17 +144,6 @@ impl<F: FnMut(&Slot) -> bool> Iterator for TableIter<'_, F> {
     }
 }
 
-/// Why a file could not be read at all.
-#[derive(Debug)]
-pub enum ReadError {
-    Io(std::io::Error),
-    /// The bytes are not a readable STEP file; the diagnostic points into them.
-    Syntax {
-        bytes: Vec<u8>,
-        diagnostic: Box<Diagnostic>,
-    },
-}
-
 /// A parsed and indexed STEP file.
 pub struct StepFile {
     bytes: Bytes,
@@ -223,51 +195,29 @@ impl<'a> Instance<'a> {
 }
 
 impl StepFile {
-    /// Reads (or maps) and indexes `path`.
-    pub fn open(path: &Path) -> Result<StepFile, ReadError> {
-        let file = std::fs::File::open(path).map_err(ReadError::Io)?;
-        let len = file.metadata().map_err(ReadError::Io)?.len();
-        let bytes = if len >= MAP_THRESHOLD {
-            // SAFETY: the map is read-only and private to this process; a file truncated by
-            // another process while we read it could fault, which is the accepted trade-off
-            // of every memory-mapping reader (the alternative costs a full copy).
-            // Populated: the whole file is read anyway, and one call faults it in faster than
-            // a page fault every 4 KiB.
-            Bytes::Mapped(
-                unsafe { memmap2::MmapOptions::new().populate().map(&file) }.map_err(ReadError::Io)?,
-            )
-        } else {
-            let mut v = Vec::with_capacity(len as usize);
-            std::io::Read::read_to_end(&mut &file, &mut v).map_err(ReadError::Io)?;
-            Bytes::Owned(v)
-        };
-        Self::index(bytes).map_err(|(bytes, diagnostic)| ReadError::Syntax {
-            bytes: bytes.to_vec(),
-            diagnostic: Box::new(diagnostic),
-        })
-    }
-
     /// Indexes `bytes` (a whole file).
-    pub fn parse(bytes: Vec<u8>) -> Result<StepFile, Box<Diagnostic>> {
-        Self::index(Bytes::Owned(bytes)).map_err(|(_, d)| Box::new(d))
+    pub fn parse(bytes: impl AsRef<[u8]> + Send + Sync + 'static) -> Result<StepFile, Box<Diagnostic>> {
+        Self::index(bytes).map_err(|(_, d)| d)
     }
 
-    fn index(bytes: Bytes) -> Result<StepFile, (Bytes, Diagnostic)> {
-        match Indexer::run(&bytes) {
+    /// Indexes `bytes` (a whole file), giving them back with the diagnostic when they are not
+    /// STEP, so that the caller can show where.
+    pub fn index<B: AsRef<[u8]> + Send + Sync + 'static>(bytes: B) -> Result<StepFile, (B, Box<Diagnostic>)> {
+        match Indexer::run(bytes.as_ref()) {
             Ok(indexed) => Ok(StepFile {
-                bytes,
+                bytes: Box::new(bytes),
                 schema: indexed.schema,
                 schema_span: indexed.schema_span,
                 table: indexed.table,
                 types: indexed.types,
                 line_starts: OnceLock::new(),
             }),
-            Err(d) => Err((bytes, d)),
+            Err(d) => Err((bytes, Box::new(d))),
         }
     }
 
     pub fn bytes(&self) -> &[u8] {
-        &self.bytes
+        (*self.bytes).as_ref()
     }
 
     /// The first name of FILE_SCHEMA, as written (`IFC4`, `IFC2X3`, `IFC4X3_ADD2`).
@@ -302,7 +252,7 @@ impl StepFile {
                 &self.types[s.ty as usize]
             },
             span: Span::new(start, start + s.len as usize + 1),
-            bytes: &self.bytes,
+            bytes: self.bytes(),
             args: start + s.args as usize,
         }
     }
@@ -327,7 +277,7 @@ impl StepFile {
     pub fn line_of(&self, offset: usize) -> usize {
         let starts = self.line_starts.get_or_init(|| {
             std::iter::once(0)
-                .chain(memchr::memchr_iter(b'\n', &self.bytes).map(|i| i as u32 + 1))
+                .chain(memchr::memchr_iter(b'\n', self.bytes()).map(|i| i as u32 + 1))
                 .collect()
         });
         starts.partition_point(|&s| s as usize <= offset)
@@ -772,9 +722,10 @@ mod tests {
 
     #[test]
     fn indexes_instances_with_gaps_and_forward_references() {
-        let step =
-            StepFile::parse(file("#10=IFCA(#2,'x;y');\n/* c */ #2 = ifcb ( ) ;\n#5=(IFCC()IFCD());").into())
-                .unwrap();
+        let step = StepFile::parse(
+            file("#10=IFCA(#2,'x;y');\n/* c */ #2 = ifcb ( ) ;\n#5=(IFCC()IFCD());").into_bytes(),
+        )
+        .unwrap();
         assert_eq!(step.schema(), "IFC4");
         assert_eq!(step.len(), 3);
         let a = step.get(10).unwrap();
@@ -814,14 +765,14 @@ mod tests {
 
     #[test]
     fn sparse_ids_use_binary_search() {
-        let step = StepFile::parse(file("#1=IFCA();#4000000000=IFCB();").into()).unwrap();
+        let step = StepFile::parse(file("#1=IFCA();#4000000000=IFCB();").into_bytes()).unwrap();
         assert_eq!(step.get(4_000_000_000).unwrap().type_name, "IFCB");
         assert!(step.get(2).is_none());
     }
 
     #[test]
     fn broken_files_are_errors() {
-        let code = |text: &str| StepFile::parse(text.into()).err().map(|d| d.code);
+        let code = |text: &str| StepFile::parse(text.as_bytes().to_vec()).err().map(|d| d.code);
         assert_eq!(code("PK\u{3}\u{4}zipped"), Some(codes::NOT_STEP));
         assert_eq!(code(""), Some(codes::NOT_STEP));
         let full = file("#1=IFCA('abc');");

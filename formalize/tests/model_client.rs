@@ -2,7 +2,7 @@
 
 mod support;
 
-use asmrep::formalize::client::{
+use asmrep_formalize::client::{
     ChatModel, EndpointConfig, HttpChatModel, Message, ModelError, Part, ResponseFormat, Role,
 };
 use std::time::{Duration, Instant};

@@ -1,4 +1,5 @@
-//! `asmc`: the command line. Argument parsing, files and exit codes; the work is in the library.
+//! `asmc`: the command line. Argument parsing, files, terminals and exit codes; the work is in
+//! the core (`asmrep`) and, for drawings, in `asmrep-formalize`.
 //!
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
@@ -9,10 +10,13 @@ mod elem;
 mod eval;
 mod explain;
 mod export;
+mod files;
 mod fmt;
 mod formalize;
 mod grammar;
 mod inputs;
+mod output;
+mod raster;
 mod render;
 mod verify;
 

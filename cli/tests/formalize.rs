@@ -7,7 +7,7 @@
 
 mod support;
 
-use asmrep::formalize::client::image_data_url;
+use asmrep_formalize::client::image_data_url;
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -228,7 +228,7 @@ include!(concat!(env!("OUT_DIR"), "/cases_formalize.rs"));
 #[test]
 fn the_prompt_is_generated_from_the_checkers_tables() {
     use asmrep::check::schema::{ENUMS, FIELDS, SECTIONS};
-    use asmrep::formalize::prompt::{system_prompt, AnswerForm};
+    use asmrep_formalize::prompt::{system_prompt, AnswerForm};
     let prompt = system_prompt(AnswerForm::Text);
     for section in SECTIONS {
         assert!(
@@ -283,7 +283,7 @@ fn the_strict_schema_requires_every_property_and_accepts_lowered_rules() {
             items.iter().for_each(walk);
         }
     }
-    let schema = asmrep::formalize::prompt::strict_asmrep_schema();
+    let schema = asmrep_formalize::prompt::strict_asmrep_schema();
     walk(&schema);
     // What `asmc check --emit asmrep` prints has every property, so it fits the strict schema.
     let emitted = asmc(&[

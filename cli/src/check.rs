@@ -1,6 +1,7 @@
 //! `asmc check [--format human|json] [--emit asmrep] FILE…`
 
-use asmrep::check::{analyze, Analysis, FsLoader, StdlibOnly};
+use crate::files::DISK_LOADER;
+use asmrep::check::{analyze, Analysis, StdlibOnly};
 use asmrep::report::{render_human, to_json};
 use asmrep::SourceFile;
 use std::io::{IsTerminal, Read};
@@ -83,7 +84,7 @@ fn read(name: &str) -> Result<(SourceFile, Analysis), Unreadable> {
         Ok((file, analysis))
     } else {
         let file = SourceFile::new(name, text);
-        let analysis = analyze(&file, &FsLoader);
+        let analysis = analyze(&file, &DISK_LOADER);
         Ok((file, analysis))
     }
 }

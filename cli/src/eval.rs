@@ -4,10 +4,11 @@
 
 use crate::formalize::EndpointArgs;
 use crate::inputs;
-use asmrep::draw::{self, Difficulty, DrawOptions, Note, PngSize};
-use asmrep::formalize::client::{image_data_url, ChatModel, HttpChatModel};
-use asmrep::formalize::eval::{self, evaluate, Case, FIELDS};
-use asmrep::formalize::repair::{repairs_text, Drawing};
+use crate::raster::{svg_to_png, PngSize};
+use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep_formalize::client::{image_data_url, ChatModel, HttpChatModel};
+use asmrep_formalize::eval::{self, evaluate, Case, FIELDS};
+use asmrep_formalize::repair::{repairs_text, Drawing};
 use serde::Deserialize;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -191,7 +192,7 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
     .map_err(code)?;
     let wall = inputs::compile_one(&rules, &model, inputs::Shown::Errors).map_err(code)?;
     let svg = draw::drawing_svg(&rules.rules, wall.elem, &wall.layout, &options);
-    let png = draw::svg_to_png(&svg, PngSize::Dpi(DRAWING_DPI)).map_err(|e| bad(e.to_string()))?;
+    let png = svg_to_png(&svg, PngSize::Dpi(DRAWING_DPI)).map_err(|e| bad(e.to_string()))?;
     let name = folder
         .file_name()
         .map_or_else(String::new, |n| n.to_string_lossy().into_owned());

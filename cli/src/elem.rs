@@ -1,6 +1,7 @@
 //! `asmc elem MODEL.ifc [--wall ID_OR_NAME] [--reference ID] [--format json|table] [-o OUT]`:
 //! the ElemRep of every wall of an IFC model (or of an ElemRep JSON file, read back).
 
+use crate::files::ModelError;
 use asmrep::elem::{self, ExtractOptions, LoadError};
 use asmrep::report::render_human;
 use std::io::IsTerminal;
@@ -46,17 +47,17 @@ pub fn run(args: Args) -> ExitCode {
         touch_tolerance: args.touch_tolerance,
     };
     let color = std::io::stderr().is_terminal();
-    let loaded = match elem::load(&args.model, &options) {
-        Ok(loaded) => loaded,
-        Err(LoadError::Input { source, diagnostics }) => {
+    let loaded = match crate::files::load_model(&args.model, &options) {
+        Ok((loaded, _)) => loaded,
+        Err(ModelError::Load(LoadError::Input { source, diagnostics })) => {
             eprint!("{}", render_human(&source, &diagnostics, color));
             return ExitCode::from(1);
         }
-        Err(LoadError::Io(e)) => {
+        Err(ModelError::Io(e)) => {
             eprintln!("error: cannot read {}: {e}", args.model.display());
             return ExitCode::from(2);
         }
-        Err(e) => {
+        Err(ModelError::Load(e)) => {
             eprintln!("error: {e}");
             return ExitCode::from(2);
         }

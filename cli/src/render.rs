@@ -28,7 +28,7 @@ fn render(args: &Args) -> Result<ExitCode, Failure> {
         &rules.file.name,
         rules.file.text.as_bytes(),
         &model.name,
-        &model.bytes,
+        model.bytes.as_ref(),
         &wall.elem.wall.id,
     );
     let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &wall.diagnostics);

@@ -1,8 +1,8 @@
 //! `asmc fmt [--check] FILE…` and `asmc fmt --from-json FILE.json`.
 
 use crate::check::read_text;
+use crate::output::write_atomic;
 use asmrep::check::{analyze, StdlibOnly};
-use asmrep::output::write_atomic;
 use asmrep::report::render_human;
 use asmrep::syntax::{format, format_asmrep};
 use asmrep::{AsmRep, SourceFile};

@@ -2,7 +2,8 @@
 //! SVG or PNG by the output's extension, with the facts chosen to be written or only drawn.
 
 use crate::inputs::{self, Failure};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note, PngSize};
+use crate::raster::{svg_to_png, PngSize};
+use asmrep::draw::{self, Difficulty, DrawOptions, Note};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -94,7 +95,7 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
         Format::Svg => svg.into_bytes(),
         Format::Png => {
             let dpi = args.dpi.unwrap_or(DEFAULT_DPI);
-            draw::svg_to_png(&svg, PngSize::Dpi(dpi)).map_err(|e| {
+            svg_to_png(&svg, PngSize::Dpi(dpi)).map_err(|e| {
                 eprintln!("error: --dpi {dpi}: {e}");
                 Failure::Usage
             })?

@@ -2,13 +2,13 @@
 //! file; the checker's diagnostics go back to the model until the file is clean.
 
 use crate::inputs;
-use asmrep::draw::PngSize;
-use asmrep::formalize::client::{
+use crate::raster::{svg_to_png, PngSize};
+use asmrep::report::render_human;
+use asmrep_formalize::client::{
     image_data_url, EndpointConfig, HttpChatModel, Message, Part, ResponseFormat,
 };
-use asmrep::formalize::prompt::{strict_asmrep_schema, system_prompt, AnswerForm};
-use asmrep::formalize::repair::{formalize, repairs_text, written_text, Drawing, Outcome, Request};
-use asmrep::report::render_human;
+use asmrep_formalize::prompt::{strict_asmrep_schema, system_prompt, AnswerForm};
+use asmrep_formalize::repair::{formalize, repairs_text, written_text, Drawing, Outcome, Request};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -227,7 +227,7 @@ fn read_drawing(path: &Path) -> Result<Drawing, ExitCode> {
         Some(url) => url,
         None if looks_like_svg(&bytes) => {
             let svg = String::from_utf8_lossy(&bytes);
-            let png = asmrep::draw::svg_to_png(&svg, PngSize::LongSide(SVG_LONG_SIDE)).map_err(|e| {
+            let png = svg_to_png(&svg, PngSize::LongSide(SVG_LONG_SIDE)).map_err(|e| {
                 eprintln!("error: {}: {e}", path.display());
                 ExitCode::from(1)
             })?;

@@ -6,7 +6,7 @@
 
 mod support;
 
-use asmrep::formalize::client::image_data_url;
+use asmrep_formalize::client::image_data_url;
 use serde::Deserialize;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -71,7 +71,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
                     &rules.file.name,
                     rules.file.text.as_bytes(),
                     &model.name,
-                    &model.bytes,
+                    model.bytes.as_ref(),
                     &elem.wall.id,
                 );
                 let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
@@ -88,7 +88,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
                     (None, None) => None,
                 };
                 match &target {
-                    Some(path) => asmrep::output::write_atomic_with(path, write)
+                    Some(path) => crate::output::write_atomic_with(path, write)
                         .map(|()| target.clone())
                         .map_err(|e| format!("cannot write {}: {e}", path.display())),
                     None => write(&mut std::io::stdout().lock())

@@ -5,11 +5,11 @@
 use super::client::{ChatModel, Message, ModelError, ResponseFormat, Role};
 use super::extract::{json_text, rules_text};
 use super::prompt::{drawing_request, repair_request, system_prompt, AnswerForm};
-use crate::asmrep::AsmRep;
-use crate::check::{analyze, StdlibOnly};
-use crate::diagnostic::{Diagnostic, Span};
-use crate::source::{LineCol, LineIndex, SourceFile};
-use crate::syntax::format_asmrep;
+use asmrep::asmrep::AsmRep;
+use asmrep::check::{analyze, StdlibOnly};
+use asmrep::diagnostic::{Diagnostic, Span};
+use asmrep::source::{LineCol, LineIndex, SourceFile};
+use asmrep::syntax::format_asmrep;
 
 /// The answer is not JSON at all.
 pub const INVALID_JSON: &str = "E0701";
@@ -175,7 +175,7 @@ pub fn written_text(outcome: &Outcome, drawing: &str, model: &str, form: AnswerF
     } else {
         format!("STILL HAS {errors} ERROR(S): run `asmc check` on it")
     };
-    let rules = crate::syntax::format(&outcome.file.text).unwrap_or_else(|_| outcome.file.text.clone());
+    let rules = asmrep::syntax::format(&outcome.file.text).unwrap_or_else(|_| outcome.file.text.clone());
     format!(
         "# Formalized by `asmc formalize` from the drawing `{drawing}` with the model `{model}`\n\
          # ({mode} mode, {rounds}); {state}.\n{rules}"
@@ -202,6 +202,6 @@ mod tests {
         let text = &json.text[diagnostic.span.start..diagnostic.span.end];
         assert_eq!(text, "ü");
         // And it renders.
-        assert!(crate::report::render_human(&json, &[*diagnostic], false).contains("not valid JSON"));
+        assert!(asmrep::report::render_human(&json, &[*diagnostic], false).contains("not valid JSON"));
     }
 }

@@ -5,14 +5,13 @@
 //! one, falls back to it. Pure: nothing outside the SVG text is read (`<image>` elements that
 //! name files are skipped; data URLs are drawn).
 
+use asmrep::draw::FONT_FAMILY;
 use std::sync::{Arc, OnceLock};
 use usvg::fontdb;
 
-/// The font family our drawings name, and the one font the rasteriser has.
-pub const FONT_FAMILY: &str = "DejaVu Sans";
-
-/// DejaVu Sans 2.37 (Bitstream Vera licence, see `lang/assets/fonts/DejaVuSans-LICENSE.txt`).
-static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
+/// DejaVu Sans 2.37 (Bitstream Vera licence, see `cli/assets/fonts/DejaVuSans-LICENSE.txt`), the
+/// family [`FONT_FAMILY`] that our drawings name.
+static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
 
 /// The largest width or height, px, of a PNG we make: a bound on memory (16384² RGBA is 1 GiB).
 pub const MAX_SIDE: u32 = 16_384;
@@ -23,8 +22,6 @@ const CSS_DPI: f32 = 96.0;
 /// How large the PNG is.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PngSize {
-    /// A factor on the SVG's own size in CSS px (`width="420mm"` is 1587 px at 1.0).
-    Scale(f32),
     /// Pixels per inch of the SVG's physical size (a drawing with `width="420mm"` at 120 dpi is
     /// 1984 px wide).
     Dpi(f32),
@@ -73,7 +70,6 @@ pub fn svg_to_png(svg: &str, size: PngSize) -> Result<Vec<u8>, RasterError> {
     let tree = usvg::Tree::from_str(svg, &options).map_err(|e| RasterError::Svg(e.to_string()))?;
     let own = tree.size();
     let factor = match size {
-        PngSize::Scale(k) => k,
         PngSize::Dpi(dpi) => dpi / CSS_DPI,
         PngSize::LongSide(px) => px as f32 / own.width().max(own.height()),
     };
@@ -126,9 +122,9 @@ mod tests {
     const SQUARE: &str = r##"<svg xmlns="http://www.w3.org/2000/svg" width="100" height="50" viewBox="0 0 100 50"><rect x="10" y="10" width="20" height="20" fill="#000"/></svg>"##;
 
     #[test]
-    fn sizes_follow_scale_dpi_and_long_side() {
+    fn sizes_follow_dpi_and_long_side() {
         for (size, expected) in [
-            (PngSize::Scale(2.0), (200, 100)),
+            (PngSize::Dpi(192.0), (200, 100)),
             (PngSize::Dpi(48.0), (50, 25)),
             (PngSize::LongSide(300), (300, 150)),
         ] {
@@ -139,7 +135,7 @@ mod tests {
 
     #[test]
     fn the_background_is_white_and_shapes_are_drawn() {
-        let png = decode(&svg_to_png(SQUARE, PngSize::Scale(1.0)).unwrap());
+        let png = decode(&svg_to_png(SQUARE, PngSize::Dpi(CSS_DPI)).unwrap());
         let at = |x: u32, y: u32| png.pixel(x, y).unwrap();
         assert_eq!((at(80, 40).red(), at(80, 40).alpha()), (255, 255), "white paper");
         assert_eq!(
@@ -155,7 +151,7 @@ mod tests {
             let svg = format!(
                 r#"<svg xmlns="http://www.w3.org/2000/svg" width="200" height="60"><text x="10" y="45" font-size="40" font-family="{family}">HEAD</text></svg>"#
             );
-            let png = decode(&svg_to_png(&svg, PngSize::Scale(1.0)).unwrap());
+            let png = decode(&svg_to_png(&svg, PngSize::Dpi(CSS_DPI)).unwrap());
             let dark = png.pixels().iter().filter(|p| p.red() < 128).count();
             assert!(dark > 500, "{family}: {dark} dark pixels");
         }
@@ -164,14 +160,14 @@ mod tests {
     #[test]
     fn bad_svg_and_impossible_sizes_are_errors() {
         assert!(matches!(
-            svg_to_png("<svg", PngSize::Scale(1.0)),
+            svg_to_png("<svg", PngSize::Dpi(CSS_DPI)),
             Err(RasterError::Svg(_))
         ));
         for size in [
-            PngSize::Scale(0.0),
+            PngSize::Dpi(0.0),
             PngSize::Dpi(f32::NAN),
             PngSize::LongSide(MAX_SIDE + 1),
-            PngSize::Scale(-1.0),
+            PngSize::Dpi(-96.0),
         ] {
             let err = svg_to_png(SQUARE, size).unwrap_err();
             assert!(matches!(err, RasterError::Size { .. }), "{size:?}: {err}");
@@ -190,7 +186,7 @@ mod tests {
             r#"<svg xmlns="http://www.w3.org/2000/svg" xmlns:xlink="http://www.w3.org/1999/xlink" width="40" height="40"><image x="0" y="0" width="40" height="40" xlink:href="{}"/></svg>"#,
             black.display()
         );
-        let png = decode(&svg_to_png(&svg, PngSize::Scale(1.0)).unwrap());
+        let png = decode(&svg_to_png(&svg, PngSize::Dpi(CSS_DPI)).unwrap());
         std::fs::remove_dir_all(&dir).unwrap();
         assert!(
             png.pixels().iter().all(|p| p.red() == 255),

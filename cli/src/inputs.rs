@@ -1,9 +1,10 @@
 //! Reading the inputs shared by `compile`, `render` and `draw`, printing diagnostics, and writing
 //! an output to a file or to standard output.
 
+use crate::files::{self, FileBytes, ModelError};
 use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::compile::{input, WallLayout};
-use asmrep::elem::{self, ExtractOptions, LoadError};
+use asmrep::elem::{ExtractOptions, LoadError};
 use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -62,7 +63,7 @@ pub fn write_output(output: Option<&Path>, bytes: &[u8]) -> Result<(), Failure> 
 
 /// Writes `bytes` to `path` atomically; a file that cannot be written is a usage error.
 pub fn write_file(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    asmrep::output::write_atomic(path, bytes).map_err(|e| {
+    crate::output::write_atomic(path, bytes).map_err(|e| {
         eprintln!("error: cannot write {}: {e}", path.display());
         Failure::Usage
     })
@@ -91,7 +92,7 @@ pub fn read_rules(path: &Path) -> Result<Rules, Failure> {
             }
         };
     }
-    let (file, analysis) = asmrep::check::analyze_path(path).map_err(|e| {
+    let (file, analysis) = files::analyze_path(path).map_err(|e| {
         eprintln!("error: cannot read rules {}: {e}", path.display());
         Failure::Usage
     })?;
@@ -115,7 +116,7 @@ pub fn read_rules(path: &Path) -> Result<Rules, Failure> {
 
 pub struct Model {
     pub name: String,
-    pub bytes: Vec<u8>,
+    pub bytes: FileBytes,
     pub walls: Vec<ElemRep>,
 }
 
@@ -139,17 +140,17 @@ pub fn read_model(
         ..ExtractOptions::default()
     };
     let color = std::io::stderr().is_terminal();
-    let loaded = match elem::load(path, &options) {
-        Ok(loaded) => loaded,
-        Err(LoadError::Input { source, diagnostics }) => {
+    let (loaded, bytes) = match files::load_model(path, &options) {
+        Ok(read) => read,
+        Err(ModelError::Load(LoadError::Input { source, diagnostics })) => {
             eprint!("{}", asmrep::report::render_human(&source, &diagnostics, color));
             return Err(Failure::Input);
         }
-        Err(LoadError::Io(e)) => {
+        Err(ModelError::Io(e)) => {
             eprintln!("error: cannot read model {}: {e}", path.display());
             return Err(Failure::Usage);
         }
-        Err(e) => {
+        Err(ModelError::Load(e)) => {
             eprintln!("error: {}: {e}", path.display());
             return Err(Failure::Usage);
         }
@@ -160,10 +161,6 @@ pub fn read_model(
             asmrep::report::render_human(source, &loaded.diagnostics, color)
         );
     }
-    let bytes = std::fs::read(path).map_err(|e| {
-        eprintln!("error: cannot read model {}: {e}", path.display());
-        Failure::Usage
-    })?;
     Ok(Model {
         name: path.display().to_string(),
         bytes,

@@ -3,7 +3,7 @@
 
 use super::client::{ChatModel, ModelError};
 use super::repair::{formalize, Drawing, Request};
-use crate::asmrep::AsmRep;
+use asmrep::asmrep::AsmRep;
 use std::fmt::Write as _;
 
 /// Whether a field is a category or a number (the paper's "Type" column).
@@ -322,10 +322,10 @@ fn csv_field(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::check::{analyze, StdlibOnly};
-    use crate::formalize::client::{Message, ResponseFormat};
-    use crate::formalize::prompt::AnswerForm;
-    use crate::source::SourceFile;
+    use crate::client::{Message, ResponseFormat};
+    use crate::prompt::AnswerForm;
+    use asmrep::check::{analyze, StdlibOnly};
+    use asmrep::source::SourceFile;
     use std::cell::RefCell;
 
     /// Answers from a script, in order.

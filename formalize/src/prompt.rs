@@ -7,12 +7,12 @@
 //! language: a new field or enum value reaches the model with the next build.
 
 use super::client::{Message, Part, Role};
-use crate::check::schema::{DefaultRule, FieldSpec, FieldType, SECTIONS};
-use crate::check::UNITS;
-use crate::diagnostic::Diagnostic;
-use crate::report;
-use crate::source::SourceFile;
-use crate::stdlib;
+use asmrep::check::schema::{DefaultRule, FieldSpec, FieldType, SECTIONS};
+use asmrep::check::UNITS;
+use asmrep::diagnostic::Diagnostic;
+use asmrep::report;
+use asmrep::source::SourceFile;
+use asmrep::stdlib;
 use std::fmt::Write as _;
 
 /// How the model is asked to answer.
@@ -37,7 +37,7 @@ impl AnswerForm {
     }
 }
 
-const EXAMPLE: &str = include_str!("../../../examples/design_sketch.asm");
+const EXAMPLE: &str = include_str!("../../examples/design_sketch.asm");
 
 /// The system prompt for `form`.
 pub fn system_prompt(form: AnswerForm) -> String {
@@ -204,7 +204,7 @@ pub fn repair_request(file: &SourceFile, diagnostics: &[Diagnostic], converted: 
 /// that vLLM, llama.cpp and Ollama read the same way): every property required (optional ones
 /// may be `null`), no extra properties, `anyOf` for `oneOf`, no number formats.
 pub fn strict_asmrep_schema() -> serde_json::Value {
-    let mut schema = crate::asmrep::json_schema();
+    let mut schema = asmrep::asmrep::json_schema();
     if let Some(object) = schema.as_object_mut() {
         object.remove("$schema");
     }
