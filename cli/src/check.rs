@@ -4,7 +4,7 @@ use crate::files::DISK_LOADER;
 use asmrep::check::{analyze, Analysis, StdlibOnly};
 use asmrep::report::{render_human, to_json};
 use asmrep::SourceFile;
-use std::io::{IsTerminal, Read};
+use std::io::IsTerminal;
 use std::process::ExitCode;
 
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -62,17 +62,11 @@ impl Unreadable {
     }
 }
 
-/// The text of a file, or of standard input for `-`.
+/// The text of a rule file, or of standard input for `-`.
 pub fn read_text(name: &str) -> Result<String, Unreadable> {
-    if name == "-" {
-        let mut text = String::new();
-        std::io::stdin()
-            .read_to_string(&mut text)
-            .map_err(|e| unreadable("<stdin>", e))?;
-        Ok(text)
-    } else {
-        std::fs::read_to_string(name).map_err(|e| unreadable(name, e))
-    }
+    let shown = if name == "-" { "<stdin>" } else { name };
+    crate::files::read_text(std::path::Path::new(name), crate::files::Kind::Rules)
+        .map_err(|e| unreadable(shown, e))
 }
 
 /// Reads and checks a rule file, with the loader its imports need (none for standard input).
@@ -116,10 +110,12 @@ pub fn run(args: Args) -> ExitCode {
         }
         if args.emit == Some(Emit::Asmrep) {
             match &analysis.asmrep {
-                Some(rep) => println!(
-                    "{}",
-                    serde_json::to_string_pretty(rep).expect("an AsmRep is plain JSON")
-                ),
+                Some(rep) => {
+                    let json = serde_json::to_string_pretty(rep).expect("an AsmRep is plain JSON") + "\n";
+                    if let Err(failure) = crate::inputs::print(json.as_bytes()) {
+                        return ExitCode::from(failure.code());
+                    }
+                }
                 None if !analysis.has_errors() => {
                     eprintln!("error: {name} defines presets only; it has no rules (block, pattern, layout) to emit");
                     errors = true;
@@ -130,10 +126,10 @@ pub fn run(args: Args) -> ExitCode {
     }
     if args.format == Format::Json {
         let json = serde_json::json!({ "files": reports });
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&json).expect("diagnostics are plain JSON")
-        );
+        let json = serde_json::to_string_pretty(&json).expect("diagnostics are plain JSON") + "\n";
+        if let Err(failure) = crate::inputs::print(json.as_bytes()) {
+            return ExitCode::from(failure.code());
+        }
     }
     if io_error {
         ExitCode::from(2)

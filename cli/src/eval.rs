@@ -128,7 +128,7 @@ fn evaluate_cases(args: &Args) -> Result<ExitCode, ExitCode> {
     );
     write(&args.out.join("table.md"), table.as_bytes())?;
     write(&args.out.join("results.csv"), results.csv(&cases).as_bytes())?;
-    print!("{table}");
+    inputs::print(table.as_bytes()).map_err(|failure| ExitCode::from(failure.code()))?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -160,7 +160,7 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
         eprintln!("error: {}: {what}", path.display());
         ExitCode::from(2)
     };
-    let text = std::fs::read_to_string(&path).map_err(|e| bad(e.to_string()))?;
+    let text = crate::files::read_text(&path, crate::files::Kind::Drawing).map_err(|e| bad(e.to_string()))?;
     let file: CaseFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
     let scored = file
         .scored

@@ -1,6 +1,7 @@
 //! `asmc explain [CODE]`
 
 use asmrep::codes::{explain, STAGES};
+use std::fmt::Write as _;
 use std::process::ExitCode;
 
 #[derive(clap::Args)]
@@ -10,29 +11,30 @@ pub struct Args {
 }
 
 pub fn run(args: Args) -> ExitCode {
-    match args.code {
+    let text = match args.code {
         None => {
+            let mut text = String::new();
             for (i, stage) in STAGES.iter().enumerate() {
                 if i > 0 {
-                    println!();
+                    text.push('\n');
                 }
-                println!("{}", stage.heading());
+                let _ = writeln!(text, "{}", stage.heading());
                 for info in stage.codes {
-                    println!("  {}  {}", info.code, info.title);
+                    let _ = writeln!(text, "  {}  {}", info.code, info.title);
                 }
             }
-            ExitCode::SUCCESS
+            text
         }
         Some(code) => match explain(&code) {
-            Some((stage, info)) => {
-                println!("{}: {}", info.code, info.title);
-                println!("stage: {}", stage.heading());
-                ExitCode::SUCCESS
-            }
+            Some((stage, info)) => format!("{}: {}\nstage: {}\n", info.code, info.title, stage.heading()),
             None => {
                 eprintln!("error: `{code}` is not a diagnostic code of asmc (see `asmc explain`)");
-                ExitCode::from(2)
+                return ExitCode::from(2);
             }
         },
+    };
+    match crate::inputs::print(text.as_bytes()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => ExitCode::from(failure.code()),
     }
 }

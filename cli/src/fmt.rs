@@ -1,12 +1,13 @@
 //! `asmc fmt [--check] FILE…` and `asmc fmt --from-json FILE.json`.
 
 use crate::check::read_text;
-use crate::output::write_atomic;
+use crate::inputs::print;
+use crate::output::rewrite_in_place;
 use asmrep::check::{analyze, StdlibOnly};
 use asmrep::report::render_human;
 use asmrep::syntax::{format, format_asmrep};
 use asmrep::{AsmRep, SourceFile};
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::process::ExitCode;
 
 #[derive(clap::Args)]
@@ -48,23 +49,29 @@ pub fn run(args: Args) -> ExitCode {
                 continue;
             }
         };
-        if name == "-" {
-            if args.check {
-                if formatted != text {
-                    println!("<stdin>");
-                    status = status.max(1);
-                }
-            } else {
-                print!("{formatted}");
-            }
-        } else if formatted != text {
-            if args.check {
-                println!("{name}");
+        let printed = if name == "-" {
+            if !args.check {
+                print(formatted.as_bytes())
+            } else if formatted != text {
                 status = status.max(1);
-            } else if let Err(e) = write_atomic(std::path::Path::new(name), formatted.as_bytes()) {
+                print(b"<stdin>\n")
+            } else {
+                Ok(())
+            }
+        } else if formatted == text {
+            Ok(())
+        } else if args.check {
+            status = status.max(1);
+            print(format!("{name}\n").as_bytes())
+        } else {
+            if let Err(e) = rewrite_in_place(std::path::Path::new(name), formatted.as_bytes()) {
                 eprintln!("error: {name}: {e}");
                 status = 2;
             }
+            Ok(())
+        };
+        if let Err(failure) = printed {
+            return ExitCode::from(failure.code());
         }
     }
     ExitCode::from(status)
@@ -94,6 +101,8 @@ fn from_json(name: &str) -> ExitCode {
         );
         return ExitCode::from(1);
     }
-    let _ = std::io::stdout().write_all(file.text.as_bytes());
-    ExitCode::SUCCESS
+    match print(file.text.as_bytes()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => ExitCode::from(failure.code()),
+    }
 }

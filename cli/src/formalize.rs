@@ -131,8 +131,10 @@ pub struct Args {
 
 pub fn run(args: Args) -> ExitCode {
     if args.print_prompt {
-        print!("{}", system_prompt(args.endpoint.mode.form()));
-        return ExitCode::SUCCESS;
+        return match inputs::print(system_prompt(args.endpoint.mode.form()).as_bytes()) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(failure) => ExitCode::from(failure.code()),
+        };
     }
     let Some(drawing_path) = &args.drawing else {
         return ExitCode::from(2);
@@ -219,7 +221,7 @@ const SVG_LONG_SIDE: u32 = 2048;
 
 /// The drawing as the model is sent it: PNG and JPEG as they are, SVG rasterised to PNG.
 fn read_drawing(path: &Path) -> Result<Drawing, ExitCode> {
-    let bytes = std::fs::read(path).map_err(|e| {
+    let bytes = crate::files::read_bytes(path, crate::files::Kind::Drawing).map_err(|e| {
         eprintln!("error: cannot read {}: {e}", path.display());
         ExitCode::from(2)
     })?;

@@ -48,17 +48,34 @@ impl Failure {
     }
 }
 
-/// Writes `bytes` to `output` (atomically) or, without one, to standard output; a file that
-/// cannot be written is a usage error.
+/// Writes `bytes` to `output` (atomically) or, without one or for `-`, to standard output; an
+/// output that cannot be written is a usage error.
 pub fn write_output(output: Option<&Path>, bytes: &[u8]) -> Result<(), Failure> {
     match output {
-        Some(path) => write_file(path, bytes),
-        None => {
-            use std::io::Write as _;
-            let _ = std::io::stdout().write_all(bytes);
-            Ok(())
-        }
+        Some(path) if path != Path::new("-") => write_file(path, bytes),
+        _ => print(bytes),
     }
+}
+
+/// Writes `bytes` to standard output. A full disk or a closed terminal is an error (exit 2); a
+/// reader that stopped reading (`| head`) ends the run quietly.
+pub fn print(bytes: &[u8]) -> Result<(), Failure> {
+    use std::io::Write as _;
+    let mut out = std::io::stdout().lock();
+    match out.write_all(bytes).and_then(|()| out.flush()) {
+        Ok(()) => Ok(()),
+        Err(e) => Err(stdout_failed(e)),
+    }
+}
+
+/// Reports an error writing standard output: the usage error (exit 2) it is, or nothing for a
+/// closed pipe, whose reader has what it wanted.
+pub fn stdout_failed(e: std::io::Error) -> Failure {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::process::exit(0);
+    }
+    eprintln!("error: cannot write to standard output: {e}");
+    Failure::Usage
 }
 
 /// Writes `bytes` to `path` atomically; a file that cannot be written is a usage error.
@@ -79,7 +96,7 @@ pub struct Rules {
 /// AsmRep JSON form.
 pub fn read_rules(path: &Path) -> Result<Rules, Failure> {
     if path.extension().and_then(|e| e.to_str()) == Some("json") {
-        let text = std::fs::read_to_string(path).map_err(|e| {
+        let text = files::read_text(path, files::Kind::Rules).map_err(|e| {
             eprintln!("error: cannot read rules {}: {e}", path.display());
             Failure::Usage
         })?;
@@ -239,7 +256,7 @@ pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
 
 /// Reads a task spec (what `asmc compile` wrote), for `verify` and `export`.
 pub fn read_spec(path: &Path) -> Result<asmrep::spec::TaskSpec, Failure> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let text = files::read_text(path, files::Kind::Spec).map_err(|e| {
         eprintln!("error: cannot read {}: {e}", path.display());
         Failure::Usage
     })?;

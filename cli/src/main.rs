@@ -80,6 +80,7 @@ enum SchemaFormat {
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
+    output::remove_temporaries_on_signals();
     let cli = Cli::parse();
     match cli.command {
         Command::Check(args) => check::run(args),
@@ -87,14 +88,16 @@ fn main() -> ExitCode {
         Command::Explain(args) => explain::run(args),
         Command::Elem(args) => elem::run(args),
         Command::Schema { format } => {
-            match format {
-                SchemaFormat::Asmrep => println!(
-                    "{}",
-                    serde_json::to_string_pretty(&asmrep::asmrep::json_schema()).expect("JSON")
-                ),
-                SchemaFormat::Ros => print!("{}", asmrep::export::ros::ROS_SCHEMA),
+            let text = match format {
+                SchemaFormat::Asmrep => {
+                    serde_json::to_string_pretty(&asmrep::asmrep::json_schema()).expect("JSON") + "\n"
+                }
+                SchemaFormat::Ros => asmrep::export::ros::ROS_SCHEMA.to_string(),
+            };
+            match inputs::print(text.as_bytes()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(failure) => ExitCode::from(failure.code()),
             }
-            ExitCode::SUCCESS
         }
         Command::Compile(args) => compile::run(args),
         Command::Verify(args) => verify::run(args),

@@ -9,7 +9,7 @@ use std::process::ExitCode;
 pub struct Args {
     #[command(flatten)]
     inputs: inputs::RulesAndModel,
-    /// Where to write the SVG.
+    /// Where to write the SVG (`-`: standard output).
     #[arg(short, long)]
     output: PathBuf,
 }
@@ -33,6 +33,6 @@ fn render(args: &Args) -> Result<ExitCode, Failure> {
     );
     let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &wall.diagnostics);
     let svg = asmrep::render::wall_elevation_svg(&source, &rules.rules, &wall.layout, &diagnostics);
-    inputs::write_file(&args.output, svg.as_bytes())?;
+    inputs::write_output(Some(&args.output), svg.as_bytes())?;
     Ok(ExitCode::SUCCESS)
 }

@@ -29,15 +29,17 @@ pub fn run(args: Args) -> ExitCode {
         "{} units ({} whole, {} cut) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
         s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
     );
-    if report.failures.is_empty() {
-        println!("{}: ok: {summary}", args.spec.display());
-        ExitCode::SUCCESS
+    let (line, status) = if report.failures.is_empty() {
+        (format!("{}: ok: {summary}\n", args.spec.display()), 0)
     } else {
-        println!(
-            "{}: {} failures; {summary}",
-            args.spec.display(),
-            report.failures.len()
-        );
-        ExitCode::from(1)
+        let failures = report.failures.len();
+        (
+            format!("{}: {failures} failures; {summary}\n", args.spec.display()),
+            1,
+        )
+    };
+    match crate::inputs::print(line.as_bytes()) {
+        Ok(()) => ExitCode::from(status),
+        Err(failure) => ExitCode::from(failure.code()),
     }
 }

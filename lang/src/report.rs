@@ -20,9 +20,18 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
             Severity::Warning => ReportKind::Warning,
             Severity::Info => ReportKind::Advice,
         };
+        // Within the text and on character boundaries, whatever the span: ariadne slices the
+        // text with it (a span into a multibyte character, or past the end, would panic).
         let clamp = |s: crate::diagnostic::Span| {
-            let end = s.end.min(file.text.len());
-            s.start.min(end)..end
+            let boundary = |mut at: usize| {
+                at = at.min(file.text.len());
+                while !file.text.is_char_boundary(at) {
+                    at += 1;
+                }
+                at
+            };
+            let end = boundary(s.end);
+            boundary(s.start).min(end)..end
         };
         let mut report = Report::build(kind, (name, clamp(diagnostic.span)))
             .with_config(config)

@@ -103,8 +103,12 @@ pub fn read(
     options: &ExtractOptions,
 ) -> Result<Loaded, LoadError> {
     let name = name.to_string();
-    if looks_like_json(bytes.as_ref()) {
-        let text = String::from_utf8_lossy(bytes.as_ref());
+    let without_bom = bytes
+        .as_ref()
+        .strip_prefix(b"\xef\xbb\xbf")
+        .unwrap_or(bytes.as_ref());
+    if looks_like_json(without_bom) {
+        let text = String::from_utf8_lossy(without_bom);
         let elem = from_json(&text).map_err(|d| LoadError::Input {
             source: SourceFile::new(name.clone(), text.to_string()),
             diagnostics: vec![d],

@@ -27,6 +27,8 @@ pub use value::{parameter_at, split_parameters, Items, List, StepStr, SyntaxErro
 /// caller (no copy; the core maps nothing itself).
 type Bytes = Box<dyn AsRef<[u8]> + Send + Sync>;
 
+const UTF8_BOM: &[u8] = b"\xef\xbb\xbf";
+
 /// Type id of a complex instance in the index.
 const COMPLEX: u16 = u16::MAX;
 
@@ -339,7 +341,13 @@ impl<'a> Indexer<'a> {
             types: Vec::new(),
             type_ids: TypeNames::default(),
         };
-        let mut pos = ix.trivia(0)?;
+        // A UTF-8 byte-order mark, which some exporters write, is not part of the text.
+        let start = if bytes.starts_with(UTF8_BOM) {
+            UTF8_BOM.len()
+        } else {
+            0
+        };
+        let mut pos = ix.trivia(start)?;
         if !bytes[pos..].starts_with(b"ISO-10303-21") {
             let end = (pos + 1).min(bytes.len());
             return Err(Diagnostic::error(
