@@ -50,7 +50,7 @@ impl fmt::Debug for EndpointConfig {
         f.debug_struct("EndpointConfig")
             .field("endpoint", &self.endpoint)
             .field("model", &self.model)
-            .field("api_key", &self.api_key.as_ref().map(|_| "<redacted>"))
+            .field("api_key", &self.api_key.as_ref().map(|_| "***"))
             .field("timeout", &self.timeout)
             .field("retries", &self.retries)
             .finish()
@@ -167,6 +167,29 @@ impl fmt::Display for ModelError {
 
 impl std::error::Error for ModelError {}
 
+impl ModelError {
+    /// The same error with `f` applied to every text in it that came from the endpoint.
+    pub fn map_text(self, f: impl Fn(&str) -> String) -> ModelError {
+        match self {
+            ModelError::Status {
+                status,
+                body,
+                attempts,
+            } => ModelError::Status {
+                status,
+                body: f(&body),
+                attempts,
+            },
+            ModelError::Unreachable { detail, attempts } => ModelError::Unreachable {
+                detail: f(&detail),
+                attempts,
+            },
+            ModelError::BadResponse(detail) => ModelError::BadResponse(f(&detail)),
+            timeout @ ModelError::Timeout { .. } => timeout,
+        }
+    }
+}
+
 /// Anything that answers chat messages: the HTTP client, or a scripted model in tests.
 pub trait ChatModel {
     fn complete(&self, messages: &[Message], format: &ResponseFormat) -> Result<String, ModelError>;
@@ -261,7 +284,7 @@ impl HttpChatModel {
                 let text = match response.body_mut().read_to_string() {
                     Ok(text) => text,
                     Err(ureq::Error::Timeout(_)) => return Attempt::Retry(Failure::Timeout, None),
-                    Err(e) => return Attempt::Retry(Failure::Unreachable(self.redact(&e.to_string())), None),
+                    Err(e) => return Attempt::Retry(Failure::Unreachable(e.to_string()), None),
                 };
                 if status == 200 {
                     Attempt::Done(serde_json::from_str::<Value>(&text).map_err(|e| {
@@ -274,14 +297,13 @@ impl HttpChatModel {
                 }
             }
             Err(ureq::Error::Timeout(_)) => Attempt::Retry(Failure::Timeout, None),
-            Err(e) => Attempt::Retry(Failure::Unreachable(self.redact(&e.to_string())), None),
+            Err(e) => Attempt::Retry(Failure::Unreachable(e.to_string()), None),
         }
     }
 
-    /// Error texts of the transport never carry the key, but make sure.
     fn redact(&self, text: &str) -> String {
         match &self.config.api_key {
-            Some(key) if !key.is_empty() => text.replace(key.as_str(), "<redacted>"),
+            Some(key) if !key.is_empty() => text.replace(key.as_str(), "***"),
             _ => text.to_string(),
         }
     }
@@ -300,7 +322,19 @@ enum Attempt {
 }
 
 impl ChatModel for HttpChatModel {
+    /// Everything the endpoint sends back, answers and error bodies alike, has the key
+    /// replaced by `***`: a server that echoes it (`Incorrect API key provided: sk-…`) cannot
+    /// put it into a message, a diagnostic, a rule file or a transcript.
     fn complete(&self, messages: &[Message], format: &ResponseFormat) -> Result<String, ModelError> {
+        match self.send(messages, format) {
+            Ok(answer) => Ok(self.redact(&answer)),
+            Err(e) => Err(e.map_text(|text| self.redact(text))),
+        }
+    }
+}
+
+impl HttpChatModel {
+    fn send(&self, messages: &[Message], format: &ResponseFormat) -> Result<String, ModelError> {
         let body = request_body(&self.config.model, messages, format);
         let mut backoff = self.config.backoff;
         let mut attempts = 0;

@@ -92,6 +92,25 @@ fn an_auth_error_is_not_retried_and_never_shows_the_key() {
     assert_eq!(server.requests().len(), 1);
 }
 
+/// An endpoint that echoes the key (OpenAI's 401 does: `Incorrect API key provided: sk-…`)
+/// cannot put it into an error, nor into an answer that would end up in a rule file.
+#[test]
+fn an_echoed_key_is_redacted_from_errors_and_answers() {
+    let server = MockModel::start(vec![
+        Reply::status(401, r#"{"error":"Incorrect API key provided: sk-test-secret."}"#),
+        Reply::answer("asmrep 1\n# key: sk-test-secret\n"),
+    ]);
+    let model = HttpChatModel::new(config(&server));
+    let error = model
+        .complete(&drawing_message(), &ResponseFormat::Text)
+        .unwrap_err();
+    let text = error.to_string();
+    assert!(text.contains("Incorrect API key provided: ***."), "{text}");
+    assert!(!format!("{error:?}").contains("sk-test-secret"));
+    let answer = model.complete(&drawing_message(), &ResponseFormat::Text).unwrap();
+    assert_eq!(answer, "asmrep 1\n# key: ***\n");
+}
+
 #[test]
 fn a_slow_server_times_out_within_the_bound() {
     let server = MockModel::start(vec![Reply::answer("late").delayed(Duration::from_secs(2))]);
