@@ -18,6 +18,60 @@ impl SourceFile {
     }
 }
 
+/// Whether a line ends at byte `i`: a `\n`, or a `\r` not followed by `\n` (a file from an old
+/// Mac). The `\r` of `\r\n` belongs to the line it ends. Every part of asmrep counts lines
+/// this way (the lexer, line numbers, the formatter, the server), as the renderer does.
+pub fn is_line_end(bytes: &[u8], i: usize) -> bool {
+    match bytes.get(i) {
+        Some(b'\n') => true,
+        Some(b'\r') => bytes.get(i + 1) != Some(&b'\n'),
+        _ => false,
+    }
+}
+
+/// The offset of the first line end in `text` (see [`is_line_end`]), at its `\r` for `\r\n`.
+pub fn find_line_break(text: &str) -> Option<usize> {
+    text.bytes().position(|b| b == b'\n' || b == b'\r')
+}
+
+/// The offset just after the last line break in `text`, or 0: where the line of `text`'s end
+/// starts.
+pub fn last_line_start(text: &str) -> usize {
+    text.bytes()
+        .rposition(|b| b == b'\n' || b == b'\r')
+        .map_or(0, |i| i + 1)
+}
+
+/// How many lines end in `text`.
+pub fn line_break_count(text: &str) -> usize {
+    let bytes = text.as_bytes();
+    (0..bytes.len()).filter(|&i| is_line_end(bytes, i)).count()
+}
+
+/// The lines of `text`, without their ends (`\n`, `\r\n` or `\r`); like [`str::split`] on `\n`
+/// (a text ending in a line break has an empty last line).
+pub fn split_lines(text: &str) -> impl Iterator<Item = &str> {
+    let bytes = text.as_bytes();
+    let mut start = 0;
+    let mut done = false;
+    std::iter::from_fn(move || {
+        if done {
+            return None;
+        }
+        let mut i = start;
+        while i < bytes.len() && !is_line_end(bytes, i) {
+            i += 1;
+        }
+        let line = text[start..i].strip_suffix('\r').unwrap_or(&text[start..i]);
+        if i < bytes.len() {
+            start = i + 1;
+        } else {
+            done = true;
+        }
+        Some(line)
+    })
+}
+
 /// Line starts of a text, for turning byte offsets into 1-based lines and columns.
 /// Columns count Unicode scalar values (characters), as the CLI's JSON output promises.
 #[derive(Debug, Clone)]
@@ -34,12 +88,12 @@ pub struct LineCol {
 
 impl LineIndex {
     pub fn new(text: &str) -> Self {
+        let bytes = text.as_bytes();
         let mut line_starts = vec![0];
         line_starts.extend(
-            text.bytes()
-                .enumerate()
-                .filter(|(_, b)| *b == b'\n')
-                .map(|(i, _)| i + 1),
+            memchr::memchr2_iter(b'\n', b'\r', bytes)
+                .filter(|&i| is_line_end(bytes, i))
+                .map(|i| i + 1),
         );
         LineIndex { line_starts }
     }
@@ -101,5 +155,21 @@ mod tests {
         let eq = text.find('=').unwrap();
         assert_eq!(index.line_col(text, eq), LineCol { line: 2, column: 3 });
         assert_eq!(index.offset(text, LineCol { line: 2, column: 3 }), eq);
+    }
+
+    #[test]
+    fn lines_end_at_lf_crlf_and_a_lone_cr() {
+        let text = "a\nb\r\nc\rd\r";
+        assert_eq!(split_lines(text).collect::<Vec<_>>(), ["a", "b", "c", "d", ""]);
+        assert_eq!(line_break_count(text), 4);
+        assert_eq!(split_lines("").collect::<Vec<_>>(), [""]);
+        let index = LineIndex::new(text);
+        assert_eq!(index.line_count(), 5);
+        assert_eq!(
+            index.line_col(text, text.find('d').unwrap()),
+            LineCol { line: 4, column: 1 }
+        );
+        assert_eq!(last_line_start("x\r\ny"), 3);
+        assert_eq!(find_line_break("xy\r\n"), Some(2));
     }
 }

@@ -181,3 +181,65 @@ fn deeply_nested_braces_do_not_overflow_the_stack() {
     within_deadline("block {\n".repeat(500));
     within_deadline(format!("pattern = a{}\n", " with { b = c".repeat(500)));
 }
+
+/// Every rule file under `tests/` and `examples/`, with its name.
+fn every_rule_file() -> Vec<(std::path::PathBuf, String)> {
+    fn walk(dir: &std::path::Path, out: &mut Vec<(std::path::PathBuf, String)>) {
+        let mut entries: Vec<_> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
+        entries.sort();
+        for path in entries {
+            if path.is_dir() {
+                walk(&path, out);
+            } else if path.extension().is_some_and(|e| e == "asm") {
+                let text = std::fs::read_to_string(&path).unwrap();
+                out.push((path, text));
+            }
+        }
+    }
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let mut out = Vec::new();
+    walk(&root.join("tests"), &mut out);
+    walk(&root.join("examples"), &mut out);
+    assert!(out.len() > 50, "{} rule files", out.len());
+    out
+}
+
+/// What a reader of the diagnostics sees: code, severity, message, and where (line, column).
+fn seen(file: &SourceFile) -> (Vec<String>, Option<asmrep::AsmRep>) {
+    let analysis = analyze(file, &StdlibOnly);
+    let index = asmrep::LineIndex::new(&file.text);
+    let shown = analysis
+        .diagnostics
+        .iter()
+        .map(|d| {
+            let (start, end) = index.span_start_end(&file.text, d.span);
+            format!("{} {:?} {start:?}-{end:?} {}", d.code, d.severity, d.message)
+        })
+        .collect();
+    (shown, analysis.asmrep)
+}
+
+/// Old Mac files end lines with a lone CR, Windows files with CRLF: each checks as its LF form
+/// does (the same diagnostics at the same lines and columns, the same rules) and formats to the
+/// LF form's canonical text.
+#[test]
+fn cr_and_crlf_files_check_and_format_as_their_lf_form() {
+    for (path, text) in every_rule_file() {
+        let lf = text.replace("\r\n", "\n");
+        let expected = seen(&SourceFile::new("rules.asm", lf.clone()));
+        let formatted = format(&lf);
+        for ending in ["\r", "\r\n"] {
+            let other = SourceFile::new("rules.asm", lf.replace('\n', ending));
+            assert_eq!(seen(&other), expected, "{} with {ending:?}", path.display());
+            assert_eq!(
+                format(&other.text).map_err(|d| d.len()),
+                formatted.clone().map_err(|d| d.len()),
+                "{} with {ending:?}",
+                path.display()
+            );
+        }
+    }
+}

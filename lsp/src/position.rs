@@ -89,9 +89,8 @@ impl<'a> PositionMap<'a> {
         let Some(start) = self.index.line_start(position.line as usize) else {
             return self.text.len();
         };
-        let line_end = self.text[start..]
-            .find('\n')
-            .map_or(self.text.len(), |i| start + i);
+        let line_end =
+            asmrep::source::find_line_break(&self.text[start..]).map_or(self.text.len(), |i| start + i);
         let mut units = 0usize;
         for (i, c) in self.text[start..line_end].char_indices() {
             let width = self.encoding.width(c);
@@ -138,6 +137,23 @@ mod tests {
         let map = PositionMap::new(text, &index, Encoding::Utf16);
         assert_eq!(map.offset(pos(0, 99)), 2);
         assert_eq!(map.offset(pos(7, 0)), text.len());
+    }
+
+    /// The protocol's line ends are `\n`, `\r\n` and a lone `\r`.
+    #[test]
+    fn every_line_end_the_protocol_names_ends_a_line() {
+        for text in ["ab\ncd", "ab\r\ncd", "ab\rcd"] {
+            let index = LineIndex::new(text);
+            let map = PositionMap::new(text, &index, Encoding::Utf16);
+            let c = text.find('c').unwrap();
+            assert_eq!(map.position(c), pos(1, 0), "{text:?}");
+            assert_eq!(map.offset(pos(1, 1)), c + 1, "{text:?}");
+            assert_eq!(
+                map.offset(pos(0, 99)),
+                2,
+                "{text:?}: the first line ends before its line end"
+            );
+        }
     }
 
     #[test]

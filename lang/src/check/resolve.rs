@@ -665,9 +665,17 @@ fn short_name(path: &str) -> String {
 
 /// The whole line(s) of `span` with the line end, when nothing else is on them; else `span`.
 pub(super) fn line_span(text: &str, span: Span) -> Span {
-    let start = text[..span.start].rfind('\n').map_or(0, |i| i + 1);
+    let start = crate::source::last_line_start(&text[..span.start]);
     let rest = &text[span.end..];
-    let line_end = rest.find('\n').map_or(text.len(), |i| span.end + i + 1);
+    // After the line's end: past the `\n` of a `\r\n`.
+    let line_end = crate::source::find_line_break(rest).map_or(text.len(), |i| {
+        let end = span.end + i + 1;
+        if rest[i..].starts_with("\r\n") {
+            end + 1
+        } else {
+            end
+        }
+    });
     let before_blank = text[start..span.start].trim().is_empty();
     let after = text[span.end..line_end].trim();
     if before_blank && (after.is_empty() || after.starts_with('#')) {

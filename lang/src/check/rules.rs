@@ -139,8 +139,7 @@ impl Checker<'_> {
         };
         // Point at the section's first line, not the whole block.
         let text = &self.modules[module].text;
-        let line_end = text[section.span.start..section.span.end]
-            .find('\n')
+        let line_end = crate::source::find_line_break(&text[section.span.start..section.span.end])
             .map_or(section.span.end, |i| section.span.start + i);
         let d = Diagnostic::error("E0301", Span::new(section.span.start, line_end), message)
             .with_hint(format!("add `{field} = …`: {}{choices}", spec.meaning));

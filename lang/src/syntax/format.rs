@@ -141,7 +141,7 @@ fn name_widths(items: &[Item], text: &str, comments: &[Comment]) -> Vec<usize> {
 /// Whether an empty line lies between two offsets (the lines they are on do not count).
 fn has_blank_line(text: &str, from: usize, to: usize) -> bool {
     let between = &text[from.min(to)..to];
-    let mut lines = between.split('\n');
+    let mut lines = crate::source::split_lines(between);
     lines.next();
     let mut inner: Vec<&str> = lines.collect();
     inner.pop();
@@ -160,7 +160,7 @@ struct Printer<'a> {
 
 impl Printer<'_> {
     fn blank_before(&self, start: usize) -> bool {
-        !self.at_start && self.text[self.last_end.min(start)..start].matches('\n').count() >= 2
+        !self.at_start && crate::source::line_break_count(&self.text[self.last_end.min(start)..start]) >= 2
     }
 
     fn push_indent(&mut self, depth: usize) {
@@ -199,8 +199,8 @@ impl Printer<'_> {
         self.last_end = source_end;
         self.at_start = false;
         if let Some(comment) = self.comments.get(self.next_comment) {
-            let same_line =
-                comment.span.start >= source_end && !self.text[source_end..comment.span.start].contains('\n');
+            let same_line = comment.span.start >= source_end
+                && crate::source::find_line_break(&self.text[source_end..comment.span.start]).is_none();
             if same_line {
                 let width = self.out[line_start..].chars().count();
                 let column = COMMENT_COLUMN.max(width + COMMENT_GAP);

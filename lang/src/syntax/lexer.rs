@@ -7,6 +7,7 @@
 //! DIN format) it is a name.
 
 use crate::diagnostic::{Diagnostic, Span};
+use crate::source::is_line_end;
 use chumsky::span::SimpleSpan;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -90,22 +91,22 @@ pub fn lex(text: &str) -> Lexed<'_> {
         let start = i;
         let b = bytes[i];
         let token = match b {
-            b'\n' => {
+            b'\n' | b'\r' if is_line_end(bytes, i) => {
                 i += 1;
                 Token::Newline
             }
+            // The `\r` of a `\r\n`.
             b' ' | b'\t' | b'\r' => {
                 i += 1;
                 continue;
             }
             b'#' => {
-                while i < bytes.len() && bytes[i] != b'\n' {
+                while i < bytes.len() && !matches!(bytes[i], b'\n' | b'\r') {
                     i += 1;
                 }
-                let end = trim_cr(bytes, start, i);
                 comments.push(Comment {
-                    span: Span::new(start, end),
-                    text: text[start..end].to_string(),
+                    span: Span::new(start, i),
+                    text: text[start..i].to_string(),
                 });
                 continue;
             }
@@ -150,9 +151,9 @@ pub fn lex(text: &str) -> Lexed<'_> {
                 i += 1;
                 let content_start = i;
                 let mut closed = false;
-                while i < bytes.len() && bytes[i] != b'\n' {
+                while i < bytes.len() && !matches!(bytes[i], b'\n' | b'\r') {
                     match bytes[i] {
-                        b'\\' if i + 1 < bytes.len() && bytes[i + 1] != b'\n' => i += 2,
+                        b'\\' if i + 1 < bytes.len() && !matches!(bytes[i + 1], b'\n' | b'\r') => i += 2,
                         b'"' => {
                             closed = true;
                             break;
@@ -164,7 +165,7 @@ pub fn lex(text: &str) -> Lexed<'_> {
                 if closed {
                     i += 1;
                 } else {
-                    let end = trim_cr(bytes, start, i);
+                    let end = i;
                     diagnostics.push(
                         Diagnostic::error("E0002", Span::new(start, end), "this text has no closing quote")
                             .with_fix(
@@ -176,7 +177,7 @@ pub fn lex(text: &str) -> Lexed<'_> {
                             ),
                     );
                 }
-                Token::Str(content.strip_suffix('\r').unwrap_or(content))
+                Token::Str(content)
             }
             b'-' | b'0'..=b'9' if b != b'-' || bytes.get(i + 1).is_some_and(u8::is_ascii_digit) => {
                 i = scan_number(bytes, i);
@@ -221,14 +222,6 @@ pub fn lex(text: &str) -> Lexed<'_> {
         tokens,
         comments,
         diagnostics,
-    }
-}
-
-fn trim_cr(bytes: &[u8], start: usize, end: usize) -> usize {
-    if end > start && bytes[end - 1] == b'\r' {
-        end - 1
-    } else {
-        end
     }
 }
 

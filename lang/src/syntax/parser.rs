@@ -458,7 +458,7 @@ fn validate_items(items: &[Item], text: &str, out: &mut Vec<Diagnostic>) {
 
 fn validate_body(body: &Body, text: &str, out: &mut Vec<Diagnostic>) {
     if body.close.is_none() {
-        let closing = if text.ends_with('\n') || text.is_empty() {
+        let closing = if text.ends_with(['\n', '\r']) || text.is_empty() {
             "}\n"
         } else {
             "\n}\n"
