@@ -14,6 +14,11 @@ npm run -s bundle
 npm run -s test:grammar
 rm -rf server && mkdir -p server
 if [ -n "${ASM_LSP:-}" ]; then
+  # The server ships stripped (the release profile): no debug or symbol sections.
+  if readelf -S "$ASM_LSP" | grep -qE '\.(debug_[a-z]+|symtab)\b'; then
+    echo "error: $ASM_LSP is not stripped; build it with --release (the profiling profile keeps line tables)" >&2
+    exit 1
+  fi
   cp "$ASM_LSP" server/
 fi
 npm run -s package
