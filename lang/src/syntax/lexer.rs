@@ -225,8 +225,27 @@ pub fn lex(text: &str) -> Lexed<'_> {
     }
 }
 
-/// `-`? digits, then `.digits`, `/digits` or `-digits/digits` (a mixed number).
-fn scan_number(bytes: &[u8], mut i: usize) -> usize {
+/// `-`? digits, then `.digits`, `/digits` or `-digits/digits` (a mixed number). An exponent
+/// (`1e308`, `2.5E-3`) is scanned as part of the number, which rule files do not take, so that
+/// the checker says so instead of reading the unit after it as a second value.
+fn scan_number(bytes: &[u8], i: usize) -> usize {
+    let end = scan_plain_number(bytes, i);
+    let digit_at = |j: usize| bytes.get(j).is_some_and(u8::is_ascii_digit);
+    if !matches!(bytes.get(end), Some(b'e' | b'E')) {
+        return end;
+    }
+    let sign = usize::from(matches!(bytes.get(end + 1), Some(b'+' | b'-')));
+    if !digit_at(end + 1 + sign) {
+        return end;
+    }
+    let mut j = end + 1 + sign;
+    while digit_at(j) {
+        j += 1;
+    }
+    j
+}
+
+fn scan_plain_number(bytes: &[u8], mut i: usize) -> usize {
     let digits = |mut j: usize| {
         while j < bytes.len() && bytes[j].is_ascii_digit() {
             j += 1;

@@ -484,7 +484,11 @@ fn validate_value(value: &Value, text: &str, out: &mut Vec<Diagnostic>) {
                 number.span,
                 format!("`{}` is not a usable number", number.text),
             )
-            .with_hint("write a decimal (`12.5`) or a fraction with a non-zero denominator (`1/2`)"),
+            .with_hint(if number.text.contains(['e', 'E']) {
+                "exponents are not read: write the number as a decimal (`0.0125`) or a fraction (`1/80`); lengths this large or small are not measurements"
+            } else {
+                "write a decimal (`12.5`) or a fraction with a non-zero denominator (`1/2`)"
+            }),
         ),
         ValueKind::Size(parts) => parts.iter().for_each(|p| validate_value(p, text, out)),
         ValueKind::Range(a, b) => {
