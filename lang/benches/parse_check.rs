@@ -117,6 +117,40 @@ fn parse_check(c: &mut Criterion) {
         b.iter(|| asmrep::syntax::format(black_box(&text)))
     });
     group.finish();
+
+    // Brace floods (issue 17: target under a second each for check with its report, and for
+    // format): what `asmc check` and `asmc fmt` do with them.
+    let mut group = c.benchmark_group("flood");
+    group.sample_size(10);
+    let comment = format!("# {}\n", "x".repeat(50_000));
+    let floods = [
+        ("close_lines", format!("asmrep 1\n{}", "}\n".repeat(5_000))),
+        (
+            "close_one_line",
+            format!("asmrep 1\n{}{comment}", "}".repeat(5_000)),
+        ),
+        (
+            "open_lines",
+            format!("asmrep 1\n{}{comment}", "{\n".repeat(5_000)),
+        ),
+        (
+            "open_one_line",
+            format!("asmrep 1\n{}{comment}", "{".repeat(5_000)),
+        ),
+    ];
+    for (name, text) in &floods {
+        let file = SourceFile::new("flood.asm", text.clone());
+        group.bench_function(format!("check_and_report/{name}"), |b| {
+            b.iter(|| {
+                let analysis = analyze(black_box(&file), &StdlibOnly);
+                asmrep::report::render_human(&file, &analysis.diagnostics, false).len()
+            })
+        });
+        group.bench_function(format!("format/{name}"), |b| {
+            b.iter(|| asmrep::syntax::format(black_box(text)).is_ok())
+        });
+    }
+    group.finish();
 }
 
 fn parse_check_cpu(c: &mut Criterion<ThreadCpuTime>) {

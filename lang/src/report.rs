@@ -6,7 +6,13 @@ use crate::source::{LineIndex, SourceFile};
 use ariadne::{CharSet, Config, IndexType, Label, Report, ReportKind, Source};
 use serde::Serialize;
 
-/// Renders `diagnostics` of one file as ariadne reports. `color` only on a terminal.
+/// At most this many diagnostics of one file are drawn for people; the rest are counted. A
+/// flood (5,000 stray `}` on one long line) would otherwise print each line thousands of times,
+/// and nobody reads past the first screens: `--format json` lists them all.
+pub const MAX_RENDERED: usize = 100;
+
+/// Renders `diagnostics` of one file as ariadne reports (the first [`MAX_RENDERED`], then how
+/// many more there are). `color` only on a terminal.
 pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
     let mut out = Vec::new();
     let config = Config::default()
@@ -14,7 +20,10 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
         .with_color(color)
         .with_char_set(if color { CharSet::Unicode } else { CharSet::Ascii });
     let name = file.name.as_str();
-    for diagnostic in diagnostics {
+    // Indexed once: a file with thousands of diagnostics (a flood of `}`) rendered each
+    // against a fresh index took time quadratic in its size.
+    let source = Source::from(file.text.as_str());
+    for diagnostic in diagnostics.iter().take(MAX_RENDERED) {
         let kind = match diagnostic.severity {
             Severity::Error => ReportKind::Error,
             Severity::Warning => ReportKind::Warning,
@@ -52,11 +61,20 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
             report = report.with_note(hint);
         }
         // Writing into a Vec cannot fail.
-        let _ = report
-            .finish()
-            .write((name, Source::from(file.text.as_str())), &mut out);
+        let _ = report.finish().write((name, &source), &mut out);
     }
-    String::from_utf8_lossy(&out).into_owned()
+    let mut text = String::from_utf8_lossy(&out).into_owned();
+    if let Some(more) = diagnostics.len().checked_sub(MAX_RENDERED).filter(|&n| n > 0) {
+        let errors = diagnostics[MAX_RENDERED..]
+            .iter()
+            .filter(|d| d.is_error())
+            .count();
+        text.push_str(&format!(
+            "… and {more} more diagnostic(s) in {} ({errors} of them errors), not shown; `asmc check --format json` lists every one\n",
+            file.name
+        ));
+    }
+    text
 }
 
 /// Like [`render_human`], except that diagnostics with an empty span — about an input other
@@ -189,5 +207,28 @@ pub fn to_json(file: &SourceFile, diagnostics: &[Diagnostic]) -> JsonFileReport 
     JsonFileReport {
         file: file.name.clone(),
         diagnostics,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::diagnostic::Span;
+
+    #[test]
+    fn a_flood_of_diagnostics_is_drawn_up_to_the_limit_then_counted() {
+        let text = "}".repeat(150);
+        let file = SourceFile::new("flood.asm", text);
+        let diagnostics: Vec<Diagnostic> = (0..150)
+            .map(|i| Diagnostic::error("E0006", Span::new(i, i + 1), "this `}` closes nothing"))
+            .collect();
+        let shown = render_human(&file, &diagnostics, false);
+        assert_eq!(shown.matches("[E0006] Error").count(), MAX_RENDERED);
+        assert!(
+            shown.ends_with("… and 50 more diagnostic(s) in flood.asm (50 of them errors), not shown; `asmc check --format json` lists every one\n"),
+            "{}",
+            &shown[shown.len() - 200..]
+        );
+        assert!(!render_human(&file, &diagnostics[..MAX_RENDERED], false).contains("more diagnostic"));
     }
 }

@@ -176,6 +176,18 @@ proptest! {
     }
 }
 
+/// The floods: 5,000 `}` or unclosed `{`, on lines of their own or on one line, with a
+/// long comment. Rendering their diagnostics took minutes (each against a fresh index of the
+/// file, each drawing the long line); the deadline fails a return of that.
+#[test]
+fn brace_floods_are_answered() {
+    let comment = format!("# {}\n", "x".repeat(50_000));
+    within_deadline(format!("asmrep 1\n{}", "}\n".repeat(5_000)));
+    within_deadline(format!("asmrep 1\n{}{comment}", "}".repeat(5_000)));
+    within_deadline(format!("asmrep 1\n{}{comment}", "{\n".repeat(5_000)));
+    within_deadline(format!("asmrep 1\n{}{comment}", "{".repeat(5_000)));
+}
+
 #[test]
 fn deeply_nested_braces_do_not_overflow_the_stack() {
     within_deadline("block {\n".repeat(500));
