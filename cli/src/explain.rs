@@ -17,15 +17,15 @@ pub fn run(args: Args) -> ExitCode {
                     println!();
                 }
                 println!("{}", stage.heading());
-                for info in stage.codes {
-                    println!("  {}  {}", info.code, info.title);
+                for code in stage.codes {
+                    println!("  {code}  {}", code.title());
                 }
             }
             ExitCode::SUCCESS
         }
         Some(code) => match explain(&code) {
-            Some((stage, info)) => {
-                println!("{}: {}", info.code, info.title);
+            Some((stage, code)) => {
+                println!("{code}: {}", code.title());
                 println!("stage: {}", stage.heading());
                 ExitCode::SUCCESS
             }

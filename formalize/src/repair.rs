@@ -7,14 +7,15 @@ use super::extract::{json_text, rules_text};
 use super::prompt::{drawing_request, repair_request, system_prompt, AnswerForm};
 use asmrep::asmrep::AsmRep;
 use asmrep::check::{analyze, StdlibOnly};
+use asmrep::codes::Code;
 use asmrep::diagnostic::{Diagnostic, Span};
 use asmrep::source::{LineCol, LineIndex, SourceFile};
 use asmrep::syntax::format_asmrep;
 
 /// The answer is not JSON at all.
-pub const INVALID_JSON: &str = "E0701";
+pub const INVALID_JSON: Code = Code::E0701;
 /// The answer is JSON but not an AsmRep (a field missing, a value of the wrong type).
-pub const NOT_AN_ASMREP: &str = "E0702";
+pub const NOT_AN_ASMREP: Code = Code::E0702;
 
 /// A drawing, ready to send.
 #[derive(Debug, Clone)]

@@ -1,506 +1,236 @@
 //! Every diagnostic code of asmrep, by the stage that reports it, with a one-line title: for
 //! the docs and for `asmc explain CODE`. Codes are stable: a code is never reused for another
 //! problem. A stage owns a range: `E04xx` errors and `W04xx` warnings are IFC reading's.
-//! Codes a stage names as constants (`elem::codes`) are listed by those constants.
+//!
+//! The one table below makes [`Code`] and [`STAGES`]: a code used anywhere must be listed here
+//! (or it does not compile), and a code listed twice is a duplicate variant (which does not
+//! compile either).
 
-use crate::elem;
+use serde::{Serialize, Serializer};
 
 /// One stage of the pipeline and the codes it reports.
+#[derive(Debug)]
 pub struct Stage {
     /// As the listing heads it.
     pub name: &'static str,
     /// The two digits after the letter that all its codes share: `04` for `E04xx` and `W04xx`.
     pub range: &'static str,
     /// Errors first, then warnings, each in order.
-    pub codes: &'static [CodeInfo],
+    pub codes: &'static [Code],
 }
 
-pub struct CodeInfo {
-    pub code: &'static str,
-    pub title: &'static str,
+/// Each stage with its range, and each of its codes with its title.
+macro_rules! codes {
+    ($(stage $name:literal, $range:literal { $($code:ident: $title:literal,)* })*) => {
+        /// A stable diagnostic code: `E…` for errors, `W…` for warnings.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+        pub enum Code {
+            $($(#[doc = $title] $code,)*)*
+        }
+
+        impl Code {
+            /// As it is written: `"E0601"`.
+            pub const fn as_str(self) -> &'static str {
+                match self {
+                    $($(Code::$code => stringify!($code),)*)*
+                }
+            }
+
+            /// What it reports, in one line.
+            pub const fn title(self) -> &'static str {
+                match self {
+                    $($(Code::$code => $title,)*)*
+                }
+            }
+        }
+
+        pub static STAGES: &[Stage] = &[
+            $(Stage {
+                name: $name,
+                range: $range,
+                codes: &[$(Code::$code),*],
+            },)*
+        ];
+    };
 }
 
-pub static STAGES: &[Stage] = &[
-    Stage {
-        name: "rule language — syntax",
-        range: "00",
-        codes: &[
-            CodeInfo {
-                code: "E0001",
-                title: "unexpected token: the line does not read as `name = value` or a section",
-            },
-            CodeInfo {
-                code: "E0002",
-                title: "a text has no closing quote",
-            },
-            CodeInfo {
-                code: "E0003",
-                title: "a `{` is never closed",
-            },
-            CodeInfo {
-                code: "E0004",
-                title: "a fact is missing its `=`",
-            },
-            CodeInfo {
-                code: "E0005",
-                title: "a fact has no value",
-            },
-            CodeInfo {
-                code: "E0006",
-                title: "a `}` closes nothing",
-            },
-            CodeInfo {
-                code: "E0007",
-                title: "a number that cannot be used (zero denominator, or far too large)",
-            },
-            CodeInfo {
-                code: "E0008",
-                title: "the `asmrep` header names a version that does not exist, or none",
-            },
-            CodeInfo {
-                code: "E0009",
-                title: "a character that is not part of the rule language",
-            },
-            CodeInfo {
-                code: "E0010",
-                title: "the file ends in the middle of a fact (it looks cut off)",
-            },
-            CodeInfo {
-                code: "E0011",
-                title: "sections nested far deeper than the language needs",
-            },
-            CodeInfo {
-                code: "W0001",
-                title: "the file does not start with the `asmrep 1` header",
-            },
-        ],
-    },
-    Stage {
-        name: "rule language — names and imports",
-        range: "01",
-        codes: &[
-            CodeInfo {
-                code: "E0101",
-                title: "unknown section (not `block`, `pattern` or `layout`)",
-            },
-            CodeInfo {
-                code: "E0102",
-                title: "unknown field for this section",
-            },
-            CodeInfo {
-                code: "E0103",
-                title: "unknown value for this field",
-            },
-            CodeInfo {
-                code: "E0104",
-                title: "unknown name: no definition or format of that name is visible",
-            },
-            CodeInfo {
-                code: "E0105",
-                title: "a `use` or `std::` path that names no module of the standard library",
-            },
-            CodeInfo {
-                code: "E0106",
-                title: "an imported file cannot be read",
-            },
-            CodeInfo {
-                code: "E0107",
-                title: "imports form a cycle",
-            },
-            CodeInfo {
-                code: "E0108",
-                title: "two definitions have the same name",
-            },
-            CodeInfo {
-                code: "E0109",
-                title: "a definition is built from itself",
-            },
-            CodeInfo {
-                code: "E0110",
-                title: "a definition of the wrong kind (a pattern where a unit format is expected, …)",
-            },
-            CodeInfo {
-                code: "E0111",
-                title: "an imported file has errors",
-            },
-            CodeInfo {
-                code: "E0112",
-                title: "a section is given twice",
-            },
-            CodeInfo {
-                code: "E0113",
-                title: "a named definition inside a section (definitions go at the top level)",
-            },
-            CodeInfo {
-                code: "E0114",
-                title: "a section where a value is expected, or a value where a section is expected",
-            },
-            CodeInfo {
-                code: "E0115",
-                title: "`use` inside a section (imports go at the top level)",
-            },
-            CodeInfo {
-                code: "W0101",
-                title: "an import that is never used",
-            },
-            CodeInfo {
-                code: "W0102",
-                title: "the rules of an imported file are not used, only its definitions",
-            },
-        ],
-    },
-    Stage {
-        name: "rule language — types and units",
-        range: "02",
-        codes: &[
-            CodeInfo {
-                code: "E0201",
-                title: "a length without its unit",
-            },
-            CodeInfo {
-                code: "E0202",
-                title: "unknown unit of length",
-            },
-            CodeInfo {
-                code: "E0203",
-                title: "a value of the wrong type",
-            },
-            CodeInfo {
-                code: "E0204",
-                title: "a ratio written with a unit",
-            },
-            CodeInfo {
-                code: "E0205",
-                title: "a size that is not three lengths `l x w x h`",
-            },
-            CodeInfo {
-                code: "E0206",
-                title: "a range whose minimum is larger than its maximum",
-            },
-        ],
-    },
-    Stage {
-        name: "rule language — rules",
-        range: "03",
-        codes: &[
-            CodeInfo {
-                code: "E0301",
-                title: "a required section or field is missing",
-            },
-            CodeInfo {
-                code: "E0302",
-                title: "a field is set twice in the same section",
-            },
-            CodeInfo {
-                code: "E0303",
-                title: "the offset ratio is outside [0, 1)",
-            },
-            CodeInfo {
-                code: "E0304",
-                title: "a length out of range (a negative joint, a unit dimension of zero)",
-            },
-            CodeInfo {
-                code: "E0305",
-                title: "a value that contradicts the bond (a stack bond with an offset)",
-            },
-            CodeInfo {
-                code: "E0306",
-                title: "the head joint lies outside the joint range",
-            },
-            CodeInfo {
-                code: "E0307",
-                title: "the minimum cut is longer than the unit",
-            },
-            CodeInfo {
-                code: "E0308",
-                title: "`absorb` is more than the joint range lets the head joints take",
-            },
-            CodeInfo {
-                code: "E0309",
-                title: "both `unit` and `size` in one block",
-            },
-            CodeInfo {
-                code: "W0301",
-                title: "`opening` is given but the layout is not `opening_center`",
-            },
-            CodeInfo {
-                code: "W0302",
-                title: "a legal value that is almost certainly a slip (a running bond with offset 0)",
-            },
-        ],
-    },
-    Stage {
-        name: "IFC reading",
-        range: "04",
-        codes: &[
-            CodeInfo {
-                code: elem::codes::NOT_STEP,
-                title: "the model is not IFC in STEP text (.ifcXML, .ifcZIP, …), or is over 4 GiB",
-            },
-            CodeInfo {
-                code: elem::codes::TRUNCATED,
-                title: "the model ends inside a comment, string, instance or section (it looks cut off)",
-            },
-            CodeInfo {
-                code: elem::codes::SYNTAX,
-                title: "malformed STEP text (an entity number defined twice, a bad parameter list)",
-            },
-            CodeInfo {
-                code: elem::codes::UNKNOWN_SCHEMA,
-                title: "the header names no schema, or one that is not IFC2X3, IFC4 or IFC4X3",
-            },
-            CodeInfo {
-                code: elem::codes::DANGLING_REFERENCE,
-                title: "a reference to an entity `#n` that is not in the file",
-            },
-            CodeInfo {
-                code: elem::codes::BAD_ATTRIBUTE,
-                title: "an attribute holds the wrong kind of value, or refers to a complex instance",
-            },
-            CodeInfo {
-                code: elem::codes::PLACEMENT_CYCLE,
-                title: "placements form a cycle: each is placed relative to the next",
-            },
-            CodeInfo {
-                code: elem::codes::NO_BODY,
-                title: "a wall or opening has no body this reader can use, so its size cannot be known",
-            },
-            CodeInfo {
-                code: elem::codes::UNSUPPORTED_GEOMETRY,
-                title: "a profile or curve of a type this reader does not support",
-            },
-            CodeInfo {
-                code: elem::codes::BAD_ELEM_JSON,
-                title: "an ElemRep JSON file that does not parse or describes an impossible wall",
-            },
-            CodeInfo {
-                code: elem::codes::COMPLEX_SKIPPED,
-                title: "complex instances `#n=(A(…)B(…))` were skipped",
-            },
-            CodeInfo {
-                code: elem::codes::NOT_A_BOX,
-                title: "a wall is not a straight box: its axis, body and quantities disagree on the length",
-            },
-            CodeInfo {
-                code: elem::codes::CLIPPED_BODY,
-                title: "a wall's body is clipped (a gable, a sloped top): the unclipped height is used",
-            },
-            CodeInfo {
-                code: elem::codes::CURVED_AXIS,
-                title: "a wall's axis is not a straight line: the frame follows its chord",
-            },
-            CodeInfo {
-                code: elem::codes::THICKNESS_MISMATCH,
-                title: "a wall's material layers and its body disagree on the thickness: the layers are used",
-            },
-            CodeInfo {
-                code: elem::codes::PARTIAL_OPENING,
-                title: "an opening lies outside the wall (left out), or does not pass through it (a recess)",
-            },
-            CodeInfo {
-                code: elem::codes::NO_LENGTH_UNIT,
-                title: "the model has no length unit: lengths are read as metres",
-            },
-            CodeInfo {
-                code: elem::codes::REFERENCE_NOT_TOUCHING,
-                title: "the reference chosen with `--reference` does not touch an end of the wall",
-            },
-            CodeInfo {
-                code: elem::codes::NO_AXIS,
-                title: "a wall has no usable axis: the frame follows its placement, the length its body",
-            },
-            CodeInfo {
-                code: elem::codes::IGNORED_ITEM,
-                title: "a representation item that is not read: that part of the shape is ignored",
-            },
-        ],
-    },
-    Stage {
-        name: "compiler",
-        range: "05",
-        codes: &[
-            CodeInfo {
-                code: "E0501",
-                title: "a wall's axes are not a right-handed orthonormal frame (or not finite numbers)",
-            },
-            CodeInfo {
-                code: "E0502",
-                title: "a rule value the compiler cannot lay out (a unit dimension of 0, an offset of 1, …)",
-            },
-            CodeInfo {
-                code: "E0503",
-                title: "a wall whose length, height or thickness is not a positive length",
-            },
-            CodeInfo {
-                code: "E0504",
-                title: "`align = opening_center` on a wall without an opening",
-            },
-            CodeInfo {
-                code: "E0505",
-                title: "`opening` names an opening the wall does not have",
-            },
-            CodeInfo {
-                code: "E0507",
-                title: "`align = finish_face` on a wall without a reference structure",
-            },
-            CodeInfo {
-                code: "E0508",
-                title: "the unit is wider than the wall",
-            },
-            CodeInfo {
-                code: "E0510",
-                title: "no course fits: the unit is taller than the wall",
-            },
-            CodeInfo {
-                code: "E0517",
-                title: "an opening with impossible bounds (x_min ≥ x_max or z_min ≥ z_max)",
-            },
-            CodeInfo {
-                code: "E0520",
-                title: "a wall that would take more units than the compiler lays (are its lengths in mm?)",
-            },
-            CodeInfo {
-                code: "E0530",
-                title: "the rules given as JSON are not an AsmRep document",
-            },
-            CodeInfo {
-                code: "W0506",
-                title: "several openings and none named in the layout: the first along the wall is used",
-            },
-            CodeInfo {
-                code: "W0509",
-                title: "the unit is narrower than the wall: one leaf is laid, centred in the thickness",
-            },
-            CodeInfo {
-                code: "W0511",
-                title: "the top course does not reach the top of the wall",
-            },
-            CodeInfo {
-                code: "W0512",
-                title: "the sill of an opening is not on a course line",
-            },
-            CodeInfo {
-                code: "W0513",
-                title: "the head of an opening is not on a course line: a gap is left over the lintel",
-            },
-            CodeInfo {
-                code: "W0514",
-                title: "pieces shorter than `min_cut` were dropped beside openings",
-            },
-            CodeInfo {
-                code: "W0515",
-                title: "a course too short for the edge policy is divided into equal cut units",
-            },
-            CodeInfo {
-                code: "W0516",
-                title: "no unit fits in a course: what is left to lay is shorter than `min_cut`",
-            },
-            CodeInfo {
-                code: "W0518",
-                title: "an opening lies outside the wall and is ignored",
-            },
-            CodeInfo {
-                code: "W0519",
-                title: "units rest on nothing (over a dropped sliver)",
-            },
-        ],
-    },
-    Stage {
-        name: "verifier",
-        range: "06",
-        codes: &[
-            CodeInfo {
-                code: "E0601",
-                title: "the spec's header is wrong (`format`, `length_unit`, `quaternion` or `source.wall_id`)",
-            },
-            CodeInfo {
-                code: "E0602",
-                title: "the wall's axes are not a right-handed orthonormal frame, or its size is not positive",
-            },
-            CodeInfo {
-                code: "E0603",
-                title: "two units have the same id",
-            },
-            CodeInfo {
-                code: "E0604",
-                title: "a unit sticks out of the wall, or its box is empty",
-            },
-            CodeInfo {
-                code: "E0605",
-                title: "a unit lies in an opening",
-            },
-            CodeInfo {
-                code: "E0606",
-                title: "a unit's size, position or orientation does not match its box and the wall",
-            },
-            CodeInfo {
-                code: "E0607",
-                title: "a unit that does not match the unit size (too long, wrong width or height, whole but cut)",
-            },
-            CodeInfo {
-                code: "E0608",
-                title: "a cut unit is a sliver, shorter than `min_cut`",
-            },
-            CodeInfo {
-                code: "E0609",
-                title: "a unit or gap in a course the wall cannot hold, or a unit off its course's height",
-            },
-            CodeInfo {
-                code: "E0610",
-                title: "units overlap in a course",
-            },
-            CodeInfo {
-                code: "E0611",
-                title: "a gap that could hold a unit, or is not what its kind allows",
-            },
-            CodeInfo {
-                code: "E0612",
-                title: "a head joint outside `joint_range`",
-            },
-            CodeInfo {
-                code: "E0613",
-                title: "part of a course is empty and not declared as a gap",
-            },
-            CodeInfo {
-                code: "E0614",
-                title: "units, joints, openings and gaps do not add up to the course or to the wall face",
-            },
-            CodeInfo {
-                code: "E0615",
-                title: "a unit's `supports` or `lintel` is not what is under it",
-            },
-            CodeInfo {
-                code: "E0616",
-                title: "the sequence lays a unit twice, never, or one that does not exist",
-            },
-            CodeInfo {
-                code: "E0617",
-                title: "the sequence lays a unit before one that carries it",
-            },
-        ],
-    },
-    Stage {
-        name: "formalization",
-        range: "07",
-        codes: &[
-            CodeInfo {
-                code: "E0701",
-                title: "the model's answer is not valid JSON",
-            },
-            CodeInfo {
-                code: "E0702",
-                title: "the model's answer is JSON but not an AsmRep (a field missing or of the wrong type)",
-            },
-        ],
-    },
-];
+codes! {
+    stage "rule language — syntax", "00" {
+        E0001: "unexpected token: the line does not read as `name = value` or a section",
+        E0002: "a text has no closing quote",
+        E0003: "a `{` is never closed",
+        E0004: "a fact is missing its `=`",
+        E0005: "a fact has no value",
+        E0006: "a `}` closes nothing",
+        E0007: "a number that cannot be used (zero denominator, or far too large)",
+        E0008: "the `asmrep` header names a version that does not exist, or none",
+        E0009: "a character that is not part of the rule language",
+        E0010: "the file ends in the middle of a fact (it looks cut off)",
+        E0011: "sections nested far deeper than the language needs",
+        W0001: "the file does not start with the `asmrep 1` header",
+    }
+    stage "rule language — names and imports", "01" {
+        E0101: "unknown section (not `block`, `pattern` or `layout`)",
+        E0102: "unknown field for this section",
+        E0103: "unknown value for this field",
+        E0104: "unknown name: no definition or format of that name is visible",
+        E0105: "a `use` or `std::` path that names no module of the standard library",
+        E0106: "an imported file cannot be read",
+        E0107: "imports form a cycle",
+        E0108: "two definitions have the same name",
+        E0109: "a definition is built from itself",
+        E0110: "a definition of the wrong kind (a pattern where a unit format is expected, …)",
+        E0111: "an imported file has errors",
+        E0112: "a section is given twice",
+        E0113: "a named definition inside a section (definitions go at the top level)",
+        E0114: "a section where a value is expected, or a value where a section is expected",
+        E0115: "`use` inside a section (imports go at the top level)",
+        W0101: "an import that is never used",
+        W0102: "the rules of an imported file are not used, only its definitions",
+    }
+    stage "rule language — types and units", "02" {
+        E0201: "a length without its unit",
+        E0202: "unknown unit of length",
+        E0203: "a value of the wrong type",
+        E0204: "a ratio written with a unit",
+        E0205: "a size that is not three lengths `l x w x h`",
+        E0206: "a range whose minimum is larger than its maximum",
+    }
+    stage "rule language — rules", "03" {
+        E0301: "a required section or field is missing",
+        E0302: "a field is set twice in the same section",
+        E0303: "the offset ratio is outside [0, 1)",
+        E0304: "a length out of range (a negative joint, a unit dimension of zero)",
+        E0305: "a value that contradicts the bond (a stack bond with an offset)",
+        E0306: "the head joint lies outside the joint range",
+        E0307: "the minimum cut is longer than the unit",
+        E0308: "`absorb` is more than the joint range lets the head joints take",
+        E0309: "both `unit` and `size` in one block",
+        W0301: "`opening` is given but the layout is not `opening_center`",
+        W0302: "a legal value that is almost certainly a slip (a running bond with offset 0)",
+    }
+    stage "IFC reading", "04" {
+        E0401: "the model is not IFC in STEP text (.ifcXML, .ifcZIP, …), or is over 4 GiB",
+        E0402: "the model ends inside a comment, string, instance or section (it looks cut off)",
+        E0403: "malformed STEP text (an entity number defined twice, a bad parameter list)",
+        E0404: "the header names no schema, or one that is not IFC2X3, IFC4 or IFC4X3",
+        E0405: "a reference to an entity `#n` that is not in the file",
+        E0406: "an attribute holds the wrong kind of value, or refers to a complex instance",
+        E0407: "placements form a cycle: each is placed relative to the next",
+        E0408: "a wall or opening has no body this reader can use, so its size cannot be known",
+        E0409: "a profile or curve of a type this reader does not support",
+        E0410: "an ElemRep JSON file that does not parse or describes an impossible wall",
+        W0401: "complex instances `#n=(A(…)B(…))` were skipped",
+        W0402: "a wall is not a straight box: its axis, body and quantities disagree on the length",
+        W0403: "a wall's body is clipped (a gable, a sloped top): the unclipped height is used",
+        W0404: "a wall's axis is not a straight line: the frame follows its chord",
+        W0405: "a wall's material layers and its body disagree on the thickness: the layers are used",
+        W0406: "an opening lies outside the wall (left out), or does not pass through it (a recess)",
+        W0407: "the model has no length unit: lengths are read as metres",
+        W0408: "the reference chosen with `--reference` does not touch an end of the wall",
+        W0409: "a wall has no usable axis: the frame follows its placement, the length its body",
+        W0410: "a representation item that is not read: that part of the shape is ignored",
+    }
+    stage "compiler", "05" {
+        E0501: "a wall's axes are not a right-handed orthonormal frame (or not finite numbers)",
+        E0502: "a rule value the compiler cannot lay out (a unit dimension of 0, an offset of 1, …)",
+        E0503: "a wall whose length, height or thickness is not a positive length",
+        E0504: "`align = opening_center` on a wall without an opening",
+        E0505: "`opening` names an opening the wall does not have",
+        E0507: "`align = finish_face` on a wall without a reference structure",
+        E0508: "the unit is wider than the wall",
+        E0510: "no course fits: the unit is taller than the wall",
+        E0517: "an opening with impossible bounds (x_min ≥ x_max or z_min ≥ z_max)",
+        E0520: "a wall that would take more units than the compiler lays (are its lengths in mm?)",
+        E0530: "the rules given as JSON are not an AsmRep document",
+        W0506: "several openings and none named in the layout: the first along the wall is used",
+        W0509: "the unit is narrower than the wall: one leaf is laid, centred in the thickness",
+        W0511: "the top course does not reach the top of the wall",
+        W0512: "the sill of an opening is not on a course line",
+        W0513: "the head of an opening is not on a course line: a gap is left over the lintel",
+        W0514: "pieces shorter than `min_cut` were dropped beside openings",
+        W0515: "a course too short for the edge policy is divided into equal cut units",
+        W0516: "no unit fits in a course: what is left to lay is shorter than `min_cut`",
+        W0518: "an opening lies outside the wall and is ignored",
+        W0519: "units rest on nothing (over a dropped sliver)",
+    }
+    stage "verifier", "06" {
+        E0601: "the spec's header is wrong (`format`, `length_unit`, `quaternion` or `source.wall_id`)",
+        E0602: "the wall's axes are not a right-handed orthonormal frame, or its size is not positive",
+        E0603: "two units have the same id",
+        E0604: "a unit sticks out of the wall, or its box is empty",
+        E0605: "a unit lies in an opening",
+        E0606: "a unit's size, position or orientation does not match its box and the wall",
+        E0607: "a unit that does not match the unit size (too long, wrong width or height, whole but cut)",
+        E0608: "a cut unit is a sliver, shorter than `min_cut`",
+        E0609: "a unit or gap in a course the wall cannot hold, or a unit off its course's height",
+        E0610: "units overlap in a course",
+        E0611: "a gap that could hold a unit, or is not what its kind allows",
+        E0612: "a head joint outside `joint_range`",
+        E0613: "part of a course is empty and not declared as a gap",
+        E0614: "units, joints, openings and gaps do not add up to the course or to the wall face",
+        E0615: "a unit's `supports` or `lintel` is not what is under it",
+        E0616: "the sequence lays a unit twice, never, or one that does not exist",
+        E0617: "the sequence lays a unit before one that carries it",
+    }
+    stage "formalization", "07" {
+        E0701: "the model's answer is not valid JSON",
+        E0702: "the model's answer is JSON but not an AsmRep (a field missing or of the wrong type)",
+    }
+}
+
+impl Code {
+    /// The stage that reports it.
+    pub fn stage(self) -> &'static Stage {
+        STAGES
+            .iter()
+            .find(|stage| stage.codes.contains(&self))
+            .expect("the table puts every code in a stage")
+    }
+
+    /// The code written `text`, in any case.
+    pub fn parse(text: &str) -> Option<Code> {
+        STAGES
+            .iter()
+            .flat_map(|stage| stage.codes)
+            .copied()
+            .find(|code| code.as_str().eq_ignore_ascii_case(text))
+    }
+}
+
+/// In the order of their text (every error before every warning), as diagnostics at one place
+/// are listed.
+impl Ord for Code {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.as_str().cmp(other.as_str())
+    }
+}
+
+impl PartialOrd for Code {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl std::fmt::Display for Code {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// As the string, which is what tools key on.
+impl Serialize for Code {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
+    }
+}
 
 impl Stage {
     /// `IFC reading (E04xx, W04xx)`: its name and the ranges it has codes in.
     pub fn heading(&self) -> String {
         let ranges: Vec<String> = ['E', 'W']
             .into_iter()
-            .filter(|&letter| self.codes.iter().any(|c| c.code.starts_with(letter)))
+            .filter(|&letter| self.codes.iter().any(|c| c.as_str().starts_with(letter)))
             .map(|letter| format!("{letter}{}xx", self.range))
             .collect();
         format!("{} ({})", self.name, ranges.join(", "))
@@ -508,70 +238,52 @@ impl Stage {
 }
 
 /// The code (in any case) and the stage that reports it.
-pub fn explain(code: &str) -> Option<(&'static Stage, &'static CodeInfo)> {
-    STAGES.iter().find_map(|stage| {
-        let info = stage.codes.iter().find(|c| c.code.eq_ignore_ascii_case(code))?;
-        Some((stage, info))
-    })
+pub fn explain(text: &str) -> Option<(&'static Stage, Code)> {
+    let code = Code::parse(text)?;
+    Some((code.stage(), code))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::collections::BTreeSet;
     use std::path::Path;
 
-    fn listed() -> BTreeSet<&'static str> {
-        STAGES.iter().flat_map(|s| s.codes).map(|c| c.code).collect()
-    }
-
-    /// Adds the code literals (`"E0201"`, constants' values included) of every source file under
-    /// `dir` but this one to `used`.
-    fn codes_in_sources(dir: &Path, used: &mut BTreeSet<String>) {
+    /// Adds the text of every source file under `dir` but this one to `sources`.
+    fn read_sources(dir: &Path, sources: &mut String) {
         for entry in std::fs::read_dir(dir).unwrap() {
             let path = entry.unwrap().path();
             if path.is_dir() {
-                codes_in_sources(&path, used);
+                read_sources(&path, sources);
             } else if path.extension().is_some_and(|e| e == "rs") && !path.ends_with("src/codes.rs") {
-                let text = std::fs::read_to_string(&path).unwrap();
-                for w in text.as_bytes().windows(7) {
-                    if w[0] == b'"'
-                        && matches!(w[1], b'E' | b'W')
-                        && w[2..6].iter().all(u8::is_ascii_digit)
-                        && w[6] == b'"'
-                    {
-                        used.insert(String::from_utf8(w[1..6].to_vec()).unwrap());
-                    }
-                }
+                sources.push_str(&std::fs::read_to_string(&path).unwrap());
             }
         }
     }
 
-    /// Every code written anywhere in the sources has a title here, and every listed code is
-    /// written somewhere: a new code without a title, or a title left behind, fails.
+    /// Every listed code is reported somewhere (as `Code::E0601`, or through a named constant
+    /// that is): a title left behind after its check was removed fails.
     #[test]
-    fn the_list_matches_the_sources() {
-        let mut used = BTreeSet::new();
+    fn every_listed_code_is_used() {
+        let mut sources = String::new();
         let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
         // Formalization reports its codes from its own crate.
         for dir in [manifest.join("src"), manifest.join("../formalize/src")] {
-            codes_in_sources(&dir, &mut used);
+            read_sources(&dir, &mut sources);
         }
-        let listed: BTreeSet<String> = listed().into_iter().map(String::from).collect();
-        let untitled: Vec<&String> = used.difference(&listed).collect();
-        let unused: Vec<&String> = listed.difference(&used).collect();
-        assert!(
-            untitled.is_empty(),
-            "codes in the sources without a title here: {untitled:?}"
-        );
+        let unused: Vec<Code> = STAGES
+            .iter()
+            .flat_map(|stage| stage.codes)
+            .copied()
+            .filter(|code| !sources.contains(&format!("Code::{code}")))
+            .collect();
         assert!(
             unused.is_empty(),
-            "codes listed here that no source writes: {unused:?}"
+            "codes listed here that no source reports: {unused:?}"
         );
     }
 
-    /// Each stage keeps to its range, the ranges and each stage's codes are in order, and no code
-    /// is listed twice: the listing reads in order and `explain` finds one answer.
+    /// Each stage keeps to its range, the ranges and each stage's codes are in order: the
+    /// listing reads in order.
     #[test]
     fn stages_are_ordered_and_keep_to_their_ranges() {
         for pair in STAGES.windows(2) {
@@ -583,24 +295,24 @@ mod tests {
             );
         }
         for stage in STAGES {
-            for info in stage.codes {
-                let code = info.code.as_bytes();
+            for code in stage.codes {
+                let text = code.as_str();
                 assert!(
-                    code.len() == 5
-                        && matches!(code[0], b'E' | b'W')
-                        && &info.code[1..3] == stage.range
-                        && code[3..].iter().all(u8::is_ascii_digit),
-                    "{} is not a code of {}",
-                    info.code,
+                    text.len() == 5
+                        && matches!(text.as_bytes()[0], b'E' | b'W')
+                        && &text[1..3] == stage.range
+                        && text[3..].bytes().all(|b| b.is_ascii_digit()),
+                    "{code} is not a code of {}",
                     stage.name
                 );
             }
+            // Errors before warnings, each ascending: the order of the strings.
             for pair in stage.codes.windows(2) {
                 assert!(
-                    pair[0].code < pair[1].code,
+                    pair[0].as_str() < pair[1].as_str(),
                     "{} before {}",
-                    pair[0].code,
-                    pair[1].code
+                    pair[0],
+                    pair[1]
                 );
             }
         }
@@ -608,9 +320,15 @@ mod tests {
 
     #[test]
     fn explain_finds_a_code_in_any_case_with_its_stage() {
-        let (stage, info) = explain("e0201").unwrap();
-        assert_eq!((stage.range, info.code), ("02", "E0201"));
+        let (stage, code) = explain("e0201").unwrap();
+        assert_eq!((stage.range, code), ("02", Code::E0201));
+        assert_eq!(code.title(), "a length without its unit");
         assert_eq!(stage.heading(), "rule language — types and units (E02xx)");
         assert!(explain("E0299").is_none());
+    }
+
+    #[test]
+    fn a_code_serializes_as_its_string() {
+        assert_eq!(serde_json::to_string(&Code::W0512).unwrap(), "\"W0512\"");
     }
 }

@@ -6,6 +6,7 @@
 //! ranges in `lsp/`. Codes are stable: tools and tests key on them, so a code is never reused
 //! for a different problem. [`crate::codes`] lists every code with its title and stage.
 
+use crate::codes::Code;
 use serde::{Deserialize, Serialize};
 
 /// A half-open byte range `start..end` into one source text.
@@ -83,10 +84,9 @@ pub struct Fix {
     pub edits: Vec<Edit>,
 }
 
-#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
 pub struct Diagnostic {
-    /// Stable code: `E…` for errors, `W…` for warnings, `I…` for information.
-    pub code: &'static str,
+    pub code: Code,
     pub severity: Severity,
     pub message: String,
     pub span: Span,
@@ -100,7 +100,7 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    fn new(code: &'static str, severity: Severity, span: Span, message: impl Into<String>) -> Self {
+    fn new(code: Code, severity: Severity, span: Span, message: impl Into<String>) -> Self {
         Diagnostic {
             code,
             severity,
@@ -112,15 +112,15 @@ impl Diagnostic {
         }
     }
 
-    pub fn error(code: &'static str, span: Span, message: impl Into<String>) -> Self {
+    pub fn error(code: Code, span: Span, message: impl Into<String>) -> Self {
         Self::new(code, Severity::Error, span, message)
     }
 
-    pub fn warning(code: &'static str, span: Span, message: impl Into<String>) -> Self {
+    pub fn warning(code: Code, span: Span, message: impl Into<String>) -> Self {
         Self::new(code, Severity::Warning, span, message)
     }
 
-    pub fn info(code: &'static str, span: Span, message: impl Into<String>) -> Self {
+    pub fn info(code: Code, span: Span, message: impl Into<String>) -> Self {
         Self::new(code, Severity::Info, span, message)
     }
 

@@ -28,6 +28,7 @@ pub mod syntax;
 pub mod verify;
 
 pub use asmrep::AsmRep;
+pub use codes::Code;
 pub use diagnostic::{Diagnostic, Edit, Fix, Label, Severity, Span};
 pub use elem::ElemRep;
 pub use source::{LineIndex, SourceFile};

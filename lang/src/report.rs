@@ -1,6 +1,7 @@
 //! Rendering diagnostics for people (ariadne) and for tools (JSON with 1-based lines and
 //! character columns). The LSP has its own conversion, in `lsp/`.
 
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use ariadne::{CharSet, Config, IndexType, Label, Report, ReportKind, Source};
@@ -26,7 +27,7 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
         };
         let mut report = Report::build(kind, (name, clamp(diagnostic.span)))
             .with_config(config)
-            .with_code(diagnostic.code)
+            .with_code(diagnostic.code.as_str())
             .with_message(&diagnostic.message)
             .with_label(
                 Label::new((name, clamp(diagnostic.span)))
@@ -75,7 +76,7 @@ pub fn render_human_or_plain(file: &SourceFile, diagnostics: &[Diagnostic], colo
 /// One diagnostic in the CLI's `--format json` shape.
 #[derive(Debug, Serialize)]
 pub struct JsonDiagnostic {
-    pub code: &'static str,
+    pub code: Code,
     pub severity: Severity,
     pub message: String,
     pub line: usize,

@@ -6,6 +6,7 @@
 //! Lengths are compared in mm with a tolerance of [`TOLERANCE_MM`]: three quanta of the spec's
 //! 1 µm rounding, far below any masonry tolerance.
 
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::spec::{SpecGapKind, SpecKind, SpecUnit, TaskSpec, FORMAT};
 use std::collections::HashMap;
@@ -40,7 +41,7 @@ pub struct Report {
 }
 
 impl Report {
-    fn fail(&mut self, code: &'static str, message: String) {
+    fn fail(&mut self, code: Code, message: String) {
         self.failures
             .push(Diagnostic::error(code, Span::default(), message));
     }
@@ -120,12 +121,15 @@ fn header(spec: &TaskSpec, r: &mut Report) {
         ("quaternion", &spec.quaternion, "xyzw"),
     ] {
         if value != expected {
-            r.fail("E0601", format!("`{field}` is {value:?}, expected {expected:?}"));
+            r.fail(
+                Code::E0601,
+                format!("`{field}` is {value:?}, expected {expected:?}"),
+            );
         }
     }
     if spec.source.wall_id != spec.wall.id {
         r.fail(
-            "E0601",
+            Code::E0601,
             format!(
                 "source.wall_id {:?} is not the wall's id {:?}",
                 spec.source.wall_id, spec.wall.id
@@ -154,13 +158,13 @@ fn wall_frame(spec: &TaskSpec, r: &mut Report) -> bool {
         && close(cross(w.z_axis, w.x_axis), w.y_axis, 2.0 * DIRECTION_TOL);
     if !ok {
         r.fail(
-            "E0602",
+            Code::E0602,
             "the wall's axes are not a right-handed orthonormal frame".into(),
         );
     }
     if !(w.length > 0.0 && w.height > 0.0 && w.thickness > 0.0) {
         r.fail(
-            "E0602",
+            Code::E0602,
             "the wall's length, height and thickness must be positive".into(),
         );
         return false;
@@ -172,7 +176,7 @@ fn unit_ids<'a>(spec: &'a TaskSpec, r: &mut Report) -> HashMap<&'a str, usize> {
     let mut ids = HashMap::with_capacity(spec.units.len());
     for (i, u) in spec.units.iter().enumerate() {
         if ids.insert(u.id.as_str(), i).is_some() {
-            r.fail("E0603", format!("two units are called {}", u.id));
+            r.fail(Code::E0603, format!("two units are called {}", u.id));
         }
     }
     ids
@@ -197,10 +201,10 @@ fn units(spec: &TaskSpec, r: &mut Report) {
             || b.y[0] < -TOL
             || b.y[1] > thickness + TOL
         {
-            failures.push(("E0604", format!("unit {id} sticks out of the wall")));
+            failures.push((Code::E0604, format!("unit {id} sticks out of the wall")));
         }
         if !(b.x[0] < b.x[1] && b.y[0] < b.y[1] && b.z[0] < b.z[1]) {
-            failures.push(("E0604", format!("unit {id} has an empty box")));
+            failures.push((Code::E0604, format!("unit {id} has an empty box")));
             continue;
         }
         for o in &w.openings {
@@ -210,7 +214,7 @@ fn units(spec: &TaskSpec, r: &mut Report) {
                 z: [mm(o.z_min), mm(o.z_max)],
             };
             if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > CUT_OVERLAP + TOL {
-                failures.push(("E0605", format!("unit {id} lies in opening {}", o.id)));
+                failures.push((Code::E0605, format!("unit {id} lies in opening {}", o.id)));
             }
         }
         // The unit's own x axis tells a stretcher (along the wall) from a header (across it).
@@ -222,14 +226,14 @@ fn units(spec: &TaskSpec, r: &mut Report) {
             close(own_x, w.y_axis, DIRECTION_TOL) || close(own_x, w.y_axis.map(|c| -c), DIRECTION_TOL);
         if (!along && !across) || !close(rotate(q, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
             failures.push((
-                "E0606",
+                Code::E0606,
                 format!("unit {id} is not oriented along or across the wall, upright"),
             ));
         }
         let dims = [b.x[1] - b.x[0], b.y[1] - b.y[0], b.z[1] - b.z[0]];
         let expected_size = if across { [dims[1], dims[0], dims[2]] } else { dims };
         if !close(u.size.map(mm), expected_size, TOL) {
-            failures.push(("E0606", format!("unit {id}: its size does not match its box")));
+            failures.push((Code::E0606, format!("unit {id}: its size does not match its box")));
         }
         let centre = [
             (b.x[0] + b.x[1]) / 2.0,
@@ -241,7 +245,7 @@ fn units(spec: &TaskSpec, r: &mut Report) {
         });
         if !close(u.position.map(mm), world, POSITION_TOL_MM) {
             failures.push((
-                "E0606",
+                Code::E0606,
                 format!("unit {id}: its position is not the centre of its box in the wall frame"),
             ));
         }
@@ -249,7 +253,7 @@ fn units(spec: &TaskSpec, r: &mut Report) {
         let block = &rules.block;
         if size[0] > block.length + TOL {
             failures.push((
-                "E0607",
+                Code::E0607,
                 format!(
                     "unit {id} is {:.3} mm long, longer than the unit ({} mm)",
                     size[0], block.length
@@ -257,16 +261,19 @@ fn units(spec: &TaskSpec, r: &mut Report) {
             ));
         }
         if (size[1] - block.width).abs() > TOL || (size[2] - block.height).abs() > TOL {
-            failures.push(("E0607", format!("unit {id} is not as wide and high as the unit")));
+            failures.push((
+                Code::E0607,
+                format!("unit {id} is not as wide and high as the unit"),
+            ));
         }
         let whole = (size[0] - block.length).abs() <= TOL;
         match u.kind {
             SpecKind::Whole if !whole => failures.push((
-                "E0607",
+                Code::E0607,
                 format!("unit {id} is called whole but is {:.3} mm long", size[0]),
             )),
             SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL => failures.push((
-                "E0608",
+                Code::E0608,
                 format!(
                     "unit {id} is a sliver: {:.3} mm, shorter than min_cut {} mm",
                     size[0], rules.layout.edge.min_cut
@@ -306,7 +313,7 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
         match out.get_mut(u.course as usize) {
             Some((_, members)) => members.push(i),
             None => r.fail(
-                "E0609",
+                Code::E0609,
                 format!(
                     "unit {} is in course {}; only {fitting} courses fit in the wall",
                     u.id, u.course
@@ -317,7 +324,7 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
     for g in &spec.gaps {
         if g.course as i64 >= fitting {
             r.fail(
-                "E0609",
+                Code::E0609,
                 format!(
                     "a gap is declared in course {}; only {fitting} courses fit in the wall",
                     g.course
@@ -339,7 +346,7 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
             let b = local_box(&spec.units[i]);
             if (b.z[0] - z0).abs() > TOL {
                 r.fail(
-                    "E0609",
+                    Code::E0609,
                     format!(
                         "unit {} starts at z = {:.3} mm; course {c} lies at {z0:.3} mm (bed joints of {} mm)",
                         spec.units[i].id, b.z[0], rules.pattern.bed_joint
@@ -361,7 +368,7 @@ fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             let ab = local_box(&spec.units[a]);
             if overlap(ab.x, b.x) > TOL && overlap(ab.y, b.y) > TOL && overlap(ab.z, b.z) > TOL {
                 r.fail(
-                    "E0610",
+                    Code::E0610,
                     format!(
                         "units {} and {} overlap by {:.3} mm in course {course}",
                         spec.units[a].id,
@@ -417,7 +424,7 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             }
         };
         if !ok || width <= 0.0 {
-            r.fail("E0611", format!("course {course}: the gap at x = {:.3} .. {:.3} mm could hold a unit, or is not what its kind allows", mm(gap.x_min), mm(gap.x_max)));
+            r.fail(Code::E0611, format!("course {course}: the gap at x = {:.3} .. {:.3} mm could hold a unit, or is not what its kind allows", mm(gap.x_min), mm(gap.x_max)));
         }
         r.summary.gap_area += (gap.x_max - gap.x_min) * rules.block.height / 1000.0;
     }
@@ -440,7 +447,7 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             (Some(Piece::Unit(a)), Piece::Unit(b)) => {
                 if space < range.min - TOL || space > range.max + TOL {
                     r.fail(
-                        "E0612",
+                        Code::E0612,
                         format!("the head joint between {} and {} is {space:.3} mm, outside joint_range {} .. {} mm", spec.units[a].id, spec.units[b].id, range.min, range.max),
                     );
                 }
@@ -448,14 +455,14 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
                 covered += space;
             }
             _ if space > TOL => r.fail(
-                "E0613",
+                Code::E0613,
                 format!(
                     "course {course}: x = {:.3} .. {x0:.3} mm is empty and not declared as a gap",
                     cursor.0
                 ),
             ),
             _ if space < -TOL => r.fail(
-                "E0610",
+                Code::E0610,
                 format!("course {course}: something overlaps at x = {x0:.3} mm"),
             ),
             _ => {}
@@ -468,7 +475,7 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
     }
     if length - cursor.0 > TOL {
         r.fail(
-            "E0613",
+            Code::E0613,
             format!(
                 "course {course}: x = {:.3} .. {length:.3} mm is empty and not declared as a gap",
                 cursor.0
@@ -476,7 +483,7 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
         );
     }
     if (covered - length).abs() > TOL * (merged.len() as f64 + 1.0) {
-        r.fail("E0614", format!("course {course}: units, joints, openings and gaps add up to {covered:.3} mm, not the wall's {length:.3} mm"));
+        r.fail(Code::E0614, format!("course {course}: units, joints, openings and gaps add up to {covered:.3} mm, not the wall's {length:.3} mm"));
     }
 }
 
@@ -492,7 +499,7 @@ fn area_balance(spec: &TaskSpec, r: &mut Report) {
             "units ({:.6} m²), joints ({:.6} m²), openings ({:.6} m²), gaps ({:.6} m²) and bed joints ({:.6} m²) add up to {total:.6} m², not the wall face {:.6} m²",
             s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area, s.wall_area
         );
-        r.fail("E0614", message);
+        r.fail(Code::E0614, message);
     }
 }
 
@@ -557,7 +564,7 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
                 .collect();
             if declared.len() != u.supports.len() {
                 r.fail(
-                    "E0615",
+                    Code::E0615,
                     format!(
                         "unit {} rests on a unit that does not exist: {:?}",
                         u.id, u.supports
@@ -574,14 +581,14 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
                 let says = declared.contains(&j);
                 match carries(overlap) {
                     Some(true) if !says => r.fail(
-                        "E0615",
+                        Code::E0615,
                         format!(
                             "unit {} rests on {} but does not list it in supports",
                             u.id, spec.units[j].id
                         ),
                     ),
                     Some(false) if says => r.fail(
-                        "E0615",
+                        Code::E0615,
                         format!(
                             "unit {} lists {} in supports, which is not under it",
                             u.id, spec.units[j].id
@@ -595,7 +602,7 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
             for &j in &declared {
                 if spec.units[j].course + 1 != u.course {
                     r.fail(
-                        "E0615",
+                        Code::E0615,
                         format!(
                             "unit {} lists {} in supports, which is not in the course below",
                             u.id, spec.units[j].id
@@ -621,7 +628,7 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
             let lintel = lintel.flatten();
             if u.lintel.as_deref() != lintel {
                 r.fail(
-                    "E0615",
+                    Code::E0615,
                     format!(
                         "unit {} gives lintel {:?}; the opening under it is {lintel:?}",
                         u.id, u.lintel
@@ -637,20 +644,25 @@ fn sequence(spec: &TaskSpec, ids: &HashMap<&str, usize>, carried_by: &[Vec<usize
     let mut laid_at = vec![usize::MAX; spec.units.len()];
     for (step, id) in spec.sequence.iter().enumerate() {
         match ids.get(id.as_str()) {
-            None => r.fail("E0616", format!("the sequence lays {id}, which is not a unit")),
-            Some(&i) if laid_at[i] != usize::MAX => r.fail("E0616", format!("the sequence lays {id} twice")),
+            None => r.fail(
+                Code::E0616,
+                format!("the sequence lays {id}, which is not a unit"),
+            ),
+            Some(&i) if laid_at[i] != usize::MAX => {
+                r.fail(Code::E0616, format!("the sequence lays {id} twice"))
+            }
             Some(&i) => laid_at[i] = step,
         }
     }
     for (i, u) in spec.units.iter().enumerate() {
         if laid_at[i] == usize::MAX {
-            r.fail("E0616", format!("the sequence never lays {}", u.id));
+            r.fail(Code::E0616, format!("the sequence never lays {}", u.id));
             continue;
         }
         for &s in &carried_by[i] {
             if laid_at[s] > laid_at[i] {
                 r.fail(
-                    "E0617",
+                    Code::E0617,
                     format!(
                         "the sequence lays {} before {}, which carries it",
                         u.id, spec.units[s].id

@@ -2,13 +2,13 @@
 //! rule spans and the resolved names the language server will use.
 
 use asmrep::check::{analyze, Analysis, MemoryLoader, StdlibOnly};
-use asmrep::SourceFile;
+use asmrep::{Code, SourceFile};
 
 fn check(text: &str) -> Analysis {
     analyze(&SourceFile::new("rules.asm", text), &StdlibOnly)
 }
 
-fn codes(analysis: &Analysis) -> Vec<&'static str> {
+fn codes(analysis: &Analysis) -> Vec<Code> {
     analysis.diagnostics.iter().map(|d| d.code).collect()
 }
 
@@ -53,7 +53,7 @@ fn a_named_block_with_its_own_size_is_its_own_format() {
         "asmrep 1\nuse std::formats::NF\nblock custom = NF with {{ size = 250 mm x 120 mm x 65 mm }}\npattern half {{\n    bond = running\n}}\nblock = custom\npattern = half\n{LAYOUT}"
     );
     let analysis = check(&text);
-    assert_eq!(codes(&analysis), Vec::<&str>::new());
+    assert_eq!(codes(&analysis), Vec::<Code>::new());
     let rep = analysis.asmrep.unwrap();
     assert_eq!(rep.block.format.as_deref(), Some("custom"));
     assert_eq!(rep.block.length, 250.0);
@@ -119,7 +119,7 @@ fn imports_are_relative_and_shared_files_load_once() {
     let text = format!("asmrep 1\nuse \"common/bonds.asm\"\nuse \"common/blocks.asm\"\nblock = site_unit\npattern = site_bond\n{LAYOUT}");
     let analysis = analyze(&SourceFile::new("site/wall.asm", text), &loader);
     // `blocks.asm` imports `joints.asm` without using it: that is its own warning, not ours.
-    assert_eq!(codes(&analysis), Vec::<&str>::new());
+    assert_eq!(codes(&analysis), Vec::<Code>::new());
     let rep = analysis.asmrep.unwrap();
     assert_eq!((rep.pattern.offset, rep.pattern.head_joint), (0.25, 12.0));
 }
@@ -137,7 +137,7 @@ fn import_cycles_are_reported_not_followed() {
     );
     let text = loader.files["a.asm"].clone();
     let analysis = analyze(&SourceFile::new("a.asm", text), &loader);
-    assert_eq!(codes(&analysis), ["E0107"]);
+    assert_eq!(codes(&analysis), [Code::E0107]);
     assert!(
         analysis.diagnostics[0].message.contains("a.asm → b.asm → a.asm"),
         "{}",
@@ -149,14 +149,17 @@ fn import_cycles_are_reported_not_followed() {
 fn every_problem_is_reported_in_one_run() {
     let text = "asmrep 1\nblock {\n    size = 240 x 115 mm x 71 mm\n    colour = \"red\"\n}\npattern {\n    bond = stack\n    offset = 1/2\n    head_joint = 16 mm\n}\nlayout {\n    align = wall_centre\n    anchor = unit_center\n    edge {\n        min_cut = 300 mm\n    }\n}\n";
     let analysis = check(text);
-    assert_eq!(codes(&analysis), ["E0201", "E0102", "E0305", "E0103"]);
+    assert_eq!(
+        codes(&analysis),
+        [Code::E0201, Code::E0102, Code::E0305, Code::E0103]
+    );
     assert!(analysis.asmrep.is_none());
 }
 
 #[test]
 fn a_library_checks_clean_without_rules() {
     let analysis = check("asmrep 1\npattern mine {\n    bond = running\n}\n");
-    assert_eq!(codes(&analysis), Vec::<&str>::new());
+    assert_eq!(codes(&analysis), Vec::<Code>::new());
     assert!(analysis.asmrep.is_none());
 }
 
@@ -165,7 +168,7 @@ fn files_on_stdin_cannot_import_files() {
     let analysis = check(&format!(
         "asmrep 1\nuse \"other.asm\"\nblock = std::formats::NF\npattern = std::bonds::stack\n{LAYOUT}"
     ));
-    assert_eq!(codes(&analysis), ["E0106"]);
+    assert_eq!(codes(&analysis), [Code::E0106]);
 }
 
 #[test]
@@ -175,6 +178,6 @@ fn no_fix_edits_the_name_a_contradiction_came_through() {
     let analysis = check(&format!(
         "asmrep 1\nblock = std::formats::NF\npattern = std::bonds::running with {{ bond = stack }}\n{LAYOUT}"
     ));
-    assert_eq!(codes(&analysis), ["E0305"]);
+    assert_eq!(codes(&analysis), [Code::E0305]);
     assert!(analysis.diagnostics[0].fixes.is_empty());
 }

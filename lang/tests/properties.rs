@@ -7,7 +7,7 @@ use asmrep::compile::compile;
 use asmrep::elem::{ElemRep, Opening, Reference, Wall};
 use asmrep::spec::{self, SpecKind, TaskSpec};
 use asmrep::verify::verify;
-use asmrep::SourceFile;
+use asmrep::{Code, SourceFile};
 use proptest::prelude::*;
 
 fn base_rules() -> AsmRep {
@@ -187,7 +187,7 @@ fn compiled_paper_spec(mut rules: AsmRep) -> TaskSpec {
     spec
 }
 
-fn codes(spec: &TaskSpec) -> Vec<&'static str> {
+fn codes(spec: &TaskSpec) -> Vec<Code> {
     verify(spec).failures.iter().map(|f| f.code).collect()
 }
 
@@ -232,7 +232,7 @@ proptest! {
         let i = neighbours[pick.index(neighbours.len())];
         let joint = (spec.units[i].local.x_min - spec.units[i - 1].local.x_max) * 1000.0;
         move_unit(&mut spec, i, -(joint + 1.0));
-        prop_assert!(codes(&spec).contains(&"E0610"), "{:?}", codes(&spec));
+        prop_assert!(codes(&spec).contains(&Code::E0610), "{:?}", codes(&spec));
     }
 
     #[test]
@@ -244,7 +244,7 @@ proptest! {
         let (centre, z) = ((u.local.x_min + u.local.x_max) / 2.0, (u.local.z_min + u.local.z_max) / 2.0);
         prop_assume!(z > o.z_min && z < o.z_max);
         move_unit(&mut spec, i, ((o.x_min + o.x_max) / 2.0 - centre) * 1000.0);
-        prop_assert!(codes(&spec).contains(&"E0605"), "{:?}", codes(&spec));
+        prop_assert!(codes(&spec).contains(&Code::E0605), "{:?}", codes(&spec));
     }
 
     #[test]
@@ -262,7 +262,7 @@ proptest! {
         move_unit(&mut spec, i, -dx / 2.0 * 1000.0);
         spec.units[i].local.x_min += dx / 2.0;
         spec.units[i].local.x_max += dx / 2.0;
-        prop_assert!(codes(&spec).contains(&"E0608"), "{:?}", codes(&spec));
+        prop_assert!(codes(&spec).contains(&Code::E0608), "{:?}", codes(&spec));
     }
 
     #[test]
@@ -274,6 +274,6 @@ proptest! {
         let a = spec.sequence.iter().position(|s| *s == unit).unwrap();
         let b = spec.sequence.iter().position(|s| *s == support).unwrap();
         spec.sequence.swap(a, b);
-        prop_assert!(codes(&spec).contains(&"E0617"), "{:?}", codes(&spec));
+        prop_assert!(codes(&spec).contains(&Code::E0617), "{:?}", codes(&spec));
     }
 }

@@ -5,6 +5,7 @@
 use super::resolve::{line_span, Checker, DefId, ModuleId};
 use super::schema::{Bounds, EnumValue, FieldSpec, FieldType, SectionKind};
 use super::suggest::replacement;
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::syntax::number::Rational;
 use crate::syntax::tree::{Body, Entry, Item, NumberLit, Value, ValueKind};
@@ -131,7 +132,7 @@ impl Checker<'_> {
         };
         if self.evaluating.contains(&def) {
             let d = Diagnostic::error(
-                "E0109",
+                Code::E0109,
                 entry.name.as_ref().map_or(entry.span, |n| n.span),
                 format!(
                     "`{}` is built from itself",
@@ -188,7 +189,7 @@ impl Checker<'_> {
             ValueKind::Error => None,
             _ => {
                 let d = Diagnostic::error(
-                    "E0203",
+                    Code::E0203,
                     value.span,
                     format!(
                         "a `{}` is written `{} {{ … }}` or as the name of a definition",
@@ -234,7 +235,7 @@ impl Checker<'_> {
                 Item::Entry(entry) => entry,
                 Item::Use(u) => {
                     let d = Diagnostic::error(
-                        "E0115",
+                        Code::E0115,
                         u.span,
                         "`use` goes at the top of the file, not inside a section",
                     );
@@ -245,7 +246,7 @@ impl Checker<'_> {
             };
             if let Some(name) = &entry.name {
                 let d = Diagnostic::error(
-                    "E0113",
+                    Code::E0113,
                     name.span,
                     format!("a named definition cannot be inside `{}`", kind.name()),
                 )
@@ -265,7 +266,7 @@ impl Checker<'_> {
             }
             if let Some(&(_, first)) = seen.iter().find(|(n, _)| *n == field.name) {
                 let text = &self.modules[module].text;
-                let d = Diagnostic::error("E0302", entry.span, format!("`{}` is set twice", field.name))
+                let d = Diagnostic::error(Code::E0302, entry.span, format!("`{}` is set twice", field.name))
                     .with_label(first, "first set here")
                     .with_fix(
                         "remove the second one",
@@ -284,7 +285,7 @@ impl Checker<'_> {
             };
             if let Some(&(other, first)) = seen.iter().find(|(n, _)| Some(*n) == other) {
                 let d = Diagnostic::error(
-                    "E0309",
+                    Code::E0309,
                     entry.span,
                     format!(
                         "`{}` and `{other}` both give the unit's size; keep one",
@@ -322,7 +323,7 @@ impl Checker<'_> {
         let key = &entry.key;
         let names: Vec<&str> = kind.fields().map(|f| f.name).collect();
         let mut d = Diagnostic::error(
-            "E0102",
+            Code::E0102,
             key.span,
             format!("`{}` is not a field of `{}`", key.text, kind.name()),
         );
@@ -350,7 +351,7 @@ impl Checker<'_> {
             }
             _ if entry.body.is_some() => {
                 let d = Diagnostic::error(
-                    "E0114",
+                    Code::E0114,
                     entry.key.span,
                     format!("`{}` is a single value, not a section", field.name),
                 )
@@ -394,7 +395,7 @@ impl Checker<'_> {
             ValueKind::Error => "",
         };
         let mut d = Diagnostic::error(
-            "E0203",
+            Code::E0203,
             value.span,
             format!("`{}` needs {}, not {found}", field.name, field.ty.expectation()),
         );
@@ -419,7 +420,7 @@ impl Checker<'_> {
             (FieldType::Ratio, ValueKind::Quantity { number, unit }) => {
                 if let Some(unit) = unit {
                     let d = Diagnostic::error(
-                        "E0204",
+                        Code::E0204,
                         unit.span,
                         format!("`{}` is a ratio and has no unit", field.name),
                     )
@@ -444,7 +445,7 @@ impl Checker<'_> {
             }
             (FieldType::Size, ValueKind::Size(_) | ValueKind::Quantity { .. }) => {
                 let d = Diagnostic::error(
-                    "E0205",
+                    Code::E0205,
                     value.span,
                     "a size is three lengths: length x width x height",
                 )
@@ -462,21 +463,24 @@ impl Checker<'_> {
                         text[min.span.start..min.span.end].to_string(),
                         text[max.span.start..max.span.end].to_string(),
                     );
-                    let d =
-                        Diagnostic::error("E0206", value.span, "the smaller length comes first in a range")
-                            .with_fix(
-                                "swap them",
-                                vec![
-                                    Edit {
-                                        span: min.span,
-                                        text: b,
-                                    },
-                                    Edit {
-                                        span: max.span,
-                                        text: a,
-                                    },
-                                ],
-                            );
+                    let d = Diagnostic::error(
+                        Code::E0206,
+                        value.span,
+                        "the smaller length comes first in a range",
+                    )
+                    .with_fix(
+                        "swap them",
+                        vec![
+                            Edit {
+                                span: min.span,
+                                text: b,
+                            },
+                            Edit {
+                                span: max.span,
+                                text: a,
+                            },
+                        ],
+                    );
                     self.emit(module, d);
                     return None;
                 }
@@ -492,7 +496,7 @@ impl Checker<'_> {
                     return Some(Typed::Enum(v));
                 }
                 let mut d = Diagnostic::error(
-                    "E0103",
+                    Code::E0103,
                     word.span,
                     format!(
                         "`{}` is not a valid `{}`; it is one of {}",
@@ -526,7 +530,7 @@ impl Checker<'_> {
         let ValueKind::Quantity { number, unit } = &value.kind else {
             if !matches!(value.kind, ValueKind::Error) {
                 let d = Diagnostic::error(
-                    "E0203",
+                    Code::E0203,
                     value.span,
                     "a length is a number with its unit, like `10 mm`",
                 );
@@ -540,7 +544,7 @@ impl Checker<'_> {
         };
         let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text.as_str()) else {
             let mut diag = Diagnostic::error(
-                "E0202",
+                Code::E0202,
                 unit.span,
                 format!("`{}` is not a unit of length", unit.text),
             )
@@ -553,22 +557,26 @@ impl Checker<'_> {
         };
         let converted = number.value?.checked_mul(Rational::new(n, d)?);
         if converted.is_none() {
-            let d = Diagnostic::error("E0007", value.span, "this length is far too large");
+            let d = Diagnostic::error(Code::E0007, value.span, "this length is far too large");
             self.emit(module, d);
         }
         converted
     }
 
     fn missing_unit(&mut self, module: ModuleId, number: &NumberLit, unit: &str) {
-        let d = Diagnostic::error("E0201", number.span, format!("`{}` needs a unit", number.text))
-            .with_fix(
-                format!("add `{unit}`"),
-                vec![Edit {
-                    span: Span::at(number.span.end),
-                    text: format!(" {unit}"),
-                }],
-            )
-            .with_hint("every length says its unit: mm, cm, m, in or ft");
+        let d = Diagnostic::error(
+            Code::E0201,
+            number.span,
+            format!("`{}` needs a unit", number.text),
+        )
+        .with_fix(
+            format!("add `{unit}`"),
+            vec![Edit {
+                span: Span::at(number.span.end),
+                text: format!(" {unit}"),
+            }],
+        )
+        .with_hint("every length says its unit: mm, cm, m, in or ft");
         self.emit(module, d);
     }
 
@@ -591,16 +599,16 @@ impl Checker<'_> {
             Bounds::NonNegative => values
                 .iter()
                 .any(|v| v.is_negative())
-                .then(|| ("E0304", format!("`{}` cannot be negative", field.name))),
+                .then(|| (Code::E0304, format!("`{}` cannot be negative", field.name))),
             Bounds::Positive => values.iter().any(|v| *v <= Rational::ZERO).then(|| {
                 (
-                    "E0304",
+                    Code::E0304,
                     format!("every dimension of `{}` must be more than 0 mm", field.name),
                 )
             }),
             Bounds::UnitInterval => values.iter().any(|v| v.is_negative() || *v >= one).then(|| {
                 (
-                    "E0303",
+                    Code::E0303,
                     format!(
                         "`{}` must be at least 0 and less than 1 (a fraction of a module)",
                         field.name

@@ -5,6 +5,7 @@ use super::eval::Evaluated;
 use super::schema::SectionKind;
 use super::suggest::{nearest, replacement};
 use super::{Analysis, Definition, Loader, Reference, Symbols};
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::source::{LineIndex, SourceFile};
 use crate::stdlib;
@@ -78,8 +79,7 @@ impl<'l> Checker<'l> {
         let (asmrep, spans) = self.check_rules(main, &tree);
         self.report_unused_uses(main, &tree);
         let mut diagnostics = std::mem::take(&mut self.modules[main].diagnostics);
-        diagnostics
-            .sort_by(|a, b| (a.span.start, a.span.end, a.code).cmp(&(b.span.start, b.span.end, b.code)));
+        diagnostics.sort_by_key(|d| (d.span.start, d.span.end, d.code));
         diagnostics.dedup();
         let has_errors = diagnostics.iter().any(Diagnostic::is_error);
         // Hand the tree over without copying it: the modules held the only other reference.
@@ -147,7 +147,7 @@ impl<'l> Checker<'l> {
         let Some(kind) = SectionKind::from_name(&entry.key.text) else {
             let kinds = ["block", "pattern", "layout", "edge"];
             let mut d = Diagnostic::error(
-                "E0101",
+                Code::E0101,
                 entry.key.span,
                 format!("`{}` is not a kind of definition", entry.key.text),
             )
@@ -163,7 +163,7 @@ impl<'l> Checker<'l> {
                 Item::Entry(e) => e.name.as_ref().map_or(e.span, |n| n.span),
                 other => other.span(),
             };
-            let d = Diagnostic::error("E0108", name_span, format!("`{name}` is defined twice"))
+            let d = Diagnostic::error(Code::E0108, name_span, format!("`{name}` is defined twice"))
                 .with_label(first_span, "first defined here")
                 .with_hint("rename one of the two definitions");
             self.emit(module, d);
@@ -201,7 +201,7 @@ impl<'l> Checker<'l> {
                         };
                         if segments.len() > 3 {
                             let d = Diagnostic::error(
-                                "E0105",
+                                Code::E0105,
                                 Span::new(segments[3].span.start, path.span.end),
                                 format!("`{}` has no parts", path.to_text()),
                             );
@@ -237,8 +237,12 @@ impl<'l> Checker<'l> {
 
     fn bring_into_scope(&mut self, module: ModuleId, name: String, target: Target, index: usize, span: Span) {
         if self.modules[module].scope.contains_key(&name) || self.modules[module].defs.contains_key(&name) {
-            let d = Diagnostic::error("E0108", span, format!("`{name}` is already defined or imported"))
-                .with_hint("import a name once, and do not define one with the same name");
+            let d = Diagnostic::error(
+                Code::E0108,
+                span,
+                format!("`{name}` is already defined or imported"),
+            )
+            .with_hint("import a name once, and do not define one with the same name");
             self.emit(module, d);
             return;
         }
@@ -250,7 +254,7 @@ impl<'l> Checker<'l> {
         let segments = &path.segments;
         if segments[0].text != "std" {
             let d = Diagnostic::error(
-                "E0105",
+                Code::E0105,
                 path.span,
                 format!("`{}` is not something that can be used", path.to_text()),
             )
@@ -259,7 +263,7 @@ impl<'l> Checker<'l> {
             return None;
         }
         let Some(name) = segments.get(1) else {
-            let d = Diagnostic::error("E0105", path.span, "`std` alone names no module")
+            let d = Diagnostic::error(Code::E0105, path.span, "`std` alone names no module")
                 .with_hint(format!("the modules are {}", std_module_list()));
             self.emit(module, d);
             return None;
@@ -268,7 +272,7 @@ impl<'l> Checker<'l> {
             Some(m) => Some(self.load_std(m)),
             None => {
                 let mut d = Diagnostic::error(
-                    "E0105",
+                    Code::E0105,
                     name.span,
                     format!("the standard library has no module `{}`", name.text),
                 )
@@ -299,8 +303,8 @@ impl<'l> Checker<'l> {
         let file = match self.loader.load(&from, import) {
             Ok(file) => file,
             Err(reason) => {
-                let d =
-                    Diagnostic::error("E0106", at, format!("`{import}` cannot be read")).with_hint(reason);
+                let d = Diagnostic::error(Code::E0106, at, format!("`{import}` cannot be read"))
+                    .with_hint(reason);
                 self.emit(module, d);
                 return;
             }
@@ -309,7 +313,7 @@ impl<'l> Checker<'l> {
             let mut chain: Vec<String> = self.loading[position..].iter().map(|n| short_name(n)).collect();
             chain.push(short_name(&file.name));
             let d = Diagnostic::error(
-                "E0107",
+                Code::E0107,
                 at,
                 format!("importing `{import}` here closes a cycle: {}", chain.join(" → ")),
             )
@@ -333,7 +337,7 @@ impl<'l> Checker<'l> {
         let tree = self.modules[id].tree.clone();
         if tree.entries().any(|e| e.name.is_none()) {
             let d = Diagnostic::warning(
-                "W0102",
+                Code::W0102,
                 use_span,
                 format!("the rules in `{import}` are not used; only its named definitions are"),
             )
@@ -358,7 +362,7 @@ impl<'l> Checker<'l> {
         // A cycle is this file's problem too: say so, rather than "the import has errors".
         if let Some(cycle) = &imported.cycle {
             let d = Diagnostic::error(
-                "E0107",
+                Code::E0107,
                 at,
                 format!("`{import}` imports back: the imports form a cycle, {cycle}"),
             )
@@ -378,7 +382,7 @@ impl<'l> Checker<'l> {
             n => format!("{n} errors"),
         };
         let d = Diagnostic::error(
-            "E0111",
+            Code::E0111,
             at,
             format!(
                 "`{import}` has {count}; the first, on line {line}: {}",
@@ -396,7 +400,7 @@ impl<'l> Checker<'l> {
             let std_module = self.std_module_of(module, path)?;
             let Some(name) = segments.get(2) else {
                 let d = Diagnostic::error(
-                    "E0104",
+                    Code::E0104,
                     path.span,
                     format!("`{}` is a module; name one of its definitions", path.to_text()),
                 )
@@ -420,7 +424,7 @@ impl<'l> Checker<'l> {
                     Target::Unresolved => return None,
                     Target::Module(_) => {
                         let d = Diagnostic::error(
-                            "E0104",
+                            Code::E0104,
                             path.span,
                             format!("`{}` is a module; name one of its definitions", name.text),
                         );
@@ -442,7 +446,7 @@ impl<'l> Checker<'l> {
                 }
                 _ => {
                     let d = Diagnostic::error(
-                        "E0105",
+                        Code::E0105,
                         alias.span,
                         format!("no module `{}` is in use", alias.text),
                     )
@@ -460,7 +464,7 @@ impl<'l> Checker<'l> {
         if def_kind != Some(kind) {
             let what = def_kind.map_or("something else", SectionKind::name);
             let d = Diagnostic::error(
-                "E0110",
+                Code::E0110,
                 path.span,
                 format!(
                     "`{}` is a {what}, but a {} is needed here",
@@ -503,7 +507,7 @@ impl<'l> Checker<'l> {
         }
         let names: Vec<String> = self.modules[target].defs.keys().cloned().collect();
         let mut d = Diagnostic::error(
-            "E0104",
+            Code::E0104,
             name.span,
             format!("`{}` has no `{}`", self.modules[target].name, name.text),
         )
@@ -536,7 +540,7 @@ impl<'l> Checker<'l> {
             }
         }
         let mut d = Diagnostic::error(
-            "E0104",
+            Code::E0104,
             name.span,
             format!("no {} named `{}` is defined or imported", kind.name(), name.text),
         );
@@ -616,7 +620,7 @@ impl<'l> Checker<'l> {
             let Item::Use(u) = item else { continue };
             let resolved = self.modules[module].scope.values().any(|(_, i)| *i == index);
             if resolved && !self.used.contains(&(module, index)) {
-                let d = Diagnostic::warning("W0101", u.span, "this import is never used").with_fix(
+                let d = Diagnostic::warning(Code::W0101, u.span, "this import is never used").with_fix(
                     "remove the line",
                     vec![Edit {
                         span: line_span(&text, u.span),

@@ -7,6 +7,7 @@ use super::resolve::{line_span, Checker, ModuleId};
 use super::schema::{self, DefaultRule, EnumValue, Literal, SectionKind};
 use super::suggest::replacement;
 use crate::asmrep::{self, AsmRep, RuleSpans, ASMREP_FORMAT};
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::syntax::number::Rational;
 use crate::syntax::tree::{Entry, File, Item};
@@ -34,7 +35,7 @@ impl Checker<'_> {
             };
             if let Some((_, first, _)) = sections.iter().find(|(k, ..)| *k == kind) {
                 let d = Diagnostic::error(
-                    "E0112",
+                    Code::E0112,
                     entry.key.span,
                     format!("the rules have a second `{}`", kind.name()),
                 )
@@ -63,7 +64,7 @@ impl Checker<'_> {
                 None if unknown_sections => complete = false,
                 None => {
                     let d = Diagnostic::error(
-                        "E0301",
+                        Code::E0301,
                         at,
                         format!("the rules have no `{}` section", kind.name()),
                     )
@@ -91,7 +92,7 @@ impl Checker<'_> {
         let key = &entry.key;
         let mut d = match found {
             Some(kind) => Diagnostic::error(
-                "E0101",
+                Code::E0101,
                 key.span,
                 format!(
                     "`{}` goes inside `{}`",
@@ -100,7 +101,7 @@ impl Checker<'_> {
                 ),
             )
             .with_hint("or name it to make it a definition: `edge NAME { … }`"),
-            None => Diagnostic::error("E0101", key.span, format!("`{}` is not a section", key.text)),
+            None => Diagnostic::error(Code::E0101, key.span, format!("`{}` is not a section", key.text)),
         };
         if found.is_none() {
             if let Some(fix) = replacement(key, TOP_LEVEL.iter().map(|k| k.name())) {
@@ -142,7 +143,7 @@ impl Checker<'_> {
         let line_end = text[section.span.start..section.span.end]
             .find('\n')
             .map_or(section.span.end, |i| section.span.start + i);
-        let d = Diagnostic::error("E0301", Span::new(section.span.start, line_end), message)
+        let d = Diagnostic::error(Code::E0301, Span::new(section.span.start, line_end), message)
             .with_hint(format!("add `{field} = …`: {}{choices}", spec.meaning));
         self.emit(module, d);
         false
@@ -282,7 +283,7 @@ impl Checker<'_> {
             if min_cut > length {
                 complete = false;
                 let d = Diagnostic::error(
-                    "E0307",
+                    Code::E0307,
                     set.span,
                     format!("the minimum cut of {min_cut} mm is longer than the unit ({length} mm)"),
                 )
@@ -339,7 +340,7 @@ impl Checker<'_> {
     ) {
         let text = &self.modules[module].text;
         let mut d = Diagnostic::warning(
-            "W0301",
+            Code::W0301,
             set.span,
             format!(
                 "`opening` only matters with `align = opening_center`, not `{}`",
@@ -374,7 +375,7 @@ impl Checker<'_> {
         let range_set = edge.get("joint_range");
         let primary = range_set.or(head_set).map_or(layout.span, |s| s.span);
         let mut d = Diagnostic::error(
-            "E0306",
+            Code::E0306,
             primary,
             format!("the head joint of {head} mm is outside the joint range {min} mm .. {max} mm"),
         )
@@ -396,7 +397,7 @@ impl Checker<'_> {
         (absorb, slack, head, max): (Rational, Rational, Rational, Rational),
     ) {
         let mut d = Diagnostic::error(
-            "E0308",
+            Code::E0308,
             set.span,
             format!(
                 "absorbing {absorb} mm needs more than the joint range allows: the two head joints nearest a wall end can take {slack} mm together"
@@ -450,7 +451,7 @@ impl Checker<'_> {
                     d => format!("{}/{d}", value.numer()),
                 };
                 let mut d = Diagnostic::error(
-                    "E0305",
+                    Code::E0305,
                     set.value_span,
                     format!("a {} bond has {field} {literal}, not {written}", by.name),
                 )
@@ -474,7 +475,7 @@ impl Checker<'_> {
         for (name, literal, why) in by.discourages {
             if *name == field && literal.rational() == Some(value) {
                 let mut d = Diagnostic::warning(
-                    "W0302",
+                    Code::W0302,
                     set.value_span,
                     format!("{field} {} with a {} bond", literal.to_asm(), by.name),
                 )

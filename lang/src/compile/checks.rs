@@ -11,6 +11,7 @@ use super::grid::CourseGrid;
 use super::openings::{LocalOpening, Sliver};
 use super::{Course, Unit, EPS};
 use crate::asmrep::{AsmRep, RuleSpans, ASMREP_FORMAT};
+use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ElemRep, Opening, Wall};
 
@@ -56,7 +57,7 @@ fn course_list(courses: impl IntoIterator<Item = usize>) -> String {
 pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mut Vec<Diagnostic>) {
     let mut bad = |path: &str, problem: String| {
         out.push(
-            Diagnostic::error("E0502", spans.get(path), format!("`{path}` {problem}"))
+            Diagnostic::error(Code::E0502, spans.get(path), format!("`{path}` {problem}"))
                 .with_hint("fix the rule; `asmc check` explains every rule value"),
         );
     };
@@ -136,7 +137,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
             usable = false;
             out.push(
                 Diagnostic::error(
-                    "E0503",
+                    Code::E0503,
                     Default::default(),
                     format!("wall {} has {name} {v}: it must be a positive length", wall.id),
                 )
@@ -151,7 +152,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
     if b.width > wall.thickness + EPS {
         out.push(
             Diagnostic::error(
-                "E0508",
+                Code::E0508,
                 spans.get("block.width"),
                 format!(
                     "the unit is wider than the wall: {} units in a {} wall {}",
@@ -164,7 +165,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
         );
     } else if b.width < wall.thickness - EPS {
         out.push(Diagnostic::warning(
-            "W0509",
+            Code::W0509,
             spans.get("block.width"),
             format!(
                 "the unit ({}) is narrower than wall {} ({}): one leaf is laid, centred in the thickness",
@@ -176,7 +177,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
     }
     if b.height > wall.height + EPS {
         out.push(Diagnostic::error(
-            "E0510",
+            Code::E0510,
             spans.get("block.height"),
             format!(
                 "no course fits: the unit ({}) is taller than wall {} ({})",
@@ -192,7 +193,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
     if module_x > 0.0 && module_z > 0.0 && estimate > MAX_UNITS {
         out.push(
             Diagnostic::error(
-                "E0520",
+                Code::E0520,
                 spans.get("block"),
                 format!(
                     "wall {} would take about {estimate:.0} units: more than this compiler lays in one wall",
@@ -206,7 +207,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
 
 pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnostic {
     Diagnostic::error(
-        "E0507",
+        Code::E0507,
         spans.get("layout.align"),
         format!("`align = finish_face` needs a reference structure, and wall {wall} has none"),
     )
@@ -217,7 +218,7 @@ pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnosti
 
 pub fn no_opening_for_center(spans: &RuleSpans, wall: &str) -> Diagnostic {
     Diagnostic::error(
-        "E0504",
+        Code::E0504,
         spans.get("layout.align"),
         format!("`align = opening_center` needs an opening, and wall {wall} has none"),
     )
@@ -234,7 +235,7 @@ pub fn unknown_opening(spans: &RuleSpans, wanted: &str, elem: &ElemRep) -> Diagn
         })
         .collect();
     Diagnostic::error(
-        "E0505",
+        Code::E0505,
         spans.get("layout.opening"),
         format!("wall {} has no opening {wanted:?}", elem.wall.id),
     )
@@ -244,7 +245,7 @@ pub fn unknown_opening(spans: &RuleSpans, wanted: &str, elem: &ElemRep) -> Diagn
 pub fn first_opening_chosen(spans: &RuleSpans, elem: &ElemRep, index: usize) -> Diagnostic {
     let o = &elem.openings[index];
     Diagnostic::warning(
-        "W0506",
+        Code::W0506,
         spans.get("layout.align"),
         format!(
             "wall {} has {} openings; the layout line is the centre of the first along the wall, {} at x = {} .. {}",
@@ -260,7 +261,7 @@ pub fn first_opening_chosen(spans: &RuleSpans, elem: &ElemRep, index: usize) -> 
 
 pub fn bad_opening(wall: &Wall, o: &Opening) -> Diagnostic {
     Diagnostic::error(
-        "E0517",
+        Code::E0517,
         Default::default(),
         format!(
             "opening {} of wall {} has impossible bounds: x {} .. {}, z {} .. {}",
@@ -272,7 +273,7 @@ pub fn bad_opening(wall: &Wall, o: &Opening) -> Diagnostic {
 
 pub fn opening_outside(wall: &Wall, o: &Opening) -> Diagnostic {
     Diagnostic::warning(
-        "W0518",
+        Code::W0518,
         Default::default(),
         format!("opening {} lies outside wall {} and is ignored", o.id, wall.id),
     )
@@ -301,7 +302,7 @@ pub fn after_layout(
     if facts.grid.count > 0 && !on_line(top_gap) {
         out.push(
             Diagnostic::warning(
-                "W0511",
+                Code::W0511,
                 spans.get("pattern.bed_joint"),
                 format!(
                     "the top course does not reach the top of wall {}: {} courses end at {}, leaving {} below {}",
@@ -354,7 +355,7 @@ fn opening_lines(
         if !on_line(gap) {
             out.push(
                 Diagnostic::warning(
-                    "W0512",
+                    Code::W0512,
                     spans.get("pattern.bed_joint"),
                     format!(
                         "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a gap of {}",
@@ -377,7 +378,7 @@ fn opening_lines(
             if !on_line(gap) {
                 out.push(
                     Diagnostic::warning(
-                        "W0513",
+                        Code::W0513,
                         spans.get("pattern.bed_joint"),
                         format!(
                             "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a gap of {} over the lintel",
@@ -440,7 +441,7 @@ fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec
     }
     out.push(
         Diagnostic::warning(
-            "W0514",
+            Code::W0514,
             spans.get("layout.edge.min_cut"),
             format!(
                 "{} pieces shorter than min_cut {} were dropped beside openings: {}",
@@ -471,7 +472,7 @@ fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnost
     if !divided.is_empty() {
         out.push(
             Diagnostic::warning(
-                "W0515",
+                Code::W0515,
                 spans.get("layout.edge"),
                 format!(
                     "the edge policy cannot resolve both remainders within joint_range in course {}: the wall is too short for them, so each such course was divided into equal cut units",
@@ -489,7 +490,7 @@ fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnost
         .collect();
     if let Some(Outcome::TooShort { length }) = short.first().map(|&c| outcomes[c]) {
         out.push(Diagnostic::warning(
-            "W0516",
+            Code::W0516,
             spans.get("layout.edge.min_cut"),
             format!(
                 "no unit fits in course {}: the {} to lay is shorter than min_cut, so it stays empty",
@@ -509,7 +510,7 @@ fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>
     if let Some(first) = floating.first() {
         out.push(
             Diagnostic::warning(
-                "W0519",
+                Code::W0519,
                 spans.get("layout.edge.min_cut"),
                 format!(
                     "{} units rest on nothing (over a dropped sliver), the first c{}u{} in course {} at x = {} .. {}",

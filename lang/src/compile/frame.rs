@@ -5,6 +5,7 @@
 //! the reference face in this frame; what framing adds is the validated, orthonormal transform
 //! that lifts unit boxes back to world poses.
 
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::Wall;
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
@@ -102,7 +103,7 @@ impl WallFrame {
 fn frame_error(wall: &Wall, problem: &str) -> Box<Diagnostic> {
     Box::new(
         Diagnostic::error(
-            "E0501",
+            Code::E0501,
             Span::default(),
             format!("wall {} has no usable frame: {problem}", wall.id),
         )

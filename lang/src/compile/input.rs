@@ -6,6 +6,7 @@
 //! JSON file just as they do in a `.asm` file.
 
 use crate::asmrep::{AsmRep, RuleSpans};
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::source::{LineCol, LineIndex, SourceFile};
 
@@ -29,7 +30,7 @@ pub fn rules_from_json(file: &SourceFile) -> Result<(AsmRep, RuleSpans), Box<Dia
             let end = (at + 1).min(file.text.len());
             Err(Box::new(
                 Diagnostic::error(
-                    "E0530",
+                    Code::E0530,
                     Span::new(at.min(end), end),
                     format!("not an AsmRep JSON document: {e}"),
                 )
@@ -176,7 +177,7 @@ mod tests {
     fn a_malformed_rules_file_is_one_located_error() {
         let file = SourceFile::new("rules.json", "{\n  \"format\": \"asmrep/1\",\n  \"block\": 3\n}");
         let d = rules_from_json(&file).unwrap_err();
-        assert_eq!(d.code, "E0530");
+        assert_eq!(d.code, Code::E0530);
         assert!(d.span.start > 20, "{:?}", d.span);
     }
 }

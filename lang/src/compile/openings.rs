@@ -188,6 +188,7 @@ fn keep_or_drop(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::codes::Code;
 
     #[test]
     fn a_unit_across_a_jamb_keeps_its_long_part_and_drops_its_sliver() {
@@ -236,8 +237,8 @@ mod tests {
             (local[0].x_min, local[0].x_max, local[0].z_min),
             (0.0, 300.0, 0.0)
         );
-        let codes: Vec<&str> = diagnostics.iter().map(|d| d.code).collect();
-        assert_eq!(codes, vec!["W0518", "E0517"]);
+        let codes: Vec<Code> = diagnostics.iter().map(|d| d.code).collect();
+        assert_eq!(codes, vec![Code::W0518, Code::E0517]);
     }
 
     #[test]

@@ -180,45 +180,47 @@ pub fn source_file(name: String, bytes: &[u8]) -> SourceFile {
 /// The stable diagnostic codes of reading IFC: errors `E04…`, warnings `W04…` (the other
 /// stages' ranges, and every code's title, are in [`crate::codes`]).
 pub mod codes {
+    use crate::codes::Code;
+
     /// The file is not STEP text at all.
-    pub const NOT_STEP: &str = "E0401";
+    pub const NOT_STEP: Code = Code::E0401;
     /// The file ends inside a comment, string, instance or section.
-    pub const TRUNCATED: &str = "E0402";
+    pub const TRUNCATED: Code = Code::E0402;
     /// Malformed STEP syntax (in the structure or in an instance's parameters).
-    pub const SYNTAX: &str = "E0403";
+    pub const SYNTAX: Code = Code::E0403;
     /// FILE_SCHEMA is missing or names a schema that is not IFC2X3, IFC4 or IFC4X3.
-    pub const UNKNOWN_SCHEMA: &str = "E0404";
+    pub const UNKNOWN_SCHEMA: Code = Code::E0404;
     /// A reference to an entity number that is not in the file.
-    pub const DANGLING_REFERENCE: &str = "E0405";
+    pub const DANGLING_REFERENCE: Code = Code::E0405;
     /// An attribute holds the wrong kind of value or refers to the wrong entity type.
-    pub const BAD_ATTRIBUTE: &str = "E0406";
+    pub const BAD_ATTRIBUTE: Code = Code::E0406;
     /// A cycle in the PlacementRelTo chain.
-    pub const PLACEMENT_CYCLE: &str = "E0407";
+    pub const PLACEMENT_CYCLE: Code = Code::E0407;
     /// A wall without a usable body representation.
-    pub const NO_BODY: &str = "E0408";
+    pub const NO_BODY: Code = Code::E0408;
     /// Geometry we cannot read (an unsupported placement, curve or solid where one is needed).
-    pub const UNSUPPORTED_GEOMETRY: &str = "E0409";
+    pub const UNSUPPORTED_GEOMETRY: Code = Code::E0409;
     /// An ElemRep JSON file that does not parse or describes an impossible wall.
-    pub const BAD_ELEM_JSON: &str = "E0410";
+    pub const BAD_ELEM_JSON: Code = Code::E0410;
     /// Complex instances `#n=(A()B())` were skipped.
-    pub const COMPLEX_SKIPPED: &str = "W0401";
+    pub const COMPLEX_SKIPPED: Code = Code::W0401;
     /// The wall's footprint is not a rectangle along its axis (mitred or irregular ends):
     /// axis, body and quantities disagree on the length.
-    pub const NOT_A_BOX: &str = "W0402";
+    pub const NOT_A_BOX: Code = Code::W0402;
     /// The wall's body is clipped (half-space, boolean difference): its top or ends are not flat.
-    pub const CLIPPED_BODY: &str = "W0403";
+    pub const CLIPPED_BODY: Code = Code::W0403;
     /// The wall's axis is curved or a polyline.
-    pub const CURVED_AXIS: &str = "W0404";
+    pub const CURVED_AXIS: Code = Code::W0404;
     /// The material layers and the body disagree on the thickness.
-    pub const THICKNESS_MISMATCH: &str = "W0405";
+    pub const THICKNESS_MISMATCH: Code = Code::W0405;
     /// An opening does not pass through the wall, or lies outside it.
-    pub const PARTIAL_OPENING: &str = "W0406";
+    pub const PARTIAL_OPENING: Code = Code::W0406;
     /// The project has no length unit; metres assumed.
-    pub const NO_LENGTH_UNIT: &str = "W0407";
+    pub const NO_LENGTH_UNIT: Code = Code::W0407;
     /// The reference chosen with `--reference` does not touch an end of the wall.
-    pub const REFERENCE_NOT_TOUCHING: &str = "W0408";
+    pub const REFERENCE_NOT_TOUCHING: Code = Code::W0408;
     /// The wall has no axis representation; the frame comes from the body.
-    pub const NO_AXIS: &str = "W0409";
+    pub const NO_AXIS: Code = Code::W0409;
     /// A representation item we do not read was ignored.
-    pub const IGNORED_ITEM: &str = "W0410";
+    pub const IGNORED_ITEM: Code = Code::W0410;
 }

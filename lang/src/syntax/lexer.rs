@@ -6,6 +6,7 @@
 //! written against a unit (`10mm`) is a number and a unit; against other letters (`2DF`, the
 //! DIN format) it is a name.
 
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use chumsky::span::SimpleSpan;
 
@@ -115,7 +116,7 @@ pub fn lex(text: &str) -> Lexed<'_> {
                 if depth > MAX_DEPTH {
                     if depth == MAX_DEPTH + 1 {
                         diagnostics.push(Diagnostic::error(
-                            "E0011",
+                            Code::E0011,
                             Span::new(start, i),
                             format!("sections are nested more than {MAX_DEPTH} deep here"),
                         ));
@@ -166,14 +167,18 @@ pub fn lex(text: &str) -> Lexed<'_> {
                 } else {
                     let end = trim_cr(bytes, start, i);
                     diagnostics.push(
-                        Diagnostic::error("E0002", Span::new(start, end), "this text has no closing quote")
-                            .with_fix(
-                                "add the closing `\"`",
-                                vec![crate::diagnostic::Edit {
-                                    span: Span::at(end),
-                                    text: "\"".into(),
-                                }],
-                            ),
+                        Diagnostic::error(
+                            Code::E0002,
+                            Span::new(start, end),
+                            "this text has no closing quote",
+                        )
+                        .with_fix(
+                            "add the closing `\"`",
+                            vec![crate::diagnostic::Edit {
+                                span: Span::at(end),
+                                text: "\"".into(),
+                            }],
+                        ),
                     );
                 }
                 Token::Str(content.strip_suffix('\r').unwrap_or(content))
@@ -314,7 +319,7 @@ mod tests {
         let lexed = lex(&text);
         assert_eq!(
             lexed.diagnostics.iter().map(|d| d.code).collect::<Vec<_>>(),
-            ["E0011"]
+            [Code::E0011]
         );
         let errors = lexed
             .tokens
@@ -327,7 +332,7 @@ mod tests {
     #[test]
     fn an_unclosed_string_is_reported_with_a_fix() {
         let lexed = lex("material = \"clay\n");
-        assert_eq!(lexed.diagnostics[0].code, "E0002");
+        assert_eq!(lexed.diagnostics[0].code, Code::E0002);
         assert_eq!(lexed.tokens[2].0, Token::Str("clay"));
     }
 }

@@ -9,6 +9,7 @@
 use super::lexer::{lex, Token};
 use super::number::parse_number;
 use super::tree::*;
+use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Edit, Span};
 use chumsky::error::{EmptyErr, LabelError, Rich, RichPattern};
 use chumsky::input::{Input as _, MappedInput};
@@ -304,7 +305,7 @@ fn syntax_error(error: &Rich<'_, Token<'_>, SimpleSpan>, text_len: usize) -> Dia
     let at = span(*error.span());
     let found = error.found();
     if let Some(Token::Error(s)) = found {
-        return Diagnostic::error("E0009", at, format!("`{s}` is not part of the rule language"))
+        return Diagnostic::error(Code::E0009, at, format!("`{s}` is not part of the rule language"))
             .with_hint("lines are `name = value`; comments start with `#`");
     }
     let mut expected: Vec<String> = error
@@ -325,14 +326,14 @@ fn syntax_error(error: &Rich<'_, Token<'_>, SimpleSpan>, text_len: usize) -> Dia
     };
     match found {
         None => Diagnostic::error(
-            "E0010",
+            Code::E0010,
             Span::at(at.start.min(text_len)),
             format!("the file ends too early{expected}"),
         )
         .with_hint("the file looks cut off: finish the last line or remove it"),
         // After a complete value only the line end may follow: one fact per line.
         Some(token) if expected.contains("the end of the line") => Diagnostic::error(
-            "E0001",
+            Code::E0001,
             at,
             format!("unexpected {} after the value", token.describe()),
         )
@@ -344,7 +345,11 @@ fn syntax_error(error: &Rich<'_, Token<'_>, SimpleSpan>, text_len: usize) -> Dia
             }],
         )
         .with_hint("a line holds one fact: `name = value`"),
-        Some(token) => Diagnostic::error("E0001", at, format!("unexpected {}{expected}", token.describe())),
+        Some(token) => Diagnostic::error(
+            Code::E0001,
+            at,
+            format!("unexpected {}{expected}", token.describe()),
+        ),
     }
 }
 
@@ -352,21 +357,25 @@ fn syntax_error(error: &Rich<'_, Token<'_>, SimpleSpan>, text_len: usize) -> Dia
 fn validate(file: &File, text: &str, out: &mut Vec<Diagnostic>) {
     match &file.header {
         None => out.push(
-            Diagnostic::warning("W0001", Span::at(0), "the file does not start with `asmrep 1`")
-                .with_fix(
-                    "add the version header",
-                    vec![Edit {
-                        span: Span::at(0),
-                        text: format!("asmrep {LANGUAGE_VERSION}\n\n"),
-                    }],
-                )
-                .with_hint("the header names the language version and tells editors this is a rule file"),
+            Diagnostic::warning(
+                Code::W0001,
+                Span::at(0),
+                "the file does not start with `asmrep 1`",
+            )
+            .with_fix(
+                "add the version header",
+                vec![Edit {
+                    span: Span::at(0),
+                    text: format!("asmrep {LANGUAGE_VERSION}\n\n"),
+                }],
+            )
+            .with_hint("the header names the language version and tells editors this is a rule file"),
         ),
         Some(Header { version, span }) => match version {
             Some(v) if v.text == LANGUAGE_VERSION => {}
             Some(v) => out.push(
                 Diagnostic::error(
-                    "E0008",
+                    Code::E0008,
                     v.span,
                     format!("version {} of the rule language does not exist", v.text),
                 )
@@ -379,7 +388,7 @@ fn validate(file: &File, text: &str, out: &mut Vec<Diagnostic>) {
                 ),
             ),
             None => out.push(
-                Diagnostic::error("E0008", *span, "the header needs the language version").with_fix(
+                Diagnostic::error(Code::E0008, *span, "the header needs the language version").with_fix(
                     "add the version",
                     vec![Edit {
                         span: Span::at(span.end),
@@ -393,7 +402,7 @@ fn validate(file: &File, text: &str, out: &mut Vec<Diagnostic>) {
         if let Item::Error { span, body: None } = item {
             if &text[span.start..span.end] == "}" {
                 out.push(
-                    Diagnostic::error("E0006", *span, "this `}` closes nothing").with_fix(
+                    Diagnostic::error(Code::E0006, *span, "this `}` closes nothing").with_fix(
                         "remove the `}`",
                         vec![Edit {
                             span: *span,
@@ -417,7 +426,7 @@ fn validate_items(items: &[Item], text: &str, out: &mut Vec<Diagnostic>) {
                         let after = entry.name.as_ref().unwrap_or(&entry.key).span.end;
                         out.push(
                             Diagnostic::error(
-                                "E0004",
+                                Code::E0004,
                                 entry.key.span,
                                 format!("`{}` needs `=` before its value", entry.key.text),
                             )
@@ -433,7 +442,7 @@ fn validate_items(items: &[Item], text: &str, out: &mut Vec<Diagnostic>) {
                 } else if let Some(eq) = entry.eq {
                     out.push(
                         Diagnostic::error(
-                            "E0005",
+                            Code::E0005,
                             entry.span,
                             format!("`{}` has no value after `=`", entry.key.text),
                         )
@@ -442,8 +451,12 @@ fn validate_items(items: &[Item], text: &str, out: &mut Vec<Diagnostic>) {
                     );
                 } else if entry.body.is_none() {
                     out.push(
-                        Diagnostic::error("E0005", entry.span, format!("`{}` has no value", entry.key.text))
-                            .with_hint("write `name = value`, or `name { … }` for a section"),
+                        Diagnostic::error(
+                            Code::E0005,
+                            entry.span,
+                            format!("`{}` has no value", entry.key.text),
+                        )
+                        .with_hint("write `name = value`, or `name { … }` for a section"),
                     );
                 }
                 if let Some(body) = &entry.body {
@@ -464,7 +477,7 @@ fn validate_body(body: &Body, text: &str, out: &mut Vec<Diagnostic>) {
             "\n}\n"
         };
         out.push(
-            Diagnostic::error("E0003", body.open, "this `{` is never closed").with_fix(
+            Diagnostic::error(Code::E0003, body.open, "this `{` is never closed").with_fix(
                 "close it at the end of the file",
                 vec![Edit {
                     span: Span::at(text.len()),
@@ -480,7 +493,7 @@ fn validate_value(value: &Value, text: &str, out: &mut Vec<Diagnostic>) {
     match &value.kind {
         ValueKind::Quantity { number, .. } if number.value.is_none() => out.push(
             Diagnostic::error(
-                "E0007",
+                Code::E0007,
                 number.span,
                 format!("`{}` is not a usable number", number.text),
             )
@@ -500,7 +513,7 @@ fn validate_value(value: &Value, text: &str, out: &mut Vec<Diagnostic>) {
 mod tests {
     use super::*;
 
-    fn codes(text: &str) -> Vec<&'static str> {
+    fn codes(text: &str) -> Vec<Code> {
         parse(text).1.iter().map(|d| d.code).collect()
     }
 
@@ -516,7 +529,7 @@ mod tests {
     #[test]
     fn one_bad_line_does_not_hide_the_next() {
         let text = "asmrep 1\npattern {\n    bond = @\n    offset 1/2\n    head_joint = \n}\n";
-        assert_eq!(codes(text), vec!["E0009", "E0004", "E0005"]);
+        assert_eq!(codes(text), vec![Code::E0009, Code::E0004, Code::E0005]);
     }
 
     #[test]
@@ -524,7 +537,7 @@ mod tests {
         let (file, diagnostics) = parse("asmrep 1\nblock {\n    unit = NF\n    material =");
         assert_eq!(
             diagnostics.iter().map(|d| d.code).collect::<Vec<_>>(),
-            vec!["E0003", "E0005"]
+            vec![Code::E0003, Code::E0005]
         );
         let Item::Entry(block) = &file.items[0] else {
             panic!("{file:?}")
@@ -534,7 +547,7 @@ mod tests {
 
     #[test]
     fn stray_braces_and_presets() {
-        assert_eq!(codes("asmrep 1\n}\n"), vec!["E0006"]);
+        assert_eq!(codes("asmrep 1\n}\n"), vec![Code::E0006]);
         let (file, d) = parse("asmrep 1\npattern = std::bonds::running with { head_joint = 12 mm }\n");
         assert_eq!(d, vec![]);
         let Item::Entry(e) = &file.items[0] else { panic!() };

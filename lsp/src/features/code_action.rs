@@ -85,7 +85,9 @@ mod tests {
         assert_eq!(edits[0].new_text, "running");
         assert_eq!(
             action.diagnostics.as_ref().unwrap()[0].code,
-            Some(tower_lsp_server::ls_types::NumberOrString::String("E0103".into()))
+            Some(tower_lsp_server::ls_types::NumberOrString::String(
+                asmrep::Code::E0103.to_string()
+            ))
         );
         let on_layout = code_actions(&document, range(4, 0, 4, 0), Encoding::Utf16);
         assert_eq!(
