@@ -231,10 +231,7 @@ pub fn compile_one<'m>(rules: &Rules, model: &'m Model, shown: Shown) -> Result<
 /// geometry) as plain lines.
 pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
     let color = std::io::stderr().is_terminal();
-    eprint!(
-        "{}",
-        asmrep::report::render_human_or_plain(file, diagnostics, color)
-    );
+    eprint!("{}", asmrep::report::render_human(file, diagnostics, color));
 }
 
 /// Reads a task spec (what `asmc compile` wrote), for `verify` and `export`.

@@ -200,7 +200,8 @@ mod tests {
         let json = SourceFile::new("answer.json", "{\"format\": ü}");
         let diagnostic = parse_asmrep(&json).unwrap_err();
         assert_eq!(diagnostic.code, INVALID_JSON);
-        let text = &json.text[diagnostic.span.start..diagnostic.span.end];
+        let span = diagnostic.span.expect("a JSON error has its place");
+        let text = &json.text[span.start..span.end];
         assert_eq!(text, "ü");
         // And it renders.
         assert!(asmrep::report::render_human(&json, &[*diagnostic], false).contains("not valid JSON"));

@@ -5,6 +5,7 @@
 //! exchange format for tools and structured-output models (`asmc check --emit asmrep`,
 //! `asmc fmt --from-json`, `asmc schema asmrep`).
 
+use crate::diagnostic::Span;
 use schemars::JsonSchema;
 use serde::{Deserialize, Serialize};
 
@@ -150,32 +151,132 @@ pub fn json_schema() -> serde_json::Value {
     serde_json::to_value(schemars::schema_for!(AsmRep)).expect("a schema is plain JSON")
 }
 
-/// Where each lowered value was written, keyed by its dotted JSON path (`"layout.align"`,
-/// `"pattern.head_joint"`, `"layout.edge.joint_range"`). Lets later stages (the compiler's
+/// Each value of the AsmRep a rule sets, with its dotted path in the JSON form and the path it
+/// is nested in.
+macro_rules! rule_paths {
+    ($($path:ident = $text:literal $(in $parent:ident)?,)*) => {
+        /// A value (or section) of the AsmRep by its place in the JSON form: what
+        /// [`RuleSpans`] is keyed by, so a lookup names a path that exists.
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
+        pub enum RulePath {
+            $(#[doc = concat!("`", $text, "`")] $path,)*
+        }
+
+        impl RulePath {
+            pub const ALL: &[RulePath] = &[$(RulePath::$path),*];
+
+            /// The dotted JSON path: `"layout.edge.min_cut"`.
+            pub const fn as_str(self) -> &'static str {
+                match self {
+                    $(RulePath::$path => $text,)*
+                }
+            }
+
+            /// The section it is in; `None` at the top level.
+            pub const fn parent(self) -> Option<RulePath> {
+                match self {
+                    $(RulePath::$path => rule_paths!(@parent $($parent)?),)*
+                }
+            }
+        }
+    };
+    (@parent) => { None };
+    (@parent $parent:ident) => { Some(RulePath::$parent) };
+}
+
+rule_paths! {
+    Format = "format",
+    Block = "block",
+    BlockFormat = "block.format" in Block,
+    BlockLength = "block.length" in Block,
+    BlockWidth = "block.width" in Block,
+    BlockHeight = "block.height" in Block,
+    BlockMaterial = "block.material" in Block,
+    Pattern = "pattern",
+    PatternBond = "pattern.bond" in Pattern,
+    PatternOffset = "pattern.offset" in Pattern,
+    PatternHeadJoint = "pattern.head_joint" in Pattern,
+    PatternBedJoint = "pattern.bed_joint" in Pattern,
+    Layout = "layout",
+    LayoutAlign = "layout.align" in Layout,
+    LayoutOpening = "layout.opening" in Layout,
+    LayoutAnchor = "layout.anchor" in Layout,
+    LayoutMode = "layout.mode" in Layout,
+    LayoutShift = "layout.shift" in Layout,
+    LayoutEdge = "layout.edge" in Layout,
+    LayoutEdgeMinCut = "layout.edge.min_cut" in LayoutEdge,
+    LayoutEdgeJointRange = "layout.edge.joint_range" in LayoutEdge,
+    LayoutEdgeAbsorb = "layout.edge.absorb" in LayoutEdge,
+}
+
+impl RulePath {
+    /// The path written `text` (`"layout.align"`), if it is one.
+    pub fn parse(text: &str) -> Option<RulePath> {
+        RulePath::ALL.iter().copied().find(|path| path.as_str() == text)
+    }
+}
+
+impl std::fmt::Display for RulePath {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Where each lowered value was written, by its [`RulePath`]. Lets later stages (the compiler's
 /// wall-dependent checks) point their diagnostics at the rule that caused them. A value that
-/// was implied by a default maps to the span of its enclosing block, or is absent.
+/// was implied by a default maps to the span of its enclosing section, or is absent.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct RuleSpans {
-    spans: std::collections::BTreeMap<String, crate::diagnostic::Span>,
+    spans: std::collections::BTreeMap<RulePath, Span>,
 }
 
 impl RuleSpans {
-    pub fn insert(&mut self, path: impl Into<String>, span: crate::diagnostic::Span) {
-        self.spans.insert(path.into(), span);
+    pub fn insert(&mut self, path: RulePath, span: Span) {
+        self.spans.insert(path, span);
     }
 
-    /// The span of `path`, else of its nearest recorded parent (`layout.edge.absorb` →
-    /// `layout.edge` → `layout`), else the start of the file.
-    pub fn get(&self, path: &str) -> crate::diagnostic::Span {
-        let mut key = path;
-        loop {
-            if let Some(span) = self.spans.get(key) {
-                return *span;
+    /// The span of `path`, else of its nearest recorded section (`layout.edge.absorb` →
+    /// `layout.edge` → `layout`); `None` when not even its section was written (rules given
+    /// without their text).
+    pub fn get(&self, path: RulePath) -> Option<Span> {
+        std::iter::successors(Some(path), |p| p.parent()).find_map(|p| self.spans.get(&p).copied())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each path is its section's path and one more name, and names a member of the AsmRep
+    /// JSON: a path that the JSON form does not have would never be recorded from it.
+    #[test]
+    fn every_rule_path_is_a_member_of_the_asmrep_json() {
+        let schema = json_schema();
+        for &path in RulePath::ALL {
+            let (section, name) = match path.as_str().rsplit_once('.') {
+                Some((section, name)) => (Some(section), name),
+                None => (None, path.as_str()),
+            };
+            assert_eq!(section, path.parent().map(RulePath::as_str), "{path}");
+            let mut object = &schema;
+            for key in section.into_iter().flat_map(|s| s.split('.')) {
+                let reference = object["properties"][key]["$ref"]
+                    .as_str()
+                    .unwrap_or_else(|| panic!("{path}: {key} is not a section"));
+                let definition = reference.trim_start_matches("#/$defs/");
+                object = &schema["$defs"][definition];
             }
-            match key.rfind('.') {
-                Some(dot) => key = &key[..dot],
-                None => return crate::diagnostic::Span::default(),
-            }
+            assert!(object["properties"].get(name).is_some(), "{path}");
         }
+    }
+
+    #[test]
+    fn a_missing_value_falls_back_to_its_section_then_to_none() {
+        let mut spans = RuleSpans::default();
+        spans.insert(RulePath::Layout, Span::new(10, 20));
+        spans.insert(RulePath::LayoutEdgeMinCut, Span::new(12, 14));
+        assert_eq!(spans.get(RulePath::LayoutEdgeMinCut), Some(Span::new(12, 14)));
+        assert_eq!(spans.get(RulePath::LayoutEdgeAbsorb), Some(Span::new(10, 20)));
+        assert_eq!(spans.get(RulePath::BlockWidth), None);
     }
 }

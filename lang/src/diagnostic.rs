@@ -1,7 +1,8 @@
 //! The one diagnostic type of the project.
 //!
 //! Every stage (the rule checker, the IFC reader, the compiler, the verifier) reports problems
-//! as [`Diagnostic`]s over byte spans of one source text. Rendering is elsewhere: ariadne in the
+//! as [`Diagnostic`]s over byte spans of one source text, or with no span when the problem lies
+//! in another input (the geometry the compiler read, a task spec). Rendering is elsewhere: ariadne in the
 //! CLI ([`crate::report`]), 1-based line/column JSON ([`crate::source::LineIndex`]), and LSP
 //! ranges in `lsp/`. Codes are stable: tools and tests key on them, so a code is never reused
 //! for a different problem. [`crate::codes`] lists every code with its title and stage.
@@ -89,7 +90,9 @@ pub struct Diagnostic {
     pub code: Code,
     pub severity: Severity,
     pub message: String,
-    pub span: Span,
+    /// Where in the source text; `None` when the problem is not in it (a wall's geometry, a
+    /// spec's units), so it is shown without a place.
+    pub span: Option<Span>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub labels: Vec<Label>,
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -100,7 +103,7 @@ pub struct Diagnostic {
 }
 
 impl Diagnostic {
-    fn new(code: Code, severity: Severity, span: Span, message: impl Into<String>) -> Self {
+    fn new(code: Code, severity: Severity, span: Option<Span>, message: impl Into<String>) -> Self {
         Diagnostic {
             code,
             severity,
@@ -112,16 +115,17 @@ impl Diagnostic {
         }
     }
 
-    pub fn error(code: Code, span: Span, message: impl Into<String>) -> Self {
-        Self::new(code, Severity::Error, span, message)
+    /// `span` is where in the source text, or `None` for a problem outside it.
+    pub fn error(code: Code, span: impl Into<Option<Span>>, message: impl Into<String>) -> Self {
+        Self::new(code, Severity::Error, span.into(), message)
     }
 
-    pub fn warning(code: Code, span: Span, message: impl Into<String>) -> Self {
-        Self::new(code, Severity::Warning, span, message)
+    pub fn warning(code: Code, span: impl Into<Option<Span>>, message: impl Into<String>) -> Self {
+        Self::new(code, Severity::Warning, span.into(), message)
     }
 
-    pub fn info(code: Code, span: Span, message: impl Into<String>) -> Self {
-        Self::new(code, Severity::Info, span, message)
+    pub fn info(code: Code, span: impl Into<Option<Span>>, message: impl Into<String>) -> Self {
+        Self::new(code, Severity::Info, span.into(), message)
     }
 
     pub fn with_label(mut self, span: Span, message: impl Into<String>) -> Self {

@@ -2,35 +2,56 @@
 //! character columns). The LSP has its own conversion, in `lsp/`.
 
 use crate::codes::Code;
-use crate::diagnostic::{Diagnostic, Severity};
+use crate::diagnostic::{Diagnostic, Severity, Span};
 use crate::source::{LineIndex, SourceFile};
 use ariadne::{CharSet, Config, IndexType, Label, Report, ReportKind, Source};
 use serde::Serialize;
 
-/// Renders `diagnostics` of one file as ariadne reports. `color` only on a terminal.
+/// Renders `diagnostics` of one file: those without a place in it — about another input, such
+/// as the geometry the compiler read — as plain `error[CODE]: message` lines (with their hint),
+/// then the others as ariadne reports. `color` only on a terminal.
 pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
+    let mut out = String::new();
+    for d in diagnostics.iter().filter(|d| d.span.is_none()) {
+        let severity = match d.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Info => "info",
+        };
+        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
+        if let Some(hint) = &d.hint {
+            out.push_str(&format!("  = hint: {hint}\n"));
+        }
+    }
+    out.push_str(&render_located(file, diagnostics, color));
+    out
+}
+
+/// The ariadne reports of the diagnostics that have a place in `file`.
+fn render_located(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
     let mut out = Vec::new();
     let config = Config::default()
         .with_index_type(IndexType::Byte)
         .with_color(color)
         .with_char_set(if color { CharSet::Unicode } else { CharSet::Ascii });
     let name = file.name.as_str();
+    let clamp = |s: Span| {
+        let end = s.end.min(file.text.len());
+        s.start.min(end)..end
+    };
     for diagnostic in diagnostics {
+        let Some(span) = diagnostic.span else { continue };
         let kind = match diagnostic.severity {
             Severity::Error => ReportKind::Error,
             Severity::Warning => ReportKind::Warning,
             Severity::Info => ReportKind::Advice,
         };
-        let clamp = |s: crate::diagnostic::Span| {
-            let end = s.end.min(file.text.len());
-            s.start.min(end)..end
-        };
-        let mut report = Report::build(kind, (name, clamp(diagnostic.span)))
+        let mut report = Report::build(kind, (name, clamp(span)))
             .with_config(config)
             .with_code(diagnostic.code.as_str())
             .with_message(&diagnostic.message)
             .with_label(
-                Label::new((name, clamp(diagnostic.span)))
+                Label::new((name, clamp(span)))
                     .with_message(&diagnostic.message)
                     .with_order(-1),
             );
@@ -49,28 +70,6 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
             .write((name, Source::from(file.text.as_str())), &mut out);
     }
     String::from_utf8_lossy(&out).into_owned()
-}
-
-/// Like [`render_human`], except that diagnostics with an empty span — about an input other
-/// than `file`, such as the geometry the compiler read — are plain `error[CODE]: message` lines
-/// (with their hint) before the located ones, instead of pointing at the start of `file`.
-pub fn render_human_or_plain(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
-    let (located, plain): (Vec<Diagnostic>, Vec<Diagnostic>) =
-        diagnostics.iter().cloned().partition(|d| !d.span.is_empty());
-    let mut out = String::new();
-    for d in &plain {
-        let severity = match d.severity {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-            Severity::Info => "info",
-        };
-        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
-        if let Some(hint) = &d.hint {
-            out.push_str(&format!("  = hint: {hint}\n"));
-        }
-    }
-    out.push_str(&render_human(file, &located, color));
-    out
 }
 
 /// One diagnostic in the CLI's `--format json` shape.
@@ -130,7 +129,9 @@ pub fn to_json(file: &SourceFile, diagnostics: &[Diagnostic]) -> JsonFileReport 
     let diagnostics = diagnostics
         .iter()
         .map(|d| {
-            let (line, column, end_line, end_column) = range(d.span);
+            // The format has a line for every diagnostic: one about another input is at the
+            // start of the file.
+            let (line, column, end_line, end_column) = range(d.span.unwrap_or(Span::at(0)));
             JsonDiagnostic {
                 code: d.code,
                 severity: d.severity,

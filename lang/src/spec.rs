@@ -172,7 +172,7 @@ impl SpecDiagnostic {
         diagnostics
             .iter()
             .map(|d| {
-                let at = (!d.span.is_empty()).then(|| index.line_col(&rules.text, d.span.start));
+                let at = d.span.map(|span| index.line_col(&rules.text, span.start));
                 SpecDiagnostic {
                     code: d.code.to_string(),
                     severity: d.severity,

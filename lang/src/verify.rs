@@ -7,7 +7,7 @@
 //! 1 µm rounding, far below any masonry tolerance.
 
 use crate::codes::Code;
-use crate::diagnostic::{Diagnostic, Span};
+use crate::diagnostic::Diagnostic;
 use crate::spec::{SpecGapKind, SpecKind, SpecUnit, TaskSpec, FORMAT};
 use std::collections::HashMap;
 
@@ -42,8 +42,7 @@ pub struct Report {
 
 impl Report {
     fn fail(&mut self, code: Code, message: String) {
-        self.failures
-            .push(Diagnostic::error(code, Span::default(), message));
+        self.failures.push(Diagnostic::error(code, None, message));
     }
 }
 

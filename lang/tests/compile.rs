@@ -39,7 +39,7 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
         .walls;
     let compiled = compile(&rules, &spans, &walls[0]);
     if compiled.has_errors() {
-        return Err(asmrep::report::render_human_or_plain(
+        return Err(asmrep::report::render_human(
             rules_file,
             &compiled.diagnostics,
             false,

@@ -1,6 +1,7 @@
 //! The meaning of rule files: defaults, exact units, presets and overrides, imports, the
 //! rule spans and the resolved names the language server will use.
 
+use asmrep::asmrep::RulePath;
 use asmrep::check::{analyze, Analysis, MemoryLoader, StdlibOnly};
 use asmrep::{Code, SourceFile};
 
@@ -89,16 +90,16 @@ fn defaults_are_explicit_and_absorb_is_capped_by_the_joint_range() {
 fn rule_spans_point_at_the_rule_or_its_section() {
     let text = include_str!("../../examples/design_sketch.asm");
     let analysis = check(text);
-    let at = |path: &str| {
-        let span = analysis.spans.get(path);
+    let at = |path: RulePath| {
+        let span = analysis.spans.get(path).unwrap();
         &text[span.start..span.end]
     };
-    assert_eq!(at("layout.align"), "align  = opening_center");
-    assert_eq!(at("pattern.head_joint"), "head_joint = 10 mm");
-    assert_eq!(at("layout.edge.joint_range"), "joint_range = 8 mm .. 14 mm");
-    assert_eq!(at("block.length"), "unit     = NF");
+    assert_eq!(at(RulePath::LayoutAlign), "align  = opening_center");
+    assert_eq!(at(RulePath::PatternHeadJoint), "head_joint = 10 mm");
+    assert_eq!(at(RulePath::LayoutEdgeJointRange), "joint_range = 8 mm .. 14 mm");
+    assert_eq!(at(RulePath::BlockLength), "unit     = NF");
     // Implied by a default: the enclosing section.
-    assert!(at("layout.mode").starts_with("layout {"));
+    assert!(at(RulePath::LayoutMode).starts_with("layout {"));
 }
 
 #[test]

@@ -16,7 +16,8 @@ fn invariants(text: String) {
     let file = SourceFile::new("fuzz.asm", text.clone());
     let analysis = analyze(&file, &StdlibOnly);
     for d in &analysis.diagnostics {
-        for span in std::iter::once(d.span)
+        let place = d.span.expect("the checker places every diagnostic in the file");
+        for span in std::iter::once(place)
             .chain(d.labels.iter().map(|l| l.span))
             .chain(d.fixes.iter().flat_map(|f| f.edits.iter().map(|e| e.span)))
         {
@@ -28,7 +29,12 @@ fn invariants(text: String) {
             assert!(text.is_char_boundary(span.start) && text.is_char_boundary(span.end));
         }
     }
-    let positions: Vec<usize> = analysis.diagnostics.iter().map(|d| d.span.start).collect();
+    let positions: Vec<usize> = analysis
+        .diagnostics
+        .iter()
+        .filter_map(|d| d.span)
+        .map(|s| s.start)
+        .collect();
     assert!(
         positions.windows(2).all(|w| w[0] <= w[1]),
         "diagnostics are sorted"

@@ -79,7 +79,7 @@ impl<'l> Checker<'l> {
         let (asmrep, spans) = self.check_rules(main, &tree);
         self.report_unused_uses(main, &tree);
         let mut diagnostics = std::mem::take(&mut self.modules[main].diagnostics);
-        diagnostics.sort_by_key(|d| (d.span.start, d.span.end, d.code));
+        diagnostics.sort_by_key(|d| (d.span, d.code));
         diagnostics.dedup();
         let has_errors = diagnostics.iter().any(Diagnostic::is_error);
         // Hand the tree over without copying it: the modules held the only other reference.
@@ -371,11 +371,16 @@ impl<'l> Checker<'l> {
             return;
         }
         let errors: Vec<&Diagnostic> = imported.diagnostics.iter().filter(|d| d.is_error()).collect();
-        let Some(first) = errors.iter().min_by_key(|d| d.span.start) else {
+        // The checker places every diagnostic in the file it checked.
+        let Some((first, start)) = errors
+            .iter()
+            .filter_map(|d| Some((d, d.span?.start)))
+            .min_by_key(|&(_, start)| start)
+        else {
             return;
         };
         let line = LineIndex::new(&imported.text)
-            .line_col(&imported.text, first.span.start)
+            .line_col(&imported.text, start)
             .line;
         let count = match errors.len() {
             1 => "an error".to_string(),

@@ -5,6 +5,7 @@
 //! one entry in [`BOND`] (plus its variant in [`crate::asmrep::Bond`], whose serde name must be
 //! the value's name — a test keeps the two in step).
 
+use crate::asmrep::RulePath;
 use crate::syntax::number::Rational;
 
 /// The table's entries are statics: two are equal when they are the same entry.
@@ -33,7 +34,7 @@ pub struct SectionSpec {
     pub kind: SectionKind,
     pub name: &'static str,
     /// The dotted path of the section in the AsmRep JSON.
-    pub json_path: &'static str,
+    pub json_path: RulePath,
     /// The section it is nested in; `None` for the top level.
     pub parent: Option<SectionKind>,
     pub meaning: &'static str,
@@ -43,28 +44,28 @@ pub static SECTIONS: &[SectionSpec] = &[
     SectionSpec {
         kind: SectionKind::Block,
         name: "block",
-        json_path: "block",
+        json_path: RulePath::Block,
         parent: None,
         meaning: "B: the unit laid — its size (l x w x h) and material",
     },
     SectionSpec {
         kind: SectionKind::Pattern,
         name: "pattern",
-        json_path: "pattern",
+        json_path: RulePath::Pattern,
         parent: None,
         meaning: "P: the bond — its type, the course-to-course offset and the joints",
     },
     SectionSpec {
         kind: SectionKind::Layout,
         name: "layout",
-        json_path: "layout",
+        json_path: RulePath::Layout,
         parent: None,
         meaning: "L: the layout line the grid is set out from, the anchor on it, and the edge policy",
     },
     SectionSpec {
         kind: SectionKind::Edge,
         name: "edge",
-        json_path: "layout.edge",
+        json_path: RulePath::LayoutEdge,
         parent: Some(SectionKind::Layout),
         meaning: "C_edge: what happens at the wall ends — the shortest cut, the joint tolerance, the remainder absorbed",
     },
@@ -211,7 +212,7 @@ pub struct FieldSpec {
     pub bounds: Bounds,
     pub default: DefaultRule,
     /// The dotted AsmRep JSON paths this field sets.
-    pub json_paths: &'static [&'static str],
+    pub json_paths: &'static [RulePath],
     /// The symbol of the paper's formalism (`α`, `j_h`), empty if none.
     pub symbol: &'static str,
     pub meaning: &'static str,
@@ -388,7 +389,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Format,
         bounds: Bounds::Any,
         default: DefaultRule::RequiredUnless("size"),
-        json_paths: &["block.format", "block.length", "block.width", "block.height"],
+        json_paths: &[RulePath::BlockFormat, RulePath::BlockLength, RulePath::BlockWidth, RulePath::BlockHeight],
         symbol: "d_unit",
         meaning: "the unit format, by name (`NF`, `std::formats::DF`): its size, and the name kept in the AsmRep",
         drawn_as: "a format name in the notes or title block (\"NF\", \"DF\", \"2DF\")",
@@ -399,7 +400,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Size,
         bounds: Bounds::Positive,
         default: DefaultRule::RequiredUnless("unit"),
-        json_paths: &["block.length", "block.width", "block.height"],
+        json_paths: &[RulePath::BlockLength, RulePath::BlockWidth, RulePath::BlockHeight],
         symbol: "d_unit",
         meaning: "the unit's actual dimensions: length along the wall x width across it x height",
         drawn_as: "dimension lines on one unit (its length and height) and the width in a note or section; \"240 x 115 x 71\"",
@@ -410,7 +411,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Text,
         bounds: Bounds::Any,
         default: DefaultRule::Null,
-        json_paths: &["block.material"],
+        json_paths: &[RulePath::BlockMaterial],
         symbol: "id",
         meaning: "the material, as free text (`\"clay brick\"`)",
         drawn_as: "the material in the notes (\"clay brick\", \"calcium silicate\")",
@@ -421,7 +422,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Enum(&BOND),
         bounds: Bounds::Any,
         default: DefaultRule::Required,
-        json_paths: &["pattern.bond"],
+        json_paths: &[RulePath::PatternBond],
         symbol: "τ",
         meaning: "the bond type",
         drawn_as: "the pattern of the head joints in the elevation, or the bond named in the notes",
@@ -432,7 +433,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Ratio,
         bounds: Bounds::UnitInterval,
         default: DefaultRule::FromEnum("bond"),
-        json_paths: &["pattern.offset"],
+        json_paths: &[RulePath::PatternOffset],
         symbol: "α",
         meaning: "the row-wise offset ratio: course c is shifted by frac(c·α) of a module, in [0, 1)",
         drawn_as: "how far a course's head joints are shifted against the course below, as a share of a unit plus joint (half, third, quarter)",
@@ -443,7 +444,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
         default: DefaultRule::Value(Literal::Length(10, 1)),
-        json_paths: &["pattern.head_joint"],
+        json_paths: &[RulePath::PatternHeadJoint],
         symbol: "j_h",
         meaning: "the nominal width of the vertical joints between the units of a course",
         drawn_as: "a callout or dimension at a vertical joint between two units",
@@ -454,7 +455,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
         default: DefaultRule::Value(Literal::Length(12, 1)),
-        json_paths: &["pattern.bed_joint"],
+        json_paths: &[RulePath::PatternBedJoint],
         symbol: "j_b",
         meaning: "the thickness of the horizontal joints between courses",
         drawn_as: "a callout or dimension at a horizontal joint between two courses",
@@ -465,7 +466,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Enum(&ALIGN),
         bounds: Bounds::Any,
         default: DefaultRule::Required,
-        json_paths: &["layout.align"],
+        json_paths: &[RulePath::LayoutAlign],
         symbol: "λ_align",
         meaning: "the layout line the grid is set out from",
         drawn_as: "the layout line: a dash-dot line across the courses with a circled tag (\"LL\"), and where it is",
@@ -476,7 +477,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Text,
         bounds: Bounds::Any,
         default: DefaultRule::Null,
-        json_paths: &["layout.opening"],
+        json_paths: &[RulePath::LayoutOpening],
         symbol: "",
         meaning: "for `opening_center`: the opening (IFC GlobalId or name) whose centre line is used; the first opening along the wall if not given",
         drawn_as: "the opening's mark or name, when the wall has several openings",
@@ -487,7 +488,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Enum(&ANCHOR),
         bounds: Bounds::Any,
         default: DefaultRule::Required,
-        json_paths: &["layout.anchor"],
+        json_paths: &[RulePath::LayoutAnchor],
         symbol: "λ_anchor",
         meaning: "which feature of a unit or joint lies on the layout line",
         drawn_as: "the anchor mark at the foot of the layout line, on the bottom course",
@@ -498,7 +499,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Enum(&MODE),
         bounds: Bounds::Any,
         default: DefaultRule::FromEnum("align"),
-        json_paths: &["layout.mode"],
+        json_paths: &[RulePath::LayoutMode],
         symbol: "",
         meaning: "how the grid is tiled from the layout line",
         drawn_as: "whether the units are set out both ways from the layout line or one way from it (a note, or implied by the layout line)",
@@ -509,7 +510,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Length,
         bounds: Bounds::Any,
         default: DefaultRule::Value(Literal::Length(0, 1)),
-        json_paths: &["layout.shift"],
+        json_paths: &[RulePath::LayoutShift],
         symbol: "δ",
         meaning: "moves the layout line along the wall (for `finish_face`, positive is away from the face): finish thickness or a design shift",
         drawn_as: "a dimension between the layout line and the face or line it is set out from (in the chain along the bottom)",
@@ -520,7 +521,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Section(SectionKind::Edge),
         bounds: Bounds::Any,
         default: DefaultRule::Section,
-        json_paths: &["layout.edge"],
+        json_paths: &[RulePath::LayoutEdge],
         symbol: "C_edge",
         meaning: "the edge policy at the wall ends",
         drawn_as: "the edge-policy notes at the wall ends",
@@ -531,7 +532,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
         default: DefaultRule::Computed("a quarter of the unit length"),
-        json_paths: &["layout.edge.min_cut"],
+        json_paths: &[RulePath::LayoutEdgeMinCut],
         symbol: "s_min",
         meaning: "no cut unit is shorter than this",
         drawn_as: "the note on the shortest cut piece (\"min. cut 60 mm\")",
@@ -542,7 +543,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::LengthRange,
         bounds: Bounds::NonNegative,
         default: DefaultRule::Computed("head_joint - 2 mm .. head_joint + 4 mm (not below 0 mm)"),
-        json_paths: &["layout.edge.joint_range"],
+        json_paths: &[RulePath::LayoutEdgeJointRange],
         symbol: "J_range",
         meaning: "every head joint stays inside this range, also where remainders are absorbed",
         drawn_as: "the note on the head-joint tolerance (\"joints 8–14 mm\")",
@@ -553,7 +554,7 @@ pub static FIELDS: &[FieldSpec] = &[
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
         default: DefaultRule::Computed("5 mm, or less if the joint range allows less"),
-        json_paths: &["layout.edge.absorb"],
+        json_paths: &[RulePath::LayoutEdgeAbsorb],
         symbol: "ε_adj",
         meaning: "a remainder at a wall end up to this is absorbed by widening the two nearest head joints",
         drawn_as: "the note on how much a wall end's remainder may be taken up in the joints",
@@ -632,6 +633,17 @@ mod tests {
         }
         out.sort();
         out
+    }
+
+    /// The AsmRep's `format` is its header, not a rule; every other path is a section's or a
+    /// field's, so a compiler diagnostic about any of them can point at the rule.
+    #[test]
+    fn every_rule_path_but_the_format_is_in_the_table() {
+        for &path in RulePath::ALL {
+            let in_table = SECTIONS.iter().any(|s| s.json_path == path)
+                || FIELDS.iter().any(|f| f.json_paths.contains(&path));
+            assert_eq!(in_table, path != RulePath::Format, "{path}");
+        }
     }
 
     #[test]

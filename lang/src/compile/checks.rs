@@ -10,7 +10,7 @@ use super::edge::Outcome;
 use super::grid::CourseGrid;
 use super::openings::{LocalOpening, Sliver};
 use super::{Course, Unit, EPS};
-use crate::asmrep::{AsmRep, RuleSpans, ASMREP_FORMAT};
+use crate::asmrep::{AsmRep, RulePath, RuleSpans, ASMREP_FORMAT};
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ElemRep, Opening, Wall};
@@ -55,7 +55,7 @@ fn course_list(courses: impl IntoIterator<Item = usize>) -> String {
 }
 
 pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mut Vec<Diagnostic>) {
-    let mut bad = |path: &str, problem: String| {
+    let mut bad = |path: RulePath, problem: String| {
         out.push(
             Diagnostic::error(Code::E0502, spans.get(path), format!("`{path}` {problem}"))
                 .with_hint("fix the rule; `asmc check` explains every rule value"),
@@ -63,7 +63,7 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
     };
     if rules.format != ASMREP_FORMAT {
         bad(
-            "format",
+            RulePath::Format,
             format!("is {:?}; this compiler reads {ASMREP_FORMAT:?}", rules.format),
         );
     }
@@ -71,9 +71,9 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
     let p = &rules.pattern;
     let e = &rules.layout.edge;
     for (path, v) in [
-        ("block.length", b.length),
-        ("block.width", b.width),
-        ("block.height", b.height),
+        (RulePath::BlockLength, b.length),
+        (RulePath::BlockWidth, b.width),
+        (RulePath::BlockHeight, b.height),
     ] {
         if !(v.is_finite() && v > 0.0) {
             bad(
@@ -83,23 +83,23 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
         }
     }
     for (path, v) in [
-        ("pattern.head_joint", p.head_joint),
-        ("pattern.bed_joint", p.bed_joint),
-        ("layout.edge.min_cut", e.min_cut),
-        ("layout.edge.absorb", e.absorb),
-        ("layout.edge.joint_range", e.joint_range.min),
-        ("layout.edge.joint_range", e.joint_range.max),
+        (RulePath::PatternHeadJoint, p.head_joint),
+        (RulePath::PatternBedJoint, p.bed_joint),
+        (RulePath::LayoutEdgeMinCut, e.min_cut),
+        (RulePath::LayoutEdgeAbsorb, e.absorb),
+        (RulePath::LayoutEdgeJointRange, e.joint_range.min),
+        (RulePath::LayoutEdgeJointRange, e.joint_range.max),
     ] {
         if !(v.is_finite() && v >= 0.0) {
             bad(path, format!("is {v}: it must be a length of 0 or more"));
         }
     }
     if !rules.layout.shift.is_finite() {
-        bad("layout.shift", "is not a finite length".into());
+        bad(RulePath::LayoutShift, "is not a finite length".into());
     }
     if !(p.offset.is_finite() && (0.0..1.0).contains(&p.offset)) {
         bad(
-            "pattern.offset",
+            RulePath::PatternOffset,
             format!("is {}: the row offset ratio must lie in [0, 1)", p.offset),
         );
     }
@@ -107,12 +107,12 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
     if range.min.is_finite() && range.max.is_finite() && p.head_joint.is_finite() {
         if range.min > range.max {
             bad(
-                "layout.edge.joint_range",
+                RulePath::LayoutEdgeJointRange,
                 format!("runs backwards: {} .. {}", mm(range.min), mm(range.max)),
             );
         } else if !(range.min - EPS..=range.max + EPS).contains(&p.head_joint) {
             bad(
-                "pattern.head_joint",
+                RulePath::PatternHeadJoint,
                 format!(
                     "is {}, outside joint_range {} .. {}: every head joint would be out of range",
                     mm(p.head_joint),
@@ -138,7 +138,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
             out.push(
                 Diagnostic::error(
                     Code::E0503,
-                    Default::default(),
+                    None,
                     format!("wall {} has {name} {v}: it must be a positive length", wall.id),
                 )
                 .with_hint("check the model's wall (or the ElemRep JSON)"),
@@ -153,7 +153,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
         out.push(
             Diagnostic::error(
                 Code::E0508,
-                spans.get("block.width"),
+                spans.get(RulePath::BlockWidth),
                 format!(
                     "the unit is wider than the wall: {} units in a {} wall {}",
                     mm(b.width),
@@ -166,7 +166,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
     } else if b.width < wall.thickness - EPS {
         out.push(Diagnostic::warning(
             Code::W0509,
-            spans.get("block.width"),
+            spans.get(RulePath::BlockWidth),
             format!(
                 "the unit ({}) is narrower than wall {} ({}): one leaf is laid, centred in the thickness",
                 mm(b.width),
@@ -178,7 +178,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
     if b.height > wall.height + EPS {
         out.push(Diagnostic::error(
             Code::E0510,
-            spans.get("block.height"),
+            spans.get(RulePath::BlockHeight),
             format!(
                 "no course fits: the unit ({}) is taller than wall {} ({})",
                 mm(b.height),
@@ -194,7 +194,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
         out.push(
             Diagnostic::error(
                 Code::E0520,
-                spans.get("block"),
+                spans.get(RulePath::Block),
                 format!(
                     "wall {} would take about {estimate:.0} units: more than this compiler lays in one wall",
                     wall.id
@@ -208,7 +208,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
 pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnostic {
     Diagnostic::error(
         Code::E0507,
-        spans.get("layout.align"),
+        spans.get(RulePath::LayoutAlign),
         format!("`align = finish_face` needs a reference structure, and wall {wall} has none"),
     )
     .with_hint(
@@ -219,7 +219,7 @@ pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnosti
 pub fn no_opening_for_center(spans: &RuleSpans, wall: &str) -> Diagnostic {
     Diagnostic::error(
         Code::E0504,
-        spans.get("layout.align"),
+        spans.get(RulePath::LayoutAlign),
         format!("`align = opening_center` needs an opening, and wall {wall} has none"),
     )
     .with_hint("lay out from `wall_center` instead, or check that the model's opening voids this wall")
@@ -236,7 +236,7 @@ pub fn unknown_opening(spans: &RuleSpans, wanted: &str, elem: &ElemRep) -> Diagn
         .collect();
     Diagnostic::error(
         Code::E0505,
-        spans.get("layout.opening"),
+        spans.get(RulePath::LayoutOpening),
         format!("wall {} has no opening {wanted:?}", elem.wall.id),
     )
     .with_hint(format!("its openings are: {}", known.join(", ")))
@@ -246,7 +246,7 @@ pub fn first_opening_chosen(spans: &RuleSpans, elem: &ElemRep, index: usize) -> 
     let o = &elem.openings[index];
     Diagnostic::warning(
         Code::W0506,
-        spans.get("layout.align"),
+        spans.get(RulePath::LayoutAlign),
         format!(
             "wall {} has {} openings; the layout line is the centre of the first along the wall, {} at x = {} .. {}",
             elem.wall.id,
@@ -262,7 +262,7 @@ pub fn first_opening_chosen(spans: &RuleSpans, elem: &ElemRep, index: usize) -> 
 pub fn bad_opening(wall: &Wall, o: &Opening) -> Diagnostic {
     Diagnostic::error(
         Code::E0517,
-        Default::default(),
+        None,
         format!(
             "opening {} of wall {} has impossible bounds: x {} .. {}, z {} .. {}",
             o.id, wall.id, o.x_min, o.x_max, o.z_min, o.z_max
@@ -274,7 +274,7 @@ pub fn bad_opening(wall: &Wall, o: &Opening) -> Diagnostic {
 pub fn opening_outside(wall: &Wall, o: &Opening) -> Diagnostic {
     Diagnostic::warning(
         Code::W0518,
-        Default::default(),
+        None,
         format!("opening {} lies outside wall {} and is ignored", o.id, wall.id),
     )
 }
@@ -300,22 +300,24 @@ pub fn after_layout(
     let on_line = |gap: f64| gap.abs() <= EPS || (gap - joint).abs() <= EPS;
     let top_gap = elem.wall.height - facts.grid.top();
     if facts.grid.count > 0 && !on_line(top_gap) {
-        out.push(
-            Diagnostic::warning(
-                Code::W0511,
-                spans.get("pattern.bed_joint"),
-                format!(
-                    "the top course does not reach the top of wall {}: {} courses end at {}, leaving {} below {}",
-                    elem.wall.id,
-                    facts.grid.count,
-                    mm(facts.grid.top()),
-                    mm(top_gap),
-                    mm(elem.wall.height)
-                ),
-            )
-            .with_label(spans.get("block.height"), "the course module is the unit height plus the bed joint")
-            .with_hint("fill the gap at the top (a packed joint), or adjust the bed joint to divide the height"),
-        );
+        let mut d = Diagnostic::warning(
+            Code::W0511,
+            spans.get(RulePath::PatternBedJoint),
+            format!(
+                "the top course does not reach the top of wall {}: {} courses end at {}, leaving {} below {}",
+                elem.wall.id,
+                facts.grid.count,
+                mm(facts.grid.top()),
+                mm(top_gap),
+                mm(elem.wall.height)
+            ),
+        )
+        .with_hint("fill the gap at the top (a packed joint), or adjust the bed joint to divide the height");
+        // Rules given without their text have no place to show the unit height at.
+        if let Some(height) = spans.get(RulePath::BlockHeight) {
+            d = d.with_label(height, "the course module is the unit height plus the bed joint");
+        }
+        out.push(d);
     }
     for o in facts.openings {
         opening_lines(rules, spans, elem, facts.grid, o, out);
@@ -356,7 +358,7 @@ fn opening_lines(
             out.push(
                 Diagnostic::warning(
                     Code::W0512,
-                    spans.get("pattern.bed_joint"),
+                    spans.get(RulePath::PatternBedJoint),
                     format!(
                         "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a gap of {}",
                         o.id,
@@ -379,7 +381,7 @@ fn opening_lines(
                 out.push(
                     Diagnostic::warning(
                         Code::W0513,
-                        spans.get("pattern.bed_joint"),
+                        spans.get(RulePath::PatternBedJoint),
                         format!(
                             "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a gap of {} over the lintel",
                             o.id,
@@ -439,23 +441,21 @@ fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec
     if places.len() > 6 {
         lines.push(format!("and {} more places", places.len() - 6));
     }
-    out.push(
-        Diagnostic::warning(
-            Code::W0514,
-            spans.get("layout.edge.min_cut"),
-            format!(
-                "{} pieces shorter than min_cut {} were dropped beside openings: {}",
-                facts.slivers.len(),
-                mm(rules.layout.edge.min_cut),
-                lines.join("; ")
-            ),
-        )
-        .with_label(
-            spans.get("layout.align"),
-            "the layout line fixes where the jambs cut the courses",
-        )
-        .with_hint("the gaps they leave are listed in the spec; shifting the layout line moves the cuts"),
-    );
+    let mut d = Diagnostic::warning(
+        Code::W0514,
+        spans.get(RulePath::LayoutEdgeMinCut),
+        format!(
+            "{} pieces shorter than min_cut {} were dropped beside openings: {}",
+            facts.slivers.len(),
+            mm(rules.layout.edge.min_cut),
+            lines.join("; ")
+        ),
+    )
+    .with_hint("the gaps they leave are listed in the spec; shifting the layout line moves the cuts");
+    if let Some(align) = spans.get(RulePath::LayoutAlign) {
+        d = d.with_label(align, "the layout line fixes where the jambs cut the courses");
+    }
+    out.push(d);
 }
 
 fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnostic>) {
@@ -473,7 +473,7 @@ fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnost
         out.push(
             Diagnostic::warning(
                 Code::W0515,
-                spans.get("layout.edge"),
+                spans.get(RulePath::LayoutEdge),
                 format!(
                     "the edge policy cannot resolve both remainders within joint_range in course {}: the wall is too short for them, so each such course was divided into equal cut units",
                     course_list(divided)
@@ -491,7 +491,7 @@ fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnost
     if let Some(Outcome::TooShort { length }) = short.first().map(|&c| outcomes[c]) {
         out.push(Diagnostic::warning(
             Code::W0516,
-            spans.get("layout.edge.min_cut"),
+            spans.get(RulePath::LayoutEdgeMinCut),
             format!(
                 "no unit fits in course {}: the {} to lay is shorter than min_cut, so it stays empty",
                 course_list(short),
@@ -511,7 +511,7 @@ fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>
         out.push(
             Diagnostic::warning(
                 Code::W0519,
-                spans.get("layout.edge.min_cut"),
+                spans.get(RulePath::LayoutEdgeMinCut),
                 format!(
                     "{} units rest on nothing (over a dropped sliver), the first c{}u{} in course {} at x = {} .. {}",
                     floating.len(),

@@ -6,7 +6,7 @@
 //! that lifts unit boxes back to world poses.
 
 use crate::codes::Code;
-use crate::diagnostic::{Diagnostic, Span};
+use crate::diagnostic::Diagnostic;
 use crate::elem::Wall;
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -104,7 +104,7 @@ fn frame_error(wall: &Wall, problem: &str) -> Box<Diagnostic> {
     Box::new(
         Diagnostic::error(
             Code::E0501,
-            Span::default(),
+            None,
             format!("wall {} has no usable frame: {problem}", wall.id),
         )
         .with_hint("the wall's x, y and z axes must be unit vectors at right angles (y = z × x)"),

@@ -5,7 +5,7 @@
 //! JSON rules get [`RuleSpans`] too, so the compiler's diagnostics point at the rule in the
 //! JSON file just as they do in a `.asm` file.
 
-use crate::asmrep::{AsmRep, RuleSpans};
+use crate::asmrep::{AsmRep, RulePath, RuleSpans};
 use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::source::{LineCol, LineIndex, SourceFile};
@@ -56,8 +56,8 @@ pub fn spec_file_name(wall_id: &str) -> String {
     format!("{safe}.json")
 }
 
-/// Records, for every object member of a (valid) JSON text, the span of `"key": value` under
-/// its dotted path.
+/// Records, for every object member of a (valid) JSON text that is a [`RulePath`], the span of
+/// `"key": value`.
 fn index_object_paths(text: &str, spans: &mut RuleSpans) {
     let mut scanner = Scanner {
         bytes: text.as_bytes(),
@@ -116,7 +116,11 @@ impl Scanner<'_> {
                                 format!("{path}.{key}")
                             };
                             self.value(&child, spans);
-                            spans.insert(child, Span::new(key_start, self.at));
+                            // Members no rule is blamed for (`length_unit`, a range's `min`)
+                            // have no path.
+                            if let Some(path) = RulePath::parse(&child) {
+                                spans.insert(path, Span::new(key_start, self.at));
+                            }
                         }
                         Some(b',') => self.at += 1,
                         Some(b'}') => {
@@ -167,9 +171,9 @@ mod tests {
         let text = super::super::tests::RULES_B;
         let (rules, spans) = rules_from_json(&SourceFile::new("rules.json", text)).unwrap();
         assert_eq!(rules.block.length, 240.0);
-        let span = spans.get("layout.edge.min_cut");
+        let span = spans.get(RulePath::LayoutEdgeMinCut).unwrap();
         assert_eq!(&text[span.start..span.end], "\"min_cut\": 60");
-        let span = spans.get("layout.align");
+        let span = spans.get(RulePath::LayoutAlign).unwrap();
         assert_eq!(&text[span.start..span.end], "\"align\": \"wall_center\"");
     }
 
@@ -178,6 +182,6 @@ mod tests {
         let file = SourceFile::new("rules.json", "{\n  \"format\": \"asmrep/1\",\n  \"block\": 3\n}");
         let d = rules_from_json(&file).unwrap_err();
         assert_eq!(d.code, Code::E0530);
-        assert!(d.span.start > 20, "{:?}", d.span);
+        assert!(d.span.is_some_and(|s| s.start > 20), "{:?}", d.span);
     }
 }

@@ -60,7 +60,7 @@ pub fn parse(text: &str) -> (File, Vec<Diagnostic>) {
         span: Span::new(0, text.len()),
     };
     validate(&file, text, &mut diagnostics);
-    diagnostics.sort_by_key(|d| (d.span.start, d.span.end));
+    diagnostics.sort_by_key(|d| d.span);
     (file, diagnostics)
 }
 

@@ -17,7 +17,10 @@ pub fn code_actions(document: &Document, range: Range, encoding: Encoding) -> Ve
         .diagnostics
         .iter()
         .zip(lsp_diagnostics)
-        .filter(|(d, _)| d.span.start <= wanted.end && wanted.start <= d.span.end)
+        .filter(|(d, _)| {
+            d.span
+                .is_some_and(|span| span.start <= wanted.end && wanted.start <= span.end)
+        })
         .flat_map(|(d, lsp)| {
             let map = &map;
             d.fixes.iter().enumerate().map(move |(i, fix)| {

@@ -17,7 +17,7 @@ pub const CHECKER: &str = "asmrep";
 pub const COMPILER: &str = "asmrep compile";
 
 /// Diagnostics over the document's text (the checker's, the compiler's) in LSP form. The
-/// compiler's diagnostics about the geometry alone have no span: they show on the first line.
+/// compiler's diagnostics about the geometry alone have no place: they show on the first line.
 pub fn to_lsp(
     document: &Document,
     diagnostics: &[asmrep::Diagnostic],
@@ -28,7 +28,7 @@ pub fn to_lsp(
     diagnostics
         .iter()
         .map(|d| Diagnostic {
-            range: map.range(d.span),
+            range: map.range(d.span.unwrap_or(asmrep::Span::at(0))),
             severity: Some(match d.severity {
                 Severity::Error => DiagnosticSeverity::ERROR,
                 Severity::Warning => DiagnosticSeverity::WARNING,

@@ -223,7 +223,7 @@ pub fn in_effect(rules: &serde_json::Value, field: &FieldSpec) -> Option<String>
             .filter(|v| !v.is_null())
     };
     let length = |path: &str| at(path).and_then(serde_json::Value::as_f64).map(mm);
-    let path = field.json_paths.first()?;
+    let path = field.json_paths.first()?.as_str();
     match field.ty {
         FieldType::Length => length(path),
         FieldType::Ratio => {

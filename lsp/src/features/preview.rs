@@ -227,7 +227,7 @@ mod tests {
         let model = model("error_opening_center_without_openings");
         let diagnostics = wall_diagnostics(&doc(RULES), Ok(&model));
         assert!(diagnostics.iter().any(|d| d.is_error()), "{diagnostics:?}");
-        let at = diagnostics[0].span;
+        let at = diagnostics[0].span.expect("the error points at the rule");
         assert_eq!(&RULES[at.start..at.end], "align  = opening_center");
     }
 }

@@ -318,7 +318,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
 
 fn elem_warning(step: &StepFile, d: &Diagnostic, wall: Option<String>, entity: Option<u32>) -> ElemWarning {
     let entity = entity.or_else(|| {
-        let text = step.bytes().get(d.span.start..d.span.end)?;
+        let text = d.span.and_then(|span| step.bytes().get(span.start..span.end))?;
         let digits: String = text
             .strip_prefix(b"#")?
             .iter()
@@ -332,7 +332,7 @@ fn elem_warning(step: &StepFile, d: &Diagnostic, wall: Option<String>, entity: O
         message: d.message.clone(),
         wall,
         entity: entity.map(|id| format!("#{id}")),
-        line: Some(step.line_of(d.span.start)),
+        line: d.span.map(|span| step.line_of(span.start)),
     }
 }
 
