@@ -19,14 +19,14 @@ pub fn run(args: Args) -> ExitCode {
                     text.push('\n');
                 }
                 let _ = writeln!(text, "{}", stage.heading());
-                for info in stage.codes {
-                    let _ = writeln!(text, "  {}  {}", info.code, info.title);
+                for code in stage.codes {
+                    let _ = writeln!(text, "  {code}  {}", code.title());
                 }
             }
             text
         }
         Some(code) => match explain(&code) {
-            Some((stage, info)) => format!("{}: {}\nstage: {}\n", info.code, info.title, stage.heading()),
+            Some((stage, code)) => format!("{code}: {}\nstage: {}\n", code.title(), stage.heading()),
             None => {
                 eprintln!("error: `{code}` is not a diagnostic code of asmc (see `asmc explain`)");
                 return ExitCode::from(2);

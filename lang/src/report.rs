@@ -1,7 +1,8 @@
 //! Rendering diagnostics for people (ariadne) and for tools (JSON with 1-based lines and
 //! character columns). The LSP has its own conversion, in `lsp/`.
 
-use crate::diagnostic::{Diagnostic, Severity};
+use crate::codes::Code;
+use crate::diagnostic::{Diagnostic, Severity, Span};
 use crate::source::{LineIndex, SourceFile};
 use ariadne::{CharSet, Config, IndexType, Label, Report, ReportKind, Source};
 use serde::Serialize;
@@ -11,9 +12,29 @@ use serde::Serialize;
 /// and nobody reads past the first screens: `--format json` lists them all.
 pub const MAX_RENDERED: usize = 100;
 
-/// Renders `diagnostics` of one file as ariadne reports (the first [`MAX_RENDERED`], then how
-/// many more there are). `color` only on a terminal.
+/// Renders `diagnostics` of one file: those without a place in it — about another input, such
+/// as the geometry the compiler read — as plain `error[CODE]: message` lines (with their hint),
+/// then the others as ariadne reports (the first [`MAX_RENDERED`], then how many more there
+/// are). `color` only on a terminal.
 pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
+    let mut out = String::new();
+    for d in diagnostics.iter().filter(|d| d.span.is_none()) {
+        let severity = match d.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+            Severity::Info => "info",
+        };
+        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
+        if let Some(hint) = &d.hint {
+            out.push_str(&format!("  = hint: {hint}\n"));
+        }
+    }
+    out.push_str(&render_located(file, diagnostics, color));
+    out
+}
+
+/// The ariadne reports of the diagnostics that have a place in `file`.
+fn render_located(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
     let mut out = Vec::new();
     let config = Config::default()
         .with_index_type(IndexType::Byte)
@@ -23,31 +44,32 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
     // Indexed once: a file with thousands of diagnostics (a flood of `}`) rendered each
     // against a fresh index took time quadratic in its size.
     let source = Source::from(file.text.as_str());
-    for diagnostic in diagnostics.iter().take(MAX_RENDERED) {
+    // Within the text and on character boundaries, whatever the span: ariadne slices the
+    // text with it (a span into a multibyte character, or past the end, would panic).
+    let clamp = |s: Span| {
+        let boundary = |mut at: usize| {
+            at = at.min(file.text.len());
+            while !file.text.is_char_boundary(at) {
+                at += 1;
+            }
+            at
+        };
+        let end = boundary(s.end);
+        boundary(s.start).min(end)..end
+    };
+    let located: Vec<(&Diagnostic, Span)> = diagnostics.iter().filter_map(|d| Some((d, d.span?))).collect();
+    for &(diagnostic, span) in located.iter().take(MAX_RENDERED) {
         let kind = match diagnostic.severity {
             Severity::Error => ReportKind::Error,
             Severity::Warning => ReportKind::Warning,
             Severity::Info => ReportKind::Advice,
         };
-        // Within the text and on character boundaries, whatever the span: ariadne slices the
-        // text with it (a span into a multibyte character, or past the end, would panic).
-        let clamp = |s: crate::diagnostic::Span| {
-            let boundary = |mut at: usize| {
-                at = at.min(file.text.len());
-                while !file.text.is_char_boundary(at) {
-                    at += 1;
-                }
-                at
-            };
-            let end = boundary(s.end);
-            boundary(s.start).min(end)..end
-        };
-        let mut report = Report::build(kind, (name, clamp(diagnostic.span)))
+        let mut report = Report::build(kind, (name, clamp(span)))
             .with_config(config)
-            .with_code(diagnostic.code)
+            .with_code(diagnostic.code.as_str())
             .with_message(&diagnostic.message)
             .with_label(
-                Label::new((name, clamp(diagnostic.span)))
+                Label::new((name, clamp(span)))
                     .with_message(&diagnostic.message)
                     .with_order(-1),
             );
@@ -64,10 +86,10 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
         let _ = report.finish().write((name, &source), &mut out);
     }
     let mut text = String::from_utf8_lossy(&out).into_owned();
-    if let Some(more) = diagnostics.len().checked_sub(MAX_RENDERED).filter(|&n| n > 0) {
-        let errors = diagnostics[MAX_RENDERED..]
+    if let Some(more) = located.len().checked_sub(MAX_RENDERED).filter(|&n| n > 0) {
+        let errors = located[MAX_RENDERED..]
             .iter()
-            .filter(|d| d.is_error())
+            .filter(|(d, _)| d.is_error())
             .count();
         text.push_str(&format!(
             "… and {more} more diagnostic(s) in {} ({errors} of them errors), not shown; `asmc check --format json` lists every one\n",
@@ -77,32 +99,10 @@ pub fn render_human(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) 
     text
 }
 
-/// Like [`render_human`], except that diagnostics with an empty span — about an input other
-/// than `file`, such as the geometry the compiler read — are plain `error[CODE]: message` lines
-/// (with their hint) before the located ones, instead of pointing at the start of `file`.
-pub fn render_human_or_plain(file: &SourceFile, diagnostics: &[Diagnostic], color: bool) -> String {
-    let (located, plain): (Vec<Diagnostic>, Vec<Diagnostic>) =
-        diagnostics.iter().cloned().partition(|d| !d.span.is_empty());
-    let mut out = String::new();
-    for d in &plain {
-        let severity = match d.severity {
-            Severity::Error => "error",
-            Severity::Warning => "warning",
-            Severity::Info => "info",
-        };
-        out.push_str(&format!("{severity}[{}]: {}\n", d.code, d.message));
-        if let Some(hint) = &d.hint {
-            out.push_str(&format!("  = hint: {hint}\n"));
-        }
-    }
-    out.push_str(&render_human(file, &located, color));
-    out
-}
-
 /// One diagnostic in the CLI's `--format json` shape.
 #[derive(Debug, Serialize)]
 pub struct JsonDiagnostic {
-    pub code: &'static str,
+    pub code: Code,
     pub severity: Severity,
     pub message: String,
     pub line: usize,
@@ -156,7 +156,9 @@ pub fn to_json(file: &SourceFile, diagnostics: &[Diagnostic]) -> JsonFileReport 
     let diagnostics = diagnostics
         .iter()
         .map(|d| {
-            let (line, column, end_line, end_column) = range(d.span);
+            // The format has a line for every diagnostic: one about another input is at the
+            // start of the file.
+            let (line, column, end_line, end_column) = range(d.span.unwrap_or(Span::at(0)));
             JsonDiagnostic {
                 code: d.code,
                 severity: d.severity,
@@ -220,7 +222,13 @@ mod tests {
         let text = "}".repeat(150);
         let file = SourceFile::new("flood.asm", text);
         let diagnostics: Vec<Diagnostic> = (0..150)
-            .map(|i| Diagnostic::error("E0006", Span::new(i, i + 1), "this `}` closes nothing"))
+            .map(|i| {
+                Diagnostic::error(
+                    crate::codes::Code::E0006,
+                    Span::new(i, i + 1),
+                    "this `}` closes nothing",
+                )
+            })
             .collect();
         let shown = render_human(&file, &diagnostics, false);
         assert_eq!(shown.matches("[E0006] Error").count(), MAX_RENDERED);

@@ -5,7 +5,8 @@
 //! the reference face in this frame; what framing adds is the validated, orthonormal transform
 //! that lifts unit boxes back to world poses.
 
-use crate::diagnostic::{Diagnostic, Span};
+use crate::codes::Code;
+use crate::diagnostic::Diagnostic;
 use crate::elem::Wall;
 use nalgebra::{Isometry3, Point3, Rotation3, Translation3, UnitQuaternion, Vector3};
 
@@ -102,8 +103,8 @@ impl WallFrame {
 fn frame_error(wall: &Wall, problem: &str) -> Box<Diagnostic> {
     Box::new(
         Diagnostic::error(
-            "E0501",
-            Span::default(),
+            Code::E0501,
+            None,
             format!("wall {} has no usable frame: {problem}", wall.id),
         )
         .with_hint("the wall's x, y and z axes must be unit vectors at right angles (y = z × x)"),

@@ -17,7 +17,10 @@ pub fn code_actions(document: &Document, range: Range, encoding: Encoding) -> Ve
         .diagnostics
         .iter()
         .zip(lsp_diagnostics)
-        .filter(|(d, _)| d.span.start <= wanted.end && wanted.start <= d.span.end)
+        .filter(|(d, _)| {
+            d.span
+                .is_some_and(|span| span.start <= wanted.end && wanted.start <= span.end)
+        })
         .flat_map(|(d, lsp)| {
             let map = &map;
             d.fixes.iter().enumerate().map(move |(i, fix)| {
@@ -85,7 +88,9 @@ mod tests {
         assert_eq!(edits[0].new_text, "running");
         assert_eq!(
             action.diagnostics.as_ref().unwrap()[0].code,
-            Some(tower_lsp_server::ls_types::NumberOrString::String("E0103".into()))
+            Some(tower_lsp_server::ls_types::NumberOrString::String(
+                asmrep::Code::E0103.to_string()
+            ))
         );
         let on_layout = code_actions(&document, range(4, 0, 4, 0), Encoding::Utf16);
         assert_eq!(
