@@ -13,13 +13,14 @@
 //! Every disagreement is a warning that says what differs and which value was used.
 
 use super::attr::Ent;
+use super::material::Layers;
 use super::relations::Relations;
-use super::shape::Body;
+use super::shape::{Axis, Body};
 use super::Model;
-use crate::diagnostic::Diagnostic;
+use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
 use crate::elem::rep::Opening;
-use nalgebra::{Matrix4, Point2, Point3, Vector3};
+use nalgebra::{Matrix4, Point2, Point3, Vector2, Vector3};
 
 /// Differences below this are floating-point noise, not geometry (mm).
 pub const LENGTH_TOLERANCE: f64 = 0.5;
@@ -91,194 +92,44 @@ pub struct WallGeometry {
 pub const OPENING_TYPES: &[&str] = &["IFCOPENINGELEMENT", "IFCOPENINGSTANDARDCASE"];
 
 impl<'f> Model<'f> {
+    /// The frame, size and openings of `wall`, with a warning for each disagreement.
     pub fn wall(&mut self, wall: &Ent<'f>, relations: &Relations) -> Result<WallGeometry, Diagnostic> {
-        let mut warnings = Vec::new();
         let has_openings = relations.voids.contains_key(&wall.id());
         let placement = self.object_placement(wall, 5, has_openings)?;
         let [body_rep, axis_rep] = self.representations(wall, ["Body", "Axis"])?;
-        let body = self
+        let mut body = self
             .checked_body(wall, body_rep.map(|rep| self.body_of(&rep)).transpose()?)
             .map_err(|e| self.explain_parts(e, wall, relations))?;
-        warnings.extend(body.ignored.iter().cloned());
-        let label = WallLabel {
-            step: self.step,
-            wall: *wall,
-            relations,
-        };
-
-        // The axis frame in the wall's own coordinates: origin at the axis start.
-        let axis = axis_rep.map_or(Ok(None), |rep| self.axis_of(&rep))?;
-        let chord = axis.as_ref().and_then(|a| {
-            let (start, end) = (*a.curve.points.first()?, *a.curve.points.last()?);
-            ((end - start).norm() > LENGTH_TOLERANCE).then_some((start, end))
-        });
-        let (start, direction) = match chord {
-            Some((start, end)) => (start, (end - start).normalize()),
-            None => (Point2::origin(), nalgebra::Vector2::x()),
-        };
-        let across = nalgebra::Vector2::new(-direction.y, direction.x);
-        let to_axis = |p: &Point3<f64>| {
-            let d = Point2::new(p.x, p.y) - start;
-            Vector3::new(d.dot(&direction), d.dot(&across), p.z)
-        };
-        let extent = Bounds::of(body.vertices().map(to_axis))
-            .ok_or_else(|| self.no_body(wall, "its body has no solids"))?;
-
-        let length = match (&axis, chord) {
-            (Some(a), Some((s, e))) => {
-                if a.curve.curved || !is_straight(&a.curve.points) {
-                    let developed: f64 = a.curve.points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
-                    warnings.push(
-                        Diagnostic::warning(
-                            codes::CURVED_AXIS,
-                            a.item,
-                            format!(
-                                "{label}: its axis is not a straight line (developed length {} mm): the frame follows \
-                                 the chord from its start to its end, length {} mm",
-                                mm(developed),
-                                mm((e - s).norm())
-                            ),
-                        )
-                        .with_hint("a curved or bent wall cannot be laid as one straight course; split it into straight walls"),
-                    );
-                }
-                (e - s).norm()
-            }
-            _ => {
-                warnings.push(Diagnostic::warning(
-                    codes::NO_AXIS,
-                    wall.inst.head_span(),
-                    format!(
-                        "{label}: it has no usable Axis representation: the frame follows its placement's x axis and \
-                         the length is the body's extent, {} mm",
-                        mm(extent.size().x)
-                    ),
-                ));
-                extent.size().x
-            }
-        };
-        let (x0, x_start) = if chord.is_some() {
-            (0.0, 0.0)
-        } else {
-            (extent.min.x, extent.min.x)
-        };
-        let mut differences = Vec::new();
-        if chord.is_some()
-            && ((extent.min.x - x0).abs() > LENGTH_TOLERANCE
-                || (extent.max.x - (x0 + length)).abs() > LENGTH_TOLERANCE)
-        {
-            differences.push(format!(
-                "the body spans {} to {} mm along the axis ({} mm), the axis 0 to {} mm",
-                mm(extent.min.x),
-                mm(extent.max.x),
-                mm(extent.size().x),
-                mm(length)
-            ));
-        }
-        let box_volume = extent.size().x * extent.size().y * extent.size().z;
-        if let [solid] = body.solids.as_slice() {
-            if let Some(volume) = solid.volume.filter(|v| *v < box_volume * (1.0 - 1e-6)) {
-                differences.push(format!(
-                    "its footprint is not a rectangle (the solid fills {:.1} % of its bounding box)",
-                    100.0 * volume / box_volume
-                ));
-            }
-        }
-        if body
-            .solids
-            .iter()
-            .filter_map(|s| s.extrusion)
-            .any(|e| e.x.hypot(e.y) > 1e-6 * e.norm())
-        {
-            differences.push("it is extruded at a slant, not vertically".to_string());
-        }
-        if !differences.is_empty() {
-            warnings.push(
-                Diagnostic::warning(
-                    codes::NOT_A_BOX,
-                    wall.inst.head_span(),
-                    format!(
-                        "{label} is not a straight rectangular box: {}; the length used is {} mm ({})",
-                        differences.join("; "),
-                        mm(length),
-                        if chord.is_some() { "the axis" } else { "the body" }
-                    ),
-                )
-                .with_hint("mitred or irregular ends: check the wall's ends before laying the end units"),
-            );
-        }
-        if body.clipped {
-            warnings.push(
-                Diagnostic::warning(
-                    codes::CLIPPED_BODY,
-                    wall.inst.head_span(),
-                    format!(
-                        "{label}: its body is clipped (a half-space or boolean difference, e.g. a gable or a sloped top): \
-                         the height used, {} mm, is that of the unclipped body",
-                        mm(extent.size().z)
-                    ),
-                )
-                .with_hint("courses near the clipped part would overhang it; lay that part by hand or model the wall as a box"),
-            );
-        }
-
-        // Thickness and the wall's extent across the axis.
-        let layers = self.layers(wall, relations)?;
-        let body_thickness = extent.size().y;
-        let (y_min, thickness) = match layers {
-            Some(l) => {
-                let (low, high) = l.usage.map_or((extent.min.y, extent.min.y + l.thickness), |u| {
-                    u.span(l.thickness)
-                });
-                if (l.thickness - body_thickness).abs() > LENGTH_TOLERANCE
-                    || (low - extent.min.y).abs() > LENGTH_TOLERANCE
-                    || (high - extent.max.y).abs() > LENGTH_TOLERANCE
-                {
-                    warnings.push(Diagnostic::warning(
-                        codes::THICKNESS_MISMATCH,
-                        wall.inst.head_span(),
-                        format!(
-                            "{label}: its material layers ({} mm, at {} to {} mm across the axis) and its body ({} mm, at {} to {} mm) \
-                             disagree: the layers are used",
-                            mm(l.thickness),
-                            mm(low),
-                            mm(high),
-                            mm(body_thickness),
-                            mm(extent.min.y),
-                            mm(extent.max.y)
-                        ),
-                    ));
-                }
-                (low, l.thickness)
-            }
-            None => (extent.min.y, body_thickness),
-        };
-        let height = extent.size().z;
-
-        let local_origin = Point3::new(start.x, start.y, extent.min.z)
-            + Vector3::new(direction.x, direction.y, 0.0) * x_start
-            + Vector3::new(across.x, across.y, 0.0) * y_min;
-        let frame = Frame {
-            origin: placement.transform_point(&local_origin),
-            x: placement.transform_vector(&Vector3::new(direction.x, direction.y, 0.0)),
-            y: placement.transform_vector(&Vector3::new(across.x, across.y, 0.0)),
-            z: placement.transform_vector(&Vector3::z()),
-        };
-
-        let mut openings = Vec::new();
-        for &(opening_id, rel_id) in relations.voids.get(&wall.id()).map_or(&[][..], Vec::as_slice) {
-            if let Some(o) = self.opening(
-                opening_id,
-                rel_id,
-                &frame,
-                [length, thickness, height],
+        let mut warnings = WallWarnings {
+            label: WallLabel {
+                step: self.step,
+                wall: *wall,
                 relations,
-                &mut warnings,
-                &label,
-            )? {
-                openings.push(o);
-            }
-        }
+            },
+            at: wall.inst.head_span(),
+            list: std::mem::take(&mut body.ignored),
+        };
+
+        let axis = axis_rep.map_or(Ok(None), |rep| self.axis_of(&rep))?;
+        let line = AxisLine::of(axis.as_ref());
+        let extent = Bounds::of(body.vertices().map(|p| line.local(p)))
+            .ok_or_else(|| self.no_body(wall, "its body has no solids"))?;
+        let length = wall_length(axis.as_ref(), &line, &extent, &mut warnings);
+        check_box(&body, &extent, &line, length, &mut warnings);
+        check_clipped(&body, &extent, &mut warnings);
+        let (y_min, thickness) = across_axis(self.layers(wall, relations)?, &extent, &mut warnings);
+        let height = extent.size().z;
+        // Without an axis the wall starts where its body does.
+        let x_start = if line.chord.is_some() { 0.0 } else { extent.min.x };
+        let frame = line.frame(&placement, x_start, y_min, extent.min.z);
+        let openings = self.openings(
+            wall,
+            &frame,
+            [length, thickness, height],
+            relations,
+            &mut warnings,
+        )?;
+
         let own = Bounds::of(body.vertices().map(|v| v.coords)).expect("the body has vertices");
         Ok(WallGeometry {
             frame,
@@ -286,10 +137,37 @@ impl<'f> Model<'f> {
             height,
             thickness,
             openings,
-            warnings,
+            warnings: warnings.list,
             body_world: body.vertices().map(|v| placement.transform_point(v)).collect(),
             centroid: placement.transform_point(&Point3::from(own.centre())),
         })
+    }
+
+    /// The openings that void `wall`, in the order of their relationships; those that miss it
+    /// are left out (with a warning).
+    fn openings(
+        &mut self,
+        wall: &Ent<'f>,
+        frame: &Frame,
+        size: [f64; 3],
+        relations: &Relations,
+        warnings: &mut WallWarnings<'_, 'f>,
+    ) -> Result<Vec<Opening>, Diagnostic> {
+        let mut openings = Vec::new();
+        for &(opening_id, rel_id) in relations.voids.get(&wall.id()).map_or(&[][..], Vec::as_slice) {
+            if let Some(o) = self.opening(
+                opening_id,
+                rel_id,
+                frame,
+                size,
+                relations,
+                &mut warnings.list,
+                &warnings.label,
+            )? {
+                openings.push(o);
+            }
+        }
+        Ok(openings)
     }
 
     /// The body, or the error a wall (or opening) without one gets.
@@ -397,6 +275,223 @@ impl<'f> Model<'f> {
             z_max,
         }))
     }
+}
+
+/// The warnings about one wall, and what they name and point at.
+struct WallWarnings<'a, 'f> {
+    label: WallLabel<'a, 'f>,
+    at: Span,
+    list: Vec<Diagnostic>,
+}
+
+/// The line the wall's frame follows, in the wall's own coordinates: the chord of its axis
+/// from start to end, or (without a usable axis) the placement's x axis.
+struct AxisLine {
+    chord: Option<(Point2<f64>, Point2<f64>)>,
+    start: Point2<f64>,
+    direction: Vector2<f64>,
+    across: Vector2<f64>,
+}
+
+impl AxisLine {
+    fn of(axis: Option<&Axis>) -> AxisLine {
+        let chord = axis.and_then(|a| {
+            let (start, end) = (*a.curve.points.first()?, *a.curve.points.last()?);
+            ((end - start).norm() > LENGTH_TOLERANCE).then_some((start, end))
+        });
+        let (start, direction) = match chord {
+            Some((start, end)) => (start, (end - start).normalize()),
+            None => (Point2::origin(), Vector2::x()),
+        };
+        AxisLine {
+            chord,
+            start,
+            direction,
+            across: Vector2::new(-direction.y, direction.x),
+        }
+    }
+
+    /// A point of the wall's own coordinates → (along, across, up) from the line's start.
+    #[inline]
+    fn local(&self, p: &Point3<f64>) -> Vector3<f64> {
+        let d = Point2::new(p.x, p.y) - self.start;
+        Vector3::new(d.dot(&self.direction), d.dot(&self.across), p.z)
+    }
+
+    /// The world frame whose origin is at (`x`, `y`, `z`) of this line's coordinates.
+    fn frame(&self, placement: &Matrix4<f64>, x: f64, y: f64, z: f64) -> Frame {
+        let along = Vector3::new(self.direction.x, self.direction.y, 0.0);
+        let across = Vector3::new(self.across.x, self.across.y, 0.0);
+        let origin = Point3::new(self.start.x, self.start.y, z) + along * x + across * y;
+        Frame {
+            origin: placement.transform_point(&origin),
+            x: placement.transform_vector(&along),
+            y: placement.transform_vector(&across),
+            z: placement.transform_vector(&Vector3::z()),
+        }
+    }
+}
+
+/// The wall's length: its axis's chord (a warning if the axis bends), else the body's extent
+/// along x (a warning: there is no usable axis).
+fn wall_length(
+    axis: Option<&Axis>,
+    line: &AxisLine,
+    extent: &Bounds,
+    warnings: &mut WallWarnings<'_, '_>,
+) -> f64 {
+    let label = &warnings.label;
+    match (axis, line.chord) {
+        (Some(a), Some((s, e))) => {
+            if a.curve.curved || !is_straight(&a.curve.points) {
+                let developed: f64 = a.curve.points.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+                warnings.list.push(
+                    Diagnostic::warning(
+                        codes::CURVED_AXIS,
+                        a.item,
+                        format!(
+                            "{label}: its axis is not a straight line (developed length {} mm): the frame follows \
+                             the chord from its start to its end, length {} mm",
+                            mm(developed),
+                            mm((e - s).norm())
+                        ),
+                    )
+                    .with_hint("a curved or bent wall cannot be laid as one straight course; split it into straight walls"),
+                );
+            }
+            (e - s).norm()
+        }
+        _ => {
+            warnings.list.push(Diagnostic::warning(
+                codes::NO_AXIS,
+                warnings.at,
+                format!(
+                    "{label}: it has no usable Axis representation: the frame follows its placement's x axis and \
+                     the length is the body's extent, {} mm",
+                    mm(extent.size().x)
+                ),
+            ));
+            extent.size().x
+        }
+    }
+}
+
+/// Warns when the body is not the straight rectangular box the frame and `length` describe.
+fn check_box(
+    body: &Body,
+    extent: &Bounds,
+    line: &AxisLine,
+    length: f64,
+    warnings: &mut WallWarnings<'_, '_>,
+) {
+    let differences = box_differences(body, extent, line.chord.map(|_| length));
+    if !differences.is_empty() {
+        let label = &warnings.label;
+        warnings.list.push(
+            Diagnostic::warning(
+                codes::NOT_A_BOX,
+                warnings.at,
+                format!(
+                    "{label} is not a straight rectangular box: {}; the length used is {} mm ({})",
+                    differences.join("; "),
+                    mm(length),
+                    if line.chord.is_some() {
+                        "the axis"
+                    } else {
+                        "the body"
+                    }
+                ),
+            )
+            .with_hint("mitred or irregular ends: check the wall's ends before laying the end units"),
+        );
+    }
+}
+
+/// How the body differs from a box: ends off the axis (of `axis_length`, when there is an
+/// axis), a footprint that is not a rectangle, a slanted extrusion.
+fn box_differences(body: &Body, extent: &Bounds, axis_length: Option<f64>) -> Vec<String> {
+    let mut differences = Vec::new();
+    if let Some(length) = axis_length {
+        if extent.min.x.abs() > LENGTH_TOLERANCE || (extent.max.x - length).abs() > LENGTH_TOLERANCE {
+            differences.push(format!(
+                "the body spans {} to {} mm along the axis ({} mm), the axis 0 to {} mm",
+                mm(extent.min.x),
+                mm(extent.max.x),
+                mm(extent.size().x),
+                mm(length)
+            ));
+        }
+    }
+    let box_volume = extent.size().x * extent.size().y * extent.size().z;
+    if let [solid] = body.solids.as_slice() {
+        if let Some(volume) = solid.volume.filter(|v| *v < box_volume * (1.0 - 1e-6)) {
+            differences.push(format!(
+                "its footprint is not a rectangle (the solid fills {:.1} % of its bounding box)",
+                100.0 * volume / box_volume
+            ));
+        }
+    }
+    if body
+        .solids
+        .iter()
+        .filter_map(|s| s.extrusion)
+        .any(|e| e.x.hypot(e.y) > 1e-6 * e.norm())
+    {
+        differences.push("it is extruded at a slant, not vertically".to_string());
+    }
+    differences
+}
+
+/// Warns when the body is clipped: its height is then that of the unclipped body.
+fn check_clipped(body: &Body, extent: &Bounds, warnings: &mut WallWarnings<'_, '_>) {
+    if body.clipped {
+        let label = &warnings.label;
+        warnings.list.push(
+            Diagnostic::warning(
+                codes::CLIPPED_BODY,
+                warnings.at,
+                format!(
+                    "{label}: its body is clipped (a half-space or boolean difference, e.g. a gable or a sloped top): \
+                     the height used, {} mm, is that of the unclipped body",
+                    mm(extent.size().z)
+                ),
+            )
+            .with_hint("courses near the clipped part would overhang it; lay that part by hand or model the wall as a box"),
+        );
+    }
+}
+
+/// Where the wall starts across the axis, and its thickness: the material layers' (a warning
+/// where the body disagrees), else the body's.
+fn across_axis(layers: Option<Layers>, extent: &Bounds, warnings: &mut WallWarnings<'_, '_>) -> (f64, f64) {
+    let body_thickness = extent.size().y;
+    let Some(l) = layers else {
+        return (extent.min.y, body_thickness);
+    };
+    let (low, high) = l.usage.map_or((extent.min.y, extent.min.y + l.thickness), |u| {
+        u.span(l.thickness)
+    });
+    if (l.thickness - body_thickness).abs() > LENGTH_TOLERANCE
+        || (low - extent.min.y).abs() > LENGTH_TOLERANCE
+        || (high - extent.max.y).abs() > LENGTH_TOLERANCE
+    {
+        let label = &warnings.label;
+        warnings.list.push(Diagnostic::warning(
+            codes::THICKNESS_MISMATCH,
+            warnings.at,
+            format!(
+                "{label}: its material layers ({} mm, at {} to {} mm across the axis) and its body ({} mm, at {} to {} mm) \
+                 disagree: the layers are used",
+                mm(l.thickness),
+                mm(low),
+                mm(high),
+                mm(body_thickness),
+                mm(extent.min.y),
+                mm(extent.max.y)
+            ),
+        ));
+    }
+    (low, l.thickness)
 }
 
 /// Are all points on the line through the first and the last (within the tolerance)?
