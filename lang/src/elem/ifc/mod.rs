@@ -151,7 +151,37 @@ pub fn schema_family(name: &str) -> Option<&'static str> {
 
 /// Extracts the walls of `step`.
 pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, ExtractError> {
-    let schema = schema_family(step.schema()).ok_or_else(|| {
+    let schema = known_schema(step)?;
+    let mut diagnostics = Vec::new();
+    let units = units::project_units(step, &mut diagnostics).map_err(|e| ExtractError::Input(Box::new(e)))?;
+    warn_of_complex_instances(step, &mut diagnostics);
+    let relations = Relations::read(step, &mut diagnostics);
+    let mut model = Model::new(step, &units);
+    let walls = selected_walls(step, options.wall.as_deref(), &mut diagnostics)?;
+    let mut extracted = model.extract_walls(&walls, &relations, &mut diagnostics);
+    // What the walls needed is not needed for their references: free it before the peak.
+    drop(walls);
+    drop(relations);
+    let index = model.reference_index(&mut diagnostics, &mut extracted);
+    let chosen = chosen_reference(&index, options)?;
+    extracted.attach_references(step, &index, chosen.as_ref(), options.touch_tolerance);
+    let ExtractedWalls { mut reps, notes, .. } = extracted;
+    reps.iter_mut().for_each(round);
+    let warnings = elem_warnings(step, &mut diagnostics, notes);
+    Ok(Extraction {
+        elem: ElemFile {
+            schema: schema.to_string(),
+            length_unit_m: units.length_m,
+            walls: reps,
+            warnings,
+        },
+        diagnostics,
+    })
+}
+
+/// The schema family of `step`, or the error that the reader does not know it.
+fn known_schema(step: &StepFile) -> Result<&'static str, ExtractError> {
+    schema_family(step.schema()).ok_or_else(|| {
         ExtractError::Input(Box::new(
             Diagnostic::error(
                 codes::UNKNOWN_SCHEMA,
@@ -160,12 +190,11 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
             )
             .with_hint("IFC2X3, IFC4 and IFC4X3 models are read; export the model in one of them"),
         ))
-    })?;
-    let mut diagnostics = Vec::new();
-    let units = match units::project_units(step, &mut diagnostics) {
-        Ok(u) => u,
-        Err(e) => return Err(ExtractError::Input(Box::new(e))),
-    };
+    })
+}
+
+/// One warning for all the complex instances, which the reader skips.
+fn warn_of_complex_instances(step: &StepFile, diagnostics: &mut Vec<Diagnostic>) {
     if let Some(first) = step.complex_instances().next() {
         let count = step.complex_instances().count();
         diagnostics.push(
@@ -177,17 +206,15 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
             .with_hint("walls, openings or units written as complex instances would be reported as errors where used"),
         );
     }
-    let relations = Relations::read(step, &mut diagnostics);
-    let mut model = Model {
-        step,
-        mm: units.mm(),
-        angle_rad: units.angle_rad,
-        placements: FxHashMap::default(),
-        placement_chain: Vec::new(),
-        directions: IdCache::new(),
-        layer_sums: IdCache::new(),
-    };
+}
 
+/// The walls `query` (`--wall`) selects, all without one; the error lists every wall when it
+/// selects none.
+fn selected_walls<'f>(
+    step: &'f StepFile,
+    query: Option<&str>,
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Result<Vec<Ent<'f>>, ExtractError> {
     let wall_names: Vec<&str> = WALL_CLASSES.iter().map(|c| c.0).collect();
     let mut walls = Vec::new();
     let mut available = Vec::new();
@@ -200,7 +227,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
             }
         };
         // Without `--wall` every wall is wanted, and nothing is listed.
-        if let Some(q) = options.wall.as_deref() {
+        if let Some(q) = query {
             let id = global_id(&wall);
             let name = wall.string(2);
             let selected =
@@ -215,87 +242,84 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         }
         walls.push(wall);
     }
-    if let (Some(query), true) = (&options.wall, walls.is_empty()) {
-        return Err(ExtractError::NoSuchWall {
-            query: query.clone(),
+    match query {
+        Some(query) if walls.is_empty() => Err(ExtractError::NoSuchWall {
+            query: query.to_string(),
             available,
-        });
+        }),
+        _ => Ok(walls),
     }
+}
 
-    // Each wall's ElemRep, and its step id, frame and size; extracted walls become reference
-    // candidates from the geometry just computed (the other candidates are read below). Sized
-    // for every wall up front: growing them would copy them, at the peak of memory.
-    let mut reps: Vec<ElemRep> = Vec::with_capacity(walls.len());
-    let mut extracted: Vec<(u32, wall::Frame, [f64; 3])> = Vec::with_capacity(walls.len());
-    let mut wall_candidates = Vec::with_capacity(walls.len());
-    let mut notes: Vec<(Diagnostic, Option<String>, u32)> = Vec::new();
-    for wall in &walls {
-        match model.wall(wall, &relations) {
-            Ok(mut geometry) => {
-                let rep = wall_rep(wall, &mut geometry);
-                for w in &geometry.warnings {
-                    notes.push((w.clone(), Some(rep.wall.id.clone()), wall.id()));
-                }
-                let ids = (wall.id(), rep.wall.id.clone(), rep.wall.name.clone());
-                let class = class_name(WALL_CLASSES, wall.ty());
-                let vertices = std::mem::take(&mut geometry.body_world);
-                wall_candidates.extend(Candidate::new(
-                    ids,
-                    class,
-                    vertices,
-                    geometry.centroid,
-                    geometry.frame.x,
-                ));
-                let size = [geometry.length, geometry.thickness, geometry.height];
-                reps.push(rep);
-                extracted.push((wall.id(), geometry.frame, size));
-            }
-            Err(e) => diagnostics.push(e),
+/// The walls read: each one's ElemRep, and its step id, frame and size; each one as a
+/// reference candidate (from the geometry just computed); the warnings about them, with the
+/// wall's GlobalId and step id.
+struct ExtractedWalls {
+    reps: Vec<ElemRep>,
+    placed: Vec<(u32, wall::Frame, [f64; 3])>,
+    candidates: Vec<Candidate>,
+    notes: Vec<(Diagnostic, Option<String>, u32)>,
+}
+
+impl ExtractedWalls {
+    /// Each wall's reference: the `chosen` one (a warning where it does not touch the wall),
+    /// else the structure that touches an end of it.
+    fn attach_references(
+        &mut self,
+        step: &StepFile,
+        index: &CandidateIndex,
+        chosen: Option<&Candidate>,
+        tolerance: f64,
+    ) {
+        for (rep, &(step_id, ref frame, size)) in self.reps.iter_mut().zip(&self.placed) {
+            rep.reference = match chosen {
+                Some(c) => c.against(frame, size, tolerance).map(|(r, touching)| {
+                    if !touching {
+                        let d = Diagnostic::warning(
+                            codes::REFERENCE_NOT_TOUCHING,
+                            step.get(c.step_id).map_or(Default::default(), |i| i.head_span()),
+                            format!(
+                                "the chosen reference {} does not touch an end of wall {} within {} mm (its nearest face is {} mm from the end)",
+                                c.global_id,
+                                rep.wall.id,
+                                wall::mm(tolerance),
+                                wall::mm(r.offset)
+                            ),
+                        );
+                        self.notes.push((d, Some(rep.wall.id.clone()), step_id));
+                    }
+                    r
+                }),
+                None => index.touching(step_id, frame, size, tolerance),
+            };
         }
     }
+}
 
-    // What the walls needed is not needed for their references: free it before the peak.
-    drop(walls);
-    drop(relations);
-    let mut candidates = model.candidates(&mut diagnostics, |id| {
-        extracted.binary_search_by_key(&id, |e| e.0).is_ok()
-    });
-    candidates.append(&mut wall_candidates);
-    candidates.sort_by_key(|c| c.step_id);
-    let index = CandidateIndex::new(candidates);
-    let chosen = match &options.reference {
-        Some(query) => Some(
+/// The reference `--reference` chooses for every wall, if given; the error if it matches none.
+fn chosen_reference(
+    index: &CandidateIndex,
+    options: &ExtractOptions,
+) -> Result<Option<Candidate>, ExtractError> {
+    options
+        .reference
+        .as_ref()
+        .map(|query| {
             index
                 .find(query)
                 .cloned()
-                .ok_or_else(|| ExtractError::NoSuchReference { query: query.clone() })?,
-        ),
-        None => None,
-    };
-    for (rep, &(step_id, ref frame, size)) in reps.iter_mut().zip(&extracted) {
-        rep.reference = match &chosen {
-            Some(c) => c.against(frame, size, options.touch_tolerance).map(|(r, touching)| {
-                if !touching {
-                    let d = Diagnostic::warning(
-                        codes::REFERENCE_NOT_TOUCHING,
-                        step.get(c.step_id).map_or(Default::default(), |i| i.head_span()),
-                        format!(
-                            "the chosen reference {} does not touch an end of wall {} within {} mm (its nearest face is {} mm from the end)",
-                            c.global_id,
-                            rep.wall.id,
-                            wall::mm(options.touch_tolerance),
-                            wall::mm(r.offset)
-                        ),
-                    );
-                    notes.push((d, Some(rep.wall.id.clone()), step_id));
-                }
-                r
-            }),
-            None => index.touching(step_id, frame, size, options.touch_tolerance),
-        };
-    }
-    reps.iter_mut().for_each(round);
+                .ok_or_else(|| ExtractError::NoSuchReference { query: query.clone() })
+        })
+        .transpose()
+}
 
+/// The warnings of the ElemFile: the model's, then those about each wall (which join
+/// `diagnostics`).
+fn elem_warnings(
+    step: &StepFile,
+    diagnostics: &mut Vec<Diagnostic>,
+    notes: Vec<(Diagnostic, Option<String>, u32)>,
+) -> Vec<ElemWarning> {
     let mut warnings: Vec<ElemWarning> = diagnostics
         .iter()
         .filter(|d| d.severity == Severity::Warning)
@@ -305,15 +329,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
         warnings.push(elem_warning(step, &d, wall, Some(entity)));
         diagnostics.push(d);
     }
-    Ok(Extraction {
-        elem: ElemFile {
-            schema: schema.to_string(),
-            length_unit_m: units.length_m,
-            walls: reps,
-            warnings,
-        },
-        diagnostics,
-    })
+    warnings
 }
 
 fn elem_warning(step: &StepFile, d: &Diagnostic, wall: Option<String>, entity: Option<u32>) -> ElemWarning {
@@ -364,6 +380,77 @@ fn wall_rep(wall: &Ent<'_>, g: &mut wall::WallGeometry) -> ElemRep {
 }
 
 impl<'f> Model<'f> {
+    fn new(step: &'f StepFile, units: &units::Units) -> Self {
+        Model {
+            step,
+            mm: units.mm(),
+            angle_rad: units.angle_rad,
+            placements: FxHashMap::default(),
+            placement_chain: Vec::new(),
+            directions: IdCache::new(),
+            layer_sums: IdCache::new(),
+        }
+    }
+
+    /// Reads each wall; one that cannot be read is an error in `diagnostics`.
+    fn extract_walls(
+        &mut self,
+        walls: &[Ent<'f>],
+        relations: &Relations,
+        diagnostics: &mut Vec<Diagnostic>,
+    ) -> ExtractedWalls {
+        // Sized for every wall up front: growing them would copy them, at the peak of memory.
+        let mut extracted = ExtractedWalls {
+            reps: Vec::with_capacity(walls.len()),
+            placed: Vec::with_capacity(walls.len()),
+            candidates: Vec::with_capacity(walls.len()),
+            notes: Vec::new(),
+        };
+        for wall in walls {
+            match self.wall(wall, relations) {
+                Ok(mut geometry) => {
+                    let rep = wall_rep(wall, &mut geometry);
+                    for w in &geometry.warnings {
+                        extracted
+                            .notes
+                            .push((w.clone(), Some(rep.wall.id.clone()), wall.id()));
+                    }
+                    let ids = (wall.id(), rep.wall.id.clone(), rep.wall.name.clone());
+                    let class = class_name(WALL_CLASSES, wall.ty());
+                    let vertices = std::mem::take(&mut geometry.body_world);
+                    extracted.candidates.extend(Candidate::new(
+                        ids,
+                        class,
+                        vertices,
+                        geometry.centroid,
+                        geometry.frame.x,
+                    ));
+                    let size = [geometry.length, geometry.thickness, geometry.height];
+                    extracted.reps.push(rep);
+                    extracted.placed.push((wall.id(), geometry.frame, size));
+                }
+                Err(e) => diagnostics.push(e),
+            }
+        }
+        extracted
+    }
+
+    /// Every reference candidate: the other elements read now, the extracted walls as they
+    /// were read (taken out of `extracted`); by step id.
+    fn reference_index(
+        &mut self,
+        diagnostics: &mut Vec<Diagnostic>,
+        extracted: &mut ExtractedWalls,
+    ) -> CandidateIndex {
+        let placed = &extracted.placed;
+        let mut candidates = self.candidates(diagnostics, |id| {
+            placed.binary_search_by_key(&id, |e| e.0).is_ok()
+        });
+        candidates.append(&mut extracted.candidates);
+        candidates.sort_by_key(|c| c.step_id);
+        CandidateIndex::new(candidates)
+    }
+
     /// Every element that could be a reference (but those `known` already), in world
     /// coordinates. One that cannot be read is reported as a warning (it is only a candidate)
     /// and left out.
