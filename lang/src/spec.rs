@@ -21,7 +21,7 @@
 //! is (so a verifier can tell the stretch linear mode leaves empty).
 
 use crate::asmrep::AsmRep;
-use crate::compile::{Facing, GapKind, UnitKind, WallLayout};
+use crate::compile::{Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use serde::{Deserialize, Serialize};
@@ -410,6 +410,18 @@ pub fn write<W: Write + ?Sized>(
         buf: Vec::with_capacity(FLUSH_AT + 4096),
     };
     o.raw(b"{\n");
+    write_header(&mut o, source, rules)?;
+    write_wall(&mut o, layout);
+    write_units(&mut o, layout)?;
+    write_sequence(&mut o, layout)?;
+    write_gaps(&mut o, layout);
+    write_diagnostics(&mut o, diagnostics)?;
+    o.raw(b"}\n");
+    o.finish()
+}
+
+/// The conventions, the source and the rules.
+fn write_header<W: Write + ?Sized>(o: &mut Out<W>, source: &Source, rules: &AsmRep) -> io::Result<()> {
     for (name, value) in [
         ("format", FORMAT),
         ("length_unit", "m"),
@@ -425,21 +437,21 @@ pub fn write<W: Write + ?Sized>(
     o.raw(b",\n  \"asmrep\": ");
     o.buf.extend_from_slice(&serde_json::to_vec(rules)?);
     o.raw(b",\n");
-    write_wall(&mut o, layout);
-    write_units(&mut o, layout)?;
-    write_sequence(&mut o, layout)?;
-    write_gaps(&mut o, layout);
+    Ok(())
+}
+
+fn write_diagnostics<W: Write + ?Sized>(o: &mut Out<W>, diagnostics: &[SpecDiagnostic]) -> io::Result<()> {
     o.raw(b"  \"diagnostics\": [");
     for (i, d) in diagnostics.iter().enumerate() {
         o.raw(if i == 0 { b"\n    " } else { b",\n    " });
         o.buf.extend_from_slice(&serde_json::to_vec(d)?);
     }
     o.raw(if diagnostics.is_empty() {
-        b"]\n}\n"
+        b"]\n"
     } else {
-        b"\n  ]\n}\n"
+        b"\n  ]\n"
     });
-    o.finish()
+    Ok(())
 }
 
 /// The spec of a compiled wall in memory, with its diagnostics located in `rules_file` (for
@@ -495,9 +507,22 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         o.metres(v);
     }
     o.raw(b",\n");
+    write_openings(o, &layout.openings);
+    o.key(b"    ", "layout_line_x");
+    o.metres(layout.layout_line_x);
+    o.raw(b",\n");
+    o.key(b"    ", "reference_face_x");
+    match layout.reference_face_x {
+        Some(x) => o.metres(x),
+        None => o.raw(b"null"),
+    }
+    o.raw(b"\n  },\n");
+}
+
+fn write_openings<W: Write + ?Sized>(o: &mut Out<W>, openings: &[LocalOpening]) {
     o.key(b"    ", "openings");
     o.raw(b"[");
-    for (i, op) in layout.openings.iter().enumerate() {
+    for (i, op) in openings.iter().enumerate() {
         o.raw(if i == 0 {
             b"\n      {\"id\":"
         } else {
@@ -515,20 +540,11 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         }
         o.raw(b"}");
     }
-    o.raw(if layout.openings.is_empty() {
+    o.raw(if openings.is_empty() {
         b"],\n"
     } else {
         b"\n    ],\n"
     });
-    o.key(b"    ", "layout_line_x");
-    o.metres(layout.layout_line_x);
-    o.raw(b",\n");
-    o.key(b"    ", "reference_face_x");
-    match layout.reference_face_x {
-        Some(x) => o.metres(x),
-        None => o.raw(b"null"),
-    }
-    o.raw(b"\n  },\n");
 }
 
 /// The quaternion of a unit with `facing`, written once per spec.
@@ -566,152 +582,234 @@ fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out<io::Sink>)) {
     *bytes = o.buf;
 }
 
+/// `units`: one record per unit, course by course.
 fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
-    // `],"orientation":[…],"local":{"x_min":`, per facing.
-    let middle = |facing| {
-        bytes_of(|p| {
-            p.raw(b"],\"orientation\":");
-            p.raw(&orientation_json(layout, facing));
-            p.raw(b",\"local\":{\"x_min\":");
-        })
-    };
-    let (stretcher, header) = (middle(Facing::Stretcher), middle(Facing::Header));
-    let x_axis = layout.frame.axes()[0];
-    // The parts of a record that a course shares, rewritten for each course.
-    let [mut record_start, mut below_prefix, mut course_head, mut cut_size_tail] = <[Vec<u8>; 4]>::default();
-    let [mut whole_head, mut local_tail, mut level_tail] = <[Vec<u8>; 3]>::default();
+    let mut parts = SharedParts::new(layout);
     o.raw(b"  \"units\": [");
     let mut first = true;
     for course in &layout.courses {
         let units = &layout.units[course.units.start as usize..course.units.end as usize];
         let Some(sample) = units.first() else { continue };
-        // Most of a record is the same for every stretcher of a course (its size, y and z, its
-        // orientation): write those parts once per course. Every unit's centre lies on the
-        // course's axis line, lifted once, plus its x along the wall axis.
+        parts.course.rewrite(layout, sample, &parts.stretcher);
+        for u in units {
+            o.raw(&parts.course.record_start[usize::from(first)..]);
+            first = false;
+            parts.write_unit(o, u);
+            o.flush_if_full()?;
+        }
+    }
+    o.raw(if first { b"],\n" } else { b"\n  ],\n" });
+    Ok(())
+}
+
+/// The parts of unit records that many units share, written once and copied into each record.
+struct SharedParts<'l> {
+    layout: &'l WallLayout,
+    /// `],"orientation":[…],"local":{"x_min":` of a stretcher and of a header.
+    stretcher: Vec<u8>,
+    header: Vec<u8>,
+    x_axis: [f64; 3],
+    /// A wall whose axis is level puts every stretcher of a course at the same world height
+    /// (base + x · axis has no z part): its z and what follows it are shared too.
+    level: bool,
+    course: CourseParts,
+}
+
+/// Most of a record is the same for every stretcher of a course (its size, y and z, its
+/// orientation): those parts are written once per course. Every unit's centre lies on the
+/// course's axis line, lifted once (`base`), plus its x along the wall axis.
+#[derive(Default)]
+struct CourseParts {
+    /// The y and z of the course's first unit: a stretcher with these shares the parts.
+    y: [f64; 2],
+    z: [f64; 2],
+    base: [f64; 3],
+    /// `,\n    {"id":"c{course}u`: the record's start up to the unit's index.
+    record_start: Vec<u8>,
+    /// `"c{course - 1}u`: the id of a support in the course below, up to its index.
+    below_prefix: Vec<u8>,
+    /// `","course":{course}`.
+    course_head: Vec<u8>,
+    /// `,{width},{height}],"position":[`.
+    cut_size_tail: Vec<u8>,
+    /// The head of a whole stretcher, from `","course":` to `"position":[`.
+    whole_head: Vec<u8>,
+    /// The local box after `x_max`, and the opening of `supports`.
+    local_tail: Vec<u8>,
+    /// `,{z}` and the stretcher's orientation, up to `"x_min":` (for a level wall).
+    level_tail: Vec<u8>,
+}
+
+impl CourseParts {
+    /// The parts of the course whose first unit is `sample`, reusing the buffers.
+    fn rewrite(&mut self, layout: &WallLayout, sample: &Unit, stretcher: &[u8]) {
         let c = sample.centre();
-        let base = layout.frame.point_to_world([0.0, c[1], c[2]]);
+        self.base = layout.frame.point_to_world([0.0, c[1], c[2]]);
+        (self.y, self.z) = (sample.y, sample.z);
         let size = sample.size();
-        // `,\n    {"id":"c{course}u`: the record's start up to the unit's index.
-        refill(&mut record_start, |p| {
+        refill(&mut self.record_start, |p| {
             p.raw(b",\n    {\"id\":\"c");
             p.uint(sample.course as u64);
             p.raw(b"u");
         });
-        refill(&mut below_prefix, |p| {
+        refill(&mut self.below_prefix, |p| {
             p.raw(b"\"c");
             p.uint(sample.course.saturating_sub(1) as u64);
             p.raw(b"u");
         });
-        refill(&mut course_head, |p| {
+        refill(&mut self.course_head, |p| {
             p.raw(b"\",\"course\":");
             p.uint(sample.course as u64);
         });
-        refill(&mut cut_size_tail, |p| {
+        refill(&mut self.cut_size_tail, |p| {
             p.raw(b",");
             p.metres(size[1]);
             p.raw(b",");
             p.metres(size[2]);
             p.raw(b"],\"position\":[");
         });
-        refill(&mut whole_head, |p| {
-            p.raw(&course_head);
+        refill(&mut self.whole_head, |p| {
+            p.raw(&self.course_head);
             p.raw(b",\"kind\":\"whole\",\"size\":[");
             p.metres(layout.unit_length);
-            p.raw(&cut_size_tail);
+            p.raw(&self.cut_size_tail);
         });
-        refill(&mut local_tail, |p| p.local_yz(sample.y, sample.z));
-        // A wall whose axis is level puts every stretcher of a course at the same world height
-        // (base + x · axis has no z part): its z and what follows it are shared too.
-        let level = x_axis[2] == 0.0;
-        refill(&mut level_tail, |p| {
+        refill(&mut self.local_tail, |p| p.local_yz(sample.y, sample.z));
+        refill(&mut self.level_tail, |p| {
             p.raw(b",");
-            p.metres(base[2]);
-            p.raw(&stretcher);
+            p.metres(self.base[2]);
+            p.raw(stretcher);
         });
-        for u in units {
-            o.raw(&record_start[usize::from(first)..]);
-            first = false;
-            o.uint(u.index as u64);
-            let shared = u.facing == Facing::Stretcher && u.y == sample.y && u.z == sample.z;
-            let own_size = u.size();
-            if shared && u.kind == UnitKind::Whole {
-                o.raw(&whole_head);
-            } else if shared {
-                o.raw(&course_head);
-                o.raw(b",\"kind\":\"cut\",\"size\":[");
-                o.metres(own_size[0]);
-                o.raw(&cut_size_tail);
-            } else {
-                o.raw(&course_head);
-                o.raw(match u.kind {
-                    UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
-                    UnitKind::Cut => b",\"kind\":\"cut\",\"size\":[",
-                });
-                o.metres(own_size[0]);
-                o.raw(b",");
-                o.metres(own_size[1]);
-                o.raw(b",");
-                o.metres(own_size[2]);
-                o.raw(b"],\"position\":[");
-            }
-            let xc = (u.x[0] + u.x[1]) / 2.0;
-            let position = if shared {
-                [
-                    base[0] + xc * x_axis[0],
-                    base[1] + xc * x_axis[1],
-                    base[2] + xc * x_axis[2],
-                ]
-            } else {
-                layout.frame.point_to_world(u.centre())
-            };
-            o.metres(position[0]);
-            o.raw(b",");
-            o.metres(position[1]);
-            if shared && level {
-                o.raw(&level_tail);
-            } else {
-                o.raw(b",");
-                o.metres(position[2]);
-                o.raw(match u.facing {
-                    Facing::Stretcher => &stretcher,
-                    Facing::Header => &header,
-                });
-            }
-            o.metres(u.x[0]);
-            o.raw(b",\"x_max\":");
-            o.metres(u.x[1]);
-            if shared {
-                o.raw(&local_tail);
-            } else {
-                o.local_yz(u.y, u.z);
-            }
-            for (i, &s) in layout.supports[u.supports.start as usize..u.supports.end as usize]
-                .iter()
-                .enumerate()
-            {
-                if i > 0 {
-                    o.raw(b",");
-                }
-                let s = &layout.units[s as usize];
-                if s.course + 1 == u.course {
-                    o.raw(&below_prefix);
-                    o.uint(s.index as u64);
-                    o.raw(b"\"");
-                } else {
-                    o.unit_id(s.course, s.index);
-                }
-            }
-            o.raw(b"]");
-            if let Some(lintel) = u.lintel {
-                o.raw(b",\"lintel\":");
-                o.string(&layout.openings[lintel as usize].id);
-            }
-            o.raw(b"}");
-            o.flush_if_full()?;
+    }
+}
+
+impl<'l> SharedParts<'l> {
+    fn new(layout: &'l WallLayout) -> Self {
+        let middle = |facing| {
+            bytes_of(|p| {
+                p.raw(b"],\"orientation\":");
+                p.raw(&orientation_json(layout, facing));
+                p.raw(b",\"local\":{\"x_min\":");
+            })
+        };
+        let x_axis = layout.frame.axes()[0];
+        SharedParts {
+            layout,
+            stretcher: middle(Facing::Stretcher),
+            header: middle(Facing::Header),
+            x_axis,
+            level: x_axis[2] == 0.0,
+            course: CourseParts::default(),
         }
     }
-    o.raw(if first { b"],\n" } else { b"\n  ],\n" });
-    Ok(())
+
+    /// The record of `u` after its start (up to its index).
+    #[inline]
+    fn write_unit<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+        o.uint(u.index as u64);
+        let shared = u.facing == Facing::Stretcher && u.y == self.course.y && u.z == self.course.z;
+        self.write_course_kind_size(o, u, shared);
+        self.write_position_orientation(o, u, shared);
+        self.write_local(o, u, shared);
+        self.write_supports(o, u);
+        if let Some(lintel) = u.lintel {
+            o.raw(b",\"lintel\":");
+            o.string(&self.layout.openings[lintel as usize].id);
+        }
+        o.raw(b"}");
+    }
+
+    /// From `","course":` to `"position":[`.
+    #[inline]
+    fn write_course_kind_size<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, shared: bool) {
+        let course = &self.course;
+        if shared && u.kind == UnitKind::Whole {
+            o.raw(&course.whole_head);
+        } else if shared {
+            o.raw(&course.course_head);
+            o.raw(b",\"kind\":\"cut\",\"size\":[");
+            o.metres(u.size()[0]);
+            o.raw(&course.cut_size_tail);
+        } else {
+            let size = u.size();
+            o.raw(&course.course_head);
+            o.raw(match u.kind {
+                UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
+                UnitKind::Cut => b",\"kind\":\"cut\",\"size\":[",
+            });
+            o.metres(size[0]);
+            o.raw(b",");
+            o.metres(size[1]);
+            o.raw(b",");
+            o.metres(size[2]);
+            o.raw(b"],\"position\":[");
+        }
+    }
+
+    /// The centre in world coordinates, the orientation, up to `"x_min":`.
+    #[inline]
+    fn write_position_orientation<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, shared: bool) {
+        let position = if shared {
+            let (base, x_axis) = (&self.course.base, &self.x_axis);
+            let xc = (u.x[0] + u.x[1]) / 2.0;
+            [
+                base[0] + xc * x_axis[0],
+                base[1] + xc * x_axis[1],
+                base[2] + xc * x_axis[2],
+            ]
+        } else {
+            self.layout.frame.point_to_world(u.centre())
+        };
+        o.metres(position[0]);
+        o.raw(b",");
+        o.metres(position[1]);
+        if shared && self.level {
+            o.raw(&self.course.level_tail);
+        } else {
+            o.raw(b",");
+            o.metres(position[2]);
+            o.raw(match u.facing {
+                Facing::Stretcher => &self.stretcher,
+                Facing::Header => &self.header,
+            });
+        }
+    }
+
+    /// The box in the wall frame from `x_min`'s value, up to `"supports":[`.
+    #[inline]
+    fn write_local<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, shared: bool) {
+        o.metres(u.x[0]);
+        o.raw(b",\"x_max\":");
+        o.metres(u.x[1]);
+        if shared {
+            o.raw(&self.course.local_tail);
+        } else {
+            o.local_yz(u.y, u.z);
+        }
+    }
+
+    /// The ids of the units that carry `u`, and the end of `supports`.
+    #[inline]
+    fn write_supports<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+        let layout = self.layout;
+        for (i, &s) in layout.supports[u.supports.start as usize..u.supports.end as usize]
+            .iter()
+            .enumerate()
+        {
+            if i > 0 {
+                o.raw(b",");
+            }
+            let s = &layout.units[s as usize];
+            if s.course + 1 == u.course {
+                o.raw(&self.course.below_prefix);
+                o.uint(s.index as u64);
+                o.raw(b"\"");
+            } else {
+                o.unit_id(s.course, s.index);
+            }
+        }
+        o.raw(b"]");
+    }
 }
 
 fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
