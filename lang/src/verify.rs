@@ -183,111 +183,130 @@ fn unit_ids<'a>(spec: &'a TaskSpec, r: &mut Report) -> HashMap<&'a str, usize> {
 
 /// Per unit: inside the wall, outside the openings, size and pose consistent, lengths legal.
 fn units(spec: &TaskSpec, r: &mut Report) {
-    let rules = &spec.asmrep;
-    let w = &spec.wall;
-    let (length, height, thickness) = (mm(w.length), mm(w.height), mm(w.thickness));
-    let s = &mut r.summary;
-    s.units = spec.units.len();
-    s.wall_area = w.length * w.height;
-    let mut failures = Vec::new();
+    r.summary.units = spec.units.len();
+    r.summary.wall_area = spec.wall.length * spec.wall.height;
     for u in &spec.units {
         let b = local_box(u);
-        let id = &u.id;
-        if b.x[0] < -TOL
-            || b.x[1] > length + TOL
-            || b.z[0] < -TOL
-            || b.z[1] > height + TOL
-            || b.y[0] < -TOL
-            || b.y[1] > thickness + TOL
-        {
-            failures.push((Code::E0604, format!("unit {id} sticks out of the wall")));
-        }
-        if !(b.x[0] < b.x[1] && b.y[0] < b.y[1] && b.z[0] < b.z[1]) {
-            failures.push((Code::E0604, format!("unit {id} has an empty box")));
+        if !inside_wall(spec, u, &b, r) {
             continue;
         }
-        for o in &w.openings {
-            let ob = Bx {
-                x: [mm(o.x_min), mm(o.x_max)],
-                y: [0.0, thickness],
-                z: [mm(o.z_min), mm(o.z_max)],
-            };
-            if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > CUT_OVERLAP + TOL {
-                failures.push((Code::E0605, format!("unit {id} lies in opening {}", o.id)));
-            }
-        }
-        // The unit's own x axis tells a stretcher (along the wall) from a header (across it).
-        let q = u.orientation;
-        let own_x = rotate(q, [1.0, 0.0, 0.0]);
-        let along =
-            close(own_x, w.x_axis, DIRECTION_TOL) || close(own_x, w.x_axis.map(|c| -c), DIRECTION_TOL);
-        let across =
-            close(own_x, w.y_axis, DIRECTION_TOL) || close(own_x, w.y_axis.map(|c| -c), DIRECTION_TOL);
-        if (!along && !across) || !close(rotate(q, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
-            failures.push((
-                Code::E0606,
-                format!("unit {id} is not oriented along or across the wall, upright"),
-            ));
-        }
-        let dims = [b.x[1] - b.x[0], b.y[1] - b.y[0], b.z[1] - b.z[0]];
-        let expected_size = if across { [dims[1], dims[0], dims[2]] } else { dims };
-        if !close(u.size.map(mm), expected_size, TOL) {
-            failures.push((Code::E0606, format!("unit {id}: its size does not match its box")));
-        }
-        let centre = [
-            (b.x[0] + b.x[1]) / 2.0,
-            (b.y[0] + b.y[1]) / 2.0,
-            (b.z[0] + b.z[1]) / 2.0,
-        ];
-        let world: [f64; 3] = std::array::from_fn(|k| {
-            mm(w.origin[k]) + w.x_axis[k] * centre[0] + w.y_axis[k] * centre[1] + w.z_axis[k] * centre[2]
-        });
-        if !close(u.position.map(mm), world, POSITION_TOL_MM) {
-            failures.push((
-                Code::E0606,
-                format!("unit {id}: its position is not the centre of its box in the wall frame"),
-            ));
-        }
-        let size = u.size.map(mm);
-        let block = &rules.block;
-        if size[0] > block.length + TOL {
-            failures.push((
-                Code::E0607,
-                format!(
-                    "unit {id} is {:.3} mm long, longer than the unit ({} mm)",
-                    size[0], block.length
-                ),
-            ));
-        }
-        if (size[1] - block.width).abs() > TOL || (size[2] - block.height).abs() > TOL {
-            failures.push((
-                Code::E0607,
-                format!("unit {id} is not as wide and high as the unit"),
-            ));
-        }
-        let whole = (size[0] - block.length).abs() <= TOL;
-        match u.kind {
-            SpecKind::Whole if !whole => failures.push((
-                Code::E0607,
-                format!("unit {id} is called whole but is {:.3} mm long", size[0]),
-            )),
-            SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL => failures.push((
-                Code::E0608,
-                format!(
-                    "unit {id} is a sliver: {:.3} mm, shorter than min_cut {} mm",
-                    size[0], rules.layout.edge.min_cut
-                ),
-            )),
-            _ => {}
-        }
+        outside_openings(spec, u, &b, r);
+        pose(spec, u, &b, r);
+        against_the_unit_size(spec, u, r);
         match u.kind {
             SpecKind::Whole => r.summary.whole += 1,
             SpecKind::Cut => r.summary.cut += 1,
         }
         r.summary.unit_area += u.size[0] * u.size[2];
     }
-    for (code, message) in failures {
-        r.fail(code, message);
+}
+
+/// Whether the unit's box is not empty (the other checks need one); it may still stick out.
+fn inside_wall(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) -> bool {
+    let w = &spec.wall;
+    let (length, height, thickness) = (mm(w.length), mm(w.height), mm(w.thickness));
+    let id = &u.id;
+    if b.x[0] < -TOL
+        || b.x[1] > length + TOL
+        || b.z[0] < -TOL
+        || b.z[1] > height + TOL
+        || b.y[0] < -TOL
+        || b.y[1] > thickness + TOL
+    {
+        r.fail(Code::E0604, format!("unit {id} sticks out of the wall"));
+    }
+    if !(b.x[0] < b.x[1] && b.y[0] < b.y[1] && b.z[0] < b.z[1]) {
+        r.fail(Code::E0604, format!("unit {id} has an empty box"));
+        return false;
+    }
+    true
+}
+
+fn outside_openings(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
+    let thickness = mm(spec.wall.thickness);
+    for o in &spec.wall.openings {
+        let ob = Bx {
+            x: [mm(o.x_min), mm(o.x_max)],
+            y: [0.0, thickness],
+            z: [mm(o.z_min), mm(o.z_max)],
+        };
+        if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > CUT_OVERLAP + TOL {
+            r.fail(Code::E0605, format!("unit {} lies in opening {}", u.id, o.id));
+        }
+    }
+}
+
+/// The unit's orientation, size and position agree with its box in the wall frame.
+fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
+    let w = &spec.wall;
+    let id = &u.id;
+    // The unit's own x axis tells a stretcher (along the wall) from a header (across it).
+    let q = u.orientation;
+    let own_x = rotate(q, [1.0, 0.0, 0.0]);
+    let along = close(own_x, w.x_axis, DIRECTION_TOL) || close(own_x, w.x_axis.map(|c| -c), DIRECTION_TOL);
+    let across = close(own_x, w.y_axis, DIRECTION_TOL) || close(own_x, w.y_axis.map(|c| -c), DIRECTION_TOL);
+    if (!along && !across) || !close(rotate(q, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
+        r.fail(
+            Code::E0606,
+            format!("unit {id} is not oriented along or across the wall, upright"),
+        );
+    }
+    let dims = [b.x[1] - b.x[0], b.y[1] - b.y[0], b.z[1] - b.z[0]];
+    let expected_size = if across { [dims[1], dims[0], dims[2]] } else { dims };
+    if !close(u.size.map(mm), expected_size, TOL) {
+        r.fail(Code::E0606, format!("unit {id}: its size does not match its box"));
+    }
+    let centre = [
+        (b.x[0] + b.x[1]) / 2.0,
+        (b.y[0] + b.y[1]) / 2.0,
+        (b.z[0] + b.z[1]) / 2.0,
+    ];
+    let world: [f64; 3] = std::array::from_fn(|k| {
+        mm(w.origin[k]) + w.x_axis[k] * centre[0] + w.y_axis[k] * centre[1] + w.z_axis[k] * centre[2]
+    });
+    if !close(u.position.map(mm), world, POSITION_TOL_MM) {
+        r.fail(
+            Code::E0606,
+            format!("unit {id}: its position is not the centre of its box in the wall frame"),
+        );
+    }
+}
+
+/// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length.
+fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
+    let rules = &spec.asmrep;
+    let id = &u.id;
+    let size = u.size.map(mm);
+    let block = &rules.block;
+    if size[0] > block.length + TOL {
+        r.fail(
+            Code::E0607,
+            format!(
+                "unit {id} is {:.3} mm long, longer than the unit ({} mm)",
+                size[0], block.length
+            ),
+        );
+    }
+    if (size[1] - block.width).abs() > TOL || (size[2] - block.height).abs() > TOL {
+        r.fail(
+            Code::E0607,
+            format!("unit {id} is not as wide and high as the unit"),
+        );
+    }
+    let whole = (size[0] - block.length).abs() <= TOL;
+    match u.kind {
+        SpecKind::Whole if !whole => r.fail(
+            Code::E0607,
+            format!("unit {id} is called whole but is {:.3} mm long", size[0]),
+        ),
+        SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL => r.fail(
+            Code::E0608,
+            format!(
+                "unit {id} is a sliver: {:.3} mm, shorter than min_cut {} mm",
+                size[0], rules.layout.edge.min_cut
+            ),
+        ),
+        _ => {}
     }
 }
 
@@ -381,19 +400,35 @@ fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
     }
 }
 
+/// What lies along a course.
+#[derive(Clone, Copy, PartialEq)]
+enum Piece {
+    Unit(usize),
+    Opening,
+    Gap(usize),
+}
+
+/// A piece from `x0` to `x1`, mm along the wall.
+type Stretch = (f64, f64, Piece);
+
 /// Along each course, [0, L] must be exactly units, head joints (between two units, inside
 /// J_range), openings (where they meet the course) and the declared gaps.
 fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
-    let rules = &spec.asmrep;
-    let range = rules.layout.edge.joint_range;
-    let length = mm(spec.wall.length);
-    #[derive(Clone, Copy, PartialEq)]
-    enum Piece {
-        Unit(usize),
-        Opening,
-        Gap(usize),
+    let mut pieces = units_and_openings(spec, course, members);
+    for (g, gap) in spec.gaps.iter().enumerate().filter(|(_, g)| g.course == course) {
+        gap_kind_allows(spec, course, gap, r);
+        pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
+        r.summary.gap_area += (gap.x_max - gap.x_min) * spec.asmrep.block.height / 1000.0;
     }
-    let mut pieces: Vec<(f64, f64, Piece)> = members
+    pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let merged = merge_openings(pieces);
+    walk_course(spec, course, &merged, r);
+}
+
+/// The course's units, and the openings where they cut it (clipped to the wall).
+fn units_and_openings(spec: &TaskSpec, course: u32, members: &[usize]) -> Vec<Stretch> {
+    let length = mm(spec.wall.length);
+    let mut pieces: Vec<Stretch> = members
         .iter()
         .map(|&i| {
             let b = local_box(&spec.units[i]);
@@ -405,32 +440,35 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             pieces.push((mm(o.x_min).max(0.0), mm(o.x_max).min(length), Piece::Opening));
         }
     }
-    for (g, gap) in spec.gaps.iter().enumerate().filter(|(_, g)| g.course == course) {
-        pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
-        let width = mm(gap.x_max - gap.x_min);
-        let ok = match gap.kind {
-            // At most a dropped piece (< s_min) with its joint, which the edge policy may have
-            // widened up to J_range.max: anything wider could have held a cut unit.
-            SpecGapKind::Jamb | SpecGapKind::End => {
-                width < rules.layout.edge.joint_range.max + rules.layout.edge.min_cut + TOL
-            }
-            // Linear mode leaves the wall between the face and the shifted line empty.
-            SpecGapKind::Shift => {
-                let clip = |x: f64| mm(x).clamp(0.0, length);
-                let line = clip(spec.wall.layout_line_x);
-                let face = spec.wall.reference_face_x.map_or(line, clip);
-                mm(gap.x_min) >= line.min(face) - TOL && mm(gap.x_max) <= line.max(face) + TOL
-            }
-        };
-        if !ok || width <= 0.0 {
-            r.fail(Code::E0611, format!("course {course}: the gap at x = {:.3} .. {:.3} mm could hold a unit, or is not what its kind allows", mm(gap.x_min), mm(gap.x_max)));
+    pieces
+}
+
+/// A gap may not be one that could have held a unit.
+fn gap_kind_allows(spec: &TaskSpec, course: u32, gap: &crate::spec::SpecGap, r: &mut Report) {
+    let edge = &spec.asmrep.layout.edge;
+    let length = mm(spec.wall.length);
+    let width = mm(gap.x_max - gap.x_min);
+    let ok = match gap.kind {
+        // At most a dropped piece (< s_min) with its joint, which the edge policy may have
+        // widened up to J_range.max: anything wider could have held a cut unit.
+        SpecGapKind::Jamb | SpecGapKind::End => width < edge.joint_range.max + edge.min_cut + TOL,
+        // Linear mode leaves the wall between the face and the shifted line empty.
+        SpecGapKind::Shift => {
+            let clip = |x: f64| mm(x).clamp(0.0, length);
+            let line = clip(spec.wall.layout_line_x);
+            let face = spec.wall.reference_face_x.map_or(line, clip);
+            mm(gap.x_min) >= line.min(face) - TOL && mm(gap.x_max) <= line.max(face) + TOL
         }
-        r.summary.gap_area += (gap.x_max - gap.x_min) * rules.block.height / 1000.0;
+    };
+    if !ok || width <= 0.0 {
+        r.fail(Code::E0611, format!("course {course}: the gap at x = {:.3} .. {:.3} mm could hold a unit, or is not what its kind allows", mm(gap.x_min), mm(gap.x_max)));
     }
-    pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    // Openings may overlap each other; merge them before walking.
-    let mut merged: Vec<(f64, f64, Piece)> = Vec::with_capacity(pieces.len());
-    for p in pieces {
+}
+
+/// Openings may overlap each other; merged, the walk sees one.
+fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
+    let mut merged: Vec<Stretch> = Vec::with_capacity(sorted.len());
+    for p in sorted {
         match merged.last_mut() {
             Some(last) if last.2 == Piece::Opening && p.2 == Piece::Opening && p.0 <= last.1 + TOL => {
                 last.1 = last.1.max(p.1)
@@ -438,9 +476,18 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             _ => merged.push(p),
         }
     }
+    merged
+}
+
+/// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
+/// left empty or covered twice, and all of it adding up to the wall's length.
+fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report) {
+    let rules = &spec.asmrep;
+    let range = rules.layout.edge.joint_range;
+    let length = mm(spec.wall.length);
     let mut cursor = (0.0, None::<Piece>);
     let mut covered = 0.0;
-    for &(x0, x1, piece) in &merged {
+    for &(x0, x1, piece) in merged {
         let space = x0 - cursor.0;
         match (cursor.1, piece) {
             (Some(Piece::Unit(a)), Piece::Unit(b)) => {
@@ -555,88 +602,114 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
         let below: &[usize] = if k > 0 { &courses[k - 1].1 } else { &[] };
         for &i in members {
             let u = &spec.units[i];
-            let b = local_box(u);
-            let declared: Vec<usize> = u
-                .supports
-                .iter()
-                .filter_map(|id| ids.get(id.as_str()).copied())
-                .collect();
-            if declared.len() != u.supports.len() {
-                r.fail(
-                    Code::E0615,
-                    format!(
-                        "unit {} rests on a unit that does not exist: {:?}",
-                        u.id, u.supports
-                    ),
-                );
-            }
-            for &j in below {
-                let bj = local_box(&spec.units[j]);
-                let overlap = if overlap(bj.y, b.y) > TOL {
-                    overlap(bj.x, b.x)
-                } else {
-                    0.0
-                };
-                let says = declared.contains(&j);
-                match carries(overlap) {
-                    Some(true) if !says => r.fail(
-                        Code::E0615,
-                        format!(
-                            "unit {} rests on {} but does not list it in supports",
-                            u.id, spec.units[j].id
-                        ),
-                    ),
-                    Some(false) if says => r.fail(
-                        Code::E0615,
-                        format!(
-                            "unit {} lists {} in supports, which is not under it",
-                            u.id, spec.units[j].id
-                        ),
-                    ),
-                    Some(true) => carried_by[i].push(j),
-                    None if says => carried_by[i].push(j),
-                    _ => {}
-                }
-            }
-            for &j in &declared {
-                if spec.units[j].course + 1 != u.course {
-                    r.fail(
-                        Code::E0615,
-                        format!(
-                            "unit {} lists {} in supports, which is not in the course below",
-                            u.id, spec.units[j].id
-                        ),
-                    );
-                }
-            }
-            let mut lintel = None::<Option<&str>>;
-            if *c > 0 {
-                for o in &spec.wall.openings {
-                    if !cuts_course(spec, o, c - 1, below) {
-                        continue;
-                    }
-                    match carries(overlap([mm(o.x_min), mm(o.x_max)], b.x)) {
-                        Some(true) if lintel.is_none() => lintel = Some(Some(o.id.as_str())),
-                        None if lintel.is_none() && u.lintel.as_deref() == Some(o.id.as_str()) => {
-                            lintel = Some(Some(o.id.as_str()))
-                        }
-                        _ => {}
-                    }
-                }
-            }
-            let lintel = lintel.flatten();
-            if u.lintel.as_deref() != lintel {
-                r.fail(
-                    Code::E0615,
-                    format!(
-                        "unit {} gives lintel {:?}; the opening under it is {lintel:?}",
-                        u.id, u.lintel
-                    ),
-                );
-            }
+            let declared = declared_supports(u, &ids, r);
+            carried_by[i] = units_under(spec, i, below, &declared, r);
+            declared_in_course_below(spec, u, &declared, r);
+            lintel_under(spec, *c, below, u, r);
         }
     }
     carried_by
+}
+
+/// The units `u` lists in `supports`, those that exist.
+fn declared_supports(u: &SpecUnit, ids: &HashMap<&str, usize>, r: &mut Report) -> Vec<usize> {
+    let declared: Vec<usize> = u
+        .supports
+        .iter()
+        .filter_map(|id| ids.get(id.as_str()).copied())
+        .collect();
+    if declared.len() != u.supports.len() {
+        r.fail(
+            Code::E0615,
+            format!(
+                "unit {} rests on a unit that does not exist: {:?}",
+                u.id, u.supports
+            ),
+        );
+    }
+    declared
+}
+
+/// Which units of the course below carry unit `i`, checked against what it declares; where
+/// rounding cannot tell, the declaration decides.
+fn units_under(spec: &TaskSpec, i: usize, below: &[usize], declared: &[usize], r: &mut Report) -> Vec<usize> {
+    let u = &spec.units[i];
+    let b = local_box(u);
+    let mut carried = Vec::new();
+    for &j in below {
+        let bj = local_box(&spec.units[j]);
+        let overlap = if overlap(bj.y, b.y) > TOL {
+            overlap(bj.x, b.x)
+        } else {
+            0.0
+        };
+        let says = declared.contains(&j);
+        match carries(overlap) {
+            Some(true) if !says => r.fail(
+                Code::E0615,
+                format!(
+                    "unit {} rests on {} but does not list it in supports",
+                    u.id, spec.units[j].id
+                ),
+            ),
+            Some(false) if says => r.fail(
+                Code::E0615,
+                format!(
+                    "unit {} lists {} in supports, which is not under it",
+                    u.id, spec.units[j].id
+                ),
+            ),
+            Some(true) => carried.push(j),
+            None if says => carried.push(j),
+            _ => {}
+        }
+    }
+    carried
+}
+
+fn declared_in_course_below(spec: &TaskSpec, u: &SpecUnit, declared: &[usize], r: &mut Report) {
+    for &j in declared {
+        if spec.units[j].course + 1 != u.course {
+            r.fail(
+                Code::E0615,
+                format!(
+                    "unit {} lists {} in supports, which is not in the course below",
+                    u.id, spec.units[j].id
+                ),
+            );
+        }
+    }
+}
+
+/// The opening under `u` (in course `course`, over the units `below`), if one carries it on a
+/// lintel, checked against its `lintel`; where rounding cannot tell, the declaration decides.
+fn lintel_under(spec: &TaskSpec, course: u32, below: &[usize], u: &SpecUnit, r: &mut Report) {
+    let b = local_box(u);
+    let mut lintel = None::<Option<&str>>;
+    if course > 0 {
+        for o in &spec.wall.openings {
+            if !cuts_course(spec, o, course - 1, below) {
+                continue;
+            }
+            match carries(overlap([mm(o.x_min), mm(o.x_max)], b.x)) {
+                Some(true) if lintel.is_none() => lintel = Some(Some(o.id.as_str())),
+                None if lintel.is_none() && u.lintel.as_deref() == Some(o.id.as_str()) => {
+                    lintel = Some(Some(o.id.as_str()))
+                }
+                _ => {}
+            }
+        }
+    }
+    let lintel = lintel.flatten();
+    if u.lintel.as_deref() != lintel {
+        r.fail(
+            Code::E0615,
+            format!(
+                "unit {} gives lintel {:?}; the opening under it is {lintel:?}",
+                u.id, u.lintel
+            ),
+        );
+    }
 }
 
 fn sequence(spec: &TaskSpec, ids: &HashMap<&str, usize>, carried_by: &[Vec<usize>], r: &mut Report) {
