@@ -1,10 +1,11 @@
 //! The rules of a rule file: its top-level sections, the checks that relate fields to each
 //! other (the design's contradictions), and the lowering to the AsmRep with every default
-//! made explicit. The defaults live in [`super::schema`]; this is where they are applied.
+//! made explicit. The defaults live in [`super::schema`], with the rules of the computed ones;
+//! this is where they are applied.
 
 use super::eval::{Evaluated, Set, Typed};
 use super::resolve::{line_span, Checker, ModuleId};
-use super::schema::{self, DefaultRule, EnumValue, Literal, SectionKind};
+use super::schema::{self, Computed, DefaultRule, EnumValue, Literal, SectionKind};
 use super::suggest::replacement;
 use crate::asmrep::{self, AsmRep, RuleSpans, ASMREP_FORMAT};
 use crate::codes::Code;
@@ -164,25 +165,41 @@ impl Checker<'_> {
             Some(Typed::Section(edge)) => edge.as_ref(),
             _ => &no_edge,
         };
-        for section in [block, pattern, layout, edge] {
-            for set in &section.fields {
-                for path in set.field.json_paths {
-                    spans.insert(*path, set.span);
-                }
-            }
+        let sections = Sections {
+            block,
+            pattern,
+            layout,
+            edge,
+        };
+        record_spans(&sections, spans);
+        let mut complete = self.required_are_written(module, &sections);
+        let values = self.values(module, &sections);
+        complete &= self.contradictions(module, &sections, &values);
+        if !complete {
+            return None;
         }
-        let has_unit = block.written.contains(&"unit") || self.require(module, block, "size");
-        let has_bond = self.require(module, pattern, "bond");
-        let has_align = self.require(module, layout, "align");
-        let has_anchor = self.require(module, layout, "anchor");
+        values.asmrep(block)
+    }
+
+    /// Reports the required fields not written; `true` when every one is there and every
+    /// written value is valid.
+    fn required_are_written(&mut self, module: ModuleId, s: &Sections) -> bool {
+        let has_unit = s.block.written.contains(&"unit") || self.require(module, s.block, "size");
+        let has_bond = self.require(module, s.pattern, "bond");
+        let has_align = self.require(module, s.layout, "align");
+        let has_anchor = self.require(module, s.layout, "anchor");
         let written_ok = |section: &Evaluated| section.written.iter().all(|w| section.get(w).is_some());
-        let mut complete = has_unit
+        has_unit
             && has_bond
             && has_align
             && has_anchor
-            && [block, pattern, layout, edge].into_iter().all(written_ok);
+            && [s.block, s.pattern, s.layout, s.edge].into_iter().all(written_ok)
+    }
 
-        let size_set = block.get("size").or(block.get("unit"));
+    /// Every value, written or by its default; reports the bond's and the layout line's
+    /// contradictions on the way.
+    fn values(&mut self, module: ModuleId, s: &Sections) -> Values {
+        let size_set = s.block.get("size").or(s.block.get("unit"));
         let size = size_set.and_then(|set| match &set.value {
             Typed::Size(size) => Some(*size),
             Typed::Format(format) => match format.get("size").map(|s| &s.value) {
@@ -191,23 +208,22 @@ impl Checker<'_> {
             },
             _ => None,
         });
-        let length = size.map(|[l, _, _]| l);
-        let material = match block.get("material").map(|s| &s.value) {
+        let material = match s.block.get("material").map(|s| &s.value) {
             Some(Typed::Text(t)) => Some(t.clone()),
             _ => None,
         };
 
-        let bond = enum_of(pattern, "bond");
+        let bond = enum_of(s.pattern, "bond");
         let offset = match bond {
-            Some(bond) => self.implied_ratio(module, pattern, bond, "offset"),
+            Some(bond) => self.implied_ratio(module, s.pattern, bond, "offset"),
             None => None,
         };
-        let head_joint = length_or(pattern, "head_joint");
-        let bed_joint = length_or(pattern, "bed_joint");
+        let head_joint = length_or(s.pattern, "head_joint");
+        let bed_joint = length_or(s.pattern, "bed_joint");
 
-        let align = enum_of(layout, "align");
-        let anchor = enum_of(layout, "anchor");
-        let mode = match (layout.get("mode").map(|s| &s.value), align) {
+        let align = enum_of(s.layout, "align");
+        let anchor = enum_of(s.layout, "anchor");
+        let mode = match (s.layout.get("mode").map(|s| &s.value), align) {
             (Some(Typed::Enum(v)), _) => Some(v.name),
             (_, Some(align)) => match implied(align, "mode") {
                 Some(Literal::Enum(name)) => Some(name),
@@ -215,8 +231,8 @@ impl Checker<'_> {
             },
             _ => None,
         };
-        let shift = length_or(layout, "shift");
-        let opening = match layout.get("opening") {
+        let shift = length_or(s.layout, "shift");
+        let opening = match s.layout.get("opening") {
             Some(
                 set @ Set {
                     value: Typed::Text(t),
@@ -224,64 +240,53 @@ impl Checker<'_> {
                 },
             ) => {
                 if let Some(align) = align.filter(|a| a.name != "opening_center") {
-                    self.opening_without_opening_center(module, layout, set, align);
+                    self.opening_without_opening_center(module, s.layout, set, align);
                 }
                 Some(t.clone())
             }
             _ => None,
         };
+        let edge = edge_values(s.edge, size.map(|[l, _, _]| l), head_joint);
+        Values {
+            size,
+            material,
+            bond,
+            offset,
+            head_joint,
+            bed_joint,
+            align,
+            anchor,
+            mode,
+            shift,
+            opening,
+            edge,
+        }
+    }
 
-        let min_cut = match edge.get("min_cut").map(|s| &s.value) {
-            Some(Typed::Length(v)) => Some(*v),
-            _ => length.and_then(|l| l.checked_mul(schema::DEFAULT_MIN_CUT_OF_LENGTH.rational()?)),
-        };
-        let range = match edge.get("joint_range").map(|s| &s.value) {
-            Some(Typed::Range(a, b)) => Some((*a, *b)),
-            _ => head_joint.and_then(|head| {
-                let below = head.checked_sub(schema::JOINT_TOLERANCE_BELOW.rational()?)?;
-                let min = if below.is_negative() {
-                    Rational::ZERO
-                } else {
-                    below
-                };
-                Some((min, head.checked_add(schema::JOINT_TOLERANCE_ABOVE.rational()?)?))
-            }),
-        };
-        // What the two head joints nearest a wall end can take together.
-        let slack = match (head_joint, range) {
-            (Some(head), Some((_, max))) => max
-                .checked_sub(head)
-                .and_then(|d| d.checked_mul(Rational::integer(schema::ABSORB_JOINTS))),
-            _ => None,
-        };
-        let absorb = match edge.get("absorb").map(|s| &s.value) {
-            Some(Typed::Length(v)) => Some(*v),
-            _ => slack.and_then(|slack| {
-                let capped = schema::DEFAULT_ABSORB.rational()?.min(slack);
-                Some(if capped.is_negative() {
-                    Rational::ZERO
-                } else {
-                    capped
-                })
-            }),
-        };
-
-        if let (Some(head), Some((min, max))) = (head_joint, range) {
+    /// Reports the head joint outside its range, an `absorb` the range cannot take and a
+    /// minimum cut longer than the unit; `true` when there is none.
+    fn contradictions(&mut self, module: ModuleId, s: &Sections, v: &Values) -> bool {
+        let mut none = true;
+        let edge = &v.edge;
+        if let (Some(head), Some((min, max))) = (v.head_joint, edge.joint_range) {
             if head < min || head > max {
-                complete = false;
-                self.head_joint_outside_range(module, pattern, edge, layout, head, (min, max));
-            } else if let (Some(absorb), Some(slack), Some(set)) = (absorb, slack, edge.get("absorb")) {
+                none = false;
+                self.head_joint_outside_range(module, s.pattern, s.edge, s.layout, head, (min, max));
+            } else if let (Some(absorb), Some(slack), Some(set)) =
+                (edge.absorb, edge.slack, s.edge.get("absorb"))
+            {
                 if absorb > slack {
-                    complete = false;
-                    self.absorb_too_large(module, pattern, edge, set, (absorb, slack, head, max));
+                    none = false;
+                    self.absorb_too_large(module, s.pattern, s.edge, set, (absorb, slack, head, max));
                 }
             }
         }
-        if let (Some(min_cut), Some(length), Some(set), Some(size_set)) =
-            (min_cut, length, edge.get("min_cut"), size_set)
+        let size_set = s.block.get("size").or(s.block.get("unit"));
+        if let (Some(min_cut), Some([length, _, _]), Some(set), Some(size_set)) =
+            (edge.min_cut, v.size, s.edge.get("min_cut"), size_set)
         {
             if min_cut > length {
-                complete = false;
+                none = false;
                 let d = Diagnostic::error(
                     Code::E0307,
                     set.span,
@@ -292,43 +297,7 @@ impl Checker<'_> {
                 self.emit(module, d);
             }
         }
-        if !complete {
-            return None;
-        }
-        let [length, width, height] = size?;
-        let (range_min, range_max) = range?;
-        Some(AsmRep {
-            format: ASMREP_FORMAT.into(),
-            length_unit: asmrep::LengthUnit::Millimetre,
-            block: asmrep::Block {
-                format: block.format.clone(),
-                length: length.to_f64(),
-                width: width.to_f64(),
-                height: height.to_f64(),
-                material,
-            },
-            pattern: asmrep::Pattern {
-                bond: from_name(bond?.name)?,
-                offset: offset?.to_f64(),
-                head_joint: head_joint?.to_f64(),
-                bed_joint: bed_joint?.to_f64(),
-            },
-            layout: asmrep::Layout {
-                align: from_name(align?.name)?,
-                opening,
-                anchor: from_name(anchor?.name)?,
-                mode: from_name(mode?)?,
-                shift: shift?.to_f64(),
-                edge: asmrep::Edge {
-                    min_cut: min_cut?.to_f64(),
-                    joint_range: asmrep::LengthRange {
-                        min: range_min.to_f64(),
-                        max: range_max.to_f64(),
-                    },
-                    absorb: absorb?.to_f64(),
-                },
-            },
-        })
+        none
     }
 
     fn opening_without_opening_center(
@@ -487,6 +456,136 @@ impl Checker<'_> {
             }
         }
         Some(value)
+    }
+}
+
+/// The sections lowered together; `edge` is empty when the layout has none.
+struct Sections<'a> {
+    block: &'a Evaluated,
+    pattern: &'a Evaluated,
+    layout: &'a Evaluated,
+    edge: &'a Evaluated,
+}
+
+/// Records where each written field is, for the compiler's diagnostics.
+fn record_spans(s: &Sections, spans: &mut RuleSpans) {
+    for section in [s.block, s.pattern, s.layout, s.edge] {
+        for set in &section.fields {
+            for path in set.field.json_paths {
+                spans.insert(*path, set.span);
+            }
+        }
+    }
+}
+
+/// Every lowered value; `None` where it is invalid, or missing without a default.
+struct Values {
+    size: Option<[Rational; 3]>,
+    material: Option<String>,
+    bond: Option<&'static EnumValue>,
+    offset: Option<Rational>,
+    head_joint: Option<Rational>,
+    bed_joint: Option<Rational>,
+    align: Option<&'static EnumValue>,
+    anchor: Option<&'static EnumValue>,
+    mode: Option<&'static str>,
+    shift: Option<Rational>,
+    opening: Option<String>,
+    edge: EdgeValues,
+}
+
+impl Values {
+    fn asmrep(self, block: &Evaluated) -> Option<AsmRep> {
+        let [length, width, height] = self.size?;
+        let (range_min, range_max) = self.edge.joint_range?;
+        Some(AsmRep {
+            format: ASMREP_FORMAT.into(),
+            length_unit: asmrep::LengthUnit::Millimetre,
+            block: asmrep::Block {
+                format: block.format.clone(),
+                length: length.to_f64(),
+                width: width.to_f64(),
+                height: height.to_f64(),
+                material: self.material,
+            },
+            pattern: asmrep::Pattern {
+                bond: from_name(self.bond?.name)?,
+                offset: self.offset?.to_f64(),
+                head_joint: self.head_joint?.to_f64(),
+                bed_joint: self.bed_joint?.to_f64(),
+            },
+            layout: asmrep::Layout {
+                align: from_name(self.align?.name)?,
+                opening: self.opening,
+                anchor: from_name(self.anchor?.name)?,
+                mode: from_name(self.mode?)?,
+                shift: self.shift?.to_f64(),
+                edge: asmrep::Edge {
+                    min_cut: self.edge.min_cut?.to_f64(),
+                    joint_range: asmrep::LengthRange {
+                        min: range_min.to_f64(),
+                        max: range_max.to_f64(),
+                    },
+                    absorb: self.edge.absorb?.to_f64(),
+                },
+            },
+        })
+    }
+}
+
+/// The edge policy's values, written or computed by the table's rule.
+struct EdgeValues {
+    min_cut: Option<Rational>,
+    joint_range: Option<(Rational, Rational)>,
+    /// What the head joints nearest a wall end can take together.
+    slack: Option<Rational>,
+    absorb: Option<Rational>,
+}
+
+fn edge_values(edge: &Evaluated, unit_length: Option<Rational>, head_joint: Option<Rational>) -> EdgeValues {
+    let not_below_zero = |v: Rational| if v.is_negative() { Rational::ZERO } else { v };
+    let min_cut = match (edge.get("min_cut").map(|s| &s.value), computed(edge, "min_cut")) {
+        (Some(Typed::Length(v)), _) => Some(*v),
+        (_, Computed::ShareOfUnitLength(share)) => unit_length.and_then(|l| l.checked_mul(share.rational()?)),
+        _ => None,
+    };
+    let joint_range = match (
+        edge.get("joint_range").map(|s| &s.value),
+        computed(edge, "joint_range"),
+    ) {
+        (Some(Typed::Range(a, b)), _) => Some((*a, *b)),
+        (_, Computed::AroundHeadJoint { below, above }) => head_joint.and_then(|head| {
+            let min = not_below_zero(head.checked_sub(below.rational()?)?);
+            Some((min, head.checked_add(above.rational()?)?))
+        }),
+        _ => None,
+    };
+    let slack = match (head_joint, joint_range) {
+        (Some(head), Some((_, max))) => max
+            .checked_sub(head)
+            .and_then(|d| d.checked_mul(Rational::integer(schema::ABSORB_JOINTS))),
+        _ => None,
+    };
+    let absorb = match (edge.get("absorb").map(|s| &s.value), computed(edge, "absorb")) {
+        (Some(Typed::Length(v)), _) => Some(*v),
+        (_, Computed::CappedByJointRange(most)) => {
+            slack.and_then(|slack| Some(not_below_zero(most.rational()?.min(slack))))
+        }
+        _ => None,
+    };
+    EdgeValues {
+        min_cut,
+        joint_range,
+        slack,
+        absorb,
+    }
+}
+
+/// The table's rule for the computed default of `field`.
+fn computed(section: &Evaluated, field: &str) -> Computed {
+    match section.kind.field(field).map(|f| f.default) {
+        Some(DefaultRule::Computed(rule)) => rule,
+        _ => unreachable!("the table computes the default of `{field}`"),
     }
 }
 

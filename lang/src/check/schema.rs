@@ -183,8 +183,8 @@ pub enum DefaultRule {
     Value(Literal),
     /// Implied by the value of the named enum field (see [`EnumValue::implies`]).
     FromEnum(&'static str),
-    /// Computed from other fields when lowering; the text says how.
-    Computed(&'static str),
+    /// Computed from other fields when lowering.
+    Computed(Computed),
     /// A nested section: each of its fields has its own default.
     Section,
 }
@@ -198,8 +198,44 @@ impl DefaultRule {
             DefaultRule::Null => "none".into(),
             DefaultRule::Value(v) => v.to_asm(),
             DefaultRule::FromEnum(field) => format!("set by `{field}`"),
-            DefaultRule::Computed(how) => how.into(),
+            DefaultRule::Computed(how) => how.describe(),
             DefaultRule::Section => "the defaults of its fields".into(),
+        }
+    }
+}
+
+/// A default computed from other fields when lowering, with its constants: the lowering reads
+/// them here, and docs and hover describe them from here.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Computed {
+    /// This share of the unit length (`min_cut`).
+    ShareOfUnitLength(Literal),
+    /// The head joint less `below` .. plus `above`, not below 0 mm (`joint_range`).
+    AroundHeadJoint { below: Literal, above: Literal },
+    /// This, or less if the joint range lets the [`ABSORB_JOINTS`] joints nearest a wall end take
+    /// less (`absorb`).
+    CappedByJointRange(Literal),
+}
+
+impl Computed {
+    /// The rule in words, for docs and hover.
+    pub fn describe(self) -> String {
+        match self {
+            Computed::ShareOfUnitLength(share) => {
+                let share = match share {
+                    Literal::Ratio(1, 4) => "a quarter".to_string(),
+                    other => other.to_asm(),
+                };
+                format!("{share} of the unit length")
+            }
+            Computed::AroundHeadJoint { below, above } => format!(
+                "head_joint - {} .. head_joint + {} (not below 0 mm)",
+                below.to_asm(),
+                above.to_asm()
+            ),
+            Computed::CappedByJointRange(most) => {
+                format!("{}, or less if the joint range allows less", most.to_asm())
+            }
         }
     }
 }
@@ -374,14 +410,6 @@ pub static ENUMS: &[&EnumSpec] = &[&BOND, &ALIGN, &ANCHOR, &MODE];
 /// may be at most `ABSORB_JOINTS × (joint_range.max − head_joint)`.
 pub const ABSORB_JOINTS: i128 = 2;
 
-/// The default tolerance of the head joint below and above its nominal width.
-pub const JOINT_TOLERANCE_BELOW: Literal = Literal::Length(2, 1);
-pub const JOINT_TOLERANCE_ABOVE: Literal = Literal::Length(4, 1);
-/// The remainder absorbed by default (capped to what the joint range allows).
-pub const DEFAULT_ABSORB: Literal = Literal::Length(5, 1);
-/// The shortest cut by default, as a fraction of the unit length.
-pub const DEFAULT_MIN_CUT_OF_LENGTH: Literal = Literal::Ratio(1, 4);
-
 pub static FIELDS: &[FieldSpec] = &[
     FieldSpec {
         section: SectionKind::Block,
@@ -531,7 +559,7 @@ pub static FIELDS: &[FieldSpec] = &[
         name: "min_cut",
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
-        default: DefaultRule::Computed("a quarter of the unit length"),
+        default: DefaultRule::Computed(Computed::ShareOfUnitLength(Literal::Ratio(1, 4))),
         json_paths: &[RulePath::LayoutEdgeMinCut],
         symbol: "s_min",
         meaning: "no cut unit is shorter than this",
@@ -542,7 +570,10 @@ pub static FIELDS: &[FieldSpec] = &[
         name: "joint_range",
         ty: FieldType::LengthRange,
         bounds: Bounds::NonNegative,
-        default: DefaultRule::Computed("head_joint - 2 mm .. head_joint + 4 mm (not below 0 mm)"),
+        default: DefaultRule::Computed(Computed::AroundHeadJoint {
+            below: Literal::Length(2, 1),
+            above: Literal::Length(4, 1),
+        }),
         json_paths: &[RulePath::LayoutEdgeJointRange],
         symbol: "J_range",
         meaning: "every head joint stays inside this range, also where remainders are absorbed",
@@ -553,7 +584,7 @@ pub static FIELDS: &[FieldSpec] = &[
         name: "absorb",
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
-        default: DefaultRule::Computed("5 mm, or less if the joint range allows less"),
+        default: DefaultRule::Computed(Computed::CappedByJointRange(Literal::Length(5, 1))),
         json_paths: &[RulePath::LayoutEdgeAbsorb],
         symbol: "ε_adj",
         meaning: "a remainder at a wall end up to this is absorbed by widening the two nearest head joints",
