@@ -1,8 +1,7 @@
 //! `asmc compile`: rules + geometry → one task spec per wall.
 
 use crate::inputs::{self, Failure};
-use asmrep::compile::{self, input};
-use asmrep::spec::{self, SpecDiagnostic};
+use asmrep::compile::input;
 use rayon::prelude::*;
 use std::io::{IsTerminal, Write};
 use std::path::PathBuf;
@@ -62,24 +61,15 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
     }
     let names = file_names(&model, &chosen, args.format);
     let progress = Progress::new(chosen.len());
+    let job = rules.with(&model);
     let one_wall = |(&wall, name): (&usize, &String)| {
-        let elem = &model.walls[wall];
-        let compiled = compile::compile(&rules.rules, &rules.spans, elem);
-        let written = match &compiled.layout {
-            Some(layout) if !compiled.has_errors() => {
-                let source = spec::Source::new(
-                    &rules.file.name,
-                    rules.file.text.as_bytes(),
-                    &model.name,
-                    model.bytes.as_ref(),
-                    &elem.wall.id,
-                );
-                let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &compiled.diagnostics);
+        let wall = job.compile(&model.walls[wall]);
+        let written = match wall.spec() {
+            Some(spec) => {
                 let write = |w: &mut dyn Write| match args.format {
-                    None => spec::write(w, &source, &rules.rules, layout, &diagnostics),
+                    None => spec.write(w),
                     Some(format) => {
-                        let task = spec::to_task_spec(&source, &rules.rules, layout, &diagnostics);
-                        w.write_all(crate::export::render(&task, format, &args.export).as_bytes())
+                        w.write_all(crate::export::render(&spec.task_spec(), format, &args.export).as_bytes())
                     }
                 };
                 let target = match (&args.out_dir, &args.output) {
@@ -96,11 +86,11 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
                         .map_err(|e| format!("cannot write the spec: {e}")),
                 }
             }
-            _ => Ok(None),
+            None => Ok(None),
         };
         progress.tick();
         WallResult {
-            diagnostics: compiled.diagnostics,
+            diagnostics: wall.diagnostics,
             written,
         }
     };

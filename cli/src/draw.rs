@@ -81,7 +81,8 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
         return Err(Failure::Usage);
     }
     let (rules, model) = args.inputs.read()?;
-    let wall = inputs::compile_one(&rules, &model, inputs::Shown::All)?;
+    let job = rules.with(&model);
+    let wall = inputs::compile_one(&job, &model, inputs::Shown::All)?;
     let mut options = DrawOptions::new(args.difficulty);
     options.notes = args
         .hide_note
@@ -90,7 +91,12 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
     options.notes = args.show_note.iter().fold(options.notes, |n, &note| n.with(note));
     options.project.clone_from(&args.project);
     options.drawing_number.clone_from(&args.drawing_no);
-    let svg = draw::drawing_svg(&rules.rules, wall.elem, &wall.layout, &options);
+    let svg = draw::drawing_svg(
+        &rules.rules,
+        wall.elem,
+        wall.layout.as_ref().expect("compile_one lays the wall"),
+        &options,
+    );
     let bytes = match format {
         Format::Svg => svg.into_bytes(),
         Format::Png => {

@@ -190,8 +190,14 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
         file.wall.as_deref(),
     )
     .map_err(code)?;
-    let wall = inputs::compile_one(&rules, &model, inputs::Shown::Errors).map_err(code)?;
-    let svg = draw::drawing_svg(&rules.rules, wall.elem, &wall.layout, &options);
+    let job = rules.with(&model);
+    let wall = inputs::compile_one(&job, &model, inputs::Shown::Errors).map_err(code)?;
+    let svg = draw::drawing_svg(
+        &rules.rules,
+        wall.elem,
+        wall.layout.as_ref().expect("compile_one lays the wall"),
+        &options,
+    );
     let png = svg_to_png(&svg, PngSize::Dpi(DRAWING_DPI)).map_err(|e| bad(e.to_string()))?;
     let name = folder
         .file_name()

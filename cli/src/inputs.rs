@@ -3,8 +3,9 @@
 
 use crate::files::{self, FileBytes, ModelError};
 use asmrep::asmrep::{AsmRep, RuleSpans};
-use asmrep::compile::{input, WallLayout};
+use asmrep::compile::input;
 use asmrep::elem::{ExtractOptions, LoadError};
+use asmrep::pipeline::{Inputs, Wall};
 use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -73,6 +74,19 @@ pub struct Rules {
     pub file: SourceFile,
     pub rules: AsmRep,
     pub spans: RuleSpans,
+}
+
+impl Rules {
+    /// The rules with the model they are compiled against, for [`asmrep::pipeline`].
+    pub fn with<'a>(&'a self, model: &'a Model) -> Inputs<'a> {
+        Inputs::new(
+            &self.rules,
+            &self.spans,
+            &self.file,
+            &model.name,
+            model.bytes.as_ref(),
+        )
+    }
 }
 
 /// Reads rules: a `.asm` rule file (checked; its errors are reported) or, for `.json`, the
@@ -188,13 +202,6 @@ pub fn choose_walls(model: &Model, all: bool) -> Result<Vec<usize>, Failure> {
     }
 }
 
-/// The one wall of the model compiled with the rules, for `render` and `draw`.
-pub struct OneWall<'m> {
-    pub elem: &'m ElemRep,
-    pub layout: WallLayout,
-    pub diagnostics: Vec<Diagnostic>,
-}
-
 /// Whether [`compile_one`] shows the warnings too, or only errors.
 #[derive(Clone, Copy, PartialEq, Eq)]
 pub enum Shown {
@@ -203,28 +210,21 @@ pub enum Shown {
 }
 
 /// Compiles the model's one wall (see [`choose_walls`]) and prints the diagnostics; an error in
-/// them means no layout (exit 1).
-pub fn compile_one<'m>(rules: &Rules, model: &'m Model, shown: Shown) -> Result<OneWall<'m>, Failure> {
-    let elem = &model.walls[choose_walls(model, false)?[0]];
-    let compiled = asmrep::compile::compile(&rules.rules, &rules.spans, elem);
-    let printed: Vec<Diagnostic> = compiled
+/// them means no layout (exit 1). The wall returned has a layout.
+pub fn compile_one<'a>(inputs: &'a Inputs<'a>, model: &'a Model, shown: Shown) -> Result<Wall<'a>, Failure> {
+    let wall = inputs.compile(&model.walls[choose_walls(model, false)?[0]]);
+    let printed: Vec<Diagnostic> = wall
         .diagnostics
         .iter()
         .filter(|d| shown == Shown::All || d.is_error())
         .cloned()
         .collect();
-    print_diagnostics(&rules.file, &printed);
-    match compiled.layout {
-        Some(layout) if !compiled.has_errors() => Ok(OneWall {
-            elem,
-            layout,
-            diagnostics: compiled.diagnostics,
-        }),
-        _ => {
-            eprintln!("wall {}: not drawn (errors above)", elem.wall.id);
-            Err(Failure::Input)
-        }
+    print_diagnostics(inputs.rules_file, &printed);
+    if wall.layout.is_none() {
+        eprintln!("wall {}: not drawn (errors above)", wall.elem.wall.id);
+        return Err(Failure::Input);
     }
+    Ok(wall)
 }
 
 /// Diagnostics that point at a rule are shown in the rules file; the others (about the

@@ -1,7 +1,6 @@
 //! `asmc render`: compile one wall and draw its elevation (the paper's Figure 3) as SVG.
 
 use crate::inputs::{self, Failure};
-use asmrep::spec::{self, SpecDiagnostic};
 use std::path::PathBuf;
 use std::process::ExitCode;
 
@@ -23,16 +22,9 @@ pub fn run(args: Args) -> ExitCode {
 
 fn render(args: &Args) -> Result<ExitCode, Failure> {
     let (rules, model) = args.inputs.read()?;
-    let wall = inputs::compile_one(&rules, &model, inputs::Shown::All)?;
-    let source = spec::Source::new(
-        &rules.file.name,
-        rules.file.text.as_bytes(),
-        &model.name,
-        model.bytes.as_ref(),
-        &wall.elem.wall.id,
-    );
-    let diagnostics = SpecDiagnostic::from_diagnostics(&rules.file, &wall.diagnostics);
-    let svg = asmrep::render::wall_elevation_svg(&source, &rules.rules, &wall.layout, &diagnostics);
+    let job = rules.with(&model);
+    let wall = inputs::compile_one(&job, &model, inputs::Shown::All)?;
+    let svg = wall.spec().expect("compile_one lays the wall").elevation_svg();
     inputs::write_file(&args.output, svg.as_bytes())?;
     Ok(ExitCode::SUCCESS)
 }

@@ -5,9 +5,9 @@
 //! printed before criterion's timings (`peak heap … bytes/unit`).
 
 use asmrep::asmrep::{AsmRep, RuleSpans};
-use asmrep::compile::compile;
 use asmrep::elem::{ElemRep, Opening, Wall};
-use asmrep::spec;
+use asmrep::pipeline::Inputs;
+use asmrep::SourceFile;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -92,28 +92,28 @@ fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
     }
 }
 
-/// Compiles and serialises `walls` into a discarding writer; returns the units laid.
+/// Compiles and serialises `walls` into a discarding writer through the pipeline of `asmc
+/// compile` (empty files: hashing them is not the compiler's cost); returns the units laid.
 fn compile_all(rules: &AsmRep, walls: &[ElemRep]) -> usize {
-    let spans = RuleSpans::default();
+    let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
+    let inputs = Inputs::new(rules, &spans, &rules_file, "model.json", b"");
     let mut units = 0;
     for elem in walls {
-        let compiled = compile(rules, &spans, elem);
-        let layout = compiled.layout.expect("the benchmark walls compile");
-        let source = spec::Source::new("rules.json", b"", "model.json", b"", &elem.wall.id);
-        spec::write(&mut std::io::sink(), &source, rules, &layout, &[]).unwrap();
-        units += layout.units.len();
+        let wall = inputs.compile(elem);
+        let spec = wall.spec().expect("the benchmark walls compile");
+        spec.write(&mut std::io::sink()).unwrap();
+        units += spec.layout.units.len();
     }
     units
 }
 
 /// Bytes the spec takes per unit, to relate throughput to output size.
 fn bytes_per_unit(rules: &AsmRep, elem: &ElemRep) -> f64 {
-    let compiled = compile(rules, &RuleSpans::default(), elem);
-    let layout = compiled.layout.unwrap();
-    let source = spec::Source::new("rules.json", b"", "model.json", b"", &elem.wall.id);
-    let mut out = Vec::new();
-    spec::write(&mut out, &source, rules, &layout, &[]).unwrap();
-    out.len() as f64 / layout.units.len() as f64
+    let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
+    let inputs = Inputs::new(rules, &spans, &rules_file, "model.json", b"");
+    let wall = inputs.compile(elem);
+    let spec = wall.spec().unwrap();
+    spec.to_vec().len() as f64 / spec.layout.units.len() as f64
 }
 
 /// Runs `walls` once under the counting allocator; prints the peak heap per unit of the

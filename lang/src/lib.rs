@@ -1,9 +1,9 @@
 //! asmrep: the `.asm` rule language, the IFC reader and the IR compiler.
 //!
 //! The modules follow the data: text → [`syntax`] → [`check`] → [`asmrep`] (the lowered rules)
-//! and IFC → [`elem`] (the ElemRep); both → `compile` → `spec` (the task spec), which
-//! [`verify`] re-checks and [`render`], [`draw`] and [`export`] turn into pictures and other
-//! formats.
+//! and IFC → [`elem`] (the ElemRep); both → `compile` → `spec` (the task spec), run in that order
+//! by [`pipeline`], the one entry of every front end. [`verify`] re-checks a spec; [`render`],
+//! [`draw`] and [`export`] turn it into pictures and other formats.
 //!
 //! Everything here is pure and deterministic: inputs arrive as text or bytes, imports through
 //! the [`check::FileSystem`] a caller provides, and outputs leave as strings or through a
@@ -19,6 +19,7 @@ pub mod draw;
 pub mod elem;
 pub mod export;
 pub mod grammar;
+pub mod pipeline;
 pub mod render;
 pub mod report;
 pub mod source;

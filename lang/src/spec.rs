@@ -138,18 +138,6 @@ pub struct SpecGap {
     pub x_max: f64,
 }
 
-impl Source {
-    pub fn new(rules: &str, rules_bytes: &[u8], model: &str, model_bytes: &[u8], wall_id: &str) -> Source {
-        Source {
-            rules: rules.to_string(),
-            rules_sha256: sha256_hex(rules_bytes),
-            model: model.to_string(),
-            model_sha256: sha256_hex(model_bytes),
-            wall_id: wall_id.to_string(),
-        }
-    }
-}
-
 /// A compile diagnostic as the spec carries it: located in the rules file when it points at a
 /// rule (1-based line, character column).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -440,35 +428,6 @@ pub fn write<W: Write + ?Sized>(
         b"\n  ]\n}\n"
     });
     o.finish()
-}
-
-/// The spec of a compiled wall in memory, with its diagnostics located in `rules_file` (for
-/// tools and tests; `asmc compile` streams with [`write`]).
-pub fn to_vec(
-    source: &Source,
-    rules: &AsmRep,
-    rules_file: &SourceFile,
-    layout: &WallLayout,
-    diagnostics: &[Diagnostic],
-) -> Vec<u8> {
-    let diagnostics = SpecDiagnostic::from_diagnostics(rules_file, diagnostics);
-    let mut out = Vec::new();
-    write(&mut out, source, rules, layout, &diagnostics).expect("writing to memory cannot fail");
-    out
-}
-
-/// The spec of a compiled wall as a reader of the file sees it: written, then read back, so
-/// that what is drawn or exported from it is exactly what the spec file holds (rounding
-/// included).
-pub fn to_task_spec(
-    source: &Source,
-    rules: &AsmRep,
-    layout: &WallLayout,
-    diagnostics: &[SpecDiagnostic],
-) -> TaskSpec {
-    let mut bytes = Vec::new();
-    write(&mut bytes, source, rules, layout, diagnostics).expect("writing to memory cannot fail");
-    serde_json::from_slice(&bytes).expect("the writer writes task specs")
 }
 
 fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {

@@ -7,8 +7,9 @@
 //! independent verifier, and compiling again must give the same bytes. A case whose inputs
 //! have errors snapshots its diagnostics (`diagnostics.snap`) instead.
 
-use asmrep::compile::{compile, input};
-use asmrep::spec::{self, TaskSpec};
+use asmrep::compile::input;
+use asmrep::pipeline::Inputs;
+use asmrep::spec::TaskSpec;
 use asmrep::SourceFile;
 use std::path::Path;
 
@@ -37,29 +38,16 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
             )
         })?
         .walls;
-    let compiled = compile(&rules, &spans, &walls[0]);
-    if compiled.has_errors() {
-        return Err(asmrep::report::render_human_or_plain(
+    let inputs = Inputs::new(&rules, &spans, rules_file, "elem.json", model);
+    let wall = inputs.compile(&walls[0]);
+    match wall.spec() {
+        Some(spec) => Ok(spec.to_vec()),
+        None => Err(asmrep::report::render_human_or_plain(
             rules_file,
-            &compiled.diagnostics,
+            &wall.diagnostics,
             false,
-        ));
+        )),
     }
-    let layout = compiled.layout.expect("no errors, so a layout");
-    let source = spec::Source::new(
-        "rules.json",
-        rules_file.text.as_bytes(),
-        "elem.json",
-        model,
-        &walls[0].wall.id,
-    );
-    Ok(spec::to_vec(
-        &source,
-        &rules,
-        rules_file,
-        &layout,
-        &compiled.diagnostics,
-    ))
 }
 
 fn run_case(dir: &Path) {
@@ -77,6 +65,7 @@ fn run_case(dir: &Path) {
             Ok(bytes) => {
                 let text = String::from_utf8(bytes.clone()).expect("the spec is UTF-8");
                 let parsed: TaskSpec = serde_json::from_str(&text).expect("the spec parses as a TaskSpec");
+                assert_eq!(parsed.source.rules, name, "the spec names the rules file it came from");
                 let report = asmrep::verify::verify(&parsed);
                 assert!(report.failures.is_empty(), "verify fails: {:#?}", report.failures);
                 assert_eq!(spec_bytes(&rules_file, &model).as_ref(), Ok(bytes), "compiling twice differs");

@@ -5,7 +5,8 @@
 use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Mode, RuleSpans};
 use asmrep::compile::compile;
 use asmrep::elem::{ElemRep, Opening, Reference, Wall};
-use asmrep::spec::{self, SpecKind, TaskSpec};
+use asmrep::pipeline::Inputs;
+use asmrep::spec::{SpecKind, TaskSpec};
 use asmrep::verify::verify;
 use asmrep::SourceFile;
 use proptest::prelude::*;
@@ -130,20 +131,9 @@ fn fit(rules: &mut AsmRep, elem: &mut ElemRep) {
 
 /// The spec bytes, or `None` when the inputs have errors.
 fn spec_of(rules: &AsmRep, elem: &ElemRep) -> Option<Vec<u8>> {
-    let compiled = compile(rules, &RuleSpans::default(), elem);
-    if compiled.has_errors() {
-        return None;
-    }
-    let layout = compiled.layout?;
-    let source = spec::Source::new("rules.json", b"", "elem.json", b"", &elem.wall.id);
-    let rules_file = SourceFile::new("rules.json", "");
-    Some(spec::to_vec(
-        &source,
-        rules,
-        &rules_file,
-        &layout,
-        &compiled.diagnostics,
-    ))
+    let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
+    let inputs = Inputs::new(rules, &spans, &rules_file, "elem.json", b"");
+    Some(inputs.compile(elem).spec()?.to_vec())
 }
 
 fn parse(bytes: &[u8]) -> TaskSpec {

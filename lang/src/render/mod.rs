@@ -5,21 +5,6 @@ pub mod elevation;
 
 pub use elevation::elevation_svg;
 
-use crate::asmrep::AsmRep;
-use crate::compile::WallLayout;
-use crate::spec::{self, SpecDiagnostic};
-
-/// The elevation of a compiled wall, drawn from its task spec exactly as `asmc compile` writes
-/// it (so `asmc render` and the editor's preview show what the spec file holds).
-pub fn wall_elevation_svg(
-    source: &spec::Source,
-    rules: &AsmRep,
-    layout: &WallLayout,
-    diagnostics: &[SpecDiagnostic],
-) -> String {
-    elevation_svg(&spec::to_task_spec(source, rules, layout, diagnostics))
-}
-
 /// `v` rounded to `decimals` decimals, without trailing zeros, −0 as 0: the one number format of
 /// the SVG we write, so that a drawing is byte-identical for identical inputs.
 pub(crate) fn number(v: f64, decimals: usize) -> String {

@@ -2,9 +2,9 @@
 //! the model associated with it (see [`crate::config`]), drawn by the renderer of `asmc render`.
 
 use crate::documents::Document;
-use asmrep::compile::{self, Compiled, UnitKind};
-use asmrep::spec::{self, SpecDiagnostic};
-use asmrep::{ElemRep, SourceFile};
+use asmrep::compile::UnitKind;
+use asmrep::pipeline::Inputs;
+use asmrep::ElemRep;
 use serde::{Deserialize, Serialize};
 
 /// The request's parameters: `{textDocument: {uri}}`.
@@ -86,10 +86,11 @@ impl Model {
 /// The model a document is compiled against, or why there is none.
 pub type Association<'a> = Result<&'a Model, String>;
 
-fn compiled<'m>(
-    document: &Document,
-    association: Association<'m>,
-) -> Result<(&'m Model, &'m ElemRep, Compiled), String> {
+/// The document's rules with the model they are compiled against, or why there are none.
+fn inputs<'a>(
+    document: &'a Document,
+    association: Association<'a>,
+) -> Result<(Inputs<'a>, &'a ElemRep), String> {
     let model = association?;
     let analysis = &document.analysis;
     let Some(rules) = &analysis.asmrep else {
@@ -99,46 +100,39 @@ fn compiled<'m>(
             "this file has no rules (only definitions): nothing to lay".into()
         });
     };
-    let elem = model.wall();
-    Ok((model, elem, compile::compile(rules, &analysis.spans, elem)))
+    let inputs = Inputs::new(
+        rules,
+        &analysis.spans,
+        &document.source,
+        &model.name,
+        &model.bytes,
+    );
+    Ok((inputs, model.wall()))
 }
 
 /// The compiler's diagnostics of the document's rules on its wall (none without a wall).
 pub fn wall_diagnostics(document: &Document, association: Association) -> Vec<asmrep::Diagnostic> {
-    compiled(document, association).map_or_else(|_| Vec::new(), |(_, _, c)| c.diagnostics)
+    inputs(document, association)
+        .map_or_else(|_| Vec::new(), |(inputs, elem)| inputs.compile(elem).diagnostics)
 }
 
 pub fn preview(document: &Document, association: Association) -> PreviewResult {
-    let (model, elem, compiled) = match compiled(document, association) {
-        Ok(done) => done,
+    let (inputs, elem) = match inputs(document, association) {
+        Ok(found) => found,
         Err(why) => return PreviewResult::message(why),
     };
-    let analysis = &document.analysis;
-    let Some(layout) = compiled.layout.as_ref().filter(|_| !compiled.has_errors()) else {
-        let first = compiled.diagnostics.iter().find(|d| d.is_error());
+    let wall = inputs.compile(elem);
+    let Some(spec) = wall.spec() else {
+        let first = wall.diagnostics.iter().find(|d| d.is_error());
         return PreviewResult::message(format!(
             "wall {} cannot be laid: {}",
             elem.wall.id,
             first.map_or("the compiler stopped", |d| d.message.as_str())
         ));
     };
-    let rules = analysis.asmrep.as_ref().expect("compiled rules");
-    let file = SourceFile::new(document.source.name.clone(), document.text());
-    let source = spec::Source::new(
-        &file.name,
-        file.text.as_bytes(),
-        &model.name,
-        &model.bytes,
-        &elem.wall.id,
-    );
-    let diagnostics = SpecDiagnostic::from_diagnostics(&file, &compiled.diagnostics);
+    let layout = spec.layout;
     PreviewResult {
-        svg: Some(asmrep::render::wall_elevation_svg(
-            &source,
-            rules,
-            layout,
-            &diagnostics,
-        )),
+        svg: Some(spec.elevation_svg()),
         units: Some(layout.units.len()),
         cut: Some(layout.units.iter().filter(|u| u.kind == UnitKind::Cut).count()),
         courses: Some(layout.courses.len()),
