@@ -4,10 +4,17 @@
 //! checks that `asmc compile --format …` writes the same, and checks them against the spec they
 //! came from: the CSV's totals against the spec's counts, the ROS document's poses and metadata
 //! against the units in laying order.
+//!
+//! An export up to `FULL_SNAPSHOT_MAX` is snapshotted in full (every exporter is, on the small
+//! wall `small_wall_one_opening`); a larger one (a paper wall's) is pinned by its SHA-256 in
+//! `summary.snap`, beside the summary of the spec it came from.
+
+mod support;
 
 use asmrep::spec::{SpecKind, TaskSpec};
 use std::path::{Path, PathBuf};
 use std::process::Command;
+use support::summary::{self, FULL_SNAPSHOT_MAX};
 
 fn asmc(args: &[&str]) -> String {
     let output = Command::new(env!("CARGO_BIN_EXE_asmc"))
@@ -93,11 +100,20 @@ fn run_case(dir: &Path) {
         text.replace(spec_path.parent().unwrap().to_str().unwrap(), "<scratch>")
             .replace(root.to_str().unwrap(), "<root>")
     };
+    let mut digests = Vec::new();
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
-        insta::assert_snapshot!("usda", stable(&usda));
-        insta::assert_snapshot!("ros", stable(&ros));
-        insta::assert_snapshot!("ros_yaml", stable(&ros_yaml));
-        insta::assert_snapshot!("csv", stable(&csv));
+        for (name, exported) in [("usda", &usda), ("ros", &ros), ("ros_yaml", &ros_yaml), ("csv", &csv)] {
+            let exported = stable(exported);
+            if exported.len() <= FULL_SNAPSHOT_MAX {
+                insta::assert_snapshot!(name, exported);
+            } else {
+                digests.push((name, exported));
+            }
+        }
+        if !digests.is_empty() {
+            let named: Vec<(&str, &[u8])> = digests.iter().map(|(n, e)| (*n, e.as_bytes())).collect();
+            insta::assert_snapshot!("summary", format!("{}{}", summary::summary(&spec), summary::digests(&named)));
+        }
     });
     std::fs::remove_dir_all(&scratch).unwrap();
 }

@@ -2,16 +2,21 @@
 //! rules (`rules.asm`, or `rules.json` in the AsmRep JSON form) and `elem.json` (ElemRep or
 //! ElemFile JSON; its first wall is compiled).
 //!
-//! A case that compiles snapshots its task spec (`spec.snap`) and its elevation drawing
-//! (`elevation.snap`, SVG); the spec must pass the
-//! independent verifier, and compiling again must give the same bytes. A case whose inputs
-//! have errors snapshots its diagnostics (`diagnostics.snap`) instead.
+//! A case that compiles must pass the independent verifier, draw each unit once with its kind
+//! in its elevation, and give the same bytes when compiled again. Its task spec (`spec.snap`)
+//! and elevation drawing (`elevation.snap`, SVG) are snapshotted in full when both are small;
+//! a larger wall (the paper's) is pinned by its summary and the SHA-256 of both outputs
+//! (`summary.snap`), which a person can review. A case whose inputs have errors snapshots its
+//! diagnostics (`diagnostics.snap`) instead.
+
+mod support;
 
 use asmrep::compile::input;
 use asmrep::pipeline::Inputs;
 use asmrep::spec::TaskSpec;
 use asmrep::SourceFile;
 use std::path::Path;
+use support::summary::{self, FULL_SNAPSHOT_MAX};
 
 fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> {
     let (rules, spans) = if rules_file.name.ends_with(".asm") {
@@ -50,6 +55,29 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
     }
 }
 
+/// Every unit is drawn once, titled with its id and kind (`<title>c0u1 cut 145 mm</title>`).
+fn check_elevation(svg: &str, spec: &TaskSpec) {
+    let mut drawn: Vec<String> = svg
+        .split("<title>")
+        .skip(2) // the drawing's own title, then one per unit
+        .map(|title| title.split(' ').take(2).collect::<Vec<_>>().join(" "))
+        .collect();
+    let mut units: Vec<String> = spec
+        .units
+        .iter()
+        .map(|u| {
+            format!(
+                "{} {}",
+                u.id,
+                serde_json::to_value(u.kind).unwrap().as_str().unwrap()
+            )
+        })
+        .collect();
+    drawn.sort_unstable();
+    units.sort_unstable();
+    assert_eq!(drawn, units, "the elevation draws each unit once, with its kind");
+}
+
 fn run_case(dir: &Path) {
     let name = if dir.join("rules.asm").exists() {
         "rules.asm"
@@ -69,8 +97,15 @@ fn run_case(dir: &Path) {
                 let report = asmrep::verify::verify(&parsed);
                 assert!(report.failures.is_empty(), "verify fails: {:#?}", report.failures);
                 assert_eq!(spec_bytes(&rules_file, &model).as_ref(), Ok(bytes), "compiling twice differs");
-                insta::assert_snapshot!("spec", text);
-                insta::assert_snapshot!("elevation", asmrep::render::elevation_svg(&parsed));
+                let elevation = asmrep::render::elevation_svg(&parsed);
+                check_elevation(&elevation, &parsed);
+                if text.len().max(elevation.len()) <= FULL_SNAPSHOT_MAX {
+                    insta::assert_snapshot!("spec", text);
+                    insta::assert_snapshot!("elevation", elevation);
+                } else {
+                    let digests = summary::digests(&[("spec.json", bytes), ("elevation.svg", elevation.as_bytes())]);
+                    insta::assert_snapshot!("summary", format!("{}{digests}", summary::summary(&parsed)));
+                }
             }
             Err(diagnostics) => insta::assert_snapshot!("diagnostics", diagnostics),
         }

@@ -4,3 +4,7 @@
 /// The scripted model endpoint lives with the model client's own tests.
 #[path = "../../../formalize/tests/support/mock_model.rs"]
 pub mod mock_model;
+
+/// The reviewable summary of a large task spec, shared with the core's golden tests.
+#[path = "../../../lang/tests/support/summary.rs"]
+pub mod summary;

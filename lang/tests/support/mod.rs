@@ -7,6 +7,8 @@ use asmrep::elem::{self, ExtractOptions, Loaded};
 use asmrep::SourceFile;
 use std::path::{Path, PathBuf};
 
+pub mod summary;
+
 struct TestDisk;
 
 impl FileSystem for TestDisk {
