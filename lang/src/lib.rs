@@ -18,6 +18,7 @@ pub mod diagnostic;
 pub mod draw;
 pub mod elem;
 pub mod export;
+pub mod format_length;
 pub mod grammar;
 pub mod pipeline;
 pub mod render;

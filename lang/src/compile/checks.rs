@@ -13,20 +13,11 @@ use super::{Course, Unit, EPS};
 use crate::asmrep::{AsmRep, RuleSpans, ASMREP_FORMAT};
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ElemRep, Opening, Wall};
+use crate::format_length::in_message;
 
 /// More units than this in one wall is a unit or geometry mistake (metres read as mm); refusing
 /// it keeps the compiler from exhausting memory.
 const MAX_UNITS: f64 = 50e6;
-
-/// A length for messages: `12 mm`, `12.5 mm`.
-fn mm(v: f64) -> String {
-    let rounded = (v * 10.0).round() / 10.0;
-    if rounded == rounded.trunc() {
-        format!("{} mm", rounded as i64)
-    } else {
-        format!("{rounded:.1} mm")
-    }
-}
 
 /// Course numbers for messages: `3, 5, 7–9`, at most a dozen spelled out.
 fn course_list(courses: impl IntoIterator<Item = usize>) -> String {
@@ -107,16 +98,20 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
         if range.min > range.max {
             bad(
                 "layout.edge.joint_range",
-                format!("runs backwards: {} .. {}", mm(range.min), mm(range.max)),
+                format!(
+                    "runs backwards: {} .. {}",
+                    in_message(range.min),
+                    in_message(range.max)
+                ),
             );
         } else if !(range.min - EPS..=range.max + EPS).contains(&p.head_joint) {
             bad(
                 "pattern.head_joint",
                 format!(
                     "is {}, outside joint_range {} .. {}: every head joint would be out of range",
-                    mm(p.head_joint),
-                    mm(range.min),
-                    mm(range.max)
+                    in_message(p.head_joint),
+                    in_message(range.min),
+                    in_message(range.max)
                 ),
             );
         }
@@ -155,8 +150,8 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
                 spans.get("block.width"),
                 format!(
                     "the unit is wider than the wall: {} units in a {} wall {}",
-                    mm(b.width),
-                    mm(wall.thickness),
+                    in_message(b.width),
+                    in_message(wall.thickness),
                     wall.id
                 ),
             )
@@ -168,9 +163,9 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
             spans.get("block.width"),
             format!(
                 "the unit ({}) is narrower than wall {} ({}): one leaf is laid, centred in the thickness",
-                mm(b.width),
+                in_message(b.width),
                 wall.id,
-                mm(wall.thickness)
+                in_message(wall.thickness)
             ),
         ));
     }
@@ -180,9 +175,9 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
             spans.get("block.height"),
             format!(
                 "no course fits: the unit ({}) is taller than wall {} ({})",
-                mm(b.height),
+                in_message(b.height),
                 wall.id,
-                mm(wall.height)
+                in_message(wall.height)
             ),
         ));
     }
@@ -251,8 +246,8 @@ pub fn first_opening_chosen(spans: &RuleSpans, elem: &ElemRep, index: usize) -> 
             elem.wall.id,
             elem.openings.len(),
             o.name.as_deref().unwrap_or(&o.id),
-            mm(o.x_min),
-            mm(o.x_max)
+            in_message(o.x_min),
+            in_message(o.x_max)
         ),
     )
     .with_hint(format!("name the opening in the layout: `opening = \"{}\"`", o.name.as_deref().unwrap_or(&o.id)))
@@ -307,9 +302,9 @@ pub fn after_layout(
                     "the top course does not reach the top of wall {}: {} courses end at {}, leaving {} below {}",
                     elem.wall.id,
                     facts.grid.count,
-                    mm(facts.grid.top()),
-                    mm(top_gap),
-                    mm(elem.wall.height)
+                    in_message(facts.grid.top()),
+                    in_message(top_gap),
+                    in_message(elem.wall.height)
                 ),
             )
             .with_label(spans.get("block.height"), "the course module is the unit height plus the bed joint")
@@ -339,8 +334,8 @@ fn opening_lines(
         let below = (z / grid.module).floor() * grid.module;
         format!(
             "the nearest course lines are {} and {}",
-            mm(below),
-            mm(below + grid.module)
+            in_message(below),
+            in_message(below + grid.module)
         )
     };
     if o.z_min > EPS {
@@ -359,9 +354,9 @@ fn opening_lines(
                     format!(
                         "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a gap of {}",
                         o.id,
-                        mm(o.z_min),
-                        mm(top),
-                        mm(gap)
+                        in_message(o.z_min),
+                        in_message(top),
+                        in_message(gap)
                     ),
                 )
                 .with_hint(lines(o.z_min)),
@@ -382,9 +377,9 @@ fn opening_lines(
                         format!(
                             "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a gap of {} over the lintel",
                             o.id,
-                            mm(o.z_max),
-                            mm(bottom),
-                            mm(gap)
+                            in_message(o.z_max),
+                            in_message(bottom),
+                            in_message(gap)
                         ),
                     )
                     .with_hint(lines(o.z_max)),
@@ -427,9 +422,9 @@ fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec
             let (x_min, x_max) = (*a as f64 / 1000.0, *b as f64 / 1000.0);
             format!(
                 "{} at x = {} .. {}{} in course {}",
-                mm(x_max - x_min),
-                mm(x_min),
-                mm(x_max),
+                in_message(x_max - x_min),
+                in_message(x_min),
+                in_message(x_max),
                 beside(x_min, x_max),
                 course_list(courses.iter().copied())
             )
@@ -445,7 +440,7 @@ fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec
             format!(
                 "{} pieces shorter than min_cut {} were dropped beside openings: {}",
                 facts.slivers.len(),
-                mm(rules.layout.edge.min_cut),
+                in_message(rules.layout.edge.min_cut),
                 lines.join("; ")
             ),
         )
@@ -494,7 +489,7 @@ fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnost
             format!(
                 "no unit fits in course {}: the {} to lay is shorter than min_cut, so it stays empty",
                 course_list(short),
-                mm(length)
+                in_message(length)
             ),
         ));
     }
@@ -517,8 +512,8 @@ fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>
                     first.course,
                     first.index,
                     first.course,
-                    mm(first.x[0]),
-                    mm(first.x[1])
+                    in_message(first.x[0]),
+                    in_message(first.x[1])
                 ),
             )
             .with_hint("they need support (a filled joint) before they are laid"),

@@ -5,7 +5,7 @@ use super::dimension::{self, Axis, Point};
 use super::sheet::{fitting_scale, scale_text, BAND, BOTTOM, DETAIL_RIGHT, NOTES_RIGHT};
 use super::svg::{Align, Svg, Text, WIDE};
 use crate::asmrep::Block;
-use crate::render::number;
+use crate::format_length::figure_on_drawing;
 
 /// Between the two views, and the room their dimensions take, mm.
 const GAP: f64 = 9.0;
@@ -62,7 +62,7 @@ impl UnitDetail {
         let below = bottom + 5.0;
         let dimension = |svg: &mut Svg, axis: Axis, at: f64, (a, b): (f64, f64), feature: f64, mm: f64| {
             let points = [Point { along: a, feature }, Point { along: b, feature }];
-            dimension::chain(svg, axis, at, &points, &[number(mm, 1)]);
+            dimension::chain(svg, axis, at, &points, &[figure_on_drawing(mm)]);
         };
         dimension(
             svg,

@@ -11,7 +11,7 @@ use super::{Note, Notes};
 use crate::asmrep::{Anchor, AsmRep};
 use crate::compile::{Unit, UnitKind, WallLayout, EPS};
 use crate::elem::ElemRep;
-use crate::render::number;
+use crate::format_length::{figure_on_drawing, on_drawing};
 
 /// ISO 128 long-dash dotted line (type 04), the line of axes and layout lines: dash, gap, dot,
 /// gap, mm.
@@ -358,12 +358,12 @@ impl<'a> Picture<'a> {
             (
                 self.head_joint_near(target([0.2, 0.4])),
                 1.0,
-                format!("head joint {} mm", number(pattern.head_joint, 1)),
+                format!("head joint {}", on_drawing(pattern.head_joint)),
             ),
             (
                 self.bed_joint_near(target([0.8, 0.6])),
                 -1.0,
-                format!("bed joint {} mm", number(pattern.bed_joint, 1)),
+                format!("bed joint {}", on_drawing(pattern.bed_joint)),
             ),
         ];
         let knee_y = view.y(self.layout.height) - 4.5;
@@ -504,7 +504,7 @@ fn chain_values(mut values: Vec<f64>, end: f64) -> Vec<f64> {
 fn segment_labels(values: &[f64]) -> Vec<String> {
     values
         .windows(2)
-        .map(|pair| number((pair[1] - pair[0]).abs(), 1))
+        .map(|pair| figure_on_drawing((pair[1] - pair[0]).abs()))
         .collect()
 }
 

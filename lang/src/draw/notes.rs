@@ -5,12 +5,8 @@ use super::sheet::{BAND, BOTTOM, LEFT, NOTES_RIGHT};
 use super::svg::{text_width, Align, Svg, Text};
 use super::{Note, Notes};
 use crate::asmrep::{Align as Line, Anchor, Bond, Mode};
-use crate::render::number;
+use crate::format_length::{figure_on_drawing, on_drawing};
 use crate::syntax::format::ratio;
-
-fn mm(v: f64) -> String {
-    format!("{} mm", number(v, 1))
-}
 
 pub(super) fn anchor_words(anchor: Anchor) -> &'static str {
     match anchor {
@@ -34,8 +30,8 @@ pub(super) fn line_reference(picture: &Picture) -> String {
     let shift = layout.shift;
     // Elevations are drawn with the wall's x to the right.
     let shifted = |what: String| match shift {
-        s if s > 0.0 => format!("{what}, shifted {} to the right", mm(s)),
-        s if s < 0.0 => format!("{what}, shifted {} to the left", mm(-s)),
+        s if s > 0.0 => format!("{what}, shifted {} to the right", on_drawing(s)),
+        s if s < 0.0 => format!("{what}, shifted {} to the left", on_drawing(-s)),
         _ => what,
     };
     match layout.align {
@@ -53,8 +49,8 @@ pub(super) fn line_reference(picture: &Picture) -> String {
                     .map_or("structure", |s| s.kind.as_str())
             );
             match shift {
-                s if s > 0.0 => format!("{} from the {face}, into the wall", mm(s)),
-                s if s < 0.0 => format!("{} behind the {face}", mm(-s)),
+                s if s > 0.0 => format!("{} from the {face}, into the wall", on_drawing(s)),
+                s if s < 0.0 => format!("{} behind the {face}", on_drawing(-s)),
                 _ => face,
             }
         }
@@ -71,9 +67,9 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
         let material = material.map_or(String::new(), |m| format!(", {m}"));
         notes.push(format!(
             "Units: {format}{} × {} × {} mm{material}.",
-            number(block.length, 1),
-            number(block.width, 1),
-            number(block.height, 1)
+            figure_on_drawing(block.length),
+            figure_on_drawing(block.width),
+            figure_on_drawing(block.height)
         ));
     } else {
         // The material has no picture: it stays, the size is left to the detail.
@@ -97,8 +93,8 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
     if stated.contains(Note::Joints) {
         notes.push(format!(
             "Joints: head joints {}, bed joints {}.",
-            mm(pattern.head_joint),
-            mm(pattern.bed_joint)
+            on_drawing(pattern.head_joint),
+            on_drawing(pattern.bed_joint)
         ));
     }
     let layout = &rules.layout;
@@ -119,10 +115,10 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
         let edge = &layout.edge;
         notes.push(format!(
             "Edge: min. cut {}, joint tolerance {}–{}, remainders up to {} taken up by the joints at the wall ends.",
-            mm(edge.min_cut),
-            number(edge.joint_range.min, 1),
-            mm(edge.joint_range.max),
-            mm(edge.absorb)
+            on_drawing(edge.min_cut),
+            figure_on_drawing(edge.joint_range.min),
+            on_drawing(edge.joint_range.max),
+            on_drawing(edge.absorb)
         ));
     }
     notes

@@ -3,7 +3,7 @@
 
 use super::dimension::DIM_TEXT;
 use super::svg::{Align, Svg, Text, CUT_FILL, FRAME, HATCH, MEDIUM, THIN, WIDE};
-use crate::render::number;
+use crate::format_length::svg_number;
 
 pub(super) const WIDTH: f64 = 420.0;
 pub(super) const HEIGHT: f64 = 297.0;
@@ -91,7 +91,7 @@ pub(super) fn elevation_view(extent: Extent) -> View {
 
 /// `1:20`.
 pub(super) fn scale_text(scale: f64) -> String {
-    format!("1:{}", number(scale, 2))
+    format!("1:{}", svg_number(scale, 2))
 }
 
 /// The frame and the bottom band's boxes.

@@ -3,12 +3,13 @@
 //! at any resolution we rasterise to), so the output is byte-identical for identical inputs.
 
 use super::FONT_FAMILY;
-use crate::render::{escape, number};
+use crate::format_length::svg_number;
+use crate::render::escape;
 use std::fmt::Write as _;
 
 /// A paper length, mm, as written.
 pub(super) fn n(v: f64) -> String {
-    number(v, 2)
+    svg_number(v, 2)
 }
 
 /// A line width, mm (ISO 128 series).

@@ -1,7 +1,7 @@
 //! `asmc elem --format table`: a summary to read, not to parse.
 
-use super::ifc::wall::{mm, trimmed};
 use super::rep::ElemFile;
+use crate::format_length::{decimals, in_table};
 use std::fmt::Write as _;
 
 pub fn to_table(file: &ElemFile) -> String {
@@ -16,12 +16,12 @@ pub fn to_table(file: &ElemFile) -> String {
     let vector = |v: &[f64; 3]| {
         format!(
             "({}, {}, {})",
-            trimmed(v[0], 6),
-            trimmed(v[1], 6),
-            trimmed(v[2], 6)
+            decimals(v[0], 6),
+            decimals(v[1], 6),
+            decimals(v[2], 6)
         )
     };
-    let point = |v: &[f64; 3]| format!("({}, {}, {})", mm(v[0]), mm(v[1]), mm(v[2]));
+    let point = |v: &[f64; 3]| format!("({}, {}, {})", in_table(v[0]), in_table(v[1]), in_table(v[2]));
     for rep in &file.walls {
         let w = &rep.wall;
         let _ = writeln!(
@@ -34,9 +34,9 @@ pub fn to_table(file: &ElemFile) -> String {
         let _ = writeln!(
             out,
             "  size       {} long x {} high x {} thick",
-            mm(w.length),
-            mm(w.height),
-            mm(w.thickness)
+            in_table(w.length),
+            in_table(w.height),
+            in_table(w.thickness)
         );
         let _ = writeln!(out, "  origin     {}", point(&w.origin));
         let _ = writeln!(
@@ -54,12 +54,12 @@ pub fn to_table(file: &ElemFile) -> String {
                 out,
                 "  {} x {}..{}  z {}..{}  ({} x {})  {} {}{}",
                 if i == 0 { "openings  " } else { "          " },
-                mm(o.x_min),
-                mm(o.x_max),
-                mm(o.z_min),
-                mm(o.z_max),
-                mm(o.x_max - o.x_min),
-                mm(o.z_max - o.z_min),
+                in_table(o.x_min),
+                in_table(o.x_max),
+                in_table(o.z_min),
+                in_table(o.z_max),
+                in_table(o.x_max - o.x_min),
+                in_table(o.z_max - o.z_min),
                 o.id,
                 o.name.as_deref().unwrap_or(""),
                 o.filling
@@ -77,8 +77,8 @@ pub fn to_table(file: &ElemFile) -> String {
                     "  reference  {} {}: face at x = {}, offset {} from the wall end; centroid {}, axis {}",
                     r.ifc_class,
                     r.id,
-                    mm(r.face_x),
-                    mm(r.offset),
+                    in_table(r.face_x),
+                    in_table(r.offset),
                     point(&r.centroid),
                     vector(&r.axis)
                 );

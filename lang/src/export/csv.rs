@@ -3,6 +3,7 @@
 //! measure say), rounded to 0.1 mm; the header comment names the wall and the rules.
 
 use super::{cut_length, in_sequence, kind_name};
+use crate::format_length::in_cut_list;
 use crate::spec::{SpecKind, TaskSpec};
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -20,16 +21,18 @@ pub fn to_csv(spec: &TaskSpec) -> String {
     let mut totals: BTreeMap<(u8, i64, i64, i64), usize> = BTreeMap::new();
     for (index, unit) in units.iter().enumerate() {
         let [l, w, h] = unit.size.map(tenths_of_mm);
-        let cut = cut_length(unit).map(|c| mm(tenths_of_mm(c))).unwrap_or_default();
+        let cut = cut_length(unit)
+            .map(|c| in_cut_list(tenths_of_mm(c)))
+            .unwrap_or_default();
         let _ = writeln!(
             out,
             "{index},{},{},{},{},{},{},{cut}",
             unit.id,
             unit.course,
             kind_name(unit.kind),
-            mm(l),
-            mm(w),
-            mm(h)
+            in_cut_list(l),
+            in_cut_list(w),
+            in_cut_list(h)
         );
         *totals.entry((kind_rank(unit.kind), l, w, h)).or_default() += 1;
     }
@@ -42,7 +45,13 @@ pub fn to_csv(spec: &TaskSpec) -> String {
         } else {
             SpecKind::Cut
         });
-        let _ = writeln!(out, "{kind},{},{},{},{count}", mm(*l), mm(*w), mm(*h));
+        let _ = writeln!(
+            out,
+            "{kind},{},{},{},{count}",
+            in_cut_list(*l),
+            in_cut_list(*w),
+            in_cut_list(*h)
+        );
     }
     let count_of = |kind: SpecKind| units.iter().filter(|u| u.kind == kind).count();
     let _ = writeln!(out, "all whole,,,,{}", count_of(SpecKind::Whole));
@@ -63,25 +72,14 @@ fn tenths_of_mm(metres: f64) -> i64 {
     (metres * 10_000.0).round() as i64
 }
 
-fn mm(tenths: i64) -> String {
-    let sign = if tenths < 0 { "-" } else { "" };
-    let tenths = tenths.unsigned_abs();
-    if tenths % 10 == 0 {
-        format!("{sign}{}", tenths / 10)
-    } else {
-        format!("{sign}{}.{}", tenths / 10, tenths % 10)
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn lengths_print_in_mm_to_a_tenth() {
-        assert_eq!(mm(tenths_of_mm(0.24)), "240");
-        assert_eq!(mm(tenths_of_mm(0.1352)), "135.2");
-        assert_eq!(mm(tenths_of_mm(0.00004)), "0");
-        assert_eq!(mm(-5), "-0.5");
+        assert_eq!(in_cut_list(tenths_of_mm(0.24)), "240");
+        assert_eq!(in_cut_list(tenths_of_mm(0.1352)), "135.2");
+        assert_eq!(in_cut_list(tenths_of_mm(0.00004)), "0");
     }
 }

@@ -7,6 +7,7 @@
 
 use super::escape;
 use crate::asmrep::{Align, Anchor, Bond, Mode};
+use crate::format_length::{figure_on_drawing, svg_number};
 use crate::spec::{SpecKind, TaskSpec};
 use std::fmt::Write as _;
 
@@ -16,9 +17,9 @@ const FONT: f64 = 24.0;
 const WHOLE_FILL: &str = "#e9d3b0";
 const CUT_FILL: &str = "#e04a3a";
 
-/// A millimetre value with one decimal.
+/// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {
-    super::number(v, 1)
+    svg_number(v, 1)
 }
 
 fn bond_name(bond: Bond) -> &'static str {
@@ -195,7 +196,7 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         align_name(r.layout.align),
         anchor_name(r.layout.anchor),
         mode_name(r.layout.mode),
-        n(r.layout.shift)
+        figure_on_drawing(r.layout.shift)
     );
     if let Some(opening) = &r.layout.opening {
         let _ = write!(layout, ", opening {opening}");
@@ -204,27 +205,27 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         format!(
             "wall {} — {} × {} × {} mm",
             spec.wall.id,
-            n(length),
-            n(height),
-            n(spec.wall.thickness * 1000.0)
+            figure_on_drawing(length),
+            figure_on_drawing(height),
+            figure_on_drawing(spec.wall.thickness * 1000.0)
         ),
         format!(
             "bond: {} (offset {}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
             bond_name(r.pattern.bond),
             r.pattern.offset,
-            n(r.block.length),
-            n(r.block.width),
-            n(r.block.height),
-            n(r.pattern.head_joint),
-            n(r.pattern.bed_joint)
+            figure_on_drawing(r.block.length),
+            figure_on_drawing(r.block.width),
+            figure_on_drawing(r.block.height),
+            figure_on_drawing(r.pattern.head_joint),
+            figure_on_drawing(r.pattern.bed_joint)
         ),
         layout,
         format!(
             "edge: min cut {} mm, joints {} .. {} mm, absorb {} mm",
-            n(r.layout.edge.min_cut),
-            n(r.layout.edge.joint_range.min),
-            n(r.layout.edge.joint_range.max),
-            n(r.layout.edge.absorb)
+            figure_on_drawing(r.layout.edge.min_cut),
+            figure_on_drawing(r.layout.edge.joint_range.min),
+            figure_on_drawing(r.layout.edge.joint_range.max),
+            figure_on_drawing(r.layout.edge.absorb)
         ),
         format!(
             "{} units: {whole} whole, {cut} cut, in {courses} courses; numbers give the laying order",
@@ -235,23 +236,23 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
     let _ = writeln!(
         s,
         r##"<g id="legend" font-size="{}" fill="#222">"##,
-        n(FONT * 1.6)
+        figure_on_drawing(FONT * 1.6)
     );
     let _ = writeln!(
         s,
         r##"<rect x="0" y="{}" width="60" height="36" fill="{WHOLE_FILL}" stroke="#444"/><text x="80" y="{}">whole</text><rect x="260" y="{}" width="60" height="36" fill="{CUT_FILL}" stroke="#444"/><text x="340" y="{}">cut</text><rect x="500" y="{}" width="60" height="36" fill="#cfe3f5" stroke="#2a6bb0"/><text x="580" y="{}">opening</text>"##,
-        n(top),
-        n(top + 30.0),
-        n(top),
-        n(top + 30.0),
-        n(top),
-        n(top + 30.0)
+        figure_on_drawing(top),
+        figure_on_drawing(top + 30.0),
+        figure_on_drawing(top),
+        figure_on_drawing(top + 30.0),
+        figure_on_drawing(top),
+        figure_on_drawing(top + 30.0)
     );
     for (i, text) in lines.iter().enumerate() {
         let _ = writeln!(
             s,
             r#"<text x="0" y="{}">{}</text>"#,
-            n(top + 90.0 + i as f64 * 50.0),
+            figure_on_drawing(top + 90.0 + i as f64 * 50.0),
             escape(text)
         );
     }

@@ -23,6 +23,7 @@ use crate::diagnostic::{Diagnostic, Severity};
 use crate::elem::codes;
 use crate::elem::rep::{ElemFile, ElemRep, ElemWarning, Reference, Wall};
 use crate::elem::step::{FxHashMap, StepFile};
+use crate::format_length::figure_in_message;
 use attr::{ent, Ent};
 use nalgebra::{Matrix4, Point3, Vector3};
 use reference::{candidate_id, Candidate, CandidateIndex};
@@ -283,8 +284,8 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
                             "the chosen reference {} does not touch an end of wall {} within {} mm (its nearest face is {} mm from the end)",
                             c.global_id,
                             rep.wall.id,
-                            wall::mm(options.touch_tolerance),
-                            wall::mm(r.offset)
+                            figure_in_message(options.touch_tolerance),
+                            figure_in_message(r.offset)
                         ),
                     );
                     notes.push((d, Some(rep.wall.id.clone()), step_id));

@@ -19,6 +19,7 @@ use super::Model;
 use crate::diagnostic::Diagnostic;
 use crate::elem::codes;
 use crate::elem::rep::Opening;
+use crate::format_length::figure_in_message;
 use nalgebra::{Matrix4, Point2, Point3, Vector3};
 
 /// Differences below this are floating-point noise, not geometry (mm).
@@ -135,8 +136,8 @@ impl<'f> Model<'f> {
                             format!(
                                 "{label}: its axis is not a straight line (developed length {} mm): the frame follows \
                                  the chord from its start to its end, length {} mm",
-                                mm(developed),
-                                mm((e - s).norm())
+                                figure_in_message(developed),
+                                figure_in_message((e - s).norm())
                             ),
                         )
                         .with_hint("a curved or bent wall cannot be laid as one straight course; split it into straight walls"),
@@ -151,7 +152,7 @@ impl<'f> Model<'f> {
                     format!(
                         "{label}: it has no usable Axis representation: the frame follows its placement's x axis and \
                          the length is the body's extent, {} mm",
-                        mm(extent.size().x)
+                        figure_in_message(extent.size().x)
                     ),
                 ));
                 extent.size().x
@@ -169,10 +170,10 @@ impl<'f> Model<'f> {
         {
             differences.push(format!(
                 "the body spans {} to {} mm along the axis ({} mm), the axis 0 to {} mm",
-                mm(extent.min.x),
-                mm(extent.max.x),
-                mm(extent.size().x),
-                mm(length)
+                figure_in_message(extent.min.x),
+                figure_in_message(extent.max.x),
+                figure_in_message(extent.size().x),
+                figure_in_message(length)
             ));
         }
         let box_volume = extent.size().x * extent.size().y * extent.size().z;
@@ -200,7 +201,7 @@ impl<'f> Model<'f> {
                     format!(
                         "{label} is not a straight rectangular box: {}; the length used is {} mm ({})",
                         differences.join("; "),
-                        mm(length),
+                        figure_in_message(length),
                         if chord.is_some() { "the axis" } else { "the body" }
                     ),
                 )
@@ -215,7 +216,7 @@ impl<'f> Model<'f> {
                     format!(
                         "{label}: its body is clipped (a half-space or boolean difference, e.g. a gable or a sloped top): \
                          the height used, {} mm, is that of the unclipped body",
-                        mm(extent.size().z)
+                        figure_in_message(extent.size().z)
                     ),
                 )
                 .with_hint("courses near the clipped part would overhang it; lay that part by hand or model the wall as a box"),
@@ -240,12 +241,12 @@ impl<'f> Model<'f> {
                         format!(
                             "{label}: its material layers ({} mm, at {} to {} mm across the axis) and its body ({} mm, at {} to {} mm) \
                              disagree: the layers are used",
-                            mm(l.thickness),
-                            mm(low),
-                            mm(high),
-                            mm(body_thickness),
-                            mm(extent.min.y),
-                            mm(extent.max.y)
+                            figure_in_message(l.thickness),
+                            figure_in_message(low),
+                            figure_in_message(high),
+                            figure_in_message(body_thickness),
+                            figure_in_message(extent.min.y),
+                            figure_in_message(extent.max.y)
                         ),
                     ));
                 }
@@ -374,9 +375,9 @@ impl<'f> Model<'f> {
                 format!(
                     "{label} does not pass through the wall: it spans {} to {} mm of the {} mm thickness \
                      (a recess?); it is reported as a full opening",
-                    mm(y_min),
-                    mm(y_max),
-                    mm(thickness)
+                    figure_in_message(y_min),
+                    figure_in_message(y_max),
+                    figure_in_message(thickness)
                 ),
             ));
         }
@@ -406,22 +407,6 @@ fn is_straight(points: &[Point2<f64>]) -> bool {
     };
     let d = (b - a).normalize();
     points.iter().all(|p| (p - a).perp(&d).abs() <= LENGTH_TOLERANCE)
-}
-
-/// A length for a message: at most three decimals, no trailing zeros.
-pub fn mm(x: f64) -> String {
-    trimmed(x, 3)
-}
-
-/// `x` with at most `places` decimals, without trailing zeros (and never `-0`).
-pub fn trimmed(x: f64, places: usize) -> String {
-    let s = format!("{x:.places$}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
 }
 
 /// The IFC GlobalId (attribute 1 of every IfcRoot), or `#id` if it has none.
