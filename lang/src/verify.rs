@@ -7,6 +7,7 @@
 //! 1 µm rounding, far below any masonry tolerance.
 
 use crate::diagnostic::{Diagnostic, Span};
+use crate::format_length::{figure_in_message, in_message};
 use crate::spec::{SpecGapKind, SpecKind, SpecUnit, TaskSpec, FORMAT};
 use std::collections::HashMap;
 
@@ -251,8 +252,9 @@ fn units(spec: &TaskSpec, r: &mut Report) {
             failures.push((
                 "E0607",
                 format!(
-                    "unit {id} is {:.3} mm long, longer than the unit ({} mm)",
-                    size[0], block.length
+                    "unit {id} is {} long, longer than the unit ({})",
+                    in_message(size[0]),
+                    in_message(block.length)
                 ),
             ));
         }
@@ -263,13 +265,14 @@ fn units(spec: &TaskSpec, r: &mut Report) {
         match u.kind {
             SpecKind::Whole if !whole => failures.push((
                 "E0607",
-                format!("unit {id} is called whole but is {:.3} mm long", size[0]),
+                format!("unit {id} is called whole but is {} long", in_message(size[0])),
             )),
             SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL => failures.push((
                 "E0608",
                 format!(
-                    "unit {id} is a sliver: {:.3} mm, shorter than min_cut {} mm",
-                    size[0], rules.layout.edge.min_cut
+                    "unit {id} is a sliver: {}, shorter than min_cut {}",
+                    in_message(size[0]),
+                    in_message(rules.layout.edge.min_cut)
                 ),
             )),
             _ => {}
@@ -341,8 +344,11 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
                 r.fail(
                     "E0609",
                     format!(
-                        "unit {} starts at z = {:.3} mm; course {c} lies at {z0:.3} mm (bed joints of {} mm)",
-                        spec.units[i].id, b.z[0], rules.pattern.bed_joint
+                        "unit {} starts at z = {}; course {c} lies at {} (bed joints of {})",
+                        spec.units[i].id,
+                        in_message(b.z[0]),
+                        in_message(z0),
+                        in_message(rules.pattern.bed_joint)
                     ),
                 );
             }
@@ -363,10 +369,10 @@ fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
                 r.fail(
                     "E0610",
                     format!(
-                        "units {} and {} overlap by {:.3} mm in course {course}",
+                        "units {} and {} overlap by {} in course {course}",
                         spec.units[a].id,
                         spec.units[i].id,
-                        overlap(ab.x, b.x)
+                        in_message(overlap(ab.x, b.x))
                     ),
                 );
             }
@@ -417,7 +423,7 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             }
         };
         if !ok || width <= 0.0 {
-            r.fail("E0611", format!("course {course}: the gap at x = {:.3} .. {:.3} mm could hold a unit, or is not what its kind allows", mm(gap.x_min), mm(gap.x_max)));
+            r.fail("E0611", format!("course {course}: the gap at x = {} .. {} mm could hold a unit, or is not what its kind allows", figure_in_message(mm(gap.x_min)), figure_in_message(mm(gap.x_max))));
         }
         r.summary.gap_area += (gap.x_max - gap.x_min) * rules.block.height / 1000.0;
     }
@@ -441,7 +447,14 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
                 if space < range.min - TOL || space > range.max + TOL {
                     r.fail(
                         "E0612",
-                        format!("the head joint between {} and {} is {space:.3} mm, outside joint_range {} .. {} mm", spec.units[a].id, spec.units[b].id, range.min, range.max),
+                        format!(
+                            "the head joint between {} and {} is {}, outside joint_range {} .. {} mm",
+                            spec.units[a].id,
+                            spec.units[b].id,
+                            in_message(space),
+                            figure_in_message(range.min),
+                            figure_in_message(range.max)
+                        ),
                     );
                 }
                 r.summary.joint_area += space * rules.block.height / 1e6;
@@ -450,13 +463,14 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
             _ if space > TOL => r.fail(
                 "E0613",
                 format!(
-                    "course {course}: x = {:.3} .. {x0:.3} mm is empty and not declared as a gap",
-                    cursor.0
+                    "course {course}: x = {} .. {} mm is empty and not declared as a gap",
+                    figure_in_message(cursor.0),
+                    figure_in_message(x0)
                 ),
             ),
             _ if space < -TOL => r.fail(
                 "E0610",
-                format!("course {course}: something overlaps at x = {x0:.3} mm"),
+                format!("course {course}: something overlaps at x = {}", in_message(x0)),
             ),
             _ => {}
         }
@@ -470,13 +484,21 @@ fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
         r.fail(
             "E0613",
             format!(
-                "course {course}: x = {:.3} .. {length:.3} mm is empty and not declared as a gap",
-                cursor.0
+                "course {course}: x = {} .. {} mm is empty and not declared as a gap",
+                figure_in_message(cursor.0),
+                figure_in_message(length)
             ),
         );
     }
     if (covered - length).abs() > TOL * (merged.len() as f64 + 1.0) {
-        r.fail("E0614", format!("course {course}: units, joints, openings and gaps add up to {covered:.3} mm, not the wall's {length:.3} mm"));
+        r.fail(
+            "E0614",
+            format!(
+                "course {course}: units, joints, openings and gaps add up to {}, not the wall's {}",
+                in_message(covered),
+                in_message(length)
+            ),
+        );
     }
 }
 
