@@ -20,6 +20,7 @@ use super::Model;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
 use crate::elem::rep::Opening;
+use crate::format_length::figure_in_message;
 use nalgebra::{Matrix4, Point2, Point3, Vector2, Vector3};
 
 /// Differences below this are floating-point noise, not geometry (mm).
@@ -252,9 +253,9 @@ impl<'f> Model<'f> {
                 format!(
                     "{label} does not pass through the wall: it spans {} to {} mm of the {} mm thickness \
                      (a recess?); it is reported as a full opening",
-                    mm(y_min),
-                    mm(y_max),
-                    mm(thickness)
+                    figure_in_message(y_min),
+                    figure_in_message(y_max),
+                    figure_in_message(thickness)
                 ),
             ));
         }
@@ -352,8 +353,8 @@ fn wall_length(
                         format!(
                             "{label}: its axis is not a straight line (developed length {} mm): the frame follows \
                              the chord from its start to its end, length {} mm",
-                            mm(developed),
-                            mm((e - s).norm())
+                            figure_in_message(developed),
+                            figure_in_message((e - s).norm())
                         ),
                     )
                     .with_hint("a curved or bent wall cannot be laid as one straight course; split it into straight walls"),
@@ -368,7 +369,7 @@ fn wall_length(
                 format!(
                     "{label}: it has no usable Axis representation: the frame follows its placement's x axis and \
                      the length is the body's extent, {} mm",
-                    mm(extent.size().x)
+                    figure_in_message(extent.size().x)
                 ),
             ));
             extent.size().x
@@ -394,7 +395,7 @@ fn check_box(
                 format!(
                     "{label} is not a straight rectangular box: {}; the length used is {} mm ({})",
                     differences.join("; "),
-                    mm(length),
+                    figure_in_message(length),
                     if line.chord.is_some() {
                         "the axis"
                     } else {
@@ -415,10 +416,10 @@ fn box_differences(body: &Body, extent: &Bounds, axis_length: Option<f64>) -> Ve
         if extent.min.x.abs() > LENGTH_TOLERANCE || (extent.max.x - length).abs() > LENGTH_TOLERANCE {
             differences.push(format!(
                 "the body spans {} to {} mm along the axis ({} mm), the axis 0 to {} mm",
-                mm(extent.min.x),
-                mm(extent.max.x),
-                mm(extent.size().x),
-                mm(length)
+                figure_in_message(extent.min.x),
+                figure_in_message(extent.max.x),
+                figure_in_message(extent.size().x),
+                figure_in_message(length)
             ));
         }
     }
@@ -453,7 +454,7 @@ fn check_clipped(body: &Body, extent: &Bounds, warnings: &mut WallWarnings<'_, '
                 format!(
                     "{label}: its body is clipped (a half-space or boolean difference, e.g. a gable or a sloped top): \
                      the height used, {} mm, is that of the unclipped body",
-                    mm(extent.size().z)
+                    figure_in_message(extent.size().z)
                 ),
             )
             .with_hint("courses near the clipped part would overhang it; lay that part by hand or model the wall as a box"),
@@ -482,12 +483,12 @@ fn across_axis(layers: Option<Layers>, extent: &Bounds, warnings: &mut WallWarni
             format!(
                 "{label}: its material layers ({} mm, at {} to {} mm across the axis) and its body ({} mm, at {} to {} mm) \
                  disagree: the layers are used",
-                mm(l.thickness),
-                mm(low),
-                mm(high),
-                mm(body_thickness),
-                mm(extent.min.y),
-                mm(extent.max.y)
+                figure_in_message(l.thickness),
+                figure_in_message(low),
+                figure_in_message(high),
+                figure_in_message(body_thickness),
+                figure_in_message(extent.min.y),
+                figure_in_message(extent.max.y)
             ),
         ));
     }
@@ -501,22 +502,6 @@ fn is_straight(points: &[Point2<f64>]) -> bool {
     };
     let d = (b - a).normalize();
     points.iter().all(|p| (p - a).perp(&d).abs() <= LENGTH_TOLERANCE)
-}
-
-/// A length for a message: at most three decimals, no trailing zeros.
-pub fn mm(x: f64) -> String {
-    trimmed(x, 3)
-}
-
-/// `x` with at most `places` decimals, without trailing zeros (and never `-0`).
-pub fn trimmed(x: f64, places: usize) -> String {
-    let s = format!("{x:.places$}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_string()
-    } else {
-        s.to_string()
-    }
 }
 
 /// The IFC GlobalId (attribute 1 of every IfcRoot), or `#id` if it has none.
