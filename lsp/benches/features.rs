@@ -5,7 +5,7 @@
 //! answers requests.
 
 use asm_lsp::documents::{Document, OpenTexts};
-use asm_lsp::features::{self, lookup::Files};
+use asm_lsp::features::{self, Files};
 use asm_lsp::position::{Encoding, PositionMap};
 use criterion::{criterion_group, criterion_main, Criterion};
 use std::hint::black_box;
@@ -38,7 +38,7 @@ struct StdOnly;
 
 impl Files for StdOnly {
     fn text(&self, name: &str) -> Option<String> {
-        features::lookup::std_text(name).map(String::from)
+        features::std_text(name).map(String::from)
     }
 }
 

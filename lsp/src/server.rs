@@ -4,9 +4,9 @@
 use crate::config::{self, PreviewSettings};
 use crate::documents::{path_of, Document, Documents};
 use crate::features;
-use crate::features::lookup::Files;
 use crate::features::navigation::Place;
 use crate::features::preview::{Model, PreviewParams, PreviewResult};
+use crate::features::Files;
 use crate::position::{Encoding, PositionMap};
 use asmrep::syntax::tree::UseTarget;
 use asmrep::LineIndex;
@@ -265,7 +265,7 @@ struct OpenFiles(Vec<Arc<Document>>);
 
 impl Files for OpenFiles {
     fn text(&self, name: &str) -> Option<String> {
-        if let Some(text) = features::lookup::std_text(name) {
+        if let Some(text) = features::std_text(name) {
             return Some(text.to_string());
         }
         match self.0.iter().find(|d| d.canonical == name) {

@@ -111,6 +111,14 @@ pub const UNITS: [(&str, i128, i128); 5] = [
     ("ft", 3048, 10),
 ];
 
+/// Millimetres per `unit`, exactly; `None` for a word that is not a unit of length.
+pub fn unit_mm(unit: &str) -> Option<Rational> {
+    UNITS
+        .iter()
+        .find(|(name, ..)| *name == unit)
+        .and_then(|&(_, n, d)| Rational::new(n, d))
+}
+
 impl Checker<'_> {
     /// Checks a definition once (later uses get the memo); a definition built from itself is
     /// reported and yields nothing.
@@ -538,7 +546,7 @@ impl Checker<'_> {
             self.missing_unit(module, number, fix_unit);
             return None;
         };
-        let Some(&(_, n, d)) = UNITS.iter().find(|(name, ..)| *name == unit.text.as_str()) else {
+        let Some(per_unit) = unit_mm(&unit.text) else {
             let mut diag = Diagnostic::error(
                 "E0202",
                 unit.span,
@@ -551,7 +559,7 @@ impl Checker<'_> {
             self.emit(module, diag);
             return None;
         };
-        let converted = number.value?.checked_mul(Rational::new(n, d)?);
+        let converted = number.value?.checked_mul(per_unit);
         if converted.is_none() {
             let d = Diagnostic::error("E0007", value.span, "this length is far too large");
             self.emit(module, d);

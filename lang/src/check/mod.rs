@@ -9,12 +9,13 @@
 //! fields to each other (head joint inside the joint range, …) run on the lowered rules.
 
 mod eval;
+pub mod query;
 mod resolve;
 mod rules;
 pub mod schema;
 mod suggest;
 
-pub use eval::{Evaluated, Set, Typed, UNITS};
+pub use eval::{unit_mm, Evaluated, Set, Typed, UNITS};
 pub use suggest::{edit_distance, nearest};
 
 use crate::asmrep::{AsmRep, RuleSpans};
@@ -153,6 +154,8 @@ pub struct Reference {
     pub kind: SectionKind,
     /// The span of the definition's name in that file.
     pub target: Span,
+    /// The span of the whole definition in that file.
+    pub entry: Span,
 }
 
 /// Parses and checks `file`; imports are read through `loader`.

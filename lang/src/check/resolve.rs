@@ -600,6 +600,7 @@ impl<'l> Checker<'l> {
                     name: name.text.to_string(),
                     kind,
                     target: name.span,
+                    entry: e.span,
                 });
             }
         }
@@ -631,7 +632,7 @@ impl<'l> Checker<'l> {
 
 /// A stdlib module's tree, parsed once per process: it is the same for every analysis, and
 /// re-checking on every keystroke should not re-read it.
-fn std_tree(m: &'static stdlib::StdModule) -> (Arc<File>, Vec<Diagnostic>) {
+pub(super) fn std_tree(m: &'static stdlib::StdModule) -> (Arc<File>, Vec<Diagnostic>) {
     static TREES: OnceLock<Vec<(Arc<File>, Vec<Diagnostic>)>> = OnceLock::new();
     let trees = TREES.get_or_init(|| {
         stdlib::MODULES

@@ -284,7 +284,7 @@ impl Printer<'_> {
     }
 }
 
-fn quote(text: &str) -> String {
+pub(crate) fn quote(text: &str) -> String {
     format!("\"{}\"", text.replace('\\', "\\\\").replace('"', "\\\""))
 }
 
@@ -314,7 +314,7 @@ pub fn value_text(value: &Value) -> String {
 }
 
 /// A length in mm as the formatter writes it (`193.675 mm`).
-fn length(mm: f64) -> String {
+pub fn length(mm: f64) -> String {
     match Rational::from_f64(mm) {
         Some(r) => format!("{r} mm"),
         None => format!("{mm} mm"),
@@ -322,7 +322,7 @@ fn length(mm: f64) -> String {
 }
 
 /// A ratio as a mason writes it: a small fraction when one is exactly this float (`1/3`).
-pub(crate) fn ratio(value: f64) -> String {
+pub fn ratio(value: f64) -> String {
     for den in 1..=16 {
         let num = (value * den as f64).round();
         if let Some(r) = Rational::new(num as i128, den) {
@@ -341,7 +341,7 @@ fn range(r: &LengthRange) -> String {
     format!("{} .. {}", length(r.min), length(r.max))
 }
 
-fn enum_text<T: serde::Serialize>(value: &T) -> String {
+pub(crate) fn enum_text<T: serde::Serialize>(value: &T) -> String {
     match serde_json::to_value(value) {
         Ok(serde_json::Value::String(s)) => s,
         _ => String::new(),

@@ -2,11 +2,10 @@
 //! allowed in the enclosing block, the values after `=` (enum values, formats, presets), the
 //! units after a number, and the stdlib's modules and names after `std::`.
 
-use super::lookup;
 use crate::documents::Document;
+use asmrep::check::query;
 use asmrep::check::schema::{self, FieldSpec, FieldType, SectionKind};
-use asmrep::check::UNITS;
-use asmrep::syntax::number::Rational;
+use asmrep::check::{unit_mm, UNITS};
 use tower_lsp_server::ls_types::{
     CompletionItem, CompletionItemKind, Documentation, MarkupContent, MarkupKind,
 };
@@ -25,7 +24,7 @@ pub fn completion(document: &Document, offset: usize) -> Vec<CompletionItem> {
     // the last `{` on (`pattern = p with { head_joint = `).
     let fact = line.rsplit('{').next().unwrap_or(line);
     let before = fact.trim_end_matches(|c: char| c.is_ascii_alphanumeric() || c == '_');
-    let frames = lookup::frames_at(&document.analysis.tree, offset);
+    let frames = query::frames_at(&document.analysis.tree, offset);
     let section = frames.last().and_then(|f| f.kind);
 
     if let Some(path) = before.trim_start().strip_prefix("use ") {
@@ -115,8 +114,8 @@ fn ends_with_number(value: &str) -> bool {
 fn units() -> Vec<CompletionItem> {
     UNITS
         .iter()
-        .map(|&(name, n, d)| {
-            let per = Rational::new(n, d).map_or_else(String::new, |r| r.to_string());
+        .map(|&(name, ..)| {
+            let per = unit_mm(name).map_or_else(String::new, |r| r.to_string());
             item(
                 name,
                 CompletionItemKind::UNIT,
@@ -154,31 +153,13 @@ fn std_paths(path: &str, wanted: Option<SectionKind>) -> Vec<CompletionItem> {
             })
             .collect(),
         Some((module, _)) => match asmrep::stdlib::module(module) {
-            Some(m) => named_in(m.text, wanted)
+            Some(m) => query::std_definitions(m, wanted)
                 .into_iter()
-                .map(|(kind, name, doc)| item(&name, CompletionItemKind::CONSTANT, kind.name(), doc))
+                .map(|d| item(&d.name, CompletionItemKind::CONSTANT, d.kind.name(), d.doc))
                 .collect(),
             None => Vec::new(),
         },
     }
-}
-
-/// The named definitions of a file: their kind, name and doc comment.
-fn named_in(text: &str, wanted: Option<SectionKind>) -> Vec<(SectionKind, String, String)> {
-    let (tree, _) = asmrep::syntax::parse(text);
-    tree.entries()
-        .filter_map(|e| {
-            let kind = SectionKind::from_name(&e.key.text)?;
-            let name = e.name.as_ref()?;
-            (wanted.is_none_or(|w| w == kind)).then(|| {
-                (
-                    kind,
-                    name.text.clone(),
-                    lookup::doc_comment(text, name.span.start),
-                )
-            })
-        })
-        .collect()
 }
 
 /// Definitions of `kind` usable here: this file's, the ones imported, and the stdlib's by path.
@@ -188,7 +169,7 @@ fn definitions(document: &Document, kind: SectionKind) -> Vec<CompletionItem> {
         .definitions
         .iter()
         .filter(|d| d.kind == kind)
-        .map(|d| (d.name.clone(), lookup::doc_comment(document.text(), d.span.start)))
+        .map(|d| (d.name.clone(), query::doc_comment(document.text(), d.span.start)))
         .collect();
     for r in symbols.references.iter().filter(|r| r.kind == kind) {
         let imported_here = document
@@ -197,14 +178,14 @@ fn definitions(document: &Document, kind: SectionKind) -> Vec<CompletionItem> {
             .uses()
             .any(|u| u.span.start <= r.span.start && r.span.end <= u.span.end);
         if imported_here && !names.iter().any(|(n, _)| *n == r.name) {
-            let doc = lookup::std_text(&r.file)
-                .map_or_else(String::new, |t| lookup::doc_comment(t, r.target.start));
+            let doc =
+                super::std_text(&r.file).map_or_else(String::new, |t| query::doc_comment(t, r.target.start));
             names.push((r.name.clone(), doc));
         }
     }
     for module in asmrep::stdlib::MODULES {
-        for (_, name, doc) in named_in(module.text, Some(kind)) {
-            names.push((format!("std::{}::{name}", module.name), doc));
+        for d in query::std_definitions(module, Some(kind)) {
+            names.push((format!("std::{}::{}", module.name, d.name), d.doc));
         }
     }
     names

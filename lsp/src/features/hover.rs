@@ -1,16 +1,67 @@
 //! `textDocument/hover`: what a field means, its type, unit and default, the value in effect;
 //! what an enum value means; a definition's documentation and text (the stdlib's included).
 
-use super::lookup::{self, Files, Symbol};
+use super::Files;
 use crate::documents::Document;
 use crate::position::{Encoding, PositionMap};
-use asmrep::check::schema::{DefaultRule, FieldSpec, FieldType, SectionKind};
+use asmrep::check::query::{self, FieldValue, Symbol};
+use asmrep::check::schema::{DefaultRule, FieldType, SectionKind};
+use asmrep::syntax::format::length;
 use asmrep::Span;
+use std::borrow::Cow;
 use tower_lsp_server::ls_types::{Hover, HoverContents, MarkupContent, MarkupKind};
 
 pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: Encoding) -> Option<Hover> {
-    let (span, markdown) = match lookup::symbol_at(document, offset)? {
-        Symbol::Field(span, field) => (span, field_doc(document, span, field)),
+    let analysis = &document.analysis;
+    // A definition (here or in another file) by its doc comment and its text.
+    let definition = |kind: SectionKind, name: &str, file: &str, target: Span, entry: Span| {
+        let mut doc = format!("**{} {name}** in `{file}`", kind.name());
+        let text = if file == document.source.name {
+            Some(Cow::Borrowed(document.text()))
+        } else {
+            files.text(file).map(Cow::Owned)
+        };
+        if let Some(text) = text {
+            let comment = query::doc_comment(&text, target.start);
+            if !comment.is_empty() {
+                doc.push_str(&format!("\n\n{comment}"));
+            }
+            if let Some(source) = query::definition_source(&text, entry) {
+                doc.push_str(&format!("\n\n```asmrep\n{source}\n```"));
+            }
+        }
+        doc
+    };
+    let (span, markdown) = match query::symbol_at(analysis, offset)? {
+        Symbol::Field(span, field) => {
+            let symbol = if field.symbol.is_empty() {
+                String::new()
+            } else {
+                format!(" ({})", field.symbol)
+            };
+            let mut text = format!(
+                "**{}**{symbol}: {}\n\n`{}.{}`: {}",
+                field.name,
+                field.meaning,
+                field.section.name(),
+                field.name,
+                field.ty.expectation()
+            );
+            if field.ty == FieldType::Length || field.ty == FieldType::LengthRange {
+                text.push_str("; lengths are lowered to mm");
+            }
+            if !matches!(field.default, DefaultRule::Section) {
+                text.push_str(&format!("\n\ndefault: {}", field.default.describe()));
+            }
+            match query::field_value(analysis, span, field) {
+                Some(FieldValue::InEffect(value)) => text.push_str(&format!("\n\nin effect: `{value}`")),
+                Some(FieldValue::Written(mm)) => {
+                    text.push_str(&format!("\n\nwritten: `{}`", length(mm.to_f64())))
+                }
+                None => {}
+            }
+            (span, text)
+        }
         Symbol::EnumValue(span, value) => {
             let mut text = format!("**{}**: {}", value.name, value.meaning);
             for (field, literal) in value.implies {
@@ -21,39 +72,35 @@ pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: En
             }
             (span, text)
         }
-        Symbol::Reference(r) => {
-            let text = if r.file == document.source.name {
-                Some(document.text().to_string())
-            } else {
-                files.text(&r.file)
-            };
-            (
-                r.span,
-                definition_doc(r.kind, &r.name, &r.file, r.target, text.as_deref()),
-            )
-        }
+        Symbol::Reference(r) => (r.span, definition(r.kind, &r.name, &r.file, r.target, r.entry)),
         Symbol::Definition(d) => (
             d.span,
-            definition_doc(
-                d.kind,
-                &d.name,
-                &document.source.name,
-                d.span,
-                Some(document.text()),
-            ),
+            definition(d.kind, &d.name, &document.source.name, d.span, d.entry_span),
         ),
-        Symbol::Section(span, kind) => (span, section_doc(kind)),
+        Symbol::Section(span, kind) => {
+            let fields: Vec<String> = kind.fields().map(|f| format!("`{}`", f.name)).collect();
+            let spec = kind.spec();
+            (
+                span,
+                format!(
+                    "**{}**: {}\n\nfields: {}",
+                    spec.name,
+                    spec.meaning,
+                    fields.join(", ")
+                ),
+            )
+        }
         Symbol::Import(path) => (
             path.span,
             format!("imports the named definitions of `{}`", path.value),
         ),
-        Symbol::StdModule(span, module) => {
-            let first_paragraph = module_doc(module.text);
-            (span, format!("**std::{}**\n\n{first_paragraph}", module.name))
-        }
+        Symbol::StdModule(span, module) => (
+            span,
+            format!("**std::{}**\n\n{}", module.name, query::module_doc(module)),
+        ),
         Symbol::Quantity(value) => {
-            let mm = lookup::quantity_mm(value)?;
-            (value.span, format!("= {}", lookup::mm(mm.to_f64())))
+            let mm = query::quantity_mm(value)?;
+            (value.span, format!("= {}", length(mm.to_f64())))
         }
     };
     let map = PositionMap::new(document.text(), &document.line_index, encoding);
@@ -64,81 +111,6 @@ pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: En
         }),
         range: Some(map.range(span)),
     })
-}
-
-fn field_doc(document: &Document, span: Span, field: &FieldSpec) -> String {
-    let symbol = if field.symbol.is_empty() {
-        String::new()
-    } else {
-        format!(" ({})", field.symbol)
-    };
-    let mut text = format!(
-        "**{}**{symbol}: {}\n\n`{}.{}`: {}",
-        field.name,
-        field.meaning,
-        field.section.name(),
-        field.name,
-        field.ty.expectation()
-    );
-    if field.ty == FieldType::Length || field.ty == FieldType::LengthRange {
-        text.push_str("; lengths are lowered to mm");
-    }
-    if !matches!(field.default, DefaultRule::Section) {
-        text.push_str(&format!("\n\ndefault: {}", field.default.describe()));
-    }
-    let placed = lookup::placed_entries(&document.analysis.tree);
-    let entry = placed.iter().find(|p| p.entry.key.span == span);
-    let effective = lookup::rules_json(document)
-        .filter(|_| entry.is_some_and(|p| p.in_rules))
-        .and_then(|rules| lookup::in_effect(&rules, field));
-    match effective {
-        Some(value) => text.push_str(&format!("\n\nin effect: `{value}`")),
-        None => {
-            let written = entry
-                .and_then(|p| p.entry.value.as_ref())
-                .and_then(lookup::quantity_mm);
-            if let Some(mm) = written {
-                text.push_str(&format!("\n\nwritten: `{}`", lookup::mm(mm.to_f64())));
-            }
-        }
-    }
-    text
-}
-
-fn section_doc(kind: SectionKind) -> String {
-    let spec = kind.spec();
-    let fields: Vec<String> = kind.fields().map(|f| format!("`{}`", f.name)).collect();
-    format!(
-        "**{}**: {}\n\nfields: {}",
-        spec.name,
-        spec.meaning,
-        fields.join(", ")
-    )
-}
-
-fn definition_doc(kind: SectionKind, name: &str, file: &str, at: Span, text: Option<&str>) -> String {
-    let mut doc = format!("**{} {name}** in `{file}`", kind.name());
-    if let Some(text) = text {
-        let comment = lookup::doc_comment(text, at.start);
-        if !comment.is_empty() {
-            doc.push_str(&format!("\n\n{comment}"));
-        }
-        if let Some(source) = lookup::definition_text(text, at) {
-            doc.push_str(&format!("\n\n```asmrep\n{source}\n```"));
-        }
-    }
-    doc
-}
-
-/// The first comment paragraph of a stdlib module.
-fn module_doc(text: &str) -> String {
-    let lines: Vec<&str> = text
-        .lines()
-        .skip_while(|l| !l.starts_with('#'))
-        .take_while(|l| l.starts_with('#'))
-        .map(|l| l.trim_start_matches('#').trim())
-        .collect();
-    lines.join(" ")
 }
 
 #[cfg(test)]

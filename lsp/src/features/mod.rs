@@ -6,11 +6,20 @@ pub mod diagnostics;
 pub mod formatting;
 pub mod hover;
 pub mod inlay_hints;
-pub mod lookup;
 pub mod navigation;
 pub mod outline;
 pub mod preview;
 pub mod semantic_tokens;
+
+/// The texts of other files: imports (by canonical path) and the stdlib (`std::formats`).
+pub trait Files {
+    fn text(&self, name: &str) -> Option<String>;
+}
+
+/// The stdlib's files need no reading.
+pub fn std_text(name: &str) -> Option<&'static str> {
+    asmrep::stdlib::module(name.strip_prefix("std::")?).map(|m| m.text)
+}
 
 #[cfg(test)]
 pub(crate) mod tests {
@@ -40,9 +49,9 @@ pub(crate) mod tests {
 
     pub struct NoFiles;
 
-    impl super::lookup::Files for NoFiles {
+    impl super::Files for NoFiles {
         fn text(&self, name: &str) -> Option<String> {
-            super::lookup::std_text(name).map(String::from)
+            super::std_text(name).map(String::from)
         }
     }
 }

@@ -2,8 +2,8 @@
 //! files. Places are named by file (a canonical path, or `std::MODULE` for the stdlib) and byte
 //! span; the server turns them into locations, serving the stdlib as read-only files.
 
-use super::lookup::{self, Symbol};
 use crate::documents::Document;
+use asmrep::check::query::{self, Symbol};
 use asmrep::Span;
 use std::sync::Arc;
 
@@ -37,7 +37,7 @@ pub fn definition(document: &Document, offset: usize) -> Option<Place> {
         file: file_key(document, file),
         span,
     };
-    match lookup::symbol_at(document, offset)? {
+    match query::symbol_at(&document.analysis, offset)? {
         Symbol::Reference(r) => Some(place(&r.file, r.target)),
         Symbol::Definition(d) => Some(place(&document.source.name, d.span)),
         Symbol::StdModule(_, module) => Some(place(&module.path(), Span::at(0))),
@@ -76,7 +76,7 @@ pub fn references(documents: &[Arc<Document>], target: &Place, with_declaration:
 /// The name at `offset` if it can be renamed: a definition of this file, or a reference to
 /// one outside the stdlib.
 pub fn prepare_rename(document: &Document, offset: usize) -> Option<Span> {
-    match lookup::symbol_at(document, offset)? {
+    match query::symbol_at(&document.analysis, offset)? {
         Symbol::Definition(d) => Some(d.span),
         Symbol::Reference(r) if !r.file.starts_with("std::") => Some(r.span),
         _ => None,
@@ -118,7 +118,7 @@ mod tests {
         let nf = TEXT.rfind("NF").unwrap();
         let place = definition(&document, nf).expect("defined");
         assert_eq!(place.file, "std::formats");
-        let std_text = lookup::std_text("std::formats").unwrap();
+        let std_text = crate::features::std_text("std::formats").unwrap();
         assert!(std_text[place.span.start..].starts_with("NF {"));
         let module = definition(&document, TEXT.find("formats").unwrap()).unwrap();
         assert_eq!(

@@ -117,7 +117,7 @@ pub fn folding_ranges(document: &Document, encoding: Encoding) -> Vec<FoldingRan
         }
     };
     let tree = &document.analysis.tree;
-    for placed in super::lookup::placed_entries(tree) {
+    for placed in asmrep::check::query::placed_entries(tree) {
         let e = placed.entry;
         if let Some(body) = &e.body {
             fold(

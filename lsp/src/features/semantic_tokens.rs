@@ -60,7 +60,7 @@ pub fn semantic_tokens(document: &Document, encoding: Encoding) -> Vec<SemanticT
     let references = starts(&mut symbols.references.iter().map(|r| r.span.start));
     let definitions = starts(&mut symbols.definitions.iter().map(|d| d.span.start));
     let sections = starts(
-        &mut super::lookup::placed_entries(&analysis.tree)
+        &mut asmrep::check::query::placed_entries(&analysis.tree)
             .into_iter()
             .filter(|p| SectionKind::from_name(&p.entry.key.text).is_some())
             .map(|p| p.entry.key.span.start),
@@ -75,7 +75,7 @@ pub fn semantic_tokens(document: &Document, encoding: Encoding) -> Vec<SemanticT
         let next = lexed.tokens.get(i + 1).map(|(t, _)| *t);
         let class = match token {
             Token::Ident(word) => Some(
-                if matches!(previous, Some(Token::Number(_))) && super::lookup::unit_factor(word).is_some() {
+                if matches!(previous, Some(Token::Number(_))) && asmrep::check::unit_mm(word).is_some() {
                     (Class::Unit, 0)
                 } else if sections.contains(&start) || header == Some(start) {
                     (Class::Keyword, 0)
