@@ -4,17 +4,25 @@
 
 use asmrep::check::{Analysis, FileLoader, FileSystem, StdlibOnly};
 use asmrep::SourceFile;
+use std::cell::RefCell;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 
 /// The texts of the open documents, by canonical path.
 pub type OpenTexts = HashMap<String, String>;
 
-pub fn analyze(source: &SourceFile, on_disk: bool, open: &OpenTexts) -> Analysis {
+/// The analysis, and the files it read (canonical paths, imports of imports included): an
+/// edit of one of them makes it stale.
+pub fn analyze(source: &SourceFile, on_disk: bool, open: &OpenTexts) -> (Analysis, Vec<String>) {
     if on_disk {
-        asmrep::check::analyze(source, &FileLoader(OpenFirst { open }))
+        let loader = FileLoader(OpenFirst {
+            open,
+            read: RefCell::default(),
+        });
+        let analysis = asmrep::check::analyze(source, &loader);
+        (analysis, loader.0.read.into_inner())
     } else {
-        asmrep::check::analyze(source, &StdlibOnly)
+        (asmrep::check::analyze(source, &StdlibOnly), Vec::new())
     }
 }
 
@@ -22,14 +30,18 @@ pub fn analyze(source: &SourceFile, on_disk: bool, open: &OpenTexts) -> Analysis
 /// read from its buffer, any other file from disk.
 struct OpenFirst<'a> {
     open: &'a OpenTexts,
+    read: RefCell<Vec<String>>,
 }
 
 impl FileSystem for OpenFirst<'_> {
     fn read_to_string(&self, path: &Path) -> std::io::Result<String> {
-        match self.open.get(&path.display().to_string()) {
+        let name = path.display().to_string();
+        let text = match self.open.get(&name) {
             Some(text) => Ok(text.clone()),
             None => std::fs::read_to_string(path),
-        }
+        };
+        self.read.borrow_mut().push(name);
+        text
     }
 
     fn canonicalize(&self, path: &Path) -> std::io::Result<PathBuf> {

@@ -8,7 +8,6 @@ use crate::features::navigation::Place;
 use crate::features::preview::{Model, PreviewParams, PreviewResult};
 use crate::features::Files;
 use crate::position::{Encoding, PositionMap};
-use asmrep::syntax::tree::UseTarget;
 use asmrep::LineIndex;
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -20,27 +19,49 @@ use tower_lsp_server::jsonrpc::{Error, Result};
 use tower_lsp_server::ls_types::*;
 use tower_lsp_server::{Client, LanguageServer};
 
+/// The server's state, shared by the handlers and the analysis tasks (each field is shared,
+/// so a clone is a handle).
+#[derive(Clone)]
 pub struct Backend {
     client: Client,
-    documents: Documents,
-    encoding: OnceLock<Encoding>,
+    documents: Arc<Documents>,
+    encoding: Arc<OnceLock<Encoding>>,
     /// The workspace root, for the client's relative `preview.model` path.
-    root: OnceLock<Option<PathBuf>>,
-    settings: Mutex<PreviewSettings>,
-    models: Models,
+    root: Arc<OnceLock<Option<PathBuf>>>,
+    settings: Arc<Mutex<PreviewSettings>>,
+    models: Arc<Models>,
     /// Set by `shutdown`: the process's exit code depends on it.
     shut_down: Arc<AtomicBool>,
+}
+
+/// Runs `run`, turning a panic into the message that reports it.
+fn caught<T>(feature: &str, run: impl FnOnce() -> T) -> std::result::Result<T, String> {
+    catch_unwind(AssertUnwindSafe(run)).map_err(|panic| {
+        let what = panic
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| panic.downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown panic".into());
+        format!("asm-lsp: internal error in {feature}: {what}")
+    })
+}
+
+/// What analysing one text gave: the document and its diagnostics (or why there are none),
+/// or the checker's failure.
+enum Analysed {
+    Checked(Box<Document>, std::result::Result<Vec<Diagnostic>, String>),
+    Failed(String),
 }
 
 impl Backend {
     pub fn new(client: Client, shut_down: Arc<AtomicBool>) -> Backend {
         Backend {
             client,
-            documents: Documents::default(),
-            encoding: OnceLock::new(),
-            root: OnceLock::new(),
-            settings: Mutex::default(),
-            models: Models::default(),
+            documents: Arc::default(),
+            encoding: Arc::default(),
+            root: Arc::default(),
+            settings: Arc::default(),
+            models: Arc::default(),
             shut_down,
         }
     }
@@ -52,15 +73,9 @@ impl Backend {
     /// Runs a feature; a panic inside it is logged and answered as an internal error, and the
     /// server goes on serving.
     pub async fn guarded<T>(&self, feature: &str, run: impl FnOnce() -> T) -> Result<T> {
-        match catch_unwind(AssertUnwindSafe(run)) {
+        match caught(feature, run) {
             Ok(value) => Ok(value),
-            Err(panic) => {
-                let what = panic
-                    .downcast_ref::<&str>()
-                    .map(|s| s.to_string())
-                    .or_else(|| panic.downcast_ref::<String>().cloned())
-                    .unwrap_or_else(|| "unknown panic".into());
-                let message = format!("asm-lsp: internal error in {feature}: {what}");
+            Err(message) => {
                 self.client.log_message(MessageType::ERROR, &message).await;
                 Err(Error {
                     message: message.into(),
@@ -70,70 +85,58 @@ impl Backend {
         }
     }
 
-    /// Analyses a new text of a document and publishes its diagnostics (the checker's, then
-    /// the compiler's on the associated wall), unless a newer version arrived meanwhile.
-    async fn update(&self, uri: Uri, version: i32, text: String) {
-        self.analyse(uri.clone(), version, text).await;
-        // Files that import this one see its new text.
-        let importers: Vec<Arc<Document>> = self
-            .documents
-            .all()
-            .into_iter()
-            .filter(|d| {
-                d.uri != uri
-                    && d.analysis
-                        .tree
-                        .uses()
-                        .any(|u| matches!(u.target, UseTarget::File(_)))
-            })
-            .collect();
-        for document in importers {
-            self.analyse(
-                document.uri.clone(),
-                document.version,
-                document.text().to_string(),
-            )
-            .await;
+    /// Takes a new text of a document, and starts its analysis unless one is running (that
+    /// one takes this text next). Returns at once: edits apply in the order they arrive.
+    fn update(&self, uri: Uri, version: i32, text: String) {
+        if self.documents.edit(&uri, version, text) {
+            self.start(uri);
         }
     }
 
-    /// Analyses one document's text and publishes its diagnostics (see [`Backend::update`]).
-    async fn analyse(&self, uri: Uri, version: i32, text: String) {
-        let encoding = self.encoding();
-        let open = self.documents.texts();
-        let analysed = self
-            .guarded("analysis", || {
-                Document::new(uri.clone(), version, text.clone(), &open)
-            })
-            .await;
-        let document = match analysed {
-            Ok(document) => document,
-            Err(error) => {
-                // Keep the text, so that the next edits apply to it, and say what happened.
-                if self
-                    .documents
-                    .store(Document::unchecked(uri.clone(), version, text))
-                    .is_some()
-                {
-                    let failed = tower_lsp_server::ls_types::Diagnostic {
-                        severity: Some(DiagnosticSeverity::ERROR),
-                        source: Some("asm-lsp".into()),
-                        message: format!("{}; this text is not checked (please report it)", error.message),
-                        ..Default::default()
-                    };
-                    self.client
-                        .publish_diagnostics(uri, vec![failed], Some(version))
-                        .await;
+    /// Starts a document's analysis loop ([`Backend::analyse_loop`]).
+    fn start(&self, uri: Uri) {
+        let this = self.clone();
+        tokio::spawn(async move { this.analyse_loop(uri).await });
+    }
+
+    /// Analyses a document while an analysis is due, one at a time and each of its latest
+    /// text, so a burst of edits is analysed once more, not once per edit. When its text
+    /// changed, the open documents that import it are analysed again, and no others.
+    async fn analyse_loop(self, uri: Uri) {
+        while let Some(next) = self.documents.next(&uri) {
+            let Some(document) = self.analyse(&uri, next.version, next.text).await else {
+                continue;
+            };
+            if next.edited {
+                for importer in self.documents.imports_changed(&document.canonical) {
+                    self.start(importer);
                 }
-                return;
             }
-        };
-        let Some(document) = self.documents.store(document) else {
-            return;
-        };
-        let model = self.model_of(&document);
-        let Ok(diagnostics) = self
-            .guarded("diagnostics", || {
+        }
+    }
+
+    /// Analyses one text of a document on the blocking pool (the checker, then the compiler
+    /// on the associated wall: milliseconds that would hold up every request on the
+    /// executor), then stores it and publishes its diagnostics unless a newer edit overtook
+    /// it. The document stored, if it was.
+    async fn analyse(&self, uri: &Uri, version: i32, text: Arc<str>) -> Option<Arc<Document>> {
+        let this = self.clone();
+        let job = (uri.clone(), Arc::clone(&text));
+        let analysed = tokio::task::spawn_blocking(move || {
+            let (uri, text) = job;
+            if !this.documents.is_current(&uri, version) {
+                return None;
+            }
+            let open = this.documents.texts();
+            let document = match caught("analysis", || {
+                Document::new(uri, version, text.to_string(), &open)
+            }) {
+                Ok(document) => document,
+                Err(message) => return Some(Analysed::Failed(message)),
+            };
+            let model = this.model_of(&document);
+            let encoding = this.encoding();
+            let diagnostics = caught("diagnostics", || {
                 let association = model.as_deref().map_err(Clone::clone);
                 let wall = features::preview::wall_diagnostics(&document, association);
                 let mut all = features::diagnostics::diagnostics(&document, encoding);
@@ -144,39 +147,58 @@ impl Backend {
                     encoding,
                 ));
                 all
-            })
-            .await
-        else {
-            return;
+            });
+            Some(Analysed::Checked(Box::new(document), diagnostics))
+        })
+        .await
+        .ok()??;
+        let (document, diagnostics) = match analysed {
+            Analysed::Checked(document, diagnostics) => (self.documents.store(*document)?, diagnostics),
+            Analysed::Failed(message) => {
+                self.client.log_message(MessageType::ERROR, &message).await;
+                // Keep the text, so that the next edits apply to it, and say what happened.
+                let document =
+                    self.documents
+                        .store(Document::unchecked(uri.clone(), version, text.to_string()))?;
+                let failed = tower_lsp_server::ls_types::Diagnostic {
+                    severity: Some(DiagnosticSeverity::ERROR),
+                    source: Some("asm-lsp".into()),
+                    message: format!("{message}; this text is not checked (please report it)"),
+                    ..Default::default()
+                };
+                (document, Ok(vec![failed]))
+            }
         };
-        if self.documents.is_current(&uri, version) {
-            self.client
-                .publish_diagnostics(uri, diagnostics, Some(version))
-                .await;
+        match diagnostics {
+            Ok(diagnostics) if self.documents.is_current(uri, version) => {
+                self.client
+                    .publish_diagnostics(uri.clone(), diagnostics, Some(version))
+                    .await;
+            }
+            Ok(_) => {}
+            Err(message) => self.client.log_message(MessageType::ERROR, &message).await,
+        }
+        Some(document)
+    }
+
+    /// Analyses every open document again (settings, models or files on disk changed).
+    fn refresh_all(&self) {
+        for uri in self.documents.all_changed() {
+            self.start(uri);
         }
     }
 
-    /// Analyses every open document again (settings, imports or models changed).
-    async fn refresh_all(&self) {
-        for document in self.documents.all() {
-            self.analyse(
-                document.uri.clone(),
-                document.version,
-                document.text().to_string(),
-            )
-            .await;
-        }
-    }
-
-    fn document(&self, uri: &Uri) -> Result<Arc<Document>> {
+    /// The analysis of a document's latest text, once it is there.
+    async fn document(&self, uri: &Uri) -> Result<Arc<Document>> {
         self.documents
-            .get(uri)
+            .current(uri)
+            .await
             .ok_or_else(|| Error::invalid_params(format!("{} is not open", uri.as_str())))
     }
 
     /// A document and the byte offset of a position in it.
-    fn at(&self, at: &TextDocumentPositionParams) -> Result<(Arc<Document>, usize)> {
-        let document = self.document(&at.text_document.uri)?;
+    async fn at(&self, at: &TextDocumentPositionParams) -> Result<(Arc<Document>, usize)> {
+        let document = self.document(&at.text_document.uri).await?;
         let offset =
             PositionMap::new(document.text(), &document.line_index, self.encoding()).offset(at.position);
         Ok((document, offset))
@@ -220,7 +242,7 @@ impl Backend {
 
     /// `asmrep/preview`: the document's wall as SVG, with the counts.
     pub async fn preview(&self, params: PreviewParams) -> Result<PreviewResult> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let model = self.model_of(&document);
         self.guarded("preview", || {
             let association = model.as_deref().map_err(Clone::clone);
@@ -261,15 +283,15 @@ impl Models {
 }
 
 /// The texts of other files, for hover: open documents first (they may be unsaved), then disk.
-struct OpenFiles(Vec<Arc<Document>>);
+struct OpenFiles<'a>(&'a Documents);
 
-impl Files for OpenFiles {
+impl Files for OpenFiles<'_> {
     fn text(&self, name: &str) -> Option<String> {
         if let Some(text) = features::std_text(name) {
             return Some(text.to_string());
         }
-        match self.0.iter().find(|d| d.canonical == name) {
-            Some(document) => Some(document.text().to_string()),
+        match self.0.latest_of(name) {
+            Some(text) => Some(text.to_string()),
             None => std::fs::read_to_string(name).ok(),
         }
     }
@@ -355,23 +377,23 @@ impl LanguageServer for Backend {
 
     async fn did_open(&self, params: DidOpenTextDocumentParams) {
         let doc = params.text_document;
-        self.update(doc.uri, doc.version, doc.text).await;
+        self.update(doc.uri, doc.version, doc.text);
     }
 
     async fn did_change(&self, params: DidChangeTextDocumentParams) {
         let uri = params.text_document.uri;
-        let Some(current) = self.documents.get(&uri) else {
+        let Some((_, latest)) = self.documents.latest(&uri) else {
             return;
         };
         let encoding = self.encoding();
         let changes = params.content_changes;
         let Ok(text) = self
-            .guarded("didChange", || apply_changes(current.text(), changes, encoding))
+            .guarded("didChange", || apply_changes(&latest, changes, encoding))
             .await
         else {
             return;
         };
-        self.update(uri, params.text_document.version, text).await;
+        self.update(uri, params.text_document.version, text);
     }
 
     async fn did_close(&self, params: DidCloseTextDocumentParams) {
@@ -382,7 +404,7 @@ impl LanguageServer for Backend {
     }
 
     async fn formatting(&self, params: DocumentFormattingParams) -> Result<Option<Vec<TextEdit>>> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
         self.guarded("formatting", || {
             features::formatting::formatting(&document, encoding)
@@ -391,7 +413,7 @@ impl LanguageServer for Backend {
     }
 
     async fn code_action(&self, params: CodeActionParams) -> Result<Option<CodeActionResponse>> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
         let actions = self
             .guarded("codeAction", || {
@@ -404,16 +426,16 @@ impl LanguageServer for Backend {
     async fn did_change_configuration(&self, params: DidChangeConfigurationParams) {
         *self.settings.lock().unwrap_or_else(|e| e.into_inner()) =
             PreviewSettings::from_json(&params.settings);
-        self.refresh_all().await;
+        self.refresh_all();
     }
 
     async fn did_change_watched_files(&self, _: DidChangeWatchedFilesParams) {
-        self.refresh_all().await;
+        self.refresh_all();
     }
 
     async fn hover(&self, params: HoverParams) -> Result<Option<Hover>> {
-        let (document, offset) = self.at(&params.text_document_position_params)?;
-        let files = OpenFiles(self.documents.all());
+        let (document, offset) = self.at(&params.text_document_position_params).await?;
+        let files = OpenFiles(&self.documents);
         let encoding = self.encoding();
         self.guarded("hover", || {
             features::hover::hover(&document, offset, &files, encoding)
@@ -422,7 +444,7 @@ impl LanguageServer for Backend {
     }
 
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
-        let (document, offset) = self.at(&params.text_document_position)?;
+        let (document, offset) = self.at(&params.text_document_position).await?;
         let items = self
             .guarded("completion", || {
                 features::completion::completion(&document, offset)
@@ -432,7 +454,7 @@ impl LanguageServer for Backend {
     }
 
     async fn goto_definition(&self, params: GotoDefinitionParams) -> Result<Option<GotoDefinitionResponse>> {
-        let (document, offset) = self.at(&params.text_document_position_params)?;
+        let (document, offset) = self.at(&params.text_document_position_params).await?;
         let place = self
             .guarded("definition", || {
                 features::navigation::definition(&document, offset)
@@ -444,7 +466,7 @@ impl LanguageServer for Backend {
     }
 
     async fn references(&self, params: ReferenceParams) -> Result<Option<Vec<Location>>> {
-        let (document, offset) = self.at(&params.text_document_position)?;
+        let (document, offset) = self.at(&params.text_document_position).await?;
         let documents = self.documents.all();
         let with_declaration = params.context.include_declaration;
         let places = self
@@ -460,7 +482,7 @@ impl LanguageServer for Backend {
         &self,
         params: TextDocumentPositionParams,
     ) -> Result<Option<PrepareRenameResponse>> {
-        let (document, offset) = self.at(&params)?;
+        let (document, offset) = self.at(&params).await?;
         let encoding = self.encoding();
         self.guarded("prepareRename", || {
             let map = PositionMap::new(document.text(), &document.line_index, encoding);
@@ -471,7 +493,7 @@ impl LanguageServer for Backend {
     }
 
     async fn rename(&self, params: RenameParams) -> Result<Option<WorkspaceEdit>> {
-        let (document, offset) = self.at(&params.text_document_position)?;
+        let (document, offset) = self.at(&params.text_document_position).await?;
         let documents = self.documents.all();
         let new_name = params.new_name;
         let places = self
@@ -499,7 +521,7 @@ impl LanguageServer for Backend {
     }
 
     async fn document_symbol(&self, params: DocumentSymbolParams) -> Result<Option<DocumentSymbolResponse>> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
         let symbols = self
             .guarded("documentSymbol", || {
@@ -510,7 +532,7 @@ impl LanguageServer for Backend {
     }
 
     async fn folding_range(&self, params: FoldingRangeParams) -> Result<Option<Vec<FoldingRange>>> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
         let ranges = self
             .guarded("foldingRange", || {
@@ -524,7 +546,7 @@ impl LanguageServer for Backend {
         &self,
         params: SemanticTokensParams,
     ) -> Result<Option<SemanticTokensResult>> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
         let data = self
             .guarded("semanticTokens", || {
@@ -538,7 +560,7 @@ impl LanguageServer for Backend {
     }
 
     async fn inlay_hint(&self, params: InlayHintParams) -> Result<Option<Vec<InlayHint>>> {
-        let document = self.document(&params.text_document.uri)?;
+        let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
         let hints = self
             .guarded("inlayHint", || {
