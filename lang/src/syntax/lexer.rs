@@ -92,7 +92,11 @@ pub fn lex(text: &str) -> Lexed<'_> {
         let start = i;
         let b = bytes[i];
         let token = match b {
-            b'\n' | b'\r' if is_line_end(bytes, i) => {
+            b'\n' => {
+                i += 1;
+                Token::Newline
+            }
+            b'\r' if is_line_end(bytes, i) => {
                 i += 1;
                 Token::Newline
             }
@@ -102,9 +106,7 @@ pub fn lex(text: &str) -> Lexed<'_> {
                 continue;
             }
             b'#' => {
-                while i < bytes.len() && !matches!(bytes[i], b'\n' | b'\r') {
-                    i += 1;
-                }
+                i = memchr::memchr2(b'\n', b'\r', &bytes[i..]).map_or(bytes.len(), |n| i + n);
                 comments.push(Comment {
                     span: Span::new(start, i),
                     text: text[start..i].to_string(),
