@@ -468,11 +468,13 @@ fn unwritten_fields<'r>(
 /// The `#` comment lines right above the line of `offset` in `text`, without their `#`: a
 /// definition's documentation.
 pub fn doc_comment(text: &str, offset: usize) -> String {
-    let line_start = text[..offset.min(text.len())].rfind('\n').map_or(0, |i| i + 1);
-    let mut lines: Vec<&str> = text[..line_start]
-        .lines()
+    let line_start = crate::source::last_line_start(&text[..offset.min(text.len())]);
+    let above: Vec<&str> = crate::source::split_lines(&text[..line_start]).collect();
+    // The text above ends with the line break before `offset`'s line: its last piece is empty.
+    let mut lines: Vec<&str> = above[..above.len().saturating_sub(1)]
+        .iter()
         .rev()
-        .map(str::trim)
+        .map(|l| l.trim())
         .take_while(|l| l.starts_with('#'))
         .map(|l| l.trim_start_matches('#').trim())
         .collect();
@@ -656,6 +658,12 @@ mod tests {
         let at = text.find("pattern").unwrap();
         assert_eq!(doc_comment(text, at + 9), "Running bond.\nHalf.");
         assert_eq!(doc_comment(text, 0), "");
+        // Whatever ends the lines.
+        for ending in ["\r\n", "\r"] {
+            let other = text.replace('\n', ending);
+            let at = other.find("pattern").unwrap();
+            assert_eq!(doc_comment(&other, at + 9), "Running bond.\nHalf.", "{ending:?}");
+        }
     }
 
     #[test]
