@@ -99,12 +99,24 @@ impl Kind {
 
     /// The limit in bytes: `ASMREP_MAX_INPUT_MB` when set (for every kind), else the default.
     fn limit(self) -> u64 {
-        let mb = std::env::var("ASMREP_MAX_INPUT_MB")
-            .ok()
-            .and_then(|v| v.trim().parse::<u64>().ok())
-            .unwrap_or(self.default_limit_mb());
-        mb.saturating_mul(1 << 20)
+        max_input_mb()
+            .unwrap_or(self.default_limit_mb())
+            .saturating_mul(1 << 20)
     }
+}
+
+/// `ASMREP_MAX_INPUT_MB`, read once per run; a value that is not a whole number of MB is
+/// said so once and ignored.
+fn max_input_mb() -> Option<u64> {
+    static SETTING: std::sync::OnceLock<Option<u64>> = std::sync::OnceLock::new();
+    *SETTING.get_or_init(|| {
+        let value = std::env::var("ASMREP_MAX_INPUT_MB").ok()?;
+        let mb = value.trim().parse::<u64>().ok();
+        if mb.is_none() {
+            eprintln!("warning: ASMREP_MAX_INPUT_MB={value:?} is not a whole number of MB; the default limits apply");
+        }
+        mb
+    })
 }
 
 /// Opens an input: a regular file within its kind's limit. Returns the file and its length.
@@ -128,13 +140,14 @@ fn open_input(path: &Path, kind: Kind) -> std::io::Result<(std::fs::File, u64)> 
 }
 
 fn too_large(len: u64, kind: Kind) -> std::io::Result<()> {
-    if len > kind.limit() {
+    let limit = kind.limit();
+    if len > limit {
         return Err(std::io::Error::new(
             std::io::ErrorKind::InvalidInput,
             format!(
                 "{len} bytes is more than a {} may have here ({} MB; set ASMREP_MAX_INPUT_MB to raise it)",
                 kind.name(),
-                kind.limit() >> 20
+                limit >> 20
             ),
         ));
     }
