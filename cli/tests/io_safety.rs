@@ -220,33 +220,23 @@ fn outputs_never_replace_devices_fifos_links_or_the_inputs() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// A model whose spec takes a while to write: one long wall.
-fn long_wall(dir: &Path) -> (PathBuf, PathBuf) {
-    let elem = format!(
-        r#"{{"wall":{{"id":"W-long","name":null,"ifc_class":"IfcWall","origin":[0.0,0.0,0.0],"x_axis":[1.0,0.0,0.0],"y_axis":[0.0,1.0,0.0],"z_axis":[0.0,0.0,1.0],"length":{},"height":3000.0,"thickness":115.0}},"openings":[],"reference":null}}"#,
-        2_000_000.0
-    );
+/// `asmc compile` of a model whose spec takes a while to write (one 2 km wall) to `spec.json`.
+fn compile_long_wall(dir: &Path) -> Command {
+    let elem = r#"{"wall":{"id":"W-long","name":null,"ifc_class":"IfcWall","origin":[0.0,0.0,0.0],"x_axis":[1.0,0.0,0.0],"y_axis":[0.0,1.0,0.0],"z_axis":[0.0,0.0,1.0],"length":2000000.0,"height":3000.0,"thickness":115.0},"openings":[],"reference":null}"#;
     std::fs::write(dir.join("long.json"), elem).unwrap();
-    (example("b_running_wall_center.asm"), dir.join("long.json"))
+    let mut command = asmc();
+    command
+        .arg("compile")
+        .arg(example("b_running_wall_center.asm"))
+        .args(["--elem", "long.json", "-o", "spec.json"])
+        .current_dir(dir);
+    command
 }
 
 /// Starts `compile` of the long wall to `spec.json` and waits until its temporary exists.
 #[cfg(unix)]
 fn start_writing(dir: &Path) -> std::process::Child {
-    let (rules, elem) = long_wall(dir);
-    let mut child = asmc()
-        .args([
-            "compile",
-            &rules.display().to_string(),
-            "--elem",
-            &elem.display().to_string(),
-            "-o",
-            "spec.json",
-        ])
-        .current_dir(dir)
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let mut child = compile_long_wall(dir).stderr(Stdio::null()).spawn().unwrap();
     let tmp = dir.join(".spec.json.asmc-tmp");
     let started = std::time::Instant::now();
     while !tmp.exists() {
@@ -286,18 +276,7 @@ fn a_signal_removes_the_temporary_and_a_killed_runs_temporary_is_taken_over() {
         .success());
     child.wait_with_output().unwrap();
     assert!(tmp.exists(), "SIGKILL cannot be handled: the temporary stays");
-    let (rules, elem) = long_wall(&dir);
-    let again = run(
-        &[
-            "compile",
-            &rules.display().to_string(),
-            "--elem",
-            &elem.display().to_string(),
-            "-o",
-            "spec.json",
-        ],
-        &dir,
-    );
+    let again = compile_long_wall(&dir).output().unwrap();
     assert_eq!(again.status.code(), Some(0), "{}", stderr(&again));
     assert!(!tmp.exists(), "the next run took the stale temporary over");
     assert!(dir.join("spec.json").exists());
