@@ -127,6 +127,7 @@ pub enum SpecGapKind {
     Jamb,
     End,
     Shift,
+    Pier,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -803,8 +804,7 @@ fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         });
         o.uint(g.course as u64);
         o.raw(match g.kind {
-            GapKind::Jamb => b",\"kind\":\"jamb\",\"x_min\":",
-            GapKind::End => b",\"kind\":\"end\",\"x_min\":",
+            GapKind::Pier => b",\"kind\":\"pier\",\"x_min\":",
             GapKind::Shift => b",\"kind\":\"shift\",\"x_min\":",
         });
         o.metres(g.x_min);

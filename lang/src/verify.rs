@@ -273,6 +273,28 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     }
 }
 
+/// Whether the unit runs from one stopped end to the next (a wall end, a jamb of an opening
+/// beside it, or the layout line in linear mode): a pier too narrow for a cut of `min_cut`, which the edge policy fills whole.
+fn fills_a_pier(spec: &TaskSpec, u: &SpecUnit) -> bool {
+    let b = local_box(u);
+    let length = mm(spec.wall.length);
+    let beside = |x: f64, jamb: fn(&crate::spec::SpecOpening) -> f64| {
+        spec.wall
+            .openings
+            .iter()
+            .any(|o| (mm(jamb(o)) - x).abs() <= TOL && overlap([mm(o.z_min), mm(o.z_max)], b.z) > CUT_OVERLAP)
+    };
+    // A declared gap (the stretch linear mode leaves behind the layout line) ends a pier too.
+    let gap_at = |x: f64, edge: fn(&crate::spec::SpecGap) -> f64| {
+        spec.gaps
+            .iter()
+            .any(|g| g.course == u.course && (mm(edge(g)) - x).abs() <= TOL)
+    };
+    let start = b.x[0] <= TOL || beside(b.x[0], |o| o.x_max) || gap_at(b.x[0], |g| g.x_max);
+    let end = b.x[1] >= length - TOL || beside(b.x[1], |o| o.x_min) || gap_at(b.x[1], |g| g.x_min);
+    start && end
+}
+
 /// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length.
 fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
     let rules = &spec.asmrep;
@@ -301,7 +323,7 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
             Code::E0607,
             format!("unit {id} is called whole but is {} long", in_message(size[0])),
         ),
-        SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL => r.fail(
+        SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL && !fills_a_pier(spec, u) => r.fail(
             Code::E0608,
             format!(
                 "unit {id} is a sliver: {}, shorter than min_cut {}",
@@ -458,13 +480,20 @@ fn gap_kind_allows(spec: &TaskSpec, course: u32, gap: &crate::spec::SpecGap, r: 
         // At most a dropped piece (< s_min) with its joint, which the edge policy may have
         // widened up to J_range.max: anything wider could have held a cut unit.
         SpecGapKind::Jamb | SpecGapKind::End => width < edge.joint_range.max + edge.min_cut + TOL,
-        // Linear mode leaves the wall between the face and the shifted line empty.
+        // Linear mode leaves the wall between the face's end of the wall and the shifted line
+        // empty.
         SpecGapKind::Shift => {
             let clip = |x: f64| mm(x).clamp(0.0, length);
             let line = clip(spec.wall.layout_line_x);
-            let face = spec.wall.reference_face_x.map_or(line, clip);
-            mm(gap.x_min) >= line.min(face) - TOL && mm(gap.x_max) <= line.max(face) + TOL
+            let end = match spec.wall.reference_face_x.map(clip) {
+                Some(face) if face > length / 2.0 => length,
+                Some(_) => 0.0,
+                None => line,
+            };
+            mm(gap.x_min) >= line.min(end) - TOL && mm(gap.x_max) <= line.max(end) + TOL
         }
+        // A pier too narrow for a cut of s_min.
+        SpecGapKind::Pier => width < edge.min_cut + TOL,
     };
     if !ok || width <= 0.0 {
         r.fail(Code::E0611, format!("course {course}: the gap at x = {} .. {} mm could hold a unit, or is not what its kind allows", figure_in_message(mm(gap.x_min)), figure_in_message(mm(gap.x_max))));

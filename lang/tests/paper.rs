@@ -147,9 +147,8 @@ fn bond_type_changes_the_decomposition_between_a_and_b() {
     let (a, b) = (layout(CASES[0]), layout(CASES[1]));
     assert_ne!(cut_lengths(&a), cut_lengths(&b));
     assert_ne!(a.units.len(), b.units.len());
-    // Stack bond meets the jambs in the same phase in every course: one pattern of cuts and no
-    // voids beside them. Running bond alternates: two patterns, and voids where a jamb falls in
-    // a head joint or a sliver is dropped.
+    // Stack bond meets the jambs in the same phase in every course: one pattern of cuts.
+    // Running bond alternates: two patterns. Neither leaves a void beside the jambs.
     let cut_courses = |l: &WallLayout| -> Vec<usize> {
         let uncut = uncut_courses(l);
         (0..l.courses.len()).filter(|c| !uncut.contains(c)).collect()
@@ -163,7 +162,7 @@ fn bond_type_changes_the_decomposition_between_a_and_b() {
     assert_eq!(patterns(&a), 1);
     assert_eq!(patterns(&b), 2);
     assert!(a.gaps.is_empty());
-    assert!(!b.gaps.is_empty());
+    assert!(b.gaps.is_empty());
 }
 
 #[test]

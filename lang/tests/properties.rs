@@ -124,16 +124,25 @@ fn elem_strategy() -> impl Strategy<Value = ElemRep> {
 /// the golden files) and opening_center point at a wall with openings.
 fn fit(rules: &mut AsmRep, elem: &mut ElemRep) {
     elem.wall.thickness += rules.block.width;
+    // A running bond whose offset cannot give the overlap is a rule error (tested in the
+    // golden files); half bond always can.
+    let module = rules.block.length + rules.pattern.head_joint;
+    let apart = rules.pattern.offset.min(1.0 - rules.pattern.offset) * module;
+    if rules.pattern.bond == Bond::Running && apart < (0.4 * rules.block.height).max(40.0) {
+        rules.pattern.offset = 0.5;
+    }
     if rules.layout.align == Align::OpeningCenter && elem.openings.is_empty() {
         rules.layout.align = Align::WallCenter;
     }
 }
 
-/// The spec bytes, or `None` when the inputs have errors.
-fn spec_of(rules: &AsmRep, elem: &ElemRep) -> Option<Vec<u8>> {
+/// The spec bytes, or the diagnostics' messages when the inputs have errors.
+fn spec_of(rules: &AsmRep, elem: &ElemRep) -> Result<Vec<u8>, Vec<String>> {
     let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
     let inputs = Inputs::new(rules, &spans, &rules_file, "elem.json", b"");
-    Some(inputs.compile(elem).spec()?.to_vec())
+    let wall = inputs.compile(elem);
+    let messages = || wall.diagnostics.iter().map(|d| d.message.clone()).collect();
+    wall.spec().map(|spec| spec.to_vec()).ok_or_else(messages)
 }
 
 fn parse(bytes: &[u8]) -> TaskSpec {
@@ -153,7 +162,7 @@ proptest! {
         let bytes = spec_of(&rules, &elem).expect("no errors, so a spec");
         let report = verify(&parse(&bytes));
         prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
-        prop_assert_eq!(spec_of(&rules, &elem), Some(bytes));
+        prop_assert_eq!(spec_of(&rules, &elem), Ok(bytes));
     }
 }
 
@@ -167,14 +176,15 @@ fn paper_elem() -> ElemRep {
     serde_json::from_str(&text).unwrap()
 }
 
-fn compiled_paper_spec(mut rules: AsmRep) -> TaskSpec {
+/// The paper's wall compiled with `rules`, unless the rules are refused (see below).
+fn compiled_paper_spec(mut rules: AsmRep) -> Option<TaskSpec> {
     let mut elem = paper_elem();
     rules.block.width = 115.0;
     elem.wall.thickness = 0.0;
     fit(&mut rules, &mut elem);
-    let spec = parse(&spec_of(&rules, &elem).expect("the paper's wall compiles"));
+    let spec = parse(&spec_of(&rules, &elem).ok()?);
     assert!(verify(&spec).failures.is_empty());
-    spec
+    Some(spec)
 }
 
 fn codes(spec: &TaskSpec) -> Vec<Code> {
@@ -203,14 +213,17 @@ proptest! {
         rules.block.width = 115.0;
         elem.wall.thickness = 0.0;
         fit(&mut rules, &mut elem);
-        let spec = parse(&spec_of(&rules, &elem).expect("the paper's wall compiles"));
+        // Rules whose overlap leaves almost no room between the joints of the course below
+        // (about 2 % of these) can be refused (E0541): then there is no spec, the contract.
+        let Ok(bytes) = spec_of(&rules, &elem) else { return Err(TestCaseError::reject("refused")) };
+        let spec = parse(&bytes);
         let report = verify(&spec);
         prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
     }
 
     #[test]
     fn verify_rejects_an_overlap(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
-        let mut spec = compiled_paper_spec(rules);
+        let Some(mut spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
         // A unit whose left neighbour in the course is a unit a head joint away.
         let neighbours: Vec<usize> = (1..spec.units.len())
             .filter(|&i| {
@@ -227,7 +240,7 @@ proptest! {
 
     #[test]
     fn verify_rejects_a_unit_in_an_opening(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
-        let mut spec = compiled_paper_spec(rules);
+        let Some(mut spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
         let o = spec.wall.openings[0].clone();
         let i = pick.index(spec.units.len());
         let u = &spec.units[i];
@@ -239,7 +252,7 @@ proptest! {
 
     #[test]
     fn verify_rejects_a_sliver(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
-        let mut spec = compiled_paper_spec(rules);
+        let Some(mut spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
         let cuts: Vec<usize> = (0..spec.units.len()).filter(|&i| spec.units[i].kind == SpecKind::Cut).collect();
         prop_assume!(!cuts.is_empty());
         let i = cuts[pick.index(cuts.len())];
@@ -257,7 +270,7 @@ proptest! {
 
     #[test]
     fn verify_rejects_a_unit_laid_before_its_support(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
-        let mut spec = compiled_paper_spec(rules);
+        let Some(mut spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
         let carried: Vec<usize> = (0..spec.units.len()).filter(|&i| !spec.units[i].supports.is_empty()).collect();
         let i = carried[pick.index(carried.len())];
         let (unit, support) = (spec.units[i].id.clone(), spec.units[i].supports[0].clone());

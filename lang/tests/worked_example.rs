@@ -148,19 +148,33 @@ fn finish_face_unit_edge_shift_10_starts_at_10_and_fills_1000_exactly() {
 }
 
 #[test]
-fn finish_face_on_1040_redivides_the_last_unit_and_the_40_mm_into_two_of_135() {
+fn finish_face_on_1040_redivides_the_last_unit_and_the_40_mm_so_that_course_1_keeps_its_pattern() {
     let layout = layout(
         &rules(Align::FinishFace, Anchor::UnitEdge, Mode::Linear, 10.0),
         1040.0,
     );
+    // The design re-divides the last unit and the 40 mm into two of 135 (a joint at 900). The
+    // end is planned with course 1 above, whose pattern has a joint at 880, 20 mm from 900: so
+    // course 0 ends in a 155 and a half bat of 115 instead (a joint at 920, 40 mm clear), and
+    // course 1 keeps its pattern up to the end.
     assert_eq!(
         course(&layout, 0),
         vec![
             [10.0, 250.0],
             [260.0, 500.0],
             [510.0, 750.0],
-            [760.0, 895.0],
-            [905.0, 1040.0]
+            [760.0, 915.0],
+            [925.0, 1040.0]
+        ]
+    );
+    assert_eq!(
+        course(&layout, 1),
+        vec![
+            [10.0, 125.0],
+            [135.0, 375.0],
+            [385.0, 625.0],
+            [635.0, 875.0],
+            [885.0, 1040.0]
         ]
     );
 }

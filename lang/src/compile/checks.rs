@@ -8,7 +8,7 @@
 
 use super::edge::Outcome;
 use super::grid::CourseGrid;
-use super::openings::{LocalOpening, Sliver};
+use super::openings::LocalOpening;
 use super::{Course, Unit, EPS};
 use crate::asmrep::{AsmRep, RulePath, RuleSpans, ASMREP_FORMAT};
 use crate::codes::Code;
@@ -211,6 +211,21 @@ pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnosti
     )
 }
 
+pub fn face_inside_wall(spans: &RuleSpans, wall: &Wall, face_x: f64) -> Diagnostic {
+    let from_end = face_x.min(wall.length - face_x);
+    Diagnostic::error(
+        Code::E0542,
+        spans.get(RulePath::LayoutAlign),
+        format!(
+            "the reference face of wall {} is at x = {}, {} inside the wall's end: linear mode would lay only the side away from it and leave the rest empty",
+            wall.id,
+            in_message(face_x),
+            in_message(from_end)
+        ),
+    )
+    .with_hint("check the reference structure in the model (`asmc elem` shows it), or lay both sides from the face with `mode = grid`")
+}
+
 pub fn no_opening_for_center(spans: &RuleSpans, wall: &str) -> Diagnostic {
     Diagnostic::error(
         Code::E0504,
@@ -278,8 +293,9 @@ pub fn opening_outside(wall: &Wall, o: &Opening) -> Diagnostic {
 pub struct LayoutFacts<'a> {
     pub grid: &'a CourseGrid,
     pub openings: &'a [LocalOpening],
-    pub outcomes: &'a [Outcome],
-    pub slivers: &'a [Sliver],
+    pub notes: &'a [SegmentNote],
+    /// ü, for messages.
+    pub overlap: f64,
     pub courses: &'a [Course],
     pub units: &'a [Unit],
 }
@@ -317,8 +333,7 @@ pub fn after_layout(
     for o in facts.openings {
         opening_lines(rules, spans, elem, facts.grid, o, out);
     }
-    slivers(rules, spans, facts, out);
-    edge_failures(spans, facts.outcomes, out);
+    segments(rules, spans, facts, out);
     unsupported(spans, facts, out);
 }
 
@@ -392,107 +407,70 @@ fn opening_lines(
     }
 }
 
-fn slivers(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
-    if facts.slivers.is_empty() {
-        return;
-    }
-    // One line per place: the courses where the same sliver was dropped, beside which opening.
-    let mut places: Vec<(i64, i64, Vec<usize>)> = Vec::new();
-    for s in facts.slivers {
-        let key = (
-            (s.x_min * 1000.0).round() as i64,
-            (s.x_max * 1000.0).round() as i64,
-        );
-        match places.iter_mut().find(|p| (p.0, p.1) == key) {
-            Some(place) => place.2.push(s.course),
-            None => places.push((key.0, key.1, vec![s.course])),
-        }
-    }
-    let beside = |x_min: f64, x_max: f64| {
-        facts
-            .openings
-            .iter()
-            .min_by(|a, b| {
-                let d = |o: &LocalOpening| (o.x_min - x_max).abs().min((o.x_max - x_min).abs());
-                d(a).total_cmp(&d(b))
-            })
-            .map_or(String::new(), |o| format!(" beside {}", o.id))
-    };
-    let mut lines: Vec<String> = places
-        .iter()
-        .take(6)
-        .map(|(a, b, courses)| {
-            let (x_min, x_max) = (*a as f64 / 1000.0, *b as f64 / 1000.0);
-            format!(
-                "{} at x = {} .. {}{} in course {}",
-                in_message(x_max - x_min),
-                in_message(x_min),
-                in_message(x_max),
-                beside(x_min, x_max),
-                course_list(courses.iter().copied())
-            )
-        })
-        .collect();
-    if places.len() > 6 {
-        lines.push(format!("and {} more places", places.len() - 6));
-    }
-    let mut d = Diagnostic::warning(
-        Code::W0514,
-        spans.get(RulePath::LayoutEdgeMinCut),
-        format!(
-            "{} pieces shorter than min_cut {} were dropped beside openings: {}",
-            facts.slivers.len(),
-            in_message(rules.layout.edge.min_cut),
-            lines.join("; ")
-        ),
-    )
-    .with_hint("the gaps they leave are listed in the spec; shifting the layout line moves the cuts");
-    if let Some(align) = spans.get(RulePath::LayoutAlign) {
-        d = d.with_label(align, "the layout line fixes where the jambs cut the courses");
-    }
-    out.push(d);
+/// What the edge policy reported about a segment of a course.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SegmentNote {
+    pub course: usize,
+    pub x: [f64; 2],
+    pub outcome: Outcome,
 }
 
-fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnostic>) {
-    let divided = outcomes.iter().enumerate().filter(|(_, o)| {
-        matches!(
-            o,
-            Outcome::Divided {
-                had_whole_units: true,
-                ..
+/// Narrow piers (one line per place, with its courses) and overlaps that could not be kept.
+fn segments(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
+    // Places by their x to the µm, in order of first appearance: a pier repeats up the wall.
+    let mut places: Vec<([i64; 2], Outcome, Vec<usize>)> = Vec::new();
+    for note in facts.notes {
+        let key = note.x.map(|x| (x * 1000.0).round() as i64);
+        let same = |p: &&mut ([i64; 2], Outcome, Vec<usize>)| p.0 == key && p.1 == note.outcome;
+        match places.iter_mut().find(same) {
+            Some(place) => place.2.push(note.course),
+            None => places.push((key, note.outcome, vec![note.course])),
+        }
+    }
+    for (key, outcome, courses) in places {
+        let [x_min, x_max] = key.map(|x| x as f64 / 1000.0);
+        let place = format!(
+            "x = {} .. {} in course {}",
+            in_message(x_min),
+            in_message(x_max),
+            course_list(courses.iter().copied())
+        );
+        let d = match outcome {
+            Outcome::Narrow { width, filled } => {
+                let (done, hint) = if filled {
+                    (
+                        "it is filled with short cuts",
+                        "`narrow_pier = leave` leaves it for in-situ work instead; moving the opening or the layout line changes its width",
+                    )
+                } else {
+                    (
+                        "it is left empty for in-situ work (`narrow_pier = leave`)",
+                        "the spec lists it as a `pier` gap; `narrow_pier = fill` fills it with short cuts",
+                    )
+                };
+                Diagnostic::warning(
+                    Code::W0540,
+                    spans.get(RulePath::LayoutEdgeMinCut),
+                    format!(
+                        "a pier of {} at {place} is too narrow for cuts of min_cut {}: {done}",
+                        in_message(width),
+                        in_message(rules.layout.edge.min_cut)
+                    ),
+                )
+                .with_hint(hint)
             }
-        )
-    });
-    let divided: Vec<usize> = divided.map(|(c, _)| c).collect();
-    if !divided.is_empty() {
-        out.push(
-            Diagnostic::warning(
-                Code::W0515,
-                spans.get(RulePath::LayoutEdge),
+            Outcome::OverlapBroken => Diagnostic::error(
+                Code::E0541,
+                spans.get(RulePath::PatternBond),
                 format!(
-                    "the edge policy cannot resolve both remainders within joint_range in course {}: the wall is too short for them, so each such course was divided into equal cut units",
-                    course_list(divided)
+                    "no layout of the stretch {place} keeps its head joints {} from those of the courses next to it",
+                    in_message(facts.overlap)
                 ),
             )
-            .with_hint("widen joint_range, raise absorb or lower min_cut"),
-        );
-    }
-    let short: Vec<usize> = outcomes
-        .iter()
-        .enumerate()
-        .filter(|(_, o)| matches!(o, Outcome::TooShort { .. }))
-        .map(|(c, _)| c)
-        .collect();
-    if let Some(Outcome::TooShort { length }) = short.first().map(|&c| outcomes[c]) {
-        out.push(Diagnostic::warning(
-            Code::W0516,
-            spans.get(RulePath::LayoutEdgeMinCut),
-            format!(
-                "no unit fits in course {}: the {} to lay is shorter than min_cut, so it stays empty",
-                course_list(short),
-                in_message(length)
-            ),
-        ));
+            .with_hint("lower the overlap, or change min_cut or the joint range so the stretch can be divided otherwise"),
+            Outcome::Laid => continue,
+        };
+        out.push(d);
     }
 }
 
@@ -508,7 +486,7 @@ fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>
                 Code::W0519,
                 spans.get(RulePath::LayoutEdgeMinCut),
                 format!(
-                    "{} units rest on nothing (over a dropped sliver), the first c{}u{} in course {} at x = {} .. {}",
+                    "{} units rest on nothing, the first c{}u{} in course {} at x = {} .. {}",
                     floating.len(),
                     first.course,
                     first.index,

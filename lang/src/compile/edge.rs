@@ -1,21 +1,26 @@
-//! Step 4, the edge policy `C_edge = (s_min, J_range, ε_adj)` at both ends of a course's run.
+//! Step 4, the edge policy: how each stretch of a course between two stopped ends is laid.
 //!
-//! For the remainder ρ between the last whole unit and the end of the run (design step 4):
-//! * ρ ≤ ε_adj: absorb it in the k head joints nearest that end, each widened by ρ/k, with k the
-//!   smallest count keeping every joint ≤ J_range.max; the end unit then finishes flush;
-//! * ρ ≥ j_h + s_min: append a cut unit of ρ − j_h, flush with the end;
-//! * otherwise: re-divide the last k whole units and the remainder into k + 1 equal cut units,
-//!   k the smallest count giving pieces ≥ s_min.
+//! A course is split into *segments* by its stopped ends: the wall's ends, the reference face,
+//! every jamb, every lintel's end. A segment `[a, b]` runs from one unit face to another; the
+//! pattern gives its nominal head joints (`first + k · m_x`). The policy chooses the joints of
+//! the segment as a shortest path over candidate joint positions, a mason's choices in one
+//! computation:
+//! * a piece between two joints is a whole unit (no cost) or a cut of at least s_min (a cost
+//!   that grows as the cut shrinks, and sharply for a trim the joints could have taken);
+//! * a run of whole units from a stopped end may take up the remainder in its joints, widening
+//!   or narrowing each inside J_range, by up to [`EdgeRules::adjust`] in all ("absorb");
+//! * no joint lies closer than the overlap ü to a joint of the course below, or to a fixed
+//!   joint of the course above (a lintel's end): the path may not use such a position.
 //!
-//! Run ends carry no joint: every treatment leaves the end unit flush with the end. The two ends
-//! of a run are planned start first; each may only use whole units the other left alone. If an
-//! end has no feasible treatment (too few whole units: a short wall), the whole run is divided
-//! into the fewest equal units no longer than the nominal one — still flush, still within
-//! J_range — and the caller reports it.
+//! Because adjacent courses see each other's joints, the ends of alternate courses come out
+//! as a mason lays them (a whole unit in one, a bat or the cut second from the end in the
+//! next) instead of each course being cut on its own. The candidates are the nominal joints,
+//! the joints a whole unit or a bat from each end, equal re-divisions, and the edges of every
+//! forbidden zone; the path cost is symmetric under mirroring the segment, so a symmetric wall
+//! is laid symmetrically.
 
-use super::pattern::{Run, WholeUnits};
 use super::EPS;
-use crate::asmrep::AsmRep;
+use crate::asmrep::{AsmRep, Bond};
 
 /// The parameters of the policy, in mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -23,236 +28,439 @@ pub struct EdgeRules {
     pub unit: f64,
     pub joint: f64,
     pub min_cut: f64,
+    pub joint_min: f64,
     pub joint_max: f64,
-    pub absorb: f64,
+    /// The most a run of whole units is lengthened or shortened in its joints: `absorb`, but
+    /// never less than J_range's width, so no unit is trimmed by less than the joints can take.
+    pub adjust: f64,
+    /// ü between head-joint centres of adjacent courses; `None` for stack bond, whose
+    /// continuous joints are its design.
+    pub overlap: Option<f64>,
+    /// Whether a segment too narrow for a unit of s_min gets one short cut (or is left empty).
+    pub fill_narrow: bool,
 }
 
 impl EdgeRules {
     pub fn new(rules: &AsmRep) -> EdgeRules {
+        let edge = &rules.layout.edge;
         EdgeRules {
             unit: rules.block.length,
             joint: rules.pattern.head_joint,
-            min_cut: rules.layout.edge.min_cut,
-            joint_max: rules.layout.edge.joint_range.max,
-            absorb: rules.layout.edge.absorb,
+            min_cut: edge.min_cut,
+            joint_min: edge.joint_range.min,
+            joint_max: edge.joint_range.max,
+            adjust: edge.absorb.max(edge.joint_range.max - edge.joint_range.min),
+            overlap: match rules.pattern.bond {
+                Bond::Stack => None,
+                Bond::Running => Some(default_overlap(rules.block.height)),
+            },
+            fill_narrow: true,
         }
+    }
+
+    fn module(&self) -> f64 {
+        self.unit + self.joint
     }
 }
 
-/// What was done at one end of a run.
+/// ü = max(0.4 · h_u, 40 mm) (EN 1996-1-1 §8.1.4.1).
+// m12-lang: read rules.pattern.overlap and layout.edge.narrow_pier once they land.
+fn default_overlap(unit_height: f64) -> f64 {
+    (0.4 * unit_height).max(40.0)
+}
+
+/// The nominal head-joint centres of one course: `first + k · module`, wall-local x.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub enum EndTreatment {
-    Flush,
-    /// ρ spread over `joints` head joints.
-    Absorbed {
-        joints: usize,
-    },
-    /// A cut unit of `length` appended.
-    CutAppended {
-        length: f64,
-    },
-    /// `units` whole units and ρ re-divided into `units + 1` pieces of `piece`.
-    Redivided {
-        units: usize,
-        piece: f64,
-    },
+pub struct Nominal {
+    pub first: f64,
+    pub module: f64,
 }
 
-impl EndTreatment {
-    /// Whole units this treatment moves or replaces.
-    fn claims(&self) -> usize {
-        match *self {
-            EndTreatment::Absorbed { joints } => joints,
-            EndTreatment::Redivided { units, .. } => units,
-            EndTreatment::Flush | EndTreatment::CutAppended { .. } => 0,
-        }
+impl Nominal {
+    /// The nominal joints strictly inside `(lo, hi)`.
+    fn joints(&self, lo: f64, hi: f64) -> impl Iterator<Item = f64> + '_ {
+        let k0 = ((lo - self.first) / self.module).floor() as i64 + 1;
+        let k1 = ((hi - self.first) / self.module).ceil() as i64 - 1;
+        (k0..=k1.max(k0 - 1)).map(move |k| self.first + k as f64 * self.module)
     }
 }
 
-/// The result for one run.
+/// What laying one segment came to, when it is worth a diagnostic.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Outcome {
-    Ends {
-        start: EndTreatment,
-        end: EndTreatment,
+    Laid,
+    /// Too narrow for pieces of s_min: filled with short cuts, or left empty by the rules.
+    Narrow {
+        width: f64,
+        filled: bool,
     },
-    /// No per-end treatment was feasible: the run was divided into `pieces` equal units.
-    /// `had_whole_units` tells a policy failure from a run shorter than two units.
-    Divided {
-        pieces: usize,
-        had_whole_units: bool,
-    },
-    /// The run is shorter than s_min: no unit fits, it stays empty.
-    TooShort {
-        length: f64,
-    },
+    /// No layout keeps the overlap with the adjacent courses: laid ignoring it.
+    OverlapBroken,
 }
 
-/// The fewest joints that absorb `rho` at one end, each widened by at most `widening`.
-fn absorb_joints(rho: f64, r: &EdgeRules) -> Option<usize> {
-    let widening = r.joint_max - r.joint;
-    (rho <= r.absorb + EPS && widening > EPS).then(|| ((rho - EPS) / widening).ceil().max(1.0) as usize)
+/// Reused buffers, so a wall is laid without allocating per segment.
+#[derive(Debug, Default)]
+pub struct Scratch {
+    /// Candidate joint centres, and whether each is one of the pattern's.
+    nodes: Vec<(f64, bool)>,
+    best: Vec<Best>,
+    /// The forbidden joints with the next course's pattern near the ends.
+    paired: Vec<f64>,
 }
 
-/// Plans one end with `rho` to resolve. `max_absorb` and `max_redivide` are the whole units this
-/// end may move or replace.
-fn plan_end(rho: f64, max_absorb: usize, max_redivide: usize, r: &EdgeRules) -> Option<EndTreatment> {
-    if rho <= EPS {
-        return Some(EndTreatment::Flush);
-    }
-    if let Some(k) = absorb_joints(rho, r).filter(|&k| k <= max_absorb) {
-        return Some(EndTreatment::Absorbed { joints: k });
-    }
-    if rho >= r.joint + r.min_cut - EPS {
-        return Some(EndTreatment::CutAppended {
-            length: rho - r.joint,
-        });
-    }
-    (1..=max_redivide).find_map(|k| {
-        let piece = (k as f64 * r.unit - r.joint + rho) / (k as f64 + 1.0);
-        (piece >= r.min_cut - EPS).then_some(EndTreatment::Redivided { units: k, piece })
-    })
+#[derive(Debug, Clone, Copy)]
+struct Best {
+    cost: f64,
+    from: usize,
+    /// 0: one piece from `from`; K ≥ 2: K whole units with adjusted joints.
+    chain: usize,
 }
 
-/// Both ends absorbing: the pair `(k_start, k_end)` with the smallest sum (then the smaller
-/// k_start) such that every joint, counting the widening from both ends where their joints
-/// overlap, stays ≤ J_range.max. (The design's worked example widens the two joints nearest
-/// each end of a 4-unit course by 2.5 mm, which puts the shared middle joint at 15 mm, outside
-/// 8..14; this rule instead spreads the 10 mm over all three joints, 13.33 mm each.)
-fn absorb_both(rho_start: f64, rho_end: f64, n: usize, r: &EdgeRules) -> Option<(usize, usize)> {
-    let (min_s, min_e) = (absorb_joints(rho_start, r)?, absorb_joints(rho_end, r)?);
-    let joints = n.checked_sub(1)?;
-    let widening = r.joint_max - r.joint + EPS;
-    let feasible = |ks: usize, ke: usize| {
-        let (a, b) = (rho_start / ks as f64, rho_end / ke as f64);
-        if ks + ke <= joints {
-            a.max(b) <= widening
+const UNREACHED: Best = Best {
+    cost: f64::INFINITY,
+    from: usize::MAX,
+    chain: 0,
+};
+
+/// The cost of a cut, against a whole unit's 0: cuts are counted first, then their length.
+const CUT: f64 = 100.0;
+/// Up to this more for the shortest cut, growing with the square of what is cut off, so two
+/// middling cuts are preferred to a long one and a bat.
+const SHORT: f64 = 40.0;
+/// For a cut the joints could have taken up instead (a trim less than J_range's width).
+const TRIM: f64 = 300.0;
+/// Per module of distance from the nearest stopped end: a cut at the end (a bat) is the usual
+/// stopped end, a cut in mid-segment is not.
+const PLACE: f64 = 3.0;
+/// A run of whole units taking up a remainder in its joints.
+const ADJUSTED: f64 = 1.0;
+/// A joint off the pattern's near a stopped end (what the end needs), and per module more
+/// than [`OFF_PATTERN_REACH`] modules from one: the layout line locks the pattern, so a stretch
+/// is not shifted off it to save a cut.
+const OFF_PATTERN: f64 = 2.0;
+const OFF_PATTERN_FAR: f64 = 50.0;
+const OFF_PATTERN_REACH: f64 = 1.5;
+/// The longest run of whole units that takes up a remainder: the joints nearest the end.
+const MAX_RUN: usize = 16;
+/// Where two candidates are closer than this they are one, mm.
+const SAME: f64 = 1e-7;
+
+/// Lays the segment `[a, b]` (unit faces at both ends), appending its pieces `(x0, x1)` in
+/// increasing x to `out`. `forbidden` holds the joint centres already fixed in the adjacent
+/// courses (the course below, a lintel's ends above), sorted; `ahead` is the pattern of the
+/// course above, not laid yet.
+#[allow(clippy::too_many_arguments)]
+pub fn lay_segment(
+    a: f64,
+    b: f64,
+    nominal: &Nominal,
+    ahead: &Nominal,
+    forbidden: &[f64],
+    r: &EdgeRules,
+    scratch: &mut Scratch,
+    out: &mut Vec<(f64, f64)>,
+) -> Outcome {
+    let width = b - a;
+    if width <= EPS {
+        return Outcome::Laid;
+    }
+    let overlap = r.overlap.unwrap_or(0.0);
+    // The ends of a course decide the next course's too: keeping clear of its pattern near the
+    // ends leaves it free to keep that pattern, as a mason plans a stopped end two courses at a
+    // time. Where that cannot be had, only the fixed joints bind.
+    let mut paired = std::mem::take(&mut scratch.paired);
+    paired.clear();
+    paired.extend_from_slice(forbidden);
+    if overlap > 0.0 {
+        let reach = 3.0 * r.module();
+        let near_end = |x: f64| x - a <= reach || b - x <= reach;
+        paired.extend(ahead.joints(a, b).filter(|&x| near_end(x)));
+        paired.sort_by(f64::total_cmp);
+    }
+    let laid = shortest_path(a, b, nominal, &paired, overlap, r, scratch, out)
+        || shortest_path(a, b, nominal, forbidden, overlap, r, scratch, out);
+    scratch.paired = paired;
+    if laid {
+        return Outcome::Laid;
+    }
+    if overlap > 0.0 && shortest_path(a, b, nominal, &[], 0.0, r, scratch, out) {
+        return Outcome::OverlapBroken;
+    }
+    // No piece of s_min fits (a pier narrower than s_min, or one that one unit is too short
+    // and two of s_min too long for): the fewest equal pieces, if the rules fill it.
+    if r.fill_narrow {
+        let pieces = ((width + r.joint) / r.module() - EPS).ceil().max(1.0) as usize;
+        let piece = (width - (pieces - 1) as f64 * r.joint) / pieces as f64;
+        for i in 0..pieces {
+            let x0 = a + i as f64 * (piece + r.joint);
+            out.push((x0, if i + 1 == pieces { b } else { x0 + piece }));
+        }
+    }
+    Outcome::Narrow {
+        width,
+        filled: r.fill_narrow,
+    }
+}
+
+/// Node 0 is the face `a`, the last node the face `b`, the others candidate joint centres.
+#[allow(clippy::too_many_arguments)]
+fn shortest_path(
+    a: f64,
+    b: f64,
+    nominal: &Nominal,
+    forbidden: &[f64],
+    overlap: f64,
+    r: &EdgeRules,
+    scratch: &mut Scratch,
+    out: &mut Vec<(f64, f64)>,
+) -> bool {
+    let is_forbidden = |x: f64| near(forbidden, x, overlap - SAME);
+    let nodes = &mut scratch.nodes;
+    nodes.clear();
+    nodes.push((a, false));
+    candidates(a, b, nominal, forbidden, overlap, r, nodes);
+    // By position, the pattern's first among equals, so that it survives the merge.
+    nodes[1..].sort_by(|p, q| p.0.total_cmp(&q.0).then(q.1.cmp(&p.1)));
+    let mut kept = 1;
+    for i in 1..nodes.len() {
+        let (x, on_pattern) = nodes[i];
+        if x - nodes[kept - 1].0 > SAME && !is_forbidden(x) {
+            nodes[kept] = (x, on_pattern);
+            kept += 1;
+        }
+    }
+    nodes.truncate(kept);
+    nodes.push((b, false));
+    let n = nodes.len();
+    let last = n - 1;
+    let half = r.joint / 2.0;
+    // The faces a piece starts after and ends before each node.
+    let left = |i: usize| if i == 0 { a } else { nodes[i].0 + half };
+    let right = |k: usize| if k == last { b } else { nodes[k].0 - half };
+    let at = |k: usize| {
+        if k == last || nodes[k].1 {
+            return 0.0;
+        }
+        let modules = (nodes[k].0 - a).min(b - nodes[k].0) / r.module();
+        OFF_PATTERN + OFF_PATTERN_FAR * (modules - OFF_PATTERN_REACH).max(0.0)
+    };
+    let best = &mut scratch.best;
+    best.clear();
+    best.resize(n, UNREACHED);
+    best[0].cost = 0.0;
+    let mut first_in_reach = 1;
+    for i in 0..last {
+        if best[i].cost.is_infinite() {
+            continue;
+        }
+        let (from, reached) = (left(i), best[i].cost);
+        // Single pieces: the nodes whose face lies s_min .. l_u after this one.
+        while first_in_reach < n && right(first_in_reach) < from + r.min_cut - EPS {
+            first_in_reach += 1;
+        }
+        let mut k = first_in_reach.max(i + 1);
+        while k < n && right(k) <= from + r.unit + EPS {
+            let piece = right(k) - from;
+            let to_end = (from - a).min(b - right(k));
+            relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
+            k += 1;
+        }
+        // Runs of whole units from a stopped end to the pattern, or from it into one, taking
+        // up the remainder.
+        let run = |from: f64, to: f64, ends: f64| whole_run(from, to, ends, nominal, forbidden, overlap, r);
+        if i == 0 {
+            for k in (1..n).filter(|&k| k == last || nodes[k].1) {
+                let ends = if k == last { 2.0 } else { 1.0 };
+                if let Some((cost, units)) = run(from, right(k), ends) {
+                    relax(best, k, reached + cost, i, units);
+                }
+            }
+        } else if nodes[i].1 {
+            if let Some((cost, units)) = run(from, b, 1.0) {
+                relax(best, last, reached + cost, i, units);
+            }
+        }
+    }
+    if best[last].cost.is_infinite() {
+        // One whole unit in a stretch a little longer than it, the rest in the joints at its
+        // ends: a pier of l_u + a joint's width.
+        let spare = b - a - r.unit;
+        if spare > EPS && spare <= r.joint_max + EPS {
+            out.push((a + spare / 2.0, b - spare / 2.0));
+            return true;
+        }
+        return false;
+    }
+    let start = out.len();
+    let mut k = last;
+    while k != 0 {
+        let step = best[k];
+        let (from, to) = (left(step.from), right(k));
+        if step.chain == 0 {
+            out.push((from, to));
         } else {
-            a + b <= widening
+            let joint = run_joint(to - from, step.chain, r.unit);
+            for u in (0..step.chain).rev() {
+                let x0 = from + u as f64 * (r.unit + joint);
+                out.push((x0, if u + 1 == step.chain { to } else { x0 + r.unit }));
+            }
+        }
+        k = step.from;
+    }
+    out[start..].reverse();
+    true
+}
+
+fn relax(best: &mut [Best], k: usize, cost: f64, from: usize, chain: usize) {
+    if cost < best[k].cost - 1e-9 {
+        best[k] = Best { cost, from, chain };
+    }
+}
+
+fn piece_cost(piece: f64, to_end: f64, r: &EdgeRules) -> f64 {
+    if (piece - r.unit).abs() <= EPS {
+        return 0.0;
+    }
+    let mut cost = CUT + SHORT * (1.0 - piece / r.unit).powi(2);
+    if r.unit - piece < r.joint_max - r.joint_min - EPS {
+        cost += TRIM;
+    }
+    cost + PLACE * (to_end / r.module()).min(3.0)
+}
+
+/// The joint of `units` whole units filling `span` face to face.
+fn run_joint(span: f64, units: usize, unit: f64) -> f64 {
+    (span - units as f64 * unit) / (units - 1) as f64
+}
+
+/// `span` (face to face) as two or more whole units whose joints stay in J_range and take up
+/// at most `adjust` for each of the `ends` (stopped ends) it runs to, none of them forbidden
+/// and none further than `adjust` from the pattern's: its cost and unit count.
+fn whole_run(
+    from: f64,
+    to: f64,
+    ends: f64,
+    nominal: &Nominal,
+    forbidden: &[f64],
+    overlap: f64,
+    r: &EdgeRules,
+) -> Option<(f64, usize)> {
+    let span = to - from;
+    let units = ((span + r.joint) / r.module()).round();
+    if !(2.0..=MAX_RUN as f64).contains(&units) {
+        return None;
+    }
+    let units = units as usize;
+    let joint = run_joint(span, units, r.unit);
+    let taken = (joint - r.joint) * (units - 1) as f64;
+    let in_range = joint >= r.joint_min - EPS && joint <= r.joint_max + EPS;
+    if !in_range || taken.abs() > ends * r.adjust + EPS || taken.abs() <= EPS {
+        return None;
+    }
+    let joints = (1..units).map(|u| from + u as f64 * (r.unit + joint) - joint / 2.0);
+    let off_pattern = |x: f64| {
+        let k = ((x - nominal.first) / nominal.module).round();
+        (x - nominal.first - k * nominal.module).abs() > r.adjust + EPS
+    };
+    if joints
+        .clone()
+        .any(|x| off_pattern(x) || near(forbidden, x, overlap - SAME))
+    {
+        return None;
+    }
+    // Fewer units moved is better, as is less taken up.
+    Some((
+        ADJUSTED * (1.0 + units as f64 / MAX_RUN as f64) + taken.abs() / r.module(),
+        units,
+    ))
+}
+
+/// Whether a value of the sorted `values` lies closer than `distance` to `x`.
+fn near(values: &[f64], x: f64, distance: f64) -> bool {
+    if distance <= 0.0 {
+        return false;
+    }
+    let i = values.partition_point(|&v| v < x);
+    let close = |v: f64| (v - x).abs() < distance;
+    values.get(i).is_some_and(|&v| close(v)) || (i > 0 && close(values[i - 1]))
+}
+
+/// The candidate joint centres of `[a, b]`, appended unsorted.
+fn candidates(
+    a: f64,
+    b: f64,
+    nominal: &Nominal,
+    forbidden: &[f64],
+    overlap: f64,
+    r: &EdgeRules,
+    out: &mut Vec<(f64, bool)>,
+) {
+    let (m, half) = (r.module(), r.joint / 2.0);
+    let (lo, hi) = (a + r.min_cut + half - EPS, b - r.min_cut - half + EPS);
+    if lo > hi {
+        return;
+    }
+    let keep = |x: f64, out: &mut Vec<(f64, bool)>| {
+        if x >= lo && x <= hi {
+            out.push((x, false));
         }
     };
-    (min_s + min_e..=2 * joints).find_map(|sum| {
-        let lowest = min_s.max(sum.saturating_sub(joints));
-        let highest = joints.min(sum.saturating_sub(min_e));
-        (lowest..=highest)
-            .map(|ks| (ks, sum - ks))
-            .find(|&(ks, ke)| feasible(ks, ke))
-    })
-}
-
-/// Applies the policy to the whole units of `run`, appending the resulting pieces `(u0, u1)` in
-/// increasing u to `out`.
-pub fn apply(run: &Run, whole: &WholeUnits, r: &EdgeRules, out: &mut Vec<(f64, f64)>) -> Outcome {
-    let n = whole.count;
-    if n > 0 {
-        let rho_start = whole.start_remainder(run);
-        let rho_end = whole.end_remainder(run);
-        let planned = match absorb_both(rho_start, rho_end, n, r) {
-            Some((ks, ke)) => Some((
-                EndTreatment::Absorbed { joints: ks },
-                EndTreatment::Absorbed { joints: ke },
-            )),
-            None => plan_end(rho_start, n - 1, n, r).and_then(|start| {
-                let taken = start.claims();
-                let max_absorb = match start {
-                    // The pair search found no shared split: the end may only use free joints.
-                    EndTreatment::Absorbed { .. } => (n - 1).saturating_sub(taken),
-                    _ => (n - 1).min(n - taken),
-                };
-                plan_end(rho_end, max_absorb, n - taken, r).map(|end| (start, end))
-            }),
-        };
-        if let Some((start, end)) = planned {
-            lay_ends(run, whole, r, start, end, rho_start, rho_end, out);
-            return Outcome::Ends { start, end };
+    out.extend(nominal.joints(lo - EPS, hi + EPS).map(|x| (x, true)));
+    // From each stopped end: a whole unit or a bat, and one of them after a whole unit; and the
+    // ends re-divided up to the nominal joints near them.
+    let bats =
+        [1.0, 0.25, 1.0 / 3.0, 0.5, 2.0 / 3.0, 0.75].map(|f| if f == 1.0 { r.unit } else { f * m - r.joint });
+    for (end, dir) in [(a, 1.0), (b, -1.0)] {
+        for bat in bats
+            .iter()
+            .filter(|&&p| p >= r.min_cut - EPS && p <= r.unit + EPS)
+        {
+            keep(end + dir * (bat + half), out);
+            keep(end + dir * (m + bat + half), out);
         }
-    }
-    divide_evenly(run, r, n > 0, out)
-}
-
-#[allow(clippy::too_many_arguments)]
-fn lay_ends(
-    run: &Run,
-    whole: &WholeUnits,
-    r: &EdgeRules,
-    start: EndTreatment,
-    end: EndTreatment,
-    rho_start: f64,
-    rho_end: f64,
-    out: &mut Vec<(f64, f64)>,
-) {
-    let n = whole.count;
-    let mut first_kept = 0;
-    let mut last_kept = n;
-    match start {
-        EndTreatment::CutAppended { length } => out.push((run.start, run.start + length)),
-        EndTreatment::Redivided { units, .. } => {
-            equal_pieces(
-                run.start,
-                whole.start(units - 1) + r.unit,
-                units + 1,
-                r.joint,
-                out,
-            );
-            first_kept = units;
-        }
-        EndTreatment::Flush | EndTreatment::Absorbed { .. } => {}
-    }
-    if let EndTreatment::Redivided { units, .. } = end {
-        last_kept = n - units;
-    }
-    for i in first_kept..last_kept {
-        let mut shift = 0.0;
-        if let EndTreatment::Absorbed { joints } = start {
-            if i < joints {
-                shift -= rho_start * (joints - i) as f64 / joints as f64;
+        let near_end = |q: f64| (q - end) * dir > 0.0 && (q - end) * dir <= 3.0 * m;
+        for q in nominal.joints(a, b).filter(|&q| near_end(q)) {
+            let span = (q - end) * dir - half;
+            for pieces in 2..=3 {
+                let piece = (span - (pieces - 1) as f64 * r.joint) / pieces as f64;
+                for t in 1..pieces {
+                    keep(end + dir * (t as f64 * (piece + r.joint) - half), out);
+                }
             }
         }
-        if let EndTreatment::Absorbed { joints } = end {
-            if i + joints >= n {
-                shift += rho_end * (i + joints + 1 - n) as f64 / joints as f64;
+    }
+    // A short segment divided evenly.
+    if b - a < 4.0 * m {
+        for pieces in 2..=4 {
+            let piece = (b - a - (pieces - 1) as f64 * r.joint) / pieces as f64;
+            for t in 1..pieces {
+                keep(a + t as f64 * (piece + r.joint) - half, out);
             }
         }
-        let u0 = whole.start(i) + shift;
-        out.push((u0, u0 + r.unit));
     }
-    match end {
-        EndTreatment::CutAppended { length } => out.push((run.end - length, run.end)),
-        EndTreatment::Redivided { units, .. } => {
-            equal_pieces(whole.start(n - units), run.end, units + 1, r.joint, out);
+    // Just outside each forbidden zone that matters here: near an end, or over a nominal joint.
+    if overlap > 0.0 {
+        let from = forbidden.partition_point(|&y| y < a - overlap);
+        for &y in forbidden[from..].iter().take_while(|&&y| y <= b + overlap) {
+            let by_end = y - a <= 3.0 * m || b - y <= 3.0 * m;
+            let over_nominal = nominal.joints(y - overlap, y + overlap).next().is_some();
+            if by_end || over_nominal {
+                keep(y - overlap, out);
+                keep(y + overlap, out);
+            }
         }
-        EndTreatment::Flush | EndTreatment::Absorbed { .. } => {}
     }
 }
 
-/// The fewest pieces no longer than the unit that fill `length` with head joints between them.
-pub fn fewest_pieces(length: f64, r: &EdgeRules) -> usize {
-    ((length + r.joint) / (r.unit + r.joint) - EPS).ceil().max(1.0) as usize
-}
-
-/// `count` equal pieces filling `[from, to]` with head joints `joint` between them.
-pub fn equal_pieces(from: f64, to: f64, count: usize, joint: f64, out: &mut Vec<(f64, f64)>) {
-    let piece = (to - from - (count - 1) as f64 * joint) / count as f64;
-    for i in 0..count {
-        let u0 = from + i as f64 * (piece + joint);
-        // The last piece ends exactly at `to`: no rounding sliver at the run's end.
-        let u1 = if i + 1 == count { to } else { u0 + piece };
-        out.push((u0, u1));
-    }
-}
-
-fn divide_evenly(run: &Run, r: &EdgeRules, had_whole_units: bool, out: &mut Vec<(f64, f64)>) -> Outcome {
-    let length = run.end - run.start;
-    let pieces = fewest_pieces(length, r);
-    let piece = (length - (pieces - 1) as f64 * r.joint) / pieces as f64;
-    if piece < r.min_cut - EPS {
-        return Outcome::TooShort { length };
-    }
-    equal_pieces(run.start, run.end, pieces, r.joint, out);
-    Outcome::Divided {
-        pieces,
-        had_whole_units,
-    }
+/// The head-joint centres between the consecutive `pieces` of one course (sorted by x) that
+/// are joints, not stopped ends: pieces closer than J_range's maximum plus a little.
+pub fn joints_between(pieces: &[(f64, f64)], joint_max: f64, out: &mut Vec<f64>) {
+    out.extend(
+        pieces
+            .windows(2)
+            .filter(|w| w[1].0 - w[0].1 <= joint_max + EPS)
+            .map(|w| (w[0].1 + w[1].0) / 2.0),
+    );
 }
 
 #[cfg(test)]
@@ -263,34 +471,44 @@ mod tests {
         unit: 240.0,
         joint: 10.0,
         min_cut: 60.0,
+        joint_min: 8.0,
         joint_max: 14.0,
-        absorb: 5.0,
+        adjust: 6.0,
+        overlap: Some(40.0),
+        fill_narrow: true,
     };
 
-    fn lay(start: f64, end: f64, phase: f64) -> (Vec<(f64, f64)>, Outcome) {
-        let run = Run {
-            origin: 0.0,
-            dir: 1.0,
-            start,
-            end,
-        };
-        let whole = WholeUnits::new(&run, phase, 240.0, 250.0);
+    fn lay(a: f64, b: f64, first: f64, forbidden: &[f64], r: &EdgeRules) -> (Vec<(f64, f64)>, Outcome) {
         let mut out = Vec::new();
-        let outcome = apply(&run, &whole, &NF, &mut out);
+        let nominal = Nominal { first, module: 250.0 };
+        let ahead = Nominal {
+            first: first + 125.0,
+            module: 250.0,
+        };
+        let outcome = lay_segment(
+            a,
+            b,
+            &nominal,
+            &ahead,
+            forbidden,
+            r,
+            &mut Scratch::default(),
+            &mut out,
+        );
         (out, outcome)
     }
 
-    #[test]
-    fn a_long_course_widens_only_the_two_joints_nearest_each_end() {
-        let (units, _) = lay(0.0, 2000.0, 5.0);
-        let joints: Vec<f64> = units.windows(2).map(|w| w[1].0 - w[0].1).collect();
-        assert_eq!(joints, vec![12.5, 12.5, 10.0, 10.0, 10.0, 12.5, 12.5]);
-        assert_eq!((units[0].0, units[7].1), (0.0, 2000.0));
+    fn joints(pieces: &[(f64, f64)]) -> Vec<f64> {
+        let mut out = Vec::new();
+        joints_between(pieces, 14.0, &mut out);
+        out
     }
 
     #[test]
-    fn worked_example_wall_center_unit_center_course_0_cuts_120_at_both_ends() {
-        let (units, outcome) = lay(0.0, 1000.0, 380.0);
+    fn the_worked_example_course_0_cuts_120_at_both_ends() {
+        // wall_center, unit_center on a 1000 mm wall: units centred on 500, joints at 375, 625.
+        let (units, outcome) = lay(0.0, 1000.0, 125.0, &[], &NF);
+        assert_eq!(outcome, Outcome::Laid);
         assert_eq!(
             units,
             vec![
@@ -301,64 +519,114 @@ mod tests {
                 (880.0, 1000.0)
             ]
         );
-        let cut = EndTreatment::CutAppended { length: 120.0 };
-        assert_eq!(outcome, Outcome::Ends { start: cut, end: cut });
     }
 
     #[test]
-    fn worked_example_course_1_absorbs_both_5_mm_remainders_within_joint_range() {
-        let (units, outcome) = lay(0.0, 1000.0, 505.0);
-        let absorbed = EndTreatment::Absorbed { joints: 3 };
-        assert_eq!(
-            outcome,
-            Outcome::Ends {
-                start: absorbed,
-                end: absorbed
-            }
+    fn a_remainder_the_joints_can_take_is_absorbed_not_trimmed() {
+        // Units from a face at 0: four need 990 mm with 10 mm joints. In 989 mm the joints
+        // narrow to 9.67 mm instead of the last unit losing 1 mm.
+        let (units, _) = lay(0.0, 989.0, 245.0, &[], &NF);
+        assert_eq!(units.len(), 4, "{units:?}");
+        assert!(
+            units.iter().all(|u| (u.1 - u.0 - 240.0).abs() < 1e-9),
+            "{units:?}"
         );
-        assert_eq!((units[0].0, units[3].1), (0.0, 1000.0));
+        assert_eq!((units[0].0, units[3].1), (0.0, 989.0));
+        // In 985 mm they narrow to 8.33 mm, still inside 8 .. 14; in 983 mm they would need
+        // 7.67 mm, so the course is cut.
+        let (units, _) = lay(0.0, 985.0, 245.0, &[], &NF);
         for w in units.windows(2) {
-            assert!((w[1].0 - w[0].1 - 40.0 / 3.0).abs() < 1e-9, "{units:?}");
+            assert!((w[1].0 - w[0].1 - 25.0 / 3.0).abs() < 1e-9, "{units:?}");
         }
-        assert!(units.iter().all(|u| (u.1 - u.0 - 240.0).abs() < 1e-9));
+        let (units, _) = lay(0.0, 983.0, 245.0, &[], &NF);
+        assert!(
+            units.iter().any(|u| (u.1 - u.0 - 240.0).abs() > 1e-9),
+            "{units:?}"
+        );
+        // Widening: 995 mm takes 5 mm in three joints of 11.67 mm.
+        let (units, _) = lay(0.0, 995.0, 245.0, &[], &NF);
+        assert_eq!(units.len(), 4, "{units:?}");
     }
 
     #[test]
-    fn worked_example_finish_face_1040_redivides_the_last_unit_into_two_of_135() {
-        let (units, outcome) = lay(0.0, 1030.0, 0.0);
-        assert_eq!(
-            units,
-            vec![
-                (0.0, 240.0),
-                (250.0, 490.0),
-                (500.0, 740.0),
-                (750.0, 885.0),
-                (895.0, 1030.0)
-            ]
+    fn no_joint_lands_within_the_overlap_of_one_below() {
+        // Course below with a joint at 130 (an end re-divided): the nominal joint at 140 here
+        // would be 10 mm from it.
+        let below = [130.0, 265.0, 515.0];
+        let (units, outcome) = lay(0.0, 1000.0, 140.0, &below, &NF);
+        assert_eq!(outcome, Outcome::Laid);
+        for x in joints(&units) {
+            for y in below {
+                assert!((x - y).abs() >= 40.0 - 1e-6, "joint {x} vs {y}: {units:?}");
+            }
+        }
+        assert!(units.iter().all(|u| u.1 - u.0 >= 60.0 - 1e-9));
+    }
+
+    #[test]
+    fn a_pier_of_490_mm_alternates_two_and_three_pieces() {
+        // Two whole units with one joint at 245 in one course: the next must not use 245.
+        let (first, _) = lay(0.0, 490.0, 245.0, &[], &NF);
+        assert_eq!(first, vec![(0.0, 240.0), (250.0, 490.0)]);
+        let (second, outcome) = lay(0.0, 490.0, 120.0, &[245.0], &NF);
+        assert_eq!(outcome, Outcome::Laid);
+        assert!(
+            joints(&second).iter().all(|x| (x - 245.0).abs() >= 40.0 - 1e-6),
+            "{second:?}"
         );
+        assert!(second.iter().all(|u| u.1 - u.0 >= 60.0 - 1e-9), "{second:?}");
+    }
+
+    #[test]
+    fn a_pier_that_one_cut_fills_gets_one_piece() {
+        let (units, _) = lay(1000.0, 1150.0, 1130.0, &[], &NF);
+        assert_eq!(units, vec![(1000.0, 1150.0)]);
+        let (units, _) = lay(1000.0, 1130.0, 1005.0, &[1065.0], &NF);
+        assert_eq!(units, vec![(1000.0, 1130.0)]);
+    }
+
+    #[test]
+    fn a_pier_narrower_than_min_cut_is_filled_or_left_as_the_rules_say() {
+        let (units, outcome) = lay(0.0, 50.0, 5.0, &[], &NF);
+        assert_eq!(units, vec![(0.0, 50.0)]);
         assert_eq!(
             outcome,
-            Outcome::Ends {
-                start: EndTreatment::Flush,
-                end: EndTreatment::Redivided {
-                    units: 1,
-                    piece: 135.0
-                }
+            Outcome::Narrow {
+                width: 50.0,
+                filled: true
+            }
+        );
+        let leave = EdgeRules {
+            fill_narrow: false,
+            ..NF
+        };
+        let (units, outcome) = lay(0.0, 50.0, 5.0, &[], &leave);
+        assert!(units.is_empty());
+        assert_eq!(
+            outcome,
+            Outcome::Narrow {
+                width: 50.0,
+                filled: false
             }
         );
     }
 
     #[test]
-    fn a_run_too_short_for_its_ends_is_divided_evenly_and_one_under_min_cut_stays_empty() {
-        let (units, outcome) = lay(0.0, 300.0, 25.0);
-        assert_eq!(units, vec![(0.0, 145.0), (155.0, 300.0)]);
-        assert_eq!(
-            outcome,
-            Outcome::Divided {
-                pieces: 2,
-                had_whole_units: true
-            }
-        );
-        assert_eq!(lay(0.0, 50.0, 0.0).1, Outcome::TooShort { length: 50.0 });
+    fn mirrored_segments_are_laid_mirrored() {
+        let below = [100.0, 380.0, 630.0, 880.0];
+        let (units, _) = lay(0.0, 1000.0, 255.0, &below, &NF);
+        let mirrored_below: Vec<f64> = below.iter().rev().map(|y| 1000.0 - y).collect();
+        let (mirror, _) = lay(0.0, 1000.0, 1000.0 - 255.0, &mirrored_below, &NF);
+        let back: Vec<(f64, f64)> = mirror
+            .iter()
+            .rev()
+            .map(|u| (1000.0 - u.1, 1000.0 - u.0))
+            .collect();
+        for (u, v) in units.iter().zip(&back) {
+            assert!(
+                (u.0 - v.0).abs() < 1e-6 && (u.1 - v.1).abs() < 1e-6,
+                "{units:?} vs {back:?}"
+            );
+        }
     }
 }

@@ -55,6 +55,17 @@ pub fn layout_line(
             } else {
                 1.0
             };
+            // Linear mode lays only the side away from the face: a face inside the wall would
+            // leave the rest of it empty.
+            let behind = if dir > 0.0 {
+                reference.face_x
+            } else {
+                length - reference.face_x
+            };
+            if layout.mode == Mode::Linear && behind > layout.edge.joint_range.max {
+                diagnostics.push(checks::face_inside_wall(spans, &elem.wall, reference.face_x));
+                return None;
+            }
             (reference.face_x + dir * layout.shift, dir, None)
         }
     };

@@ -2,7 +2,7 @@
 //!
 //! One module per step, in the order they run: [`frame`] (world ↔ wall), [`grid`] (layout line
 //! and courses), [`pattern`] (nominal units of a course), [`edge`] (the edge policy),
-//! [`openings`] (subtraction), [`sequence`] (supports and order); [`checks`] holds every
+//! [`openings`] (the stopped ends they make), [`sequence`] (supports and order); [`checks`] holds every
 //! wall-dependent diagnostic. All layout is in wall-local millimetres (f64); the spec writer
 //! converts to metres.
 
@@ -97,15 +97,13 @@ pub struct Course {
     pub units: Range<u32>,
 }
 
-/// Why part of a course is left empty.
+/// Why part of a course is left empty: only what the rules ask for.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum GapKind {
-    /// Beside an opening: a jamb in a head joint, or a dropped sliver with its joint.
-    Jamb,
-    /// At a wall end: a run shorter than s_min.
-    End,
     /// Linear mode: between the reference face and the shifted layout line.
     Shift,
+    /// A pier narrower than s_min, left for in-situ work (`narrow_pier = leave`).
+    Pier,
 }
 
 /// An empty stretch of a course band that is neither a head joint nor an opening.
@@ -193,41 +191,71 @@ fn lay_wall(
 ) -> WallLayout {
     let wall = &elem.wall;
     let grid = grid::CourseGrid::new(rules, wall.height);
-    let run = pattern::Run::new(&line, wall.length);
+    let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::new(rules);
-    let (unit, module) = (rules.block.length, rules.block.module_x(&rules.pattern));
+    let unit = rules.block.length;
     let y0 = (wall.thickness - rules.block.width) / 2.0;
     let y = [y0, y0 + rules.block.width];
 
-    let per_course = (wall.length / module).ceil() as usize + 2;
+    let per_course = (wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2;
     let mut units = Vec::with_capacity(grid.count * per_course);
     let mut courses = Vec::with_capacity(grid.count);
     let mut gaps = Vec::new();
-    let mut slivers = Vec::new();
-    let mut outcomes = Vec::with_capacity(grid.count);
-    let (mut pieces, mut cuts, mut kept) = (Vec::new(), Vec::new(), Vec::new());
+    let mut notes = Vec::new();
+    let (mut kept, mut cuts) = (Vec::new(), Vec::new());
+    let (mut below, mut joints) = (Vec::new(), Vec::new());
+    let mut scratch = edge::Scratch::default();
     for c in 0..grid.count {
         let (z0, z1) = grid.band(c);
-        pieces.clear();
-        let whole = pattern::WholeUnits::new(&run, pattern::course_phase(rules, c), unit, module);
-        outcomes.push(edge::apply(&run, &whole, &edge_rules, &mut pieces));
-        for piece in pieces.iter_mut() {
-            *piece = run.to_x(piece.0, piece.1);
-        }
-        if run.dir < 0.0 {
-            pieces.reverse();
-        }
         openings::course_cuts(&openings, z0, z1, &mut cuts);
+        let nominal = pattern::nominal_joints(rules, &line, c);
+        let ahead = pattern::nominal_joints(rules, &line, c + 1);
         kept.clear();
-        openings::subtract(
-            c,
-            &pieces,
-            &cuts,
-            rules.layout.edge.min_cut,
-            &mut kept,
-            &mut slivers,
-        );
-        openings::fill_piers(c, wall.length, &cuts, &edge_rules, &mut kept, &mut slivers);
+        joints.clear();
+        // The segments between stopped ends: the laid stretch's ends and the jambs.
+        let mut a = x_lo;
+        for &(cut_start, cut_end) in cuts.iter().chain(std::iter::once(&(x_hi, x_hi))) {
+            let b = cut_start.min(x_hi);
+            if b > a + EPS {
+                let first = kept.len();
+                let outcome = edge::lay_segment(
+                    a,
+                    b,
+                    &nominal,
+                    &ahead,
+                    &below,
+                    &edge_rules,
+                    &mut scratch,
+                    &mut kept,
+                );
+                edge::joints_between(&kept[first..], edge_rules.joint_max, &mut joints);
+                if outcome != edge::Outcome::Laid {
+                    notes.push(checks::SegmentNote {
+                        course: c,
+                        x: [a, b],
+                        outcome,
+                    });
+                }
+                if let edge::Outcome::Narrow { filled: false, .. } = outcome {
+                    gaps.push(Gap {
+                        course: c as u32,
+                        kind: GapKind::Pier,
+                        x_min: a,
+                        x_max: b,
+                    });
+                }
+            }
+            a = a.max(cut_end);
+        }
+        std::mem::swap(&mut below, &mut joints);
+        if line.starts_at_line {
+            let (x0, x1) = if line.dir > 0.0 {
+                (0.0, x_lo)
+            } else {
+                (x_hi, wall.length)
+            };
+            uncut_gaps(c as u32, GapKind::Shift, (x0, x1), &cuts, &mut gaps);
+        }
         let first = units.len() as u32;
         units.extend(kept.iter().enumerate().map(|(i, &(x0, x1))| Unit {
             course: c as u32,
@@ -244,7 +272,6 @@ fn lay_wall(
             supports: 0..0,
             lintel: None,
         }));
-        course_gaps(c as u32, &kept, &cuts, wall.length, &line, &mut gaps);
         courses.push(Course {
             z_min: z0,
             z_max: z1,
@@ -263,8 +290,8 @@ fn lay_wall(
         &checks::LayoutFacts {
             grid: &grid,
             openings: &openings,
-            outcomes: &outcomes,
-            slivers: &slivers,
+            notes: &notes,
+            overlap: edge_rules.overlap.unwrap_or(0.0),
             courses: &courses,
             units: &units,
         },
@@ -288,79 +315,20 @@ fn lay_wall(
     }
 }
 
-/// Whether `[x0, x1]` lies between the reference face and the layout line (both clipped to the
-/// wall): the stretch linear mode leaves empty.
-fn behind_line(line: &grid::LayoutLine, length: f64, x0: f64, x1: f64) -> bool {
-    let clip = |x: f64| x.clamp(0.0, length);
-    let (line_x, face) = (clip(line.x_ref), clip(line.face_x.unwrap_or(line.x_ref)));
-    x0 >= line_x.min(face) - EPS && x1 <= line_x.max(face) + EPS
-}
-
-/// The empty stretches of one course: the complement of its units (with the head joints
-/// between neighbours) and its opening cuts in [0, length].
-fn course_gaps(
-    course: u32,
-    units: &[(f64, f64)],
-    cuts: &[(f64, f64)],
-    length: f64,
-    line: &grid::LayoutLine,
-    gaps: &mut Vec<Gap>,
-) {
-    // Walk units and cuts together by x; a space is a joint only between two units.
-    let (mut u, mut c) = (0, 0);
-    let mut cursor = 0.0;
-    let mut left_is_unit = false;
-    loop {
-        let next_unit = units.get(u).copied();
-        let next_cut = cuts.get(c).copied();
-        let (span, is_unit) = match (next_unit, next_cut) {
-            (Some(a), Some(b)) if a.0 <= b.0 => (a, true),
-            (Some(a), None) => (a, true),
-            (_, Some(b)) => (b, false),
-            (None, None) => ((length, length), false),
-        };
-        let at_end = next_unit.is_none() && next_cut.is_none();
-        if span.0 > cursor + MIN_GAP && !(left_is_unit && is_unit) {
-            let opening_left = !left_is_unit && cursor > EPS;
-            let opening_right = !is_unit && !at_end;
-            // In linear mode the stretch behind the line is its own gap, even where a dropped
-            // piece beside an opening continues it.
-            let line_x = line.x_ref.clamp(0.0, length);
-            let split = line.starts_at_line && line_x > cursor + EPS && line_x < span.0 - EPS;
-            let stretches = if split {
-                [
-                    (cursor, line_x, opening_left, false),
-                    (line_x, span.0, false, opening_right),
-                ]
-            } else {
-                [(cursor, span.0, opening_left, opening_right); 2]
-            };
-            for &(x_min, x_max, left, right) in &stretches[..if split { 2 } else { 1 }] {
-                let kind = if line.starts_at_line && behind_line(line, length, x_min, x_max) {
-                    GapKind::Shift
-                } else if left || right {
-                    GapKind::Jamb
-                } else {
-                    GapKind::End
-                };
-                gaps.push(Gap {
-                    course,
-                    kind,
-                    x_min,
-                    x_max,
-                });
-            }
+/// The parts of `[x0, x1]` that no opening cuts out of the course, as gaps of `kind`.
+fn uncut_gaps(course: u32, kind: GapKind, (x0, x1): (f64, f64), cuts: &[(f64, f64)], gaps: &mut Vec<Gap>) {
+    let mut from = x0;
+    for &(c0, c1) in cuts.iter().chain(std::iter::once(&(x1, x1))) {
+        let to = c0.min(x1);
+        if to > from + MIN_GAP {
+            gaps.push(Gap {
+                course,
+                kind,
+                x_min: from,
+                x_max: to,
+            });
         }
-        if at_end {
-            break;
-        }
-        if is_unit {
-            u += 1;
-        } else {
-            c += 1;
-        }
-        cursor = span.1.max(cursor);
-        left_is_unit = is_unit;
+        from = from.max(c1);
     }
 }
 

@@ -1,10 +1,9 @@
-//! Step 5, opening subtraction: courses that meet an opening are split at its jambs.
+//! Step 5, openings: the stretches of each course they take, whose jambs are stopped ends.
 //!
 //! A course band meets an opening when their z-intervals overlap with positive height; the
 //! course is then cut over the opening's whole x-span, even where the opening covers only part
-//! of the band (a sill or head off the course lines; reported by [`super::checks`]). Pieces of
-//! at least s_min stay as cut units; shorter ones are dropped and reported. A jamb, like a wall
-//! end, carries no joint: a piece cut at a jamb ends flush with it.
+//! of the band (a sill or head off the course lines; reported by [`super::checks`]). A jamb,
+//! like a wall end, carries no joint: the edge policy lays the segment up to it flush.
 
 use super::EPS;
 use crate::diagnostic::Diagnostic;
@@ -83,130 +82,10 @@ pub fn course_cuts(openings: &[LocalOpening], z0: f64, z1: f64, out: &mut Vec<(f
     out.truncate(merged);
 }
 
-/// A piece shorter than s_min that was dropped beside an opening.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Sliver {
-    pub course: usize,
-    pub x_min: f64,
-    pub x_max: f64,
-}
-
-/// Subtracts `cuts` (merged, increasing) from `pieces` (increasing, disjoint), appending the
-/// fragments of at least `min_cut` to `kept` and the shorter ones to `slivers`.
-pub fn subtract(
-    course: usize,
-    pieces: &[(f64, f64)],
-    cuts: &[(f64, f64)],
-    min_cut: f64,
-    kept: &mut Vec<(f64, f64)>,
-    slivers: &mut Vec<Sliver>,
-) {
-    let mut first_cut = 0;
-    for &(x0, x1) in pieces {
-        while first_cut < cuts.len() && cuts[first_cut].1 <= x0 + EPS {
-            first_cut += 1;
-        }
-        let mut from = x0;
-        let mut was_cut = false;
-        for &(c0, c1) in cuts[first_cut..].iter().take_while(|c| c.0 < x1 - EPS) {
-            was_cut = true;
-            if c0 > from + EPS {
-                keep_or_drop(course, from, c0, min_cut, kept, slivers);
-            }
-            from = from.max(c1);
-        }
-        if !was_cut {
-            kept.push((x0, x1));
-        } else if x1 > from + EPS {
-            keep_or_drop(course, from, x1, min_cut, kept, slivers);
-        }
-    }
-}
-
-/// A pier between two openings (or an opening and a wall end) where every piece was dropped,
-/// though it is at least s_min wide: lay it as the fewest equal cut units no longer than the
-/// unit, instead of leaving a gap a unit fits in. (Two slivers either side of a head joint in a
-/// narrow pier would otherwise leave up to 2·s_min + j_h empty.) The slivers it replaces are
-/// taken back out of `slivers`.
-pub fn fill_piers(
-    course: usize,
-    length: f64,
-    cuts: &[(f64, f64)],
-    rules: &super::edge::EdgeRules,
-    kept: &mut Vec<(f64, f64)>,
-    slivers: &mut Vec<Sliver>,
-) {
-    if cuts.is_empty() {
-        return;
-    }
-    let bounds = std::iter::once(0.0)
-        .chain(cuts.iter().flat_map(|c| [c.0, c.1]))
-        .chain(std::iter::once(length));
-    let bounds: Vec<f64> = bounds.collect();
-    let mut added = false;
-    for pier in bounds.chunks(2) {
-        let (a, b) = (pier[0], pier[1]);
-        // Only stretches with a jamb on both sides: a wall end next to a dropped piece is the
-        // edge policy's, which never leaves s_min free there.
-        let bounded = a > EPS && b < length - EPS;
-        if !bounded || b - a < rules.min_cut - EPS || kept.iter().any(|k| k.1 > a + EPS && k.0 < b - EPS) {
-            continue;
-        }
-        let before = kept.len();
-        super::edge::equal_pieces(a, b, super::edge::fewest_pieces(b - a, rules), rules.joint, kept);
-        if kept[before..].iter().all(|p| p.1 - p.0 >= rules.min_cut - EPS) {
-            slivers.retain(|s| !(s.course == course && s.x_min >= a - EPS && s.x_max <= b + EPS));
-            added = true;
-        } else {
-            kept.truncate(before);
-        }
-    }
-    if added {
-        kept.sort_by(|x, y| x.0.total_cmp(&y.0));
-    }
-}
-
-fn keep_or_drop(
-    course: usize,
-    x0: f64,
-    x1: f64,
-    min_cut: f64,
-    kept: &mut Vec<(f64, f64)>,
-    slivers: &mut Vec<Sliver>,
-) {
-    if x1 - x0 >= min_cut - EPS {
-        kept.push((x0, x1));
-    } else {
-        slivers.push(Sliver {
-            course,
-            x_min: x0,
-            x_max: x1,
-        });
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::codes::Code;
-
-    #[test]
-    fn a_unit_across_a_jamb_keeps_its_long_part_and_drops_its_sliver() {
-        let mut kept = Vec::new();
-        let mut slivers = Vec::new();
-        let pieces = [(1260.0, 1500.0), (1460.0, 1700.0), (2680.0, 2920.0)];
-        let cuts = [(1500.0, 2700.0)];
-        subtract(3, &pieces, &cuts, 60.0, &mut kept, &mut slivers);
-        assert_eq!(kept, vec![(1260.0, 1500.0), (2700.0, 2920.0)]);
-        assert_eq!(
-            slivers,
-            vec![Sliver {
-                course: 3,
-                x_min: 1460.0,
-                x_max: 1500.0
-            }]
-        );
-    }
 
     #[test]
     fn openings_are_clipped_to_the_wall_and_those_outside_it_ignored() {
