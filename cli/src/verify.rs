@@ -25,8 +25,12 @@ pub fn run(args: Args) -> ExitCode {
         eprintln!("… and {} more failures", report.failures.len() - SHOWN);
     }
     let s = &report.summary;
+    let lintels = match s.lintels {
+        0 => String::new(),
+        n => format!(", {n} lintels"),
+    };
     let summary = format!(
-        "{} units ({} whole, {} cut) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
+        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
         s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
     );
     let (line, status) = if report.failures.is_empty() {

@@ -11,17 +11,30 @@
 //! * `position` is a unit's centroid in IFC world coordinates, `orientation` its rotation as a
 //!   quaternion (x, y, z, w) with w ≥ 0; `local` is its box in the wall frame, `size` its
 //!   (length, width, height) in its own frame.
-//! * Unit ids are `c{course}u{index}`: course from the base, index along the course from x = 0.
-//! * The layout is pretty-printed one record per line: a unit, a gap, a diagnostic, or the ids
-//!   of one course in `sequence`.
+//! * Unit ids are `c{course}u{index}`: course from the base, index along the course from x = 0
+//!   (lintels included).
+//! * The layout is pretty-printed one record per line: a course, a unit, a gap, a diagnostic,
+//!   or the ids of one course in `sequence`.
 //!
-//! Additions to the shape of issue 4, both needed for a spec to be checkable on its own:
-//! `local` has `y_min`/`y_max` too, `gaps` lists the empty stretches of each course that are
-//! neither head joints nor openings, and `wall.reference_face_x` says where the reference face
-//! is (so a verifier can tell the stretch linear mode leaves empty).
+//! Additions to the shape of issue 4, needed for a spec to be checkable on its own:
+//! * `local` has `y_min`/`y_max` too, and `wall.reference_face_x` says where the reference
+//!   face is (so a verifier can tell the stretch linear mode leaves empty).
+//! * `courses` (after `wall`) is the gauge rod: one record per course from the base, `index`,
+//!   its band `z_min`..`z_max` and its `kind`, `regular` (units of their nominal height) or
+//!   `levelling` (units cut lower, to bring sills, heads or the top onto course lines).
+//! * A unit's `kind` is `whole`, `cut` or `lintel`. A lintel is a unit record like the others
+//!   (id, pose, size, `local`, `supports`: the units under its bearings) plus `openings`, the
+//!   ids of the openings it spans (written for lintels only). It lies in the course whose bottom
+//!   is the openings' head, spans them plus the bearing each side, is as wide as the wall and
+//!   `lintel.courses` courses high; units resting on it list it in `supports`.
+//! * `gaps` lists what the rules leave open in a course, with the reason as its `kind`:
+//!   `shift` (linear mode: between the reference face and the shifted layout line) and `pier`
+//!   (a pier narrower than `min_cut`, left for in-situ work). `jamb` and `end` (holes beside
+//!   openings and at wall ends, no wider than J_range's maximum) are still read while the
+//!   compiler writes them.
 
 use crate::asmrep::AsmRep;
-use crate::compile::{Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
+use crate::compile::{CourseKind, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use serde::{Deserialize, Serialize};
@@ -43,6 +56,7 @@ pub struct TaskSpec {
     pub source: Source,
     pub asmrep: AsmRep,
     pub wall: SpecWall,
+    pub courses: Vec<SpecCourse>,
     pub units: Vec<SpecUnit>,
     pub sequence: Vec<String>,
     pub gaps: Vec<SpecGap>,
@@ -88,11 +102,40 @@ pub struct SpecOpening {
     pub z_max: f64,
 }
 
+/// One course of the gauge rod: its band, from the base.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecCourse {
+    pub index: u32,
+    pub z_min: f64,
+    pub z_max: f64,
+    pub kind: SpecCourseKind,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SpecCourseKind {
+    Regular,
+    Levelling,
+}
+
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum SpecKind {
     Whole,
     Cut,
+    Lintel,
+}
+
+impl SpecKind {
+    /// As the spec writes it.
+    pub fn name(self) -> &'static str {
+        match self {
+            SpecKind::Whole => "whole",
+            SpecKind::Cut => "cut",
+            SpecKind::Lintel => "lintel",
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -106,8 +149,9 @@ pub struct SpecUnit {
     pub orientation: [f64; 4],
     pub local: LocalBox,
     pub supports: Vec<String>,
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub lintel: Option<String>,
+    /// A lintel's: the ids of the openings it spans.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub openings: Vec<String>,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -127,6 +171,7 @@ pub enum SpecGapKind {
     Jamb,
     End,
     Shift,
+    Pier,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -400,6 +445,7 @@ pub fn write<W: Write + ?Sized>(
     o.raw(b"{\n");
     write_header(&mut o, source, rules)?;
     write_wall(&mut o, layout);
+    write_courses(&mut o, layout);
     write_units(&mut o, layout)?;
     write_sequence(&mut o, layout)?;
     write_gaps(&mut o, layout);
@@ -503,6 +549,31 @@ fn write_openings<W: Write + ?Sized>(o: &mut Out<W>, openings: &[LocalOpening]) 
         b"],\n"
     } else {
         b"\n    ],\n"
+    });
+}
+
+fn write_courses<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+    o.raw(b"  \"courses\": [");
+    for (i, c) in layout.courses.iter().enumerate() {
+        o.raw(if i == 0 {
+            b"\n    {\"index\":"
+        } else {
+            b",\n    {\"index\":"
+        });
+        o.uint(i as u64);
+        o.raw(b",\"z_min\":");
+        o.metres(c.z_min);
+        o.raw(b",\"z_max\":");
+        o.metres(c.z_max);
+        o.raw(match c.kind {
+            CourseKind::Regular => b",\"kind\":\"regular\"}",
+            CourseKind::Levelling => b",\"kind\":\"levelling\"}",
+        });
+    }
+    o.raw(if layout.courses.is_empty() {
+        b"],\n"
+    } else {
+        b"\n  ],\n"
     });
 }
 
@@ -671,10 +742,7 @@ impl<'l> SharedParts<'l> {
         self.write_position_orientation(o, u, shared);
         self.write_local(o, u, shared);
         self.write_supports(o, u);
-        if let Some(lintel) = u.lintel {
-            o.raw(b",\"lintel\":");
-            o.string(&self.layout.openings[lintel as usize].id);
-        }
+        self.write_openings(o, u);
         o.raw(b"}");
     }
 
@@ -684,7 +752,7 @@ impl<'l> SharedParts<'l> {
         let course = &self.course;
         if shared && u.kind == UnitKind::Whole {
             o.raw(&course.whole_head);
-        } else if shared {
+        } else if shared && u.kind == UnitKind::Cut {
             o.raw(&course.course_head);
             o.raw(b",\"kind\":\"cut\",\"size\":[");
             o.metres(u.size()[0]);
@@ -695,6 +763,7 @@ impl<'l> SharedParts<'l> {
             o.raw(match u.kind {
                 UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
                 UnitKind::Cut => b",\"kind\":\"cut\",\"size\":[",
+                UnitKind::Lintel => b",\"kind\":\"lintel\",\"size\":[",
             });
             o.metres(size[0]);
             o.raw(b",");
@@ -769,6 +838,24 @@ impl<'l> SharedParts<'l> {
         }
         o.raw(b"]");
     }
+
+    /// A lintel's `openings`; nothing for other units.
+    #[inline]
+    fn write_openings<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+        let layout = self.layout;
+        let spanned = &layout.lintel_openings[u.openings.start as usize..u.openings.end as usize];
+        if spanned.is_empty() {
+            return;
+        }
+        o.raw(b",\"openings\":[");
+        for (i, &op) in spanned.iter().enumerate() {
+            if i > 0 {
+                o.raw(b",");
+            }
+            o.string(&layout.openings[op as usize].id);
+        }
+        o.raw(b"]");
+    }
 }
 
 fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
@@ -806,6 +893,7 @@ fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
             GapKind::Jamb => b",\"kind\":\"jamb\",\"x_min\":",
             GapKind::End => b",\"kind\":\"end\",\"x_min\":",
             GapKind::Shift => b",\"kind\":\"shift\",\"x_min\":",
+            GapKind::Pier => b",\"kind\":\"pier\",\"x_min\":",
         });
         o.metres(g.x_min);
         o.raw(b",\"x_max\":");

@@ -3,14 +3,25 @@
 //! needs from first principles — joints from neighbouring units, supports from overlaps, poses
 //! from the wall frame with its own quaternion arithmetic — and compares.
 //!
+//! Two kinds of checks: bookkeeping (the spec is consistent: boxes, poses, partitions,
+//! supports, sequence) here, and masonry (the wall can be built as a mason would: overlap of
+//! head joints, no holes, vertical gaps, lintels, bearing) in [`masonry`].
+//!
 //! Lengths are compared in mm with a tolerance of [`TOLERANCE_MM`]: three quanta of the spec's
-//! 1 µm rounding, far below any masonry tolerance.
+//! 1 µm rounding, far below any masonry tolerance. At most [`SHOWN_PER_CODE`] failures of one
+//! code are listed, then counted, so that a badly corrupted spec still reads.
+
+pub mod corrupt;
+mod masonry;
 
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
 use crate::format_length::{figure_in_message, in_message};
-use crate::spec::{SpecGapKind, SpecKind, SpecUnit, TaskSpec, FORMAT};
-use std::collections::HashMap;
+use crate::spec::{SpecCourseKind, SpecGap, SpecGapKind, SpecKind, SpecUnit, TaskSpec, FORMAT};
+use masonry::MasonryRules;
+use std::collections::{BTreeMap, HashMap};
+
+pub use masonry::MASONRY_CODES;
 
 pub const TOLERANCE_MM: f64 = 0.003;
 const TOL: f64 = TOLERANCE_MM;
@@ -24,26 +35,49 @@ pub struct Summary {
     pub units: usize,
     pub whole: usize,
     pub cut: usize,
+    pub lintels: usize,
     pub courses: usize,
     pub unit_area: f64,
     pub joint_area: f64,
     /// Openings where they cut the courses.
     pub opening_area: f64,
     pub gap_area: f64,
-    /// The bed joints and the space over the top course: the wall face outside the courses.
+    /// The bed joints and the space over the top course: the wall face outside the course
+    /// bands.
     pub bed_area: f64,
     pub wall_area: f64,
 }
+
+/// The failures listed per code; the rest are counted in one more failure of that code.
+pub const SHOWN_PER_CODE: usize = 20;
 
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Report {
     pub failures: Vec<Diagnostic>,
     pub summary: Summary,
+    /// Failures of each code so far, listed or not.
+    per_code: BTreeMap<Code, usize>,
 }
 
 impl Report {
     fn fail(&mut self, code: Code, message: String) {
-        self.failures.push(Diagnostic::error(code, None, message));
+        let count = self.per_code.entry(code).or_default();
+        *count += 1;
+        if *count <= SHOWN_PER_CODE {
+            self.failures.push(Diagnostic::error(code, None, message));
+        }
+    }
+
+    /// Counts what was not listed.
+    fn finish(mut self) -> Report {
+        for (&code, &count) in &self.per_code {
+            if count > SHOWN_PER_CODE {
+                let more = count - SHOWN_PER_CODE;
+                let message = format!("… and {more} more failures like these ({count} in all)");
+                self.failures.push(Diagnostic::error(code, None, message));
+            }
+        }
+        self
     }
 }
 
@@ -96,22 +130,33 @@ fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
 }
 
 pub fn verify(spec: &TaskSpec) -> Report {
+    verify_with(spec, &MasonryRules::new(&spec.asmrep))
+}
+
+fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
     let mut report = Report::default();
     header(spec, &mut report);
     if !wall_frame(spec, &mut report) {
-        return report;
+        return report.finish();
     }
     let ids = unit_ids(spec, &mut report);
-    units(spec, &mut report);
-    let courses = courses(spec, &mut report);
-    for (c, members) in &courses {
-        overlaps(spec, *c, members, &mut report);
-        partition(spec, *c, members, &mut report);
+    let bands = bands(spec, &mut report);
+    units(spec, &bands, &mut report);
+    let courses = courses(spec, &bands, &mut report);
+    let gaps = gaps_by_course(spec, &bands, &mut report);
+    let mut joints = Vec::with_capacity(courses.len());
+    for course in &courses {
+        overlaps(spec, course, &mut report);
+        joints.push(partition(spec, rules, course, &gaps[course.index], &mut report));
     }
-    area_balance(spec, &mut report);
+    masonry::straight_joints(rules, &joints, &mut report);
+    masonry::vertical_gaps(spec, rules, &bands, &mut report);
+    masonry::lintels(spec, rules, &bands, &mut report);
+    area_balance(spec, &bands, &mut report);
     let supports = supports(spec, &courses, &mut report);
+    masonry::bearing(spec, &courses, &supports, &mut report);
     sequence(spec, &ids, &supports, &mut report);
-    report
+    report.finish()
 }
 
 fn header(spec: &TaskSpec, r: &mut Report) {
@@ -183,7 +228,7 @@ fn unit_ids<'a>(spec: &'a TaskSpec, r: &mut Report) -> HashMap<&'a str, usize> {
 }
 
 /// Per unit: inside the wall, outside the openings, size and pose consistent, lengths legal.
-fn units(spec: &TaskSpec, r: &mut Report) {
+fn units(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
     r.summary.units = spec.units.len();
     r.summary.wall_area = spec.wall.length * spec.wall.height;
     for u in &spec.units {
@@ -193,12 +238,15 @@ fn units(spec: &TaskSpec, r: &mut Report) {
         }
         outside_openings(spec, u, &b, r);
         pose(spec, u, &b, r);
-        against_the_unit_size(spec, u, r);
+        match u.kind {
+            SpecKind::Lintel => masonry::lintel_shape(spec, u, &b, r),
+            _ => against_the_unit_size(spec, u, bands.get(u.course as usize), r),
+        }
         match u.kind {
             SpecKind::Whole => r.summary.whole += 1,
             SpecKind::Cut => r.summary.cut += 1,
+            SpecKind::Lintel => r.summary.lintels += 1,
         }
-        r.summary.unit_area += u.size[0] * u.size[2];
     }
 }
 
@@ -273,8 +321,9 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     }
 }
 
-/// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length.
-fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
+/// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length;
+/// as high as the unit, or lower in a levelling course (whose band [`courses`] checks).
+fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, band: Option<&Band>, r: &mut Report) {
     let rules = &spec.asmrep;
     let id = &u.id;
     let size = u.size.map(mm);
@@ -289,10 +338,22 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
             ),
         );
     }
-    if (size[1] - block.width).abs() > TOL || (size[2] - block.height).abs() > TOL {
+    let levelling = band.is_some_and(|b| b.kind == SpecCourseKind::Levelling);
+    let height_ok = if levelling {
+        size[2] <= block.height + TOL
+    } else {
+        (size[2] - block.height).abs() <= TOL
+    };
+    if (size[1] - block.width).abs() > TOL || !height_ok {
         r.fail(
             Code::E0607,
             format!("unit {id} is not as wide and high as the unit"),
+        );
+    }
+    if !u.openings.is_empty() {
+        r.fail(
+            Code::E0627,
+            format!("unit {id} lists openings but is not a lintel"),
         );
     }
     let whole = (size[0] - block.length).abs() <= TOL;
@@ -313,79 +374,168 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
     }
 }
 
-/// Units by course, each sorted by x, for every course that fits in the wall: course 0 on
-/// the base, each next one a bed joint higher. A course with no units must be accounted for by
-/// openings and gaps, which [`partition`] checks like any other.
-fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
-    let rules = &spec.asmrep;
-    let module = rules.block.height + rules.pattern.bed_joint;
-    let count = |slack: f64| {
-        ((mm(spec.wall.height) - rules.block.height + slack) / module)
-            .floor()
-            .max(-1.0) as i64
-            + 1
-    };
-    let fitting = count(TOL);
-    // A top course that overshoots the wall by less than the tolerance may be laid or left out:
-    // the spec's rounding cannot tell which side of the top it is on.
-    let certain = count(-TOL);
-    let mut out: Vec<(u32, Vec<usize>)> = (0..fitting.max(0) as u32).map(|c| (c, Vec::new())).collect();
+/// One course band of the gauge rod, in mm.
+#[derive(Debug, Clone, Copy)]
+struct Band {
+    z: [f64; 2],
+    kind: SpecCourseKind,
+}
+
+impl Band {
+    fn height(&self) -> f64 {
+        self.z[1] - self.z[0]
+    }
+}
+
+/// The `courses` records as bands, checked: numbered from 0 in order, from the base up without
+/// overlapping, inside the wall, as high as the unit (lower when levelling).
+fn bands(spec: &TaskSpec, r: &mut Report) -> Vec<Band> {
+    let (height, unit) = (mm(spec.wall.height), spec.asmrep.block.height);
+    let mut bands: Vec<Band> = Vec::with_capacity(spec.courses.len());
+    for (k, c) in spec.courses.iter().enumerate() {
+        let band = Band {
+            z: [mm(c.z_min), mm(c.z_max)],
+            kind: c.kind,
+        };
+        let at = format!(
+            "course {k} (z = {} .. {} mm)",
+            figure_in_message(band.z[0]),
+            figure_in_message(band.z[1])
+        );
+        let floor = bands.last().map_or(0.0, |b| b.z[1]);
+        let problem = if c.index as usize != k {
+            Some(format!("is numbered {}", c.index))
+        } else if k == 0 && band.z[0].abs() > TOL {
+            Some("does not start on the base".into())
+        } else if band.z[0] < floor - TOL {
+            Some("overlaps the course below".into())
+        } else if band.z[1] > height + TOL {
+            Some("sticks out of the wall's top".into())
+        } else if band.kind == SpecCourseKind::Regular && (band.height() - unit).abs() > TOL {
+            Some(format!(
+                "is a regular course but not as high as the unit ({})",
+                in_message(unit)
+            ))
+        } else if band.kind == SpecCourseKind::Levelling
+            && !(band.height() > 0.0 && band.height() <= unit + TOL)
+        {
+            Some(format!(
+                "is a levelling course but not lower than the unit ({})",
+                in_message(unit)
+            ))
+        } else {
+            None
+        };
+        if let Some(problem) = problem {
+            r.fail(Code::E0618, format!("{at} {problem}"));
+        }
+        bands.push(band);
+    }
+    r.summary.courses = bands.len();
+    bands
+}
+
+/// What lies in one course band: its units and the lintels reaching into it, by x.
+struct CourseUnits {
+    index: usize,
+    band: Band,
+    members: Vec<usize>,
+}
+
+/// The courses a lintel in course `course` covers: from its own up to the one its top is at.
+fn covered(bands: &[Band], course: usize, z_max: f64) -> std::ops::Range<usize> {
+    let end = course
+        + bands[course..]
+            .iter()
+            .take_while(|b| b.z[1] <= z_max + TOL)
+            .count();
+    course..end.max(course + 1).min(bands.len())
+}
+
+/// Units by course band, each sorted by x; every unit in a course the spec has, at its band's
+/// height. A course with no units must be accounted for by openings and gaps, which
+/// [`partition`] checks like any other.
+fn courses(spec: &TaskSpec, bands: &[Band], r: &mut Report) -> Vec<CourseUnits> {
+    let mut out: Vec<CourseUnits> = bands
+        .iter()
+        .enumerate()
+        .map(|(index, &band)| CourseUnits {
+            index,
+            band,
+            members: Vec::new(),
+        })
+        .collect();
     for (i, u) in spec.units.iter().enumerate() {
-        match out.get_mut(u.course as usize) {
-            Some((_, members)) => members.push(i),
+        let c = u.course as usize;
+        let Some(band) = bands.get(c) else {
+            r.fail(
+                Code::E0609,
+                format!(
+                    "unit {} is in course {}; the spec has {} courses",
+                    u.id,
+                    u.course,
+                    bands.len()
+                ),
+            );
+            continue;
+        };
+        let b = local_box(u);
+        // A lintel's top is checked against its courses with the lintel's other rules.
+        let off = (b.z[0] - band.z[0]).abs() > TOL
+            || (u.kind != SpecKind::Lintel && (b.z[1] - band.z[1]).abs() > TOL);
+        if off {
+            r.fail(
+                Code::E0609,
+                format!(
+                    "unit {} lies at z = {} .. {} mm; course {c} lies at {} .. {} mm",
+                    u.id,
+                    figure_in_message(b.z[0]),
+                    figure_in_message(b.z[1]),
+                    figure_in_message(band.z[0]),
+                    figure_in_message(band.z[1])
+                ),
+            );
+        }
+        let reach = if u.kind == SpecKind::Lintel {
+            covered(bands, c, b.z[1])
+        } else {
+            c..c + 1
+        };
+        for k in reach {
+            out[k].members.push(i);
+            r.summary.unit_area += (b.x[1] - b.x[0]).max(0.0) * bands[k].height() / 1e6;
+        }
+    }
+    for course in out.iter_mut() {
+        course
+            .members
+            .sort_by(|&a, &b| spec.units[a].local.x_min.total_cmp(&spec.units[b].local.x_min));
+    }
+    out
+}
+
+/// The declared gaps of each course; a gap in a course the spec does not have fails.
+fn gaps_by_course<'s>(spec: &'s TaskSpec, bands: &[Band], r: &mut Report) -> Vec<Vec<&'s SpecGap>> {
+    let mut out = vec![Vec::new(); bands.len()];
+    for g in &spec.gaps {
+        match out.get_mut(g.course as usize) {
+            Some(gaps) => gaps.push(g),
             None => r.fail(
                 Code::E0609,
                 format!(
-                    "unit {} is in course {}; only {fitting} courses fit in the wall",
-                    u.id, u.course
+                    "a gap is declared in course {}; the spec has {} courses",
+                    g.course,
+                    bands.len()
                 ),
             ),
         }
     }
-    for g in &spec.gaps {
-        if g.course as i64 >= fitting {
-            r.fail(
-                Code::E0609,
-                format!(
-                    "a gap is declared in course {}; only {fitting} courses fit in the wall",
-                    g.course
-                ),
-            );
-        }
-    }
-    while out.len() as i64 > certain
-        && out
-            .last()
-            .is_some_and(|(c, members)| members.is_empty() && !spec.gaps.iter().any(|g| g.course == *c))
-    {
-        out.pop();
-    }
-    for (c, members) in out.iter_mut() {
-        members.sort_by(|&a, &b| spec.units[a].local.x_min.total_cmp(&spec.units[b].local.x_min));
-        let z0 = *c as f64 * module;
-        for &i in members.iter() {
-            let b = local_box(&spec.units[i]);
-            if (b.z[0] - z0).abs() > TOL {
-                r.fail(
-                    Code::E0609,
-                    format!(
-                        "unit {} starts at z = {}; course {c} lies at {} (bed joints of {})",
-                        spec.units[i].id,
-                        in_message(b.z[0]),
-                        in_message(z0),
-                        in_message(rules.pattern.bed_joint)
-                    ),
-                );
-            }
-        }
-    }
-    r.summary.courses = out.len();
     out
 }
 
-fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
+fn overlaps(spec: &TaskSpec, course: &CourseUnits, r: &mut Report) {
     let mut active: Vec<usize> = Vec::new();
-    for &i in members {
+    for &i in &course.members {
         let b = local_box(&spec.units[i]);
         active.retain(|&a| local_box(&spec.units[a]).x[1] > b.x[0] + TOL);
         for &a in &active {
@@ -394,10 +544,11 @@ fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
                 r.fail(
                     Code::E0610,
                     format!(
-                        "units {} and {} overlap by {} in course {course}",
+                        "units {} and {} overlap by {} in course {}",
                         spec.units[a].id,
                         spec.units[i].id,
-                        in_message(overlap(ab.x, b.x))
+                        in_message(overlap(ab.x, b.x)),
+                        course.index
                     ),
                 );
             }
@@ -418,23 +569,31 @@ enum Piece {
 type Stretch = (f64, f64, Piece);
 
 /// Along each course, [0, L] must be exactly units, head joints (between two units, inside
-/// J_range), openings (where they meet the course) and the declared gaps.
-fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
-    let mut pieces = units_and_openings(spec, course, members);
-    for (g, gap) in spec.gaps.iter().enumerate().filter(|(_, g)| g.course == course) {
-        gap_kind_allows(spec, course, gap, r);
+/// J_range), openings (where they meet the course) and the declared gaps. Returns the centres of
+/// the course's head joints, by x.
+fn partition(
+    spec: &TaskSpec,
+    rules: &MasonryRules,
+    course: &CourseUnits,
+    gaps: &[&SpecGap],
+    r: &mut Report,
+) -> Vec<f64> {
+    let mut pieces = units_and_openings(spec, course);
+    for (g, gap) in gaps.iter().enumerate() {
+        gap_kind_allows(spec, rules, course, gap, r);
         pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
-        r.summary.gap_area += (gap.x_max - gap.x_min) * spec.asmrep.block.height / 1000.0;
+        r.summary.gap_area += (gap.x_max - gap.x_min) * course.band.height() / 1000.0;
     }
     pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     let merged = merge_openings(pieces);
-    walk_course(spec, course, &merged, r);
+    walk_course(spec, course, &merged, r)
 }
 
 /// The course's units, and the openings where they cut it (clipped to the wall).
-fn units_and_openings(spec: &TaskSpec, course: u32, members: &[usize]) -> Vec<Stretch> {
+fn units_and_openings(spec: &TaskSpec, course: &CourseUnits) -> Vec<Stretch> {
     let length = mm(spec.wall.length);
-    let mut pieces: Vec<Stretch> = members
+    let mut pieces: Vec<Stretch> = course
+        .members
         .iter()
         .map(|&i| {
             let b = local_box(&spec.units[i]);
@@ -442,22 +601,31 @@ fn units_and_openings(spec: &TaskSpec, course: u32, members: &[usize]) -> Vec<St
         })
         .collect();
     for o in &spec.wall.openings {
-        if cuts_course(spec, o, course, members) {
+        if cuts_course(spec, o, course) {
             pieces.push((mm(o.x_min).max(0.0), mm(o.x_max).min(length), Piece::Opening));
         }
     }
     pieces
 }
 
-/// A gap may not be one that could have held a unit.
-fn gap_kind_allows(spec: &TaskSpec, course: u32, gap: &crate::spec::SpecGap, r: &mut Report) {
+/// A gap may not be one that could have held a unit, and must be what its kind says.
+fn gap_kind_allows(
+    spec: &TaskSpec,
+    rules: &MasonryRules,
+    course: &CourseUnits,
+    gap: &SpecGap,
+    r: &mut Report,
+) {
     let edge = &spec.asmrep.layout.edge;
     let length = mm(spec.wall.length);
     let width = mm(gap.x_max - gap.x_min);
     let ok = match gap.kind {
         // At most a dropped piece (< s_min) with its joint, which the edge policy may have
         // widened up to J_range.max: anything wider could have held a cut unit.
-        SpecGapKind::Jamb | SpecGapKind::End => width < edge.joint_range.max + edge.min_cut + TOL,
+        SpecGapKind::Jamb | SpecGapKind::End => {
+            masonry::no_hole(spec, course.index, gap, r);
+            width < edge.joint_range.max + edge.min_cut + TOL
+        }
         // Linear mode leaves the wall between the face and the shifted line empty.
         SpecGapKind::Shift => {
             let clip = |x: f64| mm(x).clamp(0.0, length);
@@ -465,9 +633,18 @@ fn gap_kind_allows(spec: &TaskSpec, course: u32, gap: &crate::spec::SpecGap, r: 
             let face = spec.wall.reference_face_x.map_or(line, clip);
             mm(gap.x_min) >= line.min(face) - TOL && mm(gap.x_max) <= line.max(face) + TOL
         }
+        SpecGapKind::Pier => masonry::pier_left_open(spec, rules, course, gap),
     };
     if !ok || width <= 0.0 {
-        r.fail(Code::E0611, format!("course {course}: the gap at x = {} .. {} mm could hold a unit, or is not what its kind allows", figure_in_message(mm(gap.x_min)), figure_in_message(mm(gap.x_max))));
+        r.fail(
+            Code::E0611,
+            format!(
+                "course {}: the gap at x = {} .. {} mm could hold a unit, or is not what its kind allows",
+                course.index,
+                figure_in_message(mm(gap.x_min)),
+                figure_in_message(mm(gap.x_max))
+            ),
+        );
     }
 }
 
@@ -486,11 +663,14 @@ fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
 }
 
 /// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
-/// left empty or covered twice, and all of it adding up to the wall's length.
-fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report) {
+/// left empty or covered twice, and all of it adding up to the wall's length. Returns the
+/// centres of the head joints.
+fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mut Report) -> Vec<f64> {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;
     let length = mm(spec.wall.length);
+    let (index, band_height) = (course.index, course.band.height());
+    let mut joints = Vec::with_capacity(course.members.len());
     let mut cursor = (0.0, None::<Piece>);
     let mut covered = 0.0;
     for &(x0, x1, piece) in merged {
@@ -510,26 +690,27 @@ fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report)
                         ),
                     );
                 }
-                r.summary.joint_area += space * rules.block.height / 1e6;
+                r.summary.joint_area += space * band_height / 1e6;
                 covered += space;
+                joints.push((cursor.0 + x0) / 2.0);
             }
             _ if space > TOL => r.fail(
                 Code::E0613,
                 format!(
-                    "course {course}: x = {} .. {} mm is empty and not declared as a gap",
+                    "course {index}: x = {} .. {} mm is empty and not declared as a gap",
                     figure_in_message(cursor.0),
                     figure_in_message(x0)
                 ),
             ),
             _ if space < -TOL => r.fail(
                 Code::E0610,
-                format!("course {course}: something overlaps at x = {}", in_message(x0)),
+                format!("course {index}: something overlaps at x = {}", in_message(x0)),
             ),
             _ => {}
         }
         covered += x1 - x0.max(cursor.0);
         if piece == Piece::Opening {
-            r.summary.opening_area += (x1 - x0) * rules.block.height / 1e6;
+            r.summary.opening_area += (x1 - x0) * band_height / 1e6;
         }
         cursor = (cursor.0.max(x1), Some(piece));
     }
@@ -537,7 +718,7 @@ fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report)
         r.fail(
             Code::E0613,
             format!(
-                "course {course}: x = {} .. {} mm is empty and not declared as a gap",
+                "course {index}: x = {} .. {} mm is empty and not declared as a gap",
                 figure_in_message(cursor.0),
                 figure_in_message(length)
             ),
@@ -547,19 +728,20 @@ fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report)
         r.fail(
             Code::E0614,
             format!(
-                "course {course}: units, joints, openings and gaps add up to {}, not the wall's {}",
+                "course {index}: units, joints, openings and gaps add up to {}, not the wall's {}",
                 in_message(covered),
                 in_message(length)
             ),
         );
     }
+    joints
 }
 
 /// Units + head joints + openings + gaps in the courses, plus the bed joints and the top, must
 /// make up the wall face.
-fn area_balance(spec: &TaskSpec, r: &mut Report) {
+fn area_balance(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
     let s = &mut r.summary;
-    let course_face = s.courses as f64 * spec.asmrep.block.height / 1000.0 * spec.wall.length;
+    let course_face = bands.iter().map(Band::height).sum::<f64>() / 1000.0 * spec.wall.length;
     s.bed_area = s.wall_area - course_face;
     let total = s.unit_area + s.joint_area + s.opening_area + s.gap_area + s.bed_area;
     if (total - s.wall_area).abs() > 1e-6 * (1.0 + s.units as f64) {
@@ -575,19 +757,17 @@ fn area_balance(spec: &TaskSpec, r: &mut Report) {
 /// compiler applies it).
 const CUT_OVERLAP: f64 = 0.01;
 
-/// Whether opening `o` cuts course `course` (whose units are `members`). Near the threshold,
-/// where rounding cannot tell, the course's units decide: it is cut if none of them lies across
-/// the opening.
-fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: u32, members: &[usize]) -> bool {
-    let rules = &spec.asmrep;
-    let z0 = course as f64 * (rules.block.height + rules.pattern.bed_joint);
-    let z_overlap = overlap([mm(o.z_min), mm(o.z_max)], [z0, z0 + rules.block.height]);
+/// Whether opening `o` cuts `course`. Near the threshold, where rounding cannot tell, the
+/// course's units decide: it is cut if none of them lies across the opening.
+fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: &CourseUnits) -> bool {
+    let z_overlap = overlap([mm(o.z_min), mm(o.z_max)], course.band.z);
     if z_overlap > CUT_OVERLAP + TOL {
         true
     } else if z_overlap < CUT_OVERLAP - TOL {
         false
     } else {
-        !members
+        !course
+            .members
             .iter()
             .any(|&i| overlap(local_box(&spec.units[i]).x, [mm(o.x_min), mm(o.x_max)]) > TOL)
     }
@@ -610,9 +790,9 @@ fn carries(overlap: f64) -> Option<bool> {
     }
 }
 
-/// Recomputes what carries each unit and checks the declared `supports` and `lintel`; returns
-/// what carries each unit.
-fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> Vec<Vec<usize>> {
+/// Recomputes what carries each unit and checks the declared `supports`; returns what carries
+/// each unit.
+fn supports(spec: &TaskSpec, courses: &[CourseUnits], r: &mut Report) -> Vec<Vec<usize>> {
     let mut carried_by = vec![Vec::new(); spec.units.len()];
     let ids: HashMap<&str, usize> = spec
         .units
@@ -620,14 +800,31 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
         .enumerate()
         .map(|(i, u)| (u.id.as_str(), i))
         .collect();
-    for (k, (c, members)) in courses.iter().enumerate() {
-        let below: &[usize] = if k > 0 { &courses[k - 1].1 } else { &[] };
-        for &i in members {
+    let mut in_course_below = vec![false; spec.units.len()];
+    for (k, course) in courses.iter().enumerate() {
+        let below: &[usize] = if k > 0 { &courses[k - 1].members } else { &[] };
+        for &j in below {
+            in_course_below[j] = true;
+        }
+        // Units in a course are sorted by x: the ones under a unit start where the last unit's
+        // did, so the course below is swept once.
+        let mut first = 0;
+        for &i in course
+            .members
+            .iter()
+            .filter(|&&i| spec.units[i].course as usize == k)
+        {
             let u = &spec.units[i];
             let declared = declared_supports(u, &ids, r);
-            carried_by[i] = units_under(spec, i, below, &declared, r);
-            declared_in_course_below(spec, u, &declared, r);
-            lintel_under(spec, *c, below, u, r);
+            let x0 = local_box(u).x[0];
+            while first < below.len() && local_box(&spec.units[below[first]]).x[1] <= x0 {
+                first += 1;
+            }
+            carried_by[i] = units_under(spec, i, &below[first..], &declared, r);
+            declared_in_course_below(spec, u, &declared, &in_course_below, r);
+        }
+        for &j in below {
+            in_course_below[j] = false;
         }
     }
     carried_by
@@ -652,46 +849,58 @@ fn declared_supports(u: &SpecUnit, ids: &HashMap<&str, usize>, r: &mut Report) -
     declared
 }
 
+/// The overlap by which unit `j` may carry unit `i`: along the wall, where they share y.
+fn carrying_overlap(spec: &TaskSpec, i: usize, j: usize) -> f64 {
+    let (b, bj) = (local_box(&spec.units[i]), local_box(&spec.units[j]));
+    if overlap(bj.y, b.y) > TOL {
+        overlap(bj.x, b.x)
+    } else {
+        0.0
+    }
+}
+
 /// Which units of the course below carry unit `i`, checked against what it declares; where
-/// rounding cannot tell, the declaration decides.
+/// rounding cannot tell, the declaration decides. `below` starts at the first unit of the
+/// course below that may reach under `i`.
 fn units_under(spec: &TaskSpec, i: usize, below: &[usize], declared: &[usize], r: &mut Report) -> Vec<usize> {
     let u = &spec.units[i];
-    let b = local_box(u);
+    let x1 = local_box(u).x[1];
     let mut carried = Vec::new();
-    for &j in below {
-        let bj = local_box(&spec.units[j]);
-        let overlap = if overlap(bj.y, b.y) > TOL {
-            overlap(bj.x, b.x)
-        } else {
-            0.0
-        };
-        let says = declared.contains(&j);
-        match carries(overlap) {
-            Some(true) if !says => r.fail(
+    for &j in below.iter().take_while(|&&j| local_box(&spec.units[j]).x[0] < x1) {
+        if carries(carrying_overlap(spec, i, j)) == Some(true) && !declared.contains(&j) {
+            r.fail(
                 Code::E0615,
                 format!(
                     "unit {} rests on {} but does not list it in supports",
                     u.id, spec.units[j].id
                 ),
-            ),
-            Some(false) if says => r.fail(
+            );
+        }
+    }
+    for &j in declared {
+        match carries(carrying_overlap(spec, i, j)) {
+            Some(false) => r.fail(
                 Code::E0615,
                 format!(
                     "unit {} lists {} in supports, which is not under it",
                     u.id, spec.units[j].id
                 ),
             ),
-            Some(true) => carried.push(j),
-            None if says => carried.push(j),
-            _ => {}
+            _ => carried.push(j),
         }
     }
     carried
 }
 
-fn declared_in_course_below(spec: &TaskSpec, u: &SpecUnit, declared: &[usize], r: &mut Report) {
+fn declared_in_course_below(
+    spec: &TaskSpec,
+    u: &SpecUnit,
+    declared: &[usize],
+    in_course_below: &[bool],
+    r: &mut Report,
+) {
     for &j in declared {
-        if spec.units[j].course + 1 != u.course {
+        if !in_course_below[j] {
             r.fail(
                 Code::E0615,
                 format!(
@@ -700,37 +909,6 @@ fn declared_in_course_below(spec: &TaskSpec, u: &SpecUnit, declared: &[usize], r
                 ),
             );
         }
-    }
-}
-
-/// The opening under `u` (in course `course`, over the units `below`), if one carries it on a
-/// lintel, checked against its `lintel`; where rounding cannot tell, the declaration decides.
-fn lintel_under(spec: &TaskSpec, course: u32, below: &[usize], u: &SpecUnit, r: &mut Report) {
-    let b = local_box(u);
-    let mut lintel = None::<Option<&str>>;
-    if course > 0 {
-        for o in &spec.wall.openings {
-            if !cuts_course(spec, o, course - 1, below) {
-                continue;
-            }
-            match carries(overlap([mm(o.x_min), mm(o.x_max)], b.x)) {
-                Some(true) if lintel.is_none() => lintel = Some(Some(o.id.as_str())),
-                None if lintel.is_none() && u.lintel.as_deref() == Some(o.id.as_str()) => {
-                    lintel = Some(Some(o.id.as_str()))
-                }
-                _ => {}
-            }
-        }
-    }
-    let lintel = lintel.flatten();
-    if u.lintel.as_deref() != lintel {
-        r.fail(
-            Code::E0615,
-            format!(
-                "unit {} gives lintel {:?}; the opening under it is {lintel:?}",
-                u.id, u.lintel
-            ),
-        );
     }
 }
 
@@ -764,5 +942,109 @@ fn sequence(spec: &TaskSpec, ids: &HashMap<&str, usize>, carried_by: &[Vec<usize
                 );
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::corrupt::CORRUPTIONS;
+    use super::*;
+    use proptest::prelude::*;
+
+    fn case(name: &str) -> TaskSpec {
+        let path = format!("{}/../tests/verify/{name}/spec.json", env!("CARGO_MANIFEST_DIR"));
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    }
+
+    fn codes(report: &Report) -> Vec<Code> {
+        report.failures.iter().map(|f| f.code).collect()
+    }
+
+    #[test]
+    fn every_corruption_finds_a_place_in_the_clean_wall() {
+        let clean = case("clean_wall_with_lintel");
+        assert_eq!(codes(&verify(&clean)), []);
+        for c in CORRUPTIONS {
+            let mut spec = clean.clone();
+            assert!((c.apply)(&mut spec, 0), "{} finds no place", c.name);
+            assert_ne!(spec, clean, "{} changes nothing", c.name);
+        }
+    }
+
+    proptest! {
+        /// Corrupted in any of the ways, at any place, a spec that verifies is rejected with the
+        /// corruption's code.
+        #[test]
+        fn a_corrupted_clean_wall_is_rejected_with_the_corruptions_code(which in 0..CORRUPTIONS.len(), pick in any::<usize>()) {
+            let corruption = &CORRUPTIONS[which];
+            let mut spec = case("clean_wall_with_lintel");
+            prop_assume!((corruption.apply)(&mut spec, pick));
+            let found = codes(&verify(&spec));
+            prop_assert!(found.contains(&corruption.expected), "{}: {:?}", corruption.name, found);
+        }
+    }
+
+    #[test]
+    fn a_gap_at_the_top_passes_when_the_top_is_left_open() {
+        let spec = case("gap_at_top_closed");
+        assert_eq!(codes(&verify(&spec)), [Code::E0624]);
+        let open = MasonryRules {
+            top_open: true,
+            ..MasonryRules::new(&spec.asmrep)
+        };
+        assert_eq!(codes(&verify_with(&spec, &open)), []);
+    }
+
+    #[test]
+    fn a_narrow_pier_is_left_open_only_when_the_rules_say_so() {
+        // The wall between the opening and the wall's end, narrowed to a 50 mm pier in course 1.
+        let mut spec = case("clean_wall_with_lintel");
+        spec.wall.length = 1.545;
+        spec.units
+            .retain(|u| u.local.x_max <= 1.545 || u.course != 1 && u.course != 0);
+        let pier = SpecGap {
+            course: 1,
+            kind: SpecGapKind::Pier,
+            x_min: 1.495,
+            x_max: 1.545,
+        };
+        let rules = MasonryRules::new(&spec.asmrep);
+        let courses = courses(
+            &spec,
+            &bands(&spec, &mut Report::default()),
+            &mut Report::default(),
+        );
+        assert!(masonry::pier_left_open(&spec, &rules, &courses[1], &pier));
+        let fill = MasonryRules {
+            leave_narrow_piers: false,
+            ..rules.clone()
+        };
+        assert!(!masonry::pier_left_open(&spec, &fill, &courses[1], &pier));
+        let inside = SpecGap {
+            x_min: 1.5,
+            ..pier.clone()
+        };
+        assert!(
+            !masonry::pier_left_open(&spec, &rules, &courses[1], &inside),
+            "a pier gap ends at stopped ends"
+        );
+    }
+
+    #[test]
+    fn failures_of_one_code_are_listed_up_to_a_cap_then_counted() {
+        let mut spec = case("clean_wall_with_lintel");
+        spec.sequence.clear();
+        let report = verify(&spec);
+        let unlaid = spec.units.len();
+        assert!(unlaid > SHOWN_PER_CODE);
+        assert_eq!(codes(&report), vec![Code::E0616; SHOWN_PER_CODE + 1]);
+        let last = &report.failures[SHOWN_PER_CODE].message;
+        assert_eq!(
+            *last,
+            format!(
+                "… and {} more failures like these ({unlaid} in all)",
+                unlaid - SHOWN_PER_CODE
+            )
+        );
     }
 }

@@ -9,6 +9,7 @@
 use super::edge::Outcome;
 use super::grid::CourseGrid;
 use super::openings::{LocalOpening, Sliver};
+use super::sequence::SUPPORT_OVERLAP;
 use super::{Course, Unit, EPS};
 use crate::asmrep::{AsmRep, RulePath, RuleSpans, ASMREP_FORMAT};
 use crate::codes::Code;
@@ -497,10 +498,23 @@ fn edge_failures(spans: &RuleSpans, outcomes: &[Outcome], out: &mut Vec<Diagnost
 }
 
 fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
-    let floating: Vec<&Unit> = facts.courses[1.min(facts.courses.len())..]
-        .iter()
-        .flat_map(|c| &facts.units[c.units.start as usize..c.units.end as usize])
-        .filter(|u| u.supports.is_empty() && u.lintel.is_none())
+    // A unit over an opening that cut the course below is the lintel's to carry, not a
+    // dropped sliver's.
+    let over_opening = |below: &Course, u: &Unit| {
+        facts.openings.iter().any(|o| {
+            o.meets_band(below.z_min, below.z_max)
+                && o.x_min < u.x[1] - SUPPORT_OVERLAP
+                && o.x_max > u.x[0] + SUPPORT_OVERLAP
+        })
+    };
+    let floating: Vec<&Unit> = facts
+        .courses
+        .windows(2)
+        .flat_map(|pair| {
+            facts.units[pair[1].units.start as usize..pair[1].units.end as usize]
+                .iter()
+                .filter(|u| u.supports.is_empty() && !over_opening(&pair[0], u))
+        })
         .collect();
     if let Some(first) = floating.first() {
         out.push(

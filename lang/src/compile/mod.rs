@@ -32,11 +32,14 @@ pub const EPS: f64 = 1e-6;
 /// no width.
 pub const MIN_GAP: f64 = 1e-3;
 
-/// Whether a unit is of its nominal length or cut.
+/// Whether a unit is of its nominal length or cut, or a lintel over openings.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum UnitKind {
     Whole,
     Cut,
+    /// Spans openings plus a bearing each side, one or more courses high, the wall's
+    /// thickness wide; lies in the course whose bottom is the openings' head.
+    Lintel,
 }
 
 /// How a unit lies in the wall. Only stretchers are laid today; headers (Flemish, English bond)
@@ -60,10 +63,11 @@ pub struct Unit {
     pub x: [f64; 2],
     pub y: [f64; 2],
     pub z: [f64; 2],
-    /// Range into [`WallLayout::supports`]: the units of the course below that carry this one.
+    /// Range into [`WallLayout::supports`]: the units (lintels too) that carry this one.
     pub supports: Range<u32>,
-    /// Index into [`WallLayout::openings`] of the opening whose lintel carries (part of) it.
-    pub lintel: Option<u32>,
+    /// Range into [`WallLayout::lintel_openings`]: the openings a lintel spans (empty for
+    /// other units).
+    pub openings: Range<u32>,
 }
 
 impl Unit {
@@ -89,12 +93,23 @@ impl Unit {
     }
 }
 
-/// One course: its height band and its units (a range of [`WallLayout::units`], by x).
+/// One course: its height band, what kind of course it is, and its units (a range of
+/// [`WallLayout::units`], by x).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Course {
     pub z_min: f64,
     pub z_max: f64,
+    pub kind: CourseKind,
     pub units: Range<u32>,
+}
+
+/// How high a course is: the gauge rod's choice.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CourseKind {
+    /// Units of their nominal height.
+    Regular,
+    /// Units cut to a lower height, to bring sills, heads or the top onto course lines.
+    Levelling,
 }
 
 /// Why part of a course is left empty.
@@ -106,6 +121,8 @@ pub enum GapKind {
     End,
     /// Linear mode: between the reference face and the shifted layout line.
     Shift,
+    /// A pier narrower than `min_cut`, left for in-situ work because the rules say so.
+    Pier,
 }
 
 /// An empty stretch of a course band that is neither a head joint nor an opening.
@@ -135,6 +152,8 @@ pub struct WallLayout {
     pub courses: Vec<Course>,
     pub units: Vec<Unit>,
     pub supports: Vec<u32>,
+    /// The openings each lintel spans: indices into `openings`.
+    pub lintel_openings: Vec<u32>,
     /// The laying order π: indices into `units`.
     pub sequence: Vec<u32>,
     pub gaps: Vec<Gap>,
@@ -242,17 +261,18 @@ fn lay_wall(
             y,
             z: [z0, z1],
             supports: 0..0,
-            lintel: None,
+            openings: 0..0,
         }));
         course_gaps(c as u32, &kept, &cuts, wall.length, &line, &mut gaps);
         courses.push(Course {
             z_min: z0,
             z_max: z1,
+            kind: CourseKind::Regular,
             units: first..units.len() as u32,
         });
     }
     let mut supports = Vec::with_capacity(units.len() * 2);
-    sequence::supports(&courses, &openings, &mut units, &mut supports);
+    sequence::supports(&courses, &mut units, &mut supports);
     let mut order = Vec::with_capacity(units.len());
     sequence::order(&courses, &units, line.x_ref, &mut order);
 
@@ -283,6 +303,7 @@ fn lay_wall(
         courses,
         units,
         supports,
+        lintel_openings: Vec::new(),
         sequence: order,
         gaps,
     }

@@ -1,13 +1,11 @@
 //! Step 6, sequencing: what carries each unit, and the order to lay them.
 //!
 //! A unit is carried by the units of the course below whose x-extents overlap its own by more
-//! than [`SUPPORT_OVERLAP`]; where the course below was cut away by an opening, it rests on that
-//! opening's lintel instead. The order is course by course from the base, and inside a course by
+//! than [`SUPPORT_OVERLAP`] (a lintel is a unit of the course below like any other). The order is course by course from the base, and inside a course by
 //! increasing distance of the unit's centre from the layout line, ties to the smaller x: units
 //! near the line first, so tolerances run out to the ends. Every carrying unit lies in a lower
 //! course, so this order never lays a unit before its supports.
 
-use super::openings::LocalOpening;
 use super::{Course, Unit, EPS};
 
 /// The least overlap, mm, for a unit or a lintel to carry the unit above: well above the spec's
@@ -15,18 +13,10 @@ use super::{Course, Unit, EPS};
 /// support by accident of rounding. `asmc verify` uses the same contract.
 pub const SUPPORT_OVERLAP: f64 = 0.01;
 
-/// Fills each unit's `supports` (indices into `supports_out`) and `lintel`.
-pub fn supports(
-    courses: &[Course],
-    openings: &[LocalOpening],
-    units: &mut [Unit],
-    supports_out: &mut Vec<u32>,
-) {
+/// Fills each unit's `supports` (indices into `supports_out`).
+pub fn supports(courses: &[Course], units: &mut [Unit], supports_out: &mut Vec<u32>) {
     for pair in courses.windows(2) {
         let (below, above) = (&pair[0], &pair[1]);
-        let carriers: Vec<usize> = (0..openings.len())
-            .filter(|&o| openings[o].meets_band(below.z_min, below.z_max))
-            .collect();
         let mut first = below.units.start as usize;
         for a in above.units.start as usize..above.units.end as usize {
             let (x0, x1) = (units[a].x[0], units[a].x[1]);
@@ -40,12 +30,6 @@ pub fn supports(
                 b += 1;
             }
             units[a].supports = start..supports_out.len() as u32;
-            units[a].lintel = carriers
-                .iter()
-                .find(|&&o| {
-                    openings[o].x_min < x1 - SUPPORT_OVERLAP && openings[o].x_max > x0 + SUPPORT_OVERLAP
-                })
-                .map(|&o| o as u32);
         }
     }
 }

@@ -2,7 +2,7 @@
 //! then the totals per kind and size. Lengths in millimetres (what the saw and the tape
 //! measure say), rounded to 0.1 mm; the header comment names the wall and the rules.
 
-use super::{cut_length, in_sequence, kind_name};
+use super::{cut_length, in_sequence};
 use crate::format_length::in_cut_list;
 use crate::spec::{SpecKind, TaskSpec};
 use std::collections::BTreeMap;
@@ -29,7 +29,7 @@ pub fn to_csv(spec: &TaskSpec) -> String {
             "{index},{},{},{},{},{},{},{cut}",
             unit.id,
             unit.course,
-            kind_name(unit.kind),
+            unit.kind.name(),
             in_cut_list(l),
             in_cut_list(w),
             in_cut_list(h)
@@ -40,11 +40,7 @@ pub fn to_csv(spec: &TaskSpec) -> String {
     out.push_str("# totals per kind and size\n");
     out.push_str("kind,length_mm,width_mm,height_mm,count\n");
     for ((rank, l, w, h), count) in &totals {
-        let kind = kind_name(if *rank == 0 {
-            SpecKind::Whole
-        } else {
-            SpecKind::Cut
-        });
+        let kind = KINDS[usize::from(*rank)].name();
         let _ = writeln!(
             out,
             "{kind},{},{},{},{count}",
@@ -56,15 +52,23 @@ pub fn to_csv(spec: &TaskSpec) -> String {
     let count_of = |kind: SpecKind| units.iter().filter(|u| u.kind == kind).count();
     let _ = writeln!(out, "all whole,,,,{}", count_of(SpecKind::Whole));
     let _ = writeln!(out, "all cut,,,,{}", count_of(SpecKind::Cut));
+    // Only walls with openings have lintels: the row is left out where it would say 0.
+    let lintels = count_of(SpecKind::Lintel);
+    if lintels > 0 {
+        let _ = writeln!(out, "all lintel,,,,{lintels}");
+    }
     let _ = writeln!(out, "all units,,,,{}", units.len());
     out
 }
 
+/// The kinds in the order the totals list them.
+const KINDS: [SpecKind; 3] = [SpecKind::Whole, SpecKind::Cut, SpecKind::Lintel];
+
 fn kind_rank(kind: SpecKind) -> u8 {
-    match kind {
-        SpecKind::Whole => 0,
-        SpecKind::Cut => 1,
-    }
+    KINDS
+        .iter()
+        .position(|&k| k == kind)
+        .expect("every kind is listed") as u8
 }
 
 /// Metres to a whole number of tenths of a millimetre.

@@ -23,14 +23,6 @@ pub fn in_sequence(spec: &TaskSpec) -> Vec<&SpecUnit> {
         .collect()
 }
 
-/// The spec's name of a unit kind.
-pub fn kind_name(kind: crate::spec::SpecKind) -> &'static str {
-    match kind {
-        crate::spec::SpecKind::Whole => "whole",
-        crate::spec::SpecKind::Cut => "cut",
-    }
-}
-
 /// A unit's cut length in metres: its length when it is a cut unit.
 pub fn cut_length(unit: &SpecUnit) -> Option<f64> {
     (unit.kind == crate::spec::SpecKind::Cut).then_some(unit.size[0])

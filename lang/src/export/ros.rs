@@ -8,7 +8,7 @@
 //! are unit centroids in the IFC world frame with z up. The approach is straight down onto
 //! the bed (world −z), from `approach_distance` above the target pose.
 
-use super::{cut_length, in_sequence, kind_name};
+use super::{cut_length, in_sequence};
 use crate::spec::TaskSpec;
 use serde_json::{json, Value};
 use std::collections::HashMap;
@@ -64,14 +64,14 @@ pub fn to_document(spec: &TaskSpec, options: &RosOptions) -> Value {
                 "index": index,
                 "id": u.id,
                 "course": u.course,
-                "kind": kind_name(u.kind),
+                "kind": u.kind.name(),
                 "size": u.size,
                 "cut_length": cut_length(u),
                 "approach": {"direction": [0.0, 0.0, -1.0], "distance": options.approach_distance},
                 "supports": supports,
             });
-            if let Some(lintel) = &u.lintel {
-                entry["lintel"] = json!(lintel);
+            if !u.openings.is_empty() {
+                entry["openings"] = json!(u.openings);
             }
             entry
         })

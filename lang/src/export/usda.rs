@@ -9,7 +9,7 @@
 //! and sequence index. Cut units have their own display colour. With `with_wall`, the wall and
 //! its openings are added as a translucent guide under `/Wall/Reference`.
 
-use super::{cut_length, in_sequence, kind_name, rounded};
+use super::{cut_length, in_sequence, rounded};
 use crate::spec::{SpecKind, TaskSpec, DIRECTION_DECIMALS, LENGTH_DECIMALS};
 use nalgebra::{Rotation3, UnitQuaternion, Vector3};
 use std::fmt::Write as _;
@@ -101,7 +101,7 @@ fn write_stage(
         writeln!(
             out,
             "        custom string asmrep:kind = \"{}\"",
-            kind_name(unit.kind)
+            unit.kind.name()
         )?;
         writeln!(
             out,

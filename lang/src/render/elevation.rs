@@ -16,6 +16,7 @@ const LEGEND_HEIGHT: f64 = 420.0;
 const FONT: f64 = 24.0;
 const WHOLE_FILL: &str = "#e9d3b0";
 const CUT_FILL: &str = "#e04a3a";
+const LINTEL_FILL: &str = "#9a9a9a";
 
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {
@@ -118,6 +119,7 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
         let fill = match u.kind {
             SpecKind::Whole => WHOLE_FILL,
             SpecKind::Cut => CUT_FILL,
+            SpecKind::Lintel => LINTEL_FILL,
         };
         let _ = write!(
             s,
@@ -127,10 +129,7 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
             n(x1 - x0),
             n(z1 - z0),
             escape(&u.id),
-            match u.kind {
-                SpecKind::Whole => "whole",
-                SpecKind::Cut => "cut",
-            },
+            u.kind.name(),
             n(m(u.size[0]))
         );
         if let Some(k) = step.get(u.id.as_str()) {

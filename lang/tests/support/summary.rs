@@ -31,13 +31,19 @@ pub fn summary(spec: &TaskSpec) -> String {
             o.id, o.x_min, o.x_max, o.z_min, o.z_max
         );
     }
-    let cut = spec.units.iter().filter(|u| u.kind == SpecKind::Cut).count();
+    let count = |kind| spec.units.iter().filter(|u| u.kind == kind).count();
+    let (cut, lintels) = (count(SpecKind::Cut), count(SpecKind::Lintel));
     let courses = spec.units.iter().map(|u| u.course + 1).max().unwrap_or(0);
     let _ = writeln!(
         out,
-        "units: {} ({} whole, {cut} cut) in {courses} courses; {} gaps",
+        "units: {} ({} whole, {cut} cut{}) in {courses} courses; {} gaps",
         spec.units.len(),
-        spec.units.len() - cut,
+        count(SpecKind::Whole),
+        if lintels > 0 {
+            format!(", {lintels} lintels")
+        } else {
+            String::new()
+        },
         spec.gaps.len()
     );
 
@@ -48,6 +54,8 @@ pub fn summary(spec: &TaskSpec) -> String {
         match u.kind {
             SpecKind::Whole => row.0 += 1,
             SpecKind::Cut => row.1 += 1,
+            // Counted on the units line; a lintel spans courses, so it has no row.
+            SpecKind::Lintel => {}
         }
     }
     for g in &spec.gaps {
