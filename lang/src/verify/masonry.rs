@@ -112,7 +112,7 @@ pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<f64>], r: &mut
             r.fail(
                 Code::E0619,
                 format!(
-                    "courses {k} and {}: head joints at x = {} and {} mm are {} apart, closer than the overlap {} (pattern.overlap); {close} such joints in course {}",
+                    "courses {k} and {}: head joints at x = {} and {} mm are {} apart, closer than the overlap {} (pattern.overlap); head joints of course {} closer than it: {close}",
                     k + 1,
                     figure_in_message(b),
                     figure_in_message(x),
