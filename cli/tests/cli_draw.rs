@@ -96,7 +96,9 @@ fn an_svg_is_the_same_bytes_each_run_and_the_difficulty_decides_what_is_written(
             "edge",
         ],
     );
-    assert!(chosen.contains("Bond: running bond.") && chosen.contains("head joints 10 mm"));
+    assert!(
+        chosen.contains("Bond: running bond, overlap min. 40 mm.") && chosen.contains("head joints 10 mm")
+    );
     assert!(!chosen.contains("min. cut") && !chosen.contains("offset"));
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -99,6 +99,59 @@ pub static FIELDS: &[ScoredField] = &[
         kind: FieldKind::Categorical,
         matches: |t, g| t.block.material == g.block.material,
     },
+    ScoredField {
+        name: "overlap",
+        kind: FieldKind::Numeric,
+        matches: |t, g| same(t.pattern.overlap, g.pattern.overlap),
+    },
+    ScoredField {
+        name: "narrow_pier",
+        kind: FieldKind::Categorical,
+        matches: |t, g| t.layout.edge.narrow_pier == g.layout.edge.narrow_pier,
+    },
+    ScoredField {
+        name: "bed_joint_range",
+        kind: FieldKind::Numeric,
+        matches: |t, g| {
+            let (t, g) = (&t.layout.gauge.bed_joint_range, &g.layout.gauge.bed_joint_range);
+            same(t.min, g.min) && same(t.max, g.max)
+        },
+    },
+    ScoredField {
+        name: "levelling",
+        kind: FieldKind::Categorical,
+        matches: |t, g| t.layout.gauge.levelling == g.layout.gauge.levelling,
+    },
+    ScoredField {
+        name: "levelling_min",
+        kind: FieldKind::Numeric,
+        matches: |t, g| same(t.layout.gauge.levelling_min, g.layout.gauge.levelling_min),
+    },
+    ScoredField {
+        name: "gauge_tolerance",
+        kind: FieldKind::Numeric,
+        matches: |t, g| same(t.layout.gauge.tolerance, g.layout.gauge.tolerance),
+    },
+    ScoredField {
+        name: "top",
+        kind: FieldKind::Categorical,
+        matches: |t, g| t.layout.gauge.top == g.layout.gauge.top,
+    },
+    ScoredField {
+        name: "lintel_courses",
+        kind: FieldKind::Numeric,
+        matches: |t, g| t.lintel.courses == g.lintel.courses,
+    },
+    ScoredField {
+        name: "lintel_bearing",
+        kind: FieldKind::Numeric,
+        matches: |t, g| same(t.lintel.bearing, g.lintel.bearing),
+    },
+    ScoredField {
+        name: "lintel_material",
+        kind: FieldKind::Categorical,
+        matches: |t, g| t.lintel.material == g.lintel.material,
+    },
 ];
 
 pub fn field(name: &str) -> Option<&'static ScoredField> {

@@ -89,11 +89,12 @@ fn language_section(p: &mut String) {
          * `# …` starts a comment, to the end of the line.\n\
          * `use std::formats::NF` makes a unit format of the standard library usable by its name.\n\
          * Three sections: `block {{ … }}`, `pattern {{ … }}` and `layout {{ … }}`, which holds an \
-         `edge {{ … }}` section. One `field = value` per line.\n\
+         `edge {{ … }}` and a `gauge {{ … }}` section; a fourth, `lintel {{ … }}`, may be left out. \
+         One `field = value` per line.\n\
          * A section may start from a preset and change some fields: \
          `pattern = std::bonds::running with {{ head_joint = 12 mm }}`.\n\
          * Every length carries its unit: {}. Fractions are exact: `1/2`, `7-5/8 in`.\n\
-         * Ratios have no unit: `1/2`, `0.5`. Texts are in double quotes.\n\n",
+         * Ratios and counts have no unit: `1/2`, `0.5`, `2`. Texts are in double quotes.\n\n",
         units.join(", ")
     );
 }

@@ -1,4 +1,4 @@
-//! The lowered rules, the AsmRep `S = (B, P, L)` of the paper (§3.2).
+//! The lowered rules, the AsmRep `S = (B, P, L)` of the paper (§3.2), with the lintels.
 //!
 //! A plain serde struct in millimetres with every default made explicit, so that the compiler
 //! never has to know which values were written and which were implied. Its JSON form is the
@@ -22,6 +22,7 @@ pub struct AsmRep {
     pub block: Block,
     pub pattern: Pattern,
     pub layout: Layout,
+    pub lintel: Lintel,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
@@ -57,6 +58,9 @@ pub struct Pattern {
     pub head_joint: f64,
     /// j_b, mm.
     pub bed_joint: f64,
+    /// ü, mm: the least overlap of the units of adjacent courses, between the head-joint
+    /// centres of one course and the next (not for a stack bond).
+    pub overlap: f64,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
@@ -83,6 +87,7 @@ pub struct Layout {
     /// δ, mm: added to x_ref (for `finish_face`, positive moves away from the face into the wall).
     pub shift: f64,
     pub edge: Edge,
+    pub gauge: Gauge,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
@@ -124,6 +129,62 @@ pub struct Edge {
     pub joint_range: LengthRange,
     /// ε_adj, mm: remainders up to this are absorbed by widening head joints.
     pub absorb: f64,
+    /// What is done with a pier narrower than `min_cut`.
+    pub narrow_pier: NarrowPier,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum NarrowPier {
+    /// Filled with one short cut piece in each course.
+    Fill,
+    /// Left empty for in-situ work.
+    Leave,
+}
+
+/// The gauge rod: how the course heights meet sills, heads and the wall's top.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Gauge {
+    /// mm: every bed joint stays inside it where the courses are spread.
+    pub bed_joint_range: LengthRange,
+    /// Where a levelling course (units cut to height) goes in a stretch of courses.
+    pub levelling: Levelling,
+    /// mm: no levelling course is lower.
+    pub levelling_min: f64,
+    /// mm: a sill or head this close to a course line counts as on it.
+    pub tolerance: f64,
+    pub top: Top,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Levelling {
+    /// At the bottom of the stretch.
+    Base,
+    /// At the top of the stretch.
+    Top,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Top {
+    /// The courses reach the wall's top.
+    Closed,
+    /// The space over the top course is left open (a slab joint).
+    Open,
+}
+
+/// The lintels laid over the openings.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Lintel {
+    /// The lintel's height in courses, ≥ 1.
+    pub courses: u32,
+    /// mm: how far a lintel reaches past each jamb onto the masonry.
+    pub bearing: f64,
+    /// Material id, free text (`"precast concrete"`).
+    pub material: Option<String>,
 }
 
 /// A closed range `min ..= max` of lengths in mm.
@@ -197,6 +258,7 @@ rule_paths! {
     PatternOffset = "pattern.offset" in Pattern,
     PatternHeadJoint = "pattern.head_joint" in Pattern,
     PatternBedJoint = "pattern.bed_joint" in Pattern,
+    PatternOverlap = "pattern.overlap" in Pattern,
     Layout = "layout",
     LayoutAlign = "layout.align" in Layout,
     LayoutOpening = "layout.opening" in Layout,
@@ -207,6 +269,17 @@ rule_paths! {
     LayoutEdgeMinCut = "layout.edge.min_cut" in LayoutEdge,
     LayoutEdgeJointRange = "layout.edge.joint_range" in LayoutEdge,
     LayoutEdgeAbsorb = "layout.edge.absorb" in LayoutEdge,
+    LayoutEdgeNarrowPier = "layout.edge.narrow_pier" in LayoutEdge,
+    LayoutGauge = "layout.gauge" in Layout,
+    LayoutGaugeBedJointRange = "layout.gauge.bed_joint_range" in LayoutGauge,
+    LayoutGaugeLevelling = "layout.gauge.levelling" in LayoutGauge,
+    LayoutGaugeLevellingMin = "layout.gauge.levelling_min" in LayoutGauge,
+    LayoutGaugeTolerance = "layout.gauge.tolerance" in LayoutGauge,
+    LayoutGaugeTop = "layout.gauge.top" in LayoutGauge,
+    Lintel = "lintel",
+    LintelCourses = "lintel.courses" in Lintel,
+    LintelBearing = "lintel.bearing" in Lintel,
+    LintelMaterial = "lintel.material" in Lintel,
 }
 
 impl RulePath {

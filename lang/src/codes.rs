@@ -70,7 +70,7 @@ codes! {
         W0001: "the file does not start with the `asmrep 1` header",
     }
     stage "rule language — names and imports", "01" {
-        E0101: "unknown section (not `block`, `pattern` or `layout`)",
+        E0101: "unknown section (not `block`, `pattern`, `layout` or `lintel`)",
         E0102: "unknown field for this section",
         E0103: "unknown value for this field",
         E0104: "unknown name: no definition or format of that name is visible",
@@ -92,7 +92,7 @@ codes! {
         E0201: "a length without its unit",
         E0202: "unknown unit of length",
         E0203: "a value of the wrong type",
-        E0204: "a ratio written with a unit",
+        E0204: "a ratio or a count written with a unit",
         E0205: "a size that is not three lengths `l x w x h`",
         E0206: "a range whose minimum is larger than its maximum",
     }
@@ -100,14 +100,18 @@ codes! {
         E0301: "a required section or field is missing",
         E0302: "a field is set twice in the same section",
         E0303: "the offset ratio is outside [0, 1)",
-        E0304: "a length out of range (a negative joint, a unit dimension of zero)",
+        E0304: "a value out of range (a negative joint, a unit dimension of zero, a lintel of 0 courses)",
         E0305: "a value that contradicts the bond (a stack bond with an offset)",
         E0306: "the head joint lies outside the joint range",
         E0307: "the minimum cut is longer than the unit",
         E0308: "`absorb` is more than the joint range lets the head joints take",
         E0309: "both `unit` and `size` in one block",
+        E0310: "a running bond whose offset cannot give the overlap",
+        E0311: "the bed joint lies outside the bed-joint range",
+        E0312: "the lowest levelling course is higher than the unit",
         W0301: "`opening` is given but the layout is not `opening_center`",
         W0302: "a legal value that is almost certainly a slip (a running bond with offset 0)",
+        W0303: "`overlap` is given with a stack bond, which has none",
     }
     stage "IFC reading", "04" {
         E0401: "the model is not IFC in STEP text (.ifcXML, .ifcZIP, …), or is over 4 GiB",

@@ -410,6 +410,7 @@ impl Builder {
             FieldType::Section(kind) => return seq([lit(field.name), self.section(kind)]),
             FieldType::Length => self.length(signed),
             FieldType::Ratio => self.number(signed),
+            FieldType::Count => self.digits(),
             FieldType::Size => {
                 let (length, times) = (self.length(signed), self.times());
                 self.define(
@@ -434,7 +435,7 @@ impl Builder {
 
     /// A decimal (`12.5`), a fraction (`3/8`) or a mixed number (`7-5/8`), as the lexer reads them.
     fn number(&mut self, signed: bool) -> Expr {
-        let digits = self.define("digits", plus(one_of(&[DIGITS])));
+        let digits = self.digits();
         let unsigned = self.define(
             "number",
             seq([
@@ -451,6 +452,11 @@ impl Builder {
         } else {
             unsigned
         }
+    }
+
+    /// A whole number (`2`).
+    fn digits(&mut self) -> Expr {
+        self.define("digits", plus(one_of(&[DIGITS])))
     }
 
     /// A number and its unit, with or without a blank between (`10 mm`, `10mm`).

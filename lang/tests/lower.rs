@@ -182,3 +182,64 @@ fn no_fix_edits_the_name_a_contradiction_came_through() {
     assert_eq!(codes(&analysis), [Code::E0305]);
     assert!(analysis.diagnostics[0].fixes.is_empty());
 }
+
+#[test]
+fn every_rule_written_out_lowers_as_written() {
+    let text = include_str!("../../tests/grammar/valid/every_rule.asm");
+    let analysis = check(text);
+    assert_eq!(codes(&analysis), Vec::<Code>::new());
+    let rep = analysis.asmrep.unwrap();
+    assert_eq!(rep.pattern.overlap, 45.0);
+    assert_eq!(rep.layout.edge.narrow_pier, asmrep::asmrep::NarrowPier::Leave);
+    let gauge = &rep.layout.gauge;
+    assert_eq!(
+        (gauge.bed_joint_range.min, gauge.bed_joint_range.max),
+        (10.0, 15.0)
+    );
+    assert_eq!(gauge.levelling, asmrep::asmrep::Levelling::Top);
+    assert_eq!((gauge.levelling_min, gauge.tolerance), (30.0, 2.0));
+    assert_eq!(gauge.top, asmrep::asmrep::Top::Open);
+    assert_eq!(
+        (
+            rep.lintel.courses,
+            rep.lintel.bearing,
+            rep.lintel.material.as_deref()
+        ),
+        (2, 125.0, Some("precast concrete"))
+    );
+    let at = |path: RulePath| {
+        let span = analysis.spans.get(path).unwrap();
+        &text[span.start..span.end]
+    };
+    assert_eq!(at(RulePath::LayoutGaugeTop), "top             = open");
+    assert_eq!(at(RulePath::LintelCourses), "courses  = 2");
+    assert_eq!(at(RulePath::PatternOverlap), "overlap    = 45 mm");
+}
+
+#[test]
+fn the_new_rules_default_from_the_unit_and_the_joints() {
+    // NF (71 mm high), bed joint 12 mm, no gauge and no lintel written.
+    let text = format!("asmrep 1\nblock = std::formats::NF\npattern {{\n    bond = running\n}}\n{LAYOUT}");
+    let rep = check(&text).asmrep.unwrap();
+    // EN 1996-1-1: max(0.4 · 71 mm, 40 mm).
+    assert_eq!(rep.pattern.overlap, 40.0);
+    let gauge = &rep.layout.gauge;
+    assert_eq!(
+        (gauge.bed_joint_range.min, gauge.bed_joint_range.max),
+        (10.0, 16.0)
+    );
+    assert_eq!(gauge.levelling_min, 71.0 / 3.0);
+    assert_eq!(gauge.tolerance, 3.0);
+    assert_eq!(rep.layout.edge.narrow_pier, asmrep::asmrep::NarrowPier::Fill);
+    assert_eq!(
+        (rep.lintel.courses, rep.lintel.bearing, rep.lintel.material),
+        (1, 100.0, None)
+    );
+    // A tall block: 0.4 · 249 mm is more than 40 mm; a bed joint of 1 mm keeps its range at 0.
+    let text = format!("asmrep 1\nblock {{\n    size = 248 mm x 300 mm x 249 mm\n}}\npattern {{\n    bond = running\n    bed_joint = 1 mm\n}}\n{LAYOUT}");
+    let rep = check(&text).asmrep.unwrap();
+    assert_eq!(rep.pattern.overlap, 99.6);
+    let range = rep.layout.gauge.bed_joint_range;
+    assert_eq!((range.min, range.max), (0.0, 5.0));
+    assert_eq!(rep.layout.gauge.levelling_min, 83.0);
+}

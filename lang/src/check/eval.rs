@@ -15,6 +15,8 @@ use crate::syntax::tree::{Body, Entry, Item, NumberLit, Value, ValueKind};
 pub enum Typed {
     Length(Rational),
     Ratio(Rational),
+    /// A whole number (its bounds are checked on the exact value written).
+    Count(Rational),
     Size([Rational; 3]),
     Range(Rational, Rational),
     Text(String),
@@ -425,12 +427,14 @@ impl Checker<'_> {
             (FieldType::Length, ValueKind::Quantity { .. }) => {
                 self.length(module, value, "mm").map(Typed::Length)
             }
-            (FieldType::Ratio, ValueKind::Quantity { number, unit }) => {
+            (FieldType::Ratio | FieldType::Count, ValueKind::Quantity { number, unit }) => {
+                let count = field.ty == FieldType::Count;
                 if let Some(unit) = unit {
+                    let what = if count { "a count" } else { "a ratio" };
                     let d = Diagnostic::error(
                         Code::E0204,
                         unit.span,
-                        format!("`{}` is a ratio and has no unit", field.name),
+                        format!("`{}` is {what} and has no unit", field.name),
                     )
                     .with_fix(
                         format!("remove `{}`", unit.text),
@@ -442,7 +446,7 @@ impl Checker<'_> {
                     self.emit(module, d);
                     return None;
                 }
-                number.value.map(Typed::Ratio)
+                number.value.map(if count { Typed::Count } else { Typed::Ratio })
             }
             (FieldType::Size, ValueKind::Size(parts)) if parts.len() == 3 => {
                 let unit = sibling_unit(parts);
@@ -596,7 +600,7 @@ impl Checker<'_> {
         value: &Value,
     ) -> Option<()> {
         let values: Vec<Rational> = match typed {
-            Typed::Length(v) | Typed::Ratio(v) => vec![*v],
+            Typed::Length(v) | Typed::Ratio(v) | Typed::Count(v) => vec![*v],
             Typed::Size(v) => v.to_vec(),
             Typed::Range(a, b) => vec![*a, *b],
             _ => return Some(()),
@@ -623,6 +627,15 @@ impl Checker<'_> {
                     ),
                 )
             }),
+            Bounds::WholeNumber => values
+                .iter()
+                .any(|v| v.denom() != 1 || *v < one || u32::try_from(v.numer()).is_err())
+                .then(|| {
+                    (
+                        Code::E0304,
+                        format!("`{}` must be a whole number, 1 or more", field.name),
+                    )
+                }),
         };
         match problem {
             Some((code, message)) => {

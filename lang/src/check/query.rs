@@ -233,6 +233,7 @@ pub fn quantity_mm(value: &Value) -> Option<Rational> {
 pub enum InEffect<'r> {
     Length(f64),
     Ratio(f64),
+    Count(u32),
     Size([f64; 3]),
     /// `unit`: the format's name, if the size came from one, and the size.
     Format(Option<&'r str>, [f64; 3]),
@@ -247,6 +248,7 @@ impl fmt::Display for InEffect<'_> {
         match *self {
             InEffect::Length(mm) => f.write_str(&length(mm)),
             InEffect::Ratio(value) => f.write_str(&ratio(value)),
+            InEffect::Count(n) => write!(f, "{n}"),
             InEffect::Size(size) | InEffect::Format(None, size) => write_size(f, size),
             InEffect::Format(Some(name), size) => {
                 write!(f, "{name}: ")?;
@@ -271,7 +273,7 @@ fn enum_value<T: serde::Serialize>(spec: &'static EnumSpec, value: &T) -> Option
 
 /// The value `field` has in the lowered rules; `None` for a nested section.
 pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>> {
-    let (b, p, l) = (&rep.block, &rep.pattern, &rep.layout);
+    let (b, p, l, g) = (&rep.block, &rep.pattern, &rep.layout, &rep.layout.gauge);
     let size = [b.length, b.width, b.height];
     Some(match (field.section, field.name) {
         (SectionKind::Block, "unit") => InEffect::Format(b.format.as_deref(), size),
@@ -281,6 +283,7 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Pattern, "offset") => InEffect::Ratio(p.offset),
         (SectionKind::Pattern, "head_joint") => InEffect::Length(p.head_joint),
         (SectionKind::Pattern, "bed_joint") => InEffect::Length(p.bed_joint),
+        (SectionKind::Pattern, "overlap") => InEffect::Length(p.overlap),
         (SectionKind::Layout, "align") => InEffect::Enum(enum_value(&schema::ALIGN, &l.align)?),
         (SectionKind::Layout, "opening") => InEffect::Text(l.opening.as_deref()),
         (SectionKind::Layout, "anchor") => InEffect::Enum(enum_value(&schema::ANCHOR, &l.anchor)?),
@@ -289,6 +292,19 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Edge, "min_cut") => InEffect::Length(l.edge.min_cut),
         (SectionKind::Edge, "joint_range") => InEffect::Range(l.edge.joint_range.min, l.edge.joint_range.max),
         (SectionKind::Edge, "absorb") => InEffect::Length(l.edge.absorb),
+        (SectionKind::Edge, "narrow_pier") => {
+            InEffect::Enum(enum_value(&schema::NARROW_PIER, &l.edge.narrow_pier)?)
+        }
+        (SectionKind::Gauge, "bed_joint_range") => {
+            InEffect::Range(g.bed_joint_range.min, g.bed_joint_range.max)
+        }
+        (SectionKind::Gauge, "levelling") => InEffect::Enum(enum_value(&schema::LEVELLING, &g.levelling)?),
+        (SectionKind::Gauge, "levelling_min") => InEffect::Length(g.levelling_min),
+        (SectionKind::Gauge, "tolerance") => InEffect::Length(g.tolerance),
+        (SectionKind::Gauge, "top") => InEffect::Enum(enum_value(&schema::TOP, &g.top)?),
+        (SectionKind::Lintel, "courses") => InEffect::Count(rep.lintel.courses),
+        (SectionKind::Lintel, "bearing") => InEffect::Length(rep.lintel.bearing),
+        (SectionKind::Lintel, "material") => InEffect::Text(rep.lintel.material.as_deref()),
         _ => return None,
     })
 }
@@ -446,9 +462,21 @@ fn unwritten_fields<'r>(
         .map(|e| written(e).iter().map(|e| e.key.text.as_str()).collect())
         .unwrap_or_default();
     let gives_size = keys.contains(&"unit") || keys.contains(&"size");
+    // A field that a value in effect excludes (a stack bond's overlap) is not in effect.
+    let excluded: Vec<&str> = kind
+        .fields()
+        .filter_map(|f| match in_effect(rep, f) {
+            Some(InEffect::Enum(value)) => Some(value.excludes.iter().map(|(name, _)| *name)),
+            _ => None,
+        })
+        .flatten()
+        .collect();
     let mut found = Vec::new();
     for field in kind.fields() {
-        if keys.contains(&field.name) || (gives_size && matches!(field.name, "unit" | "size")) {
+        if keys.contains(&field.name)
+            || excluded.contains(&field.name)
+            || (gives_size && matches!(field.name, "unit" | "size"))
+        {
             continue;
         }
         match field.ty {
@@ -646,7 +674,30 @@ mod tests {
                 "shift = 0 mm",
                 "edge.min_cut = 50 mm",
                 "edge.joint_range = 8 mm .. 14 mm",
-                "edge.absorb = 5 mm"
+                "edge.absorb = 5 mm",
+                "edge.narrow_pier = fill",
+                "gauge.bed_joint_range = 10 mm .. 16 mm",
+                "gauge.levelling = base",
+                "gauge.levelling_min = 50/3 mm",
+                "gauge.tolerance = 3 mm",
+                "gauge.top = closed"
+            ]
+        );
+        // A stack bond has no overlap: none is hinted at the pattern.
+        let at_pattern = text.find("pattern {").unwrap() + "pattern {".len();
+        let labels: Vec<String> = unwritten(&analysis)
+            .iter()
+            .filter(|u| u.at == at_pattern)
+            .map(|u| u.what.to_string())
+            .collect();
+        assert_eq!(
+            labels,
+            [
+                "offset = 0",
+                "head_joint = 10 mm",
+                "bed_joint = 12 mm",
+                "m_x = l_u + j_h = 210 mm",
+                "course height h_u + j_b = 62 mm"
             ]
         );
         assert!(unwritten(&self::analysis("pattern {\n    bond = stak\n}\n")).is_empty());

@@ -2,7 +2,7 @@
 //! it names), their definitions, `use`, and the lookup of a name from a module.
 
 use super::eval::Evaluated;
-use super::schema::SectionKind;
+use super::schema::{words, SectionKind, SECTIONS};
 use super::suggest::{nearest, replacement};
 use super::{Analysis, Definition, Loader, Reference, Symbols};
 use crate::codes::Code;
@@ -145,13 +145,14 @@ impl<'l> Checker<'l> {
     fn declare(&mut self, module: ModuleId, index: usize, entry: &Entry, name: String) {
         let name_span = entry.name.as_ref().map_or(entry.key.span, |n| n.span);
         let Some(kind) = SectionKind::from_name(&entry.key.text) else {
-            let kinds = ["block", "pattern", "layout", "edge"];
+            let kinds = SECTIONS.iter().map(|s| s.name);
+            let forms = words(kinds.clone().map(|k| format!("`{k} NAME {{ … }}`")), "or");
             let mut d = Diagnostic::error(
                 Code::E0101,
                 entry.key.span,
                 format!("`{}` is not a kind of definition", entry.key.text),
             )
-            .with_hint("a definition is `block NAME { … }`, `pattern NAME { … }`, `layout NAME { … }` or `edge NAME { … }`");
+            .with_hint(format!("a definition is {forms}"));
             if let Some(fix) = replacement(&entry.key, kinds) {
                 d.fixes.push(fix);
             }

@@ -13,8 +13,6 @@ use crate::diagnostic::{Diagnostic, Edit, Span};
 use crate::syntax::number::Rational;
 use crate::syntax::tree::{Entry, File, Item};
 
-const TOP_LEVEL: [SectionKind; 3] = [SectionKind::Block, SectionKind::Pattern, SectionKind::Layout];
-
 impl Checker<'_> {
     /// Checks and lowers the rules of `module`; a library (definitions only) has none.
     pub fn check_rules(&mut self, module: ModuleId, tree: &File) -> (Option<AsmRep>, RuleSpans) {
@@ -53,15 +51,19 @@ impl Checker<'_> {
             return (None, spans);
         }
         let at = tree.header.as_ref().map_or(Span::at(0), |h| h.span);
-        let mut found: [Option<Evaluated>; 3] = [None, None, None];
+        let mut found: Vec<(SectionKind, Evaluated)> = Vec::new();
         let mut complete = true;
-        for (slot, kind) in TOP_LEVEL.iter().enumerate() {
-            match sections.iter_mut().find(|(k, ..)| k == kind) {
+        for kind in SectionKind::top_level() {
+            match sections.iter_mut().find(|(k, ..)| *k == kind) {
                 Some((_, entry, evaluated)) => {
                     spans.insert(kind.spec().json_path, entry.span);
-                    found[slot] = evaluated.take();
-                    complete &= found[slot].is_some();
+                    match evaluated.take() {
+                        Some(evaluated) => found.push((kind, evaluated)),
+                        None => complete = false,
+                    }
                 }
+                // Left out, an optional section has the defaults of its fields.
+                None if !kind.spec().required => found.push((kind, Evaluated::empty(kind, at))),
                 None if unknown_sections => complete = false,
                 None => {
                     let d = Diagnostic::error(
@@ -79,13 +81,30 @@ impl Checker<'_> {
                 }
             }
         }
-        let [Some(block), Some(pattern), Some(layout)] = found else {
-            return (None, spans);
-        };
         if !complete {
             return (None, spans);
         }
-        let rep = self.lower(module, &block, &pattern, &layout, &mut spans);
+        let section = |kind| {
+            found
+                .iter()
+                .find(|(k, _)| *k == kind)
+                .map(|(_, e)| e)
+                .expect("every top-level section was found or reported")
+        };
+        let layout = section(SectionKind::Layout);
+        let (no_edge, no_gauge) = (
+            Evaluated::empty(SectionKind::Edge, layout.span),
+            Evaluated::empty(SectionKind::Gauge, layout.span),
+        );
+        let sections = Sections {
+            block: section(SectionKind::Block),
+            pattern: section(SectionKind::Pattern),
+            layout,
+            edge: nested(layout, "edge", &no_edge),
+            gauge: nested(layout, "gauge", &no_gauge),
+            lintel: section(SectionKind::Lintel),
+        };
+        let rep = self.lower(module, &sections, &mut spans);
         (rep, spans)
     }
 
@@ -101,11 +120,14 @@ impl Checker<'_> {
                     kind.spec().parent.map_or("", SectionKind::name)
                 ),
             )
-            .with_hint("or name it to make it a definition: `edge NAME { … }`"),
+            .with_hint(format!(
+                "or name it to make it a definition: `{} NAME {{ … }}`",
+                key.text
+            )),
             None => Diagnostic::error(Code::E0101, key.span, format!("`{}` is not a section", key.text)),
         };
         if found.is_none() {
-            if let Some(fix) = replacement(key, TOP_LEVEL.iter().map(|k| k.name())) {
+            if let Some(fix) = replacement(key, SectionKind::top_level().map(SectionKind::name)) {
                 d.fixes.push(fix);
             } else if let Some(field) = schema::FIELDS.iter().find(|f| f.name == key.text.as_str()) {
                 d = d.with_hint(format!(
@@ -114,7 +136,8 @@ impl Checker<'_> {
                     field.section.name()
                 ));
             } else {
-                d = d.with_hint("the sections are `block`, `pattern` and `layout`");
+                let names = SectionKind::top_level().map(|k| format!("`{}`", k.name()));
+                d = d.with_hint(format!("the sections are {}", schema::words(names, "and")));
             }
         }
         self.emit(module, d);
@@ -149,35 +172,17 @@ impl Checker<'_> {
         false
     }
 
-    /// Lowers the three sections, running every check whose inputs are valid (so one bad
-    /// value does not hide an unrelated contradiction); the AsmRep only if everything is.
-    fn lower(
-        &mut self,
-        module: ModuleId,
-        block: &Evaluated,
-        pattern: &Evaluated,
-        layout: &Evaluated,
-        spans: &mut RuleSpans,
-    ) -> Option<AsmRep> {
-        let no_edge = Evaluated::empty(SectionKind::Edge, layout.span);
-        let edge = match layout.get("edge").map(|s| &s.value) {
-            Some(Typed::Section(edge)) => edge.as_ref(),
-            _ => &no_edge,
-        };
-        let sections = Sections {
-            block,
-            pattern,
-            layout,
-            edge,
-        };
-        record_spans(&sections, spans);
-        let mut complete = self.required_are_written(module, &sections);
-        let values = self.values(module, &sections);
-        complete &= self.contradictions(module, &sections, &values);
+    /// Lowers the sections, running every check whose inputs are valid (so one bad value
+    /// does not hide an unrelated contradiction); the AsmRep only if everything is.
+    fn lower(&mut self, module: ModuleId, sections: &Sections, spans: &mut RuleSpans) -> Option<AsmRep> {
+        record_spans(sections, spans);
+        let mut complete = self.required_are_written(module, sections);
+        let values = self.values(module, sections);
+        complete &= self.contradictions(module, sections, &values);
         if !complete {
             return None;
         }
-        values.asmrep(block)
+        values.asmrep(sections.block)
     }
 
     /// Reports the required fields not written; `true` when every one is there and every
@@ -188,11 +193,7 @@ impl Checker<'_> {
         let has_align = self.require(module, s.layout, "align");
         let has_anchor = self.require(module, s.layout, "anchor");
         let written_ok = |section: &Evaluated| section.written.iter().all(|w| section.get(w).is_some());
-        has_unit
-            && has_bond
-            && has_align
-            && has_anchor
-            && [s.block, s.pattern, s.layout, s.edge].into_iter().all(written_ok)
+        has_unit && has_bond && has_align && has_anchor && s.all().into_iter().all(written_ok)
     }
 
     /// Every value, written or by its default; reports the bond's and the layout line's
@@ -207,10 +208,7 @@ impl Checker<'_> {
             },
             _ => None,
         });
-        let material = match s.block.get("material").map(|s| &s.value) {
-            Some(Typed::Text(t)) => Some(t.clone()),
-            _ => None,
-        };
+        let material = text_of(s.block, "material");
 
         let bond = enum_of(s.pattern, "bond");
         let offset = match bond {
@@ -219,6 +217,10 @@ impl Checker<'_> {
         };
         let head_joint = length_or(s.pattern, "head_joint");
         let bed_joint = length_or(s.pattern, "bed_joint");
+        let overlap = share_of_unit_or(s.pattern, "overlap", size);
+        for section in s.all() {
+            self.excluded_fields(module, section);
+        }
 
         let align = enum_of(s.layout, "align");
         let anchor = enum_of(s.layout, "anchor");
@@ -245,7 +247,6 @@ impl Checker<'_> {
             }
             _ => None,
         };
-        let edge = edge_values(s.edge, size.map(|[l, _, _]| l), head_joint);
         Values {
             size,
             material,
@@ -253,50 +254,230 @@ impl Checker<'_> {
             offset,
             head_joint,
             bed_joint,
+            overlap,
             align,
             anchor,
             mode,
             shift,
             opening,
-            edge,
+            edge: edge_values(s.edge, size, s.pattern),
+            gauge: GaugeValues {
+                bed_joint_range: joint_range_or(s.gauge, "bed_joint_range", s.pattern),
+                levelling: enum_or(s.gauge, "levelling"),
+                levelling_min: share_of_unit_or(s.gauge, "levelling_min", size),
+                tolerance: length_or(s.gauge, "tolerance"),
+                top: enum_or(s.gauge, "top"),
+            },
+            lintel: LintelValues {
+                courses: count_or(s.lintel, "courses"),
+                bearing: length_or(s.lintel, "bearing"),
+                material: text_of(s.lintel, "material"),
+            },
         }
     }
 
-    /// Reports the head joint outside its range, an `absorb` the range cannot take and a
-    /// minimum cut longer than the unit; `true` when there is none.
+    /// Reports a joint outside its range, an `absorb` the range cannot take, a minimum cut
+    /// or levelling course longer than the unit and a bond that cannot give the overlap;
+    /// `true` when there is none.
     fn contradictions(&mut self, module: ModuleId, s: &Sections, v: &Values) -> bool {
         let mut none = true;
         let edge = &v.edge;
-        if let (Some(head), Some((min, max))) = (v.head_joint, edge.joint_range) {
-            if head < min || head > max {
+        if let (Some(head), Some(range)) = (v.head_joint, edge.joint_range) {
+            if !self.joint_in_range(module, Code::E0306, s, s.edge, "joint_range", (head, range)) {
                 none = false;
-                self.head_joint_outside_range(module, s.pattern, s.edge, s.layout, head, (min, max));
             } else if let (Some(absorb), Some(slack), Some(set)) =
                 (edge.absorb, edge.slack, s.edge.get("absorb"))
             {
                 if absorb > slack {
                     none = false;
+                    let max = range.1;
                     self.absorb_too_large(module, s.pattern, s.edge, set, (absorb, slack, head, max));
                 }
             }
         }
+        if let (Some(bed), Some(range)) = (v.bed_joint, v.gauge.bed_joint_range) {
+            none &= self.joint_in_range(module, Code::E0311, s, s.gauge, "bed_joint_range", (bed, range));
+        }
         let size_set = s.block.get("size").or(s.block.get("unit"));
-        if let (Some(min_cut), Some([length, _, _]), Some(set), Some(size_set)) =
-            (edge.min_cut, v.size, s.edge.get("min_cut"), size_set)
-        {
-            if min_cut > length {
-                none = false;
-                let d = Diagnostic::error(
+        if let (Some([length, _, height]), Some(size_set)) = (v.size, size_set) {
+            // A cut and a levelling course are pieces of one unit.
+            let pieces = [
+                (
                     Code::E0307,
+                    s.edge.get("min_cut"),
+                    edge.min_cut,
+                    length,
+                    "the minimum cut of",
+                    "longer",
+                    "a cut is a piece of one unit: make the minimum cut shorter than the unit",
+                ),
+                (
+                    Code::E0312,
+                    s.gauge.get("levelling_min"),
+                    v.gauge.levelling_min,
+                    height,
+                    "the lowest levelling course of",
+                    "higher",
+                    "a levelling course is a unit cut to height: make `levelling_min` lower than the unit",
+                ),
+            ];
+            for (code, set, value, most, what, longer, hint) in pieces {
+                if let (Some(set), Some(value)) = (set, value) {
+                    if value > most {
+                        none = false;
+                        let d = Diagnostic::error(
+                            code,
+                            set.span,
+                            format!("{what} {value} mm is {longer} than the unit ({most} mm)"),
+                        )
+                        .with_label(size_set.span, "the unit is set here")
+                        .with_hint(hint);
+                        self.emit(module, d);
+                    }
+                }
+            }
+        }
+        none &= self.bond_gives_the_overlap(module, s, v);
+        none
+    }
+
+    /// Reports `joint` (the pattern's joint that `section.field`'s default is computed
+    /// around) outside that range; `true` when it is inside.
+    fn joint_in_range(
+        &mut self,
+        module: ModuleId,
+        code: Code,
+        s: &Sections,
+        section: &Evaluated,
+        field: &str,
+        (joint, (min, max)): (Rational, (Rational, Rational)),
+    ) -> bool {
+        if min <= joint && joint <= max {
+            return true;
+        }
+        let Computed::AroundJoint {
+            joint: joint_field, ..
+        } = computed(section, field)
+        else {
+            unreachable!("a joint range's default is computed around its joint")
+        };
+        let (joint_words, range_words) = (joint_field.replace('_', " "), field.replace('_', " "));
+        let joint_set = s.pattern.get(joint_field);
+        let range_set = section.get(field);
+        let primary = range_set.or(joint_set).map_or(s.layout.span, |s| s.span);
+        let mut d = Diagnostic::error(
+            code,
+            primary,
+            format!("the {joint_words} of {joint} mm is outside the {range_words} {min} mm .. {max} mm"),
+        )
+        .with_hint(format!(
+            "every {joint_words} must stay inside the {range_words}: widen the range or change the {joint_words}"
+        ));
+        if let (Some(joint_set), Some(_)) = (joint_set, range_set) {
+            d = d.with_label(joint_set.span, format!("{joint_words} set here"));
+        }
+        self.emit(module, d);
+        false
+    }
+
+    /// Reports a bond whose offset puts the head joints of adjacent courses closer than the
+    /// overlap (E0310); `true` when it does not, or a value it needs is not valid.
+    fn bond_gives_the_overlap(&mut self, module: ModuleId, s: &Sections, v: &Values) -> bool {
+        let (Some(bond), Some(offset), Some(overlap), Some(size), Some(head)) =
+            (v.bond, v.offset, v.overlap, v.size, v.head_joint)
+        else {
+            return true;
+        };
+        if bond.excludes.iter().any(|(field, _)| *field == "overlap") {
+            return true;
+        }
+        let one = Rational::integer(1);
+        let half = Rational::new(1, 2).expect("a ratio");
+        // Course c is shifted by frac(c·α) of a module: the head joints of adjacent courses
+        // are frac(α) of a module apart one way, 1 − frac(α) the other.
+        let (Some(module_x), Some(other_way)) = (size[0].checked_add(head), one.checked_sub(offset)) else {
+            return true;
+        };
+        let (Some(apart), Some(most)) = (
+            offset.min(other_way).checked_mul(module_x),
+            module_x.checked_mul(half),
+        ) else {
+            return true;
+        };
+        if apart >= overlap {
+            return true;
+        }
+        let codes: Vec<String> = schema::OVERLAP_CODES
+            .iter()
+            .filter_map(|(code, rule)| Some(format!("{code} {} mm", rule.of_unit(size)?)))
+            .collect();
+        let smaller = format!(
+            "write a smaller `overlap` if the code you build to allows one (for this unit: {})",
+            codes.join(", ")
+        );
+        let larger = match overlap.checked_div(module_x) {
+            Some(least) if overlap <= most => format!(
+                "lay a larger offset (at least {}; 1/2 puts them {most} mm apart), or ",
+                fraction(least)
+            ),
+            _ => format!("no offset puts them more than half a module ({most} mm) apart: "),
+        };
+        let offset_set = s.pattern.get("offset");
+        let bond_set = s.pattern.get("bond");
+        let primary = offset_set
+            .map(|set| set.value_span)
+            .or(bond_set.map(|set| set.span))
+            .unwrap_or(s.pattern.span);
+        let mut d = Diagnostic::error(
+            Code::E0310,
+            primary,
+            format!(
+                "a {} bond with offset {} puts the head joints of adjacent courses {apart} mm apart, less than the overlap of {overlap} mm",
+                bond.name,
+                fraction(offset)
+            ),
+        )
+        .with_hint(format!("{larger}{smaller}"));
+        if let (Some(_), Some(bond_set)) = (offset_set, bond_set) {
+            d = d.with_label(bond_set.span, "the bond is set here");
+        }
+        if let Some(overlap_set) = s.pattern.get("overlap") {
+            d = d.with_label(overlap_set.span, "the overlap is set here");
+        }
+        self.emit(module, d);
+        false
+    }
+
+    /// Warns of each field written that an enum value of its section excludes (`overlap`
+    /// with a stack bond).
+    fn excluded_fields(&mut self, module: ModuleId, section: &Evaluated) {
+        for by in &section.fields {
+            let (Typed::Enum(value), schema::FieldType::Enum(spec)) = (&by.value, by.field.ty) else {
+                continue;
+            };
+            let spec = spec.name;
+            for (name, why) in value.excludes {
+                let Some(set) = section.get(name) else { continue };
+                let mut d = Diagnostic::warning(
+                    Code::W0303,
                     set.span,
-                    format!("the minimum cut of {min_cut} mm is longer than the unit ({length} mm)"),
+                    format!("{name} does not apply to a {} {spec}", value.name),
                 )
-                .with_label(size_set.span, "the unit is set here")
-                .with_hint("a cut is a piece of one unit: make the minimum cut shorter than the unit");
+                .with_label(by.span, format!("the {spec} is set here"))
+                .with_hint(format!("a {} {spec}: {why}", value.name));
+                if !set.inherited {
+                    let text = &self.modules[module].text;
+                    d = d.with_fix(
+                        "remove the line",
+                        vec![Edit {
+                            span: line_span(text, set.span),
+                            text: String::new(),
+                        }],
+                    );
+                }
                 self.emit(module, d);
             }
         }
-        none
     }
 
     fn opening_without_opening_center(
@@ -326,32 +507,6 @@ impl Checker<'_> {
         }
         if let Some(align_set) = layout.get("align") {
             d = d.with_label(align_set.span, "the layout line is set here");
-        }
-        self.emit(module, d);
-    }
-
-    fn head_joint_outside_range(
-        &mut self,
-        module: ModuleId,
-        pattern: &Evaluated,
-        edge: &Evaluated,
-        layout: &Evaluated,
-        head: Rational,
-        (min, max): (Rational, Rational),
-    ) {
-        let head_set = pattern.get("head_joint");
-        let range_set = edge.get("joint_range");
-        let primary = range_set.or(head_set).map_or(layout.span, |s| s.span);
-        let mut d = Diagnostic::error(
-            Code::E0306,
-            primary,
-            format!("the head joint of {head} mm is outside the joint range {min} mm .. {max} mm"),
-        )
-        .with_hint(
-            "every head joint must stay inside the joint range: widen the range or change the head joint",
-        );
-        if let (Some(head_set), Some(_)) = (head_set, range_set) {
-            d = d.with_label(head_set.span, "head joint set here");
         }
         self.emit(module, d);
     }
@@ -414,10 +569,7 @@ impl Checker<'_> {
         if let (true, Some(expected)) = (by.fixes.contains(&field), implied_value) {
             if value != expected {
                 let literal = implied(by, field).map(Literal::to_asm).unwrap_or_default();
-                let written = match value.denom() {
-                    1 => value.numer().to_string(),
-                    d => format!("{}/{d}", value.numer()),
-                };
+                let written = fraction(value);
                 let mut d = Diagnostic::error(
                     Code::E0305,
                     set.value_span,
@@ -458,17 +610,40 @@ impl Checker<'_> {
     }
 }
 
-/// The sections lowered together; `edge` is empty when the layout has none.
+/// The sections lowered together; a nested section the layout does not have is empty.
 struct Sections<'a> {
     block: &'a Evaluated,
     pattern: &'a Evaluated,
     layout: &'a Evaluated,
     edge: &'a Evaluated,
+    gauge: &'a Evaluated,
+    lintel: &'a Evaluated,
+}
+
+impl<'a> Sections<'a> {
+    fn all(&self) -> [&'a Evaluated; 6] {
+        [
+            self.block,
+            self.pattern,
+            self.layout,
+            self.edge,
+            self.gauge,
+            self.lintel,
+        ]
+    }
+}
+
+/// The nested section `field` of the layout, or `none` when the layout does not write it.
+fn nested<'a>(layout: &'a Evaluated, field: &str, none: &'a Evaluated) -> &'a Evaluated {
+    match layout.get(field).map(|s| &s.value) {
+        Some(Typed::Section(section)) => section.as_ref(),
+        _ => none,
+    }
 }
 
 /// Records where each written field is, for the compiler's diagnostics.
 fn record_spans(s: &Sections, spans: &mut RuleSpans) {
-    for section in [s.block, s.pattern, s.layout, s.edge] {
+    for section in s.all() {
         for set in &section.fields {
             for path in set.field.json_paths {
                 spans.insert(*path, set.span);
@@ -485,18 +660,25 @@ struct Values {
     offset: Option<Rational>,
     head_joint: Option<Rational>,
     bed_joint: Option<Rational>,
+    overlap: Option<Rational>,
     align: Option<&'static EnumValue>,
     anchor: Option<&'static EnumValue>,
     mode: Option<&'static str>,
     shift: Option<Rational>,
     opening: Option<String>,
     edge: EdgeValues,
+    gauge: GaugeValues,
+    lintel: LintelValues,
 }
 
 impl Values {
     fn asmrep(self, block: &Evaluated) -> Option<AsmRep> {
         let [length, width, height] = self.size?;
-        let (range_min, range_max) = self.edge.joint_range?;
+        let range = |(min, max): (Rational, Rational)| asmrep::LengthRange {
+            min: min.to_f64(),
+            max: max.to_f64(),
+        };
+        let (edge, gauge, lintel) = (self.edge, self.gauge, self.lintel);
         Some(AsmRep {
             format: ASMREP_FORMAT.into(),
             length_unit: asmrep::LengthUnit::Millimetre,
@@ -512,6 +694,7 @@ impl Values {
                 offset: self.offset?.to_f64(),
                 head_joint: self.head_joint?.to_f64(),
                 bed_joint: self.bed_joint?.to_f64(),
+                overlap: self.overlap?.to_f64(),
             },
             layout: asmrep::Layout {
                 align: from_name(self.align?.name)?,
@@ -520,13 +703,23 @@ impl Values {
                 mode: from_name(self.mode?)?,
                 shift: self.shift?.to_f64(),
                 edge: asmrep::Edge {
-                    min_cut: self.edge.min_cut?.to_f64(),
-                    joint_range: asmrep::LengthRange {
-                        min: range_min.to_f64(),
-                        max: range_max.to_f64(),
-                    },
-                    absorb: self.edge.absorb?.to_f64(),
+                    min_cut: edge.min_cut?.to_f64(),
+                    joint_range: range(edge.joint_range?),
+                    absorb: edge.absorb?.to_f64(),
+                    narrow_pier: from_name(edge.narrow_pier?)?,
                 },
+                gauge: asmrep::Gauge {
+                    bed_joint_range: range(gauge.bed_joint_range?),
+                    levelling: from_name(gauge.levelling?)?,
+                    levelling_min: gauge.levelling_min?.to_f64(),
+                    tolerance: gauge.tolerance?.to_f64(),
+                    top: from_name(gauge.top?)?,
+                },
+            },
+            lintel: asmrep::Lintel {
+                courses: lintel.courses?,
+                bearing: lintel.bearing?.to_f64(),
+                material: lintel.material,
             },
         })
     }
@@ -539,44 +732,89 @@ struct EdgeValues {
     /// What the head joints nearest a wall end can take together.
     slack: Option<Rational>,
     absorb: Option<Rational>,
+    narrow_pier: Option<&'static str>,
 }
 
-fn edge_values(edge: &Evaluated, unit_length: Option<Rational>, head_joint: Option<Rational>) -> EdgeValues {
-    let not_below_zero = |v: Rational| if v.is_negative() { Rational::ZERO } else { v };
-    let min_cut = match (edge.get("min_cut").map(|s| &s.value), computed(edge, "min_cut")) {
-        (Some(Typed::Length(v)), _) => Some(*v),
-        (_, Computed::ShareOfUnitLength(share)) => unit_length.and_then(|l| l.checked_mul(share.rational()?)),
-        _ => None,
-    };
-    let joint_range = match (
-        edge.get("joint_range").map(|s| &s.value),
-        computed(edge, "joint_range"),
-    ) {
-        (Some(Typed::Range(a, b)), _) => Some((*a, *b)),
-        (_, Computed::AroundHeadJoint { below, above }) => head_joint.and_then(|head| {
-            let min = not_below_zero(head.checked_sub(below.rational()?)?);
-            Some((min, head.checked_add(above.rational()?)?))
-        }),
-        _ => None,
-    };
-    let slack = match (head_joint, joint_range) {
+fn edge_values(edge: &Evaluated, size: Option<[Rational; 3]>, pattern: &Evaluated) -> EdgeValues {
+    let joint_range = joint_range_or(edge, "joint_range", pattern);
+    let slack = match (length_or(pattern, "head_joint"), joint_range) {
         (Some(head), Some((_, max))) => max
             .checked_sub(head)
             .and_then(|d| d.checked_mul(Rational::integer(schema::ABSORB_JOINTS))),
         _ => None,
     };
-    let absorb = match (edge.get("absorb").map(|s| &s.value), computed(edge, "absorb")) {
-        (Some(Typed::Length(v)), _) => Some(*v),
-        (_, Computed::CappedByJointRange(most)) => {
+    let absorb = match (given(edge, "absorb"), computed(edge, "absorb")) {
+        (Some(Some(Typed::Length(v))), _) => Some(*v),
+        (Some(None), Computed::CappedByJointRange(most)) => {
             slack.and_then(|slack| Some(not_below_zero(most.rational()?.min(slack))))
         }
         _ => None,
     };
     EdgeValues {
-        min_cut,
+        min_cut: share_of_unit_or(edge, "min_cut", size),
         joint_range,
         slack,
         absorb,
+        narrow_pier: enum_or(edge, "narrow_pier"),
+    }
+}
+
+/// The gauge rod's values, written or by their defaults.
+struct GaugeValues {
+    bed_joint_range: Option<(Rational, Rational)>,
+    levelling: Option<&'static str>,
+    levelling_min: Option<Rational>,
+    tolerance: Option<Rational>,
+    top: Option<&'static str>,
+}
+
+/// The lintel's values, written or by their defaults.
+struct LintelValues {
+    courses: Option<u32>,
+    bearing: Option<Rational>,
+    material: Option<String>,
+}
+
+fn not_below_zero(v: Rational) -> Rational {
+    if v.is_negative() {
+        Rational::ZERO
+    } else {
+        v
+    }
+}
+
+/// What is given for `field`: `Some(Some(value))` written (or brought by a preset),
+/// `Some(None)` not written, `None` written but not valid (and reported), so that no
+/// default stands in for it.
+fn given<'s>(section: &'s Evaluated, field: &str) -> Option<Option<&'s Typed>> {
+    match section.get(field) {
+        Some(set) => Some(Some(&set.value)),
+        None if section.written.contains(&field) => None,
+        None => Some(None),
+    }
+}
+
+/// A length field, or its default by the table's share of the unit (`min_cut`, `overlap`,
+/// `levelling_min`).
+fn share_of_unit_or(section: &Evaluated, field: &str, size: Option<[Rational; 3]>) -> Option<Rational> {
+    match given(section, field)? {
+        Some(Typed::Length(v)) => Some(*v),
+        Some(_) => None,
+        None => computed(section, field).of_unit(size?),
+    }
+}
+
+/// A range field, or its default around the pattern's joint that the table names
+/// (`joint_range` around the head joint, `bed_joint_range` around the bed joint).
+fn joint_range_or(section: &Evaluated, field: &str, pattern: &Evaluated) -> Option<(Rational, Rational)> {
+    match (given(section, field)?, computed(section, field)) {
+        (Some(Typed::Range(a, b)), _) => Some((*a, *b)),
+        (None, Computed::AroundJoint { joint, below, above }) => {
+            let joint = length_or(pattern, joint)?;
+            let min = not_below_zero(joint.checked_sub(below.rational()?)?);
+            Some((min, joint.checked_add(above.rational()?)?))
+        }
+        _ => None,
     }
 }
 
@@ -605,13 +843,56 @@ fn enum_of(section: &Evaluated, field: &str) -> Option<&'static EnumValue> {
 
 /// A length field, or its default from the table.
 fn length_or(section: &Evaluated, field: &str) -> Option<Rational> {
-    match section.get(field).map(|s| &s.value) {
+    match given(section, field)? {
         Some(Typed::Length(v)) => Some(*v),
         Some(_) => None,
-        None => match section.kind.field(field)?.default {
-            DefaultRule::Value(literal) => literal.rational(),
+        None => default_value(section, field)?.rational(),
+    }
+}
+
+/// An enum field's value name, or its default from the table.
+fn enum_or(section: &Evaluated, field: &str) -> Option<&'static str> {
+    match given(section, field)? {
+        Some(Typed::Enum(v)) => Some(v.name),
+        Some(_) => None,
+        None => match default_value(section, field)? {
+            Literal::Enum(name) => Some(name),
             _ => None,
         },
+    }
+}
+
+/// A whole-number field (its bounds checked), or its default from the table.
+fn count_or(section: &Evaluated, field: &str) -> Option<u32> {
+    let value = match given(section, field)? {
+        Some(Typed::Count(v)) => *v,
+        Some(_) => return None,
+        None => default_value(section, field)?.rational()?,
+    };
+    u32::try_from(value.numer()).ok().filter(|_| value.denom() == 1)
+}
+
+/// A text field; `None` when not given.
+fn text_of(section: &Evaluated, field: &str) -> Option<String> {
+    match section.get(field).map(|s| &s.value) {
+        Some(Typed::Text(t)) => Some(t.clone()),
+        _ => None,
+    }
+}
+
+/// The table's default value of `field`, if it is a constant.
+fn default_value(section: &Evaluated, field: &str) -> Option<Literal> {
+    match section.kind.field(field)?.default {
+        DefaultRule::Value(literal) => Some(literal),
+        _ => None,
+    }
+}
+
+/// A ratio as a fraction (`1/8`, `0`), as the offset is written.
+fn fraction(value: Rational) -> String {
+    match value.denom() {
+        1 => value.numer().to_string(),
+        d => format!("{}/{d}", value.numer()),
     }
 }
 

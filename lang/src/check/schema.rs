@@ -27,6 +27,8 @@ pub enum SectionKind {
     Pattern,
     Layout,
     Edge,
+    Gauge,
+    Lintel,
 }
 
 #[derive(Debug)]
@@ -37,6 +39,9 @@ pub struct SectionSpec {
     pub json_path: RulePath,
     /// The section it is nested in; `None` for the top level.
     pub parent: Option<SectionKind>,
+    /// Whether the rules must have it. Only top-level sections may be required; an optional
+    /// one left out lowers with the defaults of its fields, as a nested section does.
+    pub required: bool,
     pub meaning: &'static str,
 }
 
@@ -46,6 +51,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         name: "block",
         json_path: RulePath::Block,
         parent: None,
+        required: true,
         meaning: "B: the unit laid — its size (l x w x h) and material",
     },
     SectionSpec {
@@ -53,6 +59,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         name: "pattern",
         json_path: RulePath::Pattern,
         parent: None,
+        required: true,
         meaning: "P: the bond — its type, the course-to-course offset and the joints",
     },
     SectionSpec {
@@ -60,14 +67,32 @@ pub static SECTIONS: &[SectionSpec] = &[
         name: "layout",
         json_path: RulePath::Layout,
         parent: None,
-        meaning: "L: the layout line the grid is set out from, the anchor on it, and the edge policy",
+        required: true,
+        meaning: "L: the layout line the grid is set out from, the anchor on it, the edge policy and the gauge rod",
     },
     SectionSpec {
         kind: SectionKind::Edge,
         name: "edge",
         json_path: RulePath::LayoutEdge,
         parent: Some(SectionKind::Layout),
-        meaning: "C_edge: what happens at the wall ends — the shortest cut, the joint tolerance, the remainder absorbed",
+        required: false,
+        meaning: "C_edge: what happens at the wall ends, jambs and piers — the shortest cut, the joint tolerance, the remainder absorbed, a pier too narrow to cut",
+    },
+    SectionSpec {
+        kind: SectionKind::Gauge,
+        name: "gauge",
+        json_path: RulePath::LayoutGauge,
+        parent: Some(SectionKind::Layout),
+        required: false,
+        meaning: "the gauge rod: how the course heights meet sills, heads and the wall's top — the bed-joint range, the levelling course, the tolerance, the top",
+    },
+    SectionSpec {
+        kind: SectionKind::Lintel,
+        name: "lintel",
+        json_path: RulePath::Lintel,
+        parent: None,
+        required: false,
+        meaning: "the lintels over the openings — their height in courses, bearing and material; may be left out for the defaults",
     },
 ];
 
@@ -87,6 +112,11 @@ impl SectionKind {
         SECTIONS.iter().find(|s| s.name == name).map(|s| s.kind)
     }
 
+    /// The sections that stand at the top level of the rules, in canonical order.
+    pub fn top_level() -> impl Iterator<Item = SectionKind> {
+        SECTIONS.iter().filter(|s| s.parent.is_none()).map(|s| s.kind)
+    }
+
     /// The fields of this section, in canonical order.
     pub fn fields(self) -> impl Iterator<Item = &'static FieldSpec> {
         FIELDS.iter().filter(move |f| f.section == self)
@@ -103,6 +133,8 @@ pub enum FieldType {
     Length,
     /// A plain number, decimal or fraction: `0.5`, `1/2`.
     Ratio,
+    /// A plain whole number: `2`.
+    Count,
     /// Three lengths, `l x w x h`.
     Size,
     /// Two lengths, `min .. max`.
@@ -123,6 +155,7 @@ impl FieldType {
         match self {
             FieldType::Length => "a length with its unit, like `10 mm`".into(),
             FieldType::Ratio => "a ratio without unit, like `1/2` or `0.5`".into(),
+            FieldType::Count => "a whole number without unit, like `2`".into(),
             FieldType::Size => "a size, like `240 mm x 115 mm x 71 mm`".into(),
             FieldType::LengthRange => "a range of lengths, like `8 mm .. 14 mm`".into(),
             FieldType::Text => "a text in quotes, like `\"clay brick\"`".into(),
@@ -143,6 +176,8 @@ pub enum Bounds {
     Positive,
     /// In [0, 1) (the offset ratio α).
     UnitInterval,
+    /// A whole number, 1 or more (a lintel's courses).
+    WholeNumber,
 }
 
 /// A constant in the table, written as the `.asm` text would write it.
@@ -151,6 +186,7 @@ pub enum Literal {
     /// Millimetres `num / den`.
     Length(i128, i128),
     Ratio(i128, i128),
+    Count(u32),
     Enum(&'static str),
 }
 
@@ -158,6 +194,7 @@ impl Literal {
     pub fn rational(self) -> Option<Rational> {
         match self {
             Literal::Length(n, d) | Literal::Ratio(n, d) => Rational::new(n, d),
+            Literal::Count(n) => Some(Rational::integer(n.into())),
             Literal::Enum(_) => None,
         }
     }
@@ -168,6 +205,7 @@ impl Literal {
             Literal::Length(n, d) => format!("{} mm", Rational::new(n, d).unwrap_or(Rational::ZERO)),
             Literal::Ratio(n, 1) => n.to_string(),
             Literal::Ratio(n, d) => format!("{n}/{d}"),
+            Literal::Count(n) => n.to_string(),
             Literal::Enum(name) => name.to_string(),
         }
     }
@@ -208,28 +246,66 @@ impl DefaultRule {
 /// them here, and docs and hover describe them from here.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Computed {
-    /// This share of the unit length (`min_cut`).
-    ShareOfUnitLength(Literal),
-    /// The head joint less `below` .. plus `above`, not below 0 mm (`joint_range`).
-    AroundHeadJoint { below: Literal, above: Literal },
+    /// This share of one of the unit's dimensions, and at least `at_least` if given
+    /// (`min_cut`, `overlap`, `levelling_min`).
+    ShareOfUnit {
+        dimension: UnitDimension,
+        share: Literal,
+        at_least: Option<Literal>,
+    },
+    /// The pattern's `joint` field less `below` .. plus `above`, not below 0 mm (`joint_range`
+    /// around the head joint, `bed_joint_range` around the bed joint).
+    AroundJoint {
+        joint: &'static str,
+        below: Literal,
+        above: Literal,
+    },
     /// This, or less if the joint range lets the [`ABSORB_JOINTS`] joints nearest a wall end take
     /// less (`absorb`).
     CappedByJointRange(Literal),
 }
 
 impl Computed {
+    /// The value of a share of the unit for a unit of `size` (l x w x h); `None` for another
+    /// rule, or on overflow.
+    pub fn of_unit(self, [length, _, height]: [Rational; 3]) -> Option<Rational> {
+        let Computed::ShareOfUnit {
+            dimension,
+            share,
+            at_least,
+        } = self
+        else {
+            return None;
+        };
+        let dimension = match dimension {
+            UnitDimension::Length => length,
+            UnitDimension::Height => height,
+        };
+        let share = dimension.checked_mul(share.rational()?)?;
+        match at_least.and_then(Literal::rational) {
+            Some(least) if share < least => Some(least),
+            _ => Some(share),
+        }
+    }
+
     /// The rule in words, for docs and hover.
     pub fn describe(self) -> String {
         match self {
-            Computed::ShareOfUnitLength(share) => {
+            Computed::ShareOfUnit {
+                dimension,
+                share,
+                at_least,
+            } => {
                 let share = match share {
                     Literal::Ratio(1, 4) => "a quarter".to_string(),
+                    Literal::Ratio(1, 3) => "a third".to_string(),
                     other => other.to_asm(),
                 };
-                format!("{share} of the unit length")
+                let least = at_least.map_or(String::new(), |l| format!(", at least {}", l.to_asm()));
+                format!("{share} of the unit {}{least}", dimension.name())
             }
-            Computed::AroundHeadJoint { below, above } => format!(
-                "head_joint - {} .. head_joint + {} (not below 0 mm)",
+            Computed::AroundJoint { joint, below, above } => format!(
+                "{joint} - {} .. {joint} + {} (not below 0 mm)",
                 below.to_asm(),
                 above.to_asm()
             ),
@@ -239,6 +315,53 @@ impl Computed {
         }
     }
 }
+
+/// A dimension of the unit, that a computed default is a share of.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum UnitDimension {
+    /// l_u, along the wall.
+    Length,
+    /// h_u.
+    Height,
+}
+
+impl UnitDimension {
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitDimension::Length => "length",
+            UnitDimension::Height => "height",
+        }
+    }
+}
+
+/// EN 1996-1-1 §8.1.4.1: max(0.4 · h_u, 40 mm).
+const EN_1996_OVERLAP: Computed = Computed::ShareOfUnit {
+    dimension: UnitDimension::Height,
+    share: Literal::Ratio(2, 5),
+    at_least: Some(Literal::Length(40, 1)),
+};
+
+/// The least overlap that each building code asks (the first is `overlap`'s default), for
+/// the field's documentation and the hint of a bond that cannot give it.
+pub static OVERLAP_CODES: &[(&str, Computed)] = &[
+    ("EN 1996-1-1", EN_1996_OVERLAP),
+    (
+        "DIN EN 1996/NA (Germany)",
+        Computed::ShareOfUnit {
+            dimension: UnitDimension::Height,
+            share: Literal::Ratio(2, 5),
+            at_least: Some(Literal::Length(45, 1)),
+        },
+    ),
+    (
+        "TMS 402",
+        Computed::ShareOfUnit {
+            dimension: UnitDimension::Length,
+            share: Literal::Ratio(1, 4),
+            at_least: None,
+        },
+    ),
+];
 
 #[derive(Debug)]
 pub struct FieldSpec {
@@ -269,11 +392,16 @@ impl EnumSpec {
 
     /// `a`, `b` or `c`.
     pub fn list(&self) -> String {
-        let names: Vec<String> = self.values.iter().map(|v| format!("`{}`", v.name)).collect();
-        match names.split_last() {
-            Some((last, init)) if !init.is_empty() => format!("{} or {last}", init.join(", ")),
-            _ => names.join(""),
-        }
+        words(self.values.iter().map(|v| format!("`{}`", v.name)), "or")
+    }
+}
+
+/// `a`, `b` `conjunction` `c`: the names of a list in a sentence.
+pub fn words(names: impl IntoIterator<Item = String>, conjunction: &str) -> String {
+    let names: Vec<String> = names.into_iter().collect();
+    match names.split_last() {
+        Some((last, init)) if !init.is_empty() => format!("{} {conjunction} {last}", init.join(", ")),
+        _ => names.join(""),
     }
 }
 
@@ -289,6 +417,9 @@ pub struct EnumValue {
     /// Implied values that are not defaults but facts: writing another value contradicts it
     /// (a stack bond has offset 0).
     pub fixes: &'static [&'static str],
+    /// Fields of its section that do not apply with this value, and why: writing one is a
+    /// warning (a stack bond has no overlap).
+    pub excludes: &'static [(&'static str, &'static str)],
     /// Values that are legal but almost certainly a slip (a running bond with offset 0).
     pub discourages: &'static [(&'static str, Literal, &'static str)],
 }
@@ -302,6 +433,10 @@ pub static BOND: EnumSpec = EnumSpec {
             drawn_as: "head joints line up from course to course: continuous vertical joint lines run the full height; every course is drawn in the same phase",
             implies: &[("offset", Literal::Ratio(0, 1))],
             fixes: &["offset"],
+            excludes: &[(
+                "overlap",
+                "its head joints line up from course to course by design",
+            )],
             discourages: &[],
         },
         EnumValue {
@@ -310,6 +445,7 @@ pub static BOND: EnumSpec = EnumSpec {
             drawn_as: "head joints are staggered: each course is shifted against the one below, by half a unit for a half bond (joints of every second course line up), by a third or a quarter for third or quarter bond; the shift is the offset",
             implies: &[("offset", Literal::Ratio(1, 2))],
             fixes: &[],
+            excludes: &[],
             discourages: &[(
                 "offset",
                 Literal::Ratio(0, 1),
@@ -328,6 +464,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
             drawn_as: "the layout line at the middle of the wall's length (the dimension chain along the bottom halves the length), with no opening or structure on it",
             implies: &[("mode", Literal::Enum("grid"))],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
         EnumValue {
@@ -336,6 +473,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
             drawn_as: "the layout line through the middle of an opening (window or door): the chain along the bottom halves the opening's width",
             implies: &[("mode", Literal::Enum("grid"))],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
         EnumValue {
@@ -344,6 +482,7 @@ pub static ALIGN: EnumSpec = EnumSpec {
             drawn_as: "the layout line on the face of the hatched structure (column, wall) the wall is laid against, or dimensioned from it; the units are set out from there",
             implies: &[("mode", Literal::Enum("linear"))],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
     ],
@@ -358,6 +497,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
             drawn_as: "the anchor mark at the foot of the layout line is a circle: the line runs through the middle of a unit",
             implies: &[],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
         EnumValue {
@@ -367,6 +507,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
                 "the anchor mark is a bracket opening towards the unit: the line runs along a unit's end face",
             implies: &[],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
         EnumValue {
@@ -375,6 +516,7 @@ pub static ANCHOR: EnumSpec = EnumSpec {
             drawn_as: "the anchor mark is two arrowheads meeting on the line: the line runs through the middle of a head joint",
             implies: &[],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
     ],
@@ -389,6 +531,7 @@ pub static MODE: EnumSpec = EnumSpec {
             drawn_as: "units are set out both ways from the layout line",
             implies: &[],
             fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
         EnumValue {
@@ -397,13 +540,86 @@ pub static MODE: EnumSpec = EnumSpec {
             drawn_as: "units are set out in one direction, away from the layout line",
             implies: &[],
             fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+pub static NARROW_PIER: EnumSpec = EnumSpec {
+    name: "narrow_pier",
+    values: &[
+        EnumValue {
+            name: "fill",
+            meaning: "filled in every course with one short cut piece, shorter than `min_cut`",
+            drawn_as: "the narrow pier drawn full of short cut pieces",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "leave",
+            meaning: "left empty for in-situ work (concrete, say), and the compiler says so",
+            drawn_as: "the narrow pier drawn empty or hatched as in-situ work, with a note",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+pub static LEVELLING: EnumSpec = EnumSpec {
+    name: "levelling",
+    values: &[
+        EnumValue {
+            name: "base",
+            meaning: "the levelling course is the lowest course of the stretch",
+            drawn_as: "a course of units cut to height at the foot of the wall, or just over a sill or head line",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "top",
+            meaning: "the levelling course is the highest course of the stretch, under the sill, head or top it meets",
+            drawn_as: "a course of units cut to height just under a sill, a head or the wall's top",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+pub static TOP: EnumSpec = EnumSpec {
+    name: "top",
+    values: &[
+        EnumValue {
+            name: "closed",
+            meaning: "the courses reach the wall's top",
+            drawn_as: "the top course meets the top of the wall",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "open",
+            meaning: "the space over the top course is left open (for a slab joint, say)",
+            drawn_as: "a gap drawn over the top course, with a note (\"slab joint\")",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
             discourages: &[],
         },
     ],
 };
 
 /// Every enum of the language, for tools that list them.
-pub static ENUMS: &[&EnumSpec] = &[&BOND, &ALIGN, &ANCHOR, &MODE];
+pub static ENUMS: &[&EnumSpec] = &[&BOND, &ALIGN, &ANCHOR, &MODE, &NARROW_PIER, &LEVELLING, &TOP];
 
 /// How many head joints at a wall end share the remainder that `absorb` lets them take: the
 /// two nearest the end, as in the design's worked example (5 mm → 2.5 mm each). So `absorb`
@@ -489,6 +705,17 @@ pub static FIELDS: &[FieldSpec] = &[
         drawn_as: "a callout or dimension at a horizontal joint between two courses",
     },
     FieldSpec {
+        section: SectionKind::Pattern,
+        name: "overlap",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed(EN_1996_OVERLAP),
+        json_paths: &[RulePath::PatternOverlap],
+        symbol: "ü",
+        meaning: "the least overlap of the units of adjacent courses, measured between the head-joint centres of one course and the next; the default is EN 1996-1-1's (§8.1.4.1), max(0.4 · h_u, 40 mm); for DIN EN 1996/NA (Germany) write max(0.4 · h_u, 45 mm), for TMS 402 a quarter of the unit length; not for a stack bond",
+        drawn_as: "the note on the least overlap of the units (\"overlap min. 45 mm\", German \"Überbindemaß\")",
+    },
+    FieldSpec {
         section: SectionKind::Layout,
         name: "align",
         ty: FieldType::Enum(&ALIGN),
@@ -555,11 +782,26 @@ pub static FIELDS: &[FieldSpec] = &[
         drawn_as: "the edge-policy notes at the wall ends",
     },
     FieldSpec {
+        section: SectionKind::Layout,
+        name: "gauge",
+        ty: FieldType::Section(SectionKind::Gauge),
+        bounds: Bounds::Any,
+        default: DefaultRule::Section,
+        json_paths: &[RulePath::LayoutGauge],
+        symbol: "",
+        meaning: "the gauge rod: how the course heights meet sills, heads and the wall's top",
+        drawn_as: "the gauge rod (the course heights chained up the wall) and its notes",
+    },
+    FieldSpec {
         section: SectionKind::Edge,
         name: "min_cut",
         ty: FieldType::Length,
         bounds: Bounds::NonNegative,
-        default: DefaultRule::Computed(Computed::ShareOfUnitLength(Literal::Ratio(1, 4))),
+        default: DefaultRule::Computed(Computed::ShareOfUnit {
+            dimension: UnitDimension::Length,
+            share: Literal::Ratio(1, 4),
+            at_least: None,
+        }),
         json_paths: &[RulePath::LayoutEdgeMinCut],
         symbol: "s_min",
         meaning: "no cut unit is shorter than this",
@@ -570,7 +812,8 @@ pub static FIELDS: &[FieldSpec] = &[
         name: "joint_range",
         ty: FieldType::LengthRange,
         bounds: Bounds::NonNegative,
-        default: DefaultRule::Computed(Computed::AroundHeadJoint {
+        default: DefaultRule::Computed(Computed::AroundJoint {
+            joint: "head_joint",
             below: Literal::Length(2, 1),
             above: Literal::Length(4, 1),
         }),
@@ -589,6 +832,113 @@ pub static FIELDS: &[FieldSpec] = &[
         symbol: "ε_adj",
         meaning: "a remainder at a wall end up to this is absorbed by widening the two nearest head joints",
         drawn_as: "the note on how much a wall end's remainder may be taken up in the joints",
+    },
+    FieldSpec {
+        section: SectionKind::Edge,
+        name: "narrow_pier",
+        ty: FieldType::Enum(&NARROW_PIER),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("fill")),
+        json_paths: &[RulePath::LayoutEdgeNarrowPier],
+        symbol: "",
+        meaning: "what is done with a pier (between openings, or between an opening and a wall end or reference face) narrower than `min_cut`",
+        drawn_as: "how a pier too narrow for a cut is drawn: full of short cuts, or left for in-situ work",
+    },
+    FieldSpec {
+        section: SectionKind::Gauge,
+        name: "bed_joint_range",
+        ty: FieldType::LengthRange,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed(Computed::AroundJoint {
+            joint: "bed_joint",
+            below: Literal::Length(2, 1),
+            above: Literal::Length(4, 1),
+        }),
+        json_paths: &[RulePath::LayoutGaugeBedJointRange],
+        symbol: "",
+        meaning: "every bed joint stays inside this range, also where the courses are spread to meet a sill, a head or the top",
+        drawn_as: "the note on the bed-joint tolerance (\"bed joints 10–16 mm\")",
+    },
+    FieldSpec {
+        section: SectionKind::Gauge,
+        name: "levelling",
+        ty: FieldType::Enum(&LEVELLING),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("base")),
+        json_paths: &[RulePath::LayoutGaugeLevelling],
+        symbol: "",
+        meaning: "where in a stretch of courses a levelling course (units cut to height) goes when spreading the bed joints cannot make the courses meet a sill, a head or the top",
+        drawn_as: "where the course of units cut to height is drawn",
+    },
+    FieldSpec {
+        section: SectionKind::Gauge,
+        name: "levelling_min",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed(Computed::ShareOfUnit {
+            dimension: UnitDimension::Height,
+            share: Literal::Ratio(1, 3),
+            at_least: None,
+        }),
+        json_paths: &[RulePath::LayoutGaugeLevellingMin],
+        symbol: "",
+        meaning: "no levelling course is lower than this",
+        drawn_as: "the note on the lowest levelling course (\"levelling course min. 25 mm\")",
+    },
+    FieldSpec {
+        section: SectionKind::Gauge,
+        name: "tolerance",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Value(Literal::Length(3, 1)),
+        json_paths: &[RulePath::LayoutGaugeTolerance],
+        symbol: "",
+        meaning: "an opening's sill or head this close to a course line counts as on it",
+        drawn_as: "the note on how far a sill or head may be off a course line",
+    },
+    FieldSpec {
+        section: SectionKind::Gauge,
+        name: "top",
+        ty: FieldType::Enum(&TOP),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("closed")),
+        json_paths: &[RulePath::LayoutGaugeTop],
+        symbol: "",
+        meaning: "whether the courses reach the wall's top or leave the space over the top course open",
+        drawn_as: "the top of the wall: courses up to it, or a gap over the top course with a note",
+    },
+    FieldSpec {
+        section: SectionKind::Lintel,
+        name: "courses",
+        ty: FieldType::Count,
+        bounds: Bounds::WholeNumber,
+        default: DefaultRule::Value(Literal::Count(1)),
+        json_paths: &[RulePath::LintelCourses],
+        symbol: "",
+        meaning: "the lintel's height in courses: it takes the place of this many courses over an opening",
+        drawn_as: "the lintel drawn over an opening, one course high or more (\"lintel 2 courses\")",
+    },
+    FieldSpec {
+        section: SectionKind::Lintel,
+        name: "bearing",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Value(Literal::Length(100, 1)),
+        json_paths: &[RulePath::LintelBearing],
+        symbol: "",
+        meaning: "how far a lintel reaches past each jamb onto the masonry",
+        drawn_as: "a dimension of the lintel's end past the jamb (\"bearing 100 mm\")",
+    },
+    FieldSpec {
+        section: SectionKind::Lintel,
+        name: "material",
+        ty: FieldType::Text,
+        bounds: Bounds::Any,
+        default: DefaultRule::Null,
+        json_paths: &[RulePath::LintelMaterial],
+        symbol: "",
+        meaning: "the lintel's material, as free text (`\"precast concrete\"`)",
+        drawn_as: "the lintel's material in the notes",
     },
 ];
 
@@ -630,6 +980,30 @@ mod tests {
                 value.name
             );
         }
+        for value in NARROW_PIER.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::NarrowPier>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+        for value in LEVELLING.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Levelling>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+        for value in TOP.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Top>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
     }
 
     #[test]
@@ -641,6 +1015,9 @@ mod tests {
             ("Align", &ALIGN),
             ("Anchor", &ANCHOR),
             ("Mode", &MODE),
+            ("NarrowPier", &NARROW_PIER),
+            ("Levelling", &LEVELLING),
+            ("Top", &TOP),
         ] {
             let variants = collect_enum(&defs[name]);
             let mut table: Vec<String> = spec.values.iter().map(|v| v.name.to_string()).collect();
@@ -677,15 +1054,38 @@ mod tests {
         }
     }
 
+    /// `overlap` documents the value each code asks; the hint of E0310 computes them from
+    /// [`OVERLAP_CODES`].
     #[test]
-    fn implied_fields_exist_in_their_section() {
+    fn the_overlap_names_every_code() {
+        let overlap = SectionKind::Pattern.field("overlap").unwrap();
+        assert_eq!(overlap.default, DefaultRule::Computed(OVERLAP_CODES[0].1));
+        for (code, _) in OVERLAP_CODES {
+            assert!(overlap.meaning.contains(code), "{code}");
+        }
+    }
+
+    #[test]
+    fn only_top_level_sections_are_required_and_nested_ones_are_fields() {
+        for section in SECTIONS {
+            assert!(!section.required || section.parent.is_none(), "{}", section.name);
+            if let Some(parent) = section.parent {
+                let field = parent.fields().find(|f| f.ty == FieldType::Section(section.kind));
+                assert!(field.is_some_and(|f| f.name == section.name), "{}", section.name);
+            }
+        }
+    }
+
+    #[test]
+    fn implied_and_excluded_fields_exist_in_their_section() {
         for field in FIELDS {
             if let FieldType::Enum(spec) = field.ty {
                 for value in spec.values {
-                    for (name, _) in value.implies {
+                    let excluded = value.excludes.iter().map(|(name, _)| name);
+                    for name in value.implies.iter().map(|(name, _)| name).chain(excluded) {
                         assert!(
                             field.section.field(name).is_some(),
-                            "{} implies {name}",
+                            "{} implies or excludes {name}",
                             value.name
                         );
                     }

@@ -4,7 +4,7 @@ use super::elevation::Picture;
 use super::sheet::{BAND, BOTTOM, LEFT, NOTES_RIGHT};
 use super::svg::{text_width, Align, Svg, Text};
 use super::{Note, Notes};
-use crate::asmrep::{Align as Line, Anchor, Bond, Mode};
+use crate::asmrep::{Align as Line, Anchor, Bond, Levelling, Mode, NarrowPier, Top};
 use crate::format_length::{figure_on_drawing, on_drawing};
 use crate::syntax::format::ratio;
 
@@ -84,20 +84,41 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
     } else {
         format!("{} offset", ratio(pattern.offset))
     };
+    // A stack bond's head joints line up by design: it has no overlap to state.
+    let overlap = match pattern.bond {
+        Bond::Stack => String::new(),
+        Bond::Running => format!(", overlap min. {}", on_drawing(pattern.overlap)),
+    };
     match (stated.contains(Note::Bond), stated.contains(Note::Offset)) {
-        (true, true) => notes.push(format!("Bond: {}, {offset}.", bond_words(pattern.bond))),
-        (true, false) => notes.push(format!("Bond: {}.", bond_words(pattern.bond))),
+        (true, true) => notes.push(format!("Bond: {}, {offset}{overlap}.", bond_words(pattern.bond))),
+        (true, false) => notes.push(format!("Bond: {}{overlap}.", bond_words(pattern.bond))),
         (false, true) => notes.push(format!("Courses: {offset} between courses.")),
         (false, false) => {}
     }
+    let layout = &rules.layout;
     if stated.contains(Note::Joints) {
         notes.push(format!(
             "Joints: head joints {}, bed joints {}.",
             on_drawing(pattern.head_joint),
             on_drawing(pattern.bed_joint)
         ));
+        let gauge = &layout.gauge;
+        let place = match gauge.levelling {
+            Levelling::Base => "at the base",
+            Levelling::Top => "at the top",
+        };
+        let top = match gauge.top {
+            Top::Closed => "",
+            Top::Open => "; the top is left open",
+        };
+        notes.push(format!(
+            "Gauge rod: bed joints {}–{}, else a levelling course (min. {}) {place}; tolerance {} at sills and heads{top}.",
+            figure_on_drawing(gauge.bed_joint_range.min),
+            on_drawing(gauge.bed_joint_range.max),
+            on_drawing(gauge.levelling_min),
+            on_drawing(gauge.tolerance)
+        ));
     }
-    let layout = &rules.layout;
     if stated.contains(Note::Layout) {
         let mode = match layout.mode {
             Mode::Grid => "units set out both ways from LL",
@@ -119,6 +140,24 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
             figure_on_drawing(edge.joint_range.min),
             on_drawing(edge.joint_range.max),
             on_drawing(edge.absorb)
+        ));
+        let pier = match edge.narrow_pier {
+            NarrowPier::Fill => "filled with a short cut",
+            NarrowPier::Leave => "left for in-situ work",
+        };
+        notes.push(format!("Piers narrower than the min. cut: {pier}."));
+        let lintel = &rules.lintel;
+        let courses = match lintel.courses {
+            1 => "1 course".to_string(),
+            n => format!("{n} courses"),
+        };
+        let material = lintel
+            .material
+            .as_deref()
+            .map_or(String::new(), |m| format!(", {m}"));
+        notes.push(format!(
+            "Lintels: {courses} high{material}, bearing {} at each jamb.",
+            on_drawing(lintel.bearing)
         ));
     }
     notes

@@ -9,6 +9,7 @@ use super::escape;
 use crate::asmrep::{Align, Anchor, Bond, Mode};
 use crate::format_length::{figure_on_drawing, svg_number};
 use crate::spec::{SpecKind, TaskSpec};
+use crate::syntax::format::enum_text;
 use std::fmt::Write as _;
 
 const MARGIN: f64 = 300.0;
@@ -188,6 +189,12 @@ fn dimensions(s: &mut String, length: f64, height: f64) {
 
 fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
     let r = &spec.asmrep;
+    let g = &r.layout.gauge;
+    // A stack bond's head joints line up by design: it has no overlap.
+    let overlap = match r.pattern.bond {
+        Bond::Stack => String::new(),
+        Bond::Running => format!(", overlap {} mm", figure_on_drawing(r.pattern.overlap)),
+    };
     let whole = spec.units.iter().filter(|u| u.kind == SpecKind::Whole).count();
     let cut = spec.units.len() - whole;
     let courses = spec.units.iter().map(|u| u.course).max().map_or(0, |c| c + 1);
@@ -210,7 +217,7 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
             figure_on_drawing(spec.wall.thickness * 1000.0)
         ),
         format!(
-            "bond: {} (offset {}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
+            "bond: {} (offset {}{overlap}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
             bond_name(r.pattern.bond),
             r.pattern.offset,
             figure_on_drawing(r.block.length),
@@ -221,11 +228,23 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         ),
         layout,
         format!(
-            "edge: min cut {} mm, joints {} .. {} mm, absorb {} mm",
+            "edge: min cut {} mm, joints {} .. {} mm, absorb {} mm, narrow piers {}",
             figure_on_drawing(r.layout.edge.min_cut),
             figure_on_drawing(r.layout.edge.joint_range.min),
             figure_on_drawing(r.layout.edge.joint_range.max),
-            figure_on_drawing(r.layout.edge.absorb)
+            figure_on_drawing(r.layout.edge.absorb),
+            enum_text(&r.layout.edge.narrow_pier)
+        ),
+        format!(
+            "gauge: bed joints {} .. {} mm, levelling at the {} (min {} mm), tolerance {} mm, top {}; lintels {} course(s), bearing {} mm",
+            figure_on_drawing(g.bed_joint_range.min),
+            figure_on_drawing(g.bed_joint_range.max),
+            enum_text(&g.levelling),
+            figure_on_drawing(g.levelling_min),
+            figure_on_drawing(g.tolerance),
+            enum_text(&g.top),
+            r.lintel.courses,
+            figure_on_drawing(r.lintel.bearing)
         ),
         format!(
             "{} units: {whole} whole, {cut} cut, in {courses} courses; numbers give the laying order",

@@ -13,6 +13,7 @@ use super::number::Rational;
 use super::parser::{parse, LANGUAGE_VERSION};
 use super::tree::*;
 use crate::asmrep::{AsmRep, LengthRange};
+use crate::check::schema::{self, SectionKind};
 use crate::diagnostic::Diagnostic;
 
 /// 0-based column where trailing comments start.
@@ -313,28 +314,34 @@ pub fn value_text(value: &Value) -> String {
     }
 }
 
-/// A length in mm as the formatter writes it (`193.675 mm`).
+/// A length in mm as the formatter writes it (`193.675 mm`), or as a small fraction where its
+/// decimal runs on (`71/3 mm`, a third of an NF unit's height, not `23.666666666666668 mm`).
 pub fn length(mm: f64) -> String {
-    match Rational::from_f64(mm) {
-        Some(r) => format!("{r} mm"),
-        None => format!("{mm} mm"),
+    let Some(exact) = Rational::from_f64(mm) else {
+        return format!("{mm} mm");
+    };
+    let decimals = exact.to_string().split_once('.').map_or(0, |(_, d)| d.len());
+    match small_fraction(mm) {
+        Some(fraction) if decimals > 6 => format!("{fraction} mm"),
+        _ => format!("{exact} mm"),
     }
 }
 
 /// A ratio as a mason writes it: a small fraction when one is exactly this float (`1/3`).
 pub fn ratio(value: f64) -> String {
-    for den in 1..=16 {
-        let num = (value * den as f64).round();
-        if let Some(r) = Rational::new(num as i128, den) {
-            if r.to_f64() == value {
-                return match r.denom() {
-                    1 => r.numer().to_string(),
-                    d => format!("{}/{d}", r.numer()),
-                };
-            }
-        }
+    match small_fraction(value) {
+        Some(r) if r.denom() == 1 => r.numer().to_string(),
+        Some(r) => format!("{}/{}", r.numer(), r.denom()),
+        None => Rational::from_f64(value).map_or_else(|| value.to_string(), |r| r.to_string()),
     }
-    Rational::from_f64(value).map_or_else(|| value.to_string(), |r| r.to_string())
+}
+
+/// The fraction with the smallest denominator up to 16 whose float is exactly `value`.
+fn small_fraction(value: f64) -> Option<Rational> {
+    (1..=16).find_map(|den| {
+        let r = Rational::new((value * den as f64).round() as i128, den)?;
+        (r.to_f64() == value).then_some(r)
+    })
 }
 
 fn range(r: &LengthRange) -> String {
@@ -379,27 +386,66 @@ pub fn format_asmrep(rep: &AsmRep) -> String {
     }
     let p = &rep.pattern;
     text.push_str(&format!(
-        "}}\n\npattern {{\n    bond = {}\n    offset = {}\n    head_joint = {}\n    bed_joint = {}\n}}\n\n",
+        "}}\n\npattern {{\n    bond = {}\n    offset = {}\n    head_joint = {}\n    bed_joint = {}\n",
         enum_text(&p.bond),
         ratio(p.offset),
         length(p.head_joint),
         length(p.bed_joint)
     ));
+    if !overlap_goes_without_saying(rep) {
+        text.push_str(&format!("    overlap = {}\n", length(p.overlap)));
+    }
+    text.push_str("}\n\n");
     let l = &rep.layout;
     text.push_str(&format!("layout {{\n    align = {}\n", enum_text(&l.align)));
     if let Some(opening) = &l.opening {
         text.push_str(&format!("    opening = {}\n", quote(opening)));
     }
     text.push_str(&format!(
-        "    anchor = {}\n    mode = {}\n    shift = {}\n    edge {{\n        min_cut = {}\n        joint_range = {}\n        absorb = {}\n    }}\n}}\n",
+        "    anchor = {}\n    mode = {}\n    shift = {}\n    edge {{\n        min_cut = {}\n        joint_range = {}\n        absorb = {}\n        narrow_pier = {}\n    }}\n",
         enum_text(&l.anchor),
         enum_text(&l.mode),
         length(l.shift),
         length(l.edge.min_cut),
         range(&l.edge.joint_range),
-        length(l.edge.absorb)
+        length(l.edge.absorb),
+        enum_text(&l.edge.narrow_pier)
     ));
+    let g = &l.gauge;
+    text.push_str(&format!(
+        "    gauge {{\n        bed_joint_range = {}\n        levelling = {}\n        levelling_min = {}\n        tolerance = {}\n        top = {}\n    }}\n}}\n\n",
+        range(&g.bed_joint_range),
+        enum_text(&g.levelling),
+        length(g.levelling_min),
+        length(g.tolerance),
+        enum_text(&g.top)
+    ));
+    let lintel = &rep.lintel;
+    text.push_str(&format!(
+        "lintel {{\n    courses = {}\n    bearing = {}\n",
+        lintel.courses,
+        length(lintel.bearing)
+    ));
+    if let Some(material) = &lintel.material {
+        text.push_str(&format!("    material = {}\n", quote(material)));
+    }
+    text.push_str("}\n");
     format(&text).unwrap_or(text)
+}
+
+/// Whether the overlap is its default under a bond it does not apply to (a stack bond):
+/// written out, it would be warned of, and left out it lowers to the same value.
+fn overlap_goes_without_saying(rep: &AsmRep) -> bool {
+    let excluded = schema::BOND
+        .value(&enum_text(&rep.pattern.bond))
+        .is_some_and(|bond| bond.excludes.iter().any(|(field, _)| *field == "overlap"));
+    let b = &rep.block;
+    let size = [b.length, b.width, b.height].map(Rational::from_f64);
+    let default = match (SectionKind::Pattern.field("overlap").map(|f| f.default), size) {
+        (Some(schema::DefaultRule::Computed(rule)), [Some(l), Some(w), Some(h)]) => rule.of_unit([l, w, h]),
+        _ => None,
+    };
+    excluded && default.is_some_and(|d| d.to_f64() == rep.pattern.overlap)
 }
 
 #[cfg(test)]

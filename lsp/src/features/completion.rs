@@ -6,6 +6,7 @@ use crate::documents::Document;
 use asmrep::check::query;
 use asmrep::check::schema::{self, FieldSpec, FieldType, SectionKind};
 use asmrep::check::{unit_mm, UNITS};
+use asmrep::syntax::tree::ValueKind;
 use tower_lsp_server::ls_types::{
     CompletionItem, CompletionItemKind, Documentation, MarkupContent, MarkupKind,
 };
@@ -34,7 +35,7 @@ pub fn completion(document: &Document, offset: usize) -> Vec<CompletionItem> {
         let key = key.split_whitespace().last().unwrap_or("");
         let field = section.and_then(|kind| kind.field(key));
         if ends_with_number(value) {
-            let unitless = field.is_some_and(|f| f.ty == FieldType::Ratio);
+            let unitless = field.is_some_and(|f| matches!(f.ty, FieldType::Ratio | FieldType::Count));
             return if unitless { Vec::new() } else { units() };
         }
         let value = value.trim_start();
@@ -73,8 +74,18 @@ pub fn completion(document: &Document, offset: usize) -> Vec<CompletionItem> {
     match (frames.last(), section) {
         (Some(frame), Some(kind)) => {
             let written: Vec<&str> = frame.body.entries().map(|e| e.key.text.as_str()).collect();
+            // Nor what a value written here excludes (`overlap` under `bond = stack`).
+            let excluded: Vec<&str> = frame
+                .body
+                .entries()
+                .filter_map(|e| match (kind.field(&e.key.text)?.ty, &e.value.as_ref()?.kind) {
+                    (FieldType::Enum(spec), ValueKind::Path(path)) => spec.value(&path.to_text()),
+                    _ => None,
+                })
+                .flat_map(|value| value.excludes.iter().map(|(name, _)| *name))
+                .collect();
             kind.fields()
-                .filter(|f| !written.contains(&f.name))
+                .filter(|f| !written.contains(&f.name) && !excluded.contains(&f.name))
                 .map(field_item)
                 .collect()
         }
@@ -245,15 +256,15 @@ mod tests {
         );
         assert_eq!(
             labels("layout {\n    edge {\n        min_|\n    }\n}\n"),
-            ["min_cut", "joint_range", "absorb"]
+            ["min_cut", "joint_range", "absorb", "narrow_pier"]
         );
         assert_eq!(
             labels("pattern = std::bonds::running with {\n    he|\n}\n"),
-            ["bond", "offset", "head_joint", "bed_joint"]
+            ["bond", "offset", "head_joint", "bed_joint", "overlap"]
         );
         assert_eq!(
             labels("pattern = std::bonds::running with { he| }\n"),
-            ["bond", "offset", "head_joint", "bed_joint"]
+            ["bond", "offset", "head_joint", "bed_joint", "overlap"]
         );
         assert_eq!(
             labels("pattern = std::bonds::running with { bond = | }\n"),
@@ -263,7 +274,10 @@ mod tests {
 
     #[test]
     fn top_level_offers_the_missing_sections_and_use() {
-        assert_eq!(labels("asmrep 1\nblock {\n}\n|"), ["pattern", "layout", "use"]);
+        assert_eq!(
+            labels("asmrep 1\nblock {\n}\n|"),
+            ["pattern", "layout", "lintel", "use"]
+        );
     }
 
     #[test]

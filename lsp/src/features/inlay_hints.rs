@@ -55,12 +55,19 @@ mod tests {
             (5, "bond = running"),
             (5, "offset = 1/2"),
             (5, "bed_joint = 12 mm"),
+            (5, "overlap = 40 mm"),
             (5, "m_x = l_u + j_h = 252 mm"),
             (5, "course height h_u + j_b = 83 mm"),
             (6, "mode = linear"),
             (6, "shift = 0 mm"),
+            (6, "gauge.bed_joint_range = 10 mm .. 16 mm"),
+            (6, "gauge.levelling = base"),
+            (6, "gauge.levelling_min = 71/3 mm"),
+            (6, "gauge.tolerance = 3 mm"),
+            (6, "gauge.top = closed"),
             (9, "min_cut = 60 mm"),
             (9, "joint_range = 10 mm .. 16 mm"),
+            (9, "narrow_pier = fill"),
         ]
         .into_iter()
         .map(|(l, s)| (l, s.to_string()))
@@ -83,7 +90,13 @@ mod tests {
                 "shift = 0 mm",
                 "edge.min_cut = 50 mm",
                 "edge.joint_range = 8 mm .. 14 mm",
-                "edge.absorb = 5 mm"
+                "edge.absorb = 5 mm",
+                "edge.narrow_pier = fill",
+                "gauge.bed_joint_range = 10 mm .. 16 mm",
+                "gauge.levelling = base",
+                "gauge.levelling_min = 50/3 mm",
+                "gauge.tolerance = 3 mm",
+                "gauge.top = closed"
             ]
         );
         assert!(hints("pattern {\n    bond = stak\n}\n").is_empty());

@@ -4,7 +4,7 @@ block {
     size = 240 mm x 115 mm x 3100 mm
 }
 
-pattern = std::bonds::running
+pattern = std::bonds::running with { overlap = 40 mm }   # a unit this tall would ask more than any offset gives
 
 layout {
     align  = finish_face

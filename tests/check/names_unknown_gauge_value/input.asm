@@ -1,0 +1,19 @@
+asmrep 1
+
+use std::formats::NF
+
+block {
+    unit = NF
+}
+
+pattern {
+    bond = running
+}
+
+layout {
+    align  = wall_center
+    anchor = unit_center
+    gauge {
+        top = opened
+    }
+}

@@ -1,0 +1,20 @@
+asmrep 1
+
+use std::formats::NF
+
+block {
+    unit = NF
+}
+
+pattern {
+    bond = running
+}
+
+layout {
+    align  = wall_center
+    anchor = unit_center
+}
+
+lintel {
+    courses = 1.5
+}

@@ -1,0 +1,21 @@
+asmrep 1
+
+use std::formats::NF
+
+block {
+    unit = NF
+}
+
+pattern {
+    bond = running
+}
+
+layout {
+    align  = wall_center
+    anchor = unit_center
+}
+
+lintel {
+    courses = 0
+    bearing = 125 mm
+}
