@@ -30,8 +30,18 @@ layout {
         joint_range = 8 mm .. 14 mm
 #                          ^^ keyword.operator.asmrep
     }
+    gauge {
+#   ^^^^^ storage.type.section.asmrep
+        top = open
+#             ^^^^ constant.language.enum.asmrep
+    }
     unit = NF
 #          ^^ variable.other.constant.asmrep
+}
+lintel {
+# <------ storage.type.section.asmrep
+    courses = 2
+#             ^ constant.numeric.asmrep
 }
 pattern = std::bonds::running with { head_joint = 12 mm }
 #                             ^^^^ keyword.other.asmrep
