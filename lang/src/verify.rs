@@ -322,8 +322,12 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
 }
 
 /// Whether the unit runs from one stopped end to the next (a wall end, a jamb of an opening
-/// beside it, or the layout line in linear mode): a pier too narrow for a cut of `min_cut`, which the edge policy fills whole.
-fn fills_a_pier(spec: &TaskSpec, u: &SpecUnit) -> bool {
+/// beside it, or the layout line in linear mode) and the rules fill such piers: a pier too
+/// narrow for a cut of `min_cut`, which the edge policy fills whole.
+fn filled_pier(spec: &TaskSpec, u: &SpecUnit) -> bool {
+    if spec.asmrep.layout.edge.narrow_pier != crate::asmrep::NarrowPier::Fill {
+        return false;
+    }
     let b = local_box(u);
     let length = mm(spec.wall.length);
     let beside = |x: f64, jamb: fn(&crate::spec::SpecOpening) -> f64| {
@@ -384,7 +388,7 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, band: Option<&Band>, r: 
             Code::E0607,
             format!("unit {id} is called whole but is {} long", in_message(size[0])),
         ),
-        SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL && !fills_a_pier(spec, u) => r.fail(
+        SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL && !filled_pier(spec, u) => r.fail(
             Code::E0608,
             format!(
                 "unit {id} is a sliver: {}, shorter than min_cut {}",
@@ -1035,18 +1039,16 @@ mod tests {
             x_min: 1.495,
             x_max: 1.545,
         };
-        let rules = MasonryRules::new(&spec.asmrep);
+        let fill = MasonryRules::new(&spec.asmrep);
         let courses = courses(
             &spec,
             &bands(&spec, &mut Report::default()),
             &mut Report::default(),
         );
-        assert!(masonry::pier_left_open(&spec, &rules, &courses[1], &pier));
-        let fill = MasonryRules {
-            leave_narrow_piers: false,
-            ..rules.clone()
-        };
         assert!(!masonry::pier_left_open(&spec, &fill, &courses[1], &pier));
+        spec.asmrep.layout.edge.narrow_pier = crate::asmrep::NarrowPier::Leave;
+        let rules = MasonryRules::new(&spec.asmrep);
+        assert!(masonry::pier_left_open(&spec, &rules, &courses[1], &pier));
         let inside = SpecGap {
             x_min: 1.5,
             ..pier.clone()

@@ -15,9 +15,12 @@ fn base_rules() -> AsmRep {
     serde_json::from_str(
         r#"{"format": "asmrep/1", "length_unit": "mm",
             "block": {"format": null, "length": 240, "width": 115, "height": 71, "material": null},
-            "pattern": {"bond": "running", "offset": 0.5, "head_joint": 10, "bed_joint": 12},
+            "pattern": {"bond": "running", "offset": 0.5, "head_joint": 10, "bed_joint": 12, "overlap": 40},
             "layout": {"align": "wall_center", "opening": null, "anchor": "unit_center", "mode": "grid",
-                       "shift": 0, "edge": {"min_cut": 60, "joint_range": {"min": 8, "max": 14}, "absorb": 5}}}"#,
+                       "shift": 0, "edge": {"min_cut": 60, "joint_range": {"min": 8, "max": 14}, "absorb": 5, "narrow_pier": "fill"},
+                       "gauge": {"bed_joint_range": {"min": 10, "max": 16}, "levelling": "base",
+                                 "levelling_min": 23.666666666666668, "tolerance": 3, "top": "closed"}},
+            "lintel": {"courses": 1, "bearing": 100, "material": null}}"#,
     )
     .unwrap()
 }
@@ -124,11 +127,13 @@ fn elem_strategy() -> impl Strategy<Value = ElemRep> {
 /// the golden files) and opening_center point at a wall with openings.
 fn fit(rules: &mut AsmRep, elem: &mut ElemRep) {
     elem.wall.thickness += rules.block.width;
-    // A running bond whose offset cannot give the overlap is a rule error (tested in the
-    // golden files); half bond always can.
+    // The overlap of the codes for this unit; a running bond whose offset cannot give it is a
+    // rule error (tested in the golden files), so such an offset becomes half bond, and an
+    // overlap more than half bond gives is lowered to that.
     let module = rules.block.length + rules.pattern.head_joint;
+    rules.pattern.overlap = (0.4 * rules.block.height).max(40.0).min(module / 2.0);
     let apart = rules.pattern.offset.min(1.0 - rules.pattern.offset) * module;
-    if rules.pattern.bond == Bond::Running && apart < (0.4 * rules.block.height).max(40.0) {
+    if rules.pattern.bond == Bond::Running && apart < rules.pattern.overlap {
         rules.pattern.offset = 0.5;
     }
     if rules.layout.align == Align::OpeningCenter && elem.openings.is_empty() {

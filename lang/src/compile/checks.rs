@@ -11,7 +11,7 @@ use super::grid::CourseGrid;
 use super::openings::LocalOpening;
 use super::sequence::SUPPORT_OVERLAP;
 use super::{Course, Unit, EPS};
-use crate::asmrep::{AsmRep, RulePath, RuleSpans, ASMREP_FORMAT};
+use crate::asmrep::{AsmRep, Bond, RulePath, RuleSpans, ASMREP_FORMAT};
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ElemRep, Opening, Wall};
@@ -77,6 +77,8 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
     for (path, v) in [
         (RulePath::PatternHeadJoint, p.head_joint),
         (RulePath::PatternBedJoint, p.bed_joint),
+        (RulePath::PatternOverlap, p.overlap),
+        (RulePath::LintelBearing, rules.lintel.bearing),
         (RulePath::LayoutEdgeMinCut, e.min_cut),
         (RulePath::LayoutEdgeAbsorb, e.absorb),
         (RulePath::LayoutEdgeJointRange, e.joint_range.min),
@@ -93,6 +95,20 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
         bad(
             RulePath::PatternOffset,
             format!("is {}: the row offset ratio must lie in [0, 1)", p.offset),
+        );
+    }
+    // The checker's E0310, again for rules that arrive as JSON: the edge policy relies on the
+    // pattern's own joints keeping the overlap.
+    let apart = p.offset.min(1.0 - p.offset) * (rules.block.length + p.head_joint);
+    if p.bond == Bond::Running && apart < p.overlap {
+        bad(
+            RulePath::PatternOverlap,
+            format!(
+                "is {}, but offset {} puts the head joints of adjacent courses only {} apart",
+                in_message(p.overlap),
+                p.offset,
+                in_message(apart)
+            ),
         );
     }
     let range = e.joint_range;

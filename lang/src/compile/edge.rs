@@ -20,7 +20,7 @@
 //! is laid symmetrically.
 
 use super::EPS;
-use crate::asmrep::{AsmRep, Bond};
+use crate::asmrep::{AsmRep, Bond, NarrowPier};
 
 /// The parameters of the policy, in mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -52,21 +52,15 @@ impl EdgeRules {
             adjust: edge.absorb.max(edge.joint_range.max - edge.joint_range.min),
             overlap: match rules.pattern.bond {
                 Bond::Stack => None,
-                Bond::Running => Some(default_overlap(rules.block.height)),
+                Bond::Running => Some(rules.pattern.overlap),
             },
-            fill_narrow: true,
+            fill_narrow: edge.narrow_pier == NarrowPier::Fill,
         }
     }
 
     fn module(&self) -> f64 {
         self.unit + self.joint
     }
-}
-
-/// ü = max(0.4 · h_u, 40 mm) (EN 1996-1-1 §8.1.4.1).
-// m12-lang: read rules.pattern.overlap and layout.edge.narrow_pier once they land.
-fn default_overlap(unit_height: f64) -> f64 {
-    (0.4 * unit_height).max(40.0)
 }
 
 /// The nominal head-joint centres of one course: `first + k · module`, wall-local x.

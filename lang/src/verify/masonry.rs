@@ -15,7 +15,7 @@ use super::{
     carries, covered, cuts_course, figure_in_message, in_message, local_box, mm, overlap, Band, Bx,
     CourseUnits, Report, TOL,
 };
-use crate::asmrep::{AsmRep, Bond, LengthRange};
+use crate::asmrep::{AsmRep, Bond, LengthRange, NarrowPier, Top};
 use crate::codes::Code;
 use crate::spec::{SpecGap, SpecKind, SpecUnit, TaskSpec};
 
@@ -57,20 +57,16 @@ pub(super) struct MasonryRules {
 
 impl MasonryRules {
     pub fn new(rules: &AsmRep) -> Self {
-        let (h, bed) = (rules.block.height, rules.pattern.bed_joint);
-        // m12-lang: read the rule fields once they land
+        let gauge = &rules.layout.gauge;
         MasonryRules {
             bond: rules.pattern.bond,
-            overlap: (0.4 * h).max(40.0),
-            bed_joints: LengthRange {
-                min: (bed - 2.0).max(0.0),
-                max: bed + 4.0,
-            },
-            tolerance: 3.0,
-            top_open: false,
-            bearing: 100.0,
-            lintel_courses: 1,
-            leave_narrow_piers: true,
+            overlap: rules.pattern.overlap,
+            bed_joints: gauge.bed_joint_range,
+            tolerance: gauge.tolerance,
+            top_open: gauge.top == Top::Open,
+            bearing: rules.lintel.bearing,
+            lintel_courses: rules.lintel.courses as usize,
+            leave_narrow_piers: rules.layout.edge.narrow_pier == NarrowPier::Leave,
         }
     }
 
