@@ -216,7 +216,8 @@ fn explain_knows_the_codes_of_every_stage() {
     for (asked, explained) in [
         (
             "W0512",
-            "W0512: the sill of an opening is not on a course line\nstage: compiler (E05xx, W05xx)\n",
+            "W0512: the sill of an opening is not on a course line: a gap wider than a bed joint is left under it\n\
+             stage: compiler (E05xx, W05xx)\n",
         ),
         (
             "e0508",

@@ -52,8 +52,8 @@ fn the_readme_run_compiles_verifies_and_renders_configuration_c() {
     let out = compile_paper("examples/c_running_opening_center.asm", &spec);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(
-        stderr(&out).contains("W0512"),
-        "the sill warning is shown: {}",
+        stderr(&out).contains("W0521") && !stderr(&out).contains("W0512"),
+        "the gauge rod's report is shown, and no sill warning: {}",
         stderr(&out)
     );
     let verified = asmc(&["verify", &s(&spec)]);

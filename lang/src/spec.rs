@@ -17,7 +17,7 @@
 //!
 //! Additions to the shape of issue 4, both needed for a spec to be checkable on its own:
 //! `local` has `y_min`/`y_max` too, `gaps` lists the empty stretches of each course that are
-//! neither head joints nor openings, and `wall.reference_face_x` says where the reference face
+//! neither head joints nor openings (with their course's height band), and `wall.reference_face_x` says where the reference face
 //! is (so a verifier can tell the stretch linear mode leaves empty).
 
 use crate::asmrep::AsmRep;
@@ -136,6 +136,9 @@ pub struct SpecGap {
     pub kind: SpecGapKind,
     pub x_min: f64,
     pub x_max: f64,
+    /// Its course's band: the gauge rod sets course heights, and a course may have no units.
+    pub z_min: f64,
+    pub z_max: f64,
 }
 
 /// A compile diagnostic as the spec carries it: located in the rules file when it points at a
@@ -810,6 +813,11 @@ fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         o.metres(g.x_min);
         o.raw(b",\"x_max\":");
         o.metres(g.x_max);
+        let course = &layout.courses[g.course as usize];
+        o.raw(b",\"z_min\":");
+        o.metres(course.z_min);
+        o.raw(b",\"z_max\":");
+        o.metres(course.z_max);
         o.raw(b"}");
     }
     o.raw(if layout.gaps.is_empty() {

@@ -7,6 +7,7 @@
 //! 1 µm rounding, far below any masonry tolerance.
 
 use crate::codes::Code;
+use crate::compile::grid::GaugeRules;
 use crate::diagnostic::Diagnostic;
 use crate::format_length::{figure_in_message, in_message};
 use crate::spec::{SpecGapKind, SpecKind, SpecUnit, TaskSpec, FORMAT};
@@ -104,11 +105,11 @@ pub fn verify(spec: &TaskSpec) -> Report {
     let ids = unit_ids(spec, &mut report);
     units(spec, &mut report);
     let courses = courses(spec, &mut report);
-    for (c, members) in &courses {
-        overlaps(spec, *c, members, &mut report);
-        partition(spec, *c, members, &mut report);
+    for course in &courses {
+        overlaps(spec, course.course, &course.members, &mut report);
+        partition(spec, course, &mut report);
     }
-    area_balance(spec, &mut report);
+    area_balance(spec, &courses, &mut report);
     let supports = supports(spec, &courses, &mut report);
     sequence(spec, &ids, &supports, &mut report);
     report
@@ -186,6 +187,7 @@ fn unit_ids<'a>(spec: &'a TaskSpec, r: &mut Report) -> HashMap<&'a str, usize> {
 fn units(spec: &TaskSpec, r: &mut Report) {
     r.summary.units = spec.units.len();
     r.summary.wall_area = spec.wall.length * spec.wall.height;
+    let gauge = GaugeRules::new(&spec.asmrep);
     for u in &spec.units {
         let b = local_box(u);
         if !inside_wall(spec, u, &b, r) {
@@ -193,7 +195,7 @@ fn units(spec: &TaskSpec, r: &mut Report) {
         }
         outside_openings(spec, u, &b, r);
         pose(spec, u, &b, r);
-        against_the_unit_size(spec, u, r);
+        against_the_unit_size(spec, &gauge, u, r);
         match u.kind {
             SpecKind::Whole => r.summary.whole += 1,
             SpecKind::Cut => r.summary.cut += 1,
@@ -231,7 +233,7 @@ fn outside_openings(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
             y: [0.0, thickness],
             z: [mm(o.z_min), mm(o.z_max)],
         };
-        if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > CUT_OVERLAP + TOL {
+        if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > cut_overlap(spec) + TOL {
             r.fail(Code::E0605, format!("unit {} lies in opening {}", u.id, o.id));
         }
     }
@@ -273,8 +275,9 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     }
 }
 
-/// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length.
-fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
+/// The unit is the rules' unit, or a cut of it no shorter than `min_cut` (or, in a levelling
+/// course, cut to a height of at least `levelling_min`); whole only at length and height.
+fn against_the_unit_size(spec: &TaskSpec, gauge: &GaugeRules, u: &SpecUnit, r: &mut Report) {
     let rules = &spec.asmrep;
     let id = &u.id;
     let size = u.size.map(mm);
@@ -289,13 +292,18 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
             ),
         );
     }
-    if (size[1] - block.width).abs() > TOL || (size[2] - block.height).abs() > TOL {
+    let full_height = (size[2] - block.height).abs() <= TOL;
+    let levelling = u.kind == SpecKind::Cut && size[2] >= gauge.levelling_min - TOL && size[2] < block.height;
+    if (size[1] - block.width).abs() > TOL || !(full_height || levelling) {
         r.fail(
             Code::E0607,
-            format!("unit {id} is not as wide and high as the unit"),
+            format!(
+                "unit {id} is not as wide as the unit, or neither as high as it nor a levelling course's cut of at least {}",
+                in_message(gauge.levelling_min)
+            ),
         );
     }
-    let whole = (size[0] - block.length).abs() <= TOL;
+    let whole = (size[0] - block.length).abs() <= TOL && full_height;
     match u.kind {
         SpecKind::Whole if !whole => r.fail(
             Code::E0607,
@@ -313,74 +321,173 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, r: &mut Report) {
     }
 }
 
-/// Units by course, each sorted by x, for every course that fits in the wall: course 0 on
-/// the base, each next one a bed joint higher. A course with no units must be accounted for by
-/// openings and gaps, which [`partition`] checks like any other.
-fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<(u32, Vec<usize>)> {
-    let rules = &spec.asmrep;
-    let module = rules.block.height + rules.pattern.bed_joint;
-    let count = |slack: f64| {
-        ((mm(spec.wall.height) - rules.block.height + slack) / module)
-            .floor()
-            .max(-1.0) as i64
-            + 1
-    };
-    let fitting = count(TOL);
-    // A top course that overshoots the wall by less than the tolerance may be laid or left out:
-    // the spec's rounding cannot tell which side of the top it is on.
-    let certain = count(-TOL);
-    let mut out: Vec<(u32, Vec<usize>)> = (0..fitting.max(0) as u32).map(|c| (c, Vec::new())).collect();
+/// A course of the spec: its units, sorted by x, and its height band, mm.
+struct Course {
+    course: u32,
+    members: Vec<usize>,
+    z: [f64; 2],
+}
+
+/// The spec's courses, from course 0 to the highest with a unit or a gap, and those over it
+/// that certainly fit at the nominal pitch. A course's band is its units', which must all lie
+/// at one height; course 0 lies on the base, and each next one a bed joint inside
+/// `bed_joint_range` higher (the gauge rod's contract). A course with only gaps lies where they
+/// say; one with neither, where the courses around it leave room: it must be accounted for by
+/// openings, which [`partition`] checks like any other.
+fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<Course> {
+    let gauge = GaugeRules::new(&spec.asmrep);
+    let highest = spec
+        .units
+        .iter()
+        .map(|u| u.course)
+        .chain(spec.gaps.iter().map(|g| g.course))
+        .max();
+    let mut out: Vec<Course> = (0..highest.map_or(0, |c| c + 1))
+        .map(|course| Course {
+            course,
+            members: Vec::new(),
+            z: [0.0; 2],
+        })
+        .collect();
     for (i, u) in spec.units.iter().enumerate() {
-        match out.get_mut(u.course as usize) {
-            Some((_, members)) => members.push(i),
-            None => r.fail(
-                Code::E0609,
-                format!(
-                    "unit {} is in course {}; only {fitting} courses fit in the wall",
-                    u.id, u.course
-                ),
-            ),
-        }
+        out[u.course as usize].members.push(i);
     }
-    for g in &spec.gaps {
-        if g.course as i64 >= fitting {
-            r.fail(
-                Code::E0609,
-                format!(
-                    "a gap is declared in course {}; only {fitting} courses fit in the wall",
-                    g.course
-                ),
-            );
-        }
-    }
-    while out.len() as i64 > certain
-        && out
-            .last()
-            .is_some_and(|(c, members)| members.is_empty() && !spec.gaps.iter().any(|g| g.course == *c))
-    {
-        out.pop();
-    }
-    for (c, members) in out.iter_mut() {
+    let mut known = vec![false; out.len()];
+    for course in out.iter_mut() {
+        let members = &mut course.members;
         members.sort_by(|&a, &b| spec.units[a].local.x_min.total_cmp(&spec.units[b].local.x_min));
-        let z0 = *c as f64 * module;
-        for &i in members.iter() {
-            let b = local_box(&spec.units[i]);
-            if (b.z[0] - z0).abs() > TOL {
+        // Its units and its gaps say where it lies, and must agree.
+        let units = members.iter().map(|&i| {
+            let u = &spec.units[i];
+            (format!("unit {}", u.id), local_box(u).z)
+        });
+        let gaps = spec.gaps.iter().filter(|g| g.course == course.course).map(|g| {
+            let at = format!("the gap at x = {} mm", figure_in_message(mm(g.x_min)));
+            (at, [mm(g.z_min), mm(g.z_max)])
+        });
+        for (what, z) in units.chain(gaps) {
+            if !known[course.course as usize] {
+                (course.z, known[course.course as usize]) = (z, true);
+            } else if (z[0] - course.z[0]).abs() > TOL || (z[1] - course.z[1]).abs() > TOL {
                 r.fail(
                     Code::E0609,
                     format!(
-                        "unit {} starts at z = {}; course {c} lies at {} (bed joints of {})",
-                        spec.units[i].id,
-                        in_message(b.z[0]),
-                        in_message(z0),
-                        in_message(rules.pattern.bed_joint)
+                        "{what} lies at z = {} .. {} mm; course {} at {} .. {} mm",
+                        figure_in_message(z[0]),
+                        figure_in_message(z[1]),
+                        course.course,
+                        figure_in_message(course.z[0]),
+                        figure_in_message(course.z[1])
                     ),
                 );
             }
         }
     }
+    // The courses without units between those with units, and over the last.
+    let mut below: Option<usize> = None;
+    for c in 0..out.len() {
+        if !known[c] {
+            continue;
+        }
+        let first = below.map_or(0, |b| b + 1);
+        let from = below.map_or(0.0, |b| out[b].z[1]);
+        let joints = c - first + usize::from(below.is_some());
+        let room = out[c].z[0] - from;
+        let bands = spread(&gauge, from, below.is_some(), room, joints, c - first, c, r);
+        for (k, z) in bands.into_iter().enumerate() {
+            out[first + k].z = z;
+        }
+        below = Some(c);
+    }
+    let first = below.map_or(0, |b| b + 1);
+    let (from, after_top) = below.map_or((0.0, false), |b| (out[b].z[1], true));
+    let height = mm(spec.wall.height);
+    // A top course that overshoots the wall by less than the tolerance may be laid or left
+    // out: the spec's rounding cannot tell which side of the top it is on.
+    let pitch = gauge.unit_height + gauge.bed_joint;
+    let lowest_top = from + if after_top { pitch } else { gauge.unit_height };
+    let fit = ((height - TOL - lowest_top) / pitch).floor().max(-1.0) + 1.0;
+    while out.len() < first + fit as usize {
+        out.push(Course {
+            course: out.len() as u32,
+            members: Vec::new(),
+            z: [0.0; 2],
+        });
+    }
+    let m = out.len() - first;
+    let joints = (m + usize::from(after_top)).saturating_sub(1);
+    // At the nominal pitch where they fit under the top, else as the room under it allows.
+    let nominal = m as f64 * gauge.unit_height + joints as f64 * gauge.bed_joint;
+    let room = nominal.min(height - from);
+    let bands = spread(&gauge, from, after_top, room, joints, m, out.len(), r);
+    for (k, z) in bands.into_iter().enumerate() {
+        out[first + k].z = z;
+    }
     r.summary.courses = out.len();
     out
+}
+
+/// The bands of `m` courses without units in the `room` over `from` (a course's top, which a
+/// bed joint follows, or the base), with `joints` bed joints: whole units at equal joints as
+/// near the nominal as the room allows, else lower courses at the least joint. `next` is the
+/// course over them, for the failure that they do not fit.
+#[allow(clippy::too_many_arguments)]
+fn spread(
+    gauge: &GaugeRules,
+    from: f64,
+    after_top: bool,
+    room: f64,
+    joints: usize,
+    m: usize,
+    next: usize,
+    r: &mut Report,
+) -> Vec<[f64; 2]> {
+    let range = gauge.bed_joint_range;
+    let h = gauge.unit_height;
+    let least = m as f64 * gauge.levelling_min.min(h) + joints as f64 * range.min;
+    let most = m as f64 * h + joints as f64 * range.max;
+    if room < least - TOL || room > most + TOL {
+        let message = if m == 0 && joints == 0 {
+            format!(
+                "course {next} starts {} above the base, not on it",
+                in_message(room)
+            )
+        } else if m == 0 {
+            format!(
+                "the bed joint under course {next} is {}, outside bed_joint_range {} .. {} mm",
+                in_message(room),
+                figure_in_message(range.min),
+                figure_in_message(range.max)
+            )
+        } else {
+            format!(
+                "courses {} to {} have no units, and the {} under course {next} cannot hold them with bed joints of {} .. {} mm",
+                next - m,
+                next - 1,
+                in_message(room),
+                figure_in_message(range.min),
+                figure_in_message(range.max)
+            )
+        };
+        r.fail(Code::E0609, message);
+    }
+    if m == 0 {
+        return Vec::new();
+    }
+    let joint = if joints == 0 {
+        0.0
+    } else {
+        ((room - m as f64 * h) / joints as f64).clamp(range.min, range.max)
+    };
+    let height = (room - joints as f64 * joint) / m as f64;
+    let mut z = from + if after_top { joint } else { 0.0 };
+    (0..m)
+        .map(|_| {
+            let band = [z, z + height];
+            z += height + joint;
+            band
+        })
+        .collect()
 }
 
 fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
@@ -419,22 +526,25 @@ type Stretch = (f64, f64, Piece);
 
 /// Along each course, [0, L] must be exactly units, head joints (between two units, inside
 /// J_range), openings (where they meet the course) and the declared gaps.
-fn partition(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {
-    let mut pieces = units_and_openings(spec, course, members);
+fn partition(spec: &TaskSpec, band: &Course, r: &mut Report) {
+    let course = band.course;
+    let mut pieces = units_and_openings(spec, band);
+    let height = band.z[1] - band.z[0];
     for (g, gap) in spec.gaps.iter().enumerate().filter(|(_, g)| g.course == course) {
         gap_kind_allows(spec, course, gap, r);
         pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
-        r.summary.gap_area += (gap.x_max - gap.x_min) * spec.asmrep.block.height / 1000.0;
+        r.summary.gap_area += (gap.x_max - gap.x_min) * height / 1000.0;
     }
     pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     let merged = merge_openings(pieces);
-    walk_course(spec, course, &merged, r);
+    walk_course(spec, course, height, &merged, r);
 }
 
 /// The course's units, and the openings where they cut it (clipped to the wall).
-fn units_and_openings(spec: &TaskSpec, course: u32, members: &[usize]) -> Vec<Stretch> {
+fn units_and_openings(spec: &TaskSpec, band: &Course) -> Vec<Stretch> {
     let length = mm(spec.wall.length);
-    let mut pieces: Vec<Stretch> = members
+    let mut pieces: Vec<Stretch> = band
+        .members
         .iter()
         .map(|&i| {
             let b = local_box(&spec.units[i]);
@@ -442,7 +552,7 @@ fn units_and_openings(spec: &TaskSpec, course: u32, members: &[usize]) -> Vec<St
         })
         .collect();
     for o in &spec.wall.openings {
-        if cuts_course(spec, o, course, members) {
+        if cuts_course(spec, o, band) {
             pieces.push((mm(o.x_min).max(0.0), mm(o.x_max).min(length), Piece::Opening));
         }
     }
@@ -487,7 +597,7 @@ fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
 
 /// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
 /// left empty or covered twice, and all of it adding up to the wall's length.
-fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report) {
+fn walk_course(spec: &TaskSpec, course: u32, height: f64, merged: &[Stretch], r: &mut Report) {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;
     let length = mm(spec.wall.length);
@@ -510,7 +620,7 @@ fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report)
                         ),
                     );
                 }
-                r.summary.joint_area += space * rules.block.height / 1e6;
+                r.summary.joint_area += space * height / 1e6;
                 covered += space;
             }
             _ if space > TOL => r.fail(
@@ -529,7 +639,7 @@ fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report)
         }
         covered += x1 - x0.max(cursor.0);
         if piece == Piece::Opening {
-            r.summary.opening_area += (x1 - x0) * rules.block.height / 1e6;
+            r.summary.opening_area += (x1 - x0) * height / 1e6;
         }
         cursor = (cursor.0.max(x1), Some(piece));
     }
@@ -557,9 +667,10 @@ fn walk_course(spec: &TaskSpec, course: u32, merged: &[Stretch], r: &mut Report)
 
 /// Units + head joints + openings + gaps in the courses, plus the bed joints and the top, must
 /// make up the wall face.
-fn area_balance(spec: &TaskSpec, r: &mut Report) {
+fn area_balance(spec: &TaskSpec, courses: &[Course], r: &mut Report) {
     let s = &mut r.summary;
-    let course_face = s.courses as f64 * spec.asmrep.block.height / 1000.0 * spec.wall.length;
+    let heights: f64 = courses.iter().map(|c| c.z[1] - c.z[0]).sum();
+    let course_face = heights / 1000.0 * spec.wall.length;
     s.bed_area = s.wall_area - course_face;
     let total = s.unit_area + s.joint_area + s.opening_area + s.gap_area + s.bed_area;
     if (total - s.wall_area).abs() > 1e-6 * (1.0 + s.units as f64) {
@@ -571,23 +682,24 @@ fn area_balance(spec: &TaskSpec, r: &mut Report) {
     }
 }
 
-/// The least height overlap, mm, by which an opening cuts a course (the spec's contract, as the
-/// compiler applies it).
-const CUT_OVERLAP: f64 = 0.01;
+/// The least height overlap, mm, by which an opening cuts a course: the gauge rod's tolerance
+/// (the spec's contract, as the compiler applies it).
+fn cut_overlap(spec: &TaskSpec) -> f64 {
+    GaugeRules::new(&spec.asmrep).tolerance
+}
 
-/// Whether opening `o` cuts course `course` (whose units are `members`). Near the threshold,
-/// where rounding cannot tell, the course's units decide: it is cut if none of them lies across
-/// the opening.
-fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: u32, members: &[usize]) -> bool {
-    let rules = &spec.asmrep;
-    let z0 = course as f64 * (rules.block.height + rules.pattern.bed_joint);
-    let z_overlap = overlap([mm(o.z_min), mm(o.z_max)], [z0, z0 + rules.block.height]);
-    if z_overlap > CUT_OVERLAP + TOL {
+/// Whether opening `o` cuts the course `band`. Near the threshold, where rounding cannot tell,
+/// the course's units decide: it is cut if none of them lies across the opening.
+fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, band: &Course) -> bool {
+    let z_overlap = overlap([mm(o.z_min), mm(o.z_max)], band.z);
+    let threshold = cut_overlap(spec);
+    if z_overlap > threshold + TOL {
         true
-    } else if z_overlap < CUT_OVERLAP - TOL {
+    } else if z_overlap < threshold - TOL {
         false
     } else {
-        !members
+        !band
+            .members
             .iter()
             .any(|&i| overlap(local_box(&spec.units[i]).x, [mm(o.x_min), mm(o.x_max)]) > TOL)
     }
@@ -612,7 +724,7 @@ fn carries(overlap: f64) -> Option<bool> {
 
 /// Recomputes what carries each unit and checks the declared `supports` and `lintel`; returns
 /// what carries each unit.
-fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> Vec<Vec<usize>> {
+fn supports(spec: &TaskSpec, courses: &[Course], r: &mut Report) -> Vec<Vec<usize>> {
     let mut carried_by = vec![Vec::new(); spec.units.len()];
     let ids: HashMap<&str, usize> = spec
         .units
@@ -620,14 +732,15 @@ fn supports(spec: &TaskSpec, courses: &[(u32, Vec<usize>)], r: &mut Report) -> V
         .enumerate()
         .map(|(i, u)| (u.id.as_str(), i))
         .collect();
-    for (k, (c, members)) in courses.iter().enumerate() {
-        let below: &[usize] = if k > 0 { &courses[k - 1].1 } else { &[] };
-        for &i in members {
+    for (k, course) in courses.iter().enumerate() {
+        let below = k.checked_sub(1).map(|b| &courses[b]);
+        let below_members: &[usize] = below.map_or(&[], |b| &b.members);
+        for &i in &course.members {
             let u = &spec.units[i];
             let declared = declared_supports(u, &ids, r);
-            carried_by[i] = units_under(spec, i, below, &declared, r);
+            carried_by[i] = units_under(spec, i, below_members, &declared, r);
             declared_in_course_below(spec, u, &declared, r);
-            lintel_under(spec, *c, below, u, r);
+            lintel_under(spec, below, u, r);
         }
     }
     carried_by
@@ -703,14 +816,13 @@ fn declared_in_course_below(spec: &TaskSpec, u: &SpecUnit, declared: &[usize], r
     }
 }
 
-/// The opening under `u` (in course `course`, over the units `below`), if one carries it on a
-/// lintel, checked against its `lintel`; where rounding cannot tell, the declaration decides.
-fn lintel_under(spec: &TaskSpec, course: u32, below: &[usize], u: &SpecUnit, r: &mut Report) {
+/// The opening under `u` (over the course `below`), if one carries it on a lintel, checked against its `lintel`; where rounding cannot tell, the declaration decides.
+fn lintel_under(spec: &TaskSpec, below: Option<&Course>, u: &SpecUnit, r: &mut Report) {
     let b = local_box(u);
     let mut lintel = None::<Option<&str>>;
-    if course > 0 {
+    if let Some(below) = below {
         for o in &spec.wall.openings {
-            if !cuts_course(spec, o, course - 1, below) {
+            if !cuts_course(spec, o, below) {
                 continue;
             }
             match carries(overlap([mm(o.x_min), mm(o.x_max)], b.x)) {

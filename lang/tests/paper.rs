@@ -2,7 +2,8 @@
 //! against the one ElemRep of its model (the golden cases `tests/compile/paper_*`).
 
 use asmrep::asmrep::{AsmRep, RuleSpans};
-use asmrep::compile::{compile, input, UnitKind, WallLayout};
+use asmrep::compile::grid::GaugeRules;
+use asmrep::compile::{compile, input, CourseKind, UnitKind, WallLayout};
 use asmrep::{ElemRep, SourceFile};
 use std::path::PathBuf;
 
@@ -47,15 +48,21 @@ fn course(layout: &WallLayout, c: usize) -> Vec<(i64, i64)> {
         .collect()
 }
 
+/// The gauge rod's tolerance in case `name`'s rules: an opening edge that close to a course
+/// line cuts nothing.
+fn tolerance(name: &str) -> f64 {
+    GaugeRules::new(&inputs(name).0).tolerance
+}
+
 /// Courses that no opening cuts.
-fn uncut_courses(layout: &WallLayout) -> Vec<usize> {
+fn uncut_courses(layout: &WallLayout, tolerance: f64) -> Vec<usize> {
     (0..layout.courses.len())
         .filter(|&c| {
             let band = &layout.courses[c];
             !layout
                 .openings
                 .iter()
-                .any(|o| o.meets_band(band.z_min, band.z_max))
+                .any(|o| o.meets_band(band.z_min, band.z_max, tolerance))
         })
         .collect()
 }
@@ -102,7 +109,7 @@ fn the_four_configurations_share_one_identical_elemrep() {
 #[test]
 fn stack_bond_keeps_the_same_phase_in_every_course() {
     let a = layout(CASES[0]);
-    let uncut = uncut_courses(&a);
+    let uncut = uncut_courses(&a, tolerance(CASES[0]));
     assert!(uncut.len() > 10);
     for &c in &uncut {
         assert_eq!(course(&a, c), course(&a, 0), "course {c}");
@@ -127,7 +134,7 @@ fn stack_bond_keeps_the_same_phase_in_every_course() {
 #[test]
 fn running_bond_alternates_by_half_a_unit() {
     let b = layout(CASES[1]);
-    let uncut = uncut_courses(&b);
+    let uncut = uncut_courses(&b, tolerance(CASES[1]));
     for &c in &uncut {
         let same_parity = if c % 2 == 0 { 0 } else { 1 };
         assert_eq!(course(&b, c), course(&b, same_parity), "course {c}");
@@ -150,8 +157,10 @@ fn bond_type_changes_the_decomposition_between_a_and_b() {
     // Stack bond meets the jambs in the same phase in every course: one pattern of cuts and no
     // voids beside them. Running bond alternates: two patterns, and voids where a jamb falls in
     // a head joint or a sliver is dropped.
+    let tol = tolerance(CASES[0]);
+    assert_eq!(tol, tolerance(CASES[1]));
     let cut_courses = |l: &WallLayout| -> Vec<usize> {
-        let uncut = uncut_courses(l);
+        let uncut = uncut_courses(l, tol);
         (0..l.courses.len()).filter(|c| !uncut.contains(c)).collect()
     };
     let patterns = |l: &WallLayout| {
@@ -234,7 +243,13 @@ fn finish_face_layout_starts_flush_with_a_whole_unit_at_the_face_in_every_course
         for k in (0..d.courses.len()).filter(|k| k % 2 == 0) {
             let r = &d.courses[k].units;
             let last = &d.units[r.end as usize - 1];
-            assert_eq!(last.kind, UnitKind::Whole, "course {k}");
+            // A levelling course's units are cut to height, at full length.
+            let kind = match d.courses[k].kind {
+                CourseKind::Regular => UnitKind::Whole,
+                CourseKind::Levelling => UnitKind::Cut,
+            };
+            assert_eq!(last.kind, kind, "course {k}");
+            assert!((last.x[1] - last.x[0] - d.unit_length).abs() < 1e-6, "course {k}");
             assert!(
                 (last.x[1] - (face - shift)).abs() < 1e-6,
                 "course {k} ends at {}",

@@ -1,9 +1,12 @@
 //! Property tests: for random walls, openings and rules, every compiled spec passes the
-//! independent verifier and compiling twice gives the same bytes; and the verifier rejects
-//! specs that are corrupted on purpose.
+//! independent verifier and compiling twice gives the same bytes, and the gauge rod meets the
+//! course lines it does not report; and the verifier rejects specs that are corrupted on
+//! purpose.
 
 use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Mode, RuleSpans};
-use asmrep::compile::compile;
+use asmrep::compile::grid::{Band, CourseGrid, Edge, GaugeRules, Levelling, WallTop};
+use asmrep::compile::openings::local_openings;
+use asmrep::compile::{compile, CourseKind};
 use asmrep::elem::{ElemRep, Opening, Reference, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::spec::{SpecKind, TaskSpec};
@@ -265,5 +268,79 @@ proptest! {
         let b = spec.sequence.iter().position(|s| *s == support).unwrap();
         spec.sequence.swap(a, b);
         prop_assert!(codes(&spec).contains(&Code::E0617), "{:?}", codes(&spec));
+    }
+}
+
+prop_compose! {
+    /// The gauge rod's rules over random rules: any bed-joint range around the bed joint, any
+    /// levelling place and least height, tolerance, top and lintel height.
+    fn gauge_strategy()(
+        rules in rules_strategy(),
+        below in 0.0..5.0f64,
+        above in 0.0..8.0f64,
+        least in 0.1..0.9f64,
+        tolerance in 0.5..10.0f64,
+        at_top in any::<bool>(),
+        open in any::<bool>(),
+        lintel in 0..3usize,
+    ) -> (AsmRep, GaugeRules) {
+        let mut g = GaugeRules::new(&rules);
+        g.bed_joint_range.min = (g.bed_joint - below).max(0.0);
+        g.bed_joint_range.max = g.bed_joint + above;
+        g.levelling_min = least * g.unit_height;
+        g.tolerance = tolerance;
+        g.levelling = if at_top { Levelling::Top } else { Levelling::Base };
+        g.top = if open { WallTop::Open } else { WallTop::Closed };
+        g.lintel_courses = lintel;
+        (rules, g)
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 400, ..ProptestConfig::default() })]
+
+    /// Every sill, head and top the gauge rod did not report as left off is a course line
+    /// within the tolerance; every bed joint is inside its range, every course of the unit's
+    /// height or a levelling course no lower than levelling_min, and no course above the top.
+    #[test]
+    fn the_gauge_rod_meets_every_line_it_does_not_report(
+        (rules, g) in gauge_strategy(),
+        elem in elem_strategy(),
+    ) {
+        let height = elem.wall.height;
+        prop_assume!(rules.block.height <= height);
+        let openings = local_openings(&elem, &mut Vec::new());
+        let grid = CourseGrid::new(&g, height, &openings);
+        let bands = grid.bands();
+        prop_assert!(!bands.is_empty());
+        prop_assert!(bands[0].z_min.abs() <= 1e-9);
+        prop_assert!(grid.top() <= height + 1e-6, "{} over {height}", grid.top());
+        for pair in bands.windows(2) {
+            let joint = pair[1].z_min - pair[0].z_max;
+            let range = g.bed_joint_range;
+            prop_assert!(joint >= range.min - 1e-6 && joint <= range.max + 1e-6, "joint {joint} in {range:?}");
+        }
+        for b in bands {
+            let h = b.z_max - b.z_min;
+            match b.kind {
+                CourseKind::Regular => prop_assert!((h - g.unit_height).abs() <= 1e-6),
+                CourseKind::Levelling => prop_assert!(h >= g.levelling_min - 1e-6 && h < g.unit_height, "{h}"),
+            }
+        }
+        let missed = |edge: Edge| grid.missed.iter().any(|m| m.edges.contains(&edge));
+        let near = |z: f64, line: fn(&Band) -> f64| bands.iter().any(|b| (line(b) - z).abs() <= g.tolerance + 1e-6);
+        for (i, o) in openings.iter().enumerate() {
+            if o.z_min > g.tolerance && !missed(Edge::Sill(i)) {
+                prop_assert!(near(o.z_min, |b| b.z_max), "sill {i} at {}", o.z_min);
+            }
+            if o.z_max < height - g.tolerance && !missed(Edge::Head(i)) {
+                // Under an open top, the space over a head may hold no course.
+                let open_over = g.top == WallTop::Open && grid.top() <= o.z_max + g.tolerance;
+                prop_assert!(near(o.z_max, |b| b.z_min) || open_over, "head {i} at {}", o.z_max);
+            }
+        }
+        if g.top == WallTop::Closed && !missed(Edge::WallTop) {
+            prop_assert!(height - grid.top() <= g.tolerance + 1e-6, "top {} of {height}", grid.top());
+        }
     }
 }

@@ -7,14 +7,14 @@
 //! has seen.
 
 use super::edge::Outcome;
-use super::grid::CourseGrid;
+use super::grid::{Band, CourseGrid, Edge, Unmet, WallTop};
 use super::openings::{LocalOpening, Sliver};
 use super::{Course, Unit, EPS};
 use crate::asmrep::{AsmRep, RulePath, RuleSpans, ASMREP_FORMAT};
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ElemRep, Opening, Wall};
-use crate::format_length::in_message;
+use crate::format_length::{figure_in_message, in_message};
 
 /// More units than this in one wall is a unit or geometry mistake (metres read as mm); refusing
 /// it keeps the compiler from exhausting memory.
@@ -291,65 +291,181 @@ pub fn after_layout(
     facts: &LayoutFacts,
     out: &mut Vec<Diagnostic>,
 ) {
-    let joint = rules.pattern.bed_joint;
-    let on_line = |gap: f64| gap.abs() <= EPS || (gap - joint).abs() <= EPS;
-    let top_gap = elem.wall.height - facts.grid.top();
-    if facts.grid.count > 0 && !on_line(top_gap) {
-        let mut d = Diagnostic::warning(
-            Code::W0511,
-            spans.get(RulePath::PatternBedJoint),
-            format!(
-                "the top course does not reach the top of wall {}: {} courses end at {}, leaving {} below {}",
-                elem.wall.id,
-                facts.grid.count,
-                in_message(facts.grid.top()),
-                in_message(top_gap),
-                in_message(elem.wall.height)
-            ),
-        )
-        .with_hint("fill the gap at the top (a packed joint), or adjust the bed joint to divide the height");
-        // Rules given without their text have no place to show the unit height at.
-        if let Some(height) = spans.get(RulePath::BlockHeight) {
-            d = d.with_label(height, "the course module is the unit height plus the bed joint");
-        }
-        out.push(d);
-    }
+    gauge_reports(spans, elem, facts, out);
+    top_gap(spans, elem, facts.grid, out);
     for o in facts.openings {
-        opening_lines(rules, spans, elem, facts.grid, o, out);
+        opening_lines(spans, elem, facts.grid, o, out);
     }
     slivers(rules, spans, facts, out);
     edge_failures(spans, facts.outcomes, out);
     unsupported(spans, facts, out);
 }
 
-/// A sill or head off the course lines leaves a gap between the opening and the courses.
+/// The widest vertical gap, mm, that is no gap: an edge within the tolerance of a course line,
+/// or a bed joint's width under a sill or over a head.
+fn gap_allowed(grid: &CourseGrid) -> f64 {
+    grid.rules.tolerance.max(grid.rules.bed_joint_range.max) + EPS
+}
+
+/// `the sill of O-1 and the sill of O-2`, `the top of wall W-1`.
+fn edges_named(edges: &[Edge], openings: &[LocalOpening], wall: &str) -> String {
+    let names: Vec<String> = edges
+        .iter()
+        .map(|e| match *e {
+            Edge::Sill(i) => format!("the sill of {}", openings[i].id),
+            Edge::Head(i) => format!("the head of {}", openings[i].id),
+            Edge::WallTop => format!("the top of wall {wall}"),
+        })
+        .collect();
+    names.join(" and ")
+}
+
+/// What the gauge rod did: joints spread or levelling courses laid to meet a line (reports), and
+/// the opening edges it left off (warnings).
+fn gauge_reports(spans: &RuleSpans, elem: &ElemRep, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
+    let (grid, wall) = (facts.grid, &elem.wall.id);
+    let g = &grid.rules;
+    for s in &grid.stretches {
+        let what = edges_named(&s.edges, facts.openings, wall);
+        let joints = if s.joints == 0 {
+            String::new()
+        } else {
+            format!(", with bed joints of {},", in_message(s.joint))
+        };
+        if !s.levelling.is_empty() {
+            let k = s.levelling.len();
+            let (courses, plural) = if k == 1 {
+                ("a levelling course", "")
+            } else {
+                ("levelling courses", "s")
+            };
+            out.push(Diagnostic::info(
+                Code::W0522,
+                spans.get(RulePath::BlockHeight),
+                format!(
+                    "{}{courses} of units cut to {} (course{plural} {}){joints} put{} {what} on a course line at {}",
+                    if k == 1 { String::new() } else { format!("{k} ") },
+                    in_message(s.levelling_height),
+                    course_list(s.levelling.clone()),
+                    if k == 1 { "s" } else { "" },
+                    in_message(s.line)
+                ),
+            ));
+        } else if s.joints > 0 && (s.joint - g.bed_joint).abs() > EPS {
+            out.push(Diagnostic::info(
+                Code::W0521,
+                spans.get(RulePath::PatternBedJoint),
+                format!(
+                    "bed joints of {} in courses {} put {what} on a course line at {}",
+                    in_message(s.joint),
+                    course_list(s.courses.clone()),
+                    in_message(s.line)
+                ),
+            ));
+        }
+    }
+    for m in &grid.missed {
+        let edges: Vec<Edge> = m.edges.iter().copied().filter(|e| *e != Edge::WallTop).collect();
+        if edges.is_empty() {
+            continue;
+        }
+        let why = match m.why {
+            Unmet::NoFit { from, distance } => format!(
+                "the {} from the course line at {} is filled neither by courses of {} with bed joints of {} .. {} nor by levelling courses of at least {}",
+                in_message(distance.abs()),
+                in_message(from),
+                in_message(g.unit_height),
+                figure_in_message(g.bed_joint_range.min),
+                in_message(g.bed_joint_range.max),
+                in_message(g.levelling_min)
+            ),
+            Unmet::BlocksTop => format!("on it, no courses would reach the top of wall {wall}"),
+        };
+        out.push(
+            Diagnostic::warning(
+                Code::W0523,
+                spans.get(RulePath::PatternBedJoint),
+                format!(
+                    "the gauge rod leaves {} (z = {}) off the course lines: {why}",
+                    edges_named(&edges, facts.openings, wall),
+                    in_message(m.z)
+                ),
+            )
+            .with_hint("the courses there are cut around the opening; widen bed_joint_range, lower levelling_min, or move the opening"),
+        );
+    }
+}
+
+/// The gap between the top course and the wall's top: reported when the rules leave the top
+/// open, a warning where the gauge rod could not close it.
+fn top_gap(spans: &RuleSpans, elem: &ElemRep, grid: &CourseGrid, out: &mut Vec<Diagnostic>) {
+    let gap = elem.wall.height - grid.top();
+    if grid.count == 0 || gap <= gap_allowed(grid) {
+        return;
+    }
+    let ends = format!(
+        "{} courses end at {}, {} below the top of wall {} ({})",
+        grid.count,
+        in_message(grid.top()),
+        in_message(gap),
+        elem.wall.id,
+        in_message(elem.wall.height)
+    );
+    if grid.rules.top == WallTop::Open {
+        out.push(Diagnostic::info(
+            Code::W0524,
+            spans.get(RulePath::PatternBedJoint),
+            format!("the top is left open, as the rules ask: {ends}"),
+        ));
+        return;
+    }
+    let g = &grid.rules;
+    let mut d = Diagnostic::warning(
+        Code::W0511,
+        spans.get(RulePath::PatternBedJoint),
+        format!("the courses do not reach the top: {ends}"),
+    )
+    .with_hint(format!(
+        "neither bed joints of {} .. {} nor levelling courses of at least {} close it: widen bed_joint_range, lower levelling_min, or fill the gap (a packed joint)",
+        figure_in_message(g.bed_joint_range.min),
+        in_message(g.bed_joint_range.max),
+        in_message(g.levelling_min)
+    ));
+    // Rules given without their text have no place to show the unit height at.
+    if let Some(height) = spans.get(RulePath::BlockHeight) {
+        d = d.with_label(height, "the courses are the unit height plus a bed joint");
+    }
+    out.push(d);
+}
+
+/// A sill or head that is not on a course line leaves a gap between the opening and the
+/// courses. A course within the tolerance of the edge is not cut by the opening, so it counts
+/// as under the sill (or over the head), as the cutting decides.
 fn opening_lines(
-    rules: &AsmRep,
     spans: &RuleSpans,
     elem: &ElemRep,
     grid: &CourseGrid,
     o: &LocalOpening,
     out: &mut Vec<Diagnostic>,
 ) {
-    let joint = rules.pattern.bed_joint;
-    let on_line = |gap: f64| gap.abs() <= EPS || (gap - joint).abs() <= EPS;
-    let lines = |z: f64| {
-        let below = (z / grid.module).floor() * grid.module;
-        format!(
-            "the nearest course lines are {} and {}",
-            in_message(below),
-            in_message(below + grid.module)
-        )
+    let tol = grid.rules.tolerance;
+    let bands = grid.bands();
+    let lines = |z: f64, of: fn(&Band) -> f64| {
+        let below = bands.iter().rev().map(of).find(|&l| l <= z);
+        let above = bands.iter().map(of).find(|&l| l > z);
+        let shown: Vec<String> = below.into_iter().chain(above).map(in_message).collect();
+        format!("the nearest course lines are at {}", shown.join(" and "))
     };
-    if o.z_min > EPS {
-        // The highest course entirely below the sill.
-        let under = (0..grid.count)
+    if o.z_min > tol {
+        // The highest course the opening does not cut under the sill.
+        let top = bands
+            .iter()
             .rev()
-            .map(|c| grid.band(c))
-            .find(|b| b.1 <= o.z_min + EPS);
-        let top = under.map_or(0.0, |b| b.1);
+            .map(|b| b.z_max)
+            .find(|&z| z <= o.z_min + tol)
+            .unwrap_or(0.0);
         let gap = o.z_min - top;
-        if !on_line(gap) {
+        if gap > gap_allowed(grid) {
             out.push(
                 Diagnostic::warning(
                     Code::W0512,
@@ -362,17 +478,14 @@ fn opening_lines(
                         in_message(gap)
                     ),
                 )
-                .with_hint(lines(o.z_min)),
+                .with_hint(lines(o.z_min, |b| b.z_max)),
             );
         }
     }
-    if o.z_max < elem.wall.height - EPS {
-        let over = (0..grid.count)
-            .map(|c| grid.band(c))
-            .find(|b| b.0 >= o.z_max - EPS);
-        if let Some((bottom, _)) = over {
+    if o.z_max < elem.wall.height - tol {
+        if let Some(bottom) = bands.iter().map(|b| b.z_min).find(|&z| z >= o.z_max - tol) {
             let gap = bottom - o.z_max;
-            if !on_line(gap) {
+            if gap > gap_allowed(grid) {
                 out.push(
                     Diagnostic::warning(
                         Code::W0513,
@@ -385,7 +498,7 @@ fn opening_lines(
                             in_message(gap)
                         ),
                     )
-                    .with_hint(lines(o.z_max)),
+                    .with_hint(lines(o.z_max, |b| b.z_min)),
                 );
             }
         }

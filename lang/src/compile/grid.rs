@@ -1,11 +1,18 @@
 //! Step 2, the layout line and the course grid.
 //!
 //! The layout line `x_ref` is where the pattern is locked to the wall; the tiling direction
-//! says which way linear tiling runs and which way course offsets shift. Courses are stacked
-//! from the base at `m_z = h_u + j_b` without vertical cutting.
+//! says which way linear tiling runs and which way course offsets shift.
+//!
+//! The course grid is the gauge rod (*Schichtenmaß*): course heights are chosen so that sills
+//! (a course's top), heads (the next course's bottom) and the wall's top fall on course lines.
+//! Between two such lines (a stretch) the difference is spread over the stretch's bed joints
+//! inside `bed_joint_range`; where that cannot reach, levelling courses of units cut to one
+//! height fill it. A line the gauge cannot meet is left off it and reported.
 
 use super::checks;
-use crate::asmrep::{Align, AsmRep, Mode, RuleSpans};
+use super::openings::LocalOpening;
+use super::{CourseKind, EPS};
+use crate::asmrep::{Align, AsmRep, LengthRange, Mode, RuleSpans};
 use crate::diagnostic::Diagnostic;
 use crate::elem::ElemRep;
 
@@ -100,54 +107,685 @@ fn choose_opening(
     Some(first)
 }
 
-/// The courses that fit in the wall height.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CourseGrid {
-    /// m_z = h_u + j_b.
-    pub module: f64,
-    /// h_u.
-    pub unit_height: f64,
-    pub count: usize,
+/// Where a stretch's levelling courses go.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Levelling {
+    /// At the bottom of the stretch (over a head, above the lintel's courses).
+    Base,
+    /// At the top of the stretch, under the line it meets.
+    Top,
 }
 
-impl CourseGrid {
-    pub fn new(rules: &AsmRep, wall_height: f64) -> CourseGrid {
-        let module = rules.block.module_z(&rules.pattern);
-        let unit_height = rules.block.height;
-        let fit = ((wall_height - unit_height + super::EPS) / module).floor();
-        let count = if fit < 0.0 { 0 } else { fit as usize + 1 };
-        CourseGrid {
-            module,
+/// Whether the courses must reach the wall's top.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum WallTop {
+    /// The top course's top is the wall's top.
+    Closed,
+    /// Courses stop at the last one that fits; the space over it is left open (a slab joint).
+    Open,
+}
+
+/// The gauge rod's rules (`layout.gauge`) and what of the other rules it needs, in mm.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GaugeRules {
+    /// h_u.
+    pub unit_height: f64,
+    /// j_b, the nominal bed joint.
+    pub bed_joint: f64,
+    /// Every bed joint stays inside it.
+    pub bed_joint_range: LengthRange,
+    pub levelling: Levelling,
+    /// h' of a levelling course is at least this (and less than h_u).
+    pub levelling_min: f64,
+    /// An opening edge this close to a course line counts as on it.
+    pub tolerance: f64,
+    pub top: WallTop,
+    /// The courses a lintel takes over a head: no levelling course among them.
+    pub lintel_courses: usize,
+}
+
+impl GaugeRules {
+    /// The rules' gauge, with the defaults a mason would pick: bed joints j_b − 2 mm .. j_b + 4
+    /// mm (not below 0), levelling courses at the base and at least h_u / 3, a 3 mm tolerance,
+    /// the top closed, one-course lintels.
+    pub fn new(rules: &AsmRep) -> GaugeRules {
+        // m12-lang: read rules.layout.gauge once it lands
+        let (unit_height, bed_joint) = (rules.block.height, rules.pattern.bed_joint);
+        GaugeRules {
             unit_height,
-            count,
+            bed_joint,
+            bed_joint_range: LengthRange {
+                min: (bed_joint - 2.0).max(0.0),
+                max: bed_joint + 4.0,
+            },
+            levelling: Levelling::Base,
+            levelling_min: unit_height / 3.0,
+            tolerance: 3.0,
+            top: WallTop::Closed,
+            lintel_courses: 1,
         }
+    }
+}
+
+/// A course line the gauge is asked to meet.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Edge {
+    /// Opening `i`'s sill: a course's top.
+    Sill(usize),
+    /// Opening `i`'s head: the bottom of the course over it (the lintel's).
+    Head(usize),
+    /// The wall's top: the top course's top.
+    WallTop,
+}
+
+/// Which face of a course a line is. At one height a course's top lies under the next
+/// course's bottom (a bed joint between), so `Top` sorts first.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Side {
+    Top,
+    Bottom,
+}
+
+impl Edge {
+    fn side(self) -> Side {
+        match self {
+            Edge::Head(_) => Side::Bottom,
+            Edge::Sill(_) | Edge::WallTop => Side::Top,
+        }
+    }
+}
+
+/// One course's height band and kind.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Band {
+    pub z_min: f64,
+    pub z_max: f64,
+    pub kind: CourseKind,
+}
+
+/// How the courses up to one course line the gauge meets were laid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stretch {
+    /// The courses between the line before and this one.
+    pub courses: std::ops::Range<usize>,
+    /// The edges on the line it ends on (several, where they lie within the tolerance).
+    pub edges: Vec<Edge>,
+    /// The course line it ends on, mm.
+    pub line: f64,
+    /// Its bed joints, all equal; how many it has (those under its courses, and the one over
+    /// its last course when it ends under a head).
+    pub joint: f64,
+    pub joints: usize,
+    /// Its levelling courses (empty if none), all cut to `levelling_height`.
+    pub levelling: std::ops::Range<usize>,
+    pub levelling_height: f64,
+}
+
+/// Why the gauge left a course line off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Unmet {
+    /// No courses of whole height with bed joints in range, nor levelling courses, fill the
+    /// `distance` from the course line before it (at `from`).
+    NoFit { from: f64, distance: f64 },
+    /// Meeting it would leave no courses that reach the wall's top over it.
+    BlocksTop,
+}
+
+/// A course line the gauge left off: the courses are cut around the opening there.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Missed {
+    pub edges: Vec<Edge>,
+    /// The height of the line asked for, mm.
+    pub z: f64,
+    pub why: Unmet,
+}
+
+/// The courses of one wall, from the base up: the gauge rod's result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CourseGrid {
+    bands: Vec<Band>,
+    pub count: usize,
+    /// What it was built with; its `tolerance` is the cutting's and the checks' as well.
+    pub rules: GaugeRules,
+    pub stretches: Vec<Stretch>,
+    pub missed: Vec<Missed>,
+}
+
+/// A course line to meet: the edges it stands for, where it may lie and where it should.
+#[derive(Debug, Clone)]
+struct Target {
+    side: Side,
+    edges: Vec<Edge>,
+    lo: f64,
+    hi: f64,
+    at: f64,
+}
+
+/// The line a stretch starts from.
+#[derive(Debug, Clone, Copy)]
+struct Line {
+    z: f64,
+    side: Side,
+    /// Over a head: the lintel's courses come first.
+    head: bool,
+}
+
+/// How one stretch is laid: `courses` courses, `levelling` of them cut to `height`, all
+/// `joints` bed joints `joint`, reaching `reach` above its start.
+#[derive(Debug, Clone, Copy)]
+struct Plan {
+    courses: usize,
+    levelling: usize,
+    height: f64,
+    joint: f64,
+    joints: usize,
+    reach: f64,
+}
+
+/// A levelling course thinner than this is no course; it also bounds the search.
+const LEVELLING_FLOOR: f64 = 1.0;
+
+impl CourseGrid {
+    pub fn new(rules: &GaugeRules, wall_height: f64, openings: &[LocalOpening]) -> CourseGrid {
+        let targets = targets(rules, wall_height, openings);
+        let mut grid = CourseGrid {
+            bands: Vec::new(),
+            count: 0,
+            rules: *rules,
+            stretches: Vec::new(),
+            missed: Vec::new(),
+        };
+        // Each met target with the line its stretch started from and its plan.
+        let mut met: Vec<(usize, Line, Plan)> = Vec::new();
+        let mut from = Line {
+            z: 0.0,
+            side: Side::Bottom,
+            head: false,
+        };
+        let mut t = 0;
+        while t < targets.len() {
+            let target = &targets[t];
+            if let Some(plan) = plan(rules, from, target) {
+                met.push((t, from, plan));
+                from = Line {
+                    z: from.z + plan.reach,
+                    side: target.side,
+                    head: target.side == Side::Bottom,
+                };
+                t += 1;
+                continue;
+            }
+            let is_top = target.edges.contains(&Edge::WallTop);
+            match met.pop() {
+                // The wall's top comes first: give up the line under it instead, and retry.
+                Some((before, start, _)) if is_top => {
+                    grid.missed.push(Missed {
+                        edges: targets[before].edges.clone(),
+                        z: targets[before].at,
+                        why: Unmet::BlocksTop,
+                    });
+                    from = start;
+                }
+                last => {
+                    met.extend(last);
+                    grid.missed.push(Missed {
+                        edges: target.edges.clone(),
+                        z: target.at,
+                        why: Unmet::NoFit {
+                            from: from.z,
+                            distance: target.at - from.z,
+                        },
+                    });
+                    t += 1;
+                }
+            }
+        }
+        grid.missed.sort_by(|a, b| a.z.total_cmp(&b.z));
+        for (t, start, plan) in met {
+            let first = grid.bands.len();
+            let (line, levelling) = lay_stretch(rules, start, targets[t].side, &plan, &mut grid.bands);
+            grid.stretches.push(Stretch {
+                courses: first..grid.bands.len(),
+                edges: targets[t].edges.clone(),
+                line,
+                joint: plan.joint,
+                joints: plan.joints,
+                levelling: first + levelling.start..first + levelling.end,
+                levelling_height: plan.height,
+            });
+        }
+        // Over the last line met, courses at the nominal pitch while they fit (today's grid
+        // where nothing is asked for; the open top).
+        let mut z = match grid.stretches.last() {
+            None => 0.0,
+            Some(s) if s.edges[0].side() == Side::Top => s.line + rules.bed_joint,
+            Some(s) => s.line,
+        };
+        if grid
+            .stretches
+            .last()
+            .is_none_or(|s| !s.edges.contains(&Edge::WallTop))
+        {
+            while z + rules.unit_height <= wall_height + EPS {
+                grid.bands.push(Band {
+                    z_min: z,
+                    z_max: z + rules.unit_height,
+                    kind: CourseKind::Regular,
+                });
+                z += rules.unit_height + rules.bed_joint;
+            }
+        }
+        grid.count = grid.bands.len();
+        grid
     }
 
     /// The height band `[z_min, z_max]` of course `c`.
     pub fn band(&self, course: usize) -> (f64, f64) {
-        let z_min = course as f64 * self.module;
-        (z_min, z_min + self.unit_height)
+        let b = &self.bands[course];
+        (b.z_min, b.z_max)
+    }
+
+    pub fn kind(&self, course: usize) -> CourseKind {
+        self.bands[course].kind
+    }
+
+    pub fn bands(&self) -> &[Band] {
+        &self.bands
     }
 
     /// The top of the top course (0 when no course fits).
     pub fn top(&self) -> f64 {
-        match self.count {
-            0 => 0.0,
-            n => self.band(n - 1).1,
+        self.bands.last().map_or(0.0, |b| b.z_max)
+    }
+}
+
+/// The course lines to meet, by height: sills and heads off the base and the top, and the top
+/// when it is closed. Edges of one side closer together than the tolerance are one line, which
+/// may lie anywhere within the tolerance of each (never over the wall's top) and should lie
+/// midway, or on the top.
+fn targets(rules: &GaugeRules, height: f64, openings: &[LocalOpening]) -> Vec<Target> {
+    let tol = rules.tolerance;
+    let mut edges: Vec<(f64, Edge)> = Vec::with_capacity(2 * openings.len() + 1);
+    for (i, o) in openings.iter().enumerate() {
+        if o.z_min > tol {
+            edges.push((o.z_min, Edge::Sill(i)));
+        }
+        if o.z_max < height - tol {
+            edges.push((o.z_max, Edge::Head(i)));
         }
     }
+    if rules.top == WallTop::Closed {
+        edges.push((height, Edge::WallTop));
+    }
+    edges.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut targets: Vec<Target> = Vec::new();
+    for side in [Side::Top, Side::Bottom] {
+        let mut run: Vec<(f64, Edge)> = Vec::new();
+        for &(z, edge) in edges.iter().filter(|e| e.1.side() == side) {
+            if run.first().is_some_and(|first| z - first.0 >= tol) {
+                targets.push(merged(&run, side, tol, height));
+                run.clear();
+            }
+            run.push((z, edge));
+        }
+        if !run.is_empty() {
+            targets.push(merged(&run, side, tol, height));
+        }
+    }
+    targets.sort_by(|a, b| a.at.total_cmp(&b.at).then(a.side.cmp(&b.side)));
+    targets
+}
+
+/// One line for edges of one side (by height) within the tolerance of the first.
+fn merged(run: &[(f64, Edge)], side: Side, tol: f64, height: f64) -> Target {
+    let (low, high) = (run[0].0, run[run.len() - 1].0);
+    let edges: Vec<Edge> = run.iter().map(|e| e.1).collect();
+    let at = if edges.contains(&Edge::WallTop) {
+        height
+    } else {
+        (low + high) / 2.0
+    };
+    Target {
+        side,
+        edges,
+        lo: (high - tol).max(0.0),
+        hi: (low + tol).min(height),
+        at,
+    }
+}
+
+/// The best way to lay the stretch from `from` to a line in `to`'s window, if any: fewest
+/// levelling courses first; then reaching `to.at` exactly, with joints nearest the nominal;
+/// else the nearest line in the window.
+fn plan(rules: &GaugeRules, from: Line, to: &Target) -> Option<Plan> {
+    let (h, nominal, range) = (rules.unit_height, rules.bed_joint, rules.bed_joint_range);
+    let least = rules.levelling_min.max(LEVELLING_FLOOR).min(h);
+    let (lo, hi, want) = (to.lo - from.z, to.hi - from.z, to.at - from.z);
+    // Joints: one between each two courses, one over the course top it starts from, one under
+    // the course bottom it ends on. So n courses have n + extra − 1 joints.
+    let extra = usize::from(from.side == Side::Top) + usize::from(to.side == Side::Bottom);
+    let lintel = if from.head { rules.lintel_courses } else { 0 };
+    let shortest =
+        |n: usize, k: usize| (n - k) as f64 * h + k as f64 * least + (n + extra - 1) as f64 * range.min;
+    let mut k = 0;
+    loop {
+        let n_first = if k == 0 {
+            1 - extra.min(1)
+        } else {
+            (k + lintel).max(1 - extra.min(1))
+        };
+        if shortest(n_first, k) > hi + EPS {
+            return None;
+        }
+        let mut best: Option<(Plan, bool, f64)> = None;
+        let mut n = n_first;
+        while shortest(n, k) <= hi + EPS {
+            let joints = n + extra - 1;
+            let regular = (n - k) as f64 * h;
+            let solve_joint = |height: f64| {
+                if joints == 0 {
+                    nominal
+                } else {
+                    ((want - regular - k as f64 * height) / joints as f64).clamp(range.min, range.max)
+                }
+            };
+            let (height, joint) = if k == 0 {
+                (h, solve_joint(0.0))
+            } else {
+                // Joints at the nominal where the levelling height can take the rest.
+                let exact = (want - regular - joints as f64 * nominal) / k as f64;
+                if (least..=h).contains(&exact) {
+                    (exact, nominal)
+                } else {
+                    let height = exact.clamp(least, h);
+                    (height, solve_joint(height))
+                }
+            };
+            let reach = regular + k as f64 * height + joints as f64 * joint;
+            if reach >= lo - EPS && reach <= hi + EPS {
+                let miss = (reach - want).abs();
+                let exact = miss <= EPS;
+                let cost = if !exact {
+                    miss
+                } else if joints == 0 {
+                    0.0
+                } else {
+                    (joint - nominal).abs()
+                };
+                let better = best
+                    .as_ref()
+                    .is_none_or(|b| (exact && !b.1) || (exact == b.1 && cost < b.2 - EPS));
+                if better {
+                    let plan = Plan {
+                        courses: n,
+                        levelling: k,
+                        height,
+                        joint,
+                        joints,
+                        reach,
+                    };
+                    best = Some((plan, exact, cost));
+                }
+            }
+            n += 1;
+        }
+        if let Some((plan, _, _)) = best {
+            return Some(plan);
+        }
+        k += 1;
+    }
+}
+
+/// Appends the stretch's bands from `from` to a line on `to`'s side; returns that line and
+/// which of the stretch's courses are levelling courses.
+fn lay_stretch(
+    rules: &GaugeRules,
+    from: Line,
+    to: Side,
+    plan: &Plan,
+    bands: &mut Vec<Band>,
+) -> (f64, std::ops::Range<usize>) {
+    let skip = if from.head { rules.lintel_courses } else { 0 };
+    let levelling = match (plan.levelling, rules.levelling) {
+        (0, _) => 0..0,
+        (k, Levelling::Base) => skip..skip + k,
+        (k, Levelling::Top) => plan.courses - k..plan.courses,
+    };
+    if plan.courses == 0 {
+        return (from.z + plan.joints as f64 * plan.joint, levelling);
+    }
+    let mut z = from.z + if from.side == Side::Top { plan.joint } else { 0.0 };
+    for i in 0..plan.courses {
+        let (height, kind) = if levelling.contains(&i) {
+            (plan.height, CourseKind::Levelling)
+        } else {
+            (rules.unit_height, CourseKind::Regular)
+        };
+        bands.push(Band {
+            z_min: z,
+            z_max: z + height,
+            kind,
+        });
+        z += height + plan.joint;
+    }
+    let top = z - plan.joint;
+    let line = if to == Side::Bottom { z } else { top };
+    (line, levelling)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn a_3000_mm_wall_of_nf_with_12_mm_bed_joints_has_36_courses() {
+    fn nf() -> GaugeRules {
         let rules: AsmRep = serde_json::from_str(super::super::tests::RULES_B).unwrap();
-        let grid = CourseGrid::new(&rules, 3000.0);
+        GaugeRules::new(&rules)
+    }
+
+    /// 248 × 300 × 249 mm blocks with 1 mm bed joints.
+    fn blocks() -> GaugeRules {
+        let mut rules: AsmRep = serde_json::from_str(super::super::tests::RULES_B).unwrap();
+        (rules.block.height, rules.pattern.bed_joint) = (249.0, 1.0);
+        GaugeRules::new(&rules)
+    }
+
+    fn opening(id: &str, z_min: f64, z_max: f64) -> LocalOpening {
+        LocalOpening {
+            id: id.into(),
+            x_min: 500.0,
+            x_max: 1500.0,
+            z_min,
+            z_max,
+        }
+    }
+
+    fn tops(grid: &CourseGrid) -> Vec<f64> {
+        grid.bands().iter().map(|b| b.z_max).collect()
+    }
+
+    fn bottoms(grid: &CourseGrid) -> Vec<f64> {
+        grid.bands().iter().map(|b| b.z_min).collect()
+    }
+
+    fn on(lines: &[f64], z: f64) -> bool {
+        lines.iter().any(|l| (l - z).abs() <= 1e-9)
+    }
+
+    /// Every bed joint inside the range; every course of the unit's height or a levelling
+    /// course no lower than levelling_min.
+    fn assert_courses_legal(grid: &CourseGrid, g: &GaugeRules) {
+        let bands = grid.bands();
+        assert!(bands[0].z_min.abs() <= 1e-9, "course 0 starts on the base");
+        for pair in bands.windows(2) {
+            let joint = pair[1].z_min - pair[0].z_max;
+            let range = g.bed_joint_range;
+            assert!(
+                joint >= range.min - 1e-9 && joint <= range.max + 1e-9,
+                "bed joint {joint} in {bands:?}"
+            );
+        }
+        for b in bands {
+            let h = b.z_max - b.z_min;
+            match b.kind {
+                CourseKind::Regular => assert!((h - g.unit_height).abs() <= 1e-9),
+                CourseKind::Levelling => {
+                    assert!(h >= g.levelling_min - 1e-9 && h < g.unit_height)
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn without_targets_courses_stack_at_the_nominal_pitch() {
+        let g = GaugeRules {
+            top: WallTop::Open,
+            ..nf()
+        };
+        let grid = CourseGrid::new(&g, 3000.0, &[]);
         assert_eq!(grid.count, 36);
         assert_eq!(grid.band(10), (830.0, 901.0));
         assert_eq!(grid.top(), 2976.0);
+        assert!(grid.stretches.is_empty() && grid.missed.is_empty());
+    }
+
+    #[test]
+    fn nf_bed_joints_put_a_900_mm_sill_and_a_3000_mm_top_on_course_lines() {
+        let g = nf();
+        let grid = CourseGrid::new(&g, 3000.0, &[opening("W1", 900.0, 2100.0)]);
+        assert_courses_legal(&grid, &g);
+        // The fixed pitch put course 10 at 830–901, 1 mm over the sill.
+        let (z0, z1) = grid.band(10);
+        assert!(
+            (z0 - 829.0).abs() < 1e-9 && (z1 - 900.0).abs() < 1e-9,
+            "{z0} {z1}"
+        );
+        assert!((grid.top() - 3000.0).abs() < 1e-9);
+        assert!(on(&bottoms(&grid), 2100.0), "the head is a course's bottom");
+        assert!(grid.missed.is_empty());
+        let joints: Vec<f64> = grid.stretches.iter().map(|s| s.joint).collect();
+        assert!((joints[0] - 11.9).abs() < 1e-9, "{joints:?}");
+        assert!(grid.bands().iter().all(|b| b.kind == CourseKind::Regular));
+    }
+
+    #[test]
+    fn blocks_of_249_mm_need_levelling_courses_for_sills_at_800_and_950_mm() {
+        let g = blocks();
+        assert_eq!((g.bed_joint_range.min, g.bed_joint_range.max), (0.0, 5.0));
+        // Heads on the courses' pitch over the sill at 950 (4 · 250 + 1) and under the top.
+        let openings = [opening("A", 800.0, 1951.0), opening("B", 950.0, 1951.0)];
+        let grid = CourseGrid::new(&g, 2700.0, &openings);
+        assert_courses_legal(&grid, &g);
+        let tops = tops(&grid);
+        assert!(on(&tops, 800.0) && on(&tops, 950.0), "{tops:?}");
+        assert!((grid.top() - 2700.0).abs() < 1e-9);
+        assert!(grid.missed.is_empty(), "{:?}", grid.missed);
+        let levelling: Vec<(usize, f64)> = (0..grid.count)
+            .filter(|&c| grid.kind(c) == CourseKind::Levelling)
+            .map(|c| (c, grid.band(c).1 - grid.band(c).0))
+            .collect();
+        // Two cut to 149.5 mm at the base fill 800 mm; one of 149 mm the 150 mm between sills.
+        let expected = [(0, 149.5), (1, 149.5), (4, 149.0)];
+        assert_eq!(levelling.len(), expected.len(), "{levelling:?}");
+        for ((c, h), (ec, eh)) in levelling.iter().zip(expected) {
+            assert!(*c == ec && (h - eh).abs() < 1e-9, "{levelling:?}");
+        }
+    }
+
+    #[test]
+    fn levelling_at_the_top_goes_under_the_line_it_meets() {
+        let g = GaugeRules {
+            levelling: Levelling::Top,
+            ..blocks()
+        };
+        let grid = CourseGrid::new(&g, 2700.0, &[opening("A", 800.0, 2000.0)]);
+        assert_courses_legal(&grid, &g);
+        assert!(on(&tops(&grid), 800.0));
+        let first = &grid.stretches[0];
+        assert_eq!(first.levelling, 2..4, "under the sill, not on the base");
+    }
+
+    #[test]
+    fn a_door_to_the_floor_asks_for_no_line_at_its_sill() {
+        let g = nf();
+        let grid = CourseGrid::new(&g, 3000.0, &[opening("D", 0.0, 2010.0)]);
+        assert_courses_legal(&grid, &g);
+        let edges: Vec<&[Edge]> = grid.stretches.iter().map(|s| &s.edges[..]).collect();
+        assert_eq!(edges, [&[Edge::Head(0)][..], &[Edge::WallTop][..]]);
+        assert!(on(&bottoms(&grid), 2010.0));
+    }
+
+    #[test]
+    fn an_opening_reaching_the_top_asks_for_no_line_at_its_head() {
+        let g = nf();
+        let grid = CourseGrid::new(&g, 3000.0, &[opening("O", 1000.0, 3000.0)]);
+        let edges: Vec<&[Edge]> = grid.stretches.iter().map(|s| &s.edges[..]).collect();
+        assert_eq!(edges, [&[Edge::Sill(0)][..], &[Edge::WallTop][..]]);
+        assert!(on(&tops(&grid), 1000.0));
+    }
+
+    #[test]
+    fn an_open_top_stops_at_the_last_course_that_fits() {
+        let g = GaugeRules {
+            top: WallTop::Open,
+            ..nf()
+        };
+        let grid = CourseGrid::new(&g, 3000.0, &[opening("W1", 900.0, 2100.0)]);
+        assert_courses_legal(&grid, &g);
+        assert!(on(&tops(&grid), 900.0) && on(&bottoms(&grid), 2100.0));
+        // Over the head the nominal pitch: 2100 + 10 · 83 + 71 = 3001 does not fit.
+        let top = 2100.0 + 9.0 * 83.0 + 71.0;
+        assert!((grid.top() - top).abs() < 1e-9, "{}", grid.top());
+    }
+
+    #[test]
+    fn edges_closer_than_the_tolerance_are_one_line_within_it_of_each() {
+        let g = GaugeRules {
+            tolerance: 5.0,
+            ..nf()
+        };
+        let openings = [opening("A", 900.0, 2100.0), opening("B", 904.0, 2100.0)];
+        let grid = CourseGrid::new(&g, 3000.0, &openings);
+        assert_eq!(grid.stretches[0].edges, [Edge::Sill(0), Edge::Sill(1)]);
+        assert!((grid.stretches[0].line - 902.0).abs() < 1e-9);
+        assert!(grid.missed.is_empty());
+    }
+
+    #[test]
+    fn a_sill_closer_to_a_head_than_a_course_fits_is_left_off() {
+        let g = nf();
+        // B's sill 40 mm over A's head: less than a course, more than a joint.
+        let openings = [opening("A", 900.0, 1500.0), opening("B", 1540.0, 2100.0)];
+        let grid = CourseGrid::new(&g, 3000.0, &openings);
+        assert_courses_legal(&grid, &g);
+        assert_eq!(grid.missed.len(), 1, "{:?}", grid.missed);
+        assert_eq!(grid.missed[0].edges, [Edge::Sill(1)]);
+        let from = match grid.missed[0].why {
+            Unmet::NoFit { from, .. } => from,
+            Unmet::BlocksTop => panic!("{:?}", grid.missed),
+        };
+        assert!((from - 1500.0).abs() < 1e-9);
+        assert!((grid.top() - 3000.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn the_top_is_kept_over_a_head_just_under_it() {
+        let g = nf();
+        // 50 mm over the head: no room for the lintel's course, so the head gives way.
+        let grid = CourseGrid::new(&g, 3000.0, &[opening("A", 900.0, 2950.0)]);
+        assert_courses_legal(&grid, &g);
+        assert_eq!(grid.missed.len(), 1);
+        assert_eq!(grid.missed[0].edges, [Edge::Head(0)]);
+        assert_eq!(grid.missed[0].why, Unmet::BlocksTop);
+        assert!((grid.top() - 3000.0).abs() < 1e-9);
+    }
+
+    #[test]
+    fn an_edge_within_the_tolerance_is_met_without_levelling() {
+        let g = nf();
+        // 72 mm: one course of 71 mm is 1 mm short, inside the 3 mm tolerance.
+        let grid = CourseGrid::new(&g, 3000.0, &[opening("A", 72.0, 2100.0)]);
+        assert_eq!(grid.band(0), (0.0, 71.0));
+        assert_eq!(grid.kind(0), CourseKind::Regular);
+        assert!(grid.missed.is_empty());
     }
 }

@@ -1,7 +1,7 @@
 //! The IR compiler (paper §3.3): an AsmRep and an ElemRep in, the units of the task spec out.
 //!
 //! One module per step, in the order they run: [`frame`] (world ↔ wall), [`grid`] (layout line
-//! and courses), [`pattern`] (nominal units of a course), [`edge`] (the edge policy),
+//! and the gauge rod's courses), [`pattern`] (nominal units of a course), [`edge`] (the edge policy),
 //! [`openings`] (subtraction), [`sequence`] (supports and order); [`checks`] holds every
 //! wall-dependent diagnostic. All layout is in wall-local millimetres (f64); the spec writer
 //! converts to metres.
@@ -89,11 +89,20 @@ impl Unit {
     }
 }
 
-/// One course: its height band and its units (a range of [`WallLayout::units`], by x).
+/// Whether a course is of the unit's height or cut to the gauge rod's levelling height.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CourseKind {
+    Regular,
+    /// Every unit cut to one height h' (`levelling_min` ≤ h' < h_u).
+    Levelling,
+}
+
+/// One course: its height band, its kind and its units (a range of [`WallLayout::units`], by x).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Course {
     pub z_min: f64,
     pub z_max: f64,
+    pub kind: CourseKind,
     pub units: Range<u32>,
 }
 
@@ -192,7 +201,7 @@ fn lay_wall(
     diagnostics: &mut Vec<Diagnostic>,
 ) -> WallLayout {
     let wall = &elem.wall;
-    let grid = grid::CourseGrid::new(rules, wall.height);
+    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, &openings);
     let run = pattern::Run::new(&line, wall.length);
     let edge_rules = edge::EdgeRules::new(rules);
     let (unit, module) = (rules.block.length, rules.block.module_x(&rules.pattern));
@@ -207,7 +216,7 @@ fn lay_wall(
     let mut outcomes = Vec::with_capacity(grid.count);
     let (mut pieces, mut cuts, mut kept) = (Vec::new(), Vec::new(), Vec::new());
     for c in 0..grid.count {
-        let (z0, z1) = grid.band(c);
+        let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
         pieces.clear();
         let whole = pattern::WholeUnits::new(&run, pattern::course_phase(rules, c), unit, module);
         outcomes.push(edge::apply(&run, &whole, &edge_rules, &mut pieces));
@@ -217,7 +226,7 @@ fn lay_wall(
         if run.dir < 0.0 {
             pieces.reverse();
         }
-        openings::course_cuts(&openings, z0, z1, &mut cuts);
+        openings::course_cuts(&openings, z0, z1, grid.rules.tolerance, &mut cuts);
         kept.clear();
         openings::subtract(
             c,
@@ -232,7 +241,8 @@ fn lay_wall(
         units.extend(kept.iter().enumerate().map(|(i, &(x0, x1))| Unit {
             course: c as u32,
             index: i as u32,
-            kind: if (x1 - x0 - unit).abs() <= EPS {
+            // A levelling course's units are all cut (to height).
+            kind: if kind == CourseKind::Regular && (x1 - x0 - unit).abs() <= EPS {
                 UnitKind::Whole
             } else {
                 UnitKind::Cut
@@ -248,11 +258,18 @@ fn lay_wall(
         courses.push(Course {
             z_min: z0,
             z_max: z1,
+            kind,
             units: first..units.len() as u32,
         });
     }
     let mut supports = Vec::with_capacity(units.len() * 2);
-    sequence::supports(&courses, &openings, &mut units, &mut supports);
+    sequence::supports(
+        &courses,
+        &openings,
+        grid.rules.tolerance,
+        &mut units,
+        &mut supports,
+    );
     let mut order = Vec::with_capacity(units.len());
     sequence::order(&courses, &units, line.x_ref, &mut order);
 

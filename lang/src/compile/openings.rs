@@ -1,19 +1,15 @@
 //! Step 5, opening subtraction: courses that meet an opening are split at its jambs.
 //!
-//! A course band meets an opening when their z-intervals overlap with positive height; the
-//! course is then cut over the opening's whole x-span, even where the opening covers only part
-//! of the band (a sill or head off the course lines; reported by [`super::checks`]). Pieces of
+//! A course band meets an opening when their z-intervals overlap by more than the gauge rod's
+//! tolerance (an edge that close to a course line counts as on it); the course is then cut
+//! over the opening's whole x-span, even where the opening covers only part of the band (a sill
+//! or head the gauge could not put on a course line; reported by [`super::checks`]). Pieces of
 //! at least s_min stay as cut units; shorter ones are dropped and reported. A jamb, like a wall
 //! end, carries no joint: a piece cut at a jamb ends flush with it.
 
 use super::EPS;
 use crate::diagnostic::Diagnostic;
 use crate::elem::ElemRep;
-
-/// The least height, mm, by which an opening must overlap a course band to cut it: a sill or
-/// head a few µm inside a band (rounding in the model) leaves the course whole. Well above the
-/// spec's 1 µm rounding; `asmc verify` uses the same contract.
-pub const CUT_OVERLAP: f64 = 0.01;
 
 /// An opening as a wall-local box, mm, clipped to the wall.
 #[derive(Debug, Clone, PartialEq)]
@@ -27,9 +23,9 @@ pub struct LocalOpening {
 
 impl LocalOpening {
     /// Whether the opening cuts the course with height band `[z0, z1]`: their heights overlap
-    /// by more than [`CUT_OVERLAP`].
-    pub fn meets_band(&self, z0: f64, z1: f64) -> bool {
-        self.z_max.min(z1) - self.z_min.max(z0) > CUT_OVERLAP
+    /// by more than `tolerance` (the gauge rod's; `asmc verify` uses the same contract).
+    pub fn meets_band(&self, z0: f64, z1: f64, tolerance: f64) -> bool {
+        self.z_max.min(z1) - self.z_min.max(z0) > tolerance
     }
 }
 
@@ -60,14 +56,15 @@ pub fn local_openings(elem: &ElemRep, diagnostics: &mut Vec<Diagnostic>) -> Vec<
     out
 }
 
-/// The x-spans `[x0, x1]` cut out of the course band `[z0, z1]`, merged where openings touch
-/// or overlap, in increasing x. `out` is cleared first.
-pub fn course_cuts(openings: &[LocalOpening], z0: f64, z1: f64, out: &mut Vec<(f64, f64)>) {
+/// The x-spans `[x0, x1]` cut out of the course band `[z0, z1]` (see
+/// [`LocalOpening::meets_band`]), merged where openings touch or overlap, in increasing x.
+/// `out` is cleared first.
+pub fn course_cuts(openings: &[LocalOpening], z0: f64, z1: f64, tolerance: f64, out: &mut Vec<(f64, f64)>) {
     out.clear();
     out.extend(
         openings
             .iter()
-            .filter(|o| o.meets_band(z0, z1))
+            .filter(|o| o.meets_band(z0, z1, tolerance))
             .map(|o| (o.x_min, o.x_max)),
     );
     out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
@@ -255,10 +252,11 @@ mod tests {
             &[o(2000.0, 2500.0), o(1000.0, 2000.0), o(3000.0, 3100.0)],
             0.0,
             71.0,
+            3.0,
             &mut cuts,
         );
         assert_eq!(cuts, vec![(1000.0, 2500.0), (3000.0, 3100.0)]);
-        course_cuts(&[o(2000.0, 2500.0)], 2000.0, 2071.0, &mut cuts);
+        course_cuts(&[o(2000.0, 2500.0)], 2000.0, 2071.0, 3.0, &mut cuts);
         assert!(cuts.is_empty(), "a course on the head does not meet the opening");
     }
 }

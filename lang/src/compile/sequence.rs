@@ -15,17 +15,19 @@ use super::{Course, Unit, EPS};
 /// support by accident of rounding. `asmc verify` uses the same contract.
 pub const SUPPORT_OVERLAP: f64 = 0.01;
 
-/// Fills each unit's `supports` (indices into `supports_out`) and `lintel`.
+/// Fills each unit's `supports` (indices into `supports_out`) and `lintel`. An opening carries
+/// the course over the one it cut (edges within `tolerance` of a course line cut nothing).
 pub fn supports(
     courses: &[Course],
     openings: &[LocalOpening],
+    tolerance: f64,
     units: &mut [Unit],
     supports_out: &mut Vec<u32>,
 ) {
     for pair in courses.windows(2) {
         let (below, above) = (&pair[0], &pair[1]);
         let carriers: Vec<usize> = (0..openings.len())
-            .filter(|&o| openings[o].meets_band(below.z_min, below.z_max))
+            .filter(|&o| openings[o].meets_band(below.z_min, below.z_max, tolerance))
             .collect();
         let mut first = below.units.start as usize;
         for a in above.units.start as usize..above.units.end as usize {

@@ -158,8 +158,9 @@ mod tests {
         let result = preview(&doc(RULES), Ok(&model));
         assert_eq!(result.message, None);
         assert!(result.svg.as_deref().unwrap().starts_with("<svg"), "an SVG");
-        // 3000 mm of wall in 83 mm courses; units of every course, some cut at the ends.
-        assert_eq!(result.courses, Some(36));
+        // 3000 mm of wall: 11 courses to the sill, 18 to the head, 8 to the top (one of them a
+        // levelling course); units of every course, some cut at the ends.
+        assert_eq!(result.courses, Some(37));
         assert!(
             result.units.unwrap() > 36 * 20 && result.cut.unwrap() > 0,
             "{result:?}"
