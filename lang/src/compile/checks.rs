@@ -634,3 +634,46 @@ fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>
         );
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::grid::GaugeRules;
+    use super::*;
+
+    /// A course whose top is within the tolerance over a sill is laid whole (the cutting's
+    /// rule), so it is the course under the sill and leaves no gap: the check once used 1e-6 mm
+    /// and reported an 83 mm gap at a sill of 900.995 mm.
+    #[test]
+    fn a_course_within_the_tolerance_over_a_sill_leaves_no_gap() {
+        let rules: AsmRep = serde_json::from_str(super::super::tests::RULES_B).unwrap();
+        let elem: ElemRep = serde_json::from_str(
+            r#"{"wall": {"id": "W", "name": null, "ifc_class": "IfcWall", "origin": [0, 0, 0],
+                "x_axis": [1, 0, 0], "y_axis": [0, 1, 0], "z_axis": [0, 0, 1],
+                "length": 2000, "height": 3000, "thickness": 115}, "openings": []}"#,
+        )
+        .unwrap();
+        // No targets: the nominal pitch, course 10 at 830–901.
+        let gauge = GaugeRules {
+            top: WallTop::Open,
+            ..GaugeRules::new(&rules)
+        };
+        let grid = CourseGrid::new(&gauge, 3000.0, &[]);
+        let sill = |z_min: f64| LocalOpening {
+            id: "W1".into(),
+            x_min: 500.0,
+            x_max: 1500.0,
+            z_min,
+            // Course 25's bottom.
+            z_max: 2075.0,
+        };
+        let codes = |o: &LocalOpening| {
+            let mut out = Vec::new();
+            opening_lines(&RuleSpans::default(), &elem, &grid, o, &mut out);
+            out.iter().map(|d| d.code).collect::<Vec<_>>()
+        };
+        assert_eq!(codes(&sill(900.995)), []);
+        assert_eq!(codes(&sill(900.0)), []);
+        // 5 mm under course 10's top: cut, and course 9 ends 82 mm under the sill.
+        assert_eq!(codes(&sill(896.0)), [Code::W0512]);
+    }
+}

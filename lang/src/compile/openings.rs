@@ -259,4 +259,18 @@ mod tests {
         course_cuts(&[o(2000.0, 2500.0)], 2000.0, 2071.0, 3.0, &mut cuts);
         assert!(cuts.is_empty(), "a course on the head does not meet the opening");
     }
+
+    #[test]
+    fn an_edge_within_the_tolerance_of_a_course_line_does_not_cut_the_course() {
+        let sill = LocalOpening {
+            id: "W1".into(),
+            x_min: 1000.0,
+            x_max: 2000.0,
+            z_min: 900.0,
+            z_max: 2100.0,
+        };
+        // Course 10 of NF at the fixed pitch: its top 1 mm over the sill.
+        assert!(!sill.meets_band(830.0, 901.0, 3.0));
+        assert!(sill.meets_band(830.0, 901.0, 0.5));
+    }
 }
