@@ -383,111 +383,81 @@ fn courses(spec: &TaskSpec, r: &mut Report) -> Vec<Course> {
             }
         }
     }
-    // The courses without units between those with units, and over the last.
+    // The courses with neither between those placed, then over the last.
     let mut below: Option<usize> = None;
-    for c in 0..out.len() {
-        if !known[c] {
-            continue;
-        }
+    for c in (0..out.len()).filter(|&c| known[c]) {
         let first = below.map_or(0, |b| b + 1);
-        let from = below.map_or(0.0, |b| out[b].z[1]);
-        let joints = c - first + usize::from(below.is_some());
-        let room = out[c].z[0] - from;
-        let bands = spread(&gauge, from, below.is_some(), room, joints, c - first, c, r);
+        let from = below.map(|b| out[b].z[1]);
+        let Some(bands) = spread(&gauge, from, out[c].z[0], c - first) else {
+            let room = in_message(out[c].z[0] - from.unwrap_or(0.0));
+            let (min, max) = (gauge.bed_joint_range.min, gauge.bed_joint_range.max);
+            let range = format!("{} .. {} mm", figure_in_message(min), figure_in_message(max));
+            r.fail(
+                Code::E0609,
+                match (c - first, from) {
+                    (0, None) => format!("course {c} starts {room} above the base, not on it"),
+                    (0, Some(_)) => format!("the bed joint under course {c} is {room}, outside bed_joint_range {range}"),
+                    (m, _) => format!("courses {first} to {} are empty, and the {room} under course {c} cannot hold them with bed joints of {range}", first + m - 1),
+                },
+            );
+            below = Some(c);
+            continue;
+        };
         for (k, z) in bands.into_iter().enumerate() {
             out[first + k].z = z;
         }
         below = Some(c);
     }
-    let first = below.map_or(0, |b| b + 1);
-    let (from, after_top) = below.map_or((0.0, false), |b| (out[b].z[1], true));
-    let height = mm(spec.wall.height);
-    // A top course that overshoots the wall by less than the tolerance may be laid or left
-    // out: the spec's rounding cannot tell which side of the top it is on.
-    let pitch = gauge.unit_height + gauge.bed_joint;
-    let lowest_top = from + if after_top { pitch } else { gauge.unit_height };
-    let fit = ((height - TOL - lowest_top) / pitch).floor().max(-1.0) + 1.0;
-    while out.len() < first + fit as usize {
+    // Over the last course placed, those that certainly fit at the nominal pitch (a top course
+    // that overshoots the wall by less than the tolerance may be laid or left out: the spec's
+    // rounding cannot tell which side of the top it is on).
+    let (pitch, height) = (gauge.unit_height + gauge.bed_joint, mm(spec.wall.height));
+    let mut z = below.map_or(0.0, |b| out[b].z[1] + gauge.bed_joint);
+    while z + gauge.unit_height <= height - TOL {
         out.push(Course {
             course: out.len() as u32,
             members: Vec::new(),
-            z: [0.0; 2],
+            z: [z, z + gauge.unit_height],
         });
-    }
-    let m = out.len() - first;
-    let joints = (m + usize::from(after_top)).saturating_sub(1);
-    // At the nominal pitch where they fit under the top, else as the room under it allows.
-    let nominal = m as f64 * gauge.unit_height + joints as f64 * gauge.bed_joint;
-    let room = nominal.min(height - from);
-    let bands = spread(&gauge, from, after_top, room, joints, m, out.len(), r);
-    for (k, z) in bands.into_iter().enumerate() {
-        out[first + k].z = z;
+        z += pitch;
     }
     r.summary.courses = out.len();
     out
 }
 
-/// The bands of `m` courses without units in the `room` over `from` (a course's top, which a
-/// bed joint follows, or the base), with `joints` bed joints: whole units at equal joints as
-/// near the nominal as the room allows, else lower courses at the least joint. `next` is the
-/// course over them, for the failure that they do not fit.
-#[allow(clippy::too_many_arguments)]
-fn spread(
-    gauge: &GaugeRules,
-    from: f64,
-    after_top: bool,
-    room: f64,
-    joints: usize,
-    m: usize,
-    next: usize,
-    r: &mut Report,
-) -> Vec<[f64; 2]> {
-    let range = gauge.bed_joint_range;
-    let h = gauge.unit_height;
+/// The bands of `m` courses with neither units nor gaps over `from` (the top of the course
+/// below, which a bed joint follows; `None`: the base) and under `to` (the next course's bottom,
+/// a bed joint over them), spread evenly: whole units at equal joints as near the nominal as the
+/// room allows, else lower courses at the least joint. `None` when they cannot fit there.
+fn spread(gauge: &GaugeRules, from: Option<f64>, to: f64, m: usize) -> Option<Vec<[f64; 2]>> {
+    let (range, h) = (gauge.bed_joint_range, gauge.unit_height);
+    let joints = m + usize::from(from.is_some());
+    let room = to - from.unwrap_or(0.0);
     let least = m as f64 * gauge.levelling_min.min(h) + joints as f64 * range.min;
     let most = m as f64 * h + joints as f64 * range.max;
     if room < least - TOL || room > most + TOL {
-        let message = if m == 0 && joints == 0 {
-            format!(
-                "course {next} starts {} above the base, not on it",
-                in_message(room)
-            )
-        } else if m == 0 {
-            format!(
-                "the bed joint under course {next} is {}, outside bed_joint_range {} .. {} mm",
-                in_message(room),
-                figure_in_message(range.min),
-                figure_in_message(range.max)
-            )
-        } else {
-            format!(
-                "courses {} to {} have no units, and the {} under course {next} cannot hold them with bed joints of {} .. {} mm",
-                next - m,
-                next - 1,
-                in_message(room),
-                figure_in_message(range.min),
-                figure_in_message(range.max)
-            )
-        };
-        r.fail(Code::E0609, message);
-    }
-    if m == 0 {
-        return Vec::new();
+        return None;
     }
     let joint = if joints == 0 {
         0.0
     } else {
         ((room - m as f64 * h) / joints as f64).clamp(range.min, range.max)
     };
-    let height = (room - joints as f64 * joint) / m as f64;
-    let mut z = from + if after_top { joint } else { 0.0 };
-    (0..m)
-        .map(|_| {
-            let band = [z, z + height];
-            z += height + joint;
-            band
-        })
-        .collect()
+    let height = if m == 0 {
+        0.0
+    } else {
+        (room - joints as f64 * joint) / m as f64
+    };
+    let mut z = from.map_or(0.0, |f| f + joint);
+    Some(
+        (0..m)
+            .map(|_| {
+                let band = [z, z + height];
+                z += height + joint;
+                band
+            })
+            .collect(),
+    )
 }
 
 fn overlaps(spec: &TaskSpec, course: u32, members: &[usize], r: &mut Report) {

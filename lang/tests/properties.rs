@@ -259,6 +259,23 @@ proptest! {
     }
 
     #[test]
+    fn verify_rejects_a_course_off_the_gauge(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let mut spec = compiled_paper_spec(rules);
+        let c = 1 + pick.index(spec.units.last().unwrap().course as usize) as u32;
+        // Lifted by more than the bed-joint range's maximum over the course below.
+        let lift = (GaugeRules::new(&spec.asmrep).bed_joint_range.max + 1.0) / 1000.0;
+        let axis = spec.wall.z_axis;
+        for u in spec.units.iter_mut().filter(|u| u.course == c) {
+            u.local.z_min += lift;
+            u.local.z_max += lift;
+            for (p, a) in u.position.iter_mut().zip(axis) {
+                *p += a * lift;
+            }
+        }
+        prop_assert!(codes(&spec).contains(&Code::E0609), "{:?}", codes(&spec));
+    }
+
+    #[test]
     fn verify_rejects_a_unit_laid_before_its_support(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
         let mut spec = compiled_paper_spec(rules);
         let carried: Vec<usize> = (0..spec.units.len()).filter(|&i| !spec.units[i].supports.is_empty()).collect();
