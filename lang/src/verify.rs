@@ -279,7 +279,7 @@ fn outside_openings(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
             y: [0.0, thickness],
             z: [mm(o.z_min), mm(o.z_max)],
         };
-        if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > CUT_OVERLAP + TOL {
+        if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > cut_overlap(spec) + TOL {
             r.fail(Code::E0605, format!("unit {} lies in opening {}", u.id, o.id));
         }
     }
@@ -331,10 +331,9 @@ fn filled_pier(spec: &TaskSpec, u: &SpecUnit) -> bool {
     let b = local_box(u);
     let length = mm(spec.wall.length);
     let beside = |x: f64, jamb: fn(&crate::spec::SpecOpening) -> f64| {
-        spec.wall
-            .openings
-            .iter()
-            .any(|o| (mm(jamb(o)) - x).abs() <= TOL && overlap([mm(o.z_min), mm(o.z_max)], b.z) > CUT_OVERLAP)
+        spec.wall.openings.iter().any(|o| {
+            (mm(jamb(o)) - x).abs() <= TOL && overlap([mm(o.z_min), mm(o.z_max)], b.z) > cut_overlap(spec)
+        })
     };
     // A declared gap (the stretch linear mode leaves behind the layout line) ends a pier too.
     let gap_at = |x: f64, edge: fn(&crate::spec::SpecGap) -> f64| {
@@ -366,14 +365,17 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, band: Option<&Band>, r: 
     }
     let levelling = band.is_some_and(|b| b.kind == SpecCourseKind::Levelling);
     let height_ok = if levelling {
-        size[2] <= block.height + TOL
+        size[2] <= block.height + TOL && size[2] >= rules.layout.gauge.levelling_min - TOL
     } else {
         (size[2] - block.height).abs() <= TOL
     };
     if (size[1] - block.width).abs() > TOL || !height_ok {
         r.fail(
             Code::E0607,
-            format!("unit {id} is not as wide and high as the unit"),
+            format!(
+                "unit {id} is not as wide as the unit, or neither as high as it nor a levelling course's cut of at least {}",
+                in_message(rules.layout.gauge.levelling_min)
+            ),
         );
     }
     if !u.openings.is_empty() {
@@ -696,13 +698,24 @@ fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
 /// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
 /// left empty or covered twice, and all of it adding up to the wall's length. Returns the
 /// centres of the head joints.
+/// Whether the space between two pieces of a course is mortar between a unit and a stopped
+/// end (an opening, or the wall's end, taken as one): positive and no wider than J_range's max.
+fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64) -> bool {
+    let unit_and_end = matches!(
+        (left, right),
+        (Piece::Unit(_), Piece::Opening) | (Piece::Opening, Piece::Unit(_))
+    );
+    unit_and_end && space > TOL && space <= joint_max + TOL
+}
+
 fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mut Report) -> Vec<f64> {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;
     let length = mm(spec.wall.length);
     let (index, band_height) = (course.index, course.band.height());
     let mut joints = Vec::with_capacity(course.members.len());
-    let mut cursor = (0.0, None::<Piece>);
+    // The wall's start is a stopped end, like a jamb.
+    let mut cursor = (0.0, Some(Piece::Opening));
     let mut covered = 0.0;
     for &(x0, x1, piece) in merged {
         let space = x0 - cursor.0;
@@ -725,6 +738,12 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
                 covered += space;
                 joints.push((cursor.0 + x0) / 2.0);
             }
+            // A unit a little shorter than its pier: the rest is mortar at the stopped end,
+            // no wider than a head joint may be.
+            (Some(a), b) if is_end_joint(a, b, space, range.max) => {
+                r.summary.joint_area += space * band_height / 1e6;
+                covered += space;
+            }
             _ if space > TOL => r.fail(
                 Code::E0613,
                 format!(
@@ -745,7 +764,13 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
         }
         cursor = (cursor.0.max(x1), Some(piece));
     }
-    if length - cursor.0 > TOL {
+    let end_joint = cursor
+        .1
+        .is_some_and(|last| is_end_joint(last, Piece::Opening, length - cursor.0, range.max));
+    if end_joint {
+        r.summary.joint_area += (length - cursor.0) * band_height / 1e6;
+        covered += length - cursor.0;
+    } else if length - cursor.0 > TOL {
         r.fail(
             Code::E0613,
             format!(
@@ -784,17 +809,22 @@ fn area_balance(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
     }
 }
 
-/// The least height overlap, mm, by which an opening cuts a course (the spec's contract, as the
-/// compiler applies it).
-const CUT_OVERLAP: f64 = 0.01;
+/// The least height overlap, mm, by which an opening cuts a course: the gauge rod's tolerance
+/// (the spec's contract, as the compiler applies it).
+fn cut_overlap(spec: &TaskSpec) -> f64 {
+    spec.asmrep.layout.gauge.tolerance
+}
 
 /// Whether opening `o` cuts `course`. Near the threshold, where rounding cannot tell, the
 /// course's units decide: it is cut if none of them lies across the opening.
 fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: &CourseUnits) -> bool {
-    let z_overlap = overlap([mm(o.z_min), mm(o.z_max)], course.band.z);
-    if z_overlap > CUT_OVERLAP + TOL {
+    let (z_overlap, threshold) = (
+        overlap([mm(o.z_min), mm(o.z_max)], course.band.z),
+        cut_overlap(spec),
+    );
+    if z_overlap > threshold + TOL {
         true
-    } else if z_overlap < CUT_OVERLAP - TOL {
+    } else if z_overlap < threshold - TOL {
         false
     } else {
         !course

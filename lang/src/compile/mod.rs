@@ -1,7 +1,7 @@
 //! The IR compiler (paper §3.3): an AsmRep and an ElemRep in, the units of the task spec out.
 //!
 //! One module per step, in the order they run: [`frame`] (world ↔ wall), [`grid`] (layout line
-//! and courses), [`pattern`] (nominal units of a course), [`edge`] (the edge policy),
+//! and the gauge rod's courses), [`pattern`] (nominal joints of a course), [`edge`] (the edge policy),
 //! [`openings`] (the stopped ends they make), [`sequence`] (supports and order); [`checks`] holds every
 //! wall-dependent diagnostic. All layout is in wall-local millimetres (f64); the spec writer
 //! converts to metres.
@@ -207,7 +207,7 @@ fn lay_wall(
     diagnostics: &mut Vec<Diagnostic>,
 ) -> WallLayout {
     let wall = &elem.wall;
-    let grid = grid::CourseGrid::new(rules, wall.height);
+    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, &openings);
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::new(rules);
     let unit = rules.block.length;
@@ -223,8 +223,8 @@ fn lay_wall(
     let (mut below, mut joints) = (Vec::new(), Vec::new());
     let mut scratch = edge::Scratch::default();
     for c in 0..grid.count {
-        let (z0, z1) = grid.band(c);
-        openings::course_cuts(&openings, z0, z1, &mut cuts);
+        let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
+        openings::course_cuts(&openings, z0, z1, grid.rules.tolerance, &mut cuts);
         let nominal = pattern::nominal_joints(rules, &line, c);
         let ahead = pattern::nominal_joints(rules, &line, c + 1);
         kept.clear();
@@ -277,7 +277,8 @@ fn lay_wall(
         units.extend(kept.iter().enumerate().map(|(i, &(x0, x1))| Unit {
             course: c as u32,
             index: i as u32,
-            kind: if (x1 - x0 - unit).abs() <= EPS {
+            // A levelling course's units are all cut (to height).
+            kind: if kind == CourseKind::Regular && (x1 - x0 - unit).abs() <= EPS {
                 UnitKind::Whole
             } else {
                 UnitKind::Cut
@@ -292,7 +293,7 @@ fn lay_wall(
         courses.push(Course {
             z_min: z0,
             z_max: z1,
-            kind: CourseKind::Regular,
+            kind,
             units: first..units.len() as u32,
         });
     }
