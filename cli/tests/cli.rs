@@ -215,8 +215,8 @@ fn schema_and_explain() {
 fn explain_knows_the_codes_of_every_stage() {
     for (asked, explained) in [
         (
-            "W0512",
-            "W0512: the sill of an opening is not on a course line: a gap wider than a bed joint is left under it\n\
+            "W0531",
+            "W0531: a lintel's bearing is cut short by the wall's end or another opening\n\
              stage: compiler (E05xx, W05xx)\n",
         ),
         (

@@ -44,25 +44,11 @@ fn stderr(o: &Output) -> String {
     String::from_utf8_lossy(&o.stderr).into_owned()
 }
 
-/// Whether `asmc verify` passed its bookkeeping checks: it passed, or failed with masonry codes
-/// only (exit 1).
-// m12: all codes once the compiler lays masonry (exit 0 and ": ok: ")
-fn verified_but_for_masonry(out: &Output) -> bool {
-    let masonry = |line: &str| {
-        asmrep::verify::MASONRY_CODES
-            .iter()
-            .any(|code| line.starts_with(&format!("error[{code}]")))
-    };
-    let errors: Vec<String> = stderr(out)
-        .lines()
-        .filter(|l| l.starts_with("error["))
-        .map(str::to_string)
-        .collect();
-    match out.status.code() {
-        Some(0) => errors.is_empty() && String::from_utf8_lossy(&out.stdout).contains(": ok: "),
-        Some(1) => !errors.is_empty() && errors.iter().all(|l| masonry(l)),
-        _ => false,
-    }
+/// Whether `asmc verify` passed: exit 0, "ok" and no error.
+fn passes_verify(out: &Output) -> bool {
+    out.status.code() == Some(0)
+        && String::from_utf8_lossy(&out.stdout).contains(": ok: ")
+        && !stderr(out).lines().any(|l| l.starts_with("error["))
 }
 
 #[test]
@@ -73,12 +59,12 @@ fn the_readme_run_compiles_verifies_and_renders_configuration_c() {
     let out = compile_paper("examples/c_running_opening_center.asm", &spec);
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(
-        stderr(&out).contains("W0521") && !stderr(&out).contains("W0512"),
+        stderr(&out).contains("W0521") && !stderr(&out).contains("E0512"),
         "the gauge rod's report is shown, and no sill warning: {}",
         stderr(&out)
     );
     let verified = asmc(&["verify", &s(&spec)]);
-    assert!(verified_but_for_masonry(&verified), "{}", stderr(&verified));
+    assert!(passes_verify(&verified), "{}", stderr(&verified));
     let svg = dir.join("c.svg");
     let rendered = asmc(&["render", &rules, "--elem", &paper_elem(), "-o", &s(&svg)]);
     assert_eq!(rendered.status.code(), Some(0), "{}", stderr(&rendered));
@@ -319,7 +305,7 @@ fn all_walls_of_an_ifc_model_compile_into_one_file_each() {
     for spec in specs {
         let verified = asmc(&["verify", &s(&spec)]);
         assert!(
-            verified_but_for_masonry(&verified),
+            passes_verify(&verified),
             "{}: {}",
             spec.display(),
             stderr(&verified)

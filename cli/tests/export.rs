@@ -130,12 +130,14 @@ fn check_csv_totals(csv: &str, spec: &TaskSpec) {
             .map(|l| l.rsplit(',').next().unwrap().parse::<usize>().unwrap())
             .sum()
     };
-    let whole = spec.units.iter().filter(|u| u.kind == SpecKind::Whole).count();
-    let cut = spec.units.len() - whole;
+    let of = |kind: SpecKind| spec.units.iter().filter(|u| u.kind == kind).count();
+    let (whole, cut, lintels) = (of(SpecKind::Whole), of(SpecKind::Cut), of(SpecKind::Lintel));
     assert_eq!(count("whole,"), whole);
     assert_eq!(count("cut,"), cut);
+    assert_eq!(count("lintel,"), lintels);
     assert_eq!(count("all whole,"), whole);
     assert_eq!(count("all cut,"), cut);
+    assert_eq!(count("all lintel,"), lintels);
     assert_eq!(count("all units,"), spec.units.len());
 }
 

@@ -144,6 +144,9 @@ codes! {
         E0507: "`align = finish_face` on a wall without a reference structure",
         E0508: "the unit is wider than the wall",
         E0510: "no course fits: the unit is taller than the wall",
+        E0511: "the courses cannot reach the wall's top: a gap wider than a bed joint would be left under it",
+        E0512: "the sill of an opening cannot be put on a course line: a gap wider than a bed joint would be left under it",
+        E0513: "the head of an opening cannot be put on a course line: a gap wider than a bed joint would be left over it",
         E0517: "an opening with impossible bounds (x_min ≥ x_max or z_min ≥ z_max)",
         E0520: "a wall that would take more units than the compiler lays (are its lengths in mm?)",
         E0530: "the rules given as JSON are not an AsmRep document",
@@ -151,15 +154,13 @@ codes! {
         E0542: "`finish_face` in linear mode with the reference face inside the wall, not at an end",
         W0506: "several openings and none named in the layout: the first along the wall is used",
         W0509: "the unit is narrower than the wall: one leaf is laid, centred in the thickness",
-        W0511: "the courses do not reach the wall's top: a gap wider than a bed joint is left under it",
-        W0512: "the sill of an opening is not on a course line: a gap wider than a bed joint is left under it",
-        W0513: "the head of an opening is not on a course line: a gap wider than a bed joint is left over the lintel",
         W0518: "an opening lies outside the wall and is ignored",
         W0519: "units rest on nothing",
         W0521: "(report) the gauge rod spreads bed joints inside `bed_joint_range` to put a course line on a sill, head or the top",
         W0522: "(report) the gauge rod lays levelling courses, units cut to height, to put a course line on a sill, head or the top",
         W0523: "the gauge rod cannot put a sill or head on a course line: the courses are cut around the opening there",
         W0524: "(report) the top is left open, as the rules ask (`top = open`)",
+        W0531: "a lintel's bearing is cut short by the wall's end or another opening",
         W0540: "a pier too narrow for cuts of `min_cut`: filled with short cuts, or left for in-situ work",
     }
     stage "verifier", "06" {
@@ -349,6 +350,6 @@ mod tests {
 
     #[test]
     fn a_code_serializes_as_its_string() {
-        assert_eq!(serde_json::to_string(&Code::W0512).unwrap(), "\"W0512\"");
+        assert_eq!(serde_json::to_string(&Code::W0531).unwrap(), "\"W0531\"");
     }
 }

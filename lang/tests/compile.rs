@@ -92,13 +92,7 @@ fn run_case(dir: &Path) {
                 let parsed: TaskSpec = serde_json::from_str(&text).expect("the spec parses as a TaskSpec");
                 assert_eq!(parsed.source.rules, name, "the spec names the rules file it came from");
                 let report = asmrep::verify::verify(&parsed);
-                // m12: all codes once the compiler lays masonry
-                let failures: Vec<_> = report
-                    .failures
-                    .iter()
-                    .filter(|f| !asmrep::verify::MASONRY_CODES.contains(&f.code))
-                    .collect();
-                assert!(failures.is_empty(), "verify fails: {failures:#?}");
+                assert!(report.failures.is_empty(), "verify fails: {:#?}", report.failures);
                 assert_eq!(spec_bytes(&rules_file, &model).as_ref(), Ok(bytes), "compiling twice differs");
                 let elevation = asmrep::render::elevation_svg(&parsed);
                 check_elevation(&elevation, &parsed);

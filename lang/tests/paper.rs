@@ -55,14 +55,23 @@ fn tolerance(name: &str) -> f64 {
 }
 
 /// Courses that no opening cuts.
+/// The courses neither an opening nor a lintel interrupts.
 fn uncut_courses(layout: &WallLayout, tolerance: f64) -> Vec<usize> {
+    let lintel_in = |c: usize| {
+        layout.units.iter().any(|u| {
+            u.kind == UnitKind::Lintel
+                && u.z[0] <= layout.courses[c].z_min + 1e-6
+                && u.z[1] >= layout.courses[c].z_max - 1e-6
+        })
+    };
     (0..layout.courses.len())
         .filter(|&c| {
             let band = &layout.courses[c];
-            !layout
-                .openings
-                .iter()
-                .any(|o| o.meets_band(band.z_min, band.z_max, tolerance))
+            !lintel_in(c)
+                && !layout
+                    .openings
+                    .iter()
+                    .any(|o| o.meets_band(band.z_min, band.z_max, tolerance))
         })
         .collect()
 }
@@ -158,9 +167,16 @@ fn bond_type_changes_the_decomposition_between_a_and_b() {
     // Running bond alternates: two patterns. Neither leaves a void beside the jambs.
     let tol = tolerance(CASES[0]);
     assert_eq!(tol, tolerance(CASES[1]));
+    // The courses beside the window (the lintel's course is the same in both bonds).
     let cut_courses = |l: &WallLayout| -> Vec<usize> {
-        let uncut = uncut_courses(l, tol);
-        (0..l.courses.len()).filter(|c| !uncut.contains(c)).collect()
+        (0..l.courses.len())
+            .filter(|&c| {
+                let band = &l.courses[c];
+                l.openings
+                    .iter()
+                    .any(|o| o.meets_band(band.z_min, band.z_max, tol))
+            })
+            .collect()
     };
     let patterns = |l: &WallLayout| {
         let mut p: Vec<Vec<(i64, i64)>> = cut_courses(l).into_iter().map(|c| course(l, c)).collect();

@@ -11,7 +11,7 @@ use asmrep::compile::{compile, CourseKind};
 use asmrep::elem::{ElemRep, Opening, Reference, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::spec::{SpecKind, TaskSpec};
-use asmrep::verify::{verify, Report, MASONRY_CODES};
+use asmrep::verify::verify;
 use asmrep::{Code, SourceFile};
 use proptest::prelude::*;
 
@@ -57,6 +57,9 @@ prop_compose! {
         r.pattern.bed_joint = bed;
         r.layout.edge.joint_range.min = (head - below).max(0.0);
         r.layout.edge.joint_range.max = head + above;
+        r.layout.gauge.bed_joint_range.min = (bed - below).max(0.0);
+        r.layout.gauge.bed_joint_range.max = bed + above;
+        r.layout.gauge.levelling_min = height / 3.0;
         // s_min at most half a unit less a joint, as masons cut: two slivers either side of a
         // joint then always leave room for one cut unit.
         r.layout.edge.min_cut = 1.0 + cut_share * ((length - head) / 2.0 - 1.0);
@@ -158,16 +161,6 @@ fn parse(bytes: &[u8]) -> TaskSpec {
     serde_json::from_slice(bytes).expect("the writer writes task specs")
 }
 
-/// The failures of the checks that compiled specs pass today.
-// m12: all codes once the compiler lays masonry
-fn bookkeeping_failures(report: &Report) -> Vec<&asmrep::Diagnostic> {
-    report
-        .failures
-        .iter()
-        .filter(|f| !MASONRY_CODES.contains(&f.code))
-        .collect()
-}
-
 proptest! {
     #![proptest_config(ProptestConfig { cases: 160, ..ProptestConfig::default() })]
 
@@ -180,8 +173,7 @@ proptest! {
         prop_assume!(!compiled.has_errors());
         let bytes = spec_of(&rules, &elem).expect("no errors, so a spec");
         let report = verify(&parse(&bytes));
-        let failures = bookkeeping_failures(&report);
-        prop_assert!(failures.is_empty(), "{:#?}", &failures[..failures.len().min(5)]);
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
         prop_assert_eq!(spec_of(&rules, &elem), Ok(bytes));
     }
 }
@@ -203,7 +195,7 @@ fn compiled_paper_spec(mut rules: AsmRep) -> Option<TaskSpec> {
     elem.wall.thickness = 0.0;
     fit(&mut rules, &mut elem);
     let spec = parse(&spec_of(&rules, &elem).ok()?);
-    assert!(bookkeeping_failures(&verify(&spec)).is_empty());
+    assert!(verify(&spec).failures.is_empty());
     Some(spec)
 }
 
@@ -238,8 +230,7 @@ proptest! {
         let Ok(bytes) = spec_of(&rules, &elem) else { return Err(TestCaseError::reject("refused")) };
         let spec = parse(&bytes);
         let report = verify(&spec);
-        let failures = bookkeeping_failures(&report);
-        prop_assert!(failures.is_empty(), "{:#?}", &failures[..failures.len().min(5)]);
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
     }
 
     #[test]

@@ -111,27 +111,52 @@ pub fn preconditions(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep, out: &mu
             ),
         );
     }
-    let range = e.joint_range;
-    if range.min.is_finite() && range.max.is_finite() && p.head_joint.is_finite() {
+    let gauge = &rules.layout.gauge;
+    for (joint, range, joint_path, range_path) in [
+        (
+            p.head_joint,
+            e.joint_range,
+            RulePath::PatternHeadJoint,
+            RulePath::LayoutEdgeJointRange,
+        ),
+        (
+            p.bed_joint,
+            gauge.bed_joint_range,
+            RulePath::PatternBedJoint,
+            RulePath::LayoutGaugeBedJointRange,
+        ),
+    ] {
+        if !(range.min.is_finite() && range.max.is_finite() && joint.is_finite()) {
+            continue;
+        }
         if range.min > range.max {
             bad(
-                RulePath::LayoutEdgeJointRange,
+                range_path,
                 format!(
                     "runs backwards: {} .. {}",
                     in_message(range.min),
                     in_message(range.max)
                 ),
             );
-        } else if !(range.min - EPS..=range.max + EPS).contains(&p.head_joint) {
+        } else if !(range.min - EPS..=range.max + EPS).contains(&joint) {
             bad(
-                RulePath::PatternHeadJoint,
+                joint_path,
                 format!(
-                    "is {}, outside joint_range {} .. {}: every head joint would be out of range",
-                    in_message(p.head_joint),
+                    "is {}, outside `{range_path}` {} .. {}: every such joint would be out of range",
+                    in_message(joint),
                     in_message(range.min),
                     in_message(range.max)
                 ),
             );
+        }
+    }
+    for (path, v) in [
+        (RulePath::LayoutGaugeBedJointRange, gauge.bed_joint_range.min),
+        (RulePath::LayoutGaugeLevellingMin, gauge.levelling_min),
+        (RulePath::LayoutGaugeTolerance, gauge.tolerance),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            bad(path, format!("is {v}: it must be a length of 0 or more"));
         }
     }
     wall_preconditions(rules, spans, &elem.wall, out);
@@ -311,6 +336,7 @@ pub struct LayoutFacts<'a> {
     pub grid: &'a CourseGrid,
     pub openings: &'a [LocalOpening],
     pub notes: &'a [SegmentNote],
+    pub lintels: &'a [super::lintel::Lintel],
     /// ü, for messages.
     pub overlap: f64,
     pub courses: &'a [Course],
@@ -330,6 +356,7 @@ pub fn after_layout(
         opening_lines(spans, elem, facts.grid, o, out);
     }
     segments(rules, spans, facts, out);
+    short_bearings(rules, spans, facts, out);
     unsupported(spans, facts, out);
 }
 
@@ -452,8 +479,8 @@ fn top_gap(spans: &RuleSpans, elem: &ElemRep, grid: &CourseGrid, out: &mut Vec<D
         return;
     }
     let g = &grid.rules;
-    let mut d = Diagnostic::warning(
-        Code::W0511,
+    let mut d = Diagnostic::error(
+        Code::E0511,
         spans.get(RulePath::PatternBedJoint),
         format!("the courses do not reach the top: {ends}"),
     )
@@ -499,8 +526,8 @@ fn opening_lines(
         let gap = o.z_min - top;
         if gap > gap_allowed(grid) {
             out.push(
-                Diagnostic::warning(
-                    Code::W0512,
+                Diagnostic::error(
+                    Code::E0512,
                     spans.get(RulePath::PatternBedJoint),
                     format!(
                         "the sill of opening {} (z = {}) is not on a course line: the courses under it end at {}, leaving a gap of {}",
@@ -515,12 +542,15 @@ fn opening_lines(
         }
     }
     if o.z_max < elem.wall.height - tol {
-        if let Some(bottom) = bands.iter().map(|b| b.z_min).find(|&z| z >= o.z_max - tol) {
+        // No course over the head leaves the gap up to the wall's top.
+        let bottom = bands.iter().map(|b| b.z_min).find(|&z| z >= o.z_max - tol);
+        {
+            let bottom = bottom.unwrap_or(elem.wall.height);
             let gap = bottom - o.z_max;
             if gap > gap_allowed(grid) {
                 out.push(
-                    Diagnostic::warning(
-                        Code::W0513,
+                    Diagnostic::error(
+                        Code::E0513,
                         spans.get(RulePath::PatternBedJoint),
                         format!(
                             "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a gap of {} over the lintel",
@@ -604,6 +634,37 @@ fn segments(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Ve
     }
 }
 
+/// A lintel that stops at the wall's end, the laid stretch's end or another opening before it
+/// has its bearing: something else (the adjoining structure) must carry that end.
+fn short_bearings(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
+    for l in facts.lintels {
+        let over: Vec<&str> = l
+            .openings
+            .iter()
+            .map(|&o| facts.openings[o as usize].id.as_str())
+            .collect();
+        for (side, short) in ["left", "right"].iter().zip(l.short) {
+            let Some(bearing) = short else { continue };
+            let x = if *side == "left" { l.x[0] } else { l.x[1] };
+            out.push(
+                Diagnostic::warning(
+                    Code::W0531,
+                    spans.get(RulePath::LintelBearing),
+                    format!(
+                        "the lintel over {} in course {} bears only {} at its {side} end (x = {}), less than the bearing of {}",
+                        over.join(" and "),
+                        l.course,
+                        in_message(bearing),
+                        in_message(x),
+                        in_message(rules.lintel.bearing)
+                    ),
+                )
+                .with_hint("the wall's end or an opening is in the way: the structure there must carry that end, or move the opening"),
+            );
+        }
+    }
+}
+
 fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
     // A unit over an opening that cut the course below is the lintel's to carry, not a
     // dropped sliver's.
@@ -682,6 +743,6 @@ mod tests {
         assert_eq!(codes(&sill(900.995)), []);
         assert_eq!(codes(&sill(900.0)), []);
         // 5 mm under course 10's top: cut, and course 9 ends 82 mm under the sill.
-        assert_eq!(codes(&sill(896.0)), [Code::W0512]);
+        assert_eq!(codes(&sill(896.0)), [Code::E0512]);
     }
 }

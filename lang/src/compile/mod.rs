@@ -11,6 +11,7 @@ pub mod edge;
 pub mod frame;
 pub mod grid;
 pub mod input;
+pub mod lintel;
 pub mod openings;
 pub mod pattern;
 pub mod sequence;
@@ -214,38 +215,57 @@ fn lay_wall(
     let y0 = (wall.thickness - rules.block.width) / 2.0;
     let y = [y0, y0 + rules.block.width];
 
+    let joint = rules.pattern.head_joint;
+    let lintels = lintel::plan(rules, &grid, &openings, wall.height, (x_lo, x_hi), |c| {
+        pattern::nominal_joints(rules, &line, c)
+    });
     let per_course = (wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2;
     let mut units = Vec::with_capacity(grid.count * per_course);
     let mut courses = Vec::with_capacity(grid.count);
+    let mut lintel_openings = Vec::new();
     let mut gaps = Vec::new();
     let mut notes = Vec::new();
-    let (mut kept, mut cuts) = (Vec::new(), Vec::new());
-    let (mut below, mut joints) = (Vec::new(), Vec::new());
+    let (mut kept, mut cuts, mut stops) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut below, mut joints, mut forbidden) = (Vec::new(), Vec::new(), Vec::new());
     let mut scratch = edge::Scratch::default();
     for c in 0..grid.count {
         let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
         openings::course_cuts(&openings, z0, z1, grid.rules.tolerance, &mut cuts);
+        let here = || lintels.iter().filter(move |l| l.in_course(c));
+        // The stopped ends: jambs, and the unit faces a joint's width from a lintel's ends.
+        stops.clear();
+        stops.extend_from_slice(&cuts);
+        stops.extend(here().map(|l| (l.x[0] - joint, l.x[1] + joint)));
+        openings::merge_spans(&mut stops);
+        // The joints this course must keep clear of: the course below's, and those at the ends
+        // of a lintel that starts in the course above.
+        forbidden.clear();
+        forbidden.extend_from_slice(&below);
+        forbidden.extend(
+            lintels
+                .iter()
+                .filter(|l| l.course == c + 1)
+                .flat_map(|l| end_joints(l, joint, (x_lo, x_hi))),
+        );
+        forbidden.sort_by(f64::total_cmp);
         let nominal = pattern::nominal_joints(rules, &line, c);
         let ahead = pattern::nominal_joints(rules, &line, c + 1);
         kept.clear();
-        joints.clear();
-        // The segments between stopped ends: the laid stretch's ends and the jambs.
+        // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
         let mut a = x_lo;
-        for &(cut_start, cut_end) in cuts.iter().chain(std::iter::once(&(x_hi, x_hi))) {
-            let b = cut_start.min(x_hi);
+        for &(stop_start, stop_end) in stops.iter().chain(std::iter::once(&(x_hi, x_hi))) {
+            let b = stop_start.min(x_hi);
             if b > a + EPS {
-                let first = kept.len();
                 let outcome = edge::lay_segment(
                     a,
                     b,
                     &nominal,
                     &ahead,
-                    &below,
+                    &forbidden,
                     &edge_rules,
                     &mut scratch,
                     &mut kept,
                 );
-                edge::joints_between(&kept[first..], edge_rules.joint_max, &mut joints);
                 if outcome != edge::Outcome::Laid {
                     notes.push(checks::SegmentNote {
                         course: c,
@@ -262,8 +282,22 @@ fn lay_wall(
                     });
                 }
             }
-            a = a.max(cut_end);
+            a = a.max(stop_end);
         }
+        let starting: Vec<&lintel::Lintel> = here().filter(|l| l.course == c).collect();
+        kept.extend(starting.iter().map(|l| (l.x[0], l.x[1])));
+        kept.sort_by(|p, q| p.0.total_cmp(&q.0));
+        joints.clear();
+        edge::joints_between(&kept, edge_rules.joint_max, &mut joints);
+        // A lintel's end in the courses it spans above its first is its own face, not a joint
+        // between units.
+        joints.retain(|&x| {
+            !lintels.iter().any(|l| {
+                l.in_course(c + 1)
+                    && l.course <= c
+                    && end_joints(l, joint, (x_lo, x_hi)).any(|e| (e - x).abs() <= EPS)
+            })
+        });
         std::mem::swap(&mut below, &mut joints);
         if line.starts_at_line {
             let (x0, x1) = if line.dir > 0.0 {
@@ -274,22 +308,38 @@ fn lay_wall(
             uncut_gaps(c as u32, GapKind::Shift, (x0, x1), &cuts, &mut gaps);
         }
         let first = units.len() as u32;
-        units.extend(kept.iter().enumerate().map(|(i, &(x0, x1))| Unit {
-            course: c as u32,
-            index: i as u32,
-            // A levelling course's units are all cut (to height).
-            kind: if kind == CourseKind::Regular && (x1 - x0 - unit).abs() <= EPS {
-                UnitKind::Whole
-            } else {
-                UnitKind::Cut
-            },
-            facing: Facing::Stretcher,
-            x: [x0, x1],
-            y,
-            z: [z0, z1],
-            supports: 0..0,
-            openings: 0..0,
-        }));
+        for (i, &(x0, x1)) in kept.iter().enumerate() {
+            let lintel = starting.iter().find(|l| l.x == [x0, x1]);
+            let (kind, y, z, spanned) = match lintel {
+                Some(l) => {
+                    let from = lintel_openings.len() as u32;
+                    lintel_openings.extend_from_slice(&l.openings);
+                    let top = grid.band(c + l.courses - 1).1;
+                    (
+                        UnitKind::Lintel,
+                        [0.0, wall.thickness],
+                        [z0, top],
+                        from..lintel_openings.len() as u32,
+                    )
+                }
+                // A levelling course's units are all cut (to height).
+                None if kind == CourseKind::Regular && (x1 - x0 - unit).abs() <= EPS => {
+                    (UnitKind::Whole, y, [z0, z1], 0..0)
+                }
+                None => (UnitKind::Cut, y, [z0, z1], 0..0),
+            };
+            units.push(Unit {
+                course: c as u32,
+                index: i as u32,
+                kind,
+                facing: Facing::Stretcher,
+                x: [x0, x1],
+                y,
+                z,
+                supports: 0..0,
+                openings: spanned,
+            });
+        }
         courses.push(Course {
             z_min: z0,
             z_max: z1,
@@ -298,7 +348,16 @@ fn lay_wall(
         });
     }
     let mut supports = Vec::with_capacity(units.len() * 2);
-    sequence::supports(&courses, &mut units, &mut supports);
+    let tall: Vec<(usize, u32)> = units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| u.kind == UnitKind::Lintel)
+        .filter_map(|(i, u)| {
+            let top = courses.iter().rposition(|c| c.z_max <= u.z[1] + EPS)?;
+            (top > u.course as usize).then_some((top, i as u32))
+        })
+        .collect();
+    sequence::supports(&courses, &tall, &mut units, &mut supports);
     let mut order = Vec::with_capacity(units.len());
     sequence::order(&courses, &units, line.x_ref, &mut order);
 
@@ -310,6 +369,7 @@ fn lay_wall(
             grid: &grid,
             openings: &openings,
             notes: &notes,
+            lintels: &lintels,
             overlap: edge_rules.overlap.unwrap_or(0.0),
             courses: &courses,
             units: &units,
@@ -329,10 +389,18 @@ fn lay_wall(
         courses,
         units,
         supports,
-        lintel_openings: Vec::new(),
+        lintel_openings,
         sequence: order,
         gaps,
     }
+}
+
+/// The joint centres at a lintel's ends where a unit meets it: not where it stops at the laid
+/// stretch's end.
+fn end_joints(l: &lintel::Lintel, joint: f64, (x_lo, x_hi): (f64, f64)) -> impl Iterator<Item = f64> {
+    let left = (l.x[0] > x_lo + EPS).then_some(l.x[0] - joint / 2.0);
+    let right = (l.x[1] < x_hi - EPS).then_some(l.x[1] + joint / 2.0);
+    left.into_iter().chain(right)
 }
 
 /// The parts of `[x0, x1]` that no opening cuts out of the course, as gaps of `kind`.

@@ -66,6 +66,11 @@ pub fn course_cuts(openings: &[LocalOpening], z0: f64, z1: f64, tolerance: f64, 
             .filter(|o| o.meets_band(z0, z1, tolerance))
             .map(|o| (o.x_min, o.x_max)),
     );
+    merge_spans(out);
+}
+
+/// Sorts x-spans and merges those that touch or overlap.
+pub fn merge_spans(out: &mut Vec<(f64, f64)>) {
     out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
     let mut merged = 0;
     for i in 0..out.len() {

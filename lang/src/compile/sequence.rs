@@ -1,7 +1,8 @@
 //! Step 6, sequencing: what carries each unit, and the order to lay them.
 //!
 //! A unit is carried by the units of the course below whose x-extents overlap its own by more
-//! than [`SUPPORT_OVERLAP`] (a lintel is a unit of the course below like any other). The order is course by course from the base, and inside a course by
+//! than [`SUPPORT_OVERLAP`] (a lintel is a unit of the course below like any other). The order
+//! is course by course from the base, and inside a course by
 //! increasing distance of the unit's centre from the layout line, ties to the smaller x: units
 //! near the line first, so tolerances run out to the ends. Every carrying unit lies in a lower
 //! course, so this order never lays a unit before its supports.
@@ -13,9 +14,11 @@ use super::{Course, Unit, EPS};
 /// support by accident of rounding. `asmc verify` uses the same contract.
 pub const SUPPORT_OVERLAP: f64 = 0.01;
 
-/// Fills each unit's `supports` (indices into `supports_out`).
-pub fn supports(courses: &[Course], units: &mut [Unit], supports_out: &mut Vec<u32>) {
-    for pair in courses.windows(2) {
+/// Fills each unit's `supports` (indices into `supports_out`). A lintel more than one course
+/// high is in the course it starts in, but carries the course over its top: `tall` lists such
+/// lintels as (their top course, unit index).
+pub fn supports(courses: &[Course], tall: &[(usize, u32)], units: &mut [Unit], supports_out: &mut Vec<u32>) {
+    for (c, pair) in courses.windows(2).enumerate() {
         let (below, above) = (&pair[0], &pair[1]);
         let mut first = below.units.start as usize;
         for a in above.units.start as usize..above.units.end as usize {
@@ -28,6 +31,12 @@ pub fn supports(courses: &[Course], units: &mut [Unit], supports_out: &mut Vec<u
             while b < below.units.end as usize && units[b].x[0] < x1 - SUPPORT_OVERLAP {
                 supports_out.push(b as u32);
                 b += 1;
+            }
+            for &(_, lintel) in tall.iter().filter(|t| t.0 == c) {
+                let l = &units[lintel as usize];
+                if l.x[0] < x1 - SUPPORT_OVERLAP && l.x[1] > x0 + SUPPORT_OVERLAP {
+                    supports_out.push(lintel);
+                }
             }
             units[a].supports = start..supports_out.len() as u32;
         }

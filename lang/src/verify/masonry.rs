@@ -277,7 +277,8 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
             carried[k] = true;
             let o = &openings[k];
             let head = mm(o.z_max);
-            if (b.z[0] - head).abs() > rules.tolerance {
+            // On the head, or over it by no more than the gap a bed joint may leave there.
+            if head - b.z[0] > rules.tolerance || b.z[0] - head > rules.widest_vertical_gap() + TOL {
                 r.fail(
                     Code::E0627,
                     format!(
@@ -293,14 +294,28 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
             span = Some(span.map_or((x0, x1), |(a, c)| (a.min(x0), c.max(x1))));
         }
         if let Some(jambs) = span {
-            lintel_bearing(u, rules, &b, jambs, length, r);
+            lintel_bearing(spec, u, rules, &b, jambs, r);
         }
         lintel_height(u, rules, bands, &b, r);
     }
     for (o, carried) in openings.iter().zip(carried) {
         let head = mm(o.z_max);
         let in_wall = overlap([mm(o.x_min), mm(o.x_max)], [0.0, length]) > TOL;
-        if !carried && in_wall && head < mm(spec.wall.height) - rules.tolerance {
+        // An opening inside a taller one is open above its head: that one's lintel carries it.
+        let within_taller = spec.wall.openings.iter().any(|p| {
+            mm(p.x_min) <= mm(o.x_min) + TOL
+                && mm(p.x_max) >= mm(o.x_max) - TOL
+                && mm(p.z_min) <= head
+                && mm(p.z_max) > head + rules.tolerance
+        });
+        // Nor does one that nothing is laid over: at the top, or where the rules leave the wall
+        // open (linear mode's stretch behind the layout line).
+        let span = [mm(o.x_min), mm(o.x_max)];
+        let laid_over = spec.units.iter().any(|u| {
+            let b = local_box(u);
+            b.z[0] >= head - rules.tolerance && overlap(b.x, span) > TOL
+        });
+        if !carried && in_wall && !within_taller && laid_over {
             r.fail(
                 Code::E0625,
                 format!(
@@ -316,21 +331,34 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
 }
 
 /// Each side of a lintel reaches `bearing` past the outer jamb (`jambs`: the left and the
-/// right), or to the wall's end there (a lintel the end cuts short, which the compiler warns of).
+/// right), or to a stopped end there: the wall's end, the jamb of an opening still open at the
+/// lintel's height, or the edge of a gap the rules leave (a lintel cut short, which the
+/// compiler warns of).
 fn lintel_bearing(
+    spec: &TaskSpec,
     u: &SpecUnit,
     rules: &MasonryRules,
     b: &Bx,
     jambs: (f64, f64),
-    length: f64,
     r: &mut Report,
 ) {
+    let length = mm(spec.wall.length);
+    let stopped = |x: f64| {
+        let jamb = spec.wall.openings.iter().any(|o| {
+            overlap([mm(o.z_min), mm(o.z_max)], b.z) > rules.tolerance
+                && ((mm(o.x_min) - x).abs() <= TOL || (mm(o.x_max) - x).abs() <= TOL)
+        });
+        let gap = spec.gaps.iter().any(|g| {
+            g.course == u.course && ((mm(g.x_min) - x).abs() <= TOL || (mm(g.x_max) - x).abs() <= TOL)
+        });
+        x <= TOL || x >= length - TOL || jamb || gap
+    };
     let sides = [
-        ("left", jambs.0 - b.x[0], jambs.0, b.x[0] <= TOL),
-        ("right", b.x[1] - jambs.1, jambs.1, b.x[1] >= length - TOL),
+        ("left", jambs.0 - b.x[0], jambs.0, stopped(b.x[0])),
+        ("right", b.x[1] - jambs.1, jambs.1, stopped(b.x[1])),
     ];
-    for (side, bearing, jamb, at_wall_end) in sides {
-        if bearing < rules.bearing - TOL && !at_wall_end {
+    for (side, bearing, jamb, at_stopped_end) in sides {
+        if bearing < rules.bearing - TOL && !at_stopped_end {
             r.fail(
                 Code::E0626,
                 format!(

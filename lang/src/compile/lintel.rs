@@ -1,0 +1,229 @@
+//! Step 5b, lintels: where each opening's lintel lies, before the courses are laid.
+//!
+//! A lintel lies on the course line over an opening's head (the gauge rod puts a course's
+//! bottom there), `lintel.courses` courses high, and reaches at least `lintel.bearing` past
+//! each jamb. Its ends are then moved out to the next head joint of the course's pattern, so
+//! that the units beside it stay whole and the joints at its ends are the pattern's (which keep
+//! the overlap with the courses next to it); where that would run into the wall's end, the
+//! laid stretch's end or another opening, the lintel stops there instead, and a bearing that
+//! stays short of the rule is reported. Openings whose lintels would meet share one.
+
+use super::edge::Nominal;
+use super::grid::CourseGrid;
+use super::openings::LocalOpening;
+use super::EPS;
+use crate::asmrep::AsmRep;
+
+/// One lintel: its courses, its extent and the openings it spans.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Lintel {
+    /// The course it lies in (its bottom is the head), and how many it is high.
+    pub course: usize,
+    pub courses: usize,
+    pub x: [f64; 2],
+    /// Indices into the wall's openings, in x order.
+    pub openings: Vec<u32>,
+    /// The bearing at each end, when shorter than the rule's (cut short by what is there).
+    pub short: [Option<f64>; 2],
+}
+
+impl Lintel {
+    /// Whether it takes (part of) course `c`.
+    pub fn in_course(&self, c: usize) -> bool {
+        (self.course..self.course + self.courses).contains(&c)
+    }
+}
+
+/// The lintels of a wall, by course and then x. `nominal(c)` is the pattern of course `c`;
+/// `extent` the stretch of the wall that is laid.
+pub fn plan(
+    rules: &AsmRep,
+    grid: &CourseGrid,
+    openings: &[LocalOpening],
+    wall_height: f64,
+    extent: (f64, f64),
+    nominal: impl Fn(usize) -> Nominal,
+) -> Vec<Lintel> {
+    let tolerance = grid.rules.tolerance;
+    let (joint, bearing, min_cut) = (
+        rules.pattern.head_joint,
+        rules.lintel.bearing,
+        rules.layout.edge.min_cut,
+    );
+    let mut lintels: Vec<Lintel> = Vec::new();
+    for (i, o) in openings.iter().enumerate() {
+        // Openings at the top carry nothing; nor do those where nothing is laid (linear mode's
+        // stretch behind the layout line).
+        let laid_over = o.x_max > extent.0 + EPS && o.x_min < extent.1 - EPS;
+        if o.z_max >= wall_height - tolerance || !laid_over {
+            continue;
+        }
+        // The course over the head: on it, or (a head the gauge could not meet) the next one.
+        let Some(course) = (0..grid.count).find(|&c| grid.band(c).0 >= o.z_max - tolerance) else {
+            continue;
+        };
+        let courses = (rules.lintel.courses as usize).clamp(1, grid.count - course);
+        let (z0, z1) = (grid.band(course).0, grid.band(course + courses - 1).1);
+        // What the lintel may not run into: the laid stretch's ends and other openings there.
+        // Openings still open at this height beside this one (or within its span, taller)
+        // stop the lintel at their jambs, so it may come in pieces; one that holds this one
+        // whole carries it with its own lintel.
+        let others: Vec<(f64, f64)> = openings
+            .iter()
+            .enumerate()
+            .filter(|&(j, p)| j != i && p.meets_band(z0, z1, tolerance))
+            .map(|(_, p)| (p.x_min, p.x_max))
+            .collect();
+        if others
+            .iter()
+            .any(|&(x0, x1)| x0 <= o.x_min + EPS && x1 >= o.x_max - EPS)
+        {
+            continue;
+        }
+        let pattern = nominal(course);
+        let wanted = [o.x_min - bearing, o.x_max + bearing];
+        for (lo, hi) in free_stretches(extent, &others) {
+            if hi <= o.x_min + EPS || lo >= o.x_max - EPS {
+                continue;
+            }
+            let x = lintel_ends(wanted, (lo, hi), &pattern, joint, min_cut);
+            let short_at = |got: f64| (got < bearing - EPS).then_some(got.max(0.0));
+            lintels.push(Lintel {
+                course,
+                courses,
+                x,
+                openings: vec![i as u32],
+                short: [short_at(o.x_min - x[0]), short_at(x[1] - o.x_max)],
+            });
+        }
+    }
+    lintels.sort_by(|a, b| a.course.cmp(&b.course).then(a.x[0].total_cmp(&b.x[0])));
+    merge_meeting(&mut lintels, min_cut + 2.0 * joint);
+    lintels
+}
+
+/// `extent` less the `others` spans, in x order.
+fn free_stretches((mut from, to): (f64, f64), others: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    let mut others = others.to_vec();
+    others.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut free = Vec::new();
+    for &(x0, x1) in others.iter().chain(std::iter::once(&(to, to))) {
+        if x0.min(to) > from + EPS {
+            free.push((from, x0.min(to)));
+        }
+        from = from.max(x1);
+    }
+    free
+}
+
+/// A lintel's ends: each moved out from the `wanted` one to the pattern's next head joint,
+/// inside the limits `(lo, hi)`; a stretch too short for a unit and its joint between an end
+/// and its limit is taken into the lintel.
+fn lintel_ends(
+    wanted: [f64; 2],
+    (lo, hi): (f64, f64),
+    pattern: &Nominal,
+    joint: f64,
+    min_cut: f64,
+) -> [f64; 2] {
+    // The pattern's joint beyond each wanted end; the face is half a joint inside it.
+    let k_left = ((wanted[0] - joint / 2.0 - pattern.first) / pattern.module + EPS).floor();
+    let k_right = ((wanted[1] + joint / 2.0 - pattern.first) / pattern.module - EPS).ceil();
+    let on_pattern = [
+        pattern.first + k_left * pattern.module + joint / 2.0,
+        pattern.first + k_right * pattern.module - joint / 2.0,
+    ];
+    let room = min_cut + joint;
+    let left = if on_pattern[0] - lo >= room - EPS {
+        on_pattern[0]
+    } else if wanted[0] - lo >= room - EPS {
+        wanted[0]
+    } else {
+        lo
+    };
+    let right = if hi - on_pattern[1] >= room - EPS {
+        on_pattern[1]
+    } else if hi - wanted[1] >= room - EPS {
+        wanted[1]
+    } else {
+        hi
+    };
+    [left.max(lo), right.min(hi)]
+}
+
+/// Lintels of one course closer than `room` (no unit fits between them with its joints) share
+/// one lintel spanning both.
+fn merge_meeting(lintels: &mut Vec<Lintel>, room: f64) {
+    let mut merged: Vec<Lintel> = Vec::with_capacity(lintels.len());
+    for l in lintels.drain(..) {
+        match merged.last_mut() {
+            Some(last)
+                if last.course == l.course
+                    && last.courses == l.courses
+                    && l.x[0] - last.x[1] < room - EPS =>
+            {
+                last.x[1] = last.x[1].max(l.x[1]);
+                last.openings.extend(l.openings);
+                last.short[1] = l.short[1];
+            }
+            _ => merged.push(l),
+        }
+    }
+    *lintels = merged;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::compile::grid::GaugeRules;
+
+    fn rules() -> AsmRep {
+        serde_json::from_str(super::super::tests::RULES_B).unwrap()
+    }
+
+    fn window(x_min: f64, x_max: f64) -> LocalOpening {
+        LocalOpening {
+            id: "W".into(),
+            x_min,
+            x_max,
+            z_min: 900.0,
+            z_max: 2100.0,
+        }
+    }
+
+    fn plan_for(openings: &[LocalOpening], length: f64) -> Vec<Lintel> {
+        let rules = rules();
+        let grid = CourseGrid::new(&GaugeRules::new(&rules), 3000.0, openings);
+        let nominal = |_| Nominal {
+            first: 5.0,
+            module: 250.0,
+        };
+        plan(&rules, &grid, openings, 3000.0, (0.0, length), nominal)
+    }
+
+    #[test]
+    fn a_lintel_bears_at_least_100_mm_and_ends_on_the_pattern() {
+        let lintels = plan_for(&[window(1500.0, 2700.0)], 6000.0);
+        assert_eq!(lintels.len(), 1);
+        let l = &lintels[0];
+        // 1400 → the pattern's face at 1260 (joint 1255); 2800 → 2750 - 5... the face before
+        // the joint at 3005 is 3000.
+        assert_eq!(l.x, [1260.0, 3000.0]);
+        assert!(l.x[0] <= 1400.0 && l.x[1] >= 2800.0);
+        assert_eq!(l.short, [None, None]);
+    }
+
+    #[test]
+    fn a_bearing_cut_short_by_the_wall_end_is_reported() {
+        let lintels = plan_for(&[window(40.0, 1000.0)], 6000.0);
+        assert_eq!(lintels[0].x[0], 0.0);
+        assert_eq!(lintels[0].short[0], Some(40.0));
+    }
+
+    #[test]
+    fn openings_whose_lintels_would_meet_share_one() {
+        let lintels = plan_for(&[window(1000.0, 1500.0), window(1600.0, 2200.0)], 6000.0);
+        assert_eq!(lintels.len(), 1);
+        assert_eq!(lintels[0].openings, vec![0, 1]);
+    }
+}
