@@ -54,9 +54,15 @@ fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> 
 
 /// Every unit is drawn once, titled with its id and kind (`<title>c0u1 cut 145 mm</title>`).
 fn check_elevation(svg: &str, spec: &TaskSpec) {
-    let mut drawn: Vec<String> = svg
+    // The units' group; other titled marks (levelling courses) come after it.
+    let units_group = svg
+        .split(r#"<g id="units""#)
+        .nth(1)
+        .and_then(|rest| rest.split("</g>").next())
+        .expect("the elevation has a units group");
+    let mut drawn: Vec<String> = units_group
         .split("<title>")
-        .skip(2) // the drawing's own title, then one per unit
+        .skip(1) // the group's opening tag, then one per unit
         .map(|title| title.split(' ').take(2).collect::<Vec<_>>().join(" "))
         .collect();
     let mut units: Vec<String> = spec

@@ -1,22 +1,28 @@
 //! The wall elevation (the paper's Figure 3) as SVG: every unit to scale in the wall's (x, z)
-//! plane, cut units in red, each labelled with its place in the laying sequence; the openings,
-//! the layout line, the wall's dimensions and a legend with bond, layout and counts.
+//! plane, cut units in red (lighter in a levelling course, which a marker left of the wall
+//! names), lintels in grey with a dark outline, each labelled with its place in the laying
+//! sequence; the openings, the layout line, the wall's dimensions and a legend with bond,
+//! layout and counts.
 //!
 //! Drawn from a [`TaskSpec`] alone, so any spec can be drawn. One SVG user unit is one
 //! millimetre of wall; coordinates are printed with one decimal, so the output is deterministic.
 
 use super::escape;
 use crate::asmrep::{Align, Anchor, Bond, Mode};
-use crate::format_length::{figure_on_drawing, svg_number};
-use crate::spec::{SpecKind, TaskSpec};
+use crate::format_length::{figure_on_drawing, on_drawing, svg_number};
+use crate::spec::{SpecCourseKind, SpecKind, SpecUnit, TaskSpec};
 use crate::syntax::format::enum_text;
 use std::fmt::Write as _;
 
 const MARGIN: f64 = 300.0;
 const LEGEND_HEIGHT: f64 = 420.0;
 const FONT: f64 = 24.0;
+/// Width of the marker left of a levelling course, mm.
+const LEVELLING_MARK: f64 = 40.0;
 const WHOLE_FILL: &str = "#e9d3b0";
 const CUT_FILL: &str = "#e04a3a";
+/// A levelling course's units are cut to height: a lighter red than units cut to length.
+const LEVELLING_FILL: &str = "#f2b0a6";
 const LINTEL_FILL: &str = "#9a9a9a";
 
 /// A coordinate in wall millimetres, to 0.1 mm.
@@ -114,24 +120,25 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
         r##"<g id="units" stroke="#444" stroke-width="1.5" font-size="{}" text-anchor="middle">"##,
         n(FONT)
     );
+    let levelling = levelling_courses(spec);
     for u in &spec.units {
         let l = &u.local;
         let (x0, x1, z0, z1) = (m(l.x_min), m(l.x_max), m(l.z_min), m(l.z_max));
-        let fill = match u.kind {
-            SpecKind::Whole => WHOLE_FILL,
-            SpecKind::Cut => CUT_FILL,
-            SpecKind::Lintel => LINTEL_FILL,
+        let in_levelling = levelling.get(u.course as usize).copied().unwrap_or(false);
+        let (fill, outline) = match u.kind {
+            SpecKind::Whole => (WHOLE_FILL, ""),
+            SpecKind::Cut if in_levelling => (LEVELLING_FILL, ""),
+            SpecKind::Cut => (CUT_FILL, ""),
+            SpecKind::Lintel => (LINTEL_FILL, r##" stroke="#222" stroke-width="4""##),
         };
         let _ = write!(
             s,
-            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"><title>{} {} {} mm</title></rect>"#,
+            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"{outline}><title>{}</title></rect>"#,
             n(x0),
             n(y(z1)),
             n(x1 - x0),
             n(z1 - z0),
-            escape(&u.id),
-            u.kind.name(),
-            n(m(u.size[0]))
+            escape(&unit_title(u))
         );
         if let Some(k) = step.get(u.id.as_str()) {
             let _ = write!(
@@ -142,6 +149,30 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
             );
         }
         s.push('\n');
+    }
+    let _ = writeln!(s, "</g>");
+
+    // Levelling units are cut like others; the marker says which courses they make up and how
+    // high those are.
+    let _ = writeln!(
+        s,
+        r##"<g id="levelling" stroke="#444" stroke-width="1.5" fill="{LEVELLING_FILL}">"##
+    );
+    for c in spec
+        .courses
+        .iter()
+        .filter(|c| c.kind == SpecCourseKind::Levelling)
+    {
+        let (z0, z1) = (m(c.z_min), m(c.z_max));
+        let _ = writeln!(
+            s,
+            r#"<rect x="{}" y="{}" width="{}" height="{}"><title>levelling course {}</title></rect>"#,
+            n(-LEVELLING_MARK - 10.0),
+            n(y(z1)),
+            n(LEVELLING_MARK),
+            n(z1 - z0),
+            on_drawing(z1 - z0)
+        );
     }
     let _ = writeln!(s, "</g>");
 
@@ -161,6 +192,27 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
     legend(&mut s, spec, length, height);
     s.push_str("</svg>\n");
     s
+}
+
+/// Whether each course (by index) is a levelling course.
+fn levelling_courses(spec: &TaskSpec) -> Vec<bool> {
+    let mut levelling = vec![false; spec.courses.len()];
+    for c in &spec.courses {
+        if let Some(slot) = levelling.get_mut(c.index as usize) {
+            *slot = c.kind == SpecCourseKind::Levelling;
+        }
+    }
+    levelling
+}
+
+/// `c0u3 cut 145 mm`; a lintel names what it spans: `c12u3 lintel 1450 mm over W1`.
+fn unit_title(u: &SpecUnit) -> String {
+    let title = format!("{} {} {}", u.id, u.kind.name(), on_drawing(u.size[0] * 1000.0));
+    if u.openings.is_empty() {
+        title
+    } else {
+        format!("{title} over {}", u.openings.join(" and "))
+    }
 }
 
 /// Dimension lines: the length under the wall, the height to its left.
@@ -194,9 +246,18 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         Bond::Stack => String::new(),
         Bond::Running => format!(", overlap {} mm", figure_on_drawing(r.pattern.overlap)),
     };
-    let whole = spec.units.iter().filter(|u| u.kind == SpecKind::Whole).count();
-    let cut = spec.units.len() - whole;
+    let count = |kind: SpecKind| spec.units.iter().filter(|u| u.kind == kind).count();
+    let (whole, cut, lintels) = (
+        count(SpecKind::Whole),
+        count(SpecKind::Cut),
+        count(SpecKind::Lintel),
+    );
     let courses = spec.units.iter().map(|u| u.course).max().map_or(0, |c| c + 1);
+    let levelling = spec
+        .courses
+        .iter()
+        .filter(|c| c.kind == SpecCourseKind::Levelling)
+        .count();
     let mut layout = format!(
         "layout: {}, anchor {}, {} mode, shift {} mm",
         align_name(r.layout.align),
@@ -246,7 +307,7 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
             figure_on_drawing(r.lintel.bearing)
         ),
         format!(
-            "{} units: {whole} whole, {cut} cut, in {courses} courses; numbers give the laying order",
+            "{} units: {whole} whole, {cut} cut, {lintels} lintel(s), in {courses} courses ({levelling} levelling); numbers give the laying order",
             spec.units.len()
         ),
     ];
@@ -256,16 +317,24 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         r##"<g id="legend" font-size="{}" fill="#222">"##,
         figure_on_drawing(FONT * 1.6)
     );
-    let _ = writeln!(
-        s,
-        r##"<rect x="0" y="{}" width="60" height="36" fill="{WHOLE_FILL}" stroke="#444"/><text x="80" y="{}">whole</text><rect x="260" y="{}" width="60" height="36" fill="{CUT_FILL}" stroke="#444"/><text x="340" y="{}">cut</text><rect x="500" y="{}" width="60" height="36" fill="#cfe3f5" stroke="#2a6bb0"/><text x="580" y="{}">opening</text>"##,
-        figure_on_drawing(top),
-        figure_on_drawing(top + 30.0),
-        figure_on_drawing(top),
-        figure_on_drawing(top + 30.0),
-        figure_on_drawing(top),
-        figure_on_drawing(top + 30.0)
-    );
+    let swatches = [
+        (0.0, WHOLE_FILL, "#444", "whole"),
+        (260.0, CUT_FILL, "#444", "cut"),
+        (500.0, LEVELLING_FILL, "#444", "levelling course"),
+        (980.0, LINTEL_FILL, "#222", "lintel"),
+        (1260.0, "#cfe3f5", "#2a6bb0", "opening"),
+    ];
+    for (x, fill, stroke, label) in swatches {
+        let _ = write!(
+            s,
+            r#"<rect x="{}" y="{}" width="60" height="36" fill="{fill}" stroke="{stroke}"/><text x="{}" y="{}">{label}</text>"#,
+            n(x),
+            n(top),
+            n(x + 80.0),
+            n(top + 30.0)
+        );
+    }
+    s.push('\n');
     for (i, text) in lines.iter().enumerate() {
         let _ = writeln!(
             s,
@@ -275,4 +344,42 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         );
     }
     let _ = writeln!(s, "</g>");
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A hand-made spec with a lintel over its opening, its base course cut to 50 mm as a
+    /// levelling course (the compiler lays no lintels yet).
+    fn wall_with_lintel_and_levelling() -> TaskSpec {
+        let mut spec: TaskSpec = serde_json::from_str(include_str!(
+            "../../../tests/verify/clean_wall_with_lintel/spec.json"
+        ))
+        .expect("the verify case parses");
+        spec.courses[0].kind = SpecCourseKind::Levelling;
+        spec.courses[0].z_max = 0.05;
+        for u in spec.units.iter_mut().filter(|u| u.course == 0) {
+            u.kind = SpecKind::Cut;
+            u.size[2] = 0.05;
+            u.local.z_max = 0.05;
+        }
+        spec
+    }
+
+    #[test]
+    fn lintels_and_levelling_courses_are_drawn_titled_and_counted() {
+        let svg = elevation_svg(&wall_with_lintel_and_levelling());
+        assert!(
+            svg.contains(r##"fill="#9a9a9a" stroke="#222" stroke-width="4"><title>c2u3 lintel 1000 mm over O-1</title>"##),
+            "{svg}"
+        );
+        assert!(svg.contains("<title>levelling course 50 mm</title>"));
+        assert!(svg.contains(&format!(
+            r#"fill="{LEVELLING_FILL}"><title>c0u0 cut 240 mm</title>"#
+        )));
+        assert!(svg.contains(&format!(r#"fill="{CUT_FILL}"><title>c1u0 cut"#)));
+        assert!(svg.contains(" 1 lintel(s), in 4 courses (1 levelling);"), "{svg}");
+        insta::assert_snapshot!(svg);
+    }
 }
