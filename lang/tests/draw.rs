@@ -1,7 +1,9 @@
 //! Golden-file tests of the shop drawings: one folder per case under `tests/draw/`, whose
 //! `case.json` names the rules (`.asm`, or AsmRep JSON) and the geometry (`ifc` or `elem`), both
 //! workspace-relative, and the drawing's options: `difficulty`, and `hide` / `show` lists of
-//! notes applied after it, as `asmc draw` applies them.
+//! notes applied after it, as `asmc draw` applies them. `"lintels_by_hand": true` lays a lintel
+//! over each opening into the compiled wall, as the compiler will, so that lintels can be drawn
+//! before it lays them.
 //!
 //! Each case snapshots the SVG (`drawing.snap`), draws it twice to the same bytes, checks that
 //! every fact stated in words is on the sheet and every fact left to the picture is not written
@@ -10,6 +12,7 @@
 mod support;
 
 use asmrep::asmrep::{Align, AsmRep, Bond};
+use asmrep::compile::{Unit, UnitKind, WallLayout};
 use asmrep::draw::{self, Difficulty, DrawOptions, Note};
 use asmrep::{elem, SourceFile};
 use std::path::{Path, PathBuf};
@@ -51,7 +54,10 @@ fn run_case(dir: &Path) {
     let wall = &loaded.elem.walls[0];
     let compiled = asmrep::compile::compile(&rules, &spans, wall);
     assert!(!compiled.has_errors(), "{:?}", compiled.diagnostics);
-    let layout = compiled.layout.expect("a layout");
+    let mut layout = compiled.layout.expect("a layout");
+    if case.get("lintels_by_hand").and_then(|v| v.as_bool()) == Some(true) {
+        lay_lintels_by_hand(&mut layout, &rules);
+    }
 
     let difficulty: Difficulty = case["difficulty"].as_str().unwrap().parse().unwrap();
     let mut options = DrawOptions::new(difficulty);
@@ -71,6 +77,76 @@ fn run_case(dir: &Path) {
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!("drawing", svg);
     });
+}
+
+/// Over each opening below the top, in the course whose bottom is its head: a lintel spanning
+/// it plus the bearing each side, the course's units it displaces removed or cut back a head
+/// joint clear of it. The drawing reads neither supports nor the sequence: both are dropped.
+fn lay_lintels_by_hand(layout: &mut WallLayout, rules: &AsmRep) {
+    let (bearing, joint) = (rules.lintel.bearing, rules.pattern.head_joint);
+    let tolerance = rules.layout.gauge.tolerance;
+    let mut lintels: Vec<(usize, [f64; 2], u32)> = Vec::new();
+    for (i, o) in layout.openings.iter().enumerate() {
+        let course = layout
+            .courses
+            .iter()
+            .position(|c| (c.z_min - o.z_max).abs() <= tolerance);
+        if let Some(c) = course {
+            lintels.push((c, [o.x_min - bearing, o.x_max + bearing], i as u32));
+        }
+    }
+    let old = std::mem::take(&mut layout.units);
+    for (c, course) in layout.courses.iter_mut().enumerate() {
+        let first = layout.units.len() as u32;
+        let mut laid: Vec<Unit> = Vec::new();
+        for u in &old[course.units.start as usize..course.units.end as usize] {
+            // What is left of the unit beside each lintel of the course, a head joint clear.
+            let mut pieces = vec![u.x];
+            for (_, x, _) in lintels.iter().filter(|l| l.0 == c) {
+                pieces = pieces
+                    .into_iter()
+                    .flat_map(|p| {
+                        if p[1] <= x[0] || p[0] >= x[1] {
+                            return vec![p];
+                        }
+                        [[p[0], x[0] - joint], [x[1] + joint, p[1]]]
+                            .into_iter()
+                            .filter(|q| q[1] > q[0])
+                            .collect()
+                    })
+                    .collect();
+            }
+            for p in pieces {
+                let kind = if p == u.x { u.kind } else { UnitKind::Cut };
+                laid.push(Unit {
+                    x: p,
+                    kind,
+                    ..u.clone()
+                });
+            }
+        }
+        for (_, x, opening) in lintels.iter().filter(|l| l.0 == c) {
+            let template = laid.first().cloned().expect("the course has units");
+            layout.lintel_openings.push(*opening);
+            let at = layout.lintel_openings.len() as u32;
+            laid.push(Unit {
+                kind: UnitKind::Lintel,
+                x: *x,
+                y: [0.0, layout.thickness],
+                openings: at - 1..at,
+                ..template
+            });
+        }
+        laid.sort_by(|a, b| a.x[0].total_cmp(&b.x[0]));
+        for (i, mut u) in laid.into_iter().enumerate() {
+            u.index = i as u32;
+            u.supports = 0..0;
+            layout.units.push(u);
+        }
+        course.units = first..layout.units.len() as u32;
+    }
+    layout.supports.clear();
+    layout.sequence.clear();
 }
 
 fn mm(v: f64) -> String {
@@ -114,10 +190,11 @@ fn stated_words(note: Note, rules: &AsmRep) -> Vec<String> {
     }
 }
 
-/// Words that would give a hidden fact away, whatever its value.
+/// Words that would give a hidden fact away, whatever its value (a unit's size: see
+/// [`writes_a_size`]).
 fn telltales(note: Note) -> &'static [&'static str] {
     match note {
-        Note::Unit => &[" × "],
+        Note::Unit => &[],
         Note::Bond => &["running", "stack", "bond"],
         Note::Offset => &["offset"],
         Note::Joints => &["head joints", "bed joints"],
@@ -125,6 +202,12 @@ fn telltales(note: Note) -> &'static [&'static str] {
         Note::Anchor => &["anchor:", "unit centre", "unit edge", "joint centre"],
         Note::Edge => &["min. cut", "tolerance", "remainders"],
     }
+}
+
+/// Whether a text of the sheet is a size, `a × b × c` (the gauge rod's `10 × 82.9` is a count of
+/// courses).
+fn writes_a_size(svg: &str) -> bool {
+    svg.split("</text>").any(|t| t.matches(" × ").count() >= 2)
 }
 
 fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::Notes) {
@@ -138,6 +221,10 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
                 );
             }
         } else {
+            assert!(
+                note != Note::Unit || !writes_a_size(&text),
+                "the unit is hidden, yet a size is written"
+            );
             for words in telltales(note) {
                 assert!(
                     !text.contains(words),
@@ -158,6 +245,7 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
         assert!(svg.contains(&words), "the picture lacks {words:?}");
     }
     assert!(svg.contains(r#"class="anchor-mark""#));
+    assert!(svg.contains(">gauge rod</text>") && svg.contains(r#"class="gauge-rod-levels""#));
     for o in &wall.openings {
         assert!(
             svg.contains(o.name.as_deref().unwrap_or(&o.id)),

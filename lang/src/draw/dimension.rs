@@ -30,7 +30,13 @@ pub(super) struct Point {
     pub feature: f64,
 }
 
-/// Draws the chain through `points` (sorted along the axis), segment `i` labelled `labels[i]`.
+/// Whether `label` fits inside a segment `length` paper mm long.
+pub(super) fn fits(label: &str, length: f64) -> bool {
+    length.abs() >= text_width(label, DIM_TEXT) + 1.0
+}
+
+/// Draws the chain through `points` (sorted along the axis), segment `i` labelled `labels[i]`
+/// (an empty label: none).
 pub(super) fn chain(svg: &mut Svg, axis: Axis, at: f64, points: &[Point], labels: &[String]) {
     debug_assert_eq!(labels.len() + 1, points.len().max(1));
     let xy = |along: f64, across: f64| match axis {
@@ -60,8 +66,11 @@ pub(super) fn chain(svg: &mut Svg, axis: Axis, at: f64, points: &[Point], labels
     svg.end();
     svg.text_group("dimension-text");
     for (pair, label) in points.windows(2).zip(labels) {
+        if label.is_empty() {
+            continue;
+        }
         let (lo, hi) = (pair[0].along, pair[1].along);
-        let fits = (hi - lo).abs() >= text_width(label, DIM_TEXT) + 1.0;
+        let fits = fits(label, hi - lo);
         // Horizontal text sits above the line; vertical text, read from the right, to its left.
         let (along, align) = match (fits, axis) {
             (true, _) => ((lo + hi) / 2.0, Align::Middle),

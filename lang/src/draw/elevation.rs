@@ -6,10 +6,10 @@
 use super::dimension::{self, Axis, Point};
 use super::notes;
 use super::sheet::{scale_text, Extent, View};
-use super::svg::{text_width, Align, Svg, Text, CUT_FILL, HATCH, MEDIUM, THIN, WIDE};
+use super::svg::{text_width, Align, Svg, Text, CUT_FILL, HATCH, LINTEL_FILL, MEDIUM, THIN, WIDE};
 use super::{Note, Notes};
 use crate::asmrep::{Anchor, AsmRep};
-use crate::compile::{Unit, UnitKind, WallLayout, EPS};
+use crate::compile::{CourseKind, Unit, UnitKind, WallLayout, EPS};
 use crate::elem::ElemRep;
 use crate::format_length::{figure_on_drawing, on_drawing};
 
@@ -28,6 +28,9 @@ const OVERALL: f64 = 20.0;
 const UNKNOWN_DEPTH: f64 = 240.0;
 /// Chain points closer than this (wall mm) are one point.
 const SAME_POINT: f64 = 0.05;
+/// How far right of the picture the gauge rod lies, and the size of its level labels, mm.
+const ROD: f64 = 8.0;
+const LEVEL_TEXT: f64 = 1.8;
 
 /// An opening as drawn: its box, wall mm, and its label.
 pub(super) struct OpeningView {
@@ -130,10 +133,12 @@ impl<'a> Picture<'a> {
         self.draw_units(svg, view);
         self.draw_openings(svg, view);
         self.draw_dimensions(svg, view);
+        self.draw_lintel_bearings(svg, view);
+        self.draw_gauge_rod(svg, view);
         self.draw_layout_line(svg, view, notes);
         self.draw_anchor(svg, view, notes);
         self.draw_callouts(svg, view);
-        self.draw_labels(svg, view);
+        self.draw_labels(svg, view, notes);
         let extent = self.extent();
         let centre = (view.x(extent.x_min) + view.x(extent.x_max)) / 2.0;
         let y = view.y(0.0) + OVERALL + 10.0;
@@ -185,6 +190,13 @@ impl<'a> Picture<'a> {
             rect(svg, u);
         }
         svg.end();
+        if self.lintels().next().is_some() {
+            svg.group("lintels", WIDE, LINTEL_FILL);
+            for u in self.lintels() {
+                rect(svg, u);
+            }
+            svg.end();
+        }
         svg.group("wall-outline", MEDIUM, "none");
         svg.rect(
             view.x(0.0),
@@ -218,14 +230,144 @@ impl<'a> Picture<'a> {
         svg.end();
     }
 
-    /// The names of the openings (inside, at the head) and of the reference structure.
-    fn draw_labels(&self, svg: &mut Svg, view: &View) {
+    fn lintels(&self) -> impl Iterator<Item = &Unit> {
+        self.layout.units.iter().filter(|u| u.kind == UnitKind::Lintel)
+    }
+
+    /// The openings a lintel spans.
+    fn spanned(&self, lintel: &Unit) -> impl Iterator<Item = &OpeningView> {
+        let range = lintel.openings.start as usize..lintel.openings.end as usize;
+        self.layout.lintel_openings[range]
+            .iter()
+            .filter_map(|&i| self.openings.get(i as usize))
+    }
+
+    /// Each lintel's bearings, dimensioned over it: from its ends to the jambs it spans.
+    fn draw_lintel_bearings(&self, svg: &mut Svg, view: &View) {
+        for u in self.lintels() {
+            let jambs = self.spanned(u).fold(None, |span: Option<(f64, f64)>, o| {
+                Some(span.map_or((o.x_min, o.x_max), |(a, b)| (a.min(o.x_min), b.max(o.x_max))))
+            });
+            let Some((left, right)) = jambs else {
+                continue;
+            };
+            let top = view.y(u.z[1]);
+            for bearing in [[u.x[0], left], [right, u.x[1]]] {
+                wall_chain(svg, Axis::Horizontal, top - 2.0, &bearing, |v| view.x(v), top);
+            }
+        }
+    }
+
+    /// The gauge rod right of the picture: a chain up the course lines (each course's top) from
+    /// the base, equal courses grouped (`10 × 82.9 = 829`), and beside it the levels of its
+    /// points, the sills, heads and the top, and the levelling courses.
+    fn draw_gauge_rod(&self, svg: &mut Svg, view: &View) {
+        let height = self.layout.height;
+        let rod = view.x(self.extent().x_max) + ROD;
+        let groups = course_groups(self.layout);
+        let mut zs = vec![0.0];
+        zs.extend(groups.iter().map(|g| g.to));
+        if height - zs[zs.len() - 1] > SAME_POINT {
+            zs.push(height);
+        }
+        // A pitch that does not fit its segment would run into the next one's: the levels beside
+        // the rod give it.
+        let mut labels: Vec<String> = groups
+            .iter()
+            .map(|g| g.label(view.len(g.to - g.from)).unwrap_or_default())
+            .collect();
+        if zs.len() > labels.len() + 1 {
+            labels.push(figure_on_drawing(height - zs[zs.len() - 2]));
+        }
+        let feature = view.x(self.extent().x_max);
+        let points: Vec<Point> = zs
+            .iter()
+            .rev()
+            .map(|&z| Point {
+                along: view.y(z),
+                feature,
+            })
+            .collect();
+        labels.reverse();
+        dimension::chain(svg, Axis::Vertical, rod, &points, &labels);
+
+        let mut levels: Vec<(f64, Vec<String>)> = zs.iter().map(|&z| (z, Vec::new())).collect();
+        for g in groups.iter().filter(|g| g.levelling) {
+            levels.push((
+                g.to,
+                vec![format!("levelling course {}", figure_on_drawing(g.unit_height))],
+            ));
+        }
+        for o in &self.openings {
+            if o.z_min > SAME_POINT {
+                levels.push((o.z_min, vec!["sill".into()]));
+            }
+            if o.z_max < height - SAME_POINT {
+                levels.push((o.z_max, vec!["head".into()]));
+            }
+        }
+        levels.push((height, vec!["top".into()]));
+        levels.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let mut merged: Vec<(f64, Vec<String>)> = Vec::with_capacity(levels.len());
+        for (z, words) in levels {
+            match merged.last_mut() {
+                Some((at, all)) if (z - *at).abs() <= SAME_POINT => {
+                    for w in words {
+                        if !all.contains(&w) {
+                            all.push(w);
+                        }
+                    }
+                }
+                _ => merged.push((z, words)),
+            }
+        }
+        svg.group("gauge-rod-marks", THIN, "none");
+        for (z, _) in &merged {
+            svg.line(rod, view.y(*z), rod + 1.5, view.y(*z));
+        }
+        svg.end();
+        svg.text_group("gauge-rod-levels");
+        // From the base up; a label too close to the one below moves up clear of it.
+        let mut below = f64::INFINITY;
+        for (z, words) in &merged {
+            let y = (view.y(*z) + LEVEL_TEXT * 0.35).min(below - LEVEL_TEXT * 1.2);
+            below = y;
+            let mut text = figure_on_drawing(*z);
+            for w in words {
+                text.push(' ');
+                text.push_str(w);
+            }
+            // Clear of every line: no halo needed.
+            svg.text(Text::at(rod + 2.0, y, LEVEL_TEXT, Align::Start), &text);
+        }
+        svg.text(
+            Text::at(rod, view.y(height) - 3.0, LABEL_TEXT, Align::Middle).halo(),
+            "gauge rod",
+        );
+        svg.end();
+    }
+
+    /// The names of the openings (inside, at the head), the lintels (under them, with the
+    /// bearing the rules ask when the edge note states it) and the reference structure.
+    fn draw_labels(&self, svg: &mut Svg, view: &View, notes: Notes) {
         svg.text_group("labels");
         for o in &self.openings {
             let x = view.x((o.x_min + o.x_max) / 2.0);
             svg.text(
                 Text::at(x, view.y(o.z_max) + LABEL_TEXT * 1.6, LABEL_TEXT, Align::Middle).halo(),
                 &o.label,
+            );
+        }
+        let lintel = if notes.contains(Note::Edge) {
+            format!("lintel, bearing {}", on_drawing(self.rules.lintel.bearing))
+        } else {
+            "lintel".into()
+        };
+        for u in self.lintels() {
+            let x = view.x((u.x[0] + u.x[1]) / 2.0);
+            svg.text(
+                Text::at(x, view.y(u.z[0]) + LABEL_TEXT * 3.2, LABEL_TEXT, Align::Middle).halo(),
+                &lintel,
             );
         }
         if let Some(s) = &self.structure {
@@ -470,6 +612,61 @@ impl<'a> Picture<'a> {
             wall_chain(svg, Axis::Vertical, left - OVERALL + 2.0, &[height, 0.0], y, left);
         }
     }
+}
+
+/// Consecutive courses of one kind whose pitch (top to top) reads the same on the drawing.
+struct CourseGroup {
+    count: usize,
+    pitch: String,
+    /// The course line under the first and the top of the last, mm.
+    from: f64,
+    to: f64,
+    levelling: bool,
+    unit_height: f64,
+}
+
+impl CourseGroup {
+    /// `71`, `10 × 82.9 = 829`, or `10 × 82.9` when the total does not fit `paper` mm; none
+    /// when even that does not.
+    fn label(&self, paper: f64) -> Option<String> {
+        let short = match self.count {
+            1 => self.pitch.clone(),
+            n => format!("{n} × {}", self.pitch),
+        };
+        let long = format!("{short} = {}", figure_on_drawing(self.to - self.from));
+        let fits = |text: &str| dimension::fits(text, paper);
+        if self.count > 1 && fits(&long) {
+            Some(long)
+        } else {
+            fits(&short).then_some(short)
+        }
+    }
+}
+
+/// The gauge rod's groups of courses, from the base.
+fn course_groups(layout: &WallLayout) -> Vec<CourseGroup> {
+    let mut groups: Vec<CourseGroup> = Vec::new();
+    let mut line = 0.0;
+    for c in &layout.courses {
+        let pitch = figure_on_drawing(c.z_max - line);
+        let (levelling, unit_height) = (c.kind == CourseKind::Levelling, c.z_max - c.z_min);
+        match groups.last_mut() {
+            Some(g) if g.pitch == pitch && g.levelling == levelling => {
+                g.count += 1;
+                g.to = c.z_max;
+            }
+            _ => groups.push(CourseGroup {
+                count: 1,
+                pitch,
+                from: line,
+                to: c.z_max,
+                levelling,
+                unit_height,
+            }),
+        }
+        line = c.z_max;
+    }
+    groups
 }
 
 /// The chain through the wall coordinates `values` (mm, in paper order), placed on the paper by

@@ -5,18 +5,22 @@
 //! One A3 sheet: the wall's elevation with the bond drawn as the compiler lays it (units as
 //! outlines, cut units grey), the openings (crossed), the reference structure (hatched 45°), the
 //! layout line (dash-dot, with its `LL` tag), the anchor mark, dimension chains, joint callouts
-//! with leaders; a unit detail with the unit's three dimensions; notes; a legend and a title
-//! block. Every fact of the rules is on the sheet, in words or as picture:
+//! with leaders, lintels (dark grey, their bearings dimensioned, labelled with the bearing the
+//! rules ask when the edge note is stated, as that note states the lintel rules) and, right of
+//! the wall, the gauge rod: the course lines chained up from the base, equal courses grouped
+//! (`10 × 82.9 = 829`), with the levels of sills, heads, the top and the levelling courses beside
+//! it; a unit detail with the unit's three dimensions; notes; a legend and a title block. Every
+//! fact of the rules is on the sheet, in words or as picture:
 //!
 //! | fact (`Note`) | in words (a note)                     | in the picture                         |
 //! |---------------|---------------------------------------|----------------------------------------|
 //! | `unit`        | format, size, material                | detail A (length, width, height)       |
 //! | `bond`        | "running bond", "stack bond"          | the courses as laid                    |
 //! | `offset`      | "1/2 offset"                          | the shift between courses              |
-//! | `joints`      | head and bed joint                    | the joint callouts                     |
+//! | `joints`      | head and bed joint, the gauge         | the joint callouts, the gauge rod      |
 //! | `layout`      | the line's reference, shift and mode  | the `LL` line, dimensioned in the chain|
 //! | `anchor`      | what sits on the line                 | the anchor mark (see below)            |
-//! | `edge`        | min. cut, joint tolerance, absorption | — (cut units show only its effect)     |
+//! | `edge`        | min. cut, joint tolerance, absorption, lintels | the lintels' bearings (cut units show only the rest's effect) |
 //!
 //! [`DrawOptions::notes`] chooses the facts written out; the others are left to the picture, so
 //! drawings of graded difficulty can be made. The material has no picture and stays in the unit

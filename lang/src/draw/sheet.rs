@@ -2,7 +2,7 @@
 //! the bottom band of notes, unit detail, legend and title block.
 
 use super::dimension::DIM_TEXT;
-use super::svg::{Align, Svg, Text, CUT_FILL, FRAME, HATCH, MEDIUM, THIN, WIDE};
+use super::svg::{Align, Svg, Text, CUT_FILL, FRAME, HATCH, LINTEL_FILL, MEDIUM, THIN, WIDE};
 use crate::format_length::svg_number;
 
 pub(super) const WIDTH: f64 = 420.0;
@@ -20,10 +20,10 @@ pub(super) const NOTES_RIGHT: f64 = 145.0;
 pub(super) const DETAIL_RIGHT: f64 = 245.0;
 const LEGEND_BOTTOM: f64 = 250.0;
 
-/// Room around the elevation for its dimension chains (left, below), the layout line's tag and
-/// the joint callouts (above), mm.
+/// Room around the elevation for its dimension chains (left, below), the gauge rod and its
+/// levels (right), the layout line's tag and the joint callouts (above), mm.
 const ROOM_LEFT: f64 = 26.0;
-const ROOM_RIGHT: f64 = 8.0;
+const ROOM_RIGHT: f64 = 38.0;
 const ROOM_TOP: f64 = 24.0;
 const ROOM_BOTTOM: f64 = 36.0;
 
@@ -118,6 +118,7 @@ pub(super) fn legend(svg: &mut Svg) {
         (104.0, 9.5, "opening"),
         (0.0, 16.0, "existing structure"),
         (52.0, 16.0, "layout line LL"),
+        (104.0, 16.0, "lintel"),
     ];
     for &(dx, dy, label) in &items {
         svg.text(Text::at(x + dx + 10.0, y + dy, DIM_TEXT, Align::Start), label);
@@ -140,6 +141,10 @@ pub(super) fn legend(svg: &mut Svg) {
     svg.end();
     svg.group("legend-structure", WIDE, HATCH);
     let (sx, sy, w, h) = swatch(3);
+    svg.rect(sx, sy, w, h);
+    svg.end();
+    svg.group("legend-lintel", WIDE, LINTEL_FILL);
+    let (sx, sy, w, h) = swatch(5);
     svg.rect(sx, sy, w, h);
     svg.end();
     let (sx, sy, w, h) = swatch(4);

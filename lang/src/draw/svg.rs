@@ -31,6 +31,8 @@ pub(super) const FRAME: Pen = Pen(0.7);
 pub(super) const HATCH: &str = "url(#hatch)";
 /// The grey that marks a cut unit.
 pub(super) const CUT_FILL: &str = "#c8c8c8";
+/// A lintel's darker grey (precast concrete, as masons' drawings shade it), under a wide outline.
+pub(super) const LINTEL_FILL: &str = "#8c8c8c";
 
 /// Horizontal alignment of a text line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
