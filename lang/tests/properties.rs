@@ -383,3 +383,32 @@ proptest! {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 48, ..ProptestConfig::default() })]
+
+    /// Each way a spec can be unbuildable (a straight joint, a hole at a jamb, a bed joint out
+    /// of range, a gap under a sill or at the top, a missing or short lintel, a unit bearing on
+    /// less than half its length), made in a compiled spec of random rules, is rejected with its
+    /// code.
+    #[test]
+    fn verify_rejects_each_masonry_corruption_of_a_compiled_spec(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let Some(spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
+        let mut applied = 0;
+        for corruption in asmrep::verify::corrupt::CORRUPTIONS {
+            // A stack bond has no straight joints to make: its joints are its design.
+            if corruption.expected == Code::E0619 && spec.asmrep.pattern.bond == Bond::Stack {
+                continue;
+            }
+            let mut corrupted = spec.clone();
+            if !(corruption.apply)(&mut corrupted, pick.index(1 << 16)) {
+                continue;
+            }
+            applied += 1;
+            let found = codes(&corrupted);
+            prop_assert!(found.contains(&corruption.expected), "{}: {:?}", corruption.name, found);
+        }
+        // The paper's wall has a window, so every corruption but the straight joint finds a place.
+        prop_assert!(applied >= asmrep::verify::corrupt::CORRUPTIONS.len() - 1, "{applied} applied");
+    }
+}
