@@ -100,7 +100,11 @@ fn elem_strategy() -> impl Strategy<Value = ElemRep> {
                 proptest::collection::vec(opening_strategy(length, height), 0..4),
             )
         })
-        .prop_map(|((length, height, extra, angle, face_at_end), openings)| {
+        .prop_map(|((length, height, extra, angle, face_at_end), mut openings)| {
+            // Ids name openings (IFC GlobalIds are unique): keep them apart.
+            for (i, o) in openings.iter_mut().enumerate() {
+                o.id = format!("{}-{i}", o.id);
+            }
             let (s, c) = angle.to_radians().sin_cos();
             let face_x = if face_at_end { length } else { 0.0 };
             ElemRep {

@@ -152,7 +152,7 @@ fn lintel_ends(
 }
 
 /// Lintels of one course closer than `room` (no unit fits between them with its joints) share
-/// one lintel spanning both.
+/// one lintel spanning both, unless what stopped them short lies between.
 fn merge_meeting(lintels: &mut Vec<Lintel>, room: f64) {
     let mut merged: Vec<Lintel> = Vec::with_capacity(lintels.len());
     for l in lintels.drain(..) {
@@ -160,7 +160,10 @@ fn merge_meeting(lintels: &mut Vec<Lintel>, room: f64) {
             Some(last)
                 if last.course == l.course
                     && last.courses == l.courses
-                    && l.x[0] - last.x[1] < room - EPS =>
+                    && l.x[0] - last.x[1] < room - EPS
+                    // Ends stopped short by an opening between them stay apart.
+                    && last.short[1].is_none()
+                    && l.short[0].is_none() =>
             {
                 last.x[1] = last.x[1].max(l.x[1]);
                 last.openings.extend(l.openings);

@@ -301,13 +301,23 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
     for (o, carried) in openings.iter().zip(carried) {
         let head = mm(o.z_max);
         let in_wall = overlap([mm(o.x_min), mm(o.x_max)], [0.0, length]) > TOL;
-        // An opening inside a taller one is open above its head: that one's lintel carries it.
-        let within_taller = spec.wall.openings.iter().any(|p| {
-            mm(p.x_min) <= mm(o.x_min) + TOL
-                && mm(p.x_max) >= mm(o.x_max) - TOL
-                && mm(p.z_min) <= head
-                && mm(p.z_max) > head + rules.tolerance
-        });
+        // An opening inside taller ones (or right under them, within the tolerance) is open
+        // above its head: their lintels carry it.
+        let mut taller: Vec<[f64; 2]> = spec
+            .wall
+            .openings
+            .iter()
+            .filter(|p| mm(p.z_min) <= head + rules.tolerance && mm(p.z_max) > head + rules.tolerance)
+            .map(|p| [mm(p.x_min), mm(p.x_max)])
+            .collect();
+        taller.sort_by(|a, b| a[0].total_cmp(&b[0]));
+        let mut covered_to = mm(o.x_min);
+        for t in &taller {
+            if t[0] <= covered_to + TOL {
+                covered_to = covered_to.max(t[1]);
+            }
+        }
+        let within_taller = covered_to >= mm(o.x_max) - TOL;
         // Nor does one that nothing is laid over: at the top, or where the rules leave the wall
         // open (linear mode's stretch behind the layout line).
         let span = [mm(o.x_min), mm(o.x_max)];
