@@ -100,6 +100,54 @@ pub struct Scratch {
     best: Vec<Best>,
     /// The forbidden joints with the next course's pattern near the ends.
     paired: Vec<f64>,
+    /// Recent shortest paths by everything they depend on: running bond repeats every few
+    /// courses, so most stretches were laid the same way two courses below.
+    memo: Vec<Memo>,
+    next_memo: usize,
+}
+
+#[derive(Debug)]
+struct Memo {
+    /// The stretch, its segment's ends, the pattern's phase, the overlap, and the forbidden
+    /// joints that can matter, bit for bit.
+    key: Vec<u64>,
+    pieces: Option<Vec<(f64, f64)>>,
+}
+
+/// How many recent stretches are remembered: the ends of a few courses' segments.
+const MEMO_SIZE: usize = 24;
+/// The longest key kept: a stretch with this many forbidden joints in reach is solved anew.
+const MEMO_KEY_MAX: usize = 48;
+
+impl Scratch {
+    fn key(
+        &self,
+        stretch: Stretch,
+        segment: Stretch,
+        nominal: &Nominal,
+        forbidden: &[f64],
+        overlap: f64,
+    ) -> Vec<u64> {
+        let from = forbidden.partition_point(|&y| y < stretch.a - overlap);
+        let relevant = forbidden[from..]
+            .iter()
+            .take_while(|&&y| y <= stretch.b + overlap);
+        let flags = stretch.a_stopped as u64 | (stretch.b_stopped as u64) << 1;
+        [
+            stretch.a,
+            stretch.b,
+            segment.a,
+            segment.b,
+            nominal.first,
+            nominal.module,
+            overlap,
+        ]
+        .iter()
+        .chain(relevant)
+        .map(|v| v.to_bits())
+        .chain(std::iter::once(flags))
+        .collect()
+    }
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -136,6 +184,9 @@ const OFF_PATTERN_FAR: f64 = 50.0;
 const OFF_PATTERN_REACH: f64 = 1.5;
 /// The longest run of whole units that takes up a remainder: the joints nearest the end.
 const MAX_RUN: usize = 16;
+/// How far from each stopped end, in modules, a long segment is laid by a shortest path; the
+/// pattern lays the middle.
+const END_ZONE: f64 = 4.0;
 /// Where two candidates are closer than this they are one, mm.
 const SAME: f64 = 1e-7;
 
@@ -168,17 +219,22 @@ pub fn lay_segment(
     if overlap > 0.0 {
         let reach = 3.0 * r.module();
         let near_end = |x: f64| x - a <= reach || b - x <= reach;
-        paired.extend(ahead.joints(a, b).filter(|&x| near_end(x)));
-        paired.sort_by(f64::total_cmp);
+        // A few joints into a sorted list: inserted in place, not re-sorted.
+        for x in ahead.joints(a, b).filter(|&x| near_end(x)) {
+            let at = paired.partition_point(|&y| y < x);
+            paired.insert(at, x);
+        }
     }
-    let laid = shortest_path(a, b, nominal, &paired, overlap, r, scratch, out)
-        || shortest_path(a, b, nominal, forbidden, overlap, r, scratch, out);
+    let whole = Stretch {
+        a,
+        b,
+        a_stopped: true,
+        b_stopped: true,
+    };
+    let outcome = lay_stretches(whole, nominal, &paired, forbidden, overlap, r, scratch, out);
     scratch.paired = paired;
-    if laid {
-        return Outcome::Laid;
-    }
-    if overlap > 0.0 && shortest_path(a, b, nominal, &[], 0.0, r, scratch, out) {
-        return Outcome::OverlapBroken;
+    if let Some(outcome) = outcome {
+        return outcome;
     }
     // No piece of s_min fits (a pier narrower than s_min, or one that one unit is too short
     // and two of s_min too long for): the fewest equal pieces, if the rules fill it.
@@ -196,11 +252,111 @@ pub fn lay_segment(
     }
 }
 
-/// Node 0 is the face `a`, the last node the face `b`, the others candidate joint centres.
-#[allow(clippy::too_many_arguments)]
-fn shortest_path(
+/// A stretch of a segment laid by one shortest path: from face `a` to face `b`, each a stopped
+/// end of the segment or the face beside a joint of the pattern where the segment's clear
+/// middle begins.
+#[derive(Debug, Clone, Copy)]
+struct Stretch {
     a: f64,
     b: f64,
+    a_stopped: bool,
+    b_stopped: bool,
+}
+
+/// Lays `whole` with the paired joints forbidden, else with the fixed ones only, else ignoring
+/// the overlap; `None` when no layout has pieces of s_min. A long segment whose middle the
+/// pattern lays clear of every forbidden joint is laid as that middle and a shortest path at
+/// each end, so the work grows with the ends, not the wall.
+#[allow(clippy::too_many_arguments)]
+fn lay_stretches(
+    whole: Stretch,
+    nominal: &Nominal,
+    paired: &[f64],
+    forbidden: &[f64],
+    overlap: f64,
+    r: &EdgeRules,
+    scratch: &mut Scratch,
+    out: &mut Vec<(f64, f64)>,
+) -> Option<Outcome> {
+    let start = out.len();
+    for (attempt, joints) in [
+        (Outcome::Laid, paired),
+        (Outcome::Laid, forbidden),
+        (Outcome::OverlapBroken, &[][..]),
+    ] {
+        if attempt == Outcome::OverlapBroken && overlap <= 0.0 {
+            break;
+        }
+        let overlap = if joints.is_empty() { 0.0 } else { overlap };
+        out.truncate(start);
+        let laid = match clear_middle(whole, nominal, joints, overlap, r) {
+            Some((q_left, q_right)) => {
+                let half = r.joint / 2.0;
+                let left = Stretch {
+                    b: q_left - half,
+                    b_stopped: false,
+                    ..whole
+                };
+                let right = Stretch {
+                    a: q_right + half,
+                    a_stopped: false,
+                    ..whole
+                };
+                shortest_path(left, whole, nominal, joints, overlap, r, scratch, out) && {
+                    let units = ((q_right - q_left) / nominal.module).round() as usize;
+                    out.extend((0..units).map(|k| {
+                        let x0 = q_left + k as f64 * nominal.module + half;
+                        (x0, x0 + r.unit)
+                    }));
+                    shortest_path(right, whole, nominal, joints, overlap, r, scratch, out)
+                }
+            }
+            None => shortest_path(whole, whole, nominal, joints, overlap, r, scratch, out),
+        };
+        if laid {
+            return Some(attempt);
+        }
+    }
+    out.truncate(start);
+    None
+}
+
+/// The first and last pattern joints of the segment's middle when it is long and no forbidden
+/// joint comes within the overlap of a pattern joint between them.
+fn clear_middle(
+    whole: Stretch,
+    nominal: &Nominal,
+    forbidden: &[f64],
+    overlap: f64,
+    r: &EdgeRules,
+) -> Option<(f64, f64)> {
+    let zone = END_ZONE * r.module();
+    if whole.b - whole.a < 2.0 * zone + 2.0 * r.module() {
+        return None;
+    }
+    let m = nominal.module;
+    let k_left = ((whole.a + zone - nominal.first) / m).ceil();
+    let k_right = ((whole.b - zone - nominal.first) / m).floor();
+    if k_right <= k_left {
+        return None;
+    }
+    let (q_left, q_right) = (nominal.first + k_left * m, nominal.first + k_right * m);
+    let from = forbidden.partition_point(|&y| y < q_left - overlap);
+    let blocked = forbidden[from..]
+        .iter()
+        .take_while(|&&y| y <= q_right + overlap)
+        .any(|&y| {
+            let q = nominal.first + ((y - nominal.first) / m).round() * m;
+            q >= q_left - EPS && q <= q_right + EPS && (q - y).abs() < overlap - SAME
+        });
+    (!blocked).then_some((q_left, q_right))
+}
+
+/// [`solve`], or what it gave for the same inputs lately.
+#[allow(clippy::too_many_arguments)]
+fn shortest_path(
+    stretch: Stretch,
+    segment: Stretch,
     nominal: &Nominal,
     forbidden: &[f64],
     overlap: f64,
@@ -208,13 +364,60 @@ fn shortest_path(
     scratch: &mut Scratch,
     out: &mut Vec<(f64, f64)>,
 ) -> bool {
+    let key = scratch.key(stretch, segment, nominal, forbidden, overlap);
+    // A long stretch (a whole short wall's course) rarely repeats bit for bit: not worth keeping.
+    if key.len() > MEMO_KEY_MAX {
+        return solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
+    }
+    if let Some(hit) = scratch.memo.iter().find(|m| m.key == key) {
+        if let Some(pieces) = &hit.pieces {
+            out.extend_from_slice(pieces);
+        }
+        return hit.pieces.is_some();
+    }
+    let start = out.len();
+    let laid = solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
+    let memo = Memo {
+        key,
+        pieces: laid.then(|| out[start..].to_vec()),
+    };
+    if scratch.memo.len() < MEMO_SIZE {
+        scratch.memo.push(memo);
+    } else {
+        let slot = scratch.next_memo;
+        scratch.memo[slot] = memo;
+        scratch.next_memo = (slot + 1) % MEMO_SIZE;
+    }
+    laid
+}
+
+/// Node 0 is the face `a`, the last node the face `b`, the others candidate joint centres.
+/// `segment` is the whole segment, whose stopped ends the costs measure distances from.
+#[allow(clippy::too_many_arguments)]
+fn solve(
+    stretch: Stretch,
+    segment: Stretch,
+    nominal: &Nominal,
+    forbidden: &[f64],
+    overlap: f64,
+    r: &EdgeRules,
+    scratch: &mut Scratch,
+    out: &mut Vec<(f64, f64)>,
+) -> bool {
+    let Stretch {
+        a,
+        b,
+        a_stopped,
+        b_stopped,
+    } = stretch;
+    let (end_a, end_b) = (segment.a, segment.b);
     let is_forbidden = |x: f64| near(forbidden, x, overlap - SAME);
     let nodes = &mut scratch.nodes;
     nodes.clear();
     nodes.push((a, false));
     candidates(a, b, nominal, forbidden, overlap, r, nodes);
     // By position, the pattern's first among equals, so that it survives the merge.
-    nodes[1..].sort_by(|p, q| p.0.total_cmp(&q.0).then(q.1.cmp(&p.1)));
+    nodes[1..].sort_unstable_by(|p, q| p.0.total_cmp(&q.0).then(q.1.cmp(&p.1)));
     let mut kept = 1;
     for i in 1..nodes.len() {
         let (x, on_pattern) = nodes[i];
@@ -235,7 +438,7 @@ fn shortest_path(
         if k == last || nodes[k].1 {
             return 0.0;
         }
-        let modules = (nodes[k].0 - a).min(b - nodes[k].0) / r.module();
+        let modules = (nodes[k].0 - end_a).min(end_b - nodes[k].0) / r.module();
         OFF_PATTERN + OFF_PATTERN_FAR * (modules - OFF_PATTERN_REACH).max(0.0)
     };
     let best = &mut scratch.best;
@@ -255,21 +458,21 @@ fn shortest_path(
         let mut k = first_in_reach.max(i + 1);
         while k < n && right(k) <= from + r.unit + EPS {
             let piece = right(k) - from;
-            let to_end = (from - a).min(b - right(k));
+            let to_end = (from - end_a).min(end_b - right(k));
             relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
             k += 1;
         }
         // Runs of whole units from a stopped end to the pattern, or from it into one, taking
         // up the remainder.
         let run = |from: f64, to: f64, ends: f64| whole_run(from, to, ends, nominal, forbidden, overlap, r);
-        if i == 0 {
+        if i == 0 && a_stopped {
             for k in (1..n).filter(|&k| k == last || nodes[k].1) {
-                let ends = if k == last { 2.0 } else { 1.0 };
+                let ends = if k == last && b_stopped { 2.0 } else { 1.0 };
                 if let Some((cost, units)) = run(from, right(k), ends) {
                     relax(best, k, reached + cost, i, units);
                 }
             }
-        } else if nodes[i].1 {
+        } else if b_stopped && (nodes[i].1 || i == 0) {
             if let Some((cost, units)) = run(from, b, 1.0) {
                 relax(best, last, reached + cost, i, units);
             }
@@ -279,7 +482,7 @@ fn shortest_path(
         // One whole unit in a stretch a little longer than it, the rest in the joints at its
         // ends: a pier of l_u + a joint's width.
         let spare = b - a - r.unit;
-        if spare > EPS && spare <= r.joint_max + EPS {
+        if a_stopped && b_stopped && spare > EPS && spare <= r.joint_max + EPS {
             out.push((a + spare / 2.0, b - spare / 2.0));
             return true;
         }
