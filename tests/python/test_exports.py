@@ -84,8 +84,9 @@ def test_csv_totals_agree_with_the_spec(compiled):
     for row in rows:
         key = (row["kind"], row["length_mm"], row["width_mm"], row["height_mm"])
         per_size[key] = per_size.get(key, 0) + 1
-    listed = {(t["kind"], t["length_mm"], t["width_mm"], t["height_mm"]): int(t["count"]) for t in totals if t["kind"] in ("whole", "cut")}
+    listed = {(t["kind"], t["length_mm"], t["width_mm"], t["height_mm"]): int(t["count"]) for t in totals if t["kind"] in ("whole", "cut", "lintel")}
     assert listed == per_size
     count = {t["kind"]: int(t["count"]) for t in totals}
     assert count["all units"] == len(spec["units"])
     assert count["all cut"] == sum(1 for u in spec["units"] if u["kind"] == "cut")
+    assert count.get("all lintel", 0) == sum(1 for u in spec["units"] if u["kind"] == "lintel")
