@@ -543,26 +543,30 @@ fn opening_lines(
     }
     if o.z_max < elem.wall.height - tol {
         // No course over the head leaves the gap up to the wall's top.
-        let bottom = bands.iter().map(|b| b.z_min).find(|&z| z >= o.z_max - tol);
-        {
-            let bottom = bottom.unwrap_or(elem.wall.height);
-            let gap = bottom - o.z_max;
-            if gap > gap_allowed(grid) {
-                out.push(
-                    Diagnostic::error(
-                        Code::E0513,
-                        spans.get(RulePath::PatternBedJoint),
-                        format!(
-                            "the head of opening {} (z = {}) is not on a course line: the course over it starts at {}, leaving a gap of {} over the lintel",
-                            o.id,
-                            in_message(o.z_max),
-                            in_message(bottom),
-                            in_message(gap)
-                        ),
-                    )
-                    .with_hint(lines(o.z_max, |b| b.z_min)),
-                );
-            }
+        let over = bands.iter().map(|b| b.z_min).find(|&z| z >= o.z_max - tol);
+        let bottom = over.unwrap_or(elem.wall.height);
+        let gap = bottom - o.z_max;
+        if gap > gap_allowed(grid) {
+            let above = match over {
+                Some(_) => format!("the course over it starts at {}", in_message(bottom)),
+                None => format!(
+                    "no course fits over it under the wall's top at {}",
+                    in_message(bottom)
+                ),
+            };
+            out.push(
+                Diagnostic::error(
+                    Code::E0513,
+                    spans.get(RulePath::PatternBedJoint),
+                    format!(
+                        "the head of opening {} (z = {}) is not on a course line: {above}, leaving a gap of {} over it",
+                        o.id,
+                        in_message(o.z_max),
+                        in_message(gap)
+                    ),
+                )
+                .with_hint(lines(o.z_max, |b| b.z_min)),
+            );
         }
     }
 }
