@@ -247,7 +247,10 @@ fn lay_wall(
                 .filter(|l| l.course == c + 1)
                 .flat_map(|l| end_joints(l, joint, (x_lo, x_hi))),
         );
-        forbidden.sort_by(f64::total_cmp);
+        // The course below's joints come sorted: only a lintel's need sorting in.
+        if forbidden.len() > below.len() {
+            forbidden.sort_by(f64::total_cmp);
+        }
         let nominal = pattern::nominal_joints(rules, &line, c);
         let ahead = pattern::nominal_joints(rules, &line, c + 1);
         kept.clear();
@@ -285,8 +288,11 @@ fn lay_wall(
             a = a.max(stop_end);
         }
         let starting: Vec<&lintel::Lintel> = here().filter(|l| l.course == c).collect();
-        kept.extend(starting.iter().map(|l| (l.x[0], l.x[1])));
-        kept.sort_by(|p, q| p.0.total_cmp(&q.0));
+        // The segments come in x order: only lintels need sorting in.
+        if !starting.is_empty() {
+            kept.extend(starting.iter().map(|l| (l.x[0], l.x[1])));
+            kept.sort_by(|p, q| p.0.total_cmp(&q.0));
+        }
         joints.clear();
         edge::joints_between(&kept, edge_rules.joint_max, &mut joints);
         // A lintel's end in the courses it spans above its first is its own face, not a joint
