@@ -119,35 +119,41 @@ const MEMO_SIZE: usize = 24;
 /// The longest key kept: a stretch with this many forbidden joints in reach is solved anew.
 const MEMO_KEY_MAX: usize = 48;
 
-impl Scratch {
-    fn key(
-        &self,
-        stretch: Stretch,
-        segment: Stretch,
-        nominal: &Nominal,
-        forbidden: &[f64],
-        overlap: f64,
-    ) -> Vec<u64> {
-        let from = forbidden.partition_point(|&y| y < stretch.a - overlap);
-        let relevant = forbidden[from..]
-            .iter()
-            .take_while(|&&y| y <= stretch.b + overlap);
-        let flags = stretch.a_stopped as u64 | (stretch.b_stopped as u64) << 1;
-        [
-            stretch.a,
-            stretch.b,
-            segment.a,
-            segment.b,
-            nominal.first,
-            nominal.module,
-            overlap,
-        ]
-        .iter()
-        .chain(relevant)
-        .map(|v| v.to_bits())
-        .chain(std::iter::once(flags))
-        .collect()
+/// What a stretch's shortest path depends on, bit for bit; `None` for a stretch with more than
+/// [`MEMO_KEY_MAX`] forbidden joints in reach (a whole short wall's course), which rarely
+/// repeats and is not worth keeping.
+fn memo_key(
+    stretch: Stretch,
+    segment: Stretch,
+    nominal: &Nominal,
+    forbidden: &[f64],
+    overlap: f64,
+) -> Option<Vec<u64>> {
+    let from = forbidden.partition_point(|&y| y < stretch.a - overlap);
+    let to = from + forbidden[from..].partition_point(|&y| y <= stretch.b + overlap);
+    let relevant = &forbidden[from..to];
+    const FIXED: usize = 8;
+    if relevant.len() + FIXED > MEMO_KEY_MAX {
+        return None;
     }
+    let flags = stretch.a_stopped as u64 | (stretch.b_stopped as u64) << 1;
+    let fixed = [
+        stretch.a,
+        stretch.b,
+        segment.a,
+        segment.b,
+        nominal.first,
+        nominal.module,
+        overlap,
+    ];
+    Some(
+        fixed
+            .iter()
+            .chain(relevant)
+            .map(|v| v.to_bits())
+            .chain(std::iter::once(flags))
+            .collect(),
+    )
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -364,11 +370,9 @@ fn shortest_path(
     scratch: &mut Scratch,
     out: &mut Vec<(f64, f64)>,
 ) -> bool {
-    let key = scratch.key(stretch, segment, nominal, forbidden, overlap);
-    // A long stretch (a whole short wall's course) rarely repeats bit for bit: not worth keeping.
-    if key.len() > MEMO_KEY_MAX {
+    let Some(key) = memo_key(stretch, segment, nominal, forbidden, overlap) else {
         return solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
-    }
+    };
     if let Some(hit) = scratch.memo.iter().find(|m| m.key == key) {
         if let Some(pieces) = &hit.pieces {
             out.extend_from_slice(pieces);
