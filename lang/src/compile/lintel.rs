@@ -10,7 +10,7 @@
 
 use super::edge::Nominal;
 use super::grid::CourseGrid;
-use super::openings::LocalOpening;
+use super::openings::{free_stretches, LocalOpening};
 use super::EPS;
 use crate::asmrep::AsmRep;
 
@@ -68,7 +68,7 @@ pub fn plan(
         // Openings still open at this height beside this one (or within its span, taller)
         // stop the lintel at their jambs, so it may come in pieces; one that holds this one
         // whole carries it with its own lintel.
-        let others: Vec<(f64, f64)> = openings
+        let mut others: Vec<(f64, f64)> = openings
             .iter()
             .enumerate()
             .filter(|&(j, p)| j != i && p.meets_band(z0, z1, tolerance))
@@ -82,7 +82,8 @@ pub fn plan(
         }
         let pattern = nominal(course);
         let wanted = [o.x_min - bearing, o.x_max + bearing];
-        for (lo, hi) in free_stretches(extent, &others) {
+        others.sort_by(|a, b| a.0.total_cmp(&b.0));
+        for (lo, hi) in free_stretches(extent, &others, EPS) {
             if hi <= o.x_min + EPS || lo >= o.x_max - EPS {
                 continue;
             }
@@ -100,20 +101,6 @@ pub fn plan(
     lintels.sort_by(|a, b| a.course.cmp(&b.course).then(a.x[0].total_cmp(&b.x[0])));
     merge_meeting(&mut lintels, min_cut + 2.0 * joint);
     lintels
-}
-
-/// `extent` less the `others` spans, in x order.
-fn free_stretches((mut from, to): (f64, f64), others: &[(f64, f64)]) -> Vec<(f64, f64)> {
-    let mut others = others.to_vec();
-    others.sort_by(|a, b| a.0.total_cmp(&b.0));
-    let mut free = Vec::new();
-    for &(x0, x1) in others.iter().chain(std::iter::once(&(to, to))) {
-        if x0.min(to) > from + EPS {
-            free.push((from, x0.min(to)));
-        }
-        from = from.max(x1);
-    }
-    free
 }
 
 /// A lintel's ends: each moved out from the `wanted` one to the pattern's next head joint,

@@ -255,37 +255,32 @@ fn lay_wall(
         let ahead = pattern::nominal_joints(rules, &line, c + 1);
         kept.clear();
         // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
-        let mut a = x_lo;
-        for &(stop_start, stop_end) in stops.iter().chain(std::iter::once(&(x_hi, x_hi))) {
-            let b = stop_start.min(x_hi);
-            if b > a + EPS {
-                let outcome = edge::lay_segment(
-                    a,
-                    b,
-                    &nominal,
-                    &ahead,
-                    &forbidden,
-                    &edge_rules,
-                    &mut scratch,
-                    &mut kept,
-                );
-                if outcome != edge::Outcome::Laid {
-                    notes.push(checks::SegmentNote {
-                        course: c,
-                        x: [a, b],
-                        outcome,
-                    });
-                }
-                if let edge::Outcome::Narrow { filled: false, .. } = outcome {
-                    gaps.push(Gap {
-                        course: c as u32,
-                        kind: GapKind::Pier,
-                        x_min: a,
-                        x_max: b,
-                    });
-                }
+        for (a, b) in openings::free_stretches((x_lo, x_hi), &stops, EPS) {
+            let outcome = edge::lay_segment(
+                a,
+                b,
+                &nominal,
+                &ahead,
+                &forbidden,
+                &edge_rules,
+                &mut scratch,
+                &mut kept,
+            );
+            if outcome != edge::Outcome::Laid {
+                notes.push(checks::SegmentNote {
+                    course: c,
+                    x: [a, b],
+                    outcome,
+                });
             }
-            a = a.max(stop_end);
+            if let edge::Outcome::Narrow { filled: false, .. } = outcome {
+                gaps.push(Gap {
+                    course: c as u32,
+                    kind: GapKind::Pier,
+                    x_min: a,
+                    x_max: b,
+                });
+            }
         }
         let starting: Vec<&lintel::Lintel> = here().filter(|l| l.course == c).collect();
         // The segments come in x order: only lintels need sorting in.
@@ -410,20 +405,15 @@ fn end_joints(l: &lintel::Lintel, joint: f64, (x_lo, x_hi): (f64, f64)) -> impl 
 }
 
 /// The parts of `[x0, x1]` that no opening cuts out of the course, as gaps of `kind`.
-fn uncut_gaps(course: u32, kind: GapKind, (x0, x1): (f64, f64), cuts: &[(f64, f64)], gaps: &mut Vec<Gap>) {
-    let mut from = x0;
-    for &(c0, c1) in cuts.iter().chain(std::iter::once(&(x1, x1))) {
-        let to = c0.min(x1);
-        if to > from + MIN_GAP {
-            gaps.push(Gap {
-                course,
-                kind,
-                x_min: from,
-                x_max: to,
-            });
-        }
-        from = from.max(c1);
-    }
+fn uncut_gaps(course: u32, kind: GapKind, stretch: (f64, f64), cuts: &[(f64, f64)], gaps: &mut Vec<Gap>) {
+    gaps.extend(
+        openings::free_stretches(stretch, cuts, MIN_GAP).map(|(x_min, x_max)| Gap {
+            course,
+            kind,
+            x_min,
+            x_max,
+        }),
+    );
 }
 
 #[cfg(test)]

@@ -69,6 +69,22 @@ pub fn course_cuts(openings: &[LocalOpening], z0: f64, z1: f64, tolerance: f64, 
     merge_spans(out);
 }
 
+/// The stretches of `(from, to)` that no span of `spans` (sorted by start) covers, wider than
+/// `min_width`, in x order.
+pub fn free_stretches(
+    (from, to): (f64, f64),
+    spans: &[(f64, f64)],
+    min_width: f64,
+) -> impl Iterator<Item = (f64, f64)> + '_ {
+    let ends = spans.iter().copied().chain(std::iter::once((to, to)));
+    ends.scan(from, move |cursor, (x0, x1)| {
+        let stretch = (*cursor, x0.min(to));
+        *cursor = cursor.max(x1);
+        Some(stretch)
+    })
+    .filter(move |&(a, b)| b > a + min_width)
+}
+
 /// Sorts x-spans and merges those that touch or overlap.
 pub fn merge_spans(out: &mut Vec<(f64, f64)>) {
     out.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
