@@ -329,21 +329,9 @@ fn filled_pier(spec: &TaskSpec, u: &SpecUnit) -> bool {
         return false;
     }
     let b = local_box(u);
-    let length = mm(spec.wall.length);
-    let beside = |x: f64, jamb: fn(&crate::spec::SpecOpening) -> f64| {
-        spec.wall.openings.iter().any(|o| {
-            (mm(jamb(o)) - x).abs() <= TOL && overlap([mm(o.z_min), mm(o.z_max)], b.z) > cut_overlap(spec)
-        })
-    };
-    // A declared gap (the stretch linear mode leaves behind the layout line) ends a pier too.
-    let gap_at = |x: f64, edge: fn(&crate::spec::SpecGap) -> f64| {
-        spec.gaps
-            .iter()
-            .any(|g| g.course == u.course && (mm(edge(g)) - x).abs() <= TOL)
-    };
-    let start = b.x[0] <= TOL || beside(b.x[0], |o| o.x_max) || gap_at(b.x[0], |g| g.x_max);
-    let end = b.x[1] >= length - TOL || beside(b.x[1], |o| o.x_min) || gap_at(b.x[1], |g| g.x_min);
-    start && end
+    let rules = MasonryRules::new(&spec.asmrep);
+    let stopped = |x: f64| masonry::is_stopped_end(spec, &rules, u.course, b.z, x);
+    stopped(b.x[0]) && stopped(b.x[1])
 }
 
 /// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length;

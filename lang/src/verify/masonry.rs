@@ -148,13 +148,31 @@ pub(super) fn pier_left_open(
     gap: &SpecGap,
 ) -> bool {
     let (x0, x1) = (mm(gap.x_min), mm(gap.x_max));
-    let mut ends = vec![0.0, mm(spec.wall.length)];
-    ends.extend(spec.wall.reference_face_x.map(mm));
-    for o in spec.wall.openings.iter().filter(|o| cuts_course(spec, o, course)) {
-        ends.extend([mm(o.x_min), mm(o.x_max)]);
-    }
-    let stopped = |x: f64| ends.iter().any(|&e| (e - x).abs() <= TOL);
+    let stopped = |x: f64| is_stopped_end(spec, rules, course.index as u32, course.band.z, x);
     rules.leave_narrow_piers && x1 - x0 < spec.asmrep.layout.edge.min_cut + TOL && stopped(x0) && stopped(x1)
+}
+
+/// Whether `x` is a stopped end of course `course` (height band `z`): the wall's end, the
+/// reference face, a jamb of an opening open at that height, or the edge of a gap the rules
+/// leave (linear mode's stretch behind the line). The edge policy lays every stretch between
+/// two of them flush, so piers and lintels end there.
+pub(super) fn is_stopped_end(
+    spec: &TaskSpec,
+    rules: &MasonryRules,
+    course: u32,
+    z: [f64; 2],
+    x: f64,
+) -> bool {
+    let at = |e: f64| (e - x).abs() <= TOL;
+    let length = mm(spec.wall.length);
+    let jamb = spec.wall.openings.iter().any(|o| {
+        overlap([mm(o.z_min), mm(o.z_max)], z) > rules.tolerance && (at(mm(o.x_min)) || at(mm(o.x_max)))
+    });
+    let gap = spec
+        .gaps
+        .iter()
+        .any(|g| g.course == course && (at(mm(g.x_min)) || at(mm(g.x_max))));
+    x <= TOL || x >= length - TOL || spec.wall.reference_face_x.is_some_and(|f| at(mm(f))) || jamb || gap
 }
 
 /// Bed joints inside the range; no wider gap under a sill, over a head or at the top.
@@ -352,17 +370,7 @@ fn lintel_bearing(
     jambs: (f64, f64),
     r: &mut Report,
 ) {
-    let length = mm(spec.wall.length);
-    let stopped = |x: f64| {
-        let jamb = spec.wall.openings.iter().any(|o| {
-            overlap([mm(o.z_min), mm(o.z_max)], b.z) > rules.tolerance
-                && ((mm(o.x_min) - x).abs() <= TOL || (mm(o.x_max) - x).abs() <= TOL)
-        });
-        let gap = spec.gaps.iter().any(|g| {
-            g.course == u.course && ((mm(g.x_min) - x).abs() <= TOL || (mm(g.x_max) - x).abs() <= TOL)
-        });
-        x <= TOL || x >= length - TOL || jamb || gap
-    };
+    let stopped = |x: f64| is_stopped_end(spec, rules, u.course, b.z, x);
     let sides = [
         ("left", jambs.0 - b.x[0], jambs.0, stopped(b.x[0])),
         ("right", b.x[1] - jambs.1, jambs.1, stopped(b.x[1])),
