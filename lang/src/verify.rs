@@ -141,7 +141,7 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
     }
     let ids = unit_ids(spec, &mut report);
     let bands = bands(spec, &mut report);
-    units(spec, &bands, &mut report);
+    units(spec, rules, &bands, &mut report);
     let courses = courses(spec, &bands, &mut report);
     let gaps = gaps_by_course(spec, &bands, &mut report);
     let mut joints = Vec::with_capacity(courses.len());
@@ -228,7 +228,7 @@ fn unit_ids<'a>(spec: &'a TaskSpec, r: &mut Report) -> HashMap<&'a str, usize> {
 }
 
 /// Per unit: inside the wall, outside the openings, size and pose consistent, lengths legal.
-fn units(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
+fn units(spec: &TaskSpec, masonry_rules: &MasonryRules, bands: &[Band], r: &mut Report) {
     r.summary.units = spec.units.len();
     r.summary.wall_area = spec.wall.length * spec.wall.height;
     for u in &spec.units {
@@ -240,7 +240,7 @@ fn units(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
         pose(spec, u, &b, r);
         match u.kind {
             SpecKind::Lintel => masonry::lintel_shape(spec, u, &b, r),
-            _ => against_the_unit_size(spec, u, bands.get(u.course as usize), r),
+            _ => against_the_unit_size(spec, masonry_rules, u, bands.get(u.course as usize), r),
         }
         match u.kind {
             SpecKind::Whole => r.summary.whole += 1,
@@ -324,19 +324,24 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
 /// Whether the unit runs from one stopped end to the next (a wall end, a jamb of an opening
 /// beside it, or the layout line in linear mode) and the rules fill such piers: a pier too
 /// narrow for a cut of `min_cut`, which the edge policy fills whole.
-fn filled_pier(spec: &TaskSpec, u: &SpecUnit) -> bool {
+fn filled_pier(spec: &TaskSpec, rules: &MasonryRules, u: &SpecUnit) -> bool {
     if spec.asmrep.layout.edge.narrow_pier != crate::asmrep::NarrowPier::Fill {
         return false;
     }
     let b = local_box(u);
-    let rules = MasonryRules::new(&spec.asmrep);
-    let stopped = |x: f64| masonry::is_stopped_end(spec, &rules, u.course, b.z, x);
+    let stopped = |x: f64| masonry::is_stopped_end(spec, rules, u.course, b.z, x);
     stopped(b.x[0]) && stopped(b.x[1])
 }
 
 /// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length;
 /// as high as the unit, or lower in a levelling course (whose band [`courses`] checks).
-fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, band: Option<&Band>, r: &mut Report) {
+fn against_the_unit_size(
+    spec: &TaskSpec,
+    masonry_rules: &MasonryRules,
+    u: &SpecUnit,
+    band: Option<&Band>,
+    r: &mut Report,
+) {
     let rules = &spec.asmrep;
     let id = &u.id;
     let size = u.size.map(mm);
@@ -378,14 +383,18 @@ fn against_the_unit_size(spec: &TaskSpec, u: &SpecUnit, band: Option<&Band>, r: 
             Code::E0607,
             format!("unit {id} is called whole but is {} long", in_message(size[0])),
         ),
-        SpecKind::Cut if size[0] < rules.layout.edge.min_cut - TOL && !filled_pier(spec, u) => r.fail(
-            Code::E0608,
-            format!(
-                "unit {id} is a sliver: {}, shorter than min_cut {}",
-                in_message(size[0]),
-                in_message(rules.layout.edge.min_cut)
-            ),
-        ),
+        SpecKind::Cut
+            if size[0] < rules.layout.edge.min_cut - TOL && !filled_pier(spec, masonry_rules, u) =>
+        {
+            r.fail(
+                Code::E0608,
+                format!(
+                    "unit {id} is a sliver: {}, shorter than min_cut {}",
+                    in_message(size[0]),
+                    in_message(rules.layout.edge.min_cut)
+                ),
+            )
+        }
         _ => {}
     }
 }
