@@ -692,19 +692,20 @@ fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
     merged
 }
 
-/// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
-/// left empty or covered twice, and all of it adding up to the wall's length. Returns the
-/// centres of the head joints.
 /// Whether the space between two pieces of a course is mortar between a unit and a stopped
-/// end (an opening, or the wall's end, taken as one): positive and no wider than J_range's max.
+/// end (an opening's jamb or the wall's end, taken as openings, or the edge of a declared gap
+/// such as the layout line in linear mode): positive and no wider than J_range's max.
 fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64) -> bool {
     let unit_and_end = matches!(
         (left, right),
-        (Piece::Unit(_), Piece::Opening) | (Piece::Opening, Piece::Unit(_))
+        (Piece::Unit(_), Piece::Opening | Piece::Gap(_)) | (Piece::Opening | Piece::Gap(_), Piece::Unit(_))
     );
     unit_and_end && space > TOL && space <= joint_max + TOL
 }
 
+/// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
+/// left empty or covered twice, and all of it adding up to the wall's length. Returns the
+/// centres of the head joints.
 fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mut Report) -> Vec<f64> {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;

@@ -462,8 +462,10 @@ fn solve(
         let mut k = first_in_reach.max(i + 1);
         while k < n && right(k) <= from + r.unit + EPS {
             let piece = right(k) - from;
-            let to_end = (from - end_a).min(end_b - right(k));
-            relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
+            if bears_on_half(from, right(k), forbidden, r) {
+                let to_end = (from - end_a).min(end_b - right(k));
+                relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
+            }
             k += 1;
         }
         // Runs of whole units from a stopped end to the pattern, or from it into one, taking
@@ -484,9 +486,10 @@ fn solve(
     }
     if best[last].cost.is_infinite() {
         // One whole unit in a stretch a little longer than it, the rest in the joints at its
-        // ends: a pier of l_u + a joint's width.
+        // ends: a pier of l_u + a joint's width. An end beside a lintel already has a joint of
+        // its own, so each end takes up no more than widens a joint to J_range's maximum.
         let spare = b - a - r.unit;
-        if a_stopped && b_stopped && spare > EPS && spare <= r.joint_max + EPS {
+        if a_stopped && b_stopped && spare > EPS && spare / 2.0 <= r.joint_max - r.joint + EPS {
             out.push((a + spare / 2.0, b - spare / 2.0));
             return true;
         }
@@ -527,6 +530,15 @@ fn piece_cost(piece: f64, to_end: f64, r: &EdgeRules) -> f64 {
         cost += TRIM;
     }
     cost + PLACE * (to_end / r.module()).min(3.0)
+}
+
+/// Whether a piece from `x0` to `x1` bears on at least half its length whatever joint of the
+/// course below (centres `below`) it spans: only a piece shorter than two joints can fail to.
+fn bears_on_half(x0: f64, x1: f64, below: &[f64], r: &EdgeRules) -> bool {
+    x1 - x0 >= 2.0 * r.joint_max - EPS || {
+        let i = below.partition_point(|&y| y <= x0);
+        below.get(i).is_none_or(|&y| y >= x1)
+    }
 }
 
 /// The joint of `units` whole units filling `span` face to face.

@@ -21,7 +21,7 @@ pub struct Lintel {
     pub course: usize,
     pub courses: usize,
     pub x: [f64; 2],
-    /// Indices into the wall's openings, in x order.
+    /// Indices into the wall's openings, in the order their lintels start (x order).
     pub openings: Vec<u32>,
     /// The bearing at each end, when shorter than the rule's (cut short by what is there).
     pub short: [Option<f64>; 2],
@@ -50,18 +50,26 @@ pub fn plan(
         rules.lintel.bearing,
         rules.layout.edge.min_cut,
     );
+    // Openings at the top carry nothing; nor do those where nothing is laid (linear mode's
+    // stretch behind the layout line). The others get the course over their head: on it, or (a
+    // head the gauge could not meet) the next one. Lower lintels are planned first, so that a
+    // higher one stops at them where they share a course.
+    let mut carried: Vec<(usize, usize)> = openings
+        .iter()
+        .enumerate()
+        .filter(|(_, o)| {
+            let laid_over = o.x_max > extent.0 + EPS && o.x_min < extent.1 - EPS;
+            o.z_max < wall_height - tolerance && laid_over
+        })
+        .filter_map(|(i, o)| {
+            let course = (0..grid.count).find(|&c| grid.band(c).0 >= o.z_max - tolerance)?;
+            Some((course, i))
+        })
+        .collect();
+    carried.sort_unstable();
     let mut lintels: Vec<Lintel> = Vec::new();
-    for (i, o) in openings.iter().enumerate() {
-        // Openings at the top carry nothing; nor do those where nothing is laid (linear mode's
-        // stretch behind the layout line).
-        let laid_over = o.x_max > extent.0 + EPS && o.x_min < extent.1 - EPS;
-        if o.z_max >= wall_height - tolerance || !laid_over {
-            continue;
-        }
-        // The course over the head: on it, or (a head the gauge could not meet) the next one.
-        let Some(course) = (0..grid.count).find(|&c| grid.band(c).0 >= o.z_max - tolerance) else {
-            continue;
-        };
+    for (course, i) in carried {
+        let o = &openings[i];
         let courses = (rules.lintel.courses as usize).clamp(1, grid.count - course);
         let (z0, z1) = (grid.band(course).0, grid.band(course + courses - 1).1);
         // What the lintel may not run into: the laid stretch's ends and other openings there.
@@ -74,6 +82,17 @@ pub fn plan(
             .filter(|&(j, p)| j != i && p.meets_band(z0, z1, tolerance))
             .map(|(_, p)| (p.x_min, p.x_max))
             .collect();
+        // Lintels of lower openings reaching into these courses are there already; those
+        // starting in the same course are merged with this one instead (below).
+        let spanned = course..course + courses;
+        others.extend(
+            lintels
+                .iter()
+                .filter(|l| {
+                    l.course != course && l.course + l.courses > spanned.start && l.course < spanned.end
+                })
+                .map(|l| (l.x[0], l.x[1])),
+        );
         if others
             .iter()
             .any(|&(x0, x1)| x0 <= o.x_min + EPS && x1 >= o.x_max - EPS)
@@ -138,8 +157,9 @@ fn lintel_ends(
     [left.max(lo), right.min(hi)]
 }
 
-/// Lintels of one course closer than `room` (no unit fits between them with its joints) share
-/// one lintel spanning both, unless what stopped them short lies between.
+/// Lintels of one course that overlap (openings that overlap, or one over another), or that
+/// are closer than `room` (no unit fits between them with its joints), share one lintel spanning
+/// both, unless what stopped them short lies between.
 fn merge_meeting(lintels: &mut Vec<Lintel>, room: f64) {
     let mut merged: Vec<Lintel> = Vec::with_capacity(lintels.len());
     for l in lintels.drain(..) {
@@ -147,14 +167,21 @@ fn merge_meeting(lintels: &mut Vec<Lintel>, room: f64) {
             Some(last)
                 if last.course == l.course
                     && last.courses == l.courses
-                    && l.x[0] - last.x[1] < room - EPS
-                    // Ends stopped short by an opening between them stay apart.
-                    && last.short[1].is_none()
-                    && l.short[0].is_none() =>
+                    && (l.x[0] < last.x[1] + EPS
+                        // Ends stopped short by an opening between them stay apart.
+                        || (l.x[0] - last.x[1] < room - EPS
+                            && last.short[1].is_none()
+                            && l.short[0].is_none())) =>
             {
-                last.x[1] = last.x[1].max(l.x[1]);
-                last.openings.extend(l.openings);
-                last.short[1] = l.short[1];
+                if l.x[1] > last.x[1] {
+                    last.x[1] = l.x[1];
+                    last.short[1] = l.short[1];
+                }
+                for o in l.openings {
+                    if !last.openings.contains(&o) {
+                        last.openings.push(o);
+                    }
+                }
             }
             _ => merged.push(l),
         }

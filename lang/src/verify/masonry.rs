@@ -319,8 +319,10 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
     for (o, carried) in openings.iter().zip(carried) {
         let head = mm(o.z_max);
         let in_wall = overlap([mm(o.x_min), mm(o.x_max)], [0.0, length]) > TOL;
-        // An opening inside taller ones (or right under them, within the tolerance) is open
-        // above its head: their lintels carry it.
+        // Where an opening lies inside taller ones (or right under them, within the tolerance)
+        // it is open above its head: their lintels carry it. Its other stretches need one where
+        // anything is laid over them (not at the top, nor where the rules leave the wall open:
+        // linear mode's stretch behind the layout line).
         let mut taller: Vec<[f64; 2]> = spec
             .wall
             .openings
@@ -329,21 +331,21 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
             .map(|p| [mm(p.x_min), mm(p.x_max)])
             .collect();
         taller.sort_by(|a, b| a[0].total_cmp(&b[0]));
-        let mut covered_to = mm(o.x_min);
-        for t in &taller {
-            if t[0] <= covered_to + TOL {
-                covered_to = covered_to.max(t[1]);
+        let (mut to_carry, mut from, to) = (Vec::new(), mm(o.x_min), mm(o.x_max));
+        for t in taller.iter().take_while(|t| t[0] < to) {
+            if t[0] > from + TOL {
+                to_carry.push([from, t[0]]);
             }
+            from = from.max(t[1]);
         }
-        let within_taller = covered_to >= mm(o.x_max) - TOL;
-        // Nor does one that nothing is laid over: at the top, or where the rules leave the wall
-        // open (linear mode's stretch behind the layout line).
-        let span = [mm(o.x_min), mm(o.x_max)];
+        if from < to - TOL {
+            to_carry.push([from, to]);
+        }
         let laid_over = spec.units.iter().any(|u| {
             let b = local_box(u);
-            b.z[0] >= head - rules.tolerance && overlap(b.x, span) > TOL
+            b.z[0] >= head - rules.tolerance && to_carry.iter().any(|&span| overlap(b.x, span) > TOL)
         });
-        if !carried && in_wall && !within_taller && laid_over {
+        if !carried && in_wall && laid_over {
             r.fail(
                 Code::E0625,
                 format!(
