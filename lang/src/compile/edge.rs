@@ -19,6 +19,9 @@
 //! forbidden zone; the path cost is symmetric under mirroring the segment, so a symmetric wall
 //! is laid symmetrically.
 
+use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
+
 use super::EPS;
 use crate::asmrep::{AsmRep, Bond, NarrowPier};
 
@@ -100,42 +103,59 @@ pub struct Scratch {
     best: Vec<Best>,
     /// The forbidden joints with the next course's pattern near the ends.
     paired: Vec<f64>,
-    /// Recent shortest paths by everything they depend on: running bond repeats every few
+    /// The wall's shortest paths by everything they depend on: running bond repeats every few
     /// courses, so most stretches were laid the same way two courses below.
-    memo: Vec<Memo>,
-    next_memo: usize,
-}
-
-#[derive(Debug)]
-struct Memo {
-    /// The stretch, its segment's ends, the pattern's phase, the overlap, and the forbidden
-    /// joints that can matter, bit for bit.
+    memo: Memo,
+    /// The key being looked up, built here so that a hit allocates nothing.
     key: Vec<u64>,
-    pieces: Option<Vec<(f64, f64)>>,
 }
 
-/// How many recent stretches are remembered: the ends of a few courses' segments.
-const MEMO_SIZE: usize = 24;
+/// A stretch's key, and its pieces (`None`: no layout).
+type Memo = HashMap<Box<[u64]>, Option<Box<[(f64, f64)]>>, BuildHasherDefault<KeyHasher>>;
+
+/// How many stretches a wall's memo holds before it starts again: more than a long wall's
+/// courses have in a bond period, little memory (a key is at most [`MEMO_KEY_MAX`] words).
+const MEMO_SIZE: usize = 2048;
 /// The longest key kept: a stretch with this many forbidden joints in reach is solved anew.
 const MEMO_KEY_MAX: usize = 48;
 
-/// What a stretch's shortest path depends on, bit for bit; `None` for a stretch with more than
-/// [`MEMO_KEY_MAX`] forbidden joints in reach (a whole short wall's course), which rarely
-/// repeats and is not worth keeping.
+/// A multiply-rotate hash of the memo's keys (bit patterns of floats, not attacker-chosen
+/// strings): several times faster than SipHash here.
+#[derive(Default)]
+struct KeyHasher(u64);
+
+impl Hasher for KeyHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for chunk in bytes.chunks(8) {
+            let mut word = [0; 8];
+            word[..chunk.len()].copy_from_slice(chunk);
+            self.write_u64(u64::from_le_bytes(word));
+        }
+    }
+
+    fn write_u64(&mut self, v: u64) {
+        self.0 = (self.0.rotate_left(26) ^ v).wrapping_mul(0x9e37_79b9_7f4a_7c15);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+/// What a stretch's shortest path depends on, bit for bit, into `key`; `false` for a stretch
+/// with more than [`MEMO_KEY_MAX`] forbidden joints in reach (a whole short wall's course),
+/// which rarely repeats and is not worth keeping.
 fn memo_key(
     stretch: Stretch,
     segment: Stretch,
     nominal: &Nominal,
     forbidden: &[f64],
     overlap: f64,
-) -> Option<Vec<u64>> {
+    key: &mut Vec<u64>,
+) -> bool {
     let from = forbidden.partition_point(|&y| y < stretch.a - overlap);
     let to = from + forbidden[from..].partition_point(|&y| y <= stretch.b + overlap);
     let relevant = &forbidden[from..to];
-    const FIXED: usize = 8;
-    if relevant.len() + FIXED > MEMO_KEY_MAX {
-        return None;
-    }
     let flags = stretch.a_stopped as u64 | (stretch.b_stopped as u64) << 1;
     let fixed = [
         stretch.a,
@@ -146,14 +166,13 @@ fn memo_key(
         nominal.module,
         overlap,
     ];
-    Some(
-        fixed
-            .iter()
-            .chain(relevant)
-            .map(|v| v.to_bits())
-            .chain(std::iter::once(flags))
-            .collect(),
-    )
+    if relevant.len() + fixed.len() + 1 > MEMO_KEY_MAX {
+        return false;
+    }
+    key.clear();
+    key.extend(fixed.iter().chain(relevant).map(|v| v.to_bits()));
+    key.push(flags);
+    true
 }
 
 #[derive(Debug, Clone, Copy)]
@@ -370,28 +389,27 @@ fn shortest_path(
     scratch: &mut Scratch,
     out: &mut Vec<(f64, f64)>,
 ) -> bool {
-    let Some(key) = memo_key(stretch, segment, nominal, forbidden, overlap) else {
+    let mut key = std::mem::take(&mut scratch.key);
+    if !memo_key(stretch, segment, nominal, forbidden, overlap, &mut key) {
+        scratch.key = key;
         return solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
-    };
-    if let Some(hit) = scratch.memo.iter().find(|m| m.key == key) {
-        if let Some(pieces) = &hit.pieces {
+    }
+    if let Some(hit) = scratch.memo.get(&key[..]) {
+        if let Some(pieces) = hit {
             out.extend_from_slice(pieces);
         }
-        return hit.pieces.is_some();
+        let laid = hit.is_some();
+        scratch.key = key;
+        return laid;
     }
     let start = out.len();
     let laid = solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
-    let memo = Memo {
-        key,
-        pieces: laid.then(|| out[start..].to_vec()),
-    };
-    if scratch.memo.len() < MEMO_SIZE {
-        scratch.memo.push(memo);
-    } else {
-        let slot = scratch.next_memo;
-        scratch.memo[slot] = memo;
-        scratch.next_memo = (slot + 1) % MEMO_SIZE;
+    if scratch.memo.len() >= MEMO_SIZE {
+        scratch.memo.clear();
     }
+    let pieces = laid.then(|| out[start..].into());
+    scratch.memo.insert(key[..].into(), pieces);
+    scratch.key = key;
     laid
 }
 

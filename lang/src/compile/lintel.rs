@@ -35,13 +35,16 @@ impl Lintel {
 }
 
 /// The lintels of a wall, by course and then x. `nominal(c)` is the pattern of course `c`;
-/// `extent` the stretch of the wall that is laid.
+/// `extent` the stretch of the wall that is laid; `overlap` how far a lintel's end joint keeps
+/// from the end joints of lintels right below it (the course laid between them keeps it from
+/// everything else).
 pub fn plan(
     rules: &AsmRep,
     grid: &CourseGrid,
     openings: &[LocalOpening],
     wall_height: f64,
     extent: (f64, f64),
+    overlap: f64,
     nominal: impl Fn(usize) -> Nominal,
 ) -> Vec<Lintel> {
     let tolerance = grid.rules.tolerance;
@@ -102,11 +105,23 @@ pub fn plan(
         let pattern = nominal(course);
         let wanted = [o.x_min - bearing, o.x_max + bearing];
         others.sort_by(|a, b| a.0.total_cmp(&b.0));
+        let below: Vec<f64> = lintels
+            .iter()
+            .filter(|l| l.course + l.courses == course)
+            .flat_map(|l| [l.x[0] - joint / 2.0, l.x[1] + joint / 2.0])
+            .collect();
+        let ends = Ends {
+            pattern: &pattern,
+            joint,
+            room: min_cut + joint,
+            below: &below,
+            overlap,
+        };
         for (lo, hi) in free_stretches(extent, &others, EPS) {
             if hi <= o.x_min + EPS || lo >= o.x_max - EPS {
                 continue;
             }
-            let x = lintel_ends(wanted, (lo, hi), &pattern, joint, min_cut);
+            let x = ends.place(wanted, (lo, hi));
             let short_at = |got: f64| (got < bearing - EPS).then_some(got.max(0.0));
             lintels.push(Lintel {
                 course,
@@ -122,39 +137,54 @@ pub fn plan(
     lintels
 }
 
-/// A lintel's ends: each moved out from the `wanted` one to the pattern's next head joint,
-/// inside the limits `(lo, hi)`; a stretch too short for a unit and its joint between an end
-/// and its limit is taken into the lintel.
-fn lintel_ends(
-    wanted: [f64; 2],
-    (lo, hi): (f64, f64),
-    pattern: &Nominal,
+/// Where a lintel's ends go in its course.
+struct Ends<'a> {
+    pattern: &'a Nominal,
     joint: f64,
-    min_cut: f64,
-) -> [f64; 2] {
-    // The pattern's joint beyond each wanted end; the face is half a joint inside it.
-    let k_left = ((wanted[0] - joint / 2.0 - pattern.first) / pattern.module + EPS).floor();
-    let k_right = ((wanted[1] + joint / 2.0 - pattern.first) / pattern.module - EPS).ceil();
-    let on_pattern = [
-        pattern.first + k_left * pattern.module + joint / 2.0,
-        pattern.first + k_right * pattern.module - joint / 2.0,
-    ];
-    let room = min_cut + joint;
-    let left = if on_pattern[0] - lo >= room - EPS {
-        on_pattern[0]
-    } else if wanted[0] - lo >= room - EPS {
-        wanted[0]
-    } else {
-        lo
-    };
-    let right = if hi - on_pattern[1] >= room - EPS {
-        on_pattern[1]
-    } else if hi - wanted[1] >= room - EPS {
-        wanted[1]
-    } else {
-        hi
-    };
-    [left.max(lo), right.min(hi)]
+    /// A unit of `min_cut` and its joint: less than this between an end and its limit is
+    /// taken into the lintel.
+    room: f64,
+    /// The end joints of lintels right below, and how far to keep from them.
+    below: &'a [f64],
+    overlap: f64,
+}
+
+/// How many pattern joints further out an end may move to keep clear of a lintel's below.
+const MOVES: i32 = 3;
+
+impl Ends<'_> {
+    /// Each end moved out from the `wanted` one to the pattern's next head joint clear of the
+    /// lintels below, inside the limits `(lo, hi)`; else the wanted end, else the limit.
+    fn place(&self, wanted: [f64; 2], (lo, hi): (f64, f64)) -> [f64; 2] {
+        let (p, half) = (self.pattern, self.joint / 2.0);
+        // The pattern's joint beyond each wanted end; the face is half a joint inside it.
+        let k_left = ((wanted[0] - half - p.first) / p.module + EPS).floor();
+        let k_right = ((wanted[1] + half - p.first) / p.module - EPS).ceil();
+        let clear = |centre: f64| {
+            self.below
+                .iter()
+                .all(|&y| (y - centre).abs() >= self.overlap - EPS)
+        };
+        let fits_left = |x: f64| x - lo >= self.room - EPS && clear(x - half);
+        let fits_right = |x: f64| hi - x >= self.room - EPS && clear(x + half);
+        let left = (0..=MOVES)
+            .map(|m| p.first + (k_left - m as f64) * p.module + half)
+            .find(|&x| fits_left(x))
+            .unwrap_or(if wanted[0] - lo >= self.room - EPS {
+                wanted[0]
+            } else {
+                lo
+            });
+        let right = (0..=MOVES)
+            .map(|m| p.first + (k_right + m as f64) * p.module - half)
+            .find(|&x| fits_right(x))
+            .unwrap_or(if hi - wanted[1] >= self.room - EPS {
+                wanted[1]
+            } else {
+                hi
+            });
+        [left.max(lo), right.min(hi)]
+    }
 }
 
 /// Lintels of one course that overlap (openings that overlap, or one over another), or that
@@ -215,7 +245,7 @@ mod tests {
             first: 5.0,
             module: 250.0,
         };
-        plan(&rules, &grid, openings, 3000.0, (0.0, length), nominal)
+        plan(&rules, &grid, openings, 3000.0, (0.0, length), 40.0, nominal)
     }
 
     #[test]
@@ -235,6 +265,29 @@ mod tests {
         let lintels = plan_for(&[window(40.0, 1000.0)], 6000.0);
         assert_eq!(lintels[0].x[0], 0.0);
         assert_eq!(lintels[0].short[0], Some(40.0));
+    }
+
+    #[test]
+    fn a_lintel_end_keeps_the_overlap_from_a_lintel_end_right_below() {
+        let upper = window(1500.0, 2700.0);
+        // Alone, its right end joint is the pattern's at 3005 (its face at 3000).
+        let alone = &plan_for(std::slice::from_ref(&upper), 6000.0)[0];
+        assert_eq!(alone.x[1], 3000.0);
+        // A lower opening whose lintel, one course down, starts at that same joint.
+        let grid = CourseGrid::new(&GaugeRules::new(&rules()), 3000.0, std::slice::from_ref(&upper));
+        let lower = LocalOpening {
+            id: "L".into(),
+            x_min: 3110.0,
+            x_max: 3600.0,
+            z_min: 900.0,
+            z_max: grid.band(alone.course - 1).0,
+        };
+        let lintels = plan_for(&[lower, upper], 6000.0);
+        let (below, above) = (&lintels[0], &lintels[1]);
+        assert_eq!(below.course + 1, above.course);
+        assert_eq!(below.x[0] - 5.0, 3005.0);
+        // The upper lintel reaches on to the next pattern joint: 3255, its face at 3250.
+        assert_eq!(above.x[1], 3250.0);
     }
 
     #[test]

@@ -216,7 +216,8 @@ fn lay_wall(
     let y = [y0, y0 + rules.block.width];
 
     let joint = rules.pattern.head_joint;
-    let lintels = lintel::plan(rules, &grid, &openings, wall.height, (x_lo, x_hi), |c| {
+    let overlap = edge_rules.overlap.unwrap_or(0.0);
+    let lintels = lintel::plan(rules, &grid, &openings, wall.height, (x_lo, x_hi), overlap, |c| {
         pattern::nominal_joints(rules, &line, c)
     });
     let per_course = (wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2;
