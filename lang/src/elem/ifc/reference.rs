@@ -99,10 +99,23 @@ pub struct CandidateIndex {
 
 /// Grid cell size (mm): about a storey-height wall's length, so a wall covers few cells.
 const CELL: f64 = 8000.0;
-const MAX_CELLS: i64 = 256;
+const MAX_CELLS: f64 = 256.0;
 
 fn cell_range(min: f64, max: f64) -> std::ops::RangeInclusive<i32> {
     ((min / CELL).floor() as i32)..=((max / CELL).floor() as i32)
+}
+
+/// How many cells the bounds `(lo, hi)` cover in x and y, counted in floats: bounds of any size
+/// (a profile of 1.E14 mm) neither overflow nor saturate the count (NaN bounds count as
+/// infinitely many).
+fn cells_covered(lo: &Vector3<f64>, hi: &Vector3<f64>) -> f64 {
+    let across = |min: f64, max: f64| (max / CELL).floor() - (min / CELL).floor() + 1.0;
+    let cells = across(lo.x, hi.x) * across(lo.y, hi.y);
+    if cells.is_nan() {
+        f64::INFINITY
+    } else {
+        cells
+    }
 }
 
 impl CandidateIndex {
@@ -110,16 +123,12 @@ impl CandidateIndex {
         let mut cells: FxHashMap<(i32, i32), Vec<u32>> = FxHashMap::default();
         let mut large = Vec::new();
         for (i, c) in (0u32..).zip(&candidates) {
-            let (xs, ys) = (
-                cell_range(c.bounds.min.x, c.bounds.max.x),
-                cell_range(c.bounds.min.y, c.bounds.max.y),
-            );
-            if i64::from(xs.end() - xs.start() + 1) * i64::from(ys.end() - ys.start() + 1) > MAX_CELLS {
+            if cells_covered(&c.bounds.min, &c.bounds.max) > MAX_CELLS {
                 large.push(i);
                 continue;
             }
-            for x in xs {
-                for y in ys.clone() {
+            for x in cell_range(c.bounds.min.x, c.bounds.max.x) {
+                for y in cell_range(c.bounds.min.y, c.bounds.max.y) {
                     cells.entry((x, y)).or_default().push(i);
                 }
             }
@@ -152,7 +161,7 @@ impl CandidateIndex {
             wall_bounds.max.add_scalar(tolerance),
         );
         let mut near: Vec<u32> = self.large.clone();
-        if (cell_range(lo.x, hi.x).count() * cell_range(lo.y, hi.y).count()) as i64 <= MAX_CELLS * 4 {
+        if cells_covered(&lo, &hi) <= 4.0 * MAX_CELLS {
             for x in cell_range(lo.x, hi.x) {
                 for y in cell_range(lo.y, hi.y) {
                     near.extend(self.cells.get(&(x, y)).into_iter().flatten());
