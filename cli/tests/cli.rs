@@ -269,7 +269,7 @@ fn explain_knows_the_codes_of_every_stage() {
     );
     // Each code sits under its stage's heading, as `  CODE  title`.
     for (block, asked) in blocks.iter().zip([
-        "E0001", "W0101", "E0201", "W0302", "E0401", "W0519", "E0601", "E0701",
+        "E0001", "W0101", "E0201", "W0302", "E0401", "E0514", "E0601", "E0701",
     ]) {
         assert!(
             block

@@ -10,16 +10,17 @@ use super::edge::Outcome;
 use super::grid::{Band, CourseGrid, Edge, Unmet};
 use super::openings::LocalOpening;
 use super::sequence::SUPPORT_OVERLAP;
-use super::{Course, Unit, EPS};
+use super::{Course, Unit, UnitKind, EPS};
 use crate::asmrep::{AsmRep, Bond, RulePath, RuleSpans, Top, ASMREP_FORMAT};
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ElemRep, Opening, Wall};
 use crate::format_length::{figure_in_message, in_message};
 
-/// More units than this in one wall is a unit or geometry mistake (metres read as mm); refusing
-/// it keeps the compiler from exhausting memory.
-const MAX_UNITS: f64 = 50e6;
+/// More units than this in one wall (a wall 500 m long and 33 m high in NF) is a unit or
+/// geometry mistake (metres read as mm); refusing it up front keeps the compiler's time and
+/// memory (about 140 bytes a unit, and 270 of output) bounded whatever the model says.
+pub const MAX_UNITS: f64 = 2e6;
 
 /// Course numbers for messages: `3, 5, 7–9`, at most a dozen spelled out.
 fn course_list(courses: impl IntoIterator<Item = usize>) -> String {
@@ -233,11 +234,15 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
                 Code::E0520,
                 spans.get(RulePath::Block),
                 format!(
-                    "wall {} would take about {estimate:.0} units: more than this compiler lays in one wall",
-                    wall.id
+                    "wall {} would take about {estimate:.3e} units ({} long in modules of {}, {} high in courses of {}); the limit is {MAX_UNITS:.0e} units in one wall",
+                    wall.id,
+                    in_message(wall.length),
+                    in_message(module_x),
+                    in_message(wall.height),
+                    in_message(module_z)
                 ),
             )
-            .with_hint("are the model's lengths in mm? (the ElemRep JSON is in mm)"),
+            .with_hint("are the model's lengths in mm? (the ElemRep JSON is in mm); a wall this large is compiled in parts (split it in the model)"),
         );
     }
 }
@@ -341,6 +346,8 @@ pub struct LayoutFacts<'a> {
     pub overlap: f64,
     pub courses: &'a [Course],
     pub units: &'a [Unit],
+    /// What carries each unit: indices into `units`, by [`Unit::supports`].
+    pub supports: &'a [u32],
 }
 
 pub fn after_layout(
@@ -357,7 +364,7 @@ pub fn after_layout(
     }
     segments(rules, spans, facts, out);
     short_bearings(rules, spans, facts, out);
-    unsupported(spans, facts, out);
+    bearing(spans, facts, out);
 }
 
 /// The widest vertical gap, mm, that is no gap: an edge within the tolerance of a course line,
@@ -669,9 +676,11 @@ fn short_bearings(rules: &AsmRep, spans: &RuleSpans, facts: &LayoutFacts, out: &
     }
 }
 
-fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
-    // A unit over an opening that cut the course below is the lintel's to carry, not a
-    // dropped sliver's.
+/// Every unit above the base bears on what carries it over at least half its length (a unit
+/// over an opening that cut the course below is the lintel's to carry): else the layout cannot
+/// be built. Only where the rules allow pieces shorter than two joints can a stretch come to
+/// this, and no layout of it fits.
+fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
     let over_opening = |below: &Course, u: &Unit| {
         facts.openings.iter().any(|o| {
             o.meets_band(below.z_min, below.z_max, facts.grid.rules.tolerance)
@@ -679,31 +688,44 @@ fn unsupported(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>
                 && o.x_max > u.x[0] + SUPPORT_OVERLAP
         })
     };
-    let floating: Vec<&Unit> = facts
+    let borne = |u: &Unit| -> f64 {
+        facts.supports[u.supports.start as usize..u.supports.end as usize]
+            .iter()
+            .map(|&j| {
+                let s = &facts.units[j as usize];
+                (u.x[1].min(s.x[1]) - u.x[0].max(s.x[0])).max(0.0)
+            })
+            .sum()
+    };
+    let short: Vec<(&Unit, f64)> = facts
         .courses
         .windows(2)
         .flat_map(|pair| {
             facts.units[pair[1].units.start as usize..pair[1].units.end as usize]
                 .iter()
-                .filter(|u| u.supports.is_empty() && !over_opening(&pair[0], u))
+                .filter(|u| u.kind != UnitKind::Lintel && !over_opening(&pair[0], u))
+                .map(|u| (u, borne(u)))
+                .filter(|&(u, on)| on < (u.x[1] - u.x[0]) / 2.0 - EPS)
         })
         .collect();
-    if let Some(first) = floating.first() {
+    if let Some(&(first, on)) = short.first() {
         out.push(
-            Diagnostic::warning(
-                Code::W0519,
+            Diagnostic::error(
+                Code::E0514,
                 spans.get(RulePath::LayoutEdgeMinCut),
                 format!(
-                    "{} units rest on nothing, the first c{}u{} in course {} at x = {} .. {}",
-                    floating.len(),
+                    "{} units bear on less than half their length, the first c{}u{} in course {} at x = {} .. {}, on {} of its {}",
+                    short.len(),
                     first.course,
                     first.index,
                     first.course,
                     in_message(first.x[0]),
-                    in_message(first.x[1])
+                    in_message(first.x[1]),
+                    in_message(on),
+                    in_message(first.x[1] - first.x[0])
                 ),
             )
-            .with_hint("they need support (a filled joint) before they are laid"),
+            .with_hint("the stretch there is too short for pieces that bear: a larger `min_cut` (at least two head joints), or moving the opening, gives a layout that can be built"),
         );
     }
 }

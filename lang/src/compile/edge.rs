@@ -550,13 +550,21 @@ fn piece_cost(piece: f64, to_end: f64, r: &EdgeRules) -> f64 {
     cost + PLACE * (to_end / r.module()).min(3.0)
 }
 
-/// Whether a piece from `x0` to `x1` bears on at least half its length whatever joint of the
-/// course below (centres `below`) it spans: only a piece shorter than two joints can fail to.
+/// Whether a piece from `x0` to `x1` bears on at least half its length whatever joints of the
+/// course below (centres `below`, each up to J_range's maximum wide) it lies over: only a piece
+/// shorter than two joints can fail to.
 fn bears_on_half(x0: f64, x1: f64, below: &[f64], r: &EdgeRules) -> bool {
-    x1 - x0 >= 2.0 * r.joint_max - EPS || {
-        let i = below.partition_point(|&y| y <= x0);
-        below.get(i).is_none_or(|&y| y >= x1)
+    let (length, half_joint) = (x1 - x0, r.joint_max / 2.0);
+    if length >= 2.0 * r.joint_max - EPS {
+        return true;
     }
+    let from = below.partition_point(|&y| y <= x0 - half_joint);
+    let on_joints: f64 = below[from..]
+        .iter()
+        .take_while(|&&y| y < x1 + half_joint)
+        .map(|&y| (x1.min(y + half_joint) - x0.max(y - half_joint)).max(0.0))
+        .sum();
+    length - on_joints >= length / 2.0 - EPS
 }
 
 /// The joint of `units` whole units filling `span` face to face.

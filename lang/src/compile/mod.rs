@@ -375,6 +375,7 @@ fn lay_wall(
             overlap: edge_rules.overlap.unwrap_or(0.0),
             courses: &courses,
             units: &units,
+            supports: &supports,
         },
         diagnostics,
     );

@@ -4,6 +4,7 @@
 use super::codes;
 use super::rep::{ElemFile, ElemRep};
 use crate::diagnostic::{Diagnostic, Span};
+use crate::format_length::figure_in_message;
 use crate::source::{LineCol, LineIndex};
 
 /// Pretty-printed, with a final newline. Deterministic: fields in declaration order, floats
@@ -74,7 +75,14 @@ fn json_error(text: &str, e: &serde_json::Error) -> Diagnostic {
 /// written, but people write them by hand too).
 const AXIS_TOLERANCE: f64 = 1e-6;
 
-fn check(rep: &ElemRep) -> Result<(), String> {
+/// The largest coordinate or size a model may have, mm: 1,000 km. Beyond it a number is a unit
+/// or export mistake, and the layout's arithmetic (mm to the micrometre) would lose precision.
+pub const MAX_COORDINATE: f64 = 1e9;
+
+/// Whether `rep` describes a wall a layout can be made for: finite numbers no larger than
+/// [`MAX_COORDINATE`], positive sizes, an orthonormal frame, openings inside the wall. Both
+/// readers (JSON and IFC) hold walls to it, so that what `elem` writes `compile` reads.
+pub fn check(rep: &ElemRep) -> Result<(), String> {
     let w = &rep.wall;
     let numbers = w.origin.iter().chain(&w.x_axis).chain(&w.y_axis).chain(&w.z_axis);
     if !numbers
@@ -82,6 +90,18 @@ fn check(rep: &ElemRep) -> Result<(), String> {
         .all(|x| x.is_finite())
     {
         return Err("every number must be finite".into());
+    }
+    let in_range = |x: &f64| x.abs() <= MAX_COORDINATE;
+    if !w
+        .origin
+        .iter()
+        .chain([&w.length, &w.height, &w.thickness])
+        .all(in_range)
+    {
+        return Err(format!(
+            "its origin and sizes must lie within {} mm (1,000 km)",
+            figure_in_message(MAX_COORDINATE)
+        ));
     }
     for (name, size) in [
         ("length", w.length),
@@ -131,9 +151,12 @@ fn check(rep: &ElemRep) -> Result<(), String> {
             .iter()
             .chain(&r.axis)
             .chain([&r.offset, &r.face_x])
-            .all(|x| x.is_finite())
+            .all(|x| x.is_finite() && x.abs() <= MAX_COORDINATE)
         {
-            return Err("its reference's numbers must be finite".into());
+            return Err(format!(
+                "its reference's numbers must be finite and within {} mm (1,000 km)",
+                figure_in_message(MAX_COORDINATE)
+            ));
         }
     }
     Ok(())

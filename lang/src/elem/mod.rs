@@ -206,6 +206,9 @@ pub mod codes {
     pub const UNSUPPORTED_GEOMETRY: Code = Code::E0409;
     /// An ElemRep JSON file that does not parse or describes an impossible wall.
     pub const BAD_ELEM_JSON: Code = Code::E0410;
+    /// A wall read from the model that no layout can be made for: left out, so that what
+    /// `elem` writes is what `compile --elem` reads.
+    pub const UNLAYABLE_WALL: Code = Code::E0411;
     /// Complex instances `#n=(A()B())` were skipped.
     pub const COMPLEX_SKIPPED: Code = Code::W0401;
     /// The wall's footprint is not a rectangle along its axis (mitred or irregular ends):

@@ -268,6 +268,20 @@ impl<'f> Ent<'f> {
             .ok_or_else(|| self.error(index, name, "is required but not given (`$`)"))
     }
 
+    /// A required IfcPositiveLengthMeasure: finite and greater than zero.
+    pub fn positive_length(&self, index: usize, name: &str) -> Result<f64, Diagnostic> {
+        let value = self.real(index, name)?;
+        if value.is_finite() && value > 0.0 {
+            Ok(value)
+        } else {
+            Err(self.error(
+                index,
+                name,
+                format_args!("is {value}, but a length here must be positive (IfcPositiveLengthMeasure)"),
+            ))
+        }
+    }
+
     /// A string attribute, decoded; `None` for `$` or a value of another kind.
     pub fn string(&self, index: usize) -> Option<String> {
         match self.attr_with_span(index).ok()?.0 {

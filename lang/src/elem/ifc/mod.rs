@@ -411,6 +411,17 @@ impl<'f> Model<'f> {
             match self.wall(wall, relations) {
                 Ok(mut geometry) => {
                     let rep = wall_rep(wall, &mut geometry);
+                    if let Err(why) = crate::elem::json::check(&rep) {
+                        diagnostics.push(
+                            Diagnostic::error(
+                                codes::UNLAYABLE_WALL,
+                                wall.inst.head_span(),
+                                format!("{}: {why}; no layout can be made for it, so it is left out", wall::wall_label(wall)),
+                            )
+                            .with_hint("check the wall's placement, profile and extrusion depth, and the model's length unit"),
+                        );
+                        continue;
+                    }
                     for w in &geometry.warnings {
                         extracted
                             .notes

@@ -244,7 +244,7 @@ impl<'f> Model<'f> {
         let direction = self
             .direction(solid, 2, "ExtrudedDirection")?
             .ok_or_else(|| solid.error(2, "ExtrudedDirection", "is required but not given (`$`)"))?;
-        let depth = solid.real(3, "Depth")? * self.mm;
+        let depth = solid.positive_length(3, "Depth")? * self.mm;
         let to_product = transform * position;
         let sweep = direction * depth;
         let mut vertices = Vec::with_capacity(profile.curve.points.len() * 2);
@@ -282,7 +282,9 @@ impl<'f> Model<'f> {
             Some(p) => self.axis_placement(&p)?,
             None => Matrix4::identity(),
         };
-        let dim = |i: usize, name: &str| -> Result<f64, Diagnostic> { Ok(profile.real(i, name)? * self.mm) };
+        let dim = |i: usize, name: &str| -> Result<f64, Diagnostic> {
+            Ok(profile.positive_length(i, name)? * self.mm)
+        };
         let (outline, area, curved) = match ty {
             "IFCRECTANGLEPROFILEDEF" | "IFCROUNDEDRECTANGLEPROFILEDEF" => {
                 let (x, y) = (dim(3, "XDim")?, dim(4, "YDim")?);

@@ -549,7 +549,7 @@ impl std::fmt::Display for OpeningLabel<'_, '_, '_> {
     }
 }
 
-fn wall_label(element: &Ent<'_>) -> String {
+pub fn wall_label(element: &Ent<'_>) -> String {
     let kind = if element.ty().starts_with("IFCWALL") {
         "wall"
     } else if OPENING_TYPES.contains(&element.ty()) {
