@@ -60,11 +60,14 @@ pub struct Report {
 }
 
 impl Report {
-    fn fail(&mut self, code: Code, message: String) {
+    /// A failure, formatted only when it is listed: a spec with millions of the same fault
+    /// (its units repeated 300 times) is counted, not written out.
+    fn fail(&mut self, code: Code, message: impl std::fmt::Display) {
         let count = self.per_code.entry(code).or_default();
         *count += 1;
         if *count <= SHOWN_PER_CODE {
-            self.failures.push(Diagnostic::error(code, None, message));
+            self.failures
+                .push(Diagnostic::error(code, None, message.to_string()));
         }
     }
 
@@ -153,6 +156,12 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
     masonry::vertical_gaps(spec, rules, &bands, &mut report);
     masonry::lintels(spec, rules, &bands, &mut report);
     area_balance(spec, &bands, &mut report);
+    // Over units that overlap, what carries what has no meaning (and, for units stacked on
+    // each other many times, no linear bound): supports, bearing and sequence are left until
+    // the overlaps are mended.
+    if report.per_code.contains_key(&Code::E0610) {
+        return report.finish();
+    }
     let supports = supports(spec, &courses, &mut report);
     masonry::bearing(spec, &courses, &supports, &mut report);
     sequence(spec, &ids, &supports, &mut report);
@@ -168,14 +177,14 @@ fn header(spec: &TaskSpec, r: &mut Report) {
         if value != expected {
             r.fail(
                 Code::E0601,
-                format!("`{field}` is {value:?}, expected {expected:?}"),
+                format_args!("`{field}` is {value:?}, expected {expected:?}"),
             );
         }
     }
     if spec.source.wall_id != spec.wall.id {
         r.fail(
             Code::E0601,
-            format!(
+            format_args!(
                 "source.wall_id {:?} is not the wall's id {:?}",
                 spec.source.wall_id, spec.wall.id
             ),
@@ -204,13 +213,13 @@ fn wall_frame(spec: &TaskSpec, r: &mut Report) -> bool {
     if !ok {
         r.fail(
             Code::E0602,
-            "the wall's axes are not a right-handed orthonormal frame".into(),
+            "the wall's axes are not a right-handed orthonormal frame",
         );
     }
     if !(w.length > 0.0 && w.height > 0.0 && w.thickness > 0.0) {
         r.fail(
             Code::E0602,
-            "the wall's length, height and thickness must be positive".into(),
+            "the wall's length, height and thickness must be positive",
         );
         return false;
     }
@@ -221,7 +230,7 @@ fn unit_ids<'a>(spec: &'a TaskSpec, r: &mut Report) -> HashMap<&'a str, usize> {
     let mut ids = HashMap::with_capacity(spec.units.len());
     for (i, u) in spec.units.iter().enumerate() {
         if ids.insert(u.id.as_str(), i).is_some() {
-            r.fail(Code::E0603, format!("two units are called {}", u.id));
+            r.fail(Code::E0603, format_args!("two units are called {}", u.id));
         }
     }
     ids
@@ -262,10 +271,10 @@ fn inside_wall(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) -> bool {
         || b.y[0] < -TOL
         || b.y[1] > thickness + TOL
     {
-        r.fail(Code::E0604, format!("unit {id} sticks out of the wall"));
+        r.fail(Code::E0604, format_args!("unit {id} sticks out of the wall"));
     }
     if !(b.x[0] < b.x[1] && b.y[0] < b.y[1] && b.z[0] < b.z[1]) {
-        r.fail(Code::E0604, format!("unit {id} has an empty box"));
+        r.fail(Code::E0604, format_args!("unit {id} has an empty box"));
         return false;
     }
     true
@@ -280,7 +289,10 @@ fn outside_openings(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
             z: [mm(o.z_min), mm(o.z_max)],
         };
         if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > cut_overlap(spec) + TOL {
-            r.fail(Code::E0605, format!("unit {} lies in opening {}", u.id, o.id));
+            r.fail(
+                Code::E0605,
+                format_args!("unit {} lies in opening {}", u.id, o.id),
+            );
         }
     }
 }
@@ -297,13 +309,16 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     if (!along && !across) || !close(rotate(q, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
         r.fail(
             Code::E0606,
-            format!("unit {id} is not oriented along or across the wall, upright"),
+            format_args!("unit {id} is not oriented along or across the wall, upright"),
         );
     }
     let dims = [b.x[1] - b.x[0], b.y[1] - b.y[0], b.z[1] - b.z[0]];
     let expected_size = if across { [dims[1], dims[0], dims[2]] } else { dims };
     if !close(u.size.map(mm), expected_size, TOL) {
-        r.fail(Code::E0606, format!("unit {id}: its size does not match its box"));
+        r.fail(
+            Code::E0606,
+            format_args!("unit {id}: its size does not match its box"),
+        );
     }
     let centre = [
         (b.x[0] + b.x[1]) / 2.0,
@@ -316,7 +331,7 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     if !close(u.position.map(mm), world, POSITION_TOL_MM) {
         r.fail(
             Code::E0606,
-            format!("unit {id}: its position is not the centre of its box in the wall frame"),
+            format_args!("unit {id}: its position is not the centre of its box in the wall frame"),
         );
     }
 }
@@ -349,7 +364,7 @@ fn against_the_unit_size(
     if size[0] > block.length + TOL {
         r.fail(
             Code::E0607,
-            format!(
+            format_args!(
                 "unit {id} is {} long, longer than the unit ({})",
                 in_message(size[0]),
                 in_message(block.length)
@@ -365,7 +380,7 @@ fn against_the_unit_size(
     if (size[1] - block.width).abs() > TOL || !height_ok {
         r.fail(
             Code::E0607,
-            format!(
+            format_args!(
                 "unit {id} is not as wide as the unit, or neither as high as it nor a levelling course's cut of at least {}",
                 in_message(rules.layout.gauge.levelling_min)
             ),
@@ -374,21 +389,21 @@ fn against_the_unit_size(
     if !u.openings.is_empty() {
         r.fail(
             Code::E0627,
-            format!("unit {id} lists openings but is not a lintel"),
+            format_args!("unit {id} lists openings but is not a lintel"),
         );
     }
     let whole = (size[0] - block.length).abs() <= TOL;
     match u.kind {
         SpecKind::Whole if !whole => r.fail(
             Code::E0607,
-            format!("unit {id} is called whole but is {} long", in_message(size[0])),
+            format_args!("unit {id} is called whole but is {} long", in_message(size[0])),
         ),
         SpecKind::Cut
             if size[0] < rules.layout.edge.min_cut - TOL && !filled_pier(spec, masonry_rules, u) =>
         {
             r.fail(
                 Code::E0608,
-                format!(
+                format_args!(
                     "unit {id} is a sliver: {}, shorter than min_cut {}",
                     in_message(size[0]),
                     in_message(rules.layout.edge.min_cut)
@@ -452,7 +467,7 @@ fn bands(spec: &TaskSpec, r: &mut Report) -> Vec<Band> {
             None
         };
         if let Some(problem) = problem {
-            r.fail(Code::E0618, format!("{at} {problem}"));
+            r.fail(Code::E0618, format_args!("{at} {problem}"));
         }
         bands.push(band);
     }
@@ -495,7 +510,7 @@ fn courses(spec: &TaskSpec, bands: &[Band], r: &mut Report) -> Vec<CourseUnits> 
         let Some(band) = bands.get(c) else {
             r.fail(
                 Code::E0609,
-                format!(
+                format_args!(
                     "unit {} is in course {}; the spec has {} courses",
                     u.id,
                     u.course,
@@ -511,7 +526,7 @@ fn courses(spec: &TaskSpec, bands: &[Band], r: &mut Report) -> Vec<CourseUnits> 
         if off {
             r.fail(
                 Code::E0609,
-                format!(
+                format_args!(
                     "unit {} lies at z = {} .. {} mm; course {c} lies at {} .. {} mm",
                     u.id,
                     figure_in_message(b.z[0]),
@@ -547,7 +562,7 @@ fn gaps_by_course<'s>(spec: &'s TaskSpec, bands: &[Band], r: &mut Report) -> Vec
             Some(gaps) => gaps.push(g),
             None => r.fail(
                 Code::E0609,
-                format!(
+                format_args!(
                     "a gap is declared in course {}; the spec has {} courses",
                     g.course,
                     bands.len()
@@ -563,12 +578,14 @@ fn overlaps(spec: &TaskSpec, course: &CourseUnits, r: &mut Report) {
     for &i in &course.members {
         let b = local_box(&spec.units[i]);
         active.retain(|&a| local_box(&spec.units[a]).x[1] > b.x[0] + TOL);
-        for &a in &active {
+        // The latest first, and one overlap a unit: units stacked on each other a hundred
+        // times are reported once each, in a sweep, not pair by pair.
+        for &a in active.iter().rev() {
             let ab = local_box(&spec.units[a]);
             if overlap(ab.x, b.x) > TOL && overlap(ab.y, b.y) > TOL && overlap(ab.z, b.z) > TOL {
                 r.fail(
                     Code::E0610,
-                    format!(
+                    format_args!(
                         "units {} and {} overlap by {} in course {}",
                         spec.units[a].id,
                         spec.units[i].id,
@@ -576,6 +593,7 @@ fn overlaps(spec: &TaskSpec, course: &CourseUnits, r: &mut Report) {
                         course.index
                     ),
                 );
+                break;
             }
         }
         active.push(i);
@@ -668,7 +686,7 @@ fn gap_kind_allows(
     if !ok || width <= 0.0 {
         r.fail(
             Code::E0611,
-            format!(
+            format_args!(
                 "course {}: the gap at x = {} .. {} mm could hold a unit, or is not what its kind allows",
                 course.index,
                 figure_in_message(mm(gap.x_min)),
@@ -722,7 +740,7 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
                 if space < range.min - TOL || space > range.max + TOL {
                     r.fail(
                         Code::E0612,
-                        format!(
+                        format_args!(
                             "the head joint between {} and {} is {}, outside joint_range {} .. {} mm",
                             spec.units[a].id,
                             spec.units[b].id,
@@ -744,7 +762,7 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
             }
             _ if space > TOL => r.fail(
                 Code::E0613,
-                format!(
+                format_args!(
                     "course {index}: x = {} .. {} mm is empty and not declared as a gap",
                     figure_in_message(cursor.0),
                     figure_in_message(x0)
@@ -752,7 +770,7 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
             ),
             _ if space < -TOL => r.fail(
                 Code::E0610,
-                format!("course {index}: something overlaps at x = {}", in_message(x0)),
+                format_args!("course {index}: something overlaps at x = {}", in_message(x0)),
             ),
             _ => {}
         }
@@ -771,7 +789,7 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
     } else if length - cursor.0 > TOL {
         r.fail(
             Code::E0613,
-            format!(
+            format_args!(
                 "course {index}: x = {} .. {} mm is empty and not declared as a gap",
                 figure_in_message(cursor.0),
                 figure_in_message(length)
@@ -781,7 +799,7 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
     if (covered - length).abs() > TOL * (merged.len() as f64 + 1.0) {
         r.fail(
             Code::E0614,
-            format!(
+            format_args!(
                 "course {index}: units, joints, openings and gaps add up to {}, not the wall's {}",
                 in_message(covered),
                 in_message(length)
@@ -899,7 +917,7 @@ fn declared_supports(u: &SpecUnit, ids: &HashMap<&str, usize>, r: &mut Report) -
     if declared.len() != u.supports.len() {
         r.fail(
             Code::E0615,
-            format!(
+            format_args!(
                 "unit {} rests on a unit that does not exist: {:?}",
                 u.id, u.supports
             ),
@@ -929,7 +947,7 @@ fn units_under(spec: &TaskSpec, i: usize, below: &[usize], declared: &[usize], r
         if carries(carrying_overlap(spec, i, j)) == Some(true) && !declared.contains(&j) {
             r.fail(
                 Code::E0615,
-                format!(
+                format_args!(
                     "unit {} rests on {} but does not list it in supports",
                     u.id, spec.units[j].id
                 ),
@@ -940,7 +958,7 @@ fn units_under(spec: &TaskSpec, i: usize, below: &[usize], declared: &[usize], r
         match carries(carrying_overlap(spec, i, j)) {
             Some(false) => r.fail(
                 Code::E0615,
-                format!(
+                format_args!(
                     "unit {} lists {} in supports, which is not under it",
                     u.id, spec.units[j].id
                 ),
@@ -962,7 +980,7 @@ fn declared_in_course_below(
         if !in_course_below[j] {
             r.fail(
                 Code::E0615,
-                format!(
+                format_args!(
                     "unit {} lists {} in supports, which is not in the course below",
                     u.id, spec.units[j].id
                 ),
@@ -977,24 +995,24 @@ fn sequence(spec: &TaskSpec, ids: &HashMap<&str, usize>, carried_by: &[Vec<usize
         match ids.get(id.as_str()) {
             None => r.fail(
                 Code::E0616,
-                format!("the sequence lays {id}, which is not a unit"),
+                format_args!("the sequence lays {id}, which is not a unit"),
             ),
             Some(&i) if laid_at[i] != usize::MAX => {
-                r.fail(Code::E0616, format!("the sequence lays {id} twice"))
+                r.fail(Code::E0616, format_args!("the sequence lays {id} twice"))
             }
             Some(&i) => laid_at[i] = step,
         }
     }
     for (i, u) in spec.units.iter().enumerate() {
         if laid_at[i] == usize::MAX {
-            r.fail(Code::E0616, format!("the sequence never lays {}", u.id));
+            r.fail(Code::E0616, format_args!("the sequence never lays {}", u.id));
             continue;
         }
         for &s in &carried_by[i] {
             if laid_at[s] > laid_at[i] {
                 r.fail(
                     Code::E0617,
-                    format!(
+                    format_args!(
                         "the sequence lays {} before {}, which carries it",
                         u.id, spec.units[s].id
                     ),
@@ -1085,6 +1103,23 @@ mod tests {
             !masonry::pier_left_open(&spec, &rules, &courses[1], &inside),
             "a pier gap ends at stopped ends"
         );
+    }
+
+    #[test]
+    fn units_stacked_on_each_other_are_reported_once_each_and_nothing_is_built_on_them() {
+        let mut spec = case("clean_wall_with_lintel");
+        let units = spec.units.len();
+        // Every unit 30 times over (the file repeats them 300 times: all pairs of
+        // them are 4.5·10⁴ per unit).
+        spec.units = std::iter::repeat_n(spec.units, 30).flatten().collect();
+        let report = verify(&spec);
+        let overlaps = report.per_code[&Code::E0610];
+        // One overlap for each copy after the first: a sweep, not every pair.
+        assert_eq!(overlaps, 29 * units);
+        // What carries what is not judged over units that overlap.
+        for code in [Code::E0615, Code::E0616, Code::E0628] {
+            assert!(!report.per_code.contains_key(&code), "{code:?}");
+        }
     }
 
     #[test]

@@ -107,7 +107,7 @@ pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<f64>], r: &mut
         if let Some((d, b, x)) = worst {
             r.fail(
                 Code::E0619,
-                format!(
+                format_args!(
                     "courses {k} and {}: head joints at x = {} and {} mm are {} apart, closer than the overlap {} (pattern.overlap); head joints of course {} closer than it: {close}",
                     k + 1,
                     figure_in_message(b),
@@ -128,7 +128,7 @@ pub(super) fn no_hole(spec: &TaskSpec, course: usize, gap: &SpecGap, r: &mut Rep
     if width > max + TOL {
         r.fail(
             Code::E0620,
-            format!(
+            format_args!(
                 "course {course}: x = {} .. {} mm is left open ({}), wider than joint_range's maximum {}: a hole (layout.edge.joint_range)",
                 figure_in_message(mm(gap.x_min)),
                 figure_in_message(mm(gap.x_max)),
@@ -183,7 +183,7 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
         if joint < range.min - TOL || joint > range.max + TOL {
             r.fail(
                 Code::E0621,
-                format!(
+                format_args!(
                     "the bed joint between courses {k} and {} at z = {} mm is {}, outside the bed-joint range {} .. {} mm (layout.gauge.bed_joint_range)",
                     k + 1,
                     figure_in_message(pair[0].z[1]),
@@ -213,7 +213,7 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
                 let course = under.map_or("the base".to_string(), |k| format!("course {k}"));
                 r.fail(
                     Code::E0622,
-                    format!(
+                    format_args!(
                         "opening {}: the sill at z = {} mm is {} above the top of {course} (z = {} mm), more than {rule}",
                         o.id,
                         figure_in_message(sill),
@@ -230,7 +230,7 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
                 let course = over.map_or("the wall's top".to_string(), |k| format!("course {k}"));
                 r.fail(
                     Code::E0623,
-                    format!(
+                    format_args!(
                         "opening {}: the head at z = {} mm is {} below {course} (z = {} mm), more than {rule}",
                         o.id,
                         figure_in_message(head),
@@ -245,7 +245,7 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
     if !rules.top_open && height - top > widest {
         r.fail(
             Code::E0624,
-            format!(
+            format_args!(
                 "the top course ends at z = {} mm, {} under the wall's top ({} mm), more than {rule}; the top is not left open (layout.gauge.top)",
                 figure_in_message(top),
                 in_message(height - top),
@@ -261,7 +261,7 @@ pub(super) fn lintel_shape(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report
     if b.y[0].abs() > TOL || (b.y[1] - thickness).abs() > TOL {
         r.fail(
             Code::E0627,
-            format!(
+            format_args!(
                 "lintel {} lies at y = {} .. {} mm, not across the wall's thickness {}",
                 u.id,
                 figure_in_message(b.y[0]),
@@ -271,7 +271,7 @@ pub(super) fn lintel_shape(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report
         );
     }
     if u.openings.is_empty() {
-        r.fail(Code::E0627, format!("lintel {} spans no opening", u.id));
+        r.fail(Code::E0627, format_args!("lintel {} spans no opening", u.id));
     }
 }
 
@@ -288,7 +288,7 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
             let Some(k) = openings.iter().position(|o| o.id == *id) else {
                 r.fail(
                     Code::E0627,
-                    format!("lintel {} spans opening {id}, which the wall does not have", u.id),
+                    format_args!("lintel {} spans opening {id}, which the wall does not have", u.id),
                 );
                 continue;
             };
@@ -299,7 +299,7 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
             if head - b.z[0] > rules.tolerance || b.z[0] - head > rules.widest_vertical_gap() + TOL {
                 r.fail(
                     Code::E0627,
-                    format!(
+                    format_args!(
                         "lintel {} lies at z = {} mm; the head of opening {id} is at {} mm (layout.gauge.tolerance {})",
                         u.id,
                         figure_in_message(b.z[0]),
@@ -348,7 +348,7 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
         if !carried && in_wall && laid_over {
             r.fail(
                 Code::E0625,
-                format!(
+                format_args!(
                     "opening {} (x = {} .. {} mm, head at z = {} mm) is carried by no lintel (lintel)",
                     o.id,
                     figure_in_message(mm(o.x_min)),
@@ -381,7 +381,7 @@ fn lintel_bearing(
         if bearing < rules.bearing - TOL && !at_stopped_end {
             r.fail(
                 Code::E0626,
-                format!(
+                format_args!(
                     "lintel {} (course {}) bears {} past the {side} jamb at x = {} mm, less than {} (lintel.bearing)",
                     u.id,
                     u.course,
@@ -405,7 +405,7 @@ fn lintel_height(u: &SpecUnit, rules: &MasonryRules, bands: &[Band], b: &Bx, r: 
     if reach.len() != rules.lintel_courses || !top_on_a_course {
         r.fail(
             Code::E0627,
-            format!(
+            format_args!(
                 "lintel {} (z = {} .. {} mm) is not {} course(s) high from course {c} (lintel.courses)",
                 u.id,
                 figure_in_message(b.z[0]),
@@ -436,7 +436,7 @@ pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Ve
             if let (Some(o), false) = (over, on_lintel) {
                 r.fail(
                     Code::E0629,
-                    format!(
+                    format_args!(
                         "unit {} in course {} (x = {} .. {} mm) lies over opening {} and rests on no lintel",
                         u.id,
                         course.index,
@@ -455,7 +455,7 @@ pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Ve
             if borne < length / 2.0 - TOL {
                 r.fail(
                     Code::E0628,
-                    format!(
+                    format_args!(
                         "unit {} in course {} (x = {} .. {} mm) bears on {} of its {}, less than half its length",
                         u.id,
                         course.index,
