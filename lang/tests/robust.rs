@@ -1,10 +1,11 @@
 //! No input makes the checker or the formatter panic or hang: random bytes, random token
-//! soup, and random edits of the shipped files. For each input the invariants below hold;
+//! soup, and random edits of the shipped files. For each input the invariants of
+//! `invariants::asm` hold (the fuzz target `asm` checks the same);
 //! each input runs on its own thread with a deadline, so a hang fails the test.
 
+mod invariants;
+
 use asmrep::check::{analyze, StdlibOnly};
-use asmrep::diagnostic::apply_edits;
-use asmrep::report::{render_human, to_json};
 use asmrep::syntax::format;
 use asmrep::SourceFile;
 use proptest::prelude::*;
@@ -12,57 +13,11 @@ use std::time::Duration;
 
 const DEADLINE: Duration = Duration::from_secs(20);
 
-fn invariants(text: String) {
-    let file = SourceFile::new("fuzz.asm", text.clone());
-    let analysis = analyze(&file, &StdlibOnly);
-    for d in &analysis.diagnostics {
-        let place = d.span.expect("the checker places every diagnostic in the file");
-        for span in std::iter::once(place)
-            .chain(d.labels.iter().map(|l| l.span))
-            .chain(d.fixes.iter().flat_map(|f| f.edits.iter().map(|e| e.span)))
-        {
-            assert!(
-                span.start <= span.end && span.end <= text.len(),
-                "{span:?} in {} bytes",
-                text.len()
-            );
-            assert!(text.is_char_boundary(span.start) && text.is_char_boundary(span.end));
-        }
-    }
-    let positions: Vec<usize> = analysis
-        .diagnostics
-        .iter()
-        .filter_map(|d| d.span)
-        .map(|s| s.start)
-        .collect();
-    assert!(
-        positions.windows(2).all(|w| w[0] <= w[1]),
-        "diagnostics are sorted"
-    );
-    if analysis.asmrep.is_some() {
-        assert!(!analysis.has_errors());
-    }
-    render_human(&file, &analysis.diagnostics, false);
-    to_json(&file, &analysis.diagnostics);
-    // A fix applied gives a text the checker reads too (a few per input, to stay quick).
-    for fix in analysis.diagnostics.iter().flat_map(|d| d.fixes.first()).take(4) {
-        let fixed = apply_edits(&text, &fix.edits);
-        analyze(&SourceFile::new("fuzz.asm", fixed), &StdlibOnly);
-    }
-    if let Ok(once) = format(&text) {
-        assert_eq!(format(&once).as_ref(), Ok(&once), "fmt is idempotent");
-        if let Some(rep) = &analysis.asmrep {
-            let again = analyze(&SourceFile::new("fuzz.asm", once), &StdlibOnly);
-            assert_eq!(again.asmrep.as_ref(), Some(rep), "fmt keeps the meaning");
-        }
-    }
-}
-
 fn within_deadline(text: String) {
     let (done, wait) = std::sync::mpsc::channel();
     let shown = text.clone();
     let worker = std::thread::spawn(move || {
-        invariants(text);
+        invariants::asm(&text);
         let _ = done.send(());
     });
     if wait.recv_timeout(DEADLINE).is_err() && !worker.is_finished() {
