@@ -116,18 +116,19 @@ where
     let string = select! { Token::Str(s) = e => StrLit { span: span(e.span()), value: unescape(s) } }
         .labelled("a text in quotes");
 
-    let mut body = Recursive::declare();
-    let mut item = Recursive::declare();
+    // The one recursive parser: an item holds bodies, a body holds items. `recursive` hands
+    // the closure a weak handle to the item; `Recursive::declare` with clones of itself inside
+    // its definition makes a cycle of `Rc`s, which leaked the whole parser on every parse
+    // (chumsky issue 486; found by the fuzz target `asm`).
+    let item = recursive(|item| {
+        let items = choice((newline.to(None), item.map(Some)))
+            .repeated()
+            .collect::<Items>()
+            .map(|items| items.0);
 
-    let items = choice((newline.to(None), item.clone().map(Some)))
-        .repeated()
-        .collect::<Items>()
-        .map(|items| items.0);
-
-    body.define(
-        just(Token::LBrace)
+        let body = just(Token::LBrace)
             .map_with(|_, e| span(e.span()))
-            .then(items.clone())
+            .then(items)
             .then(just(Token::RBrace).map_with(|_, e| span(e.span())).or_not())
             .map_with(|((open, items), close), e| Body {
                 span: span(e.span()),
@@ -135,147 +136,145 @@ where
                 items,
                 close,
             })
-            .boxed(),
-    );
+            .boxed();
 
-    let quantity = number
-        .then(ident.or_not())
-        .map(|(number, unit)| ValueKind::Quantity { number, unit });
-    let reference = path
-        .clone()
-        .then(just(Token::With).ignore_then(body.clone()).or_not())
-        .map(|(base, overrides)| match overrides {
-            Some(overrides) => ValueKind::Preset { base, overrides },
-            None => ValueKind::Path(base),
-        });
-    let term = choice((quantity, string.map(ValueKind::Text), reference))
-        .map_with(|kind, e| Value {
-            span: span(e.span()),
-            kind,
-        })
-        .boxed();
-    let value = term
-        .clone()
-        .then(
-            choice((
-                just(Token::Times)
-                    .ignore_then(term.clone())
+        let quantity = number
+            .then(ident.or_not())
+            .map(|(number, unit)| ValueKind::Quantity { number, unit });
+        let reference = path
+            .clone()
+            .then(just(Token::With).ignore_then(body.clone()).or_not())
+            .map(|(base, overrides)| match overrides {
+                Some(overrides) => ValueKind::Preset { base, overrides },
+                None => ValueKind::Path(base),
+            });
+        let term = choice((quantity, string.map(ValueKind::Text), reference))
+            .map_with(|kind, e| Value {
+                span: span(e.span()),
+                kind,
+            })
+            .boxed();
+        let value = term
+            .clone()
+            .then(
+                choice((
+                    just(Token::Times)
+                        .ignore_then(term.clone())
+                        .repeated()
+                        .at_least(1)
+                        .collect::<Vec<_>>()
+                        .map(|rest| (true, rest)),
+                    just(Token::DotDot)
+                        .ignore_then(term.clone())
+                        .map(|max| (false, vec![max])),
+                ))
+                .or_not(),
+            )
+            .map_with(|(first, rest), e| match rest {
+                None => first,
+                Some((true, rest)) => Value {
+                    span: span(e.span()),
+                    kind: ValueKind::Size(std::iter::once(first).chain(rest).collect()),
+                },
+                Some((false, mut max)) => Value {
+                    span: span(e.span()),
+                    kind: ValueKind::Range(Box::new(first), Box::new(max.remove(0))),
+                },
+            })
+            .labelled("a value")
+            .boxed();
+        // A value that cannot be read is skipped to the end of its line, keeping the key.
+        let value_or_junk = value
+            .clone()
+            .then_ignore(terminator.rewind())
+            .recover_with(via_parser(
+                none_of([Token::Newline, Token::RBrace])
                     .repeated()
                     .at_least(1)
-                    .collect::<Vec<_>>()
-                    .map(|rest| (true, rest)),
-                just(Token::DotDot)
-                    .ignore_then(term.clone())
-                    .map(|max| (false, vec![max])),
-            ))
-            .or_not(),
-        )
-        .map_with(|(first, rest), e| match rest {
-            None => first,
-            Some((true, rest)) => Value {
-                span: span(e.span()),
-                kind: ValueKind::Size(std::iter::once(first).chain(rest).collect()),
-            },
-            Some((false, mut max)) => Value {
-                span: span(e.span()),
-                kind: ValueKind::Range(Box::new(first), Box::new(max.remove(0))),
-            },
-        })
-        .labelled("a value")
-        .boxed();
-    // A value that cannot be read is skipped to the end of its line, keeping the key.
-    let value_or_junk = value
-        .clone()
-        .then_ignore(terminator.rewind())
-        .recover_with(via_parser(
-            none_of([Token::Newline, Token::RBrace])
+                    .map_with(|_, e| Value {
+                        span: span(e.span()),
+                        kind: ValueKind::Error,
+                    }),
+            ));
+
+        enum Rest {
+            Assign(Span, Option<Value>),
+            Block(Body),
+            Bare(Option<Value>),
+        }
+        let entry = ident
+            .then(ident.or_not())
+            .then(choice((
+                just(Token::Eq)
+                    .map_with(|_, e| span(e.span()))
+                    .then(value_or_junk.or_not())
+                    .map(|(eq, v)| Rest::Assign(eq, v)),
+                body.clone().map(Rest::Block),
+                value.clone().or_not().map(Rest::Bare),
+            )))
+            .map_with(|((key, name), rest), e| {
+                let entry_span = span(e.span());
+                let (eq, value, body) = match rest {
+                    Rest::Assign(eq, v) => (Some(eq), v, None),
+                    Rest::Block(b) => (None, None, Some(b)),
+                    Rest::Bare(v) => (None, v, None),
+                };
+                // `bond running`: a key and a name with nothing after is a fact without its `=`.
+                let (name, value) = match (name, eq, &value, &body) {
+                    (Some(name), None, None, None) => {
+                        let value = Value {
+                            span: name.span,
+                            kind: ValueKind::Path(Path {
+                                span: name.span,
+                                segments: vec![name],
+                            }),
+                        };
+                        (None, Some(value))
+                    }
+                    (name, ..) => (name, value),
+                };
+                Box::new(Entry {
+                    span: entry_span,
+                    key,
+                    name,
+                    eq,
+                    value,
+                    body,
+                })
+            })
+            .then_ignore(terminator)
+            .boxed();
+
+        let use_item = just(Token::Use)
+            .ignore_then(choice((
+                string.map(UseTarget::File),
+                path.clone().map(UseTarget::Path),
+            )))
+            .map_with(|target, e| {
+                Item::Use(Use {
+                    span: span(e.span()),
+                    target,
+                })
+            })
+            .then_ignore(terminator);
+
+        let skip_line = choice((
+            none_of([Token::Newline, Token::RBrace, Token::LBrace])
                 .repeated()
                 .at_least(1)
-                .map_with(|_, e| Value {
-                    span: span(e.span()),
-                    kind: ValueKind::Error,
-                }),
-        ));
+                .ignore_then(body.clone().or_not()),
+            body.clone().map(Some),
+        ))
+        .then_ignore(newline.or_not())
+        .map_with(|body, e| Item::Error {
+            span: span(e.span()),
+            body,
+        });
 
-    enum Rest {
-        Assign(Span, Option<Value>),
-        Block(Body),
-        Bare(Option<Value>),
-    }
-    let entry = ident
-        .then(ident.or_not())
-        .then(choice((
-            just(Token::Eq)
-                .map_with(|_, e| span(e.span()))
-                .then(value_or_junk.or_not())
-                .map(|(eq, v)| Rest::Assign(eq, v)),
-            body.clone().map(Rest::Block),
-            value.clone().or_not().map(Rest::Bare),
-        )))
-        .map_with(|((key, name), rest), e| {
-            let entry_span = span(e.span());
-            let (eq, value, body) = match rest {
-                Rest::Assign(eq, v) => (Some(eq), v, None),
-                Rest::Block(b) => (None, None, Some(b)),
-                Rest::Bare(v) => (None, v, None),
-            };
-            // `bond running`: a key and a name with nothing after is a fact without its `=`.
-            let (name, value) = match (name, eq, &value, &body) {
-                (Some(name), None, None, None) => {
-                    let value = Value {
-                        span: name.span,
-                        kind: ValueKind::Path(Path {
-                            span: name.span,
-                            segments: vec![name],
-                        }),
-                    };
-                    (None, Some(value))
-                }
-                (name, ..) => (name, value),
-            };
-            Box::new(Entry {
-                span: entry_span,
-                key,
-                name,
-                eq,
-                value,
-                body,
-            })
-        })
-        .then_ignore(terminator)
-        .boxed();
-
-    let use_item = just(Token::Use)
-        .ignore_then(choice((
-            string.map(UseTarget::File),
-            path.clone().map(UseTarget::Path),
-        )))
-        .map_with(|target, e| {
-            Item::Use(Use {
-                span: span(e.span()),
-                target,
-            })
-        })
-        .then_ignore(terminator);
-
-    let skip_line = choice((
-        none_of([Token::Newline, Token::RBrace, Token::LBrace])
-            .repeated()
-            .at_least(1)
-            .ignore_then(body.clone().or_not()),
-        body.clone().map(Some),
-    ))
-    .then_ignore(newline.or_not())
-    .map_with(|body, e| Item::Error {
-        span: span(e.span()),
-        body,
-    });
-
-    item.define(
         choice((use_item, entry.map(Item::Entry)))
             .recover_with(via_parser(skip_line))
-            .boxed(),
-    );
+            .boxed()
+    });
 
     let header = select! { Token::Ident("asmrep") = e => span(e.span()) }
         .then(number.or_not())
