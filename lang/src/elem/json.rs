@@ -62,9 +62,12 @@ fn json_error(text: &str, e: &serde_json::Error) -> Diagnostic {
         },
     );
     let at = at.min(text.len());
+    // The character before the position serde names (a whole character: one byte back may be
+    // inside one, which no renderer can cut; found by the fuzz target `ifc`).
+    let before = text[..at].chars().next_back().map_or(0, char::len_utf8);
     Diagnostic::error(
         codes::BAD_ELEM_JSON,
-        Span::new(at.saturating_sub(1).min(at), at),
+        Span::new(at - before, at),
         format!("not a valid ElemRep file: {e}"),
     )
     .with_hint("`asmc elem MODEL.ifc` prints the expected form")

@@ -123,20 +123,28 @@ pub fn read(
             source: None,
         });
     }
-    let step = step::StepFile::index(bytes).map_err(|(bytes, diagnostic)| LoadError::Input {
-        source: source_file(name.clone(), bytes.as_ref()),
-        diagnostics: vec![*diagnostic],
+    let step = step::StepFile::index(bytes).map_err(|(bytes, diagnostic)| {
+        let (source, diagnostics) = with_source(name.clone(), bytes.as_ref(), vec![*diagnostic]);
+        LoadError::Input { source, diagnostics }
     })?;
     match ifc::extract(&step, options) {
-        Ok(Extraction { elem, diagnostics }) => Ok(Loaded {
+        Ok(Extraction { elem, diagnostics }) if diagnostics.is_empty() => Ok(Loaded {
             elem,
-            source: (!diagnostics.is_empty()).then(|| source_file(name, step.bytes())),
+            source: None,
             diagnostics,
         }),
-        Err(ExtractError::Input(d)) => Err(LoadError::Input {
-            source: source_file(name, step.bytes()),
-            diagnostics: vec![*d],
-        }),
+        Ok(Extraction { elem, diagnostics }) => {
+            let (source, diagnostics) = with_source(name, step.bytes(), diagnostics);
+            Ok(Loaded {
+                elem,
+                source: Some(source),
+                diagnostics,
+            })
+        }
+        Err(ExtractError::Input(d)) => {
+            let (source, diagnostics) = with_source(name, step.bytes(), vec![*d]);
+            Err(LoadError::Input { source, diagnostics })
+        }
         Err(ExtractError::NoSuchWall { query, available }) => Err(LoadError::NoSuchWall { query, available }),
         Err(ExtractError::NoSuchReference { query }) => Err(LoadError::NoSuchReference { query }),
     }
@@ -166,6 +174,33 @@ pub fn select_walls(mut elem: ElemFile, query: &str) -> Result<ElemFile, LoadErr
         });
     }
     Ok(elem)
+}
+
+/// The file as text, with `diagnostics` widened to whole characters of it: the STEP reader
+/// points at bytes, and in a UTF-8 file a byte may be inside a character, where no renderer
+/// can cut the text (found by the fuzz target `ifc`).
+fn with_source(
+    name: String,
+    bytes: &[u8],
+    mut diagnostics: Vec<Diagnostic>,
+) -> (SourceFile, Vec<Diagnostic>) {
+    let source = source_file(name, bytes);
+    let text = &source.text;
+    let widen = |span: &mut crate::diagnostic::Span| {
+        span.start = span.start.min(text.len());
+        span.end = span.end.clamp(span.start, text.len());
+        while !text.is_char_boundary(span.start) {
+            span.start -= 1;
+        }
+        while !text.is_char_boundary(span.end) {
+            span.end += 1;
+        }
+    };
+    for d in &mut diagnostics {
+        d.span.iter_mut().for_each(widen);
+        d.labels.iter_mut().for_each(|l| widen(&mut l.span));
+    }
+    (source, diagnostics)
 }
 
 /// The file as text for rendering diagnostics, byte offsets preserved: a file that is not
