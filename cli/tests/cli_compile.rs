@@ -96,7 +96,8 @@ fn rules_with_errors_exit_1_and_write_nothing() {
         &spec,
     );
     assert_eq!(out.status.code(), Some(1));
-    assert!(stderr(&out).contains("E0502"), "{}", stderr(&out));
+    // Rules JSON is held to the checker's rules: its error, at the field.
+    assert!(stderr(&out).contains("E0306"), "{}", stderr(&out));
     assert!(!spec.exists());
     assert_eq!(
         std::fs::read_dir(&dir).unwrap().count(),

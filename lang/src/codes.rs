@@ -194,6 +194,7 @@ codes! {
         E0627: "a lintel not at its openings' head, not `lintel.courses` high or not the wall's thickness, or a unit listing openings that is not a lintel",
         E0628: "a unit bears on less than half its length",
         E0629: "a unit over an opening does not rest on a lintel",
+        E0630: "the rules the spec carries do not check (a negative joint, a range upside down): no rule file gives them",
     }
     stage "formalization", "07" {
         E0701: "the model's answer is not valid JSON",

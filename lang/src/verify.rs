@@ -13,6 +13,7 @@
 
 pub mod corrupt;
 mod masonry;
+mod rules;
 
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
@@ -142,6 +143,7 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
     if !wall_frame(spec, &mut report) {
         return report.finish();
     }
+    rules::rules_check(&spec.asmrep, &mut report);
     let ids = unit_ids(spec, &mut report);
     let bands = bands(spec, &mut report);
     units(spec, rules, &bands, &mut report);

@@ -141,6 +141,10 @@ fn fit(rules: &mut AsmRep, elem: &mut ElemRep) {
     // The overlap of the codes for this unit; a running bond whose offset cannot give it is a
     // rule error (tested in the golden files), so such an offset becomes half bond, and an
     // overlap more than half bond gives is lowered to that.
+    // What the joints nearest an end can take up, as the checker requires (E0308).
+    let slack = 2.0 * (rules.layout.edge.joint_range.max - rules.pattern.head_joint).max(0.0);
+    // (A micrometre under it: the checker computes it exactly from the decimals.)
+    rules.layout.edge.absorb = rules.layout.edge.absorb.min((slack - 1e-3).max(0.0));
     let module = rules.block.length + rules.pattern.head_joint;
     rules.pattern.overlap = (0.4 * rules.block.height).max(40.0).min(module / 2.0);
     let apart = rules.pattern.offset.min(1.0 - rules.pattern.offset) * module;

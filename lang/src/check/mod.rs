@@ -11,6 +11,7 @@
 mod eval;
 pub mod query;
 mod resolve;
+pub mod rule_file;
 mod rules;
 pub mod schema;
 mod suggest;

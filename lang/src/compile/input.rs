@@ -6,14 +6,20 @@
 //! JSON file just as they do in a `.asm` file.
 
 use crate::asmrep::{AsmRep, RulePath, RuleSpans};
+use crate::check::rule_file::{recheck, rule_file};
 use crate::codes::Code;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::source::{LineCol, LineIndex, SourceFile};
 
-/// Reads AsmRep JSON. A malformed file is one error at the place serde stopped.
+/// Reads AsmRep JSON. A malformed file is one error at the place serde stopped; rules a rule
+/// file could not give (the checker's contradictions) are one error at the field.
 pub fn rules_from_json(file: &SourceFile) -> Result<(AsmRep, RuleSpans), Box<Diagnostic>> {
     match serde_json::from_str::<AsmRep>(&file.text) {
         Ok(rules) => {
+            // Held to what a rule file could say: the first contradiction, at its field.
+            if let Some(error) = recheck(&rules).into_iter().next() {
+                return Err(Box::new(at_json_field(error, &rules, &file.text)));
+            }
             let mut spans = RuleSpans::default();
             index_object_paths(&file.text, &mut spans);
             Ok((rules, spans))
@@ -38,6 +44,29 @@ pub fn rules_from_json(file: &SourceFile) -> Result<(AsmRep, RuleSpans), Box<Dia
             ))
         }
     }
+}
+
+/// `error`, found in [`rule_file`]'s text of `rules`, placed at the same field's key in the
+/// JSON `text` (the whole document when the key is not there).
+fn at_json_field(mut error: Diagnostic, rules: &AsmRep, text: &str) -> Diagnostic {
+    let written = rule_file(rules);
+    let line_start = error.span.map_or(0, |s| {
+        written[..s.start.min(written.len())]
+            .rfind('\n')
+            .map_or(0, |i| i + 1)
+    });
+    let field = written[line_start..]
+        .split_whitespace()
+        .next()
+        .unwrap_or_default();
+    let key = format!("\"{field}\"");
+    error.span = Some(match text.find(&key) {
+        Some(at) => Span::new(at, at + key.len()),
+        None => Span::new(0, text.len().min(1)),
+    });
+    error.labels.clear();
+    error.fixes.clear();
+    error
 }
 
 /// A file name for a wall's spec: its id with every character that is awkward in a file name
