@@ -97,6 +97,16 @@ fn bench(c: &mut Criterion) {
     group.bench_function("semantic_tokens", |b| {
         b.iter(|| features::semantic_tokens::semantic_tokens(black_box(&document), encoding))
     });
+    // Issue 17's file: one line of 90 KB (each token's position was counted from the line's
+    // start: 13.7 s).
+    let long_line = format!(
+        "asmrep 1\nblock {{ {} }}\n",
+        "size = 240 mm x 115 mm x 71 mm ".repeat(3000)
+    );
+    let long = Document::new(Uri::from_str("untitled:long.asm").unwrap(), 1, long_line, &open);
+    group.bench_function("semantic_tokens, one 90 KB line", |b| {
+        b.iter(|| features::semantic_tokens::semantic_tokens(black_box(&long), encoding))
+    });
     group.bench_function("inlay_hints", |b| {
         b.iter(|| features::inlay_hints::inlay_hints(black_box(&document), whole, encoding))
     });

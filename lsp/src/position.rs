@@ -60,18 +60,17 @@ impl<'a> PositionMap<'a> {
     }
 
     pub fn position(&self, offset: usize) -> Position {
-        let mut offset = offset.min(self.text.len());
-        while !self.text.is_char_boundary(offset) {
-            offset -= 1;
-        }
-        let (line, start) = self.index.line_of(offset);
-        let character: usize = self.text[start..offset]
-            .chars()
-            .map(|c| self.encoding.width(c))
-            .sum();
-        Position {
-            line: line as u32,
-            character: character as u32,
+        self.forward().position(offset)
+    }
+
+    /// For offsets taken in increasing order: each is counted on from the last, so a long
+    /// line's every token costs the line once, not once a token.
+    pub fn forward(&self) -> Forward<'_, 'a> {
+        Forward {
+            map: self,
+            line: usize::MAX,
+            at: 0,
+            character: 0,
         }
     }
 
@@ -108,6 +107,39 @@ impl<'a> PositionMap<'a> {
     }
 }
 
+/// Positions of a [`PositionMap`], remembering the last one (see [`PositionMap::forward`]).
+pub struct Forward<'m, 'a> {
+    map: &'m PositionMap<'a>,
+    line: usize,
+    /// The last offset, and its character in the line.
+    at: usize,
+    character: usize,
+}
+
+impl Forward<'_, '_> {
+    pub fn position(&mut self, offset: usize) -> Position {
+        let text = self.map.text;
+        let mut offset = offset.min(text.len());
+        while !text.is_char_boundary(offset) {
+            offset -= 1;
+        }
+        let (line, start) = self.map.index.line_of(offset);
+        if line != self.line || offset < self.at {
+            (self.line, self.at, self.character) = (line, start, 0);
+        }
+        let encoding = self.map.encoding;
+        self.character += text[self.at..offset]
+            .chars()
+            .map(|c| encoding.width(c))
+            .sum::<usize>();
+        self.at = offset;
+        Position {
+            line: line as u32,
+            character: self.character as u32,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,6 +160,27 @@ mod tests {
         // The second half of the surrogate pair means the emoji itself.
         assert_eq!(map.offset(pos(0, 6)), text.find('🧱').unwrap());
         assert_eq!(map.position(text.len()), pos(1, 1));
+    }
+
+    proptest! {
+        #[test]
+        fn forward_positions_are_the_positions(text in "[a-z🧱é\n\r ]{0,60}", mut offsets in proptest::collection::vec(0usize..70, 0..20)) {
+            offsets.sort_unstable();
+            let index = LineIndex::new(&text);
+            let map = PositionMap::new(&text, &index, Encoding::Utf16);
+            let mut forward = map.forward();
+            for offset in offsets {
+                let expected = {
+                    let mut o = offset.min(text.len());
+                    while !text.is_char_boundary(o) {
+                        o -= 1;
+                    }
+                    let (line, start) = index.line_of(o);
+                    pos(line as u32, text[start..o].chars().map(char::len_utf16).sum::<usize>() as u32)
+                };
+                prop_assert_eq!(forward.position(offset), expected);
+            }
+        }
     }
 
     #[test]

@@ -113,10 +113,12 @@ pub fn semantic_tokens(document: &Document, encoding: Encoding) -> Vec<SemanticT
     classified.sort_by_key(|t| t.0);
 
     let map = PositionMap::new(text, &document.line_index, encoding);
+    // The tokens come in order: positions counted on from the last (linear on a long line).
+    let mut positions = map.forward();
     let mut tokens = Vec::with_capacity(classified.len());
     let (mut line, mut character) = (0, 0);
     for (start, end, class, modifiers) in classified {
-        let (from, to) = (map.position(start), map.position(end));
+        let (from, to) = (positions.position(start), positions.position(end));
         if to.line != from.line || to.character <= from.character {
             continue;
         }
