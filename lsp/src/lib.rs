@@ -8,6 +8,7 @@ pub mod documents;
 pub mod features;
 pub mod position;
 pub mod server;
+pub mod transport;
 
 use std::sync::atomic::AtomicBool;
 use std::sync::Arc;

@@ -58,6 +58,12 @@ impl Client {
         self.stdin.flush().expect("the server reads");
     }
 
+    /// Bytes as they are, framing and all (for malformed messages).
+    pub fn send_raw(&mut self, bytes: &[u8]) {
+        self.stdin.write_all(bytes).expect("the server reads");
+        self.stdin.flush().expect("the server reads");
+    }
+
     pub fn notify(&mut self, method: &str, params: Value) {
         self.send(&json!({"jsonrpc": "2.0", "method": method, "params": params}));
     }
