@@ -4,7 +4,6 @@
 #![allow(dead_code)] // each includer uses a different part
 
 use std::time::Duration;
-use tower_lsp_server::Server;
 
 /// Messages in a fuzz input are separated by NUL, which JSON text cannot hold unescaped.
 pub const SEPARATOR: u8 = 0;
@@ -28,8 +27,9 @@ pub fn frame(input: &[u8]) -> Vec<u8> {
     out
 }
 
-/// Runs one whole session of the real server (the stdio loop of `asm-lsp`, on a runtime of
-/// its own, reading `input` framed by [`frame`] to its end): it must end, within the deadline.
+/// Runs one whole session of the real server (the stdio loop of `asm-lsp`: its guarded
+/// transport before tower-lsp-server's `Server`, on a runtime of its own, reading `input`
+/// framed by [`frame`] to its end): it must end, within the deadline.
 /// A panic, even one the server catches and answers as an internal error, is a failure:
 /// libFuzzer aborts on any panic, and the replay test counts them with a panic hook.
 pub fn session(input: &[u8]) {
@@ -40,7 +40,7 @@ pub fn session(input: &[u8]) {
         .expect("a runtime starts");
     runtime.block_on(async {
         let (service, socket) = asm_lsp::service();
-        let serve = Server::new(&bytes[..], tokio::io::sink(), socket).serve(service);
+        let serve = asm_lsp::transport::serve(&bytes[..], tokio::io::sink(), service, socket);
         assert!(
             tokio::time::timeout(DEADLINE, serve).await.is_ok(),
             "the session did not end within {DEADLINE:?}"
