@@ -10,6 +10,8 @@ use tokio::io::{AsyncBufReadExt, AsyncRead, AsyncReadExt, AsyncWrite, AsyncWrite
 use tokio::sync::mpsc::{unbounded_channel, UnboundedSender};
 use tower_lsp_server::{ClientSocket, LanguageServer, LspService, Server};
 
+/// The pipe into the server: the client's messages are small.
+const PIPE: usize = 1 << 16;
 /// The longest header line read; a longer one is not a header.
 const MAX_HEADER_LINE: u64 = 4096;
 /// The largest message passed on (a document of this size is past every editor's limit).
@@ -25,13 +27,15 @@ pub async fn serve<S: LanguageServer>(
     service: LspService<S>,
     socket: ClientSocket,
 ) {
-    let (to_server, server_input) = tokio::io::duplex(1 << 16);
-    let (server_output, from_server) = tokio::io::duplex(1 << 16);
+    let (to_server, server_input) = tokio::io::duplex(PIPE);
+    // The server writes an answer whole (a 2,000-line file's symbols are about a megabyte): a
+    // pipe that takes it in one write spares the two tasks a switch for every 64 KB.
+    let (server_output, from_server) = tokio::io::duplex(MAX_MESSAGE);
     let (frames, mut outgoing) = unbounded_channel::<Vec<u8>>();
     let server = Server::new(server_input, server_output, socket).serve(service);
     let client_to_server = forward_client(input, to_server, frames.clone());
     let server_to_client = async move {
-        let mut from_server = BufReader::new(from_server);
+        let mut from_server = BufReader::with_capacity(PIPE, from_server);
         while let Some(Frame::Message(body)) = read_frame(&mut from_server).await {
             if frames.send(framed(&body)).is_err() {
                 break;
