@@ -145,14 +145,14 @@ impl Hasher for KeyHasher {
 /// What a stretch's shortest path depends on, bit for bit, into `key`; `false` for a stretch
 /// with more than [`MEMO_KEY_MAX`] forbidden joints in reach (a whole short wall's course),
 /// which rarely repeats and is not worth keeping.
-fn memo_key(
-    stretch: Stretch,
-    segment: Stretch,
-    nominal: &Nominal,
-    forbidden: &[f64],
-    overlap: f64,
-    key: &mut Vec<u64>,
-) -> bool {
+fn memo_key(stretch: Stretch, p: &Problem, key: &mut Vec<u64>) -> bool {
+    let Problem {
+        segment,
+        nominal,
+        forbidden,
+        overlap,
+        ..
+    } = *p;
     let from = forbidden.partition_point(|&y| y < stretch.a - overlap);
     let to = from + forbidden[from..].partition_point(|&y| y <= stretch.b + overlap);
     let relevant = &forbidden[from..to];
@@ -314,6 +314,13 @@ fn lay_stretches(
         }
         let overlap = if joints.is_empty() { 0.0 } else { overlap };
         out.truncate(start);
+        let problem = Problem {
+            segment: whole,
+            nominal,
+            forbidden: joints,
+            overlap,
+            r,
+        };
         let laid = match clear_middle(whole, nominal, joints, overlap, r) {
             Some((q_left, q_right)) => {
                 let half = r.joint / 2.0;
@@ -327,16 +334,16 @@ fn lay_stretches(
                     a_stopped: false,
                     ..whole
                 };
-                shortest_path(left, whole, nominal, joints, overlap, r, scratch, out) && {
+                shortest_path(left, &problem, scratch, out) && {
                     let units = ((q_right - q_left) / nominal.module).round() as usize;
                     out.extend((0..units).map(|k| {
                         let x0 = q_left + k as f64 * nominal.module + half;
                         (x0, x0 + r.unit)
                     }));
-                    shortest_path(right, whole, nominal, joints, overlap, r, scratch, out)
+                    shortest_path(right, &problem, scratch, out)
                 }
             }
-            None => shortest_path(whole, whole, nominal, joints, overlap, r, scratch, out),
+            None => shortest_path(whole, &problem, scratch, out),
         };
         if laid {
             return Some(attempt);
@@ -377,22 +384,24 @@ fn clear_middle(
     (!blocked).then_some((q_left, q_right))
 }
 
-/// [`solve`], or what it gave for the same inputs lately.
-#[allow(clippy::too_many_arguments)]
-fn shortest_path(
-    stretch: Stretch,
+/// What one attempt at a segment is laid against: the whole segment (whose stopped ends the
+/// costs measure distances from), the course's pattern, the joints it keeps `overlap` from, and
+/// the rules.
+#[derive(Clone, Copy)]
+struct Problem<'a> {
     segment: Stretch,
-    nominal: &Nominal,
-    forbidden: &[f64],
+    nominal: &'a Nominal,
+    forbidden: &'a [f64],
     overlap: f64,
-    r: &EdgeRules,
-    scratch: &mut Scratch,
-    out: &mut Vec<(f64, f64)>,
-) -> bool {
+    r: &'a EdgeRules,
+}
+
+/// [`solve`], or what it gave for the same inputs lately.
+fn shortest_path(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f64, f64)>) -> bool {
     let mut key = std::mem::take(&mut scratch.key);
-    if !memo_key(stretch, segment, nominal, forbidden, overlap, &mut key) {
+    if !memo_key(stretch, p, &mut key) {
         scratch.key = key;
-        return solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
+        return solve(stretch, p, scratch, out);
     }
     if let Some(hit) = scratch.memo.get(&key[..]) {
         if let Some(pieces) = hit {
@@ -403,7 +412,7 @@ fn shortest_path(
         return laid;
     }
     let start = out.len();
-    let laid = solve(stretch, segment, nominal, forbidden, overlap, r, scratch, out);
+    let laid = solve(stretch, p, scratch, out);
     if scratch.memo.len() >= MEMO_SIZE {
         scratch.memo.clear();
     }
@@ -414,18 +423,14 @@ fn shortest_path(
 }
 
 /// Node 0 is the face `a`, the last node the face `b`, the others candidate joint centres.
-/// `segment` is the whole segment, whose stopped ends the costs measure distances from.
-#[allow(clippy::too_many_arguments)]
-fn solve(
-    stretch: Stretch,
-    segment: Stretch,
-    nominal: &Nominal,
-    forbidden: &[f64],
-    overlap: f64,
-    r: &EdgeRules,
-    scratch: &mut Scratch,
-    out: &mut Vec<(f64, f64)>,
-) -> bool {
+fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f64, f64)>) -> bool {
+    let Problem {
+        segment,
+        nominal,
+        forbidden,
+        overlap,
+        r,
+    } = *p;
     let Stretch {
         a,
         b,
