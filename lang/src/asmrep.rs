@@ -61,6 +61,48 @@ pub struct Pattern {
     /// ü, mm: the least overlap of the units of adjacent courses, between the head-joint
     /// centres of one course and the next (not for a stack bond).
     pub overlap: f64,
+    /// The bond's courses, repeating from course 0 up: what each lays on its face, how it is
+    /// shifted, how it closes at stopped ends. Empty for a stretcher or stack bond, whose
+    /// courses are all stretchers shifted by `offset`: one leaf, as before courses were data.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub courses: Vec<Course>,
+    /// j_c, mm: the joint between leaves (and between a header's end and a leaf behind it).
+    /// Set whenever `courses` is; `null` for a one-leaf bond.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub collar_joint: Option<f64>,
+}
+
+/// One course of a bond with headers.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Course {
+    /// What the course shows on the wall's face.
+    pub lay: CourseLay,
+    /// In [0, 1): the course is shifted by this share of the module m_x = l_u + j_h (of a
+    /// brick) against the layout line's anchor.
+    pub shift: f64,
+    /// How the course closes at a stopped end (a wall end, a jamb, a lintel).
+    pub closer: Closer,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum CourseLay {
+    /// Stretchers on the face, the rest of the thickness headers (as many as fit), then
+    /// stretcher leaves.
+    Stretcher,
+    /// Headers on the face, as many as fit end to end in the thickness, then stretcher leaves.
+    Header,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Closer {
+    /// The course runs to the stopped end as its pattern and the edge policy lay it.
+    None,
+    /// A header course: the cut a quarter-brick shift leaves at a stopped end (a queen closer,
+    /// (w_u − j_h) / 2 on the face) goes after the quoin header, not at the arris.
+    QueenCloser,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
@@ -70,6 +112,56 @@ pub enum Bond {
     Stack,
     /// Stretchers, each course shifted by α of a module.
     Running,
+    /// Headers in every course, each course shifted by a quarter brick.
+    Header,
+    /// Header and stretcher courses alternating, a queen closer after each quoin header.
+    English,
+    /// English bond with every second stretcher course shifted by half a brick (St Andrew's).
+    EnglishCross,
+    /// English cross bond whose stretcher courses start with a three-quarter bat.
+    Dutch,
+    /// A bond whose courses the rule file gives.
+    Custom,
+}
+
+impl Bond {
+    /// Whether the courses are all stretchers of one leaf, shifted by the offset α (the two
+    /// bonds the paper knows), rather than the bond's `courses`.
+    pub fn is_stretcher_only(self) -> bool {
+        matches!(self, Bond::Stack | Bond::Running)
+    }
+
+    /// Its name in the rule file and the JSON form: `english_cross`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Bond::Stack => "stack",
+            Bond::Running => "running",
+            Bond::Header => "header",
+            Bond::English => "english",
+            Bond::EnglishCross => "english_cross",
+            Bond::Dutch => "dutch",
+            Bond::Custom => "custom",
+        }
+    }
+
+    /// In a drawing's notes: `English cross bond`.
+    pub fn words(self) -> &'static str {
+        match self {
+            Bond::Stack => "stack bond",
+            Bond::Running => "running bond",
+            Bond::Header => "header bond",
+            Bond::English => "English bond",
+            Bond::EnglishCross => "English cross bond",
+            Bond::Dutch => "Dutch bond",
+            Bond::Custom => "bond as its courses give",
+        }
+    }
+
+    /// Whether adjacent courses keep the overlap ü: every bond but stack bond, whose continuous
+    /// joints are its design.
+    pub fn keeps_overlap(self) -> bool {
+        self != Bond::Stack
+    }
 }
 
 /// L = (λ_align, λ_anchor, δ, C_edge): where the grid is referenced and how ends are treated.
@@ -259,6 +351,8 @@ rule_paths! {
     PatternHeadJoint = "pattern.head_joint" in Pattern,
     PatternBedJoint = "pattern.bed_joint" in Pattern,
     PatternOverlap = "pattern.overlap" in Pattern,
+    PatternCourses = "pattern.courses" in Pattern,
+    PatternCollarJoint = "pattern.collar_joint" in Pattern,
     Layout = "layout",
     LayoutAlign = "layout.align" in Layout,
     LayoutOpening = "layout.opening" in Layout,

@@ -162,6 +162,7 @@ fn stated_words(note: Note, rules: &AsmRep) -> Vec<String> {
         Note::Bond => vec![match rules.pattern.bond {
             Bond::Stack => "stack",
             Bond::Running => "running",
+            other => other.words(),
         }
         .into()],
         Note::Offset => vec!["offset".into()],

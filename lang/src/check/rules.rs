@@ -695,6 +695,8 @@ impl Values {
                 head_joint: self.head_joint?.to_f64(),
                 bed_joint: self.bed_joint?.to_f64(),
                 overlap: self.overlap?.to_f64(),
+                courses: Vec::new(),
+                collar_joint: None,
             },
             layout: asmrep::Layout {
                 align: from_name(self.align?.name)?,

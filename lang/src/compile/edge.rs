@@ -23,7 +23,7 @@ use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 use super::EPS;
-use crate::asmrep::{AsmRep, Bond, NarrowPier};
+use crate::asmrep::{AsmRep, NarrowPier};
 
 /// The parameters of the policy, in mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -53,10 +53,11 @@ impl EdgeRules {
             joint_min: edge.joint_range.min,
             joint_max: edge.joint_range.max,
             adjust: edge.absorb.max(edge.joint_range.max - edge.joint_range.min),
-            overlap: match rules.pattern.bond {
-                Bond::Stack => None,
-                Bond::Running => Some(rules.pattern.overlap),
-            },
+            overlap: rules
+                .pattern
+                .bond
+                .keeps_overlap()
+                .then_some(rules.pattern.overlap),
             fill_narrow: edge.narrow_pier == NarrowPier::Fill,
         }
     }

@@ -23,7 +23,7 @@ fn course_phase(rules: &AsmRep, course: usize) -> f64 {
     let offset = match rules.pattern.bond {
         // Stack bond has no offset whatever α says (the checker reports α ≠ 0 with it).
         Bond::Stack => 0.0,
-        Bond::Running => (course as f64 * rules.pattern.offset).fract(),
+        _ => (course as f64 * rules.pattern.offset).fract(),
     };
     anchor + offset * rules.block.module_x(&rules.pattern)
 }

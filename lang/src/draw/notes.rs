@@ -4,7 +4,7 @@ use super::elevation::Picture;
 use super::sheet::{BAND, BOTTOM, LEFT, NOTES_RIGHT};
 use super::svg::{text_width, Align, Svg, Text};
 use super::{Note, Notes};
-use crate::asmrep::{Align as Line, Anchor, Bond, Levelling, Mode, NarrowPier, Top};
+use crate::asmrep::{Align as Line, Anchor, Levelling, Mode, NarrowPier, Top};
 use crate::format_length::{figure_on_drawing, on_drawing};
 use crate::syntax::format::ratio;
 
@@ -13,13 +13,6 @@ pub(super) fn anchor_words(anchor: Anchor) -> &'static str {
         Anchor::UnitCenter => "unit centre",
         Anchor::UnitEdge => "unit edge",
         Anchor::JointCenter => "head joint centre",
-    }
-}
-
-fn bond_words(bond: Bond) -> &'static str {
-    match bond {
-        Bond::Stack => "stack bond",
-        Bond::Running => "running bond",
     }
 }
 
@@ -85,13 +78,14 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
         format!("{} offset", ratio(pattern.offset))
     };
     // A stack bond's head joints line up by design: it has no overlap to state.
-    let overlap = match pattern.bond {
-        Bond::Stack => String::new(),
-        Bond::Running => format!(", overlap min. {}", on_drawing(pattern.overlap)),
+    let overlap = if pattern.bond.keeps_overlap() {
+        format!(", overlap min. {}", on_drawing(pattern.overlap))
+    } else {
+        String::new()
     };
     match (stated.contains(Note::Bond), stated.contains(Note::Offset)) {
-        (true, true) => notes.push(format!("Bond: {}, {offset}{overlap}.", bond_words(pattern.bond))),
-        (true, false) => notes.push(format!("Bond: {}{overlap}.", bond_words(pattern.bond))),
+        (true, true) => notes.push(format!("Bond: {}, {offset}{overlap}.", pattern.bond.words())),
+        (true, false) => notes.push(format!("Bond: {}{overlap}.", pattern.bond.words())),
         (false, true) => notes.push(format!("Courses: {offset} between courses.")),
         (false, false) => {}
     }

@@ -8,7 +8,7 @@
 //! millimetre of wall; coordinates are printed with one decimal, so the output is deterministic.
 
 use super::escape;
-use crate::asmrep::{Align, Anchor, Bond, Mode};
+use crate::asmrep::{Align, Anchor, Mode};
 use crate::format_length::{figure_on_drawing, on_drawing, svg_number};
 use crate::spec::{SpecCourseKind, SpecKind, SpecUnit, TaskSpec};
 use crate::syntax::format::enum_text;
@@ -28,13 +28,6 @@ const LINTEL_FILL: &str = "#9a9a9a";
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {
     svg_number(v, 1)
-}
-
-fn bond_name(bond: Bond) -> &'static str {
-    match bond {
-        Bond::Stack => "stack",
-        Bond::Running => "running",
-    }
 }
 
 fn align_name(align: Align) -> &'static str {
@@ -242,9 +235,10 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
     let r = &spec.asmrep;
     let g = &r.layout.gauge;
     // A stack bond's head joints line up by design: it has no overlap.
-    let overlap = match r.pattern.bond {
-        Bond::Stack => String::new(),
-        Bond::Running => format!(", overlap {} mm", figure_on_drawing(r.pattern.overlap)),
+    let overlap = if r.pattern.bond.keeps_overlap() {
+        format!(", overlap {} mm", figure_on_drawing(r.pattern.overlap))
+    } else {
+        String::new()
     };
     let count = |kind: SpecKind| spec.units.iter().filter(|u| u.kind == kind).count();
     let (whole, cut, lintels) = (
@@ -278,7 +272,7 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         ),
         format!(
             "bond: {} (offset {}{overlap}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
-            bond_name(r.pattern.bond),
+            r.pattern.bond.name(),
             r.pattern.offset,
             figure_on_drawing(r.block.length),
             figure_on_drawing(r.block.width),
