@@ -8,6 +8,7 @@
 
 use super::edge::Outcome;
 use super::grid::{Band, CourseGrid, Edge, Unmet};
+use super::leaves::{self, Misfit, Rows};
 use super::openings::LocalOpening;
 use super::sequence::SUPPORT_OVERLAP;
 use super::{Course, Unit, UnitKind, EPS};
@@ -201,7 +202,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
             )
             .with_hint("choose a unit no wider than the wall, or check the wall's thickness"),
         );
-    } else if b.width < wall.thickness - EPS {
+    } else if b.width < wall.thickness - EPS && rules.pattern.courses.is_empty() {
         out.push(Diagnostic::warning(
             Code::W0509,
             spans.get(RulePath::BlockWidth),
@@ -245,6 +246,55 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
             .with_hint("are the model's lengths in mm? (the ElemRep JSON is in mm); a wall this large is compiled in parts (split it in the model)"),
         );
     }
+}
+
+/// The rows of units across the wall's thickness; `None`, with an error naming the thickness
+/// the bond can make, when its headers and leaves cannot fill it.
+pub fn rows(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagnostic>) -> Option<Rows> {
+    let misfit = match leaves::rows(rules, wall.thickness) {
+        Ok(rows) => return Some(rows),
+        Err(misfit) => misfit,
+    };
+    let b = &rules.block;
+    let bond = rules.pattern.bond.words();
+    let d = match misfit {
+        Misfit::Thickness { one_brick } => Diagnostic::error(
+            Code::E0515,
+            spans.get(RulePath::PatternBond),
+            format!(
+                "wall {} is {} thick: {bond} in {} units lays one-brick walls, {} thick (a header, or two stretcher leaves and a collar joint)",
+                wall.id,
+                in_message(wall.thickness),
+                in_message(b.width).replace(' ', "-"),
+                in_message(one_brick)
+            ),
+        )
+        .with_hint(format!(
+            "the nearest thicknesses that can be made are {} (one brick, this bond) and {} (half a brick: a stretcher bond such as `std::bonds::running`); walls of 1½ bricks and more are not laid yet",
+            in_message(one_brick),
+            in_message(b.width)
+        )),
+        Misfit::Leaves { leaves, one_brick } => Diagnostic::error(
+            Code::E0515,
+            spans.get(RulePath::PatternCollarJoint),
+            format!(
+                "two leaves of {} and a collar joint of {} make {}, not the {} a header reaches through the wall",
+                in_message(b.width),
+                in_message(leaves::collar_joint(rules)),
+                in_message(leaves),
+                in_message(one_brick)
+            ),
+        )
+        .with_hint(match one_brick - 2.0 * b.width {
+            fits if fits >= 0.0 => format!(
+                "set `collar_joint = {} mm` in the pattern, or use a unit whose length is two widths and a joint",
+                figure_in_message(fits)
+            ),
+            _ => "use a unit whose length is two widths and a joint: these units are too wide for headers to bond two leaves".into(),
+        }),
+    };
+    out.push(d);
+    None
 }
 
 pub fn finish_face_without_reference(spans: &RuleSpans, wall: &str) -> Diagnostic {

@@ -23,7 +23,7 @@ use std::collections::HashMap;
 use std::hash::{BuildHasherDefault, Hasher};
 
 use super::EPS;
-use crate::asmrep::{AsmRep, NarrowPier};
+use crate::asmrep::{AsmRep, CourseLay, NarrowPier};
 
 /// The parameters of the policy, in mm.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -59,6 +59,20 @@ impl EdgeRules {
                 .keeps_overlap()
                 .then_some(rules.pattern.overlap),
             fill_narrow: edge.narrow_pier == NarrowPier::Fill,
+        }
+    }
+
+    /// The rules for a course of headers: whole units are a header's width long, and a
+    /// closer (down to a queen closer) is not a sliver.
+    pub fn for_lay(rules: &AsmRep, lay: CourseLay) -> EdgeRules {
+        let stretchers = EdgeRules::new(rules);
+        match lay {
+            CourseLay::Stretcher => stretchers,
+            CourseLay::Header => EdgeRules {
+                unit: rules.block.width,
+                min_cut: stretchers.min_cut.min(super::leaves::queen_closer(rules)),
+                ..stretchers
+            },
         }
     }
 

@@ -1,7 +1,8 @@
 //! The IR compiler (paper §3.3): an AsmRep and an ElemRep in, the units of the task spec out.
 //!
 //! One module per step, in the order they run: [`frame`] (world ↔ wall), [`grid`] (layout line
-//! and the gauge rod's courses), [`pattern`] (nominal joints of a course), [`edge`] (the edge policy),
+//! and the gauge rod's courses), [`pattern`] (nominal joints of a course), [`leaves`] (the rows
+//! across the thickness, what each course lays), [`edge`] (the edge policy),
 //! [`openings`] (the stopped ends they make), [`sequence`] (supports and order); [`checks`] holds every
 //! wall-dependent diagnostic. All layout is in wall-local millimetres (f64); the spec writer
 //! converts to metres.
@@ -11,12 +12,13 @@ pub mod edge;
 pub mod frame;
 pub mod grid;
 pub mod input;
+pub mod leaves;
 pub mod lintel;
 pub mod openings;
 pub mod pattern;
 pub mod sequence;
 
-use crate::asmrep::{AsmRep, RuleSpans};
+use crate::asmrep::{AsmRep, Closer, CourseLay, RuleSpans};
 use crate::diagnostic::Diagnostic;
 use crate::elem::ElemRep;
 use std::ops::Range;
@@ -43,8 +45,8 @@ pub enum UnitKind {
     Lintel,
 }
 
-/// How a unit lies in the wall. Only stretchers are laid today; headers (Flemish, English bond)
-/// lie across the wall, their length along wall-local y.
+/// How a unit lies in the wall: stretchers along it, headers (header courses of English bond
+/// and its kin) across it, their length along wall-local y.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Facing {
     /// Length along the wall axis.
@@ -183,16 +185,18 @@ pub fn compile(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep) -> Compiled {
     };
     let openings = openings::local_openings(elem, &mut diagnostics);
     let line = grid::layout_line(rules, spans, elem, &mut diagnostics);
-    let layout = match (frame, line) {
-        (Some(frame), Some(line)) if !diagnostics.iter().any(Diagnostic::is_error) => Some(lay_wall(
-            rules,
-            spans,
-            elem,
-            frame,
-            openings,
-            line,
-            &mut diagnostics,
-        )),
+    let rows = checks::rows(rules, spans, &elem.wall, &mut diagnostics);
+    let layout = match (frame, line, rows) {
+        (Some(frame), Some(line), Some(rows)) if !diagnostics.iter().any(Diagnostic::is_error) => {
+            Some(lay_wall(
+                rules,
+                spans,
+                elem,
+                frame,
+                (openings, line, rows),
+                &mut diagnostics,
+            ))
+        }
         _ => None,
     };
     Compiled { layout, diagnostics }
@@ -203,24 +207,23 @@ fn lay_wall(
     spans: &RuleSpans,
     elem: &ElemRep,
     frame: WallFrame,
-    openings: Vec<LocalOpening>,
-    line: grid::LayoutLine,
+    (openings, line, rows): (Vec<LocalOpening>, grid::LayoutLine, leaves::Rows),
     diagnostics: &mut Vec<Diagnostic>,
 ) -> WallLayout {
     let wall = &elem.wall;
     let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, &openings);
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::new(rules);
+    let header_rules = edge::EdgeRules::for_lay(rules, CourseLay::Header);
     let unit = rules.block.length;
-    let y0 = (wall.thickness - rules.block.width) / 2.0;
-    let y = [y0, y0 + rules.block.width];
 
     let joint = rules.pattern.head_joint;
     let overlap = edge_rules.overlap.unwrap_or(0.0);
     let lintels = lintel::plan(rules, &grid, &openings, wall.height, (x_lo, x_hi), overlap, |c| {
         pattern::nominal_joints(rules, &line, c)
     });
-    let per_course = (wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2;
+    let per_course =
+        ((wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2) * rows.stretcher.len();
     let mut units = Vec::with_capacity(grid.count * per_course);
     let mut courses = Vec::with_capacity(grid.count);
     let mut lintel_openings = Vec::new();
@@ -231,6 +234,11 @@ fn lay_wall(
     let mut scratch = edge::Scratch::default();
     for c in 0..grid.count {
         let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
+        let course = leaves::CourseRule::of(rules, c);
+        let (course_rules, along) = match course.lay {
+            CourseLay::Stretcher => (&edge_rules, unit),
+            CourseLay::Header => (&header_rules, rules.block.width),
+        };
         openings::course_cuts(&openings, z0, z1, grid.rules.tolerance, &mut cuts);
         let here = || lintels.iter().filter(move |l| l.in_course(c));
         // The stopped ends: jambs, and the unit faces a joint's width from a lintel's ends.
@@ -257,16 +265,20 @@ fn lay_wall(
         kept.clear();
         // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
         for (a, b) in openings::free_stretches((x_lo, x_hi), &stops, EPS) {
+            let from = kept.len();
             let outcome = edge::lay_segment(
                 a,
                 b,
                 &nominal,
                 &ahead,
                 &forbidden,
-                &edge_rules,
+                course_rules,
                 &mut scratch,
                 &mut kept,
             );
+            if course.closer == Closer::QueenCloser && course.lay == CourseLay::Header {
+                leaves::quoin_headers(&mut kept[from..], along, &forbidden, overlap);
+            }
             if outcome != edge::Outcome::Laid {
                 notes.push(checks::SegmentNote {
                     course: c,
@@ -310,37 +322,42 @@ fn lay_wall(
             uncut_gaps(c as u32, GapKind::Shift, (x0, x1), &cuts, &mut gaps);
         }
         let first = units.len() as u32;
-        for (i, &(x0, x1)) in kept.iter().enumerate() {
+        let mut index = 0;
+        for &(x0, x1) in &kept {
             let lintel = starting.iter().find(|l| l.x == [x0, x1]);
-            let (kind, y, z, spanned) = match lintel {
+            let (kind, z, spanned) = match lintel {
                 Some(l) => {
                     let from = lintel_openings.len() as u32;
                     lintel_openings.extend_from_slice(&l.openings);
                     let top = grid.band(c + l.courses - 1).1;
-                    (
-                        UnitKind::Lintel,
-                        [0.0, wall.thickness],
-                        [z0, top],
-                        from..lintel_openings.len() as u32,
-                    )
+                    (UnitKind::Lintel, [z0, top], from..lintel_openings.len() as u32)
                 }
                 // A levelling course's units are all cut (to height).
-                None if kind == CourseKind::Regular && (x1 - x0 - unit).abs() <= EPS => {
-                    (UnitKind::Whole, y, [z0, z1], 0..0)
+                None if kind == CourseKind::Regular && (x1 - x0 - along).abs() <= EPS => {
+                    (UnitKind::Whole, [z0, z1], 0..0)
                 }
-                None => (UnitKind::Cut, y, [z0, z1], 0..0),
+                None => (UnitKind::Cut, [z0, z1], 0..0),
             };
-            units.push(Unit {
-                course: c as u32,
-                index: i as u32,
-                kind,
-                facing: Facing::Stretcher,
-                x: [x0, x1],
-                y,
-                z,
-                supports: 0..0,
-                openings: spanned,
-            });
+            // A lintel is one unit through the wall; a piece of the course is laid in each row.
+            let full = [[0.0, wall.thickness]];
+            let (across, facing) = match kind {
+                UnitKind::Lintel => (&full[..], Facing::Stretcher),
+                _ => (rows.of(course.lay), course.facing()),
+            };
+            for &y in across {
+                units.push(Unit {
+                    course: c as u32,
+                    index,
+                    kind,
+                    facing,
+                    x: [x0, x1],
+                    y,
+                    z,
+                    supports: 0..0,
+                    openings: spanned.clone(),
+                });
+                index += 1;
+            }
         }
         courses.push(Course {
             z_min: z0,

@@ -2,17 +2,20 @@
 //! the stretch of the wall that is laid.
 //!
 //! The anchor locks a unit's centre, a unit's end face or a head joint's centre to the layout
-//! line; running bond then shifts course c by frac(c · α) · m_x along the tiling direction.
+//! line; running bond then shifts course c by frac(c · α) · m_x along the tiling direction, a
+//! bond with headers by its course's shift.
 //! The nominal joints of a course are one arithmetic progression in x whichever way it is
 //! tiled, so grid and linear mode, and tiling towards +x or −x, are one computation.
 
 use super::edge::Nominal;
 use super::grid::LayoutLine;
-use crate::asmrep::{Anchor, AsmRep, Bond};
+use super::leaves::CourseRule;
+use crate::asmrep::{Anchor, AsmRep};
 
 /// Where the pattern puts unit starts in course `course`, in run coordinates u (u = 0 on the
-/// layout line, increasing in the tiling direction): every `phase + k · m_x`.
-fn course_phase(rules: &AsmRep, course: usize) -> f64 {
+/// layout line, increasing in the tiling direction): every `phase + k · module`. The anchor is
+/// a stretcher's (a header course's quarter-brick shift is against the stretchers' joints).
+fn course_phase(rules: &AsmRep, course: &CourseRule) -> f64 {
     let unit = rules.block.length;
     let joint = rules.pattern.head_joint;
     let anchor = match rules.layout.anchor {
@@ -20,22 +23,18 @@ fn course_phase(rules: &AsmRep, course: usize) -> f64 {
         Anchor::UnitEdge => 0.0,
         Anchor::JointCenter => joint / 2.0,
     };
-    let offset = match rules.pattern.bond {
-        // Stack bond has no offset whatever α says (the checker reports α ≠ 0 with it).
-        Bond::Stack => 0.0,
-        _ => (course as f64 * rules.pattern.offset).fract(),
-    };
-    anchor + offset * rules.block.module_x(&rules.pattern)
+    anchor + course.shift * rules.block.module_x(&rules.pattern)
 }
 
 /// The nominal head-joint centres of course `course`, wall-local x.
 pub fn nominal_joints(rules: &AsmRep, line: &LayoutLine, course: usize) -> Nominal {
+    let rule = CourseRule::of(rules, course);
     let half = rules.pattern.head_joint / 2.0;
     // The joint before a unit's start in u, mapped to x: towards −x it is the joint after the
     // unit's end there, at the same distance from the line.
     Nominal {
-        first: line.x_ref + line.dir * (course_phase(rules, course) - half),
-        module: rules.block.module_x(&rules.pattern),
+        first: line.x_ref + line.dir * (course_phase(rules, &rule) - half),
+        module: rule.unit_along(rules) + rules.pattern.head_joint,
     }
 }
 

@@ -1,7 +1,7 @@
 //! Step 6, sequencing: what carries each unit, and the order to lay them.
 //!
-//! A unit is carried by the units of the course below whose x-extents overlap its own by more
-//! than [`SUPPORT_OVERLAP`] (a lintel is a unit of the course below like any other). The order
+//! A unit is carried by the units of the course below whose x- and y-extents overlap its own by
+//! more than [`SUPPORT_OVERLAP`] (a lintel is a unit of the course below like any other). The order
 //! is course by course from the base, and inside a course by
 //! increasing distance of the unit's centre from the layout line, ties to the smaller x: units
 //! near the line first, so tolerances run out to the ends. Every carrying unit lies in a lower
@@ -22,14 +22,17 @@ pub fn supports(courses: &[Course], tall: &[(usize, u32)], units: &mut [Unit], s
         let (below, above) = (&pair[0], &pair[1]);
         let mut first = below.units.start as usize;
         for a in above.units.start as usize..above.units.end as usize {
-            let (x0, x1) = (units[a].x[0], units[a].x[1]);
+            let (x0, x1, y) = (units[a].x[0], units[a].x[1], units[a].y);
             while first < below.units.end as usize && units[first].x[1] <= x0 + SUPPORT_OVERLAP {
                 first += 1;
             }
             let start = supports_out.len() as u32;
             let mut b = first;
             while b < below.units.end as usize && units[b].x[0] < x1 - SUPPORT_OVERLAP {
-                supports_out.push(b as u32);
+                // A leaf carries only what lies on it, not the leaf beside it.
+                if units[b].y[0] < y[1] - SUPPORT_OVERLAP && units[b].y[1] > y[0] + SUPPORT_OVERLAP {
+                    supports_out.push(b as u32);
+                }
                 b += 1;
             }
             for &(_, lintel) in tall.iter().filter(|t| t.0 == c) {

@@ -1,0 +1,240 @@
+//! Step 3b, the course's cross-section: which rows of units fill the wall's thickness, and what
+//! each course of the bond lays.
+//!
+//! A stretcher or stack bond lays one leaf, centred in the thickness (the paper's wall). A bond
+//! with headers lays a one-brick wall: a header course is one row of headers through the wall
+//! (their length is the thickness), a stretcher course two leaves of stretchers with a collar
+//! joint between them, so that every collar joint is crossed by the headers of the next course.
+//! Both courses put their head joints at the same x in every row, so a course is laid once
+//! along x and repeated in each row.
+
+use super::{Facing, EPS};
+use crate::asmrep::{AsmRep, Closer, CourseLay};
+
+/// How far, mm, a wall's thickness may be from one brick and still be laid as one: the
+/// difference is split evenly on both faces, as a mason takes up a model's rounding in the
+/// render.
+pub const THICKNESS_TOLERANCE: f64 = 1.0;
+
+/// What course `c` lays: on its face, its shift (a share of the module m_x), its closers.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct CourseRule {
+    pub lay: CourseLay,
+    pub shift: f64,
+    pub closer: Closer,
+}
+
+impl CourseRule {
+    pub fn of(rules: &AsmRep, course: usize) -> CourseRule {
+        let p = &rules.pattern;
+        match p.courses.get(course % p.courses.len().max(1)) {
+            Some(c) => CourseRule {
+                lay: c.lay,
+                shift: c.shift,
+                closer: c.closer,
+            },
+            // One leaf of stretchers; stack bond has no offset whatever α says (the checker
+            // reports α ≠ 0 with it).
+            None => CourseRule {
+                lay: CourseLay::Stretcher,
+                shift: if p.bond.keeps_overlap() {
+                    (course as f64 * p.offset).fract()
+                } else {
+                    0.0
+                },
+                closer: Closer::None,
+            },
+        }
+    }
+
+    pub fn facing(&self) -> Facing {
+        match self.lay {
+            CourseLay::Stretcher => Facing::Stretcher,
+            CourseLay::Header => Facing::Header,
+        }
+    }
+
+    /// The length along the wall of the course's whole units: a stretcher's length, a header's
+    /// width.
+    pub fn unit_along(&self, rules: &AsmRep) -> f64 {
+        match self.lay {
+            CourseLay::Stretcher => rules.block.length,
+            CourseLay::Header => rules.block.width,
+        }
+    }
+}
+
+/// The rows of a course across the thickness: their y-extents (wall-local, from the face at
+/// y = 0), front first.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Rows {
+    /// A stretcher course's rows.
+    pub stretcher: Vec<[f64; 2]>,
+    /// A header course's rows (empty for a one-leaf bond, which has no header courses).
+    pub header: Vec<[f64; 2]>,
+}
+
+impl Rows {
+    pub fn of(&self, lay: CourseLay) -> &[[f64; 2]] {
+        match lay {
+            CourseLay::Stretcher => &self.stretcher,
+            CourseLay::Header => &self.header,
+        }
+    }
+}
+
+/// Why a bond with headers cannot fill the wall's thickness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Misfit {
+    /// The wall is not one brick (the unit's length) thick.
+    Thickness { one_brick: f64 },
+    /// Two widths and the collar joint are not the unit's length: the leaves of a stretcher
+    /// course would not be as thick as the headers of the next.
+    Leaves { leaves: f64, one_brick: f64 },
+}
+
+/// The rows of each kind of course in a wall `thickness` thick.
+pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
+    let b = &rules.block;
+    let centred = |depth: f64| [(thickness - depth) / 2.0, (thickness + depth) / 2.0];
+    if rules.pattern.courses.is_empty() {
+        return Ok(Rows {
+            stretcher: vec![centred(b.width)],
+            header: Vec::new(),
+        });
+    }
+    let collar = collar_joint(rules);
+    let leaves = 2.0 * b.width + collar;
+    if (leaves - b.length).abs() > THICKNESS_TOLERANCE {
+        return Err(Misfit::Leaves {
+            leaves,
+            one_brick: b.length,
+        });
+    }
+    if (thickness - b.length).abs() > THICKNESS_TOLERANCE {
+        return Err(Misfit::Thickness { one_brick: b.length });
+    }
+    let [y0, y1] = centred(leaves);
+    Ok(Rows {
+        stretcher: vec![[y0, y0 + b.width], [y1 - b.width, y1]],
+        header: vec![centred(b.length)],
+    })
+}
+
+/// j_c: as written, else the head joint.
+pub fn collar_joint(rules: &AsmRep) -> f64 {
+    rules.pattern.collar_joint.unwrap_or(rules.pattern.head_joint)
+}
+
+/// A queen closer's length on the face: a header split lengthwise, less the joint,
+/// (w_u − j_h) / 2 — the shortest piece a header course is cut to.
+pub fn queen_closer(rules: &AsmRep) -> f64 {
+    (rules.block.width - rules.pattern.head_joint) / 2.0
+}
+
+/// Puts the quoin header at each stopped end of a header course's stretch, the closer a
+/// quarter-brick shift leaves there behind it: `[closer, header, …]` becomes
+/// `[header, closer, …]` (and mirrored at the far end) where the joint that moves stays the
+/// overlap from every joint in `forbidden`.
+pub fn quoin_headers(pieces: &mut [(f64, f64)], header: f64, forbidden: &[f64], overlap: f64) {
+    let clear = |x: f64| {
+        let at = forbidden.partition_point(|&y| y < x - overlap);
+        forbidden.get(at).is_none_or(|&y| y - x >= overlap - EPS)
+    };
+    let n = pieces.len();
+    let whole = |p: (f64, f64)| (p.1 - p.0 - header).abs() <= EPS;
+    let closer = |p: (f64, f64)| p.1 - p.0 < header - EPS;
+    if n >= 2 && closer(pieces[0]) && whole(pieces[1]) {
+        let (a, joint, r) = (pieces[0].0, pieces[1].0 - pieces[0].1, pieces[0].1 - pieces[0].0);
+        if clear(a + header + joint / 2.0) {
+            pieces[0] = (a, a + header);
+            pieces[1] = (a + header + joint, a + header + joint + r);
+        }
+    }
+    if n >= 3 && closer(pieces[n - 1]) && whole(pieces[n - 2]) {
+        let (b, joint, r) = (
+            pieces[n - 1].1,
+            pieces[n - 1].0 - pieces[n - 2].1,
+            pieces[n - 1].1 - pieces[n - 1].0,
+        );
+        if clear(b - header - joint / 2.0) {
+            pieces[n - 1] = (b - header, b);
+            pieces[n - 2] = (b - header - joint - r, b - header - joint);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::asmrep::Course;
+
+    fn english() -> AsmRep {
+        let mut rules: AsmRep = serde_json::from_str(crate::compile::tests::RULES_B).unwrap();
+        rules.pattern.bond = crate::asmrep::Bond::English;
+        rules.pattern.courses = vec![
+            Course {
+                lay: CourseLay::Stretcher,
+                shift: 0.0,
+                closer: Closer::None,
+            },
+            Course {
+                lay: CourseLay::Header,
+                shift: 0.25,
+                closer: Closer::QueenCloser,
+            },
+        ];
+        rules.pattern.collar_joint = Some(10.0);
+        rules
+    }
+
+    #[test]
+    fn a_one_brick_wall_has_two_stretcher_leaves_and_one_row_of_headers() {
+        let rows = rows(&english(), 240.0).unwrap();
+        assert_eq!(rows.stretcher, vec![[0.0, 115.0], [125.0, 240.0]]);
+        assert_eq!(rows.header, vec![[0.0, 240.0]]);
+        assert_eq!(queen_closer(&english()), 52.5);
+    }
+
+    #[test]
+    fn a_wall_that_is_not_one_brick_is_a_misfit_naming_one_brick() {
+        assert_eq!(
+            rows(&english(), 250.0),
+            Err(Misfit::Thickness { one_brick: 240.0 })
+        );
+        let mut wide_collar = english();
+        wide_collar.pattern.collar_joint = Some(20.0);
+        assert_eq!(
+            rows(&wide_collar, 240.0),
+            Err(Misfit::Leaves {
+                leaves: 250.0,
+                one_brick: 240.0
+            })
+        );
+    }
+
+    #[test]
+    fn the_quoin_header_goes_before_the_closer_at_both_ends() {
+        // A header course 0 .. 990 shifted a quarter brick: closers at both ends.
+        let mut pieces = vec![
+            (0.0, 52.5),
+            (62.5, 177.5),
+            (187.5, 302.5),
+            (812.5, 927.5),
+            (937.5, 990.0),
+        ];
+        quoin_headers(&mut pieces, 115.0, &[245.0, 745.0], 40.0);
+        assert_eq!(pieces[0], (0.0, 115.0));
+        assert_eq!(pieces[1], (125.0, 177.5));
+        assert_eq!(pieces[3], (812.5, 865.0));
+        assert_eq!(pieces[4], (875.0, 990.0));
+    }
+
+    #[test]
+    fn the_closer_stays_at_the_end_when_the_moved_joint_would_be_a_straight_joint() {
+        let mut pieces = vec![(0.0, 52.5), (62.5, 177.5), (187.5, 302.5)];
+        let before = pieces.clone();
+        quoin_headers(&mut pieces, 115.0, &[130.0], 40.0);
+        assert_eq!(pieces[..2], before[..2]);
+    }
+}
