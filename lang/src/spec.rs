@@ -34,7 +34,7 @@
 //!   compiler writes them.
 
 use crate::asmrep::AsmRep;
-use crate::compile::{CourseKind, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
+use crate::compile::{CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use serde::{Deserialize, Serialize};
@@ -144,6 +144,9 @@ pub struct SpecUnit {
     pub id: String,
     pub course: u32,
     pub kind: SpecKind,
+    /// A cut unit's: what its cut is (a queen closer, a three-quarter bat, …).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cut: Option<Cut>,
     pub size: [f64; 3],
     pub position: [f64; 3],
     pub orientation: [f64; 4],
@@ -577,6 +580,18 @@ fn write_courses<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     });
 }
 
+/// A cut unit's record from its kind to the opening of its size.
+fn cut_head(cut: Option<Cut>) -> &'static [u8] {
+    match cut {
+        Some(Cut::QueenCloser) => b",\"kind\":\"cut\",\"cut\":\"queen_closer\",\"size\":[",
+        Some(Cut::Closer) => b",\"kind\":\"cut\",\"cut\":\"closer\",\"size\":[",
+        Some(Cut::ThreeQuarterBat) => b",\"kind\":\"cut\",\"cut\":\"three_quarter_bat\",\"size\":[",
+        Some(Cut::HalfBat) => b",\"kind\":\"cut\",\"cut\":\"half_bat\",\"size\":[",
+        Some(Cut::Height) => b",\"kind\":\"cut\",\"cut\":\"height\",\"size\":[",
+        Some(Cut::Length) | None => b",\"kind\":\"cut\",\"cut\":\"length\",\"size\":[",
+    }
+}
+
 /// The quaternion of a unit with `facing`, written once per spec.
 fn orientation_json(layout: &WallLayout, facing: Facing) -> Vec<u8> {
     let q = match facing {
@@ -754,7 +769,7 @@ impl<'l> SharedParts<'l> {
             o.raw(&course.whole_head);
         } else if shared && u.kind == UnitKind::Cut {
             o.raw(&course.course_head);
-            o.raw(b",\"kind\":\"cut\",\"size\":[");
+            o.raw(cut_head(u.cut));
             o.metres(u.size()[0]);
             o.raw(&course.cut_size_tail);
         } else {
@@ -762,7 +777,7 @@ impl<'l> SharedParts<'l> {
             o.raw(&course.course_head);
             o.raw(match u.kind {
                 UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
-                UnitKind::Cut => b",\"kind\":\"cut\",\"size\":[",
+                UnitKind::Cut => cut_head(u.cut),
                 UnitKind::Lintel => b",\"kind\":\"lintel\",\"size\":[",
             });
             o.metres(size[0]);

@@ -8,7 +8,7 @@
 //! Both courses put their head joints at the same x in every row, so a course is laid once
 //! along x and repeated in each row.
 
-use super::{Facing, EPS};
+use super::{Cut, Facing, EPS};
 use crate::asmrep::{AsmRep, Closer, CourseLay};
 
 /// How far, mm, a wall's thickness may be from one brick and still be laid as one: the
@@ -130,6 +130,24 @@ pub fn collar_joint(rules: &AsmRep) -> f64 {
 /// (w_u − j_h) / 2 — the shortest piece a header course is cut to.
 pub fn queen_closer(rules: &AsmRep) -> f64 {
     (rules.block.width - rules.pattern.head_joint) / 2.0
+}
+
+/// How near, mm, a cut must be to a closer's or bat's length to be called one: the edge
+/// policy's joints vary by far less, a different cut by far more.
+const NAMED_CUT: f64 = 0.5;
+
+/// What a cut unit with `facing`, `along` mm long along the wall, is called.
+pub fn cut_of(rules: &AsmRep, facing: Facing, along: f64) -> Cut {
+    let (l, j) = (rules.block.length, rules.pattern.head_joint);
+    let near = |named: f64| (along - named).abs() <= NAMED_CUT;
+    match facing {
+        Facing::Header if near(queen_closer(rules)) => Cut::QueenCloser,
+        Facing::Header if along < rules.block.width - EPS => Cut::Closer,
+        Facing::Stretcher if near((3.0 * l - j) / 4.0) => Cut::ThreeQuarterBat,
+        Facing::Stretcher if near((l - j) / 2.0) => Cut::HalfBat,
+        Facing::Stretcher if along < l - EPS => Cut::Length,
+        _ => Cut::Height,
+    }
 }
 
 /// Puts the quoin header at each stopped end of a header course's stretch, the closer a

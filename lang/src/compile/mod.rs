@@ -45,6 +45,52 @@ pub enum UnitKind {
     Lintel,
 }
 
+/// What a cut unit is, by its cut: the closers and bats a mason names, else what was cut.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Cut {
+    /// A header split lengthwise, (w_u − j_h) / 2 on the face: closes a header course.
+    QueenCloser,
+    /// A header cut along the wall to another width.
+    Closer,
+    /// A stretcher cut to (3 l_u − j_h) / 4: closes a stretcher course a quarter brick in.
+    ThreeQuarterBat,
+    /// A stretcher cut to (l_u − j_h) / 2.
+    HalfBat,
+    /// Cut to another length along the wall.
+    Length,
+    /// Whole along the wall, cut to height (a levelling course).
+    Height,
+}
+
+impl Cut {
+    pub const ALL: [Cut; 6] = [
+        Cut::QueenCloser,
+        Cut::Closer,
+        Cut::ThreeQuarterBat,
+        Cut::HalfBat,
+        Cut::Length,
+        Cut::Height,
+    ];
+
+    /// As the spec and the cut list write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Cut::QueenCloser => "queen_closer",
+            Cut::Closer => "closer",
+            Cut::ThreeQuarterBat => "three_quarter_bat",
+            Cut::HalfBat => "half_bat",
+            Cut::Length => "length",
+            Cut::Height => "height",
+        }
+    }
+
+    /// Whether it is a header cut along the wall, its width what the saw sets.
+    pub fn is_closer(self) -> bool {
+        matches!(self, Cut::QueenCloser | Cut::Closer)
+    }
+}
+
 /// How a unit lies in the wall: stretchers along it, headers (header courses of English bond
 /// and its kin) across it, their length along wall-local y.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -63,6 +109,8 @@ pub struct Unit {
     pub index: u32,
     pub kind: UnitKind,
     pub facing: Facing,
+    /// What a cut unit's cut is; `None` for a whole unit or a lintel.
+    pub cut: Option<Cut>,
     pub x: [f64; 2],
     pub y: [f64; 2],
     pub z: [f64; 2],
@@ -344,12 +392,14 @@ fn lay_wall(
                 UnitKind::Lintel => (&full[..], Facing::Stretcher),
                 _ => (rows.of(course.lay), course.facing()),
             };
+            let cut = (kind == UnitKind::Cut).then(|| leaves::cut_of(rules, facing, x1 - x0));
             for &y in across {
                 units.push(Unit {
                     course: c as u32,
                     index,
                     kind,
                     facing,
+                    cut,
                     x: [x0, x1],
                     y,
                     z,

@@ -3,6 +3,7 @@
 //! measure say), rounded to 0.1 mm; the header comment names the wall and the rules.
 
 use super::{cut_length, in_sequence};
+use crate::compile::Cut;
 use crate::format_length::in_cut_list;
 use crate::spec::{SpecKind, TaskSpec};
 use std::collections::BTreeMap;
@@ -16,7 +17,7 @@ pub fn to_csv(spec: &TaskSpec) -> String {
         "# asmrep cut list: wall {}, rules {}; lengths in mm",
         spec.wall.id, spec.source.rules
     );
-    out.push_str("sequence,id,course,kind,length_mm,width_mm,height_mm,cut_length_mm\n");
+    out.push_str("sequence,id,course,kind,cut,length_mm,width_mm,height_mm,cut_length_mm\n");
     // (kind, l, w, h in 0.1 mm) → count; BTreeMap for a stable order: whole before cut, small to large.
     let mut totals: BTreeMap<(u8, i64, i64, i64), usize> = BTreeMap::new();
     for (index, unit) in units.iter().enumerate() {
@@ -26,10 +27,11 @@ pub fn to_csv(spec: &TaskSpec) -> String {
             .unwrap_or_default();
         let _ = writeln!(
             out,
-            "{index},{},{},{},{},{},{},{cut}",
+            "{index},{},{},{},{},{},{},{},{cut}",
             unit.id,
             unit.course,
             unit.kind.name(),
+            unit.cut.map_or("", Cut::name),
             in_cut_list(l),
             in_cut_list(w),
             in_cut_list(h)
@@ -52,6 +54,13 @@ pub fn to_csv(spec: &TaskSpec) -> String {
     let count_of = |kind: SpecKind| units.iter().filter(|u| u.kind == kind).count();
     let _ = writeln!(out, "all whole,,,,{}", count_of(SpecKind::Whole));
     let _ = writeln!(out, "all cut,,,,{}", count_of(SpecKind::Cut));
+    // The closers and bats by name, as the mason orders them cut.
+    for cut in Cut::ALL {
+        let count = units.iter().filter(|u| u.cut == Some(cut)).count();
+        if count > 0 {
+            let _ = writeln!(out, "all {},,,,{count}", cut.name());
+        }
+    }
     // Only walls with openings have lintels: the row is left out where it would say 0.
     let lintels = count_of(SpecKind::Lintel);
     if lintels > 0 {

@@ -25,7 +25,11 @@ pub fn in_sequence(spec: &TaskSpec) -> Vec<&SpecUnit> {
 
 /// A unit's cut length in metres: its length when it is a cut unit.
 pub fn cut_length(unit: &SpecUnit) -> Option<f64> {
-    (unit.kind == crate::spec::SpecKind::Cut).then_some(unit.size[0])
+    match unit.cut {
+        // A closer is a header split lengthwise: its width is what was cut.
+        Some(cut) if cut.is_closer() => Some(unit.size[1]),
+        _ => (unit.kind == crate::spec::SpecKind::Cut).then_some(unit.size[0]),
+    }
 }
 
 /// `value` rounded to `decimals` decimals (the spec's precision for values an export derives

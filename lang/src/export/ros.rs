@@ -70,6 +70,9 @@ pub fn to_document(spec: &TaskSpec, options: &RosOptions) -> Value {
                 "approach": {"direction": [0.0, 0.0, -1.0], "distance": options.approach_distance},
                 "supports": supports,
             });
+            if let Some(cut) = u.cut {
+                entry["cut"] = json!(cut.name());
+            }
             if !u.openings.is_empty() {
                 entry["openings"] = json!(u.openings);
             }
@@ -168,5 +171,25 @@ fn yaml_mapping(out: &mut String, fields: &serde_json::Map<String, Value>, inden
                 out.push('\n');
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The schema's names of the cuts are the spec's, so that a validating reader accepts
+    /// every cut the compiler names.
+    #[test]
+    fn the_schema_names_every_cut() {
+        let schema: serde_json::Value = serde_json::from_str(ROS_SCHEMA).expect("the schema is JSON");
+        let names: Vec<&str> = schema["$defs"]["unit"]["properties"]["cut"]["enum"]
+            .as_array()
+            .expect("the unit's cut is an enum")
+            .iter()
+            .filter_map(|v| v.as_str())
+            .collect();
+        let expected: Vec<&str> = crate::compile::Cut::ALL.iter().map(|c| c.name()).collect();
+        assert_eq!(names, expected);
     }
 }

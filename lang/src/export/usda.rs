@@ -103,6 +103,9 @@ fn write_stage(
             "        custom string asmrep:kind = \"{}\"",
             unit.kind.name()
         )?;
+        if let Some(cut) = unit.cut {
+            writeln!(out, "        custom string asmrep:cut = \"{}\"", cut.name())?;
+        }
         writeln!(
             out,
             "        custom double asmrep:cutLength = {}",

@@ -9,6 +9,7 @@
 
 use super::escape;
 use crate::asmrep::{Align, Anchor, Mode};
+use crate::compile::Cut;
 use crate::format_length::{figure_on_drawing, on_drawing, svg_number};
 use crate::spec::{SpecCourseKind, SpecKind, SpecUnit, TaskSpec};
 use crate::syntax::format::enum_text;
@@ -200,7 +201,12 @@ fn levelling_courses(spec: &TaskSpec) -> Vec<bool> {
 
 /// `c0u3 cut 145 mm`; a lintel names what it spans: `c12u3 lintel 1450 mm over W1`.
 fn unit_title(u: &SpecUnit) -> String {
-    let title = format!("{} {} {}", u.id, u.kind.name(), on_drawing(u.size[0] * 1000.0));
+    // The length on the face: a header shows its width, a closer what it was cut to.
+    let along = (u.local.x_max - u.local.x_min) * 1000.0;
+    let mut title = format!("{} {} {}", u.id, u.kind.name(), on_drawing(along));
+    if let Some(cut) = u.cut.filter(|c| !matches!(c, Cut::Length | Cut::Height)) {
+        title = format!("{title} {}", cut.name().replace('_', " "));
+    }
     if u.openings.is_empty() {
         title
     } else {
