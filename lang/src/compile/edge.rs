@@ -41,6 +41,9 @@ pub struct EdgeRules {
     pub overlap: Option<f64>,
     /// Whether a segment too narrow for a unit of s_min gets one short cut (or is left empty).
     pub fill_narrow: bool,
+    /// In a stretcher course of a wall with header courses, a piece a header's width long is a
+    /// whole header through the wall: the header beside a quoin stretcher or a bat.
+    pub through: Option<f64>,
 }
 
 impl EdgeRules {
@@ -59,6 +62,7 @@ impl EdgeRules {
                 .keeps_overlap()
                 .then_some(rules.pattern.overlap),
             fill_narrow: edge.narrow_pier == NarrowPier::Fill,
+            through: None,
         }
     }
 
@@ -67,6 +71,10 @@ impl EdgeRules {
     pub fn for_lay(rules: &AsmRep, lay: CourseLay) -> EdgeRules {
         let stretchers = EdgeRules::new(rules);
         match lay {
+            CourseLay::Stretcher if !rules.pattern.courses.is_empty() => EdgeRules {
+                through: Some(rules.block.width),
+                ..stretchers
+            },
             CourseLay::Stretcher => stretchers,
             CourseLay::Header => EdgeRules {
                 unit: rules.block.width,
@@ -214,6 +222,9 @@ const TRIM: f64 = 300.0;
 /// Per module of distance from the nearest stopped end: a cut at the end (a bat) is the usual
 /// stopped end, a cut in mid-segment is not.
 const PLACE: f64 = 3.0;
+/// A header in a course of stretchers: whole, but out of the course's pattern, so only where it
+/// saves a cut, and best at a stopped end.
+const THROUGH: f64 = 10.0;
 /// A run of whole units taking up a remainder in its joints.
 const ADJUSTED: f64 = 1.0;
 /// A joint off the pattern's near a stopped end (what the end needs), and per module more
@@ -563,6 +574,9 @@ fn piece_cost(piece: f64, to_end: f64, r: &EdgeRules) -> f64 {
     if (piece - r.unit).abs() <= EPS {
         return 0.0;
     }
+    if r.through.is_some_and(|header| (piece - header).abs() <= EPS) {
+        return THROUGH + PLACE * (to_end / r.module()).min(3.0);
+    }
     let mut cost = CUT + SHORT * (1.0 - piece / r.unit).powi(2);
     if r.unit - piece < r.joint_max - r.joint_min - EPS {
         cost += TRIM;
@@ -676,6 +690,12 @@ fn candidates(
         {
             keep(end + dir * (bat + half), out);
             keep(end + dir * (m + bat + half), out);
+            if let Some(header) = r.through {
+                keep(end + dir * (header + r.joint + bat + half), out);
+            }
+        }
+        if let Some(header) = r.through {
+            keep(end + dir * (header + half), out);
         }
         let near_end = |q: f64| (q - end) * dir > 0.0 && (q - end) * dir <= 3.0 * m;
         for q in nominal.joints(a, b).filter(|&q| near_end(q)) {
@@ -735,6 +755,7 @@ mod tests {
         adjust: 6.0,
         overlap: Some(40.0),
         fill_narrow: true,
+        through: None,
     };
 
     fn lay(a: f64, b: f64, first: f64, forbidden: &[f64], r: &EdgeRules) -> (Vec<(f64, f64)>, Outcome) {

@@ -47,13 +47,6 @@ impl CourseRule {
         }
     }
 
-    pub fn facing(&self) -> Facing {
-        match self.lay {
-            CourseLay::Stretcher => Facing::Stretcher,
-            CourseLay::Header => Facing::Header,
-        }
-    }
-
     /// The length along the wall of the course's whole units: a stretcher's length, a header's
     /// width.
     pub fn unit_along(&self, rules: &AsmRep) -> f64 {

@@ -261,7 +261,7 @@ fn lay_wall(
     let wall = &elem.wall;
     let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, &openings);
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
-    let edge_rules = edge::EdgeRules::new(rules);
+    let edge_rules = edge::EdgeRules::for_lay(rules, CourseLay::Stretcher);
     let header_rules = edge::EdgeRules::for_lay(rules, CourseLay::Header);
     let unit = rules.block.length;
 
@@ -373,6 +373,14 @@ fn lay_wall(
         let mut index = 0;
         for &(x0, x1) in &kept {
             let lintel = starting.iter().find(|l| l.x == [x0, x1]);
+            // A piece a header's width long in a course of leaves is one header through the
+            // wall (the header beside a quoin stretcher), not a half bat in each leaf.
+            let through = lintel.is_none()
+                && course.lay == CourseLay::Stretcher
+                && !rows.header.is_empty()
+                && (x1 - x0 - rules.block.width).abs() <= EPS;
+            let lay = if through { CourseLay::Header } else { course.lay };
+            let along = if through { rules.block.width } else { along };
             let (kind, z, spanned) = match lintel {
                 Some(l) => {
                     let from = lintel_openings.len() as u32;
@@ -388,9 +396,10 @@ fn lay_wall(
             };
             // A lintel is one unit through the wall; a piece of the course is laid in each row.
             let full = [[0.0, wall.thickness]];
-            let (across, facing) = match kind {
-                UnitKind::Lintel => (&full[..], Facing::Stretcher),
-                _ => (rows.of(course.lay), course.facing()),
+            let (across, facing) = match (kind, lay) {
+                (UnitKind::Lintel, _) => (&full[..], Facing::Stretcher),
+                (_, CourseLay::Stretcher) => (rows.of(lay), Facing::Stretcher),
+                (_, CourseLay::Header) => (rows.of(lay), Facing::Header),
             };
             let cut = (kind == UnitKind::Cut).then(|| leaves::cut_of(rules, facing, x1 - x0));
             for &y in across {
