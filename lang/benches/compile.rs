@@ -1,5 +1,6 @@
-//! Compile + serialise throughput and memory: one 100 m × 3 m wall with openings, and a model
-//! of 1,000 walls, on one core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
+//! Compile + serialise throughput and memory: one 100 m × 3 m wall with openings, a model of
+//! 1,000 walls, and the 100 m wall one brick thick in English bond (two leaves and headers), on
+//! one core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
 //!
 //! Peak heap is measured with a counting allocator around one untimed run of each workload and
 //! printed before criterion's timings (`peak heap … bytes/unit`).
@@ -56,6 +57,21 @@ fn rules() -> AsmRep {
             "lintel": {"courses": 1, "bearing": 100, "material": null}}"#,
     )
     .unwrap()
+}
+
+/// The rules in English bond: header courses through a one-brick wall, stretcher courses in two
+/// leaves.
+fn english_rules() -> AsmRep {
+    let mut rules = rules();
+    rules.pattern.bond = asmrep::asmrep::Bond::English;
+    rules.pattern.offset = 0.0;
+    rules.pattern.collar_joint = Some(10.0);
+    rules.pattern.courses = serde_json::from_str(
+        r#"[{"lay": "stretcher", "shift": 0, "closer": "none"},
+            {"lay": "header", "shift": 0.25, "closer": "queen_closer"}]"#,
+    )
+    .unwrap();
+    rules
 }
 
 fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
@@ -171,10 +187,16 @@ fn benches(c: &mut Criterion) {
         .map(|i| wall(i, 2000.0 + (i % 11) as f64 * 1000.0, i % 3))
         .collect();
 
+    let english = english_rules();
+    let mut one_brick = long.clone();
+    one_brick[0].wall.thickness = 240.0;
+
     let long_units = peak_heap("100 m wall", &rules, &long);
     let model_units = peak_heap("1000 walls", &rules, &model);
+    let english_units = peak_heap("100 m one-brick wall, English bond", &english, &one_brick);
     cpu_throughput("100 m wall", &rules, &long, 200);
     cpu_throughput("1000 walls", &rules, &model, 3);
+    cpu_throughput("100 m one-brick wall, English bond", &english, &one_brick, 100);
 
     let mut group = c.benchmark_group("compile+serialise");
     group.sample_size(20);
@@ -184,6 +206,10 @@ fn benches(c: &mut Criterion) {
     });
     group.throughput(Throughput::Elements(model_units as u64));
     group.bench_function("1000 walls", |b| b.iter(|| compile_all(&rules, &model)));
+    group.throughput(Throughput::Elements(english_units as u64));
+    group.bench_function("100 m x 3 m one-brick wall, English bond", |b| {
+        b.iter(|| compile_all(&english, &one_brick))
+    });
     group.finish();
 }
 
