@@ -3,7 +3,7 @@
 //! course lines it does not report; and the verifier rejects specs that are corrupted on
 //! purpose.
 
-use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Mode, RuleSpans};
+use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Closer, Course, CourseLay, Mode, RuleSpans};
 use asmrep::asmrep::{Levelling, Top};
 use asmrep::compile::grid::{Band, CourseGrid, Edge, GaugeRules};
 use asmrep::compile::openings::local_openings;
@@ -418,5 +418,88 @@ proptest! {
         }
         // The paper's wall has a window, so every corruption but the straight joint finds a place.
         prop_assert!(applied >= asmrep::verify::corrupt::CORRUPTIONS.len() - 1, "{applied} applied");
+    }
+}
+
+/// A bond's courses in quarter bricks: `(header, shift in quarters)`.
+fn courses_of(quarters: &[(bool, u8)]) -> Vec<Course> {
+    quarters
+        .iter()
+        .map(|&(header, q)| Course {
+            lay: if header {
+                CourseLay::Header
+            } else {
+                CourseLay::Stretcher
+            },
+            shift: f64::from(q % 4) / 4.0,
+            closer: if header { Closer::QueenCloser } else { Closer::None },
+        })
+        .collect()
+}
+
+/// Whether each course keeps a quarter brick from the one below, the last from the first: a
+/// header course repeats every half brick, so next to one the shift must be an odd quarter.
+fn bonded(quarters: &[(bool, u8)]) -> bool {
+    (0..quarters.len()).all(|i| {
+        let (a, b) = (quarters[i], quarters[(i + 1) % quarters.len()]);
+        let apart = (4 + b.1 % 4 - a.1 % 4) % 4;
+        if a.0 || b.0 {
+            apart % 2 == 1
+        } else {
+            apart != 0
+        }
+    })
+}
+
+prop_compose! {
+    /// Rules with headers on a one-brick wall: the stdlib's bonds, or a random bond of one to
+    /// four courses, on a unit whose length is two widths and a joint.
+    fn bond_rules_strategy()(
+        mut rules in rules_strategy(),
+        bond in 0..5u8,
+        custom in proptest::collection::vec((any::<bool>(), 0..4u8), 1..5),
+    ) -> AsmRep {
+        let quarters: Vec<(bool, u8)> = match bond {
+            0 => vec![(false, 0), (true, 1)],
+            1 => vec![(false, 0), (true, 1), (false, 2), (true, 1)],
+            2 => vec![(true, 0), (false, 3), (true, 0), (false, 1)],
+            3 => vec![(true, 0), (true, 1)],
+            _ => custom,
+        };
+        rules.pattern.bond = [Bond::English, Bond::EnglishCross, Bond::Dutch, Bond::Header, Bond::Custom][bond as usize];
+        rules.pattern.offset = 0.0;
+        rules.pattern.courses = courses_of(&quarters);
+        rules.pattern.collar_joint = Some(rules.pattern.head_joint);
+        rules.block.width = (rules.block.length - rules.pattern.head_joint) / 2.0;
+        rules
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// Random walls one brick thick in random bonds with headers: every spec verifies, and
+    /// compiles to the same bytes twice.
+    #[test]
+    fn every_compiled_bond_with_headers_passes_verify(mut rules in bond_rules_strategy(), mut elem in elem_strategy()) {
+        let quarters: Vec<(bool, u8)> = rules
+            .pattern
+            .courses
+            .iter()
+            .map(|c| (c.lay == CourseLay::Header, (c.shift * 4.0).round() as u8))
+            .collect();
+        prop_assume!(bonded(&quarters));
+        fit(&mut rules, &mut elem);
+        elem.wall.thickness = rules.block.length;
+        // Courses a quarter brick apart: the overlap the codes ask, at most what that gives.
+        let quarter = (rules.block.length + rules.pattern.head_joint) / 4.0;
+        rules.pattern.overlap = rules.pattern.overlap.min(quarter - 2.0 * rules.layout.edge.joint_range.max);
+        prop_assume!(rules.pattern.overlap > 0.0);
+        let compiled = compile(&rules, &RuleSpans::default(), &elem);
+        prop_assume!(!compiled.has_errors());
+        let bytes = spec_of(&rules, &elem).expect("no errors, so a spec");
+        let report = verify(&parse(&bytes));
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+        prop_assert_eq!(spec_of(&rules, &elem), Ok(bytes));
     }
 }

@@ -9,7 +9,9 @@
 //! rules ask when the edge note is stated, as that note states the lintel rules) and, right of
 //! the wall, the gauge rod: the course lines chained up from the base, equal courses grouped
 //! (`10 × 82.9 = 829`), with the levels of sills, heads, the top and the levelling courses beside
-//! it; a unit detail with the unit's three dimensions; notes; a legend and a title block. Every
+//! it; a unit detail with the unit's three dimensions; for a bond with headers, the plan of a
+//! course of each kind (which leaves, which headers through the wall); notes; a legend and a
+//! title block. Every
 //! fact of the rules is on the sheet, in words or as picture:
 //!
 //! | fact (`Note`) | in words (a note)                     | in the picture                         |
@@ -38,6 +40,7 @@ mod detail;
 mod dimension;
 mod elevation;
 mod notes;
+mod plan;
 mod sheet;
 mod svg;
 
@@ -224,7 +227,8 @@ impl Default for DrawOptions {
 pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options: &DrawOptions) -> String {
     let wall_name = elem.wall.name.as_deref().unwrap_or(&elem.wall.id);
     let picture = elevation::Picture::new(rules, elem, layout);
-    let view = sheet::elevation_view(picture.extent());
+    let plans = plan::Plans::new(rules, layout);
+    let view = sheet::elevation_view(picture.extent(), if plans.is_some() { plan::STRIP } else { 0.0 });
     let unit = detail::UnitDetail::new(&rules.block);
     let mut svg = svg::Svg::new(
         sheet::WIDTH,
@@ -233,6 +237,9 @@ pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options:
     );
     sheet::frame(&mut svg);
     picture.draw(&mut svg, &view, options.notes, wall_name);
+    if let Some(plans) = &plans {
+        plans.draw(&mut svg, sheet::BAND - plan::STRIP);
+    }
     notes::draw(&mut svg, &notes::notes(rules, &picture, options.notes));
     unit.draw(&mut svg);
     sheet::legend(&mut svg);

@@ -75,10 +75,11 @@ impl View {
     }
 }
 
-/// The elevation's view: `extent` at the largest scale that fits, centred in its field.
-pub(super) fn elevation_view(extent: Extent) -> View {
+/// The elevation's view: `extent` at the largest scale that fits, centred in its field, which
+/// ends `below` mm over the bottom band (room for the plans of a bond with headers).
+pub(super) fn elevation_view(extent: Extent, below: f64) -> View {
     let (x0, x1) = (LEFT + ROOM_LEFT, RIGHT - ROOM_RIGHT);
-    let (y0, y1) = (TOP + ROOM_TOP, BAND - ROOM_BOTTOM);
+    let (y0, y1) = (TOP + ROOM_TOP, BAND - ROOM_BOTTOM - below);
     let width = extent.x_max - extent.x_min;
     let scale = fitting_scale(width, extent.height, (x1 - x0, y1 - y0));
     let left = (x0 + x1) / 2.0 - width / scale / 2.0;
@@ -225,11 +226,14 @@ mod tests {
 
     #[test]
     fn a_view_maps_the_wall_base_down_the_paper_and_centres_the_extent() {
-        let view = elevation_view(Extent {
-            x_min: 0.0,
-            x_max: 6300.0,
-            height: 3000.0,
-        });
+        let view = elevation_view(
+            Extent {
+                x_min: 0.0,
+                x_max: 6300.0,
+                height: 3000.0,
+            },
+            0.0,
+        );
         assert_eq!(view.scale, 20.0);
         let (x0, x1) = (view.x(0.0), view.x(6300.0));
         let centre = (LEFT + ROOM_LEFT + RIGHT - ROOM_RIGHT) / 2.0;
