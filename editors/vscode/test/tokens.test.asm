@@ -25,6 +25,20 @@ pattern half_running {
     offset = 1/2
 #            ^^^ constant.numeric.asmrep
 }
+pattern garden_wall {
+    bond = custom
+#          ^^^^^^ constant.language.enum.asmrep
+    course { lay = stretcher }
+#   ^^^^^^ storage.type.section.asmrep
+#                  ^^^^^^^^^ constant.language.enum.asmrep
+    course {
+        lay    = header
+#                ^^^^^^ constant.language.enum.asmrep
+        shift  = 1/4
+        closer = queen_closer
+#                ^^^^^^^^^^^^ constant.language.enum.asmrep
+    }
+}
 layout {
     edge {
         joint_range = 8 mm .. 14 mm
