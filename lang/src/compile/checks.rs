@@ -753,9 +753,10 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
         .flat_map(|pair| {
             facts.units[pair[1].units.start as usize..pair[1].units.end as usize]
                 .iter()
-                .filter(|u| u.kind != UnitKind::Lintel && !over_opening(&pair[0], u))
+                .filter(|u| u.kind != UnitKind::Lintel)
                 .map(|u| (u, borne(u)))
-                .filter(|&(u, on)| on < (u.x[1] - u.x[0]) / 2.0 - EPS)
+                // The openings are looked at only for the few units that bear short.
+                .filter(|&(u, on)| on < (u.x[1] - u.x[0]) / 2.0 - EPS && !over_opening(&pair[0], u))
         })
         .collect();
     if let Some(&(first, on)) = short.first() {
