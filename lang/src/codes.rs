@@ -109,9 +109,11 @@ codes! {
         E0310: "a running bond whose offset cannot give the overlap",
         E0311: "the bed joint lies outside the bed-joint range",
         E0312: "the lowest levelling course is higher than the unit",
+        E0313: "a custom bond without `course` sections",
+        E0314: "`course` sections in a stack or running bond, whose courses are all stretchers shifted by `offset`",
         W0301: "`opening` is given but the layout is not `opening_center`",
         W0302: "a legal value that is almost certainly a slip (a running bond with offset 0)",
-        W0303: "`overlap` is given with a stack bond, which has none",
+        W0303: "a field that does not apply with its section's other values (`overlap` with a stack bond, `offset` with a bond of courses)",
     }
     stage "IFC reading", "04" {
         E0401: "the model is not IFC in STEP text (.ifcXML, .ifcZIP, …), or is over 4 GiB",

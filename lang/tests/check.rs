@@ -1,7 +1,8 @@
-//! The invalid-file corpus: `tests/check/<case>/input.asm`, one mistake each (other `.asm`
-//! files in the folder can be imported). Each case snapshots the human and the JSON report;
-//! when every error carries a fix, applying the fixes must give a file that checks without
-//! errors (and that fixed text is snapshotted too, for review).
+//! The check corpus: `tests/check/<case>/input.asm`, one mistake each (other `.asm` files in
+//! the folder can be imported). Each case snapshots the human and the JSON report; when every
+//! error carries a fix, applying the fixes must give a file that checks without errors (and
+//! that fixed text is snapshotted too, for review). A case named `lower_…` is a file that
+//! checks clean instead: it snapshots what it lowers to, the AsmRep.
 
 use asmrep::check::{analyze, Analysis, MemoryLoader};
 use asmrep::diagnostic::{apply_edits, Edit};
@@ -45,6 +46,20 @@ fn run_case(case: &Path) {
     let loader = loader(case);
     let file = SourceFile::new("input.asm", text.clone());
     let analysis = analyze(&file, &loader);
+    let clean = case
+        .file_name()
+        .is_some_and(|n| n.to_string_lossy().starts_with("lower_"));
+    if clean {
+        assert_eq!(analysis.diagnostics, vec![], "a `lower_` case checks clean");
+        insta::with_settings!({
+            snapshot_path => case,
+            prepend_module_to_snapshot => false,
+            omit_expression => true,
+        }, {
+            insta::assert_json_snapshot!("asmrep", analysis.asmrep.expect("a clean rule file lowers"));
+        });
+        return;
+    }
     assert!(
         !analysis.diagnostics.is_empty(),
         "an invalid file must get a diagnostic"

@@ -243,3 +243,47 @@ fn the_new_rules_default_from_the_unit_and_the_joints() {
     assert_eq!((range.min, range.max), (0.0, 5.0));
     assert_eq!(rep.layout.gauge.levelling_min, 83.0);
 }
+
+fn rules_with_pattern(pattern: &str) -> Analysis {
+    check(&format!(
+        "asmrep 1\nuse std::formats::NF\nblock {{\n    unit = NF\n}}\n{pattern}\n{LAYOUT}"
+    ))
+}
+
+/// A bond with headers named in `bond` has the courses of its stdlib definition: the courses
+/// are data in `stdlib/bonds.asm`, not in the checker.
+#[test]
+fn a_named_bond_with_headers_lowers_to_the_courses_of_its_stdlib_definition() {
+    use asmrep::asmrep::Bond;
+    let coursed = asmrep::check::schema::BOND.values.iter().filter(|v| {
+        serde_json::from_value::<Bond>(v.name.into())
+            .is_ok_and(|b| !b.is_stretcher_only() && b != Bond::Custom)
+    });
+    let mut names = Vec::new();
+    for bond in coursed {
+        let by_value = rules_with_pattern(&format!("pattern {{\n    bond = {}\n}}", bond.name));
+        let by_definition = rules_with_pattern(&format!("pattern = std::bonds::{}", bond.name));
+        assert_eq!(codes(&by_value), [], "{}", bond.name);
+        let (by_value, by_definition) = (by_value.asmrep.unwrap(), by_definition.asmrep.unwrap());
+        assert!(!by_value.pattern.courses.is_empty(), "{}", bond.name);
+        assert_eq!(by_value.pattern, by_definition.pattern, "{}", bond.name);
+        assert_eq!(by_value.pattern.collar_joint, Some(by_value.pattern.head_joint));
+        assert_eq!(by_value.pattern.offset, 0.0);
+        names.push(bond.name);
+    }
+    assert_eq!(names, ["header", "english", "english_cross", "dutch"]);
+}
+
+#[test]
+fn an_offset_does_not_apply_to_a_bond_with_courses() {
+    let analysis = rules_with_pattern("pattern {\n    bond   = english\n    offset = 1/2\n}");
+    assert_eq!(codes(&analysis), [Code::W0303]);
+    assert_eq!(analysis.asmrep.unwrap().pattern.offset, 0.0);
+    let running = rules_with_pattern("pattern {\n    bond = running\n}")
+        .asmrep
+        .unwrap();
+    assert_eq!(
+        (running.pattern.courses.len(), running.pattern.collar_joint),
+        (0, None)
+    );
+}

@@ -73,6 +73,17 @@ fn neovim_gets_diagnostic_hover_and_completion() {
         .iter()
         .filter_map(Value::as_str)
         .collect();
-    assert_eq!(labels, ["stack", "running"]);
+    assert_eq!(
+        labels,
+        [
+            "stack",
+            "running",
+            "header",
+            "english",
+            "english_cross",
+            "dutch",
+            "custom"
+        ]
+    );
     let _ = std::fs::remove_dir_all(dir);
 }

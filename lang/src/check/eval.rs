@@ -68,8 +68,14 @@ impl Evaluated {
         self.fields.iter().find(|s| s.field.name == name)
     }
 
+    /// Every value of a repeated field (`course`), in the order written; one at most for
+    /// another field.
+    pub fn get_all<'s>(&'s self, name: &'s str) -> impl Iterator<Item = &'s Set> + 's {
+        self.fields.iter().filter(move |s| s.field.name == name)
+    }
+
     /// Sets a field, replacing an earlier value (an override); `unit` and `size` replace each
-    /// other, since both give the size.
+    /// other, since both give the size. A repeated field's value is added to its list.
     fn set(&mut self, set: Set, definition: Option<&str>) {
         let exclusive = match set.field.name {
             "unit" => Some("size"),
@@ -81,8 +87,10 @@ impl Evaluated {
             Typed::Size(_) => self.format = definition.map(String::from),
             _ => {}
         }
-        self.fields
-            .retain(|s| s.field.name != set.field.name && Some(s.field.name) != exclusive);
+        if !set.field.repeats() {
+            self.fields
+                .retain(|s| s.field.name != set.field.name && Some(s.field.name) != exclusive);
+        }
         self.fields.push(set);
     }
 
@@ -274,7 +282,11 @@ impl Checker<'_> {
             if module == 0 {
                 self.symbols.fields.push((entry.key.span, field));
             }
-            if let Some(&(_, first)) = seen.iter().find(|(n, _)| *n == field.name) {
+            let again = seen
+                .iter()
+                .find(|(n, _)| *n == field.name)
+                .map(|&(_, first)| first);
+            if let Some(first) = again.filter(|_| !field.repeats()) {
                 let text = &self.modules[module].text;
                 let d = Diagnostic::error(Code::E0302, entry.span, format!("`{}` is set twice", field.name))
                     .with_label(first, "first set here")
@@ -312,6 +324,10 @@ impl Checker<'_> {
                 );
                 self.emit(module, d);
                 continue;
+            }
+            if field.repeats() && again.is_none() {
+                // A repeated field's values are one list: the first written replaces a base's.
+                section.fields.retain(|s| s.field.name != field.name);
             }
             seen.push((field.name, entry.span));
             section.written.push(field.name);
@@ -651,7 +667,12 @@ impl Checker<'_> {
                     );
                 }
                 if field.bounds == Bounds::UnitInterval {
-                    d = d.with_hint("1/2 shifts every other course by half a unit; 0 is a stack bond");
+                    d = d.with_hint(match field.section {
+                        SectionKind::Course => {
+                            "a share of a unit plus joint: 1/4 shifts the course by a quarter brick; a shift of 1 lays the course as a shift of 0 does"
+                        }
+                        _ => "1/2 shifts every other course by half a unit; 0 is a stack bond",
+                    });
                 }
                 self.emit(module, d);
                 None

@@ -5,7 +5,7 @@
 
 use super::schema::{self, EnumSpec, EnumValue, FieldSpec, FieldType, SectionKind};
 use super::{unit_mm, Analysis, Definition, Reference};
-use crate::asmrep::AsmRep;
+use crate::asmrep::{self, AsmRep};
 use crate::diagnostic::Span;
 use crate::stdlib::StdModule;
 use crate::syntax::format::{enum_text, length, quote, ratio};
@@ -284,6 +284,8 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Pattern, "head_joint") => InEffect::Length(p.head_joint),
         (SectionKind::Pattern, "bed_joint") => InEffect::Length(p.bed_joint),
         (SectionKind::Pattern, "overlap") => InEffect::Length(p.overlap),
+        // Not for a one-leaf bond.
+        (SectionKind::Pattern, "collar_joint") => InEffect::Length(p.collar_joint?),
         (SectionKind::Layout, "align") => InEffect::Enum(enum_value(&schema::ALIGN, &l.align)?),
         (SectionKind::Layout, "opening") => InEffect::Text(l.opening.as_deref()),
         (SectionKind::Layout, "anchor") => InEffect::Enum(enum_value(&schema::ANCHOR, &l.anchor)?),
@@ -307,6 +309,34 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Lintel, "material") => InEffect::Text(rep.lintel.material.as_deref()),
         _ => return None,
     })
+}
+
+/// The courses of the bond `symbol` names, a bond value (`english` in `bond = english`) or a
+/// stdlib bond (`std::bonds::english`), one line each (`course 1: headers, shift 1/4, queen
+/// closer after the quoin header`); none for a bond whose courses are all stretchers.
+pub fn bond_courses(symbol: &Symbol) -> Vec<String> {
+    let name = match symbol {
+        Symbol::EnumValue(_, value) if schema::BOND.value(value.name) == Some(*value) => value.name,
+        Symbol::Reference(r) if r.kind == SectionKind::Pattern && r.file == "std::bonds" => &r.name,
+        _ => return Vec::new(),
+    };
+    super::rules::std_bond_courses(name)
+        .iter()
+        .enumerate()
+        .map(|(i, course)| course_line(i, course))
+        .collect()
+}
+
+fn course_line(index: usize, course: &asmrep::Course) -> String {
+    let lay = match course.lay {
+        asmrep::CourseLay::Stretcher => "stretchers",
+        asmrep::CourseLay::Header => "headers",
+    };
+    let closer = match course.closer {
+        asmrep::Closer::None => "",
+        asmrep::Closer::QueenCloser => ", queen closer after the quoin header",
+    };
+    format!("course {index}: {lay}, shift {}{closer}", ratio(course.shift))
 }
 
 /// What a field written at `key` stands for.
@@ -593,19 +623,27 @@ mod tests {
         assert_eq!(keys, [("pattern", false), ("bond", false)]);
     }
 
+    fn rules_of(bond: &str) -> Analysis {
+        analysis(&format!("asmrep 1\nuse std::formats::NF\nblock {{\n    unit = NF\n}}\npattern = std::bonds::{bond}\nlayout {{\n    align = wall_center\n    anchor = unit_center\n}}\n"))
+    }
+
+    /// But a course's fields, each of which has a value per course, and the collar joint of a
+    /// one-leaf bond.
     #[test]
     fn every_field_but_a_section_has_a_value_in_effect() {
-        let rules = analysis("asmrep 1\nuse std::formats::NF\nblock {\n    unit = NF\n}\npattern = std::bonds::third_running\nlayout {\n    align = wall_center\n    anchor = unit_center\n}\n");
+        let rules = rules_of("third_running");
         let rep = rules.asmrep.as_ref().expect("lowered");
         for field in schema::FIELDS {
             let value = in_effect(rep, field);
-            assert_eq!(
-                value.is_none(),
-                matches!(field.ty, FieldType::Section(_)),
-                "{}",
-                field.name
-            );
+            let none = matches!(field.ty, FieldType::Section(_))
+                || field.section == SectionKind::Course
+                || field.name == "collar_joint";
+            assert_eq!(value.is_none(), none, "{}", field.name);
         }
+        let english = rules_of("english");
+        let collar = SectionKind::Pattern.field("collar_joint").unwrap();
+        let value = in_effect(english.asmrep.as_ref().expect("lowered"), collar);
+        assert_eq!(value.map(|v| v.to_string()).as_deref(), Some("10 mm"));
         let text = |name| {
             in_effect(rep, SectionKind::Pattern.field(name).unwrap())
                 .unwrap()
@@ -701,6 +739,22 @@ mod tests {
             ]
         );
         assert!(unwritten(&self::analysis("pattern {\n    bond = stak\n}\n")).is_empty());
+    }
+
+    #[test]
+    fn a_bond_value_and_a_stdlib_bond_list_their_courses() {
+        let text = "asmrep 1\npattern p {\n    bond = english\n}\npattern q = std::bonds::english\npattern r = std::bonds::running\n";
+        let analysis = analysis(text);
+        let at = |word: &str| text.find(word).unwrap() + 1;
+        let english = [
+            "course 0: stretchers, shift 0",
+            "course 1: headers, shift 1/4, queen closer after the quoin header",
+        ];
+        let courses = |offset| bond_courses(&symbol_at(&analysis, offset).expect("a symbol"));
+        assert_eq!(courses(at("english")), english);
+        assert_eq!(courses(at("english\npattern r")), english);
+        assert!(courses(at("running")).is_empty());
+        assert!(courses(at("bond")).is_empty());
     }
 
     #[test]

@@ -486,6 +486,14 @@ impl<'l> Checker<'l> {
         Some(found)
     }
 
+    /// The definition `std::MODULE::NAME` if it is one of `kind`: where the checker finds a
+    /// default the stdlib holds as data (a named bond's courses). Nothing is reported.
+    pub fn std_definition(&mut self, module: &str, name: &str, kind: SectionKind) -> Option<DefId> {
+        let id = self.load_std(stdlib::module(module)?);
+        let def = (id, *self.modules[id].defs.get(name)?);
+        (self.def_kind(def) == Some(kind)).then_some(def)
+    }
+
     fn first_def(&self, module: ModuleId) -> String {
         self.modules[module]
             .defs

@@ -40,6 +40,12 @@ pub fn rule_file(rules: &AsmRep) -> String {
     line(&mut t, "head_joint", mm(p.head_joint));
     line(&mut t, "bed_joint", mm(p.bed_joint));
     line(&mut t, "overlap", mm(p.overlap));
+    if let Some(collar_joint) = p.collar_joint {
+        line(&mut t, "collar_joint", mm(collar_joint));
+    }
+    for course in &p.courses {
+        t.push_str(&crate::syntax::format::course_section(course, "    "));
+    }
     t.push_str("}\n\nlayout {\n");
     line(&mut t, "align", name(&l.align));
     if let Some(opening) = &l.opening {
@@ -102,6 +108,7 @@ fn quoted(text: &str) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::asmrep::{Closer, Course, CourseLay};
 
     fn paper_rules() -> AsmRep {
         let file = SourceFile::new(
@@ -114,6 +121,29 @@ mod tests {
     #[test]
     fn the_rule_file_of_checked_rules_checks_and_lowers_to_the_same_rules() {
         let rules = paper_rules();
+        let text = rule_file(&rules);
+        let again = analyze(&SourceFile::new("again.asm", text.clone()), &StdlibOnly);
+        assert_eq!(again.asmrep.as_ref(), Some(&rules), "{text}");
+    }
+
+    #[test]
+    fn the_rule_file_of_a_bond_with_courses_lowers_to_the_same_rules() {
+        let mut rules = paper_rules();
+        rules.pattern.bond = crate::asmrep::Bond::Custom;
+        rules.pattern.offset = 0.0;
+        rules.pattern.collar_joint = Some(12.5);
+        rules.pattern.courses = vec![
+            Course {
+                lay: CourseLay::Header,
+                shift: 0.1,
+                closer: Closer::None,
+            },
+            Course {
+                lay: CourseLay::Stretcher,
+                shift: 0.75,
+                closer: Closer::QueenCloser,
+            },
+        ];
         let text = rule_file(&rules);
         let again = analyze(&SourceFile::new("again.asm", text.clone()), &StdlibOnly);
         assert_eq!(again.asmrep.as_ref(), Some(&rules), "{text}");

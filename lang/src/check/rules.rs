@@ -162,14 +162,18 @@ impl Checker<'_> {
             }
             _ => format!("the `{}` does not say its `{field}`", section.kind.name()),
         };
-        // Point at the section's first line, not the whole block.
-        let text = &self.modules[module].text;
-        let line_end = crate::source::find_line_break(&text[section.span.start..section.span.end])
-            .map_or(section.span.end, |i| section.span.start + i);
-        let d = Diagnostic::error(Code::E0301, Span::new(section.span.start, line_end), message)
+        let d = Diagnostic::error(Code::E0301, self.first_line(module, section.span), message)
             .with_hint(format!("add `{field} = …`: {}{choices}", spec.meaning));
         self.emit(module, d);
         false
+    }
+
+    /// The first line of a section's span: a diagnostic points there, not at the whole block.
+    fn first_line(&self, module: ModuleId, span: Span) -> Span {
+        let text = &self.modules[module].text;
+        let line_end =
+            crate::source::find_line_break(&text[span.start..span.end]).map_or(span.end, |i| span.start + i);
+        Span::new(span.start, line_end)
     }
 
     /// Lowers the sections, running every check whose inputs are valid (so one bad value
@@ -193,7 +197,11 @@ impl Checker<'_> {
         let has_align = self.require(module, s.layout, "align");
         let has_anchor = self.require(module, s.layout, "anchor");
         let written_ok = |section: &Evaluated| section.written.iter().all(|w| section.get(w).is_some());
-        has_unit && has_bond && has_align && has_anchor && s.all().into_iter().all(written_ok)
+        let mut courses_ok = true;
+        for course in sections_of(s.pattern, "course") {
+            courses_ok &= self.require(module, course, "lay") && written_ok(course);
+        }
+        has_unit && has_bond && has_align && has_anchor && courses_ok && s.all().into_iter().all(written_ok)
     }
 
     /// Every value, written or by its default; reports the bond's and the layout line's
@@ -212,12 +220,19 @@ impl Checker<'_> {
 
         let bond = enum_of(s.pattern, "bond");
         let offset = match bond {
+            // Written, it is warned of and has no effect: the courses give the shifts.
+            Some(bond) if excludes(bond, "offset") => implied(bond, "offset").and_then(Literal::rational),
             Some(bond) => self.implied_ratio(module, s.pattern, bond, "offset"),
             None => None,
         };
-        let head_joint = length_or(s.pattern, "head_joint");
-        let bed_joint = length_or(s.pattern, "bed_joint");
+        let courses = match bond {
+            Some(bond) => self.courses(module, s.pattern, bond),
+            None => None,
+        };
+        let head_joint = number_or(s.pattern, "head_joint");
+        let bed_joint = number_or(s.pattern, "bed_joint");
         let overlap = share_of_unit_or(s.pattern, "overlap", size);
+        let collar_joint = joint_or(s.pattern, "collar_joint");
         for section in s.all() {
             self.excluded_fields(module, section);
         }
@@ -232,7 +247,7 @@ impl Checker<'_> {
             },
             _ => None,
         };
-        let shift = length_or(s.layout, "shift");
+        let shift = number_or(s.layout, "shift");
         let opening = match s.layout.get("opening") {
             Some(
                 set @ Set {
@@ -255,6 +270,8 @@ impl Checker<'_> {
             head_joint,
             bed_joint,
             overlap,
+            courses,
+            collar_joint,
             align,
             anchor,
             mode,
@@ -265,12 +282,12 @@ impl Checker<'_> {
                 bed_joint_range: joint_range_or(s.gauge, "bed_joint_range", s.pattern),
                 levelling: enum_or(s.gauge, "levelling"),
                 levelling_min: share_of_unit_or(s.gauge, "levelling_min", size),
-                tolerance: length_or(s.gauge, "tolerance"),
+                tolerance: number_or(s.gauge, "tolerance"),
                 top: enum_or(s.gauge, "top"),
             },
             lintel: LintelValues {
                 courses: count_or(s.lintel, "courses"),
-                bearing: length_or(s.lintel, "bearing"),
+                bearing: number_or(s.lintel, "bearing"),
                 material: text_of(s.lintel, "material"),
             },
         }
@@ -388,7 +405,8 @@ impl Checker<'_> {
         else {
             return true;
         };
-        if bond.excludes.iter().any(|(field, _)| *field == "overlap") {
+        // Without an offset the courses' shifts are the compiler's to lay with the overlap.
+        if excludes(bond, "overlap") || excludes(bond, "offset") {
             return true;
         }
         let one = Rational::integer(1);
@@ -547,6 +565,63 @@ impl Checker<'_> {
         self.emit(module, d);
     }
 
+    /// The bond's courses: the `course` sections of the pattern (written or from its base), else
+    /// for a named bond with headers those of its definition `std::bonds::NAME`; reports
+    /// courses a stretcher bond cannot have and a custom bond without them. `None` when they
+    /// are not valid.
+    fn courses(
+        &mut self,
+        module: ModuleId,
+        pattern: &Evaluated,
+        by: &'static EnumValue,
+    ) -> Option<Vec<asmrep::Course>> {
+        let bond: asmrep::Bond = from_name(by.name)?;
+        let first = pattern.get_all("course").next();
+        let bond_set = pattern.get("bond");
+        match first {
+            Some(course) if bond.is_stretcher_only() => {
+                let mut d = Diagnostic::error(
+                    Code::E0314,
+                    self.first_line(module, course.span),
+                    format!("a {} bond has no courses of its own", by.name),
+                )
+                .with_hint(format!(
+                    "{}: {}; a bond of the courses written here is `bond = custom`",
+                    by.name, by.meaning
+                ));
+                if let Some(bond_set) = bond_set {
+                    d = d.with_label(bond_set.span, "the bond is set here");
+                    if !bond_set.inherited {
+                        d = d.with_fix(
+                            "write `bond = custom`",
+                            vec![Edit {
+                                span: bond_set.value_span,
+                                text: "custom".into(),
+                            }],
+                        );
+                    }
+                }
+                self.emit(module, d);
+                None
+            }
+            Some(_) => courses_of(pattern),
+            None if bond.is_stretcher_only() => Some(Vec::new()),
+            None if bond == asmrep::Bond::Custom => {
+                let primary = bond_set.map_or(pattern.span, |set| set.span);
+                let d = Diagnostic::error(Code::E0313, primary, "a custom bond needs its courses")
+                    .with_hint(
+                        "add a `course { lay = … }` section for each course, course 0 first (`lay` is `stretcher` or `header`, with `shift` and `closer` if need be), or name a bond that has its courses: `header`, `english`, `english_cross` or `dutch`",
+                    );
+                self.emit(module, d);
+                None
+            }
+            None => {
+                let def = self.std_definition("bonds", by.name, SectionKind::Pattern)?;
+                courses_of(&self.definition(def)?)
+            }
+        }
+    }
+
     /// A ratio field whose default comes from an enum value, with the value's contradictions.
     fn implied_ratio(
         &mut self,
@@ -661,6 +736,8 @@ struct Values {
     head_joint: Option<Rational>,
     bed_joint: Option<Rational>,
     overlap: Option<Rational>,
+    courses: Option<Vec<asmrep::Course>>,
+    collar_joint: Option<Rational>,
     align: Option<&'static EnumValue>,
     anchor: Option<&'static EnumValue>,
     mode: Option<&'static str>,
@@ -678,7 +755,7 @@ impl Values {
             min: min.to_f64(),
             max: max.to_f64(),
         };
-        let (edge, gauge, lintel) = (self.edge, self.gauge, self.lintel);
+        let (edge, gauge, lintel, courses) = (self.edge, self.gauge, self.lintel, self.courses?);
         Some(AsmRep {
             format: ASMREP_FORMAT.into(),
             length_unit: asmrep::LengthUnit::Millimetre,
@@ -695,8 +772,12 @@ impl Values {
                 head_joint: self.head_joint?.to_f64(),
                 bed_joint: self.bed_joint?.to_f64(),
                 overlap: self.overlap?.to_f64(),
-                courses: Vec::new(),
-                collar_joint: None,
+                collar_joint: if courses.is_empty() {
+                    None
+                } else {
+                    Some(self.collar_joint?.to_f64())
+                },
+                courses,
             },
             layout: asmrep::Layout {
                 align: from_name(self.align?.name)?,
@@ -739,7 +820,7 @@ struct EdgeValues {
 
 fn edge_values(edge: &Evaluated, size: Option<[Rational; 3]>, pattern: &Evaluated) -> EdgeValues {
     let joint_range = joint_range_or(edge, "joint_range", pattern);
-    let slack = match (length_or(pattern, "head_joint"), joint_range) {
+    let slack = match (number_or(pattern, "head_joint"), joint_range) {
         (Some(head), Some((_, max))) => max
             .checked_sub(head)
             .and_then(|d| d.checked_mul(Rational::integer(schema::ABSORB_JOINTS))),
@@ -812,7 +893,7 @@ fn joint_range_or(section: &Evaluated, field: &str, pattern: &Evaluated) -> Opti
     match (given(section, field)?, computed(section, field)) {
         (Some(Typed::Range(a, b)), _) => Some((*a, *b)),
         (None, Computed::AroundJoint { joint, below, above }) => {
-            let joint = length_or(pattern, joint)?;
+            let joint = number_or(pattern, joint)?;
             let min = not_below_zero(joint.checked_sub(below.rational()?)?);
             Some((min, joint.checked_add(above.rational()?)?))
         }
@@ -825,6 +906,51 @@ fn computed(section: &Evaluated, field: &str) -> Computed {
     match section.kind.field(field).map(|f| f.default) {
         Some(DefaultRule::Computed(rule)) => rule,
         _ => unreachable!("the table computes the default of `{field}`"),
+    }
+}
+
+/// The courses of the stdlib bond `std::bonds::NAME`, as a rule file naming it lowers them;
+/// none if it has none (or there is no such bond).
+pub(super) fn std_bond_courses(name: &str) -> Vec<asmrep::Course> {
+    let mut checker = Checker::new(&super::StdlibOnly);
+    checker
+        .std_definition("bonds", name, SectionKind::Pattern)
+        .and_then(|def| courses_of(&checker.definition(def)?))
+        .unwrap_or_default()
+}
+
+/// Whether `value` says that `field` of its section does not apply (`overlap` to a stack bond).
+fn excludes(value: &EnumValue, field: &str) -> bool {
+    value.excludes.iter().any(|(name, _)| *name == field)
+}
+
+/// The sections a repeated field holds (the pattern's `course`s).
+fn sections_of<'s>(section: &'s Evaluated, field: &'s str) -> impl Iterator<Item = &'s Evaluated> + 's {
+    section.get_all(field).filter_map(|set| match &set.value {
+        Typed::Section(inner) => Some(inner.as_ref()),
+        _ => None,
+    })
+}
+
+/// A pattern's `course` sections as the AsmRep's courses, the shifts exact until here.
+fn courses_of(pattern: &Evaluated) -> Option<Vec<asmrep::Course>> {
+    sections_of(pattern, "course")
+        .map(|course| {
+            Some(asmrep::Course {
+                lay: from_name(enum_of(course, "lay")?.name)?,
+                shift: number_or(course, "shift")?.to_f64(),
+                closer: from_name(enum_or(course, "closer")?)?,
+            })
+        })
+        .collect()
+}
+
+/// A length field, or its default: the pattern's joint the table names (`collar_joint`).
+fn joint_or(pattern: &Evaluated, field: &str) -> Option<Rational> {
+    match (given(pattern, field)?, computed(pattern, field)) {
+        (Some(Typed::Length(v)), _) => Some(*v),
+        (None, Computed::Joint(joint)) => number_or(pattern, joint),
+        _ => None,
     }
 }
 
@@ -843,10 +969,10 @@ fn enum_of(section: &Evaluated, field: &str) -> Option<&'static EnumValue> {
     }
 }
 
-/// A length field, or its default from the table.
-fn length_or(section: &Evaluated, field: &str) -> Option<Rational> {
+/// A length or ratio field, or its default from the table.
+fn number_or(section: &Evaluated, field: &str) -> Option<Rational> {
     match given(section, field)? {
-        Some(Typed::Length(v)) => Some(*v),
+        Some(Typed::Length(v) | Typed::Ratio(v)) => Some(*v),
         Some(_) => None,
         None => default_value(section, field)?.rational(),
     }

@@ -25,6 +25,7 @@ identity_eq!(FieldSpec, EnumSpec, EnumValue, SectionSpec);
 pub enum SectionKind {
     Block,
     Pattern,
+    Course,
     Layout,
     Edge,
     Gauge,
@@ -42,6 +43,9 @@ pub struct SectionSpec {
     /// Whether the rules must have it. Only top-level sections may be required; an optional
     /// one left out lowers with the defaults of its fields, as a nested section does.
     pub required: bool,
+    /// Whether it may be written any number of times in its parent, in order: together one
+    /// value, a list (a bond's courses), that an override replaces as a whole.
+    pub repeated: bool,
     pub meaning: &'static str,
 }
 
@@ -52,6 +56,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         json_path: RulePath::Block,
         parent: None,
         required: true,
+        repeated: false,
         meaning: "B: the unit laid — its size (l x w x h) and material",
     },
     SectionSpec {
@@ -60,7 +65,17 @@ pub static SECTIONS: &[SectionSpec] = &[
         json_path: RulePath::Pattern,
         parent: None,
         required: true,
-        meaning: "P: the bond — its type, the course-to-course offset and the joints",
+        repeated: false,
+        meaning: "P: the bond — its type, the course-to-course offset or its courses, and the joints",
+    },
+    SectionSpec {
+        kind: SectionKind::Course,
+        name: "course",
+        json_path: RulePath::PatternCourses,
+        parent: Some(SectionKind::Pattern),
+        required: false,
+        repeated: true,
+        meaning: "one course of the bond, repeated in order from course 0 at the base: what it shows on the face, its shift, how it closes at a stopped end",
     },
     SectionSpec {
         kind: SectionKind::Layout,
@@ -68,6 +83,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         json_path: RulePath::Layout,
         parent: None,
         required: true,
+        repeated: false,
         meaning: "L: the layout line the grid is set out from, the anchor on it, the edge policy and the gauge rod",
     },
     SectionSpec {
@@ -76,6 +92,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         json_path: RulePath::LayoutEdge,
         parent: Some(SectionKind::Layout),
         required: false,
+        repeated: false,
         meaning: "C_edge: what happens at the wall ends, jambs and piers — the shortest cut, the joint tolerance, the remainder absorbed, a pier too narrow to cut",
     },
     SectionSpec {
@@ -84,6 +101,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         json_path: RulePath::LayoutGauge,
         parent: Some(SectionKind::Layout),
         required: false,
+        repeated: false,
         meaning: "the gauge rod: how the course heights meet sills, heads and the wall's top — the bed-joint range, the levelling course, the tolerance, the top",
     },
     SectionSpec {
@@ -92,6 +110,7 @@ pub static SECTIONS: &[SectionSpec] = &[
         json_path: RulePath::Lintel,
         parent: None,
         required: false,
+        repeated: false,
         meaning: "the lintels over the openings — their height in courses, bearing and material; may be left out for the defaults",
     },
 ];
@@ -263,6 +282,8 @@ pub enum Computed {
     /// This, or less if the joint range lets the [`ABSORB_JOINTS`] joints nearest a wall end take
     /// less (`absorb`).
     CappedByJointRange(Literal),
+    /// The pattern's joint of this name (`collar_joint`: the head joint).
+    Joint(&'static str),
 }
 
 impl Computed {
@@ -312,6 +333,7 @@ impl Computed {
             Computed::CappedByJointRange(most) => {
                 format!("{}, or less if the joint range allows less", most.to_asm())
             }
+            Computed::Joint(joint) => format!("the {}", joint.replace('_', " ")),
         }
     }
 }
@@ -379,6 +401,13 @@ pub struct FieldSpec {
     pub drawn_as: &'static str,
 }
 
+impl FieldSpec {
+    /// Whether the field may be written more than once: a repeated section (`course`).
+    pub fn repeats(&self) -> bool {
+        matches!(self.ty, FieldType::Section(kind) if kind.spec().repeated)
+    }
+}
+
 #[derive(Debug)]
 pub struct EnumSpec {
     pub name: &'static str,
@@ -424,6 +453,9 @@ pub struct EnumValue {
     pub discourages: &'static [(&'static str, Literal, &'static str)],
 }
 
+/// Why a stretcher bond has no collar joint.
+const ONE_LEAF: &str = "it is one leaf of stretchers, with no joint between leaves";
+
 pub static BOND: EnumSpec = EnumSpec {
     name: "bond",
     values: &[
@@ -433,10 +465,10 @@ pub static BOND: EnumSpec = EnumSpec {
             drawn_as: "head joints line up from course to course: continuous vertical joint lines run the full height; every course is drawn in the same phase",
             implies: &[("offset", Literal::Ratio(0, 1))],
             fixes: &["offset"],
-            excludes: &[(
-                "overlap",
-                "its head joints line up from course to course by design",
-            )],
+            excludes: &[
+                ("overlap", "its head joints line up from course to course by design"),
+                ("collar_joint", ONE_LEAF),
+            ],
             discourages: &[],
         },
         EnumValue {
@@ -445,12 +477,72 @@ pub static BOND: EnumSpec = EnumSpec {
             drawn_as: "head joints are staggered: each course is shifted against the one below, by half a unit for a half bond (joints of every second course line up), by a third or a quarter for third or quarter bond; the shift is the offset",
             implies: &[("offset", Literal::Ratio(1, 2))],
             fixes: &[],
-            excludes: &[],
+            excludes: &[("collar_joint", ONE_LEAF)],
             discourages: &[(
                 "offset",
                 Literal::Ratio(0, 1),
                 "a running bond with offset 0 lays every course in the same phase, which is a stack bond",
             )],
+        },
+        EnumValue {
+            name: "header",
+            meaning: "headers only: every course shows the ends of units laid across the wall, each course shifted by a quarter brick against the one below (its courses are those of `std::bonds::header`)",
+            drawn_as: "only short header ends on the face, about half a unit long each; the head joints of every second course line up, the courses between are shifted by a quarter of a unit",
+            implies: &[("offset", Literal::Ratio(0, 1))],
+            fixes: &[],
+            excludes: &[(
+                "offset",
+                "each of its courses has its own shift",
+            )],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "english",
+            meaning: "English bond: courses of headers and courses of stretchers alternate; a header course starts with a queen closer after the quoin header (its courses are those of `std::bonds::english`)",
+            drawn_as: "alternate courses of long stretchers and of short header ends; every header sits centred over a stretcher's joint or middle; next to the corner unit of each header course a narrow piece (a queen closer, a quarter unit on the face)",
+            implies: &[("offset", Literal::Ratio(0, 1))],
+            fixes: &[],
+            excludes: &[(
+                "offset",
+                "each of its courses has its own shift",
+            )],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "english_cross",
+            meaning: "English cross bond (St Andrew's): English bond whose stretcher courses are shifted by half a brick every second time, so the joints form crosses (its courses are those of `std::bonds::english_cross`)",
+            drawn_as: "like English bond, alternate header and stretcher courses, but the stretcher courses alternate by half a unit: the head joints draw diagonal lines and cross shapes over four courses",
+            implies: &[("offset", Literal::Ratio(0, 1))],
+            fixes: &[],
+            excludes: &[(
+                "offset",
+                "each of its courses has its own shift",
+            )],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "dutch",
+            meaning: "Dutch bond: English cross bond whose stretcher courses start with a three-quarter bat at a stopped end, without queen closers (its courses are those of `std::bonds::dutch`)",
+            drawn_as: "like English cross bond, alternate header and stretcher courses with a cross pattern, but the stretcher courses begin at a wall end or jamb with a three-quarter unit, and no narrow closers next to the corner headers",
+            implies: &[("offset", Literal::Ratio(0, 1))],
+            fixes: &[],
+            excludes: &[(
+                "offset",
+                "each of its courses has its own shift",
+            )],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "custom",
+            meaning: "a bond of the rule file's own: its courses are given by `course { … }` sections in the pattern, course 0 first",
+            drawn_as: "a bond of courses that is none of the named ones: each course of the repeating group read off the elevation (stretchers or headers, and its shift against the layout line)",
+            implies: &[("offset", Literal::Ratio(0, 1))],
+            fixes: &[],
+            excludes: &[(
+                "offset",
+                "each of its courses has its own shift",
+            )],
+            discourages: &[],
         },
     ],
 };
@@ -618,8 +710,66 @@ pub static TOP: EnumSpec = EnumSpec {
     ],
 };
 
+pub static COURSE_LAY: EnumSpec = EnumSpec {
+    name: "lay",
+    values: &[
+        EnumValue {
+            name: "stretcher",
+            meaning: "stretchers on the face, laid along the wall; the rest of the thickness headers (as many as fit), then stretcher leaves",
+            drawn_as: "a course of long units, their length along the wall",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "header",
+            meaning: "headers on the face, laid across the wall, as many as fit end to end in the thickness, then stretcher leaves",
+            drawn_as: "a course of short unit ends, about half a unit long each",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
+pub static CLOSER: EnumSpec = EnumSpec {
+    name: "closer",
+    values: &[
+        EnumValue {
+            name: "none",
+            meaning: "the course runs to a stopped end as its pattern and the edge policy lay it",
+            drawn_as: "no narrow piece near the corner unit of the course",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "queen_closer",
+            meaning: "the cut that a quarter-brick shift leaves at a stopped end (a queen closer, (w_u − j_h) / 2 on the face) goes after the quoin header, not at the arris",
+            drawn_as: "a narrow piece, a quarter unit on the face, next to the corner header of the course",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
 /// Every enum of the language, for tools that list them.
-pub static ENUMS: &[&EnumSpec] = &[&BOND, &ALIGN, &ANCHOR, &MODE, &NARROW_PIER, &LEVELLING, &TOP];
+pub static ENUMS: &[&EnumSpec] = &[
+    &BOND,
+    &COURSE_LAY,
+    &CLOSER,
+    &ALIGN,
+    &ANCHOR,
+    &MODE,
+    &NARROW_PIER,
+    &LEVELLING,
+    &TOP,
+];
 
 /// How many head joints at a wall end share the remainder that `absorb` lets them take: the
 /// two nearest the end, as in the design's worked example (5 mm → 2.5 mm each). So `absorb`
@@ -714,6 +864,61 @@ pub static FIELDS: &[FieldSpec] = &[
         symbol: "ü",
         meaning: "the least overlap of the units of adjacent courses, measured between the head-joint centres of one course and the next; the default is EN 1996-1-1's (§8.1.4.1), max(0.4 · h_u, 40 mm); for DIN EN 1996/NA (Germany) write max(0.4 · h_u, 45 mm), for TMS 402 a quarter of the unit length; not for a stack bond",
         drawn_as: "the note on the least overlap of the units (\"overlap min. 45 mm\", German \"Überbindemaß\")",
+    },
+    FieldSpec {
+        section: SectionKind::Pattern,
+        name: "collar_joint",
+        ty: FieldType::Length,
+        bounds: Bounds::NonNegative,
+        default: DefaultRule::Computed(Computed::Joint("head_joint")),
+        json_paths: &[RulePath::PatternCollarJoint],
+        symbol: "j_c",
+        meaning: "for a bond with courses: the joint between leaves, and between a header's end and the leaf behind it",
+        drawn_as: "a callout or dimension at the vertical joint inside the wall's thickness, in a section or plan",
+    },
+    FieldSpec {
+        section: SectionKind::Pattern,
+        name: "course",
+        ty: FieldType::Section(SectionKind::Course),
+        bounds: Bounds::Any,
+        default: DefaultRule::Section,
+        json_paths: &[RulePath::PatternCourses],
+        symbol: "",
+        meaning: "one course of the bond, written once per course in order from course 0, the courses repeating up the wall; the first one in an override replaces every course of the base; for `custom` required, for the named bonds with headers those of their `std::bonds` definition unless written, for `stack` and `running` not allowed",
+        drawn_as: "the courses of the bond's repeating group, read off the elevation from the bottom course up",
+    },
+    FieldSpec {
+        section: SectionKind::Course,
+        name: "lay",
+        ty: FieldType::Enum(&COURSE_LAY),
+        bounds: Bounds::Any,
+        default: DefaultRule::Required,
+        json_paths: &[RulePath::PatternCourses],
+        symbol: "",
+        meaning: "what the course shows on the wall's face",
+        drawn_as: "the course in the elevation: long stretchers, or short header ends",
+    },
+    FieldSpec {
+        section: SectionKind::Course,
+        name: "shift",
+        ty: FieldType::Ratio,
+        bounds: Bounds::UnitInterval,
+        default: DefaultRule::Value(Literal::Ratio(0, 1)),
+        json_paths: &[RulePath::PatternCourses],
+        symbol: "",
+        meaning: "the course's shift against the layout line's anchor, as a share of the module l_u + j_h, in [0, 1)",
+        drawn_as: "how far the course's head joints are shifted against the layout line, as a share of a unit plus joint (none, a quarter, a half, three quarters)",
+    },
+    FieldSpec {
+        section: SectionKind::Course,
+        name: "closer",
+        ty: FieldType::Enum(&CLOSER),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("none")),
+        json_paths: &[RulePath::PatternCourses],
+        symbol: "",
+        meaning: "how the course closes at a stopped end (a wall end, a jamb)",
+        drawn_as: "the pieces next to the corner unit of the course: a narrow closer, or none",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -964,6 +1169,22 @@ mod tests {
                 value.name
             );
         }
+        for value in COURSE_LAY.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::CourseLay>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
+        for value in CLOSER.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Closer>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
         for value in ANCHOR.values {
             let json = serde_json::Value::String(value.name.into());
             assert!(
@@ -1012,6 +1233,8 @@ mod tests {
         let defs = &schema["$defs"];
         for (name, spec) in [
             ("Bond", &BOND),
+            ("CourseLay", &COURSE_LAY),
+            ("Closer", &CLOSER),
             ("Align", &ALIGN),
             ("Anchor", &ANCHOR),
             ("Mode", &MODE),
@@ -1074,6 +1297,16 @@ mod tests {
                 assert!(field.is_some_and(|f| f.name == section.name), "{}", section.name);
             }
         }
+    }
+
+    /// A repeated section is a list inside its parent: never at the top level, never required.
+    #[test]
+    fn only_nested_optional_sections_repeat() {
+        for section in SECTIONS.iter().filter(|s| s.repeated) {
+            assert!(section.parent.is_some() && !section.required, "{}", section.name);
+        }
+        let repeated: Vec<&str> = FIELDS.iter().filter(|f| f.repeats()).map(|f| f.name).collect();
+        assert_eq!(repeated, ["course"]);
     }
 
     #[test]

@@ -12,7 +12,7 @@ use super::lexer::Comment;
 use super::number::Rational;
 use super::parser::{parse, LANGUAGE_VERSION};
 use super::tree::*;
-use crate::asmrep::{AsmRep, LengthRange};
+use crate::asmrep::{AsmRep, Course, LengthRange};
 use crate::check::schema::{self, SectionKind};
 use crate::diagnostic::Diagnostic;
 
@@ -385,15 +385,23 @@ pub fn format_asmrep(rep: &AsmRep) -> String {
         text.push_str(&format!("    material = {}\n", quote(material)));
     }
     let p = &rep.pattern;
+    text.push_str(&format!("}}\n\npattern {{\n    bond = {}\n", enum_text(&p.bond)));
+    if !goes_without_saying(rep, "offset", p.offset) {
+        text.push_str(&format!("    offset = {}\n", ratio(p.offset)));
+    }
     text.push_str(&format!(
-        "}}\n\npattern {{\n    bond = {}\n    offset = {}\n    head_joint = {}\n    bed_joint = {}\n",
-        enum_text(&p.bond),
-        ratio(p.offset),
+        "    head_joint = {}\n    bed_joint = {}\n",
         length(p.head_joint),
         length(p.bed_joint)
     ));
-    if !overlap_goes_without_saying(rep) {
+    if !goes_without_saying(rep, "overlap", p.overlap) {
         text.push_str(&format!("    overlap = {}\n", length(p.overlap)));
+    }
+    if let Some(collar_joint) = p.collar_joint {
+        text.push_str(&format!("    collar_joint = {}\n", length(collar_joint)));
+    }
+    for course in &p.courses {
+        text.push_str(&course_section(course, INDENT));
     }
     text.push_str("}\n\n");
     let l = &rep.layout;
@@ -433,19 +441,38 @@ pub fn format_asmrep(rep: &AsmRep) -> String {
     format(&text).unwrap_or(text)
 }
 
-/// Whether the overlap is its default under a bond it does not apply to (a stack bond):
-/// written out, it would be warned of, and left out it lowers to the same value.
-fn overlap_goes_without_saying(rep: &AsmRep) -> bool {
-    let excluded = schema::BOND
-        .value(&enum_text(&rep.pattern.bond))
-        .is_some_and(|bond| bond.excludes.iter().any(|(field, _)| *field == "overlap"));
+/// Whether `field` of the pattern is `value`, what it lowers to unwritten, under a bond it
+/// does not apply to (a stack bond's overlap, an English bond's offset): written out, it would
+/// be warned of.
+fn goes_without_saying(rep: &AsmRep, field: &str, value: f64) -> bool {
+    let Some(bond) = schema::BOND.value(&enum_text(&rep.pattern.bond)) else {
+        return false;
+    };
+    if !bond.excludes.iter().any(|(name, _)| *name == field) {
+        return false;
+    }
     let b = &rep.block;
     let size = [b.length, b.width, b.height].map(Rational::from_f64);
-    let default = match (SectionKind::Pattern.field("overlap").map(|f| f.default), size) {
+    let default = match (SectionKind::Pattern.field(field).map(|f| f.default), size) {
         (Some(schema::DefaultRule::Computed(rule)), [Some(l), Some(w), Some(h)]) => rule.of_unit([l, w, h]),
+        (Some(schema::DefaultRule::FromEnum(_)), _) => bond
+            .implies
+            .iter()
+            .find(|(name, _)| *name == field)
+            .and_then(|(_, literal)| literal.rational()),
         _ => None,
     };
-    excluded && default.is_some_and(|d| d.to_f64() == rep.pattern.overlap)
+    default.is_some_and(|d| d.to_f64() == value)
+}
+
+/// A course of the AsmRep as its `course { … }` section, every field written, at `indent`.
+pub(crate) fn course_section(course: &Course, indent: &str) -> String {
+    format!(
+        "{indent}course {{\n{indent}    lay = {}\n{indent}    shift = {}\n{indent}    closer = {}\n{indent}}}\n",
+        enum_text(&course.lay),
+        ratio(course.shift),
+        enum_text(&course.closer)
+    )
 }
 
 #[cfg(test)]

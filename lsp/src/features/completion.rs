@@ -85,7 +85,7 @@ pub fn completion(document: &Document, offset: usize) -> Vec<CompletionItem> {
                 .flat_map(|value| value.excludes.iter().map(|(name, _)| *name))
                 .collect();
             kind.fields()
-                .filter(|f| !written.contains(&f.name) && !excluded.contains(&f.name))
+                .filter(|f| (f.repeats() || !written.contains(&f.name)) && !excluded.contains(&f.name))
                 .map(field_item)
                 .collect()
         }
@@ -252,7 +252,12 @@ mod tests {
     fn fields_of_the_enclosing_block_not_yet_written() {
         assert_eq!(
             labels("pattern {\n    bond = stack\n    |\n}\n"),
-            ["offset", "head_joint", "bed_joint"]
+            ["offset", "head_joint", "bed_joint", "course"]
+        );
+        // A repeated section is offered again; what a bond excludes is not.
+        assert_eq!(
+            labels("pattern {\n    bond = custom\n    course {\n        lay = header\n    }\n    |\n}\n"),
+            ["head_joint", "bed_joint", "overlap", "collar_joint", "course"]
         );
         assert_eq!(
             labels("layout {\n    edge {\n        min_|\n    }\n}\n"),
@@ -260,15 +265,39 @@ mod tests {
         );
         assert_eq!(
             labels("pattern = std::bonds::running with {\n    he|\n}\n"),
-            ["bond", "offset", "head_joint", "bed_joint", "overlap"]
+            [
+                "bond",
+                "offset",
+                "head_joint",
+                "bed_joint",
+                "overlap",
+                "collar_joint",
+                "course"
+            ]
         );
         assert_eq!(
             labels("pattern = std::bonds::running with { he| }\n"),
-            ["bond", "offset", "head_joint", "bed_joint", "overlap"]
+            [
+                "bond",
+                "offset",
+                "head_joint",
+                "bed_joint",
+                "overlap",
+                "collar_joint",
+                "course"
+            ]
         );
         assert_eq!(
             labels("pattern = std::bonds::running with { bond = | }\n"),
-            ["stack", "running"]
+            [
+                "stack",
+                "running",
+                "header",
+                "english",
+                "english_cross",
+                "dutch",
+                "custom"
+            ]
         );
     }
 
@@ -285,7 +314,18 @@ mod tests {
         let text = "pattern {\n    bond = \n}\n";
         let items = completion(&doc(text), text.find("= ").unwrap() + 2);
         let names: Vec<&str> = items.iter().map(|i| i.label.as_str()).collect();
-        assert_eq!(names, ["stack", "running"]);
+        assert_eq!(
+            names,
+            [
+                "stack",
+                "running",
+                "header",
+                "english",
+                "english_cross",
+                "dutch",
+                "custom"
+            ]
+        );
         let Some(Documentation::MarkupContent(doc)) = &items[1].documentation else {
             panic!("documented")
         };
@@ -304,15 +344,25 @@ mod tests {
         assert!(labels("pattern {\n    offset = 1/2 # |\n}\n").is_empty());
     }
 
+    /// The definitions of `std::bonds`, in order.
+    const BONDS: [&str; 9] = [
+        "stack",
+        "running",
+        "third_running",
+        "quarter_running",
+        "stretcher",
+        "header",
+        "english",
+        "english_cross",
+        "dutch",
+    ];
+
     #[test]
     fn stdlib_names_after_use_std() {
         assert_eq!(labels("use std::|"), ["formats", "bonds"]);
         let formats = labels("use std::formats::|");
         assert_eq!(formats[..3], ["DF", "NF", "2DF"]);
-        assert_eq!(
-            labels("use std::bonds::q|"),
-            ["stack", "running", "third_running", "quarter_running"]
-        );
+        assert_eq!(labels("use std::bonds::q|"), BONDS);
     }
 
     #[test]
@@ -329,9 +379,6 @@ mod tests {
             presets.contains(&"std::bonds::running".to_string()),
             "{presets:?}"
         );
-        assert_eq!(
-            labels("pattern = std::bonds::|"),
-            ["stack", "running", "third_running", "quarter_running"]
-        );
+        assert_eq!(labels("pattern = std::bonds::|"), BONDS);
     }
 }

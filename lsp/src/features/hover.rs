@@ -32,7 +32,9 @@ pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: En
         }
         doc
     };
-    let (span, markdown) = match query::symbol_at(analysis, offset)? {
+    let symbol = query::symbol_at(analysis, offset)?;
+    let courses = query::bond_courses(&symbol);
+    let (span, mut markdown) = match symbol {
         Symbol::Field(span, field) => {
             let symbol = if field.symbol.is_empty() {
                 String::new()
@@ -65,10 +67,16 @@ pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: En
         Symbol::EnumValue(span, value) => {
             let mut text = format!("**{}**: {}", value.name, value.meaning);
             for (field, literal) in value.implies {
-                text.push_str(&format!(
-                    "\n\nimplies `{field} = {}` unless written",
-                    literal.to_asm()
-                ));
+                match value.excludes.iter().find(|(name, _)| name == field) {
+                    Some((_, why)) => text.push_str(&format!(
+                        "\n\n`{field}` does not apply ({why}): it is {}",
+                        literal.to_asm()
+                    )),
+                    None => text.push_str(&format!(
+                        "\n\nimplies `{field} = {}` unless written",
+                        literal.to_asm()
+                    )),
+                }
             }
             (span, text)
         }
@@ -103,6 +111,12 @@ pub fn hover(document: &Document, offset: usize, files: &dyn Files, encoding: En
             (value.span, format!("= {}", length(mm.to_f64())))
         }
     };
+    if !courses.is_empty() {
+        markdown.push_str("\n\ncourses:\n");
+        for line in courses {
+            markdown.push_str(&format!("\n* {line}"));
+        }
+    }
     let map = PositionMap::new(document.text(), &document.line_index, encoding);
     Some(Hover {
         contents: HoverContents::Markup(MarkupContent {
@@ -162,6 +176,20 @@ mod tests {
         assert!(text.contains("size = 240 mm x 115 mm x 71 mm"), "{text}");
         let preset = hover_text(RULES, "running", 0);
         assert!(preset.contains("Running bond, half bond"), "{preset}");
+    }
+
+    #[test]
+    fn a_bond_lists_its_courses() {
+        let text = "asmrep 1\npattern p {\n    bond = english\n}\npattern q = std::bonds::english\n";
+        for nth in [0, 1] {
+            let hover = hover_text(text, "english", nth);
+            assert!(
+                hover.contains("* course 0: stretchers, shift 0\n* course 1: headers, shift 1/4, queen closer after the quoin header"),
+                "{hover}"
+            );
+        }
+        let value = hover_text(text, "english", 0);
+        assert!(value.contains("`offset` does not apply"), "{value}");
     }
 
     #[test]
