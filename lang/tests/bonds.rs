@@ -1,0 +1,283 @@
+//! The bonds' definitions, stated as a mason would check them on the golden walls
+//! (`tests/compile/bond_*`): not their snapshots, but what makes each bond the bond it is.
+
+mod support;
+
+use asmrep::asmrep::{CourseLay, RuleSpans};
+use asmrep::compile::Cut;
+use asmrep::pipeline::Inputs;
+use asmrep::spec::{SpecCourseKind, SpecKind, SpecUnit, TaskSpec};
+use std::collections::BTreeMap;
+use std::path::Path;
+
+const TOL: f64 = 0.01;
+
+/// The spec of the golden case `name`, compiled as `asmc compile` does.
+fn compiled(name: &str) -> TaskSpec {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/compile")
+        .join(name);
+    let (file, analysis) = support::analyze_file(&dir.join("rules.asm"));
+    let rules = analysis
+        .asmrep
+        .unwrap_or_else(|| panic!("{name}: {:?}", analysis.diagnostics));
+    let model = std::fs::read(dir.join("elem.json")).expect("a case has elem.json");
+    let walls = asmrep::elem::from_json(&String::from_utf8_lossy(&model))
+        .expect("the case's model reads")
+        .walls;
+    let spans = RuleSpans::default();
+    let inputs = Inputs::new(&rules, &spans, &file, "elem.json", &model);
+    let wall = inputs.compile(&walls[0]);
+    let spec = wall
+        .spec()
+        .unwrap_or_else(|| panic!("{name}: {:?}", wall.diagnostics));
+    serde_json::from_slice(&spec.to_vec()).expect("the spec parses")
+}
+
+/// A unit's extent in wall-local mm.
+fn x(u: &SpecUnit) -> [f64; 2] {
+    [u.local.x_min * 1000.0, u.local.x_max * 1000.0]
+}
+
+fn y(u: &SpecUnit) -> [f64; 2] {
+    [u.local.y_min * 1000.0, u.local.y_max * 1000.0]
+}
+
+/// The units of each course that show on a face (`front`: y = 0, else the back), by x.
+fn face(spec: &TaskSpec, front: bool) -> BTreeMap<u32, Vec<&SpecUnit>> {
+    let thickness = spec.wall.thickness * 1000.0;
+    let mut courses: BTreeMap<u32, Vec<&SpecUnit>> = BTreeMap::new();
+    for u in &spec.units {
+        let on = if front {
+            y(u)[0].abs() < TOL
+        } else {
+            (y(u)[1] - thickness).abs() < TOL
+        };
+        if on {
+            courses.entry(u.course).or_default().push(u);
+        }
+    }
+    for units in courses.values_mut() {
+        units.sort_by(|a, b| x(a)[0].total_cmp(&x(b)[0]));
+    }
+    courses
+}
+
+/// The head-joint centres of a face course: between units a joint apart.
+fn joints(units: &[&SpecUnit], joint_max: f64) -> Vec<f64> {
+    units
+        .windows(2)
+        .filter(|p| x(p[1])[0] - x(p[0])[1] <= joint_max + TOL)
+        .map(|p| (x(p[0])[1] + x(p[1])[0]) / 2.0)
+        .collect()
+}
+
+/// The quoins of a face course: each unit at a wall's end or a jamb (not at a lintel's end: a
+/// lintel reaches out to the pattern's joint, so the unit beside it is whole), with the unit
+/// next to it.
+fn quoins<'s>(units: &[&'s SpecUnit], joint_max: f64) -> Vec<(&'s SpecUnit, &'s SpecUnit)> {
+    let joint = |a: &SpecUnit, b: &SpecUnit| x(b)[0] - x(a)[1] <= joint_max + TOL;
+    let n = units.len();
+    let mut quoins = Vec::new();
+    for i in 0..n {
+        if units[i].kind == SpecKind::Lintel {
+            continue;
+        }
+        if (i == 0 || !joint(units[i - 1], units[i])) && i + 1 < n && joint(units[i], units[i + 1]) {
+            quoins.push((units[i], units[i + 1]));
+        }
+        if (i + 1 == n || !joint(units[i], units[i + 1])) && i > 0 && joint(units[i - 1], units[i]) {
+            quoins.push((units[i], units[i - 1]));
+        }
+    }
+    quoins
+}
+
+/// Whether course `c` is of units of the nominal height (the levelling courses' are cut).
+fn regular(spec: &TaskSpec, c: u32) -> bool {
+    spec.courses[c as usize].kind == SpecCourseKind::Regular
+}
+
+fn lay(spec: &TaskSpec, course: u32) -> CourseLay {
+    let courses = &spec.asmrep.pattern.courses;
+    courses[course as usize % courses.len()].lay
+}
+
+fn is_whole_header(u: &SpecUnit) -> bool {
+    u.kind == SpecKind::Whole && (x(u)[1] - x(u)[0] - 115.0).abs() < TOL
+}
+
+const ONE_BRICK_BONDS: [&str; 5] = [
+    "bond_english_one_brick_window_column",
+    "bond_english_cross_one_brick_window_column",
+    "bond_dutch_one_brick_window_column",
+    "bond_header_one_brick_window_column",
+    "bond_custom_garden_wall",
+];
+
+#[test]
+fn both_faces_keep_the_overlap_in_every_bond() {
+    for name in ONE_BRICK_BONDS {
+        let spec = compiled(name);
+        let (overlap, joint_max) = (
+            spec.asmrep.pattern.overlap,
+            spec.asmrep.layout.edge.joint_range.max,
+        );
+        for front in [true, false] {
+            let courses = face(&spec, front);
+            let joints: Vec<Vec<f64>> = courses.values().map(|u| joints(u, joint_max)).collect();
+            for (c, pair) in joints.windows(2).enumerate() {
+                for &a in &pair[1] {
+                    for &b in &pair[0] {
+                        assert!(
+                            (a - b).abs() >= overlap - TOL,
+                            "{name}, {} face: joints at {b} (course {c}) and {a} (course {}) are closer than {overlap}",
+                            if front { "front" } else { "back" },
+                            c + 1
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// In every header course each quoin is a whole header with a queen closer next to it, or,
+/// where the joint behind that header would be a straight joint with the course below (a jamb
+/// over English cross bond's shifted stretcher course), the queen closer itself at the arris.
+#[test]
+fn a_queen_closer_follows_every_quoin_header_in_english_bond() {
+    for (name, at_arris_allowed) in [
+        ("bond_english_one_brick_window_column", false),
+        ("bond_english_cross_one_brick_window_column", true),
+    ] {
+        let spec = compiled(name);
+        let (joint_max, overlap) = (spec.asmrep.layout.edge.joint_range.max, spec.asmrep.pattern.overlap);
+        let courses = face(&spec, true);
+        let (mut headers, mut at_arris) = (0, 0);
+        for (&c, units) in &courses {
+            if lay(&spec, c) != CourseLay::Header || !regular(&spec, c) {
+                continue;
+            }
+            let below = joints(&courses[&(c - 1)], joint_max);
+            for (quoin, next) in quoins(units, joint_max) {
+                if is_whole_header(quoin) {
+                    assert_eq!(next.cut, Some(Cut::QueenCloser), "{name}: {} after the quoin header", next.id);
+                    assert!((x(next)[1] - x(next)[0] - 52.5).abs() < TOL, "{name}: {}", next.id);
+                    headers += 1;
+                    continue;
+                }
+                assert_eq!(quoin.cut, Some(Cut::QueenCloser), "{name}: {} at a quoin", quoin.id);
+                assert!(at_arris_allowed, "{name}: {} is a queen closer at the arris", quoin.id);
+                // Where the joint behind a quoin header would be.
+                let arris = if x(quoin)[0] < x(next)[0] { x(quoin)[0] } else { x(quoin)[1] };
+                let behind = if arris == x(quoin)[0] { arris + 120.0 } else { arris - 120.0 };
+                assert!(
+                    below.iter().any(|&j| (j - behind).abs() < overlap),
+                    "{name}: {} is at the arris, but a quoin header would have kept the overlap",
+                    quoin.id
+                );
+                at_arris += 1;
+            }
+        }
+        assert!(headers > 20 && at_arris <= headers / 4, "{name}: {headers} quoin headers, {at_arris} closers at the arris");
+    }
+}
+
+#[test]
+fn english_cross_stretcher_courses_alternate_by_half_a_brick() {
+    let spec = compiled("bond_english_cross_one_brick_window_column");
+    let joint_max = spec.asmrep.layout.edge.joint_range.max;
+    let courses = face(&spec, true);
+    // The joints' phase in the brick module, each stretcher course under the window's sill:
+    // that of all its joints but those beside a header at a quoin.
+    let phase = |c: u32| {
+        let joints = joints(&courses[&c], joint_max);
+        let phases: Vec<f64> = joints.iter().map(|j| j.rem_euclid(250.0)).collect();
+        let inner = &phases[2..phases.len() - 2];
+        assert!(inner.windows(2).all(|p| (p[0] - p[1]).abs() < TOL), "course {c}: {phases:?}");
+        inner[0]
+    };
+    for c in (0..8).filter(|c| lay(&spec, *c) == CourseLay::Stretcher) {
+        let (this, next) = (phase(c), phase(c + 4));
+        assert!(
+            (this - next).abs() < TOL,
+            "courses {c} and {}: the bond repeats every 4",
+            c + 4
+        );
+        let apart = (phase(c + 2) - this).rem_euclid(250.0);
+        assert!(
+            (apart - 125.0).abs() < TOL,
+            "courses {c} and {}: {apart} mm apart",
+            c + 2
+        );
+    }
+}
+
+#[test]
+fn dutch_stretcher_courses_start_with_a_three_quarter_bat_at_the_column() {
+    let spec = compiled("bond_dutch_one_brick_window_column");
+    // Laid towards −x from the layout line, 10 mm off the column's face.
+    let laid_to = spec.wall.layout_line_x * 1000.0;
+    assert!(spec
+        .wall
+        .reference_face_x
+        .is_some_and(|f| (f * 1000.0 - laid_to - 10.0).abs() < TOL));
+    for (&c, units) in face(&spec, true).iter().filter(|(&c, _)| regular(&spec, c)) {
+        let last = units.last().expect("a course has units");
+        assert!(
+            (x(last)[1] - laid_to).abs() < TOL,
+            "course {c} ends at the column"
+        );
+        if lay(&spec, c) == CourseLay::Stretcher {
+            assert_eq!(last.cut, Some(Cut::ThreeQuarterBat), "course {c}: {}", last.id);
+        } else {
+            assert!(is_whole_header(last), "course {c}: {}", last.id);
+        }
+    }
+}
+
+/// The most consecutive courses in which two rows of units lie side by side over the same x:
+/// a collar joint running up the wall.
+fn longest_collar_joint(spec: &TaskSpec) -> usize {
+    let thickness = spec.wall.thickness * 1000.0;
+    let with_collar: BTreeMap<u32, bool> =
+        spec.units
+            .iter()
+            .filter(|u| u.kind != SpecKind::Lintel)
+            .fold(BTreeMap::new(), |mut m, u| {
+                *m.entry(u.course).or_default() |= y(u)[1] - y(u)[0] < thickness - TOL;
+                m
+            });
+    let (mut longest, mut run) = (0, 0);
+    for collar in with_collar.values() {
+        run = if *collar { run + 1 } else { 0 };
+        longest = longest.max(run);
+    }
+    longest
+}
+
+#[test]
+fn no_collar_joint_runs_through_more_courses_than_the_bond_allows() {
+    // English bond ties the leaves every second course; garden wall bond every fourth.
+    for (name, allowed) in [
+        ("bond_english_one_brick_window_column", 1),
+        ("bond_english_cross_one_brick_window_column", 1),
+        ("bond_dutch_one_brick_window_column", 1),
+        ("bond_header_one_brick_window_column", 0),
+        ("bond_custom_garden_wall", 3),
+    ] {
+        assert_eq!(longest_collar_joint(&compiled(name)), allowed, "{name}");
+    }
+}
+
+#[test]
+fn stretcher_bond_from_the_stdlib_is_running_bond() {
+    let stretcher = compiled("bond_stretcher_shipped_wall");
+    assert!(stretcher
+        .units
+        .iter()
+        .all(|u| (y(u)[1] - y(u)[0] - 115.0).abs() < TOL || u.kind == SpecKind::Lintel));
+    assert_eq!(stretcher.asmrep.pattern.offset, 0.5);
+    assert!(stretcher.asmrep.pattern.courses.is_empty());
+}
