@@ -173,7 +173,7 @@ codes! {
         E0605: "a unit lies in an opening",
         E0606: "a unit's size, position or orientation does not match its box and the wall",
         E0607: "a unit that does not match the unit size (too long, wrong width or height, whole but cut)",
-        E0608: "a cut unit is a sliver, shorter than `min_cut`",
+        E0608: "a cut unit is a sliver, shorter than `min_cut` (a closer: than the queen closer, where that is less)",
         E0609: "a course off the gauge: its units at different heights, a bed joint outside `bed_joint_range`, or courses the wall cannot hold",
         E0610: "units overlap in a course",
         E0611: "a gap that could hold a unit, or is not what its kind allows",
@@ -196,6 +196,8 @@ codes! {
         E0628: "a unit bears on less than half its length",
         E0629: "a unit over an opening does not rest on a lintel",
         E0630: "the rules the spec carries do not check (a negative joint, a range upside down): no rule file gives them",
+        E0631: "a collar joint (between the leaves of a wall) runs through more courses than the bond's courses allow: the leaves are not bonded",
+        E0632: "a closer (a header cut along the wall) away from a stopped end, or shorter than a queen closer",
     }
     stage "formalization", "07" {
         E0701: "the model's answer is not valid JSON",

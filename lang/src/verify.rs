@@ -30,7 +30,9 @@ const TOL: f64 = TOLERANCE_MM;
 const DIRECTION_TOL: f64 = 1e-6;
 const POSITION_TOL_MM: f64 = 0.005;
 
-/// What the spec adds up to, in m² of wall face.
+/// What the spec adds up to, in m² of wall face. In a course of several rows (the leaves of a
+/// one-brick wall) each row partitions the face: its units, joints and openings count by their
+/// share of the course's rows, so that the areas still add up to the face.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Summary {
     pub units: usize,
@@ -133,6 +135,29 @@ fn close(a: [f64; 3], b: [f64; 3], tol: f64) -> bool {
     a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol)
 }
 
+/// How a unit lies in the wall.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Facing {
+    /// Its length along the wall (a lintel lies so too).
+    Stretcher,
+    /// Its length across the wall: along the wall it shows its width.
+    Header,
+}
+
+/// The unit's facing from its pose: its own x axis along the wall or across it; `None` when
+/// it is neither.
+fn facing(spec: &TaskSpec, u: &SpecUnit) -> Option<Facing> {
+    let own_x = rotate(u.orientation, [1.0, 0.0, 0.0]);
+    let parallel = |a: [f64; 3]| close(own_x, a, DIRECTION_TOL) || close(own_x, a.map(|c| -c), DIRECTION_TOL);
+    if parallel(spec.wall.x_axis) {
+        Some(Facing::Stretcher)
+    } else if parallel(spec.wall.y_axis) {
+        Some(Facing::Header)
+    } else {
+        None
+    }
+}
+
 pub fn verify(spec: &TaskSpec) -> Report {
     verify_with(spec, &MasonryRules::new(&spec.asmrep))
 }
@@ -155,6 +180,8 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
         joints.push(partition(spec, rules, course, &gaps[course.index], &mut report));
     }
     masonry::straight_joints(rules, &joints, &mut report);
+    masonry::collar_joints(spec, rules, &courses, &mut report);
+    masonry::closers(spec, rules, &courses, &mut report);
     masonry::vertical_gaps(spec, rules, &bands, &mut report);
     masonry::lintels(spec, rules, &bands, &mut report);
     area_balance(spec, &bands, &mut report);
@@ -303,19 +330,19 @@ fn outside_openings(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
 fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     let w = &spec.wall;
     let id = &u.id;
-    // The unit's own x axis tells a stretcher (along the wall) from a header (across it).
-    let q = u.orientation;
-    let own_x = rotate(q, [1.0, 0.0, 0.0]);
-    let along = close(own_x, w.x_axis, DIRECTION_TOL) || close(own_x, w.x_axis.map(|c| -c), DIRECTION_TOL);
-    let across = close(own_x, w.y_axis, DIRECTION_TOL) || close(own_x, w.y_axis.map(|c| -c), DIRECTION_TOL);
-    if (!along && !across) || !close(rotate(q, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
+    let facing = facing(spec, u);
+    if facing.is_none() || !close(rotate(u.orientation, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
         r.fail(
             Code::E0606,
             format_args!("unit {id} is not oriented along or across the wall, upright"),
         );
     }
     let dims = [b.x[1] - b.x[0], b.y[1] - b.y[0], b.z[1] - b.z[0]];
-    let expected_size = if across { [dims[1], dims[0], dims[2]] } else { dims };
+    let expected_size = if facing == Some(Facing::Header) {
+        [dims[1], dims[0], dims[2]]
+    } else {
+        dims
+    };
     if !close(u.size.map(mm), expected_size, TOL) {
         r.fail(
             Code::E0606,
@@ -351,7 +378,9 @@ fn filled_pier(spec: &TaskSpec, rules: &MasonryRules, u: &SpecUnit) -> bool {
 }
 
 /// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length;
-/// as high as the unit, or lower in a levelling course (whose band [`courses`] checks).
+/// as high as the unit, or lower in a levelling course (whose band [`courses`] checks). A header
+/// is cut along the wall only (a closer: its full length across the wall), and `min_cut` gives
+/// way to the queen closer where that is shorter.
 fn against_the_unit_size(
     spec: &TaskSpec,
     masonry_rules: &MasonryRules,
@@ -363,6 +392,14 @@ fn against_the_unit_size(
     let id = &u.id;
     let size = u.size.map(mm);
     let block = &rules.block;
+    let header = facing(spec, u) == Some(Facing::Header);
+    // What is cut along the wall: a stretcher's length, a header's width.
+    let (along, nominal, least) = if header {
+        let least = rules.layout.edge.min_cut.min(masonry_rules.queen_closer);
+        (size[1], block.width, least)
+    } else {
+        (size[0], block.length, rules.layout.edge.min_cut)
+    };
     if size[0] > block.length + TOL {
         r.fail(
             Code::E0607,
@@ -379,11 +416,29 @@ fn against_the_unit_size(
     } else {
         (size[2] - block.height).abs() <= TOL
     };
-    if (size[1] - block.width).abs() > TOL || !height_ok {
+    if header && size[1] > block.width + TOL {
         r.fail(
             Code::E0607,
             format_args!(
-                "unit {id} is not as wide as the unit, or neither as high as it nor a levelling course's cut of at least {}",
+                "unit {id} is a header {} along the wall, wider than the unit ({})",
+                in_message(size[1]),
+                in_message(block.width)
+            ),
+        );
+    }
+    let (across_ok, across) = if header {
+        (
+            (size[0] - block.length).abs() <= TOL,
+            "a header not as long as the unit across the wall",
+        )
+    } else {
+        ((size[1] - block.width).abs() <= TOL, "not as wide as the unit")
+    };
+    if !across_ok || !height_ok {
+        r.fail(
+            Code::E0607,
+            format_args!(
+                "unit {id} is {across}, or neither as high as it nor a levelling course's cut of at least {}",
                 in_message(rules.layout.gauge.levelling_min)
             ),
         );
@@ -394,21 +449,27 @@ fn against_the_unit_size(
             format_args!("unit {id} lists openings but is not a lintel"),
         );
     }
-    let whole = (size[0] - block.length).abs() <= TOL;
+    let whole = (along - nominal).abs() <= TOL;
     match u.kind {
         SpecKind::Whole if !whole => r.fail(
             Code::E0607,
-            format_args!("unit {id} is called whole but is {} long", in_message(size[0])),
+            format_args!("unit {id} is called whole but is {} long", in_message(along)),
         ),
-        SpecKind::Cut
-            if size[0] < rules.layout.edge.min_cut - TOL && !filled_pier(spec, masonry_rules, u) =>
-        {
+        SpecKind::Cut if along < least - TOL && !filled_pier(spec, masonry_rules, u) => {
+            let rule = if header {
+                format!(
+                    "the lesser of min_cut {} and a queen closer {}",
+                    in_message(rules.layout.edge.min_cut),
+                    in_message(masonry_rules.queen_closer)
+                )
+            } else {
+                format!("min_cut {}", in_message(least))
+            };
             r.fail(
                 Code::E0608,
                 format_args!(
-                    "unit {id} is a sliver: {}, shorter than min_cut {}",
-                    in_message(size[0]),
-                    in_message(rules.layout.edge.min_cut)
+                    "unit {id} is a sliver: {}, shorter than {rule}",
+                    in_message(along)
                 ),
             )
         }
@@ -477,11 +538,76 @@ fn bands(spec: &TaskSpec, r: &mut Report) -> Vec<Band> {
     bands
 }
 
-/// What lies in one course band: its units and the lintels reaching into it, by x.
+/// What lies in one course band: its units and the lintels reaching into it, by x, and the
+/// same in rows across the thickness.
 struct CourseUnits {
     index: usize,
     band: Band,
     members: Vec<usize>,
+    /// By y; at least one (a course with no units is one row of openings and gaps).
+    rows: Vec<Row>,
+}
+
+/// One row of a course across the wall's thickness (a leaf): the units whose y-extent is the
+/// row's, by x, and those through it (a header, a lintel), which are in every row they span.
+struct Row {
+    y: [f64; 2],
+    members: Vec<usize>,
+}
+
+impl CourseUnits {
+    /// The share of the face each row stands for.
+    fn row_weight(&self) -> f64 {
+        1.0 / self.rows.len() as f64
+    }
+
+    /// Where the course's failures are: `course 3`, and the row's y when it has several.
+    fn at(&self, row: &Row) -> String {
+        if self.rows.len() == 1 {
+            format!("course {}", self.index)
+        } else {
+            format!(
+                "course {} (the row at y = {} .. {} mm)",
+                self.index,
+                figure_in_message(row.y[0]),
+                figure_in_message(row.y[1])
+            )
+        }
+    }
+}
+
+/// The rows of a course: the least y-extents of its units (those holding no other), each with
+/// the units that reach into it.
+fn rows(spec: &TaskSpec, members: &[usize]) -> Vec<Row> {
+    let same = |a: [f64; 2], b: [f64; 2]| (a[0] - b[0]).abs() <= TOL && (a[1] - b[1]).abs() <= TOL;
+    let mut extents: Vec<[f64; 2]> = members.iter().map(|&i| local_box(&spec.units[i]).y).collect();
+    extents.sort_by(|a, b| a[0].total_cmp(&b[0]).then(a[1].total_cmp(&b[1])));
+    extents.dedup_by(|a, b| same(*a, *b));
+    let holds = |outer: [f64; 2], inner: [f64; 2]| {
+        !same(outer, inner) && inner[0] >= outer[0] - TOL && inner[1] <= outer[1] + TOL
+    };
+    let least: Vec<[f64; 2]> = extents
+        .iter()
+        .copied()
+        .filter(|&e| !extents.iter().any(|&inner| holds(e, inner)))
+        .collect();
+    if least.is_empty() {
+        return vec![Row {
+            y: [0.0, mm(spec.wall.thickness)],
+            members: Vec::new(),
+        }];
+    }
+    least
+        .into_iter()
+        .map(|y| Row {
+            y,
+            members: members
+                .iter()
+                .copied()
+                .filter(|&i| overlap(local_box(&spec.units[i]).y, y) > TOL)
+                .collect(),
+        })
+        .collect()
 }
 
 /// The courses a lintel in course `course` covers: from its own up to the one its top is at.
@@ -505,8 +631,10 @@ fn courses(spec: &TaskSpec, bands: &[Band], r: &mut Report) -> Vec<CourseUnits> 
             index,
             band,
             members: Vec::new(),
+            rows: Vec::new(),
         })
         .collect();
+    let mut placed = Vec::with_capacity(spec.units.len());
     for (i, u) in spec.units.iter().enumerate() {
         let c = u.course as usize;
         let Some(band) = bands.get(c) else {
@@ -545,13 +673,22 @@ fn courses(spec: &TaskSpec, bands: &[Band], r: &mut Report) -> Vec<CourseUnits> 
         };
         for k in reach {
             out[k].members.push(i);
-            r.summary.unit_area += (b.x[1] - b.x[0]).max(0.0) * bands[k].height() / 1e6;
+            placed.push((i, k));
         }
     }
     for course in out.iter_mut() {
         course
             .members
             .sort_by(|&a, &b| spec.units[a].local.x_min.total_cmp(&spec.units[b].local.x_min));
+        course.rows = rows(spec, &course.members);
+    }
+    // A unit's face, by the share of its course's rows it lies in.
+    for (i, k) in placed {
+        let b = local_box(&spec.units[i]);
+        let course = &out[k];
+        let spanned = course.rows.iter().filter(|row| overlap(b.y, row.y) > TOL).count();
+        r.summary.unit_area +=
+            (b.x[1] - b.x[0]).max(0.0) * bands[k].height() / 1e6 * (spanned as f64 * course.row_weight());
     }
     out
 }
@@ -613,31 +750,39 @@ enum Piece {
 /// A piece from `x0` to `x1`, mm along the wall.
 type Stretch = (f64, f64, Piece);
 
-/// Along each course, [0, L] must be exactly units, head joints (between two units, inside
-/// J_range), openings (where they meet the course) and the declared gaps. Returns the centres of
-/// the course's head joints, by x.
+/// Along each row of each course, [0, L] must be exactly units, head joints (between two units,
+/// inside J_range), openings (where they meet the course) and the declared gaps (which hold for
+/// the whole course). Returns the centres of the head joints of each row, by x.
 fn partition(
     spec: &TaskSpec,
     rules: &MasonryRules,
     course: &CourseUnits,
     gaps: &[&SpecGap],
     r: &mut Report,
-) -> Vec<f64> {
-    let mut pieces = units_and_openings(spec, course);
+) -> Vec<Vec<f64>> {
+    let mut gap_pieces = Vec::with_capacity(gaps.len());
     for (g, gap) in gaps.iter().enumerate() {
         gap_kind_allows(spec, rules, course, gap, r);
-        pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
+        gap_pieces.push((mm(gap.x_min), mm(gap.x_max), Piece::Gap(g)));
         r.summary.gap_area += (gap.x_max - gap.x_min) * course.band.height() / 1000.0;
     }
-    pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
-    let merged = merge_openings(pieces);
-    walk_course(spec, course, &merged, r)
+    course
+        .rows
+        .iter()
+        .map(|row| {
+            let mut pieces = units_and_openings(spec, course, row);
+            pieces.extend_from_slice(&gap_pieces);
+            pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+            let merged = merge_openings(pieces);
+            walk_course(spec, course, row, &merged, r)
+        })
+        .collect()
 }
 
-/// The course's units, and the openings where they cut it (clipped to the wall).
-fn units_and_openings(spec: &TaskSpec, course: &CourseUnits) -> Vec<Stretch> {
+/// The row's units, and the openings where they cut the course (clipped to the wall).
+fn units_and_openings(spec: &TaskSpec, course: &CourseUnits, row: &Row) -> Vec<Stretch> {
     let length = mm(spec.wall.length);
-    let mut pieces: Vec<Stretch> = course
+    let mut pieces: Vec<Stretch> = row
         .members
         .iter()
         .map(|&i| {
@@ -723,15 +868,21 @@ fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64) -> bool {
     unit_and_end && space > TOL && space <= joint_max + TOL
 }
 
-/// Walks the course from 0 to L: between two units a head joint in range, elsewhere nothing
-/// left empty or covered twice, and all of it adding up to the wall's length. Returns the
-/// centres of the head joints.
-fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mut Report) -> Vec<f64> {
+/// Walks a row of the course from 0 to L: between two units a head joint in range, elsewhere
+/// nothing left empty or covered twice, and all of it adding up to the wall's length. Returns
+/// the centres of the head joints.
+fn walk_course(
+    spec: &TaskSpec,
+    course: &CourseUnits,
+    row: &Row,
+    merged: &[Stretch],
+    r: &mut Report,
+) -> Vec<f64> {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;
     let length = mm(spec.wall.length);
-    let (index, band_height) = (course.index, course.band.height());
-    let mut joints = Vec::with_capacity(course.members.len());
+    let (at, face_height) = (course.at(row), course.band.height() * course.row_weight());
+    let mut joints = Vec::with_capacity(row.members.len());
     // The wall's start is a stopped end, like a jamb.
     let mut cursor = (0.0, Some(Piece::Opening));
     let mut covered = 0.0;
@@ -752,33 +903,33 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
                         ),
                     );
                 }
-                r.summary.joint_area += space * band_height / 1e6;
+                r.summary.joint_area += space * face_height / 1e6;
                 covered += space;
                 joints.push((cursor.0 + x0) / 2.0);
             }
             // A unit a little shorter than its pier: the rest is mortar at the stopped end,
             // no wider than a head joint may be.
             (Some(a), b) if is_end_joint(a, b, space, range.max) => {
-                r.summary.joint_area += space * band_height / 1e6;
+                r.summary.joint_area += space * face_height / 1e6;
                 covered += space;
             }
             _ if space > TOL => r.fail(
                 Code::E0613,
                 format_args!(
-                    "course {index}: x = {} .. {} mm is empty and not declared as a gap",
+                    "{at}: x = {} .. {} mm is empty and not declared as a gap",
                     figure_in_message(cursor.0),
                     figure_in_message(x0)
                 ),
             ),
             _ if space < -TOL => r.fail(
                 Code::E0610,
-                format_args!("course {index}: something overlaps at x = {}", in_message(x0)),
+                format_args!("{at}: something overlaps at x = {}", in_message(x0)),
             ),
             _ => {}
         }
         covered += x1 - x0.max(cursor.0);
         if piece == Piece::Opening {
-            r.summary.opening_area += (x1 - x0) * band_height / 1e6;
+            r.summary.opening_area += (x1 - x0) * face_height / 1e6;
         }
         cursor = (cursor.0.max(x1), Some(piece));
     }
@@ -786,13 +937,13 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
         .1
         .is_some_and(|last| is_end_joint(last, Piece::Opening, length - cursor.0, range.max));
     if end_joint {
-        r.summary.joint_area += (length - cursor.0) * band_height / 1e6;
+        r.summary.joint_area += (length - cursor.0) * face_height / 1e6;
         covered += length - cursor.0;
     } else if length - cursor.0 > TOL {
         r.fail(
             Code::E0613,
             format_args!(
-                "course {index}: x = {} .. {} mm is empty and not declared as a gap",
+                "{at}: x = {} .. {} mm is empty and not declared as a gap",
                 figure_in_message(cursor.0),
                 figure_in_message(length)
             ),
@@ -802,7 +953,7 @@ fn walk_course(spec: &TaskSpec, course: &CourseUnits, merged: &[Stretch], r: &mu
         r.fail(
             Code::E0614,
             format_args!(
-                "course {index}: units, joints, openings and gaps add up to {}, not the wall's {}",
+                "{at}: units, joints, openings and gaps add up to {}, not the wall's {}",
                 in_message(covered),
                 in_message(length)
             ),

@@ -1,7 +1,10 @@
 //! The masonry checks: whether the wall can be built as a mason would, beyond the spec being
 //! consistent. Every failure names the course, the place and the rule it breaks.
 //!
-//! * head joints of adjacent courses at least `pattern.overlap` apart (not for stack bond);
+//! * head joints of adjacent courses at least `pattern.overlap` apart (not for stack bond), on
+//!   each face of a wall of several leaves;
+//! * no collar joint (between leaves) through more courses than the bond's courses allow;
+//! * closers only next to a stopped end, none shorter than a queen closer;
 //! * no hole: nothing left open in a course wider than J_range's maximum but an opening, a
 //!   lintel or what the rules leave open (`shift`, `pier` gaps);
 //! * bed joints inside the bed-joint range, and no wider gap under a sill, over a head or at the
@@ -12,10 +15,10 @@
 //!   on a lintel where it lies over an opening.
 
 use super::{
-    carries, covered, cuts_course, figure_in_message, in_message, local_box, mm, overlap, Band, Bx,
-    CourseUnits, Report, TOL,
+    carries, covered, cuts_course, facing, figure_in_message, in_message, local_box, mm, overlap, Band, Bx,
+    CourseUnits, Facing, Report, TOL,
 };
-use crate::asmrep::{AsmRep, Bond, LengthRange, NarrowPier, Top};
+use crate::asmrep::{AsmRep, Bond, CourseLay, LengthRange, NarrowPier, Top};
 use crate::codes::Code;
 use crate::spec::{SpecGap, SpecKind, SpecUnit, TaskSpec};
 
@@ -33,6 +36,8 @@ pub const MASONRY_CODES: &[Code] = &[
     Code::E0627,
     Code::E0628,
     Code::E0629,
+    Code::E0631,
+    Code::E0632,
 ];
 
 /// The rules the masonry checks read, in mm.
@@ -53,6 +58,15 @@ pub(super) struct MasonryRules {
     pub lintel_courses: usize,
     /// `layout.edge.narrow_pier = leave`: piers narrower than `min_cut` are left for in-situ work.
     pub leave_narrow_piers: bool,
+    /// (w_u − j_h) / 2: a queen closer's width along the wall, the least a closer may be.
+    pub queen_closer: f64,
+    /// l_u + j_h: how far from a stopped end a closer may lie.
+    pub module: f64,
+    /// l_u: how far collar joints of adjacent courses must overlap to run on.
+    pub unit_length: f64,
+    /// Through how many courses a collar joint may run: the longest run of courses without
+    /// headers in the bond's repeating `courses`; `None` when they have no header course.
+    pub collar_run: Option<usize>,
 }
 
 impl MasonryRules {
@@ -67,6 +81,10 @@ impl MasonryRules {
             bearing: rules.lintel.bearing,
             lintel_courses: rules.lintel.courses as usize,
             leave_narrow_piers: rules.layout.edge.narrow_pier == NarrowPier::Leave,
+            queen_closer: (rules.block.width - rules.pattern.head_joint) / 2.0,
+            module: rules.block.length + rules.pattern.head_joint,
+            unit_length: rules.block.length,
+            collar_run: collar_run(&rules.pattern.courses),
         }
     }
 
@@ -76,14 +94,48 @@ impl MasonryRules {
     }
 }
 
-/// Head joints of adjacent courses closer than the overlap: the worst pair of each two courses.
-/// `joints` holds each course's head-joint centres, by x.
-pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<f64>], r: &mut Report) {
-    if rules.bond == Bond::Stack {
+/// The longest run of courses without headers in the repeating `courses` (at least 1: a header
+/// course after each); `None` when none is a header course: nothing bonds the leaves.
+fn collar_run(courses: &[crate::asmrep::Course]) -> Option<usize> {
+    let n = courses.len();
+    let is_header = |k: usize| courses[k % n].lay == CourseLay::Header;
+    let first = (0..n).find(|&k| is_header(k))?;
+    // From a header course round the list back to it, the runs between header courses.
+    let (mut longest, mut run) = (1, 0);
+    for k in first + 1..=first + n {
+        run = if is_header(k) { 0 } else { run + 1 };
+        longest = longest.max(run);
+    }
+    Some(longest)
+}
+
+/// Head joints of adjacent courses closer than the overlap, on each face: the front face (each
+/// course's first row from y = 0) and the back face (its last row); a course through the wall
+/// (a header course) shows its joints on both. `joints` holds each course's head-joint centres
+/// by row, each by x. A wall of one row a course has one face to check.
+pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<Vec<f64>>], r: &mut Report) {
+    if !rules.bond.keeps_overlap() {
         return;
     }
+    let face = |back: bool| -> Vec<&[f64]> {
+        joints
+            .iter()
+            .map(|rows| if back { rows.last() } else { rows.first() }.map_or(&[][..], Vec::as_slice))
+            .collect()
+    };
+    if joints.iter().all(|rows| rows.len() <= 1) {
+        straight_joints_on(rules, &face(false), "", r);
+    } else {
+        straight_joints_on(rules, &face(false), " on the front face", r);
+        straight_joints_on(rules, &face(true), " on the back face", r);
+    }
+}
+
+/// Head joints of adjacent courses closer than the overlap on one face (`on`, for the message):
+/// the worst pair of each two courses.
+fn straight_joints_on(rules: &MasonryRules, joints: &[&[f64]], on: &str, r: &mut Report) {
     for (k, pair) in joints.windows(2).enumerate() {
-        let (below, above) = (&pair[0], &pair[1]);
+        let (below, above) = (pair[0], pair[1]);
         let mut worst = None::<(f64, f64, f64)>;
         let mut close = 0;
         let mut j = 0;
@@ -108,7 +160,7 @@ pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<f64>], r: &mut
             r.fail(
                 Code::E0619,
                 format_args!(
-                    "courses {k} and {}: head joints at x = {} and {} mm are {} apart, closer than the overlap {} (pattern.overlap); head joints of course {} closer than it: {close}",
+                    "courses {k} and {}{on}: head joints at x = {} and {} mm are {} apart, closer than the overlap {} (pattern.overlap); head joints of course {} closer than it: {close}",
                     k + 1,
                     figure_in_message(b),
                     figure_in_message(x),
@@ -163,16 +215,179 @@ pub(super) fn is_stopped_end(
     z: [f64; 2],
     x: f64,
 ) -> bool {
-    let at = |e: f64| (e - x).abs() <= TOL;
     let length = mm(spec.wall.length);
-    let jamb = spec.wall.openings.iter().any(|o| {
-        overlap([mm(o.z_min), mm(o.z_max)], z) > rules.tolerance && (at(mm(o.x_min)) || at(mm(o.x_max)))
-    });
-    let gap = spec
+    x <= TOL || x >= length - TOL || stopped_ends(spec, rules, course, z).any(|e| (e - x).abs() <= TOL)
+}
+
+/// The stopped ends of course `course` (height band `z`), as [`is_stopped_end`] knows them.
+fn stopped_ends<'s>(
+    spec: &'s TaskSpec,
+    rules: &'s MasonryRules,
+    course: u32,
+    z: [f64; 2],
+) -> impl Iterator<Item = f64> + 's {
+    let jambs = spec
+        .wall
+        .openings
+        .iter()
+        .filter(move |o| overlap([mm(o.z_min), mm(o.z_max)], z) > rules.tolerance)
+        .flat_map(|o| [mm(o.x_min), mm(o.x_max)]);
+    let gaps = spec
         .gaps
         .iter()
-        .any(|g| g.course == course && (at(mm(g.x_min)) || at(mm(g.x_max))));
-    x <= TOL || x >= length - TOL || spec.wall.reference_face_x.is_some_and(|f| at(mm(f))) || jamb || gap
+        .filter(move |g| g.course == course)
+        .flat_map(|g| [mm(g.x_min), mm(g.x_max)]);
+    [0.0, mm(spec.wall.length)]
+        .into_iter()
+        .chain(spec.wall.reference_face_x.map(mm))
+        .chain(jambs)
+        .chain(gaps)
+}
+
+/// A collar joint: the plane between two rows of a course, at `y`, where units of the front
+/// one end at it, over `x`, from course `from` up.
+struct CollarRun {
+    y: f64,
+    x: [f64; 2],
+    from: usize,
+}
+
+/// The collar joints of a course: between each two rows with space between them, at its middle,
+/// over the stretches where the front row's units end at it (joined over head joints).
+fn collar_stretches(spec: &TaskSpec, course: &CourseUnits) -> Vec<(f64, [f64; 2])> {
+    let joint = spec.asmrep.layout.edge.joint_range.max;
+    let mut out: Vec<(f64, [f64; 2])> = Vec::new();
+    for pair in course.rows.windows(2) {
+        let (front, back) = (&pair[0], &pair[1]);
+        if back.y[0] - front.y[1] <= TOL {
+            continue;
+        }
+        let y = (front.y[1] + back.y[0]) / 2.0;
+        let first = out.len();
+        for &i in &front.members {
+            let b = local_box(&spec.units[i]);
+            if b.y[1] > back.y[0] + TOL {
+                continue; // through the joint: it bonds the rows here
+            }
+            match out[first..].last_mut() {
+                Some((_, x)) if b.x[0] <= x[1] + joint + TOL => x[1] = x[1].max(b.x[1]),
+                _ => out.push((y, b.x)),
+            }
+        }
+    }
+    out
+}
+
+/// No collar joint runs through more courses than the bond allows (`collar_run`): where it
+/// does, the leaves stand side by side unbonded (a header course left out). A run goes on in
+/// the next course where a collar joint lies at the same y, overlapping it by more than a unit.
+pub(super) fn collar_joints(spec: &TaskSpec, rules: &MasonryRules, courses: &[CourseUnits], r: &mut Report) {
+    let Some(allowed) = rules.collar_run else {
+        return;
+    };
+    let finish = |run: &CollarRun, to: usize, r: &mut Report| {
+        let through = to + 1 - run.from;
+        if through > allowed {
+            r.fail(
+                Code::E0631,
+                format_args!(
+                    "a collar joint at y = {} mm runs through courses {} .. {to} ({through} courses) at x = {} .. {} mm, more than the {allowed} the bond's courses allow (pattern.courses): no header course bonds the leaves there",
+                    figure_in_message(run.y),
+                    run.from,
+                    figure_in_message(run.x[0]),
+                    figure_in_message(run.x[1])
+                ),
+            );
+        }
+    };
+    let mut open: Vec<CollarRun> = Vec::new();
+    for course in courses {
+        let mut went_on = vec![false; open.len()];
+        let mut next = Vec::new();
+        for (y, x) in collar_stretches(spec, course) {
+            let before = next.len();
+            for (k, run) in open.iter().enumerate() {
+                let common = [run.x[0].max(x[0]), run.x[1].min(x[1])];
+                if (run.y - y).abs() <= TOL && common[1] - common[0] > rules.unit_length + TOL {
+                    went_on[k] = true;
+                    next.push(CollarRun {
+                        y,
+                        x: common,
+                        from: run.from,
+                    });
+                }
+            }
+            if next.len() == before {
+                next.push(CollarRun {
+                    y,
+                    x,
+                    from: course.index,
+                });
+            }
+        }
+        for (run, _) in open.iter().zip(&went_on).filter(|(_, &on)| !on) {
+            finish(run, course.index - 1, r);
+        }
+        open = next;
+    }
+    for run in &open {
+        finish(run, courses.len() - 1, r);
+    }
+}
+
+/// A closer (a header cut along the wall) lies within l_u + j_h of a stopped end of its course
+/// (a wall's end, a jamb, the edge of a gap the rules leave, a lintel's end), and is no shorter
+/// than a queen closer. Shorter than `min_cut` too, it is a sliver, which the size check reports.
+pub(super) fn closers(spec: &TaskSpec, rules: &MasonryRules, courses: &[CourseUnits], r: &mut Report) {
+    let (width, min_cut) = (spec.asmrep.block.width, spec.asmrep.layout.edge.min_cut);
+    for course in courses {
+        let lintel_ends: Vec<f64> = course
+            .members
+            .iter()
+            .map(|&i| &spec.units[i])
+            .filter(|u| u.kind == SpecKind::Lintel)
+            .flat_map(|u| [mm(u.local.x_min), mm(u.local.x_max)])
+            .collect();
+        for &i in &course.members {
+            let u = &spec.units[i];
+            let along = mm(u.size[1]);
+            if u.kind == SpecKind::Lintel || facing(spec, u) != Some(Facing::Header) || along >= width - TOL {
+                continue;
+            }
+            let b = local_box(u);
+            let at = format!(
+                "closer {} in course {} (x = {} .. {} mm)",
+                u.id,
+                course.index,
+                figure_in_message(b.x[0]),
+                figure_in_message(b.x[1])
+            );
+            let nearest = stopped_ends(spec, rules, u.course, course.band.z)
+                .chain(lintel_ends.iter().copied())
+                .map(|e| (e - b.x[1]).max(b.x[0] - e).max(0.0))
+                .fold(f64::INFINITY, f64::min);
+            if nearest > rules.module + TOL {
+                r.fail(
+                    Code::E0632,
+                    format_args!(
+                        "{at} lies {} from the nearest stopped end, more than a unit and a head joint ({}): a closer belongs next to a wall's end, a jamb or a lintel's end",
+                        in_message(nearest),
+                        in_message(rules.module)
+                    ),
+                );
+            }
+            if along < rules.queen_closer - TOL && along >= min_cut - TOL {
+                r.fail(
+                    Code::E0632,
+                    format_args!(
+                        "{at} is {} along the wall, shorter than a queen closer (w_u − j_h) / 2 = {}",
+                        in_message(along),
+                        in_message(rules.queen_closer)
+                    ),
+                );
+            }
+        }
+    }
 }
 
 /// Bed joints inside the range; no wider gap under a sill, over a head or at the top.
@@ -447,9 +662,14 @@ pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Ve
                 );
                 continue;
             }
+            // By the share of its width each carrier is under: a header over two leaves bears on
+            // each over part of its width.
             let borne: f64 = carried_by[i]
                 .iter()
-                .map(|&j| overlap(local_box(&spec.units[j]).x, b.x).max(0.0))
+                .map(|&j| {
+                    let bj = local_box(&spec.units[j]);
+                    overlap(bj.x, b.x).max(0.0) * (overlap(bj.y, b.y).max(0.0) / (b.y[1] - b.y[0]))
+                })
                 .sum();
             let length = b.x[1] - b.x[0];
             if borne < length / 2.0 - TOL {
