@@ -1190,14 +1190,26 @@ mod tests {
         report.failures.iter().map(|f| f.code).collect()
     }
 
+    /// Clean specs that verify: a stretcher-bond wall with a window and a lintel, and an English
+    /// bond one-brick wall (two leaves, header courses through them, queen closers).
+    const CLEAN: &[&str] = &["clean_wall_with_lintel", "clean_english_bond"];
+
     #[test]
-    fn every_corruption_finds_a_place_in_the_clean_wall() {
-        let clean = case("clean_wall_with_lintel");
-        assert_eq!(codes(&verify(&clean)), []);
+    fn every_corruption_finds_a_place_in_a_clean_wall() {
+        let clean: Vec<TaskSpec> = CLEAN.iter().map(|name| case(name)).collect();
+        for (name, spec) in CLEAN.iter().zip(&clean) {
+            assert_eq!(codes(&verify(spec)), [], "{name}");
+        }
         for c in CORRUPTIONS {
-            let mut spec = clean.clone();
-            assert!((c.apply)(&mut spec, 0), "{} finds no place", c.name);
-            assert_ne!(spec, clean, "{} changes nothing", c.name);
+            let mut placed = false;
+            for spec in &clean {
+                let mut corrupted = spec.clone();
+                if (c.apply)(&mut corrupted, 0) {
+                    assert_ne!(&corrupted, spec, "{} changes nothing", c.name);
+                    placed = true;
+                }
+            }
+            assert!(placed, "{} finds no place", c.name);
         }
     }
 
@@ -1205,12 +1217,33 @@ mod tests {
         /// Corrupted in any of the ways, at any place, a spec that verifies is rejected with the
         /// corruption's code.
         #[test]
-        fn a_corrupted_clean_wall_is_rejected_with_the_corruptions_code(which in 0..CORRUPTIONS.len(), pick in any::<usize>()) {
+        fn a_corrupted_clean_wall_is_rejected_with_the_corruptions_code(which in 0..CORRUPTIONS.len(), wall in 0..CLEAN.len(), pick in any::<usize>()) {
             let corruption = &CORRUPTIONS[which];
-            let mut spec = case("clean_wall_with_lintel");
+            let mut spec = case(CLEAN[wall]);
             prop_assume!((corruption.apply)(&mut spec, pick));
             let found = codes(&verify(&spec));
-            prop_assert!(found.contains(&corruption.expected), "{}: {:?}", corruption.name, found);
+            prop_assert!(found.contains(&corruption.expected), "{} in {}: {:?}", corruption.name, CLEAN[wall], found);
+        }
+    }
+
+    /// The corruptions that keep the spec consistent fail only on the masonry they break.
+    #[test]
+    fn a_bond_corrupted_with_its_bookkeeping_clean_fails_only_on_masonry() {
+        for name in [
+            "a missing closer",
+            "a header course removed",
+            "a straight joint on the back face",
+        ] {
+            let c = CORRUPTIONS.iter().find(|c| c.name == name).unwrap();
+            let mut spec = case("clean_english_bond");
+            for pick in 0..8 {
+                assert!((c.apply)(&mut spec, pick), "{name}");
+                let found = codes(&verify(&spec));
+                assert!(found.contains(&c.expected), "{name} at {pick}: {found:?}");
+                let other: Vec<Code> = found.into_iter().filter(|f| !MASONRY_CODES.contains(f)).collect();
+                assert_eq!(other, [], "{name} at {pick}");
+                spec = case("clean_english_bond");
+            }
         }
     }
 

@@ -7,6 +7,7 @@
 //! them on any spec that verifies.
 
 use super::masonry::MasonryRules;
+use super::{carries, carrying_overlap, facing, Facing};
 use crate::codes::Code;
 use crate::spec::{SpecGap, SpecGapKind, SpecKind, SpecUnit, TaskSpec};
 
@@ -60,6 +61,21 @@ pub const CORRUPTIONS: &[Corruption] = &[
         expected: Code::E0628,
         apply: undermined_unit,
     },
+    Corruption {
+        name: "a missing closer",
+        expected: Code::E0619,
+        apply: missing_closer,
+    },
+    Corruption {
+        name: "a header course removed",
+        expected: Code::E0631,
+        apply: header_course_removed,
+    },
+    Corruption {
+        name: "a straight joint on the back face",
+        expected: Code::E0619,
+        apply: back_face_straight_joint,
+    },
 ];
 
 /// The `pick`-th of `candidates` (wrapping), if there is one.
@@ -67,19 +83,28 @@ fn nth<T: Copy>(candidates: &[T], pick: usize) -> Option<T> {
     (!candidates.is_empty()).then(|| candidates[pick % candidates.len()])
 }
 
-/// Sets unit `i`'s extent along the wall to `x` (mm), moving its size and position with it.
+/// Sets unit `i`'s extent along the wall to `x` (mm), moving its size (a stretcher's length, a
+/// header's width) and position with it; a unit is whole or cut as its new size is.
 pub fn set_x(spec: &mut TaskSpec, i: usize, x: [f64; 2]) {
     let axis = spec.wall.x_axis;
+    let along = usize::from(facing(spec, &spec.units[i]) == Some(Facing::Header));
+    let block = &spec.asmrep.block;
+    let nominal = [block.length, block.width, block.height];
     let u = &mut spec.units[i];
     let (old_centre, new_centre) = ((u.local.x_min + u.local.x_max) / 2.0, (x[0] + x[1]) / 2000.0);
     u.local.x_min = x[0] / 1000.0;
     u.local.x_max = x[1] / 1000.0;
-    u.size[0] = (x[1] - x[0]) / 1000.0;
+    u.size[along] = (x[1] - x[0]) / 1000.0;
     for (p, a) in u.position.iter_mut().zip(axis) {
         *p += a * (new_centre - old_centre);
     }
-    if u.kind == SpecKind::Whole && (u.size[0] * 1000.0 - spec.asmrep.block.length).abs() > 1e-3 {
-        u.kind = SpecKind::Cut;
+    if u.kind != SpecKind::Lintel {
+        let whole = u
+            .size
+            .iter()
+            .zip(nominal)
+            .all(|(s, n)| (s * 1000.0 - n).abs() <= 1e-3);
+        u.kind = if whole { SpecKind::Whole } else { SpecKind::Cut };
     }
 }
 
@@ -117,15 +142,90 @@ fn course_units(spec: &TaskSpec, c: u32) -> Vec<usize> {
     units
 }
 
-/// Pairs of units next to each other in a course: (left, right), a head joint between them.
+/// The units of course `c` across the wall at y = `y_min` .. `y_max` (mm) as unit `of` is, by x.
+fn row_units(spec: &TaskSpec, c: u32, of: usize) -> Vec<usize> {
+    let y = |i: usize| (spec.units[i].local.y_min, spec.units[i].local.y_max);
+    let ((y0, y1), same) = (y(of), |a: f64, b: f64| (a - b).abs() <= 1e-6);
+    course_units(spec, c)
+        .into_iter()
+        .filter(|&i| same(y(i).0, y0) && same(y(i).1, y1))
+        .collect()
+}
+
+/// Pairs of units next to each other in a row of a course: (left, right), a head joint between
+/// them.
 fn joints(spec: &TaskSpec, c: u32) -> Vec<(usize, usize)> {
     let max = spec.asmrep.layout.edge.joint_range.max + 1e-3;
-    let units = course_units(spec, c);
-    units
-        .windows(2)
-        .filter(|w| x_of(&spec.units[w[1]])[0] - x_of(&spec.units[w[0]])[1] <= max)
-        .map(|w| (w[0], w[1]))
-        .collect()
+    let mut out = Vec::new();
+    let mut seen = vec![false; spec.units.len()];
+    for first in course_units(spec, c) {
+        if seen[first] {
+            continue;
+        }
+        let row = row_units(spec, c, first);
+        for &i in &row {
+            seen[i] = true;
+        }
+        out.extend(
+            row.windows(2)
+                .filter(|w| x_of(&spec.units[w[1]])[0] - x_of(&spec.units[w[0]])[1] <= max)
+                .map(|w| (w[0], w[1])),
+        );
+    }
+    out
+}
+
+/// Recomputes the `supports` of the units of courses `c` and `c + 1` after units of course `c`
+/// changed: the units of the course below that carry them, and the lintels they rest on.
+fn resupport(spec: &mut TaskSpec, c: u32) {
+    for i in 0..spec.units.len() {
+        let k = spec.units[i].course;
+        if k == 0 || (k != c && k != c + 1) {
+            continue;
+        }
+        let supports: Vec<String> = (0..spec.units.len())
+            .filter(|&j| {
+                let below = &spec.units[j];
+                if below.kind == SpecKind::Lintel {
+                    spec.units[i].supports.contains(&below.id)
+                } else {
+                    below.course + 1 == k && carries(carrying_overlap(spec, i, j)) == Some(true)
+                }
+            })
+            .map(|j| spec.units[j].id.clone())
+            .collect();
+        spec.units[i].supports = supports;
+    }
+}
+
+/// An id course `c` does not have yet, as the compiler names units.
+fn fresh_id(spec: &TaskSpec, c: u32) -> String {
+    (0..)
+        .map(|n| format!("c{c}u{n}"))
+        .find(|id| spec.units.iter().all(|u| u.id != *id))
+        .expect("a course has fewer units than ids")
+}
+
+/// Adds `unit` (its id fresh) and lays it in the sequence at `step`.
+fn add_unit(spec: &mut TaskSpec, unit: SpecUnit, step: usize) -> usize {
+    spec.sequence
+        .insert(step.min(spec.sequence.len()), unit.id.clone());
+    spec.units.push(unit);
+    spec.units.len() - 1
+}
+
+fn step_of(spec: &TaskSpec, id: &str) -> usize {
+    spec.sequence
+        .iter()
+        .position(|s| s == id)
+        .unwrap_or(spec.sequence.len())
+}
+
+/// A header cut along the wall.
+fn is_closer(spec: &TaskSpec, u: &SpecUnit) -> bool {
+    u.kind == SpecKind::Cut
+        && facing(spec, u) == Some(Facing::Header)
+        && u.size[1] * 1000.0 < spec.asmrep.block.width - 1e-3
 }
 
 /// Moves a head joint of a course above the base to 5 mm from the nearest joint of the course
@@ -324,5 +424,176 @@ pub fn undermined_unit(spec: &mut TaskSpec, pick: usize) -> bool {
         return false;
     };
     remove_unit(spec, j);
+    true
+}
+
+/// Removes a closer of a header course and closes the course up: the headers between it and the
+/// next closer slide into its place, and that closer grows by as much, to a whole header. The
+/// course is whole again but its joints fall on those of the stretcher courses: what the closer
+/// was for.
+pub fn missing_closer(spec: &mut TaskSpec, pick: usize) -> bool {
+    let max = spec.asmrep.layout.edge.joint_range.max + 1e-3;
+    let mut candidates = Vec::new();
+    for c in 0..spec.courses.len() as u32 {
+        let units = course_units(spec, c);
+        let closers: Vec<usize> = (0..units.len())
+            .filter(|&k| is_closer(spec, &spec.units[units[k]]))
+            .collect();
+        for w in closers.windows(2) {
+            // Headers end to end between them, no stopped end in between.
+            let run = &units[w[0]..=w[1]];
+            let closed = run
+                .windows(2)
+                .all(|p| x_of(&spec.units[p[1]])[0] - x_of(&spec.units[p[0]])[1] <= max);
+            if closed && w[1] > w[0] + 1 {
+                candidates.push((c, w[0], w[1], true));
+                candidates.push((c, w[0], w[1], false));
+            }
+        }
+    }
+    let Some((c, from, to, first_goes)) = nth(&candidates, pick) else {
+        return false;
+    };
+    let run = &course_units(spec, c)[from..=to];
+    let (gone, kept) = if first_goes {
+        (run[0], run[run.len() - 1])
+    } else {
+        (run[run.len() - 1], run[0])
+    };
+    let between = &run[1..run.len() - 1];
+    // The closer and its joint, toward the kept closer.
+    let (xg, xk) = (x_of(&spec.units[gone]), x_of(&spec.units[kept]));
+    let d = if first_goes {
+        x_of(&spec.units[between[0]])[0] - xg[0]
+    } else {
+        xg[1] - x_of(&spec.units[between[between.len() - 1]])[1]
+    };
+    let shift = if first_goes { -d } else { d };
+    for &i in between {
+        let x = x_of(&spec.units[i]);
+        set_x(spec, i, [x[0] + shift, x[1] + shift]);
+    }
+    let grown = if first_goes {
+        [xk[0] - d, xk[1]]
+    } else {
+        [xk[0], xk[1] + d]
+    };
+    set_x(spec, kept, grown);
+    remove_unit(spec, gone);
+    resupport(spec, c);
+    true
+}
+
+/// Replaces a header course's headers by two leaves of stretchers laid as in the stretcher
+/// course below (the same x pieces, lifted): the collar joint runs on through it.
+pub fn header_course_removed(spec: &mut TaskSpec, pick: usize) -> bool {
+    let cut_by_opening = |spec: &TaskSpec, c: usize| {
+        let z = [spec.courses[c].z_min, spec.courses[c].z_max];
+        spec.wall
+            .openings
+            .iter()
+            .any(|o| o.z_max > z[0] && o.z_min < z[1])
+    };
+    let gaps = |spec: &TaskSpec, c: usize| -> Vec<(f64, f64)> {
+        let mut g: Vec<(f64, f64)> = spec
+            .gaps
+            .iter()
+            .filter(|g| g.course as usize == c)
+            .map(|g| (g.x_min, g.x_max))
+            .collect();
+        g.sort_by(|a, b| a.0.total_cmp(&b.0));
+        g
+    };
+    let height = |spec: &TaskSpec, c: usize| spec.courses[c].z_max - spec.courses[c].z_min;
+    let candidates: Vec<usize> = (1..spec.courses.len())
+        .filter(|&c| {
+            let (here, below) = (course_units(spec, c as u32), course_units(spec, c as u32 - 1));
+            let all = |units: &[usize], f: Facing| {
+                !units.is_empty()
+                    && units.iter().all(|&i| {
+                        spec.units[i].kind != SpecKind::Lintel && facing(spec, &spec.units[i]) == Some(f)
+                    })
+            };
+            let leaves = below.iter().any(|&i| spec.units[i].local.y_min > 1e-6);
+            all(&here, Facing::Header)
+                && all(&below, Facing::Stretcher)
+                && leaves
+                && !cut_by_opening(spec, c)
+                && !cut_by_opening(spec, c - 1)
+                && gaps(spec, c) == gaps(spec, c - 1)
+                && (height(spec, c) - height(spec, c - 1)).abs() < 1e-6
+        })
+        .collect();
+    let Some(c) = nth(&candidates, pick) else {
+        return false;
+    };
+    let headers = course_units(spec, c as u32);
+    let mut step = step_of(spec, &spec.units[headers[0]].id);
+    let mut removed: Vec<usize> = headers;
+    removed.sort_unstable_by(|a, b| b.cmp(a));
+    for i in removed {
+        let id = spec.units[i].id.clone();
+        step = step.min(step_of(spec, &id));
+        remove_unit(spec, i);
+    }
+    let dz = (spec.courses[c].z_min - spec.courses[c - 1].z_min) * 1000.0;
+    for (n, j) in course_units(spec, c as u32 - 1).into_iter().enumerate() {
+        let mut unit = spec.units[j].clone();
+        unit.course = c as u32;
+        unit.id = fresh_id(spec, c as u32);
+        let i = add_unit(spec, unit, step + n);
+        lift(spec, i, dz);
+    }
+    resupport(spec, c as u32);
+    true
+}
+
+/// Splits a whole stretcher of a back leaf (away from the front face, at the back face) in two
+/// cuts, their joint 5 mm from a back-face head joint of the course below: a straight joint the
+/// front face does not show.
+pub fn back_face_straight_joint(spec: &mut TaskSpec, pick: usize) -> bool {
+    let thickness = spec.wall.thickness * 1000.0;
+    let (joint, min_cut) = (spec.asmrep.pattern.head_joint, spec.asmrep.layout.edge.min_cut);
+    let max = spec.asmrep.layout.edge.joint_range.max + 1e-3;
+    let at_back = |u: &SpecUnit| (u.local.y_max * 1000.0 - thickness).abs() <= 1e-3;
+    let mut candidates = Vec::new();
+    for c in 1..spec.courses.len() as u32 {
+        let back_below: Vec<usize> = course_units(spec, c - 1)
+            .into_iter()
+            .filter(|&i| at_back(&spec.units[i]))
+            .collect();
+        let below_joints: Vec<f64> = back_below
+            .windows(2)
+            .map(|w| (x_of(&spec.units[w[0]])[1], x_of(&spec.units[w[1]])[0]))
+            .filter(|(a, b)| b - a <= max)
+            .map(|(a, b)| (a + b) / 2.0)
+            .collect();
+        for a in course_units(spec, c) {
+            let u = &spec.units[a];
+            let back_leaf = at_back(u) && u.local.y_min > 1e-6 && u.kind == SpecKind::Whole;
+            if !back_leaf || facing(spec, u) != Some(Facing::Stretcher) {
+                continue;
+            }
+            let x = x_of(u);
+            for &below in &below_joints {
+                let t = below + 5.0;
+                if t - joint / 2.0 - x[0] >= min_cut && x[1] - t - joint / 2.0 >= min_cut {
+                    candidates.push((a, t));
+                }
+            }
+        }
+    }
+    let Some((a, t)) = nth(&candidates, pick) else {
+        return false;
+    };
+    let x = x_of(&spec.units[a]);
+    let c = spec.units[a].course;
+    let mut second = spec.units[a].clone();
+    second.id = fresh_id(spec, c);
+    let step = step_of(spec, &spec.units[a].id) + 1;
+    let b = add_unit(spec, second, step);
+    set_x(spec, a, [x[0], t - joint / 2.0]);
+    set_x(spec, b, [t + joint / 2.0, x[1]]);
+    resupport(spec, c);
     true
 }
