@@ -416,7 +416,9 @@ proptest! {
             let found = codes(&corrupted);
             prop_assert!(found.contains(&corruption.expected), "{}: {:?}", corruption.name, found);
         }
-        // The paper's wall has a window, so every corruption but the straight joint finds a place.
-        prop_assert!(applied >= asmrep::verify::corrupt::CORRUPTIONS.len() - 1, "{applied} applied");
+        // The paper's wall has a window, so every corruption for its one leaf but the straight
+        // joint finds a place.
+        let one_leaf = asmrep::verify::corrupt::CORRUPTIONS.iter().filter(|c| !c.needs_headers).count();
+        prop_assert!(applied >= one_leaf - 1, "{applied} applied");
     }
 }

@@ -18,6 +18,9 @@ pub struct Corruption {
     pub expected: Code,
     /// Corrupts the spec at the `pick`-th place it can; `false` if it has none.
     pub apply: fn(&mut TaskSpec, usize) -> bool,
+    /// Whether it needs a bond with headers (leaves, header courses, closers): a one-leaf wall
+    /// has no place for it.
+    pub needs_headers: bool,
 }
 
 pub const CORRUPTIONS: &[Corruption] = &[
@@ -25,56 +28,67 @@ pub const CORRUPTIONS: &[Corruption] = &[
         name: "a straight joint",
         expected: Code::E0619,
         apply: straight_joint,
+        needs_headers: false,
     },
     Corruption {
         name: "a hole at a jamb",
         expected: Code::E0620,
         apply: hole_at_jamb,
+        needs_headers: false,
     },
     Corruption {
         name: "a bed joint outside the range",
         expected: Code::E0621,
         apply: wide_bed_joint,
+        needs_headers: false,
     },
     Corruption {
         name: "an open gap under a sill",
         expected: Code::E0622,
         apply: gap_under_sill,
+        needs_headers: false,
     },
     Corruption {
         name: "a gap at the top",
         expected: Code::E0624,
         apply: gap_at_top,
+        needs_headers: false,
     },
     Corruption {
         name: "a missing lintel",
         expected: Code::E0625,
         apply: missing_lintel,
+        needs_headers: false,
     },
     Corruption {
         name: "a lintel with short bearing",
         expected: Code::E0626,
         apply: short_bearing,
+        needs_headers: false,
     },
     Corruption {
         name: "a unit bearing on less than half its length",
         expected: Code::E0628,
         apply: undermined_unit,
+        needs_headers: false,
     },
     Corruption {
         name: "a missing closer",
         expected: Code::E0619,
         apply: missing_closer,
+        needs_headers: true,
     },
     Corruption {
         name: "a header course removed",
         expected: Code::E0631,
         apply: header_course_removed,
+        needs_headers: true,
     },
     Corruption {
         name: "a straight joint on the back face",
         expected: Code::E0619,
         apply: back_face_straight_joint,
+        needs_headers: true,
     },
 ];
 
