@@ -152,7 +152,10 @@ fn a_queen_closer_follows_every_quoin_header_in_english_bond() {
         ("bond_english_cross_one_brick_window_column", true),
     ] {
         let spec = compiled(name);
-        let (joint_max, overlap) = (spec.asmrep.layout.edge.joint_range.max, spec.asmrep.pattern.overlap);
+        let (joint_max, overlap) = (
+            spec.asmrep.layout.edge.joint_range.max,
+            spec.asmrep.pattern.overlap,
+        );
         let courses = face(&spec, true);
         let (mut headers, mut at_arris) = (0, 0);
         for (&c, units) in &courses {
@@ -162,16 +165,42 @@ fn a_queen_closer_follows_every_quoin_header_in_english_bond() {
             let below = joints(&courses[&(c - 1)], joint_max);
             for (quoin, next) in quoins(units, joint_max) {
                 if is_whole_header(quoin) {
-                    assert_eq!(next.cut, Some(Cut::QueenCloser), "{name}: {} after the quoin header", next.id);
-                    assert!((x(next)[1] - x(next)[0] - 52.5).abs() < TOL, "{name}: {}", next.id);
+                    assert_eq!(
+                        next.cut,
+                        Some(Cut::QueenCloser),
+                        "{name}: {} after the quoin header",
+                        next.id
+                    );
+                    assert!(
+                        (x(next)[1] - x(next)[0] - 52.5).abs() < TOL,
+                        "{name}: {}",
+                        next.id
+                    );
                     headers += 1;
                     continue;
                 }
-                assert_eq!(quoin.cut, Some(Cut::QueenCloser), "{name}: {} at a quoin", quoin.id);
-                assert!(at_arris_allowed, "{name}: {} is a queen closer at the arris", quoin.id);
+                assert_eq!(
+                    quoin.cut,
+                    Some(Cut::QueenCloser),
+                    "{name}: {} at a quoin",
+                    quoin.id
+                );
+                assert!(
+                    at_arris_allowed,
+                    "{name}: {} is a queen closer at the arris",
+                    quoin.id
+                );
                 // Where the joint behind a quoin header would be.
-                let arris = if x(quoin)[0] < x(next)[0] { x(quoin)[0] } else { x(quoin)[1] };
-                let behind = if arris == x(quoin)[0] { arris + 120.0 } else { arris - 120.0 };
+                let arris = if x(quoin)[0] < x(next)[0] {
+                    x(quoin)[0]
+                } else {
+                    x(quoin)[1]
+                };
+                let behind = if arris == x(quoin)[0] {
+                    arris + 120.0
+                } else {
+                    arris - 120.0
+                };
                 assert!(
                     below.iter().any(|&j| (j - behind).abs() < overlap),
                     "{name}: {} is at the arris, but a quoin header would have kept the overlap",
@@ -180,7 +209,10 @@ fn a_queen_closer_follows_every_quoin_header_in_english_bond() {
                 at_arris += 1;
             }
         }
-        assert!(headers > 20 && at_arris <= headers / 4, "{name}: {headers} quoin headers, {at_arris} closers at the arris");
+        assert!(
+            headers > 20 && at_arris <= headers / 4,
+            "{name}: {headers} quoin headers, {at_arris} closers at the arris"
+        );
     }
 }
 
@@ -195,7 +227,10 @@ fn english_cross_stretcher_courses_alternate_by_half_a_brick() {
         let joints = joints(&courses[&c], joint_max);
         let phases: Vec<f64> = joints.iter().map(|j| j.rem_euclid(250.0)).collect();
         let inner = &phases[2..phases.len() - 2];
-        assert!(inner.windows(2).all(|p| (p[0] - p[1]).abs() < TOL), "course {c}: {phases:?}");
+        assert!(
+            inner.windows(2).all(|p| (p[0] - p[1]).abs() < TOL),
+            "course {c}: {phases:?}"
+        );
         inner[0]
     };
     for c in (0..8).filter(|c| lay(&spec, *c) == CourseLay::Stretcher) {

@@ -262,10 +262,10 @@ pub fn rows(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagno
             Code::E0515,
             spans.get(RulePath::PatternBond),
             format!(
-                "wall {} is {} thick: {bond} in {} units lays one-brick walls, {} thick (a header, or two stretcher leaves and a collar joint)",
+                "wall {} is {} thick: {bond} with units {} long lays walls one brick thick, {} (a header through the wall, or two leaves of stretchers and a collar joint)",
                 wall.id,
                 in_message(wall.thickness),
-                in_message(b.width).replace(' ', "-"),
+                in_message(b.length),
                 in_message(one_brick)
             ),
         )
@@ -738,12 +738,16 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
                 && o.x_max > u.x[0] + SUPPORT_OVERLAP
         })
     };
+    // Along the wall, each carrier weighted by the share of the unit's width it is under: a
+    // header over two leaves bears once, not twice.
     let borne = |u: &Unit| -> f64 {
         facts.supports[u.supports.start as usize..u.supports.end as usize]
             .iter()
             .map(|&j| {
                 let s = &facts.units[j as usize];
-                (u.x[1].min(s.x[1]) - u.x[0].max(s.x[0])).max(0.0)
+                let along = (u.x[1].min(s.x[1]) - u.x[0].max(s.x[0])).max(0.0);
+                let across = (u.y[1].min(s.y[1]) - u.y[0].max(s.y[0])).max(0.0);
+                along * across / (u.y[1] - u.y[0])
             })
             .sum()
     };

@@ -44,6 +44,9 @@ pub struct EdgeRules {
     /// In a stretcher course of a wall with header courses, a piece a header's width long is a
     /// whole header through the wall: the header beside a quoin stretcher or a bat.
     pub through: Option<f64>,
+    /// In a header course, how far from a stopped end a cut may lie: closers close a course at
+    /// its ends, never in mid-stretch.
+    pub cut_reach: Option<f64>,
 }
 
 impl EdgeRules {
@@ -63,11 +66,12 @@ impl EdgeRules {
                 .then_some(rules.pattern.overlap),
             fill_narrow: edge.narrow_pier == NarrowPier::Fill,
             through: None,
+            cut_reach: None,
         }
     }
 
-    /// The rules for a course of headers: whole units are a header's width long, and a
-    /// closer (down to a queen closer) is not a sliver.
+    /// The rules for a course of headers: whole units are a header's width long, and no piece
+    /// is shorter than a queen closer (a closer is never a random remainder).
     pub fn for_lay(rules: &AsmRep, lay: CourseLay) -> EdgeRules {
         let stretchers = EdgeRules::new(rules);
         match lay {
@@ -78,7 +82,8 @@ impl EdgeRules {
             CourseLay::Stretcher => stretchers,
             CourseLay::Header => EdgeRules {
                 unit: rules.block.width,
-                min_cut: stretchers.min_cut.min(super::leaves::queen_closer(rules)),
+                min_cut: super::leaves::queen_closer(rules),
+                cut_reach: Some(rules.block.module_x(&rules.pattern)),
                 ..stretchers
             },
         }
@@ -511,8 +516,10 @@ fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f6
         let mut k = first_in_reach.max(i + 1);
         while k < n && right(k) <= from + r.unit + EPS {
             let piece = right(k) - from;
-            if bears_on_half(from, right(k), forbidden, r) {
-                let to_end = (from - end_a).min(end_b - right(k));
+            let to_end = (from - end_a).min(end_b - right(k));
+            let placed =
+                (piece - r.unit).abs() <= EPS || r.cut_reach.is_none_or(|reach| to_end <= reach + EPS);
+            if placed && bears_on_half(from, right(k), forbidden, r) {
                 relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
             }
             k += 1;
@@ -756,6 +763,7 @@ mod tests {
         overlap: Some(40.0),
         fill_narrow: true,
         through: None,
+        cut_reach: None,
     };
 
     fn lay(a: f64, b: f64, first: f64, forbidden: &[f64], r: &EdgeRules) -> (Vec<(f64, f64)>, Outcome) {

@@ -277,9 +277,13 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
             figure_on_drawing(spec.wall.thickness * 1000.0)
         ),
         format!(
-            "bond: {} (offset {}{overlap}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
+            "bond: {} ({}{overlap}), unit {} × {} × {} mm, head joint {} mm, bed joint {} mm",
             r.pattern.bond.name(),
-            r.pattern.offset,
+            // A bond with headers is its courses; the offset is a stretcher bond's.
+            match r.pattern.courses.len() {
+                0 => format!("offset {}", r.pattern.offset),
+                n => format!("{n} courses"),
+            },
             figure_on_drawing(r.block.length),
             figure_on_drawing(r.block.width),
             figure_on_drawing(r.block.height),

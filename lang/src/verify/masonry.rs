@@ -376,7 +376,15 @@ pub(super) fn closers(spec: &TaskSpec, rules: &MasonryRules, courses: &[CourseUn
                     ),
                 );
             }
-            if along < rules.queen_closer - TOL && along >= min_cut - TOL {
+            // A pier too narrow for a queen closer (between stopped ends, a lintel's end among
+            // them) is filled with what fits, as the rules ask.
+            let joint_max = spec.asmrep.layout.edge.joint_range.max;
+            let stopped = |x: f64| {
+                is_stopped_end(spec, rules, u.course, b.z, x)
+                    || lintel_ends.iter().any(|&e| (e - x).abs() <= joint_max + TOL)
+            };
+            let filled_pier = !rules.leave_narrow_piers && stopped(b.x[0]) && stopped(b.x[1]);
+            if along < rules.queen_closer - TOL && along >= min_cut - TOL && !filled_pier {
                 r.fail(
                     Code::E0632,
                     format_args!(

@@ -10,7 +10,8 @@ use std::fmt::Write as _;
 /// repository's snapshot limit, `tests/snapshot_sizes`, holds each snapshot to it).
 pub const FULL_SNAPSHOT_MAX: usize = 64 * 1024;
 
-/// The wall, counts per kind and per course (equal courses in one row), the cut lengths, the
+/// The wall, counts per kind and per course (equal courses in one row), the cuts by name and
+/// length along the wall, the
 /// first and the last unit laid, and every diagnostic.
 pub fn summary(spec: &TaskSpec) -> String {
     let mut out = String::new();
@@ -79,19 +80,29 @@ pub fn summary(spec: &TaskSpec) -> String {
         start = end;
     }
 
-    // Keyed by the written text, which is the spec's number exactly.
-    let mut cut_lengths: BTreeMap<String, (f64, usize)> = BTreeMap::new();
+    // Keyed by the cut's name and the written text of its length along the wall (a closer's
+    // is its width), which is the spec's number exactly.
+    let mut cut_lengths: BTreeMap<(&str, String), (f64, usize)> = BTreeMap::new();
     for u in spec.units.iter().filter(|u| u.kind == SpecKind::Cut) {
+        let along = if u.cut.is_some_and(|c| c.is_closer()) {
+            u.size[1]
+        } else {
+            u.size[0]
+        };
+        let name = u.cut.map_or("cut", |c| c.name());
         cut_lengths
-            .entry(u.size[0].to_string())
-            .or_insert((u.size[0], 0))
+            .entry((name, along.to_string()))
+            .or_insert((along, 0))
             .1 += 1;
     }
-    let mut cut_lengths: Vec<(f64, usize)> = cut_lengths.into_values().collect();
-    cut_lengths.sort_by(|a, b| a.0.total_cmp(&b.0));
-    out.push_str("cut lengths (m × count):");
-    for (length, count) in &cut_lengths {
-        let _ = write!(out, " {length} ×{count}");
+    let mut cut_lengths: Vec<(&str, f64, usize)> = cut_lengths
+        .into_iter()
+        .map(|((name, _), (along, count))| (name, along, count))
+        .collect();
+    cut_lengths.sort_by(|a, b| a.0.cmp(b.0).then(a.1.total_cmp(&b.1)));
+    out.push_str("cuts (name length m × count):");
+    for (name, length, count) in &cut_lengths {
+        let _ = write!(out, " {name} {length} ×{count}");
     }
     out.push('\n');
 
