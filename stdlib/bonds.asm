@@ -106,3 +106,19 @@ pattern dutch {
         shift = 1/4
     }
 }
+
+# Flemish bond: a stretcher and a header alternating in every course, each header centred over
+# the stretcher below (the next course shifted by half a pair, three quarters of a brick); at a
+# stopped end a queen closer after the quoin header, or a three-quarter bat.
+pattern flemish {
+    bond = flemish
+    course {
+        lay    = flemish
+        closer = queen_closer
+    }
+    course {
+        lay    = flemish
+        shift  = 3/4
+        closer = queen_closer
+    }
+}

@@ -1,6 +1,6 @@
 //! Compile + serialise throughput and memory: one 100 m × 3 m wall with openings, a model of
-//! 1,000 walls, and the 100 m wall one brick thick in English bond (two leaves and headers), on
-//! one core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
+//! 1,000 walls, and the 100 m wall one brick thick in Flemish bond (stretchers in two leaves and
+//! headers through the wall in every course), on one core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
 //!
 //! Peak heap is measured with a counting allocator around one untimed run of each workload and
 //! printed before criterion's timings (`peak heap … bytes/unit`).
@@ -59,16 +59,15 @@ fn rules() -> AsmRep {
     .unwrap()
 }
 
-/// The rules in English bond: header courses through a one-brick wall, stretcher courses in two
-/// leaves.
-fn english_rules() -> AsmRep {
+/// The rules in Flemish bond, as `std::bonds::flemish` writes them.
+fn flemish_rules() -> AsmRep {
     let mut rules = rules();
-    rules.pattern.bond = asmrep::asmrep::Bond::English;
+    rules.pattern.bond = asmrep::asmrep::Bond::Flemish;
     rules.pattern.offset = 0.0;
     rules.pattern.collar_joint = Some(10.0);
     rules.pattern.courses = serde_json::from_str(
-        r#"[{"lay": "stretcher", "shift": 0, "closer": "none"},
-            {"lay": "header", "shift": 0.25, "closer": "queen_closer"}]"#,
+        r#"[{"lay": "flemish", "shift": 0, "closer": "queen_closer"},
+            {"lay": "flemish", "shift": 0.75, "closer": "queen_closer"}]"#,
     )
     .unwrap();
     rules
@@ -109,6 +108,19 @@ fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
             .collect(),
         reference: None,
     }
+}
+
+/// The 100 m wall one brick thick in brick dimensions, as a bond with headers needs: 99,990 mm
+/// long (800 × 125 mm less a joint), 24 windows 1,260 mm wide (10 × 125 mm and a joint) every
+/// 4,000 mm, so that every pier is a whole number of half bricks less a joint.
+fn one_brick_wall() -> ElemRep {
+    let mut elem = wall(0, 99_990.0, 24);
+    elem.wall.thickness = 240.0;
+    for (k, o) in elem.openings.iter_mut().enumerate() {
+        o.x_min = 1490.0 + 4000.0 * k as f64;
+        o.x_max = o.x_min + 1260.0;
+    }
+    elem
 }
 
 /// Compiles and serialises `walls` into a discarding writer through the pipeline of `asmc
@@ -187,16 +199,15 @@ fn benches(c: &mut Criterion) {
         .map(|i| wall(i, 2000.0 + (i % 11) as f64 * 1000.0, i % 3))
         .collect();
 
-    let english = english_rules();
-    let mut one_brick = long.clone();
-    one_brick[0].wall.thickness = 240.0;
+    let flemish = flemish_rules();
+    let one_brick = vec![one_brick_wall()];
 
     let long_units = peak_heap("100 m wall", &rules, &long);
     let model_units = peak_heap("1000 walls", &rules, &model);
-    let english_units = peak_heap("100 m one-brick wall, English bond", &english, &one_brick);
+    let flemish_units = peak_heap("100 m one-brick wall, Flemish bond", &flemish, &one_brick);
     cpu_throughput("100 m wall", &rules, &long, 200);
     cpu_throughput("1000 walls", &rules, &model, 3);
-    cpu_throughput("100 m one-brick wall, English bond", &english, &one_brick, 100);
+    cpu_throughput("100 m one-brick wall, Flemish bond", &flemish, &one_brick, 100);
 
     let mut group = c.benchmark_group("compile+serialise");
     group.sample_size(20);
@@ -206,9 +217,9 @@ fn benches(c: &mut Criterion) {
     });
     group.throughput(Throughput::Elements(model_units as u64));
     group.bench_function("1000 walls", |b| b.iter(|| compile_all(&rules, &model)));
-    group.throughput(Throughput::Elements(english_units as u64));
-    group.bench_function("100 m x 3 m one-brick wall, English bond", |b| {
-        b.iter(|| compile_all(&english, &one_brick))
+    group.throughput(Throughput::Elements(flemish_units as u64));
+    group.bench_function("100 m x 3 m one-brick wall, Flemish bond", |b| {
+        b.iter(|| compile_all(&flemish, &one_brick))
     });
     group.finish();
 }

@@ -93,6 +93,9 @@ pub enum CourseLay {
     Stretcher,
     /// Headers on the face, as many as fit end to end in the thickness, then stretcher leaves.
     Header,
+    /// Headers and stretchers alternating along the course (Flemish bond): each header through
+    /// the wall, each stretcher one in each leaf.
+    Flemish,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
@@ -120,6 +123,9 @@ pub enum Bond {
     EnglishCross,
     /// English cross bond whose stretcher courses start with a three-quarter bat.
     Dutch,
+    /// Headers and stretchers alternating in every course, each header centred over the
+    /// stretcher below.
+    Flemish,
     /// A bond whose courses the rule file gives.
     Custom,
 }
@@ -140,6 +146,7 @@ impl Bond {
             Bond::English => "english",
             Bond::EnglishCross => "english_cross",
             Bond::Dutch => "dutch",
+            Bond::Flemish => "flemish",
             Bond::Custom => "custom",
         }
     }
@@ -153,6 +160,7 @@ impl Bond {
             Bond::English => "English bond",
             Bond::EnglishCross => "English cross bond",
             Bond::Dutch => "Dutch bond",
+            Bond::Flemish => "Flemish bond",
             Bond::Custom => "bond as its courses give",
         }
     }

@@ -151,7 +151,7 @@ codes! {
         E0512: "the sill of an opening cannot be put on a course line: a gap wider than a bed joint would be left under it",
         E0513: "the head of an opening cannot be put on a course line: a gap wider than a bed joint would be left over it",
         E0514: "units would bear on less than half their length: the layout cannot be built",
-        E0515: "a bond with headers in a wall it cannot fill: not one brick thick, or leaves and collar joint that are not one brick",
+        E0515: "a bond with headers in a wall it cannot fill: not one brick thick, leaves and collar joint that are not one brick, or no course with headers",
         E0517: "an opening with impossible bounds (x_min ≥ x_max or z_min ≥ z_max)",
         E0520: "a wall that would take more units than the compiler lays (are its lengths in mm?)",
         E0530: "the rules given as JSON are not an AsmRep document",

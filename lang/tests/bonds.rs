@@ -107,8 +107,9 @@ fn is_whole_header(u: &SpecUnit) -> bool {
     u.kind == SpecKind::Whole && (x(u)[1] - x(u)[0] - 115.0).abs() < TOL
 }
 
-const ONE_BRICK_BONDS: [&str; 5] = [
+const ONE_BRICK_BONDS: [&str; 6] = [
     "bond_english_one_brick_window_column",
+    "bond_flemish_one_brick_window_column",
     "bond_english_cross_one_brick_window_column",
     "bond_dutch_one_brick_window_column",
     "bond_header_one_brick_window_column",
@@ -247,6 +248,65 @@ fn english_cross_stretcher_courses_alternate_by_half_a_brick() {
             c + 2
         );
     }
+}
+
+/// Flemish bond: in every course stretchers and headers alternate, and each header in the
+/// wall's run (away from the stopped ends) lies centred over a whole stretcher of the course
+/// below.
+#[test]
+fn flemish_headers_are_centred_over_the_stretchers_below() {
+    let spec = compiled("bond_flemish_one_brick_window_column");
+    let joint_max = spec.asmrep.layout.edge.joint_range.max;
+    let courses = face(&spec, true);
+    let centre = |u: &SpecUnit| (x(u)[0] + x(u)[1]) / 2.0;
+    let mut centred = 0;
+    for (&c, units) in courses
+        .iter()
+        .filter(|(&c, _)| c > 0 && regular(&spec, c) && regular(&spec, c - 1))
+    {
+        let below = &courses[&(c - 1)];
+        for pair in units
+            .windows(2)
+            .filter(|p| x(p[1])[0] - x(p[0])[1] <= joint_max + TOL)
+        {
+            let lengths = [x(pair[0])[1] - x(pair[0])[0], x(pair[1])[1] - x(pair[1])[0]];
+            assert!(
+                (lengths[0] - 115.0).abs() < TOL
+                    || (lengths[1] - 115.0).abs() < TOL
+                    || pair.iter().any(|u| u.kind != SpecKind::Whole),
+                "course {c}: {} and {} are two stretchers side by side",
+                pair[0].id,
+                pair[1].id
+            );
+        }
+        // Headers between two whole stretchers a joint away: not the quoin headers.
+        let inner = units.windows(3).filter(|t| {
+            is_whole_header(t[1])
+                && [t[0], t[2]]
+                    .iter()
+                    .all(|s| s.kind == SpecKind::Whole && !is_whole_header(s))
+                && x(t[1])[0] - x(t[0])[1] <= joint_max + TOL
+                && x(t[2])[0] - x(t[1])[1] <= joint_max + TOL
+        });
+        for header in inner.map(|t| t[1]) {
+            let on = below
+                .iter()
+                .find(|b| x(b)[0] < centre(header) && x(b)[1] > centre(header));
+            let Some(on) =
+                on.filter(|b| b.kind == SpecKind::Whole && (x(b)[1] - x(b)[0] - 240.0).abs() < TOL)
+            else {
+                continue; // at a stopped end, over a closer or a bat, or over the lintel
+            };
+            assert!(
+                (centre(on) - centre(header)).abs() < TOL,
+                "course {c}: {} is off the centre of {}",
+                header.id,
+                on.id
+            );
+            centred += 1;
+        }
+    }
+    assert!(centred > 300, "{centred} headers centred");
 }
 
 #[test]

@@ -271,7 +271,7 @@ fn a_named_bond_with_headers_lowers_to_the_courses_of_its_stdlib_definition() {
         assert_eq!(by_value.pattern.offset, 0.0);
         names.push(bond.name);
     }
-    assert_eq!(names, ["header", "english", "english_cross", "dutch"]);
+    assert_eq!(names, ["header", "english", "english_cross", "dutch", "flemish"]);
 }
 
 #[test]

@@ -439,6 +439,17 @@ fn courses_of(quarters: &[(bool, u8)]) -> Vec<Course> {
         .collect()
 }
 
+/// Flemish bond's two courses, half a pair apart.
+fn flemish_courses() -> Vec<Course> {
+    [0.0, 0.75]
+        .map(|shift| Course {
+            lay: CourseLay::Flemish,
+            shift,
+            closer: Closer::QueenCloser,
+        })
+        .to_vec()
+}
+
 /// Whether each course keeps a quarter brick from the one below, the last from the first: a
 /// header course repeats every half brick, so next to one the shift must be an odd quarter.
 fn bonded(quarters: &[(bool, u8)]) -> bool {
@@ -458,7 +469,7 @@ prop_compose! {
     /// four courses, on a unit whose length is two widths and a joint.
     fn bond_rules_strategy()(
         mut rules in rules_strategy(),
-        bond in 0..5u8,
+        bond in 0..6u8,
         custom in proptest::collection::vec((any::<bool>(), 0..4u8), 1..5),
     ) -> AsmRep {
         let quarters: Vec<(bool, u8)> = match bond {
@@ -468,9 +479,9 @@ prop_compose! {
             3 => vec![(true, 0), (true, 1)],
             _ => custom,
         };
-        rules.pattern.bond = [Bond::English, Bond::EnglishCross, Bond::Dutch, Bond::Header, Bond::Custom][bond as usize];
+        rules.pattern.bond = [Bond::English, Bond::EnglishCross, Bond::Dutch, Bond::Header, Bond::Custom, Bond::Flemish][bond as usize];
         rules.pattern.offset = 0.0;
-        rules.pattern.courses = courses_of(&quarters);
+        rules.pattern.courses = if bond == 5 { flemish_courses() } else { courses_of(&quarters) };
         rules.pattern.collar_joint = Some(rules.pattern.head_joint);
         rules.block.width = (rules.block.length - rules.pattern.head_joint) / 2.0;
         rules
@@ -490,7 +501,7 @@ proptest! {
             .iter()
             .map(|c| (c.lay == CourseLay::Header, (c.shift * 4.0).round() as u8))
             .collect();
-        prop_assume!(bonded(&quarters));
+        prop_assume!(rules.pattern.bond == Bond::Flemish || bonded(&quarters));
         fit(&mut rules, &mut elem);
         elem.wall.thickness = rules.block.length;
         // Courses a quarter brick apart: the overlap the codes ask, at most what that gives.

@@ -82,6 +82,7 @@ fn neovim_gets_diagnostic_hover_and_completion() {
             "english",
             "english_cross",
             "dutch",
+            "flemish",
             "custom"
         ]
     );

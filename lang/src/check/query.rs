@@ -331,6 +331,7 @@ fn course_line(index: usize, course: &asmrep::Course) -> String {
     let lay = match course.lay {
         asmrep::CourseLay::Stretcher => "stretchers",
         asmrep::CourseLay::Header => "headers",
+        asmrep::CourseLay::Flemish => "stretchers and headers alternating",
     };
     let closer = match course.closer {
         asmrep::Closer::None => "",

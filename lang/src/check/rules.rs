@@ -610,7 +610,7 @@ impl Checker<'_> {
                 let primary = bond_set.map_or(pattern.span, |set| set.span);
                 let d = Diagnostic::error(Code::E0313, primary, "a custom bond needs its courses")
                     .with_hint(
-                        "add a `course { lay = … }` section for each course, course 0 first (`lay` is `stretcher` or `header`, with `shift` and `closer` if need be), or name a bond that has its courses: `header`, `english`, `english_cross` or `dutch`",
+                        "add a `course { lay = … }` section for each course, course 0 first (`lay` is `stretcher`, `header` or `flemish`, with `shift` and `closer` if need be), or name a bond that has its courses: `header`, `english`, `english_cross`, `dutch` or `flemish`",
                     );
                 self.emit(module, d);
                 None

@@ -274,6 +274,15 @@ pub fn rows(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagno
             in_message(one_brick),
             in_message(b.width)
         )),
+        Misfit::Untied => Diagnostic::error(
+            Code::E0515,
+            spans.get(RulePath::PatternCourses),
+            format!(
+                "the bond's courses are all stretchers: in wall {} two leaves would stand side by side, bonded by nothing",
+                wall.id
+            ),
+        )
+        .with_hint("add a header course (`course { lay = header … }`) or a Flemish one, or use a stretcher bond such as `std::bonds::running` for one leaf"),
         Misfit::Leaves { leaves, one_brick } => Diagnostic::error(
             Code::E0515,
             spans.get(RulePath::PatternCollarJoint),

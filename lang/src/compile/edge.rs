@@ -47,6 +47,10 @@ pub struct EdgeRules {
     /// In a header course, how far from a stopped end a cut may lie: closers close a course at
     /// its ends, never in mid-stretch.
     pub cut_reach: Option<f64>,
+    /// In a Flemish course, how far before a joint between pairs the joint inside the pair
+    /// before it lies (w_u + j_h: between its stretcher and its header); it keeps the overlap
+    /// too.
+    pub inner: Option<f64>,
 }
 
 impl EdgeRules {
@@ -67,6 +71,7 @@ impl EdgeRules {
             fill_narrow: edge.narrow_pier == NarrowPier::Fill,
             through: None,
             cut_reach: None,
+            inner: None,
         }
     }
 
@@ -80,6 +85,14 @@ impl EdgeRules {
                 ..stretchers
             },
             CourseLay::Stretcher => stretchers,
+            // Pairs of a stretcher and a header, split after the path is laid; a cut one only
+            // at a stopped end, so that its closer or bat closes the course there.
+            CourseLay::Flemish => EdgeRules {
+                unit: super::leaves::flemish_pair(rules),
+                cut_reach: Some(0.0),
+                inner: Some(rules.block.width + rules.pattern.head_joint),
+                ..EdgeRules::for_lay(rules, CourseLay::Header)
+            },
             CourseLay::Header => EdgeRules {
                 unit: rules.block.width,
                 min_cut: super::leaves::queen_closer(rules),
@@ -409,8 +422,11 @@ fn clear_middle(
         .iter()
         .take_while(|&&y| y <= q_right + overlap)
         .any(|&y| {
-            let q = nominal.first + ((y - nominal.first) / m).round() * m;
-            q >= q_left - EPS && q <= q_right + EPS && (q - y).abs() < overlap - SAME
+            let hits = |y: f64| {
+                let q = nominal.first + ((y - nominal.first) / m).round() * m;
+                q >= q_left - EPS && q <= q_right + EPS && (q - y).abs() < overlap - SAME
+            };
+            hits(y) || r.inner.is_some_and(|inner| hits(y + inner))
         });
     (!blocked).then_some((q_left, q_right))
 }
@@ -469,7 +485,7 @@ fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f6
         b_stopped,
     } = stretch;
     let (end_a, end_b) = (segment.a, segment.b);
-    let is_forbidden = |x: f64| near(forbidden, x, overlap - SAME);
+    let is_forbidden = |x: f64| blocked(forbidden, x, overlap - SAME, r);
     let nodes = &mut scratch.nodes;
     nodes.clear();
     nodes.push((a, false));
@@ -644,7 +660,7 @@ fn whole_run(
     };
     if joints
         .clone()
-        .any(|x| off_pattern(x) || near(forbidden, x, overlap - SAME))
+        .any(|x| off_pattern(x) || blocked(forbidden, x, overlap - SAME, r))
     {
         return None;
     }
@@ -653,6 +669,12 @@ fn whole_run(
         ADJUSTED * (1.0 + units as f64 / MAX_RUN as f64) + taken.abs() / r.module(),
         units,
     ))
+}
+
+/// Whether a joint at `x` comes closer than `distance` to one of the sorted `forbidden`, or (in
+/// a Flemish course) the joint inside the pair before it does.
+fn blocked(forbidden: &[f64], x: f64, distance: f64, r: &EdgeRules) -> bool {
+    near(forbidden, x, distance) || r.inner.is_some_and(|inner| near(forbidden, x - inner, distance))
 }
 
 /// Whether a value of the sorted `values` lies closer than `distance` to `x`.
@@ -764,6 +786,7 @@ mod tests {
         fill_narrow: true,
         through: None,
         cut_reach: None,
+        inner: None,
     };
 
     fn lay(a: f64, b: f64, first: f64, forbidden: &[f64], r: &EdgeRules) -> (Vec<(f64, f64)>, Outcome) {

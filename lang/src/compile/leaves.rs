@@ -48,11 +48,12 @@ impl CourseRule {
     }
 
     /// The length along the wall of the course's whole units: a stretcher's length, a header's
-    /// width.
+    /// width, a Flemish course's pair of a stretcher, a joint and a header.
     pub fn unit_along(&self, rules: &AsmRep) -> f64 {
         match self.lay {
             CourseLay::Stretcher => rules.block.length,
             CourseLay::Header => rules.block.width,
+            CourseLay::Flemish => flemish_pair(rules),
         }
     }
 }
@@ -68,12 +69,68 @@ pub struct Rows {
 }
 
 impl Rows {
-    pub fn of(&self, lay: CourseLay) -> &[[f64; 2]] {
-        match lay {
-            CourseLay::Stretcher => &self.stretcher,
-            CourseLay::Header => &self.header,
+    /// The rows a unit of `facing` is laid in: a stretcher in each leaf, a header through.
+    pub fn of(&self, facing: Facing) -> &[[f64; 2]] {
+        match facing {
+            Facing::Stretcher => &self.stretcher,
+            Facing::Header => &self.header,
         }
     }
+}
+
+/// A Flemish course's repeat along the wall: a stretcher, a joint, a header (l + j + w).
+pub fn flemish_pair(rules: &AsmRep) -> f64 {
+    rules.block.length + rules.pattern.head_joint + rules.block.width
+}
+
+/// A Flemish course's pieces as the edge policy lays them (pairs of a stretcher and a header,
+/// and what is cut of them at the stretch's ends), split into stretchers and headers `joint`
+/// apart, appended to `out`. A whole pair is a stretcher then a header. A cut one keeps its
+/// header and a bat or closer where the stretcher was (so the course alternates to its end, a
+/// closer then going behind the quoin header); at the stretch's far end it may instead be a
+/// whole stretcher and a closer, or one bat: the first of these whose joint keeps `overlap`
+/// from the `forbidden` joints of the course below, else the first that can be cut. `false`
+/// when one had to be laid so: a straight joint.
+pub fn flemish_members(
+    pieces: &[(f64, f64)],
+    rules: &AsmRep,
+    (joint, forbidden, overlap): (f64, &[f64], f64),
+    out: &mut Vec<(f64, f64)>,
+) -> bool {
+    let (l, w, q) = (rules.block.length, rules.block.width, queen_closer(rules));
+    let clear = |x: f64| {
+        let at = forbidden.partition_point(|&y| y < x - overlap);
+        forbidden.get(at).is_none_or(|&y| y - x >= overlap - EPS)
+    };
+    let n = pieces.len();
+    let mut bonded = true;
+    for (i, &(x0, x1)) in pieces.iter().enumerate() {
+        let r = x1 - x0;
+        if (r - flemish_pair(rules)).abs() <= EPS {
+            bonded &= clear(x0 + l + joint / 2.0);
+            out.extend([(x0, x0 + l), (x1 - w, x1)]);
+            continue;
+        }
+        // (the joint between two members, if any), in order of preference.
+        let keeps_header =
+            (r - w - joint >= q - EPS && r - w - joint <= l + EPS).then_some(x1 - w - joint / 2.0);
+        let whole_stretcher =
+            (i + 1 == n && i > 0 && r - l - joint >= q - EPS).then_some(x0 + l + joint / 2.0);
+        let candidates = [
+            keeps_header.map(Some),
+            whole_stretcher.map(Some),
+            (r <= l + EPS).then_some(None),
+        ];
+        let fits = || candidates.iter().flatten();
+        let clear_one = fits().find(|c| c.is_none_or(clear));
+        bonded &= clear_one.is_some();
+        let chosen = clear_one.or_else(|| fits().next()).copied().flatten();
+        match chosen {
+            Some(at) => out.extend([(x0, at - joint / 2.0), (at + joint / 2.0, x1)]),
+            None => out.push((x0, x1)),
+        }
+    }
+    bonded
 }
 
 /// Why a bond with headers cannot fill the wall's thickness.
@@ -84,6 +141,8 @@ pub enum Misfit {
     /// Two widths and the collar joint are not the unit's length: the leaves of a stretcher
     /// course would not be as thick as the headers of the next.
     Leaves { leaves: f64, one_brick: f64 },
+    /// No course has headers: the two leaves would stand side by side, not bonded.
+    Untied,
 }
 
 /// The rows of each kind of course in a wall `thickness` thick.
@@ -106,6 +165,14 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
     }
     if (thickness - b.length).abs() > THICKNESS_TOLERANCE {
         return Err(Misfit::Thickness { one_brick: b.length });
+    }
+    if rules
+        .pattern
+        .courses
+        .iter()
+        .all(|c| c.lay == CourseLay::Stretcher)
+    {
+        return Err(Misfit::Untied);
     }
     let [y0, y1] = centred(leaves);
     Ok(Rows {
@@ -239,6 +306,66 @@ mod tests {
         assert_eq!(pieces[1], (125.0, 177.5));
         assert_eq!(pieces[3], (812.5, 865.0));
         assert_eq!(pieces[4], (875.0, 990.0));
+    }
+
+    #[test]
+    fn flemish_pairs_split_into_a_stretcher_and_a_header_and_cut_ones_by_their_place() {
+        let rules = english();
+        let mut members = Vec::new();
+        // A stretch from a stopped end: Q + H (177.5), two whole pairs, a three-quarter bat.
+        let pieces = [(0.0, 177.5), (187.5, 552.5), (562.5, 927.5), (937.5, 1115.0)];
+        assert!(flemish_members(&pieces, &rules, (10.0, &[], 40.0), &mut members));
+        assert_eq!(
+            members,
+            vec![
+                (0.0, 52.5),
+                (62.5, 177.5),
+                (187.5, 427.5),
+                (437.5, 552.5),
+                (562.5, 802.5),
+                (812.5, 927.5),
+                (937.5, 990.0),
+                (1000.0, 1115.0)
+            ]
+        );
+        // At the far end a cut pair keeps its header, the quoin header, after a bat.
+        members.clear();
+        assert!(flemish_members(
+            &[(0.0, 365.0), (375.0, 677.5)],
+            &rules,
+            (10.0, &[], 40.0),
+            &mut members
+        ));
+        assert_eq!(
+            members,
+            vec![(0.0, 240.0), (250.0, 365.0), (375.0, 552.5), (562.5, 677.5)]
+        );
+        // Where its joint would be a straight joint with the course below, a whole stretcher
+        // and a closer; where neither fits, one bat.
+        members.clear();
+        assert!(flemish_members(
+            &[(0.0, 365.0), (375.0, 677.5)],
+            &rules,
+            (10.0, &[557.5], 40.0),
+            &mut members
+        ));
+        assert_eq!(members[2..], [(375.0, 615.0), (625.0, 677.5)]);
+        members.clear();
+        assert!(flemish_members(
+            &[(0.0, 365.0), (375.0, 552.5)],
+            &rules,
+            (10.0, &[432.5], 40.0),
+            &mut members
+        ));
+        assert_eq!(members[2..], [(375.0, 552.5)]);
+        // Where every way to cut it makes a straight joint, it is laid and reported.
+        members.clear();
+        assert!(!flemish_members(
+            &[(0.0, 302.5)],
+            &rules,
+            (10.0, &[182.5], 40.0),
+            &mut members
+        ));
     }
 
     #[test]

@@ -263,6 +263,8 @@ fn lay_wall(
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::for_lay(rules, CourseLay::Stretcher);
     let header_rules = edge::EdgeRules::for_lay(rules, CourseLay::Header);
+    let flemish_rules = edge::EdgeRules::for_lay(rules, CourseLay::Flemish);
+    let mut pairs = Vec::new();
     let unit = rules.block.length;
 
     let joint = rules.pattern.head_joint;
@@ -283,9 +285,10 @@ fn lay_wall(
     for c in 0..grid.count {
         let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
         let course = leaves::CourseRule::of(rules, c);
-        let (course_rules, along) = match course.lay {
-            CourseLay::Stretcher => (&edge_rules, unit),
-            CourseLay::Header => (&header_rules, rules.block.width),
+        let course_rules = match course.lay {
+            CourseLay::Stretcher => &edge_rules,
+            CourseLay::Header => &header_rules,
+            CourseLay::Flemish => &flemish_rules,
         };
         openings::course_cuts(&openings, z0, z1, grid.rules.tolerance, &mut cuts);
         let here = || lintels.iter().filter(move |l| l.in_course(c));
@@ -314,7 +317,7 @@ fn lay_wall(
         // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
         for (a, b) in openings::free_stretches((x_lo, x_hi), &stops, EPS) {
             let from = kept.len();
-            let outcome = edge::lay_segment(
+            let mut outcome = edge::lay_segment(
                 a,
                 b,
                 &nominal,
@@ -324,8 +327,15 @@ fn lay_wall(
                 &mut scratch,
                 &mut kept,
             );
-            if course.closer == Closer::QueenCloser && course.lay == CourseLay::Header {
-                leaves::quoin_headers(&mut kept[from..], along, &forbidden, overlap);
+            if course.lay == CourseLay::Flemish {
+                pairs.clear();
+                pairs.extend(kept.drain(from..));
+                if !leaves::flemish_members(&pairs, rules, (joint, &forbidden, overlap), &mut kept) {
+                    outcome = edge::Outcome::OverlapBroken;
+                }
+            }
+            if course.closer == Closer::QueenCloser && course.lay != CourseLay::Stretcher {
+                leaves::quoin_headers(&mut kept[from..], rules.block.width, &forbidden, overlap);
             }
             if outcome != edge::Outcome::Laid {
                 notes.push(checks::SegmentNote {
@@ -374,13 +384,21 @@ fn lay_wall(
         for &(x0, x1) in &kept {
             let lintel = starting.iter().find(|l| l.x == [x0, x1]);
             // A piece a header's width long in a course of leaves is one header through the
-            // wall (the header beside a quoin stretcher), not a half bat in each leaf.
-            let through = lintel.is_none()
-                && course.lay == CourseLay::Stretcher
-                && !rows.header.is_empty()
-                && (x1 - x0 - rules.block.width).abs() <= EPS;
-            let lay = if through { CourseLay::Header } else { course.lay };
-            let along = if through { rules.block.width } else { along };
+            // wall (the header beside a quoin stretcher), not a half bat in each leaf; in a
+            // Flemish course every piece up to a header's width is a header or a closer.
+            let width = rules.block.width;
+            let facing = match course.lay {
+                CourseLay::Header => Facing::Header,
+                CourseLay::Flemish if x1 - x0 <= width + EPS => Facing::Header,
+                CourseLay::Stretcher if !rows.header.is_empty() && (x1 - x0 - width).abs() <= EPS => {
+                    Facing::Header
+                }
+                _ => Facing::Stretcher,
+            };
+            let along = match facing {
+                Facing::Header => width,
+                Facing::Stretcher => unit,
+            };
             let (kind, z, spanned) = match lintel {
                 Some(l) => {
                     let from = lintel_openings.len() as u32;
@@ -396,10 +414,9 @@ fn lay_wall(
             };
             // A lintel is one unit through the wall; a piece of the course is laid in each row.
             let full = [[0.0, wall.thickness]];
-            let (across, facing) = match (kind, lay) {
-                (UnitKind::Lintel, _) => (&full[..], Facing::Stretcher),
-                (_, CourseLay::Stretcher) => (rows.of(lay), Facing::Stretcher),
-                (_, CourseLay::Header) => (rows.of(lay), Facing::Header),
+            let (across, facing) = match kind {
+                UnitKind::Lintel => (&full[..], Facing::Stretcher),
+                _ => (rows.of(facing), facing),
             };
             let cut = (kind == UnitKind::Cut).then(|| leaves::cut_of(rules, facing, x1 - x0));
             for &y in across {

@@ -31,7 +31,7 @@ impl<'l> Plans<'l> {
             return None;
         }
         let mut courses = Vec::new();
-        for lay in [CourseLay::Stretcher, CourseLay::Header] {
+        for lay in [CourseLay::Stretcher, CourseLay::Header, CourseLay::Flemish] {
             let first = (0..layout.courses.len()).find(|&c| {
                 layout.courses[c].kind == CourseKind::Regular && CourseRule::of(rules, c).lay == lay
             });
@@ -39,6 +39,7 @@ impl<'l> Plans<'l> {
                 let words = match lay {
                     CourseLay::Stretcher => "stretcher course",
                     CourseLay::Header => "header course",
+                    CourseLay::Flemish => "Flemish course",
                 };
                 courses.push((c, words));
             }

@@ -98,7 +98,8 @@ impl MasonryRules {
 /// course after each); `None` when none is a header course: nothing bonds the leaves.
 fn collar_run(courses: &[crate::asmrep::Course]) -> Option<usize> {
     let n = courses.len();
-    let is_header = |k: usize| courses[k % n].lay == CourseLay::Header;
+    // A Flemish course ties the leaves with its headers as a header course does.
+    let is_header = |k: usize| courses[k % n].lay != CourseLay::Stretcher;
     let first = (0..n).find(|&k| is_header(k))?;
     // From a header course round the list back to it, the runs between header courses.
     let (mut longest, mut run) = (1, 0);

@@ -296,6 +296,7 @@ mod tests {
                 "english",
                 "english_cross",
                 "dutch",
+                "flemish",
                 "custom"
             ]
         );
@@ -323,6 +324,7 @@ mod tests {
                 "english",
                 "english_cross",
                 "dutch",
+                "flemish",
                 "custom"
             ]
         );
@@ -345,7 +347,7 @@ mod tests {
     }
 
     /// The definitions of `std::bonds`, in order.
-    const BONDS: [&str; 9] = [
+    const BONDS: [&str; 10] = [
         "stack",
         "running",
         "third_running",
@@ -355,6 +357,7 @@ mod tests {
         "english",
         "english_cross",
         "dutch",
+        "flemish",
     ];
 
     #[test]
