@@ -90,7 +90,7 @@ pub fn flemish_pair(rules: &AsmRep) -> f64 {
 /// closer then going behind the quoin header); at the stretch's far end it may instead be a
 /// whole stretcher and a closer, or one bat: the first of these whose joint keeps `overlap`
 /// from the `forbidden` joints of the course below, else the first that can be cut. `false`
-/// when one had to be laid so: a straight joint.
+/// when one had to be laid so (a straight joint), or a bat lies before a stretcher.
 pub fn flemish_members(
     pieces: &[(f64, f64)],
     rules: &AsmRep,
@@ -127,7 +127,12 @@ pub fn flemish_members(
         let chosen = clear_one.or_else(|| fits().next()).copied().flatten();
         match chosen {
             Some(at) => out.extend([(x0, at - joint / 2.0), (at + joint / 2.0, x1)]),
-            None => out.push((x0, x1)),
+            None => {
+                // A bat before the next pair's stretcher: two stretchers side by side, and the
+                // collar joint between the leaves runs on untied.
+                bonded &= r <= w + EPS || i + 1 == n;
+                out.push((x0, x1));
+            }
         }
     }
     bonded
