@@ -200,6 +200,7 @@ codes! {
         E0630: "the rules the spec carries do not check (a negative joint, a range upside down): no rule file gives them",
         E0631: "a collar joint (between the leaves of a wall) runs through more courses than the bond's courses allow: the leaves are not bonded",
         E0632: "a closer (a header cut along the wall) away from a stopped end, or shorter than a queen closer",
+        E0633: "a course of a bond with headers whose rows leave part of the wall's thickness empty (a leaf missing)",
     }
     stage "formalization", "07" {
         E0701: "the model's answer is not valid JSON",

@@ -181,6 +181,7 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
     }
     masonry::straight_joints(rules, &joints, &mut report);
     masonry::collar_joints(spec, rules, &courses, &mut report);
+    masonry::thickness_filled(spec, &courses, &mut report);
     masonry::closers(spec, rules, &courses, &mut report);
     masonry::vertical_gaps(spec, rules, &bands, &mut report);
     masonry::lintels(spec, rules, &bands, &mut report);

@@ -85,6 +85,12 @@ pub const CORRUPTIONS: &[Corruption] = &[
         needs_headers: true,
     },
     Corruption {
+        name: "a leaf missing",
+        expected: Code::E0633,
+        apply: leaf_missing,
+        needs_headers: true,
+    },
+    Corruption {
         name: "a straight joint on the back face",
         expected: Code::E0619,
         apply: back_face_straight_joint,
@@ -438,6 +444,36 @@ pub fn undermined_unit(spec: &mut TaskSpec, pick: usize) -> bool {
         return false;
     };
     remove_unit(spec, j);
+    true
+}
+
+/// Removes the back leaf of a course of two leaves, whole: each row that is left is laid end to
+/// end, so only the wall's thickness shows what is missing.
+pub fn leaf_missing(spec: &mut TaskSpec, pick: usize) -> bool {
+    let thickness = spec.wall.thickness;
+    let back = |u: &SpecUnit| {
+        u.kind != SpecKind::Lintel && (u.local.y_max - thickness).abs() <= 1e-6 && u.local.y_min > 1e-6
+    };
+    let courses: Vec<u32> = (0..spec.courses.len() as u32)
+        .filter(|&c| {
+            let units = course_units(spec, c);
+            !units.is_empty()
+                && units
+                    .iter()
+                    .all(|&i| back(&spec.units[i]) || spec.units[i].local.y_min <= 1e-6)
+                && units.iter().any(|&i| back(&spec.units[i]))
+                && units.iter().all(|&i| spec.units[i].kind != SpecKind::Lintel)
+        })
+        .collect();
+    let Some(c) = nth(&courses, pick) else {
+        return false;
+    };
+    // Last to first, so that the indices still to remove stay valid.
+    for i in course_units(spec, c).into_iter().rev() {
+        if back(&spec.units[i]) {
+            remove_unit(spec, i);
+        }
+    }
     true
 }
 

@@ -38,6 +38,7 @@ pub const MASONRY_CODES: &[Code] = &[
     Code::E0629,
     Code::E0631,
     Code::E0632,
+    Code::E0633,
 ];
 
 /// The rules the masonry checks read, in mm.
@@ -395,6 +396,47 @@ pub(super) fn closers(spec: &TaskSpec, rules: &MasonryRules, courses: &[CourseUn
                     ),
                 );
             }
+        }
+    }
+}
+
+/// In a bond with headers every course fills the wall's thickness: its rows (leaves, or headers
+/// through the wall) run from face to face with no more than a collar joint between them. Each
+/// row is partitioned along the wall on its own, so a leaf missing for a whole course would
+/// otherwise pass.
+pub(super) fn thickness_filled(spec: &TaskSpec, courses: &[CourseUnits], r: &mut Report) {
+    let pattern = &spec.asmrep.pattern;
+    if pattern.courses.is_empty() {
+        return;
+    }
+    let collar = pattern.collar_joint.unwrap_or(pattern.head_joint);
+    let thickness = mm(spec.wall.thickness);
+    // Within a brick's rounding of the wall's thickness (the compiler centres the rows).
+    let slack = collar + 2.0 + TOL;
+    for course in courses.iter().filter(|c| !c.members.is_empty()) {
+        let mut reached = 0.0;
+        let mut widest = (0.0, 0.0, 0.0);
+        for row in &course.rows {
+            if row.y[0] - reached > widest.0 {
+                widest = (row.y[0] - reached, reached, row.y[0]);
+            }
+            reached = f64::max(reached, row.y[1]);
+        }
+        if thickness - reached > widest.0 {
+            widest = (thickness - reached, reached, thickness);
+        }
+        if widest.0 > slack {
+            r.fail(
+                Code::E0633,
+                format_args!(
+                    "course {} leaves y = {} .. {} mm of the wall's thickness empty ({}, more than the collar joint {}): a leaf is missing",
+                    course.index,
+                    figure_in_message(widest.1),
+                    figure_in_message(widest.2),
+                    in_message(widest.0),
+                    in_message(collar)
+                ),
+            );
         }
     }
 }
