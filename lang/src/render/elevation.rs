@@ -115,7 +115,10 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
         n(FONT)
     );
     let levelling = levelling_courses(spec);
-    for u in &spec.units {
+    // Seen from the face at y = 0: a leaf behind is drawn first, so the face's units are on top.
+    let mut units: Vec<&SpecUnit> = spec.units.iter().collect();
+    units.sort_by(|a, b| b.local.y_min.total_cmp(&a.local.y_min));
+    for u in units {
         let l = &u.local;
         let (x0, x1, z0, z1) = (m(l.x_min), m(l.x_max), m(l.z_min), m(l.z_max));
         let in_levelling = levelling.get(u.course as usize).copied().unwrap_or(false);
