@@ -678,7 +678,7 @@ fn blocked(forbidden: &[f64], x: f64, distance: f64, r: &EdgeRules) -> bool {
 }
 
 /// Whether a value of the sorted `values` lies closer than `distance` to `x`.
-fn near(values: &[f64], x: f64, distance: f64) -> bool {
+pub(super) fn near(values: &[f64], x: f64, distance: f64) -> bool {
     if distance <= 0.0 {
         return false;
     }

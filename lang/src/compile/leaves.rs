@@ -8,6 +8,7 @@
 //! Both courses put their head joints at the same x in every row, so a course is laid once
 //! along x and repeated in each row.
 
+use super::edge::near;
 use super::{Cut, Facing, EPS};
 use crate::asmrep::{AsmRep, Closer, CourseLay};
 
@@ -98,10 +99,7 @@ pub fn flemish_members(
     out: &mut Vec<(f64, f64)>,
 ) -> bool {
     let (l, w, q) = (rules.block.length, rules.block.width, queen_closer(rules));
-    let clear = |x: f64| {
-        let at = forbidden.partition_point(|&y| y < x - overlap);
-        forbidden.get(at).is_none_or(|&y| y - x >= overlap - EPS)
-    };
+    let clear = |x: f64| !near(forbidden, x, overlap - EPS);
     let n = pieces.len();
     let mut bonded = true;
     for (i, &(x0, x1)) in pieces.iter().enumerate() {
@@ -220,10 +218,7 @@ pub fn cut_of(rules: &AsmRep, facing: Facing, along: f64) -> Cut {
 /// `[header, closer, …]` (and mirrored at the far end) where the joint that moves stays the
 /// overlap from every joint in `forbidden`.
 pub fn quoin_headers(pieces: &mut [(f64, f64)], header: f64, forbidden: &[f64], overlap: f64) {
-    let clear = |x: f64| {
-        let at = forbidden.partition_point(|&y| y < x - overlap);
-        forbidden.get(at).is_none_or(|&y| y - x >= overlap - EPS)
-    };
+    let clear = |x: f64| !near(forbidden, x, overlap - EPS);
     let n = pieces.len();
     let whole = |p: (f64, f64)| (p.1 - p.0 - header).abs() <= EPS;
     let closer = |p: (f64, f64)| p.1 - p.0 < header - EPS;
