@@ -12,6 +12,23 @@ use std::path::Path;
 
 const TOL: f64 = 0.01;
 
+/// The shop drawing (`asmc draw`) of the golden case `name`.
+fn drawing(name: &str) -> String {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../tests/compile")
+        .join(name);
+    let (_, analysis) = support::analyze_file(&dir.join("rules.asm"));
+    let rules = analysis.asmrep.expect("the case's rules check");
+    let model = std::fs::read_to_string(dir.join("elem.json")).expect("a case has elem.json");
+    let elem = asmrep::elem::from_json(&model)
+        .expect("the model reads")
+        .walls
+        .remove(0);
+    let compiled = asmrep::compile::compile(&rules, &analysis.spans, &elem);
+    let layout = compiled.layout.expect("the case compiles");
+    asmrep::draw::drawing_svg(&rules, &elem, &layout, &asmrep::draw::DrawOptions::default())
+}
+
 /// The spec of the golden case `name`, compiled as `asmc compile` does.
 fn compiled(name: &str) -> TaskSpec {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -375,4 +392,28 @@ fn stretcher_bond_from_the_stdlib_is_running_bond() {
         .all(|u| (y(u)[1] - y(u)[0] - 115.0).abs() < TOL || u.kind == SpecKind::Lintel));
     assert_eq!(stretcher.asmrep.pattern.offset, 0.5);
     assert!(stretcher.asmrep.pattern.courses.is_empty());
+}
+
+/// The shop drawing of a bond with headers shows what an elevation cannot: a plan of a course
+/// of each kind, its leaves and its headers through the wall (one rectangle a unit, 1.5 m of
+/// the course); a one-leaf bond's has none.
+#[test]
+fn the_drawing_of_a_bond_with_headers_has_a_plan_of_each_kind_of_course() {
+    let svg = drawing("bond_english_one_brick_window_column");
+    assert!(
+        svg.contains("DETAIL B1 — PLAN, COURSE 1 (stretcher course)"),
+        "no plan of a stretcher course"
+    );
+    assert!(
+        svg.contains("DETAIL B2 — PLAN, COURSE 2 (header course)"),
+        "no plan of a header course"
+    );
+    let plans: Vec<usize> = svg
+        .split(r#"<g class="plan-units""#)
+        .skip(1)
+        .map(|group| group.split("</g>").next().unwrap_or("").matches("<rect").count())
+        .collect();
+    // Six stretchers in each of two leaves; a quoin header, its queen closer and eleven headers.
+    assert_eq!(plans, [12, 13]);
+    assert!(!drawing("bond_stretcher_shipped_wall").contains("PLAN, COURSE"));
 }
