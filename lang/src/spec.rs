@@ -635,17 +635,22 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Re
     for course in &layout.courses {
         let units = &layout.units[course.units.start as usize..course.units.end as usize];
         let Some(sample) = units.first() else { continue };
-        parts.course.rewrite(layout, sample, &parts.stretcher);
+        parts.start_course(sample.course);
         for u in units {
-            o.raw(&parts.course.record_start[usize::from(first)..]);
+            o.raw(&parts.ids.record_start[usize::from(first)..]);
             first = false;
-            parts.write_unit(o, u);
+            let row = parts.row_of(u);
+            parts.write_unit(o, u, row);
             o.flush_if_full()?;
         }
     }
     o.raw(if first { b"],\n" } else { b"\n  ],\n" });
     Ok(())
 }
+
+/// How many kinds of row a course shares parts for: a leaf of stretchers on each face and a row
+/// of headers, and a few more in thicker walls; the units of any further row are written whole.
+const SHARED_ROWS: usize = 8;
 
 /// The parts of unit records that many units share, written once and copied into each record.
 struct SharedParts<'l> {
@@ -654,76 +659,84 @@ struct SharedParts<'l> {
     stretcher: Vec<u8>,
     header: Vec<u8>,
     x_axis: [f64; 3],
-    /// A wall whose axis is level puts every stretcher of a course at the same world height
-    /// (base + x · axis has no z part): its z and what follows it are shared too.
+    /// A wall whose axis is level puts every unit of a row at the same world height (base +
+    /// x · axis has no z part): its z and what follows it are shared too.
     level: bool,
-    course: CourseParts,
+    ids: CourseIds,
+    /// The course's rows met so far (`rows[..rows_used]`; the buffers beyond are reused).
+    rows: Vec<RowParts>,
+    rows_used: usize,
 }
 
-/// Most of a record is the same for every stretcher of a course (its size, y and z, its
-/// orientation): those parts are written once per course. Every unit's centre lies on the
-/// course's axis line, lifted once (`base`), plus its x along the wall axis.
+/// The parts of the ids a course writes: its units' and their supports' in the course below.
 #[derive(Default)]
-struct CourseParts {
-    /// The y and z of the course's first unit: a stretcher with these shares the parts.
-    y: [f64; 2],
-    z: [f64; 2],
-    base: [f64; 3],
+struct CourseIds {
     /// `,\n    {"id":"c{course}u`: the record's start up to the unit's index.
     record_start: Vec<u8>,
     /// `"c{course - 1}u`: the id of a support in the course below, up to its index.
     below_prefix: Vec<u8>,
     /// `","course":{course}`.
     course_head: Vec<u8>,
-    /// `,{width},{height}],"position":[`.
+}
+
+/// Most of a record is the same for every unit of a row (its facing, y and z: its size, its
+/// orientation, its box across and up): those parts are written once per row of a course.
+/// Every unit's centre lies on the row's axis line, lifted once (`base`), plus its x along the
+/// wall axis.
+#[derive(Default)]
+struct RowParts {
+    facing: Facing,
+    y: [f64; 2],
+    z: [f64; 2],
+    base: [f64; 3],
+    /// `,{width},{height}],"position":[` of a cut stretcher (only its length varies).
     cut_size_tail: Vec<u8>,
-    /// The head of a whole stretcher, from `","course":` to `"position":[`.
+    /// The head of a whole unit, from `","course":` to `"position":[`.
     whole_head: Vec<u8>,
     /// The local box after `x_max`, and the opening of `supports`.
     local_tail: Vec<u8>,
-    /// `,{z}` and the stretcher's orientation, up to `"x_min":` (for a level wall).
+    /// `,{z}` and the orientation, up to `"x_min":` (for a level wall).
     level_tail: Vec<u8>,
 }
 
-impl CourseParts {
-    /// The parts of the course whose first unit is `sample`, reusing the buffers.
-    fn rewrite(&mut self, layout: &WallLayout, sample: &Unit, stretcher: &[u8]) {
+impl RowParts {
+    fn holds(&self, u: &Unit) -> bool {
+        self.facing == u.facing && self.y == u.y && self.z == u.z
+    }
+
+    /// The parts of the row of `sample` in the course whose ids are `ids`, reusing the buffers.
+    fn rewrite(&mut self, layout: &WallLayout, sample: &Unit, ids: &CourseIds, orientation: &[u8]) {
         let c = sample.centre();
         self.base = layout.frame.point_to_world([0.0, c[1], c[2]]);
-        (self.y, self.z) = (sample.y, sample.z);
-        let size = sample.size();
-        refill(&mut self.record_start, |p| {
-            p.raw(b",\n    {\"id\":\"c");
-            p.uint(sample.course as u64);
-            p.raw(b"u");
-        });
-        refill(&mut self.below_prefix, |p| {
-            p.raw(b"\"c");
-            p.uint(sample.course.saturating_sub(1) as u64);
-            p.raw(b"u");
-        });
-        refill(&mut self.course_head, |p| {
-            p.raw(b"\",\"course\":");
-            p.uint(sample.course as u64);
-        });
+        (self.facing, self.y, self.z) = (sample.facing, sample.y, sample.z);
+        let (dy, dz) = (sample.y[1] - sample.y[0], sample.z[1] - sample.z[0]);
         refill(&mut self.cut_size_tail, |p| {
             p.raw(b",");
-            p.metres(size[1]);
+            p.metres(dy);
             p.raw(b",");
-            p.metres(size[2]);
+            p.metres(dz);
             p.raw(b"],\"position\":[");
         });
+        // A whole unit is written with exactly the unit's size, whatever the joints left.
+        let whole = match sample.facing {
+            Facing::Stretcher => [layout.unit_length, dy, dz],
+            Facing::Header => [dy, layout.unit_width, dz],
+        };
         refill(&mut self.whole_head, |p| {
-            p.raw(&self.course_head);
+            p.raw(&ids.course_head);
             p.raw(b",\"kind\":\"whole\",\"size\":[");
-            p.metres(layout.unit_length);
-            p.raw(&self.cut_size_tail);
+            p.metres(whole[0]);
+            p.raw(b",");
+            p.metres(whole[1]);
+            p.raw(b",");
+            p.metres(whole[2]);
+            p.raw(b"],\"position\":[");
         });
         refill(&mut self.local_tail, |p| p.local_yz(sample.y, sample.z));
         refill(&mut self.level_tail, |p| {
             p.raw(b",");
             p.metres(self.base[2]);
-            p.raw(stretcher);
+            p.raw(orientation);
         });
     }
 }
@@ -744,18 +757,64 @@ impl<'l> SharedParts<'l> {
             header: middle(Facing::Header),
             x_axis,
             level: x_axis[2] == 0.0,
-            course: CourseParts::default(),
+            ids: CourseIds::default(),
+            rows: Vec::new(),
+            rows_used: 0,
         }
     }
 
-    /// The record of `u` after its start (up to its index).
+    fn start_course(&mut self, course: u32) {
+        let ids = &mut self.ids;
+        refill(&mut ids.record_start, |p| {
+            p.raw(b",\n    {\"id\":\"c");
+            p.uint(course as u64);
+            p.raw(b"u");
+        });
+        refill(&mut ids.below_prefix, |p| {
+            p.raw(b"\"c");
+            p.uint(course.saturating_sub(1) as u64);
+            p.raw(b"u");
+        });
+        refill(&mut ids.course_head, |p| {
+            p.raw(b"\",\"course\":");
+            p.uint(course as u64);
+        });
+        self.rows_used = 0;
+    }
+
+    /// The shared parts of `u`'s row, made when the row is new; `None` for a lintel (a row of
+    /// its own) and past [`SHARED_ROWS`] rows.
     #[inline]
-    fn write_unit<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+    fn row_of(&mut self, u: &Unit) -> Option<usize> {
+        if u.kind == UnitKind::Lintel {
+            return None;
+        }
+        if let Some(i) = self.rows[..self.rows_used].iter().position(|r| r.holds(u)) {
+            return Some(i);
+        }
+        if self.rows_used == SHARED_ROWS {
+            return None;
+        }
+        if self.rows_used == self.rows.len() {
+            self.rows.push(RowParts::default());
+        }
+        let orientation = match u.facing {
+            Facing::Stretcher => &self.stretcher,
+            Facing::Header => &self.header,
+        };
+        self.rows[self.rows_used].rewrite(self.layout, u, &self.ids, orientation);
+        self.rows_used += 1;
+        Some(self.rows_used - 1)
+    }
+
+    /// The record of `u` after its start (up to its index), with the parts of row `row`.
+    #[inline]
+    fn write_unit<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, row: Option<usize>) {
+        let row = row.map(|i| &self.rows[i]);
         o.uint(u.index as u64);
-        let shared = u.facing == Facing::Stretcher && u.y == self.course.y && u.z == self.course.z;
-        self.write_course_kind_size(o, u, shared);
-        self.write_position_orientation(o, u, shared);
-        self.write_local(o, u, shared);
+        self.write_course_kind_size(o, u, row);
+        self.write_position_orientation(o, u, row);
+        self.write_local(o, u, row);
         self.write_supports(o, u);
         self.write_openings(o, u);
         o.raw(b"}");
@@ -763,71 +822,78 @@ impl<'l> SharedParts<'l> {
 
     /// From `","course":` to `"position":[`.
     #[inline]
-    fn write_course_kind_size<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, shared: bool) {
-        let course = &self.course;
-        if shared && u.kind == UnitKind::Whole {
-            o.raw(&course.whole_head);
-        } else if shared && u.kind == UnitKind::Cut {
-            o.raw(&course.course_head);
-            o.raw(cut_head(u.cut));
-            o.metres(u.size()[0]);
-            o.raw(&course.cut_size_tail);
-        } else {
-            let size = u.size();
-            o.raw(&course.course_head);
-            o.raw(match u.kind {
-                UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
-                UnitKind::Cut => cut_head(u.cut),
-                UnitKind::Lintel => b",\"kind\":\"lintel\",\"size\":[",
-            });
-            o.metres(size[0]);
-            o.raw(b",");
-            o.metres(size[1]);
-            o.raw(b",");
-            o.metres(size[2]);
-            o.raw(b"],\"position\":[");
+    fn write_course_kind_size<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, row: Option<&RowParts>) {
+        match row {
+            Some(row) if u.kind == UnitKind::Whole => o.raw(&row.whole_head),
+            Some(row) if u.kind == UnitKind::Cut && u.facing == Facing::Stretcher => {
+                o.raw(&self.ids.course_head);
+                o.raw(cut_head(u.cut));
+                o.metres(u.x[1] - u.x[0]);
+                o.raw(&row.cut_size_tail);
+            }
+            _ => {
+                let size = u.size();
+                o.raw(&self.ids.course_head);
+                o.raw(match u.kind {
+                    UnitKind::Whole => b",\"kind\":\"whole\",\"size\":[",
+                    UnitKind::Cut => cut_head(u.cut),
+                    UnitKind::Lintel => b",\"kind\":\"lintel\",\"size\":[",
+                });
+                o.metres(size[0]);
+                o.raw(b",");
+                o.metres(size[1]);
+                o.raw(b",");
+                o.metres(size[2]);
+                o.raw(b"],\"position\":[");
+            }
         }
     }
 
     /// The centre in world coordinates, the orientation, up to `"x_min":`.
     #[inline]
-    fn write_position_orientation<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, shared: bool) {
-        let position = if shared {
-            let (base, x_axis) = (&self.course.base, &self.x_axis);
-            let xc = (u.x[0] + u.x[1]) / 2.0;
-            [
-                base[0] + xc * x_axis[0],
-                base[1] + xc * x_axis[1],
-                base[2] + xc * x_axis[2],
-            ]
-        } else {
-            self.layout.frame.point_to_world(u.centre())
+    fn write_position_orientation<W: Write + ?Sized>(
+        &self,
+        o: &mut Out<W>,
+        u: &Unit,
+        row: Option<&RowParts>,
+    ) {
+        let position = match row {
+            Some(row) => {
+                let (base, x_axis) = (&row.base, &self.x_axis);
+                let xc = (u.x[0] + u.x[1]) / 2.0;
+                [
+                    base[0] + xc * x_axis[0],
+                    base[1] + xc * x_axis[1],
+                    base[2] + xc * x_axis[2],
+                ]
+            }
+            None => self.layout.frame.point_to_world(u.centre()),
         };
         o.metres(position[0]);
         o.raw(b",");
         o.metres(position[1]);
-        if shared && self.level {
-            o.raw(&self.course.level_tail);
-        } else {
-            o.raw(b",");
-            o.metres(position[2]);
-            o.raw(match u.facing {
-                Facing::Stretcher => &self.stretcher,
-                Facing::Header => &self.header,
-            });
+        match row {
+            Some(row) if self.level => o.raw(&row.level_tail),
+            _ => {
+                o.raw(b",");
+                o.metres(position[2]);
+                o.raw(match u.facing {
+                    Facing::Stretcher => &self.stretcher,
+                    Facing::Header => &self.header,
+                });
+            }
         }
     }
 
     /// The box in the wall frame from `x_min`'s value, up to `"supports":[`.
     #[inline]
-    fn write_local<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, shared: bool) {
+    fn write_local<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, row: Option<&RowParts>) {
         o.metres(u.x[0]);
         o.raw(b",\"x_max\":");
         o.metres(u.x[1]);
-        if shared {
-            o.raw(&self.course.local_tail);
-        } else {
-            o.local_yz(u.y, u.z);
+        match row {
+            Some(row) => o.raw(&row.local_tail),
+            None => o.local_yz(u.y, u.z),
         }
     }
 
@@ -844,7 +910,7 @@ impl<'l> SharedParts<'l> {
             }
             let s = &layout.units[s as usize];
             if s.course + 1 == u.course {
-                o.raw(&self.course.below_prefix);
+                o.raw(&self.ids.below_prefix);
                 o.uint(s.index as u64);
                 o.raw(b"\"");
             } else {

@@ -93,9 +93,10 @@ impl Cut {
 
 /// How a unit lies in the wall: stretchers along it, headers (header courses of English bond
 /// and its kin) across it, their length along wall-local y.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Facing {
     /// Length along the wall axis.
+    #[default]
     Stretcher,
     /// Length across the wall (rotated 90° about z).
     Header,
@@ -191,6 +192,8 @@ pub struct WallLayout {
     pub thickness: f64,
     /// l_u: the length of a whole unit (whole units are written with exactly this size).
     pub unit_length: f64,
+    /// w_u: a whole header's length along the wall.
+    pub unit_width: f64,
     pub openings: Vec<LocalOpening>,
     /// x_ref after δ.
     pub layout_line_x: f64,
@@ -479,6 +482,7 @@ fn lay_wall(
         height: wall.height,
         thickness: wall.thickness,
         unit_length: unit,
+        unit_width: rules.block.width,
         openings,
         layout_line_x: line.x_ref,
         reference_face_x: line.face_x,
