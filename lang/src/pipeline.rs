@@ -15,7 +15,7 @@ use crate::elem::ElemRep;
 use crate::source::SourceFile;
 use crate::spec::{self, SpecDiagnostic, TaskSpec};
 use std::io::{self, Write};
-use std::sync::OnceLock;
+use std::sync::{Mutex, OnceLock};
 
 /// The rules and the model's provenance, shared by every wall compiled from them (and by the
 /// threads that compile them).
@@ -31,6 +31,9 @@ pub struct Inputs<'a> {
     /// not once per wall (an IFC model of 1,000 walls is hashed once), and not at all when no
     /// spec is asked for (the language server's diagnostics).
     sha256: OnceLock<[String; 2]>,
+    /// The edge policy's scratch space, one per wall being laid at a time: the walls of a
+    /// model share the memo of stretches laid (a building repeats its piers and walls).
+    scratch: Mutex<Vec<compile::edge::Scratch>>,
 }
 
 impl<'a> Inputs<'a> {
@@ -48,13 +51,22 @@ impl<'a> Inputs<'a> {
             model_name,
             model_bytes,
             sha256: OnceLock::new(),
+            scratch: Mutex::default(),
         }
     }
 
     /// Compiles `elem`, one wall of the model. Deterministic, and never panics on bad input (see
     /// [`compile::compile`]).
     pub fn compile<'w>(&'w self, elem: &'w ElemRep) -> Wall<'w> {
-        let compiled = compile::compile(self.rules, self.spans, elem);
+        // A poisoned lock only means another wall panicked: the scratch is still sound.
+        let pool = || {
+            self.scratch
+                .lock()
+                .unwrap_or_else(|poisoned| poisoned.into_inner())
+        };
+        let mut scratch = pool().pop().unwrap_or_default();
+        let compiled = compile::compile_in(self.rules, self.spans, elem, &mut scratch);
+        pool().push(scratch);
         let has_errors = compiled.has_errors();
         Wall {
             inputs: self,

@@ -142,7 +142,9 @@ pub struct Scratch {
     /// Candidate joint centres, and whether each is one of the pattern's.
     nodes: Vec<(f64, bool)>,
     best: Vec<Best>,
-    /// The forbidden joints with the next course's pattern near the ends.
+    /// The forbidden joints that bear on the segment, from its start.
+    fixed: Vec<f64>,
+    /// Those with the next course's pattern near the ends.
     paired: Vec<f64>,
     /// The wall's shortest paths by everything they depend on: running bond repeats every few
     /// courses, so most stretches were laid the same way two courses below.
@@ -183,7 +185,8 @@ impl Hasher for KeyHasher {
     }
 }
 
-/// What a stretch's shortest path depends on, bit for bit, into `key`; `false` for a stretch
+/// What a stretch's shortest path depends on, bit for bit, into `key` (the segment is laid
+/// from its start, so alike piers at different places have one key); `false` for a stretch
 /// with more than [`MEMO_KEY_MAX`] forbidden joints in reach (a whole short wall's course),
 /// which rarely repeats and is not worth keeping.
 fn memo_key(stretch: Stretch, p: &Problem, key: &mut Vec<u64>) -> bool {
@@ -192,20 +195,24 @@ fn memo_key(stretch: Stretch, p: &Problem, key: &mut Vec<u64>) -> bool {
         nominal,
         forbidden,
         overlap,
-        ..
+        r,
     } = *p;
-    let from = forbidden.partition_point(|&y| y < stretch.a - overlap);
-    let to = from + forbidden[from..].partition_point(|&y| y <= stretch.b + overlap);
+    let reach = dependence(r, overlap);
+    let from = forbidden.partition_point(|&y| y < stretch.a - reach);
+    let to = from + forbidden[from..].partition_point(|&y| y <= stretch.b + reach);
     let relevant = &forbidden[from..to];
     let flags = stretch.a_stopped as u64 | (stretch.b_stopped as u64) << 1;
+    // (The segment starts at 0: only its end.)
     let fixed = [
         stretch.a,
         stretch.b,
-        segment.a,
         segment.b,
         nominal.first,
         nominal.module,
         overlap,
+        // The kind of course: its whole unit and shortest piece.
+        r.unit,
+        r.min_cut,
     ];
     if relevant.len() + fixed.len() + 1 > MEMO_KEY_MAX {
         return false;
@@ -279,29 +286,53 @@ pub fn lay_segment(
         return Outcome::Laid;
     }
     let overlap = r.overlap.unwrap_or(0.0);
+    // Laid from the segment's start: the pieces are a function of distances alone, bit for bit,
+    // so a segment like one laid before elsewhere (a pier between a facade's evenly spaced
+    // windows) is a memo hit that gives what solving it would.
+    let origin = a;
+    let local = |n: &Nominal| Nominal {
+        first: (n.first - origin).rem_euclid(n.module),
+        module: n.module,
+    };
+    let (nominal, ahead) = (local(nominal), local(ahead));
+    let reach = dependence(r, overlap);
+    let mut fixed = std::mem::take(&mut scratch.fixed);
+    fixed.clear();
+    let from = forbidden.partition_point(|&y| y < a - reach);
+    fixed.extend(
+        forbidden[from..]
+            .iter()
+            .take_while(|&&y| y <= b + reach)
+            .map(|&y| y - origin),
+    );
     // The ends of a course decide the next course's too: keeping clear of its pattern near the
     // ends leaves it free to keep that pattern, as a mason plans a stopped end two courses at a
     // time. Where that cannot be had, only the fixed joints bind.
     let mut paired = std::mem::take(&mut scratch.paired);
     paired.clear();
-    paired.extend_from_slice(forbidden);
+    paired.extend_from_slice(&fixed);
     if overlap > 0.0 {
         let reach = 3.0 * r.module();
-        let near_end = |x: f64| x - a <= reach || b - x <= reach;
+        let near_end = |x: f64| x <= reach || width - x <= reach;
         // A few joints into a sorted list: inserted in place, not re-sorted.
-        for x in ahead.joints(a, b).filter(|&x| near_end(x)) {
+        for x in ahead.joints(0.0, width).filter(|&x| near_end(x)) {
             let at = paired.partition_point(|&y| y < x);
             paired.insert(at, x);
         }
     }
     let whole = Stretch {
-        a,
-        b,
+        a: 0.0,
+        b: width,
         a_stopped: true,
         b_stopped: true,
     };
-    let outcome = lay_stretches(whole, nominal, &paired, forbidden, overlap, r, scratch, out);
+    let start = out.len();
+    let outcome = lay_stretches(whole, &nominal, &paired, &fixed, overlap, r, scratch, out);
+    for piece in &mut out[start..] {
+        *piece = (piece.0 + origin, piece.1 + origin);
+    }
     scratch.paired = paired;
+    scratch.fixed = fixed;
     if let Some(outcome) = outcome {
         return outcome;
     }
@@ -671,6 +702,13 @@ fn whole_run(
     ))
 }
 
+/// How far beyond a stretch's ends the forbidden joints bear on how it is laid: within the
+/// overlap of a joint near the end, of the joint inside a Flemish pair, or under a piece's
+/// end joint.
+fn dependence(r: &EdgeRules, overlap: f64) -> f64 {
+    overlap + r.inner.unwrap_or(0.0) + r.joint_max
+}
+
 /// Whether a joint at `x` comes closer than `distance` to one of the sorted `forbidden`, or (in
 /// a Flemish course) the joint inside the pair before it does.
 fn blocked(forbidden: &[f64], x: f64, distance: f64, r: &EdgeRules) -> bool {
@@ -939,5 +977,48 @@ mod tests {
                 "{units:?} vs {back:?}"
             );
         }
+    }
+
+    #[test]
+    fn a_pier_like_one_laid_before_elsewhere_comes_from_the_memo_moved_there() {
+        // Two piers between windows 4,000 mm (16 modules) apart, over the same joints below.
+        let mut scratch = Scratch::default();
+        let mut lay_at = |shift: f64, header: bool| {
+            let r = EdgeRules {
+                min_cut: if header { 80.0 } else { 60.0 },
+                ..NF
+            };
+            let (nominal, ahead) = (
+                Nominal {
+                    first: 5.0 + shift,
+                    module: 250.0,
+                },
+                Nominal {
+                    first: 130.0 + shift,
+                    module: 250.0,
+                },
+            );
+            let below = [880.0 + shift, 1130.0 + shift, 2500.0 + shift];
+            let mut out = Vec::new();
+            lay_segment(
+                600.0 + shift,
+                2690.0 + shift,
+                &nominal,
+                &ahead,
+                &below,
+                &r,
+                &mut scratch,
+                &mut out,
+            );
+            let laid: Vec<(f64, f64)> = out.iter().map(|&(x0, x1)| (x0 - shift, x1 - shift)).collect();
+            (laid, scratch.memo.len())
+        };
+        let (here, solved) = lay_at(0.0, false);
+        let (there, after) = lay_at(4000.0, false);
+        assert_eq!(here, there);
+        assert_eq!(after, solved, "the second pier is a memo hit");
+        // Another kind of course is solved anew, not taken for the first.
+        let (_, other) = lay_at(4000.0, true);
+        assert!(other > after);
     }
 }

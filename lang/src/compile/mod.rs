@@ -225,6 +225,18 @@ impl Compiled {
 /// Compiles one wall. Deterministic: the same inputs give the same layout and diagnostics.
 /// Never panics on bad input: unusable rules or geometry give errors and no layout.
 pub fn compile(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep) -> Compiled {
+    compile_in(rules, spans, elem, &mut edge::Scratch::default())
+}
+
+/// [`compile`] with the edge policy's buffers and memo of `scratch`, which the walls of one
+/// model laid by the same `rules` share: what it holds changes only how fast a wall is laid,
+/// never how (a memo hit is bit for bit what solving gives).
+pub fn compile_in(
+    rules: &AsmRep,
+    spans: &RuleSpans,
+    elem: &ElemRep,
+    scratch: &mut edge::Scratch,
+) -> Compiled {
     let mut diagnostics = Vec::new();
     checks::preconditions(rules, spans, elem, &mut diagnostics);
     let frame = match WallFrame::new(&elem.wall) {
@@ -245,6 +257,7 @@ pub fn compile(rules: &AsmRep, spans: &RuleSpans, elem: &ElemRep) -> Compiled {
                 elem,
                 frame,
                 (openings, line, rows),
+                scratch,
                 &mut diagnostics,
             ))
         }
@@ -259,6 +272,7 @@ fn lay_wall(
     elem: &ElemRep,
     frame: WallFrame,
     (openings, line, rows): (Vec<LocalOpening>, grid::LayoutLine, leaves::Rows),
+    scratch: &mut edge::Scratch,
     diagnostics: &mut Vec<Diagnostic>,
 ) -> WallLayout {
     let wall = &elem.wall;
@@ -284,7 +298,7 @@ fn lay_wall(
     let mut notes = Vec::new();
     let (mut kept, mut cuts, mut stops) = (Vec::new(), Vec::new(), Vec::new());
     let (mut below, mut joints, mut forbidden) = (Vec::new(), Vec::new(), Vec::new());
-    let mut scratch = edge::Scratch::default();
+    let mut lintel_faces = Vec::new();
     for c in 0..grid.count {
         let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
         let course = leaves::CourseRule::of(rules, c);
@@ -327,7 +341,7 @@ fn lay_wall(
                 &ahead,
                 &forbidden,
                 course_rules,
-                &mut scratch,
+                scratch,
                 &mut kept,
             );
             if course.lay == CourseLay::Flemish {
@@ -366,13 +380,16 @@ fn lay_wall(
         edge::joints_between(&kept, edge_rules.joint_max, &mut joints);
         // A lintel's end in the courses it spans above its first is its own face, not a joint
         // between units.
-        joints.retain(|&x| {
-            !lintels.iter().any(|l| {
-                l.in_course(c + 1)
-                    && l.course <= c
-                    && end_joints(l, joint, (x_lo, x_hi)).any(|e| (e - x).abs() <= EPS)
-            })
-        });
+        lintel_faces.clear();
+        lintel_faces.extend(
+            lintels
+                .iter()
+                .filter(|l| l.in_course(c + 1) && l.course <= c)
+                .flat_map(|l| end_joints(l, joint, (x_lo, x_hi))),
+        );
+        if !lintel_faces.is_empty() {
+            joints.retain(|&x| !lintel_faces.iter().any(|e| (e - x).abs() <= EPS));
+        }
         std::mem::swap(&mut below, &mut joints);
         if line.starts_at_line {
             let (x0, x1) = if line.dir > 0.0 {
