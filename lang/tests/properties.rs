@@ -186,6 +186,36 @@ proptest! {
     }
 }
 
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 64, ..ProptestConfig::default() })]
+
+    /// The walls of a model share the edge policy's memo: a wall laid after others (the same
+    /// wall with its openings some modules along, then itself) is laid bit for bit as alone.
+    #[test]
+    fn a_wall_is_laid_the_same_after_other_walls_of_its_model(
+        mut rules in rules_strategy(),
+        mut elem in elem_strategy(),
+        modules in 1u32..6,
+    ) {
+        fit(&mut rules, &mut elem);
+        prop_assume!(!compile(&rules, &RuleSpans::default(), &elem).has_errors());
+        let alone = spec_of(&rules, &elem).expect("no errors, so a spec");
+        let mut moved = elem.clone();
+        let along = f64::from(modules) * rules.block.module_x(&rules.pattern);
+        for o in &mut moved.openings {
+            o.x_min += along;
+            o.x_max += along;
+        }
+        let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
+        let inputs = Inputs::new(&rules, &spans, &rules_file, "elem.json", b"");
+        let _ = inputs.compile(&moved);
+        let _ = inputs.compile(&elem);
+        let wall = inputs.compile(&elem);
+        let again = wall.spec().expect("no errors, so a spec").to_vec();
+        prop_assert!(again == alone, "the wall laid after others differs from it laid alone");
+    }
+}
+
 /// The paper's wall with random rules: it has an opening and a reference face.
 fn paper_elem() -> ElemRep {
     let text = std::fs::read_to_string(concat!(
