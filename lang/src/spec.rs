@@ -297,6 +297,25 @@ fn padded<const D: u32>(w: &mut Window, at: usize, mut v: u64) {
     }
 }
 
+/// How many of the `D` digits from `at` are trailing zeros, not all of them being zeros.
+#[inline(always)]
+fn trailing_zeros<const D: u32>(w: &Window, at: usize) -> usize {
+    if D <= 8 {
+        // Eight digits at a time: a '0' becomes a zero byte, the last digit is the highest byte
+        // in use, so the zero bytes above the last non-zero digit are the trailing zeros.
+        let unused = 64 - 8 * D.min(8);
+        let bytes: [u8; 8] = w[at..at + 8].try_into().expect("eight bytes");
+        let digits = (u64::from_le_bytes(bytes) ^ 0x3030_3030_3030_3030) & (u64::MAX >> unused);
+        (digits.leading_zeros() - unused) as usize / 8
+    } else {
+        w[at..at + D as usize]
+            .iter()
+            .rev()
+            .take_while(|&&d| d == b'0')
+            .count()
+    }
+}
+
 impl<W: Write + ?Sized> Out<'_, W> {
     #[inline]
     fn raw(&mut self, s: &[u8]) {
@@ -334,7 +353,7 @@ impl<W: Write + ?Sized> Out<'_, W> {
     }
 
     /// `value` rounded to `D` decimals (half away from zero), trailing zeros dropped, −0 as 0.
-    #[inline]
+    #[inline(always)]
     fn fixed<const D: u32>(&mut self, value: f64) {
         let unit = 10u64.pow(D);
         let scaled = value * unit as f64;
@@ -359,10 +378,7 @@ impl<W: Write + ?Sized> Out<'_, W> {
         if frac != 0 {
             w[MID] = b'.';
             padded::<D>(&mut w, MID + 1, frac);
-            end = MID + 1 + D as usize;
-            while w[end - 1] == b'0' {
-                end -= 1;
-            }
+            end = MID + 1 + D as usize - trailing_zeros::<D>(&w, MID + 1);
         }
         self.window(&w, start, end);
     }
