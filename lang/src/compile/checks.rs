@@ -248,7 +248,7 @@ fn wall_preconditions(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut 
     }
 }
 
-/// The rows of units across the wall's thickness; `None`, with an error naming the thickness
+/// The strips of units across the wall's thickness; `None`, with an error naming the thicknesses
 /// the bond can make, when its headers and leaves cannot fill it.
 pub fn rows(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagnostic>) -> Option<Rows> {
     let misfit = match leaves::rows(rules, wall.thickness) {
@@ -258,22 +258,37 @@ pub fn rows(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagno
     let b = &rules.block;
     let bond = rules.pattern.bond.words();
     let d = match misfit {
-        Misfit::Thickness { one_brick } => Diagnostic::error(
+        Misfit::Thickness {
+            one_brick,
+            one_and_a_half,
+        } => Diagnostic::error(
             Code::E0515,
             spans.get(RulePath::PatternBond),
             format!(
-                "wall {} is {} thick: {bond} with units {} long lays walls one brick thick, {} (a header through the wall, or two leaves of stretchers and a collar joint)",
+                "wall {} is {} thick: {bond} with units {} long lays walls one brick thick, {} (a header through the wall, or two leaves of stretchers and a collar joint){}",
                 wall.id,
                 in_message(wall.thickness),
                 in_message(b.length),
-                in_message(one_brick)
+                in_message(one_brick),
+                match one_and_a_half {
+                    Some(t) => format!(", or 1½ bricks thick, {} (a leaf and a row of headers, a collar joint between)", in_message(t)),
+                    None => String::new(),
+                }
             ),
         )
-        .with_hint(format!(
-            "the nearest thicknesses that can be made are {} (one brick, this bond) and {} (half a brick: a stretcher bond such as `std::bonds::running`); walls of 1½ bricks and more are not laid yet",
-            in_message(one_brick),
-            in_message(b.width)
-        )),
+        .with_hint(match one_and_a_half {
+            Some(t) => format!(
+                "the nearest thicknesses that can be made are {} (one brick, this bond), {} (1½ bricks, this bond) and {} (half a brick: a stretcher bond such as `std::bonds::running`)",
+                in_message(one_brick),
+                in_message(t),
+                in_message(b.width)
+            ),
+            None => format!(
+                "the nearest thicknesses that can be made are {} (one brick, this bond) and {} (half a brick: a stretcher bond such as `std::bonds::running`); walls of 1½ bricks are laid in bonds whose courses alternate stretchers and headers, such as `std::bonds::english`",
+                in_message(one_brick),
+                in_message(b.width)
+            ),
+        }),
         Misfit::Untied => Diagnostic::error(
             Code::E0515,
             spans.get(RulePath::PatternCourses),

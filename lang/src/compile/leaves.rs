@@ -1,12 +1,14 @@
-//! Step 3b, the course's cross-section: which rows of units fill the wall's thickness, and what
-//! each course of the bond lays.
+//! Step 3b, the course's cross-section: which strips of units fill the wall's thickness, and
+//! what each course of the bond lays.
 //!
 //! A stretcher or stack bond lays one leaf, centred in the thickness (the paper's wall). A bond
-//! with headers lays a one-brick wall: a header course is one row of headers through the wall
-//! (their length is the thickness), a stretcher course two leaves of stretchers with a collar
-//! joint between them, so that every collar joint is crossed by the headers of the next course.
-//! Both courses put their head joints at the same x in every row, so a course is laid once
-//! along x and repeated in each row.
+//! with headers lays a one-brick wall as one strip through it: a header course is one row of
+//! headers (their length is the thickness), a stretcher course two leaves of stretchers with a
+//! collar joint between them, every piece laid at the same x in each row. A 1½-brick wall
+//! (English bond and its kin) is two strips each course, laid along x each on its own: a
+//! stretcher course a face leaf and a header row behind it, a header course a header row and a
+//! leaf at the back, so that every collar joint is crossed by the headers of the next course and
+//! the back face shows the bond too, its header courses behind the front's stretcher courses.
 
 use super::edge::near;
 use super::{Cut, Facing, EPS};
@@ -59,23 +61,79 @@ impl CourseRule {
     }
 }
 
-/// The rows of a course across the thickness: their y-extents (wall-local, from the face at
-/// y = 0), front first.
+/// One strip of a course across the thickness, laid along x on its own: its y-extent, what it
+/// lays, and the rows (y-extents) its stretchers and headers fill. A one-brick wall's course is
+/// one strip through the wall; a 1½-brick wall's is two, a face leaf or header row each side of
+/// a collar joint, so that each face keeps its own bond.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Strip {
+    pub y: [f64; 2],
+    pub lay: CourseLay,
+    /// Added to the course's shift (a share of m_x): a back strip is laid half a brick off the
+    /// face's pattern, so the back face's bond mirrors the front's.
+    pub shift: f64,
+    /// The rows a stretcher is laid in (each leaf of the strip).
+    pub stretchers: Vec<[f64; 2]>,
+    /// The rows a header is laid in: empty where a header does not fit the strip's depth.
+    pub headers: Vec<[f64; 2]>,
+}
+
+impl Strip {
+    /// The rows a unit of `facing` is laid in: a stretcher in each leaf, a header through.
+    pub fn rows(&self, facing: Facing) -> &[[f64; 2]] {
+        match facing {
+            Facing::Stretcher => &self.stretchers,
+            Facing::Header => &self.headers,
+        }
+    }
+
+    /// What this strip of a course laid by `course` lays: its own lay and shift, a queen closer
+    /// behind the quoin header of a header strip behind a stretcher leaf.
+    pub fn rule(&self, course: &CourseRule) -> CourseRule {
+        let closer = match self.lay {
+            lay if lay == course.lay => course.closer,
+            CourseLay::Stretcher => Closer::None,
+            _ => Closer::QueenCloser,
+        };
+        CourseRule {
+            lay: self.lay,
+            shift: (course.shift + self.shift).fract(),
+            closer,
+        }
+    }
+}
+
+/// The strips of each kind of course, front (y = 0) first.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Rows {
-    /// A stretcher course's rows.
-    pub stretcher: Vec<[f64; 2]>,
-    /// A header course's rows (empty for a one-leaf bond, which has no header courses).
-    pub header: Vec<[f64; 2]>,
+    pub stretcher: Vec<Strip>,
+    /// Empty for a one-leaf bond, which has no header courses.
+    pub header: Vec<Strip>,
+    pub flemish: Vec<Strip>,
 }
 
 impl Rows {
-    /// The rows a unit of `facing` is laid in: a stretcher in each leaf, a header through.
-    pub fn of(&self, facing: Facing) -> &[[f64; 2]] {
-        match facing {
-            Facing::Stretcher => &self.stretcher,
-            Facing::Header => &self.header,
+    /// The strips a course that lays `lay` is laid in.
+    pub fn strips(&self, lay: CourseLay) -> &[Strip] {
+        match lay {
+            CourseLay::Stretcher => &self.stretcher,
+            CourseLay::Header => &self.header,
+            CourseLay::Flemish => &self.flemish,
         }
+    }
+
+    /// The most units a piece along the wall can be laid as, in any course: what to reserve.
+    pub fn most_rows(&self) -> usize {
+        [&self.stretcher, &self.header, &self.flemish]
+            .iter()
+            .map(|strips| {
+                strips
+                    .iter()
+                    .map(|s| s.stretchers.len().max(s.headers.len()))
+                    .sum()
+            })
+            .max()
+            .unwrap_or(1)
     }
 }
 
@@ -139,8 +197,12 @@ pub fn flemish_members(
 /// Why a bond with headers cannot fill the wall's thickness.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Misfit {
-    /// The wall is not one brick (the unit's length) thick.
-    Thickness { one_brick: f64 },
+    /// The wall is neither one brick (the unit's length) thick nor, where the bond can be laid
+    /// so, 1½ bricks.
+    Thickness {
+        one_brick: f64,
+        one_and_a_half: Option<f64>,
+    },
     /// Two widths and the collar joint are not the unit's length: the leaves of a stretcher
     /// course would not be as thick as the headers of the next.
     Leaves { leaves: f64, one_brick: f64 },
@@ -148,14 +210,40 @@ pub enum Misfit {
     Untied,
 }
 
-/// The rows of each kind of course in a wall `thickness` thick.
+/// Whether the bond's courses can be laid 1½ bricks thick: stretcher and header courses in
+/// turn (English bond and its kin), so that each course's header row behind or before a leaf
+/// crosses the collar joint of the course below, and each face shows the bond.
+fn lays_one_and_a_half(courses: &[crate::asmrep::Course]) -> bool {
+    let n = courses.len();
+    let alternates = |k: usize| {
+        let (a, b) = (courses[k].lay, courses[(k + 1) % n].lay);
+        a != CourseLay::Flemish && b != CourseLay::Flemish && a != b
+    };
+    n % 2 == 0 && (0..n).all(alternates)
+}
+
+/// The strips of each kind of course in a wall `thickness` thick.
 pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
     let b = &rules.block;
     let centred = |depth: f64| [(thickness - depth) / 2.0, (thickness + depth) / 2.0];
-    if rules.pattern.courses.is_empty() {
+    let strip = |y: [f64; 2], lay: CourseLay, stretchers: Vec<[f64; 2]>, headers: Vec<[f64; 2]>| Strip {
+        y,
+        lay,
+        shift: 0.0,
+        stretchers,
+        headers,
+    };
+    let courses = &rules.pattern.courses;
+    if courses.is_empty() {
         return Ok(Rows {
-            stretcher: vec![centred(b.width)],
+            stretcher: vec![strip(
+                centred(b.width),
+                CourseLay::Stretcher,
+                vec![centred(b.width)],
+                Vec::new(),
+            )],
             header: Vec::new(),
+            flemish: Vec::new(),
         });
     }
     let collar = collar_joint(rules);
@@ -166,22 +254,66 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
             one_brick: b.length,
         });
     }
-    if (thickness - b.length).abs() > THICKNESS_TOLERANCE {
-        return Err(Misfit::Thickness { one_brick: b.length });
+    let one_and_a_half = lays_one_and_a_half(courses).then_some(b.length + collar + b.width);
+    let fits = |t: f64| (thickness - t).abs() <= THICKNESS_TOLERANCE;
+    if courses.iter().all(|c| c.lay == CourseLay::Stretcher) {
+        if fits(b.length) {
+            return Err(Misfit::Untied);
+        }
+    } else if fits(b.length) {
+        let [y0, y1] = centred(leaves);
+        let leaves = vec![[y0, y0 + b.width], [y1 - b.width, y1]];
+        let through = vec![centred(b.length)];
+        return Ok(Rows {
+            stretcher: vec![strip(
+                through[0],
+                CourseLay::Stretcher,
+                leaves.clone(),
+                through.clone(),
+            )],
+            header: vec![strip(through[0], CourseLay::Header, Vec::new(), through.clone())],
+            flemish: vec![strip(through[0], CourseLay::Flemish, leaves, through)],
+        });
     }
-    if rules
-        .pattern
-        .courses
-        .iter()
-        .all(|c| c.lay == CourseLay::Stretcher)
-    {
-        return Err(Misfit::Untied);
+    match one_and_a_half {
+        Some(depth) if fits(depth) => {
+            // A leaf and a header row, a collar joint between, the face's kind of course in
+            // front; the back strip half a brick off, so the back face's courses alternate too.
+            let [y0, y1] = centred(depth);
+            let (leaf, header) = (b.width, b.length);
+            let pair = |front: CourseLay, front_depth: f64| {
+                let (back, back_depth) = match front {
+                    CourseLay::Stretcher => (CourseLay::Header, header),
+                    _ => (CourseLay::Stretcher, leaf),
+                };
+                [
+                    (front, [y0, y0 + front_depth], 0.0),
+                    (back, [y1 - back_depth, y1], 0.5),
+                ]
+                .map(|(lay, y, shift)| {
+                    let only = vec![y];
+                    let (stretchers, headers) = match lay {
+                        CourseLay::Stretcher => (only, Vec::new()),
+                        _ => (Vec::new(), only),
+                    };
+                    Strip {
+                        shift,
+                        ..strip(y, lay, stretchers, headers)
+                    }
+                })
+                .to_vec()
+            };
+            Ok(Rows {
+                stretcher: pair(CourseLay::Stretcher, leaf),
+                header: pair(CourseLay::Header, header),
+                flemish: Vec::new(),
+            })
+        }
+        _ => Err(Misfit::Thickness {
+            one_brick: b.length,
+            one_and_a_half,
+        }),
     }
-    let [y0, y1] = centred(leaves);
-    Ok(Rows {
-        stretcher: vec![[y0, y0 + b.width], [y1 - b.width, y1]],
-        header: vec![centred(b.length)],
-    })
 }
 
 /// j_c: as written, else the head joint.
@@ -269,16 +401,63 @@ mod tests {
     #[test]
     fn a_one_brick_wall_has_two_stretcher_leaves_and_one_row_of_headers() {
         let rows = rows(&english(), 240.0).unwrap();
-        assert_eq!(rows.stretcher, vec![[0.0, 115.0], [125.0, 240.0]]);
-        assert_eq!(rows.header, vec![[0.0, 240.0]]);
+        let [course] = &rows.stretcher[..] else {
+            panic!("one strip: {rows:?}")
+        };
+        assert_eq!(course.stretchers, vec![[0.0, 115.0], [125.0, 240.0]]);
+        assert_eq!(course.headers, vec![[0.0, 240.0]]);
+        assert_eq!(rows.header[0].headers, vec![[0.0, 240.0]]);
         assert_eq!(queen_closer(&english()), 52.5);
     }
 
     #[test]
-    fn a_wall_that_is_not_one_brick_is_a_misfit_naming_one_brick() {
+    fn a_wall_of_one_and_a_half_bricks_has_a_leaf_and_a_header_row_each_course_the_faces_alternating() {
+        let rows = rows(&english(), 365.0).unwrap();
+        let ys = |strips: &[Strip]| strips.iter().map(|s| (s.lay, s.y, s.shift)).collect::<Vec<_>>();
+        assert_eq!(
+            ys(&rows.stretcher),
+            vec![
+                (CourseLay::Stretcher, [0.0, 115.0], 0.0),
+                (CourseLay::Header, [125.0, 365.0], 0.5)
+            ]
+        );
+        assert_eq!(
+            ys(&rows.header),
+            vec![
+                (CourseLay::Header, [0.0, 240.0], 0.0),
+                (CourseLay::Stretcher, [250.0, 365.0], 0.5)
+            ]
+        );
+        // The back strip of a header course is laid three quarters of a module on, with no
+        // closer; the header row behind a stretcher leaf closes with a queen closer.
+        let header_course = CourseRule::of(&english(), 1);
+        let back = rows.header[1].rule(&header_course);
+        assert_eq!(
+            (back.lay, back.shift, back.closer),
+            (CourseLay::Stretcher, 0.75, Closer::None)
+        );
+        let behind = rows.stretcher[1].rule(&CourseRule::of(&english(), 0));
+        assert_eq!(behind.closer, Closer::QueenCloser);
+    }
+
+    #[test]
+    fn a_wall_neither_one_nor_one_and_a_half_bricks_is_a_misfit_naming_both() {
         assert_eq!(
             rows(&english(), 250.0),
-            Err(Misfit::Thickness { one_brick: 240.0 })
+            Err(Misfit::Thickness {
+                one_brick: 240.0,
+                one_and_a_half: Some(365.0)
+            })
+        );
+        // Two header courses in turn: their header rows would meet in the wall's core.
+        let mut header_bond = english();
+        header_bond.pattern.courses[0].lay = CourseLay::Header;
+        assert_eq!(
+            rows(&header_bond, 365.0),
+            Err(Misfit::Thickness {
+                one_brick: 240.0,
+                one_and_a_half: None
+            })
         );
         let mut wide_collar = english();
         wide_collar.pattern.collar_joint = Some(20.0);

@@ -272,24 +272,29 @@ fn lay_wall(
     let lintels = lintel::plan(rules, &grid, &openings, wall.height, (x_lo, x_hi), overlap, |c| {
         pattern::nominal_joints(rules, &line, c)
     });
+    // A stretcher leaf beside a header row (a 1½-brick wall) has no room for a header through.
+    let leaf_rules = edge::EdgeRules {
+        through: None,
+        ..edge_rules
+    };
     let per_course =
-        ((wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2) * rows.stretcher.len();
+        ((wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2) * rows.most_rows();
     let mut units = Vec::with_capacity(grid.count * per_course);
     let mut courses = Vec::with_capacity(grid.count);
     let mut lintel_openings = Vec::new();
     let mut gaps = Vec::new();
     let mut notes = Vec::new();
-    let (mut kept, mut cuts, mut stops) = (Vec::new(), Vec::new(), Vec::new());
-    let (mut below, mut joints, mut forbidden) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut kept, mut cuts, mut stops, mut forbidden) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    // The head joints of each strip of the course below, and of this one as it is laid.
+    let (mut below, mut laid): (Vec<StripJoints>, Vec<StripJoints>) = (Vec::new(), Vec::new());
     let mut scratch = edge::Scratch::default();
     for c in 0..grid.count {
         let ((z0, z1), kind) = (grid.band(c), grid.kind(c));
-        let course = leaves::CourseRule::of(rules, c);
-        let course_rules = match course.lay {
-            CourseLay::Stretcher => &edge_rules,
-            CourseLay::Header => &header_rules,
-            CourseLay::Flemish => &flemish_rules,
-        };
+        let (course, next) = (
+            leaves::CourseRule::of(rules, c),
+            leaves::CourseRule::of(rules, c + 1),
+        );
+        let (strips, strips_above) = (rows.strips(course.lay), rows.strips(next.lay));
         openings::course_cuts(&openings, z0, z1, grid.rules.tolerance, &mut cuts);
         let here = || lintels.iter().filter(move |l| l.in_course(c));
         // The stopped ends: jambs, and the unit faces a joint's width from a lintel's ends.
@@ -297,80 +302,174 @@ fn lay_wall(
         stops.extend_from_slice(&cuts);
         stops.extend(here().map(|l| (l.x[0] - joint, l.x[1] + joint)));
         openings::merge_spans(&mut stops);
-        // The joints this course must keep clear of: the course below's, and those at the ends
-        // of a lintel that starts in the course above.
-        forbidden.clear();
-        forbidden.extend_from_slice(&below);
-        forbidden.extend(
-            lintels
+        let starting: Vec<&lintel::Lintel> = here().filter(|l| l.course == c).collect();
+        let first = units.len() as u32;
+        let mut index = 0;
+        laid.resize_with(strips.len(), Default::default);
+        for (s, strip) in strips.iter().enumerate() {
+            let rule = strip.rule(&course);
+            let strip_rules = match rule.lay {
+                CourseLay::Stretcher if strip.headers.is_empty() => &leaf_rules,
+                CourseLay::Stretcher => &edge_rules,
+                CourseLay::Header => &header_rules,
+                CourseLay::Flemish => &flemish_rules,
+            };
+            // The joints this strip must keep clear of: those of the strips below it (so each
+            // face keeps the overlap), and those at the ends of a lintel that starts in the
+            // course above.
+            forbidden.clear();
+            let mut sources = 0;
+            for (_, joints) in below
                 .iter()
-                .filter(|l| l.course == c + 1)
-                .flat_map(|l| end_joints(l, joint, (x_lo, x_hi))),
-        );
-        // The course below's joints come sorted: only a lintel's need sorting in.
-        if forbidden.len() > below.len() {
-            forbidden.sort_by(f64::total_cmp);
-        }
-        let nominal = pattern::nominal_joints(rules, &line, c);
-        let ahead = pattern::nominal_joints(rules, &line, c + 1);
-        kept.clear();
-        // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
-        for (a, b) in openings::free_stretches((x_lo, x_hi), &stops, EPS) {
-            let from = kept.len();
-            let mut outcome = edge::lay_segment(
-                a,
-                b,
-                &nominal,
-                &ahead,
-                &forbidden,
-                course_rules,
-                &mut scratch,
-                &mut kept,
+                .filter(|(y, _)| y[0] < strip.y[1] - EPS && strip.y[0] < y[1] - EPS)
+            {
+                forbidden.extend_from_slice(joints);
+                sources += 1;
+            }
+            let from_below = forbidden.len();
+            forbidden.extend(
+                lintels
+                    .iter()
+                    .filter(|l| l.course == c + 1)
+                    .flat_map(|l| end_joints(l, joint, (x_lo, x_hi))),
             );
-            if course.lay == CourseLay::Flemish {
-                pairs.clear();
-                pairs.extend(kept.drain(from..));
-                if !leaves::flemish_members(&pairs, rules, (joint, &forbidden, overlap), &mut kept) {
-                    outcome = edge::Outcome::OverlapBroken;
+            // One strip's joints come sorted: only a lintel's, or a second strip's, need sorting in.
+            if forbidden.len() > from_below || sources > 1 {
+                forbidden.sort_by(f64::total_cmp);
+            }
+            let nominal = pattern::nominal_joints_of(rules, &line, &rule);
+            let ahead =
+                pattern::nominal_joints_of(rules, &line, &strips_above.get(s).unwrap_or(strip).rule(&next));
+            kept.clear();
+            // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
+            for (a, b) in openings::free_stretches((x_lo, x_hi), &stops, EPS) {
+                let from = kept.len();
+                let mut outcome = edge::lay_segment(
+                    a,
+                    b,
+                    &nominal,
+                    &ahead,
+                    &forbidden,
+                    strip_rules,
+                    &mut scratch,
+                    &mut kept,
+                );
+                if rule.lay == CourseLay::Flemish {
+                    pairs.clear();
+                    pairs.extend(kept.drain(from..));
+                    if !leaves::flemish_members(&pairs, rules, (joint, &forbidden, overlap), &mut kept) {
+                        outcome = edge::Outcome::OverlapBroken;
+                    }
                 }
-            }
-            if course.closer == Closer::QueenCloser && course.lay != CourseLay::Stretcher {
-                leaves::quoin_headers(&mut kept[from..], rules.block.width, &forbidden, overlap);
-            }
-            if outcome != edge::Outcome::Laid {
-                notes.push(checks::SegmentNote {
+                if rule.closer == Closer::QueenCloser && rule.lay != CourseLay::Stretcher {
+                    leaves::quoin_headers(&mut kept[from..], rules.block.width, &forbidden, overlap);
+                }
+                let note = checks::SegmentNote {
                     course: c,
                     x: [a, b],
                     outcome,
-                });
+                };
+                // A segment of every strip has the same stopped ends: one note, one gap each.
+                if outcome != edge::Outcome::Laid && (s == 0 || !notes.contains(&note)) {
+                    notes.push(note);
+                }
+                let left_open = |g: &Gap| g.course == c as u32 && g.x_min == a && g.x_max == b;
+                let pier = matches!(outcome, edge::Outcome::Narrow { filled: false, .. });
+                if pier && (s == 0 || !gaps.iter().any(left_open)) {
+                    gaps.push(Gap {
+                        course: c as u32,
+                        kind: GapKind::Pier,
+                        x_min: a,
+                        x_max: b,
+                    });
+                }
             }
-            if let edge::Outcome::Narrow { filled: false, .. } = outcome {
-                gaps.push(Gap {
-                    course: c as u32,
-                    kind: GapKind::Pier,
-                    x_min: a,
-                    x_max: b,
-                });
+            // The segments come in x order: only lintels need sorting in.
+            if !starting.is_empty() {
+                kept.extend(starting.iter().map(|l| (l.x[0], l.x[1])));
+                kept.sort_by(|p, q| p.0.total_cmp(&q.0));
+            }
+            let (y, joints) = &mut laid[s];
+            *y = strip.y;
+            joints.clear();
+            edge::joints_between(&kept, edge_rules.joint_max, joints);
+            // A lintel's end in the courses it spans above its first is its own face, not a joint
+            // between units.
+            joints.retain(|&x| {
+                !lintels.iter().any(|l| {
+                    l.in_course(c + 1)
+                        && l.course <= c
+                        && end_joints(l, joint, (x_lo, x_hi)).any(|e| (e - x).abs() <= EPS)
+                })
+            });
+            for &(x0, x1) in &kept {
+                let lintel = starting.iter().find(|l| l.x == [x0, x1]);
+                // A lintel is one unit through the wall, laid with the first strip.
+                if lintel.is_some() && s > 0 {
+                    continue;
+                }
+                // A piece a header's width long in a strip of leaves is one header through it
+                // (the header beside a quoin stretcher), not a half bat in each leaf; in a
+                // Flemish course every piece up to a header's width is a header or a closer.
+                let width = rules.block.width;
+                let facing = match rule.lay {
+                    CourseLay::Header => Facing::Header,
+                    CourseLay::Flemish if x1 - x0 <= width + EPS => Facing::Header,
+                    CourseLay::Stretcher if !strip.headers.is_empty() && (x1 - x0 - width).abs() <= EPS => {
+                        Facing::Header
+                    }
+                    _ => Facing::Stretcher,
+                };
+                let along = match facing {
+                    Facing::Header => width,
+                    Facing::Stretcher => unit,
+                };
+                let (kind, z, spanned) = match lintel {
+                    Some(l) => {
+                        let from = lintel_openings.len() as u32;
+                        lintel_openings.extend_from_slice(&l.openings);
+                        let top = grid.band(c + l.courses - 1).1;
+                        (UnitKind::Lintel, [z0, top], from..lintel_openings.len() as u32)
+                    }
+                    // A levelling course's units are all cut (to height).
+                    None if kind == CourseKind::Regular && (x1 - x0 - along).abs() <= EPS => {
+                        (UnitKind::Whole, [z0, z1], 0..0)
+                    }
+                    None => (UnitKind::Cut, [z0, z1], 0..0),
+                };
+                // A lintel is one unit through the wall; a piece of the strip is laid in each row.
+                let full = [[0.0, wall.thickness]];
+                let (across, facing) = match kind {
+                    UnitKind::Lintel => (&full[..], Facing::Stretcher),
+                    _ => (strip.rows(facing), facing),
+                };
+                let cut = (kind == UnitKind::Cut).then(|| leaves::cut_of(rules, facing, x1 - x0));
+                for &y in across {
+                    units.push(Unit {
+                        course: c as u32,
+                        index,
+                        kind,
+                        facing,
+                        cut,
+                        x: [x0, x1],
+                        y,
+                        z,
+                        supports: 0..0,
+                        openings: spanned.clone(),
+                    });
+                    index += 1;
+                }
             }
         }
-        let starting: Vec<&lintel::Lintel> = here().filter(|l| l.course == c).collect();
-        // The segments come in x order: only lintels need sorting in.
-        if !starting.is_empty() {
-            kept.extend(starting.iter().map(|l| (l.x[0], l.x[1])));
-            kept.sort_by(|p, q| p.0.total_cmp(&q.0));
+        std::mem::swap(&mut below, &mut laid);
+        // Strips laid one after another: the course's units by x, then front to back.
+        if strips.len() > 1 {
+            let course_units = &mut units[first as usize..];
+            course_units.sort_by(|p, q| p.x[0].total_cmp(&q.x[0]).then(p.y[0].total_cmp(&q.y[0])));
+            for (i, u) in course_units.iter_mut().enumerate() {
+                u.index = i as u32;
+            }
         }
-        joints.clear();
-        edge::joints_between(&kept, edge_rules.joint_max, &mut joints);
-        // A lintel's end in the courses it spans above its first is its own face, not a joint
-        // between units.
-        joints.retain(|&x| {
-            !lintels.iter().any(|l| {
-                l.in_course(c + 1)
-                    && l.course <= c
-                    && end_joints(l, joint, (x_lo, x_hi)).any(|e| (e - x).abs() <= EPS)
-            })
-        });
-        std::mem::swap(&mut below, &mut joints);
         if line.starts_at_line {
             let (x0, x1) = if line.dir > 0.0 {
                 (0.0, x_lo)
@@ -378,62 +477,6 @@ fn lay_wall(
                 (x_hi, wall.length)
             };
             uncut_gaps(c as u32, GapKind::Shift, (x0, x1), &cuts, &mut gaps);
-        }
-        let first = units.len() as u32;
-        let mut index = 0;
-        for &(x0, x1) in &kept {
-            let lintel = starting.iter().find(|l| l.x == [x0, x1]);
-            // A piece a header's width long in a course of leaves is one header through the
-            // wall (the header beside a quoin stretcher), not a half bat in each leaf; in a
-            // Flemish course every piece up to a header's width is a header or a closer.
-            let width = rules.block.width;
-            let facing = match course.lay {
-                CourseLay::Header => Facing::Header,
-                CourseLay::Flemish if x1 - x0 <= width + EPS => Facing::Header,
-                CourseLay::Stretcher if !rows.header.is_empty() && (x1 - x0 - width).abs() <= EPS => {
-                    Facing::Header
-                }
-                _ => Facing::Stretcher,
-            };
-            let along = match facing {
-                Facing::Header => width,
-                Facing::Stretcher => unit,
-            };
-            let (kind, z, spanned) = match lintel {
-                Some(l) => {
-                    let from = lintel_openings.len() as u32;
-                    lintel_openings.extend_from_slice(&l.openings);
-                    let top = grid.band(c + l.courses - 1).1;
-                    (UnitKind::Lintel, [z0, top], from..lintel_openings.len() as u32)
-                }
-                // A levelling course's units are all cut (to height).
-                None if kind == CourseKind::Regular && (x1 - x0 - along).abs() <= EPS => {
-                    (UnitKind::Whole, [z0, z1], 0..0)
-                }
-                None => (UnitKind::Cut, [z0, z1], 0..0),
-            };
-            // A lintel is one unit through the wall; a piece of the course is laid in each row.
-            let full = [[0.0, wall.thickness]];
-            let (across, facing) = match kind {
-                UnitKind::Lintel => (&full[..], Facing::Stretcher),
-                _ => (rows.of(facing), facing),
-            };
-            let cut = (kind == UnitKind::Cut).then(|| leaves::cut_of(rules, facing, x1 - x0));
-            for &y in across {
-                units.push(Unit {
-                    course: c as u32,
-                    index,
-                    kind,
-                    facing,
-                    cut,
-                    x: [x0, x1],
-                    y,
-                    z,
-                    supports: 0..0,
-                    openings: spanned.clone(),
-                });
-                index += 1;
-            }
         }
         courses.push(Course {
             z_min: z0,
@@ -490,6 +533,9 @@ fn lay_wall(
         gaps,
     }
 }
+
+/// A strip of a course: its y-extent and its head-joint centres, by x.
+type StripJoints = ([f64; 2], Vec<f64>);
 
 /// The joint centres at a lintel's ends where a unit meets it: not where it stops at the laid
 /// stretch's end.

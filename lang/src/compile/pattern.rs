@@ -28,12 +28,16 @@ fn course_phase(rules: &AsmRep, course: &CourseRule) -> f64 {
 
 /// The nominal head-joint centres of course `course`, wall-local x.
 pub fn nominal_joints(rules: &AsmRep, line: &LayoutLine, course: usize) -> Nominal {
-    let rule = CourseRule::of(rules, course);
+    nominal_joints_of(rules, line, &CourseRule::of(rules, course))
+}
+
+/// The nominal head-joint centres of what `rule` lays (a course, or a strip of one), wall-local x.
+pub fn nominal_joints_of(rules: &AsmRep, line: &LayoutLine, rule: &CourseRule) -> Nominal {
     let half = rules.pattern.head_joint / 2.0;
     // The joint before a unit's start in u, mapped to x: towards −x it is the joint after the
     // unit's end there, at the same distance from the line.
     Nominal {
-        first: line.x_ref + line.dir * (course_phase(rules, &rule) - half),
+        first: line.x_ref + line.dir * (course_phase(rules, rule) - half),
         module: rule.unit_along(rules) + rules.pattern.head_joint,
     }
 }

@@ -29,8 +29,12 @@ pub fn supports(courses: &[Course], tall: &[(usize, u32)], units: &mut [Unit], s
             let start = supports_out.len() as u32;
             let mut b = first;
             while b < below.units.end as usize && units[b].x[0] < x1 - SUPPORT_OVERLAP {
-                // A leaf carries only what lies on it, not the leaf beside it.
-                if units[b].y[0] < y[1] - SUPPORT_OVERLAP && units[b].y[1] > y[0] + SUPPORT_OVERLAP {
+                // A leaf carries only what lies on it, not the leaf beside it; strips of
+                // different pieces (a 1½-brick wall's) leave shorter units after `first`.
+                let on = units[b].y[0] < y[1] - SUPPORT_OVERLAP
+                    && units[b].y[1] > y[0] + SUPPORT_OVERLAP
+                    && units[b].x[1] > x0 + SUPPORT_OVERLAP;
+                if on {
                     supports_out.push(b as u32);
                 }
                 b += 1;
