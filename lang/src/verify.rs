@@ -1191,9 +1191,14 @@ mod tests {
         report.failures.iter().map(|f| f.code).collect()
     }
 
-    /// Clean specs that verify: a stretcher-bond wall with a window and a lintel, and an English
-    /// bond one-brick wall (two leaves, header courses through them, queen closers).
-    const CLEAN: &[&str] = &["clean_wall_with_lintel", "clean_english_bond"];
+    /// Clean specs that verify: a stretcher-bond wall with a window and a lintel, an English
+    /// bond one-brick wall (two leaves, header courses through them, queen closers), and one of
+    /// 1½ bricks (a leaf and a header row each course, the faces alternating).
+    const CLEAN: &[&str] = &[
+        "clean_wall_with_lintel",
+        "clean_english_bond",
+        "clean_english_one_and_a_half_brick",
+    ];
 
     #[test]
     fn every_corruption_finds_a_place_in_a_clean_wall() {

@@ -249,7 +249,7 @@ fn is_closer(spec: &TaskSpec, u: &SpecUnit) -> bool {
 }
 
 /// Moves a head joint of a course above the base to 5 mm from the nearest joint of the course
-/// below, lengthening one of its units and shortening the other.
+/// below on the same face, lengthening one of its units and shortening the other.
 pub fn straight_joint(spec: &mut TaskSpec, pick: usize) -> bool {
     let courses = spec.courses.len() as u32;
     let candidates: Vec<(u32, usize, usize)> = (1..courses)
@@ -261,8 +261,19 @@ pub fn straight_joint(spec: &mut TaskSpec, pick: usize) -> bool {
     let centre =
         |spec: &TaskSpec, (a, b): (usize, usize)| (x_of(&spec.units[a])[1] + x_of(&spec.units[b])[0]) / 2.0;
     let here = centre(spec, (a, b));
+    // On the same face, in a row under this one: a 1½-brick wall's rows differ from course to
+    // course, and a joint in the core is not a straight joint on a face.
+    let thickness = spec.wall.thickness;
+    let y = |i: usize| [spec.units[i].local.y_min, spec.units[i].local.y_max];
+    let faces = |i: usize| [y(i)[0] <= 1e-9, y(i)[1] >= thickness - 1e-9];
+    let under = |i: usize| {
+        let (ya, yi) = (y(a), y(i));
+        let shared = faces(a).iter().zip(faces(i)).any(|(&p, q)| p && q);
+        ya[0] < yi[1] - 1e-9 && yi[0] < ya[1] - 1e-9 && shared
+    };
     let below = joints(spec, c - 1)
         .into_iter()
+        .filter(|&(left, _)| under(left))
         .map(|j| centre(spec, j))
         .min_by(|p, q| (p - here).abs().total_cmp(&(q - here).abs()));
     let Some(below) = below else { return false };
@@ -485,26 +496,36 @@ pub fn missing_closer(spec: &mut TaskSpec, pick: usize) -> bool {
     let max = spec.asmrep.layout.edge.joint_range.max + 1e-3;
     let mut candidates = Vec::new();
     for c in 0..spec.courses.len() as u32 {
-        let units = course_units(spec, c);
-        let closers: Vec<usize> = (0..units.len())
-            .filter(|&k| is_closer(spec, &spec.units[units[k]]))
-            .collect();
-        for w in closers.windows(2) {
-            // Headers end to end between them, no stopped end in between.
-            let run = &units[w[0]..=w[1]];
-            let closed = run
-                .windows(2)
-                .all(|p| x_of(&spec.units[p[1]])[0] - x_of(&spec.units[p[0]])[1] <= max);
-            if closed && w[1] > w[0] + 1 {
-                candidates.push((c, w[0], w[1], true));
-                candidates.push((c, w[0], w[1], false));
+        // Row by row: a 1½-brick wall's header row lies beside a leaf.
+        let mut seen = vec![false; spec.units.len()];
+        for of in course_units(spec, c) {
+            if seen[of] {
+                continue;
+            }
+            let units = row_units(spec, c, of);
+            for &i in &units {
+                seen[i] = true;
+            }
+            let closers: Vec<usize> = (0..units.len())
+                .filter(|&k| is_closer(spec, &spec.units[units[k]]))
+                .collect();
+            for w in closers.windows(2) {
+                // Headers end to end between them, no stopped end in between.
+                let run = &units[w[0]..=w[1]];
+                let closed = run
+                    .windows(2)
+                    .all(|p| x_of(&spec.units[p[1]])[0] - x_of(&spec.units[p[0]])[1] <= max);
+                if closed && w[1] > w[0] + 1 {
+                    candidates.push((c, of, w[0], w[1], true));
+                    candidates.push((c, of, w[0], w[1], false));
+                }
             }
         }
     }
-    let Some((c, from, to, first_goes)) = nth(&candidates, pick) else {
+    let Some((c, of, from, to, first_goes)) = nth(&candidates, pick) else {
         return false;
     };
-    let run = &course_units(spec, c)[from..=to];
+    let run = &row_units(spec, c, of)[from..=to];
     let (gone, kept) = if first_goes {
         (run[0], run[run.len() - 1])
     } else {
@@ -599,8 +620,8 @@ pub fn header_course_removed(spec: &mut TaskSpec, pick: usize) -> bool {
 }
 
 /// Splits a whole stretcher of a back leaf (away from the front face, at the back face) in two
-/// cuts, their joint 5 mm from a back-face head joint of the course below: a straight joint the
-/// front face does not show.
+/// cuts, their joint 5 mm (or 20 mm) from a back-face head joint of the course below: a straight
+/// joint the front face does not show.
 pub fn back_face_straight_joint(spec: &mut TaskSpec, pick: usize) -> bool {
     let thickness = spec.wall.thickness * 1000.0;
     let (joint, min_cut) = (spec.asmrep.pattern.head_joint, spec.asmrep.layout.edge.min_cut);
@@ -625,10 +646,13 @@ pub fn back_face_straight_joint(spec: &mut TaskSpec, pick: usize) -> bool {
                 continue;
             }
             let x = x_of(u);
+            // 20 mm where 5 would leave a cut shorter than min_cut (a 1½-brick wall's back
+            // stretchers lie a quarter brick off the headers below): still within the overlap.
             for &below in &below_joints {
-                let t = below + 5.0;
-                if t - joint / 2.0 - x[0] >= min_cut && x[1] - t - joint / 2.0 >= min_cut {
-                    candidates.push((a, t));
+                for t in [below + 5.0, below + 20.0] {
+                    if t - joint / 2.0 - x[0] >= min_cut && x[1] - t - joint / 2.0 >= min_cut {
+                        candidates.push((a, t));
+                    }
                 }
             }
         }
