@@ -133,9 +133,12 @@ const ONE_BRICK_BONDS: [&str; 6] = [
     "bond_custom_garden_wall",
 ];
 
+/// The golden walls 1½ bricks thick (365 mm in NF).
+const ONE_AND_A_HALF_BRICK_BONDS: [&str; 1] = ["bond_english_one_and_a_half_brick_window_column"];
+
 #[test]
 fn both_faces_keep_the_overlap_in_every_bond() {
-    for name in ONE_BRICK_BONDS {
+    for name in ONE_BRICK_BONDS.into_iter().chain(ONE_AND_A_HALF_BRICK_BONDS) {
         let spec = compiled(name);
         let (overlap, joint_max) = (
             spec.asmrep.pattern.overlap,
@@ -380,6 +383,77 @@ fn no_collar_joint_runs_through_more_courses_than_the_bond_allows() {
         ("bond_custom_garden_wall", 3),
     ] {
         assert_eq!(longest_collar_joint(&compiled(name)), allowed, "{name}");
+    }
+}
+
+/// English bond 1½ bricks thick: each face shows English bond, the back face's header course
+/// behind the front's stretcher course and its stretcher course behind the front's header
+/// course (whole units of a course on each face: all stretchers or all headers).
+#[test]
+fn the_back_face_of_english_bond_one_and_a_half_bricks_shows_headers_behind_the_stretchers() {
+    let spec = compiled("bond_english_one_and_a_half_brick_window_column");
+    let whole_facing = |units: &[&SpecUnit]| -> Vec<bool> {
+        let mut headers: Vec<bool> = units
+            .iter()
+            .filter(|u| u.kind == SpecKind::Whole)
+            .map(|u| is_whole_header(u))
+            .collect();
+        headers.dedup();
+        headers
+    };
+    let (front, back) = (face(&spec, true), face(&spec, false));
+    let mut checked = 0;
+    for (&c, units) in front.iter().filter(|(&c, _)| regular(&spec, c)) {
+        let header_course = lay(&spec, c) == CourseLay::Header;
+        assert_eq!(whole_facing(units), [header_course], "course {c}, front face");
+        assert_eq!(whole_facing(&back[&c]), [!header_course], "course {c}, back face");
+        checked += 1;
+    }
+    assert!(checked > 30, "{checked} courses");
+}
+
+/// Every collar joint (where two strips of a course meet across the thickness) is crossed, over
+/// each unit beside it, by a unit of the next course: the headers of the next course bond the
+/// leaf to the header row.
+#[test]
+fn every_collar_joint_is_crossed_by_a_header_in_the_next_course() {
+    for name in ONE_AND_A_HALF_BRICK_BONDS {
+        let spec = compiled(name);
+        let thickness = spec.wall.thickness * 1000.0;
+        let mut crossed = 0;
+        for c in 0..spec.courses.len() as u32 - 1 {
+            let here: Vec<&SpecUnit> = spec.units.iter().filter(|u| u.course == c).collect();
+            let next: Vec<&SpecUnit> = spec.units.iter().filter(|u| u.course == c + 1).collect();
+            // The front strip's units end at the collar joint; it is the middle of the joint.
+            for u in here
+                .iter()
+                .filter(|u| y(u)[0].abs() < TOL && y(u)[1] < thickness - TOL)
+            {
+                let collar = y(u)[1] + spec.asmrep.pattern.head_joint / 2.0;
+                let over: Vec<&&SpecUnit> = next
+                    .iter()
+                    .filter(|n| x(n)[0] < x(u)[1] && x(n)[1] > x(u)[0])
+                    .collect();
+                if over.is_empty() {
+                    continue; // under an opening
+                }
+                assert!(
+                    over.iter().any(|n| y(n)[0] < collar && y(n)[1] > collar),
+                    "{name}: the collar joint behind {} (course {c}) runs on into course {}",
+                    u.id,
+                    c + 1
+                );
+                assert!(
+                    over.iter()
+                        .filter(|n| y(n)[0] < collar && y(n)[1] > collar)
+                        .all(|n| n.kind == SpecKind::Lintel || (y(n)[1] - y(n)[0] - 240.0).abs() < TOL),
+                    "{name}: what crosses the collar joint behind {} is a header (a brick's length across)",
+                    u.id
+                );
+                crossed += 1;
+            }
+        }
+        assert!(crossed > 500, "{name}: {crossed} crossings");
     }
 }
 

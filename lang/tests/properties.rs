@@ -491,10 +491,10 @@ prop_compose! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
-    /// Random walls one brick thick in random bonds with headers: every spec verifies, and
-    /// compiles to the same bytes twice.
+    /// Random walls one brick or 1½ bricks thick in random bonds with headers: every spec
+    /// verifies, and compiles to the same bytes twice.
     #[test]
-    fn every_compiled_bond_with_headers_passes_verify(mut rules in bond_rules_strategy(), mut elem in elem_strategy()) {
+    fn every_compiled_bond_with_headers_passes_verify(mut rules in bond_rules_strategy(), mut elem in elem_strategy(), one_and_a_half in any::<bool>()) {
         let quarters: Vec<(bool, u8)> = rules
             .pattern
             .courses
@@ -503,7 +503,9 @@ proptest! {
             .collect();
         prop_assume!(rules.pattern.bond == Bond::Flemish || bonded(&quarters));
         fit(&mut rules, &mut elem);
-        elem.wall.thickness = rules.block.length;
+        // One brick, or 1½: a brick, the collar joint and a leaf.
+        elem.wall.thickness = rules.block.length
+            + if one_and_a_half { rules.pattern.head_joint + rules.block.width } else { 0.0 };
         // Courses a quarter brick apart: the overlap the codes ask, at most what that gives.
         let quarter = (rules.block.length + rules.pattern.head_joint) / 4.0;
         rules.pattern.overlap = rules.pattern.overlap.min(quarter - 2.0 * rules.layout.edge.joint_range.max);
