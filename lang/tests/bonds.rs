@@ -133,8 +133,12 @@ const ONE_BRICK_BONDS: [&str; 6] = [
     "bond_custom_garden_wall",
 ];
 
-/// The golden walls 1½ bricks thick (365 mm in NF).
-const ONE_AND_A_HALF_BRICK_BONDS: [&str; 1] = ["bond_english_one_and_a_half_brick_window_column"];
+/// The golden walls 1½ bricks thick (365 mm in NF): English bond and its kin.
+const ONE_AND_A_HALF_BRICK_BONDS: [&str; 3] = [
+    "bond_english_one_and_a_half_brick_window_column",
+    "bond_english_cross_one_and_a_half_brick_window_column",
+    "bond_dutch_one_and_a_half_brick_window_column",
+];
 
 #[test]
 fn both_faces_keep_the_overlap_in_every_bond() {
@@ -386,12 +390,11 @@ fn no_collar_joint_runs_through_more_courses_than_the_bond_allows() {
     }
 }
 
-/// English bond 1½ bricks thick: each face shows English bond, the back face's header course
-/// behind the front's stretcher course and its stretcher course behind the front's header
+/// English bond (and English cross, Dutch) 1½ bricks thick: the back face's header course
+/// lies behind the front's stretcher course and its stretcher course behind the front's header
 /// course (whole units of a course on each face: all stretchers or all headers).
 #[test]
 fn the_back_face_of_english_bond_one_and_a_half_bricks_shows_headers_behind_the_stretchers() {
-    let spec = compiled("bond_english_one_and_a_half_brick_window_column");
     let whole_facing = |units: &[&SpecUnit]| -> Vec<bool> {
         let mut headers: Vec<bool> = units
             .iter()
@@ -401,15 +404,26 @@ fn the_back_face_of_english_bond_one_and_a_half_bricks_shows_headers_behind_the_
         headers.dedup();
         headers
     };
-    let (front, back) = (face(&spec, true), face(&spec, false));
-    let mut checked = 0;
-    for (&c, units) in front.iter().filter(|(&c, _)| regular(&spec, c)) {
-        let header_course = lay(&spec, c) == CourseLay::Header;
-        assert_eq!(whole_facing(units), [header_course], "course {c}, front face");
-        assert_eq!(whole_facing(&back[&c]), [!header_course], "course {c}, back face");
-        checked += 1;
+    for name in ONE_AND_A_HALF_BRICK_BONDS {
+        let spec = compiled(name);
+        let (front, back) = (face(&spec, true), face(&spec, false));
+        let mut checked = 0;
+        for (&c, units) in front.iter().filter(|(&c, _)| regular(&spec, c)) {
+            let header_course = lay(&spec, c) == CourseLay::Header;
+            assert_eq!(
+                whole_facing(units),
+                [header_course],
+                "{name}, course {c}, front face"
+            );
+            assert_eq!(
+                whole_facing(&back[&c]),
+                [!header_course],
+                "{name}, course {c}, back face"
+            );
+            checked += 1;
+        }
+        assert!(checked > 30, "{name}: {checked} courses");
     }
-    assert!(checked > 30, "{checked} courses");
 }
 
 /// Every collar joint (where two strips of a course meet across the thickness) is crossed, over
