@@ -765,36 +765,47 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
     // Along the wall, each carrier weighted by the share of the unit's width it is under: a
     // header over two leaves bears once, not twice.
     let borne = |u: &Unit| -> f64 {
-        facts.supports[u.supports.start as usize..u.supports.end as usize]
-            .iter()
-            .map(|&j| {
-                let s = &facts.units[j as usize];
-                let along = (u.x[1].min(s.x[1]) - u.x[0].max(s.x[0])).max(0.0);
-                let across = (u.y[1].min(s.y[1]) - u.y[0].max(s.y[0])).max(0.0);
-                along * across / (u.y[1] - u.y[0])
-            })
-            .sum()
+        // Plain comparisons, not f64::min and max (which mind NaN, absent here): every unit of
+        // the wall passes here.
+        let common = |a: [f64; 2], b: [f64; 2]| {
+            let lo = if a[0] > b[0] { a[0] } else { b[0] };
+            let hi = if a[1] < b[1] { a[1] } else { b[1] };
+            if hi > lo {
+                hi - lo
+            } else {
+                0.0
+            }
+        };
+        let mut area = 0.0;
+        for &j in &facts.supports[u.supports.start as usize..u.supports.end as usize] {
+            let s = &facts.units[j as usize];
+            area += common(u.x, s.x) * common(u.y, s.y);
+        }
+        area / (u.y[1] - u.y[0])
     };
-    let short: Vec<(&Unit, f64)> = facts
-        .courses
-        .windows(2)
-        .flat_map(|pair| {
-            facts.units[pair[1].units.start as usize..pair[1].units.end as usize]
-                .iter()
-                .filter(|u| u.kind != UnitKind::Lintel)
-                .map(|u| (u, borne(u)))
-                // The openings are looked at only for the few units that bear short.
-                .filter(|&(u, on)| on < (u.x[1] - u.x[0]) / 2.0 - EPS && !over_opening(&pair[0], u))
-        })
-        .collect();
-    if let Some(&(first, on)) = short.first() {
+    // Counted in a loop, the first kept: every unit of the wall passes here.
+    let (mut count, mut first_short) = (0, None);
+    for pair in facts.courses.windows(2) {
+        for u in &facts.units[pair[1].units.start as usize..pair[1].units.end as usize] {
+            if u.kind == UnitKind::Lintel {
+                continue;
+            }
+            let on = borne(u);
+            // The openings are looked at only for the few units that bear short.
+            if on < (u.x[1] - u.x[0]) / 2.0 - EPS && !over_opening(&pair[0], u) {
+                count += 1;
+                first_short.get_or_insert((u, on));
+            }
+        }
+    }
+    if let Some((first, on)) = first_short {
         out.push(
             Diagnostic::error(
                 Code::E0514,
                 spans.get(RulePath::LayoutEdgeMinCut),
                 format!(
                     "{} units bear on less than half their length, the first c{}u{} in course {} at x = {} .. {}, on {} of its {}",
-                    short.len(),
+                    count,
                     first.course,
                     first.index,
                     first.course,
