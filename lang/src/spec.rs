@@ -603,6 +603,7 @@ fn cut_head(cut: Option<Cut>) -> &'static [u8] {
         Some(Cut::Closer) => b",\"kind\":\"cut\",\"cut\":\"closer\",\"size\":[",
         Some(Cut::ThreeQuarterBat) => b",\"kind\":\"cut\",\"cut\":\"three_quarter_bat\",\"size\":[",
         Some(Cut::HalfBat) => b",\"kind\":\"cut\",\"cut\":\"half_bat\",\"size\":[",
+        Some(Cut::QuarterBat) => b",\"kind\":\"cut\",\"cut\":\"quarter_bat\",\"size\":[",
         Some(Cut::Height) => b",\"kind\":\"cut\",\"cut\":\"height\",\"size\":[",
         Some(Cut::Length) | None => b",\"kind\":\"cut\",\"cut\":\"length\",\"size\":[",
     }

@@ -378,10 +378,16 @@ fn filled_pier(spec: &TaskSpec, rules: &MasonryRules, u: &SpecUnit) -> bool {
     stopped(b.x[0]) && stopped(b.x[1])
 }
 
+/// Whether the unit reaches neither face of the wall: it lies in the core.
+fn in_core(spec: &TaskSpec, u: &SpecUnit) -> bool {
+    let y = local_box(u).y;
+    y[0] > TOL && y[1] < mm(spec.wall.thickness) - TOL
+}
+
 /// The unit is the rules' unit, or a cut of it no shorter than `min_cut`; whole only at length;
 /// as high as the unit, or lower in a levelling course (whose band [`courses`] checks). A header
 /// is cut along the wall only (a closer: its full length across the wall), and `min_cut` gives
-/// way to the queen closer where that is shorter.
+/// way to the queen closer where that is shorter, for a closer and a bat in the core alike.
 fn against_the_unit_size(
     spec: &TaskSpec,
     masonry_rules: &MasonryRules,
@@ -394,12 +400,19 @@ fn against_the_unit_size(
     let size = u.size.map(mm);
     let block = &rules.block;
     let header = facing(spec, u) == Some(Facing::Header);
-    // What is cut along the wall: a stretcher's length, a header's width.
-    let (along, nominal, least) = if header {
-        let least = rules.layout.edge.min_cut.min(masonry_rules.queen_closer);
-        (size[1], block.width, least)
+    // A header is cut along the wall to a closer; a bat in the core (double Flemish's quarter
+    // bats between the faces' headers), unseen, may be as short.
+    let closer_short = header || in_core(spec, u);
+    let least = if closer_short {
+        rules.layout.edge.min_cut.min(masonry_rules.queen_closer)
     } else {
-        (size[0], block.length, rules.layout.edge.min_cut)
+        rules.layout.edge.min_cut
+    };
+    // What is cut along the wall: a stretcher's length, a header's width.
+    let (along, nominal) = if header {
+        (size[1], block.width)
+    } else {
+        (size[0], block.length)
     };
     if size[0] > block.length + TOL {
         r.fail(
@@ -457,7 +470,7 @@ fn against_the_unit_size(
             format_args!("unit {id} is called whole but is {} long", in_message(along)),
         ),
         SpecKind::Cut if along < least - TOL && !filled_pier(spec, masonry_rules, u) => {
-            let rule = if header {
+            let rule = if closer_short {
                 format!(
                     "the lesser of min_cut {} and a queen closer {}",
                     in_message(rules.layout.edge.min_cut),

@@ -9,6 +9,9 @@
 //! stretcher course a face leaf and a header row behind it, a header course a header row and a
 //! leaf at the back, so that every collar joint is crossed by the headers of the next course and
 //! the back face shows the bond too, its header courses behind the front's stretcher courses.
+//! In Flemish bond (double Flemish) each course is a Flemish strip on each face, their headers
+//! meeting in the core between a stretcher of each face, and the core strip between them,
+//! filled last with the quarter bats the headers leave room for.
 
 use super::edge::near;
 use super::{Cut, Facing, EPS};
@@ -64,10 +67,18 @@ impl CourseRule {
 /// One strip of a course across the thickness, laid along x on its own: its y-extent, what it
 /// lays, and the rows (y-extents) its stretchers and headers fill. A one-brick wall's course is
 /// one strip through the wall; a 1½-brick wall's is two, a face leaf or header row each side of
-/// a collar joint, so that each face keeps its own bond.
+/// a collar joint, so that each face keeps its own bond (three in double Flemish, the core
+/// between the faces' strips).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Strip {
     pub y: [f64; 2],
+    /// Where its head joints keep the overlap from those of the strips below and above: all of
+    /// `y`, but only the face leaf of a double Flemish strip, whose headers reach into the core
+    /// where the joints of every course meet (unseen, between the faces).
+    pub bonded: [f64; 2],
+    /// Not laid by the edge policy but filled, after the strips either side, with bats between
+    /// the headers they reach into it with: the core of a double Flemish course.
+    pub core: bool,
     pub lay: CourseLay,
     /// Added to the course's shift (a share of m_x): a back strip is laid half a brick off the
     /// face's pattern, so the back face's bond mirrors the front's.
@@ -89,15 +100,20 @@ impl Strip {
 
     /// What this strip of a course laid by `course` lays: its own lay and shift, a queen closer
     /// behind the quoin header of a header strip behind a stretcher leaf.
-    pub fn rule(&self, course: &CourseRule) -> CourseRule {
+    pub fn rule(&self, rules: &AsmRep, course: &CourseRule) -> CourseRule {
         let closer = match self.lay {
             lay if lay == course.lay => course.closer,
             CourseLay::Stretcher => Closer::None,
             _ => Closer::QueenCloser,
         };
+        // The shift within the strip's repeat: a module, or a Flemish pair and its joint.
+        let repeat = match self.lay {
+            CourseLay::Flemish => flemish_repeat(rules),
+            _ => 1.0,
+        };
         CourseRule {
             lay: self.lay,
-            shift: (course.shift + self.shift).fract(),
+            shift: (course.shift + self.shift) % repeat,
             closer,
         }
     }
@@ -142,22 +158,32 @@ pub fn flemish_pair(rules: &AsmRep) -> f64 {
     rules.block.length + rules.pattern.head_joint + rules.block.width
 }
 
+/// A Flemish pair and its joint, in modules m_x: how far the pattern of a Flemish course repeats.
+fn flemish_repeat(rules: &AsmRep) -> f64 {
+    (flemish_pair(rules) + rules.pattern.head_joint) / rules.block.module_x(&rules.pattern)
+}
+
 /// A Flemish course's pieces as the edge policy lays them (pairs of a stretcher and a header,
 /// and what is cut of them at the stretch's ends), split into stretchers and headers `joint`
 /// apart, appended to `out`. A whole pair is a stretcher then a header. A cut one keeps its
 /// header and a bat or closer where the stretcher was (so the course alternates to its end, a
 /// closer then going behind the quoin header); at the stretch's far end it may instead be a
 /// whole stretcher and a closer, or one bat: the first of these whose joint keeps `overlap`
-/// from the `forbidden` joints of the course below, else the first that can be cut. `false`
-/// when one had to be laid so (a straight joint), or a bat lies before a stretcher.
+/// from the `forbidden` joints of the course below (and whose headers fit beside those the
+/// strip before it in the course reaches into this one's with, `occupied`: see [`fits_beside`]),
+/// else the first that can be cut. `false` when one had to be laid so (a straight joint), or a
+/// bat lies before a stretcher.
 pub fn flemish_members(
     pieces: &[(f64, f64)],
     rules: &AsmRep,
     (joint, forbidden, overlap): (f64, &[f64], f64),
+    occupied: &[(f64, f64)],
     out: &mut Vec<(f64, f64)>,
 ) -> bool {
     let (l, w, q) = (rules.block.length, rules.block.width, queen_closer(rules));
     let clear = |x: f64| !near(forbidden, x, overlap - EPS);
+    // A header (a piece up to a header's width) beside the other face's headers in the core.
+    let fits = |piece: (f64, f64)| piece.1 - piece.0 > w + EPS || fits_beside(piece, occupied, rules);
     let n = pieces.len();
     let mut bonded = true;
     for (i, &(x0, x1)) in pieces.iter().enumerate() {
@@ -177,10 +203,13 @@ pub fn flemish_members(
             whole_stretcher.map(Some),
             (r <= l + EPS).then_some(None),
         ];
-        let fits = || candidates.iter().flatten();
-        let clear_one = fits().find(|c| c.is_none_or(clear));
+        let cuts = || candidates.iter().flatten();
+        let clear_one = cuts().find(|c| match c {
+            Some(at) => clear(*at) && fits((x0, at - joint / 2.0)) && fits((at + joint / 2.0, x1)),
+            None => fits((x0, x1)),
+        });
         bonded &= clear_one.is_some();
-        let chosen = clear_one.or_else(|| fits().next()).copied().flatten();
+        let chosen = clear_one.or_else(|| cuts().next()).copied().flatten();
         match chosen {
             Some(at) => out.extend([(x0, at - joint / 2.0), (at + joint / 2.0, x1)]),
             None => {
@@ -192,6 +221,53 @@ pub fn flemish_members(
         }
     }
     bonded
+}
+
+/// Whether a header `piece` leaves, beside each of the `occupied` x-extents (the other face's
+/// headers in a double Flemish core), a joint or room for a bat as long as a queen closer and
+/// its two joints, so that [`core_bats`] can fill the core.
+pub fn fits_beside(piece: (f64, f64), occupied: &[(f64, f64)], rules: &AsmRep) -> bool {
+    let (joint, range) = (rules.pattern.head_joint, &rules.layout.edge.joint_range);
+    let room = queen_closer(rules) + 2.0 * joint;
+    occupied.iter().all(|o| {
+        let space = f64::max(o.0 - piece.1, piece.0 - o.1);
+        space >= room - EPS || (space >= range.min - EPS && space <= range.max + EPS)
+    })
+}
+
+/// The bats filling the core of a double Flemish course over the stretch `[a, b]` between
+/// stopped ends, appended to `out`: each space the faces' headers leave in it (`occupied`,
+/// their x-extents by x) less a head joint at each header, as long as a queen closer and no
+/// longer than a stretcher; a space of at most J_range's maximum is a joint. `false` when a
+/// space is neither (or headers of both faces meet): the core would have a hole or a sliver.
+pub fn core_bats(
+    (a, b): (f64, f64),
+    occupied: &[(f64, f64)],
+    rules: &AsmRep,
+    out: &mut Vec<(f64, f64)>,
+) -> bool {
+    let (joint, range) = (rules.pattern.head_joint, &rules.layout.edge.joint_range);
+    let shortest = queen_closer(rules);
+    let mut filled = true;
+    let mut space = |from: f64, to: f64, joints: [f64; 2]| {
+        let bat = [from + joints[0], to - joints[1]];
+        let width = to - from;
+        let between_units = joints[0] > 0.0 && joints[1] > 0.0;
+        if width <= range.max + EPS {
+            filled &= !between_units || width >= range.min - EPS;
+        } else if bat[1] - bat[0] >= shortest - EPS && bat[1] - bat[0] <= rules.block.length + EPS {
+            out.push((bat[0], bat[1]));
+        } else {
+            filled = false;
+        }
+    };
+    let mut from = (a, 0.0);
+    for &(x0, x1) in occupied.iter().filter(|&&(x0, x1)| x1 > a && x0 < b) {
+        space(from.0, x0, [from.1, joint]);
+        from = (x1, joint);
+    }
+    space(from.0, b, [from.1, 0.0]);
+    filled
 }
 
 /// Why a bond with headers cannot fill the wall's thickness.
@@ -212,14 +288,16 @@ pub enum Misfit {
 
 /// Whether the bond's courses can be laid 1½ bricks thick: stretcher and header courses in
 /// turn (English bond and its kin), so that each course's header row behind or before a leaf
-/// crosses the collar joint of the course below, and each face shows the bond.
+/// crosses the collar joint of the course below, and each face shows the bond; or Flemish
+/// courses only (double Flemish), whose headers on each face cross both collar joints.
 fn lays_one_and_a_half(courses: &[crate::asmrep::Course]) -> bool {
     let n = courses.len();
     let alternates = |k: usize| {
         let (a, b) = (courses[k].lay, courses[(k + 1) % n].lay);
         a != CourseLay::Flemish && b != CourseLay::Flemish && a != b
     };
-    n % 2 == 0 && (0..n).all(alternates)
+    let flemish = n > 0 && courses.iter().all(|c| c.lay == CourseLay::Flemish);
+    flemish || (n % 2 == 0 && (0..n).all(alternates))
 }
 
 /// The strips of each kind of course in a wall `thickness` thick.
@@ -228,6 +306,8 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
     let centred = |depth: f64| [(thickness - depth) / 2.0, (thickness + depth) / 2.0];
     let strip = |y: [f64; 2], lay: CourseLay, stretchers: Vec<[f64; 2]>, headers: Vec<[f64; 2]>| Strip {
         y,
+        bonded: y,
+        core: false,
         lay,
         shift: 0.0,
         stretchers,
@@ -276,6 +356,31 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
         });
     }
     match one_and_a_half {
+        Some(depth) if fits(depth) && courses[0].lay == CourseLay::Flemish => {
+            // A Flemish strip on each face, a header through the core and the collar joint each
+            // side; the back one half a pair and its joint off, so that its headers are centred
+            // on the front's stretchers, and the core between them.
+            let [y0, y1] = centred(depth);
+            let (leaf, header) = (b.width, b.length);
+            let face = |y: [f64; 2], leaf: [f64; 2], shift: f64| Strip {
+                bonded: leaf,
+                shift,
+                ..strip(y, CourseLay::Flemish, vec![leaf], vec![y])
+            };
+            let core = [y1 - header, y0 + header];
+            Ok(Rows {
+                stretcher: Vec::new(),
+                header: Vec::new(),
+                flemish: vec![
+                    face([y0, y0 + header], [y0, y0 + leaf], 0.0),
+                    face([y1 - header, y1], [y1 - leaf, y1], flemish_repeat(rules) / 2.0),
+                    Strip {
+                        core: true,
+                        ..strip(core, CourseLay::Stretcher, vec![core], Vec::new())
+                    },
+                ],
+            })
+        }
         Some(depth) if fits(depth) => {
             // A leaf and a header row, a collar joint between, the face's kind of course in
             // front; the back strip half a brick off, so the back face's courses alternate too.
@@ -340,6 +445,7 @@ pub fn cut_of(rules: &AsmRep, facing: Facing, along: f64) -> Cut {
         Facing::Header if along < rules.block.width - EPS => Cut::Closer,
         Facing::Stretcher if near((3.0 * l - j) / 4.0) => Cut::ThreeQuarterBat,
         Facing::Stretcher if near((l - j) / 2.0) => Cut::HalfBat,
+        Facing::Stretcher if near((l - 3.0 * j) / 4.0) => Cut::QuarterBat,
         Facing::Stretcher if along < l - EPS => Cut::Length,
         _ => Cut::Height,
     }
@@ -348,17 +454,25 @@ pub fn cut_of(rules: &AsmRep, facing: Facing, along: f64) -> Cut {
 /// Puts the quoin header at each stopped end of a header course's stretch, the closer a
 /// quarter-brick shift leaves there behind it: `[closer, header, …]` becomes
 /// `[header, closer, …]` (and mirrored at the far end) where the joint that moves stays the
-/// overlap from every joint in `forbidden`.
-pub fn quoin_headers(pieces: &mut [(f64, f64)], header: f64, forbidden: &[f64], overlap: f64) {
+/// overlap from every joint in `forbidden`, and the two fit beside the `occupied` x-extents
+/// (see [`fits_beside`]).
+pub fn quoin_headers(
+    pieces: &mut [(f64, f64)],
+    rules: &AsmRep,
+    (forbidden, overlap): (&[f64], f64),
+    occupied: &[(f64, f64)],
+) {
+    let header = rules.block.width;
+    let fit = |p: (f64, f64)| fits_beside(p, occupied, rules);
     let clear = |x: f64| !near(forbidden, x, overlap - EPS);
     let n = pieces.len();
     let whole = |p: (f64, f64)| (p.1 - p.0 - header).abs() <= EPS;
     let closer = |p: (f64, f64)| p.1 - p.0 < header - EPS;
     if n >= 2 && closer(pieces[0]) && whole(pieces[1]) {
         let (a, joint, r) = (pieces[0].0, pieces[1].0 - pieces[0].1, pieces[0].1 - pieces[0].0);
-        if clear(a + header + joint / 2.0) {
-            pieces[0] = (a, a + header);
-            pieces[1] = (a + header + joint, a + header + joint + r);
+        let swapped = [(a, a + header), (a + header + joint, a + header + joint + r)];
+        if clear(a + header + joint / 2.0) && swapped.iter().all(|&p| fit(p)) {
+            pieces[..2].copy_from_slice(&swapped);
         }
     }
     if n >= 3 && closer(pieces[n - 1]) && whole(pieces[n - 2]) {
@@ -367,9 +481,9 @@ pub fn quoin_headers(pieces: &mut [(f64, f64)], header: f64, forbidden: &[f64], 
             pieces[n - 1].0 - pieces[n - 2].1,
             pieces[n - 1].1 - pieces[n - 1].0,
         );
-        if clear(b - header - joint / 2.0) {
-            pieces[n - 1] = (b - header, b);
-            pieces[n - 2] = (b - header - joint - r, b - header - joint);
+        let swapped = [(b - header - joint - r, b - header - joint), (b - header, b)];
+        if clear(b - header - joint / 2.0) && swapped.iter().all(|&p| fit(p)) {
+            pieces[n - 2..].copy_from_slice(&swapped);
         }
     }
 }
@@ -431,13 +545,63 @@ mod tests {
         // The back strip of a header course is laid three quarters of a module on, with no
         // closer; the header row behind a stretcher leaf closes with a queen closer.
         let header_course = CourseRule::of(&english(), 1);
-        let back = rows.header[1].rule(&header_course);
+        let back = rows.header[1].rule(&english(), &header_course);
         assert_eq!(
             (back.lay, back.shift, back.closer),
             (CourseLay::Stretcher, 0.75, Closer::None)
         );
-        let behind = rows.stretcher[1].rule(&CourseRule::of(&english(), 0));
+        let behind = rows.stretcher[1].rule(&english(), &CourseRule::of(&english(), 0));
         assert_eq!(behind.closer, Closer::QueenCloser);
+    }
+
+    #[test]
+    fn double_flemish_is_a_strip_on_each_face_half_a_pair_apart_and_the_core_between_them_filled_with_quarter_bats(
+    ) {
+        let mut flemish = english();
+        flemish
+            .pattern
+            .courses
+            .iter_mut()
+            .for_each(|c| c.lay = CourseLay::Flemish);
+        flemish.pattern.courses[1].shift = 0.75;
+        let rows = rows(&flemish, 365.0).unwrap();
+        let strips: Vec<_> = rows.flemish.iter().map(|s| (s.y, s.bonded, s.core)).collect();
+        assert_eq!(
+            strips,
+            vec![
+                ([0.0, 240.0], [0.0, 115.0], false),
+                ([125.0, 365.0], [250.0, 365.0], false),
+                ([125.0, 240.0], [125.0, 240.0], true)
+            ]
+        );
+        // The back strip of the course shifted ¾ brick: 1½ modules on, the pattern itself.
+        let back = rows.flemish[1].rule(&flemish, &CourseRule::of(&flemish, 1));
+        assert_eq!(back.shift, 0.0);
+        // Front headers at 250 and back headers at 62.5 leave quarter bats in the core; a
+        // space too narrow for one is refused, and so are headers of both faces that meet.
+        let mut bats = Vec::new();
+        assert!(core_bats(
+            (0.0, 365.0),
+            &[(62.5, 177.5), (250.0, 365.0)],
+            &flemish,
+            &mut bats
+        ));
+        assert_eq!(bats, vec![(0.0, 52.5), (187.5, 240.0)]);
+        assert_eq!(cut_of(&flemish, Facing::Stretcher, 52.5), Cut::QuarterBat);
+        assert!(!core_bats(
+            (0.0, 365.0),
+            &[(40.0, 177.5), (250.0, 365.0)],
+            &flemish,
+            &mut bats
+        ));
+        assert!(!core_bats(
+            (0.0, 365.0),
+            &[(0.0, 115.0), (100.0, 365.0)],
+            &flemish,
+            &mut bats
+        ));
+        assert!(!fits_beside((0.0, 52.5), &[(0.0, 115.0)], &flemish));
+        assert!(fits_beside((0.0, 52.5), &[(125.0, 240.0)], &flemish));
     }
 
     #[test]
@@ -480,7 +644,7 @@ mod tests {
             (812.5, 927.5),
             (937.5, 990.0),
         ];
-        quoin_headers(&mut pieces, 115.0, &[245.0, 745.0], 40.0);
+        quoin_headers(&mut pieces, &english(), (&[245.0, 745.0], 40.0), &[]);
         assert_eq!(pieces[0], (0.0, 115.0));
         assert_eq!(pieces[1], (125.0, 177.5));
         assert_eq!(pieces[3], (812.5, 865.0));
@@ -493,7 +657,13 @@ mod tests {
         let mut members = Vec::new();
         // A stretch from a stopped end: Q + H (177.5), two whole pairs, a three-quarter bat.
         let pieces = [(0.0, 177.5), (187.5, 552.5), (562.5, 927.5), (937.5, 1115.0)];
-        assert!(flemish_members(&pieces, &rules, (10.0, &[], 40.0), &mut members));
+        assert!(flemish_members(
+            &pieces,
+            &rules,
+            (10.0, &[], 40.0),
+            &[],
+            &mut members
+        ));
         assert_eq!(
             members,
             vec![
@@ -513,6 +683,7 @@ mod tests {
             &[(0.0, 365.0), (375.0, 677.5)],
             &rules,
             (10.0, &[], 40.0),
+            &[],
             &mut members
         ));
         assert_eq!(
@@ -526,6 +697,7 @@ mod tests {
             &[(0.0, 365.0), (375.0, 677.5)],
             &rules,
             (10.0, &[557.5], 40.0),
+            &[],
             &mut members
         ));
         assert_eq!(members[2..], [(375.0, 615.0), (625.0, 677.5)]);
@@ -534,6 +706,7 @@ mod tests {
             &[(0.0, 365.0), (375.0, 552.5)],
             &rules,
             (10.0, &[432.5], 40.0),
+            &[],
             &mut members
         ));
         assert_eq!(members[2..], [(375.0, 552.5)]);
@@ -543,6 +716,7 @@ mod tests {
             &[(0.0, 302.5)],
             &rules,
             (10.0, &[182.5], 40.0),
+            &[],
             &mut members
         ));
     }
@@ -551,7 +725,7 @@ mod tests {
     fn the_closer_stays_at_the_end_when_the_moved_joint_would_be_a_straight_joint() {
         let mut pieces = vec![(0.0, 52.5), (62.5, 177.5), (187.5, 302.5)];
         let before = pieces.clone();
-        quoin_headers(&mut pieces, 115.0, &[130.0], 40.0);
+        quoin_headers(&mut pieces, &english(), (&[130.0], 40.0), &[]);
         assert_eq!(pieces[..2], before[..2]);
     }
 }

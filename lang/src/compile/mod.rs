@@ -57,6 +57,8 @@ pub enum Cut {
     ThreeQuarterBat,
     /// A stretcher cut to (l_u − j_h) / 2.
     HalfBat,
+    /// A stretcher cut to (l_u − 3 j_h) / 4: fills the core of a wall in double Flemish bond.
+    QuarterBat,
     /// Cut to another length along the wall.
     Length,
     /// Whole along the wall, cut to height (a levelling course).
@@ -64,11 +66,12 @@ pub enum Cut {
 }
 
 impl Cut {
-    pub const ALL: [Cut; 6] = [
+    pub const ALL: [Cut; 7] = [
         Cut::QueenCloser,
         Cut::Closer,
         Cut::ThreeQuarterBat,
         Cut::HalfBat,
+        Cut::QuarterBat,
         Cut::Length,
         Cut::Height,
     ];
@@ -80,6 +83,7 @@ impl Cut {
             Cut::Closer => "closer",
             Cut::ThreeQuarterBat => "three_quarter_bat",
             Cut::HalfBat => "half_bat",
+            Cut::QuarterBat => "quarter_bat",
             Cut::Length => "length",
             Cut::Height => "height",
         }
@@ -296,12 +300,13 @@ fn lay_wall(
     };
     let per_course =
         ((wall.length / rules.block.module_x(&rules.pattern)).ceil() as usize + 2) * rows.most_rows();
-    let mut units = Vec::with_capacity(grid.count * per_course);
+    let mut units: Vec<Unit> = Vec::with_capacity(grid.count * per_course);
     let mut courses = Vec::with_capacity(grid.count);
     let mut lintel_openings = Vec::new();
-    let mut gaps = Vec::new();
+    let mut gaps: Vec<Gap> = Vec::new();
     let mut notes = Vec::new();
     let (mut kept, mut cuts, mut stops, mut forbidden) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut occupied = Vec::new();
     // The head joints of each strip of the course below, and of this one as it is laid.
     let (mut below, mut laid): (Vec<StripJoints>, Vec<StripJoints>) = (Vec::new(), Vec::new());
     let mut lintel_faces = Vec::new();
@@ -331,7 +336,7 @@ fn lay_wall(
         let mut index = 0;
         laid.resize_with(strips.len(), Default::default);
         for (s, strip) in strips.iter().enumerate() {
-            let rule = strip.rule(&course);
+            let rule = strip.rule(rules, &course);
             let strip_rules = match rule.lay {
                 CourseLay::Stretcher if strip.headers.is_empty() => &leaf_rules,
                 CourseLay::Stretcher => &edge_rules,
@@ -345,7 +350,7 @@ fn lay_wall(
             let mut sources = 0;
             for (_, joints) in below
                 .iter()
-                .filter(|(y, _)| y[0] < strip.y[1] - EPS && strip.y[0] < y[1] - EPS)
+                .filter(|(y, _)| y[0] < strip.bonded[1] - EPS && strip.bonded[0] < y[1] - EPS)
             {
                 forbidden.extend_from_slice(joints);
                 sources += 1;
@@ -362,31 +367,64 @@ fn lay_wall(
                 forbidden.sort_by(f64::total_cmp);
             }
             let nominal = pattern::nominal_joints_of(rules, &line, &rule);
-            let ahead =
-                pattern::nominal_joints_of(rules, &line, &strips_above.get(s).unwrap_or(strip).rule(&next));
+            let ahead = pattern::nominal_joints_of(
+                rules,
+                &line,
+                &strips_above.get(s).unwrap_or(strip).rule(rules, &next),
+            );
             kept.clear();
+            // What the strips laid before it in the course reach into its y-extent with: the
+            // front face's headers, in double Flemish, beside the back face's and the core's.
+            occupied.clear();
+            occupied.extend(
+                units[first as usize..]
+                    .iter()
+                    .filter(|u| u.y[0] < strip.y[1] - EPS && strip.y[0] < u.y[1] - EPS)
+                    .map(|u| (u.x[0], u.x[1])),
+            );
+            if occupied.len() > 1 {
+                occupied.sort_by(|p, q| p.0.total_cmp(&q.0));
+            }
             // The segments between stopped ends: the laid stretch's ends, the jambs, the lintels.
             for (a, b) in openings::free_stretches((x_lo, x_hi), &stops, EPS) {
                 let from = kept.len();
-                let mut outcome = edge::lay_segment(
-                    a,
-                    b,
-                    &nominal,
-                    &ahead,
-                    &forbidden,
-                    strip_rules,
-                    scratch,
-                    &mut kept,
-                );
+                let mut outcome = if !strip.core {
+                    edge::lay_segment(
+                        a,
+                        b,
+                        &nominal,
+                        &ahead,
+                        &forbidden,
+                        strip_rules,
+                        scratch,
+                        &mut kept,
+                    )
+                } else if gaps
+                    .iter()
+                    .any(|g| g.course == c as u32 && g.kind == GapKind::Pier && [g.x_min, g.x_max] == [a, b])
+                {
+                    // A pier the faces leave open is open through the wall.
+                    edge::Outcome::Laid
+                } else if leaves::core_bats((a, b), &occupied, rules, &mut kept) {
+                    edge::Outcome::Laid
+                } else {
+                    edge::Outcome::OverlapBroken
+                };
                 if rule.lay == CourseLay::Flemish {
                     pairs.clear();
                     pairs.extend(kept.drain(from..));
-                    if !leaves::flemish_members(&pairs, rules, (joint, &forbidden, overlap), &mut kept) {
+                    if !leaves::flemish_members(
+                        &pairs,
+                        rules,
+                        (joint, &forbidden, overlap),
+                        &occupied,
+                        &mut kept,
+                    ) {
                         outcome = edge::Outcome::OverlapBroken;
                     }
                 }
                 if rule.closer == Closer::QueenCloser && rule.lay != CourseLay::Stretcher {
-                    leaves::quoin_headers(&mut kept[from..], rules.block.width, &forbidden, overlap);
+                    leaves::quoin_headers(&mut kept[from..], rules, (&forbidden, overlap), &occupied);
                 }
                 let note = checks::SegmentNote {
                     course: c,
@@ -414,7 +452,7 @@ fn lay_wall(
                 kept.sort_by(|p, q| p.0.total_cmp(&q.0));
             }
             let (y, joints) = &mut laid[s];
-            *y = strip.y;
+            *y = strip.bonded;
             joints.clear();
             edge::joints_between(&kept, edge_rules.joint_max, joints);
             // A lintel's end in the courses it spans above its first is its own face, not a joint
