@@ -134,6 +134,9 @@ const ONE_BRICK_BONDS: [&str; 6] = [
 ];
 
 /// The golden walls 1½ bricks thick (365 mm in NF): English bond and its kin.
+/// Flemish bond 1½ bricks thick (double Flemish), laid apart from English bond's kin.
+const DOUBLE_FLEMISH: &str = "bond_flemish_one_and_a_half_brick_window_column";
+
 const ONE_AND_A_HALF_BRICK_BONDS: [&str; 3] = [
     "bond_english_one_and_a_half_brick_window_column",
     "bond_english_cross_one_and_a_half_brick_window_column",
@@ -142,7 +145,11 @@ const ONE_AND_A_HALF_BRICK_BONDS: [&str; 3] = [
 
 #[test]
 fn both_faces_keep_the_overlap_in_every_bond() {
-    for name in ONE_BRICK_BONDS.into_iter().chain(ONE_AND_A_HALF_BRICK_BONDS) {
+    let all = ONE_BRICK_BONDS
+        .into_iter()
+        .chain(ONE_AND_A_HALF_BRICK_BONDS)
+        .chain([DOUBLE_FLEMISH]);
+    for name in all {
         let spec = compiled(name);
         let (overlap, joint_max) = (
             spec.asmrep.pattern.overlap,
@@ -279,14 +286,30 @@ fn english_cross_stretcher_courses_alternate_by_half_a_brick() {
 /// below.
 #[test]
 fn flemish_headers_are_centred_over_the_stretchers_below() {
-    let spec = compiled("bond_flemish_one_brick_window_column");
+    let centred = flemish_face_centred(&compiled("bond_flemish_one_brick_window_column"), true);
+    assert!(centred > 300, "{centred} headers centred");
+}
+
+/// Double Flemish (1½ bricks): both faces alternate and centre their headers so.
+#[test]
+fn both_faces_of_double_flemish_alternate_with_headers_centred_over_the_stretchers_below() {
+    let spec = compiled(DOUBLE_FLEMISH);
+    for front in [true, false] {
+        let centred = flemish_face_centred(&spec, front);
+        assert!(centred > 300, "front {front}: {centred} headers centred");
+    }
+}
+
+/// Asserts that the face's stretchers and headers alternate in every regular course; the
+/// number of inner headers found centred over a whole stretcher below.
+fn flemish_face_centred(spec: &TaskSpec, front: bool) -> usize {
     let joint_max = spec.asmrep.layout.edge.joint_range.max;
-    let courses = face(&spec, true);
+    let courses = face(spec, front);
     let centre = |u: &SpecUnit| (x(u)[0] + x(u)[1]) / 2.0;
     let mut centred = 0;
     for (&c, units) in courses
         .iter()
-        .filter(|(&c, _)| c > 0 && regular(&spec, c) && regular(&spec, c - 1))
+        .filter(|(&c, _)| c > 0 && regular(spec, c) && regular(spec, c - 1))
     {
         let below = &courses[&(c - 1)];
         for pair in units
@@ -330,7 +353,7 @@ fn flemish_headers_are_centred_over_the_stretchers_below() {
             centred += 1;
         }
     }
-    assert!(centred > 300, "{centred} headers centred");
+    centred
 }
 
 #[test]
@@ -469,6 +492,56 @@ fn every_collar_joint_is_crossed_by_a_header_in_the_next_course() {
         }
         assert!(crossed > 500, "{name}: {crossed} crossings");
     }
+}
+
+/// Double Flemish: each face leaf's collar joint is crossed, over every whole stretcher of the
+/// leaf (away from the opening), by a header (a brick's length across) of the next course.
+#[test]
+fn every_collar_joint_of_double_flemish_is_crossed_by_a_header_in_the_next_course() {
+    let spec = compiled(DOUBLE_FLEMISH);
+    let (thickness, joint) = (spec.wall.thickness * 1000.0, spec.asmrep.pattern.head_joint);
+    let mut crossed = 0;
+    for c in 0..spec.courses.len() as u32 - 1 {
+        let next: Vec<&SpecUnit> = spec.units.iter().filter(|u| u.course == c + 1).collect();
+        let leaf_stretchers = spec.units.iter().filter(|u| {
+            u.course == c && u.kind == SpecKind::Whole && (x(u)[1] - x(u)[0] - 240.0).abs() < TOL
+        });
+        for u in leaf_stretchers {
+            let collar = if y(u)[0].abs() < TOL {
+                y(u)[1] + joint / 2.0
+            } else {
+                assert!(
+                    (y(u)[1] - thickness).abs() < TOL,
+                    "{} is a stretcher in a face leaf",
+                    u.id
+                );
+                y(u)[0] - joint / 2.0
+            };
+            // Beside and under the opening the next course stops at the jamb.
+            let by_opening = spec
+                .wall
+                .openings
+                .iter()
+                .any(|o| o.x_min * 1000.0 < x(u)[1] && o.x_max * 1000.0 > x(u)[0]);
+            if by_opening {
+                continue;
+            }
+            let crossing = next
+                .iter()
+                .any(|n| x(n)[0] < x(u)[1] && x(n)[1] > x(u)[0] && y(n)[0] < collar && y(n)[1] > collar);
+            assert!(
+                crossing && next.iter().all(|n| {
+                    !(x(n)[0] < x(u)[1] && x(n)[1] > x(u)[0] && y(n)[0] < collar && y(n)[1] > collar)
+                        || (y(n)[1] - y(n)[0] - 240.0).abs() < TOL
+                }),
+                "the collar joint at y = {collar} behind {} (course {c}) is not crossed by a header of course {}",
+                u.id,
+                c + 1
+            );
+            crossed += 1;
+        }
+    }
+    assert!(crossed > 500, "{crossed} crossings");
 }
 
 #[test]
