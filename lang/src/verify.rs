@@ -1206,11 +1206,13 @@ mod tests {
 
     /// Clean specs that verify: a stretcher-bond wall with a window and a lintel, an English
     /// bond one-brick wall (two leaves, header courses through them, queen closers), and one of
-    /// 1½ bricks (a leaf and a header row each course, the faces alternating).
+    /// 1½ bricks (a leaf and a header row each course, the faces alternating), and one in
+    /// double Flemish (a Flemish strip on each face, quarter bats in the core).
     const CLEAN: &[&str] = &[
         "clean_wall_with_lintel",
         "clean_english_bond",
         "clean_english_one_and_a_half_brick",
+        "clean_flemish_one_and_a_half_brick",
     ];
 
     #[test]
