@@ -124,19 +124,20 @@ fn is_whole_header(u: &SpecUnit) -> bool {
     u.kind == SpecKind::Whole && (x(u)[1] - x(u)[0] - 115.0).abs() < TOL
 }
 
-const ONE_BRICK_BONDS: [&str; 6] = [
+const ONE_BRICK_BONDS: [&str; 7] = [
     "bond_english_one_brick_window_column",
     "bond_flemish_one_brick_window_column",
+    "bond_flemish_one_brick_wall_not_in_brick_dimensions",
     "bond_english_cross_one_brick_window_column",
     "bond_dutch_one_brick_window_column",
     "bond_header_one_brick_window_column",
     "bond_custom_garden_wall",
 ];
 
-/// The golden walls 1½ bricks thick (365 mm in NF): English bond and its kin.
 /// Flemish bond 1½ bricks thick (double Flemish), laid apart from English bond's kin.
 const DOUBLE_FLEMISH: &str = "bond_flemish_one_and_a_half_brick_window_column";
 
+/// The golden walls 1½ bricks thick (365 mm in NF): English bond and its kin.
 const ONE_AND_A_HALF_BRICK_BONDS: [&str; 3] = [
     "bond_english_one_and_a_half_brick_window_column",
     "bond_english_cross_one_and_a_half_brick_window_column",
@@ -288,6 +289,12 @@ fn english_cross_stretcher_courses_alternate_by_half_a_brick() {
 fn flemish_headers_are_centred_over_the_stretchers_below() {
     let centred = flemish_face_centred(&compiled("bond_flemish_one_brick_window_column"), true);
     assert!(centred > 300, "{centred} headers centred");
+    // And on a wall not in brick dimensions, whose ends are closed by members, not pairs.
+    let centred = flemish_face_centred(
+        &compiled("bond_flemish_one_brick_wall_not_in_brick_dimensions"),
+        true,
+    );
+    assert!(centred > 150, "{centred} headers centred");
 }
 
 /// Double Flemish (1½ bricks): both faces alternate and centre their headers so.

@@ -51,6 +51,10 @@ pub struct EdgeRules {
     /// before it lies (w_u + j_h: between its stretcher and its header); it keeps the overlap
     /// too.
     pub inner: Option<f64>,
+    /// In a Flemish course, the longest piece at a stopped end: a pair and a module more, for
+    /// remainders no single cut of a pair closes, which the members a mason closes the bond
+    /// with fill (`leaves::flemish_members`).
+    pub end_piece: Option<f64>,
 }
 
 impl EdgeRules {
@@ -72,6 +76,7 @@ impl EdgeRules {
             through: None,
             cut_reach: None,
             inner: None,
+            end_piece: None,
         }
     }
 
@@ -91,6 +96,7 @@ impl EdgeRules {
                 unit: super::leaves::flemish_pair(rules),
                 cut_reach: Some(0.0),
                 inner: Some(rules.block.width + rules.pattern.head_joint),
+                end_piece: Some(2.0 * super::leaves::flemish_pair(rules) + rules.pattern.head_joint),
                 ..EdgeRules::for_lay(rules, CourseLay::Header)
             },
             CourseLay::Header => EdgeRules {
@@ -561,11 +567,13 @@ fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f6
             first_in_reach += 1;
         }
         let mut k = first_in_reach.max(i + 1);
-        while k < n && right(k) <= from + r.unit + EPS {
+        let longest = r.end_piece.unwrap_or(r.unit);
+        while k < n && right(k) <= from + longest + EPS {
             let piece = right(k) - from;
             let to_end = (from - end_a).min(end_b - right(k));
-            let placed =
-                (piece - r.unit).abs() <= EPS || r.cut_reach.is_none_or(|reach| to_end <= reach + EPS);
+            let placed = (piece - r.unit).abs() <= EPS
+                || r.cut_reach.is_none_or(|reach| to_end <= reach + EPS)
+                    && (piece <= r.unit || to_end <= EPS);
             if placed && bears_on_half(from, right(k), forbidden, r) {
                 relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
             }
@@ -627,6 +635,10 @@ fn relax(best: &mut [Best], k: usize, cost: f64, from: usize, chain: usize) {
 fn piece_cost(piece: f64, to_end: f64, r: &EdgeRules) -> f64 {
     if (piece - r.unit).abs() <= EPS {
         return 0.0;
+    }
+    // A Flemish end longer than a pair: cut twice, so only where one cut cannot close it.
+    if piece > r.unit {
+        return 3.0 * CUT;
     }
     if r.through.is_some_and(|header| (piece - header).abs() <= EPS) {
         return THROUGH + PLACE * (to_end / r.module()).min(3.0);
@@ -825,6 +837,7 @@ mod tests {
         through: None,
         cut_reach: None,
         inner: None,
+        end_piece: None,
     };
 
     fn lay(a: f64, b: f64, first: f64, forbidden: &[f64], r: &EdgeRules) -> (Vec<(f64, f64)>, Outcome) {

@@ -208,6 +208,27 @@ pub fn flemish_members(
             Some(at) => clear(*at) && fits((x0, at - joint / 2.0)) && fits((at + joint / 2.0, x1)),
             None => fits((x0, x1)),
         });
+        // At a stopped end where no cut of the pair closes the bond (or the piece is longer
+        // than a pair), the members a mason would lay there instead.
+        let longer = r > flemish_pair(rules) + EPS;
+        if (i == 0 || i + 1 == n) && (clear_one.is_none() || longer) {
+            let beside = match out.last() {
+                Some(p) if i > 0 && p.1 - p.0 > w + EPS => Facing::Header,
+                Some(_) if i > 0 => Facing::Stretcher,
+                // Before the next pair's stretcher.
+                _ => Facing::Header,
+            };
+            let mark = out.len();
+            let laid = flemish_end((x0, x1), (beside, i == 0), rules, joint, (&clear, &fits), out);
+            match laid {
+                Some(all_clear) if all_clear || longer => {
+                    bonded &= all_clear;
+                    continue;
+                }
+                _ => out.truncate(mark),
+            }
+            bonded &= !longer;
+        }
         bonded &= clear_one.is_some();
         let chosen = clear_one.or_else(|| cuts().next()).copied().flatten();
         match chosen {
@@ -221,6 +242,123 @@ pub fn flemish_members(
         }
     }
     bonded
+}
+
+/// The members that close a Flemish stretch at a stopped end where no single cut of a pair does
+/// (a remainder shorter than a queen closer, between a header's width and a ¾ bat, or longer
+/// than a pair): up to four, stretchers and headers in turn from the one beside the whole pair
+/// (`beside`) out to the end, one or two of them cut (two share the cut evenly), fewest cuts
+/// and members first. Appended in x order to `out`, the end at `x0` when `end_first`; `Some`
+/// with whether every joint is `clear` and every member `fits`, `None` when no members fit
+/// the stretch.
+fn flemish_end(
+    (x0, x1): (f64, f64),
+    (beside, end_first): (Facing, bool),
+    rules: &AsmRep,
+    joint: f64,
+    (clear, fits): (&dyn Fn(f64) -> bool, &MemberFits),
+    out: &mut Vec<(f64, f64)>,
+) -> Option<bool> {
+    let (l, w, q) = (rules.block.length, rules.block.width, queen_closer(rules));
+    let whole = |f: Facing| match f {
+        Facing::Stretcher => l,
+        Facing::Header => w,
+    };
+    // A piece no longer than a header's width is laid as a header (a closer): a bat is longer.
+    let cut_fits = |f: Facing, x: f64| match f {
+        Facing::Stretcher => x > w + EPS && x < l - EPS,
+        Facing::Header => x >= q - EPS && x < w - EPS,
+    };
+    let mut first_fit: Option<([f64; 4], usize)> = None;
+    for cuts in 1..=2usize {
+        for members in cuts..=4usize {
+            let facing = |k: usize| match (beside, k % 2) {
+                (f, 0) => f,
+                (Facing::Stretcher, _) => Facing::Header,
+                (Facing::Header, _) => Facing::Stretcher,
+            };
+            let room = x1 - x0 - (members - 1) as f64 * joint;
+            let masks = (0u32..1 << members).filter(|m| m.count_ones() as usize == cuts);
+            // Two cuts share what is left evenly, else less evenly (by twentieths, nearest
+            // even first), to move their joints clear.
+            let shares: &[f64] = if cuts == 1 { &[1.0] } else { &UNEVEN };
+            for (mask, &share) in masks.flat_map(|m| shares.iter().map(move |s| (m, s))) {
+                let is_cut = |k: usize| mask & (1 << k) != 0;
+                let wholes: f64 = (0..members)
+                    .filter(|&k| !is_cut(k))
+                    .map(|k| whole(facing(k)))
+                    .sum();
+                let left = room - wholes;
+                let first_cut = mask.trailing_zeros() as usize;
+                let cut = |k: usize| {
+                    if k == first_cut {
+                        left * share
+                    } else {
+                        left * (1.0 - share)
+                    }
+                };
+                if !(0..members)
+                    .filter(|&k| is_cut(k))
+                    .all(|k| cut_fits(facing(k), cut(k)))
+                {
+                    continue;
+                }
+                // From the pair beside outwards, then in x order.
+                let mut lengths = [0.0; 4];
+                for (k, length) in lengths.iter_mut().take(members).enumerate() {
+                    *length = if is_cut(k) { cut(k) } else { whole(facing(k)) };
+                }
+                if end_first {
+                    lengths[..members].reverse();
+                }
+                // A closer stays within a stretcher and a joint of the end (where `verify` looks
+                // for one).
+                let end = if end_first { x0 } else { x1 };
+                let near_end =
+                    |p: (f64, f64)| f64::min((p.0 - end).abs(), (p.1 - end).abs()) <= l + joint + EPS;
+                let mut at = x0;
+                let members_clear = lengths[..members].iter().enumerate().all(|(k, &length)| {
+                    let piece = (at, at + length);
+                    at += length + joint;
+                    let placed = length >= w - EPS || near_end(piece);
+                    placed && fits(piece) && (k + 1 == members || clear(at - joint / 2.0))
+                });
+                if members_clear {
+                    push_members(x0, &lengths[..members], joint, out);
+                    return Some(true);
+                }
+                first_fit.get_or_insert((lengths, members));
+            }
+        }
+    }
+    let (lengths, members) = first_fit?;
+    push_members(x0, &lengths[..members], joint, out);
+    Some(false)
+}
+
+/// Whether a member (its x-extent) may be laid where it is.
+type MemberFits<'a> = dyn Fn((f64, f64)) -> bool + 'a;
+
+/// How two cuts at a Flemish end may share what the whole members leave: halves first, then
+/// by twentieths further from them.
+const UNEVEN: [f64; 19] = {
+    let mut shares = [0.5; 19];
+    let mut k = 1;
+    while k < 10 {
+        shares[2 * k - 1] = 0.5 - 0.05 * k as f64;
+        shares[2 * k] = 0.5 + 0.05 * k as f64;
+        k += 1;
+    }
+    shares
+};
+
+/// Members of `lengths` from `x0` on, `joint` apart.
+fn push_members(x0: f64, lengths: &[f64], joint: f64, out: &mut Vec<(f64, f64)>) {
+    let mut at = x0;
+    for &length in lengths {
+        out.push((at, at + length));
+        at += length + joint;
+    }
 }
 
 /// Whether a header `piece` leaves, beside each of the `occupied` x-extents (the other face's
@@ -710,12 +848,39 @@ mod tests {
             &mut members
         ));
         assert_eq!(members[2..], [(375.0, 552.5)]);
-        // Where every way to cut it makes a straight joint, it is laid and reported.
+        // Where every cut of the pair makes a straight joint, the members a mason lays there
+        // instead: stretchers and headers in turn, their joints clear.
+        members.clear();
+        assert!(flemish_members(
+            &[(0.0, 302.5)],
+            &rules,
+            (10.0, &[182.5], 40.0),
+            &[],
+            &mut members
+        ));
+        let joints: Vec<f64> = members.windows(2).map(|m| (m[0].1 + m[1].0) / 2.0).collect();
+        assert!(joints.iter().all(|j| (j - 182.5).abs() >= 40.0), "{members:?}");
+        let headers: Vec<bool> = members.iter().map(|m| m.1 - m.0 <= 115.0).collect();
+        assert!(headers.windows(2).all(|h| h[0] != h[1]), "{members:?}");
+        assert_eq!(members.last().map(|m| m.1), Some(302.5));
+        // A remainder shorter than a queen closer beside a whole pair takes a pair's length
+        // more, closed by members.
+        members.clear();
+        assert!(flemish_members(
+            &[(0.0, 405.0), (415.0, 780.0)],
+            &rules,
+            (10.0, &[], 40.0),
+            &[],
+            &mut members
+        ));
+        assert_eq!(members.last(), Some(&(665.0, 780.0)));
+        assert!(members.iter().all(|m| m.1 - m.0 >= 52.5 - 1e-9), "{members:?}");
+        // Where every way to lay it makes a straight joint, it is laid and reported.
         members.clear();
         assert!(!flemish_members(
             &[(0.0, 302.5)],
             &rules,
-            (10.0, &[182.5], 40.0),
+            (10.0, &[60.0, 100.0, 140.0, 182.5, 220.0, 260.0], 40.0),
             &[],
             &mut members
         ));
