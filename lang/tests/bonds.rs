@@ -585,3 +585,25 @@ fn the_drawing_of_a_bond_with_headers_has_a_plan_of_each_kind_of_course() {
     assert_eq!(plans, [12, 13]);
     assert!(!drawing("bond_stretcher_shipped_wall").contains("PLAN, COURSE"));
 }
+
+/// The shop drawing's elevation shows the face as seen: on a double Flemish wall, whose back
+/// face and core lie elsewhere along x than its face, only the face's units are drawn.
+#[test]
+fn the_elevation_of_a_wall_of_several_strips_draws_its_face_only() {
+    let svg = drawing(DOUBLE_FLEMISH);
+    let rects_in = |group: &str| {
+        let start = svg
+            .find(&format!("<g class=\"{group}\""))
+            .expect("the group is drawn");
+        let end = start + svg[start..].find("</g>").expect("the group ends");
+        svg[start..end].matches("<rect").count()
+    };
+    let spec = compiled(DOUBLE_FLEMISH);
+    let on_face = spec
+        .units
+        .iter()
+        .filter(|u| u.kind != SpecKind::Lintel && u.local.y_min < TOL)
+        .count();
+    assert!(on_face < spec.units.len() / 2, "a face is under half the units");
+    assert_eq!(rects_in("units") + rects_in("cut-units"), on_face);
+}

@@ -180,13 +180,35 @@ impl<'a> Picture<'a> {
                 view.len(u.z[1] - u.z[0]),
             )
         };
+        // The face as seen: the units of the front row. Those behind (a one-brick wall's back
+        // leaf, a thicker wall's core and back face) lie elsewhere along x in a wall of several
+        // strips, and drawn too they would cross the face's joints.
+        let front = self
+            .layout
+            .units
+            .iter()
+            .map(|u| u.y[0])
+            .fold(f64::INFINITY, f64::min);
+        let seen = |u: &&Unit| u.y[0] <= front + EPS;
         svg.group("units", THIN, "none");
-        for u in self.layout.units.iter().filter(|u| u.kind == UnitKind::Whole) {
+        for u in self
+            .layout
+            .units
+            .iter()
+            .filter(seen)
+            .filter(|u| u.kind == UnitKind::Whole)
+        {
             rect(svg, u);
         }
         svg.end();
         svg.group("cut-units", THIN, CUT_FILL);
-        for u in self.layout.units.iter().filter(|u| u.kind == UnitKind::Cut) {
+        for u in self
+            .layout
+            .units
+            .iter()
+            .filter(seen)
+            .filter(|u| u.kind == UnitKind::Cut)
+        {
             rect(svg, u);
         }
         svg.end();
