@@ -548,3 +548,71 @@ proptest! {
         prop_assert_eq!(spec_of(&rules, &elem), Ok(bytes));
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// Flemish bond on one-brick walls in brick dimensions, laid from a column's face at the
+    /// end: piers of whole pairs less a joint each side of an opening are always laid, closed at
+    /// the jambs and the wall's end as a mason closes them, and every spec verifies.
+    #[test]
+    fn flemish_walls_in_brick_dimensions_are_always_laid(
+        left in 2u32..8,
+        right in 2u32..10,
+        width in 4u32..14,
+        door in any::<bool>(),
+        angle in 0.0..360.0f64,
+    ) {
+        let mut rules = base_rules();
+        rules.block.format = Some("NF".into());
+        rules.pattern.bond = Bond::Flemish;
+        rules.pattern.offset = 0.0;
+        rules.pattern.courses = flemish_courses();
+        rules.pattern.collar_joint = Some(10.0);
+        rules.layout.align = Align::FinishFace;
+        rules.layout.anchor = Anchor::UnitEdge;
+        rules.layout.mode = Mode::Linear;
+        rules.layout.shift = 10.0;
+        // A pair (stretcher, joint, header, joint) is 375 mm; the face 10 mm from the column.
+        let pier = |pairs: u32| f64::from(pairs) * 375.0 - 10.0;
+        let x_min = pier(left);
+        let x_max = x_min + f64::from(width) * 125.0 + 10.0;
+        let length = x_max + pier(right) + 10.0;
+        let (s, c) = angle.to_radians().sin_cos();
+        let elem = ElemRep {
+            wall: Wall {
+                id: "W".into(),
+                name: None,
+                ifc_class: "IfcWall".into(),
+                origin: [1000.0 * c, -2000.0 * s, 300.0],
+                x_axis: [c, s, 0.0],
+                y_axis: [-s, c, 0.0],
+                z_axis: [0.0, 0.0, 1.0],
+                length,
+                height: 3000.0,
+                thickness: 240.0,
+            },
+            openings: vec![Opening {
+                id: "O".into(),
+                name: None,
+                filling: None,
+                x_min,
+                x_max,
+                z_min: if door { 0.0 } else { 900.0 },
+                z_max: 2400.0,
+            }],
+            reference: Some(Reference {
+                id: "C".into(),
+                ifc_class: "IfcColumn".into(),
+                centroid: [0.0, 0.0, 0.0],
+                axis: [0.0, 0.0, 1.0],
+                offset: 0.0,
+                face_x: length,
+            }),
+        };
+        let bytes = spec_of(&rules, &elem);
+        prop_assert!(bytes.is_ok(), "not laid: {:?}", bytes.err());
+        let report = verify(&parse(&bytes.expect("laid")));
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+    }
+}

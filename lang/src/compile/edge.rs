@@ -523,6 +523,11 @@ fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f6
     } = stretch;
     let (end_a, end_b) = (segment.a, segment.b);
     let is_forbidden = |x: f64| blocked(forbidden, x, overlap - SAME, r);
+    // A whole Flemish pair against the stopped end `b` has its inner joint a header and a
+    // joint before it: where that is forbidden, the end must be closed otherwise.
+    let end_inner_blocked = b_stopped
+        && r.inner
+            .is_some_and(|inner| near(forbidden, b + r.joint / 2.0 - inner, overlap - SAME));
     let nodes = &mut scratch.nodes;
     nodes.clear();
     nodes.push((a, false));
@@ -574,7 +579,8 @@ fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f6
             let placed = (piece - r.unit).abs() <= EPS
                 || r.cut_reach.is_none_or(|reach| to_end <= reach + EPS)
                     && (piece <= r.unit || to_end <= EPS);
-            if placed && bears_on_half(from, right(k), forbidden, r) {
+            let whole_to_blocked_end = k == last && end_inner_blocked && (piece - r.unit).abs() <= EPS;
+            if placed && !whole_to_blocked_end && bears_on_half(from, right(k), forbidden, r) {
                 relax(best, k, reached + piece_cost(piece, to_end, r) + at(k), i, 0);
             }
             k += 1;
@@ -583,13 +589,13 @@ fn solve(stretch: Stretch, p: &Problem, scratch: &mut Scratch, out: &mut Vec<(f6
         // up the remainder.
         let run = |from: f64, to: f64, ends: f64| whole_run(from, to, ends, nominal, forbidden, overlap, r);
         if i == 0 && a_stopped {
-            for k in (1..n).filter(|&k| k == last || nodes[k].1) {
+            for k in (1..n).filter(|&k| (k == last && !end_inner_blocked) || nodes[k].1) {
                 let ends = if k == last && b_stopped { 2.0 } else { 1.0 };
                 if let Some((cost, units)) = run(from, right(k), ends) {
                     relax(best, k, reached + cost, i, units);
                 }
             }
-        } else if b_stopped && (nodes[i].1 || i == 0) {
+        } else if b_stopped && !end_inner_blocked && (nodes[i].1 || i == 0) {
             if let Some((cost, units)) = run(from, b, 1.0) {
                 relax(best, last, reached + cost, i, units);
             }

@@ -189,13 +189,24 @@ pub fn flemish_members(
     for (i, &(x0, x1)) in pieces.iter().enumerate() {
         let r = x1 - x0;
         if (r - flemish_pair(rules)).abs() <= EPS {
-            bonded &= clear(x0 + l + joint / 2.0);
-            out.extend([(x0, x0 + l), (x1 - w, x1)]);
+            // A pier of one pair is laid header first where stretcher first would meet a joint
+            // of the course below (alternate courses of the pier turn it round).
+            if n == 1 && !clear(x0 + l + joint / 2.0) && clear(x0 + w + joint / 2.0) {
+                out.extend([(x0, x0 + w), (x1 - l, x1)]);
+            } else {
+                bonded &= clear(x0 + l + joint / 2.0);
+                out.extend([(x0, x0 + l), (x1 - w, x1)]);
+            }
             continue;
         }
         // (the joint between two members, if any), in order of preference.
-        let keeps_header =
-            (r - w - joint >= q - EPS && r - w - joint <= l + EPS).then_some(x1 - w - joint / 2.0);
+        // After a pair's header the bat before the quoin header must be a stretcher's: a
+        // closer there would stand between two headers.
+        let after_header = i > 0 && i + 1 == n;
+        let keeps_header = (r - w - joint >= q - EPS
+            && r - w - joint <= l + EPS
+            && (!after_header || r - w - joint > w + EPS))
+            .then_some(x1 - w - joint / 2.0);
         let whole_stretcher =
             (i + 1 == n && i > 0 && r - l - joint >= q - EPS).then_some(x0 + l + joint / 2.0);
         let candidates = [
@@ -811,8 +822,8 @@ mod tests {
                 (437.5, 552.5),
                 (562.5, 802.5),
                 (812.5, 927.5),
-                (937.5, 990.0),
-                (1000.0, 1115.0)
+                // After the pair's header a bat, not a closer between two headers.
+                (937.5, 1115.0)
             ]
         );
         // At the far end a cut pair keeps its header, the quoin header, after a bat.
