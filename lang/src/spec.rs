@@ -388,6 +388,16 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.fixed::<LENGTH_DECIMALS>(mm / 1000.0);
     }
 
+    /// A unit's size, the end of its array and the start of its position.
+    fn size_to_position(&mut self, size: [f64; 3]) {
+        self.metres(size[0]);
+        self.raw(b",");
+        self.metres(size[1]);
+        self.raw(b",");
+        self.metres(size[2]);
+        self.raw(b"],\"position\":[");
+    }
+
     fn metres3(&mut self, v: [f64; 3]) {
         self.raw(b"[");
         for (i, c) in v.iter().enumerate() {
@@ -742,12 +752,7 @@ impl RowParts {
         refill(&mut self.whole_head, |p| {
             p.raw(&ids.course_head);
             p.raw(b",\"kind\":\"whole\",\"size\":[");
-            p.metres(whole[0]);
-            p.raw(b",");
-            p.metres(whole[1]);
-            p.raw(b",");
-            p.metres(whole[2]);
-            p.raw(b"],\"position\":[");
+            p.size_to_position(whole);
         });
         refill(&mut self.local_tail, |p| p.local_yz(sample.y, sample.z));
         refill(&mut self.level_tail, |p| {
@@ -856,12 +861,7 @@ impl<'l> SharedParts<'l> {
                     UnitKind::Cut => cut_head(u.cut),
                     UnitKind::Lintel => b",\"kind\":\"lintel\",\"size\":[",
                 });
-                o.metres(size[0]);
-                o.raw(b",");
-                o.metres(size[1]);
-                o.raw(b",");
-                o.metres(size[2]);
-                o.raw(b"],\"position\":[");
+                o.size_to_position(size);
             }
         }
     }

@@ -105,33 +105,44 @@ fn elem_strategy() -> impl Strategy<Value = ElemRep> {
             for (i, o) in openings.iter_mut().enumerate() {
                 o.id = format!("{}-{i}", o.id);
             }
-            let (s, c) = angle.to_radians().sin_cos();
             let face_x = if face_at_end { length } else { 0.0 };
-            ElemRep {
-                wall: Wall {
-                    id: "W".into(),
-                    name: None,
-                    ifc_class: "IfcWall".into(),
-                    origin: [1000.0 * c, -2000.0 * s, 300.0],
-                    x_axis: [c, s, 0.0],
-                    y_axis: [-s, c, 0.0],
-                    z_axis: [0.0, 0.0, 1.0],
-                    length,
-                    height,
-                    // Set per case to the unit width plus `extra` (see `fit`).
-                    thickness: extra,
-                },
-                openings,
-                reference: Some(Reference {
-                    id: "C".into(),
-                    ifc_class: "IfcColumn".into(),
-                    centroid: [0.0, 0.0, 0.0],
-                    axis: [0.0, 0.0, 1.0],
-                    offset: 0.0,
-                    face_x,
-                }),
-            }
+            // The thickness is set per case to the unit width plus `extra` (see `fit`).
+            elem_at(angle, [length, height, extra], openings, face_x)
         })
+}
+
+/// A wall `[length, height, thickness]` turned `angle`° about z, with `openings` and a column's
+/// face at `face_x`.
+fn elem_at(
+    angle: f64,
+    [length, height, thickness]: [f64; 3],
+    openings: Vec<Opening>,
+    face_x: f64,
+) -> ElemRep {
+    let (s, c) = angle.to_radians().sin_cos();
+    ElemRep {
+        wall: Wall {
+            id: "W".into(),
+            name: None,
+            ifc_class: "IfcWall".into(),
+            origin: [1000.0 * c, -2000.0 * s, 300.0],
+            x_axis: [c, s, 0.0],
+            y_axis: [-s, c, 0.0],
+            z_axis: [0.0, 0.0, 1.0],
+            length,
+            height,
+            thickness,
+        },
+        openings,
+        reference: Some(Reference {
+            id: "C".into(),
+            ifc_class: "IfcColumn".into(),
+            centroid: [0.0, 0.0, 0.0],
+            axis: [0.0, 0.0, 1.0],
+            offset: 0.0,
+            face_x,
+        }),
+    }
 }
 
 /// Makes the wall at least as thick as the unit (a thinner wall is an error case, tested in
@@ -578,38 +589,16 @@ proptest! {
         let x_min = pier(left);
         let x_max = x_min + f64::from(width) * 125.0 + 10.0;
         let length = x_max + pier(right) + 10.0;
-        let (s, c) = angle.to_radians().sin_cos();
-        let elem = ElemRep {
-            wall: Wall {
-                id: "W".into(),
-                name: None,
-                ifc_class: "IfcWall".into(),
-                origin: [1000.0 * c, -2000.0 * s, 300.0],
-                x_axis: [c, s, 0.0],
-                y_axis: [-s, c, 0.0],
-                z_axis: [0.0, 0.0, 1.0],
-                length,
-                height: 3000.0,
-                thickness: 240.0,
-            },
-            openings: vec![Opening {
-                id: "O".into(),
-                name: None,
-                filling: None,
-                x_min,
-                x_max,
-                z_min: if door { 0.0 } else { 900.0 },
-                z_max: 2400.0,
-            }],
-            reference: Some(Reference {
-                id: "C".into(),
-                ifc_class: "IfcColumn".into(),
-                centroid: [0.0, 0.0, 0.0],
-                axis: [0.0, 0.0, 1.0],
-                offset: 0.0,
-                face_x: length,
-            }),
+        let opening = Opening {
+            id: "O".into(),
+            name: None,
+            filling: None,
+            x_min,
+            x_max,
+            z_min: if door { 0.0 } else { 900.0 },
+            z_max: 2400.0,
         };
+        let elem = elem_at(angle, [length, 3000.0, 240.0], vec![opening], length);
         let bytes = spec_of(&rules, &elem);
         prop_assert!(bytes.is_ok(), "not laid: {:?}", bytes.err());
         let report = verify(&parse(&bytes.expect("laid")));
