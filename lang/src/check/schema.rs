@@ -456,6 +456,20 @@ pub struct EnumValue {
 /// Why a stretcher bond has no collar joint.
 const ONE_LEAF: &str = "it is one leaf of stretchers, with no joint between leaves";
 
+/// A bond laid by its courses (`course { … }` sections or a stdlib bond's): each course has its
+/// own shift, so the offset is 0 and writing one says nothing.
+const fn coursed(name: &'static str, meaning: &'static str, drawn_as: &'static str) -> EnumValue {
+    EnumValue {
+        name,
+        meaning,
+        drawn_as,
+        implies: &[("offset", Literal::Ratio(0, 1))],
+        fixes: &[],
+        excludes: &[("offset", "each of its courses has its own shift")],
+        discourages: &[],
+    }
+}
+
 pub static BOND: EnumSpec = EnumSpec {
     name: "bond",
     values: &[
@@ -484,78 +498,36 @@ pub static BOND: EnumSpec = EnumSpec {
                 "a running bond with offset 0 lays every course in the same phase, which is a stack bond",
             )],
         },
-        EnumValue {
-            name: "header",
-            meaning: "headers only: every course shows the ends of units laid across the wall, each course shifted by a quarter brick against the one below (its courses are those of `std::bonds::header`)",
-            drawn_as: "only short header ends on the face, about half a unit long each; the head joints of every second course line up, the courses between are shifted by a quarter of a unit",
-            implies: &[("offset", Literal::Ratio(0, 1))],
-            fixes: &[],
-            excludes: &[(
-                "offset",
-                "each of its courses has its own shift",
-            )],
-            discourages: &[],
-        },
-        EnumValue {
-            name: "english",
-            meaning: "English bond: courses of headers and courses of stretchers alternate; a header course starts with a queen closer after the quoin header (its courses are those of `std::bonds::english`)",
-            drawn_as: "alternate courses of long stretchers and of short header ends; every header sits centred over a stretcher's joint or middle; next to the corner unit of each header course a narrow piece (a queen closer, a quarter unit on the face)",
-            implies: &[("offset", Literal::Ratio(0, 1))],
-            fixes: &[],
-            excludes: &[(
-                "offset",
-                "each of its courses has its own shift",
-            )],
-            discourages: &[],
-        },
-        EnumValue {
-            name: "english_cross",
-            meaning: "English cross bond (St Andrew's): English bond whose stretcher courses are shifted by half a brick every second time, so the joints form crosses (its courses are those of `std::bonds::english_cross`)",
-            drawn_as: "like English bond, alternate header and stretcher courses, but the stretcher courses alternate by half a unit: the head joints draw diagonal lines and cross shapes over four courses",
-            implies: &[("offset", Literal::Ratio(0, 1))],
-            fixes: &[],
-            excludes: &[(
-                "offset",
-                "each of its courses has its own shift",
-            )],
-            discourages: &[],
-        },
-        EnumValue {
-            name: "dutch",
-            meaning: "Dutch bond: English cross bond whose stretcher courses start with a three-quarter bat at a stopped end, without queen closers (its courses are those of `std::bonds::dutch`)",
-            drawn_as: "like English cross bond, alternate header and stretcher courses with a cross pattern, but the stretcher courses begin at a wall end or jamb with a three-quarter unit, and no narrow closers next to the corner headers",
-            implies: &[("offset", Literal::Ratio(0, 1))],
-            fixes: &[],
-            excludes: &[(
-                "offset",
-                "each of its courses has its own shift",
-            )],
-            discourages: &[],
-        },
-        EnumValue {
-            name: "flemish",
-            meaning: "Flemish bond: headers and stretchers alternate in every course, each header centred over the stretcher below; a course closes with a queen closer after the quoin header, or a three-quarter bat (its courses are those of `std::bonds::flemish`)",
-            drawn_as: "every course alternates one long stretcher and one short header end; each header sits centred over the stretcher of the course below, so the headers line up vertically every second course; narrow closers or three-quarter units next to the corners",
-            implies: &[("offset", Literal::Ratio(0, 1))],
-            fixes: &[],
-            excludes: &[(
-                "offset",
-                "each of its courses has its own shift",
-            )],
-            discourages: &[],
-        },
-        EnumValue {
-            name: "custom",
-            meaning: "a bond of the rule file's own: its courses are given by `course { … }` sections in the pattern, course 0 first",
-            drawn_as: "a bond of courses that is none of the named ones: each course of the repeating group read off the elevation (stretchers or headers, and its shift against the layout line)",
-            implies: &[("offset", Literal::Ratio(0, 1))],
-            fixes: &[],
-            excludes: &[(
-                "offset",
-                "each of its courses has its own shift",
-            )],
-            discourages: &[],
-        },
+        coursed(
+            "header",
+            "headers only: every course shows the ends of units laid across the wall, each course shifted by a quarter brick against the one below (its courses are those of `std::bonds::header`)",
+            "only short header ends on the face, about half a unit long each; the head joints of every second course line up, the courses between are shifted by a quarter of a unit",
+        ),
+        coursed(
+            "english",
+            "English bond: courses of headers and courses of stretchers alternate; a header course starts with a queen closer after the quoin header (its courses are those of `std::bonds::english`)",
+            "alternate courses of long stretchers and of short header ends; every header sits centred over a stretcher's joint or middle; next to the corner unit of each header course a narrow piece (a queen closer, a quarter unit on the face)",
+        ),
+        coursed(
+            "english_cross",
+            "English cross bond (St Andrew's): English bond whose stretcher courses are shifted by half a brick every second time, so the joints form crosses (its courses are those of `std::bonds::english_cross`)",
+            "like English bond, alternate header and stretcher courses, but the stretcher courses alternate by half a unit: the head joints draw diagonal lines and cross shapes over four courses",
+        ),
+        coursed(
+            "dutch",
+            "Dutch bond: English cross bond whose stretcher courses start with a three-quarter bat at a stopped end, without queen closers (its courses are those of `std::bonds::dutch`)",
+            "like English cross bond, alternate header and stretcher courses with a cross pattern, but the stretcher courses begin at a wall end or jamb with a three-quarter unit, and no narrow closers next to the corner headers",
+        ),
+        coursed(
+            "flemish",
+            "Flemish bond: headers and stretchers alternate in every course, each header centred over the stretcher below; a course closes with a queen closer after the quoin header, or a three-quarter bat (its courses are those of `std::bonds::flemish`)",
+            "every course alternates one long stretcher and one short header end; each header sits centred over the stretcher of the course below, so the headers line up vertically every second course; narrow closers or three-quarter units next to the corners",
+        ),
+        coursed(
+            "custom",
+            "a bond of the rule file's own: its courses are given by `course { … }` sections in the pattern, course 0 first",
+            "a bond of courses that is none of the named ones: each course of the repeating group read off the elevation (stretchers or headers, and its shift against the layout line)",
+        ),
     ],
 };
 

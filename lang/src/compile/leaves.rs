@@ -803,16 +803,16 @@ mod tests {
     #[test]
     fn flemish_pairs_split_into_a_stretcher_and_a_header_and_cut_ones_by_their_place() {
         let rules = english();
-        let mut members = Vec::new();
+        // Whether the pieces keep clear of `forbidden` joints (overlap 40), and their members.
+        let split = |rules: &AsmRep, pieces: &[(f64, f64)], forbidden: &[f64]| {
+            let mut members = Vec::new();
+            let bonded = flemish_members(pieces, rules, (10.0, forbidden, 40.0), &[], &mut members);
+            (bonded, members)
+        };
         // A stretch from a stopped end: Q + H (177.5), two whole pairs, a three-quarter bat.
         let pieces = [(0.0, 177.5), (187.5, 552.5), (562.5, 927.5), (937.5, 1115.0)];
-        assert!(flemish_members(
-            &pieces,
-            &rules,
-            (10.0, &[], 40.0),
-            &[],
-            &mut members
-        ));
+        let (bonded, members) = split(&rules, &pieces, &[]);
+        assert!(bonded);
         assert_eq!(
             members,
             vec![
@@ -827,48 +827,24 @@ mod tests {
             ]
         );
         // At the far end a cut pair keeps its header, the quoin header, after a bat.
-        members.clear();
-        assert!(flemish_members(
-            &[(0.0, 365.0), (375.0, 677.5)],
-            &rules,
-            (10.0, &[], 40.0),
-            &[],
-            &mut members
-        ));
+        let (bonded, members) = split(&rules, &[(0.0, 365.0), (375.0, 677.5)], &[]);
+        assert!(bonded);
         assert_eq!(
             members,
             vec![(0.0, 240.0), (250.0, 365.0), (375.0, 552.5), (562.5, 677.5)]
         );
         // Where its joint would be a straight joint with the course below, a whole stretcher
         // and a closer; where neither fits, one bat.
-        members.clear();
-        assert!(flemish_members(
-            &[(0.0, 365.0), (375.0, 677.5)],
-            &rules,
-            (10.0, &[557.5], 40.0),
-            &[],
-            &mut members
-        ));
+        let (bonded, members) = split(&rules, &[(0.0, 365.0), (375.0, 677.5)], &[557.5]);
+        assert!(bonded);
         assert_eq!(members[2..], [(375.0, 615.0), (625.0, 677.5)]);
-        members.clear();
-        assert!(flemish_members(
-            &[(0.0, 365.0), (375.0, 552.5)],
-            &rules,
-            (10.0, &[432.5], 40.0),
-            &[],
-            &mut members
-        ));
+        let (bonded, members) = split(&rules, &[(0.0, 365.0), (375.0, 552.5)], &[432.5]);
+        assert!(bonded);
         assert_eq!(members[2..], [(375.0, 552.5)]);
         // Where every cut of the pair makes a straight joint, the members a mason lays there
         // instead: stretchers and headers in turn, their joints clear.
-        members.clear();
-        assert!(flemish_members(
-            &[(0.0, 302.5)],
-            &rules,
-            (10.0, &[182.5], 40.0),
-            &[],
-            &mut members
-        ));
+        let (bonded, members) = split(&rules, &[(0.0, 302.5)], &[182.5]);
+        assert!(bonded);
         let joints: Vec<f64> = members.windows(2).map(|m| (m[0].1 + m[1].0) / 2.0).collect();
         assert!(joints.iter().all(|j| (j - 182.5).abs() >= 40.0), "{members:?}");
         let headers: Vec<bool> = members.iter().map(|m| m.1 - m.0 <= 115.0).collect();
@@ -876,25 +852,17 @@ mod tests {
         assert_eq!(members.last().map(|m| m.1), Some(302.5));
         // A remainder shorter than a queen closer beside a whole pair takes a pair's length
         // more, closed by members.
-        members.clear();
-        assert!(flemish_members(
-            &[(0.0, 405.0), (415.0, 780.0)],
-            &rules,
-            (10.0, &[], 40.0),
-            &[],
-            &mut members
-        ));
+        let (bonded, members) = split(&rules, &[(0.0, 405.0), (415.0, 780.0)], &[]);
+        assert!(bonded);
         assert_eq!(members.last(), Some(&(665.0, 780.0)));
         assert!(members.iter().all(|m| m.1 - m.0 >= 52.5 - 1e-9), "{members:?}");
         // Where every way to lay it makes a straight joint, it is laid and reported.
-        members.clear();
-        assert!(!flemish_members(
-            &[(0.0, 302.5)],
+        let (bonded, _) = split(
             &rules,
-            (10.0, &[60.0, 100.0, 140.0, 182.5, 220.0, 260.0], 40.0),
-            &[],
-            &mut members
-        ));
+            &[(0.0, 302.5)],
+            &[60.0, 100.0, 140.0, 182.5, 220.0, 260.0],
+        );
+        assert!(!bonded);
     }
 
     #[test]
