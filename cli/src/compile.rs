@@ -31,6 +31,8 @@ pub struct Args {
 
 /// One wall's result, reported in the model's order whatever order the threads finish in.
 struct WallResult {
+    /// What was laid and what its order asks, for the summary line.
+    laid: Option<String>,
     diagnostics: Vec<asmrep::Diagnostic>,
     written: Result<Option<PathBuf>, String>,
 }
@@ -90,6 +92,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
         };
         progress.tick();
         WallResult {
+            laid: wall.layout.as_ref().map(laid),
             diagnostics: wall.diagnostics,
             written,
         }
@@ -116,6 +119,10 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
             io_errors += 1;
             eprintln!("error: wall {id}: {e}");
         }
+        // One line a wall is readable; twenty thousand are not.
+        if let (1, Some(laid), Ok(_)) = (chosen.len(), &result.laid, &result.written) {
+            eprintln!("wall {id}: {laid}");
+        }
     }
     if chosen.len() > 1 {
         eprintln!(
@@ -137,6 +144,22 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
 }
 
 /// Output file names, unique even when two sanitised ids collide (`-2`, `-3`, … in model order).
+/// `829 units in 37 courses, laid leads_first: 311.8 m along the wall from 123 stations (122
+/// moves), leads up to 5 courses ahead`.
+fn laid(layout: &asmrep::compile::WallLayout) -> String {
+    let laying = &layout.laying;
+    format!(
+        "{} units in {} courses, laid {}: {:.1} m along the wall from {} stations ({} moves), leads up to {} courses ahead",
+        layout.units.len(),
+        layout.courses.len(),
+        laying.strategy.name(),
+        laying.travel / 1000.0,
+        laying.stations,
+        laying.moves(),
+        laying.lead_ahead
+    )
+}
+
 fn file_names(model: &inputs::Model, chosen: &[usize], format: Option<crate::export::Format>) -> Vec<String> {
     let extension = format.map_or("json", crate::export::Format::extension);
     let mut seen = std::collections::HashMap::new();

@@ -89,7 +89,8 @@ fn language_section(p: &mut String) {
          * `# …` starts a comment, to the end of the line.\n\
          * `use std::formats::NF` makes a unit format of the standard library usable by its name.\n\
          * Three sections: `block {{ … }}`, `pattern {{ … }}` and `layout {{ … }}`, which holds an \
-         `edge {{ … }}` and a `gauge {{ … }}` section; a fourth, `lintel {{ … }}`, may be left out. \
+         `edge {{ … }}` and a `gauge {{ … }}` section; two more, `lintel {{ … }}` and `sequence {{ … }}` \
+         (the laying order, not on a drawing), may be left out. \
          One `field = value` per line.\n\
          * A section may start from a preset and change some fields: \
          `pattern = std::bonds::running with {{ head_joint = 12 mm }}`.\n\

@@ -23,6 +23,10 @@ pub struct AsmRep {
     pub pattern: Pattern,
     pub layout: Layout,
     pub lintel: Lintel,
+    /// The laying order. Rules written before it existed lower to its defaults (the paper's
+    /// centre-out order), so their JSON stays valid.
+    #[serde(default)]
+    pub sequence: Sequence,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
@@ -287,6 +291,54 @@ pub struct Lintel {
     pub material: Option<String>,
 }
 
+/// The order the units are laid in: every strategy lays the same units, never one before what
+/// carries it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, JsonSchema)]
+#[serde(deny_unknown_fields)]
+pub struct Sequence {
+    pub strategy: Strategy,
+    /// mm: how far along the wall the robot lays from one base station (`reach_windows`).
+    pub reach: f64,
+    /// How many courses one part of the wall is raised ahead of the rest: a lead at an end or
+    /// a jamb (`leads_first`), a robot's window (`reach_windows`).
+    pub lead: u32,
+}
+
+impl Default for Sequence {
+    fn default() -> Self {
+        Sequence {
+            strategy: Strategy::CentreOut,
+            reach: 1200.0,
+            lead: 5,
+        }
+    }
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, JsonSchema)]
+#[serde(rename_all = "snake_case")]
+pub enum Strategy {
+    /// The paper's order: course by course from the base, each course from the layout line
+    /// outwards.
+    CentreOut,
+    /// As a mason works: the leads at the ends and jambs raised `lead` courses ahead, then the
+    /// infill between them course by course.
+    LeadsFirst,
+    /// As a robot on a track or a mobile base works: the wall in lifts, each swept window by
+    /// window of `reach`, every window racked back so nothing is laid before what carries it.
+    ReachWindows,
+}
+
+impl Strategy {
+    /// As the rules and the spec write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Strategy::CentreOut => "centre_out",
+            Strategy::LeadsFirst => "leads_first",
+            Strategy::ReachWindows => "reach_windows",
+        }
+    }
+}
+
 /// A closed range `min ..= max` of lengths in mm.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, JsonSchema)]
 #[serde(deny_unknown_fields)]
@@ -382,6 +434,10 @@ rule_paths! {
     LintelCourses = "lintel.courses" in Lintel,
     LintelBearing = "lintel.bearing" in Lintel,
     LintelMaterial = "lintel.material" in Lintel,
+    Sequence = "sequence",
+    SequenceStrategy = "sequence.strategy" in Sequence,
+    SequenceReach = "sequence.reach" in Sequence,
+    SequenceLead = "sequence.lead" in Sequence,
 }
 
 impl RulePath {

@@ -201,6 +201,8 @@ codes! {
         E0631: "a collar joint (between the leaves of a wall) runs through more courses than the bond's courses allow: the leaves are not bonded",
         E0632: "a closer (a header cut along the wall) away from a stopped end, or shorter than a queen closer",
         E0633: "a course of a bond with headers whose rows leave part of the wall's thickness empty (a leaf missing)",
+        E0634: "the precedence graph leaves out what carries a unit, names a unit that does not exist, or the sequence lays a unit before one that must come first",
+        E0635: "the `laying` report is not what the sequence asks (its strategy, travel, stations or lead)",
     }
     stage "formalization", "07" {
         E0701: "the model's answer is not valid JSON",

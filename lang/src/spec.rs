@@ -27,17 +27,26 @@
 //!   ids of the openings it spans (written for lintels only). It lies in the course whose bottom
 //!   is the openings' head, spans them plus the bearing each side, is as wide as the wall and
 //!   `lintel.courses` courses high; units resting on it list it in `supports`.
+//! * `laying` reports the rules' strategy and what its order asks: `travel` (m, from each unit's
+//!   centre to the next one's along the wall, summed), `stations` (how many places a base of the
+//!   rules' `sequence.reach` stands at to follow the order, moving only when the next unit is out
+//!   of reach), `moves` (stations − 1) and `lead_ahead` (the most courses laid units stand above
+//!   the lowest unfinished course).
+//! * `precedence`, after `sequence`, is the partial order behind it: for each unit id (a course
+//!   a line), the ids that must be laid before it, which are what carries it (for a lintel, the
+//!   units under its bearings); `sequence` is one topological order of it.
 //! * `gaps` lists what the rules leave open in a course, with the reason as its `kind`:
 //!   `shift` (linear mode: between the reference face and the shifted layout line) and `pier`
 //!   (a pier narrower than `min_cut`, left for in-situ work). `jamb` and `end` (holes beside
 //!   openings and at wall ends, no wider than J_range's maximum) are still read while the
 //!   compiler writes them.
 
-use crate::asmrep::AsmRep;
+use crate::asmrep::{AsmRep, Strategy};
 use crate::compile::{CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 use std::io::{self, Write};
 
 pub const FORMAT: &str = "asmrep.taskspec/1";
@@ -58,9 +67,31 @@ pub struct TaskSpec {
     pub wall: SpecWall,
     pub courses: Vec<SpecCourse>,
     pub units: Vec<SpecUnit>,
+    /// The strategy and what its order asks; absent in specs written before it.
+    #[serde(default)]
+    pub laying: Option<SpecLaying>,
     pub sequence: Vec<String>,
+    /// For each unit id, the ids that must be laid before it; absent in specs written before
+    /// it.
+    #[serde(default)]
+    pub precedence: Option<BTreeMap<String, Vec<String>>>,
     pub gaps: Vec<SpecGap>,
     pub diagnostics: Vec<SpecDiagnostic>,
+}
+
+/// The laying strategy and what its order asks of whoever lays it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecLaying {
+    pub strategy: Strategy,
+    /// m: the distance along the wall from each unit's centre to the next one's, summed.
+    pub travel: f64,
+    /// How many places a base of the rules' reach stands at to follow the order.
+    pub stations: u32,
+    /// `stations` − 1.
+    pub moves: u32,
+    /// The largest number of courses laid units stand above the lowest unfinished course.
+    pub lead_ahead: u32,
 }
 
 /// Where the spec came from: file names as given, and the SHA-256 of their bytes.
@@ -476,7 +507,9 @@ pub fn write<W: Write + ?Sized>(
     write_wall(&mut o, layout);
     write_courses(&mut o, layout);
     write_units(&mut o, layout)?;
+    write_laying(&mut o, layout);
     write_sequence(&mut o, layout)?;
+    write_precedence(&mut o, layout)?;
     write_gaps(&mut o, layout);
     write_diagnostics(&mut o, diagnostics)?;
     o.raw(b"}\n");
@@ -975,6 +1008,58 @@ fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io:
     } else {
         b"\n  ],\n"
     });
+    Ok(())
+}
+
+/// The strategy and what its order asks.
+fn write_laying<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+    let laying = &layout.laying;
+    o.raw(b"  \"laying\": {\"strategy\":");
+    o.string(laying.strategy.name());
+    o.raw(b",\"travel\":");
+    o.metres(laying.travel);
+    o.raw(b",\"stations\":");
+    o.uint(laying.stations as u64);
+    o.raw(b",\"moves\":");
+    o.uint(laying.moves() as u64);
+    o.raw(b",\"lead_ahead\":");
+    o.uint(laying.lead_ahead as u64);
+    o.raw(b"},\n");
+}
+
+/// For each unit, by course, the units that must be laid before it: what carries it (a
+/// lintel's: the units under its bearings). No strategy adds to it.
+fn write_precedence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
+    o.raw(b"  \"precedence\": {");
+    let mut any = false;
+    for course in &layout.courses {
+        // A course a line; a course may be empty (a levelling course cut away under a sill).
+        let mut line_open = false;
+        for i in course.units.clone() {
+            let u = &layout.units[i as usize];
+            o.raw(match (any, line_open) {
+                (false, _) => b"\n    ",
+                (true, false) => b",\n    ",
+                (true, true) => b",",
+            });
+            (any, line_open) = (true, true);
+            o.unit_id(u.course, u.index);
+            o.raw(b":[");
+            for (k, &s) in layout.supports[u.supports.start as usize..u.supports.end as usize]
+                .iter()
+                .enumerate()
+            {
+                if k > 0 {
+                    o.raw(b",");
+                }
+                let s = &layout.units[s as usize];
+                o.unit_id(s.course, s.index);
+            }
+            o.raw(b"]");
+        }
+        o.flush_if_full()?;
+    }
+    o.raw(if any { b"\n  },\n" } else { b"},\n" });
     Ok(())
 }
 

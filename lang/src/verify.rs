@@ -1187,6 +1187,146 @@ fn sequence(spec: &TaskSpec, ids: &HashMap<&str, usize>, carried_by: &[Vec<usize
             }
         }
     }
+    precedence(spec, ids, carried_by, &laid_at, r);
+    laying(spec, ids, r);
+}
+
+/// The precedence graph holds every unit's supports, names only units, and the sequence is one
+/// of its topological orders (so it is acyclic).
+fn precedence(
+    spec: &TaskSpec,
+    ids: &HashMap<&str, usize>,
+    carried_by: &[Vec<usize>],
+    laid_at: &[usize],
+    r: &mut Report,
+) {
+    let Some(precedence) = &spec.precedence else {
+        return;
+    };
+    for id in precedence.keys().filter(|id| !ids.contains_key(id.as_str())) {
+        r.fail(
+            Code::E0634,
+            format_args!("the precedence graph has {id}, which is not a unit"),
+        );
+    }
+    for (i, u) in spec.units.iter().enumerate() {
+        let Some(before) = precedence.get(&u.id) else {
+            r.fail(
+                Code::E0634,
+                format_args!("the precedence graph leaves out {}", u.id),
+            );
+            continue;
+        };
+        let mut first = Vec::with_capacity(before.len());
+        for b in before {
+            match ids.get(b.as_str()) {
+                Some(&j) => first.push(j),
+                None => r.fail(
+                    Code::E0634,
+                    format_args!(
+                        "{} comes after {b} in the precedence graph, which is not a unit",
+                        u.id
+                    ),
+                ),
+            }
+        }
+        for &s in carried_by[i].iter().filter(|s| !first.contains(s)) {
+            r.fail(
+                Code::E0634,
+                format_args!(
+                    "the precedence graph lets {} be laid before {}, which carries it",
+                    u.id, spec.units[s].id
+                ),
+            );
+        }
+        for &j in first
+            .iter()
+            .filter(|&&j| laid_at[j] > laid_at[i] && laid_at[i] != usize::MAX)
+        {
+            r.fail(
+                Code::E0634,
+                format_args!(
+                    "the sequence lays {} before {}, which must come first",
+                    u.id, spec.units[j].id
+                ),
+            );
+        }
+    }
+}
+
+/// The travel, stations and lead the spec reports, measured again from its sequence.
+fn laying(spec: &TaskSpec, ids: &HashMap<&str, usize>, r: &mut Report) {
+    let Some(laying) = &spec.laying else {
+        return;
+    };
+    if laying.strategy != spec.asmrep.sequence.strategy {
+        r.fail(
+            Code::E0635,
+            format_args!(
+                "the spec reports the {} order, its rules ask for {}",
+                laying.strategy.name(),
+                spec.asmrep.sequence.strategy.name()
+            ),
+        );
+    }
+    let reach = spec.asmrep.sequence.reach / 1000.0;
+    let courses = spec
+        .units
+        .iter()
+        .map(|u| u.course as usize + 1)
+        .max()
+        .unwrap_or(0);
+    let mut unlaid = vec![0usize; courses];
+    for u in &spec.units {
+        unlaid[u.course as usize] += 1;
+    }
+    let (mut travel, mut stations, mut ahead) = (0.0, 0u32, 0usize);
+    let (mut window, mut last) = (None::<(f64, f64)>, None::<f64>);
+    let (mut lowest, mut highest) = (0, 0);
+    for u in spec
+        .sequence
+        .iter()
+        .filter_map(|id| ids.get(id.as_str()))
+        .map(|&i| &spec.units[i])
+    {
+        let x = u.local.x_min.midpoint(u.local.x_max);
+        travel += last.map_or(0.0, |l: f64| (x - l).abs());
+        last = Some(x);
+        window = match window {
+            Some((lo, hi)) if hi.max(x) - lo.min(x) <= reach + 1e-6 => Some((lo.min(x), hi.max(x))),
+            _ => {
+                stations += 1;
+                Some((x, x))
+            }
+        };
+        let c = u.course as usize;
+        unlaid[c] = unlaid[c].saturating_sub(1);
+        highest = highest.max(c);
+        while lowest < courses && unlaid[lowest] == 0 {
+            lowest += 1;
+        }
+        if lowest < courses {
+            ahead = ahead.max(highest.saturating_sub(lowest));
+        }
+    }
+    // The spec prints lengths to 1 µm: the sum of rounded centres may differ by that a unit.
+    let slack = 1e-6 * (spec.sequence.len() as f64 + 1.0);
+    if (travel - laying.travel).abs() > slack
+        || stations != laying.stations
+        || laying.moves != stations.saturating_sub(1)
+        || ahead as u32 != laying.lead_ahead
+    {
+        r.fail(
+            Code::E0635,
+            format_args!(
+                "the spec reports a travel of {} m, {} stations, {} moves and leads {} courses ahead; its sequence travels {travel:.3} m from {stations} stations with leads {ahead} courses ahead",
+                laying.travel,
+                laying.stations,
+                laying.moves,
+                laying.lead_ahead
+            ),
+        );
+    }
 }
 
 #[cfg(test)]

@@ -116,3 +116,44 @@ fn run_case(dir: &Path) {
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_compile.rs"));
+
+/// The 100 m wall with 24 openings in the three orders (the `sequence_*_100_m_wall_with_openings`
+/// cases): the robot's sweep travels less than twice the wall's length a course, and both the
+/// mason's and the robot's orders travel a small part of what the paper's centre-out does.
+#[test]
+fn a_sweep_of_the_100_m_wall_travels_less_than_twice_its_length_a_course() {
+    let laid = |strategy: &str| -> TaskSpec {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(format!(
+            "../tests/compile/sequence_{strategy}_100_m_wall_with_openings"
+        ));
+        let rules = SourceFile::new(
+            "rules.asm",
+            std::fs::read_to_string(dir.join("rules.asm")).unwrap(),
+        );
+        let bytes = spec_bytes(&rules, &std::fs::read(dir.join("elem.json")).unwrap()).unwrap();
+        serde_json::from_slice(&bytes).unwrap()
+    };
+    let travel = |spec: &TaskSpec| {
+        spec.laying
+            .as_ref()
+            .expect("a compiled spec reports its laying")
+            .travel
+    };
+    let (centre_out, leads, sweep) = (laid("centre_out"), laid("leads_first"), laid("reach_windows"));
+    let courses = sweep.courses.len() as f64;
+    assert!(
+        travel(&sweep) < 2.0 * sweep.wall.length * courses,
+        "{} m over {courses} courses of a {} m wall",
+        travel(&sweep),
+        sweep.wall.length
+    );
+    for spec in [&leads, &sweep] {
+        assert_eq!(spec.units, centre_out.units, "a strategy changes only the order");
+        assert!(
+            travel(spec) * 50.0 < travel(&centre_out),
+            "{} m against {} m",
+            travel(spec),
+            travel(&centre_out)
+        );
+    }
+}

@@ -59,3 +59,39 @@ fn run_case(case: &Path) {
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_grammar.rs"));
+
+/// The VS Code grammar colours every section and enum value the checker's table has.
+#[test]
+fn the_textmate_grammar_knows_every_section_and_enum_value() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../editors/vscode/syntaxes/asmrep.tmLanguage.json"
+    );
+    let grammar: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let words = |rule: &str| -> Vec<String> {
+        let pattern = grammar["repository"][rule]["match"].as_str().unwrap();
+        let inner = &pattern[pattern.find("\\b(").unwrap() + 3..];
+        inner[..inner.find(")\\b").unwrap()]
+            .split('|')
+            .map(String::from)
+            .collect()
+    };
+    let (sections, enums) = (words("definition"), words("enum"));
+    for section in asmrep::check::schema::SECTIONS {
+        assert!(
+            sections.contains(&section.name.to_string()),
+            "section {}",
+            section.name
+        );
+    }
+    for spec in asmrep::check::schema::ENUMS {
+        for value in spec.values {
+            assert!(
+                enums.contains(&value.name.to_string()),
+                "{} value {}",
+                spec.name,
+                value.name
+            );
+        }
+    }
+}

@@ -207,12 +207,21 @@ fn every_rule_written_out_lowers_as_written() {
         ),
         (2, 125.0, Some("precast concrete"))
     );
+    assert_eq!(
+        rep.sequence,
+        asmrep::asmrep::Sequence {
+            strategy: asmrep::asmrep::Strategy::ReachWindows,
+            reach: 1500.0,
+            lead: 4
+        }
+    );
     let at = |path: RulePath| {
         let span = analysis.spans.get(path).unwrap();
         &text[span.start..span.end]
     };
     assert_eq!(at(RulePath::LayoutGaugeTop), "top             = open");
     assert_eq!(at(RulePath::LintelCourses), "courses  = 2");
+    assert_eq!(at(RulePath::SequenceReach), "reach    = 1.5 m");
     assert_eq!(at(RulePath::PatternOverlap), "overlap    = 45 mm");
 }
 
@@ -235,6 +244,7 @@ fn the_new_rules_default_from_the_unit_and_the_joints() {
         (rep.lintel.courses, rep.lintel.bearing, rep.lintel.material),
         (1, 100.0, None)
     );
+    assert_eq!(rep.sequence, asmrep::asmrep::Sequence::default());
     // A tall block: 0.4 · 249 mm is more than 40 mm; a bed joint of 1 mm keeps its range at 0.
     let text = format!("asmrep 1\nblock {{\n    size = 248 mm x 300 mm x 249 mm\n}}\npattern {{\n    bond = running\n    bed_joint = 1 mm\n}}\n{LAYOUT}");
     let rep = check(&text).asmrep.unwrap();

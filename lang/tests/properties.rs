@@ -4,7 +4,7 @@
 //! purpose.
 
 use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Closer, Course, CourseLay, Mode, RuleSpans};
-use asmrep::asmrep::{Levelling, Top};
+use asmrep::asmrep::{Levelling, Sequence, Strategy as Laying, Top};
 use asmrep::compile::grid::{Band, CourseGrid, Edge, GaugeRules};
 use asmrep::compile::openings::local_openings;
 use asmrep::compile::{compile, CourseKind};
@@ -360,6 +360,96 @@ proptest! {
 }
 
 prop_compose! {
+    /// Any strategy but the paper's, a robot's reach from a few bricks to a few metres, leads
+    /// from one course to ten.
+    fn sequence_strategy()(
+        strategy in prop_oneof![Just(Laying::LeadsFirst), Just(Laying::ReachWindows)],
+        reach in 300.0..6000.0f64,
+        lead in 1u32..10,
+    ) -> Sequence {
+        Sequence { strategy, reach, lead }
+    }
+}
+
+/// The wall laid in `sequence`'s order has the units, supports and precedence of the paper's
+/// order, lays each unit once and never before what carries it, and verifies (its precedence
+/// and its report of travel, stations and lead measured again).
+fn only_the_order_changes(
+    mut rules: AsmRep,
+    elem: &ElemRep,
+    sequence: Sequence,
+) -> Result<(), TestCaseError> {
+    let centre_out = parse(&spec_of(&rules, elem).expect("no errors, so a spec"));
+    rules.sequence = sequence;
+    let spec = parse(&spec_of(&rules, elem).expect("the order does not change what is laid"));
+    prop_assert_eq!(&spec.units, &centre_out.units);
+    prop_assert_eq!(&spec.precedence, &centre_out.precedence);
+    let (mut laid, mut paper) = (spec.sequence.clone(), centre_out.sequence.clone());
+    laid.sort_unstable();
+    paper.sort_unstable();
+    prop_assert_eq!(laid, paper);
+    let at: std::collections::HashMap<&str, usize> = spec
+        .sequence
+        .iter()
+        .enumerate()
+        .map(|(i, id)| (id.as_str(), i))
+        .collect();
+    for u in &spec.units {
+        for s in &u.supports {
+            prop_assert!(
+                at[s.as_str()] < at[u.id.as_str()],
+                "{} is laid before {s}, which carries it",
+                u.id
+            );
+        }
+    }
+    let report = verify(&spec);
+    prop_assert!(
+        report.failures.is_empty(),
+        "{:#?}",
+        &report.failures[..report.failures.len().min(5)]
+    );
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    #[test]
+    fn every_strategy_only_reorders_and_never_lays_a_unit_before_its_supports(
+        mut rules in rules_strategy(),
+        mut elem in elem_strategy(),
+        sequence in sequence_strategy(),
+    ) {
+        fit(&mut rules, &mut elem);
+        prop_assume!(!compile(&rules, &RuleSpans::default(), &elem).has_errors());
+        only_the_order_changes(rules, &elem, sequence)?;
+    }
+
+    #[test]
+    fn verify_rejects_a_precedence_graph_without_a_support(rules in rules_strategy(), pick in any::<prop::sample::Index>()) {
+        let Some(mut spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
+        let carried: Vec<usize> = (0..spec.units.len()).filter(|&i| !spec.units[i].supports.is_empty()).collect();
+        let unit = spec.units[carried[pick.index(carried.len())]].id.clone();
+        let precedence = spec.precedence.as_mut().expect("a compiled spec has its precedence graph");
+        precedence.get_mut(&unit).expect("every unit is in the graph").remove(0);
+        prop_assert_eq!(codes(&spec), vec![Code::E0634]);
+    }
+
+    #[test]
+    fn verify_rejects_a_laying_report_its_sequence_does_not_give(rules in rules_strategy(), change in 0..3u8) {
+        let Some(mut spec) = compiled_paper_spec(rules) else { return Err(TestCaseError::reject("refused")) };
+        let laying = spec.laying.as_mut().expect("a compiled spec reports its laying");
+        match change {
+            0 => laying.travel += 0.01,
+            1 => laying.stations += 1,
+            _ => laying.lead_ahead += 1,
+        }
+        prop_assert_eq!(codes(&spec), vec![Code::E0635]);
+    }
+}
+
+prop_compose! {
     /// The gauge rod's rules over random rules: any bed-joint range around the bed joint, any
     /// levelling place and least height, tolerance, top and lintel height.
     fn gauge_strategy()(
@@ -533,9 +623,14 @@ proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
     /// Random walls one brick or 1½ bricks thick in random bonds with headers: every spec
-    /// verifies, and compiles to the same bytes twice.
+    /// verifies, compiles to the same bytes twice, and any strategy only reorders it.
     #[test]
-    fn every_compiled_bond_with_headers_passes_verify(mut rules in bond_rules_strategy(), mut elem in elem_strategy(), one_and_a_half in any::<bool>()) {
+    fn every_compiled_bond_with_headers_passes_verify(
+        mut rules in bond_rules_strategy(),
+        mut elem in elem_strategy(),
+        one_and_a_half in any::<bool>(),
+        sequence in sequence_strategy(),
+    ) {
         let quarters: Vec<(bool, u8)> = rules
             .pattern
             .courses
@@ -557,6 +652,7 @@ proptest! {
         let report = verify(&parse(&bytes));
         prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
         prop_assert_eq!(spec_of(&rules, &elem), Ok(bytes));
+        only_the_order_changes(rules, &elem, sequence)?;
     }
 }
 

@@ -73,6 +73,24 @@ def test_ros_document_validates_against_its_schema(compiled):
     assert document["poses"][0]["position"] == dict(zip("xyz", in_order[0]["position"]))
 
 
+@pytest.mark.parametrize("strategy", ["centre_out", "leads_first", "reach_windows"])
+def test_ros_document_of_each_strategy_keeps_its_precedence(strategy, tmp_path):
+    rules = tmp_path / "rules.asm"
+    rules.write_text((ROOT / "examples" / "c_running_opening_center.asm").read_text() + f"\nsequence {{\n    strategy = {strategy}\n}}\n")
+    spec_path = tmp_path / "spec.json"
+    asmc("compile", rules, "--ifc", MODEL, "-o", spec_path)
+    spec = json.loads(spec_path.read_text())
+    document = json.loads(asmc("export", spec_path, "--format", "ros"))
+    jsonschema.validate(document, json.loads(asmc("schema", "ros")))
+    assert document["laying"] == spec["laying"] and document["laying"]["strategy"] == strategy
+    units = document["units"]
+    assert [u["id"] for u in units] == spec["sequence"]
+    for u in units:
+        # The poses are in laying order, one topological order of the precedence graph.
+        assert all(before < u["index"] for before in u["after"]), u["id"]
+        assert sorted(units[i]["id"] for i in u["after"]) == sorted(spec["precedence"][u["id"]])
+
+
 def test_csv_totals_agree_with_the_spec(compiled):
     _, spec_path, spec, _ = compiled
     text = asmc("export", spec_path, "--format", "csv")

@@ -57,5 +57,10 @@ lintel {
     courses = 2
 #             ^ constant.numeric.asmrep
 }
+sequence {
+# <-------- storage.type.section.asmrep
+    strategy = leads_first
+#              ^^^^^^^^^^^ constant.language.enum.asmrep
+}
 pattern = std::bonds::running with { head_joint = 12 mm }
 #                             ^^^^ keyword.other.asmrep

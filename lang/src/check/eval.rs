@@ -629,9 +629,14 @@ impl Checker<'_> {
                 .any(|v| v.is_negative())
                 .then(|| (Code::E0304, format!("`{}` cannot be negative", field.name))),
             Bounds::Positive => values.iter().any(|v| *v <= Rational::ZERO).then(|| {
+                let what = if values.len() > 1 {
+                    "every dimension of "
+                } else {
+                    ""
+                };
                 (
                     Code::E0304,
-                    format!("every dimension of `{}` must be more than 0 mm", field.name),
+                    format!("{what}`{}` must be more than 0 mm", field.name),
                 )
             }),
             Bounds::UnitInterval => values.iter().any(|v| v.is_negative() || *v >= one).then(|| {

@@ -307,6 +307,11 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Lintel, "courses") => InEffect::Count(rep.lintel.courses),
         (SectionKind::Lintel, "bearing") => InEffect::Length(rep.lintel.bearing),
         (SectionKind::Lintel, "material") => InEffect::Text(rep.lintel.material.as_deref()),
+        (SectionKind::Sequence, "strategy") => {
+            InEffect::Enum(enum_value(&schema::STRATEGY, &rep.sequence.strategy)?)
+        }
+        (SectionKind::Sequence, "reach") => InEffect::Length(rep.sequence.reach),
+        (SectionKind::Sequence, "lead") => InEffect::Count(rep.sequence.lead),
         _ => return None,
     })
 }

@@ -103,6 +103,7 @@ impl Checker<'_> {
             edge: nested(layout, "edge", &no_edge),
             gauge: nested(layout, "gauge", &no_gauge),
             lintel: section(SectionKind::Lintel),
+            sequence: section(SectionKind::Sequence),
         };
         let rep = self.lower(module, &sections, &mut spans);
         (rep, spans)
@@ -289,6 +290,11 @@ impl Checker<'_> {
                 courses: count_or(s.lintel, "courses"),
                 bearing: number_or(s.lintel, "bearing"),
                 material: text_of(s.lintel, "material"),
+            },
+            sequence: SequenceValues {
+                strategy: enum_or(s.sequence, "strategy"),
+                reach: number_or(s.sequence, "reach"),
+                lead: count_or(s.sequence, "lead"),
             },
         }
     }
@@ -693,10 +699,11 @@ struct Sections<'a> {
     edge: &'a Evaluated,
     gauge: &'a Evaluated,
     lintel: &'a Evaluated,
+    sequence: &'a Evaluated,
 }
 
 impl<'a> Sections<'a> {
-    fn all(&self) -> [&'a Evaluated; 6] {
+    fn all(&self) -> [&'a Evaluated; 7] {
         [
             self.block,
             self.pattern,
@@ -704,6 +711,7 @@ impl<'a> Sections<'a> {
             self.edge,
             self.gauge,
             self.lintel,
+            self.sequence,
         ]
     }
 }
@@ -746,6 +754,7 @@ struct Values {
     edge: EdgeValues,
     gauge: GaugeValues,
     lintel: LintelValues,
+    sequence: SequenceValues,
 }
 
 impl Values {
@@ -755,7 +764,8 @@ impl Values {
             min: min.to_f64(),
             max: max.to_f64(),
         };
-        let (edge, gauge, lintel, courses) = (self.edge, self.gauge, self.lintel, self.courses?);
+        let (edge, gauge, lintel, sequence) = (self.edge, self.gauge, self.lintel, self.sequence);
+        let courses = self.courses?;
         Some(AsmRep {
             format: ASMREP_FORMAT.into(),
             length_unit: asmrep::LengthUnit::Millimetre,
@@ -804,6 +814,11 @@ impl Values {
                 bearing: lintel.bearing?.to_f64(),
                 material: lintel.material,
             },
+            sequence: asmrep::Sequence {
+                strategy: from_name(sequence.strategy?)?,
+                reach: sequence.reach?.to_f64(),
+                lead: sequence.lead?,
+            },
         })
     }
 }
@@ -849,6 +864,13 @@ struct GaugeValues {
     levelling_min: Option<Rational>,
     tolerance: Option<Rational>,
     top: Option<&'static str>,
+}
+
+/// The laying order's values, written or by their defaults.
+struct SequenceValues {
+    strategy: Option<&'static str>,
+    reach: Option<Rational>,
+    lead: Option<u32>,
 }
 
 /// The lintel's values, written or by their defaults.

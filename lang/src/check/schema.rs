@@ -30,6 +30,7 @@ pub enum SectionKind {
     Edge,
     Gauge,
     Lintel,
+    Sequence,
 }
 
 #[derive(Debug)]
@@ -112,6 +113,15 @@ pub static SECTIONS: &[SectionSpec] = &[
         required: false,
         repeated: false,
         meaning: "the lintels over the openings — their height in courses, bearing and material; may be left out for the defaults",
+    },
+    SectionSpec {
+        kind: SectionKind::Sequence,
+        name: "sequence",
+        json_path: RulePath::Sequence,
+        parent: None,
+        required: false,
+        repeated: false,
+        meaning: "the laying order — the strategy (the paper's centre-out, leads first as a mason works, reach windows as a robot works), the robot's reach and how far leads run ahead; may be left out for centre-out",
     },
 ];
 
@@ -694,6 +704,39 @@ pub static TOP: EnumSpec = EnumSpec {
     ],
 };
 
+pub static STRATEGY: EnumSpec = EnumSpec {
+    name: "strategy",
+    values: &[
+        EnumValue {
+            name: "centre_out",
+            meaning: "the paper's order: course by course from the base, each course from the layout line outwards",
+            drawn_as: "not drawn: the order is the crew's or the robot's",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "leads_first",
+            meaning: "as a mason works: the leads at the wall ends and jambs raised `lead` courses ahead, racked back, then the infill between them course by course",
+            drawn_as: "not drawn: the order is the crew's or the robot's",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "reach_windows",
+            meaning: "as a robot with a reach works: the wall in lifts, each swept window by window of `reach` from one base station, every window racked back so that no unit is laid before what carries it",
+            drawn_as: "not drawn: the order is the crew's or the robot's",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
 pub static COURSE_LAY: EnumSpec = EnumSpec {
     name: "lay",
     values: &[
@@ -762,6 +805,7 @@ pub static ENUMS: &[&EnumSpec] = &[
     &NARROW_PIER,
     &LEVELLING,
     &TOP,
+    &STRATEGY,
 ];
 
 /// How many head joints at a wall end share the remainder that `absorb` lets them take: the
@@ -1138,6 +1182,39 @@ pub static FIELDS: &[FieldSpec] = &[
         meaning: "the lintel's material, as free text (`\"precast concrete\"`)",
         drawn_as: "the lintel's material in the notes",
     },
+    FieldSpec {
+        section: SectionKind::Sequence,
+        name: "strategy",
+        ty: FieldType::Enum(&STRATEGY),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("centre_out")),
+        json_paths: &[RulePath::SequenceStrategy],
+        symbol: "",
+        meaning: "the order the units are laid in; every strategy lays the same units and none before what carries it",
+        drawn_as: "not drawn: the laying order is the robot's, not the wall's",
+    },
+    FieldSpec {
+        section: SectionKind::Sequence,
+        name: "reach",
+        ty: FieldType::Length,
+        bounds: Bounds::Positive,
+        default: DefaultRule::Value(Literal::Length(1200, 1)),
+        json_paths: &[RulePath::SequenceReach],
+        symbol: "",
+        meaning: "how far along the wall the robot lays from one base station (`reach_windows`)",
+        drawn_as: "not drawn: it is the robot's",
+    },
+    FieldSpec {
+        section: SectionKind::Sequence,
+        name: "lead",
+        ty: FieldType::Count,
+        bounds: Bounds::WholeNumber,
+        default: DefaultRule::Value(Literal::Count(5)),
+        json_paths: &[RulePath::SequenceLead],
+        symbol: "",
+        meaning: "how many courses one part of the wall is raised ahead of the rest: a lead at a wall end or a jamb (`leads_first`), a robot's window (`reach_windows`)",
+        drawn_as: "not drawn: it is the crew's",
+    },
 ];
 
 #[cfg(test)]
@@ -1218,6 +1295,14 @@ mod tests {
                 value.name
             );
         }
+        for value in STRATEGY.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Strategy>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
     }
 
     #[test]
@@ -1234,6 +1319,7 @@ mod tests {
             ("NarrowPier", &NARROW_PIER),
             ("Levelling", &LEVELLING),
             ("Top", &TOP),
+            ("Strategy", &STRATEGY),
         ] {
             let variants = collect_enum(&defs[name]);
             let mut table: Vec<String> = spec.values.iter().map(|v| v.name.to_string()).collect();

@@ -18,7 +18,7 @@ pub mod openings;
 pub mod pattern;
 pub mod sequence;
 
-use crate::asmrep::{AsmRep, Closer, CourseLay, RuleSpans};
+use crate::asmrep::{AsmRep, Bond, Closer, CourseLay, RuleSpans};
 use crate::diagnostic::Diagnostic;
 use crate::elem::ElemRep;
 use std::ops::Range;
@@ -210,6 +210,8 @@ pub struct WallLayout {
     pub lintel_openings: Vec<u32>,
     /// The laying order π: indices into `units`.
     pub sequence: Vec<u32>,
+    /// What the order asks of whoever lays it.
+    pub laying: sequence::Laying,
     pub gaps: Vec<Gap>,
 }
 
@@ -555,7 +557,23 @@ fn lay_wall(
         .collect();
     sequence::supports(&courses, &tall, &mut units, &mut supports);
     let mut order = Vec::with_capacity(units.len());
-    sequence::order(&courses, &units, line.x_ref, &mut order);
+    let module = rules.block.module_x(&rules.pattern);
+    let bonding = sequence::Bonding {
+        rake: if rules.pattern.bond == Bond::Stack {
+            0.0
+        } else {
+            module / 2.0
+        },
+        module,
+        widest_joint: rules.layout.edge.joint_range.max,
+    };
+    let laying = sequence::order(
+        &rules.sequence,
+        bonding,
+        (&courses, &units, &supports),
+        line.x_ref,
+        &mut order,
+    );
 
     checks::after_layout(
         rules,
@@ -589,6 +607,7 @@ fn lay_wall(
         supports,
         lintel_openings,
         sequence: order,
+        laying,
         gaps,
     }
 }

@@ -2,7 +2,7 @@
 //! then the totals per kind and size. Lengths in millimetres (what the saw and the tape
 //! measure say), rounded to 0.1 mm; the header comment names the wall and the rules.
 
-use super::{cut_length, in_sequence};
+use super::{cut_length, in_sequence, predecessors};
 use crate::compile::Cut;
 use crate::format_length::in_cut_list;
 use crate::spec::{SpecKind, TaskSpec};
@@ -17,7 +17,8 @@ pub fn to_csv(spec: &TaskSpec) -> String {
         "# asmrep cut list: wall {}, rules {}; lengths in mm",
         spec.wall.id, spec.source.rules
     );
-    out.push_str("sequence,id,course,kind,cut,length_mm,width_mm,height_mm,cut_length_mm\n");
+    // `after`: the ids that must be laid first (the precedence graph), space-separated.
+    out.push_str("sequence,id,course,kind,cut,length_mm,width_mm,height_mm,cut_length_mm,after\n");
     // (kind, l, w, h in 0.1 mm) → count; BTreeMap for a stable order: whole before cut, small to large.
     let mut totals: BTreeMap<(u8, i64, i64, i64), usize> = BTreeMap::new();
     for (index, unit) in units.iter().enumerate() {
@@ -25,9 +26,10 @@ pub fn to_csv(spec: &TaskSpec) -> String {
         let cut = cut_length(unit)
             .map(|c| in_cut_list(tenths_of_mm(c)))
             .unwrap_or_default();
+        let after = predecessors(spec, unit).join(" ");
         let _ = writeln!(
             out,
-            "{index},{},{},{},{},{},{},{},{cut}",
+            "{index},{},{},{},{},{},{},{},{cut},{after}",
             unit.id,
             unit.course,
             unit.kind.name(),

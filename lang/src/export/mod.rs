@@ -12,6 +12,15 @@ pub mod usda;
 
 use crate::spec::{SpecUnit, TaskSpec};
 
+/// The ids that must be laid before `unit`: its predecessors in the spec's precedence graph, or
+/// what carries it in a spec written before the graph.
+pub fn predecessors<'s>(spec: &'s TaskSpec, unit: &'s SpecUnit) -> &'s [String] {
+    spec.precedence
+        .as_ref()
+        .and_then(|p| p.get(&unit.id))
+        .unwrap_or(&unit.supports)
+}
+
 /// The units of `spec` in laying order. Unknown ids in `sequence` (a hand-edited spec) are
 /// skipped; `asmc verify` is where such a spec is rejected.
 pub fn in_sequence(spec: &TaskSpec) -> Vec<&SpecUnit> {

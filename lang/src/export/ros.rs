@@ -1,14 +1,15 @@
 //! A ROS 2 / MoveIt hand-off: one document per wall in the shape of
 //! `geometry_msgs/PoseArray` (a `header` with `frame_id`, the `poses` in laying order), and,
 //! keyed by the same index, what a pick-and-place pipeline needs that PoseArray lacks: each
-//! unit's size, kind, cut length, approach direction and distance, and the indices of the units
-//! that carry it.
+//! unit's size, kind, cut length, approach direction and distance, the indices of the units
+//! that carry it, and those that must be laid before it (its predecessors in the spec's
+//! precedence graph), with the strategy's report.
 //!
 //! Conventions, also in the document's `conventions`: metres, quaternions (x, y, z, w), poses
 //! are unit centroids in the IFC world frame with z up. The approach is straight down onto
 //! the bed (world −z), from `approach_distance` above the target pose.
 
-use super::{cut_length, in_sequence};
+use super::{cut_length, in_sequence, predecessors};
 use crate::spec::TaskSpec;
 use serde_json::{json, Value};
 use std::collections::HashMap;
@@ -60,6 +61,10 @@ pub fn to_document(spec: &TaskSpec, options: &RosOptions) -> Value {
                 .iter()
                 .filter_map(|id| index_of.get(id.as_str()).copied())
                 .collect();
+            let after: Vec<usize> = predecessors(spec, u)
+                .iter()
+                .filter_map(|id| index_of.get(id.as_str()).copied())
+                .collect();
             let mut entry = json!({
                 "index": index,
                 "id": u.id,
@@ -69,6 +74,7 @@ pub fn to_document(spec: &TaskSpec, options: &RosOptions) -> Value {
                 "cut_length": cut_length(u),
                 "approach": {"direction": [0.0, 0.0, -1.0], "distance": options.approach_distance},
                 "supports": supports,
+                "after": after,
             });
             if let Some(cut) = u.cut {
                 entry["cut"] = json!(cut.name());
@@ -89,6 +95,7 @@ pub fn to_document(spec: &TaskSpec, options: &RosOptions) -> Value {
             "approach": "straight line along approach.direction, ending at the pose, starting approach.distance before it",
         },
         "source": {"rules": spec.source.rules, "model": spec.source.model, "wall_id": spec.wall.id},
+        "laying": spec.laying,
         "header": {"stamp": {"sec": 0, "nanosec": 0}, "frame_id": options.frame_id},
         "poses": poses,
         "units": metadata,

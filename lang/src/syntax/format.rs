@@ -438,6 +438,16 @@ pub fn format_asmrep(rep: &AsmRep) -> String {
         text.push_str(&format!("    material = {}\n", quote(material)));
     }
     text.push_str("}\n");
+    // The laying order is not on a drawing: written only when it is not the paper's.
+    let sequence = &rep.sequence;
+    if *sequence != crate::asmrep::Sequence::default() {
+        text.push_str(&format!(
+            "\nsequence {{\n    strategy = {}\n    reach = {}\n    lead = {}\n}}\n",
+            enum_text(&sequence.strategy),
+            length(sequence.reach),
+            sequence.lead
+        ));
+    }
     format(&text).unwrap_or(text)
 }
 

@@ -106,6 +106,17 @@ pub fn summary(spec: &TaskSpec) -> String {
     }
     out.push('\n');
 
+    if let Some(l) = &spec.laying {
+        let _ = writeln!(
+            out,
+            "laying: {} over {} m, {} stations, {} moves, {} courses ahead",
+            l.strategy.name(),
+            l.travel,
+            l.stations,
+            l.moves,
+            l.lead_ahead
+        );
+    }
     let unit = |id: &str| spec.units.iter().find(|u| u.id == id);
     for (which, id) in [("first", spec.sequence.first()), ("last", spec.sequence.last())] {
         if let Some(u) = id.and_then(|id| unit(id)) {

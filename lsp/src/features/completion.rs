@@ -306,7 +306,7 @@ mod tests {
     fn top_level_offers_the_missing_sections_and_use() {
         assert_eq!(
             labels("asmrep 1\nblock {\n}\n|"),
-            ["pattern", "layout", "lintel", "use"]
+            ["pattern", "layout", "lintel", "sequence", "use"]
         );
     }
 

@@ -43,3 +43,9 @@ lintel {
     bearing  = 125 mm
     material = "precast concrete"
 }
+
+sequence {
+    strategy = reach_windows
+    reach    = 1.5 m
+    lead     = 4
+}

@@ -1,0 +1,20 @@
+asmrep 1
+
+use std::formats::NF
+
+block {
+    unit = NF
+}
+
+pattern = std::bonds::running
+
+layout {
+    align  = wall_center
+    anchor = unit_center
+}
+
+sequence {
+    strategy = leads_frist
+    reach    = 0 mm
+    lead     = 0
+}
