@@ -253,18 +253,26 @@ pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
 
 /// Reads a task spec (what `asmc compile` wrote), for `verify` and `export`.
 pub fn read_spec(path: &Path) -> Result<asmrep::spec::TaskSpec, Failure> {
+    read_spec_text(path).map(|(_, spec)| spec)
+}
+
+/// A task spec's text (without a byte-order mark) and the spec it holds, for `replan`.
+pub fn read_spec_text(path: &Path) -> Result<(String, asmrep::spec::TaskSpec), Failure> {
     let text = files::read_text(path, files::Kind::Spec).map_err(|e| {
         eprintln!("error: cannot read {}: {e}", path.display());
         Failure::Usage
     })?;
-    serde_json::from_str(&text).map_err(|e| {
-        eprintln!(
-            "error: {}:{}:{}: not a task spec: {e}",
-            path.display(),
-            e.line(),
-            e.column()
-        );
-        eprintln!("  hint: a task spec is what `asmc compile` writes (format asmrep.taskspec/1)");
-        Failure::Input
-    })
+    match serde_json::from_str(&text) {
+        Ok(spec) => Ok((text, spec)),
+        Err(e) => {
+            eprintln!(
+                "error: {}:{}:{}: not a task spec: {e}",
+                path.display(),
+                e.line(),
+                e.column()
+            );
+            eprintln!("  hint: a task spec is what `asmc compile` writes (format asmrep.taskspec/1)");
+            Err(Failure::Input)
+        }
+    }
 }

@@ -18,6 +18,7 @@ mod inputs;
 mod output;
 mod raster;
 mod render;
+mod replan;
 mod verify;
 
 use clap::{Parser, Subcommand};
@@ -46,7 +47,7 @@ enum Command {
     Elem(elem::Args),
     /// Print the JSON Schema of an exchange format.
     Schema {
-        /// Which format: `asmrep` or `ros`.
+        /// Which format: `asmrep`, `ros` or `as-built`.
         #[arg(value_enum)]
         format: SchemaFormat,
     },
@@ -54,6 +55,8 @@ enum Command {
     Compile(compile::Args),
     /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
     Verify(verify::Args),
+    /// Re-plan a task spec from what was built (an as-built measurement file).
+    Replan(replan::Args),
     /// Export a task spec for a simulator, a robot pipeline or the site: USD, ROS, CSV.
     Export(export::Args),
     /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
@@ -76,6 +79,8 @@ enum SchemaFormat {
     Asmrep,
     /// The ROS hand-off document (`asmc export --format ros`).
     Ros,
+    /// The as-built measurements `asmc replan` reads.
+    AsBuilt,
 }
 
 fn main() -> ExitCode {
@@ -93,6 +98,10 @@ fn main() -> ExitCode {
                     serde_json::to_string_pretty(&asmrep::asmrep::json_schema()).expect("JSON") + "\n"
                 }
                 SchemaFormat::Ros => asmrep::export::ros::ROS_SCHEMA.to_string(),
+                SchemaFormat::AsBuilt => {
+                    serde_json::to_string_pretty(&asmrep::replan::asbuilt::json_schema()).expect("JSON")
+                        + "\n"
+                }
             };
             match inputs::print(text.as_bytes()) {
                 Ok(()) => ExitCode::SUCCESS,
@@ -101,6 +110,7 @@ fn main() -> ExitCode {
         }
         Command::Compile(args) => compile::run(args),
         Command::Verify(args) => verify::run(args),
+        Command::Replan(args) => replan::run(args),
         Command::Render(args) => render::run(args),
         Command::Draw(args) => draw::run(args),
         Command::Export(args) => export::run(args),

@@ -5,8 +5,29 @@ use std::process::ExitCode;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The task spec (what `asmc compile` wrote).
+    /// The task spec (what `asmc compile` or `asmc replan` wrote).
     spec: PathBuf,
+    /// How far units measured as built may be off (overlaps, joints, course band, turn): a
+    /// length with its unit, `5mm` or `0.005m`.
+    #[arg(long, value_name = "LENGTH", default_value = "5mm", value_parser = parse_length)]
+    built_tolerance: f64,
+}
+
+/// A length with its unit (`mm`, `cm` or `m`), in mm.
+fn parse_length(text: &str) -> Result<f64, String> {
+    let text = text.trim();
+    let split = text.find(|c: char| c.is_ascii_alphabetic()).unwrap_or(text.len());
+    let (number, unit) = text.split_at(split);
+    let scale = match unit.trim() {
+        "mm" => 1.0,
+        "cm" => 10.0,
+        "m" => 1000.0,
+        _ => return Err("give a length with its unit: 5mm, 0.5cm or 0.005m".into()),
+    };
+    match number.trim().parse::<f64>() {
+        Ok(v) if v.is_finite() && v >= 0.0 => Ok(v * scale),
+        _ => Err(format!("`{}` is not a length of 0 or more", number.trim())),
+    }
 }
 
 /// Beyond this many failures the rest are counted, not printed.
@@ -17,7 +38,7 @@ pub fn run(args: Args) -> ExitCode {
         Ok(spec) => spec,
         Err(failure) => return ExitCode::from(failure.code()),
     };
-    let report = asmrep::verify::verify(&spec);
+    let report = asmrep::verify::verify_built(&spec, args.built_tolerance);
     for f in report.failures.iter().take(SHOWN) {
         eprintln!("error[{}]: {}", f.code, f.message);
     }

@@ -206,6 +206,16 @@ codes! {
         E0701: "the model's answer is not valid JSON",
         E0702: "the model's answer is JSON but not an AsmRep (a field missing or of the wrong type)",
     }
+    stage "re-planning", "08" {
+        E0801: "the as-built file is not an as-built document (malformed JSON, an unknown field, the wrong `format`)",
+        E0802: "the task spec is not what its rules lay (edited, corrupted, or re-planned already): re-plan the compiled spec",
+        E0803: "the as-built file names a unit or a course the spec does not have, or one twice",
+        E0804: "a unit measured as built rests on one that is not listed: what is built must be closed downwards",
+        E0805: "a measured pose that cannot be the unit's: a position without an orientation, a quaternion not of unit length, a place far from its plan",
+        E0806: "a course measured off the gauge rod that the bed joints cannot bring back by a course line carrying a sill, a head, a lintel or the top",
+        E0807: "a deviation along the wall that the head joints in `joint_range` and a re-cut within `min_cut` .. a whole unit cannot absorb",
+        W0821: "(report) planned units moved, re-cut or raised to meet what was built",
+    }
 }
 
 impl Code {

@@ -22,6 +22,7 @@ pub mod format_length;
 pub mod grammar;
 pub mod pipeline;
 pub mod render;
+pub mod replan;
 pub mod report;
 pub mod source;
 pub mod spec;

@@ -34,7 +34,7 @@
 //!   compiler writes them.
 
 use crate::asmrep::AsmRep;
-use crate::compile::{CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
+use crate::compile::{Built, CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use serde::{Deserialize, Serialize};
@@ -155,6 +155,16 @@ pub struct SpecUnit {
     /// A lintel's: the ids of the openings it spans.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub openings: Vec<String>,
+    /// `built` for a unit measured as laid (`asmc replan`); none for a planned unit.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub status: Option<UnitStatus>,
+}
+
+/// Whether a unit is on the wall already: a re-planned spec marks those measured as laid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum UnitStatus {
+    Built,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -619,8 +629,15 @@ fn cut_head(cut: Option<Cut>) -> &'static [u8] {
     }
 }
 
-/// The quaternion of a unit with `facing`, written once per spec.
-fn orientation_json(layout: &WallLayout, facing: Facing) -> Vec<u8> {
+/// From the end of `position` to `"x_min":`, with the orientation `q`.
+fn orientation_between<W: Write + ?Sized>(o: &mut Out<W>, q: &[f64; 4]) {
+    o.raw(b"],\"orientation\":");
+    o.directions(q);
+    o.raw(b",\"local\":{\"x_min\":");
+}
+
+/// The quaternion (x, y, z, w) of a unit with `facing`.
+pub fn orientation_of(layout: &WallLayout, facing: Facing) -> [f64; 4] {
     let q = match facing {
         Facing::Stretcher => layout.frame.to_world.rotation,
         Facing::Header => {
@@ -631,7 +648,7 @@ fn orientation_json(layout: &WallLayout, facing: Facing) -> Vec<u8> {
                 )
         }
     };
-    bytes_of(|o| o.directions(&[q.i, q.j, q.k, q.w]))
+    [q.i, q.j, q.k, q.w]
 }
 
 /// The bytes of `fill` on a scratch buffer (for the parts of a unit record that a wall shares).
@@ -657,17 +674,21 @@ fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out<io::Sink>)) {
 /// `units`: one record per unit, course by course.
 fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
     let mut parts = SharedParts::new(layout);
+    // Sorted by unit, as the units are written.
+    let mut built = layout.built.iter().peekable();
     o.raw(b"  \"units\": [");
     let mut first = true;
     for course in &layout.courses {
         let units = &layout.units[course.units.start as usize..course.units.end as usize];
         let Some(sample) = units.first() else { continue };
         parts.start_course(sample.course);
-        for u in units {
+        for (i, u) in (course.units.start..).zip(units) {
             o.raw(&parts.ids.record_start[usize::from(first)..]);
             first = false;
-            let row = parts.row_of(u);
-            parts.write_unit(o, u, row);
+            // A built unit's pose is its own, not its row's.
+            let built = built.next_if(|b| b.unit == i);
+            let row = if built.is_some() { None } else { parts.row_of(u) };
+            parts.write_unit(o, u, row, built);
             o.flush_if_full()?;
         }
     }
@@ -765,13 +786,7 @@ impl RowParts {
 
 impl<'l> SharedParts<'l> {
     fn new(layout: &'l WallLayout) -> Self {
-        let middle = |facing| {
-            bytes_of(|p| {
-                p.raw(b"],\"orientation\":");
-                p.raw(&orientation_json(layout, facing));
-                p.raw(b",\"local\":{\"x_min\":");
-            })
-        };
+        let middle = |facing| bytes_of(|p| orientation_between(p, &orientation_of(layout, facing)));
         let x_axis = layout.frame.axes()[0];
         SharedParts {
             layout,
@@ -831,14 +846,23 @@ impl<'l> SharedParts<'l> {
 
     /// The record of `u` after its start (up to its index), with the parts of row `row`.
     #[inline]
-    fn write_unit<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, row: Option<usize>) {
+    fn write_unit<W: Write + ?Sized>(
+        &self,
+        o: &mut Out<W>,
+        u: &Unit,
+        row: Option<usize>,
+        built: Option<&Built>,
+    ) {
         let row = row.map(|i| &self.rows[i]);
         o.uint(u.index as u64);
         self.write_course_kind_size(o, u, row);
-        self.write_position_orientation(o, u, row);
+        self.write_position_orientation(o, u, row, built.and_then(|b| b.orientation));
         self.write_local(o, u, row);
         self.write_supports(o, u);
         self.write_openings(o, u);
+        if built.is_some() {
+            o.raw(b",\"status\":\"built\"");
+        }
         o.raw(b"}");
     }
 
@@ -866,13 +890,15 @@ impl<'l> SharedParts<'l> {
         }
     }
 
-    /// The centre in world coordinates, the orientation, up to `"x_min":`.
+    /// The centre in world coordinates, the orientation (`measured`, else its facing's), up to
+    /// `"x_min":`.
     #[inline]
     fn write_position_orientation<W: Write + ?Sized>(
         &self,
         o: &mut Out<W>,
         u: &Unit,
         row: Option<&RowParts>,
+        measured: Option<[f64; 4]>,
     ) {
         let position = match row {
             Some(row) => {
@@ -894,10 +920,13 @@ impl<'l> SharedParts<'l> {
             _ => {
                 o.raw(b",");
                 o.metres(position[2]);
-                o.raw(match u.facing {
-                    Facing::Stretcher => &self.stretcher,
-                    Facing::Header => &self.header,
-                });
+                match measured {
+                    Some(q) => orientation_between(o, &q),
+                    None => o.raw(match u.facing {
+                        Facing::Stretcher => &self.stretcher,
+                        Facing::Header => &self.header,
+                    }),
+                }
             }
         }
     }

@@ -29,6 +29,8 @@ const TOL: f64 = TOLERANCE_MM;
 /// Direction components are printed with 9 decimals; poses are compared to 5 µm.
 const DIRECTION_TOL: f64 = 1e-6;
 const POSITION_TOL_MM: f64 = 0.005;
+/// How far a built unit's axis may be from the wall's to count as along or across it (6°).
+const BUILT_FACING_TOL: f64 = 0.1;
 
 /// What the spec adds up to, in m² of wall face. In a course of several rows (the leaves of a
 /// one-brick wall) each row partitions the face: its units, joints and openings count by their
@@ -60,6 +62,8 @@ pub struct Report {
     pub summary: Summary,
     /// Failures of each code so far, listed or not.
     per_code: BTreeMap<Code, usize>,
+    /// How far, mm, a built unit may be off (see [`verify_built`]).
+    built_tolerance: f64,
 }
 
 impl Report {
@@ -71,6 +75,15 @@ impl Report {
         if *count <= SHOWN_PER_CODE {
             self.failures
                 .push(Diagnostic::error(code, None, message.to_string()));
+        }
+    }
+
+    /// What a check allows `units` beyond its own tolerance: the built tolerance if one is built.
+    fn slack<'u>(&self, units: impl IntoIterator<Item = &'u SpecUnit>) -> f64 {
+        if units.into_iter().any(|u| u.status.is_some()) {
+            self.built_tolerance
+        } else {
+            0.0
         }
     }
 
@@ -148,7 +161,14 @@ enum Facing {
 /// it is neither.
 fn facing(spec: &TaskSpec, u: &SpecUnit) -> Option<Facing> {
     let own_x = rotate(u.orientation, [1.0, 0.0, 0.0]);
-    let parallel = |a: [f64; 3]| close(own_x, a, DIRECTION_TOL) || close(own_x, a.map(|c| -c), DIRECTION_TOL);
+    // A built unit is as it was measured: which way it lies is all that is asked here (how far
+    // it turned is [`pose`]'s).
+    let tol = if u.status.is_some() {
+        BUILT_FACING_TOL
+    } else {
+        DIRECTION_TOL
+    };
+    let parallel = |a: [f64; 3]| close(own_x, a, tol) || close(own_x, a.map(|c| -c), tol);
     if parallel(spec.wall.x_axis) {
         Some(Facing::Stretcher)
     } else if parallel(spec.wall.y_axis) {
@@ -159,11 +179,25 @@ fn facing(spec: &TaskSpec, u: &SpecUnit) -> Option<Facing> {
 }
 
 pub fn verify(spec: &TaskSpec) -> Report {
-    verify_with(spec, &MasonryRules::new(&spec.asmrep))
+    verify_built(spec, DEFAULT_BUILT_TOLERANCE_MM)
 }
 
-fn verify_with(spec: &TaskSpec, rules: &MasonryRules) -> Report {
-    let mut report = Report::default();
+/// How far, mm, a unit measured as built (`"status": "built"`) may be off by default.
+pub const DEFAULT_BUILT_TOLERANCE_MM: f64 = 5.0;
+
+/// [`verify`], with units measured as built allowed `built_tolerance` mm off: they may overlap
+/// their neighbours, leave joints outside their ranges, sit off their course's band and turn
+/// from the wall's directions (their ends moving) by that much; what is built is built, so no
+/// rule fails for them beyond it. Planned units are checked as always, against built ones too.
+pub fn verify_built(spec: &TaskSpec, built_tolerance: f64) -> Report {
+    verify_with(spec, &MasonryRules::new(&spec.asmrep), built_tolerance)
+}
+
+fn verify_with(spec: &TaskSpec, rules: &MasonryRules, built_tolerance: f64) -> Report {
+    let mut report = Report {
+        built_tolerance: built_tolerance.max(0.0),
+        ..Report::default()
+    };
     header(spec, &mut report);
     if !wall_frame(spec, &mut report) {
         return report.finish();
@@ -332,7 +366,30 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
     let w = &spec.wall;
     let id = &u.id;
     let facing = facing(spec, u);
-    if facing.is_none() || !close(rotate(u.orientation, [0.0, 0.0, 1.0]), w.z_axis, DIRECTION_TOL) {
+    // A built unit may turn so far that its ends move the built tolerance.
+    let turn = r.slack([u]) * 2.0 / u.size.iter().fold(0.0f64, |a, &b| a.max(mm(b))).max(1.0);
+    let own = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]].map(|a| rotate(u.orientation, a));
+    let turned = u.status.is_some()
+        && !own.iter().all(|a| {
+            [w.x_axis, w.y_axis, w.z_axis].iter().any(|b| {
+                close(*a, *b, DIRECTION_TOL + turn) || close(*a, b.map(|c| -c), DIRECTION_TOL + turn)
+            })
+        });
+    if turned {
+        r.fail(
+            Code::E0606,
+            format_args!(
+                "unit {id}, built, is turned further from the wall's directions than the built tolerance"
+            ),
+        );
+    }
+    if facing.is_none()
+        || !close(
+            rotate(u.orientation, [0.0, 0.0, 1.0]),
+            w.z_axis,
+            DIRECTION_TOL + turn,
+        )
+    {
         r.fail(
             Code::E0606,
             format_args!("unit {id} is not oriented along or across the wall, upright"),
@@ -496,6 +553,8 @@ fn against_the_unit_size(
 struct Band {
     z: [f64; 2],
     kind: SpecCourseKind,
+    /// What its bed joints may be off: the built tolerance for a course with built units.
+    slack: f64,
 }
 
 impl Band {
@@ -510,9 +569,12 @@ fn bands(spec: &TaskSpec, r: &mut Report) -> Vec<Band> {
     let (height, unit) = (mm(spec.wall.height), spec.asmrep.block.height);
     let mut bands: Vec<Band> = Vec::with_capacity(spec.courses.len());
     for (k, c) in spec.courses.iter().enumerate() {
+        // A course with built units is where it was measured.
+        let slack = r.slack(spec.units.iter().filter(|u| u.course as usize == k));
         let band = Band {
             z: [mm(c.z_min), mm(c.z_max)],
             kind: c.kind,
+            slack,
         };
         let at = format!(
             "course {k} (z = {} .. {} mm)",
@@ -522,13 +584,13 @@ fn bands(spec: &TaskSpec, r: &mut Report) -> Vec<Band> {
         let floor = bands.last().map_or(0.0, |b| b.z[1]);
         let problem = if c.index as usize != k {
             Some(format!("is numbered {}", c.index))
-        } else if k == 0 && band.z[0].abs() > TOL {
+        } else if k == 0 && band.z[0].abs() > TOL + slack {
             Some("does not start on the base".into())
-        } else if band.z[0] < floor - TOL {
+        } else if band.z[0] < floor - TOL - slack {
             Some("overlaps the course below".into())
         } else if band.z[1] > height + TOL {
             Some("sticks out of the wall's top".into())
-        } else if band.kind == SpecCourseKind::Regular && (band.height() - unit).abs() > TOL {
+        } else if band.kind == SpecCourseKind::Regular && (band.height() - unit).abs() > TOL + slack {
             Some(format!(
                 "is a regular course but not as high as the unit ({})",
                 in_message(unit)
@@ -664,9 +726,10 @@ fn courses(spec: &TaskSpec, bands: &[Band], r: &mut Report) -> Vec<CourseUnits> 
             continue;
         };
         let b = local_box(u);
+        let tol = TOL + r.slack([u]);
         // A lintel's top is checked against its courses with the lintel's other rules.
-        let off = (b.z[0] - band.z[0]).abs() > TOL
-            || (u.kind != SpecKind::Lintel && (b.z[1] - band.z[1]).abs() > TOL);
+        let off = (b.z[0] - band.z[0]).abs() > tol
+            || (u.kind != SpecKind::Lintel && (b.z[1] - band.z[1]).abs() > tol);
         if off {
             r.fail(
                 Code::E0609,
@@ -735,7 +798,8 @@ fn overlaps(spec: &TaskSpec, course: &CourseUnits, r: &mut Report) {
         // times are reported once each, in a sweep, not pair by pair.
         for &a in active.iter().rev() {
             let ab = local_box(&spec.units[a]);
-            if overlap(ab.x, b.x) > TOL && overlap(ab.y, b.y) > TOL && overlap(ab.z, b.z) > TOL {
+            let tol = TOL + r.slack([&spec.units[a], &spec.units[i]]);
+            if overlap(ab.x, b.x) > tol && overlap(ab.y, b.y) > tol && overlap(ab.z, b.z) > tol {
                 r.fail(
                     Code::E0610,
                     format_args!(
@@ -904,7 +968,8 @@ fn walk_course(
         let space = x0 - cursor.0;
         match (cursor.1, piece) {
             (Some(Piece::Unit(a)), Piece::Unit(b)) => {
-                if space < range.min - TOL || space > range.max + TOL {
+                let tol = TOL + r.slack([&spec.units[a], &spec.units[b]]);
+                if space < range.min - tol || space > range.max + tol {
                     r.fail(
                         Code::E0612,
                         format_args!(
@@ -1276,7 +1341,7 @@ mod tests {
             top_open: true,
             ..MasonryRules::new(&spec.asmrep)
         };
-        assert_eq!(codes(&verify_with(&spec, &open)), []);
+        assert_eq!(codes(&verify_with(&spec, &open, DEFAULT_BUILT_TOLERANCE_MM)), []);
     }
 
     #[test]

@@ -12,45 +12,11 @@
 
 mod support;
 
-use asmrep::compile::input;
-use asmrep::pipeline::Inputs;
 use asmrep::spec::TaskSpec;
 use asmrep::SourceFile;
 use std::path::Path;
+use support::spec_bytes;
 use support::summary::{self, FULL_SNAPSHOT_MAX};
-
-fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> {
-    let (rules, spans) = if rules_file.name.ends_with(".asm") {
-        let analysis = asmrep::check::analyze(rules_file, &asmrep::check::StdlibOnly);
-        match analysis.asmrep {
-            Some(rules) => (rules, analysis.spans),
-            None => {
-                return Err(asmrep::report::render_human(
-                    rules_file,
-                    &analysis.diagnostics,
-                    false,
-                ))
-            }
-        }
-    } else {
-        input::rules_from_json(rules_file).map_err(|d| d.message)?
-    };
-    let walls = asmrep::elem::from_json(&String::from_utf8_lossy(model))
-        .map_err(|d| {
-            asmrep::report::render_human(
-                &SourceFile::new("elem.json", String::from_utf8_lossy(model)),
-                &[d],
-                false,
-            )
-        })?
-        .walls;
-    let inputs = Inputs::new(&rules, &spans, rules_file, "elem.json", model);
-    let wall = inputs.compile(&walls[0]);
-    match wall.spec() {
-        Some(spec) => Ok(spec.to_vec()),
-        None => Err(asmrep::report::render_human(rules_file, &wall.diagnostics, false)),
-    }
-}
 
 /// Every unit is drawn once, titled with its id and kind (`<title>c0u1 cut 145 mm</title>`).
 fn check_elevation(svg: &str, spec: &TaskSpec) {

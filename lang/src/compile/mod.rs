@@ -211,6 +211,17 @@ pub struct WallLayout {
     /// The laying order π: indices into `units`.
     pub sequence: Vec<u32>,
     pub gaps: Vec<Gap>,
+    /// The units measured as built, by index into `units` ([`crate::replan`]); empty for a
+    /// compiled layout, where every unit is planned.
+    pub built: Vec<Built>,
+}
+
+/// A unit measured as built: the spec marks it, and writes its measured orientation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Built {
+    pub unit: u32,
+    /// The measured rotation (x, y, z, w), w ≥ 0; `None` when laid as planned.
+    pub orientation: Option<[f64; 4]>,
 }
 
 /// The compiler's result: a layout unless an error stopped it, and every diagnostic.
@@ -544,16 +555,7 @@ fn lay_wall(
         });
     }
     let mut supports = Vec::with_capacity(units.len() * 2);
-    let tall: Vec<(usize, u32)> = units
-        .iter()
-        .enumerate()
-        .filter(|(_, u)| u.kind == UnitKind::Lintel)
-        .filter_map(|(i, u)| {
-            let top = courses.iter().rposition(|c| c.z_max <= u.z[1] + EPS)?;
-            (top > u.course as usize).then_some((top, i as u32))
-        })
-        .collect();
-    sequence::supports(&courses, &tall, &mut units, &mut supports);
+    fill_supports(&courses, &mut units, &mut supports);
     let mut order = Vec::with_capacity(units.len());
     sequence::order(&courses, &units, line.x_ref, &mut order);
 
@@ -590,7 +592,25 @@ fn lay_wall(
         lintel_openings,
         sequence: order,
         gaps,
+        built: Vec::new(),
     }
+}
+
+/// Fills each unit's `supports` (see [`sequence::supports`]), a lintel more than one course high
+/// carrying the course over its top: for the compiler, and for a layout re-planned from what was
+/// built.
+pub fn fill_supports(courses: &[Course], units: &mut [Unit], supports: &mut Vec<u32>) {
+    let tall: Vec<(usize, u32)> = units
+        .iter()
+        .enumerate()
+        .filter(|(_, u)| u.kind == UnitKind::Lintel)
+        .filter_map(|(i, u)| {
+            let top = courses.iter().rposition(|c| c.z_max <= u.z[1] + EPS)?;
+            (top > u.course as usize).then_some((top, i as u32))
+        })
+        .collect();
+    supports.clear();
+    sequence::supports(courses, &tall, units, supports);
 }
 
 /// A strip of a course: its y-extent and its head-joint centres, by x.

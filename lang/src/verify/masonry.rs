@@ -446,7 +446,8 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
     let range = rules.bed_joints;
     for (k, pair) in bands.windows(2).enumerate() {
         let joint = pair[1].z[0] - pair[0].z[1];
-        if joint < range.min - TOL || joint > range.max + TOL {
+        let tol = TOL + pair[0].slack.max(pair[1].slack);
+        if joint < range.min - tol || joint > range.max + tol {
             r.fail(
                 Code::E0621,
                 format_args!(

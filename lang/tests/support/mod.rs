@@ -35,3 +35,39 @@ pub fn load_model(path: &Path, options: &ExtractOptions) -> Loaded {
     elem::read(&path.display().to_string(), bytes, options)
         .unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
+
+/// The spec of the first wall of `model` (ElemRep or ElemFile JSON) laid by `rules_file` (`.asm`,
+/// or the AsmRep JSON form), as `asmc compile` writes it; the diagnostics, rendered, when an
+/// error stops it.
+pub fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> {
+    let (rules, spans) = if rules_file.name.ends_with(".asm") {
+        let analysis = asmrep::check::analyze(rules_file, &asmrep::check::StdlibOnly);
+        match analysis.asmrep {
+            Some(rules) => (rules, analysis.spans),
+            None => {
+                return Err(asmrep::report::render_human(
+                    rules_file,
+                    &analysis.diagnostics,
+                    false,
+                ))
+            }
+        }
+    } else {
+        asmrep::compile::input::rules_from_json(rules_file).map_err(|d| d.message)?
+    };
+    let walls = asmrep::elem::from_json(&String::from_utf8_lossy(model))
+        .map_err(|d| {
+            asmrep::report::render_human(
+                &SourceFile::new("elem.json", String::from_utf8_lossy(model)),
+                &[d],
+                false,
+            )
+        })?
+        .walls;
+    let inputs = asmrep::pipeline::Inputs::new(&rules, &spans, rules_file, "elem.json", model);
+    let wall = inputs.compile(&walls[0]);
+    match wall.spec() {
+        Some(spec) => Ok(spec.to_vec()),
+        None => Err(asmrep::report::render_human(rules_file, &wall.diagnostics, false)),
+    }
+}
