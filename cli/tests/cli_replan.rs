@@ -1,25 +1,14 @@
 //! End-to-end tests of `asmc replan` (and `asmc verify --built-tolerance`, `asmc schema
 //! as-built`): exit codes 0, 1 and 2, standard output, `-o` written only on success.
 
+mod support;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn asmc(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_asmc"))
-        .args(args)
-        .output()
-        .expect("asmc runs")
-}
-
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+use std::process::Output;
+use support::{asmc, workspace};
 
 fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("asmc-replan-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
+    support::scratch("asmc-replan", name)
 }
 
 fn s(p: &Path) -> String {
@@ -50,6 +39,16 @@ fn as_built(case: &str) -> String {
     s(&workspace().join(format!("tests/replan/{case}/asbuilt.json")))
 }
 
+/// `asmc replan` of the 999 mm wall with the measurements of `case`, `-o` a file in a fresh
+/// directory: what it said, and the file it was to write.
+fn replan_into(case: &str) -> (Output, PathBuf) {
+    let dir = scratch(case);
+    let spec = spec(&dir);
+    let new = dir.join("new.json");
+    let out = asmc(&["replan", &s(&spec), "--as-built", &as_built(case), "-o", &s(&new)]);
+    (out, new)
+}
+
 #[test]
 fn nothing_measured_prints_the_spec_unchanged_on_standard_output() {
     let dir = scratch("nothing");
@@ -69,17 +68,7 @@ fn nothing_measured_prints_the_spec_unchanged_on_standard_output() {
 
 #[test]
 fn a_brick_3_mm_off_is_replanned_into_a_file_that_verifies() {
-    let dir = scratch("along");
-    let spec = spec(&dir);
-    let new = dir.join("new.json");
-    let out = asmc(&[
-        "replan",
-        &s(&spec),
-        "--as-built",
-        &as_built("brick_3_mm_along"),
-        "-o",
-        &s(&new),
-    ]);
+    let (out, new) = replan_into("brick_3_mm_along");
     assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
     assert!(out.stdout.is_empty());
     assert!(stderr(&out).contains("W0821"), "{}", stderr(&out));
@@ -93,17 +82,7 @@ fn a_brick_3_mm_off_is_replanned_into_a_file_that_verifies() {
 
 #[test]
 fn a_deviation_that_cannot_be_absorbed_exits_1_and_writes_nothing() {
-    let dir = scratch("gap");
-    let spec = spec(&dir);
-    let new = dir.join("new.json");
-    let out = asmc(&[
-        "replan",
-        &s(&spec),
-        "--as-built",
-        &as_built("gap_25_mm_too_long"),
-        "-o",
-        &s(&new),
-    ]);
+    let (out, new) = replan_into("gap_25_mm_too_long");
     assert_eq!(out.status.code(), Some(1));
     assert!(stderr(&out).contains("error[E0807]"), "{}", stderr(&out));
     assert!(!new.exists());
