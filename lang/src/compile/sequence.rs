@@ -122,6 +122,19 @@ pub fn order(
     measure(rules, courses, units, out)
 }
 
+/// `wanted` as a laying order (in `out`): kept wherever it lays nothing before what carries
+/// it, and what it asks. For an order chosen elsewhere (re-planning lays what is built first).
+pub fn reorder(
+    rules: &Sequence,
+    layout: (&[Course], &[Unit], &[u32]),
+    wanted: &[u32],
+    out: &mut Vec<u32>,
+) -> Laying {
+    let (courses, units, supports) = layout;
+    by_rank(units, supports, wanted, out);
+    measure(rules, courses, units, out)
+}
+
 fn centre_out(courses: &[Course], units: &[Unit], x_ref: f64, out: &mut Vec<u32>) {
     for course in courses {
         let (start, end) = (course.units.start as usize, course.units.end as usize);
