@@ -2,7 +2,8 @@
 # The main job on the shipped examples: check the paper's four rule configurations, read the
 # wall from the IFC model, compile each configuration against it, verify every spec
 # independently, draw the elevations and the shop drawings, and export each spec for Isaac Sim,
-# ROS and the site.
+# ROS and the site; then lay configuration (c) in each laying order and re-plan it from a
+# measured wall.
 # Everything lands in out/ (or the folder given as $1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -35,4 +36,16 @@ for rules in examples/[a-d]_*.asm; do
   $asmc export "$out/$name.json" --format csv -o "$out/$name.csv"
 done
 
-echo "== done: specs, elevations (.svg), shop drawings (.drawing.png), USD stages, ROS documents and cut lists in $out/"
+echo "== laying orders of configuration (c): the paper's, a mason's, a robot's"
+for strategy in centre_out leads_first reach_windows; do
+  # The rules with a sequence section added: the same units, another order (summary on stderr).
+  { cat examples/c_running_opening_center.asm; printf '\nsequence {\n    strategy = %s\n}\n' "$strategy"; } > "$out/c_$strategy.asm"
+  $asmc compile "$out/c_$strategy.asm" --elem "$out/elem.json" -o "$out/c_$strategy.json" 2>&1 | grep -F 'laid '
+  $asmc verify "$out/c_$strategy.json"
+done
+
+echo "== re-planning (c) from the measured wall: courses 0-1 and six units of course 2 laid, one 3 mm off, course 1 2 mm high"
+$asmc replan "$out/c_running_opening_center.json" --as-built examples/c_running_opening_center.as_built.json -o "$out/c.replanned.json"
+$asmc verify "$out/c.replanned.json"
+
+echo "== done: specs, elevations (.svg), shop drawings (.drawing.png), USD stages, ROS documents, cut lists, laying orders and a re-planned spec in $out/"

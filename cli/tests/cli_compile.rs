@@ -313,3 +313,29 @@ fn all_walls_of_an_ifc_model_compile_into_one_file_each() {
         );
     }
 }
+
+/// One wall compiled: its summary line on standard error gives the spec's own laying report.
+#[test]
+fn compiling_one_wall_reports_what_its_order_asks() {
+    let dir = scratch("laying");
+    let spec_path = dir.join("c.json");
+    let out = compile_paper("examples/c_running_opening_center.asm", &spec_path);
+    assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+    let spec: serde_json::Value = serde_json::from_slice(&std::fs::read(&spec_path).unwrap()).unwrap();
+    let laying = &spec["laying"];
+    let expected = format!(
+        "wall {}: {} units in {} courses, laid centre_out: {:.1} m along the wall from {} stations ({} moves), leads up to {} courses ahead",
+        spec["wall"]["id"].as_str().unwrap(),
+        spec["units"].as_array().unwrap().len(),
+        spec["courses"].as_array().unwrap().len(),
+        laying["travel"].as_f64().unwrap(),
+        laying["stations"],
+        laying["moves"],
+        laying["lead_ahead"]
+    );
+    assert!(
+        stderr(&out).lines().any(|l| l == expected),
+        "{expected}\n{}",
+        stderr(&out)
+    );
+}

@@ -1,0 +1,52 @@
+//! The shipped examples beyond the four configurations, as `examples/run.sh` uses them.
+
+mod support;
+
+use support::{asmc, scratch, workspace};
+
+/// The measured wall shipped with configuration (c) re-plans cleanly against the shipped
+/// model, and the re-planned spec verifies with its built units.
+#[test]
+fn the_shipped_measurements_replan_configuration_c_into_a_spec_that_verifies() {
+    let dir = scratch("asmc-examples", "replan");
+    let (spec, next) = (dir.join("c.json"), dir.join("c.next.json"));
+    let root = workspace();
+    let path = |p: &str| root.join(p).display().to_string();
+    let compiled = asmc(&[
+        "compile",
+        &path("examples/c_running_opening_center.asm"),
+        "--ifc",
+        &path("examples/wall_opening_column.ifc"),
+        "-o",
+        &spec.display().to_string(),
+    ]);
+    assert_eq!(
+        compiled.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&compiled.stderr)
+    );
+    let replanned = asmc(&[
+        "replan",
+        &spec.display().to_string(),
+        "--as-built",
+        &path("examples/c_running_opening_center.as_built.json"),
+        "-o",
+        &next.display().to_string(),
+    ]);
+    let stderr = String::from_utf8_lossy(&replanned.stderr);
+    assert_eq!(replanned.status.code(), Some(0), "{stderr}");
+    assert!(
+        stderr.contains("W0821") && stderr.contains("56 built units"),
+        "{stderr}"
+    );
+    let verified = asmc(&["verify", &next.display().to_string()]);
+    assert_eq!(
+        verified.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&verified.stderr)
+    );
+    let text = std::fs::read_to_string(&next).unwrap();
+    assert_eq!(text.matches(r#""status":"built""#).count(), 56);
+}
