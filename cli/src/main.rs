@@ -20,6 +20,7 @@ mod raster;
 mod render;
 mod replan;
 mod verify;
+mod view;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -61,6 +62,9 @@ enum Command {
     Export(export::Args),
     /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
     Render(render::Args),
+    /// Show a task spec (or rules compiled on a wall) in 3D: one self-contained HTML page with
+    /// the laying order, a course filter and each unit's record.
+    View(view::Args),
     /// Read a shop drawing with a vision-language model and write its rule file, checked and
     /// repaired until clean.
     Formalize(formalize::Args),
@@ -112,6 +116,7 @@ fn main() -> ExitCode {
         Command::Verify(args) => verify::run(args),
         Command::Replan(args) => replan::run(args),
         Command::Render(args) => render::run(args),
+        Command::View(args) => view::run(args),
         Command::Draw(args) => draw::run(args),
         Command::Export(args) => export::run(args),
         Command::Formalize(args) => formalize::run(args),

@@ -20,11 +20,12 @@ const LEGEND_HEIGHT: f64 = 420.0;
 const FONT: f64 = 24.0;
 /// Width of the marker left of a levelling course, mm.
 const LEVELLING_MARK: f64 = 40.0;
-const WHOLE_FILL: &str = "#e9d3b0";
-const CUT_FILL: &str = "#e04a3a";
+// The unit colours, shared with the 3D view (`asmc view`).
+pub const WHOLE_FILL: &str = "#e9d3b0";
+pub const CUT_FILL: &str = "#e04a3a";
 /// A levelling course's units are cut to height: a lighter red than units cut to length.
-const LEVELLING_FILL: &str = "#f2b0a6";
-const LINTEL_FILL: &str = "#9a9a9a";
+pub const LEVELLING_FILL: &str = "#f2b0a6";
+pub const LINTEL_FILL: &str = "#9a9a9a";
 
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {

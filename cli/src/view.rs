@@ -1,0 +1,280 @@
+//! `asmc view`: a task spec as one self-contained HTML page, the wall in 3D (three.js, embedded)
+//! with its laying order, its courses and each unit's record.
+//!
+//! The page needs no network: three.js (`assets/viewer/three.min.js`, see `update-three.sh`
+//! there), the viewer (`assets/viewer/viewer.js`) and the spec's data are all inline. The data
+//! is what the viewer draws, not the whole spec: the units in laying order, each with its
+//! colour group, so that step k of the sequence is the first k units.
+
+use crate::inputs::{self, Failure, RulesAndModel};
+use asmrep::compile::Cut;
+use asmrep::render::elevation::{CUT_FILL, LEVELLING_FILL, LINTEL_FILL, WHOLE_FILL};
+use asmrep::spec::{SpecCourseKind, SpecKind, SpecOpening, SpecUnit, TaskSpec};
+use serde::Serialize;
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+const TEMPLATE: &str = include_str!("../assets/viewer/viewer.html");
+const THREE: &str = include_str!("../assets/viewer/three.min.js");
+const VIEWER: &str = include_str!("../assets/viewer/viewer.js");
+const THREE_LICENSE: &str = include_str!("../assets/viewer/three.LICENSE");
+
+/// Closers and bats have no colour of their own in the elevation (they are cuts there); in 3D
+/// they are told apart from cuts to length.
+const CLOSER_FILL: &str = "#d9822b";
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// The task spec (what `asmc compile` wrote); with `--ifc` or `--elem`, the rules to compile
+    /// first (a `.asm` file or its AsmRep JSON).
+    input: PathBuf,
+    /// The geometry as ElemRep or ElemFile JSON: compile INPUT against it.
+    #[arg(long)]
+    elem: Option<PathBuf>,
+    /// The geometry as an IFC model: compile INPUT against it.
+    #[arg(long)]
+    ifc: Option<PathBuf>,
+    /// The wall, by IFC GlobalId, name or `#id` (needed when the model has several).
+    #[arg(long)]
+    wall: Option<String>,
+    /// Where to write the HTML page (`-`: standard output).
+    #[arg(short, long)]
+    output: PathBuf,
+}
+
+pub fn run(args: Args) -> ExitCode {
+    match view(args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => ExitCode::from(failure.code()),
+    }
+}
+
+fn view(args: Args) -> Result<(), Failure> {
+    let spec = if args.elem.is_some() || args.ifc.is_some() {
+        let sources = RulesAndModel {
+            rules: args.input.clone(),
+            elem: args.elem,
+            ifc: args.ifc,
+            wall: args.wall,
+        };
+        let (rules, model) = sources.read()?;
+        let job = rules.with(&model);
+        let wall = inputs::compile_one(&job, &model, inputs::Shown::All)?;
+        wall.spec().expect("compile_one lays the wall").task_spec()
+    } else if args.wall.is_some() {
+        eprintln!("error: --wall chooses a wall of --ifc or --elem; a task spec has one wall");
+        return Err(Failure::Usage);
+    } else {
+        inputs::read_spec(&args.input)?
+    };
+    let html = page(&spec).map_err(|why| {
+        eprintln!("error: {}: {why}", args.input.display());
+        Failure::Input
+    })?;
+    inputs::write_output(Some(&args.output), html.as_bytes())
+}
+
+/// The colour groups, in the order the page lists them.
+const GROUPS: [Group; 5] = [
+    Group {
+        name: "whole",
+        label: "whole",
+        colour: WHOLE_FILL,
+    },
+    Group {
+        name: "cut",
+        label: "cut to length",
+        colour: CUT_FILL,
+    },
+    Group {
+        name: "closer",
+        label: "closer or bat",
+        colour: CLOSER_FILL,
+    },
+    Group {
+        name: "levelling",
+        label: "cut to height (levelling)",
+        colour: LEVELLING_FILL,
+    },
+    Group {
+        name: "lintel",
+        label: "lintel",
+        colour: LINTEL_FILL,
+    },
+];
+
+#[derive(Serialize)]
+struct Group {
+    name: &'static str,
+    label: &'static str,
+    colour: &'static str,
+}
+
+/// The index in [`GROUPS`] of a unit's colour: as in the elevation, a cut unit of a levelling
+/// course is a levelling unit, whatever else was cut.
+fn group(unit: &SpecUnit, levelling: bool) -> usize {
+    match (unit.kind, unit.cut) {
+        (SpecKind::Whole, _) => 0,
+        (SpecKind::Lintel, _) => 4,
+        (SpecKind::Cut, _) if levelling => 3,
+        (SpecKind::Cut, Some(Cut::Length) | None) => 1,
+        (SpecKind::Cut, Some(_)) => 2,
+    }
+}
+
+/// What the page draws.
+#[derive(Serialize)]
+struct Data<'a> {
+    title: String,
+    wall: WallData<'a>,
+    courses: usize,
+    groups: &'a [Group],
+    /// In laying order.
+    units: Vec<UnitData<'a>>,
+}
+
+#[derive(Serialize)]
+struct WallData<'a> {
+    id: &'a str,
+    origin: [f64; 3],
+    x_axis: [f64; 3],
+    y_axis: [f64; 3],
+    z_axis: [f64; 3],
+    length: f64,
+    height: f64,
+    thickness: f64,
+    openings: &'a [SpecOpening],
+}
+
+#[derive(Serialize)]
+struct UnitData<'a> {
+    id: &'a str,
+    group: usize,
+    kind: &'static str,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cut: Option<&'static str>,
+    course: u32,
+    size: [f64; 3],
+    position: [f64; 3],
+    orientation: [f64; 4],
+    supports: &'a [String],
+}
+
+/// The page of `spec`, or why its units cannot be stepped through: the sequence must lay each
+/// unit exactly once.
+pub fn page(spec: &TaskSpec) -> Result<String, String> {
+    let mut by_id: HashMap<&str, (usize, bool)> = HashMap::with_capacity(spec.units.len());
+    for (i, unit) in spec.units.iter().enumerate() {
+        if by_id.insert(&unit.id, (i, false)).is_some() {
+            return Err(format!("two units have the id `{}`", unit.id));
+        }
+    }
+    let levelling: Vec<u32> = spec
+        .courses
+        .iter()
+        .filter(|c| c.kind == SpecCourseKind::Levelling)
+        .map(|c| c.index)
+        .collect();
+    let mut units = Vec::with_capacity(spec.sequence.len());
+    for id in &spec.sequence {
+        let Some((index, laid)) = by_id.get_mut(id.as_str()) else {
+            return Err(format!(
+                "the sequence lays `{id}`, which is not a unit of the spec"
+            ));
+        };
+        if *laid {
+            return Err(format!("the sequence lays `{id}` twice"));
+        }
+        *laid = true;
+        let unit = &spec.units[*index];
+        units.push(UnitData {
+            id: &unit.id,
+            group: group(unit, levelling.contains(&unit.course)),
+            kind: unit.kind.name(),
+            cut: unit.cut.map(Cut::name),
+            course: unit.course,
+            size: unit.size,
+            position: unit.position,
+            orientation: unit.orientation,
+            supports: &unit.supports,
+        });
+    }
+    if let Some(missing) = spec.units.iter().find(|u| !by_id[u.id.as_str()].1) {
+        return Err(format!("the sequence never lays `{}`", missing.id));
+    }
+    let wall = &spec.wall;
+    let data = Data {
+        title: format!("wall {}: {} units", wall.id, spec.units.len()),
+        wall: WallData {
+            id: &wall.id,
+            origin: wall.origin,
+            x_axis: wall.x_axis,
+            y_axis: wall.y_axis,
+            z_axis: wall.z_axis,
+            length: wall.length,
+            height: wall.height,
+            thickness: wall.thickness,
+            openings: &wall.openings,
+        },
+        courses: spec.courses.len(),
+        groups: &GROUPS,
+        units,
+    };
+    let json = serde_json::to_string(&data).map_err(|e| format!("cannot be written as JSON: {e}"))?;
+    // `<` occurs in JSON only inside strings, where `\u003c` means the same: no id can end the
+    // script element (`</script>`) or open a comment in it.
+    let json = json.replace('<', "\\u003c");
+    Ok(fill([THREE_LICENSE, THREE, &json, VIEWER]))
+}
+
+/// The markers of `viewer.html`, in their order there.
+const MARKERS: [&str; 4] = ["{{THREE_LICENSE}}", "{{THREE}}", "{{DATA}}", "{{VIEWER}}"];
+
+/// The template with each of [`MARKERS`] replaced by its value; the values are not searched
+/// (three.js could contain anything).
+fn fill(values: [&str; 4]) -> String {
+    let mut out = String::with_capacity(TEMPLATE.len() + values.iter().map(|v| v.len()).sum::<usize>());
+    let mut rest = TEMPLATE;
+    for (marker, value) in MARKERS.iter().zip(values) {
+        let (before, after) = rest
+            .split_once(marker)
+            .expect("viewer.html has every marker once, in order (tested)");
+        out.push_str(before);
+        out.push_str(value);
+        rest = after;
+    }
+    out.push_str(rest);
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_template_has_every_marker_once_in_order() {
+        let mut at = 0;
+        for marker in MARKERS {
+            assert_eq!(TEMPLATE.matches(marker).count(), 1, "{marker}");
+            let found = TEMPLATE.find(marker).unwrap();
+            assert!(found >= at, "{marker} out of order");
+            at = found;
+        }
+    }
+
+    #[test]
+    fn no_embedded_script_can_end_its_element() {
+        for (name, text) in [
+            ("three.min.js", THREE),
+            ("viewer.js", VIEWER),
+            ("LICENSE", THREE_LICENSE),
+        ] {
+            let lower = text.to_ascii_lowercase();
+            // The licence stands in an HTML comment, the scripts in script elements.
+            for end in ["</script", "<!--", "-->"] {
+                assert!(!lower.contains(end), "{name} contains {end}");
+            }
+        }
+    }
+}
