@@ -225,15 +225,35 @@ pub fn page(spec: &TaskSpec) -> Result<String, String> {
     // `<` occurs in JSON only inside strings, where `\u003c` means the same: no id can end the
     // script element (`</script>`) or open a comment in it.
     let json = json.replace('<', "\\u003c");
-    Ok(fill([THREE_LICENSE, THREE, &json, VIEWER]))
+    // Nothing is fetched (`default-src 'none'`) and only these two scripts run, whoever opens
+    // the page: a browser, or the editor's webview.
+    let csp = format!("'{}' '{}'", script_hash(THREE), script_hash(VIEWER));
+    Ok(fill([&csp, THREE_LICENSE, THREE, &json, VIEWER]))
 }
 
 /// The markers of `viewer.html`, in their order there.
-const MARKERS: [&str; 4] = ["{{THREE_LICENSE}}", "{{THREE}}", "{{DATA}}", "{{VIEWER}}"];
+const MARKERS: [&str; 5] = [
+    "{{CSP}}",
+    "{{THREE_LICENSE}}",
+    "{{THREE}}",
+    "{{DATA}}",
+    "{{VIEWER}}",
+];
+
+/// A script's source in a Content-Security-Policy: its SHA-256, in base64.
+fn script_hash(script: &str) -> String {
+    use base64::Engine as _;
+    use sha2::Digest as _;
+    let digest = sha2::Sha256::digest(script.as_bytes());
+    format!(
+        "sha256-{}",
+        base64::engine::general_purpose::STANDARD.encode(digest)
+    )
+}
 
 /// The template with each of [`MARKERS`] replaced by its value; the values are not searched
 /// (three.js could contain anything).
-fn fill(values: [&str; 4]) -> String {
+fn fill(values: [&str; 5]) -> String {
     let mut out = String::with_capacity(TEMPLATE.len() + values.iter().map(|v| v.len()).sum::<usize>());
     let mut rest = TEMPLATE;
     for (marker, value) in MARKERS.iter().zip(values) {
