@@ -12,6 +12,7 @@ npm run -s typecheck
 npm run -s lint
 npm run -s bundle
 npm run -s test:grammar
+npm run -s test:commands
 rm -rf server && mkdir -p server
 if [ -n "${ASM_LSP:-}" ]; then
   # The server ships stripped (the release profile): no debug or symbol sections.

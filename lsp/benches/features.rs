@@ -108,7 +108,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| features::preview::wall_diagnostics(black_box(&document), Ok(&model)))
     });
     group.bench_function("preview", |b| {
-        b.iter(|| features::preview::preview(black_box(&document), Ok(&model)))
+        b.iter(|| features::preview::preview(black_box(&document), Ok(&model), false))
     });
     group.finish();
 }

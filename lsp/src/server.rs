@@ -240,13 +240,13 @@ impl Backend {
         Some(Location { uri, range })
     }
 
-    /// `asmrep/preview`: the document's wall as SVG, with the counts.
+    /// `asmrep/preview`: the document's wall as SVG (or its task spec), with the counts.
     pub async fn preview(&self, params: PreviewParams) -> Result<PreviewResult> {
         let document = self.document(&params.text_document.uri).await?;
         let model = self.model_of(&document);
         self.guarded("preview", || {
             let association = model.as_deref().map_err(Clone::clone);
-            features::preview::preview(&document, association)
+            features::preview::preview(&document, association, params.spec)
         })
         .await
     }

@@ -1,7 +1,10 @@
-// The asmrep extension: starts the `asm-lsp` language server for `.asm` rule files and shows a
-// live preview of the compiled wall beside the editor. All language knowledge lives in the
-// server; this file only wires VS Code to it.
+// The asmrep extension: starts the `asm-lsp` language server for `.asm` rule files, shows a
+// live preview of the compiled wall beside the editor, and opens the wall in 3D (the page of
+// `asmc view`). All language knowledge lives in the server and asmc; this file only wires VS
+// Code to them.
+import { execFile } from "child_process";
 import * as fs from "fs";
+import * as os from "os";
 import * as path from "path";
 import * as vscode from "vscode";
 import { LanguageClient, LanguageClientOptions, ServerOptions, TransportKind } from "vscode-languageclient/node";
@@ -11,6 +14,8 @@ let client: LanguageClient | undefined;
 /** The answer of the server's `asmrep/preview` request. */
 interface PreviewResult {
   svg?: string;
+  /** The task spec's JSON, asked for with `spec: true`. */
+  spec?: string;
   units?: number;
   cut?: number;
   courses?: number;
@@ -23,6 +28,7 @@ export async function activate(context: vscode.ExtensionContext): Promise<void> 
 
   context.subscriptions.push(
     vscode.commands.registerCommand("asmrep.showPreview", () => Preview.show(context)),
+    vscode.commands.registerCommand("asmrep.openViewer", () => openViewer(context)),
     vscode.commands.registerCommand("asmrep.restartServer", async () => {
       await client?.restart();
     }),
@@ -43,15 +49,19 @@ export async function deactivate(): Promise<void> {
   await client?.stop();
 }
 
-/** The bundled server (`server/asm-lsp`) unless the user names another. */
-function serverPath(context: vscode.ExtensionContext): string {
-  const configured = vscode.workspace.getConfiguration("asmrep").get<string>("server.path", "");
+/** The program `setting` names, else the one bundled under `server/`, else `name` on the PATH. */
+function toolPath(context: vscode.ExtensionContext, setting: string, name: string): string {
+  const configured = vscode.workspace.getConfiguration("asmrep").get<string>(setting, "");
   if (configured) {
     return configured;
   }
-  const exe = process.platform === "win32" ? "asm-lsp.exe" : "asm-lsp";
+  const exe = process.platform === "win32" ? `${name}.exe` : name;
   const bundled = context.asAbsolutePath(path.join("server", exe));
   return fs.existsSync(bundled) ? bundled : exe;
+}
+
+function serverPath(context: vscode.ExtensionContext): string {
+  return toolPath(context, "server.path", "asm-lsp");
 }
 
 function settings(): Record<string, unknown> {
@@ -156,4 +166,63 @@ function render(result: PreviewResult): string {
 <meta http-equiv="Content-Security-Policy" content="default-src 'none'; img-src data:; style-src 'unsafe-inline';">
 <style>body{background:#fff;color:#222;font-family:sans-serif} svg{max-width:100%;height:auto}</style></head>
 <body>${counts}${body}</body></html>`;
+}
+
+let viewer: vscode.WebviewPanel | undefined;
+
+/**
+ * Opens (or refreshes) the 3D view of the active rule file's wall: the server compiles the
+ * document as the preview does and hands over the task spec; `asmc view` makes the page, which
+ * needs no network and runs only its own two scripts (its Content-Security-Policy).
+ */
+async function openViewer(context: vscode.ExtensionContext): Promise<void> {
+  const editor = vscode.window.activeTextEditor;
+  if (!editor || editor.document.languageId !== "asmrep" || !client) {
+    void vscode.window.showInformationMessage("Open an asmrep rule file (.asm) to see its wall in 3D.");
+    return;
+  }
+  const result = await client.sendRequest<PreviewResult>("asmrep/preview", {
+    textDocument: { uri: editor.document.uri.toString() },
+    spec: true,
+  });
+  if (result.spec === undefined) {
+    void vscode.window.showWarningMessage(`No 3D view: ${result.message ?? "the wall was not laid"}`);
+    return;
+  }
+  let html: string;
+  try {
+    html = await asmcView(toolPath(context, "asmc.path", "asmc"), result.spec);
+  } catch (error) {
+    void vscode.window.showErrorMessage(`asmc view failed: ${error instanceof Error ? error.message : String(error)}`);
+    return;
+  }
+  if (!viewer) {
+    viewer = vscode.window.createWebviewPanel(
+      "asmrep.viewer",
+      "Wall in 3D",
+      { viewColumn: vscode.ViewColumn.Beside, preserveFocus: true },
+      { enableScripts: true, localResourceRoots: [] },
+    );
+    viewer.onDidDispose(() => (viewer = undefined));
+    context.subscriptions.push(viewer);
+  }
+  viewer.title = `3D: ${path.basename(editor.document.fileName)}`;
+  viewer.webview.html = html;
+  viewer.reveal(vscode.ViewColumn.Beside, true);
+}
+
+/** The page `asmc view` makes of a task spec, written to a temporary file for it. */
+async function asmcView(asmc: string, spec: string): Promise<string> {
+  const dir = await fs.promises.mkdtemp(path.join(os.tmpdir(), "asmrep-view-"));
+  try {
+    const file = path.join(dir, "spec.json");
+    await fs.promises.writeFile(file, spec);
+    return await new Promise<string>((resolve, reject) => {
+      execFile(asmc, ["view", file, "-o", "-"], { maxBuffer: 1 << 30 }, (error, stdout, stderr) =>
+        error ? reject(new Error(stderr.trim() || error.message)) : resolve(stdout),
+      );
+    });
+  } finally {
+    await fs.promises.rm(dir, { recursive: true, force: true });
+  }
 }

@@ -7,11 +7,14 @@ use asmrep::pipeline::Inputs;
 use asmrep::ElemRep;
 use serde::{Deserialize, Serialize};
 
-/// The request's parameters: `{textDocument: {uri}}`.
+/// The request's parameters: `{textDocument: {uri}}`, and `spec: true` for the task spec
+/// instead of the SVG (the extension's 3D view, which `asmc view` draws from it).
 #[derive(Debug, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct PreviewParams {
     pub text_document: tower_lsp_server::ls_types::TextDocumentIdentifier,
+    #[serde(default)]
+    pub spec: bool,
 }
 
 /// The answer the extension's webview shows: the SVG and the counts, or why there is none.
@@ -20,6 +23,9 @@ pub struct PreviewParams {
 pub struct PreviewResult {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub svg: Option<String>,
+    /// The task spec's JSON, when asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub spec: Option<String>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub units: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -116,13 +122,14 @@ pub fn wall_diagnostics(document: &Document, association: Association) -> Vec<as
         .map_or_else(|_| Vec::new(), |(inputs, elem)| inputs.compile(elem).diagnostics)
 }
 
-pub fn preview(document: &Document, association: Association) -> PreviewResult {
+/// The document's wall as SVG, or with `spec` as its task spec, with the counts.
+pub fn preview(document: &Document, association: Association, spec: bool) -> PreviewResult {
     let (inputs, elem) = match inputs(document, association) {
         Ok(found) => found,
         Err(why) => return PreviewResult::message(why),
     };
     let wall = inputs.compile(elem);
-    let Some(spec) = wall.spec() else {
+    let Some(laid) = wall.spec() else {
         let first = wall.diagnostics.iter().find(|d| d.is_error());
         return PreviewResult::message(format!(
             "wall {} cannot be laid: {}",
@@ -130,9 +137,16 @@ pub fn preview(document: &Document, association: Association) -> PreviewResult {
             first.map_or("the compiler stopped", |d| d.message.as_str())
         ));
     };
-    let layout = spec.layout;
+    let layout = laid.layout;
+    let (svg, spec) = if spec {
+        // The spec writer writes UTF-8 (its texts come from the rules and the model's strings).
+        (None, Some(String::from_utf8_lossy(&laid.to_vec()).into_owned()))
+    } else {
+        (Some(laid.elevation_svg()), None)
+    };
     PreviewResult {
-        svg: Some(spec.elevation_svg()),
+        svg,
+        spec,
         units: Some(layout.units.len()),
         cut: Some(layout.units.iter().filter(|u| u.kind == UnitKind::Cut).count()),
         courses: Some(layout.courses.len()),
@@ -155,7 +169,7 @@ mod tests {
     #[test]
     fn preview_draws_the_wall_with_its_counts() {
         let model = model("paper_c_running_opening_center");
-        let result = preview(&doc(RULES), Ok(&model));
+        let result = preview(&doc(RULES), Ok(&model), false);
         assert_eq!(result.message, None);
         assert!(result.svg.as_deref().unwrap().starts_with("<svg"), "an SVG");
         // 3000 mm of wall: 11 courses to the sill, 18 to the head, 8 to the top (one of them a
@@ -168,13 +182,23 @@ mod tests {
     }
 
     #[test]
+    fn the_3d_view_gets_the_task_spec_instead_of_the_svg() {
+        let model = model("paper_c_running_opening_center");
+        let result = preview(&doc(RULES), Ok(&model), true);
+        assert_eq!((result.svg.as_deref(), result.message.as_deref()), (None, None));
+        let spec: asmrep::spec::TaskSpec = serde_json::from_str(result.spec.as_deref().unwrap()).unwrap();
+        assert_eq!(Some(spec.units.len()), result.units);
+        assert_eq!(spec.sequence.len(), spec.units.len());
+    }
+
+    #[test]
     fn an_ifc_model_is_read_directly() {
         let path = format!(
             "{}/../tests/fixtures/ifc/bsi-wall-with-opening-and-window.ifc",
             env!("CARGO_MANIFEST_DIR")
         );
         let model = Model::read(std::path::Path::new(&path), None).unwrap();
-        let result = preview(&doc(RULES), Ok(&model));
+        let result = preview(&doc(RULES), Ok(&model), false);
         assert_eq!(result.message, None);
         assert!(
             result.svg.is_some() && result.units.unwrap() > 0 && result.courses.unwrap() > 0,
@@ -192,7 +216,7 @@ mod tests {
     #[test]
     fn no_preview_says_why() {
         let model = model("paper_c_running_opening_center");
-        let broken = preview(&doc("pattern {\n    bond = stak\n}\n"), Ok(&model));
+        let broken = preview(&doc("pattern {\n    bond = stak\n}\n"), Ok(&model), false);
         assert_eq!(
             broken.message.as_deref(),
             Some("the rules have errors: fix them to see the wall")
@@ -213,7 +237,7 @@ mod tests {
         );
         let chosen = Model::read(std::path::Path::new(&path), Some("Wall-A")).unwrap();
         assert_eq!(chosen.wall().wall.id, "1Zmlh46q91mB9EyXQvK4hq");
-        let none = preview(&doc(RULES), Err("no model".into()));
+        let none = preview(&doc(RULES), Err("no model".into()), false);
         assert_eq!(none, PreviewResult::message("no model"));
     }
 
