@@ -179,7 +179,7 @@ pub fn select_walls(mut elem: ElemFile, query: &str) -> Result<ElemFile, LoadErr
 /// The file as text, with `diagnostics` widened to whole characters of it: the STEP reader
 /// points at bytes, and in a UTF-8 file a byte may be inside a character, where no renderer
 /// can cut the text (found by the fuzz target `ifc`).
-fn with_source(
+pub fn with_source(
     name: String,
     bytes: &[u8],
     mut diagnostics: Vec<Diagnostic>,

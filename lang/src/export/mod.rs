@@ -1,12 +1,14 @@
 //! Handing a task spec to robots and people: a USD stage for Isaac Sim ([`usda`]), a
 //! `geometry_msgs/PoseArray`-shaped document for ROS 2 / MoveIt ([`ros`]), and a cut list with
-//! the material take-off for the site ([`csv`]).
+//! the material take-off for the site ([`csv`]); and the laid units written back into the IFC
+//! model as its parts ([`ifc`], which reads the model too).
 //!
 //! Every export reads only the [`TaskSpec`], so a spec can be exported wherever it was made,
 //! and states its units and frame conventions in its own header or metadata. Units are exported
 //! in sequence order: index `i` of every export is the `i`-th unit to lay.
 
 pub mod csv;
+pub mod ifc;
 pub mod ros;
 pub mod usda;
 

@@ -381,7 +381,7 @@ fn wall_rep(wall: &Ent<'_>, g: &mut wall::WallGeometry) -> ElemRep {
 }
 
 impl<'f> Model<'f> {
-    fn new(step: &'f StepFile, units: &units::Units) -> Self {
+    pub(crate) fn new(step: &'f StepFile, units: &units::Units) -> Self {
         Model {
             step,
             mm: units.mm(),

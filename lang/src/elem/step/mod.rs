@@ -110,6 +110,13 @@ impl Table {
         }
     }
 
+    fn max_id(&self) -> u32 {
+        match self {
+            Table::Dense { slots, .. } => slots.len().saturating_sub(1) as u32,
+            Table::Sparse(pairs) => pairs.last().map_or(0, |p| p.0),
+        }
+    }
+
     fn len(&self) -> usize {
         match self {
             Table::Dense { count, .. } => *count,
@@ -154,7 +161,20 @@ pub struct StepFile {
     table: Table,
     /// Upper-case type names, by type id.
     types: Vec<String>,
+    layout: Layout,
     line_starts: OnceLock<Vec<u32>>,
+}
+
+/// Where the parts of the file are that a writer which keeps the file and adds to it needs
+/// (the IFC export): the header entities it rewrites and the end of the data.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Layout {
+    /// `FILE_NAME(…);`, from its name to its `;` inclusive, if the header has one.
+    pub file_name: Option<Span>,
+    /// `FILE_SCHEMA(…);`, likewise.
+    pub file_schema: Span,
+    /// The offset of the `ENDSEC` that closes the last DATA section, if there is one.
+    pub data_end: Option<usize>,
 }
 
 /// One instance of the DATA section.
@@ -212,6 +232,7 @@ impl StepFile {
                 schema_span: indexed.schema_span,
                 table: indexed.table,
                 types: indexed.types,
+                layout: indexed.layout,
                 line_starts: OnceLock::new(),
             }),
             Err(d) => Err((bytes, Box::new(d))),
@@ -229,6 +250,16 @@ impl StepFile {
 
     pub fn schema_span(&self) -> Span {
         self.schema_span
+    }
+
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
+    /// The largest entity id of the DATA section(s) (0 for none): new instances are numbered
+    /// after it.
+    pub fn max_id(&self) -> u32 {
+        self.table.max_id()
     }
 
     /// Number of instances in the DATA section(s).
@@ -286,6 +317,16 @@ impl StepFile {
     }
 }
 
+/// What [`Indexer::header`] found.
+struct Header {
+    schema: String,
+    schema_span: Span,
+    file_name: Option<Span>,
+    file_schema: Span,
+    /// The offset after the header's `ENDSEC;`.
+    end: usize,
+}
+
 /// Builds the index in one pass.
 struct Indexer<'a> {
     bytes: &'a [u8],
@@ -299,6 +340,7 @@ struct Indexed {
     schema_span: Span,
     table: Table,
     types: Vec<String>,
+    layout: Layout,
 }
 
 fn scan_error(e: ScanError, bytes_len: usize) -> Diagnostic {
@@ -358,13 +400,16 @@ impl<'a> Indexer<'a> {
             .with_hint("IFC models must be exported as .ifc (STEP text); .ifcXML, .ifcZIP and other formats are not read"));
         }
         pos = ix.expect_semicolon(pos + "ISO-10303-21".len())?;
-        let (schema, schema_span, after_header) = ix.header(pos)?;
-        pos = after_header;
+        let header = ix.header(pos)?;
+        pos = header.end;
+        let mut data_end = None;
         loop {
             pos = ix.trivia(pos)?;
             if lex::at_keyword(bytes, pos, b"DATA") {
                 let section = lex::instance_end(bytes, pos, pos).map_err(|e| scan_error(e, bytes.len()))?;
-                pos = ix.data(section + 1)?;
+                let (endsec, after) = ix.data(section + 1)?;
+                data_end = Some(endsec);
+                pos = after;
             } else if bytes[pos..].starts_with(b"END-ISO-10303-21") {
                 break;
             } else if pos >= bytes.len() {
@@ -380,10 +425,15 @@ impl<'a> Indexer<'a> {
         }
         ix.table.finish()?;
         Ok(Indexed {
-            schema,
-            schema_span,
+            schema: header.schema,
+            schema_span: header.schema_span,
             table: ix.table,
             types: ix.types,
+            layout: Layout {
+                file_name: header.file_name,
+                file_schema: header.file_schema,
+                data_end,
+            },
         })
     }
 
@@ -416,8 +466,8 @@ impl<'a> Indexer<'a> {
         }
     }
 
-    /// The HEADER section; returns the schema name, its span and the offset after `ENDSEC;`.
-    fn header(&self, pos: usize) -> Result<(String, Span, usize), Diagnostic> {
+    /// The HEADER section.
+    fn header(&self, pos: usize) -> Result<Header, Diagnostic> {
         let bytes = self.bytes;
         let mut pos = self.trivia(pos)?;
         if !lex::at_keyword(bytes, pos, b"HEADER") {
@@ -425,6 +475,7 @@ impl<'a> Indexer<'a> {
         }
         pos = self.expect_semicolon(pos + 6)?;
         let mut schema = None;
+        let mut file_name = None;
         loop {
             pos = self.trivia(pos)?;
             if pos >= bytes.len() {
@@ -444,11 +495,14 @@ impl<'a> Indexer<'a> {
             }
             let end = lex::instance_end(bytes, pos, name_end).map_err(|e| scan_error(e, bytes.len()))?;
             if bytes[pos..name_end].eq_ignore_ascii_case(b"FILE_SCHEMA") {
-                schema = Some(self.file_schema(pos, name_end)?);
+                let (name, span) = self.file_schema(pos, name_end)?;
+                schema = Some((name, span, Span::new(pos, end + 1)));
+            } else if bytes[pos..name_end].eq_ignore_ascii_case(b"FILE_NAME") {
+                file_name = Some(Span::new(pos, end + 1));
             }
             pos = end + 1;
         }
-        let (name, span) = schema.ok_or_else(|| {
+        let (name, span, file_schema) = schema.ok_or_else(|| {
             Diagnostic::error(
                 codes::UNKNOWN_SCHEMA,
                 Span::new(0, 12),
@@ -456,7 +510,13 @@ impl<'a> Indexer<'a> {
             )
             .with_hint("an IFC file names its schema in the header, e.g. FILE_SCHEMA(('IFC4'));")
         })?;
-        Ok((name, span, pos))
+        Ok(Header {
+            schema: name,
+            schema_span: span,
+            file_name,
+            file_schema,
+            end: pos,
+        })
     }
 
     /// `FILE_SCHEMA(('IFC4'))`: the first schema name.
@@ -481,14 +541,17 @@ impl<'a> Indexer<'a> {
         .with_hint("write the schema as FILE_SCHEMA(('IFC4'));"))
     }
 
-    /// One DATA section from `pos` (after `DATA;`); returns the offset after its `ENDSEC;`.
-    fn data(&mut self, mut pos: usize) -> Result<usize, Diagnostic> {
+    /// One DATA section from `pos` (after `DATA;`); returns the offsets of its `ENDSEC` and
+    /// after its `ENDSEC;`.
+    fn data(&mut self, mut pos: usize) -> Result<(usize, usize), Diagnostic> {
         let bytes = self.bytes;
         loop {
             pos = self.trivia(pos)?;
             match bytes.get(pos) {
                 Some(b'#') => pos = self.instance(pos)? + 1,
-                Some(_) if lex::at_keyword(bytes, pos, b"ENDSEC") => return self.expect_semicolon(pos + 6),
+                Some(_) if lex::at_keyword(bytes, pos, b"ENDSEC") => {
+                    return Ok((pos, self.expect_semicolon(pos + 6)?))
+                }
                 Some(_) => {
                     return Err(self.unexpected(pos, "expected an entity instance `#id = …;` or `ENDSEC;`"))
                 }
@@ -749,6 +812,12 @@ mod tests {
             vec![2, 10]
         );
         assert_eq!(step.line_of(a.span.start), 6);
+        assert_eq!(step.max_id(), 10);
+        let text = step.bytes();
+        let layout = step.layout();
+        assert_eq!(layout.file_name, None);
+        assert_eq!(&text[layout.file_schema.start..layout.file_schema.end], b"FILE_SCHEMA(('IFC4'));");
+        assert!(text[layout.data_end.unwrap()..].starts_with(b"ENDSEC;\nEND-ISO"));
     }
 
     proptest::proptest! {
@@ -775,6 +844,7 @@ mod tests {
     fn sparse_ids_use_binary_search() {
         let step = StepFile::parse(file("#1=IFCA();#4000000000=IFCB();").into_bytes()).unwrap();
         assert_eq!(step.get(4_000_000_000).unwrap().type_name, "IFCB");
+        assert_eq!(step.max_id(), 4_000_000_000);
         assert!(step.get(2).is_none());
     }
 
