@@ -174,8 +174,11 @@ fn run_ifc(args: &Args) -> ExitCode {
     let export = match asmrep::export::ifc::prepare(&step, &specs, options) {
         Ok(export) => export,
         Err(IfcError::Model(d)) => return model_failure(&name, step.bytes(), *d, color),
-        Err(IfcError::Spec { spec, diagnostic }) => {
-            let file = asmrep::SourceFile::new(args.specs[spec].display().to_string(), texts[spec].clone());
+        Err(IfcError::Spec { spec, mut diagnostic }) => {
+            let name = args.specs[spec].display().to_string();
+            // Not a place in the spec's text, so the renderer shows no file: the message does.
+            diagnostic.message = format!("{name}: {}", diagnostic.message);
+            let file = asmrep::SourceFile::new(name, texts[spec].clone());
             eprint!("{}", asmrep::report::render_human(&file, &[*diagnostic], color));
             return ExitCode::from(1);
         }

@@ -11,6 +11,7 @@
 
 mod support;
 
+use asmrep::elem::step::StepFile;
 use asmrep::spec::{SpecKind, TaskSpec};
 use std::path::{Path, PathBuf};
 use std::process::Command;
@@ -100,9 +101,15 @@ fn run_case(dir: &Path) {
         text.replace(spec_path.parent().unwrap().to_str().unwrap(), "<scratch>")
             .replace(root.to_str().unwrap(), "<root>")
     };
+    // A model in IFC gets the units written into it too: what is appended to it is snapshotted.
+    let ifc = (model.extension().is_some_and(|e| e == "ifc"))
+        .then(|| ifc_appended(&model, &spec_path, &scratch, &spec));
     let mut digests = Vec::new();
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
-        for (name, exported) in [("usda", &usda), ("ros", &ros), ("ros_yaml", &ros_yaml), ("csv", &csv)] {
+        for (name, exported) in [("usda", &usda), ("ros", &ros), ("ros_yaml", &ros_yaml), ("csv", &csv)]
+            .into_iter()
+            .chain(ifc.as_ref().map(|appended| ("ifc", appended)))
+        {
             let exported = stable(exported);
             if exported.len() <= FULL_SNAPSHOT_MAX {
                 insta::assert_snapshot!(name, exported);
@@ -116,6 +123,55 @@ fn run_case(dir: &Path) {
         }
     });
     std::fs::remove_dir_all(&scratch).unwrap();
+}
+
+/// `asmc export --format ifc --tasks` of the spec into `model`, twice (byte-identical), with
+/// every byte of the input kept: the same up to FILE_NAME, the rest of the header and every
+/// DATA entity after it, and the file's end after the new entities. Returns the new entities.
+fn ifc_appended(model: &Path, spec_path: &Path, scratch: &Path, spec: &TaskSpec) -> String {
+    let export = |name: &str| {
+        let out = scratch.join(name);
+        asmc(&[
+            "export",
+            spec_path.to_str().unwrap(),
+            "--format",
+            "ifc",
+            "--tasks",
+            "--model",
+            model.to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        std::fs::read(out).unwrap()
+    };
+    let (output, again) = (export("laid.ifc"), export("again.ifc"));
+    assert!(output == again, "a second export is byte-identical");
+    let input = std::fs::read(model).unwrap();
+    let read = |bytes: &[u8]| StepFile::parse(bytes.to_vec()).expect("the STEP reader reads it");
+    let (before, after) = (read(&input), read(&output));
+    let (was, is) = (before.layout(), after.layout());
+    let (was_name, is_name) = (was.file_name.unwrap(), is.file_name.unwrap());
+    let data_end = was.data_end.unwrap();
+    assert_eq!(output[..was_name.start], input[..was_name.start]);
+    assert!(String::from_utf8_lossy(&output[is_name.start..is_name.end]).contains("'asmrep "));
+    let kept = &input[was_name.end..data_end];
+    assert!(
+        output[is_name.end..].starts_with(kept),
+        "the header's rest and every DATA entity are kept byte for byte"
+    );
+    assert!(output.ends_with(&input[data_end..]));
+    let appended = &output[is_name.end + kept.len()..output.len() - (input.len() - data_end)];
+    let appended = String::from_utf8(appended.to_vec()).expect("the writer writes ASCII");
+    let first = format!("#{}=", before.max_id() + 1);
+    assert!(appended.starts_with(&first), "new ids follow the input's largest");
+    assert_eq!(
+        appended.matches("=IFCBUILDINGELEMENTPART(").count(),
+        spec.units.len(),
+        "one part per unit"
+    );
+    assert_eq!(appended.matches("=IFCTASK(").count(), spec.units.len());
+    assert_eq!(appended.matches("=IFCRELSEQUENCE(").count(), spec.units.len() - 1);
+    appended
 }
 
 /// The totals rows add up to the spec's counts per kind, and each size row counts the units
@@ -244,3 +300,134 @@ fn bad_specs_and_outputs_exit_with_a_message_and_write_nothing() {
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_export.rs"));
+
+#[test]
+fn ifc_export_refuses_a_model_that_is_not_the_specs_and_writes_nothing() {
+    let scratch = std::env::temp_dir().join(format!("asmrep-export-ifc-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).unwrap();
+    let root = workspace();
+    let path = |p: &Path| p.to_str().unwrap().to_string();
+    let model = root.join("tests/export/ifc_small_wall/model.ifc");
+    let spec = scratch.join("spec.json");
+    asmc(&[
+        "compile",
+        &path(&root.join("tests/export/ifc_small_wall/rules.asm")),
+        "--ifc",
+        &path(&model),
+        "-o",
+        &path(&spec),
+    ]);
+    let out = scratch.join("laid.ifc");
+    let export = |spec: &Path, model: &Path, extra: &[&str]| {
+        let mut args = vec!["export".to_string(), path(spec), "--format".into(), "ifc".into()];
+        args.extend(["--model".to_string(), path(model), "-o".into(), path(&out)]);
+        args.extend(extra.iter().map(|a| a.to_string()));
+        let output = Command::new(env!("CARGO_BIN_EXE_asmc"))
+            .args(&args)
+            .output()
+            .unwrap();
+        assert!(!out.exists(), "nothing is written: {args:?}");
+        (
+            output.status.code(),
+            String::from_utf8_lossy(&output.stderr).into_owned(),
+        )
+    };
+    let expect = |(code, stderr): (Option<i32>, String), wanted: i32, words: &[&str]| {
+        assert_eq!(code, Some(wanted), "{stderr}");
+        for word in words {
+            assert!(stderr.contains(word), "{word:?} in {stderr}");
+        }
+    };
+
+    let other = root.join("tests/fixtures/ifc/door_two_openings.ifc");
+    expect(
+        export(&spec, &other, &[]),
+        1,
+        &[
+            "E0902",
+            "0czCsOQ5z4dg8QGBRFInu2",
+            "2UcGlpnnTB0xoydKweSlyJ",
+            "hint",
+        ],
+    );
+
+    let text = std::fs::read_to_string(&model).unwrap();
+    let moved = scratch.join("moved.ifc");
+    std::fs::write(
+        &moved,
+        text.replace("((2000.0,1000.0,0.0))", "((2000.0,1100.0,0.0))"),
+    )
+    .unwrap();
+    expect(
+        export(&spec, &moved, &[]),
+        1,
+        &["E0903", "origin", "compile the rules against this model again"],
+    );
+
+    let cut = scratch.join("cut.ifc");
+    std::fs::write(&cut, &text[..text.len() / 2]).unwrap();
+    expect(export(&spec, &cut, &[]), 1, &["E0402", "cut.ifc:"]);
+
+    let edited = scratch.join("edited.json");
+    let spec_text = std::fs::read_to_string(&spec).unwrap();
+    let position = spec_text.find("\"position\":[").unwrap() + "\"position\":[".len();
+    std::fs::write(
+        &edited,
+        format!("{}9{}", &spec_text[..position], &spec_text[position..]),
+    )
+    .unwrap();
+    expect(
+        export(&edited, &model, &[]),
+        1,
+        &["E0904", "edited.json", "compile it again"],
+    );
+
+    // IFC2X3 has no IfcTask of IFC4's form: refused with --tasks, written without.
+    let old = root.join("tests/fixtures/ifc/wall_opening_column_ifc2x3.ifc");
+    let old_spec = scratch.join("old.json");
+    asmc(&[
+        "compile",
+        &path(&root.join("examples/c_running_opening_center.asm")),
+        "--ifc",
+        &path(&old),
+        "-o",
+        &path(&old_spec),
+    ]);
+    expect(
+        export(&old_spec, &old, &["--tasks"]),
+        1,
+        &["E0901", "IFC2X3", "--tasks"],
+    );
+    let written = asmc(&[
+        "export",
+        &path(&old_spec),
+        "--format",
+        "ifc",
+        "--model",
+        &path(&old),
+    ]);
+    assert!(written.contains("IFCBUILDINGELEMENTPART(") && !written.contains(".USERDEFINED."));
+
+    let no_model = Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .args(["export", &path(&spec), "--format", "ifc"])
+        .output()
+        .unwrap();
+    assert_eq!(no_model.status.code(), Some(2));
+    let unwritable = scratch.join("no-such-dir").join("laid.ifc");
+    let output = Command::new(env!("CARGO_BIN_EXE_asmc"))
+        .args([
+            "export",
+            &path(&spec),
+            "--format",
+            "ifc",
+            "--model",
+            &path(&model),
+            "-o",
+            &path(&unwritable),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(output.status.code(), Some(2));
+    assert!(!unwritable.exists());
+    std::fs::remove_dir_all(&scratch).unwrap();
+}

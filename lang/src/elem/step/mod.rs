@@ -816,7 +816,10 @@ mod tests {
         let text = step.bytes();
         let layout = step.layout();
         assert_eq!(layout.file_name, None);
-        assert_eq!(&text[layout.file_schema.start..layout.file_schema.end], b"FILE_SCHEMA(('IFC4'));");
+        assert_eq!(
+            &text[layout.file_schema.start..layout.file_schema.end],
+            b"FILE_SCHEMA(('IFC4'));"
+        );
         assert!(text[layout.data_end.unwrap()..].starts_with(b"ENDSEC;\nEND-ISO"));
     }
 

@@ -326,7 +326,15 @@ fn pose_in_wall(frame: &Matrix3<f64>, unit: &SpecUnit) -> Pose {
             (b.y_min + b.y_max) / 2.0,
             (b.z_min + b.z_max) / 2.0,
         ),
-        rotation: frame.transpose() * world.to_rotation_matrix().into_inner(),
+        // A unit lies along or across the wall (its facing): the entries are 0 and ±1 but for
+        // the quaternion's rounding, which would otherwise show in every direction written.
+        rotation: (frame.transpose() * world.to_rotation_matrix().into_inner()).map(|v| {
+            if (v - v.round()).abs() < 1e-6 {
+                v.round()
+            } else {
+                v
+            }
+        }),
     }
 }
 
@@ -521,7 +529,8 @@ impl IfcExport<'_> {
                 _ => w.raw(value),
             }
         }
-        w.end()
+        w.end_header();
+        Ok(())
     }
 
     fn shared(&self, w: &mut StepWriter<'_>) -> io::Result<Shared> {

@@ -79,6 +79,11 @@ impl<'w> StepWriter<'w> {
         self.comma = false;
     }
 
+    /// `);` of a header entity, without a line break: it takes the place of one in the input.
+    pub fn end_header(&mut self) {
+        self.buf.extend_from_slice(b");");
+    }
+
     fn separate(&mut self) {
         if self.comma {
             self.buf.push(b',');
