@@ -351,6 +351,8 @@ fn ifc_export_refuses_a_model_that_is_not_the_specs_and_writes_nothing() {
         ],
     );
 
+    expect(export(&spec, &model, &[&path(&spec)]), 1, &["E0902", "twice"]);
+
     let text = std::fs::read_to_string(&model).unwrap();
     let moved = scratch.join("moved.ifc");
     std::fs::write(

@@ -5,11 +5,15 @@
 //! Peak heap is measured with a counting allocator around one untimed run of each workload and
 //! printed before criterion's timings (`peak heap … bytes/unit`).
 
+#[path = "support/rules.rs"]
+mod rules;
+
 use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::elem::{ElemRep, Opening, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::SourceFile;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use rules::{flemish_rules, rules};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -44,34 +48,6 @@ unsafe impl GlobalAlloc for Counting {
 
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
-
-fn rules() -> AsmRep {
-    serde_json::from_str(
-        r#"{"format": "asmrep/1", "length_unit": "mm",
-            "block": {"format": "NF", "length": 240, "width": 115, "height": 71, "material": "clay brick"},
-            "pattern": {"bond": "running", "offset": 0.5, "head_joint": 10, "bed_joint": 12, "overlap": 40},
-            "layout": {"align": "wall_center", "opening": null, "anchor": "unit_center", "mode": "grid",
-                       "shift": 0, "edge": {"min_cut": 60, "joint_range": {"min": 8, "max": 14}, "absorb": 5, "narrow_pier": "fill"},
-                       "gauge": {"bed_joint_range": {"min": 10, "max": 16}, "levelling": "base",
-                                 "levelling_min": 23.666666666666668, "tolerance": 3, "top": "closed"}},
-            "lintel": {"courses": 1, "bearing": 100, "material": null}}"#,
-    )
-    .unwrap()
-}
-
-/// The rules in Flemish bond, as `std::bonds::flemish` writes them.
-fn flemish_rules() -> AsmRep {
-    let mut rules = rules();
-    rules.pattern.bond = asmrep::asmrep::Bond::Flemish;
-    rules.pattern.offset = 0.0;
-    rules.pattern.collar_joint = Some(10.0);
-    rules.pattern.courses = serde_json::from_str(
-        r#"[{"lay": "flemish", "shift": 0, "closer": "queen_closer"},
-            {"lay": "flemish", "shift": 0.75, "closer": "queen_closer"}]"#,
-    )
-    .unwrap();
-    rules
-}
 
 fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
     let angle = (id as f64 * 0.37).rem_euclid(std::f64::consts::TAU);

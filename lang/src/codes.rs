@@ -220,7 +220,7 @@ codes! {
     }
     stage "IFC export", "09" {
         E0901: "the model cannot take the units: a schema the export does not write, no DATA section, `--tasks` for IFC2X3, a wall without placement or context",
-        E0902: "the spec's wall (its GlobalId) is not in the model, or could not be read",
+        E0902: "the spec's wall (its GlobalId) is not in the model, could not be read, or is given by two specs",
         E0903: "the model's wall is not the spec's: its origin, axes or size differ (another model, or the model changed since the spec was compiled)",
         E0904: "a unit's `local` box disagrees with its position, orientation or size (a spec edited by hand)",
     }

@@ -136,10 +136,22 @@ pub fn prepare<'a>(
     let mut warnings = Vec::new();
     let units = ifc::units::project_units(step, &mut warnings).map_err(|d| IfcError::Model(Box::new(d)))?;
     let walls = model_walls(step, specs)?;
+    let entities = wall_entities(step, specs)?;
     let mut model = Model::new(step, &units);
     let mut plans = Vec::with_capacity(specs.len());
     for (index, spec) in specs.iter().enumerate() {
         let id = &spec.source.wall_id;
+        if let Some(first) = specs[..index].iter().position(|s| &s.source.wall_id == id) {
+            return Err(spec_error(
+                index,
+                Code::E0902,
+                format!(
+                    "wall {id} is laid by spec {} already: its units would be written twice",
+                    first + 1
+                ),
+                "give one spec per wall".into(),
+            ));
+        }
         let Some(rep) = walls.get(id.as_str()) else {
             let mut known: Vec<&str> = walls.keys().map(String::as_str).collect();
             known.sort_unstable();
@@ -156,8 +168,15 @@ pub fn prepare<'a>(
         };
         check_wall(index, spec, rep)?;
         check_units(index, spec)?;
-        let wall = wall_entity(step, id)?;
-        plans.push(plan_wall(&mut model, spec, &wall)?);
+        // The extraction read it, so its instance is there.
+        let Some(wall) = entities.get(id.as_str()) else {
+            return Err(model_error(
+                Span::at(0),
+                format!("wall {id} cannot be found again"),
+                "the model is malformed",
+            ));
+        };
+        plans.push(plan_wall(&mut model, spec, wall)?);
     }
     let mm = units.mm();
     Ok(IfcExport {
@@ -366,21 +385,19 @@ fn check_units(index: usize, spec: &TaskSpec) -> Result<(), IfcError> {
     Ok(())
 }
 
-/// The wall instance with GlobalId `id`.
-fn wall_entity<'f>(step: &'f StepFile, id: &str) -> Result<Ent<'f>, IfcError> {
+/// The model's wall instances by GlobalId, those the specs name only.
+fn wall_entities<'f>(step: &'f StepFile, specs: &[TaskSpec]) -> Result<HashMap<String, Ent<'f>>, IfcError> {
+    let wanted: std::collections::HashSet<&str> = specs.iter().map(|s| s.source.wall_id.as_str()).collect();
     let names: Vec<&str> = WALL_CLASSES.iter().map(|c| c.0).collect();
+    let mut walls = HashMap::with_capacity(wanted.len());
     for inst in step.instances_of(&names) {
         let wall = ent(step, inst.id, None).map_err(|d| IfcError::Model(Box::new(d)))?;
-        if global_id(&wall) == id {
-            return Ok(wall);
+        let id = global_id(&wall);
+        if wanted.contains(id.as_str()) {
+            walls.insert(id, wall);
         }
     }
-    // The extraction found it, so it is there: this is only reached for a malformed file.
-    Err(model_error(
-        Span::at(0),
-        format!("wall {id} cannot be found again"),
-        "the model is malformed",
-    ))
+    Ok(walls)
 }
 
 fn plan_wall<'a>(
@@ -445,7 +462,7 @@ fn body_context(step: &StepFile) -> Option<u32> {
 }
 
 /// A part's ObjectType.
-pub fn object_type(unit: &SpecUnit) -> &'static str {
+fn object_type(unit: &SpecUnit) -> &'static str {
     match unit.kind {
         SpecKind::Whole => "brick",
         SpecKind::Lintel => "lintel",
