@@ -13,7 +13,7 @@ use asmrep::elem::{ElemRep, Opening, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::SourceFile;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
-use rules::{flemish_rules, rules};
+use rules::rules;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -48,6 +48,20 @@ unsafe impl GlobalAlloc for Counting {
 
 #[global_allocator]
 static ALLOCATOR: Counting = Counting;
+
+/// The rules in Flemish bond, as `std::bonds::flemish` writes them.
+fn flemish_rules() -> AsmRep {
+    let mut rules = rules();
+    rules.pattern.bond = asmrep::asmrep::Bond::Flemish;
+    rules.pattern.offset = 0.0;
+    rules.pattern.collar_joint = Some(10.0);
+    rules.pattern.courses = serde_json::from_str(
+        r#"[{"lay": "flemish", "shift": 0, "closer": "queen_closer"},
+            {"lay": "flemish", "shift": 0.75, "closer": "queen_closer"}]"#,
+    )
+    .unwrap();
+    rules
+}
 
 fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
     let angle = (id as f64 * 0.37).rem_euclid(std::f64::consts::TAU);

@@ -1,6 +1,6 @@
 //! Writing the laid units into the IFC model (`asmc export --format ifc`): the generated model
 //! of 1,000 walls (`support::write_model`, each 240 mm thick, with a window), every wall laid
-//! in Flemish bond, all 1,000 specs exported into one copy of the model, on one core. Reported
+//! in running bond of units as wide as the wall, all 1,000 specs exported into one copy of the model, on one core. Reported
 //! in MB written per second; the checks against the model ([`prepare`]) are timed apart.
 
 #[path = "support/rules.rs"]
@@ -27,16 +27,21 @@ fn model_and_specs() -> (StepFile, Vec<TaskSpec>) {
         .expect("the generated model extracts")
         .elem
         .walls;
-    let rules = rules::flemish_rules();
+    // The model's walls are a brick (240 mm) thick: one leaf of units that wide.
+    let mut rules = rules::rules();
+    rules.block.width = 240.0;
     let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
     let inputs = Inputs::new(&rules, &spans, &rules_file, "bench.ifc", &bytes);
-    let specs = walls
+    // A wall the bond cannot lay (a pier too narrow for it) has no spec, as in `asmc compile`.
+    let specs: Vec<TaskSpec> = walls
         .iter()
-        .map(|elem| {
-            let wall = inputs.compile(elem);
-            wall.spec().expect("the benchmark walls compile").task_spec()
-        })
+        .filter_map(|elem| inputs.compile(elem).spec().map(|spec| spec.task_spec()))
         .collect();
+    assert!(
+        specs.len() * 10 >= WALLS * 9,
+        "most walls compile: {}",
+        specs.len()
+    );
     (step, specs)
 }
 
@@ -48,7 +53,8 @@ fn benches(c: &mut Criterion) {
         .write(&mut std::io::sink())
         .expect("a sink takes everything");
     println!(
-        "{WALLS} walls, {units} units: {:.1} MB written ({} B a unit), the model {:.1} MB",
+        "{} of {WALLS} walls laid, {units} units: {:.1} MB written ({} B a unit), the model {:.1} MB",
+        specs.len(),
         written as f64 / 1e6,
         (written as usize - step.bytes().len()) / units,
         step.bytes().len() as f64 / 1e6

@@ -1,4 +1,4 @@
-//! The rules the benchmarks compile: NF in running bond, and the same in Flemish bond.
+//! The rules the benchmarks compile: NF in running bond.
 
 use asmrep::asmrep::AsmRep;
 
@@ -14,18 +14,4 @@ pub fn rules() -> AsmRep {
             "lintel": {"courses": 1, "bearing": 100, "material": null}}"#,
     )
     .unwrap()
-}
-
-/// The rules in Flemish bond, as `std::bonds::flemish` writes them.
-pub fn flemish_rules() -> AsmRep {
-    let mut rules = rules();
-    rules.pattern.bond = asmrep::asmrep::Bond::Flemish;
-    rules.pattern.offset = 0.0;
-    rules.pattern.collar_joint = Some(10.0);
-    rules.pattern.courses = serde_json::from_str(
-        r#"[{"lay": "flemish", "shift": 0, "closer": "queen_closer"},
-            {"lay": "flemish", "shift": 0.75, "closer": "queen_closer"}]"#,
-    )
-    .unwrap();
-    rules
 }
