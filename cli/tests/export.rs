@@ -309,14 +309,7 @@ fn ifc_export_refuses_a_model_that_is_not_the_specs_and_writes_nothing() {
     let path = |p: &Path| p.to_str().unwrap().to_string();
     let model = root.join("tests/export/ifc_small_wall/model.ifc");
     let spec = scratch.join("spec.json");
-    asmc(&[
-        "compile",
-        &path(&root.join("tests/export/ifc_small_wall/rules.asm")),
-        "--ifc",
-        &path(&model),
-        "-o",
-        &path(&spec),
-    ]);
+    compile_against(&root.join("tests/export/ifc_small_wall/rules.asm"), &model, &spec);
     let out = scratch.join("laid.ifc");
     let export = |spec: &Path, model: &Path, extra: &[&str]| {
         let mut args = vec!["export".to_string(), path(spec), "--format".into(), "ifc".into()];
@@ -387,14 +380,11 @@ fn ifc_export_refuses_a_model_that_is_not_the_specs_and_writes_nothing() {
     // IFC2X3 has no IfcTask of IFC4's form: refused with --tasks, written without.
     let old = root.join("tests/fixtures/ifc/wall_opening_column_ifc2x3.ifc");
     let old_spec = scratch.join("old.json");
-    asmc(&[
-        "compile",
-        &path(&root.join("examples/c_running_opening_center.asm")),
-        "--ifc",
-        &path(&old),
-        "-o",
-        &path(&old_spec),
-    ]);
+    compile_against(
+        &root.join("examples/c_running_opening_center.asm"),
+        &old,
+        &old_spec,
+    );
     expect(
         export(&old_spec, &old, &["--tasks"]),
         1,
@@ -431,5 +421,68 @@ fn ifc_export_refuses_a_model_that_is_not_the_specs_and_writes_nothing() {
         .unwrap();
     assert_eq!(output.status.code(), Some(2));
     assert!(!unwritable.exists());
+    std::fs::remove_dir_all(&scratch).unwrap();
+}
+
+/// `asmc compile RULES --ifc MODEL -o SPEC`.
+fn compile_against(rules: &Path, model: &Path, spec: &Path) {
+    asmc(&[
+        "compile",
+        rules.to_str().unwrap(),
+        "--ifc",
+        model.to_str().unwrap(),
+        "-o",
+        spec.to_str().unwrap(),
+    ]);
+}
+
+#[test]
+fn ifc_export_of_several_walls_of_one_model_decomposes_each() {
+    let scratch = std::env::temp_dir().join(format!("asmrep-export-ifc-walls-{}", std::process::id()));
+    std::fs::create_dir_all(&scratch).unwrap();
+    let root = workspace();
+    let model = root.join("tests/fixtures/ifc/corner_walls.ifc");
+    let rules = root.join("examples/c_running_opening_center.asm");
+    let specs: Vec<PathBuf> = ["0CG6FCdV9CgQPIXO$36Cxe", "0v6XsjCQH8q8ZhLdS8ttmq"]
+        .iter()
+        .enumerate()
+        .map(|(i, wall)| {
+            let spec = scratch.join(format!("{i}.json"));
+            asmc(&[
+                "compile",
+                rules.to_str().unwrap(),
+                "--ifc",
+                model.to_str().unwrap(),
+                "--wall",
+                wall,
+                "-o",
+                spec.to_str().unwrap(),
+            ]);
+            spec
+        })
+        .collect();
+    let units: usize = specs
+        .iter()
+        .map(|p| {
+            serde_json::from_str::<TaskSpec>(&std::fs::read_to_string(p).unwrap())
+                .unwrap()
+                .units
+                .len()
+        })
+        .sum();
+    let mut args = vec!["export"];
+    args.extend(specs.iter().map(|p| p.to_str().unwrap()));
+    args.extend(["--format", "ifc", "--model", model.to_str().unwrap()]);
+    let laid = asmc(&args);
+    let input = std::fs::read_to_string(&model).unwrap();
+    let added = |what: &str| laid.matches(what).count() - input.matches(what).count();
+    assert_eq!(added("=IFCRELAGGREGATES("), 2, "one decomposition per wall");
+    assert_eq!(added("=IFCBUILDINGELEMENTPART("), units);
+    assert_eq!(
+        added("=IFCRELASSOCIATESMATERIAL("),
+        1,
+        "one relationship per material, for both walls"
+    );
+    assert_eq!(laid, asmc(&args), "the same bytes again");
     std::fs::remove_dir_all(&scratch).unwrap();
 }

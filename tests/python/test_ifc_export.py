@@ -152,3 +152,19 @@ def test_the_laying_order_as_tasks_and_an_ifc2x3_model(tmp_path):
     # export adds none.
     assert errors_of(model, express_rules=False) == errors_of(ifcopenshell.open(str(old)), express_rules=False)
     assert len(model.by_type("IfcBuildingElementPart")) == len(json.loads(old_spec.read_text())["units"])
+
+
+def test_several_walls_of_one_model(tmp_path):
+    corner = ROOT / "tests" / "fixtures" / "ifc" / "corner_walls.ifc"
+    asmc("compile", ROOT / "examples" / "c_running_opening_center.asm", "--ifc", corner, "--all", "--out-dir", tmp_path / "specs")
+    spec_paths = sorted((tmp_path / "specs").glob("*.json"))
+    assert len(spec_paths) == 5
+    out = tmp_path / "walls.ifc"
+    asmc("export", *spec_paths, "--format", "ifc", "--model", corner, "-o", out)
+    model = ifcopenshell.open(str(out))
+    assert errors_of(model, express_rules=False) == []
+    for path in spec_paths:
+        spec = json.loads(path.read_text())
+        wall = model.by_guid(spec["wall"]["id"])
+        parts = [p for rel in wall.IsDecomposedBy for p in rel.RelatedObjects]
+        assert sorted(p.Name for p in parts) == sorted(u["id"] for u in spec["units"])

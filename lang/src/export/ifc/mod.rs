@@ -637,22 +637,20 @@ impl IfcExport<'_> {
             w.reference(plan.context);
             w.string("Body");
             w.string("MappedRepresentation");
-            w.open();
-            w.reference(mapped);
-            w.close();
+            references(w, &[mapped]);
             w.end()?;
             let shape = w.begin("IFCPRODUCTDEFINITIONSHAPE");
             w.null();
             w.null();
-            w.open();
-            w.reference(representation);
-            w.close();
+            references(w, &[representation]);
             w.end()?;
-            let part = w.begin("IFCBUILDINGELEMENTPART");
-            w.string(&guid_text(&[wall_id, &unit.id]));
-            w.raw(plan.owner_history);
-            w.string(&unit.id);
-            w.null();
+            let part = root(
+                w,
+                "IFCBUILDINGELEMENTPART",
+                &[wall_id, &unit.id],
+                plan.owner_history,
+                Some(&unit.id),
+            );
             w.string(object_type(unit));
             w.reference(placement);
             w.reference(shape);
@@ -677,15 +675,15 @@ impl IfcExport<'_> {
                 previous_task = Some(self.task(w, plan, unit, index, part, previous_task)?);
             }
         }
-        w.begin("IFCRELAGGREGATES");
-        w.string(&guid_text(&[wall_id, "aggregates"]));
-        w.raw(plan.owner_history);
-        w.string("asmrep units");
-        w.null();
+        root(
+            w,
+            "IFCRELAGGREGATES",
+            &[wall_id, "aggregates"],
+            plan.owner_history,
+            Some("asmrep units"),
+        );
         w.reference(plan.wall);
-        w.open();
-        parts.iter().for_each(|&p| w.reference(p));
-        w.close();
+        references(w, &parts);
         w.end()
     }
 
@@ -733,9 +731,7 @@ impl IfcExport<'_> {
         w.reference(context);
         w.string("Body");
         w.string("SweptSolid");
-        w.open();
-        w.reference(solid);
-        w.close();
+        references(w, &[solid]);
         w.end()?;
         let map = w.begin("IFCREPRESENTATIONMAP");
         w.reference(shared.identity);
@@ -785,23 +781,23 @@ impl IfcExport<'_> {
             )?);
         }
         props.push(single(w, "SequenceIndex", "IFCINTEGER", Prop::Int(index as i64))?);
-        let pset = w.begin("IFCPROPERTYSET");
-        w.string(&guid_text(&[wall_id, &unit.id, "pset"]));
-        w.raw(plan.owner_history);
-        w.string(PSET_NAME);
-        w.null();
-        w.open();
-        props.iter().for_each(|&p| w.reference(p));
-        w.close();
+        let pset = root(
+            w,
+            "IFCPROPERTYSET",
+            &[wall_id, &unit.id, "pset"],
+            plan.owner_history,
+            Some(PSET_NAME),
+        );
+        references(w, &props);
         w.end()?;
-        w.begin("IFCRELDEFINESBYPROPERTIES");
-        w.string(&guid_text(&[wall_id, &unit.id, "defines"]));
-        w.raw(plan.owner_history);
-        w.null();
-        w.null();
-        w.open();
-        w.reference(part);
-        w.close();
+        root(
+            w,
+            "IFCRELDEFINESBYPROPERTIES",
+            &[wall_id, &unit.id, "defines"],
+            plan.owner_history,
+            None,
+        );
+        references(w, &[part]);
         w.reference(pset);
         w.end()
     }
@@ -817,11 +813,13 @@ impl IfcExport<'_> {
         previous: Option<u32>,
     ) -> io::Result<u32> {
         let wall_id = plan.spec.source.wall_id.as_str();
-        let task = w.begin("IFCTASK");
-        w.string(&guid_text(&[wall_id, &unit.id, "task"]));
-        w.raw(plan.owner_history);
-        w.string(&format!("Lay {}", unit.id));
-        w.null();
+        let task = root(
+            w,
+            "IFCTASK",
+            &[wall_id, &unit.id, "task"],
+            plan.owner_history,
+            Some(&format!("Lay {}", unit.id)),
+        );
         w.null();
         w.string(&index.to_string());
         w.null();
@@ -832,24 +830,26 @@ impl IfcExport<'_> {
         w.null();
         w.enumeration("CONSTRUCTION");
         w.end()?;
-        w.begin("IFCRELASSIGNSTOPROCESS");
-        w.string(&guid_text(&[wall_id, &unit.id, "assigns"]));
-        w.raw(plan.owner_history);
-        w.null();
-        w.null();
-        w.open();
-        w.reference(part);
-        w.close();
+        root(
+            w,
+            "IFCRELASSIGNSTOPROCESS",
+            &[wall_id, &unit.id, "assigns"],
+            plan.owner_history,
+            None,
+        );
+        references(w, &[part]);
         w.null();
         w.reference(task);
         w.null();
         w.end()?;
         if let Some(previous) = previous {
-            w.begin("IFCRELSEQUENCE");
-            w.string(&guid_text(&[wall_id, &unit.id, "sequence"]));
-            w.raw(plan.owner_history);
-            w.null();
-            w.null();
+            root(
+                w,
+                "IFCRELSEQUENCE",
+                &[wall_id, &unit.id, "sequence"],
+                plan.owner_history,
+                None,
+            );
             w.reference(previous);
             w.reference(task);
             w.null();
@@ -879,14 +879,14 @@ impl IfcExport<'_> {
                 w.null();
             }
             w.end()?;
-            w.begin("IFCRELASSOCIATESMATERIAL");
-            w.string(&guid_text(&[&walls, "material", name]));
-            w.raw(first.owner_history);
-            w.null();
-            w.null();
-            w.open();
-            parts.iter().for_each(|&p| w.reference(p));
-            w.close();
+            root(
+                w,
+                "IFCRELASSOCIATESMATERIAL",
+                &[&walls, "material", name],
+                first.owner_history,
+                None,
+            );
+            references(w, parts);
             w.reference(material);
             w.end()?;
         }
@@ -894,8 +894,25 @@ impl IfcExport<'_> {
     }
 }
 
-fn guid_text(parts: &[&str]) -> String {
-    String::from_utf8_lossy(&guid::global_id(parts)).into_owned()
+/// Opens an IfcRoot instance with its first four attributes: the GlobalId named by `guid`,
+/// the OwnerHistory as written in the input, the Name and no Description; returns its id.
+fn root(w: &mut StepWriter<'_>, ty: &str, guid: &[&str], owner: &[u8], name: Option<&str>) -> u32 {
+    let id = w.begin(ty);
+    w.string(&String::from_utf8_lossy(&guid::global_id(guid)));
+    w.raw(owner);
+    match name {
+        Some(name) => w.string(name),
+        None => w.null(),
+    }
+    w.null();
+    id
+}
+
+/// A list of references.
+fn references(w: &mut StepWriter<'_>, ids: &[u32]) {
+    w.open();
+    ids.iter().for_each(|&id| w.reference(id));
+    w.close();
 }
 
 /// An IfcDirection, shared by every instance that points the same way.
