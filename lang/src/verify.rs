@@ -64,6 +64,10 @@ pub struct Report {
     per_code: BTreeMap<Code, usize>,
     /// How far, mm, a built unit may be off (see [`verify_built`]).
     built_tolerance: f64,
+    /// How far, mm, the courses may reach over the wall's top: in a spec with built units, the
+    /// gauge rod's tolerance, within which re-planning leaves what the bed joints cannot take
+    /// back.
+    over_top: f64,
 }
 
 impl Report {
@@ -194,8 +198,14 @@ pub fn verify_built(spec: &TaskSpec, built_tolerance: f64) -> Report {
 }
 
 fn verify_with(spec: &TaskSpec, rules: &MasonryRules, built_tolerance: f64) -> Report {
+    let any_built = spec.units.iter().any(|u| u.status.is_some());
     let mut report = Report {
         built_tolerance: built_tolerance.max(0.0),
+        over_top: if any_built {
+            spec.asmrep.layout.gauge.tolerance.max(0.0)
+        } else {
+            0.0
+        },
         ..Report::default()
     };
     header(spec, &mut report);
@@ -306,7 +316,9 @@ fn units(spec: &TaskSpec, masonry_rules: &MasonryRules, bands: &[Band], r: &mut 
     r.summary.wall_area = spec.wall.length * spec.wall.height;
     for u in &spec.units {
         let b = local_box(u);
-        if !inside_wall(spec, u, &b, r) {
+        // A course with built units is where it was measured, its planned units with it.
+        let slack = bands.get(u.course as usize).map_or(0.0, |band| band.slack);
+        if !inside_wall(spec, u, &b, slack.max(r.slack([u])), r) {
             continue;
         }
         outside_openings(spec, u, &b, r);
@@ -323,17 +335,19 @@ fn units(spec: &TaskSpec, masonry_rules: &MasonryRules, bands: &[Band], r: &mut 
     }
 }
 
-/// Whether the unit's box is not empty (the other checks need one); it may still stick out.
-fn inside_wall(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) -> bool {
+/// Whether the unit's box is not empty (the other checks need one); it may still stick out, by
+/// no more than `slack` for a unit as built or in a built course.
+fn inside_wall(spec: &TaskSpec, u: &SpecUnit, b: &Bx, slack: f64, r: &mut Report) -> bool {
     let w = &spec.wall;
     let (length, height, thickness) = (mm(w.length), mm(w.height), mm(w.thickness));
     let id = &u.id;
-    if b.x[0] < -TOL
-        || b.x[1] > length + TOL
-        || b.z[0] < -TOL
-        || b.z[1] > height + TOL
-        || b.y[0] < -TOL
-        || b.y[1] > thickness + TOL
+    let tol = TOL + slack;
+    if b.x[0] < -tol
+        || b.x[1] > length + tol
+        || b.z[0] < -tol
+        || b.z[1] > height + tol + r.over_top
+        || b.y[0] < -tol
+        || b.y[1] > thickness + tol
     {
         r.fail(Code::E0604, format_args!("unit {id} sticks out of the wall"));
     }
@@ -352,7 +366,8 @@ fn outside_openings(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
             y: [0.0, thickness],
             z: [mm(o.z_min), mm(o.z_max)],
         };
-        if overlap(b.x, ob.x) > TOL && overlap(b.z, ob.z) > cut_overlap(spec) + TOL {
+        let tol = TOL + r.slack([u]);
+        if overlap(b.x, ob.x) > tol && overlap(b.z, ob.z) > cut_overlap(spec) + tol {
             r.fail(
                 Code::E0605,
                 format_args!("unit {} lies in opening {}", u.id, o.id),
@@ -425,13 +440,14 @@ fn pose(spec: &TaskSpec, u: &SpecUnit, b: &Bx, r: &mut Report) {
 
 /// Whether the unit runs from one stopped end to the next (a wall end, a jamb of an opening
 /// beside it, or the layout line in linear mode) and the rules fill such piers: a pier too
-/// narrow for a cut of `min_cut`, which the edge policy fills whole.
-fn filled_pier(spec: &TaskSpec, rules: &MasonryRules, u: &SpecUnit) -> bool {
+/// narrow for a cut of `min_cut`, which the edge policy fills whole. A built unit's ends may be
+/// `slack` off the stopped ends.
+fn filled_pier(spec: &TaskSpec, rules: &MasonryRules, u: &SpecUnit, slack: f64) -> bool {
     if spec.asmrep.layout.edge.narrow_pier != crate::asmrep::NarrowPier::Fill {
         return false;
     }
     let b = local_box(u);
-    let stopped = |x: f64| masonry::is_stopped_end(spec, rules, u.course, b.z, x);
+    let stopped = |x: f64| masonry::near_stopped_end(spec, rules, (u.course, b.z), x, TOL + slack);
     stopped(b.x[0]) && stopped(b.x[1])
 }
 
@@ -526,7 +542,7 @@ fn against_the_unit_size(
             Code::E0607,
             format_args!("unit {id} is called whole but is {} long", in_message(along)),
         ),
-        SpecKind::Cut if along < least - TOL && !filled_pier(spec, masonry_rules, u) => {
+        SpecKind::Cut if along < least - TOL && !filled_pier(spec, masonry_rules, u, r.slack([u])) => {
             let rule = if closer_short {
                 format!(
                     "the lesser of min_cut {} and a queen closer {}",
@@ -588,7 +604,7 @@ fn bands(spec: &TaskSpec, r: &mut Report) -> Vec<Band> {
             Some("does not start on the base".into())
         } else if band.z[0] < floor - TOL - slack {
             Some("overlaps the course below".into())
-        } else if band.z[1] > height + TOL {
+        } else if band.z[1] > height + TOL + r.over_top {
             Some("sticks out of the wall's top".into())
         } else if band.kind == SpecCourseKind::Regular && (band.height() - unit).abs() > TOL + slack {
             Some(format!(
@@ -817,6 +833,13 @@ fn overlaps(spec: &TaskSpec, course: &CourseUnits, r: &mut Report) {
     }
 }
 
+/// A head joint: its centre along the wall, and how many of the two units beside it are built.
+#[derive(Debug, Clone, Copy)]
+struct HeadJoint {
+    x: f64,
+    built: u8,
+}
+
 /// What lies along a course.
 #[derive(Clone, Copy, PartialEq)]
 enum Piece {
@@ -830,14 +853,14 @@ type Stretch = (f64, f64, Piece);
 
 /// Along each row of each course, [0, L] must be exactly units, head joints (between two units,
 /// inside J_range), openings (where they meet the course) and the declared gaps (which hold for
-/// the whole course). Returns the centres of the head joints of each row, by x.
+/// the whole course). Returns the head joints of each row, by x.
 fn partition(
     spec: &TaskSpec,
     rules: &MasonryRules,
     course: &CourseUnits,
     gaps: &[&SpecGap],
     r: &mut Report,
-) -> Vec<Vec<f64>> {
+) -> Vec<Vec<HeadJoint>> {
     let mut gap_pieces = Vec::with_capacity(gaps.len());
     for (g, gap) in gaps.iter().enumerate() {
         gap_kind_allows(spec, rules, course, gap, r);
@@ -937,25 +960,27 @@ fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
 
 /// Whether the space between two pieces of a course is mortar between a unit and a stopped
 /// end (an opening's jamb or the wall's end, taken as openings, or the edge of a declared gap
-/// such as the layout line in linear mode): positive and no wider than J_range's max.
-fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64) -> bool {
+/// such as the layout line in linear mode): positive and no wider than J_range's max. A built
+/// unit may be `slack` off either way: into the end, or further from it.
+fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64, slack: f64) -> bool {
     let unit_and_end = matches!(
         (left, right),
         (Piece::Unit(_), Piece::Opening | Piece::Gap(_)) | (Piece::Opening | Piece::Gap(_), Piece::Unit(_))
     );
-    unit_and_end && space > TOL && space <= joint_max + TOL
+    let least = if slack > 0.0 { -slack - TOL } else { TOL };
+    unit_and_end && space > least && space <= joint_max + slack + TOL
 }
 
 /// Walks a row of the course from 0 to L: between two units a head joint in range, elsewhere
 /// nothing left empty or covered twice, and all of it adding up to the wall's length. Returns
-/// the centres of the head joints.
+/// the head joints.
 fn walk_course(
     spec: &TaskSpec,
     course: &CourseUnits,
     row: &Row,
     merged: &[Stretch],
     r: &mut Report,
-) -> Vec<f64> {
+) -> Vec<HeadJoint> {
     let rules = &spec.asmrep;
     let range = rules.layout.edge.joint_range;
     let length = mm(spec.wall.length);
@@ -964,6 +989,16 @@ fn walk_course(
     // The wall's start is a stopped end, like a jamb.
     let mut cursor = (0.0, Some(Piece::Opening));
     let mut covered = 0.0;
+    // What a unit piece may be off: the built tolerance for a built unit.
+    let built = r.built_tolerance;
+    let slack = |pieces: [Option<Piece>; 2]| {
+        let is_built = |p| matches!(p, Some(Piece::Unit(i)) if spec.units[i].status.is_some());
+        if pieces.into_iter().any(is_built) {
+            built
+        } else {
+            0.0
+        }
+    };
     for &(x0, x1, piece) in merged {
         let space = x0 - cursor.0;
         match (cursor.1, piece) {
@@ -982,15 +1017,21 @@ fn walk_course(
                         ),
                     );
                 }
+                // Built units may overlap: the overlap is counted once along the row, and
+                // taken off the face's joints, which their areas count twice.
                 r.summary.joint_area += space * face_height / 1e6;
-                covered += space;
-                joints.push((cursor.0 + x0) / 2.0);
+                covered += space.max(0.0);
+                let built = [a, b].iter().filter(|&&i| spec.units[i].status.is_some()).count();
+                joints.push(HeadJoint {
+                    x: (cursor.0 + x0) / 2.0,
+                    built: built as u8,
+                });
             }
             // A unit a little shorter than its pier: the rest is mortar at the stopped end,
-            // no wider than a head joint may be.
-            (Some(a), b) if is_end_joint(a, b, space, range.max) => {
+            // no wider than a head joint may be (a built one may reach into the end, so too).
+            (Some(a), b) if is_end_joint(a, b, space, range.max, slack([Some(a), Some(b)])) => {
                 r.summary.joint_area += space * face_height / 1e6;
-                covered += space;
+                covered += space.max(0.0);
             }
             _ if space > TOL => r.fail(
                 Code::E0613,
@@ -1012,9 +1053,15 @@ fn walk_course(
         }
         cursor = (cursor.0.max(x1), Some(piece));
     }
-    let end_joint = cursor
-        .1
-        .is_some_and(|last| is_end_joint(last, Piece::Opening, length - cursor.0, range.max));
+    let end_joint = cursor.1.is_some_and(|last| {
+        is_end_joint(
+            last,
+            Piece::Opening,
+            length - cursor.0,
+            range.max,
+            slack([Some(last), None]),
+        )
+    });
     if end_joint {
         r.summary.joint_area += (length - cursor.0) * face_height / 1e6;
         covered += length - cursor.0;
@@ -1063,14 +1110,17 @@ fn cut_overlap(spec: &TaskSpec) -> f64 {
     spec.asmrep.layout.gauge.tolerance
 }
 
-/// Whether opening `o` cuts `course`. Near the threshold, where rounding cannot tell, the
+/// Whether opening `o` cuts `course` (by more than the gauge tolerance). Near the threshold, where rounding cannot tell, the
 /// course's units decide: it is cut if none of them lies across the opening.
 fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: &CourseUnits) -> bool {
-    let (z_overlap, threshold) = (
+    // A course with built units is where it was measured: up to its slack higher into an
+    // opening is unclear too, and its units may reach its slack into the opening.
+    let (z_overlap, threshold, slack) = (
         overlap([mm(o.z_min), mm(o.z_max)], course.band.z),
         cut_overlap(spec),
+        course.band.slack,
     );
-    if z_overlap > threshold + TOL {
+    if z_overlap > threshold + TOL + slack {
         true
     } else if z_overlap < threshold - TOL {
         false
@@ -1078,7 +1128,7 @@ fn cuts_course(spec: &TaskSpec, o: &crate::spec::SpecOpening, course: &CourseUni
         !course
             .members
             .iter()
-            .any(|&i| overlap(local_box(&spec.units[i]).x, [mm(o.x_min), mm(o.x_max)]) > TOL)
+            .any(|&i| overlap(local_box(&spec.units[i]).x, [mm(o.x_min), mm(o.x_max)]) > TOL + slack)
     }
 }
 

@@ -1,7 +1,9 @@
 //! Property tests: for random walls, openings and rules, every compiled spec passes the
 //! independent verifier and compiling twice gives the same bytes, and the gauge rod meets the
-//! course lines it does not report; and the verifier rejects specs that are corrupted on
-//! purpose.
+//! course lines it does not report; the verifier rejects specs that are corrupted on purpose;
+//! and a wall built in part, a little off, is re-planned to a spec that verifies.
+
+mod support;
 
 use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Closer, Course, CourseLay, Mode, RuleSpans};
 use asmrep::asmrep::{Levelling, Sequence, Strategy as Laying, Top};
@@ -11,7 +13,7 @@ use asmrep::compile::{compile, CourseKind};
 use asmrep::elem::{ElemRep, Opening, Reference, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::spec::{SpecKind, TaskSpec};
-use asmrep::verify::verify;
+use asmrep::verify::{verify, verify_built, DEFAULT_BUILT_TOLERANCE_MM};
 use asmrep::{Code, SourceFile};
 use proptest::prelude::*;
 
@@ -698,6 +700,102 @@ proptest! {
         let bytes = spec_of(&rules, &elem);
         prop_assert!(bytes.is_ok(), "not laid: {:?}", bytes.err());
         let report = verify(&parse(&bytes.expect("laid")));
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+    }
+}
+
+/// How a built unit came out: as planned, or off by up to 1 mm along the wall or in height.
+fn deviation() -> impl Strategy<Value = Option<(f64, f64)>> {
+    prop_oneof![
+        Just(None),
+        (-1.0..=1.0f64).prop_map(|d| Some((d, 0.0))),
+        (-1.0..=1.0f64).prop_map(|d| Some((0.0, d))),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
+
+    /// A prefix of the sequence built (closed downwards: the sequence lays no unit before what
+    /// carries it), each unit as planned or up to 1 mm off: re-planning has no errors and its
+    /// spec verifies with the default built tolerance; with nothing built it is the input.
+    #[test]
+    fn a_wall_built_in_part_a_little_off_is_replanned_to_a_spec_that_verifies(
+        mut rules in rules_strategy(),
+        mut elem in elem_strategy(),
+        sequence in prop_oneof![Just(Sequence::default()), sequence_strategy()],
+        built in 0.0..1.0f64,
+        deviations in proptest::collection::vec(deviation(), 1..64),
+    ) {
+        // Joints with room to take a millimetre back either way (with none, a millimetre off
+        // cannot be absorbed: E0806, E0807).
+        let p = &mut rules.pattern;
+        (p.head_joint, p.bed_joint) = (p.head_joint.max(4.0), p.bed_joint.max(4.0));
+        let room = |range: &mut asmrep::asmrep::LengthRange, joint: f64| {
+            (range.min, range.max) = (range.min.min(joint - 2.0), range.max.max(joint + 2.0));
+        };
+        room(&mut rules.layout.edge.joint_range, rules.pattern.head_joint);
+        room(&mut rules.layout.gauge.bed_joint_range, rules.pattern.bed_joint);
+        fit(&mut rules, &mut elem);
+        rules.sequence = sequence;
+        // The spec keeps the wall to the micrometre, and re-planning compiles that wall again:
+        // a model not given so may lay otherwise (E0802).
+        let micrometre = |v: &mut f64| *v = (*v * 1000.0).round() / 1000.0;
+        let w = &mut elem.wall;
+        for v in w.origin.iter_mut().chain([&mut w.length, &mut w.height, &mut w.thickness]) {
+            micrometre(v);
+        }
+        micrometre(&mut rules.layout.shift);
+        for o in &mut elem.openings {
+            // To 2 µm along the wall: the centre, the layout line, is kept to the micrometre
+            // even where the spec keeps the opening clipped to the wall.
+            for v in [&mut o.x_min, &mut o.x_max] {
+                *v = (*v * 500.0).round() / 500.0;
+            }
+            for v in [&mut o.z_min, &mut o.z_max] {
+                micrometre(v);
+            }
+        }
+        if let Some(face) = &mut elem.reference {
+            micrometre(&mut face.face_x);
+        }
+        // Aligned on an opening the wall clips, the wall is laid again from the layout line the
+        // spec keeps to the micrometre, which may lay it a little otherwise (E0802, the README).
+        let first = elem.openings.iter().min_by(|a, b| a.x_min.total_cmp(&b.x_min));
+        let clipped = first.is_some_and(|o| o.x_min < 0.0 || o.x_max > elem.wall.length);
+        prop_assume!(rules.layout.align != Align::OpeningCenter || !clipped);
+        prop_assume!(!compile(&rules, &RuleSpans::default(), &elem).has_errors());
+        let bytes = spec_of(&rules, &elem).expect("no errors, so a spec");
+        let text = std::str::from_utf8(&bytes).expect("the spec is UTF-8");
+        let spec = parse(&bytes);
+        let replanned = |as_built: &str| {
+            let as_built = asmrep::replan::asbuilt::parse(as_built).expect("an as-built file");
+            asmrep::replan::replan(text, &spec, &as_built)
+        };
+        let nothing = replanned(&support::asbuilt::as_built(&spec, &[], &[]));
+        prop_assert!(nothing.diagnostics.is_empty(), "{:#?}", nothing.diagnostics);
+        prop_assert!(nothing.spec.as_deref() == Some(&bytes[..]), "nothing built, yet another spec");
+        let count = (built * spec.sequence.len() as f64) as usize;
+        let units: std::collections::HashMap<&str, &asmrep::spec::SpecUnit> =
+            spec.units.iter().map(|u| (u.id.as_str(), u)).collect();
+        // A sliver filling a pier narrower than 10 mm is laid as planned: a millimetre off, it
+        // would leave its pier.
+        let sliver = |id: &str| (units[id].local.x_max - units[id].local.x_min) < 0.01;
+        let laid: Vec<(&str, Option<(f64, f64)>)> = spec.sequence[..count]
+            .iter()
+            .zip(deviations.iter().cycle())
+            .map(|(id, &d)| (id.as_str(), d.filter(|_| !sliver(id))))
+            .collect();
+        let out = replanned(&support::asbuilt::as_built(&spec, &laid, &[]));
+        // Joints the plan has at the end of their range already take nothing back: then a
+        // millimetre may be too much at a line (E0806) or between fixed pieces (E0807), and
+        // nothing else may go wrong.
+        let errors: Vec<_> = out.diagnostics.iter().filter(|d| d.is_error()).collect();
+        let cannot = errors.iter().all(|d| matches!(d.code, Code::E0806 | Code::E0807));
+        prop_assert!(cannot, "{:#?}", &errors[..errors.len().min(5)]);
+        let Some(bytes) = out.spec else { return Ok(()) };
+        let new = parse(&bytes);
+        let report = verify_built(&new, DEFAULT_BUILT_TOLERANCE_MM);
         prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
     }
 }

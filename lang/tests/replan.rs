@@ -13,6 +13,7 @@ use asmrep::spec::{TaskSpec, UnitStatus};
 use asmrep::{Code, SourceFile};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use support::asbuilt::as_built;
 use support::spec_bytes;
 
 fn workspace() -> PathBuf {
@@ -86,36 +87,6 @@ fn nothing_measured_gives_every_shipped_example_back_byte_for_byte() {
 /// course, 7 courses.
 fn small_wall() -> Vec<u8> {
     compiled(&workspace().join("tests/compile/mason_wall_999_mm"))
-}
-
-/// An as-built file laying `units` of `spec`: each as planned, or moved by (along, up) mm.
-pub fn as_built(spec: &TaskSpec, units: &[(&str, Option<(f64, f64)>)], courses: &[(u32, f64)]) -> String {
-    let x = spec.wall.x_axis;
-    let listed: Vec<serde_json::Value> = units
-        .iter()
-        .map(|&(id, moved)| {
-            let u = spec.units.iter().find(|u| u.id == id).unwrap();
-            match moved {
-                None => serde_json::json!({ "id": id }),
-                Some((along, up)) => {
-                    let p: Vec<f64> = (0..3)
-                        .map(|k| {
-                            u.position[k] + along / 1000.0 * x[k] + if k == 2 { up / 1000.0 } else { 0.0 }
-                        })
-                        .collect();
-                    serde_json::json!({ "id": id, "position": p, "orientation": u.orientation })
-                }
-            }
-        })
-        .collect();
-    let tops: Vec<serde_json::Value> = courses
-        .iter()
-        .map(|&(c, up)| {
-            let top = spec.wall.origin[2] + spec.courses[c as usize].z_max + up / 1000.0;
-            serde_json::json!({ "course": c, "top": top })
-        })
-        .collect();
-    serde_json::json!({ "format": "asmrep.asbuilt/1", "units": listed, "courses": tops }).to_string()
 }
 
 fn unit<'s>(spec: &'s TaskSpec, id: &str) -> &'s asmrep::spec::SpecUnit {

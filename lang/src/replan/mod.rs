@@ -6,7 +6,8 @@
 //! 1. **Rebuild.** The spec carries its rules (`asmrep`) and its wall (frame, size, openings,
 //!    reference face): they are compiled again ([`crate::compile::compile`] is deterministic),
 //!    and the layout written back with the spec's own `source` and `diagnostics` must be the
-//!    spec's bytes. A spec that was edited, corrupted or re-planned already is refused (E0802):
+//!    spec's bytes, or its numbers within a micrometre (the spec keeps the wall to the
+//!    micrometre, a model need not). A spec that was edited, corrupted or re-planned already is refused (E0802):
 //!    re-planning always starts from the compiled spec, and the as-built file holds every
 //!    measurement so far. A rule naming its opening by the IFC name (which the spec does not
 //!    keep) is given the opening whose centre line is the spec's layout line.
@@ -84,6 +85,9 @@ pub fn replan(spec_text: &str, spec: &TaskSpec, as_built: &AsBuilt) -> Replanned
     let spec_out = rebuild(spec_text, spec, &mut diagnostics).and_then(|mut layout| {
         let rules = &spec.asmrep;
         let (laid, tops) = read_measurements(&layout, as_built, &mut diagnostics)?;
+        if laid.iter().all(Option::is_none) && tops.iter().all(Option::is_none) {
+            return Some(spec_text.as_bytes().to_vec());
+        }
         let plan = layout.units.clone();
         let raised = gauge(&mut layout, rules, &laid, &tops, &mut diagnostics);
         let mut moved = Moved::default();
@@ -145,19 +149,64 @@ fn rebuild(spec_text: &str, spec: &TaskSpec, diagnostics: &mut Vec<Diagnostic>) 
     };
     let again = written(spec, &layout, &spec.diagnostics);
     if again != spec_text.as_bytes() {
-        let again = String::from_utf8_lossy(&again);
-        let why = match spec_text.lines().zip(again.lines()).position(|(a, b)| a != b) {
-            Some(n) => {
-                let line = spec_text.lines().nth(n).unwrap_or_default();
-                let excerpt: String = line.trim().chars().take(60).collect();
-                format!("line {} differs (`{excerpt}`)", n + 1)
+        let (ours, theirs) = (
+            serde_json::from_slice::<serde_json::Value>(&again),
+            serde_json::from_str::<serde_json::Value>(spec_text),
+        );
+        // The travel sums a distance over every unit: so may its differences.
+        let travel = REBUILT_TOLERANCE * layout.units.len() as f64;
+        let tolerance = |at: &str| {
+            if at == "$.laying.travel" {
+                travel
+            } else {
+                REBUILT_TOLERANCE
             }
-            None => "its length differs".into(),
         };
-        diagnostics.push(refuse(why));
-        return None;
+        let differs = match (ours, theirs) {
+            (Ok(ours), Ok(theirs)) => difference(&theirs, &ours, "$", &tolerance),
+            _ => Some("$".into()),
+        };
+        if let Some(at) = differs {
+            diagnostics.push(refuse(format!("`{at}` differs")));
+            return None;
+        }
     }
     Some(layout)
+}
+
+/// How far, metres, a number of the compiled spec may be from the spec's own: the spec keeps the
+/// wall to the micrometre, so a model that was not (an IFC wall 2999.9999997 mm long) may lay
+/// a record a micrometre apart when compiled again.
+const REBUILT_TOLERANCE: f64 = 2e-6;
+
+/// The JSON path of the first place where `ours` is not `theirs`, numbers within the
+/// `tolerance` of their path; `None` when nowhere.
+fn difference(
+    theirs: &serde_json::Value,
+    ours: &serde_json::Value,
+    at: &str,
+    tolerance: &dyn Fn(&str) -> f64,
+) -> Option<String> {
+    use serde_json::Value;
+    match (theirs, ours) {
+        (Value::Number(a), Value::Number(b)) => {
+            let near = match (a.as_f64(), b.as_f64()) {
+                (Some(a), Some(b)) => (a - b).abs() <= tolerance(at),
+                _ => a == b,
+            };
+            (!near).then(|| at.to_string())
+        }
+        (Value::Array(a), Value::Array(b)) if a.len() == b.len() => a
+            .iter()
+            .zip(b)
+            .enumerate()
+            .find_map(|(i, (a, b))| difference(a, b, &format!("{at}[{i}]"), tolerance)),
+        (Value::Object(a), Value::Object(b)) if a.keys().eq(b.keys()) => a
+            .iter()
+            .zip(b.values())
+            .find_map(|((key, a), b)| difference(a, b, &format!("{at}.{key}"), tolerance)),
+        _ => (theirs != ours).then(|| at.to_string()),
+    }
 }
 
 /// The ElemRep the spec's wall describes (mm: the spec's metres to the micrometre, so that round
@@ -179,12 +228,42 @@ fn elem_of(spec: &TaskSpec) -> ElemRep {
         })
         .collect();
     let layout = &spec.asmrep.layout;
-    if let (Align::OpeningCenter, Some(wanted)) = (layout.align, &layout.opening) {
-        if !openings.iter().any(|o| &o.id == wanted) {
-            let line = mm(w.layout_line_x) - layout.shift;
-            let off = |o: &Opening| ((o.x_min + o.x_max) / 2.0 - line).abs();
-            if let Some(o) = openings.iter_mut().min_by(|a, b| off(a).total_cmp(&off(b))) {
-                o.name = Some(wanted.clone());
+    if layout.align == Align::OpeningCenter {
+        let line = mm(w.layout_line_x) - layout.shift;
+        let on_line = |o: &Opening| ((o.x_min + o.x_max) / 2.0 - line).abs() <= 1e-3;
+        // The opening the compiler chooses: by id, by name (which the spec does not keep: the
+        // one on the line), or the first along the wall.
+        let chosen = match &layout.opening {
+            Some(wanted) => openings
+                .iter()
+                .position(|o| &o.id == wanted)
+                .or_else(|| openings.iter().position(on_line)),
+            None => (0..openings.len()).min_by(|&a, &b| {
+                let (oa, ob) = (&openings[a], &openings[b]);
+                oa.x_min.total_cmp(&ob.x_min).then_with(|| oa.id.cmp(&ob.id))
+            }),
+        };
+        match chosen {
+            Some(k) if on_line(&openings[k]) => openings[k].name = layout.opening.clone(),
+            // The spec keeps the openings clipped to the wall, and not those outside it: an
+            // opening over the wall's top (ignored by the layout, W0518) centred on the line,
+            // first along the wall and first listed, is chosen instead.
+            _ => {
+                let first = openings.iter().map(|o| o.x_min).fold(line, f64::min);
+                let half = line - first + 1.0;
+                let above = mm(w.height) + 1.0;
+                openings.insert(
+                    0,
+                    Opening {
+                        id: layout.opening.clone().unwrap_or_else(|| "layout-line".into()),
+                        name: layout.opening.clone(),
+                        filling: None,
+                        x_min: line - half,
+                        x_max: line + half,
+                        z_min: above,
+                        z_max: above + 1.0,
+                    },
+                );
             }
         }
     }
@@ -477,17 +556,23 @@ fn gauge(
             }
         };
         residual = top - z1;
-        let carries = carried_line(layout, rules, c);
-        if let Some(line) = carries.filter(|_| residual.abs() > tolerance + EPS && !reported) {
+        // A course with built units is where it was measured: only planned lines are re-planned.
+        let planned = !units.clone().any(|u| laid[u].is_some());
+        let worse = carried_lines(layout, rules, c)
+            .into_iter()
+            .find(|line| line.outside(line.planned + residual) > line.outside(line.planned) + EPS);
+        if let Some(line) = worse.filter(|_| planned && !reported) {
             reported = true;
             diagnostics.push(
                 Diagnostic::error(
                     Code::E0806,
                     None,
                     format!(
-                        "course {c} is {} {} against the gauge rod at {line}, more than the tolerance {}: the bed joints below it, inside {} .. {}, cannot bring it back",
+                        "course {c} is {} {} against the gauge rod at {}, which it then meets {} off, more than the rules allow there (the tolerance {}): the bed joints below it, inside {} .. {}, cannot bring it back",
                         in_message(residual.abs()),
                         if residual > 0.0 { "high" } else { "low" },
+                        line.what,
+                        in_message((line.planned + residual).abs()),
                         in_message(tolerance),
                         in_message(range.min),
                         in_message(range.max),
@@ -513,24 +598,81 @@ fn gauge(
     raised
 }
 
-/// What course `c`'s lines carry, if anything: a head at its bottom, a lintel starting in it, a
-/// sill at its top, the wall's closed top.
-fn carried_line(layout: &WallLayout, rules: &AsmRep, c: usize) -> Option<String> {
+/// A course line that carries something, as far as the verifier allows it from what it
+/// carries.
+struct Carried {
+    what: String,
+    /// The line's planned height over what it carries (mm; negative below it).
+    planned: f64,
+    /// How far below and above what it carries the line may be.
+    below: f64,
+    above: f64,
+}
+
+impl Carried {
+    /// How far a line `off` over what it carries is outside the allowed range.
+    fn outside(&self, off: f64) -> f64 {
+        (off - self.above).max(-self.below - off).max(0.0)
+    }
+}
+
+/// What course `c`'s lines carry: a head at its bottom, a lintel starting in it, a sill at its
+/// top, the wall's closed top. The course must not lie in an opening by more than the gauge
+/// tolerance, nor leave more than a bed joint and the tolerance under a sill, over a head or at
+/// the top.
+fn carried_lines(layout: &WallLayout, rules: &AsmRep, c: usize) -> Vec<Carried> {
     let course = &layout.courses[c];
-    let tolerance = rules.layout.gauge.tolerance;
+    let gauge = &rules.layout.gauge;
+    let (tolerance, widest) = (gauge.tolerance, gauge.bed_joint_range.max + gauge.tolerance);
     let near = |a: f64, b: f64| (a - b).abs() <= tolerance + EPS;
-    if let Some(o) = layout.openings.iter().find(|o| near(o.z_max, course.z_min)) {
-        return Some(format!("its bottom, the head of opening {}", o.id));
-    }
+    let mut lines: Vec<Carried> = layout
+        .openings
+        .iter()
+        .filter(|o| near(o.z_max, course.z_min))
+        .map(|o| Carried {
+            what: format!("its bottom, the head of opening {}", o.id),
+            planned: course.z_min - o.z_max,
+            below: tolerance,
+            above: widest,
+        })
+        .collect();
     let units = &layout.units[course.units.start as usize..course.units.end as usize];
-    if units.iter().any(|u| u.kind == UnitKind::Lintel) {
-        return Some("its bottom, where a lintel bears".into());
+    for u in units.iter().filter(|u| u.kind == UnitKind::Lintel) {
+        for &o in &layout.lintel_openings[u.openings.start as usize..u.openings.end as usize] {
+            let o = &layout.openings[o as usize];
+            lines.push(Carried {
+                what: format!(
+                    "its bottom, where lintel {} bears on the head of opening {}",
+                    id(u),
+                    o.id
+                ),
+                planned: u.z[0] - o.z_max,
+                below: tolerance,
+                above: widest,
+            });
+        }
     }
-    if let Some(o) = layout.openings.iter().find(|o| near(o.z_min, course.z_max)) {
-        return Some(format!("its top, the sill of opening {}", o.id));
+    lines.extend(
+        layout
+            .openings
+            .iter()
+            .filter(|o| near(o.z_min, course.z_max))
+            .map(|o| Carried {
+                what: format!("its top, the sill of opening {}", o.id),
+                planned: course.z_max - o.z_min,
+                below: widest,
+                above: tolerance,
+            }),
+    );
+    if c + 1 == layout.courses.len() && gauge.top == Top::Closed {
+        lines.push(Carried {
+            what: "its top, the wall's top".into(),
+            planned: course.z_max - layout.height,
+            below: widest,
+            above: tolerance,
+        });
     }
-    (c + 1 == layout.courses.len() && rules.layout.gauge.top == Top::Closed)
-        .then(|| "its top, the wall's top".into())
+    lines
 }
 
 /// What moved, for the report.
@@ -615,7 +757,7 @@ fn along(
                             pieces: &chain[start..k],
                             right: Some(u),
                         };
-                        run.absorb(layout, rules, plan, moved, diagnostics);
+                        run.absorb(layout, rules, (plan, laid), moved, diagnostics);
                         left = Some(u);
                         start = k + 1;
                     }
@@ -625,7 +767,7 @@ fn along(
                     pieces: &chain[start..],
                     right: None,
                 };
-                run.absorb(layout, rules, plan, moved, diagnostics);
+                run.absorb(layout, rules, (plan, laid), moved, diagnostics);
             }
         }
     }
@@ -643,15 +785,19 @@ impl Run<'_> {
         &self,
         layout: &mut WallLayout,
         rules: &AsmRep,
-        plan: &[Unit],
+        (plan, laid): (&[Unit], &Laid),
         moved: &mut Moved,
         diagnostics: &mut Vec<Diagnostic>,
     ) {
         let units = &layout.units;
         let dl = self.left.map_or(0.0, |u| units[u].x[1] - plan[u].x[1]);
         let dr = self.right.map_or(0.0, |u| units[u].x[0] - plan[u].x[0]);
+        // Between two built units nothing is planned: the joint is as built, for verify to judge
+        // within its tolerance.
+        let built = |u: Option<usize>| u.is_some_and(|u| laid[u].is_some());
         if (dl.abs() <= EPS && dr.abs() <= EPS)
-            || (self.pieces.is_empty() && (self.left.is_none() || self.right.is_none()))
+            || (self.pieces.is_empty()
+                && (self.left.is_none() || self.right.is_none() || (built(self.left) && built(self.right))))
         {
             return;
         }

@@ -16,7 +16,7 @@
 
 use super::{
     carries, covered, cuts_course, facing, figure_in_message, in_message, local_box, mm, overlap, Band, Bx,
-    CourseUnits, Facing, Report, TOL,
+    CourseUnits, Facing, HeadJoint, Report, TOL,
 };
 use crate::asmrep::{AsmRep, Bond, CourseLay, LengthRange, NarrowPier, Top};
 use crate::codes::Code;
@@ -113,13 +113,13 @@ fn collar_run(courses: &[crate::asmrep::Course]) -> Option<usize> {
 
 /// Head joints of adjacent courses closer than the overlap, on each face: the front face (each
 /// course's first row from y = 0) and the back face (its last row); a course through the wall
-/// (a header course) shows its joints on both. `joints` holds each course's head-joint centres
-/// by row, each by x. A wall of one row a course has one face to check.
-pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<Vec<f64>>], r: &mut Report) {
+/// (a header course) shows its joints on both. `joints` holds each course's head joints by row,
+/// each by x. A wall of one row a course has one face to check.
+pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<Vec<HeadJoint>>], r: &mut Report) {
     if !rules.bond.keeps_overlap() {
         return;
     }
-    let face = |back: bool| -> Vec<&[f64]> {
+    let face = |back: bool| -> Vec<&[HeadJoint]> {
         joints
             .iter()
             .map(|rows| if back { rows.last() } else { rows.first() }.map_or(&[][..], Vec::as_slice))
@@ -134,24 +134,35 @@ pub(super) fn straight_joints(rules: &MasonryRules, joints: &[Vec<Vec<f64>>], r:
 }
 
 /// Head joints of adjacent courses closer than the overlap on one face (`on`, for the message):
-/// the worst pair of each two courses.
-fn straight_joints_on(rules: &MasonryRules, joints: &[&[f64]], on: &str, r: &mut Report) {
+/// the worst pair of each two courses. Two joints between built units are as built; a joint
+/// beside a built unit may be the built tolerance off.
+fn straight_joints_on(rules: &MasonryRules, joints: &[&[HeadJoint]], on: &str, r: &mut Report) {
     for (k, pair) in joints.windows(2).enumerate() {
         let (below, above) = (pair[0], pair[1]);
         let mut worst = None::<(f64, f64, f64)>;
         let mut close = 0;
         let mut j = 0;
-        for &x in above {
+        for joint in above {
+            let x = joint.x;
             // Both are sorted: the nearest joint below is at j or j + 1.
-            while j + 1 < below.len() && below[j + 1] <= x {
+            while j + 1 < below.len() && below[j + 1].x <= x {
                 j += 1;
             }
             let nearest = below[j..below.len().min(j + 2)]
                 .iter()
-                .map(|&b| ((x - b).abs(), b))
+                .map(|b| ((x - b.x).abs(), b))
                 .min_by(|a, b| a.0.total_cmp(&b.0));
             let Some((d, b)) = nearest else { break };
-            if d < rules.overlap - TOL {
+            let (b, built) = (b.x, [b.built, joint.built]);
+            if built == [2, 2] {
+                continue;
+            }
+            let slack = if built.iter().any(|&n| n > 0) {
+                r.built_tolerance
+            } else {
+                0.0
+            };
+            if d < rules.overlap - TOL - slack {
                 close += 1;
                 if worst.is_none_or(|w| d < w.0) {
                     worst = Some((d, b, x));
@@ -217,8 +228,19 @@ pub(super) fn is_stopped_end(
     z: [f64; 2],
     x: f64,
 ) -> bool {
+    near_stopped_end(spec, rules, (course, z), x, TOL)
+}
+
+/// [`is_stopped_end`] within `tol` (a built unit's end may be the built tolerance off).
+pub(super) fn near_stopped_end(
+    spec: &TaskSpec,
+    rules: &MasonryRules,
+    (course, z): (u32, [f64; 2]),
+    x: f64,
+    tol: f64,
+) -> bool {
     let length = mm(spec.wall.length);
-    x <= TOL || x >= length - TOL || stopped_ends(spec, rules, course, z).any(|e| (e - x).abs() <= TOL)
+    x <= tol || x >= length - tol || stopped_ends(spec, rules, course, z).any(|e| (e - x).abs() <= tol)
 }
 
 /// The stopped ends of course `course` (height band `z`), as [`is_stopped_end`] knows them.
@@ -353,7 +375,12 @@ pub(super) fn closers(spec: &TaskSpec, rules: &MasonryRules, courses: &[CourseUn
         for &i in &course.members {
             let u = &spec.units[i];
             let along = mm(u.size[1]);
-            if u.kind == SpecKind::Lintel || facing(spec, u) != Some(Facing::Header) || along >= width - TOL {
+            // A closer as built is where it was laid.
+            if u.kind == SpecKind::Lintel
+                || u.status.is_some()
+                || facing(spec, u) != Some(Facing::Header)
+                || along >= width - TOL
+            {
                 continue;
             }
             let b = local_box(u);
@@ -441,7 +468,8 @@ pub(super) fn thickness_filled(spec: &TaskSpec, courses: &[CourseUnits], r: &mut
     }
 }
 
-/// Bed joints inside the range; no wider gap under a sill, over a head or at the top.
+/// Bed joints inside the range; no wider gap under a sill, over a head or at the top (a course
+/// with built units is where it was measured: its band's slack more).
 pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: &mut Report) {
     let range = rules.bed_joints;
     for (k, pair) in bands.windows(2).enumerate() {
@@ -474,9 +502,11 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
         }
         let (sill, head) = (mm(o.z_min), mm(o.z_max));
         if sill > rules.tolerance && sill < height {
-            let under = bands.iter().rposition(|b| b.z[1] <= sill + rules.tolerance);
+            let under = bands
+                .iter()
+                .rposition(|b| b.z[1] <= sill + rules.tolerance + b.slack);
             let top = under.map_or(0.0, |k| bands[k].z[1]);
-            if sill - top > widest {
+            if sill - top > widest + under.map_or(0.0, |k| bands[k].slack) {
                 let course = under.map_or("the base".to_string(), |k| format!("course {k}"));
                 r.fail(
                     Code::E0622,
@@ -491,9 +521,11 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
             }
         }
         if head < height - rules.tolerance {
-            let over = bands.iter().position(|b| b.z[0] >= head - rules.tolerance);
+            let over = bands
+                .iter()
+                .position(|b| b.z[0] >= head - rules.tolerance - b.slack);
             let bottom = over.map_or(height, |k| bands[k].z[0]);
-            if bottom - head > widest {
+            if bottom - head > widest + over.map_or(0.0, |k| bands[k].slack) {
                 let course = over.map_or("the wall's top".to_string(), |k| format!("course {k}"));
                 r.fail(
                     Code::E0623,
@@ -509,7 +541,7 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
         }
     }
     let top = bands.last().map_or(0.0, |b| b.z[1]);
-    if !rules.top_open && height - top > widest {
+    if !rules.top_open && height - top > widest + bands.last().map_or(0.0, |b| b.slack) {
         r.fail(
             Code::E0624,
             format_args!(
@@ -563,7 +595,13 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
             let o = &openings[k];
             let head = mm(o.z_max);
             // On the head, or over it by no more than the gap a bed joint may leave there.
-            if head - b.z[0] > rules.tolerance || b.z[0] - head > rules.widest_vertical_gap() + TOL {
+            // A lintel built, or in a course built, lies where it was measured.
+            let slack = r
+                .slack([u])
+                .max(bands.get(u.course as usize).map_or(0.0, |b| b.slack));
+            if head - b.z[0] > rules.tolerance + slack
+                || b.z[0] - head > rules.widest_vertical_gap() + TOL + slack
+            {
                 r.fail(
                     Code::E0627,
                     format_args!(
@@ -639,13 +677,14 @@ fn lintel_bearing(
     jambs: (f64, f64),
     r: &mut Report,
 ) {
-    let stopped = |x: f64| is_stopped_end(spec, rules, u.course, b.z, x);
+    let slack = r.slack([u]);
+    let stopped = |x: f64| near_stopped_end(spec, rules, (u.course, b.z), x, TOL + slack);
     let sides = [
         ("left", jambs.0 - b.x[0], jambs.0, stopped(b.x[0])),
         ("right", b.x[1] - jambs.1, jambs.1, stopped(b.x[1])),
     ];
     for (side, bearing, jamb, at_stopped_end) in sides {
-        if bearing < rules.bearing - TOL && !at_stopped_end {
+        if bearing < rules.bearing - TOL - slack && !at_stopped_end {
             r.fail(
                 Code::E0626,
                 format_args!(
@@ -667,8 +706,10 @@ fn lintel_height(u: &SpecUnit, rules: &MasonryRules, bands: &[Band], b: &Bx, r: 
     if c >= bands.len() {
         return;
     }
-    let reach = covered(bands, c, b.z[1]);
-    let top_on_a_course = (bands[reach.end - 1].z[1] - b.z[1]).abs() <= TOL;
+    // A lintel built, or in a course built, may be the built tolerance off its course line.
+    let slack = r.slack([u]).max(bands[c].slack);
+    let reach = covered(bands, c, b.z[1] + slack);
+    let top_on_a_course = (bands[reach.end - 1].z[1] - b.z[1]).abs() <= TOL + slack;
     if reach.len() != rules.lintel_courses || !top_on_a_course {
         r.fail(
             Code::E0627,
@@ -693,12 +734,19 @@ pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Ve
         });
         for &i in own {
             let u = &spec.units[i];
+            // A built unit on built ones bears as it was laid.
+            let built = |j: usize| spec.units[j].status.is_some();
+            if built(i) && carried_by[i].iter().all(|&j| built(j)) {
+                continue;
+            }
             let b = local_box(u);
             let on_lintel = carried_by[i]
                 .iter()
                 .any(|&j| spec.units[j].kind == SpecKind::Lintel);
+            let slack = r.slack([u]);
             let over = spec.wall.openings.iter().find(|o| {
-                carries(overlap([mm(o.x_min), mm(o.x_max)], b.x)) == Some(true) && cuts_course(spec, o, below)
+                carries(overlap([mm(o.x_min), mm(o.x_max)], b.x) - slack) == Some(true)
+                    && cuts_course(spec, o, below)
             });
             if let (Some(o), false) = (over, on_lintel) {
                 r.fail(

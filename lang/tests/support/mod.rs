@@ -7,6 +7,7 @@ use asmrep::elem::{self, ExtractOptions, Loaded};
 use asmrep::SourceFile;
 use std::path::{Path, PathBuf};
 
+pub mod asbuilt;
 pub mod summary;
 
 struct TestDisk;
