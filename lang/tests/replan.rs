@@ -259,3 +259,34 @@ fn run_case(dir: &Path) {
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_replan.rs"));
+
+/// What is built is built: a straight joint between built units is not one; beside a planned
+/// unit it is. (The corruption makes the joint by stretching a unit past its length and leaves
+/// the supports and laying report stale: only the straight joints are looked at.)
+#[test]
+fn a_straight_joint_between_built_units_verifies_and_beside_a_planned_one_fails() {
+    let plan: TaskSpec = serde_json::from_slice(&small_wall()).unwrap();
+    let mut spec = plan.clone();
+    assert!(asmrep::verify::corrupt::straight_joint(&mut spec, 0));
+    let straight = |s: &TaskSpec| {
+        let report = asmrep::verify::verify(s);
+        report.failures.iter().filter(|f| f.code == Code::E0619).count()
+    };
+    // Courses 0 and 1, and 1 and 2.
+    assert_eq!(straight(&spec), 2);
+    let moved: Vec<usize> = (0..spec.units.len())
+        .filter(|&i| spec.units[i] != plan.units[i])
+        .collect();
+    assert_eq!(moved.len(), 2, "the two units beside the joint");
+    for u in &mut spec.units {
+        u.status = Some(UnitStatus::Built);
+    }
+    assert_eq!(straight(&spec), 0);
+    spec.units[moved[0]].status = None;
+    assert_eq!(straight(&spec), 2);
+    // Only the course above planned: its joints stand over the built straight joint.
+    for u in &mut spec.units {
+        u.status = (u.course < 2).then_some(UnitStatus::Built);
+    }
+    assert_eq!(straight(&spec), 1);
+}
