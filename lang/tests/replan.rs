@@ -3,8 +3,9 @@
 //! Golden cases are folders under `tests/replan/`: `rules.asm` or `rules.json`, `elem.json` and
 //! `asbuilt.json`; the spec is compiled, re-planned, and `report.snap` pins the diagnostics and
 //! what moved (each changed unit record and course band, not the whole spec). A case that
-//! re-plans must verify. Beside them: with nothing measured, every compile golden and every
-//! shipped example gives its spec back byte for byte; the acceptance cases.
+//! re-plans must verify, and `elevation.snap` pins its drawing, built units hatched. Beside
+//! them: with nothing measured, every compile golden and every shipped example gives its spec
+//! back byte for byte; the acceptance cases.
 
 mod support;
 
@@ -250,6 +251,14 @@ fn run_case(dir: &Path) {
             );
             report.push_str("\nre-planned; what moved:\n");
             report.push_str(&moved(&plan, &new));
+            // The elevation shows the built units apart (hatched, and in the legend).
+            let elevation = asmrep::render::elevation_svg(&new);
+            assert!(elevation.contains("built (measured)</text>"), "{}", dir.display());
+            if elevation.len() <= support::summary::FULL_SNAPSHOT_MAX {
+                insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
+                    insta::assert_snapshot!("elevation", elevation);
+                });
+            }
         }
         None => report.push_str("\nnot re-planned\n"),
     }

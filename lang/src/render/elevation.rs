@@ -1,7 +1,7 @@
 //! The wall elevation (the paper's Figure 3) as SVG: every unit to scale in the wall's (x, z)
 //! plane, cut units in red (lighter in a levelling course, which a marker left of the wall
-//! names), lintels in grey with a dark outline, each labelled with its place in the laying
-//! sequence; the openings, the layout line, the wall's dimensions and a legend with bond,
+//! names), lintels in grey with a dark outline, units measured as built (a re-planned spec)
+//! hatched in blue, each labelled with its place in the laying sequence; the openings, the layout line, the wall's dimensions and a legend with bond,
 //! layout and counts.
 //!
 //! Drawn from a [`TaskSpec`] alone, so any spec can be drawn. One SVG user unit is one
@@ -25,6 +25,10 @@ const CUT_FILL: &str = "#e04a3a";
 /// A levelling course's units are cut to height: a lighter red than units cut to length.
 const LEVELLING_FILL: &str = "#f2b0a6";
 const LINTEL_FILL: &str = "#9a9a9a";
+/// Units measured as built (a re-planned spec) are hatched over their kind's fill.
+const BUILT_HATCH: &str = "built-hatch";
+const BUILT_FILL: &str = "url(#built-hatch)";
+const BUILT_STROKE: &str = "#1d3f8a";
 
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {
@@ -105,6 +109,13 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
     }
     let _ = writeln!(s, "</g>");
 
+    let any_built = spec.units.iter().any(|u| u.status.is_some());
+    if any_built {
+        let _ = writeln!(
+            s,
+            r#"<defs><pattern id="{BUILT_HATCH}" width="24" height="24" patternUnits="userSpaceOnUse" patternTransform="rotate(45)"><line x1="0" y1="0" x2="0" y2="24" stroke="{BUILT_STROKE}" stroke-width="6"/></pattern></defs>"#
+        );
+    }
     let mut step = std::collections::HashMap::with_capacity(spec.sequence.len());
     for (i, id) in spec.sequence.iter().enumerate() {
         step.insert(id.as_str(), i + 1);
@@ -137,6 +148,16 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
             n(z1 - z0),
             escape(&unit_title(u))
         );
+        if u.status.is_some() {
+            let _ = write!(
+                s,
+                r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{BUILT_FILL}" stroke="{BUILT_STROKE}" stroke-width="3"/>"#,
+                n(x0),
+                n(y(z1)),
+                n(x1 - x0),
+                n(z1 - z0)
+            );
+        }
         if let Some(k) = step.get(u.id.as_str()) {
             let _ = write!(
                 s,
@@ -207,6 +228,9 @@ fn unit_title(u: &SpecUnit) -> String {
     // The length on the face: a header shows its width, a closer what it was cut to.
     let along = (u.local.x_max - u.local.x_min) * 1000.0;
     let mut title = format!("{} {} {}", u.id, u.kind.name(), on_drawing(along));
+    if u.status.is_some() {
+        title.push_str(" built (measured)");
+    }
     if let Some(cut) = u.cut.filter(|c| !matches!(c, Cut::Length | Cut::Height)) {
         title = format!("{title} {}", cut.name().replace('_', " "));
     }
@@ -331,7 +355,10 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
         (980.0, LINTEL_FILL, "#222", "lintel"),
         (1260.0, "#cfe3f5", "#2a6bb0", "opening"),
     ];
-    for (x, fill, stroke, label) in swatches {
+    // Only a re-planned spec has built units to tell apart.
+    let built = spec.units.iter().any(|u| u.status.is_some());
+    let built_swatch = built.then_some((1560.0, BUILT_FILL, BUILT_STROKE, "built (measured)"));
+    for (x, fill, stroke, label) in swatches.into_iter().chain(built_swatch) {
         let _ = write!(
             s,
             r#"<rect x="{}" y="{}" width="60" height="36" fill="{fill}" stroke="{stroke}"/><text x="{}" y="{}">{label}</text>"#,
