@@ -1,9 +1,14 @@
 //! `asmrep/preview` and the wall-dependent diagnostics: the document's rules compiled against
 //! the model associated with it (see [`crate::config`]), drawn by the renderer of `asmc render`.
+//! With an as-built file beside the rule file (`NAME.asbuilt.json` beside `NAME.asm`), the
+//! preview draws the wall re-planned for it, as `asmc replan` would, built units apart; a file
+//! that cannot be read or re-planned is the preview's message.
 
 use crate::documents::Document;
 use asmrep::compile::UnitKind;
 use asmrep::pipeline::Inputs;
+use asmrep::replan::{self, asbuilt};
+use asmrep::spec::{SpecKind, TaskSpec};
 use asmrep::ElemRep;
 use serde::{Deserialize, Serialize};
 
@@ -26,6 +31,9 @@ pub struct PreviewResult {
     pub cut: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub courses: Option<usize>,
+    /// The units built, when an as-built file beside the rule file re-plans the wall.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub built: Option<usize>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub message: Option<String>,
 }
@@ -130,13 +138,53 @@ pub fn preview(document: &Document, association: Association) -> PreviewResult {
             first.map_or("the compiler stopped", |d| d.message.as_str())
         ));
     };
-    let layout = spec.layout;
-    PreviewResult {
-        svg: Some(spec.elevation_svg()),
-        units: Some(layout.units.len()),
-        cut: Some(layout.units.iter().filter(|u| u.kind == UnitKind::Cut).count()),
-        courses: Some(layout.courses.len()),
-        message: None,
+    let Some(path) = crate::documents::path_of(&document.uri).and_then(|p| as_built_beside(&p)) else {
+        let layout = spec.layout;
+        return PreviewResult {
+            svg: Some(spec.elevation_svg()),
+            units: Some(layout.units.len()),
+            cut: Some(layout.units.iter().filter(|u| u.kind == UnitKind::Cut).count()),
+            courses: Some(layout.courses.len()),
+            built: None,
+            message: None,
+        };
+    };
+    match replanned(&spec.to_vec(), &path) {
+        Ok(new) => PreviewResult {
+            svg: Some(asmrep::render::elevation_svg(&new)),
+            units: Some(new.units.len()),
+            cut: Some(new.units.iter().filter(|u| u.kind == SpecKind::Cut).count()),
+            courses: Some(new.courses.len()),
+            built: Some(new.units.iter().filter(|u| u.status.is_some()).count()),
+            message: None,
+        },
+        Err(why) => PreviewResult::message(format!("{}: {why}", path.display())),
+    }
+}
+
+/// The as-built file of the rule file at `rules`: `NAME.asbuilt.json` beside `NAME.asm`, if
+/// there is one.
+fn as_built_beside(rules: &std::path::Path) -> Option<std::path::PathBuf> {
+    let stem = rules.file_stem()?.to_string_lossy();
+    let path = rules.with_file_name(format!("{stem}.asbuilt.json"));
+    path.is_file().then_some(path)
+}
+
+/// The compiled `spec` re-planned for the as-built file at `path`, as `asmc replan` does; why
+/// not, when the file cannot be read or the wall cannot be re-planned.
+fn replanned(spec: &[u8], path: &std::path::Path) -> Result<TaskSpec, String> {
+    let text = std::fs::read_to_string(path).map_err(|e| e.to_string())?;
+    let as_built = asbuilt::parse(text.strip_prefix('\u{feff}').unwrap_or(&text)).map_err(|d| d.message)?;
+    let spec_text = std::str::from_utf8(spec).map_err(|e| e.to_string())?;
+    let parsed: TaskSpec = serde_json::from_str(spec_text).map_err(|e| e.to_string())?;
+    let out = replan::replan(spec_text, &parsed, &as_built);
+    let first = out.diagnostics.iter().find(|d| d.is_error());
+    match (&out.spec, first) {
+        (Some(bytes), None) => serde_json::from_slice(bytes).map_err(|e| e.to_string()),
+        (_, first) => Err(format!(
+            "the wall cannot be re-planned: {}",
+            first.map_or("re-planning stopped", |d| d.message.as_str())
+        )),
     }
 }
 
