@@ -625,31 +625,41 @@ fn carried_lines(layout: &WallLayout, rules: &AsmRep, c: usize) -> Vec<Carried> 
     let gauge = &rules.layout.gauge;
     let (tolerance, widest) = (gauge.tolerance, gauge.bed_joint_range.max + gauge.tolerance);
     let near = |a: f64, b: f64| (a - b).abs() <= tolerance + EPS;
+    // A bottom line may be the tolerance into the opening under it, a bed joint and it over it;
+    // a top line the other way round.
+    let bottom = |what: String, planned: f64| Carried {
+        what,
+        planned,
+        below: tolerance,
+        above: widest,
+    };
+    let top = |what: String, planned: f64| Carried {
+        what,
+        planned,
+        below: widest,
+        above: tolerance,
+    };
     let mut lines: Vec<Carried> = layout
         .openings
         .iter()
         .filter(|o| near(o.z_max, course.z_min))
-        .map(|o| Carried {
-            what: format!("its bottom, the head of opening {}", o.id),
-            planned: course.z_min - o.z_max,
-            below: tolerance,
-            above: widest,
+        .map(|o| {
+            bottom(
+                format!("its bottom, the head of opening {}", o.id),
+                course.z_min - o.z_max,
+            )
         })
         .collect();
     let units = &layout.units[course.units.start as usize..course.units.end as usize];
     for u in units.iter().filter(|u| u.kind == UnitKind::Lintel) {
         for &o in &layout.lintel_openings[u.openings.start as usize..u.openings.end as usize] {
             let o = &layout.openings[o as usize];
-            lines.push(Carried {
-                what: format!(
-                    "its bottom, where lintel {} bears on the head of opening {}",
-                    id(u),
-                    o.id
-                ),
-                planned: u.z[0] - o.z_max,
-                below: tolerance,
-                above: widest,
-            });
+            let what = format!(
+                "its bottom, where lintel {} bears on the head of opening {}",
+                id(u),
+                o.id
+            );
+            lines.push(bottom(what, u.z[0] - o.z_max));
         }
     }
     lines.extend(
@@ -657,20 +667,18 @@ fn carried_lines(layout: &WallLayout, rules: &AsmRep, c: usize) -> Vec<Carried> 
             .openings
             .iter()
             .filter(|o| near(o.z_min, course.z_max))
-            .map(|o| Carried {
-                what: format!("its top, the sill of opening {}", o.id),
-                planned: course.z_max - o.z_min,
-                below: widest,
-                above: tolerance,
+            .map(|o| {
+                top(
+                    format!("its top, the sill of opening {}", o.id),
+                    course.z_max - o.z_min,
+                )
             }),
     );
     if c + 1 == layout.courses.len() && gauge.top == Top::Closed {
-        lines.push(Carried {
-            what: "its top, the wall's top".into(),
-            planned: course.z_max - layout.height,
-            below: widest,
-            above: tolerance,
-        });
+        lines.push(top(
+            "its top, the wall's top".into(),
+            course.z_max - layout.height,
+        ));
     }
     lines
 }

@@ -2,15 +2,12 @@ asmrep 1
 use std::formats::NF
 
 block {
-  unit = NF
+    unit = NF
 }
 
-pattern {
-    bond = running
-    head_joint   = 10 mm
-}
+pattern = std::bonds::running
 
 layout {
-    align = opening_center
-    anchor = joint_center
+    align  = wall_center
+    anchor = unit_center
 }
