@@ -3,8 +3,9 @@
 //! Golden cases are folders under `tests/replan/`: `rules.asm` or `rules.json`, `elem.json` and
 //! `asbuilt.json`; the spec is compiled, re-planned, and `report.snap` pins the diagnostics and
 //! what moved (each changed unit record and course band, not the whole spec). A case that
-//! re-plans must verify. Beside them: with nothing measured, every compile golden and every
-//! shipped example gives its spec back byte for byte; the acceptance cases.
+//! re-plans must verify, and `elevation.snap` pins its drawing, built units hatched. Beside
+//! them: with nothing measured, every compile golden and every shipped example gives its spec
+//! back byte for byte; the acceptance cases.
 
 mod support;
 
@@ -13,6 +14,7 @@ use asmrep::spec::{TaskSpec, UnitStatus};
 use asmrep::{Code, SourceFile};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
+use support::asbuilt::as_built;
 use support::spec_bytes;
 
 fn workspace() -> PathBuf {
@@ -86,36 +88,6 @@ fn nothing_measured_gives_every_shipped_example_back_byte_for_byte() {
 /// course, 7 courses.
 fn small_wall() -> Vec<u8> {
     compiled(&workspace().join("tests/compile/mason_wall_999_mm"))
-}
-
-/// An as-built file laying `units` of `spec`: each as planned, or moved by (along, up) mm.
-pub fn as_built(spec: &TaskSpec, units: &[(&str, Option<(f64, f64)>)], courses: &[(u32, f64)]) -> String {
-    let x = spec.wall.x_axis;
-    let listed: Vec<serde_json::Value> = units
-        .iter()
-        .map(|&(id, moved)| {
-            let u = spec.units.iter().find(|u| u.id == id).unwrap();
-            match moved {
-                None => serde_json::json!({ "id": id }),
-                Some((along, up)) => {
-                    let p: Vec<f64> = (0..3)
-                        .map(|k| {
-                            u.position[k] + along / 1000.0 * x[k] + if k == 2 { up / 1000.0 } else { 0.0 }
-                        })
-                        .collect();
-                    serde_json::json!({ "id": id, "position": p, "orientation": u.orientation })
-                }
-            }
-        })
-        .collect();
-    let tops: Vec<serde_json::Value> = courses
-        .iter()
-        .map(|&(c, up)| {
-            let top = spec.wall.origin[2] + spec.courses[c as usize].z_max + up / 1000.0;
-            serde_json::json!({ "course": c, "top": top })
-        })
-        .collect();
-    serde_json::json!({ "format": "asmrep.asbuilt/1", "units": listed, "courses": tops }).to_string()
 }
 
 fn unit<'s>(spec: &'s TaskSpec, id: &str) -> &'s asmrep::spec::SpecUnit {
@@ -279,6 +251,14 @@ fn run_case(dir: &Path) {
             );
             report.push_str("\nre-planned; what moved:\n");
             report.push_str(&moved(&plan, &new));
+            // The elevation shows the built units apart (hatched, and in the legend).
+            let elevation = asmrep::render::elevation_svg(&new);
+            assert!(elevation.contains("built (measured)</text>"), "{}", dir.display());
+            if elevation.len() <= support::summary::FULL_SNAPSHOT_MAX {
+                insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
+                    insta::assert_snapshot!("elevation", elevation);
+                });
+            }
         }
         None => report.push_str("\nnot re-planned\n"),
     }
@@ -288,3 +268,34 @@ fn run_case(dir: &Path) {
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_replan.rs"));
+
+/// What is built is built: a straight joint between built units is not one; beside a planned
+/// unit it is. (The corruption makes the joint by stretching a unit past its length and leaves
+/// the supports and laying report stale: only the straight joints are looked at.)
+#[test]
+fn a_straight_joint_between_built_units_verifies_and_beside_a_planned_one_fails() {
+    let plan: TaskSpec = serde_json::from_slice(&small_wall()).unwrap();
+    let mut spec = plan.clone();
+    assert!(asmrep::verify::corrupt::straight_joint(&mut spec, 0));
+    let straight = |s: &TaskSpec| {
+        let report = asmrep::verify::verify(s);
+        report.failures.iter().filter(|f| f.code == Code::E0619).count()
+    };
+    // Courses 0 and 1, and 1 and 2.
+    assert_eq!(straight(&spec), 2);
+    let moved: Vec<usize> = (0..spec.units.len())
+        .filter(|&i| spec.units[i] != plan.units[i])
+        .collect();
+    assert_eq!(moved.len(), 2, "the two units beside the joint");
+    for u in &mut spec.units {
+        u.status = Some(UnitStatus::Built);
+    }
+    assert_eq!(straight(&spec), 0);
+    spec.units[moved[0]].status = None;
+    assert_eq!(straight(&spec), 2);
+    // Only the course above planned: its joints stand over the built straight joint.
+    for u in &mut spec.units {
+        u.status = (u.course < 2).then_some(UnitStatus::Built);
+    }
+    assert_eq!(straight(&spec), 1);
+}
