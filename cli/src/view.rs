@@ -8,8 +8,8 @@
 
 use crate::inputs::{self, Failure, RulesAndModel};
 use asmrep::compile::Cut;
-use asmrep::render::elevation::{CUT_FILL, LEVELLING_FILL, LINTEL_FILL, WHOLE_FILL};
-use asmrep::spec::{SpecCourseKind, SpecKind, SpecOpening, SpecUnit, TaskSpec};
+use asmrep::render::elevation::{BUILT_STROKE, CUT_FILL, LEVELLING_FILL, LINTEL_FILL, WHOLE_FILL};
+use asmrep::spec::{SpecCourseKind, SpecKind, SpecOpening, SpecUnit, TaskSpec, UnitStatus};
 use serde::Serialize;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -76,7 +76,7 @@ fn view(args: Args) -> Result<(), Failure> {
 }
 
 /// The colour groups, in the order the page lists them.
-const GROUPS: [Group; 5] = [
+const GROUPS: [Group; 6] = [
     Group {
         name: "whole",
         label: "whole",
@@ -102,6 +102,11 @@ const GROUPS: [Group; 5] = [
         label: "lintel",
         colour: LINTEL_FILL,
     },
+    Group {
+        name: "built",
+        label: "built (measured)",
+        colour: BUILT_STROKE,
+    },
 ];
 
 #[derive(Serialize)]
@@ -112,8 +117,12 @@ struct Group {
 }
 
 /// The index in [`GROUPS`] of a unit's colour: as in the elevation, a cut unit of a levelling
-/// course is a levelling unit, whatever else was cut.
+/// course is a levelling unit, whatever else was cut; a unit measured as built (a re-planned
+/// spec) is shown apart from what is still planned.
 fn group(unit: &SpecUnit, levelling: bool) -> usize {
+    if unit.status == Some(UnitStatus::Built) {
+        return 5;
+    }
     match (unit.kind, unit.cut) {
         (SpecKind::Whole, _) => 0,
         (SpecKind::Lintel, _) => 4,

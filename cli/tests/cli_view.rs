@@ -141,3 +141,30 @@ fn what_cannot_be_stepped_through_exits_1() {
     let (code, _, err) = view(&[&write("c2.json", &text), "--wall", "W", "-o", "-"]);
     assert_eq!(code, 2, "{err}");
 }
+
+/// A re-planned spec's built units are a colour group of their own: the shipped measurements
+/// of configuration (c) build 56 units.
+#[test]
+fn built_units_are_shown_apart_from_planned_ones() {
+    let dir = scratch("asmc-view", "built");
+    let planned = spec(&dir);
+    let replanned = dir.join("c.next.json").display().to_string();
+    let out = asmc(&[
+        "replan",
+        &planned,
+        "--as-built",
+        &example("c_running_opening_center.as_built.json"),
+        "-o",
+        &replanned,
+    ]);
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let (code, page, stderr) = view(&[&replanned, "-o", "-"]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        page.contains(r#""label":"built (measured)""#),
+        "the legend lists the built group"
+    );
+    assert_eq!(page.matches(r#""group":5,"#).count(), 56);
+    let (_, plan_page, _) = view(&[&planned, "-o", "-"]);
+    assert_eq!(plan_page.matches(r#""group":5,"#).count(), 0);
+}

@@ -182,6 +182,7 @@
       `course: ${unit.course}`,
       `supports: ${unit.supports.length ? unit.supports.join(", ") : "none (on the base)"}`,
       `sequence: ${i + 1} of ${units.length}`,
+      ...(data.groups[unit.group].name === "built" ? ["built (measured on site)"] : []),
     ].join("\n");
   }
 

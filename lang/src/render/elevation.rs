@@ -29,7 +29,7 @@ pub const LINTEL_FILL: &str = "#9a9a9a";
 /// Units measured as built (a re-planned spec) are hatched over their kind's fill.
 const BUILT_HATCH: &str = "built-hatch";
 const BUILT_FILL: &str = "url(#built-hatch)";
-const BUILT_STROKE: &str = "#1d3f8a";
+pub const BUILT_STROKE: &str = "#1d3f8a";
 
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {

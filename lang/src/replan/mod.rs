@@ -34,8 +34,9 @@
 //!    the amount. Pieces through several rows are never moved for one row, so two rows cannot
 //!    ask one header for different shifts.
 //! 5. **Output.** Supports are found again, the sequence is the built units in their planned
-//!    order, then the planned ones in theirs; ids stay, and a unit whose plan did not change is
-//!    the same record. The replan's diagnostics (W0821 says what moved) are appended to the
+//!    order, then the planned ones in theirs (the rules' strategy's), kept wherever moved units'
+//!    supports allow ([`sequence::reorder`]), with its `laying` report measured again; ids stay,
+//!    and a unit whose plan did not change is the same record. The replan's diagnostics (W0821 says what moved) are appended to the
 //!    spec's. With nothing measured the output is the input, byte for byte.
 
 pub mod asbuilt;
