@@ -32,6 +32,22 @@ impl RulesAndModel {
         let model = read_model(self.elem.as_ref(), self.ifc.as_ref(), self.wall.as_deref())?;
         Ok((rules, model))
     }
+
+    /// The task spec to draw: the rules compiled on the model, or, with no model given, `rules`
+    /// read as a task spec (what `compile` or `replan` wrote).
+    pub fn spec(&self) -> Result<asmrep::spec::TaskSpec, Failure> {
+        if self.elem.is_none() && self.ifc.is_none() {
+            if self.wall.is_some() {
+                eprintln!("error: --wall chooses a wall of --ifc or --elem; a task spec has one wall");
+                return Err(Failure::Usage);
+            }
+            return read_spec(&self.rules);
+        }
+        let (rules, model) = self.read()?;
+        let job = rules.with(&model);
+        let wall = compile_one(&job, &model, Shown::All)?;
+        Ok(wall.spec().expect("compile_one lays the wall").task_spec())
+    }
 }
 
 /// What went wrong before compiling: exit 1 (bad input) or 2 (usage, I/O).

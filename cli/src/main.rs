@@ -60,7 +60,8 @@ enum Command {
     Replan(replan::Args),
     /// Export a task spec for a simulator, a robot pipeline or the site: USD, ROS, CSV.
     Export(export::Args),
-    /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order.
+    /// Draw a wall's elevation as SVG: units to scale, cuts in red, the laying order (rules on a
+    /// model, or a task spec given alone: a re-planned one with its built units apart).
     Render(render::Args),
     /// Show a task spec (or rules compiled on a wall) in 3D: one self-contained HTML page with
     /// the laying order, a course filter and each unit's record.

@@ -1,4 +1,5 @@
-//! `asmc render`: compile one wall and draw its elevation (the paper's Figure 3) as SVG.
+//! `asmc render`: compile one wall and draw its elevation (the paper's Figure 3) as SVG, or
+//! draw a task spec's (a re-planned one shows its built units apart).
 
 use crate::inputs::{self, Failure};
 use std::path::PathBuf;
@@ -21,10 +22,7 @@ pub fn run(args: Args) -> ExitCode {
 }
 
 fn render(args: &Args) -> Result<ExitCode, Failure> {
-    let (rules, model) = args.inputs.read()?;
-    let job = rules.with(&model);
-    let wall = inputs::compile_one(&job, &model, inputs::Shown::All)?;
-    let svg = wall.spec().expect("compile_one lays the wall").elevation_svg();
+    let svg = asmrep::render::elevation_svg(&args.inputs.spec()?);
     inputs::write_output(Some(&args.output), svg.as_bytes())?;
     Ok(ExitCode::SUCCESS)
 }

@@ -51,23 +51,13 @@ pub fn run(args: Args) -> ExitCode {
 }
 
 fn view(args: Args) -> Result<(), Failure> {
-    let spec = if args.elem.is_some() || args.ifc.is_some() {
-        let sources = RulesAndModel {
-            rules: args.input.clone(),
-            elem: args.elem,
-            ifc: args.ifc,
-            wall: args.wall,
-        };
-        let (rules, model) = sources.read()?;
-        let job = rules.with(&model);
-        let wall = inputs::compile_one(&job, &model, inputs::Shown::All)?;
-        wall.spec().expect("compile_one lays the wall").task_spec()
-    } else if args.wall.is_some() {
-        eprintln!("error: --wall chooses a wall of --ifc or --elem; a task spec has one wall");
-        return Err(Failure::Usage);
-    } else {
-        inputs::read_spec(&args.input)?
-    };
+    let spec = RulesAndModel {
+        rules: args.input.clone(),
+        elem: args.elem,
+        ifc: args.ifc,
+        wall: args.wall,
+    }
+    .spec()?;
     let html = page(&spec).map_err(|why| {
         eprintln!("error: {}: {why}", args.input.display());
         Failure::Input

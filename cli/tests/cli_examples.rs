@@ -49,4 +49,39 @@ fn the_shipped_measurements_replan_configuration_c_into_a_spec_that_verifies() {
     );
     let text = std::fs::read_to_string(&next).unwrap();
     assert_eq!(text.matches(r#""status":"built""#).count(), 56);
+    // Drawn from the spec alone, the built units are apart from the planned ones.
+    let svg = dir.join("c.next.svg");
+    let rendered = asmc(&[
+        "render",
+        &next.display().to_string(),
+        "-o",
+        &svg.display().to_string(),
+    ]);
+    assert_eq!(
+        rendered.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&rendered.stderr)
+    );
+    let drawn = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        drawn.contains("built (measured)"),
+        "the legend names the built units"
+    );
+    let plain = dir.join("c.svg");
+    let rendered = asmc(&[
+        "render",
+        &spec.display().to_string(),
+        "-o",
+        &plain.display().to_string(),
+    ]);
+    assert_eq!(
+        rendered.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&rendered.stderr)
+    );
+    assert!(!std::fs::read_to_string(&plain)
+        .unwrap()
+        .contains("built (measured)"));
 }
