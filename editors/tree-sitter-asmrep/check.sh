@@ -24,7 +24,8 @@ printf '{"parser-directories": ["%s"]}\n' "$state/parsers" >"$state/config.json"
 export TREE_SITTER_DIR="$state" TREE_SITTER_LIBDIR="$state/lib"
 
 echo "-- generate: the committed src/ is grammar.js's"
-"$ts" generate
+# ABI 14, which runtimes from tree-sitter 0.20 on load (Neovim before 0.11, Helix, Zed), not 15.
+"$ts" generate --abi 14
 git diff --exit-code -- src
 untracked="$(git ls-files --others --exclude-standard -- src)"
 if [ -n "$untracked" ]; then
