@@ -10,10 +10,11 @@ VERSION=0.27.1
 cli_root="$root/target/tree-sitter-cli"
 ts="$cli_root/bin/tree-sitter"
 if [ "$("$ts" --version 2>/dev/null)" != "tree-sitter $VERSION" ]; then
-  # Without the default features (the QuickJS runtime): `generate` runs grammar.js with node,
-  # which the machine has, and the build is shorter. Its npm package downloads a binary, which
-  # these machines cannot.
-  cargo install --locked --no-default-features --root "$cli_root" "tree-sitter-cli@$VERSION"
+  # The fastest build that generates and tests (2 min on 2 cores, against 3 for a release build
+  # and 5 with the default features): without the QuickJS runtime, `generate` runs grammar.js
+  # with node, which the machine has; unoptimized, it still runs every check here in a second or
+  # two. Its npm package downloads a binary, which these machines cannot.
+  cargo install --locked --debug --no-default-features --root "$cli_root" "tree-sitter-cli@$VERSION"
 fi
 
 # The CLI's config and the compiled parser stay in target/, out of the home directory; the config
