@@ -79,6 +79,11 @@ pub fn rule_file(rules: &AsmRep) -> String {
     if let Some(material) = &rules.lintel.material {
         line(&mut t, "material", quoted(material));
     }
+    let sequence = &rules.sequence;
+    t.push_str("}\n\nsequence {\n");
+    line(&mut t, "strategy", name(&sequence.strategy));
+    line(&mut t, "reach", mm(sequence.reach));
+    line(&mut t, "lead", sequence.lead.to_string());
     t.push_str("}\n");
     t
 }
@@ -158,5 +163,26 @@ mod tests {
             errors.iter().any(|d| d.message.contains("head_joint")),
             "{errors:#?}"
         );
+    }
+
+    /// The laying order is held to the checker too: JSON rules cannot ask for no reach or
+    /// leads of no courses.
+    #[test]
+    fn a_sequence_without_reach_or_lead_does_not_check() {
+        let mut rules = paper_rules();
+        rules.sequence.strategy = crate::asmrep::Strategy::ReachWindows;
+        rules.sequence.reach = 1500.0;
+        let text = rule_file(&rules);
+        let again = analyze(&SourceFile::new("again.asm", text.clone()), &StdlibOnly);
+        assert_eq!(again.asmrep.as_ref(), Some(&rules), "{text}");
+        rules.sequence.reach = 0.0;
+        rules.sequence.lead = 0;
+        let errors = recheck(&rules);
+        for field in ["`reach`", "`lead`"] {
+            assert!(
+                errors.iter().any(|d| d.message.contains(field)),
+                "{field}: {errors:#?}"
+            );
+        }
     }
 }
