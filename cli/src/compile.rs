@@ -66,8 +66,10 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
     let job = rules.with(&model);
     let one_wall = |(&wall, name): (&usize, &String)| {
         let wall = job.compile(&model.walls[wall]);
+        let mut summary = None;
         let written = match wall.spec() {
             Some(spec) => {
+                summary = Some(laid(&spec));
                 let write = |w: &mut dyn Write| match args.format {
                     None => spec.write(w),
                     Some(format) => {
@@ -92,7 +94,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
         };
         progress.tick();
         WallResult {
-            laid: wall.layout.as_ref().map(laid),
+            laid: summary,
             diagnostics: wall.diagnostics,
             written,
         }
@@ -143,16 +145,15 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
     })
 }
 
-/// Output file names, unique even when two sanitised ids collide (`-2`, `-3`, … in model order).
 /// `829 units in 37 courses, laid leads_first: 311.8 m along the wall from 123 stations (122
 /// moves), leads up to 5 courses ahead`.
-fn laid(layout: &asmrep::compile::WallLayout) -> String {
-    let laying = &layout.laying;
+fn laid(spec: &asmrep::pipeline::Spec) -> String {
+    let (layout, laying) = (spec.layout, &spec.layout.laying);
     format!(
         "{} units in {} courses, laid {}: {:.1} m along the wall from {} stations ({} moves), leads up to {} courses ahead",
         layout.units.len(),
         layout.courses.len(),
-        laying.strategy.name(),
+        spec.rules.sequence.strategy.name(),
         laying.travel / 1000.0,
         laying.stations,
         laying.moves(),
@@ -160,6 +161,7 @@ fn laid(layout: &asmrep::compile::WallLayout) -> String {
     )
 }
 
+/// Output file names, unique even when two sanitised ids collide (`-2`, `-3`, … in model order).
 fn file_names(model: &inputs::Model, chosen: &[usize], format: Option<crate::export::Format>) -> Vec<String> {
     let extension = format.map_or("json", crate::export::Format::extension);
     let mut seen = std::collections::HashMap::new();

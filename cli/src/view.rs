@@ -106,20 +106,30 @@ struct Group {
     colour: &'static str,
 }
 
+/// The colour groups by their place in [`GROUPS`].
+#[derive(Clone, Copy)]
+enum Colour {
+    Whole,
+    Cut,
+    Closer,
+    Levelling,
+    Lintel,
+    Built,
+}
+
 /// The index in [`GROUPS`] of a unit's colour: as in the elevation, a cut unit of a levelling
 /// course is a levelling unit, whatever else was cut; a unit measured as built (a re-planned
 /// spec) is shown apart from what is still planned.
 fn group(unit: &SpecUnit, levelling: bool) -> usize {
-    if unit.status == Some(UnitStatus::Built) {
-        return 5;
-    }
-    match (unit.kind, unit.cut) {
-        (SpecKind::Whole, _) => 0,
-        (SpecKind::Lintel, _) => 4,
-        (SpecKind::Cut, _) if levelling => 3,
-        (SpecKind::Cut, Some(Cut::Length) | None) => 1,
-        (SpecKind::Cut, Some(_)) => 2,
-    }
+    let colour = match (unit.status, unit.kind, unit.cut) {
+        (Some(UnitStatus::Built), ..) => Colour::Built,
+        (None, SpecKind::Whole, _) => Colour::Whole,
+        (None, SpecKind::Lintel, _) => Colour::Lintel,
+        (None, SpecKind::Cut, _) if levelling => Colour::Levelling,
+        (None, SpecKind::Cut, Some(Cut::Length) | None) => Colour::Cut,
+        (None, SpecKind::Cut, Some(_)) => Colour::Closer,
+    };
+    colour as usize
 }
 
 /// What the page draws.
@@ -270,6 +280,22 @@ fn fill(values: [&str; 5]) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn each_colour_is_the_group_of_its_name() {
+        let colours = [
+            (Colour::Whole, "whole"),
+            (Colour::Cut, "cut"),
+            (Colour::Closer, "closer"),
+            (Colour::Levelling, "levelling"),
+            (Colour::Lintel, "lintel"),
+            (Colour::Built, "built"),
+        ];
+        assert_eq!(colours.len(), GROUPS.len());
+        for (colour, name) in colours {
+            assert_eq!(GROUPS[colour as usize].name, name);
+        }
+    }
 
     #[test]
     fn the_template_has_every_marker_once_in_order() {

@@ -517,7 +517,7 @@ pub fn write<W: Write + ?Sized>(
     write_wall(&mut o, layout);
     write_courses(&mut o, layout);
     write_units(&mut o, layout)?;
-    write_laying(&mut o, layout);
+    write_laying(&mut o, rules, layout);
     write_sequence(&mut o, layout)?;
     write_precedence(&mut o, layout)?;
     write_gaps(&mut o, layout);
@@ -1041,10 +1041,10 @@ fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io:
 }
 
 /// The strategy and what its order asks.
-fn write_laying<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+fn write_laying<W: Write + ?Sized>(o: &mut Out<W>, rules: &AsmRep, layout: &WallLayout) {
     let laying = &layout.laying;
     o.raw(b"  \"laying\": {\"strategy\":");
-    o.string(laying.strategy.name());
+    o.string(rules.sequence.strategy.name());
     o.raw(b",\"travel\":");
     o.metres(laying.travel);
     o.raw(b",\"stations\":");

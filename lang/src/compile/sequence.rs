@@ -68,7 +68,6 @@ pub fn supports(courses: &[Course], tall: &[(usize, u32)], units: &mut [Unit], s
 /// What the order asks of whoever lays it, as the spec and `compile`'s summary report it.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Laying {
-    pub strategy: Strategy,
     /// mm: the distance along the wall from each unit's centre to the next one's, summed.
     pub travel: f64,
     /// How many places a base of the rules' reach stands at to follow the order, moving only
@@ -206,7 +205,7 @@ fn by_rank(units: &[Unit], supports: &[u32], wanted: &[u32], out: &mut Vec<u32>)
     }
 }
 
-/// The courses of `courses` from `start`, `lift` at a time.
+/// The courses of `courses` from the base, `lift` at a time.
 fn lifts(courses: &[Course], lift: usize) -> impl Iterator<Item = std::ops::Range<usize>> + '_ {
     let lift = lift.max(1);
     (0..courses.len())
@@ -388,7 +387,6 @@ fn reach_windows(
 fn measure(rules: &Sequence, courses: &[Course], units: &[Unit], order: &[u32]) -> Laying {
     let reach = rules.reach;
     let mut laying = Laying {
-        strategy: rules.strategy,
         travel: 0.0,
         stations: 0,
         lead_ahead: 0,
