@@ -155,14 +155,13 @@ fn read_cases(dir: &Path) -> Result<Vec<(Case, Vec<u8>)>, ExitCode> {
 }
 
 fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
+    let Sheet { file, rules, svg } = read_sheet(folder)?;
     let path = folder.join("case.json");
     let bad = |what: String| {
         eprintln!("error: {}: {what}", path.display());
         ExitCode::from(2)
     };
-    let text = crate::files::read_text(&path, crate::files::Kind::Drawing).map_err(|e| bad(e.to_string()))?;
-    let file: CaseFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
-    let scored = file
+    let mut scored = file
         .scored
         .iter()
         .map(|name| {
@@ -175,29 +174,6 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
             })
         })
         .collect::<Result<Vec<_>, _>>()?;
-    let mut options = DrawOptions::new(file.difficulty.parse::<Difficulty>().map_err(bad)?);
-    for name in &file.hide_notes {
-        options.notes = options.notes.without(name.parse::<Note>().map_err(bad)?);
-    }
-    for name in &file.show_notes {
-        options.notes = options.notes.with(name.parse::<Note>().map_err(bad)?);
-    }
-    let code = |failure: inputs::Failure| ExitCode::from(failure.code());
-    let rules = inputs::read_rules(&folder.join(&file.rules)).map_err(code)?;
-    let model = inputs::read_model(
-        file.elem.map(|p| folder.join(p)).as_ref(),
-        file.ifc.map(|p| folder.join(p)).as_ref(),
-        file.wall.as_deref(),
-    )
-    .map_err(code)?;
-    let job = rules.with(&model);
-    let wall = inputs::compile_one(&job, &model, inputs::Shown::Errors).map_err(code)?;
-    let svg = draw::drawing_svg(
-        &rules.rules,
-        wall.elem,
-        wall.layout.as_ref().expect("compile_one lays the wall"),
-        &options,
-    );
     let png = svg_to_png(&svg, PngSize::Dpi(DRAWING_DPI)).map_err(|e| bad(e.to_string()))?;
     let name = folder
         .file_name()
@@ -206,7 +182,6 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
         name: format!("{name}.png"),
         image_data_url: image_data_url(&png).expect("the rasteriser writes PNG"),
     };
-    let mut scored = scored;
     scored.sort_by_key(|f| FIELDS.iter().position(|g| std::ptr::eq(g, *f)));
     Ok((
         Case {
@@ -218,6 +193,47 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
         },
         png,
     ))
+}
+
+/// A case's drawing, made from its rules and wall as `asmc draw` makes it.
+pub(crate) struct Sheet {
+    file: CaseFile,
+    rules: inputs::Rules,
+    pub svg: String,
+}
+
+pub(crate) fn read_sheet(folder: &Path) -> Result<Sheet, ExitCode> {
+    let path = folder.join("case.json");
+    let bad = |what: String| {
+        eprintln!("error: {}: {what}", path.display());
+        ExitCode::from(2)
+    };
+    let text = crate::files::read_text(&path, crate::files::Kind::Drawing).map_err(|e| bad(e.to_string()))?;
+    let file: CaseFile = serde_json::from_str(&text).map_err(|e| bad(e.to_string()))?;
+    let mut options = DrawOptions::new(file.difficulty.parse::<Difficulty>().map_err(bad)?);
+    for name in &file.hide_notes {
+        options.notes = options.notes.without(name.parse::<Note>().map_err(bad)?);
+    }
+    for name in &file.show_notes {
+        options.notes = options.notes.with(name.parse::<Note>().map_err(bad)?);
+    }
+    let code = |failure: inputs::Failure| ExitCode::from(failure.code());
+    let rules = inputs::read_rules(&folder.join(&file.rules)).map_err(code)?;
+    let model = inputs::read_model(
+        file.elem.as_ref().map(|p| folder.join(p)).as_ref(),
+        file.ifc.as_ref().map(|p| folder.join(p)).as_ref(),
+        file.wall.as_deref(),
+    )
+    .map_err(code)?;
+    let job = rules.with(&model);
+    let wall = inputs::compile_one(&job, &model, inputs::Shown::Errors).map_err(code)?;
+    let svg = draw::drawing_svg(
+        &rules.rules,
+        wall.elem,
+        wall.layout.as_ref().expect("compile_one lays the wall"),
+        &options,
+    );
+    Ok(Sheet { file, rules, svg })
 }
 
 /// A model name as a folder name (`qwen2.5vl:7b` → `qwen2.5vl_7b`).

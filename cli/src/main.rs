@@ -15,6 +15,8 @@ mod fmt;
 mod formalize;
 mod grammar;
 mod inputs;
+#[cfg(test)]
+mod legibility;
 mod output;
 mod raster;
 mod render;

@@ -596,7 +596,8 @@ fn the_elevation_of_a_wall_of_several_strips_draws_its_face_only() {
             .find(&format!("<g class=\"{group}\""))
             .expect("the group is drawn");
         let end = start + svg[start..].find("</g>").expect("the group ends");
-        svg[start..end].matches("<rect").count()
+        // A course's units are one path, a closed subpath (`z`) each.
+        svg[start..end].matches('z').count()
     };
     let spec = compiled(DOUBLE_FLEMISH);
     let on_face = spec

@@ -245,7 +245,20 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
     ] {
         assert!(svg.contains(&words), "the picture lacks {words:?}");
     }
-    assert!(svg.contains(r#"class="anchor-mark""#));
+    assert!(svg.contains(r#"class="anchor-mark""#) && svg.contains(r#"class="foot-anchor-mark""#));
+    // A stretcher bond's offset, stepped to the right in the perpends' detail: its size and its
+    // direction (a step of ¼ module, not ¾).
+    if p.bond == Bond::Running && p.courses.is_empty() {
+        let module = rules.block.length + p.head_joint;
+        let step = format!(
+            ">{}</text>",
+            asmrep::format_length::figure_on_drawing(p.offset * module)
+        );
+        assert!(
+            svg.contains(r#"class="enlarged-steps""#) && svg.contains(&step),
+            "the perpends' detail steps {step}"
+        );
+    }
     assert!(svg.contains(">gauge rod</text>") && svg.contains(r#"class="gauge-rod-levels""#));
     for o in &wall.openings {
         assert!(

@@ -5,7 +5,7 @@
 use super::svg::{text_width, Align, Svg, Text, MEDIUM, THIN};
 
 /// Text size of dimension values, mm.
-pub(super) const DIM_TEXT: f64 = 2.5;
+pub(super) const DIM_TEXT: f64 = 3.0;
 /// Gap between a feature and its extension line, and how far the extension line runs past the
 /// dimension line, mm.
 const GAP: f64 = 1.0;

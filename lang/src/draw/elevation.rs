@@ -4,6 +4,7 @@
 //! dimension chains.
 
 use super::dimension::{self, Axis, Point};
+use super::line_detail::Enlarged;
 use super::notes;
 use super::sheet::{scale_text, Extent, View};
 use super::svg::{text_width, Align, Svg, Text, CUT_FILL, HATCH, LINTEL_FILL, MEDIUM, THIN, WIDE};
@@ -28,9 +29,11 @@ const OVERALL: f64 = 20.0;
 const UNKNOWN_DEPTH: f64 = 240.0;
 /// Chain points closer than this (wall mm) are one point.
 const SAME_POINT: f64 = 0.05;
-/// How far right of the picture the gauge rod lies, and the size of its level labels, mm.
+/// How far right of the picture the gauge rod lies, and the size of its levels' figures and
+/// of the words beside them, mm.
 const ROD: f64 = 8.0;
-const LEVEL_TEXT: f64 = 1.8;
+const LEVEL_TEXT: f64 = 3.0;
+const LEVEL_WORDS: f64 = 2.0;
 
 /// An opening as drawn: its box, wall mm, and its label.
 pub(super) struct OpeningView {
@@ -127,7 +130,7 @@ impl<'a> Picture<'a> {
         self.openings.iter().find(|o| o.on_line)
     }
 
-    pub fn draw(&self, svg: &mut Svg, view: &View, notes: Notes, wall_name: &str) {
+    pub fn draw(&self, svg: &mut Svg, view: &View, notes: Notes, wall_name: &str, details: &[Enlarged]) {
         // Lines first, text last, so that every label's halo clears the lines under it.
         self.draw_structure(svg, view);
         self.draw_units(svg, view);
@@ -137,6 +140,7 @@ impl<'a> Picture<'a> {
         self.draw_gauge_rod(svg, view);
         self.draw_layout_line(svg, view, notes);
         self.draw_anchor(svg, view, notes);
+        self.draw_detail_marks(svg, view, details);
         self.draw_callouts(svg, view);
         self.draw_labels(svg, view, notes);
         let extent = self.extent();
@@ -172,50 +176,32 @@ impl<'a> Picture<'a> {
     }
 
     fn draw_units(&self, svg: &mut Svg, view: &View) {
-        let rect = |svg: &mut Svg, u: &Unit| {
-            svg.rect(
+        let rect = |u: &Unit| {
+            [
                 view.x(u.x[0]),
                 view.y(u.z[1]),
                 view.len(u.x[1] - u.x[0]),
                 view.len(u.z[1] - u.z[0]),
-            )
+            ]
         };
-        // The face as seen: the units of the front row. Those behind (a one-brick wall's back
-        // leaf, a thicker wall's core and back face) lie elsewhere along x in a wall of several
-        // strips, and drawn too they would cross the face's joints.
-        let front = self
-            .layout
-            .units
-            .iter()
-            .map(|u| u.y[0])
-            .fold(f64::INFINITY, f64::min);
-        let seen = |u: &&Unit| u.y[0] <= front + EPS;
-        svg.group("units", THIN, "none");
-        for u in self
-            .layout
-            .units
-            .iter()
-            .filter(seen)
-            .filter(|u| u.kind == UnitKind::Whole)
-        {
-            rect(svg, u);
+        // The face as seen (see `face_units`), a course a line: hundreds of units stay a sheet
+        // of a size to review.
+        for (class, fill, kind) in [
+            ("units", "none", UnitKind::Whole),
+            ("cut-units", CUT_FILL, UnitKind::Cut),
+        ] {
+            svg.group(class, THIN, fill);
+            for c in 0..self.layout.courses.len() {
+                let rects: Vec<[f64; 4]> = self.face_units(c).filter(|u| u.kind == kind).map(rect).collect();
+                svg.rects(&rects);
+            }
+            svg.end();
         }
-        svg.end();
-        svg.group("cut-units", THIN, CUT_FILL);
-        for u in self
-            .layout
-            .units
-            .iter()
-            .filter(seen)
-            .filter(|u| u.kind == UnitKind::Cut)
-        {
-            rect(svg, u);
-        }
-        svg.end();
         if self.lintels().next().is_some() {
             svg.group("lintels", WIDE, LINTEL_FILL);
             for u in self.lintels() {
-                rect(svg, u);
+                let [x, y, w, h] = rect(u);
+                svg.rect(x, y, w, h);
             }
             svg.end();
         }
@@ -348,19 +334,26 @@ impl<'a> Picture<'a> {
             svg.line(rod, view.y(*z), rod + 1.5, view.y(*z));
         }
         svg.end();
-        svg.text_group("gauge-rod-levels");
-        // From the base up; a label too close to the one below moves up clear of it.
+        // From the base up; a label too close to the one below moves up clear of it. Clear of
+        // every line: no halo needed.
         let mut below = f64::INFINITY;
-        for (z, words) in &merged {
-            let y = (view.y(*z) + LEVEL_TEXT * 0.35).min(below - LEVEL_TEXT * 1.2);
-            below = y;
-            let mut text = figure_on_drawing(*z);
-            for w in words {
-                text.push(' ');
-                text.push_str(w);
-            }
-            // Clear of every line: no halo needed.
-            svg.text(Text::at(rod + 2.0, y, LEVEL_TEXT, Align::Start), &text);
+        let placed: Vec<(f64, String, String)> = merged
+            .iter()
+            .map(|(z, words)| {
+                let y = (view.y(*z) + LEVEL_TEXT * 0.35).min(below - LEVEL_TEXT * 1.2);
+                below = y;
+                (y, figure_on_drawing(*z), words.join(" "))
+            })
+            .collect();
+        svg.text_group("gauge-rod-levels");
+        for (y, figure, _) in &placed {
+            svg.text(Text::at(rod + 2.0, *y, LEVEL_TEXT, Align::Start), figure);
+        }
+        svg.end();
+        svg.text_group("gauge-rod-words");
+        for (y, figure, words) in placed.iter().filter(|(.., words)| !words.is_empty()) {
+            let x = rod + 2.0 + text_width(figure, LEVEL_TEXT) + 0.8;
+            svg.text(Text::at(x, *y, LEVEL_WORDS, Align::Start), words);
         }
         svg.text(
             Text::at(rod, view.y(height) - 3.0, LABEL_TEXT, Align::Middle).halo(),
@@ -425,7 +418,7 @@ impl<'a> Picture<'a> {
         if notes.contains(Note::Layout) {
             let label = format!("layout line: {}", notes::line_reference(self));
             let right = x + TAG + 1.5;
-            let at = if right + text_width(&label, LABEL_TEXT) <= super::sheet::RIGHT - 2.0 {
+            let at = if right + text_width(&label, LABEL_TEXT) <= super::sheet::COLUMN_LEFT - 2.0 {
                 Text::at(right, cy + 0.9, LABEL_TEXT, Align::Start)
             } else {
                 Text::at(x - TAG - 1.5, cy + 0.9, LABEL_TEXT, Align::End)
@@ -436,7 +429,7 @@ impl<'a> Picture<'a> {
     }
 
     /// The foot of the layout line (a triangle under the base) and, on the bottom course, the
-    /// mark of what lies on the line.
+    /// mark of what lies on the line, circled and lettered as the detail that enlarges it.
     fn draw_anchor(&self, svg: &mut Svg, view: &View, notes: Notes) {
         let Some(course) = self.layout.courses.first() else {
             return;
@@ -447,54 +440,68 @@ impl<'a> Picture<'a> {
         svg.group("anchor-foot", THIN, "#000");
         svg.path(&[(x, base), (x - 1.3, base + 2.2), (x + 1.3, base + 2.2)], true);
         svg.end();
-        let anchor = self.rules.layout.anchor;
-        match anchor {
-            Anchor::UnitCenter => {
-                svg.group("anchor-mark", MEDIUM, "none");
-                svg.circle(x, y, 1.4);
-                svg.end();
-                svg.group("anchor-mark", THIN, "#000");
-                svg.circle(x, y, 0.35);
-                svg.end();
-            }
-            Anchor::JointCenter => {
-                svg.group("anchor-mark", THIN, "#000");
-                for side in [-1.0, 1.0] {
-                    let tip = x + side * 0.15;
-                    svg.path(
-                        &[(tip, y), (tip + side * 2.0, y - 1.1), (tip + side * 2.0, y + 1.1)],
-                        true,
-                    );
-                }
-                svg.end();
-            }
-            Anchor::UnitEdge => {
-                let side = self.edge_unit_side(line);
-                svg.group("anchor-mark", MEDIUM, "none");
-                svg.path(
-                    &[
-                        (x + side * 1.8, y - 1.5),
-                        (x, y - 1.5),
-                        (x, y + 1.5),
-                        (x + side * 1.8, y + 1.5),
-                    ],
-                    false,
-                );
-                svg.end();
-            }
-        }
+        anchor_mark(svg, self, x, y, 1.0, "anchor-mark");
         if notes.contains(Note::Anchor) {
             svg.text_group("anchor-label");
             svg.text(
                 Text::at(x + 2.5, base + 4.6, LABEL_TEXT, Align::Start).halo(),
-                &format!("anchor: {} on LL", notes::anchor_words(anchor)),
+                &format!("anchor: {} on LL", notes::anchor_words(self.rules.layout.anchor)),
             );
             svg.end();
         }
     }
 
+    /// Each enlarged place circled, with its detail's letter at the circle's upper left.
+    fn draw_detail_marks(&self, svg: &mut Svg, view: &View, details: &[Enlarged]) {
+        if details.is_empty() {
+            return;
+        }
+        let circles: Vec<(f64, f64, f64, char)> = details
+            .iter()
+            .map(|d| {
+                let [x0, x1, z0, z1] = d.window(self);
+                let r = (view.len(x1 - x0).max(view.len(z1 - z0)) / 2.0 + 1.0).max(4.5);
+                (view.x((x0 + x1) / 2.0), view.y((z0 + z1) / 2.0), r, d.letter)
+            })
+            .collect();
+        svg.group("detail-circles", THIN, "none");
+        for &(x, y, r, _) in &circles {
+            svg.circle(x, y, r);
+        }
+        svg.end();
+        svg.text_group("detail-letters");
+        for &(x, y, r, letter) in &circles {
+            svg.text(
+                Text::at(x - r * 0.71 - 1.0, y - r * 0.71 - 0.8, 3.5, Align::End).halo(),
+                &letter.to_string(),
+            );
+        }
+        svg.end();
+    }
+
+    /// The units of course `c` seen on the face: the front row. Those behind (a one-brick
+    /// wall's back leaf, a thicker wall's core and back face) lie elsewhere along x in a wall of
+    /// several strips, and drawn too they would cross the face's joints.
+    pub fn face_units(&self, c: usize) -> impl Iterator<Item = &Unit> {
+        let course = &self.layout.courses[c];
+        let units = &self.layout.units[course.units.start as usize..course.units.end as usize];
+        let front = self.front();
+        units
+            .iter()
+            .filter(move |u| u.y[0] <= front + EPS && u.kind != UnitKind::Lintel)
+    }
+
+    /// The y of the wall's face, the front of its front row.
+    fn front(&self) -> f64 {
+        self.layout
+            .units
+            .iter()
+            .map(|u| u.y[0])
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// +1 when the bottom-course unit whose end lies on the line is to its right, −1 when left.
-    fn edge_unit_side(&self, line: f64) -> f64 {
+    pub(super) fn edge_unit_side(&self, line: f64) -> f64 {
         let Some(course) = self.layout.courses.first() else {
             return 1.0;
         };
@@ -632,6 +639,60 @@ impl<'a> Picture<'a> {
         wall_chain(svg, Axis::Vertical, left - CHAIN + 2.0, &zs, y, left);
         if zs.len() > 2 {
             wall_chain(svg, Axis::Vertical, left - OVERALL + 2.0, &[height, 0.0], y, left);
+        }
+    }
+}
+
+/// Size of the anchor marks on the elevation, paper mm: the circle's radius, an arrowhead's
+/// length and half height, the bracket's depth and half height. At 120 dpi each mark is at
+/// least 20 px across in its larger extent.
+const MARK_RADIUS: f64 = 2.2;
+const ARROW_LENGTH: f64 = 2.6;
+const ARROW_HALF: f64 = 1.4;
+const BRACKET_DEPTH: f64 = 2.4;
+const BRACKET_HALF: f64 = 2.2;
+
+/// The mark of what lies on the layout line, at paper (`x`, `y`) on the line, `scale` times the
+/// elevation's size: a circle with a dot for a unit centre, two arrowheads meeting on the line
+/// for a head joint's centre, a bracket whose back is on the line and which opens towards the
+/// unit for a unit edge. On a white ground, so that the joints behind do not break it.
+pub(super) fn anchor_mark(svg: &mut Svg, picture: &Picture, x: f64, y: f64, scale: f64, class: &str) {
+    let s = scale;
+    match picture.rules.layout.anchor {
+        Anchor::UnitCenter => {
+            svg.group(class, MEDIUM, "#fff");
+            svg.circle(x, y, MARK_RADIUS * s);
+            svg.end();
+            svg.group(class, THIN, "#000");
+            svg.circle(x, y, 0.45 * s);
+            svg.end();
+        }
+        Anchor::JointCenter => {
+            svg.group(class, THIN, "#000");
+            for side in [-1.0, 1.0] {
+                let tip = x + side * 0.15 * s;
+                let back = tip + side * ARROW_LENGTH * s;
+                svg.path(
+                    &[(tip, y), (back, y - ARROW_HALF * s), (back, y + ARROW_HALF * s)],
+                    true,
+                );
+            }
+            svg.end();
+        }
+        Anchor::UnitEdge => {
+            let side = picture.edge_unit_side(picture.layout.layout_line_x);
+            let (depth, half) = (side * BRACKET_DEPTH * s, BRACKET_HALF * s);
+            svg.group(class, WIDE, "none");
+            svg.path(
+                &[
+                    (x + depth, y - half),
+                    (x, y - half),
+                    (x, y + half),
+                    (x + depth, y + half),
+                ],
+                false,
+            );
+            svg.end();
         }
     }
 }

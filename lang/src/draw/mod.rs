@@ -39,6 +39,7 @@
 mod detail;
 mod dimension;
 mod elevation;
+mod line_detail;
 mod notes;
 mod plan;
 mod sheet;
@@ -230,13 +231,18 @@ pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options:
     let plans = plan::Plans::new(rules, layout);
     let view = sheet::elevation_view(picture.extent(), if plans.is_some() { plan::STRIP } else { 0.0 });
     let unit = detail::UnitDetail::new(&rules.block);
+    // Lettered after detail A (the unit) and B (the plans, when drawn).
+    let details = line_detail::details(&picture, if plans.is_some() { 'C' } else { 'B' });
     let mut svg = svg::Svg::new(
         sheet::WIDTH,
         sheet::HEIGHT,
         &format!("{} — brickwork layout, wall {wall_name}", options.project),
     );
-    sheet::frame(&mut svg);
-    picture.draw(&mut svg, &view, options.notes, wall_name);
+    sheet::frame(&mut svg, if plans.is_some() { plan::STRIP } else { 0.0 });
+    picture.draw(&mut svg, &view, options.notes, wall_name, &details);
+    for detail in &details {
+        detail.draw(&mut svg, &picture);
+    }
     if let Some(plans) = &plans {
         plans.draw(&mut svg, sheet::BAND - plan::STRIP);
     }
@@ -251,6 +257,7 @@ pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options:
             drawing_number: &options.drawing_number,
             scale: view.scale,
             detail_scale: unit.scale(),
+            enlarged: details.iter().map(|d| (d.letter, d.scale)).collect(),
         },
     );
     svg.finish()

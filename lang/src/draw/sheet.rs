@@ -19,11 +19,13 @@ pub(super) const BAND: f64 = 227.0;
 pub(super) const NOTES_RIGHT: f64 = 145.0;
 pub(super) const DETAIL_RIGHT: f64 = 245.0;
 const LEGEND_BOTTOM: f64 = 250.0;
+/// The column right of the elevation, for the enlarged detail of the layout line's foot.
+pub(super) const COLUMN_LEFT: f64 = 344.0;
 
 /// Room around the elevation for its dimension chains (left, below), the gauge rod and its
 /// levels (right), the layout line's tag and the joint callouts (above), mm.
 const ROOM_LEFT: f64 = 26.0;
-const ROOM_RIGHT: f64 = 38.0;
+const ROOM_RIGHT: f64 = 45.5;
 const ROOM_TOP: f64 = 24.0;
 const ROOM_BOTTOM: f64 = 36.0;
 
@@ -78,7 +80,7 @@ impl View {
 /// The elevation's view: `extent` at the largest scale that fits, centred in its field, which
 /// ends `below` mm over the bottom band (room for the plans of a bond with headers).
 pub(super) fn elevation_view(extent: Extent, below: f64) -> View {
-    let (x0, x1) = (LEFT + ROOM_LEFT, RIGHT - ROOM_RIGHT);
+    let (x0, x1) = (LEFT + ROOM_LEFT, COLUMN_LEFT - ROOM_RIGHT);
     let (y0, y1) = (TOP + ROOM_TOP, BAND - ROOM_BOTTOM - below);
     let width = extent.x_max - extent.x_min;
     let scale = fitting_scale(width, extent.height, (x1 - x0, y1 - y0));
@@ -95,8 +97,9 @@ pub(super) fn scale_text(scale: f64) -> String {
     format!("1:{}", svg_number(scale, 2))
 }
 
-/// The frame and the bottom band's boxes.
-pub(super) fn frame(svg: &mut Svg) {
+/// The frame, the bottom band's boxes and the detail column, which ends `below` mm over the
+/// bottom band (the plans' strip).
+pub(super) fn frame(svg: &mut Svg, below: f64) {
     svg.group("frame", FRAME, "none");
     svg.rect(LEFT, TOP, RIGHT - LEFT, BOTTOM - TOP);
     svg.line(LEFT, BAND, RIGHT, BAND);
@@ -105,6 +108,7 @@ pub(super) fn frame(svg: &mut Svg) {
     svg.line(NOTES_RIGHT, BAND, NOTES_RIGHT, BOTTOM);
     svg.line(DETAIL_RIGHT, BAND, DETAIL_RIGHT, BOTTOM);
     svg.line(DETAIL_RIGHT, LEGEND_BOTTOM, RIGHT, LEGEND_BOTTOM);
+    svg.line(COLUMN_LEFT, TOP, COLUMN_LEFT, BAND - below);
     svg.end();
 }
 
@@ -164,6 +168,8 @@ pub(super) struct Title<'a> {
     pub drawing_number: &'a str,
     pub scale: f64,
     pub detail_scale: f64,
+    /// The enlarged details: their letters and scales.
+    pub enlarged: Vec<(char, f64)>,
 }
 
 /// The title block (after ISO 7200): project; title; drawing number, scales, sheet, units.
@@ -196,11 +202,19 @@ pub(super) fn title_block(svg: &mut Svg, title: &Title) {
         ("Drawing no.", title.drawing_number.to_string()),
         (
             "Scale",
-            format!(
-                "{} (detail A {})",
+            std::iter::once(format!(
+                "{}, A {}",
                 scale_text(title.scale),
                 scale_text(title.detail_scale)
-            ),
+            ))
+            .chain(
+                title
+                    .enlarged
+                    .iter()
+                    .map(|&(letter, scale)| format!("{letter} {}", scale_text(scale))),
+            )
+            .collect::<Vec<_>>()
+            .join(", "),
         ),
         ("Sheet", "A3".to_string()),
         ("Dimensions", "mm".to_string()),
@@ -234,12 +248,16 @@ mod tests {
             },
             0.0,
         );
-        assert_eq!(view.scale, 20.0);
+        assert_eq!(view.scale, 25.0);
         let (x0, x1) = (view.x(0.0), view.x(6300.0));
-        let centre = (LEFT + ROOM_LEFT + RIGHT - ROOM_RIGHT) / 2.0;
+        let centre = (LEFT + ROOM_LEFT + COLUMN_LEFT - ROOM_RIGHT) / 2.0;
         assert!(((x0 + x1) / 2.0 - centre).abs() < 1e-9);
-        assert!((x1 - x0 - 315.0).abs() < 1e-9);
-        assert!(view.y(3000.0) < view.y(0.0) && (view.y(0.0) - view.y(3000.0) - 150.0).abs() < 1e-9);
+        assert!((x1 - x0 - 252.0).abs() < 1e-9);
+        assert!(
+            x1 <= COLUMN_LEFT - ROOM_RIGHT + 1e-9,
+            "clear of the detail column"
+        );
+        assert!(view.y(3000.0) < view.y(0.0) && (view.y(0.0) - view.y(3000.0) - 120.0).abs() < 1e-9);
         assert!(view.y(3000.0) >= TOP + ROOM_TOP && view.y(0.0) <= BAND - ROOM_BOTTOM);
     }
 }

@@ -175,6 +175,27 @@ impl Svg {
         );
     }
 
+    /// Rectangles (x, y, width, height) as one path; none, nothing.
+    pub fn rects(&mut self, rects: &[[f64; 4]]) {
+        if rects.is_empty() {
+            return;
+        }
+        self.out.push_str(r#"<path d=""#);
+        for (i, [x, y, w, h]) in rects.iter().enumerate() {
+            let space = if i == 0 { "" } else { " " };
+            let _ = write!(
+                self.out,
+                "{space}M{} {}h{}v{}h{}z",
+                n(*x),
+                n(*y),
+                n(*w),
+                n(*h),
+                n(-w)
+            );
+        }
+        self.out.push_str("\"/>\n");
+    }
+
     /// A rectangle with its own fill, inside any group.
     pub fn filled_rect(&mut self, x: f64, y: f64, width: f64, height: f64, fill: &str) {
         let _ = writeln!(
