@@ -8,6 +8,7 @@
 //! | a figure in a message that writes the unit once for several (`spans 10 to 20.5 mm`) | [`figure_in_message`] | 1 µm | `20.5` |
 //! | a length written on a drawing (notes, legends) | [`on_drawing`] | 0.1 mm, as a drafter writes | `12.5 mm` |
 //! | a drawn figure whose unit is stated once (dimension chains, `240 × 115 × 71 mm`) | [`figure_on_drawing`] | 0.1 mm | `12.5` |
+//! | a length on a drawing in US customary units (every figure and note of an imperial sheet) | [`feet_inches`] | 1/16 in, as US builders write | `20'-4 3/8"` |
 //! | a number in SVG coordinates (paper or wall millimetres, the scale) | [`svg_number`] | as the drawing needs | `12.25` |
 //! | a length in a table headed "mm" (`asmc elem --format table`) | [`in_table`] | 1 µm | `193.675` |
 //! | a length in the cut list (CSV), whole tenths of a millimetre | [`in_cut_list`] | 0.1 mm, exact | `135.2` |
@@ -51,6 +52,46 @@ pub fn on_drawing(mm: f64) -> String {
 /// A length in mm on a drawing whose unit is written once for several: `12.5`.
 pub fn figure_on_drawing(mm: f64) -> String {
     decimals(mm, 1)
+}
+
+/// A length in mm as builders in the US write it, to the nearest 1/16 in: `3/8"`, `7 5/8"`,
+/// `4"`, and from one foot up `20'-4 3/8"`, `1'-0"`. Fractions are reduced; a length that
+/// rounds to nothing is `0"`, never `-0"`.
+pub fn feet_inches(mm: f64) -> String {
+    // Rounded to a millionth of a sixteenth first, so that a length exactly halfway (as
+    // written in inches, then converted to mm) rounds up despite the conversion's float noise.
+    let sixteenths = ((mm / 25.4 * 16.0 * 1e6).round() / 1e6).round() as i64;
+    let n = sixteenths.unsigned_abs();
+    if n == 0 {
+        return "0\"".into();
+    }
+    let sign = if sixteenths < 0 { "-" } else { "" };
+    let (feet, inches, fraction) = (n / 192, n % 192 / 16, n % 16);
+    let fraction = match fraction {
+        0 => String::new(),
+        f => {
+            let g = gcd(f, 16);
+            format!("{}/{}", f / g, 16 / g)
+        }
+    };
+    let inches = match (inches, fraction.is_empty()) {
+        (0, false) if feet == 0 => fraction,
+        (i, false) => format!("{i} {fraction}"),
+        (i, true) => i.to_string(),
+    };
+    if feet == 0 {
+        format!("{sign}{inches}\"")
+    } else {
+        format!("{sign}{feet}'-{inches}\"")
+    }
+}
+
+fn gcd(a: u64, b: u64) -> u64 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
 }
 
 /// A number in the SVG we write (coordinates, sizes, the scale), at the `places` the drawing
@@ -101,5 +142,33 @@ mod tests {
         assert_eq!(in_cut_list(1352), "135.2");
         assert_eq!(in_cut_list(2400), "240");
         assert_eq!(in_cut_list(-5), "-0.5");
+    }
+
+    #[test]
+    fn inches_round_to_sixteenths_and_carry_into_feet() {
+        let inch = |i: f64| i * 25.4;
+        assert_eq!(feet_inches(inch(7.625)), "7 5/8\"");
+        assert_eq!(feet_inches(inch(0.375)), "3/8\"");
+        assert_eq!(feet_inches(inch(4.0)), "4\"");
+        assert_eq!(feet_inches(inch(2.0 * 12.0 + 2.25)), "2'-2 1/4\"");
+        assert_eq!(feet_inches(inch(20.0 * 12.0 + 4.375)), "20'-4 3/8\"");
+        assert_eq!(feet_inches(inch(12.0 + 0.1875)), "1'-0 3/16\"");
+        assert_eq!(feet_inches(inch(8.0 / 16.0)), "1/2\"", "fractions are reduced");
+        assert_eq!(
+            feet_inches(inch(11.0 + 15.0 / 16.0 + 1.0 / 32.0)),
+            "1'-0\"",
+            "a half rounds up"
+        );
+        assert_eq!(feet_inches(inch(11.0 + 15.0 / 16.0 + 1.0 / 64.0)), "11 15/16\"");
+        assert_eq!(feet_inches(101.6), "4\"");
+        assert_eq!(
+            feet_inches(193.7),
+            "7 5/8\"",
+            "the nearest sixteenth of a rounded mm"
+        );
+        assert_eq!(feet_inches(0.0), "0\"");
+        assert_eq!(feet_inches(-0.5), "0\"", "never -0");
+        assert_eq!(feet_inches(inch(-0.375)), "-3/8\"");
+        assert_eq!(feet_inches(inch(-14.5)), "-1'-2 1/2\"");
     }
 }

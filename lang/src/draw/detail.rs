@@ -2,10 +2,10 @@
 //! dimensioned, at a scale of its own. The elevation cannot show the unit's width.
 
 use super::dimension::{self, Axis, Point};
+use super::locale::Locale;
 use super::sheet::{fitting_scale, scale_text, BAND, BOTTOM, DETAIL_RIGHT, NOTES_RIGHT};
 use super::svg::{Align, Svg, Text, WIDE};
 use crate::asmrep::Block;
-use crate::format_length::figure_on_drawing;
 
 /// Between the two views, and the room their dimensions take, mm.
 const GAP: f64 = 9.0;
@@ -39,7 +39,7 @@ impl UnitDetail {
         self.scale
     }
 
-    pub fn draw(&self, svg: &mut Svg) {
+    pub fn draw(&self, svg: &mut Svg, locale: Locale) {
         let s = self.scale;
         let (l, w, h) = (self.length / s, self.width / s, self.height / s);
         let left = (NOTES_RIGHT + DETAIL_RIGHT) / 2.0 - (l + GAP + w) / 2.0 + DIM_ROOM / 2.0;
@@ -48,7 +48,7 @@ impl UnitDetail {
         svg.text_group("detail-title");
         svg.text(
             Text::at(NOTES_RIGHT + 3.0, BAND + 5.0, 2.8, Align::Start),
-            "DETAIL A — UNIT",
+            locale.words().detail_unit,
         );
         svg.text(
             Text::at(DETAIL_RIGHT - 3.0, BAND + 5.0, 2.5, Align::End),
@@ -62,7 +62,7 @@ impl UnitDetail {
         let below = bottom + 5.0;
         let dimension = |svg: &mut Svg, axis: Axis, at: f64, (a, b): (f64, f64), feature: f64, mm: f64| {
             let points = [Point { along: a, feature }, Point { along: b, feature }];
-            dimension::chain(svg, axis, at, &points, &[figure_on_drawing(mm)]);
+            dimension::chain(svg, axis, at, &points, &[locale.figure(mm)]);
         };
         dimension(
             svg,

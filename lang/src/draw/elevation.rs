@@ -4,6 +4,7 @@
 //! dimension chains.
 
 use super::dimension::{self, Axis, Point};
+use super::locale::{fill, Locale};
 use super::notes;
 use super::sheet::{scale_text, Extent, View};
 use super::svg::{text_width, Align, Svg, Text, CUT_FILL, HATCH, LINTEL_FILL, MEDIUM, THIN, WIDE};
@@ -11,7 +12,6 @@ use super::{Note, Notes};
 use crate::asmrep::{Anchor, AsmRep};
 use crate::compile::{CourseKind, Unit, UnitKind, WallLayout, EPS};
 use crate::elem::ElemRep;
-use crate::format_length::{figure_on_drawing, on_drawing};
 
 /// ISO 128 long-dash dotted line (type 04), the line of axes and layout lines: dash, gap, dot,
 /// gap, mm.
@@ -49,7 +49,7 @@ pub(super) struct Structure {
     pub x_min: f64,
     pub x_max: f64,
     pub face_x: f64,
-    /// `column`, from `IfcColumn`.
+    /// `column`, from `IfcColumn`, in the sheet's language.
     pub kind: String,
 }
 
@@ -59,10 +59,11 @@ pub(super) struct Picture<'a> {
     pub layout: &'a WallLayout,
     pub openings: Vec<OpeningView>,
     pub structure: Option<Structure>,
+    pub locale: Locale,
 }
 
 impl<'a> Picture<'a> {
-    pub fn new(rules: &'a AsmRep, elem: &ElemRep, layout: &'a WallLayout) -> Picture<'a> {
+    pub fn new(rules: &'a AsmRep, elem: &ElemRep, layout: &'a WallLayout, locale: Locale) -> Picture<'a> {
         let line_without_shift = layout.layout_line_x - rules.layout.shift;
         let openings = layout
             .openings
@@ -98,7 +99,7 @@ impl<'a> Picture<'a> {
                 x_min: r.face_x.min(far),
                 x_max: r.face_x.max(far),
                 face_x: r.face_x,
-                kind: words_of_class(&r.ifc_class),
+                kind: locale.words().structure(&r.ifc_class),
             }
         });
         Picture {
@@ -106,6 +107,7 @@ impl<'a> Picture<'a> {
             layout,
             openings,
             structure,
+            locale,
         }
     }
 
@@ -142,7 +144,7 @@ impl<'a> Picture<'a> {
         let extent = self.extent();
         let centre = (view.x(extent.x_min) + view.x(extent.x_max)) / 2.0;
         let y = view.y(0.0) + OVERALL + 10.0;
-        let title = format!("ELEVATION — WALL {wall_name}");
+        let title = fill(self.locale.words().elevation_title, &[wall_name]);
         let half = text_width(&title, 3.5) / 2.0;
         svg.text_group("view-title");
         svg.text(Text::at(centre, y, 3.5, Align::Middle), &title);
@@ -275,7 +277,15 @@ impl<'a> Picture<'a> {
             };
             let top = view.y(u.z[1]);
             for bearing in [[u.x[0], left], [right, u.x[1]]] {
-                wall_chain(svg, Axis::Horizontal, top - 2.0, &bearing, |v| view.x(v), top);
+                wall_chain(
+                    svg,
+                    self.locale,
+                    Axis::Horizontal,
+                    top - 2.0,
+                    &bearing,
+                    |v| view.x(v),
+                    top,
+                );
             }
         }
     }
@@ -286,7 +296,7 @@ impl<'a> Picture<'a> {
     fn draw_gauge_rod(&self, svg: &mut Svg, view: &View) {
         let height = self.layout.height;
         let rod = view.x(self.extent().x_max) + ROD;
-        let groups = course_groups(self.layout);
+        let groups = course_groups(self.layout, self.locale);
         let mut zs = vec![0.0];
         zs.extend(groups.iter().map(|g| g.to));
         if height - zs[zs.len() - 1] > SAME_POINT {
@@ -296,10 +306,10 @@ impl<'a> Picture<'a> {
         // the rod give it.
         let mut labels: Vec<String> = groups
             .iter()
-            .map(|g| g.label(view.len(g.to - g.from)).unwrap_or_default())
+            .map(|g| g.label(view.len(g.to - g.from), self.locale).unwrap_or_default())
             .collect();
         if zs.len() > labels.len() + 1 {
-            labels.push(figure_on_drawing(height - zs[zs.len() - 2]));
+            labels.push(self.locale.figure(height - zs[zs.len() - 2]));
         }
         let feature = view.x(self.extent().x_max);
         let points: Vec<Point> = zs
@@ -313,22 +323,26 @@ impl<'a> Picture<'a> {
         labels.reverse();
         dimension::chain(svg, Axis::Vertical, rod, &points, &labels);
 
+        let words = self.locale.words();
         let mut levels: Vec<(f64, Vec<String>)> = zs.iter().map(|&z| (z, Vec::new())).collect();
         for g in groups.iter().filter(|g| g.levelling) {
             levels.push((
                 g.to,
-                vec![format!("levelling course {}", figure_on_drawing(g.unit_height))],
+                vec![fill(
+                    words.levelling_course,
+                    &[&self.locale.figure(g.unit_height)],
+                )],
             ));
         }
         for o in &self.openings {
             if o.z_min > SAME_POINT {
-                levels.push((o.z_min, vec!["sill".into()]));
+                levels.push((o.z_min, vec![words.sill.into()]));
             }
             if o.z_max < height - SAME_POINT {
-                levels.push((o.z_max, vec!["head".into()]));
+                levels.push((o.z_max, vec![words.head.into()]));
             }
         }
-        levels.push((height, vec!["top".into()]));
+        levels.push((height, vec![words.top.into()]));
         levels.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut merged: Vec<(f64, Vec<String>)> = Vec::with_capacity(levels.len());
         for (z, words) in levels {
@@ -354,7 +368,7 @@ impl<'a> Picture<'a> {
         for (z, words) in &merged {
             let y = (view.y(*z) + LEVEL_TEXT * 0.35).min(below - LEVEL_TEXT * 1.2);
             below = y;
-            let mut text = figure_on_drawing(*z);
+            let mut text = self.locale.figure(*z);
             for w in words {
                 text.push(' ');
                 text.push_str(w);
@@ -364,7 +378,7 @@ impl<'a> Picture<'a> {
         }
         svg.text(
             Text::at(rod, view.y(height) - 3.0, LABEL_TEXT, Align::Middle).halo(),
-            "gauge rod",
+            words.gauge_rod,
         );
         svg.end();
     }
@@ -372,6 +386,7 @@ impl<'a> Picture<'a> {
     /// The names of the openings (inside, at the head), the lintels (under them, with the
     /// bearing the rules ask when the edge note states it) and the reference structure.
     fn draw_labels(&self, svg: &mut Svg, view: &View, notes: Notes) {
+        let words = self.locale.words();
         svg.text_group("labels");
         for o in &self.openings {
             let x = view.x((o.x_min + o.x_max) / 2.0);
@@ -381,9 +396,12 @@ impl<'a> Picture<'a> {
             );
         }
         let lintel = if notes.contains(Note::Edge) {
-            format!("lintel, bearing {}", on_drawing(self.rules.lintel.bearing))
+            fill(
+                words.lintel_bearing,
+                &[&self.locale.length(self.rules.lintel.bearing)],
+            )
         } else {
-            "lintel".into()
+            words.lintel.into()
         };
         for u in self.lintels() {
             let x = view.x((u.x[0] + u.x[1]) / 2.0);
@@ -423,7 +441,10 @@ impl<'a> Picture<'a> {
         svg.text_group("layout-line-label");
         svg.text(Text::at(x, cy + 1.05, 3.0, Align::Middle), "LL");
         if notes.contains(Note::Layout) {
-            let label = format!("layout line: {}", notes::line_reference(self));
+            let label = fill(
+                self.locale.words().layout_line_label,
+                &[&notes::line_reference(self)],
+            );
             let right = x + TAG + 1.5;
             let at = if right + text_width(&label, LABEL_TEXT) <= super::sheet::RIGHT - 2.0 {
                 Text::at(right, cy + 0.9, LABEL_TEXT, Align::Start)
@@ -484,10 +505,11 @@ impl<'a> Picture<'a> {
             }
         }
         if notes.contains(Note::Anchor) {
+            let words = self.locale.words();
             svg.text_group("anchor-label");
             svg.text(
                 Text::at(x + 2.5, base + 4.6, LABEL_TEXT, Align::Start).halo(),
-                &format!("anchor: {} on LL", notes::anchor_words(anchor)),
+                &fill(words.anchor_label, &[words.anchor(anchor)]),
             );
             svg.end();
         }
@@ -518,16 +540,17 @@ impl<'a> Picture<'a> {
             fractions.into_iter().find(|&f| clear(f)).unwrap_or(fractions[0]) * length
         };
         let pattern = &self.rules.pattern;
+        let (words, locale) = (self.locale.words(), self.locale);
         let callouts = [
             (
                 self.head_joint_near(target([0.2, 0.4])),
                 1.0,
-                format!("head joint {}", on_drawing(pattern.head_joint)),
+                fill(words.head_joint, &[&locale.length(pattern.head_joint)]),
             ),
             (
                 self.bed_joint_near(target([0.8, 0.6])),
                 -1.0,
-                format!("bed joint {}", on_drawing(pattern.bed_joint)),
+                fill(words.bed_joint, &[&locale.length(pattern.bed_joint)]),
             ),
         ];
         let knee_y = view.y(self.layout.height) - 4.5;
@@ -615,9 +638,18 @@ impl<'a> Picture<'a> {
         let xs = chain_values(xs, length);
         let base = view.y(0.0);
         let x = |v: f64| view.x(v);
-        wall_chain(svg, Axis::Horizontal, base + CHAIN, &xs, x, base);
+        let locale = self.locale;
+        wall_chain(svg, locale, Axis::Horizontal, base + CHAIN, &xs, x, base);
         if xs.len() > 2 {
-            wall_chain(svg, Axis::Horizontal, base + OVERALL, &[0.0, length], x, base);
+            wall_chain(
+                svg,
+                locale,
+                Axis::Horizontal,
+                base + OVERALL,
+                &[0.0, length],
+                x,
+                base,
+            );
         }
 
         let mut zs = vec![0.0, height];
@@ -629,9 +661,17 @@ impl<'a> Picture<'a> {
         zs.reverse();
         let left = view.x(self.extent().x_min);
         let y = |v: f64| view.y(v);
-        wall_chain(svg, Axis::Vertical, left - CHAIN + 2.0, &zs, y, left);
+        wall_chain(svg, locale, Axis::Vertical, left - CHAIN + 2.0, &zs, y, left);
         if zs.len() > 2 {
-            wall_chain(svg, Axis::Vertical, left - OVERALL + 2.0, &[height, 0.0], y, left);
+            wall_chain(
+                svg,
+                locale,
+                Axis::Vertical,
+                left - OVERALL + 2.0,
+                &[height, 0.0],
+                y,
+                left,
+            );
         }
     }
 }
@@ -650,12 +690,12 @@ struct CourseGroup {
 impl CourseGroup {
     /// `71`, `10 × 82.9 = 829`, or `10 × 82.9` when the total does not fit `paper` mm; none
     /// when even that does not.
-    fn label(&self, paper: f64) -> Option<String> {
+    fn label(&self, paper: f64, locale: Locale) -> Option<String> {
         let short = match self.count {
             1 => self.pitch.clone(),
             n => format!("{n} × {}", self.pitch),
         };
-        let long = format!("{short} = {}", figure_on_drawing(self.to - self.from));
+        let long = format!("{short} = {}", locale.figure(self.to - self.from));
         let fits = |text: &str| dimension::fits(text, paper);
         if self.count > 1 && fits(&long) {
             Some(long)
@@ -666,11 +706,11 @@ impl CourseGroup {
 }
 
 /// The gauge rod's groups of courses, from the base.
-fn course_groups(layout: &WallLayout) -> Vec<CourseGroup> {
+fn course_groups(layout: &WallLayout, locale: Locale) -> Vec<CourseGroup> {
     let mut groups: Vec<CourseGroup> = Vec::new();
     let mut line = 0.0;
     for c in &layout.courses {
-        let pitch = figure_on_drawing(c.z_max - line);
+        let pitch = locale.figure(c.z_max - line);
         let (levelling, unit_height) = (c.kind == CourseKind::Levelling, c.z_max - c.z_min);
         match groups.last_mut() {
             Some(g) if g.pitch == pitch && g.levelling == levelling => {
@@ -695,6 +735,7 @@ fn course_groups(layout: &WallLayout) -> Vec<CourseGroup> {
 /// `to_paper`, its extension lines starting at paper `feature`, labelled with the wall lengths.
 fn wall_chain(
     svg: &mut Svg,
+    locale: Locale,
     axis: Axis,
     at: f64,
     values: &[f64],
@@ -708,7 +749,7 @@ fn wall_chain(
             feature,
         })
         .collect();
-    dimension::chain(svg, axis, at, &points, &segment_labels(values));
+    dimension::chain(svg, axis, at, &points, &segment_labels(values, locale));
 }
 
 /// The values of a chain in `[0, end]`, sorted, without near-duplicates.
@@ -720,40 +761,16 @@ fn chain_values(mut values: Vec<f64>, end: f64) -> Vec<f64> {
 }
 
 /// Each segment's length, wall mm, as written on it.
-fn segment_labels(values: &[f64]) -> Vec<String> {
+fn segment_labels(values: &[f64], locale: Locale) -> Vec<String> {
     values
         .windows(2)
-        .map(|pair| figure_on_drawing((pair[1] - pair[0]).abs()))
+        .map(|pair| locale.figure((pair[1] - pair[0]).abs()))
         .collect()
-}
-
-/// `IfcColumn` → `column`, `IfcCurtainWall` → `curtain wall`.
-fn words_of_class(class: &str) -> String {
-    let name = class.strip_prefix("Ifc").unwrap_or(class);
-    let mut words = String::with_capacity(name.len() + 4);
-    for (i, c) in name.chars().enumerate() {
-        if c.is_uppercase() && i > 0 {
-            words.push(' ');
-        }
-        words.extend(c.to_lowercase());
-    }
-    if words.is_empty() {
-        "structure".into()
-    } else {
-        words
-    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn ifc_classes_read_as_words() {
-        assert_eq!(words_of_class("IfcColumn"), "column");
-        assert_eq!(words_of_class("IfcCurtainWall"), "curtain wall");
-        assert_eq!(words_of_class("Ifc"), "structure");
-    }
 
     #[test]
     fn chains_are_sorted_inside_the_wall_and_without_repeats() {
@@ -762,7 +779,7 @@ mod tests {
             vec![0.0, 1500.0, 3000.0, 6000.0]
         );
         assert_eq!(
-            segment_labels(&[0.0, 1500.0, 5990.0, 6000.0]),
+            segment_labels(&[0.0, 1500.0, 5990.0, 6000.0], Locale::default()),
             ["1500", "4490", "10"]
         );
     }

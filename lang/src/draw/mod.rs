@@ -33,12 +33,17 @@
 //! meeting on the line for a head joint's centre, a bracket whose back is on the line and which
 //! opens towards the unit for a unit edge.
 //!
+//! The sheet speaks the site's language and measures in its units ([`DrawOptions::language`],
+//! [`DrawOptions::units`]): English, German or Dutch words, millimetres or feet and inches;
+//! `locale.rs` holds every word and number format, so the other modules write none themselves.
+//!
 //! Pure and deterministic: the SVG is built as a string with fixed number formatting. `asmc`
 //! rasterises it to PNG with the one font the drawings name, [`FONT_FAMILY`], embedded.
 
 mod detail;
 mod dimension;
 mod elevation;
+mod locale;
 mod notes;
 mod plan;
 mod sheet;
@@ -51,6 +56,8 @@ pub const FONT_FAMILY: &str = "DejaVu Sans";
 use crate::asmrep::AsmRep;
 use crate::compile::WallLayout;
 use crate::elem::ElemRep;
+pub use crate::syntax::tree::UnitSystem;
+pub use locale::{Language, Locale};
 
 /// A fact of the rules that a note can state in words.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]
@@ -204,6 +211,10 @@ pub struct DrawOptions {
     pub project: String,
     /// The drawing number, in the title block.
     pub drawing_number: String,
+    /// What the lengths are written in: millimetres, or feet and inches.
+    pub units: UnitSystem,
+    /// The language of every word on the sheet.
+    pub language: Language,
 }
 
 impl DrawOptions {
@@ -212,6 +223,15 @@ impl DrawOptions {
             notes: difficulty.notes(),
             project: "asmrep".into(),
             drawing_number: "A-101".into(),
+            units: UnitSystem::Metric,
+            language: Language::En,
+        }
+    }
+
+    pub fn locale(&self) -> Locale {
+        Locale {
+            units: self.units,
+            language: self.language,
         }
     }
 }
@@ -226,23 +246,29 @@ impl Default for DrawOptions {
 /// two) lays it: an SVG sheet, A3 landscape, in millimetres.
 pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options: &DrawOptions) -> String {
     let wall_name = elem.wall.name.as_deref().unwrap_or(&elem.wall.id);
-    let picture = elevation::Picture::new(rules, elem, layout);
-    let plans = plan::Plans::new(rules, layout);
+    let locale = options.locale();
+    let words = locale.words();
+    let picture = elevation::Picture::new(rules, elem, layout, locale);
+    let plans = plan::Plans::new(rules, layout, locale);
     let view = sheet::elevation_view(picture.extent(), if plans.is_some() { plan::STRIP } else { 0.0 });
     let unit = detail::UnitDetail::new(&rules.block);
     let mut svg = svg::Svg::new(
         sheet::WIDTH,
         sheet::HEIGHT,
-        &format!("{} — brickwork layout, wall {wall_name}", options.project),
+        &locale::fill(words.sheet_title, &[&options.project, wall_name]),
     );
     sheet::frame(&mut svg);
     picture.draw(&mut svg, &view, options.notes, wall_name);
     if let Some(plans) = &plans {
         plans.draw(&mut svg, sheet::BAND - plan::STRIP);
     }
-    notes::draw(&mut svg, &notes::notes(rules, &picture, options.notes));
-    unit.draw(&mut svg);
-    sheet::legend(&mut svg);
+    notes::draw(
+        &mut svg,
+        words.notes,
+        &notes::notes(rules, &picture, options.notes),
+    );
+    unit.draw(&mut svg, locale);
+    sheet::legend(&mut svg, locale);
     sheet::title_block(
         &mut svg,
         &sheet::Title {
@@ -251,6 +277,7 @@ pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options:
             drawing_number: &options.drawing_number,
             scale: view.scale,
             detail_scale: unit.scale(),
+            locale,
         },
     );
     svg.finish()

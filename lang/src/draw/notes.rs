@@ -1,49 +1,39 @@
 //! The notes: the facts of the rules in a drafter's words, each only when it is stated.
 
 use super::elevation::Picture;
+use super::locale::fill;
 use super::sheet::{BAND, BOTTOM, LEFT, NOTES_RIGHT};
 use super::svg::{text_width, Align, Svg, Text};
 use super::{Note, Notes};
-use crate::asmrep::{Align as Line, Anchor, Levelling, Mode, NarrowPier, Top};
-use crate::format_length::{figure_on_drawing, on_drawing};
-use crate::syntax::format::ratio;
-
-pub(super) fn anchor_words(anchor: Anchor) -> &'static str {
-    match anchor {
-        Anchor::UnitCenter => "unit centre",
-        Anchor::UnitEdge => "unit edge",
-        Anchor::JointCenter => "head joint centre",
-    }
-}
+use crate::asmrep::Align as Line;
 
 /// What the layout line is set on, with its shift: `centre of the wall`,
 /// `10 mm from the finish face of the column`.
 pub(super) fn line_reference(picture: &Picture) -> String {
+    let (locale, words) = (picture.locale, picture.locale.words());
     let layout = &picture.rules.layout;
     let shift = layout.shift;
     // Elevations are drawn with the wall's x to the right.
     let shifted = |what: String| match shift {
-        s if s > 0.0 => format!("{what}, shifted {} to the right", on_drawing(s)),
-        s if s < 0.0 => format!("{what}, shifted {} to the left", on_drawing(-s)),
+        s if s > 0.0 => fill(words.shifted_right, &[&what, &locale.length(s)]),
+        s if s < 0.0 => fill(words.shifted_left, &[&what, &locale.length(-s)]),
         _ => what,
     };
     match layout.align {
-        Line::WallCenter => shifted("centre of the wall".into()),
+        Line::WallCenter => shifted(words.wall_centre.into()),
         Line::OpeningCenter => shifted(match picture.line_opening() {
-            Some(o) => format!("centre of opening {}", o.label),
-            None => "centre of the opening".into(),
+            Some(o) => fill(words.opening_centre, &[&o.label]),
+            None => words.an_opening_centre.into(),
         }),
         Line::FinishFace => {
-            let face = format!(
-                "finish face of the {}",
-                picture
-                    .structure
-                    .as_ref()
-                    .map_or("structure", |s| s.kind.as_str())
+            let structure = picture.structure.as_ref();
+            let face = fill(
+                words.finish_face,
+                &[structure.map_or(words.structure(""), |s| s.kind.clone()).as_str()],
             );
             match shift {
-                s if s > 0.0 => format!("{} from the {face}, into the wall", on_drawing(s)),
-                s if s < 0.0 => format!("{} behind the {face}", on_drawing(-s)),
+                s if s > 0.0 => fill(words.from_face, &[&locale.length(s), &face]),
+                s if s < 0.0 => fill(words.behind_face, &[&locale.length(-s), &face]),
                 _ => face,
             }
         }
@@ -52,106 +42,92 @@ pub(super) fn line_reference(picture: &Picture) -> String {
 
 /// The numbered notes, without their numbers.
 pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: Notes) -> Vec<String> {
-    let mut notes = vec!["Dimensions in mm.".to_string()];
+    let (locale, words) = (picture.locale, picture.locale.words());
+    let mut notes = vec![locale.dimensions_note().to_string()];
     let block = &rules.block;
     let material = block.material.as_deref();
     if stated.contains(Note::Unit) {
         let format = block.format.as_deref().map_or(String::new(), |f| format!("{f} "));
         let material = material.map_or(String::new(), |m| format!(", {m}"));
-        notes.push(format!(
-            "Units: {format}{} × {} × {} mm{material}.",
-            figure_on_drawing(block.length),
-            figure_on_drawing(block.width),
-            figure_on_drawing(block.height)
-        ));
+        let size = locale.size(block.length, block.width, block.height);
+        notes.push(fill(words.units_note, &[&format, &size, &material]));
     } else {
         // The material has no picture: it stays, the size is left to the detail.
         notes.push(match material {
-            Some(m) => format!("Units: {m}, size see detail A."),
-            None => "Units: see detail A.".into(),
+            Some(m) => fill(words.units_material_only, &[m]),
+            None => words.units_see_detail.into(),
         });
     }
     let pattern = &rules.pattern;
     let offset = if pattern.offset == 0.0 {
-        "no offset".to_string()
+        words.no_offset.to_string()
     } else {
-        format!("{} offset", ratio(pattern.offset))
+        fill(words.offset, &[&locale.ratio(pattern.offset)])
     };
     // A stack bond's head joints line up by design: it has no overlap to state.
     let overlap = if pattern.bond.keeps_overlap() {
-        format!(", overlap min. {}", on_drawing(pattern.overlap))
+        fill(words.overlap, &[&locale.length(pattern.overlap)])
     } else {
         String::new()
     };
+    let bond = (words.bond)(pattern.bond);
     match (stated.contains(Note::Bond), stated.contains(Note::Offset)) {
-        (true, true) => notes.push(format!("Bond: {}, {offset}{overlap}.", pattern.bond.words())),
-        (true, false) => notes.push(format!("Bond: {}{overlap}.", pattern.bond.words())),
-        (false, true) => notes.push(format!("Courses: {offset} between courses.")),
+        (true, true) => notes.push(fill(words.bond_note, &[bond, &offset, &overlap])),
+        (true, false) => notes.push(fill(words.bond_only_note, &[bond, &overlap])),
+        (false, true) => notes.push(fill(words.courses_note, &[&offset])),
         (false, false) => {}
     }
     let layout = &rules.layout;
     if stated.contains(Note::Joints) {
-        notes.push(format!(
-            "Joints: head joints {}, bed joints {}.",
-            on_drawing(pattern.head_joint),
-            on_drawing(pattern.bed_joint)
+        notes.push(fill(
+            words.joints_note,
+            &[
+                &locale.length(pattern.head_joint),
+                &locale.length(pattern.bed_joint),
+            ],
         ));
         let gauge = &layout.gauge;
-        let place = match gauge.levelling {
-            Levelling::Base => "at the base",
-            Levelling::Top => "at the top",
-        };
-        let top = match gauge.top {
-            Top::Closed => "",
-            Top::Open => "; the top is left open",
-        };
-        notes.push(format!(
-            "Gauge rod: bed joints {}–{}, else a levelling course (min. {}) {place}; tolerance {} at sills and heads{top}.",
-            figure_on_drawing(gauge.bed_joint_range.min),
-            on_drawing(gauge.bed_joint_range.max),
-            on_drawing(gauge.levelling_min),
-            on_drawing(gauge.tolerance)
+        notes.push(fill(
+            words.gauge_note,
+            &[
+                &locale.range(gauge.bed_joint_range.min, gauge.bed_joint_range.max),
+                &locale.length(gauge.levelling_min),
+                words.levelling(gauge.levelling),
+                &locale.length(gauge.tolerance),
+                words.top(gauge.top),
+            ],
         ));
     }
     if stated.contains(Note::Layout) {
-        let mode = match layout.mode {
-            Mode::Grid => "units set out both ways from LL",
-            Mode::Linear if layout.align == Line::FinishFace => {
-                "units set out from LL in one direction, away from the face"
-            }
-            Mode::Linear => "units set out from LL in one direction",
-        };
-        notes.push(format!("Layout line LL: {}; {mode}.", line_reference(picture)));
+        let mode = words.mode(layout.mode, layout.align == Line::FinishFace);
+        notes.push(fill(words.layout_note, &[&line_reference(picture), mode]));
     }
     if stated.contains(Note::Anchor) {
-        notes.push(format!("Anchor: a {} on LL.", anchor_words(layout.anchor)));
+        notes.push(fill(words.anchor_note, &[words.anchor(layout.anchor)]));
     }
     if stated.contains(Note::Edge) {
         let edge = &layout.edge;
-        notes.push(format!(
-            "Edge: min. cut {}, joint tolerance {}–{}, remainders up to {} taken up by the joints at the wall ends.",
-            on_drawing(edge.min_cut),
-            figure_on_drawing(edge.joint_range.min),
-            on_drawing(edge.joint_range.max),
-            on_drawing(edge.absorb)
+        notes.push(fill(
+            words.edge_note,
+            &[
+                &locale.length(edge.min_cut),
+                &locale.range(edge.joint_range.min, edge.joint_range.max),
+                &locale.length(edge.absorb),
+            ],
         ));
-        let pier = match edge.narrow_pier {
-            NarrowPier::Fill => "filled with a short cut",
-            NarrowPier::Leave => "left for in-situ work",
-        };
-        notes.push(format!("Piers narrower than the min. cut: {pier}."));
+        notes.push(fill(words.pier_note, &[words.pier(edge.narrow_pier)]));
         let lintel = &rules.lintel;
-        let courses = match lintel.courses {
-            1 => "1 course".to_string(),
-            n => format!("{n} courses"),
-        };
         let material = lintel
             .material
             .as_deref()
             .map_or(String::new(), |m| format!(", {m}"));
-        notes.push(format!(
-            "Lintels: {courses} high{material}, bearing {} at each jamb.",
-            on_drawing(lintel.bearing)
+        notes.push(fill(
+            words.lintel_note,
+            &[
+                &words.lintel_courses(lintel.courses),
+                &material,
+                &locale.length(lintel.bearing),
+            ],
         ));
     }
     notes
@@ -161,7 +137,7 @@ pub(super) fn notes(rules: &crate::asmrep::AsmRep, picture: &Picture, stated: No
 const NOTE_TEXT: [f64; 2] = [3.0, 2.5];
 
 /// The notes, numbered and wrapped, in the notes box.
-pub(super) fn draw(svg: &mut Svg, notes: &[String]) {
+pub(super) fn draw(svg: &mut Svg, title: &str, notes: &[String]) {
     let (x, top) = (LEFT + 3.0, BAND + 5.5);
     let indent = 5.0;
     let width = NOTES_RIGHT - x - indent - 2.0;
@@ -171,7 +147,7 @@ pub(super) fn draw(svg: &mut Svg, notes: &[String]) {
         .find(|(size, lines)| top + 2.0 * size + lines.len() as f64 * size * 1.5 <= BOTTOM)
         .unwrap_or_else(|| (NOTE_TEXT[1], numbered_lines(notes, width, NOTE_TEXT[1])));
     svg.text_group("notes");
-    svg.text(Text::at(x, top, 2.8, Align::Start), "NOTES");
+    svg.text(Text::at(x, top, 2.8, Align::Start), title);
     for (i, (number, line)) in lines.iter().enumerate() {
         let y = top + 2.0 * size + i as f64 * size * 1.5;
         if let Some(number) = number {

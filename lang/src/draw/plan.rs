@@ -2,6 +2,7 @@
 //! as laid, so that the bond through the wall (which an elevation cannot show: two leaves, or
 //! headers through both) can be read from the drawing. Drawn in a strip under the elevation.
 
+use super::locale::{fill, Locale};
 use super::sheet::{fitting_scale, scale_text, LEFT, RIGHT};
 use super::svg::{Align, Svg, Text, CUT_FILL, MEDIUM};
 use crate::asmrep::{AsmRep, CourseLay};
@@ -21,12 +22,13 @@ pub(super) struct Plans<'l> {
     /// The first regular course of each kind, with its words.
     courses: Vec<(usize, &'static str)>,
     scale: f64,
+    locale: Locale,
 }
 
 impl<'l> Plans<'l> {
     /// The plans of `layout`; `None` for a bond of one leaf of stretchers, which the elevation
     /// shows whole.
-    pub fn new(rules: &AsmRep, layout: &'l WallLayout) -> Option<Plans<'l>> {
+    pub fn new(rules: &AsmRep, layout: &'l WallLayout, locale: Locale) -> Option<Plans<'l>> {
         if rules.pattern.courses.is_empty() {
             return None;
         }
@@ -36,12 +38,7 @@ impl<'l> Plans<'l> {
                 layout.courses[c].kind == CourseKind::Regular && CourseRule::of(rules, c).lay == lay
             });
             if let Some(c) = first {
-                let words = match lay {
-                    CourseLay::Stretcher => "stretcher course",
-                    CourseLay::Header => "header course",
-                    CourseLay::Flemish => "Flemish course",
-                };
-                courses.push((c, words));
+                courses.push((c, locale.words().course(lay)));
             }
         }
         let width = (RIGHT - LEFT - GAP) / courses.len().max(1) as f64 - GAP;
@@ -51,6 +48,7 @@ impl<'l> Plans<'l> {
             layout,
             courses,
             scale,
+            locale,
         })
     }
 
@@ -64,11 +62,9 @@ impl<'l> Plans<'l> {
             svg.text_group("plan-title");
             svg.text(
                 Text::at(left, top + 4.0, 2.5, Align::Start),
-                &format!(
-                    "DETAIL B{} — PLAN, COURSE {} ({words}), {}",
-                    k + 1,
-                    c + 1,
-                    scale_text(s)
+                &fill(
+                    self.locale.words().plan_title,
+                    &[&(k + 1).to_string(), &(c + 1).to_string(), words, &scale_text(s)],
                 ),
             );
             svg.end();

@@ -2,6 +2,7 @@
 //! the bottom band of notes, unit detail, legend and title block.
 
 use super::dimension::DIM_TEXT;
+use super::locale::{fill, Locale};
 use super::svg::{Align, Svg, Text, CUT_FILL, FRAME, HATCH, LINTEL_FILL, MEDIUM, THIN, WIDE};
 use crate::format_length::svg_number;
 
@@ -109,17 +110,18 @@ pub(super) fn frame(svg: &mut Svg) {
 }
 
 /// What each drawing convention means; nothing here depends on the rules.
-pub(super) fn legend(svg: &mut Svg) {
+pub(super) fn legend(svg: &mut Svg, locale: Locale) {
+    let words = locale.words();
     let (x, y) = (DETAIL_RIGHT + 3.0, BAND + 5.0);
     svg.text_group("legend-text");
-    svg.text(Text::at(x, y, 2.8, Align::Start), "LEGEND");
+    svg.text(Text::at(x, y, 2.8, Align::Start), words.legend);
     let items = [
-        (0.0, 9.5, "whole unit"),
-        (52.0, 9.5, "cut unit"),
-        (104.0, 9.5, "opening"),
-        (0.0, 16.0, "existing structure"),
-        (52.0, 16.0, "layout line LL"),
-        (104.0, 16.0, "lintel"),
+        (0.0, 9.5, words.whole_unit),
+        (52.0, 9.5, words.cut_unit),
+        (104.0, 9.5, words.opening),
+        (0.0, 16.0, words.existing_structure),
+        (52.0, 16.0, words.layout_line_ll),
+        (104.0, 16.0, words.lintel),
     ];
     for &(dx, dy, label) in &items {
         svg.text(Text::at(x + dx + 10.0, y + dy, DIM_TEXT, Align::Start), label);
@@ -164,6 +166,7 @@ pub(super) struct Title<'a> {
     pub drawing_number: &'a str,
     pub scale: f64,
     pub detail_scale: f64,
+    pub locale: Locale,
 }
 
 /// The title block (after ISO 7200): project; title; drawing number, scales, sheet, units.
@@ -179,31 +182,31 @@ pub(super) fn title_block(svg: &mut Svg, title: &Title) {
         svg.line(x, rows[1], x, y1);
     }
     svg.end();
+    let (locale, words) = (title.locale, title.locale.words());
     svg.text_group("title-text");
     let small = |x: f64, y: f64| Text::at(x + 1.5, y + 2.8, 1.8, Align::Start);
-    svg.text(small(x0, y0), "Project");
+    svg.text(small(x0, y0), words.project);
     svg.text(Text::at(x0 + 16.0, y0 + 5.8, 3.5, Align::Start), title.project);
-    svg.text(small(x0, rows[0]), "Title");
+    svg.text(small(x0, rows[0]), words.title);
     svg.text(
         Text::at(x0 + 3.0, rows[0] + 8.5, 4.5, Align::Start),
-        &format!("Brickwork layout — wall {}", title.wall),
+        &fill(words.drawing_title, &[title.wall]),
     );
     svg.text(
         Text::at(x0 + 3.0, rows[0] + 12.6, DIM_TEXT, Align::Start),
-        "elevation, unit detail, notes",
+        words.drawing_contents,
     );
     let fields = [
-        ("Drawing no.", title.drawing_number.to_string()),
+        (words.drawing_number, title.drawing_number.to_string()),
         (
-            "Scale",
-            format!(
-                "{} (detail A {})",
-                scale_text(title.scale),
-                scale_text(title.detail_scale)
+            words.scale,
+            fill(
+                words.scales,
+                &[&scale_text(title.scale), &scale_text(title.detail_scale)],
             ),
         ),
-        ("Sheet", "A3".to_string()),
-        ("Dimensions", "mm".to_string()),
+        (words.sheet, "A3".to_string()),
+        (words.dimensions, locale.dimensions().to_string()),
     ];
     for (i, (label, value)) in fields.iter().enumerate() {
         svg.text(small(cells[i], rows[1]), label);

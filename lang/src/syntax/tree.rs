@@ -157,6 +157,48 @@ impl Body {
     }
 }
 
+/// The system of units a rule file is written in, which its drawings are dimensioned in.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
+pub enum UnitSystem {
+    /// Millimetres, centimetres, metres.
+    #[default]
+    Metric,
+    /// Inches and feet (US customary).
+    Imperial,
+}
+
+impl UnitSystem {
+    pub const ALL: [UnitSystem; 2] = [UnitSystem::Metric, UnitSystem::Imperial];
+
+    /// The name on the command line and in benchmark cases (`--units imperial`).
+    pub fn name(self) -> &'static str {
+        match self {
+            UnitSystem::Metric => "metric",
+            UnitSystem::Imperial => "imperial",
+        }
+    }
+
+    /// The system of a unit of length (`in` → imperial); `None` for a word that is not one.
+    pub fn of_unit(unit: &str) -> Option<UnitSystem> {
+        match unit {
+            "mm" | "cm" | "m" => Some(UnitSystem::Metric),
+            "in" | "ft" => Some(UnitSystem::Imperial),
+            _ => None,
+        }
+    }
+
+    /// `choice` as a user gives it: a system's name, or `auto` for `own`, the rule file's.
+    pub fn choose(choice: &str, own: UnitSystem) -> Result<UnitSystem, String> {
+        if choice == "auto" {
+            return Ok(own);
+        }
+        UnitSystem::ALL
+            .into_iter()
+            .find(|u| u.name() == choice)
+            .ok_or_else(|| format!("unknown units `{choice}`: expected one of auto, metric, imperial"))
+    }
+}
+
 impl File {
     pub fn entries(&self) -> impl Iterator<Item = &Entry> {
         self.items.iter().filter_map(|item| match item {
@@ -165,10 +207,98 @@ impl File {
         })
     }
 
+    /// The system most of the file's lengths are written in (`7-5/8 in`: imperial); metric on
+    /// a tie, and for a file that writes no length (its sizes come from named formats).
+    pub fn unit_system(&self) -> UnitSystem {
+        let (mut metric, mut imperial) = (0usize, 0usize);
+        let mut count = |system| match system {
+            UnitSystem::Metric => metric += 1,
+            UnitSystem::Imperial => imperial += 1,
+        };
+        for entry in self.entries() {
+            count_entry_units(entry, &mut count);
+        }
+        if imperial > metric {
+            UnitSystem::Imperial
+        } else {
+            UnitSystem::Metric
+        }
+    }
+
     pub fn uses(&self) -> impl Iterator<Item = &Use> {
         self.items.iter().filter_map(|item| match item {
             Item::Use(u) => Some(u),
             _ => None,
         })
+    }
+}
+
+fn count_entry_units(entry: &Entry, count: &mut impl FnMut(UnitSystem)) {
+    if let Some(value) = &entry.value {
+        count_value_units(value, count);
+    }
+    for entry in entry.body.iter().flat_map(Body::entries) {
+        count_entry_units(entry, count);
+    }
+}
+
+fn count_value_units(value: &Value, count: &mut impl FnMut(UnitSystem)) {
+    match &value.kind {
+        ValueKind::Quantity { unit: Some(unit), .. } => {
+            if let Some(system) = UnitSystem::of_unit(&unit.text) {
+                count(system);
+            }
+        }
+        ValueKind::Size(parts) => parts.iter().for_each(|v| count_value_units(v, count)),
+        ValueKind::Range(min, max) => {
+            count_value_units(min, count);
+            count_value_units(max, count);
+        }
+        ValueKind::Preset { overrides, .. } => {
+            for entry in overrides.entries() {
+                count_entry_units(entry, count);
+            }
+        }
+        ValueKind::Quantity { unit: None, .. }
+        | ValueKind::Text(_)
+        | ValueKind::Path(_)
+        | ValueKind::Error => {}
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn system(text: &str) -> UnitSystem {
+        crate::syntax::parse(text).0.unit_system()
+    }
+
+    #[test]
+    fn a_file_is_in_the_system_most_of_its_lengths_are_written_in() {
+        let inches = "asmrep 1\nblock { size = 7-5/8 in x 3-5/8 in x 2-1/4 in }\n\
+                      pattern { head_joint = 3/8 in\n bed_joint = 10 mm }\n";
+        assert_eq!(system(inches), UnitSystem::Imperial);
+        let cm = "asmrep 1\nblock { size = 24 cm x 11.5 cm x 7.1 cm }\npattern { offset = 1/3 }\n";
+        assert_eq!(system(cm), UnitSystem::Metric);
+        let preset = "asmrep 1\npattern = std::bonds::running with { head_joint = 3/8 in }\n";
+        assert_eq!(system(preset), UnitSystem::Imperial, "overrides count");
+        let tie = "asmrep 1\npattern { head_joint = 3/8 in\n bed_joint = 10 mm }\n";
+        assert_eq!(system(tie), UnitSystem::Metric);
+        let none = "asmrep 1\nblock { unit = US_modular }\n";
+        assert_eq!(system(none), UnitSystem::Metric, "no length written");
+    }
+
+    #[test]
+    fn units_are_chosen_by_name_or_automatically() {
+        for units in UnitSystem::ALL {
+            assert_eq!(UnitSystem::choose(units.name(), UnitSystem::Metric), Ok(units));
+        }
+        assert_eq!(
+            UnitSystem::choose("auto", UnitSystem::Imperial),
+            Ok(UnitSystem::Imperial)
+        );
+        let err = UnitSystem::choose("inches", UnitSystem::Metric).unwrap_err();
+        assert!(err.contains("auto, metric, imperial"), "{err}");
     }
 }
