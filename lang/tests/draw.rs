@@ -1,19 +1,21 @@
 //! Golden-file tests of the shop drawings: one folder per case under `tests/draw/`, whose
 //! `case.json` names the rules (`.asm`, or AsmRep JSON) and the geometry (`ifc` or `elem`), both
 //! workspace-relative, and the drawing's options: `difficulty`, and `hide` / `show` lists of
-//! notes applied after it, as `asmc draw` applies them. `"lintels_by_hand": true` lays a lintel
+//! notes applied after it, as `asmc draw` applies them; `units` (`auto`, the rule file's own,
+//! `metric`, `imperial`) and `language` (`en`, `de`, `nl`). `"lintels_by_hand": true` lays a lintel
 //! over each opening into the compiled wall, as the compiler will, so that lintels can be drawn
 //! before it lays them.
 //!
 //! Each case snapshots the SVG (`drawing.snap`), draws it twice to the same bytes, checks that
 //! every fact stated in words is on the sheet and every fact left to the picture is not written
-//! anywhere in it (`asmc draw`'s own tests rasterise sheets to PNG).
+//! anywhere in it, in the sheet's language and units (`asmc draw`'s own tests rasterise sheets
+//! to PNG).
 
 mod support;
 
 use asmrep::asmrep::{Align, AsmRep, Bond};
 use asmrep::compile::{Unit, UnitKind, WallLayout};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep::draw::{self, Difficulty, DrawOptions, Language, Locale, Note, UnitSystem};
 use asmrep::{elem, SourceFile};
 use std::path::{Path, PathBuf};
 
@@ -24,14 +26,17 @@ fn workspace() -> PathBuf {
         .unwrap()
 }
 
-fn read_rules(path: &Path) -> (AsmRep, asmrep::asmrep::RuleSpans) {
+/// The rules, where they were set, and the units they are written in.
+fn read_rules(path: &Path) -> (AsmRep, asmrep::asmrep::RuleSpans, UnitSystem) {
     if path.extension().is_some_and(|e| e == "json") {
         let file = SourceFile::new(path.display().to_string(), std::fs::read_to_string(path).unwrap());
-        return asmrep::compile::input::rules_from_json(&file).expect("valid AsmRep JSON");
+        let (rules, spans) = asmrep::compile::input::rules_from_json(&file).expect("valid AsmRep JSON");
+        return (rules, spans, UnitSystem::Metric);
     }
     let (_, analysis) = support::analyze_file(path);
     assert!(!analysis.has_errors(), "{:?}", analysis.diagnostics);
-    (analysis.asmrep.expect("rules"), analysis.spans)
+    let units = analysis.tree.unit_system();
+    (analysis.asmrep.expect("rules"), analysis.spans, units)
 }
 
 fn notes_of(case: &serde_json::Value, key: &str) -> Vec<Note> {
@@ -45,7 +50,7 @@ fn run_case(dir: &Path) {
     let case: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("case.json")).unwrap()).unwrap();
     let root = workspace();
-    let (rules, spans) = read_rules(&root.join(case["rules"].as_str().unwrap()));
+    let (rules, spans, own_units) = read_rules(&root.join(case["rules"].as_str().unwrap()));
     let geometry = case.get("ifc").or_else(|| case.get("elem")).expect("ifc or elem");
     let loaded = support::load_model(
         &root.join(geometry.as_str().unwrap()),
@@ -67,13 +72,16 @@ fn run_case(dir: &Path) {
     for note in notes_of(&case, "show") {
         options.notes = options.notes.with(note);
     }
+    let text = |key: &str, default: &'static str| case.get(key).map_or(default, |v| v.as_str().unwrap());
+    options.units = UnitSystem::choose(text("units", "auto"), own_units).unwrap();
+    options.language = text("language", "en").parse().unwrap();
     let svg = draw::drawing_svg(&rules, wall, &layout, &options);
     assert_eq!(
         draw::drawing_svg(&rules, wall, &layout, &options),
         svg,
         "drawing twice differs"
     );
-    check_facts(&svg, &rules, wall, options.notes);
+    check_facts(&svg, &rules, wall, options.notes, options.locale());
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
         insta::assert_snapshot!("drawing", svg);
     });
@@ -149,59 +157,177 @@ fn lay_lintels_by_hand(layout: &mut WallLayout, rules: &AsmRep) {
     layout.sequence.clear();
 }
 
-fn mm(v: f64) -> String {
-    format!("{v} mm")
+/// The words a reader looks for on a sheet in one language, written here apart from the
+/// drawing's own, so that a word the drawing drops or mistranslates is caught.
+struct Vocabulary {
+    /// For each note: the words that introduce its values (`head joints` before `10 mm`), and
+    /// the words that would give the note away when it is hidden.
+    head_joints: &'static str,
+    bed_joints: &'static str,
+    min_cut: &'static str,
+    joint_tolerance: &'static str,
+    layout_line: &'static str,
+    wall_centre: &'static str,
+    opening_centre: &'static str,
+    finish_face: &'static str,
+    anchor: &'static str,
+    on_ll: &'static str,
+    running: &'static str,
+    stack: &'static str,
+    /// Any other bond: the note's heading.
+    bond: &'static str,
+    offset: &'static str,
+    /// What the picture always carries.
+    head_joint: &'static str,
+    bed_joint: &'static str,
+    gauge_rod: &'static str,
+    telltales: [&'static [&'static str]; 7],
 }
 
-/// For each note: words that the sheet has exactly when the note is stated.
-fn stated_words(note: Note, rules: &AsmRep) -> Vec<String> {
-    let b = &rules.block;
-    let l = &rules.layout;
-    match note {
-        Note::Unit => vec![format!("{} × {} × {} mm", b.length, b.width, b.height)],
-        Note::Bond => vec![match rules.pattern.bond {
-            Bond::Stack => "stack",
-            Bond::Running => "running",
-            other => other.words(),
-        }
-        .into()],
-        Note::Offset => vec!["offset".into()],
-        Note::Joints => vec![
-            format!("head joints {}", mm(rules.pattern.head_joint)),
-            format!("bed joints {}", mm(rules.pattern.bed_joint)),
-        ],
-        Note::Layout => vec![
-            "layout line:".into(),
-            match l.align {
-                Align::WallCenter => "centre of the wall",
-                Align::OpeningCenter => "centre of opening",
-                Align::FinishFace => "finish face",
-            }
-            .into(),
-        ],
-        Note::Anchor => vec!["anchor:".into(), "on LL".into()],
-        Note::Edge => vec![
-            format!("min. cut {}", mm(l.edge.min_cut)),
-            format!(
-                "joint tolerance {}–{}",
-                l.edge.joint_range.min,
-                mm(l.edge.joint_range.max)
-            ),
-        ],
+fn vocabulary(language: Language) -> Vocabulary {
+    match language {
+        Language::En => Vocabulary {
+            head_joints: "head joints",
+            bed_joints: "bed joints",
+            min_cut: "min. cut",
+            joint_tolerance: "joint tolerance",
+            layout_line: "layout line:",
+            wall_centre: "centre of the wall",
+            opening_centre: "centre of opening",
+            finish_face: "finish face",
+            anchor: "anchor:",
+            on_ll: "on LL",
+            running: "running",
+            stack: "stack",
+            bond: "bond:",
+            offset: "offset",
+            head_joint: "head joint",
+            bed_joint: "bed joint",
+            gauge_rod: "gauge rod",
+            telltales: [
+                &[],
+                &["running", "stack", "bond"],
+                &["offset"],
+                &["head joints", "bed joints"],
+                &["layout line:", "centre of", "finish face", "set out"],
+                &["anchor:", "unit centre", "unit edge", "joint centre"],
+                &["min. cut", "tolerance", "remainders"],
+            ],
+        },
+        Language::De => Vocabulary {
+            head_joints: "Stoßfugen",
+            bed_joints: "Lagerfugen",
+            min_cut: "Passstücke min.",
+            joint_tolerance: "Fugentoleranz",
+            layout_line: "Achse:",
+            wall_centre: "Wandmitte",
+            opening_centre: "Mitte Öffnung",
+            finish_face: "Vorderkante",
+            anchor: "Bezugspunkt:",
+            on_ll: "auf LL",
+            running: "Läuferverband",
+            stack: "Stapelverband",
+            bond: "Verband:",
+            offset: "Versatz",
+            head_joint: "Stoßfuge",
+            bed_joint: "Lagerfuge",
+            gauge_rod: "Höhenlatte",
+            telltales: [
+                &[],
+                &["verband"],
+                &["versatz"],
+                &["stoßfugen", "lagerfugen"],
+                &[
+                    "achse:",
+                    "wandmitte",
+                    "mitte öffnung",
+                    "vorderkante",
+                    "eingeteilt",
+                ],
+                &["bezugspunkt:", "steinmitte", "steinkante", "stoßfugenmitte"],
+                &["passstück", "fugentoleranz", "reste bis"],
+            ],
+        },
+        Language::Nl => Vocabulary {
+            head_joints: "stootvoegen",
+            bed_joints: "lintvoegen",
+            min_cut: "passtukken min.",
+            joint_tolerance: "voegtolerantie",
+            layout_line: "uitzetlijn:",
+            wall_centre: "midden van de muur",
+            opening_centre: "midden van sparing",
+            finish_face: "afwerkvlak",
+            anchor: "uitgangspunt:",
+            on_ll: "op LL",
+            running: "strekkend verband",
+            stack: "stapelverband",
+            bond: "verband:",
+            offset: "verspringing",
+            head_joint: "stootvoeg",
+            bed_joint: "lintvoeg",
+            gauge_rod: "maatlat",
+            telltales: [
+                &[],
+                &["verband"],
+                &["verspringing"],
+                &["stootvoegen", "lintvoegen"],
+                &[
+                    "uitzetlijn:",
+                    "midden van de muur",
+                    "midden van sparing",
+                    "afwerkvlak",
+                    "uitgezet",
+                ],
+                &[
+                    "uitgangspunt:",
+                    "midden van een steen",
+                    "kant van een steen",
+                    "midden van een stootvoeg",
+                ],
+                &["passtuk", "voegtolerantie", "resten tot"],
+            ],
+        },
     }
 }
 
-/// Words that would give a hidden fact away, whatever its value (a unit's size: see
-/// [`writes_a_size`]).
-fn telltales(note: Note) -> &'static [&'static str] {
+/// For each note: words that the sheet has exactly when the note is stated.
+fn stated_words(note: Note, rules: &AsmRep, locale: Locale) -> Vec<String> {
+    let v = vocabulary(locale.language);
+    let b = &rules.block;
+    let l = &rules.layout;
+    let after = |words: &str, mm: f64| format!("{words} {}", locale.length(mm));
     match note {
-        Note::Unit => &[],
-        Note::Bond => &["running", "stack", "bond"],
-        Note::Offset => &["offset"],
-        Note::Joints => &["head joints", "bed joints"],
-        Note::Layout => &["layout line:", "centre of", "finish face", "set out"],
-        Note::Anchor => &["anchor:", "unit centre", "unit edge", "joint centre"],
-        Note::Edge => &["min. cut", "tolerance", "remainders"],
+        Note::Unit => vec![locale.size(b.length, b.width, b.height)],
+        Note::Bond => vec![match (rules.pattern.bond, locale.language) {
+            (Bond::Stack, _) => v.stack,
+            (Bond::Running, _) => v.running,
+            (other, Language::En) => other.words(),
+            _ => v.bond,
+        }
+        .into()],
+        Note::Offset => vec![v.offset.into()],
+        Note::Joints => vec![
+            after(v.head_joints, rules.pattern.head_joint),
+            after(v.bed_joints, rules.pattern.bed_joint),
+        ],
+        Note::Layout => vec![
+            v.layout_line.into(),
+            match l.align {
+                Align::WallCenter => v.wall_centre,
+                Align::OpeningCenter => v.opening_centre,
+                Align::FinishFace => v.finish_face,
+            }
+            .into(),
+        ],
+        Note::Anchor => vec![v.anchor.into(), v.on_ll.into()],
+        Note::Edge => vec![
+            after(v.min_cut, l.edge.min_cut),
+            format!(
+                "{} {}",
+                v.joint_tolerance,
+                locale.range(l.edge.joint_range.min, l.edge.joint_range.max)
+            ),
+        ],
     }
 }
 
@@ -211,11 +337,21 @@ fn writes_a_size(svg: &str) -> bool {
     svg.split("</text>").any(|t| t.matches(" × ").count() >= 2)
 }
 
-fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::Notes) {
+/// The sheet's text as read: the SVG's escapes undone (an inch mark is `&quot;` in it).
+fn unescape(svg: &str) -> String {
+    svg.replace("&quot;", "\"")
+        .replace("&lt;", "<")
+        .replace("&gt;", ">")
+        .replace("&amp;", "&")
+}
+
+fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::Notes, locale: Locale) {
+    let svg = unescape(svg);
     let text = svg.to_lowercase();
+    let v = vocabulary(locale.language);
     for note in Note::ALL {
         if stated.contains(note) {
-            for words in stated_words(note, rules) {
+            for words in stated_words(note, rules, locale) {
                 assert!(
                     text.contains(&words.to_lowercase()),
                     "{note:?} is stated: {words:?} missing"
@@ -226,7 +362,7 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
                 note != Note::Unit || !writes_a_size(&text),
                 "the unit is hidden, yet a size is written"
             );
-            for words in telltales(note) {
+            for words in v.telltales[note as usize] {
                 assert!(
                     !text.contains(words),
                     "{note:?} is hidden, yet {words:?} is written"
@@ -237,16 +373,17 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
     // What the picture always carries.
     let p = &rules.pattern;
     for words in [
-        format!("head joint {}", mm(p.head_joint)),
-        format!("bed joint {}", mm(p.bed_joint)),
+        format!("{} {}", v.head_joint, locale.length(p.head_joint)),
+        format!("{} {}", v.bed_joint, locale.length(p.bed_joint)),
         ">LL</text>".into(),
-        format!(">{}</text>", rules.block.width),
-        format!(">{}</text>", wall.wall.length),
+        format!(">{}</text>", locale.figure(rules.block.width)),
+        format!(">{}</text>", locale.figure(wall.wall.length)),
+        format!(">{}</text>", v.gauge_rod),
     ] {
         assert!(svg.contains(&words), "the picture lacks {words:?}");
     }
     assert!(svg.contains(r#"class="anchor-mark""#));
-    assert!(svg.contains(">gauge rod</text>") && svg.contains(r#"class="gauge-rod-levels""#));
+    assert!(svg.contains(r#"class="gauge-rod-levels""#));
     for o in &wall.openings {
         assert!(
             svg.contains(o.name.as_deref().unwrap_or(&o.id)),
@@ -259,6 +396,9 @@ fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::
         wall.reference.is_some()
     );
     assert_eq!(svg.contains(r#"class="openings""#), !wall.openings.is_empty());
+    if locale.units == UnitSystem::Imperial {
+        assert!(!text.contains(" mm"), "an imperial sheet writes no millimetres");
+    }
 }
 
 include!(concat!(env!("OUT_DIR"), "/cases_draw.rs"));
