@@ -3,7 +3,7 @@
 
 use crate::inputs::{self, Failure};
 use crate::raster::{svg_to_png, PngSize};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep::draw::{self, Difficulty, DrawOptions, Language, Note, UnitSystem};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -34,6 +34,14 @@ pub struct Args {
     /// The drawing number in the title block.
     #[arg(long, default_value = "A-101")]
     drawing_no: String,
+    /// What the lengths are written in: auto (the rule file's own units: feet and inches for rules
+    /// written in `in`/`ft`, else millimetres), metric (mm) or imperial (feet and inches, to
+    /// 1/16 in).
+    #[arg(long, default_value = "auto", value_parser = PossibleValuesParser::new(["auto", "metric", "imperial"]))]
+    units: String,
+    /// The language of every word on the sheet: en (English), de (German), nl (Dutch).
+    #[arg(long, default_value = "en", value_parser = parser::<Language>(&Language::ALL.map(Language::name)))]
+    language: Language,
     /// PNG resolution in pixels per inch of the A3 sheet [default: 120, 1984 × 1403 px].
     #[arg(long)]
     dpi: Option<f32>,
@@ -91,6 +99,8 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
     options.notes = args.show_note.iter().fold(options.notes, |n, &note| n.with(note));
     options.project.clone_from(&args.project);
     options.drawing_number.clone_from(&args.drawing_no);
+    options.units = UnitSystem::choose(&args.units, rules.units).expect("clap checked the name");
+    options.language = args.language;
     let svg = draw::drawing_svg(
         &rules.rules,
         wall.elem,

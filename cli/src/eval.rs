@@ -5,7 +5,7 @@
 use crate::formalize::EndpointArgs;
 use crate::inputs;
 use crate::raster::{svg_to_png, PngSize};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep::draw::{self, Difficulty, DrawOptions, Language, Note, UnitSystem};
 use asmrep_formalize::client::{image_data_url, ChatModel, HttpChatModel};
 use asmrep_formalize::eval::{self, evaluate, Case, FIELDS};
 use asmrep_formalize::repair::{repairs_text, Drawing};
@@ -54,8 +54,22 @@ struct CaseFile {
     hide_notes: Vec<String>,
     #[serde(default)]
     show_notes: Vec<String>,
+    /// The drawing's units: `auto` (the rule file's own), `metric` or `imperial`.
+    #[serde(default = "auto")]
+    units: String,
+    /// The language of the drawing's words: `en`, `de` or `nl`.
+    #[serde(default = "english")]
+    language: String,
     /// The Table-1 rows this drawing is scored on.
     scored: Vec<String>,
+}
+
+fn auto() -> String {
+    "auto".into()
+}
+
+fn english() -> String {
+    Language::En.name().into()
 }
 
 pub fn run(args: Args) -> ExitCode {
@@ -190,6 +204,8 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
         file.wall.as_deref(),
     )
     .map_err(code)?;
+    options.units = UnitSystem::choose(&file.units, rules.units).map_err(bad)?;
+    options.language = file.language.parse::<Language>().map_err(bad)?;
     let job = rules.with(&model);
     let wall = inputs::compile_one(&job, &model, inputs::Shown::Errors).map_err(code)?;
     let svg = draw::drawing_svg(

@@ -6,6 +6,7 @@ use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::compile::input;
 use asmrep::elem::{ExtractOptions, LoadError};
 use asmrep::pipeline::{Inputs, Wall};
+use asmrep::syntax::tree::UnitSystem;
 use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -107,6 +108,8 @@ pub struct Rules {
     pub file: SourceFile,
     pub rules: AsmRep,
     pub spans: RuleSpans,
+    /// The units the rule file writes its lengths in (metric for the JSON form, which is in mm).
+    pub units: UnitSystem,
 }
 
 impl Rules {
@@ -132,7 +135,12 @@ pub fn read_rules(path: &Path) -> Result<Rules, Failure> {
         })?;
         let file = SourceFile::new(path.display().to_string(), text);
         return match input::rules_from_json(&file) {
-            Ok((rules, spans)) => Ok(Rules { file, rules, spans }),
+            Ok((rules, spans)) => Ok(Rules {
+                file,
+                rules,
+                spans,
+                units: UnitSystem::Metric,
+            }),
             Err(d) => {
                 print_diagnostics(&file, &[*d]);
                 Err(Failure::Input)
@@ -149,6 +157,7 @@ pub fn read_rules(path: &Path) -> Result<Rules, Failure> {
             file,
             rules,
             spans: analysis.spans,
+            units: analysis.tree.unit_system(),
         }),
         None if analysis.has_errors() => Err(Failure::Input),
         None => {
