@@ -180,4 +180,71 @@ fn the_help_names_every_note_and_difficulty() {
     ] {
         assert!(help.contains(word), "{word} in {help}");
     }
+    for word in ["--units", "imperial", "--language", "nl"] {
+        assert!(help.contains(word), "{word} in {help}");
+    }
+}
+
+/// The title block's "Dimensions" field of `svg` (the text after its label).
+fn dimensions_field(svg: &str, label: &str) -> String {
+    let after = svg
+        .split_once(&format!(">{label}</text>"))
+        .unwrap_or_else(|| panic!("no {label} field"))
+        .1;
+    let value = after.split_once("</text>").unwrap().0;
+    value.rsplit('>').next().unwrap().replace("&quot;", "\"")
+}
+
+#[test]
+fn auto_units_are_the_rule_files_own_and_the_language_is_chosen() {
+    let dir = scratch("locale");
+    let tests = workspace().join("tests/draw");
+    let inches = s(&tests.join("us_modular_inches_hard/rules.asm"));
+    let wall = s(&tests.join("us_modular_inches_hard/elem.json"));
+    let cm = s(&tests.join("third_running_cm_german_easy/rules.asm"));
+    let model = example("wall_opening_column.ifc");
+    let svg = |name: &str, args: &[&str]| {
+        let path = s(&dir.join(name));
+        let mut all = vec!["draw"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["-o", &path]);
+        let out = asmc(&all);
+        assert_eq!(out.status.code(), Some(0), "{}", stderr(&out));
+        std::fs::read_to_string(&path).unwrap()
+    };
+
+    let us = svg("us.svg", &[&inches, "--elem", &wall]);
+    assert_eq!(dimensions_field(&us, "Dimensions"), "ft-in (1/16\")");
+    assert!(us.contains(">head joint 3/8&quot;</text>"), "joints in inches");
+    assert!(!us.contains(" mm"), "no millimetres on an imperial sheet");
+    let forced = svg("us-metric.svg", &[&inches, "--elem", &wall, "--units", "metric"]);
+    assert_eq!(dimensions_field(&forced, "Dimensions"), "mm");
+    assert!(forced.contains(">head joint 9.5 mm</text>"));
+
+    let german = svg("de.svg", &[&cm, "--ifc", &model, "--language", "de"]);
+    assert_eq!(dimensions_field(&german, "Maße"), "mm", "cm rules are metric");
+    assert!(german.contains(">Lagerfuge 12,5 mm</text>"), "a decimal comma");
+    assert!(german.contains(">Höhenlatte</text>") && german.contains(">HINWEISE</text>"));
+    assert!(!german.contains(">NOTES</text>"));
+    let english = svg("en.svg", &[&cm, "--ifc", &model, "--units", "auto"]);
+    assert_eq!(dimensions_field(&english, "Dimensions"), "mm");
+    assert!(english.contains(">bed joint 12.5 mm</text>"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn unknown_units_or_languages_are_usage_errors_naming_the_choices() {
+    let dir = scratch("bad-locale");
+    for (flag, value, choices) in [
+        ("--units", "inches", ["auto", "metric", "imperial"]),
+        ("--language", "fr", ["en", "de", "nl"]),
+    ] {
+        let out = draw("b_running_wall_center.asm", &dir.join("d.svg"), &[flag, value]);
+        assert_eq!(out.status.code(), Some(2), "{flag} {value}");
+        for choice in choices {
+            assert!(stderr(&out).contains(choice), "{choice}: {}", stderr(&out));
+        }
+    }
+    assert!(files_in(&dir).is_empty(), "{:?}", files_in(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
 }
