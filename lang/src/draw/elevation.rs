@@ -323,26 +323,26 @@ impl<'a> Picture<'a> {
         labels.reverse();
         dimension::chain(svg, Axis::Vertical, rod, &points, &labels);
 
-        let words = self.locale.words();
+        let terms = self.locale.words();
         let mut levels: Vec<(f64, Vec<String>)> = zs.iter().map(|&z| (z, Vec::new())).collect();
         for g in groups.iter().filter(|g| g.levelling) {
             levels.push((
                 g.to,
                 vec![fill(
-                    words.levelling_course,
+                    terms.levelling_course,
                     &[&self.locale.figure(g.unit_height)],
                 )],
             ));
         }
         for o in &self.openings {
             if o.z_min > SAME_POINT {
-                levels.push((o.z_min, vec![words.sill.into()]));
+                levels.push((o.z_min, vec![terms.sill.into()]));
             }
             if o.z_max < height - SAME_POINT {
-                levels.push((o.z_max, vec![words.head.into()]));
+                levels.push((o.z_max, vec![terms.head.into()]));
             }
         }
-        levels.push((height, vec![words.top.into()]));
+        levels.push((height, vec![terms.top.into()]));
         levels.sort_by(|a, b| a.0.total_cmp(&b.0));
         let mut merged: Vec<(f64, Vec<String>)> = Vec::with_capacity(levels.len());
         for (z, words) in levels {
@@ -378,7 +378,7 @@ impl<'a> Picture<'a> {
         }
         svg.text(
             Text::at(rod, view.y(height) - 3.0, LABEL_TEXT, Align::Middle).halo(),
-            words.gauge_rod,
+            terms.gauge_rod,
         );
         svg.end();
     }
