@@ -169,11 +169,22 @@ fn numbered_lines(notes: &[String], width: f64, size: f64) -> Vec<(Option<String
     lines
 }
 
-/// Breaks `text` at spaces into lines of at most `width` mm (a longer word stands alone).
+/// Breaks `text` at spaces into lines of at most `width` mm (a longer word stands alone); a
+/// length stays whole (`23,7 mm`, never `23,7` at a line's end and `mm` at the next one's start).
 fn wrap(text: &str, width: f64, size: f64) -> Vec<String> {
+    let mut words: Vec<String> = Vec::new();
+    for word in text.split(' ') {
+        match words.last_mut() {
+            Some(number) if word.starts_with("mm") && number.ends_with(|c: char| c.is_ascii_digit()) => {
+                number.push(' ');
+                number.push_str(word);
+            }
+            _ => words.push(word.to_string()),
+        }
+    }
     let mut lines: Vec<String> = Vec::new();
     let mut line = String::new();
-    for word in text.split(' ') {
+    for word in words {
         let candidate = if line.is_empty() {
             word.to_string()
         } else {
@@ -201,6 +212,12 @@ mod tests {
         assert_eq!(lines.join(" "), text);
         assert!(lines.iter().all(|l| text_width(l, 3.0) <= 60.0));
         assert_eq!(wrap("short", 60.0, 3.0), ["short"]);
+        let width = text_width("a levelling course (min. 23,7", 3.0);
+        assert_eq!(
+            wrap("a levelling course (min. 23,7 mm) at the base", width, 3.0),
+            ["a levelling course (min.", "23,7 mm) at the base"],
+            "a length is not parted from its unit"
+        );
     }
 
     #[test]
