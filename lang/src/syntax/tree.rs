@@ -195,7 +195,10 @@ impl UnitSystem {
         UnitSystem::ALL
             .into_iter()
             .find(|u| u.name() == choice)
-            .ok_or_else(|| format!("unknown units `{choice}`: expected one of auto, metric, imperial"))
+            .ok_or_else(|| {
+                let names = UnitSystem::ALL.map(UnitSystem::name).join(", ");
+                format!("unknown units `{choice}`: expected one of auto, {names}")
+            })
     }
 }
 
