@@ -145,9 +145,12 @@ fn json_round_trip_of_every_stdlib_preset() {
 
 #[test]
 fn the_lowered_examples() {
-    for path in asm_files(&workspace().join("examples")) {
+    let examples = workspace().join("examples");
+    for path in asm_files(&examples) {
         let (_, analysis) = analyze_file(&path);
-        let name = path.file_stem().unwrap().to_string_lossy().into_owned();
+        // Named by the path under examples/: the benchmark's cases each have a `rules.asm`.
+        let relative = path.strip_prefix(&examples).unwrap().with_extension("");
+        let name = relative.to_string_lossy().replace('/', "__");
         insta::assert_json_snapshot!(name, analysis.asmrep.unwrap());
     }
 }

@@ -12,11 +12,11 @@
 
 use super::dimension::{self, Axis, Point};
 use super::elevation::{anchor_mark, Picture, LAYOUT_LINE_DASHES};
+use super::locale::fill;
 use super::sheet::{fitting_scale, scale_text, COLUMN_LEFT, RIGHT, TOP};
 use super::svg::{Align, Svg, Text, CUT_FILL, HATCH, MEDIUM, THIN, WIDE};
 use crate::asmrep::Align as Line;
 use crate::compile::{CourseKind, Unit, UnitKind, EPS};
-use crate::format_length::figure_on_drawing;
 use std::ops::Range;
 
 /// How many courses a detail shows: enough for two steps of the perpends.
@@ -84,7 +84,7 @@ pub(super) fn details(picture: &Picture, first: char) -> Vec<Enlarged> {
     let foot = [line - left * module, line + right * module];
     details.push(next(Subject::Foot, foot, 0..layout.courses.len().min(COURSES)));
     let stretchers = picture.rules.pattern.courses.is_empty() && picture.rules.pattern.bond.keeps_overlap();
-    if let Some((x, courses)) = stretchers.then(|| regular_patch(picture, module)).flatten() {
+    if let Some((x, courses)) = stretchers.then(|| regular_patch(picture, module, foot)).flatten() {
         details.push(next(Subject::Perpends, x, courses));
     }
     details
@@ -102,14 +102,21 @@ fn slot(subject: Subject) -> usize {
 /// structure is near: the bond as it runs, away from ends. From the base up, from the wall's
 /// middle outwards. The window starts just left of a perpend of its bottom course, so that the
 /// steps up from it stay inside.
-fn regular_patch(picture: &Picture, module: f64) -> Option<([f64; 2], Range<usize>)> {
+fn regular_patch(picture: &Picture, module: f64, foot: [f64; 2]) -> Option<([f64; 2], Range<usize>)> {
     // Two courses, one step, where a low wall has no three.
     (2..=COURSES)
         .rev()
-        .find_map(|courses| regular_patch_of(picture, module, courses))
+        .find_map(|courses| regular_patch_of(picture, module, courses, foot))
 }
 
-fn regular_patch_of(picture: &Picture, module: f64, courses: usize) -> Option<([f64; 2], Range<usize>)> {
+/// As [`regular_patch`], `courses` high, clear of the foot's detail (`foot`, in the bottom
+/// courses) so that the elevation's two circles do not overlap.
+fn regular_patch_of(
+    picture: &Picture,
+    module: f64,
+    courses: usize,
+    foot: [f64; 2],
+) -> Option<([f64; 2], Range<usize>)> {
     let layout = picture.layout;
     let width = WINDOW * module;
     let lead = 0.1 * module;
@@ -126,7 +133,8 @@ fn regular_patch_of(picture: &Picture, module: f64, courses: usize) -> Option<([
             let centre = layout.length / 2.0 + side * ((j + 1) / 2) as f64 * module / 2.0;
             // What is checked: the window, and a module to its left where its start may move.
             let checked = [centre - width / 2.0 - module, centre + width / 2.0];
-            if checked[0] < 0.0 || checked[1] > layout.length {
+            let over_foot = k < COURSES && checked[0] < foot[1] + module && checked[1] > foot[0] - module;
+            if checked[0] < 0.0 || checked[1] > layout.length || over_foot {
                 continue;
             }
             let whole = |c: usize| {
@@ -187,14 +195,15 @@ impl Enlarged {
     }
 
     pub fn draw(&self, svg: &mut Svg, picture: &Picture) {
-        let what = match self.subject {
-            Subject::Foot => "FOOT OF LL",
-            Subject::Perpends => "PERPENDS",
+        let words = picture.locale.words();
+        let title = match self.subject {
+            Subject::Foot => words.detail_foot,
+            Subject::Perpends => words.detail_perpends,
         };
         svg.text_group("enlarged-title");
         svg.text(
             Text::at(COLUMN_LEFT + 3.0, self.title, 2.8, Align::Start),
-            &format!("DETAIL {} — {what}", self.letter),
+            &fill(title, &[&self.letter.to_string()]),
         );
         svg.text(
             Text::at(RIGHT - 3.0, self.title, 2.5, Align::End),
@@ -326,7 +335,8 @@ impl Enlarged {
         if picture.rules.layout.align != Line::FinishFace {
             svg.dashed_line((rx, upper + 3.0), (rx, lower), THIN, &LAYOUT_LINE_DASHES);
             svg.text_group("enlarged-centre");
-            svg.text(Text::at(rx, upper + 2.0, 2.5, Align::Middle).halo(), "CL");
+            let tag = picture.locale.words().centre_line;
+            svg.text(Text::at(rx, upper + 2.0, 2.5, Align::Middle).halo(), tag);
             svg.end();
         }
         let at = self.py(top, top) - 4.0;
@@ -337,7 +347,7 @@ impl Enlarged {
             Axis::Horizontal,
             at,
             &[Point { along: a, feature }, Point { along: b, feature }],
-            &[figure_on_drawing(shift.abs())],
+            &[picture.locale.figure(shift.abs())],
         );
     }
 
@@ -381,7 +391,7 @@ impl Enlarged {
                         feature: self.py(top, course.z_min),
                     },
                 ],
-                &[figure_on_drawing(next - below)],
+                &[picture.locale.figure(next - below)],
             );
             path.push((self.px(next), self.py(top, course.z_min + 0.3 * height)));
             below = next;
