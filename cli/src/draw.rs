@@ -3,7 +3,7 @@
 
 use crate::inputs::{self, Failure};
 use crate::raster::{svg_to_png, PngSize};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep::draw::{self, Degradation, Difficulty, DrawOptions, Look, Note};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -34,6 +34,14 @@ pub struct Args {
     /// The drawing number in the title block.
     #[arg(long, default_value = "A-101")]
     drawing_no: String,
+    /// Make the sheet harder to read (comma-separated): scanned (turned, blurred, grainy,
+    /// unevenly lit), hand (wobbly strokes, a handwriting-like font), clipped (the bottom-right
+    /// corner lost along a cut through detail A).
+    #[arg(long, value_delimiter = ',', value_parser = parser::<Degradation>(&Degradation::ALL.map(Degradation::name)))]
+    look: Vec<Degradation>,
+    /// The seed of the look's randomness: the same seed gives the same bytes.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
     /// PNG resolution in pixels per inch of the A3 sheet [default: 120, 1984 × 1403 px].
     #[arg(long)]
     dpi: Option<f32>,
@@ -91,6 +99,7 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
     options.notes = args.show_note.iter().fold(options.notes, |n, &note| n.with(note));
     options.project.clone_from(&args.project);
     options.drawing_number.clone_from(&args.drawing_no);
+    options.look = Look::new(args.look.iter().copied(), args.seed);
     let svg = draw::drawing_svg(
         &rules.rules,
         wall.elem,

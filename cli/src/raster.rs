@@ -2,7 +2,7 @@
 //!
 //! Text is set in DejaVu Sans, embedded in the binary: no system font is looked up, so the same
 //! SVG gives the same pixels on every machine. Every font family an SVG names, and every generic
-//! one, falls back to it. Pure: nothing outside the SVG text is read (`<image>` elements that
+//! one, falls back to it, but for the hand-drawn look's Comic Neue, embedded too. Pure: nothing outside the SVG text is read (`<image>` elements that
 //! name files are skipped; data URLs are drawn).
 
 use asmrep::draw::FONT_FAMILY;
@@ -12,6 +12,10 @@ use usvg::fontdb;
 /// DejaVu Sans 2.37 (Bitstream Vera licence, see `cli/assets/fonts/DejaVuSans-LICENSE.txt`), the
 /// family [`FONT_FAMILY`] that our drawings name.
 static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+
+/// Comic Neue 2.51 Regular (SIL OFL 1.1, see `cli/assets/fonts/ComicNeue-LICENSE.txt`), the
+/// family [`asmrep::draw::HAND_FONT_FAMILY`] that hand-drawn sheets name.
+static HAND_FONT: &[u8] = include_bytes!("../assets/fonts/ComicNeue-Regular.otf");
 
 /// The largest width or height, px, of a PNG we make: a bound on memory (16384² RGBA is 1 GiB).
 pub const MAX_SIDE: u32 = 16_384;
@@ -94,13 +98,15 @@ pub fn svg_to_png(svg: &str, size: PngSize) -> Result<Vec<u8>, RasterError> {
         .map_err(|e| RasterError::Encode(e.to_string()))
 }
 
-/// The font database: the embedded font, standing in for every family. Built once.
+/// The font database: the embedded fonts, DejaVu Sans standing in for every family but the
+/// hand-drawn one. Built once.
 fn fonts() -> Arc<fontdb::Database> {
     static FONTS: OnceLock<Arc<fontdb::Database>> = OnceLock::new();
     FONTS
         .get_or_init(|| {
             let mut db = fontdb::Database::new();
             db.load_font_source(fontdb::Source::Binary(Arc::new(FONT)));
+            db.load_font_source(fontdb::Source::Binary(Arc::new(HAND_FONT)));
             db.set_serif_family(FONT_FAMILY);
             db.set_sans_serif_family(FONT_FAMILY);
             db.set_monospace_family(FONT_FAMILY);
@@ -114,6 +120,7 @@ fn fonts() -> Arc<fontdb::Database> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use asmrep::draw::HAND_FONT_FAMILY;
 
     fn decode(png: &[u8]) -> tiny_skia::Pixmap {
         tiny_skia::Pixmap::decode_png(png).expect("a PNG")
@@ -155,6 +162,20 @@ mod tests {
             let dark = png.pixels().iter().filter(|p| p.red() < 128).count();
             assert!(dark > 500, "{family}: {dark} dark pixels");
         }
+    }
+
+    #[test]
+    fn the_hand_drawn_family_is_its_own_embedded_font() {
+        let draw = |family: &str| {
+            let svg = format!(
+                r#"<svg xmlns="http://www.w3.org/2000/svg" width="200" height="60"><text x="10" y="45" font-size="40" font-family="{family}">HEAD</text></svg>"#
+            );
+            svg_to_png(&svg, PngSize::Dpi(CSS_DPI)).unwrap()
+        };
+        let hand = draw(HAND_FONT_FAMILY);
+        let dark = decode(&hand).pixels().iter().filter(|p| p.red() < 128).count();
+        assert!(dark > 500, "{dark} dark pixels");
+        assert_ne!(hand, draw(FONT_FAMILY), "Comic Neue is not DejaVu Sans");
     }
 
     #[test]

@@ -1,11 +1,13 @@
 //! Golden-file tests of the shop drawings: one folder per case under `tests/draw/`, whose
 //! `case.json` names the rules (`.asm`, or AsmRep JSON) and the geometry (`ifc` or `elem`), both
 //! workspace-relative, and the drawing's options: `difficulty`, and `hide` / `show` lists of
-//! notes applied after it, as `asmc draw` applies them. `"lintels_by_hand": true` lays a lintel
+//! notes applied after it, as `asmc draw` applies them; `look` (a list of `scanned`, `hand`,
+//! `clipped`) and its `seed` (default 0). `"lintels_by_hand": true` lays a lintel
 //! over each opening into the compiled wall, as the compiler will, so that lintels can be drawn
 //! before it lays them.
 //!
-//! Each case snapshots the SVG (`drawing.snap`), draws it twice to the same bytes, checks that
+//! Each case snapshots the SVG (`drawing.snap`; past the snapshot limit, its summary and SHA-256),
+//! draws it twice to the same bytes, checks that
 //! every fact stated in words is on the sheet and every fact left to the picture is not written
 //! anywhere in it (`asmc draw`'s own tests rasterise sheets to PNG).
 
@@ -13,9 +15,10 @@ mod support;
 
 use asmrep::asmrep::{Align, AsmRep, Bond};
 use asmrep::compile::{Unit, UnitKind, WallLayout};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep::draw::{self, Degradation, Difficulty, DrawOptions, Look, Note};
 use asmrep::{elem, SourceFile};
 use std::path::{Path, PathBuf};
+use support::summary::FULL_SNAPSHOT_MAX;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -67,6 +70,13 @@ fn run_case(dir: &Path) {
     for note in notes_of(&case, "show") {
         options.notes = options.notes.with(note);
     }
+    let looks: Vec<Degradation> = case
+        .get("look")
+        .and_then(|v| v.as_array())
+        .map(|a| a.iter().map(|n| n.as_str().unwrap().parse().unwrap()).collect())
+        .unwrap_or_default();
+    let seed = case.get("seed").and_then(|v| v.as_u64()).unwrap_or(0);
+    options.look = Look::new(looks, seed);
     let svg = draw::drawing_svg(&rules, wall, &layout, &options);
     assert_eq!(
         draw::drawing_svg(&rules, wall, &layout, &options),
@@ -75,8 +85,36 @@ fn run_case(dir: &Path) {
     );
     check_facts(&svg, &rules, wall, options.notes);
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
-        insta::assert_snapshot!("drawing", svg);
+        insta::assert_snapshot!("drawing", snapshot_of(&svg));
     });
+}
+
+/// The SVG itself, or past [`FULL_SNAPSHOT_MAX`] (a hand-drawn sheet: every line a curve) its
+/// size, its elements counted, the lines the look adds, and its SHA-256.
+fn snapshot_of(svg: &str) -> String {
+    if svg.len() <= FULL_SNAPSHOT_MAX {
+        return svg.to_string();
+    }
+    let mut out = format!("{} bytes\n", svg.len());
+    for tag in ["g", "path", "line", "rect", "circle", "polygon", "text"] {
+        out.push_str(&format!(
+            "<{tag}>: {}\n",
+            svg.matches(&format!("<{tag} ")).count()
+        ));
+    }
+    let look_lines = svg.lines().filter(|l| {
+        l.starts_with("<svg")
+            || l.starts_with("<defs>")
+            || l.starts_with("<g filter")
+            || l.starts_with(r#"<g class="scan-"#)
+            || l.starts_with(r#"<g class="cut""#)
+            || l.starts_with(r#"<rect class="scan-"#)
+    });
+    for line in look_lines {
+        out.push_str(line);
+        out.push('\n');
+    }
+    out + &support::summary::digests(&[("drawing.svg", svg.as_bytes())])
 }
 
 /// Over each opening below the top, in the course whose bottom is its head: a lintel spanning
@@ -207,12 +245,22 @@ fn telltales(note: Note) -> &'static [&'static str] {
 
 /// Whether a text of the sheet is a size, `a × b × c` (the gauge rod's `10 × 82.9` is a count of
 /// courses).
-fn writes_a_size(svg: &str) -> bool {
-    svg.split("</text>").any(|t| t.matches(" × ").count() >= 2)
+fn writes_a_size(written: &str) -> bool {
+    written.lines().any(|t| t.matches(" × ").count() >= 2)
+}
+
+/// What the sheet writes: its text elements' contents, one a line (the markup has words of its
+/// own, like a gradient stop's `offset`).
+fn written(svg: &str) -> String {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::Notes) {
-    let text = svg.to_lowercase();
+    let text = written(svg).to_lowercase();
     for note in Note::ALL {
         if stated.contains(note) {
             for words in stated_words(note, rules) {

@@ -10,6 +10,8 @@ use crate::format_length::figure_on_drawing;
 /// Between the two views, and the room their dimensions take, mm.
 const GAP: f64 = 9.0;
 const DIM_ROOM: f64 = 9.0;
+/// From the views' bottom to their dimension lines, mm.
+const DIM_BELOW: f64 = 5.0;
 /// The field of the views: under the heading, inside the detail's box.
 const FIELD_TOP: f64 = BAND + 8.0;
 const FIELD_BOTTOM: f64 = BOTTOM - 3.0;
@@ -39,11 +41,25 @@ impl UnitDetail {
         self.scale
     }
 
-    pub fn draw(&self, svg: &mut Svg) {
+    /// The front view's left and top edge, and the unit's length, width and height on paper.
+    fn placement(&self) -> (f64, f64, f64, f64, f64) {
         let s = self.scale;
         let (l, w, h) = (self.length / s, self.width / s, self.height / s);
         let left = (NOTES_RIGHT + DETAIL_RIGHT) / 2.0 - (l + GAP + w) / 2.0 + DIM_ROOM / 2.0;
         let top = (FIELD_TOP + FIELD_BOTTOM - DIM_ROOM) / 2.0 - h / 2.0;
+        (left, top, l, w, h)
+    }
+
+    /// The middle of the width's dimension line, under the end view (where a clipped sheet is
+    /// cut).
+    pub fn width_dimension(&self) -> (f64, f64) {
+        let (left, top, l, w, h) = self.placement();
+        (left + l + GAP + w / 2.0, top + h + DIM_BELOW)
+    }
+
+    pub fn draw(&self, svg: &mut Svg) {
+        let s = self.scale;
+        let (left, top, l, w, h) = self.placement();
         let (bottom, end_left) = (top + h, left + l + GAP);
         svg.text_group("detail-title");
         svg.text(
@@ -59,7 +75,7 @@ impl UnitDetail {
         svg.rect(left, top, l, h);
         svg.rect(end_left, top, w, h);
         svg.end();
-        let below = bottom + 5.0;
+        let below = bottom + DIM_BELOW;
         let dimension = |svg: &mut Svg, axis: Axis, at: f64, (a, b): (f64, f64), feature: f64, mm: f64| {
             let points = [Point { along: a, feature }, Point { along: b, feature }];
             dimension::chain(svg, axis, at, &points, &[figure_on_drawing(mm)]);

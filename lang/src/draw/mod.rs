@@ -27,6 +27,8 @@
 //! [`DrawOptions::notes`] chooses the facts written out; the others are left to the picture, so
 //! drawings of graded difficulty can be made. The material has no picture and stays in the unit
 //! note when `unit` is hidden; a hidden `edge` note removes the edge policy from the drawing.
+//! [`DrawOptions::look`] makes a sheet harder to read still, as a scan, drawn by hand, or with a
+//! corner lost ([`Look`], seeded).
 //!
 //! The anchor mark, on the bottom course where the layout line crosses it (a filled triangle
 //! under the wall marks the line's foot): a circle on the line for a unit centre, two arrowheads
@@ -34,11 +36,13 @@
 //! opens towards the unit for a unit edge.
 //!
 //! Pure and deterministic: the SVG is built as a string with fixed number formatting. `asmc`
-//! rasterises it to PNG with the one font the drawings name, [`FONT_FAMILY`], embedded.
+//! rasterises it to PNG with the one font the drawings name, [`FONT_FAMILY`], embedded (and the
+//! hand-drawn look's [`HAND_FONT_FAMILY`]).
 
 mod detail;
 mod dimension;
 mod elevation;
+mod look;
 mod notes;
 mod plan;
 mod sheet;
@@ -47,6 +51,8 @@ mod svg;
 /// The font family the drawings name; `asmc` embeds it to rasterise them, so that the same SVG
 /// gives the same pixels everywhere.
 pub const FONT_FAMILY: &str = "DejaVu Sans";
+
+pub use look::{Degradation, Look, HAND_FONT_FAMILY};
 
 use crate::asmrep::AsmRep;
 use crate::compile::WallLayout;
@@ -204,6 +210,8 @@ pub struct DrawOptions {
     pub project: String,
     /// The drawing number, in the title block.
     pub drawing_number: String,
+    /// How the sheet looks: plain, or scanned, hand-drawn, clipped (see [`Look`]).
+    pub look: Look,
 }
 
 impl DrawOptions {
@@ -212,6 +220,7 @@ impl DrawOptions {
             notes: difficulty.notes(),
             project: "asmrep".into(),
             drawing_number: "A-101".into(),
+            look: Look::default(),
         }
     }
 }
@@ -234,6 +243,8 @@ pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options:
         sheet::WIDTH,
         sheet::HEIGHT,
         &format!("{} — brickwork layout, wall {wall_name}", options.project),
+        options.look,
+        unit.width_dimension(),
     );
     sheet::frame(&mut svg);
     picture.draw(&mut svg, &view, options.notes, wall_name);

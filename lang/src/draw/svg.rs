@@ -2,6 +2,7 @@
 //! font, every number with two decimals (a hundredth of a paper millimetre is far below a pixel
 //! at any resolution we rasterise to), so the output is byte-identical for identical inputs.
 
+use super::look::{self, Hand, Look, HAND_FONT_FAMILY};
 use super::FONT_FAMILY;
 use crate::format_length::svg_number;
 use crate::render::escape;
@@ -87,34 +88,59 @@ pub(super) fn text_width(text: &str, size: f64) -> f64 {
 
 pub(super) struct Svg {
     out: String,
+    /// The hand that draws the shapes, in the hand-drawn look.
+    hand: Option<Hand>,
+    /// Whether each open group fills its shapes (a hand-drawn rectangle then needs a fill under
+    /// its strokes).
+    filled: Vec<bool>,
+    /// What the look closes after the content.
+    close: String,
 }
 
 impl Svg {
-    /// A sheet of `width` × `height` mm, white, with the hatch pattern defined.
-    pub fn new(width: f64, height: f64, title: &str) -> Svg {
+    /// A sheet of `width` × `height` mm, white, with the hatch pattern defined, in `look` (a
+    /// clipped sheet is cut through `cut_through`, paper mm).
+    pub fn new(width: f64, height: f64, title: &str, look: Look, cut_through: (f64, f64)) -> Svg {
+        let wrapping = look::wrapping(look, width, height, cut_through);
         let mut out = String::with_capacity(256 * 1024);
+        let hand = Hand::new(look);
+        let family = if hand.is_some() {
+            format!("{HAND_FONT_FAMILY}, {FONT_FAMILY}")
+        } else {
+            FONT_FAMILY.to_string()
+        };
         let _ = writeln!(
             out,
-            r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}, sans-serif">"##,
+            r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}" font-family="{family}, sans-serif">"##,
             w = n(width),
             h = n(height)
         );
         let _ = writeln!(out, "<title>{}</title>", escape(title));
         let _ = writeln!(
             out,
-            r##"<defs><pattern id="hatch" patternUnits="userSpaceOnUse" width="1.5" height="1.5" patternTransform="rotate(45)"><line x1="0.75" y1="0" x2="0.75" y2="1.5" stroke="#000" stroke-width="{}"/></pattern></defs>"##,
-            n(HAIR.0)
+            r##"<defs><pattern id="hatch" patternUnits="userSpaceOnUse" width="1.5" height="1.5" patternTransform="rotate(45)"><line x1="0.75" y1="0" x2="0.75" y2="1.5" stroke="#000" stroke-width="{}"/></pattern>{}</defs>"##,
+            n(HAIR.0),
+            wrapping.defs
         );
+        out.push_str(&wrapping.open);
         let _ = writeln!(
             out,
-            r##"<rect x="0" y="0" width="{}" height="{}" fill="#fff"/>"##,
+            r##"<rect x="0" y="0" width="{}" height="{}" fill="{}"/>"##,
             n(width),
-            n(height)
+            n(height),
+            wrapping.paper
         );
-        Svg { out }
+        out.push_str(&wrapping.open_content);
+        Svg {
+            out,
+            hand,
+            filled: Vec::new(),
+            close: wrapping.close,
+        }
     }
 
     pub fn finish(mut self) -> String {
+        self.out.push_str(&self.close);
         self.out.push_str("</svg>\n");
         self.out
     }
@@ -122,6 +148,7 @@ impl Svg {
     /// Opens a group of what `class` names, whose shapes are stroked with `pen` (black) and
     /// filled with `fill`.
     pub fn group(&mut self, class: &str, pen: Pen, fill: &str) {
+        self.filled.push(fill != "none");
         let _ = writeln!(
             self.out,
             r##"<g class="{class}" stroke="#000" stroke-width="{}" fill="{fill}">"##,
@@ -131,14 +158,53 @@ impl Svg {
 
     /// Opens a group of text (black, no stroke).
     pub fn text_group(&mut self, class: &str) {
+        self.filled.push(false);
         let _ = writeln!(self.out, r##"<g class="{class}" fill="#000" stroke="none">"##);
     }
 
     pub fn end(&mut self) {
+        self.filled.pop();
         self.out.push_str("</g>\n");
     }
 
+    /// Hand-drawn strokes along `points` (closed back to the first when `closed`), each as
+    /// its own path carrying `attributes`.
+    fn strokes(&mut self, points: &[(f64, f64)], closed: bool, attributes: &str) -> bool {
+        let Some(hand) = &mut self.hand else {
+            return false;
+        };
+        let ends = points.len() - usize::from(!closed);
+        for i in 0..ends {
+            let d = hand.stroke(points[i], points[(i + 1) % points.len()]);
+            let _ = writeln!(self.out, r#"<path d="{d}"{attributes}/>"#);
+        }
+        true
+    }
+
+    /// A hand-drawn rectangle: its fill (when `fill` is given or the group fills) under four
+    /// strokes.
+    fn hand_rect(&mut self, x: f64, y: f64, width: f64, height: f64, fill: Option<&str>) -> bool {
+        let Some(hand) = &mut self.hand else {
+            return false;
+        };
+        let corners = [(x, y), (x + width, y), (x + width, y + height), (x, y + height)];
+        let fill = fill.or(self.filled.last().copied().unwrap_or(false).then_some(""));
+        if let Some(fill) = fill {
+            let d = hand.outline(&corners);
+            let fill = if fill.is_empty() {
+                String::new()
+            } else {
+                format!(r#" fill="{fill}""#)
+            };
+            let _ = writeln!(self.out, r#"<path d="{d}" stroke="none"{fill}/>"#);
+        }
+        self.strokes(&corners, true, r#" fill="none""#)
+    }
+
     pub fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        if self.strokes(&[(x1, y1), (x2, y2)], false, "") {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
@@ -152,6 +218,14 @@ impl Svg {
     /// A line drawn with its own pen and dash pattern (lengths in mm), inside any group.
     pub fn dashed_line(&mut self, (x1, y1): (f64, f64), (x2, y2): (f64, f64), pen: Pen, dashes: &[f64]) {
         let dashes: Vec<String> = dashes.iter().map(|&d| n(d)).collect();
+        let attributes = format!(
+            r##" fill="none" stroke="#000" stroke-width="{}" stroke-dasharray="{}""##,
+            n(pen.0),
+            dashes.join(" ")
+        );
+        if self.strokes(&[(x1, y1), (x2, y2)], false, &attributes) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#000" stroke-width="{}" stroke-dasharray="{}"/>"##,
@@ -165,6 +239,9 @@ impl Svg {
     }
 
     pub fn rect(&mut self, x: f64, y: f64, width: f64, height: f64) {
+        if self.hand_rect(x, y, width, height, None) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<rect x="{}" y="{}" width="{}" height="{}"/>"#,
@@ -177,6 +254,9 @@ impl Svg {
 
     /// A rectangle with its own fill, inside any group.
     pub fn filled_rect(&mut self, x: f64, y: f64, width: f64, height: f64, fill: &str) {
+        if self.hand_rect(x, y, width, height, Some(fill)) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"/>"#,
@@ -188,6 +268,11 @@ impl Svg {
     }
 
     pub fn circle(&mut self, cx: f64, cy: f64, r: f64) {
+        if let Some(hand) = &mut self.hand {
+            let d = hand.circle(cx, cy, r);
+            let _ = writeln!(self.out, r#"<path d="{d}"/>"#);
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<circle cx="{}" cy="{}" r="{}"/>"#,
@@ -199,6 +284,11 @@ impl Svg {
 
     /// An open (`closed = false`) or closed outline through `points`.
     pub fn path(&mut self, points: &[(f64, f64)], closed: bool) {
+        if let Some(hand) = &mut self.hand {
+            let d = hand.polyline(points, closed);
+            let _ = writeln!(self.out, r#"<path d="{d}"/>"#);
+            return;
+        }
         let mut d = String::with_capacity(points.len() * 16);
         for (i, &(x, y)) in points.iter().enumerate() {
             let _ = write!(d, "{}{} {}", if i == 0 { "M" } else { " L" }, n(x), n(y));
