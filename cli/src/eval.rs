@@ -5,7 +5,7 @@
 use crate::formalize::EndpointArgs;
 use crate::inputs;
 use crate::raster::{svg_to_png, PngSize};
-use asmrep::draw::{self, Difficulty, DrawOptions, Note};
+use asmrep::draw::{self, Degradation, Difficulty, DrawOptions, Look, Note};
 use asmrep_formalize::client::{image_data_url, ChatModel, HttpChatModel};
 use asmrep_formalize::eval::{self, evaluate, Case, FIELDS};
 use asmrep_formalize::repair::{repairs_text, Drawing};
@@ -54,6 +54,12 @@ struct CaseFile {
     hide_notes: Vec<String>,
     #[serde(default)]
     show_notes: Vec<String>,
+    /// How the sheet looks (`asmc draw --look`): `scanned`, `hand`, `clipped`.
+    #[serde(default)]
+    look: Vec<String>,
+    /// The look's seed (`asmc draw --seed`).
+    #[serde(default)]
+    seed: u64,
     /// The Table-1 rows this drawing is scored on.
     scored: Vec<String>,
 }
@@ -182,6 +188,12 @@ fn read_case(folder: &Path) -> Result<(Case, Vec<u8>), ExitCode> {
     for name in &file.show_notes {
         options.notes = options.notes.with(name.parse::<Note>().map_err(bad)?);
     }
+    let looks = file
+        .look
+        .iter()
+        .map(|name| name.parse::<Degradation>().map_err(bad))
+        .collect::<Result<Vec<_>, _>>()?;
+    options.look = Look::new(looks, file.seed);
     let code = |failure: inputs::Failure| ExitCode::from(failure.code());
     let rules = inputs::read_rules(&folder.join(&file.rules)).map_err(code)?;
     let model = inputs::read_model(

@@ -106,18 +106,19 @@ fn asmc(args: &[&str]) -> std::process::Output {
         .expect("asmc runs")
 }
 
-#[test]
-fn a_case_that_scores_an_unknown_field_names_the_known_ones() {
-    let cases = std::env::temp_dir().join(format!("asmrep-eval-{}-bad-cases", std::process::id()));
+/// `asmc eval` of one case whose `case.json` is the paper's wall with `rules` and `extra` keys;
+/// it fails before the endpoint is asked: its stderr, after checking that nothing was written.
+fn eval_of_a_bad_case(name: &str, rules: &str, extra: serde_json::Value) -> String {
+    let cases = std::env::temp_dir().join(format!("asmrep-eval-{}-{name}", std::process::id()));
     let case = cases.join("x");
     std::fs::create_dir_all(&case).unwrap();
-    let rules = workspace().join("examples/a_stack_wall_center.asm");
+    let rules = workspace().join("examples").join(rules);
     let ifc = workspace().join("examples/wall_opening_column.ifc");
-    std::fs::write(
-        case.join("case.json"),
-        serde_json::json!({"label": "x", "rules": rules, "ifc": ifc, "difficulty": "easy", "scored": ["bond"]}).to_string(),
-    )
-    .unwrap();
+    let mut json = serde_json::json!({"label": "x", "rules": rules, "ifc": ifc, "difficulty": "easy"});
+    json.as_object_mut()
+        .unwrap()
+        .extend(extra.as_object().unwrap().clone());
+    std::fs::write(case.join("case.json"), json.to_string()).unwrap();
     let out = cases.join("out");
     let run = asmc(&[
         "eval",
@@ -130,13 +131,35 @@ fn a_case_that_scores_an_unknown_field_names_the_known_ones() {
         out.to_str().unwrap(),
     ]);
     assert_eq!(run.status.code(), Some(2));
-    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(!out.exists(), "nothing is written before the cases are read");
+    std::fs::remove_dir_all(&cases).unwrap();
+    String::from_utf8_lossy(&run.stderr).into_owned()
+}
+
+#[test]
+fn a_case_that_scores_an_unknown_field_names_the_known_ones() {
+    let stderr = eval_of_a_bad_case(
+        "bad-field",
+        "a_stack_wall_center.asm",
+        serde_json::json!({"scored": ["bond"]}),
+    );
     assert!(
         stderr.contains("`bond` is not a scored field") && stderr.contains("bond_type"),
         "{stderr}"
     );
-    assert!(!out.exists(), "nothing is written before the cases are read");
-    std::fs::remove_dir_all(&cases).unwrap();
+}
+
+#[test]
+fn a_case_with_an_unknown_look_names_the_looks() {
+    let stderr = eval_of_a_bad_case(
+        "bad-look",
+        "a_stack_wall_center.asm",
+        serde_json::json!({"scored": ["bond_type"], "look": ["scanned", "blurry"], "seed": 3}),
+    );
+    assert!(
+        stderr.contains("unknown look `blurry`") && stderr.contains("scanned, hand, clipped"),
+        "{stderr}"
+    );
 }
 
 #[test]
