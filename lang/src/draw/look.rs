@@ -256,14 +256,20 @@ fn scan_defs(rng: &mut Rng, width: f64, height: f64) -> String {
     )
 }
 
+/// How far over the bottom band the cut may reach at the sheet's right edge, mm: the corner
+/// under the gauge rod is blank.
+const CUT_OVER_BAND: f64 = 12.0;
+
 /// The part of the sheet a cut through `through` keeps: all but the bottom-right corner. The
-/// cut rises to the right, steep enough to pass under the notes' box (left of `through`'s x by
-/// the notes' width) and shallow enough to stay under the elevation.
+/// cut rises to the right, steep enough to pass under the notes' box (it leaves the frame right
+/// of it) and shallow enough to stay under the elevation; were both not possible (a detail
+/// drawn far left), the elevation wins and the cut clips the notes box's empty corner.
 fn kept_by_cut(rng: &mut Rng, width: f64, height: f64, through: (f64, f64)) -> Vec<(f64, f64)> {
-    use super::sheet::{BOTTOM, NOTES_RIGHT};
+    use super::sheet::{BAND, BOTTOM, NOTES_RIGHT};
     let (qx, qy) = through;
-    let least = (BOTTOM + 1.0 - qy) / (qx - NOTES_RIGHT);
-    let slope = least + rng.between(0.0, 0.02);
+    let under_notes = (BOTTOM + 1.0 - qy) / (qx - NOTES_RIGHT);
+    let under_elevation = (qy - (BAND - CUT_OVER_BAND)) / (width - qx);
+    let slope = (under_notes + rng.between(0.0, 0.02)).min(under_elevation);
     let at_right = qy - slope * (width - qx);
     let at_bottom = qx - (height - qy) / slope;
     vec![
@@ -522,9 +528,12 @@ mod tests {
             assert!((on_cut(through.0) - through.1).abs() < 0.02, "seed {seed}");
             assert!(on_cut(NOTES_RIGHT) >= BOTTOM, "seed {seed}: under the notes");
             assert!(
-                ry > BAND - 15.0,
-                "seed {seed}: under the elevation at the right edge ({ry})"
+                ry >= BAND - CUT_OVER_BAND - 1e-9,
+                "seed {seed}: under the elevation ({ry})"
             );
         }
+        // A detail far left: the elevation is kept whole.
+        let kept = kept_by_cut(&mut Rng::new(1, 3), 420.0, 297.0, (180.0, 260.0));
+        assert!((kept[2].1 - (BAND - CUT_OVER_BAND)).abs() < 1e-9, "{kept:?}");
     }
 }

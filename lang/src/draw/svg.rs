@@ -81,7 +81,8 @@ impl Text {
 }
 
 /// The width, mm, a line of text takes: an estimate from DejaVu Sans's mean advance (digits are
-/// 0.64 em, lower case about 0.55 em), enough to keep labels clear of each other.
+/// 0.64 em, lower case about 0.55 em), enough to keep labels clear of each other. The hand-drawn
+/// look's Comic Neue is narrower (digits 0.51 em, lower case 0.46 em): the estimate holds.
 pub(super) fn text_width(text: &str, size: f64) -> f64 {
     text.chars().count() as f64 * 0.6 * size
 }
@@ -188,15 +189,14 @@ impl Svg {
             return false;
         };
         let corners = [(x, y), (x + width, y), (x + width, y + height), (x, y + height)];
-        let fill = fill.or(self.filled.last().copied().unwrap_or(false).then_some(""));
-        if let Some(fill) = fill {
+        let fill_attribute = match fill {
+            Some(fill) => Some(format!(r#" fill="{fill}""#)),
+            None if self.filled.last() == Some(&true) => Some(String::new()),
+            None => None,
+        };
+        if let Some(fill_attribute) = fill_attribute {
             let d = hand.outline(&corners);
-            let fill = if fill.is_empty() {
-                String::new()
-            } else {
-                format!(r#" fill="{fill}""#)
-            };
-            let _ = writeln!(self.out, r#"<path d="{d}" stroke="none"{fill}/>"#);
+            let _ = writeln!(self.out, r#"<path d="{d}" stroke="none"{fill_attribute}/>"#);
         }
         self.strokes(&corners, true, r#" fill="none""#)
     }
