@@ -99,8 +99,8 @@ pub(super) struct Svg {
 }
 
 impl Svg {
-    /// A sheet of `width` × `height` mm, white, with the hatch pattern defined, in `look` (a
-    /// clipped sheet is cut through `cut_through`, paper mm).
+    /// A sheet of `width` × `height` mm, white (a scan: off-white), with the hatch pattern
+    /// defined, in `look` (a clipped sheet is cut through `cut_through`, paper mm).
     pub fn new(width: f64, height: f64, title: &str, look: Look, cut_through: (f64, f64)) -> Svg {
         let wrapping = look::wrapping(look, width, height, cut_through);
         let mut out = String::with_capacity(256 * 1024);
@@ -202,7 +202,8 @@ impl Svg {
     }
 
     pub fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
-        if self.strokes(&[(x1, y1), (x2, y2)], false, "") {
+        // Unfilled: a bowed line in a filled group would fill the sliver under its bow.
+        if self.strokes(&[(x1, y1), (x2, y2)], false, r#" fill="none""#) {
             return;
         }
         let _ = writeln!(
