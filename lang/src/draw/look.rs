@@ -89,10 +89,6 @@ impl Look {
         self.set & degradation.bit() != 0
     }
 
-    pub fn is_plain(self) -> bool {
-        self.set == 0
-    }
-
     /// The generator of `degradation`'s draws.
     pub(super) fn rng(self, degradation: Degradation) -> Rng {
         Rng::new(self.seed, degradation.stream())
@@ -313,7 +309,7 @@ impl Hand {
     /// An open or closed outline through `points`, each nudged a little, its sides bowed: one
     /// path, so that a filled shape stays filled.
     pub fn polyline(&mut self, points: &[(f64, f64)], closed: bool) -> String {
-        let nudged: Vec<(f64, f64)> = points.iter().map(|&p| self.nudge(p, 0.08)).collect();
+        let nudged: Vec<(f64, f64)> = points.iter().map(|&p| self.nudge(p)).collect();
         let mut d = format!("M{} {}", n(nudged[0].0), n(nudged[0].1));
         let back = closed.then_some(nudged[0]);
         for pair in nudged.windows(2) {
@@ -354,16 +350,16 @@ impl Hand {
         )
     }
 
-    /// `point` moved by up to `amplitude` each way.
-    pub fn nudge(&mut self, (x, y): (f64, f64), amplitude: f64) -> (f64, f64) {
-        (x + self.0.jitter(amplitude), y + self.0.jitter(amplitude))
+    /// `point` moved by up to 0.08 mm each way: a corner as a hand puts it.
+    fn nudge(&mut self, (x, y): (f64, f64)) -> (f64, f64) {
+        (x + self.0.jitter(0.08), y + self.0.jitter(0.08))
     }
 
     /// A closed outline through `corners`, each nudged a little: the fill under hand strokes.
     pub fn outline(&mut self, corners: &[(f64, f64)]) -> String {
         let mut d = String::new();
         for (i, &corner) in corners.iter().enumerate() {
-            let (x, y) = self.nudge(corner, 0.08);
+            let (x, y) = self.nudge(corner);
             d.push_str(&format!("{}{} {}", if i == 0 { "M" } else { " L" }, n(x), n(y)));
         }
         d.push_str(" Z");
@@ -412,8 +408,7 @@ mod tests {
     fn a_look_holds_exactly_the_degradations_put_in() {
         let look = Look::new([Degradation::Scanned, Degradation::Clipped], 7);
         assert!(look.has(Degradation::Scanned) && look.has(Degradation::Clipped));
-        assert!(!look.has(Degradation::HandDrawn) && !look.is_plain());
-        assert!(Look::default().is_plain());
+        assert!(!look.has(Degradation::HandDrawn));
         assert!(Degradation::ALL.iter().all(|&d| !Look::default().has(d)));
     }
 
