@@ -3,7 +3,7 @@
 
 use crate::inputs::{self, Failure};
 use crate::raster::{svg_to_png, PngSize};
-use asmrep::draw::{self, Difficulty, DrawOptions, Language, Note, UnitSystem};
+use asmrep::draw::{self, Degradation, Difficulty, DrawOptions, Language, Look, Note, UnitSystem};
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -42,6 +42,14 @@ pub struct Args {
     /// The language of every word on the sheet: en (English), de (German), nl (Dutch).
     #[arg(long, default_value = "en", value_parser = parser::<Language>(&Language::ALL.map(Language::name)))]
     language: Language,
+    /// Make the sheet harder to read (comma-separated): scanned (turned, blurred, grainy,
+    /// unevenly lit), hand (wobbly strokes, a handwriting-like font), clipped (the bottom-right
+    /// corner lost along a cut through detail A).
+    #[arg(long, value_delimiter = ',', value_parser = parser::<Degradation>(&Degradation::ALL.map(Degradation::name)))]
+    look: Vec<Degradation>,
+    /// The seed of the look's randomness: the same seed gives the same bytes.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
     /// PNG resolution in pixels per inch of the A3 sheet [default: 120, 1984 × 1403 px].
     #[arg(long)]
     dpi: Option<f32>,
@@ -101,6 +109,7 @@ fn draw_wall(args: &Args) -> Result<(), Failure> {
     options.drawing_number.clone_from(&args.drawing_no);
     options.units = UnitSystem::choose(&args.units, rules.units).expect("clap checked the name");
     options.language = args.language;
+    options.look = Look::new(args.look.iter().copied(), args.seed);
     let svg = draw::drawing_svg(
         &rules.rules,
         wall.elem,

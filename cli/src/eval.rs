@@ -5,7 +5,7 @@
 use crate::formalize::EndpointArgs;
 use crate::inputs;
 use crate::raster::{svg_to_png, PngSize};
-use asmrep::draw::{self, Difficulty, DrawOptions, Language, Note, UnitSystem};
+use asmrep::draw::{self, Degradation, Difficulty, DrawOptions, Language, Look, Note, UnitSystem};
 use asmrep_formalize::client::{image_data_url, ChatModel, HttpChatModel};
 use asmrep_formalize::eval::{self, evaluate, Case, FIELDS};
 use asmrep_formalize::repair::{repairs_text, Drawing};
@@ -60,6 +60,12 @@ struct CaseFile {
     /// The language of the drawing's words: `en`, `de` or `nl`.
     #[serde(default = "english")]
     language: String,
+    /// How the sheet looks (`asmc draw --look`): `scanned`, `hand`, `clipped`.
+    #[serde(default)]
+    look: Vec<String>,
+    /// The look's seed (`asmc draw --seed`).
+    #[serde(default)]
+    seed: u64,
     /// The Table-1 rows this drawing is scored on.
     scored: Vec<String>,
 }
@@ -231,6 +237,12 @@ pub(crate) fn read_sheet(folder: &Path) -> Result<Sheet, ExitCode> {
     for name in &file.show_notes {
         options.notes = options.notes.with(name.parse::<Note>().map_err(bad)?);
     }
+    let looks = file
+        .look
+        .iter()
+        .map(|name| name.parse::<Degradation>().map_err(bad))
+        .collect::<Result<Vec<_>, _>>()?;
+    options.look = Look::new(looks, file.seed);
     let code = |failure: inputs::Failure| ExitCode::from(failure.code());
     let rules = inputs::read_rules(&folder.join(&file.rules)).map_err(code)?;
     let model = inputs::read_model(

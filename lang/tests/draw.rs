@@ -2,11 +2,13 @@
 //! `case.json` names the rules (`.asm`, or AsmRep JSON) and the geometry (`ifc` or `elem`), both
 //! workspace-relative, and the drawing's options: `difficulty`, and `hide` / `show` lists of
 //! notes applied after it, as `asmc draw` applies them; `units` (`auto`, the rule file's own,
-//! `metric`, `imperial`) and `language` (`en`, `de`, `nl`). `"lintels_by_hand": true` lays a lintel
+//! `metric`, `imperial`), `language` (`en`, `de`, `nl`), `look` (a list of `scanned`, `hand`,
+//! `clipped`) and its `seed` (default 0). `"lintels_by_hand": true` lays a lintel
 //! over each opening into the compiled wall, as the compiler will, so that lintels can be drawn
 //! before it lays them.
 //!
-//! Each case snapshots the SVG (`drawing.snap`), draws it twice to the same bytes, checks that
+//! Each case snapshots the SVG (`drawing.snap`; past the snapshot limit, its summary and SHA-256),
+//! draws it twice to the same bytes, checks that
 //! every fact stated in words is on the sheet and every fact left to the picture is not written
 //! anywhere in it, in the sheet's language and units (`asmc draw`'s own tests rasterise sheets
 //! to PNG).
@@ -15,9 +17,10 @@ mod support;
 
 use asmrep::asmrep::{Align, AsmRep, Bond};
 use asmrep::compile::{Unit, UnitKind, WallLayout};
-use asmrep::draw::{self, Difficulty, DrawOptions, Language, Locale, Note, UnitSystem};
+use asmrep::draw::{self, Degradation, Difficulty, DrawOptions, Language, Locale, Look, Note, UnitSystem};
 use asmrep::{elem, SourceFile};
 use std::path::{Path, PathBuf};
+use support::summary::FULL_SNAPSHOT_MAX;
 
 fn workspace() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -75,6 +78,13 @@ fn run_case(dir: &Path) {
     let text = |key: &str, default: &'static str| case.get(key).map_or(default, |v| v.as_str().unwrap());
     options.units = UnitSystem::choose(text("units", "auto"), own_units).unwrap();
     options.language = text("language", "en").parse().unwrap();
+    let looks: Vec<Degradation> = case
+        .get("look")
+        .and_then(|v| v.as_array())
+        .map(|a| a.iter().map(|n| n.as_str().unwrap().parse().unwrap()).collect())
+        .unwrap_or_default();
+    let seed = case.get("seed").and_then(|v| v.as_u64()).unwrap_or(0);
+    options.look = Look::new(looks, seed);
     let svg = draw::drawing_svg(&rules, wall, &layout, &options);
     assert_eq!(
         draw::drawing_svg(&rules, wall, &layout, &options),
@@ -83,8 +93,36 @@ fn run_case(dir: &Path) {
     );
     check_facts(&svg, &rules, wall, options.notes, options.locale());
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
-        insta::assert_snapshot!("drawing", svg);
+        insta::assert_snapshot!("drawing", snapshot_of(&svg));
     });
+}
+
+/// The SVG itself, or past [`FULL_SNAPSHOT_MAX`] (a hand-drawn sheet: every line a curve) its
+/// size, its elements counted, the lines the look adds, and its SHA-256.
+fn snapshot_of(svg: &str) -> String {
+    if svg.len() <= FULL_SNAPSHOT_MAX {
+        return svg.to_string();
+    }
+    let mut out = format!("{} bytes\n", svg.len());
+    for tag in ["g", "path", "line", "rect", "circle", "polygon", "text"] {
+        out.push_str(&format!(
+            "<{tag}>: {}\n",
+            svg.matches(&format!("<{tag} ")).count()
+        ));
+    }
+    let look_lines = svg.lines().filter(|l| {
+        l.starts_with("<svg")
+            || l.starts_with("<defs>")
+            || l.starts_with("<g filter")
+            || l.starts_with(r#"<g class="scan-"#)
+            || l.starts_with(r#"<g class="cut""#)
+            || l.starts_with(r#"<rect class="scan-"#)
+    });
+    for line in look_lines {
+        out.push_str(line);
+        out.push('\n');
+    }
+    out + &support::summary::digests(&[("drawing.svg", svg.as_bytes())])
 }
 
 /// Over each opening below the top, in the course whose bottom is its head: a lintel spanning
@@ -333,8 +371,18 @@ fn stated_words(note: Note, rules: &AsmRep, locale: Locale) -> Vec<String> {
 
 /// Whether a text of the sheet is a size, `a × b × c` (the gauge rod's `10 × 82.9` is a count of
 /// courses).
-fn writes_a_size(svg: &str) -> bool {
-    svg.split("</text>").any(|t| t.matches(" × ").count() >= 2)
+fn writes_a_size(written: &str) -> bool {
+    written.lines().any(|t| t.matches(" × ").count() >= 2)
+}
+
+/// What the sheet writes: its text elements' contents, one a line (the markup has words of its
+/// own, like a gradient stop's `offset`).
+fn written(svg: &str) -> String {
+    svg.split("<text ")
+        .skip(1)
+        .filter_map(|t| Some(t.split_once('>')?.1.split_once("</text>")?.0))
+        .collect::<Vec<_>>()
+        .join("\n")
 }
 
 /// The sheet's text as read: the SVG's escapes undone (an inch mark is `&quot;` in it).
@@ -347,7 +395,7 @@ fn unescape(svg: &str) -> String {
 
 fn check_facts(svg: &str, rules: &AsmRep, wall: &asmrep::ElemRep, stated: draw::Notes, locale: Locale) {
     let svg = unescape(svg);
-    let text = svg.to_lowercase();
+    let text = written(&svg).to_lowercase();
     let v = vocabulary(locale.language);
     for note in Note::ALL {
         if stated.contains(note) {

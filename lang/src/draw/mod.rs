@@ -27,6 +27,8 @@
 //! [`DrawOptions::notes`] chooses the facts written out; the others are left to the picture, so
 //! drawings of graded difficulty can be made. The material has no picture and stays in the unit
 //! note when `unit` is hidden; a hidden `edge` note removes the edge policy from the drawing.
+//! [`DrawOptions::look`] makes a sheet harder to read still, as a scan, drawn by hand, or with a
+//! corner lost ([`Look`], seeded).
 //!
 //! The anchor mark, on the bottom course where the layout line crosses it (a filled triangle
 //! under the wall marks the line's foot): a circle on the line for a unit centre, two arrowheads
@@ -38,13 +40,15 @@
 //! `locale.rs` holds every word and number format, so the other modules write none themselves.
 //!
 //! Pure and deterministic: the SVG is built as a string with fixed number formatting. `asmc`
-//! rasterises it to PNG with the one font the drawings name, [`FONT_FAMILY`], embedded.
+//! rasterises it to PNG with the one font the drawings name, [`FONT_FAMILY`], embedded (and the
+//! hand-drawn look's [`HAND_FONT_FAMILY`]).
 
 mod detail;
 mod dimension;
 mod elevation;
 mod line_detail;
 mod locale;
+mod look;
 mod notes;
 mod plan;
 mod sheet;
@@ -53,6 +57,8 @@ mod svg;
 /// The font family the drawings name; `asmc` embeds it to rasterise them, so that the same SVG
 /// gives the same pixels everywhere.
 pub const FONT_FAMILY: &str = "DejaVu Sans";
+
+pub use look::{Degradation, Look, HAND_FONT_FAMILY};
 
 use crate::asmrep::AsmRep;
 use crate::compile::WallLayout;
@@ -216,6 +222,8 @@ pub struct DrawOptions {
     pub units: UnitSystem,
     /// The language of every word on the sheet.
     pub language: Language,
+    /// How the sheet looks: plain, or scanned, hand-drawn, clipped (see [`Look`]).
+    pub look: Look,
 }
 
 impl DrawOptions {
@@ -226,6 +234,7 @@ impl DrawOptions {
             drawing_number: "A-101".into(),
             units: UnitSystem::Metric,
             language: Language::En,
+            look: Look::default(),
         }
     }
 
@@ -259,6 +268,8 @@ pub fn drawing_svg(rules: &AsmRep, elem: &ElemRep, layout: &WallLayout, options:
         sheet::WIDTH,
         sheet::HEIGHT,
         &locale::fill(words.sheet_title, &[&options.project, wall_name]),
+        options.look,
+        unit.width_dimension(),
     );
     sheet::frame(&mut svg, if plans.is_some() { plan::STRIP } else { 0.0 });
     picture.draw(&mut svg, &view, options.notes, wall_name, &details);

@@ -2,6 +2,7 @@
 //! font, every number with two decimals (a hundredth of a paper millimetre is far below a pixel
 //! at any resolution we rasterise to), so the output is byte-identical for identical inputs.
 
+use super::look::{self, Hand, Look, HAND_FONT_FAMILY};
 use super::FONT_FAMILY;
 use crate::format_length::svg_number;
 use crate::render::escape;
@@ -80,41 +81,67 @@ impl Text {
 }
 
 /// The width, mm, a line of text takes: an estimate from DejaVu Sans's mean advance (digits are
-/// 0.64 em, lower case about 0.55 em), enough to keep labels clear of each other.
+/// 0.64 em, lower case about 0.55 em), enough to keep labels clear of each other. The hand-drawn
+/// look's Comic Neue is narrower (digits 0.51 em, lower case 0.46 em): the estimate holds.
 pub(super) fn text_width(text: &str, size: f64) -> f64 {
     text.chars().count() as f64 * 0.6 * size
 }
 
 pub(super) struct Svg {
     out: String,
+    /// The hand that draws the shapes, in the hand-drawn look.
+    hand: Option<Hand>,
+    /// Whether each open group fills its shapes (a hand-drawn rectangle then needs a fill under
+    /// its strokes).
+    filled: Vec<bool>,
+    /// What the look closes after the content.
+    close: String,
 }
 
 impl Svg {
-    /// A sheet of `width` × `height` mm, white, with the hatch pattern defined.
-    pub fn new(width: f64, height: f64, title: &str) -> Svg {
+    /// A sheet of `width` × `height` mm, white (a scan: off-white), with the hatch pattern
+    /// defined, in `look` (a clipped sheet is cut through `cut_through`, paper mm).
+    pub fn new(width: f64, height: f64, title: &str, look: Look, cut_through: (f64, f64)) -> Svg {
+        let wrapping = look::wrapping(look, width, height, cut_through);
         let mut out = String::with_capacity(256 * 1024);
+        let hand = Hand::new(look);
+        let family = if hand.is_some() {
+            format!("{HAND_FONT_FAMILY}, {FONT_FAMILY}")
+        } else {
+            FONT_FAMILY.to_string()
+        };
         let _ = writeln!(
             out,
-            r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}" font-family="{FONT_FAMILY}, sans-serif">"##,
+            r##"<svg xmlns="http://www.w3.org/2000/svg" width="{w}mm" height="{h}mm" viewBox="0 0 {w} {h}" font-family="{family}, sans-serif">"##,
             w = n(width),
             h = n(height)
         );
         let _ = writeln!(out, "<title>{}</title>", escape(title));
         let _ = writeln!(
             out,
-            r##"<defs><pattern id="hatch" patternUnits="userSpaceOnUse" width="1.5" height="1.5" patternTransform="rotate(45)"><line x1="0.75" y1="0" x2="0.75" y2="1.5" stroke="#000" stroke-width="{}"/></pattern></defs>"##,
-            n(HAIR.0)
+            r##"<defs><pattern id="hatch" patternUnits="userSpaceOnUse" width="1.5" height="1.5" patternTransform="rotate(45)"><line x1="0.75" y1="0" x2="0.75" y2="1.5" stroke="#000" stroke-width="{}"/></pattern>{}</defs>"##,
+            n(HAIR.0),
+            wrapping.defs
         );
+        out.push_str(&wrapping.open);
         let _ = writeln!(
             out,
-            r##"<rect x="0" y="0" width="{}" height="{}" fill="#fff"/>"##,
+            r##"<rect x="0" y="0" width="{}" height="{}" fill="{}"/>"##,
             n(width),
-            n(height)
+            n(height),
+            wrapping.paper
         );
-        Svg { out }
+        out.push_str(&wrapping.open_content);
+        Svg {
+            out,
+            hand,
+            filled: Vec::new(),
+            close: wrapping.close,
+        }
     }
 
     pub fn finish(mut self) -> String {
+        self.out.push_str(&self.close);
         self.out.push_str("</svg>\n");
         self.out
     }
@@ -122,6 +149,7 @@ impl Svg {
     /// Opens a group of what `class` names, whose shapes are stroked with `pen` (black) and
     /// filled with `fill`.
     pub fn group(&mut self, class: &str, pen: Pen, fill: &str) {
+        self.filled.push(fill != "none");
         let _ = writeln!(
             self.out,
             r##"<g class="{class}" stroke="#000" stroke-width="{}" fill="{fill}">"##,
@@ -131,14 +159,53 @@ impl Svg {
 
     /// Opens a group of text (black, no stroke).
     pub fn text_group(&mut self, class: &str) {
+        self.filled.push(false);
         let _ = writeln!(self.out, r##"<g class="{class}" fill="#000" stroke="none">"##);
     }
 
     pub fn end(&mut self) {
+        self.filled.pop();
         self.out.push_str("</g>\n");
     }
 
+    /// Hand-drawn strokes along `points` (closed back to the first when `closed`), each as
+    /// its own path carrying `attributes`.
+    fn strokes(&mut self, points: &[(f64, f64)], closed: bool, attributes: &str) -> bool {
+        let Some(hand) = &mut self.hand else {
+            return false;
+        };
+        let ends = points.len() - usize::from(!closed);
+        for i in 0..ends {
+            let d = hand.stroke(points[i], points[(i + 1) % points.len()]);
+            let _ = writeln!(self.out, r#"<path d="{d}"{attributes}/>"#);
+        }
+        true
+    }
+
+    /// A hand-drawn rectangle: its fill (when `fill` is given or the group fills) under four
+    /// strokes.
+    fn hand_rect(&mut self, x: f64, y: f64, width: f64, height: f64, fill: Option<&str>) -> bool {
+        let Some(hand) = &mut self.hand else {
+            return false;
+        };
+        let corners = [(x, y), (x + width, y), (x + width, y + height), (x, y + height)];
+        let fill_attribute = match fill {
+            Some(fill) => Some(format!(r#" fill="{fill}""#)),
+            None if self.filled.last() == Some(&true) => Some(String::new()),
+            None => None,
+        };
+        if let Some(fill_attribute) = fill_attribute {
+            let d = hand.outline(&corners);
+            let _ = writeln!(self.out, r#"<path d="{d}" stroke="none"{fill_attribute}/>"#);
+        }
+        self.strokes(&corners, true, r#" fill="none""#)
+    }
+
     pub fn line(&mut self, x1: f64, y1: f64, x2: f64, y2: f64) {
+        // Unfilled: a bowed line in a filled group would fill the sliver under its bow.
+        if self.strokes(&[(x1, y1), (x2, y2)], false, r#" fill="none""#) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<line x1="{}" y1="{}" x2="{}" y2="{}"/>"#,
@@ -152,6 +219,14 @@ impl Svg {
     /// A line drawn with its own pen and dash pattern (lengths in mm), inside any group.
     pub fn dashed_line(&mut self, (x1, y1): (f64, f64), (x2, y2): (f64, f64), pen: Pen, dashes: &[f64]) {
         let dashes: Vec<String> = dashes.iter().map(|&d| n(d)).collect();
+        let attributes = format!(
+            r##" fill="none" stroke="#000" stroke-width="{}" stroke-dasharray="{}""##,
+            n(pen.0),
+            dashes.join(" ")
+        );
+        if self.strokes(&[(x1, y1), (x2, y2)], false, &attributes) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r##"<line x1="{}" y1="{}" x2="{}" y2="{}" stroke="#000" stroke-width="{}" stroke-dasharray="{}"/>"##,
@@ -165,6 +240,9 @@ impl Svg {
     }
 
     pub fn rect(&mut self, x: f64, y: f64, width: f64, height: f64) {
+        if self.hand_rect(x, y, width, height, None) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<rect x="{}" y="{}" width="{}" height="{}"/>"#,
@@ -175,8 +253,15 @@ impl Svg {
         );
     }
 
-    /// Rectangles (x, y, width, height) as one path; none, nothing.
+    /// Rectangles (x, y, width, height) as one path (each by hand in the hand-drawn look);
+    /// none, nothing.
     pub fn rects(&mut self, rects: &[[f64; 4]]) {
+        if self.hand.is_some() {
+            for &[x, y, width, height] in rects {
+                self.rect(x, y, width, height);
+            }
+            return;
+        }
         if rects.is_empty() {
             return;
         }
@@ -198,6 +283,9 @@ impl Svg {
 
     /// A rectangle with its own fill, inside any group.
     pub fn filled_rect(&mut self, x: f64, y: f64, width: f64, height: f64, fill: &str) {
+        if self.hand_rect(x, y, width, height, Some(fill)) {
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"/>"#,
@@ -209,6 +297,11 @@ impl Svg {
     }
 
     pub fn circle(&mut self, cx: f64, cy: f64, r: f64) {
+        if let Some(hand) = &mut self.hand {
+            let d = hand.circle(cx, cy, r);
+            let _ = writeln!(self.out, r#"<path d="{d}"/>"#);
+            return;
+        }
         let _ = writeln!(
             self.out,
             r#"<circle cx="{}" cy="{}" r="{}"/>"#,
@@ -220,6 +313,11 @@ impl Svg {
 
     /// An open (`closed = false`) or closed outline through `points`.
     pub fn path(&mut self, points: &[(f64, f64)], closed: bool) {
+        if let Some(hand) = &mut self.hand {
+            let d = hand.polyline(points, closed);
+            let _ = writeln!(self.out, r#"<path d="{d}"/>"#);
+            return;
+        }
         let mut d = String::with_capacity(points.len() * 16);
         for (i, &(x, y)) in points.iter().enumerate() {
             let _ = write!(d, "{}{} {}", if i == 0 { "M" } else { " L" }, n(x), n(y));
