@@ -63,14 +63,19 @@ fn place(line: &str) -> (f64, f64) {
     (numbers.next().unwrap(), numbers.next().unwrap())
 }
 
-/// The width and height, px, of the ink of `elements` rasterised alone, each in its group, over
-/// the paper `AROUND` mm round `at`.
-fn ink(elements: &[&Element], at: (f64, f64)) -> (u32, u32) {
+/// The font families the sheet names (a hand-drawn sheet's first).
+fn font_family(sheet: &str) -> &str {
+    let start = sheet.find(r#"font-family=""#).expect("the sheet names its font") + 13;
+    sheet[start..].split('"').next().unwrap()
+}
+
+/// The width and height, px, of the ink of `elements` rasterised alone, each in its group, in
+/// the sheet's font, over the paper `AROUND` mm round `at`.
+fn ink(elements: &[&Element], font: &str, at: (f64, f64)) -> (u32, u32) {
     let (x, y) = (at.0 - AROUND, at.1 - AROUND);
     let side = 2.0 * AROUND;
     let mut svg = format!(
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{side}mm" height="{side}mm" viewBox="{x} {y} {side} {side}" font-family="{}, sans-serif">"#,
-        asmrep::draw::FONT_FAMILY
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{side}mm" height="{side}mm" viewBox="{x} {y} {side} {side}" font-family="{font}">"#
     );
     for e in elements {
         svg.push_str(&e.group);
@@ -107,7 +112,7 @@ fn check_marks(svg: &str, class: &str, least: (u32, u32), case: &Path) {
     let marks = elements(svg, class);
     assert!(!marks.is_empty(), "{}: no {class}", case.display());
     let at = place(&marks[0].line);
-    let (w, h) = ink(&marks.iter().collect::<Vec<_>>(), at);
+    let (w, h) = ink(&marks.iter().collect::<Vec<_>>(), font_family(svg), at);
     let (large, small) = (w.max(h), w.min(h));
     assert!(
         large >= least.0 && small >= least.1,
@@ -134,7 +139,7 @@ fn every_anchor_mark_and_dimension_figure_is_large_enough_to_read_at_the_default
             case.display()
         );
         for figure in &figures {
-            let (w, h) = ink(&[figure], place(&figure.line));
+            let (w, h) = ink(&[figure], font_family(&svg), place(&figure.line));
             // A vertical figure reads bottom to top: its height on the paper is its width.
             let height = if figure.line.contains("rotate(-90") { w } else { h };
             assert!(
@@ -155,12 +160,13 @@ fn a_mark_too_small_is_measured_as_such() {
         group: group.clone(),
         line: r#"<circle cx="50" cy="50" r="0.5"/>"#.into(),
     };
-    let (w, h) = ink(&[&circle], (50.0, 50.0));
+    let font = asmrep::draw::FONT_FAMILY;
+    let (w, h) = ink(&[&circle], font, (50.0, 50.0));
     assert!((5..=7).contains(&w) && (5..=7).contains(&h), "{w} × {h}");
     let text = Element {
         group: r##"<g class="t" fill="#000" stroke="none">"##.into(),
         line: r#"<text x="50" y="50" font-size="3" text-anchor="middle">1490</text>"#.into(),
     };
-    let (w, h) = ink(&[&text], (50.0, 50.0));
+    let (w, h) = ink(&[&text], font, (50.0, 50.0));
     assert!((10..=11).contains(&h) && w > 3 * h, "{w} × {h}");
 }

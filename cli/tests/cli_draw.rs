@@ -198,10 +198,10 @@ fn dimensions_field(svg: &str, label: &str) -> String {
 #[test]
 fn auto_units_are_the_rule_files_own_and_the_language_is_chosen() {
     let dir = scratch("locale");
-    let tests = workspace().join("tests/draw");
-    let inches = s(&tests.join("us_modular_inches_hard/rules.asm"));
-    let wall = s(&tests.join("us_modular_inches_hard/elem.json"));
-    let cm = s(&tests.join("third_running_cm_german_easy/rules.asm"));
+    let cases = workspace().join("examples/eval");
+    let inches = s(&cases.join("f_us_modular_inches_hand/rules.asm"));
+    let wall = s(&cases.join("f_us_modular_inches_hand/elem.json"));
+    let cm = s(&cases.join("e_third_running_cm_scanned_de/rules.asm"));
     let model = example("wall_opening_column.ifc");
     let svg = |name: &str, args: &[&str]| {
         let path = s(&dir.join(name));

@@ -188,33 +188,16 @@ fn without_a_model_or_cases_it_says_what_to_do() {
 
 #[test]
 fn a_case_with_unknown_units_or_language_names_the_choices() {
-    let rules = workspace().join("examples/a_stack_wall_center.asm");
-    let ifc = workspace().join("examples/wall_opening_column.ifc");
     for (key, value, choices) in [
         ("units", "inches", "auto, metric, imperial"),
         ("language", "fr", "en, de, nl"),
     ] {
-        let cases = std::env::temp_dir().join(format!("asmrep-eval-{}-bad-{key}", std::process::id()));
-        let case = cases.join("x");
-        std::fs::create_dir_all(&case).unwrap();
-        let mut file = serde_json::json!({"label": "x", "rules": rules, "ifc": ifc, "difficulty": "easy", "scored": ["bond_type"]});
-        file[key] = value.into();
-        std::fs::write(case.join("case.json"), file.to_string()).unwrap();
-        let out = cases.join("out");
-        let run = asmc(&[
-            "eval",
-            cases.to_str().unwrap(),
-            "--model",
-            "m",
-            "--endpoint",
-            "http://127.0.0.1:9/v1",
-            "--out",
-            out.to_str().unwrap(),
-        ]);
-        assert_eq!(run.status.code(), Some(2), "{key}");
-        let stderr = String::from_utf8_lossy(&run.stderr);
-        assert!(stderr.contains(value) && stderr.contains(choices), "{stderr}");
-        assert!(!out.exists(), "nothing is written before the cases are read");
-        std::fs::remove_dir_all(&cases).unwrap();
+        let mut extra = serde_json::json!({"scored": ["bond_type"]});
+        extra[key] = value.into();
+        let stderr = eval_of_a_bad_case(&format!("bad-{key}"), "a_stack_wall_center.asm", extra);
+        assert!(
+            stderr.contains(value) && stderr.contains(choices),
+            "{key}: {stderr}"
+        );
     }
 }

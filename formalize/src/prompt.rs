@@ -55,7 +55,18 @@ pub fn system_prompt(form: AnswerForm) -> String {
          drawing shows. A fact \
          that the drawing shows only as a picture (the bond, the layout line) counts as much as \
          one written in words. Leave out a field that the drawing does not give: its default \
-         then applies. Never invent a value.\n\n",
+         then applies. Never invent a value.\n\n\
+         Enlarged details beside the elevation show what is small on it: the foot of the layout \
+         line LL with the anchor mark drawn large and the line's shift from its face or centre \
+         line dimensioned, and the perpends of a few courses with the step from each course's \
+         perpend to the next one to its right above it: that step is the row offset times the \
+         module (unit length plus head joint), so a step of a third of the module is an offset \
+         of `1/3`, two thirds `2/3`.\n\n\
+         Drawings come from sites: the notes may be in German or Dutch, with a decimal comma \
+         (`82,9` is 82.9); a sheet in feet and inches writes `20'-4 3/8\"` for 20 ft 4-3/8 in and \
+         `3/8\"` for 3/8 in. Write each length in the unit the sheet gives it (`7-5/8 in`, `240 mm`). A \
+         scanned or hand-drawn sheet may be turned, grainy or cut off at an edge: read what is \
+         there.\n\n",
     );
     language_section(&mut p);
     fields_section(&mut p);

@@ -19,6 +19,9 @@ use super::svg::n;
 /// The handwriting-like family the hand-drawn look names; `asmc` embeds it (Comic Neue, SIL OFL
 /// 1.1) next to [`super::FONT_FAMILY`].
 pub const HAND_FONT_FAMILY: &str = "Comic Neue";
+/// How much larger text is set in it: its figures are smaller than DejaVu Sans's at one size
+/// (and its advance narrower, so the labels still fit where DejaVu's would).
+pub(super) const HAND_TEXT_SCALE: f64 = 1.12;
 
 /// One way of making a sheet harder to read.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash)]

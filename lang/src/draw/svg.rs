@@ -335,10 +335,15 @@ impl Svg {
             Align::End => "end",
         };
         let (x, y) = (n(at.x), n(at.y));
+        let size = if self.hand.is_some() {
+            at.size * look::HAND_TEXT_SCALE
+        } else {
+            at.size
+        };
         let _ = write!(
             self.out,
             r#"<text x="{x}" y="{y}" font-size="{}" text-anchor="{anchor}""#,
-            n(at.size)
+            n(size)
         );
         if at.vertical {
             let _ = write!(self.out, r#" transform="rotate(-90 {x} {y})""#);
@@ -347,7 +352,7 @@ impl Svg {
             let _ = write!(
                 self.out,
                 r##" stroke="#fff" stroke-width="{}" stroke-linejoin="round" paint-order="stroke""##,
-                n(at.size * 0.25)
+                n(size * 0.25)
             );
         }
         let _ = writeln!(self.out, ">{}</text>", escape(text));
