@@ -40,7 +40,8 @@ impl Server {
         self.input.flush().unwrap();
     }
 
-    fn read(&mut self) -> Value {
+    /// The next message's body, as bytes: what the server sent, before the client parses it.
+    fn read_body(&mut self) -> Vec<u8> {
         let mut length = 0;
         loop {
             let mut line = String::new();
@@ -55,10 +56,12 @@ impl Server {
         }
         let mut body = vec![0; length];
         self.output.read_exact(&mut body).unwrap();
-        serde_json::from_slice(&body).unwrap()
+        body
     }
 
-    /// The request's answer, and how long it took; notifications on the way are dropped.
+    /// The request's answer, and how long it took until its last byte was read (the client's
+    /// parsing of a large answer is the client's time, not the server's); notifications on the
+    /// way are dropped.
     fn request(&mut self, method: &str, params: Value) -> (Value, Duration) {
         let id = self.next_id;
         self.next_id += 1;
@@ -66,9 +69,11 @@ impl Server {
         let started = Instant::now();
         self.send(&message);
         loop {
-            let answer = self.read();
+            let body = self.read_body();
+            let took = started.elapsed();
+            let answer: Value = serde_json::from_slice(&body).unwrap();
             if answer["id"] == json!(id) && answer.get("method").is_none() {
-                return (answer, started.elapsed());
+                return (answer, took);
             }
         }
     }
