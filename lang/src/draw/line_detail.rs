@@ -23,6 +23,9 @@ use std::ops::Range;
 const COURSES: usize = 3;
 /// How much wall a detail shows along the courses, in modules (unit and head joint).
 const WINDOW: f64 = 1.2;
+/// How many bottom courses and how many places along them the perpends' detail may start at.
+const MOST_STARTS: usize = 24;
+const MOST_PLACES: i64 = 96;
 /// The anchor mark's size in the foot's detail, relative to the elevation's.
 pub(super) const MARK_SCALE: f64 = 2.5;
 /// Paper room of a detail's courses: the column less its margins.
@@ -122,8 +125,10 @@ fn regular_patch_of(
     let lead = 0.1 * module;
     let last = layout.courses.len().checked_sub(courses)?;
     let longest_joint = 3.0 * picture.rules.pattern.head_joint.max(1.0);
-    let steps = (layout.length / module * 2.0) as i64;
-    for k in (0..=last).filter(|&k| {
+    // Bounded, so that the search stays a small part of drawing however large the wall: the
+    // lowest courses, and places from the middle out.
+    let steps = ((layout.length / module * 2.0) as i64).min(MOST_PLACES);
+    for k in (0..=last.min(MOST_STARTS)).filter(|&k| {
         layout.courses[k..k + courses]
             .iter()
             .all(|c| c.kind == CourseKind::Regular)
