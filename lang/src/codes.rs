@@ -224,6 +224,9 @@ codes! {
         E0903: "the model's wall is not the spec's: its origin, axes or size differ (another model, or the model changed since the spec was compiled)",
         E0904: "a unit's `local` box disagrees with its position, orientation or size (a spec edited by hand)",
     }
+    stage "building — the wall graph", "10" {
+        W1001: "two walls meet at an angle other than 90°: the junction will be laid as a butt joint",
+    }
 }
 
 impl Code {

@@ -11,6 +11,7 @@
 //! (the CLI), `asmrep-formalize` (the model client) and `asm-lsp` (the language server).
 
 pub mod asmrep;
+pub mod building;
 pub mod check;
 pub mod codes;
 pub mod compile;
