@@ -1,7 +1,9 @@
 //! `asmc elem MODEL.ifc [--wall ID_OR_NAME] [--reference ID] [--format json|table] [-o OUT]`:
-//! the ElemRep of every wall of an IFC model (or of an ElemRep JSON file, read back).
+//! the ElemRep of every wall of an IFC model (or of an ElemRep JSON file, read back);
+//! with `--junctions`, the wall graph of those walls instead (where they meet, which ends are free).
 
 use crate::files::ModelError;
+use asmrep::building::{WallGraph, DEFAULT_TOLERANCE_MM};
 use asmrep::elem::{self, ExtractOptions, LoadError};
 use asmrep::report::render_human;
 use std::io::IsTerminal;
@@ -21,6 +23,13 @@ pub struct Args {
     /// How far (mm) a face may be from a wall end and still touch it.
     #[arg(long, default_value_t = elem::ifc::DEFAULT_TOUCH_TOLERANCE)]
     touch_tolerance: f64,
+    /// Print the wall graph instead: the junctions of the walls (corners, tees, crossings, walls
+    /// in line), their free ends, and a warning for each junction not at 90°.
+    #[arg(long)]
+    junctions: bool,
+    /// With `--junctions`: how far apart (mm) two walls' faces may be and still meet.
+    #[arg(long, default_value_t = DEFAULT_TOLERANCE_MM, requires = "junctions")]
+    junction_tolerance: f64,
     #[arg(long, value_enum, default_value_t = Format::Json)]
     format: Format,
     /// Write to this file (atomically) instead of standard output.
@@ -39,6 +48,10 @@ enum Format {
 pub fn run(args: Args) -> ExitCode {
     if !(args.touch_tolerance.is_finite() && args.touch_tolerance >= 0.0) {
         eprintln!("error: --touch-tolerance must be a length in mm, zero or more");
+        return ExitCode::from(2);
+    }
+    if !(args.junction_tolerance.is_finite() && args.junction_tolerance >= 0.0) {
+        eprintln!("error: --junction-tolerance must be a length in mm, zero or more");
         return ExitCode::from(2);
     }
     let options = ExtractOptions {
@@ -65,9 +78,14 @@ pub fn run(args: Args) -> ExitCode {
     if let Some(source) = &loaded.source {
         eprint!("{}", render_human(source, &loaded.diagnostics, color));
     }
-    let text = match args.format {
-        Format::Json => elem::to_json(&loaded.elem),
-        Format::Table => elem::to_table(&loaded.elem),
+    let graph = args
+        .junctions
+        .then(|| WallGraph::of(&loaded.elem.walls, args.junction_tolerance));
+    let text = match (&graph, args.format) {
+        (None, Format::Json) => elem::to_json(&loaded.elem),
+        (None, Format::Table) => elem::to_table(&loaded.elem),
+        (Some(graph), Format::Json) => graph.to_json(),
+        (Some(graph), Format::Table) => graph.to_table(),
     };
     if let Err(failure) = crate::inputs::write_output(args.output.as_deref(), text.as_bytes()) {
         return ExitCode::from(failure.code());

@@ -267,11 +267,12 @@ fn explain_knows_the_codes_of_every_stage() {
             "formalization (E07xx)",
             "re-planning (E08xx, W08xx)",
             "IFC export (E09xx)",
+            "building — the wall graph (W10xx)",
         ]
     );
     // Each code sits under its stage's heading, as `  CODE  title`.
     for (block, asked) in blocks.iter().zip([
-        "E0001", "W0101", "E0201", "W0302", "E0401", "E0514", "E0601", "E0701", "E0807", "E0903",
+        "E0001", "W0101", "E0201", "W0302", "E0401", "E0514", "E0601", "E0701", "E0807", "E0903", "W1001",
     ]) {
         assert!(
             block
