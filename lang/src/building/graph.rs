@@ -116,6 +116,7 @@ pub struct FreeEnd {
 }
 
 /// A wall in plan: its frame's x and y directions projected on the world x/y plane.
+#[derive(Clone, Copy)]
 struct Footprint {
     origin: [f64; 2],
     u: [f64; 2],
@@ -284,17 +285,17 @@ fn point_text(p: [f64; 3]) -> String {
 
 /// The pairs of walls whose bounding boxes, grown by half the tolerance each, overlap (lower
 /// index first, in order), and how many pairs sharing a grid cell were looked at to find them.
-/// Cells are as large as the median wall's box (or larger, so that the plan has at most
-/// 4096 cells a side): a wall covers a few cells, a cell holds a few walls.
+/// Cells are as large as the median wall's box (or larger, so that the plan has at most 4096
+/// cells a side); a wall is entered in the cells of its pieces, each at most a cell long, so a
+/// long wall at an angle covers a strip of cells, not its whole bounding box.
 fn candidate_pairs(footprints: &[Option<Footprint>], tolerance: f64) -> (Vec<(usize, usize)>, usize) {
-    let grow = tolerance / 2.0;
+    let grow = |[x0, y0, x1, y1]: [f64; 4]| {
+        let g = tolerance / 2.0;
+        [x0 - g, y0 - g, x1 + g, y1 + g]
+    };
     let boxes: Vec<Option<[f64; 4]>> = footprints
         .iter()
-        .map(|f| {
-            f.as_ref()
-                .map(|f| f.bounds())
-                .map(|[x0, y0, x1, y1]| [x0 - grow, y0 - grow, x1 + grow, y1 + grow])
-        })
+        .map(|f| f.as_ref().map(|f| grow(f.bounds())))
         .collect();
     let present: Vec<[f64; 4]> = boxes.iter().flatten().copied().collect();
     if present.len() < 2 {
@@ -311,31 +312,45 @@ fn candidate_pairs(footprints: &[Option<Footprint>], tolerance: f64) -> (Vec<(us
     let cell = extents[extents.len() / 2].max(span / 4096.0).max(1.0);
     let index = |value: f64, from: f64| ((value - from) / cell).floor() as i64;
     let mut cells: BTreeMap<(i64, i64), Vec<usize>> = BTreeMap::new();
-    for (wall, b) in boxes.iter().enumerate() {
-        let Some(b) = b else { continue };
-        for cx in index(b[0], left)..=index(b[2], left) {
-            for cy in index(b[1], bottom)..=index(b[3], bottom) {
-                cells.entry((cx, cy)).or_default().push(wall);
+    for (wall, footprint) in footprints.iter().enumerate() {
+        let Some(f) = footprint else { continue };
+        let pieces = (f.length / cell).ceil().max(1.0) as usize;
+        let mut covered = Vec::new();
+        for k in 0..pieces {
+            let piece = Footprint {
+                origin: add(f.origin, scale(f.u, f.length * k as f64 / pieces as f64)),
+                length: f.length / pieces as f64,
+                ..*f
+            };
+            let b = grow(piece.bounds());
+            for cx in index(b[0], left)..=index(b[2], left) {
+                for cy in index(b[1], bottom)..=index(b[3], bottom) {
+                    covered.push((cx, cy));
+                }
             }
+        }
+        covered.sort_unstable();
+        covered.dedup();
+        for c in covered {
+            cells.entry(c).or_default().push(wall);
         }
     }
     let mut pairs = Vec::new();
     let mut examined = 0;
-    for (&(cx, cy), walls) in &cells {
+    for walls in cells.values() {
         for (k, &i) in walls.iter().enumerate() {
             for &j in &walls[k + 1..] {
                 examined += 1;
                 let (a, b) = (boxes[i].expect("in a cell"), boxes[j].expect("in a cell"));
-                let overlap = a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
-                // Counted once: in the cell of the overlap's lower left corner.
-                let owner = (index(a[0].max(b[0]), left), index(a[1].max(b[1]), bottom));
-                if overlap && owner == (cx, cy) {
+                if a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3] {
                     pairs.push((i.min(j), i.max(j)));
                 }
             }
         }
     }
+    // Walls sharing several cells are found in each.
     pairs.sort_unstable();
+    pairs.dedup();
     (pairs, examined)
 }
 

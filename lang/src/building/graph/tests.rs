@@ -188,11 +188,19 @@ fn candidate_pairs_stay_linear_in_the_walls() {
             walls.push(wall("V", [across + 200.0, along], 90.0, size, 0.0));
         }
     }
+    // And one wall straight across the plan, corner to corner, whose bounding box holds all.
+    let plan = rooms as f64 * size;
+    walls.push(wall("D", [0.0, 0.0], 45.0, plan * 2f64.sqrt(), 0.0));
     let footprints: Vec<Option<Footprint>> = walls.iter().map(Footprint::of).collect();
     let (pairs, examined) = candidate_pairs(&footprints, DEFAULT_TOLERANCE_MM);
     let n = walls.len();
-    assert_eq!(n, 5100);
+    assert_eq!(n, 5101);
     assert!(examined <= 20 * n, "{examined} pairs looked at for {n} walls");
     assert!(pairs.len() <= 10 * n, "{} candidates for {n} walls", pairs.len());
     assert!(pairs.len() >= n, "the walls of a grid touch");
+    let with_diagonal = pairs.iter().filter(|&&(_, j)| j == n - 1).count();
+    assert!(
+        with_diagonal <= 20 * rooms,
+        "{with_diagonal} candidates for the wall across"
+    );
 }
