@@ -498,17 +498,20 @@ fn clip(polygon: &[[f64; 2]], inside: impl Fn([f64; 2]) -> f64) -> Vec<[f64; 2]>
 
 /// Each wall end that no junction holds.
 fn free_ends(walls: &[ElemRep], footprints: &[Option<Footprint>], junctions: &[Junction]) -> Vec<FreeEnd> {
-    let held = |wall: usize, at: At| {
-        junctions
-            .iter()
-            .flat_map(|j| &j.walls)
-            .any(|m| m.wall == wall && m.at == at)
-    };
+    // Whether each wall's start and end are held: one pass, not one per end.
+    let mut held = vec![[false; 2]; walls.len()];
+    for meet in junctions.iter().flat_map(|j| &j.walls) {
+        match meet.at {
+            At::Start => held[meet.wall][0] = true,
+            At::End => held[meet.wall][1] = true,
+            At::Path { .. } => {}
+        }
+    }
     let mut ends = Vec::new();
     for (wall, (rep, footprint)) in walls.iter().zip(footprints).enumerate() {
         let Some(f) = footprint else { continue };
-        for (at, x) in [(At::Start, 0.0), (At::End, f.length)] {
-            if !held(wall, at) {
+        for (end, (at, x)) in [(At::Start, 0.0), (At::End, f.length)].into_iter().enumerate() {
+            if !held[wall][end] {
                 let [px, py] = f.centre(x);
                 ends.push(FreeEnd {
                     wall,
