@@ -43,6 +43,18 @@ fn draw(dir: &std::path::Path, file: &str, extra: &[&str]) -> (Output, PathBuf) 
     (out, output)
 }
 
+/// The bytes `draw` writes, after checking that it succeeded.
+fn drawn(dir: &std::path::Path, file: &str, extra: &[&str]) -> Vec<u8> {
+    let (out, path) = draw(dir, file, extra);
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::read(path).unwrap()
+}
+
 /// The PNG of `look` (none: the plain sheet) with seed 7, drawn twice to the same bytes, in a
 /// scratch folder of `test`'s.
 fn png_of(test: &str, look: Option<&str>) -> (Vec<u8>, Pixmap) {
@@ -53,16 +65,7 @@ fn png_of(test: &str, look: Option<&str>) -> (Vec<u8>, Pixmap) {
     }
     let bytes: Vec<Vec<u8>> = ["first.png", "second.png"]
         .iter()
-        .map(|file| {
-            let (out, path) = draw(&dir, file, &extra);
-            assert_eq!(
-                out.status.code(),
-                Some(0),
-                "{}",
-                String::from_utf8_lossy(&out.stderr)
-            );
-            std::fs::read(path).unwrap()
-        })
+        .map(|file| drawn(&dir, file, &extra))
         .collect();
     std::fs::remove_dir_all(&dir).unwrap();
     assert!(bytes[0] == bytes[1], "{look:?}: drawn twice, the PNGs differ");
@@ -195,16 +198,7 @@ fn looks_combine() {
 #[test]
 fn a_seed_gives_the_same_sheet_another_seed_another_and_bad_names_are_usage_errors() {
     let dir = scratch("seeds");
-    let svg = |file: &str, seed: &str| {
-        let (out, path) = draw(&dir, file, &["--look", "hand,clipped", "--seed", seed]);
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        std::fs::read(path).unwrap()
-    };
+    let svg = |file: &str, seed: &str| drawn(&dir, file, &["--look", "hand,clipped", "--seed", seed]);
     let first = svg("a.svg", "12");
     assert!(first == svg("b.svg", "12"), "the same seed, the same bytes");
     assert!(first != svg("c.svg", "13"), "another seed, other bytes");

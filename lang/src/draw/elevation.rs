@@ -63,6 +63,9 @@ pub(super) struct Picture<'a> {
     pub openings: Vec<OpeningView>,
     pub structure: Option<Structure>,
     pub locale: Locale,
+    /// The y of the wall's face, the front of its front row: found once, as every course's
+    /// face units are looked up by it.
+    front: f64,
 }
 
 impl<'a> Picture<'a> {
@@ -105,12 +108,14 @@ impl<'a> Picture<'a> {
                 kind: locale.words().structure(&r.ifc_class),
             }
         });
+        let front = layout.units.iter().map(|u| u.y[0]).fold(f64::INFINITY, f64::min);
         Picture {
             rules,
             layout,
             openings,
             structure,
             locale,
+            front,
         }
     }
 
@@ -507,19 +512,10 @@ impl<'a> Picture<'a> {
     pub fn face_units(&self, c: usize) -> impl Iterator<Item = &Unit> {
         let course = &self.layout.courses[c];
         let units = &self.layout.units[course.units.start as usize..course.units.end as usize];
-        let front = self.front();
+        let front = self.front;
         units
             .iter()
             .filter(move |u| u.y[0] <= front + EPS && u.kind != UnitKind::Lintel)
-    }
-
-    /// The y of the wall's face, the front of its front row.
-    fn front(&self) -> f64 {
-        self.layout
-            .units
-            .iter()
-            .map(|u| u.y[0])
-            .fold(f64::INFINITY, f64::min)
     }
 
     /// +1 when the bottom-course unit whose end lies on the line is to its right, −1 when left.

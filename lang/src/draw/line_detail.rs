@@ -157,10 +157,8 @@ fn regular_patch_of(
             if !(k..k + courses).all(whole) {
                 continue;
             }
-            let units: Vec<&Unit> = picture.face_units(k).collect();
-            let start = units
-                .windows(2)
-                .map(|p| (p[0].x[1] + p[1].x[0]) / 2.0)
+            let start = perpends(picture, k)
+                .into_iter()
                 .rfind(|&x| x > checked[0] + lead && x <= centre - width / 2.0 + lead);
             if let Some(start) = start {
                 return Some(([start - lead, start - lead + width], k..k + courses));
@@ -170,16 +168,19 @@ fn regular_patch_of(
     None
 }
 
+/// The middles of course `c`'s head joints on the face, along the wall.
+fn perpends(picture: &Picture, c: usize) -> Vec<f64> {
+    let units: Vec<&Unit> = picture.face_units(c).collect();
+    units
+        .windows(2)
+        .map(|pair| (pair[0].x[1] + pair[1].x[0]) / 2.0)
+        .collect()
+}
+
 impl Enlarged {
     /// The wall the detail enlarges, wall mm: x from, x to, z from, z to.
     pub fn window(&self, picture: &Picture) -> [f64; 4] {
-        let courses = &picture.layout.courses;
-        [
-            self.x[0],
-            self.x[1],
-            courses[self.courses.start].z_min,
-            courses[self.courses.end - 1].z_max,
-        ]
+        [self.x[0], self.x[1], self.bottom(picture), self.top(picture)]
     }
 
     fn top(&self, picture: &Picture) -> f64 {
@@ -363,10 +364,8 @@ impl Enlarged {
         let layout = picture.layout;
         let top = self.top(picture);
         let joints = |c: usize| -> Vec<f64> {
-            let units: Vec<&Unit> = picture.face_units(c).collect();
-            units
-                .windows(2)
-                .map(|pair| (pair[0].x[1] + pair[1].x[0]) / 2.0)
+            perpends(picture, c)
+                .into_iter()
                 .filter(|&x| self.clip(x - 1.0, x + 1.0).is_some())
                 .collect()
         };
