@@ -203,6 +203,11 @@ codes! {
         E0633: "a course of a bond with headers whose rows leave part of the wall's thickness empty (a leaf missing)",
         E0634: "the precedence graph leaves out what carries a unit, names a unit that does not exist, or the sequence lays a unit before one that must come first",
         E0635: "the `laying` report is not what the sequence asks (its strategy, travel, stations or lead)",
+        E0640: "the building document is not what its walls' specs say (a wall or spec missing, a junction naming a wall it does not have)",
+        E0641: "units of two walls overlap",
+        E0642: "a junction is not laid as the building declares it: a bonded one without the walls taking the shared square in turns, a butt joint with a wall bonded into the other or without ties",
+        E0643: "what carries what across walls (`carried_across`) is not what is under the units",
+        E0644: "the building's sequence lays a course twice, never, or before a course of another wall that carries it",
     }
     stage "formalization", "07" {
         E0701: "the model's answer is not valid JSON",
@@ -226,6 +231,7 @@ codes! {
     }
     stage "building — the wall graph", "10" {
         W1001: "two walls meet at an angle other than 90°: the junction will be laid as a butt joint",
+        W1002: "two walls meet at right angles but cannot be bonded (their courses differ, their bases or heights differ, or one has no rules): laid as a butt joint",
     }
 }
 

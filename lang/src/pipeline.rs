@@ -55,9 +55,23 @@ impl<'a> Inputs<'a> {
         }
     }
 
+    /// The same inputs, the model's SHA-256 given: a caller laying walls with several rule files
+    /// hashes the model once for all of them.
+    pub fn with_model_sha256(self, model_sha256: String) -> Inputs<'a> {
+        let rules_sha256 = spec::sha256_hex(self.rules_file.text.as_bytes());
+        let _ = self.sha256.set([rules_sha256, model_sha256]);
+        self
+    }
+
     /// Compiles `elem`, one wall of the model. Deterministic, and never panics on bad input (see
     /// [`compile::compile`]).
     pub fn compile<'w>(&'w self, elem: &'w ElemRep) -> Wall<'w> {
+        self.compile_joined(elem, &compile::junction::Joins::default())
+    }
+
+    /// [`Inputs::compile`] for a wall of a building, laid around what the walls joining it
+    /// take ([`crate::building::plan`]).
+    pub fn compile_joined<'w>(&'w self, elem: &'w ElemRep, joins: &compile::junction::Joins) -> Wall<'w> {
         // A poisoned lock only means another wall panicked: the scratch is still sound.
         let pool = || {
             self.scratch
@@ -65,7 +79,7 @@ impl<'a> Inputs<'a> {
                 .unwrap_or_else(|poisoned| poisoned.into_inner())
         };
         let mut scratch = pool().pop().unwrap_or_default();
-        let compiled = compile::compile_in(self.rules, self.spans, elem, &mut scratch);
+        let compiled = compile::compile_joined(self.rules, self.spans, elem, joins, &mut scratch);
         pool().push(scratch);
         let has_errors = compiled.has_errors();
         Wall {

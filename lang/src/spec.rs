@@ -121,6 +121,51 @@ pub struct SpecWall {
     /// The face of the structure the wall is laid against (ElemRep R), wall-local x; `null`
     /// when there is none. Linear mode leaves the wall between it and the layout line empty.
     pub reference_face_x: Option<f64>,
+    /// The stretches of its courses other walls take at bonded junctions (`asmc build`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub joins: Vec<SpecJoin>,
+    /// The wall ties across the butt joints where it stops against another wall.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub ties: Vec<SpecTie>,
+}
+
+/// A stretch `x_min .. x_max` (wall-local, m) of the `even`, `odd` or `all` courses that wall
+/// `with` lays its units in: the square two bonded walls share, taken in turns, with the head
+/// joint between their units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecJoin {
+    pub with: String,
+    pub x_min: f64,
+    pub x_max: f64,
+    pub courses: SpecCourses,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SpecCourses {
+    Even,
+    Odd,
+    All,
+}
+
+impl SpecCourses {
+    pub fn holds(self, course: u32) -> bool {
+        match self {
+            SpecCourses::Even => course % 2 == 0,
+            SpecCourses::Odd => course % 2 == 1,
+            SpecCourses::All => true,
+        }
+    }
+}
+
+/// A wall tie in the bed joint at `z` (wall-local, m), at the wall's end `x`, tying it to `with`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecTie {
+    pub with: String,
+    pub x: f64,
+    pub z: f64,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -592,6 +637,47 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     match layout.reference_face_x {
         Some(x) => o.metres(x),
         None => o.raw(b"null"),
+    }
+    // Only walls laid in a building have them: the specs of walls laid alone keep their bytes.
+    if !layout.joins.is_empty() {
+        o.raw(b",\n");
+        o.key(b"    ", "joins");
+        o.raw(b"[");
+        for (i, join) in layout.joins.iter().enumerate() {
+            o.raw(if i == 0 {
+                b"\n      {\"with\":"
+            } else {
+                b",\n      {\"with\":"
+            });
+            o.string(&join.with);
+            o.raw(b",\"x_min\":");
+            o.metres(join.x[0]);
+            o.raw(b",\"x_max\":");
+            o.metres(join.x[1]);
+            o.raw(b",\"courses\":");
+            o.string(join.courses.name());
+            o.raw(b"}");
+        }
+        o.raw(b"\n    ]");
+    }
+    if !layout.ties.is_empty() {
+        o.raw(b",\n");
+        o.key(b"    ", "ties");
+        o.raw(b"[");
+        for (i, tie) in layout.ties.iter().enumerate() {
+            o.raw(if i == 0 {
+                b"\n      {\"with\":"
+            } else {
+                b",\n      {\"with\":"
+            });
+            o.string(&tie.with);
+            o.raw(b",\"x\":");
+            o.metres(tie.x);
+            o.raw(b",\"z\":");
+            o.metres(tie.z);
+            o.raw(b"}");
+        }
+        o.raw(b"\n    ]");
     }
     o.raw(b"\n  },\n");
 }

@@ -11,6 +11,7 @@
 //! 1 µm rounding, far below any masonry tolerance. At most [`SHOWN_PER_CODE`] failures of one
 //! code are listed, then counted, so that a badly corrupted spec still reads.
 
+pub mod building;
 pub mod corrupt;
 mod masonry;
 mod rules;
@@ -46,6 +47,8 @@ pub struct Summary {
     pub joint_area: f64,
     /// Openings where they cut the courses.
     pub opening_area: f64,
+    /// What other walls' units take of the courses at bonded junctions.
+    pub joined_area: f64,
     pub gap_area: f64,
     /// The bed joints and the space over the top course: the wall face outside the course
     /// bands.
@@ -846,6 +849,9 @@ enum Piece {
     Unit(usize),
     Opening,
     Gap(usize),
+    /// A stretch another wall's units take (`wall.joins`): a stopped end, with the head joint
+    /// to the other wall's unit inside it.
+    Joined,
 }
 
 /// A piece from `x0` to `x1`, mm along the wall.
@@ -875,7 +881,14 @@ fn partition(
             pieces.extend_from_slice(&gap_pieces);
             pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
             let merged = merge_openings(pieces);
-            walk_course(spec, course, row, &merged, r)
+            let mut joints = walk_course(spec, course, row, &merged, r);
+            // The joints against other walls' units are joints of the course for the overlap.
+            let before = joints.len();
+            joints.extend(join_joints(spec, course.index as u32).map(|x| HeadJoint { x, built: 0 }));
+            if joints.len() > before {
+                joints.sort_by(|a, b| a.x.total_cmp(&b.x));
+            }
+            joints
         })
         .collect()
 }
@@ -896,7 +909,27 @@ fn units_and_openings(spec: &TaskSpec, course: &CourseUnits, row: &Row) -> Vec<S
             pieces.push((mm(o.x_min).max(0.0), mm(o.x_max).min(length), Piece::Opening));
         }
     }
+    for join in joins_in(spec, course.index as u32) {
+        pieces.push((mm(join.x_min).max(0.0), mm(join.x_max).min(length), Piece::Joined));
+    }
     pieces
+}
+
+/// The stretches other walls take in course `course`.
+fn joins_in(spec: &TaskSpec, course: u32) -> impl Iterator<Item = &crate::spec::SpecJoin> {
+    spec.wall.joins.iter().filter(move |j| j.courses.holds(course))
+}
+
+/// The centres (mm) of the head joints between this wall's units and other walls' in course
+/// `course`: a joint's width inside each end of a join, but at the wall's ends.
+fn join_joints(spec: &TaskSpec, course: u32) -> impl Iterator<Item = f64> + '_ {
+    let (length, half) = (mm(spec.wall.length), spec.asmrep.pattern.head_joint / 2.0);
+    joins_in(spec, course).flat_map(move |j| {
+        let (x0, x1) = (mm(j.x_min), mm(j.x_max));
+        let left = (x0 > TOL).then_some(x0 + half);
+        let right = (x1 < length - TOL).then_some(x1 - half);
+        left.into_iter().chain(right)
+    })
 }
 
 /// A gap may not be one that could have held a unit, and must be what its kind says.
@@ -965,7 +998,8 @@ fn merge_openings(sorted: Vec<Stretch>) -> Vec<Stretch> {
 fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64, slack: f64) -> bool {
     let unit_and_end = matches!(
         (left, right),
-        (Piece::Unit(_), Piece::Opening | Piece::Gap(_)) | (Piece::Opening | Piece::Gap(_), Piece::Unit(_))
+        (Piece::Unit(_), Piece::Opening | Piece::Gap(_) | Piece::Joined)
+            | (Piece::Opening | Piece::Gap(_) | Piece::Joined, Piece::Unit(_))
     );
     let least = if slack > 0.0 { -slack - TOL } else { TOL };
     unit_and_end && space > least && space <= joint_max + slack + TOL
@@ -1051,6 +1085,9 @@ fn walk_course(
         if piece == Piece::Opening {
             r.summary.opening_area += (x1 - x0) * face_height / 1e6;
         }
+        if piece == Piece::Joined {
+            r.summary.joined_area += (x1 - x0) * face_height / 1e6;
+        }
         cursor = (cursor.0.max(x1), Some(piece));
     }
     let end_joint = cursor.1.is_some_and(|last| {
@@ -1094,11 +1131,11 @@ fn area_balance(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
     let s = &mut r.summary;
     let course_face = bands.iter().map(Band::height).sum::<f64>() / 1000.0 * spec.wall.length;
     s.bed_area = s.wall_area - course_face;
-    let total = s.unit_area + s.joint_area + s.opening_area + s.gap_area + s.bed_area;
+    let total = s.unit_area + s.joint_area + s.opening_area + s.joined_area + s.gap_area + s.bed_area;
     if (total - s.wall_area).abs() > 1e-6 * (1.0 + s.units as f64) {
         let message = format!(
-            "units ({:.6} m²), joints ({:.6} m²), openings ({:.6} m²), gaps ({:.6} m²) and bed joints ({:.6} m²) add up to {total:.6} m², not the wall face {:.6} m²",
-            s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area, s.wall_area
+            "units ({:.6} m²), joints ({:.6} m²), openings ({:.6} m²), other walls' units ({:.6} m²), gaps ({:.6} m²) and bed joints ({:.6} m²) add up to {total:.6} m², not the wall face {:.6} m²",
+            s.unit_area, s.joint_area, s.opening_area, s.joined_area, s.gap_area, s.bed_area, s.wall_area
         );
         r.fail(Code::E0614, message);
     }

@@ -283,6 +283,26 @@ fn point_text(p: [f64; 3]) -> String {
     format!("({}, {}, {})", p[0], p[1], p[2])
 }
 
+/// The stretch of wall `a`'s local x (mm) that wall `b`'s band, its footprint drawn out along
+/// its axis without end, covers within a's thickness: where `b` stands across `a`, whichever
+/// of b's faces reaches further. `None` for parallel walls or a wall with a vertical axis.
+pub fn band_across(a: &ElemRep, b: &ElemRep) -> Option<[f64; 2]> {
+    let (fa, fb) = (Footprint::of(a)?, Footprint::of(b)?);
+    if cross(fa.u, fb.u).abs() < (PARALLEL_TOLERANCE_DEG.to_radians()).sin() {
+        return None;
+    }
+    // Far enough to cross any building's walls, near enough to keep micrometres in f64.
+    let far = 1e7 + fa.length + fb.length;
+    let drawn = Footprint {
+        origin: sub(fb.origin, scale(fb.u, far)),
+        length: fb.length + 2.0 * far,
+        ..fb
+    };
+    let in_band = clip_to_band(&drawn.corners().map(|c| fa.local(c)), 0.0, fa.thickness);
+    let xs: Vec<f64> = in_band.iter().map(|c| c[0]).collect();
+    (!xs.is_empty()).then(|| [min(&xs), max(&xs)])
+}
+
 /// The pairs of walls whose bounding boxes, grown by half the tolerance each, overlap (lower
 /// index first, in order), and how many pairs sharing a grid cell were looked at to find them.
 /// Cells are as large as the median wall's box (or larger, so that the plan has at most 4096

@@ -422,6 +422,8 @@ pub struct LayoutFacts<'a> {
     pub units: &'a [Unit],
     /// What carries each unit: indices into `units`, by [`Unit::supports`].
     pub supports: &'a [u32],
+    /// What other walls take of the courses ([`super::junction`]): their units carry too.
+    pub joins: &'a super::junction::Joins,
 }
 
 pub fn after_layout(
@@ -764,7 +766,7 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
     };
     // Along the wall, each carrier weighted by the share of the unit's width it is under: a
     // header over two leaves bears once, not twice.
-    let borne = |u: &Unit| -> f64 {
+    let borne = |u: &Unit, below: usize| -> f64 {
         // Plain comparisons, not f64::min and max (which mind NaN, absent here): every unit of
         // the wall passes here.
         let common = |a: [f64; 2], b: [f64; 2]| {
@@ -781,16 +783,23 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
             let s = &facts.units[j as usize];
             area += common(u.x, s.x) * common(u.y, s.y);
         }
-        area / (u.y[1] - u.y[0])
+        let other_walls: f64 = facts
+            .joins
+            .stops
+            .iter()
+            .filter(|s| s.courses.holds(below))
+            .map(|s| common(u.x, s.x))
+            .sum();
+        area / (u.y[1] - u.y[0]) + other_walls
     };
     // Counted in a loop, the first kept: every unit of the wall passes here.
     let (mut count, mut first_short) = (0, None);
-    for pair in facts.courses.windows(2) {
+    for (below, pair) in facts.courses.windows(2).enumerate() {
         for u in &facts.units[pair[1].units.start as usize..pair[1].units.end as usize] {
             if u.kind == UnitKind::Lintel {
                 continue;
             }
-            let on = borne(u);
+            let on = borne(u, below);
             // The openings are looked at only for the few units that bear short.
             if on < (u.x[1] - u.x[0]) / 2.0 - EPS && !over_opening(&pair[0], u) {
                 count += 1;

@@ -85,6 +85,22 @@ pub fn spec_file_name(wall_id: &str) -> String {
     format!("{safe}.json")
 }
 
+/// File names for the specs of walls `ids` (with `extension`), unique even when two sanitised
+/// ids collide: `-2`, `-3`, … in the order given.
+pub fn spec_file_names<'a>(ids: impl Iterator<Item = &'a str>, extension: &str) -> Vec<String> {
+    let mut seen = std::collections::HashMap::new();
+    ids.map(|id| {
+        let stem = spec_file_name(id).trim_end_matches(".json").to_string();
+        let count = seen.entry(stem.clone()).or_insert(0);
+        *count += 1;
+        match *count {
+            1 => format!("{stem}.{extension}"),
+            n => format!("{stem}-{n}.{extension}"),
+        }
+    })
+    .collect()
+}
+
 /// Records, for every object member of a (valid) JSON text that is a [`RulePath`], the span of
 /// `"key": value`.
 fn index_object_paths(text: &str, spans: &mut RuleSpans) {

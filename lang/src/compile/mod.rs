@@ -3,7 +3,8 @@
 //! One module per step, in the order they run: [`frame`] (world ↔ wall), [`grid`] (layout line
 //! and the gauge rod's courses), [`pattern`] (nominal joints of a course), [`leaves`] (the rows
 //! across the thickness, what each course lays), [`edge`] (the edge policy),
-//! [`openings`] (the stopped ends they make), [`sequence`] (supports and order); [`checks`] holds every
+//! [`openings`] (the stopped ends they make), [`junction`] (those other walls make),
+//! [`sequence`] (supports and order); [`checks`] holds every
 //! wall-dependent diagnostic. All layout is in wall-local millimetres (f64); the spec writer
 //! converts to metres.
 
@@ -12,6 +13,7 @@ pub mod edge;
 pub mod frame;
 pub mod grid;
 pub mod input;
+pub mod junction;
 pub mod leaves;
 pub mod lintel;
 pub mod openings;
@@ -213,6 +215,11 @@ pub struct WallLayout {
     /// What the order asks of whoever lays it.
     pub laying: sequence::Laying,
     pub gaps: Vec<Gap>,
+    /// The stretches of its courses that walls joining it take ([`junction`]).
+    pub joins: Vec<junction::JoinStop>,
+    /// The wall ties across the butt joints where it stops against other walls, filled in by
+    /// the building ([`crate::building`]).
+    pub ties: Vec<junction::Tie>,
     /// The units measured as built, by index into `units` ([`crate::replan`]); empty for a
     /// compiled layout, where every unit is planned.
     pub built: Vec<Built>,
@@ -254,6 +261,17 @@ pub fn compile_in(
     elem: &ElemRep,
     scratch: &mut edge::Scratch,
 ) -> Compiled {
+    compile_joined(rules, spans, elem, &junction::Joins::default(), scratch)
+}
+
+/// [`compile_in`] for a wall that others join: it lays around what `joins` says they take.
+pub fn compile_joined(
+    rules: &AsmRep,
+    spans: &RuleSpans,
+    elem: &ElemRep,
+    joins: &junction::Joins,
+    scratch: &mut edge::Scratch,
+) -> Compiled {
     let mut diagnostics = Vec::new();
     checks::preconditions(rules, spans, elem, &mut diagnostics);
     let frame = match WallFrame::new(&elem.wall) {
@@ -264,14 +282,17 @@ pub fn compile_in(
         }
     };
     let openings = openings::local_openings(elem, &mut diagnostics);
-    let line = grid::layout_line(rules, spans, elem, &mut diagnostics);
+    let line = match &joins.anchor {
+        Some(anchor) => Some(anchor.layout_line(rules, elem.reference.as_ref().map(|r| r.face_x))),
+        None => grid::layout_line(rules, spans, elem, &mut diagnostics),
+    };
     let rows = checks::rows(rules, spans, &elem.wall, &mut diagnostics);
     let layout = match (frame, line, rows) {
         (Some(frame), Some(line), Some(rows)) if !diagnostics.iter().any(Diagnostic::is_error) => {
             Some(lay_wall(
                 rules,
                 spans,
-                elem,
+                (elem, joins),
                 frame,
                 (openings, line, rows),
                 scratch,
@@ -286,14 +307,15 @@ pub fn compile_in(
 fn lay_wall(
     rules: &AsmRep,
     spans: &RuleSpans,
-    elem: &ElemRep,
+    (elem, joins): (&ElemRep, &junction::Joins),
     frame: WallFrame,
     (openings, line, rows): (Vec<LocalOpening>, grid::LayoutLine, leaves::Rows),
     scratch: &mut edge::Scratch,
     diagnostics: &mut Vec<Diagnostic>,
 ) -> WallLayout {
     let wall = &elem.wall;
-    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, &openings);
+    let gauge_openings = joins.gauge_openings.as_deref().unwrap_or(&openings);
+    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, gauge_openings);
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::for_lay(rules, CourseLay::Stretcher);
     let header_rules = edge::EdgeRules::for_lay(rules, CourseLay::Header);
@@ -335,6 +357,7 @@ fn lay_wall(
         // The stopped ends: jambs, and the unit faces a joint's width from a lintel's ends.
         stops.clear();
         stops.extend_from_slice(&cuts);
+        junction::course_stops(joins, c, &mut stops);
         stops.extend(here().map(|l| (l.x[0] - joint, l.x[1] + joint)));
         openings::merge_spans(&mut stops);
         let starting: Vec<&lintel::Lintel> = here().filter(|l| l.course == c).collect();
@@ -375,6 +398,8 @@ fn lay_wall(
                     .filter(|l| l.course == c + 1)
                     .flat_map(|l| end_joints(l, joint, (x_lo, x_hi))),
             );
+            // And those beside what other walls take in the course above.
+            forbidden.extend(junction::course_stop_joints(joins, c + 1, joint, (x_lo, x_hi)));
             // One strip's joints come sorted: only a lintel's, or a second strip's, need sorting in.
             if forbidden.len() > from_below || sources > 1 {
                 forbidden.sort_by(f64::total_cmp);
@@ -472,6 +497,12 @@ fn lay_wall(
             // between units.
             if !lintel_faces.is_empty() {
                 joints.retain(|&x| !lintel_faces.iter().any(|e| (e - x).abs() <= EPS));
+            }
+            // The joints against other walls' units are joints of this course too.
+            let before = joints.len();
+            joints.extend(junction::course_stop_joints(joins, c, joint, (x_lo, x_hi)));
+            if joints.len() > before {
+                joints.sort_by(f64::total_cmp);
             }
             for &(x0, x1) in &kept {
                 let lintel = starting.iter().find(|l| l.x == [x0, x1]);
@@ -590,6 +621,7 @@ fn lay_wall(
             courses: &courses,
             units: &units,
             supports: &supports,
+            joins,
         },
         diagnostics,
     );
@@ -611,6 +643,8 @@ fn lay_wall(
         sequence: order,
         laying,
         gaps,
+        joins: joins.stops.clone(),
+        ties: Vec::new(),
         built: Vec::new(),
     }
 }

@@ -15,7 +15,7 @@ use crate::asmrep::{Anchor, AsmRep};
 /// Where the pattern puts unit starts in course `course`, in run coordinates u (u = 0 on the
 /// layout line, increasing in the tiling direction): every `phase + k · module`. The anchor is
 /// a stretcher's (a header course's quarter-brick shift is against the stretchers' joints).
-fn course_phase(rules: &AsmRep, course: &CourseRule) -> f64 {
+pub(crate) fn course_phase(rules: &AsmRep, course: &CourseRule) -> f64 {
     let unit = rules.block.length;
     let joint = rules.pattern.head_joint;
     let anchor = match rules.layout.anchor {

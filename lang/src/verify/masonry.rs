@@ -261,11 +261,18 @@ fn stopped_ends<'s>(
         .iter()
         .filter(move |g| g.course == course)
         .flat_map(|g| [mm(g.x_min), mm(g.x_max)]);
+    let joins = spec
+        .wall
+        .joins
+        .iter()
+        .filter(move |j| j.courses.holds(course))
+        .flat_map(|j| [mm(j.x_min), mm(j.x_max)]);
     [0.0, mm(spec.wall.length)]
         .into_iter()
         .chain(spec.wall.reference_face_x.map(mm))
         .chain(jambs)
         .chain(gaps)
+        .chain(joins)
 }
 
 /// A collar joint: the plane between two rows of a course, at `y`, where units of the front
@@ -770,7 +777,15 @@ pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Ve
                     let bj = local_box(&spec.units[j]);
                     overlap(bj.x, b.x).max(0.0) * (overlap(bj.y, b.y).max(0.0) / (b.y[1] - b.y[0]))
                 })
-                .sum();
+                .sum::<f64>()
+                // Another wall's units under it, at a bonded junction, carry it too.
+                + spec
+                    .wall
+                    .joins
+                    .iter()
+                    .filter(|j| j.courses.holds(below.index as u32))
+                    .map(|j| overlap([mm(j.x_min), mm(j.x_max)], b.x).max(0.0))
+                    .sum::<f64>();
             let length = b.x[1] - b.x[0];
             if borne < length / 2.0 - TOL {
                 r.fail(

@@ -1,0 +1,325 @@
+//! `asmc verify building.json`: the checks across walls, after each wall's spec is verified on
+//! its own. No two units of different walls overlap; every junction is laid as declared
+//! (bonded: each wall takes the shared square in the courses the other leaves; butt: the wall
+//! that stops is tied, and neither takes from the other); `carried_across` is what lies under
+//! the units over the squares; and the building's order lays every course of every wall once,
+//! after the courses that carry it, in its wall and across walls.
+
+use super::Report;
+use crate::building::assemble::{carried_across, JoinedUnits};
+use crate::building::document::Building;
+use crate::building::world::WorldBox;
+use crate::codes::Code;
+use crate::compile::junction::Courses;
+use crate::spec::{SpecCourses, TaskSpec};
+use std::collections::{HashMap, HashSet};
+
+/// How far two units may reach into each other, mm, before they overlap: the specs' rounding
+/// and more.
+const OVERLAP_TOL_MM: f64 = 0.05;
+
+/// Checks `building` against its walls' specs (`specs[k]` is the spec of `building.walls[k]`,
+/// `None` when the wall has none).
+pub fn verify_building(building: &Building, specs: &[Option<TaskSpec>]) -> Report {
+    let mut r = Report::default();
+    let laid: Vec<&TaskSpec> = specs.iter().flatten().collect();
+    let index: HashMap<&str, usize> = laid
+        .iter()
+        .enumerate()
+        .map(|(k, s)| (s.wall.id.as_str(), k))
+        .collect();
+    for (wall, spec) in building.walls.iter().zip(specs) {
+        match spec {
+            Some(s) if s.wall.id != wall.id => r.fail(
+                Code::E0640,
+                format_args!("wall {}'s spec is the spec of wall {}", wall.id, s.wall.id),
+            ),
+            None if wall.spec.is_some() => {
+                r.fail(Code::E0640, format_args!("wall {}'s spec is missing", wall.id))
+            }
+            _ => {}
+        }
+    }
+    collisions(&laid, &mut r);
+    junctions(building, &laid, &index, &mut r);
+    across(building, &laid, &mut r);
+    sequence(building, &laid, &index, &mut r);
+    r.finish()
+}
+
+fn boxes(spec: &TaskSpec) -> Vec<WorldBox> {
+    spec.units.iter().map(WorldBox::of_spec_unit).collect()
+}
+
+/// No two units of different walls share volume: the walls whose bounds meet are compared, only
+/// their units within where the bounds meet.
+fn collisions(specs: &[&TaskSpec], r: &mut Report) {
+    let all: Vec<Vec<WorldBox>> = specs.iter().map(|s| boxes(s)).collect();
+    let bounds: Vec<[f64; 6]> = all
+        .iter()
+        .map(|b| union(b.iter().map(WorldBox::bounds)))
+        .collect();
+    // Sweep on x: walls sorted by their bounds' start.
+    let mut order: Vec<usize> = (0..specs.len()).filter(|&k| !all[k].is_empty()).collect();
+    order.sort_by(|&a, &b| bounds[a][0].total_cmp(&bounds[b][0]));
+    for (n, &a) in order.iter().enumerate() {
+        for &b in &order[n + 1..] {
+            if bounds[b][0] > bounds[a][3] {
+                break;
+            }
+            let Some(common) = meet(bounds[a], bounds[b]) else {
+                continue;
+            };
+            let near = |k: usize| -> Vec<usize> {
+                (0..all[k].len())
+                    .filter(|&i| meet(all[k][i].bounds(), common).is_some())
+                    .collect()
+            };
+            let (in_a, mut in_b) = (near(a), near(b));
+            in_b.sort_by(|&i, &j| all[b][i].bounds()[0].total_cmp(&all[b][j].bounds()[0]));
+            for &i in &in_a {
+                let bi = all[a][i].bounds();
+                for &j in &in_b {
+                    let bj = all[b][j].bounds();
+                    if bj[0] > bi[3] {
+                        break;
+                    }
+                    if all[a][i].intersects(&all[b][j], OVERLAP_TOL_MM) {
+                        r.fail(
+                            Code::E0641,
+                            format_args!(
+                                "unit {} of wall {} and unit {} of wall {} overlap",
+                                specs[a].units[i].id,
+                                specs[a].wall.id,
+                                specs[b].units[j].id,
+                                specs[b].wall.id
+                            ),
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+fn union(mut boxes: impl Iterator<Item = [f64; 6]>) -> [f64; 6] {
+    let first = boxes.next().unwrap_or([0.0; 6]);
+    boxes.fold(first, |acc, b| {
+        [
+            acc[0].min(b[0]),
+            acc[1].min(b[1]),
+            acc[2].min(b[2]),
+            acc[3].max(b[3]),
+            acc[4].max(b[4]),
+            acc[5].max(b[5]),
+        ]
+    })
+}
+
+/// Where two bounds overlap, if they do.
+fn meet(a: [f64; 6], b: [f64; 6]) -> Option<[f64; 6]> {
+    let m = [
+        a[0].max(b[0]),
+        a[1].max(b[1]),
+        a[2].max(b[2]),
+        a[3].min(b[3]),
+        a[4].min(b[4]),
+        a[5].min(b[5]),
+    ];
+    (m[0] < m[3] && m[1] < m[4] && m[2] < m[5]).then_some(m)
+}
+
+/// Every junction laid as declared.
+fn junctions(building: &Building, specs: &[&TaskSpec], index: &HashMap<&str, usize>, r: &mut Report) {
+    for j in &building.junctions {
+        let [a, b] = [&j.walls[0], &j.walls[1]];
+        let (Some(&sa), Some(&sb)) = (index.get(a.as_str()), index.get(b.as_str())) else {
+            // A wall with no spec (unmatched or stopped by errors) has nothing to check.
+            continue;
+        };
+        let takes = |from: usize, by: &str| -> Vec<SpecCourses> {
+            specs[from]
+                .wall
+                .joins
+                .iter()
+                .filter(|x| x.with == by)
+                .map(|x| x.courses)
+                .collect()
+        };
+        let tied = |from: usize, to: &str| specs[from].wall.ties.iter().any(|t| t.with == to);
+        let (in_a, in_b) = (takes(sa, b), takes(sb, a));
+        let problem = match j.bond.as_str() {
+            "bonded" => {
+                // Each takes from the other in the courses the other leaves: one the even
+                // courses, the other the odd ones.
+                let only = |x: &[SpecCourses], c: SpecCourses| !x.is_empty() && x.iter().all(|&y| y == c);
+                let in_turns = (only(&in_a, SpecCourses::Even) && only(&in_b, SpecCourses::Odd))
+                    || (only(&in_a, SpecCourses::Odd) && only(&in_b, SpecCourses::Even));
+                (!in_turns).then_some("the walls do not take the shared square in turns")
+            }
+            "butt" => {
+                let stops = if j.first == *a { sb } else { sa };
+                let other = if j.first == *a { a } else { b };
+                let bonded = in_a.iter().chain(&in_b).any(|c| *c != SpecCourses::All);
+                let crossing = j.kind == "cross";
+                if bonded {
+                    Some("one wall is bonded into the other")
+                } else if !crossing && !tied(stops, other) {
+                    Some("the wall that stops against the other has no ties to it")
+                } else {
+                    None
+                }
+            }
+            _ => Some("its bond is neither `bonded` nor `butt`"),
+        };
+        if let Some(problem) = problem {
+            r.fail(
+                Code::E0642,
+                format_args!("the {} {} of walls {a} and {b}: {problem}", j.bond, j.kind),
+            );
+        }
+    }
+}
+
+impl JoinedUnits {
+    /// From a wall's task spec.
+    pub fn of_spec(spec: &TaskSpec) -> JoinedUnits {
+        let mm = |m: f64| m * 1000.0;
+        let joins: Vec<(String, [f64; 2], Courses)> = spec
+            .wall
+            .joins
+            .iter()
+            .map(|j| {
+                let courses = match j.courses {
+                    SpecCourses::Even => Courses::Even,
+                    SpecCourses::Odd => Courses::Odd,
+                    SpecCourses::All => Courses::All,
+                };
+                (j.with.clone(), [mm(j.x_min), mm(j.x_max)], courses)
+            })
+            .collect();
+        let reach = spec.asmrep.block.length;
+        let mut units: std::collections::BTreeMap<u32, Vec<(u32, WorldBox)>> = Default::default();
+        if !joins.is_empty() {
+            for u in &spec.units {
+                let x = [mm(u.local.x_min), mm(u.local.x_max)];
+                if joins
+                    .iter()
+                    .any(|(_, j, _)| x[0] < j[1] + reach && x[1] > j[0] - reach)
+                {
+                    let index = u.id.rsplit('u').next().and_then(|i| i.parse().ok()).unwrap_or(0);
+                    units
+                        .entry(u.course)
+                        .or_default()
+                        .push((index, WorldBox::of_spec_unit(u)));
+                }
+            }
+        }
+        JoinedUnits {
+            id: spec.wall.id.clone(),
+            joins,
+            units,
+            bed_max: spec.asmrep.layout.gauge.bed_joint_range.max,
+        }
+    }
+}
+
+/// `carried_across` is what the specs' units say.
+fn across(building: &Building, specs: &[&TaskSpec], r: &mut Report) {
+    let joined: Vec<JoinedUnits> = specs.iter().map(|s| JoinedUnits::of_spec(s)).collect();
+    let found = carried_across(&joined);
+    let declared: HashSet<_> = building.carried_across.iter().collect();
+    let measured: HashSet<_> = found.iter().collect();
+    for missing in measured.difference(&declared) {
+        r.fail(
+            Code::E0643,
+            format_args!(
+                "unit {} rests on {} but carried_across does not say so",
+                missing.unit,
+                missing.on.join(", ")
+            ),
+        );
+    }
+    for extra in declared.difference(&measured) {
+        r.fail(
+            Code::E0643,
+            format_args!(
+                "carried_across says unit {} rests on {}, which is not what is under it",
+                extra.unit,
+                extra.on.join(", ")
+            ),
+        );
+    }
+}
+
+/// The order lays each course of each wall once, after the course below it and after the
+/// courses of other walls that carry its units.
+fn sequence(building: &Building, specs: &[&TaskSpec], index: &HashMap<&str, usize>, r: &mut Report) {
+    let mut at: HashMap<(&str, u32), usize> = HashMap::new();
+    for (k, step) in building.sequence.iter().enumerate() {
+        let known = index
+            .get(step.wall.as_str())
+            .is_some_and(|&s| (step.course as usize) < specs[s].courses.len());
+        if !known {
+            r.fail(
+                Code::E0644,
+                format_args!(
+                    "the sequence lays course {} of wall {}, which has no such course",
+                    step.course, step.wall
+                ),
+            );
+        } else if at.insert((step.wall.as_str(), step.course), k).is_some() {
+            r.fail(
+                Code::E0644,
+                format_args!(
+                    "the sequence lays course {} of wall {} twice",
+                    step.course, step.wall
+                ),
+            );
+        }
+    }
+    for spec in specs {
+        for c in 0..spec.courses.len() as u32 {
+            let Some(&k) = at.get(&(spec.wall.id.as_str(), c)) else {
+                r.fail(
+                    Code::E0644,
+                    format_args!("the sequence never lays course {c} of wall {}", spec.wall.id),
+                );
+                continue;
+            };
+            if c > 0
+                && at
+                    .get(&(spec.wall.id.as_str(), c - 1))
+                    .is_some_and(|&below| below > k)
+            {
+                r.fail(
+                    Code::E0644,
+                    format_args!(
+                        "the sequence lays course {c} of wall {} before the course under it",
+                        spec.wall.id
+                    ),
+                );
+            }
+        }
+    }
+    let step_of = |name: &str| -> Option<usize> {
+        let (wall, unit) = name.rsplit_once('/')?;
+        let course: u32 = unit.strip_prefix('c')?.split('u').next()?.parse().ok()?;
+        at.get(&(wall, course)).copied()
+    };
+    for a in &building.carried_across {
+        for carrier in &a.on {
+            if let (Some(u), Some(c)) = (step_of(&a.unit), step_of(carrier)) {
+                if c > u {
+                    r.fail(
+                        Code::E0644,
+                        format_args!(
+                            "the sequence lays {} before {}, which carries it",
+                            a.unit, carrier
+                        ),
+                    );
+                }
+            }
+        }
+    }
+}
