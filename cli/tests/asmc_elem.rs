@@ -52,6 +52,7 @@ fn a_wall_is_selected_by_step_id_and_shown_as_a_table() {
         "{table}"
     );
     assert!(table.contains("6000 long x 3000 high x 115 thick"), "{table}");
+    assert!(table.contains("\n  storey     Level 1\n"), "{table}");
     assert!(table.contains("reference  IfcColumn"), "{table}");
 }
 

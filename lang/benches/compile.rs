@@ -72,6 +72,7 @@ fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
             id: format!("W{id}"),
             name: None,
             ifc_class: "IfcWall".into(),
+            storey: None,
             origin: [id as f64 * 7000.0, 1000.0, 0.0],
             x_axis: [c, s, 0.0],
             y_axis: [-s, c, 0.0],

@@ -127,6 +127,7 @@ fn elem_at(
             id: "W".into(),
             name: None,
             ifc_class: "IfcWall".into(),
+            storey: None,
             origin: [1000.0 * c, -2000.0 * s, 300.0],
             x_axis: [c, s, 0.0],
             y_axis: [-s, c, 0.0],

@@ -69,6 +69,7 @@ fn wall(origin: [f64; 2], x_axis: [f64; 2], length: f64, thickness: f64) -> Elem
             id: format!("W{:.0}-{:.0}", origin[0], origin[1]),
             name: None,
             ifc_class: "IfcWall".to_string(),
+            storey: None,
             origin: [origin[0], origin[1], 0.0],
             x_axis: [x_axis[0], x_axis[1], 0.0],
             y_axis: [-x_axis[1], x_axis[0], 0.0],

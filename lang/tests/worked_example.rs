@@ -31,6 +31,7 @@ fn wall(length: f64) -> ElemRep {
             id: "W".into(),
             name: None,
             ifc_class: "IfcWall".into(),
+            storey: None,
             origin: [0.0; 3],
             x_axis: [1.0, 0.0, 0.0],
             y_axis: [0.0, 1.0, 0.0],

@@ -120,6 +120,7 @@ mod tests {
             id: "w".into(),
             name: None,
             ifc_class: "IfcWall".into(),
+            storey: None,
             origin: [10000.0, 5000.0, 3000.0],
             x_axis: x,
             y_axis: y,

@@ -36,6 +36,10 @@ pub struct Wall {
     pub id: String,
     pub name: Option<String>,
     pub ifc_class: String,
+    /// The IfcBuildingStorey containing the wall: its name, else its GlobalId; `None` when the
+    /// model puts the wall on no storey (or for hand-written geometry that says none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub storey: Option<String>,
     pub origin: [f64; 3],
     pub x_axis: [f64; 3],
     pub y_axis: [f64; 3],

@@ -38,6 +38,9 @@ pub fn to_table(file: &ElemFile) -> String {
             in_table(w.height),
             in_table(w.thickness)
         );
+        if let Some(storey) = &w.storey {
+            let _ = writeln!(out, "  storey     {storey}");
+        }
         let _ = writeln!(out, "  origin     {}", point(&w.origin));
         let _ = writeln!(
             out,

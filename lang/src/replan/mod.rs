@@ -273,6 +273,7 @@ fn elem_of(spec: &TaskSpec) -> ElemRep {
             id: w.id.clone(),
             name: None,
             ifc_class: "IfcWall".into(),
+            storey: None,
             origin: w.origin.map(mm),
             x_axis: w.x_axis,
             y_axis: w.y_axis,

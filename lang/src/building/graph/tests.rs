@@ -10,6 +10,7 @@ fn wall(id: &str, start: [f64; 2], heading: f64, length: f64, base: f64) -> Elem
             id: id.to_string(),
             name: None,
             ifc_class: "IfcWall".to_string(),
+            storey: None,
             origin: [start[0], start[1], base],
             x_axis: [cos, sin, 0.0],
             y_axis: [-sin, cos, 0.0],

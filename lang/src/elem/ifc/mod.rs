@@ -360,13 +360,14 @@ fn class_name(table: &[(&str, &'static str)], step_name: &str) -> &'static str {
         .map_or("IfcProduct", |c| c.1)
 }
 
-/// The ElemRep of a wall; takes the openings out of `g`.
-fn wall_rep(wall: &Ent<'_>, g: &mut wall::WallGeometry) -> ElemRep {
+/// The ElemRep of a wall on `storey`; takes the openings out of `g`.
+fn wall_rep(wall: &Ent<'_>, storey: Option<String>, g: &mut wall::WallGeometry) -> ElemRep {
     ElemRep {
         wall: Wall {
             id: global_id(wall),
             name: wall.string(2),
             ifc_class: class_name(WALL_CLASSES, wall.ty()).to_string(),
+            storey,
             origin: g.frame.origin.coords.into(),
             x_axis: g.frame.x.into(),
             y_axis: g.frame.y.into(),
@@ -410,7 +411,8 @@ impl<'f> Model<'f> {
         for wall in walls {
             match self.wall(wall, relations) {
                 Ok(mut geometry) => {
-                    let rep = wall_rep(wall, &mut geometry);
+                    let storey = relations.storey(self.step, wall.id());
+                    let rep = wall_rep(wall, storey, &mut geometry);
                     if let Err(why) = crate::elem::json::check(&rep) {
                         diagnostics.push(
                             Diagnostic::error(

@@ -1,6 +1,6 @@
 //! The objectified relationships extraction follows, read in one pass each: voids (wall →
 //! openings), fills (opening → window or door), material associations, type definitions,
-//! spatial containment and aggregation.
+//! spatial containment and aggregation (both ways).
 //!
 //! Only the ids are kept; the related instances are decoded when they are used, so that a
 //! dangling reference is reported where it matters, naming the relationship.
@@ -27,6 +27,8 @@ pub struct Relations {
     pub container: FxHashMap<u32, Related>,
     /// Whole → its parts (IfcRelAggregates), e.g. a wall made of layered part walls.
     pub parts: FxHashMap<u32, Vec<Related>>,
+    /// Part → its whole (IfcRelAggregates the other way): a space → its storey.
+    pub whole: FxHashMap<u32, Related>,
 }
 
 impl Relations {
@@ -76,7 +78,10 @@ impl Relations {
                         "IFCRELCONTAINEDINSPATIALSTRUCTURE" => {
                             r.container.entry(id).or_insert((relating, inst.id));
                         }
-                        _ => r.parts.entry(relating).or_default().push((id, inst.id)),
+                        _ => {
+                            r.parts.entry(relating).or_default().push((id, inst.id));
+                            r.whole.entry(id).or_insert((relating, inst.id));
+                        }
                     }
                 }
                 Ok(())
@@ -86,5 +91,27 @@ impl Relations {
             }
         }
         r
+    }
+
+    /// The IfcBuildingStorey holding `element` (its name, else its GlobalId): the structure
+    /// containing it, or up from there (a space is part of a storey, a part wall of its whole)
+    /// by the maps read once, a few steps at most.
+    pub fn storey(&self, step: &StepFile, element: u32) -> Option<String> {
+        // Storey ⊃ space ⊃ part: deeper nesting than this is not a building's.
+        const MAX_STEPS: usize = 8;
+        let mut id = element;
+        for _ in 0..MAX_STEPS {
+            id = self.container.get(&id).or_else(|| self.whole.get(&id))?.0;
+            let structure = ent(step, id, None).ok()?;
+            if structure.ty() == "IFCBUILDINGSTOREY" {
+                return Some(
+                    structure
+                        .string(2)
+                        .filter(|name| !name.is_empty())
+                        .unwrap_or_else(|| super::wall::global_id(&structure)),
+                );
+            }
+        }
+        None
     }
 }

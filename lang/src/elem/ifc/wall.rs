@@ -527,13 +527,7 @@ struct WallLabel<'a, 'f> {
 impl std::fmt::Display for WallLabel<'_, '_> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "{}", wall_label(&self.wall))?;
-        let storey = self
-            .relations
-            .container
-            .get(&self.wall.id())
-            .and_then(|&(structure, _)| super::attr::ent(self.step, structure, None).ok())
-            .and_then(|s| s.string(2));
-        match storey {
+        match self.relations.storey(self.step, self.wall.id()) {
             Some(name) => write!(f, " on '{name}'"),
             None => Ok(()),
         }
