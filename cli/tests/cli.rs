@@ -268,11 +268,13 @@ fn explain_knows_the_codes_of_every_stage() {
             "re-planning (E08xx, W08xx)",
             "IFC export (E09xx)",
             "building — the wall graph (W10xx)",
+            "project file (E11xx, W11xx)",
         ]
     );
     // Each code sits under its stage's heading, as `  CODE  title`.
     for (block, asked) in blocks.iter().zip([
         "E0001", "W0101", "E0201", "W0302", "E0401", "E0514", "E0601", "E0701", "E0807", "E0903", "W1001",
+        "E1104",
     ]) {
         assert!(
             block

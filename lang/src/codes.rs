@@ -227,6 +227,16 @@ codes! {
     stage "building — the wall graph", "10" {
         W1001: "two walls meet at an angle other than 90°: the junction will be laid as a butt joint",
     }
+    stage "project file", "11" {
+        E1101: "the project file `asmrep.toml` is not TOML (a syntax error)",
+        E1102: "an unknown key in the project file",
+        E1103: "a value of the project file of the wrong type: a number for a path, an empty text, `walls` not `[[walls]]` tables",
+        E1104: "a `thickness` in a `match` that is not a length with its unit (`\"300 mm\"`)",
+        E1105: "a `class` in a `match` that is not an IFC wall class",
+        E1106: "a `[[walls]]` without `rules`: no rule file for the walls it matches",
+        W1101: "a `[[walls]]` without `match`, or with an empty one: it applies to every wall",
+        W1102: "a `[[walls]]` that never applies: an earlier one matches every wall it does",
+    }
 }
 
 impl Code {

@@ -3,7 +3,8 @@
 //! The modules follow the data: text → [`syntax`] → [`check`] → [`asmrep`] (the lowered rules)
 //! and IFC → [`elem`] (the ElemRep); both → `compile` → `spec` (the task spec), run in that order
 //! by [`pipeline`], the one entry of every front end. [`verify`] re-checks a spec; [`render`],
-//! [`draw`] and [`export`] turn it into pictures and other formats.
+//! [`draw`] and [`export`] turn it into pictures and other formats. [`project`] reads the
+//! project file `asmrep.toml`: which rules apply to which walls of a building.
 //!
 //! Everything here is pure and deterministic: inputs arrive as text or bytes, imports through
 //! the [`check::FileSystem`] a caller provides, and outputs leave as strings or through a
@@ -22,6 +23,7 @@ pub mod export;
 pub mod format_length;
 pub mod grammar;
 pub mod pipeline;
+pub mod project;
 pub mod render;
 pub mod replan;
 pub mod report;

@@ -17,7 +17,7 @@ pub mod schema;
 mod suggest;
 
 pub use eval::{unit_mm, Evaluated, Set, Typed, UNITS};
-pub use suggest::{edit_distance, nearest};
+pub use suggest::{edit_distance, nearest, replacement};
 
 use crate::asmrep::{AsmRep, RuleSpans};
 use crate::diagnostic::{Diagnostic, Span};
