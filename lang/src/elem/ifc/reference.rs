@@ -180,7 +180,10 @@ impl CandidateIndex {
                 continue;
             }
             if let Some((reference, true)) = c.against(frame, size, tolerance) {
-                let key = (reference.offset.abs(), reference.face_x > length / 2.0, c.step_id);
+                // Offsets equal to 1e-6 mm tie: rounding noise must not choose between the
+                // faces at the two ends of a wall between two others.
+                let distance = (reference.offset.abs() * 1e6).round();
+                let key = (distance, reference.face_x > length / 2.0, c.step_id);
                 let better = best.as_ref().is_none_or(|(d, end, id, _)| {
                     (key.0, key.1, key.2).partial_cmp(&(*d, *end, *id)) == Some(std::cmp::Ordering::Less)
                 });
