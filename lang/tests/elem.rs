@@ -2,10 +2,13 @@
 //! model (and options); the JSON `asmc elem` prints is pinned by a snapshot, the diagnostics
 //! by another, and where the model has IfcOpenShell ground truth (`X.truth.json` next to
 //! `X.ifc`), every wall frame, size, opening box and reference face must match it within
-//! 0.001 mm (directions within 1e-6, the truth's own rounding).
+//! 0.001 mm (directions within 1e-6, the truth's own rounding); where the truth lists the
+//! junctions its generator built (`make_building_fixtures.py`), the wall graph must find
+//! exactly those: the same pairs of walls, kinds, angles and places along each wall.
 
 mod support;
 
+use asmrep::building::{At, WallGraph, DEFAULT_TOLERANCE_MM};
 use asmrep::elem::{self, ExtractOptions};
 use serde_json::Value;
 use std::path::Path;
@@ -41,6 +44,12 @@ fn run_case(dir: &Path) {
     if truth_path.exists() {
         let truth: Value = serde_json::from_str(&std::fs::read_to_string(&truth_path).unwrap()).unwrap();
         check_truth(&loaded.elem, &truth);
+        if let Some(junctions) = truth["junctions"].as_array() {
+            check_junctions(
+                &WallGraph::of(&loaded.elem.walls, DEFAULT_TOLERANCE_MM),
+                junctions,
+            );
+        }
     }
 }
 
@@ -168,6 +177,42 @@ fn check_truth(elem: &elem::ElemFile, truth: &Value) {
                 }
             }
             (got, _) => panic!("{}: reference {got:?}, IfcOpenShell says {tr}", w.id),
+        }
+    }
+}
+
+/// The graph's junctions against those built: `{"kind", "angle_deg", "walls": [{"id", "at":
+/// "start" | "end" | "path", "x_mm" on a path}, ..]}`, in any order.
+fn check_junctions(graph: &WallGraph, built: &[Value]) {
+    let found: Vec<String> = graph
+        .junctions
+        .iter()
+        .map(|j| format!("{:?} {:?}", j.kind, j.walls.clone().map(|m| m.id)))
+        .collect();
+    assert_eq!(graph.junctions.len(), built.len(), "junctions found: {found:?}");
+    for want in built {
+        let meets = want["walls"].as_array().unwrap();
+        let ids: Vec<&str> = meets.iter().map(|m| m["id"].as_str().unwrap()).collect();
+        let junction = graph
+            .junctions
+            .iter()
+            .find(|j| j.walls.iter().all(|m| ids.contains(&m.id.as_str())))
+            .unwrap_or_else(|| panic!("no junction of {ids:?}; found {found:?}"));
+        let kind = serde_json::to_value(junction.kind).unwrap();
+        assert_eq!(kind, want["kind"], "the kind of the junction of {ids:?}");
+        near(
+            "angle",
+            junction.angle_deg,
+            want["angle_deg"].as_f64().unwrap(),
+            1e-3,
+        );
+        for m in meets {
+            let meet = junction.walls.iter().find(|w| w.id == m["id"]).unwrap();
+            match (meet.at, m["at"].as_str().unwrap()) {
+                (At::Start, "start") | (At::End, "end") => {}
+                (At::Path { x }, "path") => near("path x", x, m["x_mm"].as_f64().unwrap(), MM),
+                (got, want) => panic!("{} at {got:?}, built at {want}", meet.id),
+            }
         }
     }
 }
