@@ -1,0 +1,143 @@
+"""Buildings laid by `asmc build`, checked against the walls' real solids by IfcOpenShell
+(building_oracle.py): every unit inside its own wall's solid, no two units of different walls
+intersecting, and the units filling each wall.
+
+Each case is a folder `tests/building/<case>/` holding an `asmrep.toml` (the model and the rules
+per wall). The building tests skip, saying why, only while the binary has no `build`
+subcommand; the oracle's own tests show on walls laid alone (`asmc compile --all`) that it sees
+what it must.
+
+Run by .ci/run after `cargo build` (ASMC names the binary; default target/debug/asmc)."""
+import os
+import pathlib
+import subprocess
+import tomllib
+
+import numpy as np
+import pytest
+
+import building_oracle as oracle
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+ASMC = os.environ.get("ASMC", str(ROOT / "target" / "debug" / "asmc"))
+CASES = sorted(p.parent.name for p in (ROOT / "tests" / "building").glob("*/asmrep.toml"))
+CORNER_WALLS = ROOT / "tests" / "fixtures" / "ifc" / "corner_walls.ifc"
+HALF_BRICK = ROOT / "examples" / "b_running_wall_center.asm"
+
+# What today's layout cannot do yet; each mark flips to a failure when it can (strict), and must
+# then be taken off.
+NOT_YET = {
+    "angle_60": "walls meeting at 60 deg are laid as butt joints (W1001), each to its axis end: "
+    "units run past the mitre into the other wall's solid and the outer corner stays open; "
+    "non-square junctions are neither bonded nor cut to the mitre",
+}
+
+# The fill: laid volume over the wall's own solid. NF 240 x 115 x 71 with 10 mm head and 12 mm
+# bed joints fills (240/250)·(71/83) = 0.82 of a one-leaf wall; the gauge rod's wider bed
+# joints (up to 16 mm) at sills, heads and the top, a levelling course, head joints opened to
+# 14 mm beside cut pieces and the joints at jambs and wall ends cost 3 to 4 % more: 0.78. A
+# thin-bed wall (joints of 1 to 3 mm) loses only its cuts' and levelling's share: 0.90.
+MORTAR_FILL = 0.78
+THIN_BED_FILL = 0.90
+THIN_BED_MAX_JOINT = 3.0  # mm
+
+
+def asmc(*args):
+    return subprocess.run([ASMC, *map(str, args)], check=True, capture_output=True, text=True).stdout
+
+
+def has_build():
+    run = subprocess.run([ASMC, "build", "--help"], capture_output=True, text=True)
+    return run.returncode == 0 or "unrecognized subcommand" not in run.stderr
+
+
+def problems(units, solids, specs):
+    """What the oracle finds, as lines to read."""
+    found = [f"unit {u} of wall {w} is outside its wall's solid, up to {d * 1000:.1f} mm"
+             for u, w, d in oracle.outside_units(units, solids)]
+    found += [f"unit {a.id} of wall {a.wall} intersects unit {b.id} of wall {b.wall}"
+              for a, b in oracle.collisions(units)]
+    for wall, spec in specs.items():
+        pattern = spec["asmrep"]["pattern"]
+        thin = max(pattern["head_joint"], pattern["bed_joint"]) <= THIN_BED_MAX_JOINT
+        need = THIN_BED_FILL if thin else MORTAR_FILL
+        got = oracle.fill(wall, units, solids)
+        if got < need:
+            found.append(f"wall {wall} is filled {got:.3f}, less than {need}")
+    return found
+
+
+@pytest.fixture(scope="module")
+def corner_walls_laid_alone(tmp_path_factory):
+    out = tmp_path_factory.mktemp("corner_walls")
+    asmc("compile", HALF_BRICK, "--ifc", CORNER_WALLS, "--all", "--out-dir", out)
+    units, specs = oracle.read_specs(out)
+    return units, specs, oracle.wall_solids(CORNER_WALLS)
+
+
+def test_walls_laid_alone_collide_at_their_corners(corner_walls_laid_alone):
+    """Today's known fault, the proof that the oracle sees collisions: the pentagon's walls,
+    each laid alone to its axis's end, put units into each other at every corner, and only
+    there."""
+    units, specs, solids = corner_walls_laid_alone
+    assert oracle.outside_units(units, solids) == []
+    pairs = oracle.collisions(units)
+    ends = {w: (np.array(s["wall"]["origin"]), np.array(s["wall"]["origin"]) + s["wall"]["length"] * np.array(s["wall"]["x_axis"]))
+            for w, s in specs.items()}
+    corners = set()
+    for a, b in pairs:
+        # The corner both units are at: an end of one wall that is an end of the other.
+        shared = [p for p in ends[a.wall] if min(np.linalg.norm(p - q) for q in ends[b.wall]) < 1e-5]
+        assert len(shared) == 1, f"{a.id} of {a.wall} and {b.id} of {b.wall} collide away from a corner"
+        for unit in (a, b):
+            assert np.linalg.norm(unit.centre[:2] - shared[0][:2]) < 0.5
+        corners.add(tuple(np.round(shared[0], 4)))
+    assert len(corners) == 5
+
+
+def test_a_unit_moved_out_of_its_wall_is_outside(corner_walls_laid_alone):
+    units, specs, solids = corner_walls_laid_alone
+    wall = next(iter(specs))
+    spec = specs[wall]
+    mine = [u for u in units if u.wall == wall]
+    y = np.array(spec["wall"]["y_axis"])
+    moved = dict(spec["units"][0], position=list(np.array(spec["units"][0]["position"]) - 0.1 * y), id="moved")
+    # A unit in the middle of the window opening: its corners on the jambs' lines, its centre in
+    # the void.
+    opening = spec["wall"]["openings"][0]
+    o, x, z = (np.array(spec["wall"][k]) for k in ("origin", "x_axis", "z_axis"))
+    centre = o + x * (opening["x_min"] + opening["x_max"]) / 2 + y * spec["wall"]["thickness"] / 2 + z * (opening["z_min"] + opening["z_max"]) / 2
+    width = opening["x_max"] - opening["x_min"]
+    hole = dict(spec["units"][0], position=list(centre), size=[width, 0.115, 0.071], id="in-the-window")
+    found = oracle.outside_units(mine + [oracle.Unit(wall, moved), oracle.Unit(wall, hole)], solids)
+    assert [(u, w) for u, w, _ in found] == [("moved", wall), ("in-the-window", wall)]
+    assert abs(found[0][2] - (0.1 - (0.2 - 0.115) / 2)) < 1e-6
+
+
+def test_a_cut_unit_keeps_the_part_behind_its_plane():
+    record = {"id": "u", "position": [1.0, 2.0, 3.0], "orientation": [0, 0, 0.3826834, 0.9238795], "size": [0.24, 0.115, 0.071]}
+    x = oracle._rotation(record["orientation"])[:, 0]
+    whole = oracle.Unit("w", record)
+    cut = oracle.Unit("w", dict(record, cut_planes=[{"point": [1.0, 2.0, 3.0], "normal": list(x)}]))
+    assert len(cut.vertices) == 8
+    assert abs(cut.volume / whole.volume - 0.5) < 1e-9
+    assert ((cut.vertices - record["position"]) @ x <= 1e-9).all()
+    # The halves of the unit cut at its middle both ways touch and do not intersect.
+    other = oracle.Unit("v", dict(record, cut_planes=[{"point": [1.0, 2.0, 3.0], "normal": list(-x)}]))
+    assert not oracle.intersect(cut, other)
+    assert oracle.intersect(whole, other)
+
+
+@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.xfail(strict=True, reason=NOT_YET[c])) if c in NOT_YET else c for c in CASES])
+def test_a_building_lies_in_its_walls(case, tmp_path):
+    if not has_build():
+        pytest.skip(f"{ASMC} has no `build` subcommand yet")
+    project = ROOT / "tests" / "building" / case / "asmrep.toml"
+    asmc("build", project, "--out-dir", tmp_path)
+    model = project.parent / tomllib.loads(project.read_text())["model"]
+    units, specs = oracle.read_specs(tmp_path / "walls")
+    solids = oracle.wall_solids(model)
+    assert specs, "no wall was laid"
+    assert set(specs) <= set(solids), "specs of walls the model does not have"
+    found = problems(units, solids, specs)
+    assert found == [], f"{len(found)} problem(s):\n" + "\n".join(found[:40])
