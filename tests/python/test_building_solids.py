@@ -95,6 +95,17 @@ def test_walls_laid_alone_collide_at_their_corners(corner_walls_laid_alone):
     assert len(corners) == 5
 
 
+def test_a_half_brick_leaf_does_not_fill_a_200_mm_wall(corner_walls_laid_alone):
+    """The pentagon's walls are 200 mm thick: one 115 mm leaf fills about 115/200 of what it
+    would fill of a 115 mm wall, (240/250)·(71/83)·(115/200) = 0.47, a little more with the
+    corners the neighbours' solids share."""
+    units, specs, solids = corner_walls_laid_alone
+    found = [line for line in problems(units, solids, specs) if "is filled" in line]
+    assert len(found) == len(specs) == 5
+    for wall in specs:
+        assert 0.45 < oracle.fill(wall, units, solids) < 0.6
+
+
 def test_a_unit_moved_out_of_its_wall_is_outside(corner_walls_laid_alone):
     units, specs, solids = corner_walls_laid_alone
     wall = next(iter(specs))
