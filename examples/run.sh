@@ -48,4 +48,10 @@ echo "== re-planning (c) from the measured wall: courses 0-1 and six units of co
 $asmc replan "$out/c_running_opening_center.json" --as-built examples/c_running_opening_center.as_built.json -o "$out/c.replanned.json"
 $asmc verify "$out/c.replanned.json"
 
-echo "== done: specs, elevations (.svg), shop drawings (.drawing.png), USD stages, ROS documents, cut lists, laying orders and a re-planned spec in $out/"
+echo "== a whole building: the room of examples/house, its corners bonded, one order for its four walls"
+$asmc build examples/house/asmrep.toml --out-dir "$out/house" 2> "$out/house.build.txt" \
+  || { cat "$out/house.build.txt"; exit 1; }
+tail -3 "$out/house.build.txt"
+$asmc verify "$out/house/building.json" | tail -1
+
+echo "== done: specs, elevations (.svg), shop drawings (.drawing.png), USD stages, ROS documents, cut lists, laying orders, a re-planned spec and a building (house/) in $out/"

@@ -1,12 +1,12 @@
 //! `asmc compile`: rules + geometry → one task spec per wall.
 
 use crate::inputs::{self, Failure};
+use crate::progress::Progress;
 use asmrep::compile::input;
 use rayon::prelude::*;
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -161,59 +161,8 @@ fn laid(spec: &asmrep::pipeline::Spec) -> String {
     )
 }
 
-/// Output file names, unique even when two sanitised ids collide (`-2`, `-3`, … in model order).
+/// Output file names, unique even when two sanitised ids collide.
 fn file_names(model: &inputs::Model, chosen: &[usize], format: Option<crate::export::Format>) -> Vec<String> {
     let extension = format.map_or("json", crate::export::Format::extension);
-    let mut seen = std::collections::HashMap::new();
-    chosen
-        .iter()
-        .map(|&w| {
-            let stem = input::spec_file_name(&model.walls[w].wall.id)
-                .trim_end_matches(".json")
-                .to_string();
-            let count = seen.entry(stem.clone()).or_insert(0);
-            *count += 1;
-            match *count {
-                1 => format!("{stem}.{extension}"),
-                n => format!("{stem}-{n}.{extension}"),
-            }
-        })
-        .collect()
-}
-
-/// A progress bar on standard error, only when it is a terminal and there are several walls.
-struct Progress {
-    total: usize,
-    done: AtomicUsize,
-    shown: bool,
-}
-
-impl Progress {
-    fn new(total: usize) -> Progress {
-        Progress {
-            total,
-            done: AtomicUsize::new(0),
-            shown: total > 1 && std::io::stderr().is_terminal(),
-        }
-    }
-
-    fn tick(&self) {
-        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
-        if self.shown {
-            let width = 30;
-            let filled = done * width / self.total;
-            eprint!(
-                "\r[{}{}] {done}/{} walls",
-                "#".repeat(filled),
-                " ".repeat(width - filled),
-                self.total
-            );
-        }
-    }
-
-    fn done(&self) {
-        if self.shown {
-            eprintln!();
-        }
-    }
+    input::spec_file_names(chosen.iter().map(|&w| model.walls[w].wall.id.as_str()), extension)
 }

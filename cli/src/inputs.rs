@@ -195,8 +195,14 @@ pub fn read_model(
         wall: wall.map(str::to_string),
         ..ExtractOptions::default()
     };
+    read_model_at(path, &options)
+}
+
+/// Reads the geometry at `path` (IFC, or ElemRep JSON by its first byte), printing the reader's
+/// warnings and the walls it could not read.
+pub fn read_model_at(path: &Path, options: &ExtractOptions) -> Result<Model, Failure> {
     let color = std::io::stderr().is_terminal();
-    let (loaded, bytes) = match files::load_model(path, &options) {
+    let (loaded, bytes) = match files::load_model(path, options) {
         Ok(read) => read,
         Err(ModelError::Load(LoadError::Input { source, diagnostics })) => {
             eprint!("{}", asmrep::report::render_human(&source, &diagnostics, color));

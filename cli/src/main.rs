@@ -3,6 +3,7 @@
 //!
 //! Exit codes: 0 no error (warnings allowed), 1 the input has errors, 2 usage or I/O errors.
 
+mod build;
 mod check;
 mod compile;
 mod draw;
@@ -18,6 +19,7 @@ mod inputs;
 #[cfg(test)]
 mod legibility;
 mod output;
+mod progress;
 mod raster;
 mod render;
 mod replan;
@@ -56,6 +58,9 @@ enum Command {
     },
     /// Compile rules and walls into task specifications (one per wall).
     Compile(compile::Args),
+    /// Lay a whole building: every wall of the project's model with the rules its
+    /// `asmrep.toml` gives it, corners and tees bonded, one order for all (building.json).
+    Build(build::Args),
     /// Re-check a task spec on its own: overlaps, openings, joints, cuts, supports, sequence.
     Verify(verify::Args),
     /// Re-plan a task spec from what was built (an as-built measurement file).
@@ -116,6 +121,7 @@ fn main() -> ExitCode {
             }
         }
         Command::Compile(args) => compile::run(args),
+        Command::Build(args) => build::run(args),
         Command::Verify(args) => verify::run(args),
         Command::Replan(args) => replan::run(args),
         Command::Render(args) => render::run(args),

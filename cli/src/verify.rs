@@ -1,11 +1,13 @@
-//! `asmc verify`: re-check a task spec on its own.
+//! `asmc verify`: re-check a task spec on its own, or a building (`building.json`, what
+//! `asmc build` writes): each wall's spec, then the checks across walls.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The task spec (what `asmc compile` or `asmc replan` wrote).
+    /// The task spec (what `asmc compile` or `asmc replan` wrote), or a building.json (what
+    /// `asmc build` wrote).
     spec: PathBuf,
     /// How far units measured as built may be off (overlaps, joints, course band, turn): a
     /// length with its unit, `5mm` or `0.005m`.
@@ -34,37 +36,129 @@ fn parse_length(text: &str) -> Result<f64, String> {
 const SHOWN: usize = 50;
 
 pub fn run(args: Args) -> ExitCode {
+    if is_building(&args.spec) {
+        return verify_building(&args);
+    }
     let spec = match crate::inputs::read_spec(&args.spec) {
         Ok(spec) => spec,
         Err(failure) => return ExitCode::from(failure.code()),
     };
-    let report = asmrep::verify::verify_built(&spec, args.built_tolerance);
+    match print_report(&args.spec, &spec, args.built_tolerance) {
+        Ok(failures) => ExitCode::from(u8::from(failures > 0)),
+        Err(failure) => ExitCode::from(failure.code()),
+    }
+}
+
+/// Whether the file is a building document: its `format` says so near its start.
+fn is_building(path: &std::path::Path) -> bool {
+    use std::io::Read;
+    let mut head = [0u8; 256];
+    let read = std::fs::File::open(path)
+        .and_then(|mut f| f.read(&mut head))
+        .unwrap_or(0);
+    String::from_utf8_lossy(&head[..read]).contains(asmrep::building::document::FORMAT)
+}
+
+/// Verifies each wall of the building, then the building across walls.
+fn verify_building(args: &Args) -> ExitCode {
+    let text = match crate::files::read_text(&args.spec, crate::files::Kind::Spec) {
+        Ok(text) => text,
+        Err(e) => {
+            eprintln!("error: cannot read {}: {e}", args.spec.display());
+            return ExitCode::from(2);
+        }
+    };
+    let building: asmrep::building::document::Building = match serde_json::from_str(&text) {
+        Ok(b) => b,
+        Err(e) => {
+            eprintln!(
+                "error: {}:{}:{}: not a building document: {e}",
+                args.spec.display(),
+                e.line(),
+                e.column()
+            );
+            eprintln!("  hint: a building document is what `asmc build` writes (format asmrep.building/1)");
+            return ExitCode::from(1);
+        }
+    };
+    let dir = args.spec.parent().unwrap_or(std::path::Path::new(""));
+    let mut failures = 0;
+    let mut specs = Vec::with_capacity(building.walls.len());
+    for wall in &building.walls {
+        let Some(name) = &wall.spec else {
+            specs.push(None);
+            continue;
+        };
+        let path = dir.join(name);
+        let spec = match crate::inputs::read_spec(&path) {
+            Ok(spec) => spec,
+            Err(failure) => return ExitCode::from(failure.code()),
+        };
+        match print_report(&path, &spec, args.built_tolerance) {
+            Ok(n) => failures += n,
+            Err(failure) => return ExitCode::from(failure.code()),
+        }
+        specs.push(Some(spec));
+    }
+    let report = asmrep::verify::building::verify_building(&building, &specs);
+    print_failures(&report);
+    failures += report.failures.len();
+    let t = &building.totals;
+    let line = format!(
+        "{}: {}: {} walls laid of {}, {} units, {} junctions ({} bonded, {} butt), {} ties; across walls {}\n",
+        args.spec.display(),
+        if failures == 0 { "ok".to_string() } else { format!("{failures} failures") },
+        t.laid,
+        t.walls,
+        t.units,
+        t.junctions,
+        t.bonded,
+        t.butt,
+        t.ties,
+        if report.failures.is_empty() { "no collision, junctions as declared, order sound".to_string() } else { format!("{} failures", report.failures.len()) }
+    );
+    match crate::inputs::print(line.as_bytes()) {
+        Ok(()) => ExitCode::from(u8::from(failures > 0)),
+        Err(failure) => ExitCode::from(failure.code()),
+    }
+}
+
+fn print_failures(report: &asmrep::verify::Report) {
     for f in report.failures.iter().take(SHOWN) {
         eprintln!("error[{}]: {}", f.code, f.message);
     }
     if report.failures.len() > SHOWN {
         eprintln!("… and {} more failures", report.failures.len() - SHOWN);
     }
+}
+
+/// Verifies one spec and prints its failures and its one-line summary; returns how many failures.
+fn print_report(
+    path: &std::path::Path,
+    spec: &asmrep::spec::TaskSpec,
+    built_tolerance: f64,
+) -> Result<usize, crate::inputs::Failure> {
+    let report = asmrep::verify::verify_built(spec, built_tolerance);
+    print_failures(&report);
     let s = &report.summary;
     let lintels = match s.lintels {
         0 => String::new(),
         n => format!(", {n} lintels"),
     };
+    // Only walls of a building have other walls' units in their courses.
+    let joined = match s.joined_area {
+        a if a > 0.0 => format!(" + other walls' units {a:.4}"),
+        _ => String::new(),
+    };
     let summary = format!(
-        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
+        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4}{joined} + gaps {:.4} + bed joints and top {:.4}",
         s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
     );
-    let (line, status) = if report.failures.is_empty() {
-        (format!("{}: ok: {summary}\n", args.spec.display()), 0)
+    let failures = report.failures.len();
+    let line = if failures == 0 {
+        format!("{}: ok: {summary}\n", path.display())
     } else {
-        let failures = report.failures.len();
-        (
-            format!("{}: {failures} failures; {summary}\n", args.spec.display()),
-            1,
-        )
+        format!("{}: {failures} failures; {summary}\n", path.display())
     };
-    match crate::inputs::print(line.as_bytes()) {
-        Ok(()) => ExitCode::from(status),
-        Err(failure) => ExitCode::from(failure.code()),
-    }
+    crate::inputs::print(line.as_bytes()).map(|()| failures)
 }

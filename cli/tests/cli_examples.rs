@@ -85,3 +85,30 @@ fn the_shipped_measurements_replan_configuration_c_into_a_spec_that_verifies() {
         .unwrap()
         .contains("built (measured)"));
 }
+
+/// The shipped house builds whole, its four corners bonded, and verifies across walls.
+#[test]
+fn the_shipped_house_builds_with_bonded_corners_and_verifies() {
+    let dir = scratch("asmc-examples", "house");
+    let root = workspace();
+    let built = asmc(&[
+        "build",
+        &root.join("examples/house/asmrep.toml").display().to_string(),
+        "--out-dir",
+        &dir.display().to_string(),
+    ]);
+    let stderr = String::from_utf8_lossy(&built.stderr);
+    assert_eq!(built.status.code(), Some(0), "{stderr}");
+    let building: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("building.json")).unwrap()).unwrap();
+    assert_eq!(building["totals"]["walls"], 4);
+    assert_eq!(building["totals"]["bonded"], 4, "{}", building["junctions"]);
+    let verified = asmc(&["verify", &dir.join("building.json").display().to_string()]);
+    assert_eq!(
+        verified.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&verified.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -33,6 +33,7 @@ fn wall(id: &str, start: [f64; 2], heading: f64, length: f64, thickness: f64, he
             length,
             height,
             thickness,
+            storey: None,
         },
         openings: vec![],
         reference: None,
@@ -232,4 +233,27 @@ proptest! {
             prop_assert!(false, "{}", e);
         }
     }
+}
+
+#[test]
+fn a_wall_of_a_building_is_not_re_planned_alone() {
+    let walls = room(4990.0, 3740.0, &[], 500.0);
+    let (file, rules, spans) = rules();
+    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM);
+    let plan = plan(&walls, &graph, &vec![Some(&rules); walls.len()]);
+    let inputs = Inputs::new(&rules, &spans, &file, "model.json", b"{}");
+    let laid = assemble::lay_wall(&inputs, &plan.walls[0]);
+    let text = String::from_utf8(laid.spec().unwrap().to_vec()).unwrap();
+    let spec: TaskSpec = serde_json::from_str(&text).unwrap();
+    let as_built =
+        asmrep::replan::asbuilt::parse(r#"{"format": "asmrep.asbuilt/1", "units": [{"id": "c0u0"}]}"#)
+            .unwrap();
+    let replanned = asmrep::replan::replan(&text, &spec, &as_built);
+    assert!(replanned.spec.is_none());
+    assert_eq!(replanned.diagnostics[0].code.to_string(), "E0802");
+    assert!(
+        replanned.diagnostics[0].message.contains("a wall of a building"),
+        "{}",
+        replanned.diagnostics[0].message
+    );
 }

@@ -222,9 +222,12 @@ def read_specs(out_dir):
     return units, specs
 
 
-def outside_units(units, solids):
-    """(unit id, wall id, the farthest of its sample points from the solid, m) for each unit not
-    inside its own wall's solid."""
+def outside_units(units, solids, joined=None):
+    """(unit id, wall id, the farthest of its sample points from the solids, m) for each unit not
+    inside its own wall's solid or, where `joined` (wall id -> the ids of the walls it is bonded
+    or butted to) says so, the solid of a wall it meets: at a bonded corner the wall running
+    through lays its units in the other wall's solid in alternate courses, as a mason does."""
+    joined = joined or {}
     found = []
     for wall, group in itertools.groupby(sorted(units, key=lambda u: u.wall), key=lambda u: u.wall):
         group = list(group)
@@ -232,8 +235,12 @@ def outside_units(units, solids):
         held = solids[wall].holds(np.vstack(samples))
         start = 0
         for unit, points in zip(group, samples):
-            ok = held[start : start + len(points)]
+            ok = held[start : start + len(points)].copy()
             start += len(points)
+            for other in sorted(joined.get(wall, ())):
+                if ok.all():
+                    break
+                ok[~ok] = solids[other].holds(points[~ok])
             if not ok.all():
                 found.append((unit.id, wall, float(solids[wall].distance(points[~ok]).max())))
     return found

@@ -10,6 +10,7 @@ what it must.
 Run by .ci/run after `cargo build` (ASMC names the binary; default target/debug/asmc)."""
 import os
 import pathlib
+import json
 import subprocess
 import tomllib
 
@@ -27,17 +28,20 @@ HALF_BRICK = ROOT / "examples" / "b_running_wall_center.asm"
 # What today's layout cannot do yet; each mark flips to a failure when it can (strict), and must
 # then be taken off.
 NOT_YET = {
-    "angle_60": "walls meeting at 60 deg are laid as butt joints (W1001), each to its axis end: "
-    "units run past the mitre into the other wall's solid and the outer corner stays open; "
-    "non-square junctions are neither bonded nor cut to the mitre",
+    "angle_60": "walls meeting at 60 deg are butted (W1001) with square-ended units: the wall "
+    "running on reaches the far point of the other's band and pokes out of the mitre by up to "
+    "100 mm; units cut to the angle are not laid yet",
 }
 
-# The fill: laid volume over the wall's own solid. NF 240 x 115 x 71 with 10 mm head and 12 mm
-# bed joints fills (240/250)·(71/83) = 0.82 of a one-leaf wall; the gauge rod's wider bed
-# joints (up to 16 mm) at sills, heads and the top, a levelling course, head joints opened to
-# 14 mm beside cut pieces and the joints at jambs and wall ends cost 3 to 4 % more: 0.78. A
-# thin-bed wall (joints of 1 to 3 mm) loses only its cuts' and levelling's share: 0.90.
-MORTAR_FILL = 0.78
+# The fill: laid volume over the wall's own solid, at least MORTAR_SHARE of what the rules can
+# fill at best: (l / (l + j_h)) · (h / (h + j_b)) along and up the face, times the rows' share
+# of the rows and the collar joints between them (a one-brick wall of two 115 mm leaves and a
+# 10 mm collar joint: 230 / 240). NF 240 x 115 x 71 with 10 mm head and 12 mm bed joints in one leaf: 0.82.
+# The gauge rod's wider bed joints (up to 16 mm) at sills, heads and the top, a levelling
+# course, head joints opened to 14 mm beside cut pieces and the joints at jambs and wall ends
+# cost 3 to 5 % more: 0.95 of it (0.78 for the half-brick wall). A thin-bed wall (joints of 1 to
+# 3 mm) loses only its cuts' and levelling's share: 0.90.
+MORTAR_SHARE = 0.95
 THIN_BED_FILL = 0.90
 THIN_BED_MAX_JOINT = 3.0  # mm
 
@@ -51,16 +55,29 @@ def has_build():
     return run.returncode == 0 or "unrecognized subcommand" not in run.stderr
 
 
-def problems(units, solids, specs):
-    """What the oracle finds, as lines to read."""
+def best_fill(spec):
+    """The share of the wall a perfect layout of its rules fills: joints only (see MORTAR_SHARE)."""
+    block, pattern = spec["asmrep"]["block"], spec["asmrep"]["pattern"]
+    length, width, height = block["length"], block["width"], block["height"]
+    joint, bed = pattern["head_joint"], pattern["bed_joint"]
+    thickness = spec["wall"]["thickness"] * 1000.0
+    # Only the collar joints between rows are excused, not rows too few for the wall: a
+    # half-brick leaf in a 200 mm wall leaves most of it empty and must fail.
+    rows = max(1, int((thickness + joint) // (width + joint) + 1e-9))
+    across = rows * width / (rows * width + (rows - 1) * joint)
+    return length / (length + joint) * height / (height + bed) * across
+
+
+def problems(units, solids, specs, joined=None):
+    """What the oracle finds, as lines to read; `joined` gives the walls each wall meets."""
     found = [f"unit {u} of wall {w} is outside its wall's solid, up to {d * 1000:.1f} mm"
-             for u, w, d in oracle.outside_units(units, solids)]
+             for u, w, d in oracle.outside_units(units, solids, joined)]
     found += [f"unit {a.id} of wall {a.wall} intersects unit {b.id} of wall {b.wall}"
               for a, b in oracle.collisions(units)]
     for wall, spec in specs.items():
         pattern = spec["asmrep"]["pattern"]
         thin = max(pattern["head_joint"], pattern["bed_joint"]) <= THIN_BED_MAX_JOINT
-        need = THIN_BED_FILL if thin else MORTAR_FILL
+        need = THIN_BED_FILL if thin else MORTAR_SHARE * best_fill(spec)
         got = oracle.fill(wall, units, solids)
         if got < need:
             found.append(f"wall {wall} is filled {got:.3f}, less than {need}")
@@ -150,5 +167,12 @@ def test_a_building_lies_in_its_walls(case, tmp_path):
     solids = oracle.wall_solids(model)
     assert specs, "no wall was laid"
     assert set(specs) <= set(solids), "specs of walls the model does not have"
-    found = problems(units, solids, specs)
+    # A unit may lie in the solid of a wall its wall meets (a bonded corner's quoin), and nowhere
+    # else; the collision check keeps two walls from both filling it.
+    joined = {}
+    for j in json.loads((tmp_path / "building.json").read_text())["junctions"]:
+        a, b = j["walls"]
+        joined.setdefault(a, set()).add(b)
+        joined.setdefault(b, set()).add(a)
+    found = problems(units, solids, specs, joined)
     assert found == [], f"{len(found)} problem(s):\n" + "\n".join(found[:40])

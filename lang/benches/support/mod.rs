@@ -7,7 +7,7 @@ use std::fmt::Write as _;
 use std::io::Write;
 
 /// A GlobalId-shaped (22 characters of the IFC base-64 alphabet) id, unique per `n`.
-fn guid(n: usize) -> String {
+pub fn guid(n: usize) -> String {
     const ALPHABET: &[u8] = b"0123456789ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz_$";
     let mut s = String::with_capacity(22);
     let mut x = (n as u128).wrapping_mul(0x9E37_79B9_7F4A_7C15_F39C_C060_5CED_C835) | 1;
@@ -148,3 +148,4 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
     out.write_all(s.as_bytes())?;
     Ok(walls)
 }
+

@@ -263,19 +263,32 @@ pub fn document(
             summary(w).bottoms.clone(),
         )
     }));
-    // Storeys by base, to the millimetre, lowest first.
-    let mut storeys: BTreeMap<i64, Vec<String>> = BTreeMap::new();
+    // Storeys by the model's storey of each wall, else by base to the millimetre; lowest first.
+    let mut storeys: BTreeMap<(i64, String), Vec<String>> = BTreeMap::new();
+    let mut lowest: BTreeMap<String, i64> = BTreeMap::new();
+    let key = |rep: &crate::elem::ElemRep| {
+        let base = rep.wall.origin[2].round() as i64;
+        rep.wall
+            .storey
+            .clone()
+            .unwrap_or_else(|| format!("base {} m", base as f64 / 1000.0))
+    };
     for rep in walls {
+        let base = rep.wall.origin[2].round() as i64;
+        let low = lowest.entry(key(rep)).or_insert(base);
+        *low = (*low).min(base);
+    }
+    for rep in walls {
+        let name = key(rep);
         storeys
-            .entry(rep.wall.origin[2].round() as i64)
+            .entry((lowest[&name], name))
             .or_default()
             .push(rep.wall.id.clone());
     }
     let storeys = storeys
         .into_iter()
-        .enumerate()
-        .map(|(k, (base, walls))| Storey {
-            name: format!("level {k}"),
+        .map(|((base, name), walls)| Storey {
+            name,
             base: base as f64 / 1000.0,
             walls,
         })
@@ -311,7 +324,8 @@ pub fn document(
                 .to_string(),
                 walls: [j.walls[0].id.clone(), j.walls[1].id.clone()],
                 angle_deg: j.angle_deg,
-                point: j.point.map(|c| c / 1000.0),
+                // To the micrometre, as the specs write lengths.
+                point: j.point.map(|c| (c * 1000.0).round() / 1e6 + 0.0),
                 first: walls[jp.first].wall.id.clone(),
             }
         })

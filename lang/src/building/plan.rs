@@ -22,7 +22,7 @@
 use super::graph::{band_across, At, Junction, JunctionKind, WallGraph};
 use crate::asmrep::AsmRep;
 use crate::codes::Code;
-use crate::compile::grid::GaugeRules;
+use crate::compile::grid::{CourseGrid, GaugeRules};
 use crate::compile::junction::{Courses, JoinAnchor, JoinStop, Joins};
 use crate::compile::LocalOpening;
 use crate::diagnostic::Diagnostic;
@@ -83,7 +83,7 @@ pub struct Plan {
 /// wall has none and is not laid; walls joining it butt against where it stands).
 pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> Plan {
     let mut diagnostics = Vec::new();
-    let junctions: Vec<JunctionPlan> = graph
+    let mut junctions: Vec<JunctionPlan> = graph
         .junctions
         .iter()
         .enumerate()
@@ -123,6 +123,7 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
             }
         })
         .collect();
+    let gauges = shared_gauge_rods(walls, graph, rules, &mut junctions, &mut diagnostics);
 
     let mut plans: Vec<WallPlan> = walls
         .iter()
@@ -230,7 +231,9 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
             [None, None] => None,
         };
     }
-    share_gauge_rods(&junctions, &mut plans);
+    for (plan, gauge) in plans.iter_mut().zip(gauges) {
+        plan.joins.gauge_openings = gauge;
+    }
     Plan {
         walls: plans,
         junctions,
@@ -314,9 +317,80 @@ fn move_start(elem: &mut ElemRep, start: f64, length: f64) {
 }
 
 /// Every wall bonded to others meets all their sills and heads: one gauge rod per group of
-/// walls bonded together.
-fn share_gauge_rods(junctions: &[JunctionPlan], plans: &mut [WallPlan]) {
-    let mut group: Vec<usize> = (0..plans.len()).collect();
+/// walls bonded together. A wall whose own sill or head that gauge rod leaves off the course
+/// lines (where its own would not) is butted against the walls it was bonded to instead
+/// (W1002), until no wall is. Returns each wall's gauge openings (`None`: its own).
+fn shared_gauge_rods(
+    walls: &[ElemRep],
+    graph: &WallGraph,
+    rules: &[Option<&AsmRep>],
+    junctions: &mut [JunctionPlan],
+    diagnostics: &mut Vec<Diagnostic>,
+) -> Vec<Option<Vec<LocalOpening>>> {
+    loop {
+        let gauges = group_openings(walls, junctions);
+        let clashing: Vec<(usize, f64)> = (0..walls.len())
+            .filter_map(|w| {
+                let shared = gauges[w].as_ref()?;
+                let rules = GaugeRules::new(rules[w]?);
+                let own: Vec<LocalOpening> = walls[w].openings.iter().map(local).collect();
+                let missed = |openings: &[LocalOpening]| -> Vec<f64> {
+                    let grid = CourseGrid::new(&rules, walls[w].wall.height, openings);
+                    grid.missed.iter().map(|m| m.z).collect()
+                };
+                let (alone, together) = (missed(&own), missed(shared));
+                let levels = own.iter().flat_map(|o| [o.z_min, o.z_max]);
+                let lost = levels
+                    .filter(|z| together.iter().any(|m| (m - z).abs() < 1e-6))
+                    .find(|z| !alone.iter().any(|m| (m - z).abs() < 1e-6))?;
+                Some((w, lost))
+            })
+            .collect();
+        if clashing.is_empty() {
+            return gauges;
+        }
+        for (w, z) in clashing {
+            for jp in junctions
+                .iter_mut()
+                .filter(|j| j.bond == Bond::Bonded && j.walls.contains(&w))
+            {
+                jp.bond = Bond::Butt;
+                // A tee's through wall runs on, whichever wall led the bond.
+                jp.first = first_of(walls, &graph.junctions[jp.junction], Bond::Butt);
+                let other = jp.walls[if jp.walls[0] == w { 1 } else { 0 }];
+                diagnostics.push(
+                    Diagnostic::warning(
+                        Code::W1002,
+                        None,
+                        format!(
+                            "walls {} and {} meet at a {}, laid as a butt joint: one gauge rod for the walls bonded to {} leaves its opening edge at {} mm off the course lines",
+                            walls[w].wall.id,
+                            walls[other].wall.id,
+                            super::assemble::kind_name(jp.kind),
+                            walls[w].wall.id,
+                            round_mm(z)
+                        ),
+                    )
+                    .with_hint("sills and heads on the same course lines in walls that meet let them be bonded"),
+                );
+            }
+        }
+    }
+}
+
+fn local(o: &crate::elem::Opening) -> LocalOpening {
+    LocalOpening {
+        id: o.id.clone(),
+        x_min: o.x_min,
+        x_max: o.x_max,
+        z_min: o.z_min,
+        z_max: o.z_max,
+    }
+}
+
+/// Each bonded wall's group's openings (the same levels in the same order for every wall of
+/// the group); `None` for a wall bonded to none.
+fn group_openings(walls: &[ElemRep], junctions: &[JunctionPlan]) -> Vec<Option<Vec<LocalOpening>>> {
     fn root(group: &mut [usize], mut w: usize) -> usize {
         while group[w] != w {
             group[w] = group[group[w]];
@@ -324,41 +398,29 @@ fn share_gauge_rods(junctions: &[JunctionPlan], plans: &mut [WallPlan]) {
         }
         w
     }
+    let mut group: Vec<usize> = (0..walls.len()).collect();
+    let mut bonded = vec![false; walls.len()];
     for jp in junctions.iter().filter(|j| j.bond == Bond::Bonded) {
         let (a, b) = (root(&mut group, jp.walls[0]), root(&mut group, jp.walls[1]));
         group[a.max(b)] = a.min(b);
-    }
-    let mut levels: std::collections::BTreeMap<usize, Vec<LocalOpening>> = Default::default();
-    let mut bonded = vec![false; plans.len()];
-    for jp in junctions.iter().filter(|j| j.bond == Bond::Bonded) {
         bonded[jp.walls[0]] = true;
         bonded[jp.walls[1]] = true;
     }
-    for w in 0..plans.len() {
-        if bonded[w] {
-            let g = root(&mut group, w);
-            levels
-                .entry(g)
-                .or_default()
-                .extend(plans[w].elem.openings.iter().map(|o| LocalOpening {
-                    id: o.id.clone(),
-                    x_min: o.x_min,
-                    x_max: o.x_max,
-                    z_min: o.z_min,
-                    z_max: o.z_max,
-                }));
-        }
+    let mut levels: std::collections::BTreeMap<usize, Vec<LocalOpening>> = Default::default();
+    for (w, rep) in walls.iter().enumerate().filter(|(w, _)| bonded[*w]) {
+        let g = root(&mut group, w);
+        levels
+            .entry(g)
+            .or_default()
+            .extend(rep.openings.iter().map(local));
     }
-    for w in 0..plans.len() {
-        if bonded[w] {
-            let g = root(&mut group, w);
-            let mut openings = levels[&g].clone();
-            // The same levels in the same order for every wall of the group.
-            openings.sort_by(|p, q| p.z_min.total_cmp(&q.z_min).then(p.z_max.total_cmp(&q.z_max)));
-            openings.dedup_by(|p, q| p.z_min == q.z_min && p.z_max == q.z_max);
-            plans[w].joins.gauge_openings = Some(openings);
-        }
+    for openings in levels.values_mut() {
+        openings.sort_by(|p, q| p.z_min.total_cmp(&q.z_min).then(p.z_max.total_cmp(&q.z_max)));
+        openings.dedup_by(|p, q| p.z_min == q.z_min && p.z_max == q.z_max);
     }
+    (0..walls.len())
+        .map(|w| bonded[w].then(|| levels[&root(&mut group, w)].clone()))
+        .collect()
 }
 
 fn round_mm(v: f64) -> f64 {

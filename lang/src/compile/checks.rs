@@ -414,6 +414,9 @@ pub fn opening_outside(wall: &Wall, o: &Opening) -> Diagnostic {
 pub struct LayoutFacts<'a> {
     pub grid: &'a CourseGrid,
     pub openings: &'a [LocalOpening],
+    /// The openings the gauge rod met, which its edges index: the wall's own, or in a
+    /// building every opening of the walls bonded to it.
+    pub gauge_openings: &'a [LocalOpening],
     pub notes: &'a [SegmentNote],
     pub lintels: &'a [super::lintel::Lintel],
     /// ü, for messages.
@@ -468,7 +471,7 @@ fn gauge_reports(spans: &RuleSpans, elem: &ElemRep, facts: &LayoutFacts, out: &m
     let (grid, wall) = (facts.grid, &elem.wall.id);
     let g = &grid.rules;
     for s in &grid.stretches {
-        let what = edges_named(&s.edges, facts.openings, wall);
+        let what = edges_named(&s.edges, facts.gauge_openings, wall);
         let joints = if s.joints == 0 {
             String::new()
         } else {
@@ -529,7 +532,7 @@ fn gauge_reports(spans: &RuleSpans, elem: &ElemRep, facts: &LayoutFacts, out: &m
                 spans.get(RulePath::PatternBedJoint),
                 format!(
                     "the gauge rod leaves {} (z = {}) off the course lines: {why}",
-                    edges_named(&edges, facts.openings, wall),
+                    edges_named(&edges, facts.gauge_openings, wall),
                     in_message(m.z)
                 ),
             )

@@ -615,6 +615,7 @@ fn lay_wall(
         &checks::LayoutFacts {
             grid: &grid,
             openings: &openings,
+            gauge_openings,
             notes: &notes,
             lintels: &lintels,
             overlap: edge_rules.overlap.unwrap_or(0.0),

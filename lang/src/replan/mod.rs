@@ -136,6 +136,13 @@ fn rebuild(spec_text: &str, spec: &TaskSpec, diagnostics: &mut Vec<Diagnostic>) 
         diagnostics.push(refuse("it is re-planned already (it has built units)".into()));
         return None;
     }
+    // Its layout depends on the walls joining it, which the spec does not carry.
+    if !spec.wall.joins.is_empty() {
+        diagnostics.push(refuse(
+            "it is a wall of a building (`wall.joins`): re-planning walls laid by `asmc build` is not supported yet".into(),
+        ));
+        return None;
+    }
     let compiled = compile::compile(&spec.asmrep, &RuleSpans::default(), &elem_of(spec));
     let layout = match compiled.layout {
         Some(layout) if !compiled.has_errors() => layout,

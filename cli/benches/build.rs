@@ -1,0 +1,112 @@
+//! `asmc build` end to end (read, graph, compile, write) on generated buildings, as a user
+//! runs it: the release binary on a project file. Prints for each model its walls, units,
+//! seconds, units per second and the peak memory (the child's maximum resident set) per unit,
+//! on all cores and on one. Run with `cargo bench -p asmc --bench build`; the README's
+//! Performance section records what it measured.
+//!
+//! * `rooms_1000_walls_10_storeys`: 250 rooms of four 115 mm walls, 25 a storey, bonded at
+//!   every corner (`write_rooms`).
+//! * `walls_20000`: the reader's benchmark model, 20,000 240 mm walls standing alone, with a
+//!   window and a column each (`write_model`, 62.6 MB), laid by the compile benchmark's NF rules
+//!   as that benchmark lays them: what depends on the model's size.
+
+#[path = "../../lang/benches/support/mod.rs"]
+mod support;
+#[path = "support/rooms.rs"]
+mod rooms;
+
+use std::path::Path;
+use std::time::Instant;
+
+const HALF_BRICK: &str = "asmrep 1\nblock {\n    size = 240 mm x 115 mm x 71 mm\n}\npattern {\n    bond = running\n    offset = 1/2\n    head_joint = 10 mm\n    bed_joint = 12 mm\n}\nlayout {\n    align = wall_center\n    anchor = unit_center\n}\n";
+
+/// Writes a generated model; returns its number of walls.
+type WriteModel = fn(&mut std::fs::File) -> std::io::Result<usize>;
+
+/// The peak resident set of the children waited for so far, bytes.
+fn children_peak_rss() -> u64 {
+    // SAFETY: getrusage writes into the struct it is given and reads nothing else.
+    unsafe {
+        let mut usage: libc::rusage = std::mem::zeroed();
+        libc::getrusage(libc::RUSAGE_CHILDREN, &mut usage);
+        usage.ru_maxrss as u64 * 1024
+    }
+}
+
+fn run(dir: &Path, threads: Option<&str>) -> (f64, u64, u64) {
+    let out = dir.join("out");
+    let _ = std::fs::remove_dir_all(&out);
+    let mut command = std::process::Command::new(env!("CARGO_BIN_EXE_asmc"));
+    command
+        .arg("build")
+        .arg(dir.join("asmrep.toml"))
+        .arg("--out-dir")
+        .arg(&out);
+    if let Some(n) = threads {
+        command.env("RAYON_NUM_THREADS", n);
+    }
+    let started = Instant::now();
+    let result = command.output().expect("asmc runs");
+    let seconds = started.elapsed().as_secs_f64();
+    assert!(
+        result.status.success(),
+        "{}",
+        String::from_utf8_lossy(&result.stderr)
+    );
+    let building: serde_json::Value =
+        serde_json::from_slice(&std::fs::read(out.join("building.json")).unwrap()).unwrap();
+    let units = building["totals"]["units"].as_u64().unwrap();
+    (seconds, units, children_peak_rss())
+}
+
+fn bench(name: &str, dir: &Path, walls: usize) {
+    // Each figure is the best of three runs: the machine is shared.
+    for (label, threads) in [("all cores", None), ("one core", Some("1"))] {
+        let mut best: Option<(f64, u64)> = None;
+        let mut peak = 0;
+        for _ in 0..3 {
+            let (seconds, units, rss) = run(dir, threads);
+            peak = rss;
+            best = Some(match best {
+                Some((s, _)) if s <= seconds => (s, units),
+                _ => (seconds, units),
+            });
+        }
+        let (seconds, units) = best.unwrap();
+        println!(
+            "{name} ({label}): {walls} walls, {units} units in {seconds:.2} s: {:.2} M units/s; peak resident set {:.0} MB, {:.0} B a unit",
+            units as f64 / seconds / 1e6,
+            peak as f64 / 1e6,
+            peak as f64 / units as f64
+        );
+    }
+}
+
+fn main() {
+    // `cargo bench` passes `--bench`; a filter argument picks a model.
+    let filter = std::env::args().skip(1).find(|a| !a.starts_with('-'));
+    let root = Path::new(env!("CARGO_TARGET_TMPDIR")).join("bench-build");
+    let models: [(&str, &str, &str, WriteModel); 2] = [
+        ("rooms_1000_walls_10_storeys", "115 mm", HALF_BRICK, |f| {
+            rooms::write_rooms(f, 10, 25)
+        }),
+        ("walls_20000", "240 mm", HALF_BRICK, |f| {
+            support::write_model(f, 20_000)
+        }),
+    ];
+    for (name, thickness, rules, write) in models {
+        if filter.as_deref().is_some_and(|f| !name.contains(f)) {
+            continue;
+        }
+        let dir = root.join(name);
+        std::fs::create_dir_all(&dir).unwrap();
+        let walls = write(&mut std::fs::File::create(dir.join("model.ifc")).unwrap()).unwrap();
+        std::fs::write(dir.join("rules.asm"), rules).unwrap();
+        std::fs::write(
+            dir.join("asmrep.toml"),
+            format!("model = \"model.ifc\"\n\n[[walls]]\nmatch = {{ thickness = \"{thickness}\" }}\nrules = \"rules.asm\"\n"),
+        )
+        .unwrap();
+        bench(name, &dir, walls);
+    }
+}
