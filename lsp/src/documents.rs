@@ -16,15 +16,36 @@ use std::sync::{Arc, Mutex};
 use tokio::sync::watch;
 use tower_lsp_server::ls_types::Uri;
 
+/// What an open document is, by its file name: the project file `asmrep.toml` (whatever
+/// language the client says it is in), or rules.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    Rules,
+    Project,
+}
+
+impl Kind {
+    pub fn of(uri: &Uri) -> Kind {
+        if uri.as_str().rsplit(['/', ':']).next() == Some(asmrep::project::FILE_NAME) {
+            Kind::Project
+        } else {
+            Kind::Rules
+        }
+    }
+}
+
 /// One open document, analysed.
 pub struct Document {
     pub uri: Uri,
     pub version: i32,
+    pub kind: Kind,
     pub source: SourceFile,
     /// The name imports of this file are known by (its canonical path), to match references
     /// from other documents.
     pub canonical: String,
     pub line_index: LineIndex,
+    /// The checker's analysis; for the project file, one with no tree and the project file's
+    /// diagnostics, so that diagnostics and quick fixes serve both kinds alike.
     pub analysis: Analysis,
     /// The files the analysis read (canonical paths, imports of imports included).
     pub imports: Vec<String>,
@@ -35,12 +56,17 @@ impl Document {
     pub fn new(uri: Uri, version: i32, text: String, open: &OpenTexts) -> Document {
         let name = path_of(&uri).map_or_else(|| uri.to_string(), |p| p.display().to_string());
         let source = SourceFile::new(name, text);
-        let (analysis, imports) = crate::analysis::analyze(&source, path_of(&uri).is_some(), open);
+        let kind = Kind::of(&uri);
+        let (analysis, imports) = match kind {
+            Kind::Rules => crate::analysis::analyze(&source, path_of(&uri).is_some(), open),
+            Kind::Project => (no_rules(asmrep::project::parse(&source).1), Vec::new()),
+        };
         let line_index = LineIndex::new(&source.text);
         let canonical = canonical_name(&source.name);
         Document {
             uri,
             version,
+            kind,
             source,
             canonical,
             line_index,
@@ -54,32 +80,37 @@ impl Document {
     pub fn unchecked(uri: Uri, version: i32, text: String) -> Document {
         let name = path_of(&uri).map_or_else(|| uri.to_string(), |p| p.display().to_string());
         let source = SourceFile::new(name, text);
-        let tree = asmrep::syntax::tree::File {
-            header: None,
-            items: Vec::new(),
-            comments: Vec::new(),
-            span: asmrep::Span::default(),
-        };
-        let analysis = Analysis {
-            tree,
-            diagnostics: Vec::new(),
-            asmrep: None,
-            spans: Default::default(),
-            symbols: Default::default(),
-        };
         Document {
             line_index: LineIndex::new(&source.text),
             canonical: canonical_name(&source.name),
+            kind: Kind::of(&uri),
             uri,
             version,
             source,
-            analysis,
+            analysis: no_rules(Vec::new()),
             imports: Vec::new(),
         }
     }
 
     pub fn text(&self) -> &str {
         &self.source.text
+    }
+}
+
+/// An analysis of no rules (an empty tree) with `diagnostics`.
+fn no_rules(diagnostics: Vec<asmrep::Diagnostic>) -> Analysis {
+    let tree = asmrep::syntax::tree::File {
+        header: None,
+        items: Vec::new(),
+        comments: Vec::new(),
+        span: asmrep::Span::default(),
+    };
+    Analysis {
+        tree,
+        diagnostics,
+        asmrep: None,
+        spans: Default::default(),
+        symbols: Default::default(),
     }
 }
 

@@ -2,7 +2,7 @@
 //! request to its pure feature function under a panic guard.
 
 use crate::config::{self, PreviewSettings};
-use crate::documents::{path_of, Document, Documents};
+use crate::documents::{path_of, Document, Documents, Kind};
 use crate::features;
 use crate::features::navigation::Place;
 use crate::features::preview::{Model, PreviewParams, PreviewResult};
@@ -134,18 +134,21 @@ impl Backend {
                 Ok(document) => document,
                 Err(message) => return Some(Analysed::Failed(message)),
             };
-            let model = this.model_of(&document);
+            // The project file has its own diagnostics and no wall of its own.
+            let model = (document.kind == Kind::Rules).then(|| this.model_of(&document));
             let encoding = this.encoding();
             let diagnostics = caught("diagnostics", || {
-                let association = model.as_deref().map_err(Clone::clone);
-                let wall = features::preview::wall_diagnostics(&document, association);
                 let mut all = features::diagnostics::diagnostics(&document, encoding);
-                all.extend(features::diagnostics::to_lsp(
-                    &document,
-                    &wall,
-                    features::diagnostics::COMPILER,
-                    encoding,
-                ));
+                if let Some(model) = &model {
+                    let association = model.as_deref().map_err(Clone::clone);
+                    let wall = features::preview::wall_diagnostics(&document, association);
+                    all.extend(features::diagnostics::to_lsp(
+                        &document,
+                        &wall,
+                        features::diagnostics::COMPILER,
+                        encoding,
+                    ));
+                }
                 all
             });
             Some(Analysed::Checked(Box::new(document), diagnostics))
@@ -243,6 +246,11 @@ impl Backend {
     /// `asmrep/preview`: the document's wall as SVG (or its task spec), with the counts.
     pub async fn preview(&self, params: PreviewParams) -> Result<PreviewResult> {
         let document = self.document(&params.text_document.uri).await?;
+        if document.kind == Kind::Project {
+            return Ok(PreviewResult::message(
+                "the project file lays no wall itself: open one of its rule files to see it",
+            ));
+        }
         let model = self.model_of(&document);
         self.guarded("preview", || {
             let association = model.as_deref().map_err(Clone::clone);
@@ -405,6 +413,10 @@ impl LanguageServer for Backend {
 
     async fn formatting(&self, params: DocumentFormattingParams) -> Result<Option<Vec<TextEdit>>> {
         let document = self.document(&params.text_document.uri).await?;
+        // The rules' layout is not TOML's.
+        if document.kind == Kind::Project {
+            return Ok(None);
+        }
         let encoding = self.encoding();
         self.guarded("formatting", || {
             features::formatting::formatting(&document, encoding)
@@ -446,8 +458,9 @@ impl LanguageServer for Backend {
     async fn completion(&self, params: CompletionParams) -> Result<Option<CompletionResponse>> {
         let (document, offset) = self.at(&params.text_document_position).await?;
         let items = self
-            .guarded("completion", || {
-                features::completion::completion(&document, offset)
+            .guarded("completion", || match document.kind {
+                Kind::Rules => features::completion::completion(&document, offset),
+                Kind::Project => features::project::completion(&document, offset),
             })
             .await?;
         Ok(Some(CompletionResponse::Array(items)))
@@ -548,11 +561,16 @@ impl LanguageServer for Backend {
     ) -> Result<Option<SemanticTokensResult>> {
         let document = self.document(&params.text_document.uri).await?;
         let encoding = self.encoding();
-        let data = self
-            .guarded("semanticTokens", || {
-                features::semantic_tokens::semantic_tokens(&document, encoding)
-            })
-            .await?;
+        // The rules' tokens would colour TOML wrongly: the client's TOML grammar does it.
+        let data = match document.kind {
+            Kind::Rules => {
+                self.guarded("semanticTokens", || {
+                    features::semantic_tokens::semantic_tokens(&document, encoding)
+                })
+                .await?
+            }
+            Kind::Project => Vec::new(),
+        };
         Ok(Some(SemanticTokensResult::Tokens(SemanticTokens {
             result_id: None,
             data,

@@ -4,7 +4,8 @@
 //!
 //! Steps, in order (positions are `[line, character]`, ranges `[l0, c0, l1, c1]`, 0-based,
 //! UTF-16):
-//! * `{"open": FILE}`; `{"change": FILE, "range": R, "text": T}` (an incremental edit);
+//! * `{"open": FILE}` (as language `asmrep`, or `"language": ID`); `{"change": FILE, "range": R,
+//!   "text": T}` (an incremental edit);
 //! * `{"diagnostics": FILE}`: waits for the diagnostics of FILE's current version;
 //! * `{"request": METHOD, "file": FILE, "at": P, "range": R, "params": {…}}`: a request about
 //!   FILE with the position, range and any further params;
@@ -57,7 +58,8 @@ impl Session {
         if let Some(file) = s("open") {
             let text = std::fs::read_to_string(self.dir.join(file)).expect("the document is in the case");
             self.versions.insert(file.to_string(), 1);
-            let params = json!({"textDocument": {"uri": self.uri(file), "languageId": "asmrep", "version": 1, "text": text}});
+            let language = s("language").unwrap_or("asmrep");
+            let params = json!({"textDocument": {"uri": self.uri(file), "languageId": language, "version": 1, "text": text}});
             self.client.notify("textDocument/didOpen", params);
             return None;
         }

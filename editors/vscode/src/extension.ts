@@ -76,7 +76,9 @@ function createClient(context: vscode.ExtensionContext): LanguageClient {
     debug: { command, transport: TransportKind.stdio },
   };
   const clientOptions: LanguageClientOptions = {
-    documentSelector: [{ language: "asmrep" }],
+    // The rules, and the project file (checked and completed by the server, whatever TOML
+    // extension colours it).
+    documentSelector: [{ language: "asmrep" }, { pattern: "**/asmrep.toml" }],
     initializationOptions: settings(),
     synchronize: { fileEvents: vscode.workspace.createFileSystemWatcher("**/{asmrep.toml,*.asm,*.ifc}") },
   };

@@ -220,7 +220,7 @@ fn field_item(field: &'static FieldSpec) -> CompletionItem {
     item
 }
 
-fn item(label: &str, kind: CompletionItemKind, detail: &str, doc: String) -> CompletionItem {
+pub(crate) fn item(label: &str, kind: CompletionItemKind, detail: &str, doc: String) -> CompletionItem {
     CompletionItem {
         label: label.to_string(),
         kind: Some(kind),

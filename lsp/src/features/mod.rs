@@ -9,6 +9,7 @@ pub mod inlay_hints;
 pub mod navigation;
 pub mod outline;
 pub mod preview;
+pub mod project;
 pub mod semantic_tokens;
 
 /// The texts of other files: imports (by canonical path) and the stdlib (`std::formats`).

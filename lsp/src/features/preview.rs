@@ -45,7 +45,7 @@ pub struct PreviewResult {
 }
 
 impl PreviewResult {
-    fn message(text: impl Into<String>) -> PreviewResult {
+    pub fn message(text: impl Into<String>) -> PreviewResult {
         PreviewResult {
             message: Some(text.into()),
             ..PreviewResult::default()
