@@ -56,6 +56,15 @@ fn a_wall_is_selected_by_step_id_and_shown_as_a_table() {
 }
 
 #[test]
+fn the_table_shows_a_gables_clip_planes() {
+    let gable = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/ifc/clipped_gable.ifc");
+    let out = asmc(&["elem", gable.to_str().unwrap(), "--format", "table"]);
+    assert_eq!(out.status.code(), Some(0));
+    let table = String::from_utf8(out.stdout).unwrap();
+    insta::assert_snapshot!(table);
+}
+
+#[test]
 fn usage_and_io_errors_exit_with_2() {
     let missing = asmc(&["elem", "/nonexistent/model.ifc"]);
     assert_eq!(missing.status.code(), Some(2));

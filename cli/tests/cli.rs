@@ -225,7 +225,7 @@ fn explain_knows_the_codes_of_every_stage() {
         ),
         (
             "W0403",
-            "W0403: a wall's body is clipped (a gable, a sloped top): the unclipped height is used\n\
+            "W0403: a wall's body is cut in a way not read as clip planes (a solid cut out, a bounded half-space short of the wall): its box is used there\n\
              stage: IFC reading (E04xx, W04xx)\n",
         ),
         (

@@ -97,6 +97,7 @@ fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
             })
             .collect(),
         reference: None,
+        clips: Vec::new(),
     }
 }
 

@@ -129,7 +129,7 @@ codes! {
         E0411: "a wall in the model that cannot be laid (a size not positive, a number not finite or beyond 1,000 km): it is left out",
         W0401: "complex instances `#n=(A(…)B(…))` were skipped",
         W0402: "a wall is not a straight box: its axis, body and quantities disagree on the length",
-        W0403: "a wall's body is clipped (a gable, a sloped top): the unclipped height is used",
+        W0403: "a wall's body is cut in a way not read as clip planes (a solid cut out, a bounded half-space short of the wall): its box is used there",
         W0404: "a wall's axis is not a straight line: the frame follows its chord",
         W0405: "a wall's material layers and its body disagree on the thickness: the layers are used",
         W0406: "an opening lies outside the wall (left out), or does not pass through it (a recess)",

@@ -113,6 +113,8 @@ fn check_truth(elem: &elem::ElemFile, truth: &Value) {
             MM,
         );
 
+        check_clips(rep, t, &apply, origin);
+
         let openings = t["openings"].as_array().unwrap();
         assert_eq!(rep.openings.len(), openings.len(), "{} openings", w.id);
         for to in openings {
@@ -169,6 +171,120 @@ fn check_truth(elem: &elem::ElemFile, truth: &Value) {
             }
             (got, _) => panic!("{}: reference {got:?}, IfcOpenShell says {tr}", w.id),
         }
+    }
+}
+
+/// The clip planes against the truth's (where it lists them; a model written before them has
+/// none): the same planes, compared as planes (normal, and where the truth's point lies on
+/// ours) in the wall frame, and the truth's world planes as our frame places our local ones.
+/// Then the solid itself: its bounding box and volume (IfcOpenShell's mesh) are those of the
+/// wall's box cut by our planes.
+fn check_clips(rep: &elem::ElemRep, t: &Value, apply: &dyn Fn([f64; 3]) -> [f64; 3], origin: [f64; 3]) {
+    let clips = t["clips"].as_array().map_or(&[][..], Vec::as_slice);
+    assert_eq!(rep.clips.len(), clips.len(), "{} clips", rep.wall.id);
+    // The volume below is that of a box cut by planes: not a mitred wall's.
+    if clips.is_empty() {
+        return;
+    }
+    let w = &rep.wall;
+    let dot = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| a[k] * b[k]).sum::<f64>();
+    for (got, want) in rep.clips.iter().zip(clips) {
+        let (point, normal) = (vec3(&want["local"]["point"]), vec3(&want["local"]["normal"]));
+        for (k, (g, t)) in got.normal.iter().zip(normal).enumerate() {
+            near(&format!("{} clip normal[{k}]", w.id), *g, t, DIRECTION);
+        }
+        near(
+            &format!("{} clip plane through the truth's point", w.id),
+            got.beyond(point),
+            0.0,
+            MM,
+        );
+        // World: our local plane placed by our frame is the truth's world plane.
+        let world_normal = [0, 1, 2]
+            .map(|k| got.normal[0] * w.x_axis[k] + got.normal[1] * w.y_axis[k] + got.normal[2] * w.z_axis[k]);
+        let world_point = [0, 1, 2].map(|k| {
+            w.origin[k] + got.point[0] * w.x_axis[k] + got.point[1] * w.y_axis[k] + got.point[2] * w.z_axis[k]
+        });
+        let (tp, tn) = (vec3(&want["world"]["point"]), vec3(&want["world"]["normal"]));
+        for k in 0..3 {
+            near(
+                &format!("{} world clip normal[{k}]", w.id),
+                world_normal[k],
+                tn[k],
+                DIRECTION,
+            );
+        }
+        let offset = dot([0, 1, 2].map(|k| tp[k] - world_point[k]), world_normal);
+        near(&format!("{} world clip plane", w.id), offset, 0.0, 10.0 * MM);
+    }
+    // The cut box's elevation: the rectangle clipped by every plane (their normals have no
+    // part across the wall in these models), its area less the openings' (under the slopes
+    // here) × thickness the solid's volume.
+    let mut polygon = vec![[0.0, 0.0], [w.length, 0.0], [w.length, w.height], [0.0, w.height]];
+    for c in &rep.clips {
+        assert!(c.normal[1].abs() < DIRECTION, "a clip across the wall");
+        let beyond = |p: [f64; 2]| c.beyond([p[0], 0.0, p[1]]);
+        let mut next = Vec::new();
+        for (i, &p) in polygon.iter().enumerate() {
+            let q = polygon[(i + 1) % polygon.len()];
+            let (bp, bq) = (beyond(p), beyond(q));
+            if bp <= 0.0 {
+                next.push(p);
+            }
+            if (bp < 0.0) != (bq < 0.0) && bp != 0.0 && bq != 0.0 {
+                let s = bp / (bp - bq);
+                next.push([p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1])]);
+            }
+        }
+        polygon = next;
+    }
+    let area: f64 = (0..polygon.len())
+        .map(|i| {
+            let (p, q) = (polygon[i], polygon[(i + 1) % polygon.len()]);
+            p[0] * q[1] - q[0] * p[1]
+        })
+        .sum::<f64>()
+        / 2.0
+        - rep
+            .openings
+            .iter()
+            .map(|o| (o.x_max - o.x_min) * (o.z_max - o.z_min))
+            .sum::<f64>();
+    let volume = t["solid"]["volume_mm3"].as_f64().unwrap();
+    near(
+        &format!("{} volume, mm³", w.id),
+        area * w.thickness,
+        volume,
+        1e-6 * volume,
+    );
+    // The world bounding box of the cut solid: its elevation's corners through the thickness.
+    let (mut lo, mut hi) = ([f64::MAX; 3], [f64::MIN; 3]);
+    for p in &polygon {
+        for y in [0.0, w.thickness] {
+            let q = apply([origin[0] + p[0], origin[1] + y, origin[2] + p[1]]);
+            for k in 0..3 {
+                lo[k] = lo[k].min(q[k]);
+                hi[k] = hi[k].max(q[k]);
+            }
+        }
+    }
+    let (want_lo, want_hi) = (
+        vec3(&t["solid"]["world_bbox_mm"]["min"]),
+        vec3(&t["solid"]["world_bbox_mm"]["max"]),
+    );
+    for k in 0..3 {
+        near(
+            &format!("{} world bbox min[{k}]", w.id),
+            lo[k],
+            want_lo[k],
+            10.0 * MM,
+        );
+        near(
+            &format!("{} world bbox max[{k}]", w.id),
+            hi[k],
+            want_hi[k],
+            10.0 * MM,
+        );
     }
 }
 

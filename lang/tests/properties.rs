@@ -144,6 +144,7 @@ fn elem_at(
             offset: 0.0,
             face_x,
         }),
+        clips: Vec::new(),
     }
 }
 

@@ -79,6 +79,7 @@ fn wall(origin: [f64; 2], x_axis: [f64; 2], length: f64, thickness: f64) -> Elem
         },
         openings: Vec::new(),
         reference: None,
+        clips: Vec::new(),
     }
 }
 

@@ -48,6 +48,7 @@ fn wall(length: f64) -> ElemRep {
             offset: 0.0,
             face_x: 0.0,
         }),
+        clips: Vec::new(),
     }
 }
 

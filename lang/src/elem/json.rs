@@ -148,6 +148,17 @@ pub fn check(rep: &ElemRep) -> Result<(), String> {
             ));
         }
     }
+    for (i, c) in rep.clips.iter().enumerate() {
+        let finite = c.point.iter().all(|x| x.is_finite() && x.abs() <= MAX_COORDINATE);
+        let unit = c.normal.iter().all(|x| x.is_finite())
+            && (dot(&c.normal, &c.normal) - 1.0).abs() <= AXIS_TOLERANCE;
+        if !finite || !unit || c.normal[2] <= 0.0 {
+            return Err(format!(
+                "clip {i} must have a finite point within {} mm and a unit normal with an upward part (it cuts the top)",
+                figure_in_message(MAX_COORDINATE)
+            ));
+        }
+    }
     if let Some(r) = &rep.reference {
         if !r
             .centroid

@@ -25,6 +25,25 @@ pub struct ElemRep {
     pub openings: Vec<Opening>,
     #[serde(default)]
     pub reference: Option<Reference>,
+    /// The planes that cut the wall's top (a gable, a sloped top), wall-local; the wall is what
+    /// lies inside every one of them and inside its box. Empty for a wall that is a box.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clips: Vec<ClipPlane>,
+}
+
+/// A plane through `point` (wall-local, mm) that keeps what lies where
+/// (p − point) · normal ≤ 0; `normal` is a unit vector with an upward part (it cuts a top).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct ClipPlane {
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+}
+
+impl ClipPlane {
+    /// How far `p` lies beyond the plane (mm): positive where it is cut away.
+    pub fn beyond(&self, p: [f64; 3]) -> f64 {
+        (0..3).map(|k| (p[k] - self.point[k]) * self.normal[k]).sum()
+    }
 }
 
 /// E = (p_e, s_e). The frame: origin at the start of the wall's axis, x along the axis,

@@ -67,6 +67,19 @@ pub fn to_table(file: &ElemFile) -> String {
                     .map_or(String::new(), |f| format!(", filled by {f}"))
             );
         }
+        for (i, c) in rep.clips.iter().enumerate() {
+            let _ = writeln!(
+                out,
+                "  {} the plane through {}, normal {} (what lies below it is kept)",
+                if i == 0 {
+                    "top        cut by"
+                } else {
+                    "           and by"
+                },
+                point(&c.point),
+                vector(&c.normal)
+            );
+        }
         match &rep.reference {
             None => {
                 let _ = writeln!(out, "  reference  none");

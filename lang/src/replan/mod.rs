@@ -291,6 +291,7 @@ fn elem_of(spec: &TaskSpec) -> ElemRep {
             offset: 0.0,
             face_x: mm(x),
         }),
+        clips: Vec::new(),
     }
 }
 

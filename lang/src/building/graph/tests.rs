@@ -20,6 +20,7 @@ fn wall(id: &str, start: [f64; 2], heading: f64, length: f64, base: f64) -> Elem
         },
         openings: Vec::new(),
         reference: None,
+        clips: Vec::new(),
     }
 }
 

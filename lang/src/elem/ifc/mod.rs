@@ -377,6 +377,7 @@ fn wall_rep(wall: &Ent<'_>, g: &mut wall::WallGeometry) -> ElemRep {
         },
         openings: std::mem::take(&mut g.openings),
         reference: None,
+        clips: std::mem::take(&mut g.clips),
     }
 }
 
@@ -550,6 +551,10 @@ fn round(rep: &mut ElemRep) {
         [&mut o.x_min, &mut o.x_max, &mut o.z_min, &mut o.z_max]
             .into_iter()
             .for_each(len);
+    }
+    for c in &mut rep.clips {
+        c.point.iter_mut().for_each(len);
+        dir(&mut c.normal);
     }
     if let Some(Reference {
         centroid,

@@ -5,7 +5,8 @@
 //! Read: IfcExtrudedAreaSolid (and Tapered) over rectangle, circle, ellipse, I/L/U/T/C
 //! sections (by their bounding rectangle) and arbitrary closed profiles (with voids) bounded by
 //! IfcPolyline, IfcIndexedPolyCurve (arcs included), IfcCompositeCurve and IfcTrimmedCurve;
-//! IfcBooleanResult / IfcBooleanClippingResult (the first operand, marked clipped);
+//! IfcBooleanResult / IfcBooleanClippingResult (the first operand; a half-space it is cut by
+//! or intersected with as a plane, any other cut marked unread);
 //! IfcMappedItem with its IfcCartesianTransformationOperator3D; IfcBoundingBox; faceted
 //! B-reps and polygonal/triangulated face sets (by their vertices).
 
@@ -29,6 +30,9 @@ pub struct Solid {
     pub extrusion: Option<Vector3<f64>>,
     /// Exact volume where the solid is a prism over a simple polygon or a box.
     pub volume: Option<f64>,
+    /// The side faces of a prism over a convex polygon, outward: what bounds it besides its
+    /// ends (a gable extruded from its elevation is bounded by its sloped faces).
+    pub faces: Vec<Plane>,
     /// The item the solid came from.
     pub item: u32,
 }
@@ -37,8 +41,11 @@ pub struct Solid {
 #[derive(Debug, Clone, Default)]
 pub struct Body {
     pub solids: Vec<Solid>,
-    /// Part of the body was cut away (boolean difference, half-space clipping).
-    pub clipped: bool,
+    /// Half-spaces the body was cut by (or intersected with), as planes.
+    pub clips: Vec<Plane>,
+    /// The cuts not read as planes (a solid cut out, a bounded half-space that does not cover
+    /// the body, a curved surface): what each is, for the warning.
+    pub unread_cuts: Vec<String>,
     /// A profile is bounded by arcs or circles (approximated by [`ARC_SEGMENTS`] chords).
     pub curved: bool,
     /// Items skipped because we do not read them (warnings).
@@ -48,6 +55,32 @@ pub struct Body {
 impl Body {
     pub fn vertices(&self) -> impl Iterator<Item = &Point3<f64>> {
         self.solids.iter().flat_map(|s| s.vertices.iter())
+    }
+}
+
+/// A plane, in the product's coordinates (mm): what lies where (p − point) · normal > 0 is
+/// outside (cut away, or beyond a face); `normal` is a unit vector.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Plane {
+    pub point: Point3<f64>,
+    pub normal: Vector3<f64>,
+}
+
+impl Plane {
+    /// The plane moved by `transform` (an affine map; normals by its inverse transpose).
+    pub fn transformed(&self, transform: &Matrix4<f64>) -> Option<Plane> {
+        let linear = transform.fixed_view::<3, 3>(0, 0).into_owned();
+        let normal = linear.try_inverse()?.transpose() * self.normal;
+        let norm = normal.norm();
+        (norm > 1e-12).then(|| Plane {
+            point: transform.transform_point(&self.point),
+            normal: normal / norm,
+        })
+    }
+
+    /// How far `p` lies beyond the plane.
+    pub fn beyond(&self, p: &Point3<f64>) -> f64 {
+        (p - self.point).dot(&self.normal)
     }
 }
 
@@ -130,12 +163,21 @@ impl<'f> Model<'f> {
             "IFCBOOLEANRESULT" | "IFCBOOLEANCLIPPINGRESULT" => {
                 let operator = item.opt_enum(0, "Operator")?.unwrap_or("DIFFERENCE");
                 let first = item.follow(self.step, 1, "FirstOperand", &[])?;
+                let from = body.solids.len();
                 self.operand(&first, transform, body)?;
+                let second = item.follow(self.step, 2, "SecondOperand", &[])?;
                 if operator == "UNION" {
-                    let second = item.follow(self.step, 2, "SecondOperand", &[])?;
                     self.operand(&second, transform, body)?;
+                } else if second.ty().contains("HALFSPACE") {
+                    self.half_space(&second, transform, operator == "INTERSECTION", from, body)?;
                 } else {
-                    body.clipped = true;
+                    body.unread_cuts.push(format!(
+                        "#{} {} of #{} {}",
+                        item.id(),
+                        operator.to_lowercase(),
+                        second.id(),
+                        second.ty()
+                    ));
                 }
             }
             "IFCMAPPEDITEM" => {
@@ -164,6 +206,7 @@ impl<'f> Model<'f> {
                     vertices,
                     extrusion: None,
                     volume: Some(size.x * size.y * size.z),
+                    faces: Vec::new(),
                     item: item.id(),
                 });
             }
@@ -178,6 +221,7 @@ impl<'f> Model<'f> {
                     vertices,
                     extrusion: None,
                     volume: None,
+                    faces: Vec::new(),
                     item: item.id(),
                 });
             }
@@ -199,6 +243,7 @@ impl<'f> Model<'f> {
                     vertices,
                     extrusion: None,
                     volume: None,
+                    faces: Vec::new(),
                     item: item.id(),
                 });
             }
@@ -221,11 +266,78 @@ impl<'f> Model<'f> {
         transform: &Matrix4<f64>,
         body: &mut Body,
     ) -> Result<(), Diagnostic> {
-        if operand.ty().contains("HALFSPACESOLID") {
-            body.clipped = true;
+        if operand.ty().contains("HALFSPACE") {
+            body.unread_cuts
+                .push(format!("#{} {} as a first operand", operand.id(), operand.ty()));
             return Ok(());
         }
         self.item(operand, transform, body)
+    }
+
+    /// The half-space a boolean cuts the solids `body.solids[from..]` by (or, `intersect`,
+    /// keeps of them), as the plane that bounds what is kept. IFC: the half-space lies on the
+    /// side of its plane the normal points away from when AgreementFlag is true, towards when
+    /// false. A polygonal bounded half-space is read as its plane when its boundary (a prism
+    /// along its Position's z) holds every vertex on the side it cuts; else it is unread.
+    fn half_space(
+        &self,
+        half: &Ent<'f>,
+        transform: &Matrix4<f64>,
+        intersect: bool,
+        from: usize,
+        body: &mut Body,
+    ) -> Result<(), Diagnostic> {
+        let surface = half.follow(self.step, 0, "BaseSurface", &[])?;
+        if !surface.is(&["IFCPLANE"]) {
+            body.unread_cuts.push(format!(
+                "#{} {} bounded by #{} {}",
+                half.id(),
+                half.ty(),
+                surface.id(),
+                surface.ty()
+            ));
+            return Ok(());
+        }
+        let placement = surface.follow(self.step, 0, "Position", &["IFCAXIS2PLACEMENT3D"])?;
+        let position = self.axis_placement(&placement)?;
+        let agreement = half.attr(1, "AgreementFlag")? != Value::Enum("F");
+        // The half-space's side is away from the normal when AgreementFlag is true; a difference
+        // keeps the other side, an intersection that side.
+        let toward = if agreement == intersect { 1.0 } else { -1.0 };
+        let local = Plane {
+            point: Point3::origin(),
+            normal: Vector3::z() * toward,
+        };
+        let Some(plane) = local.transformed(&(transform * position)) else {
+            body.unread_cuts
+                .push(format!("#{} {} whose plane is degenerate", half.id(), half.ty()));
+            return Ok(());
+        };
+        if half.is(&["IFCPOLYGONALBOUNDEDHALFSPACE"]) {
+            let placement = half.follow(self.step, 2, "Position", &["IFCAXIS2PLACEMENT3D"])?;
+            let to_boundary = (transform * self.axis_placement(&placement)?)
+                .try_inverse()
+                .unwrap_or_else(Matrix4::identity);
+            let boundary = self.curve(&half.follow(self.step, 3, "PolygonalBoundary", &[])?)?;
+            let cut = cut_points(&body.solids[from..], &plane);
+            let covered = cut.iter().all(|v| {
+                let q = to_boundary.transform_point(v);
+                inside_or_on(
+                    &boundary.points,
+                    Point2::new(q.x, q.y),
+                    super::wall::LENGTH_TOLERANCE,
+                )
+            });
+            if !covered {
+                body.unread_cuts.push(format!(
+                    "#{} IFCPOLYGONALBOUNDEDHALFSPACE whose boundary does not cover the part of the body it cuts",
+                    half.id()
+                ));
+                return Ok(());
+            }
+        }
+        body.clips.push(plane);
+        Ok(())
     }
 
     fn extrusion(
@@ -259,10 +371,17 @@ impl<'f> Model<'f> {
             vertices.push(to_product.transform_point(&(base + sweep)));
         }
         let scale = to_product.fixed_view::<3, 3>(0, 0).determinant().abs();
+        // A tapered extrusion's far end is another profile: its sides are not these planes.
+        let faces = if solid.ty() == "IFCEXTRUDEDAREASOLID" && profile.area.is_some() {
+            prism_faces(points, &sweep, &to_product)
+        } else {
+            Vec::new()
+        };
         Ok(Solid {
             vertices,
             extrusion: Some(to_product.transform_vector(&sweep)),
             volume: profile.area.map(|a| a * depth * direction.z.abs() * scale),
+            faces,
             item: solid.id(),
         })
     }
@@ -607,6 +726,90 @@ enum Trim {
 pub struct Profile {
     pub curve: Polyline,
     pub area: Option<f64>,
+}
+
+/// The side faces of the prism swept by `sweep` over `points` (a polygon in the plane z = 0 of
+/// `to_product`), outward, in the product's coordinates; none unless the polygon is convex.
+fn prism_faces(points: &[Point2<f64>], sweep: &Vector3<f64>, to_product: &Matrix4<f64>) -> Vec<Plane> {
+    let n = points.len();
+    let turn = |i: usize| {
+        let (a, b, c) = (points[i], points[(i + 1) % n], points[(i + 2) % n]);
+        (b - a).perp(&(c - b))
+    };
+    let turns: Vec<f64> = (0..n).map(turn).collect();
+    let ccw = turns.iter().all(|t| *t >= -1e-9);
+    if n < 3 || !(ccw || turns.iter().all(|t| *t <= 1e-9)) || sweep.norm() < 1e-12 {
+        return Vec::new();
+    }
+    (0..n)
+        .filter_map(|i| {
+            let (a, b) = (points[i], points[(i + 1) % n]);
+            let edge = Vector3::new(b.x - a.x, b.y - a.y, 0.0);
+            // Outward: to the right of a counter-clockwise boundary, whichever way the sweep goes.
+            let across = Vector3::new(edge.y, -edge.x, 0.0) * if ccw { 1.0 } else { -1.0 };
+            let normal = edge.cross(sweep);
+            let normal = if normal.dot(&across) < 0.0 {
+                -normal
+            } else {
+                normal
+            };
+            (normal.norm() > 1e-12)
+                .then(|| Plane {
+                    point: Point3::new(a.x, a.y, 0.0),
+                    normal: normal.normalize(),
+                })
+                .and_then(|p| p.transformed(to_product))
+        })
+        .collect()
+}
+
+/// Points of the part of `solids` beyond `plane`: their vertices there, and where the segments
+/// between their vertices cross it (for a convex solid, these span the part's outline).
+fn cut_points(solids: &[Solid], plane: &Plane) -> Vec<Point3<f64>> {
+    /// Past this many vertices a solid's segments are not searched (a face set's), only its
+    /// vertices.
+    const PAIRED: usize = 64;
+    let mut points = Vec::new();
+    for s in solids {
+        let v = &s.vertices;
+        let beyond: Vec<f64> = v.iter().map(|p| plane.beyond(p)).collect();
+        points.extend(
+            v.iter()
+                .zip(&beyond)
+                .filter(|(_, b)| **b > -super::wall::LENGTH_TOLERANCE)
+                .map(|(p, _)| *p),
+        );
+        if v.len() > PAIRED {
+            continue;
+        }
+        for i in 0..v.len() {
+            for j in i + 1..v.len() {
+                if (beyond[i] > 0.0) != (beyond[j] > 0.0) {
+                    let t = beyond[i] / (beyond[i] - beyond[j]);
+                    points.push(v[i] + (v[j] - v[i]) * t);
+                }
+            }
+        }
+    }
+    points
+}
+
+/// Whether `p` lies inside the polygon `points` or within `tolerance` of its boundary.
+fn inside_or_on(points: &[Point2<f64>], p: Point2<f64>, tolerance: f64) -> bool {
+    let n = points.len();
+    let mut inside = false;
+    for i in 0..n {
+        let (a, b) = (points[i], points[(i + 1) % n]);
+        let ab = b - a;
+        let t = ((p - a).dot(&ab) / ab.norm_squared().max(1e-300)).clamp(0.0, 1.0);
+        if (a + ab * t - p).norm() <= tolerance {
+            return true;
+        }
+        if (a.y > p.y) != (b.y > p.y) && p.x < a.x + (p.y - a.y) / (b.y - a.y) * ab.x {
+            inside = !inside;
+        }
+    }
+    inside
 }
 
 fn rectangle(x: f64, y: f64) -> Vec<Point2<f64>> {

@@ -8,7 +8,9 @@
 //!   axis), checked against the body;
 //! * thickness: the sum of the material layers, checked against the body (the body's extent
 //!   without layers);
-//! * height: the body's extent along z (extrusion depth × its z component for an extrusion).
+//! * height: the body's extent along z (extrusion depth × its z component for an extrusion);
+//!   a clipped top (a gable, a sloped top) is the planes that cut it (`clips`), the height
+//!   that of the unclipped body, its apex.
 //!
 //! Every disagreement is a warning that says what differs and which value was used.
 
@@ -19,7 +21,7 @@ use super::shape::{Axis, Body};
 use super::Model;
 use crate::diagnostic::{Diagnostic, Span};
 use crate::elem::codes;
-use crate::elem::rep::Opening;
+use crate::elem::rep::{ClipPlane, Opening};
 use crate::format_length::figure_in_message;
 use nalgebra::{Matrix4, Point2, Point3, Vector2, Vector3};
 
@@ -83,6 +85,8 @@ pub struct WallGeometry {
     pub height: f64,
     pub thickness: f64,
     pub openings: Vec<Opening>,
+    /// The planes that cut the wall's top, wall-local.
+    pub clips: Vec<ClipPlane>,
     pub warnings: Vec<Diagnostic>,
     /// The body's vertices and centre (of its bounding box in the wall's own coordinates),
     /// world mm: what makes this wall another wall's possible reference.
@@ -117,12 +121,13 @@ impl<'f> Model<'f> {
             .ok_or_else(|| self.no_body(wall, "its body has no solids"))?;
         let length = wall_length(axis.as_ref(), &line, &extent, &mut warnings);
         check_box(&body, &extent, &line, length, &mut warnings);
-        check_clipped(&body, &extent, &mut warnings);
         let (y_min, thickness) = across_axis(self.layers(wall, relations)?, &extent, &mut warnings);
         let height = extent.size().z;
         // Without an axis the wall starts where its body does.
         let x_start = if line.chord.is_some() { 0.0 } else { extent.min.x };
         let frame = line.frame(&placement, x_start, y_min, extent.min.z);
+        let clips = top_clips(&mut body, &placement, &frame, [length, thickness, height]);
+        check_clipped(&body, &extent, &mut warnings);
         let openings = self.openings(
             wall,
             &frame,
@@ -138,6 +143,7 @@ impl<'f> Model<'f> {
             height,
             thickness,
             openings,
+            clips,
             warnings: warnings.list,
             body_world: body.vertices().map(|v| placement.transform_point(v)).collect(),
             centroid: placement.transform_point(&Point3::from(own.centre())),
@@ -409,7 +415,8 @@ fn check_box(
 }
 
 /// How the body differs from a box: ends off the axis (of `axis_length`, when there is an
-/// axis), a footprint that is not a rectangle, a slanted extrusion.
+/// axis), a footprint that is not a rectangle (and no top cut by planes), an extrusion at a
+/// slant (neither vertical nor level: a level one sweeps an elevation or a section).
 fn box_differences(body: &Body, extent: &Bounds, axis_length: Option<f64>) -> Vec<String> {
     let mut differences = Vec::new();
     if let Some(length) = axis_length {
@@ -425,7 +432,12 @@ fn box_differences(body: &Body, extent: &Bounds, axis_length: Option<f64>) -> Ve
     }
     let box_volume = extent.size().x * extent.size().y * extent.size().z;
     if let [solid] = body.solids.as_slice() {
-        if let Some(volume) = solid.volume.filter(|v| *v < box_volume * (1.0 - 1e-6)) {
+        // A top cut by planes (a gable) fills less of its box, as it should.
+        let cut_top = !body.clips.is_empty() || solid.faces.iter().any(|f| f.normal.z > 1e-9);
+        if let Some(volume) = solid
+            .volume
+            .filter(|v| !cut_top && *v < box_volume * (1.0 - 1e-6))
+        {
             differences.push(format!(
                 "its footprint is not a rectangle (the solid fills {:.1} % of its bounding box)",
                 100.0 * volume / box_volume
@@ -436,28 +448,90 @@ fn box_differences(body: &Body, extent: &Bounds, axis_length: Option<f64>) -> Ve
         .solids
         .iter()
         .filter_map(|s| s.extrusion)
-        .any(|e| e.x.hypot(e.y) > 1e-6 * e.norm())
+        .any(|e| e.x.hypot(e.y) > 1e-6 * e.norm() && e.z.abs() > 1e-6 * e.norm())
     {
         differences.push("it is extruded at a slant, not vertically".to_string());
     }
     differences
 }
 
-/// Warns when the body is clipped: its height is then that of the unclipped body.
+/// The planes that cut the wall's top, in the wall's frame: the half-spaces of its body, else
+/// the sloped faces of a body that is one prism over its elevation. A plane that does not cut
+/// the box `size` is left out; one that cuts a side or the bottom, not a top, or a body of
+/// several solids, goes to `body.unread_cuts` (the box is laid there).
+fn top_clips(body: &mut Body, placement: &Matrix4<f64>, frame: &Frame, size: [f64; 3]) -> Vec<ClipPlane> {
+    let planes = match body.solids.as_slice() {
+        [solid] if body.clips.is_empty() => solid
+            .faces
+            .iter()
+            .filter(|f| f.normal.z > 1e-9)
+            .copied()
+            .collect(),
+        [_] => std::mem::take(&mut body.clips),
+        _ if body.clips.is_empty() => Vec::new(),
+        _ => {
+            body.unread_cuts.push(format!(
+                "{} half-space(s) of a body of {} solids",
+                body.clips.len(),
+                body.solids.len()
+            ));
+            Vec::new()
+        }
+    };
+    let corners: Vec<[f64; 3]> = (0..8)
+        .map(|i| [0, 1, 2].map(|k| if i & (1 << k) == 0 { 0.0 } else { size[k] }))
+        .collect();
+    let mut clips: Vec<ClipPlane> = Vec::new();
+    for plane in planes {
+        let Some(world) = plane.transformed(placement) else {
+            continue;
+        };
+        let point = frame.local(&world.point);
+        let n = &world.normal;
+        let clip = ClipPlane {
+            point: point.into(),
+            normal: [n.dot(&frame.x), n.dot(&frame.y), n.dot(&frame.z)],
+        };
+        let beyond = corners.iter().map(|c| clip.beyond(*c));
+        let (low, high) = beyond.fold((f64::MAX, f64::MIN), |(lo, hi), b| (lo.min(b), hi.max(b)));
+        if high <= LENGTH_TOLERANCE || clips.contains(&clip) {
+            continue;
+        }
+        if clip.normal[2] <= 1e-9 || low >= -LENGTH_TOLERANCE {
+            body.unread_cuts.push(format!(
+                "a plane with normal ({:.3}, {:.3}, {:.3}) in the wall's frame, which cuts {}",
+                clip.normal[0],
+                clip.normal[1],
+                clip.normal[2],
+                if low >= -LENGTH_TOLERANCE {
+                    "the whole wall"
+                } else {
+                    "a side or the bottom, not a top"
+                }
+            ));
+            continue;
+        }
+        clips.push(clip);
+    }
+    clips
+}
+
+/// Warns when part of the body is cut away in a way not read as clip planes: its box is used.
 fn check_clipped(body: &Body, extent: &Bounds, warnings: &mut WallWarnings<'_, '_>) {
-    if body.clipped {
+    if !body.unread_cuts.is_empty() {
         let label = &warnings.label;
         warnings.list.push(
             Diagnostic::warning(
                 codes::CLIPPED_BODY,
                 warnings.at,
                 format!(
-                    "{label}: its body is clipped (a half-space or boolean difference, e.g. a gable or a sloped top): \
-                     the height used, {} mm, is that of the unclipped body",
+                    "{label}: its body is cut in a way this reader does not read as planes ({}): \
+                     the unclipped box is used there, {} mm high",
+                    body.unread_cuts.join("; "),
                     figure_in_message(extent.size().z)
                 ),
             )
-            .with_hint("courses near the clipped part would overhang it; lay that part by hand or model the wall as a box"),
+            .with_hint("courses near the cut part would overhang it; lay that part by hand or model the cut as half-spaces on planes"),
         );
     }
 }
