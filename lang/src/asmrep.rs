@@ -259,6 +259,28 @@ pub struct Gauge {
     /// mm: a sill or head this close to a course line counts as on it.
     pub tolerance: f64,
     pub top: Top,
+    /// What is done with a unit a clipped top (a gable, a sloped top) crosses; written only
+    /// when it is not `cut`, read as `cut` from rules written before it.
+    #[serde(default, skip_serializing_if = "Rake::is_cut")]
+    pub rake: Rake,
+}
+
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum Rake {
+    /// Cut to the slope (a raking cut), unless too little of it is left.
+    #[default]
+    Cut,
+    /// Left out, the stretch under the slope reported as a gap.
+    Leave,
+}
+
+impl Rake {
+    pub fn is_cut(&self) -> bool {
+        *self == Rake::Cut
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
@@ -430,6 +452,7 @@ rule_paths! {
     LayoutGaugeLevellingMin = "layout.gauge.levelling_min" in LayoutGauge,
     LayoutGaugeTolerance = "layout.gauge.tolerance" in LayoutGauge,
     LayoutGaugeTop = "layout.gauge.top" in LayoutGauge,
+    LayoutGaugeRake = "layout.gauge.rake" in LayoutGauge,
     Lintel = "lintel",
     LintelCourses = "lintel.courses" in Lintel,
     LintelBearing = "lintel.bearing" in Lintel,

@@ -304,6 +304,7 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Gauge, "levelling_min") => InEffect::Length(g.levelling_min),
         (SectionKind::Gauge, "tolerance") => InEffect::Length(g.tolerance),
         (SectionKind::Gauge, "top") => InEffect::Enum(enum_value(&schema::TOP, &g.top)?),
+        (SectionKind::Gauge, "rake") => InEffect::Enum(enum_value(&schema::RAKE, &g.rake)?),
         (SectionKind::Lintel, "courses") => InEffect::Count(rep.lintel.courses),
         (SectionKind::Lintel, "bearing") => InEffect::Length(rep.lintel.bearing),
         (SectionKind::Lintel, "material") => InEffect::Text(rep.lintel.material.as_deref()),
@@ -724,7 +725,8 @@ mod tests {
                 "gauge.levelling = base",
                 "gauge.levelling_min = 50/3 mm",
                 "gauge.tolerance = 3 mm",
-                "gauge.top = closed"
+                "gauge.top = closed",
+                "gauge.rake = cut"
             ]
         );
         // A stack bond has no overlap: none is hinted at the pattern.

@@ -73,6 +73,7 @@ pub fn rule_file(rules: &AsmRep) -> String {
     line(&mut t, "    levelling_min", mm(gauge.levelling_min));
     line(&mut t, "    tolerance", mm(gauge.tolerance));
     line(&mut t, "    top", name(&gauge.top));
+    line(&mut t, "    rake", name(&gauge.rake));
     t.push_str("    }\n}\n\nlintel {\n");
     line(&mut t, "courses", rules.lintel.courses.to_string());
     line(&mut t, "bearing", mm(rules.lintel.bearing));

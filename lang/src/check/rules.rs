@@ -285,6 +285,7 @@ impl Checker<'_> {
                 levelling_min: share_of_unit_or(s.gauge, "levelling_min", size),
                 tolerance: number_or(s.gauge, "tolerance"),
                 top: enum_or(s.gauge, "top"),
+                rake: enum_or(s.gauge, "rake"),
             },
             lintel: LintelValues {
                 courses: count_or(s.lintel, "courses"),
@@ -807,6 +808,7 @@ impl Values {
                     levelling_min: gauge.levelling_min?.to_f64(),
                     tolerance: gauge.tolerance?.to_f64(),
                     top: from_name(gauge.top?)?,
+                    rake: from_name(gauge.rake?)?,
                 },
             },
             lintel: asmrep::Lintel {
@@ -864,6 +866,7 @@ struct GaugeValues {
     levelling_min: Option<Rational>,
     tolerance: Option<Rational>,
     top: Option<&'static str>,
+    rake: Option<&'static str>,
 }
 
 /// The laying order's values, written or by their defaults.

@@ -704,6 +704,30 @@ pub static TOP: EnumSpec = EnumSpec {
     ],
 };
 
+pub static RAKE: EnumSpec = EnumSpec {
+    name: "rake",
+    values: &[
+        EnumValue {
+            name: "cut",
+            meaning: "a unit the clipped top (a gable, a sloped top) crosses is cut to the slope, a raking cut; a piece keeping less than `min_cut` on its bed is left out",
+            drawn_as: "units cut along the raking line of a gable or a sloped top",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "leave",
+            meaning: "a unit the clipped top crosses is left out, the stretch under the slope reported as a gap (for a cast or cut-in-place verge)",
+            drawn_as: "a stepped edge under the raking line, the triangles above the courses left empty",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
 pub static STRATEGY: EnumSpec = EnumSpec {
     name: "strategy",
     values: &[
@@ -805,6 +829,7 @@ pub static ENUMS: &[&EnumSpec] = &[
     &NARROW_PIER,
     &LEVELLING,
     &TOP,
+    &RAKE,
     &STRATEGY,
 ];
 
@@ -1150,6 +1175,17 @@ pub static FIELDS: &[FieldSpec] = &[
         drawn_as: "the top of the wall: courses up to it, or a gap over the top course with a note",
     },
     FieldSpec {
+        section: SectionKind::Gauge,
+        name: "rake",
+        ty: FieldType::Enum(&RAKE),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("cut")),
+        json_paths: &[RulePath::LayoutGaugeRake],
+        symbol: "",
+        meaning: "what is done with the units a clipped top (a gable, a sloped top) crosses: cut to the slope, or left out",
+        drawn_as: "the units under a raking line: cut along it, or stepped with the triangles left empty",
+    },
+    FieldSpec {
         section: SectionKind::Lintel,
         name: "courses",
         ty: FieldType::Count,
@@ -1295,6 +1331,14 @@ mod tests {
                 value.name
             );
         }
+        for value in RAKE.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::Rake>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
         for value in STRATEGY.values {
             let json = serde_json::Value::String(value.name.into());
             assert!(
@@ -1319,6 +1363,7 @@ mod tests {
             ("NarrowPier", &NARROW_PIER),
             ("Levelling", &LEVELLING),
             ("Top", &TOP),
+            ("Rake", &RAKE),
             ("Strategy", &STRATEGY),
         ] {
             let variants = collect_enum(&defs[name]);

@@ -421,13 +421,18 @@ pub fn format_asmrep(rep: &AsmRep) -> String {
     ));
     let g = &l.gauge;
     text.push_str(&format!(
-        "    gauge {{\n        bed_joint_range = {}\n        levelling = {}\n        levelling_min = {}\n        tolerance = {}\n        top = {}\n    }}\n}}\n\n",
+        "    gauge {{\n        bed_joint_range = {}\n        levelling = {}\n        levelling_min = {}\n        tolerance = {}\n        top = {}\n",
         range(&g.bed_joint_range),
         enum_text(&g.levelling),
         length(g.levelling_min),
         length(g.tolerance),
         enum_text(&g.top)
     ));
+    // Only walls with a clipped top have a rake: written only when it is not the default.
+    if !g.rake.is_cut() {
+        text.push_str(&format!("        rake = {}\n", enum_text(&g.rake)));
+    }
+    text.push_str("    }\n}\n\n");
     let lintel = &rep.lintel;
     text.push_str(&format!(
         "lintel {{\n    courses = {}\n    bearing = {}\n",

@@ -65,6 +65,7 @@ mod tests {
             (6, "gauge.levelling_min = 71/3 mm"),
             (6, "gauge.tolerance = 3 mm"),
             (6, "gauge.top = closed"),
+            (6, "gauge.rake = cut"),
             (9, "min_cut = 60 mm"),
             (9, "joint_range = 10 mm .. 16 mm"),
             (9, "narrow_pier = fill"),
@@ -96,7 +97,8 @@ mod tests {
                 "gauge.levelling = base",
                 "gauge.levelling_min = 50/3 mm",
                 "gauge.tolerance = 3 mm",
-                "gauge.top = closed"
+                "gauge.top = closed",
+                "gauge.rake = cut"
             ]
         );
         assert!(hints("pattern {\n    bond = stak\n}\n").is_empty());

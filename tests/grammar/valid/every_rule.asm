@@ -35,6 +35,7 @@ layout {
         levelling_min   = 30 mm
         tolerance       = 2 mm
         top             = open
+        rake            = leave
     }
 }
 
