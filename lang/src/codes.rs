@@ -203,6 +203,8 @@ codes! {
         E0633: "a course of a bond with headers whose rows leave part of the wall's thickness empty (a leaf missing)",
         E0634: "the precedence graph leaves out what carries a unit, names a unit that does not exist, or the sequence lays a unit before one that must come first",
         E0635: "the `laying` report is not what the sequence asks (its strategy, travel, stations or lead)",
+        E0636: "a unit reaches beyond the wall's clipped top (a gable, a sloped top) and is not cut to it",
+        E0637: "a raked unit's cut planes are not the wall's clips, do not cross its box, or its cut is not `rake`",
     }
     stage "formalization", "07" {
         E0701: "the model's answer is not valid JSON",

@@ -40,6 +40,13 @@
 //!   (a pier narrower than `min_cut`, left for in-situ work). `jamb` and `end` (holes beside
 //!   openings and at wall ends, no wider than J_range's maximum) are still read while the
 //!   compiler writes them.
+//! * A wall with a clipped top (a gable, a sloped top) lists its `clips` (after
+//!   `reference_face_x`, only when it has some): planes `{"point", "normal"}` in world
+//!   coordinates, metres, the wall being what lies where (p − point) · normal ≤ 0. A unit cut
+//!   to them (its `cut` is `rake`) keeps its box and lists the planes it is cut to in
+//!   `cut_planes`, each through the point of the plane nearest the unit's centre; it keeps
+//!   the part of its box where (p − point) · normal ≤ 0 for every one. `gaps` of kind `rake`
+//!   are units under the slope left out (`rake = leave`, or too little of them under it).
 
 use crate::asmrep::{AsmRep, Strategy};
 use crate::compile::{Built, CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
@@ -121,6 +128,30 @@ pub struct SpecWall {
     /// The face of the structure the wall is laid against (ElemRep R), wall-local x; `null`
     /// when there is none. Linear mode leaves the wall between it and the layout line empty.
     pub reference_face_x: Option<f64>,
+    /// The planes that cut the wall's top, world coordinates; none for a box.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clips: Vec<SpecPlane>,
+}
+
+/// A plane through `point` (world, m) keeping what lies where (p − point) · normal ≤ 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecPlane {
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+}
+
+impl SpecWall {
+    /// `plane` in the wall frame, mm: as the compiler and the ElemRep hold clips.
+    pub fn local_plane(&self, plane: &SpecPlane) -> crate::elem::ClipPlane {
+        let axes = [self.x_axis, self.y_axis, self.z_axis];
+        let dot = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| a[k] * b[k]).sum::<f64>();
+        let d = [0, 1, 2].map(|k| plane.point[k] - self.origin[k]);
+        crate::elem::ClipPlane {
+            point: axes.map(|a| dot(d, a) * 1000.0),
+            normal: axes.map(|a| dot(plane.normal, a)),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -186,6 +217,9 @@ pub struct SpecUnit {
     /// A lintel's: the ids of the openings it spans.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub openings: Vec<String>,
+    /// A raked unit's: the planes it is cut to; it keeps the part of its box inside all.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cut_planes: Vec<SpecPlane>,
     /// `built` for a unit measured as laid (`asmc replan`); none for a planned unit.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub status: Option<UnitStatus>,
@@ -216,6 +250,7 @@ pub enum SpecGapKind {
     End,
     Shift,
     Pier,
+    Rake,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -486,6 +521,18 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.raw(b"},\"supports\":[");
     }
 
+    /// `{"point":[…],"normal":[…]}` of the plane through `point` (wall-local, mm) with
+    /// `normal` (wall-local), in world coordinates.
+    fn plane(&mut self, frame: &crate::compile::WallFrame, point: [f64; 3], normal: [f64; 3]) {
+        let axes = frame.axes();
+        let world = [0, 1, 2].map(|k| (0..3).map(|a| normal[a] * axes[a][k]).sum::<f64>());
+        self.raw(b"{\"point\":");
+        self.metres3(frame.point_to_world(point));
+        self.raw(b",\"normal\":");
+        self.directions(&world);
+        self.raw(b"}");
+    }
+
     /// `"c{course}u{index}"`.
     #[inline]
     fn unit_id(&mut self, course: u32, index: u32) {
@@ -593,6 +640,18 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         Some(x) => o.metres(x),
         None => o.raw(b"null"),
     }
+    if !layout.clips.is_empty() {
+        o.raw(b",\n");
+        o.key(b"    ", "clips");
+        o.raw(b"[");
+        for (i, clip) in layout.clips.iter().enumerate() {
+            if i > 0 {
+                o.raw(b",");
+            }
+            o.plane(&layout.frame, clip.point, clip.normal);
+        }
+        o.raw(b"]");
+    }
     o.raw(b"\n  },\n");
 }
 
@@ -658,6 +717,7 @@ fn cut_head(cut: Option<Cut>) -> &'static [u8] {
         Some(Cut::HalfBat) => b",\"kind\":\"cut\",\"cut\":\"half_bat\",\"size\":[",
         Some(Cut::QuarterBat) => b",\"kind\":\"cut\",\"cut\":\"quarter_bat\",\"size\":[",
         Some(Cut::Height) => b",\"kind\":\"cut\",\"cut\":\"height\",\"size\":[",
+        Some(Cut::Rake) => b",\"kind\":\"cut\",\"cut\":\"rake\",\"size\":[",
         Some(Cut::Length) | None => b",\"kind\":\"cut\",\"cut\":\"length\",\"size\":[",
     }
 }
@@ -893,6 +953,7 @@ impl<'l> SharedParts<'l> {
         self.write_local(o, u, row);
         self.write_supports(o, u);
         self.write_openings(o, u);
+        self.write_cut_planes(o, u);
         if built.is_some() {
             o.raw(b",\"status\":\"built\"");
         }
@@ -1018,6 +1079,31 @@ impl<'l> SharedParts<'l> {
     }
 }
 
+impl SharedParts<'_> {
+    /// A raked unit's `cut_planes`, each through its point nearest the unit's centre;
+    /// nothing for other units.
+    #[inline]
+    fn write_cut_planes<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+        let layout = self.layout;
+        let planes = &layout.cut_planes[u.cut_planes.start as usize..u.cut_planes.end as usize];
+        if planes.is_empty() {
+            return;
+        }
+        o.raw(b",\"cut_planes\":[");
+        let centre = u.centre();
+        for (i, &p) in planes.iter().enumerate() {
+            if i > 0 {
+                o.raw(b",");
+            }
+            let clip = &layout.clips[p as usize];
+            let beyond = clip.beyond(centre);
+            let foot = [0, 1, 2].map(|k| centre[k] - beyond * clip.normal[k]);
+            o.plane(&layout.frame, foot, clip.normal);
+        }
+        o.raw(b"]");
+    }
+}
+
 fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
     o.raw(b"  \"sequence\": [");
     let mut course = None;
@@ -1104,6 +1190,7 @@ fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         o.raw(match g.kind {
             GapKind::Shift => b",\"kind\":\"shift\",\"x_min\":",
             GapKind::Pier => b",\"kind\":\"pier\",\"x_min\":",
+            GapKind::Rake => b",\"kind\":\"rake\",\"x_min\":",
         });
         o.metres(g.x_min);
         o.raw(b",\"x_max\":");

@@ -11,6 +11,7 @@
 //! 1 µm rounding, far below any masonry tolerance. At most [`SHOWN_PER_CODE`] failures of one
 //! code are listed, then counted, so that a badly corrupted spec still reads.
 
+mod clip;
 pub mod corrupt;
 mod masonry;
 mod rules;
@@ -47,6 +48,8 @@ pub struct Summary {
     /// Openings where they cut the courses.
     pub opening_area: f64,
     pub gap_area: f64,
+    /// The face of the courses beyond a clipped top (a gable's, a sloped top's): not wall.
+    pub clipped_area: f64,
     /// The bed joints and the space over the top course: the wall face outside the course
     /// bands.
     pub bed_area: f64,
@@ -216,18 +219,27 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules, built_tolerance: f64) -> R
     let ids = unit_ids(spec, &mut report);
     let bands = bands(spec, &mut report);
     units(spec, rules, &bands, &mut report);
+    let clips = clip::clips(spec);
+    clip::units_under(spec, &clips, &mut report);
     let courses = courses(spec, &bands, &mut report);
     let gaps = gaps_by_course(spec, &bands, &mut report);
+    clip::rake_gaps(spec, &clips, &bands, &gaps, &mut report);
     let mut joints = Vec::with_capacity(courses.len());
     for course in &courses {
         overlaps(spec, course, &mut report);
-        joints.push(partition(spec, rules, course, &gaps[course.index], &mut report));
+        joints.push(partition(
+            spec,
+            rules,
+            (course, &clips),
+            &gaps[course.index],
+            &mut report,
+        ));
     }
     masonry::straight_joints(rules, &joints, &mut report);
     masonry::collar_joints(spec, rules, &courses, &mut report);
     masonry::thickness_filled(spec, &courses, &mut report);
     masonry::closers(spec, rules, &courses, &mut report);
-    masonry::vertical_gaps(spec, rules, &bands, &mut report);
+    masonry::vertical_gaps(spec, rules, &bands, clip::apex(spec, &clips), &mut report);
     masonry::lintels(spec, rules, &bands, &mut report);
     area_balance(spec, &bands, &mut report);
     // Over units that overlap, what carries what has no meaning (and, for units stacked on
@@ -237,7 +249,7 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules, built_tolerance: f64) -> R
         return report.finish();
     }
     let supports = supports(spec, &courses, &mut report);
-    masonry::bearing(spec, &courses, &supports, &mut report);
+    masonry::bearing(spec, (&courses, &clips), &supports, &mut report);
     sequence(spec, &ids, &supports, &mut report);
     report.finish()
 }
@@ -857,7 +869,7 @@ type Stretch = (f64, f64, Piece);
 fn partition(
     spec: &TaskSpec,
     rules: &MasonryRules,
-    course: &CourseUnits,
+    (course, clips): (&CourseUnits, &[clip::Plane]),
     gaps: &[&SpecGap],
     r: &mut Report,
 ) -> Vec<Vec<HeadJoint>> {
@@ -875,7 +887,7 @@ fn partition(
             pieces.extend_from_slice(&gap_pieces);
             pieces.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
             let merged = merge_openings(pieces);
-            walk_course(spec, course, row, &merged, r)
+            walk_course(spec, (course, clips), row, &merged, r)
         })
         .collect()
 }
@@ -930,6 +942,8 @@ fn gap_kind_allows(
             mm(gap.x_min) >= line.min(end) - TOL && mm(gap.x_max) <= line.max(end) + TOL
         }
         SpecGapKind::Pier => masonry::pier_left_open(spec, rules, course, gap),
+        // Checked against the clips, course by course, in `clip::rake_gaps`.
+        SpecGapKind::Rake => true,
     };
     if !ok || width <= 0.0 {
         r.fail(
@@ -976,7 +990,7 @@ fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64, slack: f6
 /// the head joints.
 fn walk_course(
     spec: &TaskSpec,
-    course: &CourseUnits,
+    (course, clips): (&CourseUnits, &[clip::Plane]),
     row: &Row,
     merged: &[Stretch],
     r: &mut Report,
@@ -998,6 +1012,15 @@ fn walk_course(
         } else {
             0.0
         }
+    };
+    // A stretch left empty beyond a clipped top is the wall's end there, not a hole.
+    let inner = |p: Option<Piece>| matches!(p, Some(Piece::Unit(_) | Piece::Gap(_)));
+    let beyond_top = |x: [f64; 2], ends: [Option<Piece>; 2], r: &mut Report| {
+        let beyond = clip::beyond_top(clips, x, row.y, course.band.z, ends.map(inner), range.max);
+        if beyond {
+            r.summary.clipped_area += (x[1] - x[0]) * face_height / 1e6;
+        }
+        beyond
     };
     for &(x0, x1, piece) in merged {
         let space = x0 - cursor.0;
@@ -1033,6 +1056,9 @@ fn walk_course(
                 r.summary.joint_area += space * face_height / 1e6;
                 covered += space.max(0.0);
             }
+            _ if space > TOL && beyond_top([cursor.0, x0], [cursor.1, Some(piece)], r) => {
+                covered += space;
+            }
             _ if space > TOL => r.fail(
                 Code::E0613,
                 format_args!(
@@ -1065,6 +1091,8 @@ fn walk_course(
     if end_joint {
         r.summary.joint_area += (length - cursor.0) * face_height / 1e6;
         covered += length - cursor.0;
+    } else if length - cursor.0 > TOL && beyond_top([cursor.0, length], [cursor.1, None], r) {
+        covered += length - cursor.0;
     } else if length - cursor.0 > TOL {
         r.fail(
             Code::E0613,
@@ -1094,7 +1122,7 @@ fn area_balance(spec: &TaskSpec, bands: &[Band], r: &mut Report) {
     let s = &mut r.summary;
     let course_face = bands.iter().map(Band::height).sum::<f64>() / 1000.0 * spec.wall.length;
     s.bed_area = s.wall_area - course_face;
-    let total = s.unit_area + s.joint_area + s.opening_area + s.gap_area + s.bed_area;
+    let total = s.unit_area + s.joint_area + s.opening_area + s.gap_area + s.clipped_area + s.bed_area;
     if (total - s.wall_area).abs() > 1e-6 * (1.0 + s.units as f64) {
         let message = format!(
             "units ({:.6} m²), joints ({:.6} m²), openings ({:.6} m²), gaps ({:.6} m²) and bed joints ({:.6} m²) add up to {total:.6} m², not the wall face {:.6} m²",

@@ -422,6 +422,8 @@ pub struct LayoutFacts<'a> {
     pub units: &'a [Unit],
     /// What carries each unit: indices into `units`, by [`Unit::supports`].
     pub supports: &'a [u32],
+    /// The planes that cut the wall's top.
+    pub clips: &'a [crate::elem::ClipPlane],
 }
 
 pub fn after_layout(
@@ -763,7 +765,14 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
         })
     };
     // Along the wall, each carrier weighted by the share of the unit's width it is under: a
-    // header over two leaves bears once, not twice.
+    // header over two leaves bears once, not twice. Under a clipped top, the parts of bed and
+    // tops the clips keep.
+    let clipped = |u: &Unit| {
+        let carriers = facts.supports[u.supports.start as usize..u.supports.end as usize]
+            .iter()
+            .map(|&j| &facts.units[j as usize]);
+        super::clip::bearing(u, carriers, facts.clips)
+    };
     let borne = |u: &Unit| -> f64 {
         // Plain comparisons, not f64::min and max (which mind NaN, absent here): every unit of
         // the wall passes here.
@@ -790,9 +799,13 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
             if u.kind == UnitKind::Lintel {
                 continue;
             }
-            let on = borne(u);
+            let (on, bed) = if facts.clips.is_empty() {
+                (borne(u), u.x[1] - u.x[0])
+            } else {
+                clipped(u)
+            };
             // The openings are looked at only for the few units that bear short.
-            if on < (u.x[1] - u.x[0]) / 2.0 - EPS && !over_opening(&pair[0], u) {
+            if on < bed / 2.0 - EPS && !over_opening(&pair[0], u) {
                 count += 1;
                 first_short.get_or_insert((u, on));
             }

@@ -3,11 +3,13 @@
 //! One module per step, in the order they run: [`frame`] (world ↔ wall), [`grid`] (layout line
 //! and the gauge rod's courses), [`pattern`] (nominal joints of a course), [`leaves`] (the rows
 //! across the thickness, what each course lays), [`edge`] (the edge policy),
-//! [`openings`] (the stopped ends they make), [`sequence`] (supports and order); [`checks`] holds every
+//! [`openings`] (the stopped ends they make), [`clip`] (a clipped top), [`sequence`] (supports
+//! and order); [`checks`] holds every
 //! wall-dependent diagnostic. All layout is in wall-local millimetres (f64); the spec writer
 //! converts to metres.
 
 pub mod checks;
+pub mod clip;
 pub mod edge;
 pub mod frame;
 pub mod grid;
@@ -63,10 +65,12 @@ pub enum Cut {
     Length,
     /// Whole along the wall, cut to height (a levelling course).
     Height,
+    /// Cut to a clipped top's slope (a raking cut): the unit keeps its box and its cut planes.
+    Rake,
 }
 
 impl Cut {
-    pub const ALL: [Cut; 7] = [
+    pub const ALL: [Cut; 8] = [
         Cut::QueenCloser,
         Cut::Closer,
         Cut::ThreeQuarterBat,
@@ -74,6 +78,7 @@ impl Cut {
         Cut::QuarterBat,
         Cut::Length,
         Cut::Height,
+        Cut::Rake,
     ];
 
     /// As the spec and the cut list write it.
@@ -86,6 +91,7 @@ impl Cut {
             Cut::QuarterBat => "quarter_bat",
             Cut::Length => "length",
             Cut::Height => "height",
+            Cut::Rake => "rake",
         }
     }
 
@@ -124,6 +130,9 @@ pub struct Unit {
     /// Range into [`WallLayout::lintel_openings`]: the openings a lintel spans (empty for
     /// other units).
     pub openings: Range<u32>,
+    /// Range into [`WallLayout::cut_planes`]: the clips a raked unit is cut to (empty for
+    /// other units).
+    pub cut_planes: Range<u32>,
 }
 
 impl Unit {
@@ -175,6 +184,9 @@ pub enum GapKind {
     Shift,
     /// A pier narrower than s_min, left for in-situ work (`narrow_pier = leave`).
     Pier,
+    /// Under a clipped top: a unit the slope crosses, left out (`rake = leave`, or too little
+    /// of it under the slope), or left with nothing to rest on.
+    Rake,
 }
 
 /// An empty stretch of a course band that is neither a head joint nor an opening.
@@ -208,6 +220,10 @@ pub struct WallLayout {
     pub supports: Vec<u32>,
     /// The openings each lintel spans: indices into `openings`.
     pub lintel_openings: Vec<u32>,
+    /// The planes that cut the wall's top (wall-local, mm; the ElemRep's `clips`).
+    pub clips: Vec<crate::elem::ClipPlane>,
+    /// The clips each raked unit is cut to: indices into `clips`.
+    pub cut_planes: Vec<u32>,
     /// The laying order π: indices into `units`.
     pub sequence: Vec<u32>,
     /// What the order asks of whoever lays it.
@@ -293,7 +309,9 @@ fn lay_wall(
     diagnostics: &mut Vec<Diagnostic>,
 ) -> WallLayout {
     let wall = &elem.wall;
-    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), wall.height, &openings);
+    // A clipped wall's courses stop at its apex.
+    let top = clip::apex(&elem.clips, wall.length, wall.thickness, wall.height);
+    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), top, &openings);
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::for_lay(rules, CourseLay::Stretcher);
     let header_rules = edge::EdgeRules::for_lay(rules, CourseLay::Header);
@@ -527,6 +545,7 @@ fn lay_wall(
                         z,
                         supports: 0..0,
                         openings: spanned.clone(),
+                        cut_planes: 0..0,
                     });
                     index += 1;
                 }
@@ -557,6 +576,16 @@ fn lay_wall(
         });
     }
     let mut supports = Vec::with_capacity(units.len() * 2);
+    let mut cut_planes = Vec::new();
+    clip::lay_to_clips(
+        &elem.clips,
+        rules,
+        &mut courses,
+        &mut units,
+        &mut supports,
+        &mut gaps,
+        &mut cut_planes,
+    );
     fill_supports(&courses, &mut units, &mut supports);
     let mut order = Vec::with_capacity(units.len());
     let module = rules.block.module_x(&rules.pattern);
@@ -590,6 +619,7 @@ fn lay_wall(
             courses: &courses,
             units: &units,
             supports: &supports,
+            clips: &elem.clips,
         },
         diagnostics,
     );
@@ -608,6 +638,8 @@ fn lay_wall(
         units,
         supports,
         lintel_openings,
+        clips: elem.clips.clone(),
+        cut_planes,
         sequence: order,
         laying,
         gaps,

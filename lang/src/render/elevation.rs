@@ -2,14 +2,15 @@
 //! plane, cut units in red (lighter in a levelling course, which a marker left of the wall
 //! names), lintels in grey with a dark outline, units measured as built (a re-planned spec)
 //! hatched in blue, each labelled with its place in the laying sequence; the openings, the layout line, the wall's dimensions and a legend with bond,
-//! layout and counts.
+//! layout and counts. A clipped top (a gable, a sloped top) is drawn as its raking line over the
+//! wall's box, and a unit cut to it (a raked unit) as the part of its face the cut keeps.
 //!
 //! Drawn from a [`TaskSpec`] alone, so any spec can be drawn. One SVG user unit is one
 //! millimetre of wall; coordinates are printed with one decimal, so the output is deterministic.
 
 use super::escape;
 use crate::asmrep::{Align, Anchor, Mode};
-use crate::compile::Cut;
+use crate::compile::{clip, Cut};
 use crate::format_length::{figure_on_drawing, on_drawing, svg_number};
 use crate::spec::{SpecCourseKind, SpecKind, SpecUnit, TaskSpec};
 use crate::syntax::format::enum_text;
@@ -34,6 +35,15 @@ pub const BUILT_STROKE: &str = "#1d3f8a";
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {
     svg_number(v, 1)
+}
+
+/// An elevation polygon (x, z) as SVG `points`, z drawn at `y(z)`.
+fn points(polygon: &[clip::Point], y: impl Fn(f64) -> f64) -> String {
+    let pairs: Vec<String> = polygon
+        .iter()
+        .map(|p| format!("{},{}", n(p[0]), n(y(p[1]))))
+        .collect();
+    pairs.join(" ")
 }
 
 fn align_name(align: Align) -> &'static str {
@@ -83,6 +93,15 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
         n(length),
         n(height)
     );
+    let clips: Vec<_> = spec.wall.clips.iter().map(|p| spec.wall.local_plane(p)).collect();
+    if !clips.is_empty() {
+        let outline = clip::outline(&clips, length, m(spec.wall.thickness), height);
+        let _ = writeln!(
+            s,
+            r##"<polygon id="clipped-top" points="{}" fill="none" stroke="#333" stroke-width="6" stroke-dasharray="30 12"><title>the wall's clipped top</title></polygon>"##,
+            points(&outline, y)
+        );
+    }
 
     let _ = writeln!(s, r#"<g id="openings">"#);
     for o in &spec.wall.openings {
@@ -140,15 +159,28 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
             SpecKind::Cut => (CUT_FILL, ""),
             SpecKind::Lintel => (LINTEL_FILL, r##" stroke="#222" stroke-width="4""##),
         };
-        let _ = write!(
-            s,
-            r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"{outline}><title>{}</title></rect>"#,
-            n(x0),
-            n(y(z1)),
-            n(x1 - x0),
-            n(z1 - z0),
-            escape(&unit_title(u))
-        );
+        if u.cut_planes.is_empty() {
+            let _ = write!(
+                s,
+                r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{fill}"{outline}><title>{}</title></rect>"#,
+                n(x0),
+                n(y(z1)),
+                n(x1 - x0),
+                n(z1 - z0),
+                escape(&unit_title(u))
+            );
+        } else {
+            // The face seen, at its y_min, as its raking cuts leave it.
+            let planes: Vec<_> = u.cut_planes.iter().map(|p| spec.wall.local_plane(p)).collect();
+            let kept =
+                clip::cut_rectangle(&planes.iter().collect::<Vec<_>>(), [x0, x1], m(l.y_min), [z0, z1]);
+            let _ = write!(
+                s,
+                r#"<polygon points="{}" fill="{fill}"{outline}><title>{}</title></polygon>"#,
+                points(&kept, y),
+                escape(&unit_title(u))
+            );
+        }
         if u.status.is_some() {
             let _ = write!(
                 s,

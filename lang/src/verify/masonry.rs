@@ -470,7 +470,13 @@ pub(super) fn thickness_filled(spec: &TaskSpec, courses: &[CourseUnits], r: &mut
 
 /// Bed joints inside the range; no wider gap under a sill, over a head or at the top (a course
 /// with built units is where it was measured: its band's slack more).
-pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: &mut Report) {
+pub(super) fn vertical_gaps(
+    spec: &TaskSpec,
+    rules: &MasonryRules,
+    bands: &[Band],
+    apex: f64,
+    r: &mut Report,
+) {
     let range = rules.bed_joints;
     for (k, pair) in bands.windows(2).enumerate() {
         let joint = pair[1].z[0] - pair[0].z[1];
@@ -540,6 +546,8 @@ pub(super) fn vertical_gaps(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band
             }
         }
     }
+    // A clipped wall's top is its apex.
+    let height = height.min(apex);
     let top = bands.last().map_or(0.0, |b| b.z[1]);
     if !rules.top_open && height - top > widest + bands.last().map_or(0.0, |b| b.slack) {
         r.fail(
@@ -726,7 +734,12 @@ fn lintel_height(u: &SpecUnit, rules: &MasonryRules, bands: &[Band], b: &Bx, r: 
 
 /// Every unit above the base bears on what carries it over at least half its length, and on a
 /// lintel where it lies over an opening. `carried_by` holds what carries each unit.
-pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Vec<usize>], r: &mut Report) {
+pub(super) fn bearing(
+    spec: &TaskSpec,
+    (courses, clips): (&[CourseUnits], &[super::clip::Plane]),
+    carried_by: &[Vec<usize>],
+    r: &mut Report,
+) {
     for pair in courses.windows(2) {
         let (below, course) = (&pair[0], &pair[1]);
         let own = course.members.iter().filter(|&&i| {
@@ -764,14 +777,19 @@ pub(super) fn bearing(spec: &TaskSpec, courses: &[CourseUnits], carried_by: &[Ve
             }
             // By the share of its width each carrier is under: a header over two leaves bears on
             // each over part of its width.
+            // Under a clipped top: the part of its bed the clips keep, on the kept tops.
+            let bed = super::clip::kept_bed_and_top(clips, u).0;
             let borne: f64 = carried_by[i]
                 .iter()
                 .map(|&j| {
-                    let bj = local_box(&spec.units[j]);
-                    overlap(bj.x, b.x).max(0.0) * (overlap(bj.y, b.y).max(0.0) / (b.y[1] - b.y[0]))
+                    let (bj, top) = (
+                        local_box(&spec.units[j]),
+                        super::clip::kept_bed_and_top(clips, &spec.units[j]).1,
+                    );
+                    overlap(top, bed).max(0.0) * (overlap(bj.y, b.y).max(0.0) / (b.y[1] - b.y[0]))
                 })
                 .sum();
-            let length = b.x[1] - b.x[0];
+            let length = bed[1] - bed[0];
             if borne < length / 2.0 - TOL {
                 r.fail(
                     Code::E0628,
