@@ -219,7 +219,7 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules, built_tolerance: f64) -> R
     let ids = unit_ids(spec, &mut report);
     let bands = bands(spec, &mut report);
     units(spec, rules, &bands, &mut report);
-    let clips = clip::clips(spec);
+    let (clips, laid) = (clip::clips(spec), clip::laid_across(spec));
     clip::units_under(spec, &clips, &mut report);
     let courses = courses(spec, &bands, &mut report);
     let gaps = gaps_by_course(spec, &bands, &mut report);
@@ -230,7 +230,7 @@ fn verify_with(spec: &TaskSpec, rules: &MasonryRules, built_tolerance: f64) -> R
         joints.push(partition(
             spec,
             rules,
-            (course, &clips),
+            (course, (&clips, laid)),
             &gaps[course.index],
             &mut report,
         ));
@@ -869,7 +869,7 @@ type Stretch = (f64, f64, Piece);
 fn partition(
     spec: &TaskSpec,
     rules: &MasonryRules,
-    (course, clips): (&CourseUnits, &[clip::Plane]),
+    (course, clips): (&CourseUnits, (&[clip::Plane], [f64; 2])),
     gaps: &[&SpecGap],
     r: &mut Report,
 ) -> Vec<Vec<HeadJoint>> {
@@ -990,7 +990,7 @@ fn is_end_joint(left: Piece, right: Piece, space: f64, joint_max: f64, slack: f6
 /// the head joints.
 fn walk_course(
     spec: &TaskSpec,
-    (course, clips): (&CourseUnits, &[clip::Plane]),
+    (course, clips): (&CourseUnits, (&[clip::Plane], [f64; 2])),
     row: &Row,
     merged: &[Stretch],
     r: &mut Report,

@@ -1,16 +1,18 @@
 //! Property tests: for random walls, openings and rules, every compiled spec passes the
 //! independent verifier and compiling twice gives the same bytes, and the gauge rod meets the
 //! course lines it does not report; the verifier rejects specs that are corrupted on purpose;
-//! and a wall built in part, a little off, is re-planned to a spec that verifies.
+//! a wall built in part, a little off, is re-planned to a spec that verifies; and a wall with a
+//! clipped top is laid under its clips, on supports.
 
 mod support;
 
 use asmrep::asmrep::{Align, Anchor, AsmRep, Bond, Closer, Course, CourseLay, Mode, RuleSpans};
-use asmrep::asmrep::{Levelling, Sequence, Strategy as Laying, Top};
+use asmrep::asmrep::{Levelling, Rake, Sequence, Strategy as Laying, Top};
+use asmrep::compile::clip::{bearing, reach};
 use asmrep::compile::grid::{Band, CourseGrid, Edge, GaugeRules};
 use asmrep::compile::openings::local_openings;
-use asmrep::compile::{compile, CourseKind};
-use asmrep::elem::{ElemRep, Opening, Reference, Wall};
+use asmrep::compile::{compile, CourseKind, UnitKind};
+use asmrep::elem::{ClipPlane, ElemRep, Opening, Reference, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::spec::{SpecKind, TaskSpec};
 use asmrep::verify::{verify, verify_built, DEFAULT_BUILT_TOLERANCE_MM};
@@ -798,5 +800,112 @@ proptest! {
         let new = parse(&bytes);
         let report = verify_built(&new, DEFAULT_BUILT_TOLERANCE_MM);
         prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+    }
+}
+
+prop_compose! {
+    /// A plane that cuts the top of a wall `length` × `height`: through a point of its upper
+    /// part, rising at 10° to 65° one way or the other, leaning up to 3° across the wall.
+    fn clip_strategy(length: f64, height: f64)(
+        x in 0.0..length,
+        z in 0.4..1.0f64,
+        pitch in 10.0..65.0f64,
+        rising in any::<bool>(),
+        lean in -3.0..3.0f64,
+    ) -> ClipPlane {
+        let (s, c) = pitch.to_radians().sin_cos();
+        let across = lean.to_radians().sin();
+        let normal = [if rising { -s } else { s }, across, c];
+        let norm = normal.iter().map(|v| v * v).sum::<f64>().sqrt();
+        ClipPlane { point: [x, 0.0, z * height], normal: normal.map(|v| v / norm) }
+    }
+}
+
+/// A wall of the elem strategy with one or two clips (a mono-pitch, a gable or a crossed pair).
+fn clipped_elem_strategy() -> impl Strategy<Value = ElemRep> {
+    elem_strategy().prop_flat_map(|elem| {
+        let (length, height) = (elem.wall.length, elem.wall.height);
+        (
+            Just(elem),
+            proptest::collection::vec(clip_strategy(length, height), 1..3),
+        )
+            .prop_map(|(mut elem, clips)| {
+                elem.clips = clips;
+                elem
+            })
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    /// Under random planes, cut or left: no unit reaches more than 0.01 mm beyond a clip but by
+    /// the planes it is cut to, each of which crosses its box; every unit above the base has
+    /// what carries it, on at least half its kept bed; the spec verifies.
+    #[test]
+    fn a_clipped_wall_is_laid_under_its_clips_on_supports(
+        mut rules in rules_strategy(),
+        mut elem in clipped_elem_strategy(),
+        leave in any::<bool>(),
+    ) {
+        fit(&mut rules, &mut elem);
+        rules.layout.gauge.rake = if leave { Rake::Leave } else { Rake::Cut };
+        let compiled = compile(&rules, &RuleSpans::default(), &elem);
+        prop_assume!(!compiled.has_errors());
+        let layout = compiled.layout.expect("no errors, so a layout");
+        for u in &layout.units {
+            let planes = &layout.cut_planes[u.cut_planes.start as usize..u.cut_planes.end as usize];
+            prop_assert!(!leave || planes.is_empty() || u.kind == UnitKind::Lintel, "c{}u{} cut though left", u.course, u.index);
+            for (k, clip) in layout.clips.iter().enumerate() {
+                let (low, high) = reach(u.x, u.y, u.z, clip);
+                if planes.contains(&(k as u32)) {
+                    prop_assert!(low < 0.0 && high > 0.0, "c{}u{}: its cut plane {k} does not cross it", u.course, u.index);
+                } else {
+                    prop_assert!(high <= 0.01, "c{}u{} reaches {high} mm beyond clip {k}", u.course, u.index);
+                }
+            }
+            if u.course > 0 {
+                // A lintel between openings may bear on their jambs alone (W0531), clipped or not.
+                prop_assert!(!u.supports.is_empty() || u.kind == UnitKind::Lintel, "c{}u{} rests on nothing", u.course, u.index);
+                let carriers = layout.supports[u.supports.start as usize..u.supports.end as usize]
+                    .iter()
+                    .map(|&s| &layout.units[s as usize]);
+                let on_lintel = carriers.clone().any(|s| s.kind == UnitKind::Lintel);
+                let (borne, bed) = bearing(u, carriers, &layout.clips);
+                prop_assert!(on_lintel || u.kind == UnitKind::Lintel || borne >= bed / 2.0 - 1e-6, "c{}u{} bears {borne} of {bed}", u.course, u.index);
+            }
+        }
+        let bytes = spec_of(&rules, &elem).expect("no errors, so a spec");
+        let report = verify(&parse(&bytes));
+        prop_assert!(report.failures.is_empty(), "{:#?}", &report.failures[..report.failures.len().min(5)]);
+    }
+
+    /// A raked unit stripped of its cut planes stands beyond the clipped top (E0636); one whose
+    /// cut plane is moved off its box cuts nothing of it (E0637): verify rejects both.
+    #[test]
+    fn verify_rejects_a_unit_beyond_the_clipped_top(
+        mut rules in rules_strategy(),
+        mut elem in clipped_elem_strategy(),
+        pick in any::<prop::sample::Index>(),
+    ) {
+        fit(&mut rules, &mut elem);
+        prop_assume!(!compile(&rules, &RuleSpans::default(), &elem).has_errors());
+        let spec = parse(&spec_of(&rules, &elem).expect("no errors, so a spec"));
+        let raked: Vec<usize> = (0..spec.units.len())
+            .filter(|&i| !spec.units[i].cut_planes.is_empty() && spec.units[i].kind == SpecKind::Cut)
+            .collect();
+        prop_assume!(!raked.is_empty());
+        let at = raked[pick.index(raked.len())];
+        let mut stripped = spec.clone();
+        stripped.units[at].cut_planes.clear();
+        stripped.units[at].cut = Some(asmrep::compile::Cut::Length);
+        prop_assert!(codes(&stripped).contains(&Code::E0636), "{:?}", codes(&stripped));
+        let mut moved = spec.clone();
+        let plane = &mut moved.units[at].cut_planes[0];
+        // Down its normal, a unit's height and more: the plane no longer meets the unit.
+        for k in 0..3 {
+            plane.point[k] -= 2.0 * rules.block.height.max(rules.block.length) / 1000.0 * plane.normal[k];
+        }
+        prop_assert!(codes(&moved).contains(&Code::E0637), "{:?}", codes(&moved));
     }
 }

@@ -7,8 +7,10 @@
 //! gains the planes, its cut a raking cut, [`Cut::Rake`]) or left out, its stretch of the course
 //! reported as a `rake` gap (`rake = leave`). A raked piece that keeps less than `min_cut` on its
 //! bed, or is a sliver (less than [`SLIVER`] of its face), is left out and reported too; a
-//! lintel is always cut, never left out (it carries what is over its opening). Last, a unit left
-//! resting on nothing (what carried it was left out) is left out, course by course upwards.
+//! lintel the slope crosses is cut, never left out for it (it carries what is over its
+//! opening). Last, a unit that bears on less than half its bed now (what carried it was left
+//! out or cut), or a lintel resting on nothing (its opening reaches through the slope) and
+//! everything over it, is left out, course by course upwards.
 
 use super::{fill_supports, Course, Cut, Gap, GapKind, Unit, UnitKind};
 use crate::asmrep::{AsmRep, Rake};
@@ -217,11 +219,16 @@ pub fn lay_to_clips(
         return;
     }
     let mut left_out = Vec::new();
+    // The stretches of each course the clips took units out of.
+    let mut removed: Vec<Vec<[f64; 2]>> = vec![Vec::new(); courses.len()];
     let mut keep = Vec::with_capacity(units.len());
     for u in units.iter_mut() {
         match fate(u, clips, rules) {
             Fate::Kept => keep.push(true),
-            Fate::Beyond => keep.push(false),
+            Fate::Beyond => {
+                taken(courses, &mut removed, u);
+                keep.push(false);
+            }
             Fate::Raked(planes) => {
                 let from = cut_planes.len() as u32;
                 cut_planes.extend(planes);
@@ -234,34 +241,49 @@ pub fn lay_to_clips(
             }
             Fate::LeftOut => {
                 left_out.push((u.course, u.x));
+                taken(courses, &mut removed, u);
                 keep.push(false);
             }
         }
     }
     retain(courses, units, &keep);
-    // What was left out may have carried units above it: those that bear on less than half
-    // their bed now (a lintel carries what is over its opening) are left out in turn.
+    // What was taken out, or cut, may have carried units above it: those that bear on less
+    // than half their bed now (a lintel carries what is over its opening) are left out in
+    // turn. A unit the clips do not touch so is the compiler's to report (E0514), not theirs.
+    // Over a lintel left out nothing is laid (its opening would carry it).
+    let mut unlintelled: Vec<(u32, [f64; 2])> = Vec::new();
     loop {
         fill_supports(courses, units, supports);
         let bears = |u: &Unit| {
             let carriers = supports[u.supports.start as usize..u.supports.end as usize]
                 .iter()
                 .map(|&s| &units[s as usize]);
+            let overlaps = |x: &[f64; 2]| x[0] < u.x[1] - super::EPS && u.x[0] < x[1] - super::EPS;
+            if unlintelled.iter().any(|(c, x)| u.course > *c && overlaps(x)) {
+                return false;
+            }
             let on_lintel = carriers.clone().any(|s| s.kind == UnitKind::Lintel);
+            let below_taken = u.course > 0 && removed[u.course as usize - 1].iter().any(overlaps);
+            let touched =
+                !u.cut_planes.is_empty() || below_taken || carriers.clone().any(|s| !s.cut_planes.is_empty());
+            // A lintel bears at its ends, not over its opening: it needs something under it.
+            if u.kind == UnitKind::Lintel {
+                return !touched || u.course == 0 || !u.supports.is_empty();
+            }
             let (borne, bed) = bearing(u, carriers, clips);
-            u.course == 0 || u.kind == UnitKind::Lintel || on_lintel || borne >= bed / 2.0 - super::EPS
+            !touched || u.course == 0 || on_lintel || borne >= bed / 2.0 - super::EPS
         };
         let keep: Vec<bool> = units.iter().map(bears).collect();
         if keep.iter().all(|k| *k) {
             break;
         }
-        left_out.extend(
-            units
-                .iter()
-                .zip(&keep)
-                .filter(|(_, k)| !**k)
-                .map(|(u, _)| (u.course, u.x)),
-        );
+        for (u, _) in units.iter().zip(&keep).filter(|(_, k)| !**k) {
+            left_out.push((u.course, u.x));
+            taken(courses, &mut removed, u);
+            if u.kind == UnitKind::Lintel {
+                unlintelled.push((u.course, u.x));
+            }
+        }
         retain(courses, units, &keep);
     }
     // One gap for each stretch of a course left out: the pieces of every row of it, and those
@@ -283,6 +305,21 @@ pub fn lay_to_clips(
         x_min: x[0],
         x_max: x[1],
     }));
+}
+
+/// Notes `u`'s stretch as taken out of its course, and of every course a lintel spans.
+fn taken(courses: &[Course], removed: &mut [Vec<[f64; 2]>], u: &Unit) {
+    let top = courses
+        .iter()
+        .rposition(|c| c.z_max <= u.z[1] + super::EPS)
+        .unwrap_or(0);
+    for course in removed
+        .iter_mut()
+        .take(top.max(u.course as usize) + 1)
+        .skip(u.course as usize)
+    {
+        course.push(u.x);
+    }
 }
 
 /// Keeps the units `keep` marks, each course's range and numbering made again.

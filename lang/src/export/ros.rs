@@ -3,7 +3,8 @@
 //! keyed by the same index, what a pick-and-place pipeline needs that PoseArray lacks: each
 //! unit's size, kind, cut length, approach direction and distance, the indices of the units
 //! that carry it, and those that must be laid before it (its predecessors in the spec's
-//! precedence graph), with the strategy's report.
+//! precedence graph), with the strategy's report; a unit cut to a clipped top (a gable) has its
+//! raking cuts' planes, as the spec gives them.
 //!
 //! Conventions, also in the document's `conventions`: metres, quaternions (x, y, z, w), poses
 //! are unit centroids in the IFC world frame with z up. The approach is straight down onto
@@ -81,6 +82,9 @@ pub fn to_document(spec: &TaskSpec, options: &RosOptions) -> Value {
             }
             if !u.openings.is_empty() {
                 entry["openings"] = json!(u.openings);
+            }
+            if !u.cut_planes.is_empty() {
+                entry["cut_planes"] = json!(u.cut_planes);
             }
             entry
         })

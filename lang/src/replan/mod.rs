@@ -291,7 +291,8 @@ fn elem_of(spec: &TaskSpec) -> ElemRep {
             offset: 0.0,
             face_x: mm(x),
         }),
-        clips: Vec::new(),
+        // The clipped top, to lay what is left under it as the compiler did.
+        clips: w.clips.iter().map(|p| w.local_plane(p)).collect(),
     }
 }
 

@@ -54,6 +54,15 @@ pub(super) fn clips(spec: &TaskSpec) -> Vec<Plane> {
     spec.wall.clips.iter().map(|p| local(spec, p)).collect()
 }
 
+/// Where across the wall units are laid at all (a unit narrower than the wall is one leaf):
+/// what an empty course would have held, for [`beyond_top`].
+pub(super) fn laid_across(spec: &TaskSpec) -> [f64; 2] {
+    spec.units.iter().fold([mm(spec.wall.thickness), 0.0], |y, u| {
+        let b = local_box(u);
+        [y[0].min(b.y[0]), y[1].max(b.y[1])]
+    })
+}
+
 /// The highest point of the wall's face under its clips (its height without any), mm: the
 /// corners of the face and where each clip's line meets the others' and the face's sides, the
 /// highest of those no clip cuts away.
@@ -128,13 +137,18 @@ pub(super) fn kept_x(clips: &[Plane], x: [f64; 2], y: [f64; 2], z: f64) -> [f64;
 /// each point of it beyond one of them at every height and face of the row. `inner` says which
 /// of its ends meet a unit or a gap, whose joint (up to `joint_max`) is not beyond them.
 pub(super) fn beyond_top(
-    clips: &[Plane],
+    (clips, laid): (&[Plane], [f64; 2]),
     x: [f64; 2],
     y: [f64; 2],
     z: [f64; 2],
     inner: [bool; 2],
     joint_max: f64,
 ) -> bool {
+    let y = if laid[0] < laid[1] {
+        [y[0].max(laid[0]), y[1].min(laid[1])]
+    } else {
+        y
+    };
     let x = [
         x[0] + if inner[0] { joint_max } else { 0.0 },
         x[1] - if inner[1] { joint_max } else { 0.0 },
@@ -219,8 +233,8 @@ pub(super) fn units_under(spec: &TaskSpec, clips: &[Plane], r: &mut Report) {
     }
 }
 
-/// Each `rake` gap is the stretch of a unit the slope crosses, or lies over such a gap (what
-/// would carry it is left out).
+/// Each `rake` gap is the stretch of a unit the slope crosses, or lies over such a gap or a
+/// raked unit (what would carry it is left out, or keeps too little of its top).
 pub(super) fn rake_gaps(
     spec: &TaskSpec,
     clips: &[Plane],
@@ -237,14 +251,20 @@ pub(super) fn rake_gaps(
             let crossed = clips
                 .iter()
                 .any(|c| c.reach(x, [0.0, thickness], bands[k].z).1 > TOL);
-            let over_one = k > 0 && allowed[k - 1].iter().any(|b| super::overlap(*b, x) > TOL);
+            let over_one = k > 0
+                && (allowed[k - 1].iter().any(|b| super::overlap(*b, x) > TOL)
+                    || spec.units.iter().any(|u| {
+                        u.course as usize + 1 == k
+                            && !u.cut_planes.is_empty()
+                            && super::overlap(local_box(u).x, x) > TOL
+                    }));
             if crossed || over_one {
                 here.push(x);
             } else {
                 r.fail(
                     Code::E0611,
                     format_args!(
-                        "course {k}: the rake gap at x = {} .. {} mm is not under the wall's clipped top, nor over a rake gap",
+                        "course {k}: the rake gap at x = {} .. {} mm is not under the wall's clipped top, nor over a rake gap or a raked unit",
                         figure_in_message(x[0]),
                         figure_in_message(x[1])
                     ),

@@ -629,6 +629,7 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
         }
         lintel_height(u, rules, bands, &b, r);
     }
+    let clips = super::clip::clips(spec);
     for (o, carried) in openings.iter().zip(carried) {
         let head = mm(o.z_max);
         let in_wall = overlap([mm(o.x_min), mm(o.x_max)], [0.0, length]) > TOL;
@@ -654,9 +655,10 @@ pub(super) fn lintels(spec: &TaskSpec, rules: &MasonryRules, bands: &[Band], r: 
         if from < to - TOL {
             to_carry.push([from, to]);
         }
+        // Under a clipped top, where the unit's kept bed is.
         let laid_over = spec.units.iter().any(|u| {
-            let b = local_box(u);
-            b.z[0] >= head - rules.tolerance && to_carry.iter().any(|&span| overlap(b.x, span) > TOL)
+            let (b, bed) = (local_box(u), super::clip::kept_bed_and_top(&clips, u).0);
+            b.z[0] >= head - rules.tolerance && to_carry.iter().any(|&span| overlap(bed, span) > TOL)
         });
         if !carried && in_wall && laid_over {
             r.fail(
