@@ -50,8 +50,14 @@ pub fn run(args: Args) -> ExitCode {
         0 => String::new(),
         n => format!(", {n} lintels"),
     };
+    // Only a wall with a clipped top has face beyond it.
+    let clipped = if s.clipped_area > 0.0 {
+        format!(" + beyond the clipped top {:.4}", s.clipped_area)
+    } else {
+        String::new()
+    };
     let summary = format!(
-        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4} + bed joints and top {:.4}",
+        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4} + gaps {:.4}{clipped} + bed joints and top {:.4}",
         s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
     );
     let (line, status) = if report.failures.is_empty() {

@@ -339,3 +339,52 @@ fn compiling_one_wall_reports_what_its_order_asks() {
         stderr(&out)
     );
 }
+
+/// The gables and the mono-pitch of the fixtures, read from IFC, are laid to their clipped
+/// tops: the spec's clips are IfcOpenShell's planes, some units are raked, none stands above
+/// the apex, and `asmc verify` passes.
+#[test]
+fn walls_with_clipped_tops_compile_from_ifc_under_their_clips_and_verify() {
+    let dir = scratch("clipped");
+    let rules = s(&workspace().join("examples/b_running_wall_center.asm"));
+    for name in ["clipped_gable", "clipped_sloped", "clipped_profile"] {
+        let fixtures = workspace().join("tests/fixtures/ifc");
+        let ifc = s(&fixtures.join(format!("{name}.ifc")));
+        let spec_path = dir.join(format!("{name}.json"));
+        let out = asmc(&["compile", &rules, "--ifc", &ifc, "-o", &s(&spec_path)]);
+        assert_eq!(out.status.code(), Some(0), "{name}: {}", stderr(&out));
+        assert!(!stderr(&out).contains("W0403"), "{name}: {}", stderr(&out));
+        let verified = asmc(&["verify", &s(&spec_path)]);
+        assert!(passes_verify(&verified), "{name}: {}", stderr(&verified));
+        let spec: asmrep::spec::TaskSpec =
+            serde_json::from_slice(&std::fs::read(&spec_path).unwrap()).unwrap();
+        let truth: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(fixtures.join(format!("{name}.truth.json"))).unwrap(),
+        )
+        .unwrap();
+        let planes = truth["walls"][0]["clips"].as_array().unwrap();
+        assert_eq!(spec.wall.clips.len(), planes.len(), "{name}");
+        for (got, want) in spec.wall.clips.iter().zip(planes) {
+            let (point, normal) = (&want["world"]["point"], &want["world"]["normal"]);
+            let through: f64 = (0..3)
+                .map(|k| (point[k].as_f64().unwrap() / 1000.0 - got.point[k]) * got.normal[k])
+                .sum();
+            assert!(
+                through.abs() < 1e-5,
+                "{name}: the truth's point is {through} m off the plane"
+            );
+            for k in 0..3 {
+                assert!(
+                    (got.normal[k] - normal[k].as_f64().unwrap()).abs() < 1e-6,
+                    "{name}"
+                );
+            }
+        }
+        assert!(
+            spec.units.iter().any(|u| !u.cut_planes.is_empty()),
+            "{name}: nothing raked"
+        );
+        let apex = truth["walls"][0]["wall"]["height_mm"].as_f64().unwrap() / 1000.0;
+        assert!(spec.units.iter().all(|u| u.local.z_max <= apex + 1e-6), "{name}");
+    }
+}
