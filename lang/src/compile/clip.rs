@@ -14,7 +14,9 @@
 
 use super::{fill_supports, Course, Cut, Gap, GapKind, Unit, UnitKind};
 use crate::asmrep::{AsmRep, Rake};
+use crate::elem::ifc::shape::polygon_area;
 use crate::elem::ClipPlane;
+use nalgebra::Point2;
 
 /// mm: how far a unit may reach beyond a clip and still count as under it: below the spec's
 /// micrometres, and far inside the 0.01 mm a cut unit is held to.
@@ -51,16 +53,10 @@ pub fn cut_polygon(points: &[Point], beyond: impl Fn(Point) -> f64) -> Vec<Point
     out
 }
 
-/// A polygon's area (shoelace), mm².
+/// A polygon's area, mm²: the reader's shoelace.
 pub fn area(points: &[Point]) -> f64 {
-    let n = points.len();
-    let twice: f64 = (0..n)
-        .map(|i| {
-            let (p, q) = (points[i], points[(i + 1) % n]);
-            p[0] * q[1] - q[0] * p[1]
-        })
-        .sum();
-    twice.abs() / 2.0
+    let points: Vec<Point2<f64>> = points.iter().map(|p| Point2::new(p[0], p[1])).collect();
+    polygon_area(&points)
 }
 
 /// `clip` seen in the elevation at `y` across the wall.
