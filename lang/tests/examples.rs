@@ -115,6 +115,14 @@ fn json_round_trip_of_every_example() {
     }
 }
 
+/// Every rule written out, `rake = leave` among them: `fmt --from-json` writes back what the
+/// JSON holds, the fields written only when not their defaults too.
+#[test]
+fn json_round_trip_of_every_rule() {
+    let text = include_str!("../../tests/grammar/valid/every_rule.asm");
+    assert_round_trip("every_rule.asm", text);
+}
+
 /// The names a stdlib module defines.
 fn presets(module: &str) -> Vec<String> {
     let text = asmrep::stdlib::module(module).unwrap().text;
