@@ -145,7 +145,7 @@ fn build(args: &Args) -> Result<ExitCode, Failure> {
         let mut spec_name = None;
         if let Some(spec) = laid.spec() {
             let path = walls_dir.join(&names[w]);
-            written = crate::output::write_atomic_with(&path, |out| spec.write(out))
+            written = crate::output::write_atomic_unsynced(&path, |out| spec.write(out))
                 .map_err(|e| format!("cannot write {}: {e}", path.display()));
             spec_name = Some(format!("walls/{}", names[w]));
         }
@@ -190,6 +190,14 @@ fn build(args: &Args) -> Result<ExitCode, Failure> {
         model_sha256,
     };
     let building = assemble::document(source, &model.walls, &graph, &plan, &outcomes);
+    // The specs reach the disk before the document that lists them.
+    if let Err(e) = crate::output::sync_file_system(&walls_dir) {
+        eprintln!(
+            "error: cannot flush the wall specs under {} to disk: {e}",
+            walls_dir.display()
+        );
+        return Err(Failure::Usage);
+    }
     let building_path = out_dir.join("building.json");
     if let Err(e) = crate::output::write_atomic_with(&building_path, |out| building.write(out)) {
         eprintln!("error: cannot write {}: {e}", building_path.display());

@@ -54,6 +54,42 @@ pub fn write_atomic_with(
     replace(path, fill)
 }
 
+/// Like [`write_atomic_with`], but not flushed to disk: for one of many files written
+/// together, which [`sync_file_system`] then makes durable at once (a building's 20,000 wall
+/// specs flushed one by one spend more time waiting on the disk than laying the walls). A
+/// reader still never sees half a file: it is renamed into place whole.
+pub fn write_atomic_unsynced(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> std::io::Result<()> {
+    check_target(path, &inputs(), Replace::NotAnInput)?;
+    replace_with(path, fill, Sync::Later)
+}
+
+/// Flushes to disk everything written to the file system holding `dir`: the files written by
+/// [`write_atomic_unsynced`], in one call.
+pub fn sync_file_system(dir: &Path) -> std::io::Result<()> {
+    let handle = File::open(dir)?;
+    #[cfg(target_os = "linux")]
+    {
+        use std::os::unix::io::AsRawFd;
+        // SAFETY: syncfs reads only the open descriptor it is given.
+        if unsafe { libc::syncfs(handle.as_raw_fd()) } != 0 {
+            return Err(Error::last_os_error());
+        }
+    }
+    #[cfg(not(target_os = "linux"))]
+    handle.sync_all()?;
+    Ok(())
+}
+
+/// Whether a replaced file is flushed before it is renamed into place.
+#[derive(PartialEq)]
+enum Sync {
+    Now,
+    Later,
+}
+
 /// Rewrites an input in place (`asmc fmt FILE`): the one write that may replace a file this
 /// run read. A symbolic link is written through to the file it names, and stays a link.
 pub fn rewrite_in_place(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
@@ -112,6 +148,14 @@ fn check_target(path: &Path, inputs: &[(u64, u64)], replace: Replace) -> std::io
 }
 
 fn replace(path: &Path, fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>) -> std::io::Result<()> {
+    replace_with(path, fill, Sync::Now)
+}
+
+fn replace_with(
+    path: &Path,
+    fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+    sync: Sync,
+) -> std::io::Result<()> {
     let dir = match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
@@ -132,7 +176,9 @@ fn replace(path: &Path, fill: impl FnOnce(&mut dyn Write) -> std::io::Result<()>
         let mut file = std::io::BufWriter::with_capacity(1 << 16, file);
         fill(&mut file)?;
         let file = file.into_inner().map_err(|e| e.into_error())?;
-        file.sync_all()?;
+        if sync == Sync::Now {
+            file.sync_all()?;
+        }
         std::fs::rename(&tmp, path)
     })();
     if result.is_err() {

@@ -145,13 +145,19 @@ fn print_report(
         0 => String::new(),
         n => format!(", {n} lintels"),
     };
-    // Only walls of a building have other walls' units in their courses.
+    // Only walls of a building have other walls' units in their courses, and only a wall with
+    // a clipped top has face beyond it.
     let joined = match s.joined_area {
         a if a > 0.0 => format!(" + other walls' units {a:.4}"),
         _ => String::new(),
     };
+    let clipped = if s.clipped_area > 0.0 {
+        format!(" + beyond the clipped top {:.4}", s.clipped_area)
+    } else {
+        String::new()
+    };
     let summary = format!(
-        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4}{joined} + gaps {:.4} + bed joints and top {:.4}",
+        "{} units ({} whole, {} cut{lintels}) in {} courses; face {:.4} m² = units {:.4} + joints {:.4} + openings {:.4}{joined} + gaps {:.4}{clipped} + bed joints and top {:.4}",
         s.units, s.whole, s.cut, s.courses, s.wall_area, s.unit_area, s.joint_area, s.opening_area, s.gap_area, s.bed_area
     );
     let failures = report.failures.len();

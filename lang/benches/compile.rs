@@ -98,6 +98,7 @@ fn wall(id: usize, length: f64, openings: usize) -> ElemRep {
             })
             .collect(),
         reference: None,
+        clips: Vec::new(),
     }
 }
 

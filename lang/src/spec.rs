@@ -40,6 +40,13 @@
 //!   (a pier narrower than `min_cut`, left for in-situ work). `jamb` and `end` (holes beside
 //!   openings and at wall ends, no wider than J_range's maximum) are still read while the
 //!   compiler writes them.
+//! * A wall with a clipped top (a gable, a sloped top) lists its `clips` (after
+//!   `reference_face_x`, only when it has some): planes `{"point", "normal"}` in world
+//!   coordinates, metres, the wall being what lies where (p − point) · normal ≤ 0. A unit cut
+//!   to them (its `cut` is `rake`) keeps its box and lists the planes it is cut to in
+//!   `cut_planes`, each through the point of the plane nearest the unit's centre; it keeps
+//!   the part of its box where (p − point) · normal ≤ 0 for every one. `gaps` of kind `rake`
+//!   are units under the slope left out (`rake = leave`, or too little of them under it).
 
 use crate::asmrep::{AsmRep, Strategy};
 use crate::compile::{Built, CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
@@ -127,6 +134,9 @@ pub struct SpecWall {
     /// The wall ties across the butt joints where it stops against another wall.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub ties: Vec<SpecTie>,
+    /// The planes that cut the wall's top, world coordinates; none for a box.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub clips: Vec<SpecPlane>,
 }
 
 /// A stretch `x_min .. x_max` (wall-local, m) of the `even`, `odd` or `all` courses that wall
@@ -166,6 +176,27 @@ pub struct SpecTie {
     pub with: String,
     pub x: f64,
     pub z: f64,
+}
+
+/// A plane through `point` (world, m) keeping what lies where (p − point) · normal ≤ 0.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SpecPlane {
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+}
+
+impl SpecWall {
+    /// `plane` in the wall frame, mm: as the compiler and the ElemRep hold clips.
+    pub fn local_plane(&self, plane: &SpecPlane) -> crate::elem::ClipPlane {
+        let axes = [self.x_axis, self.y_axis, self.z_axis];
+        let dot = |a: [f64; 3], b: [f64; 3]| (0..3).map(|k| a[k] * b[k]).sum::<f64>();
+        let d = [0, 1, 2].map(|k| plane.point[k] - self.origin[k]);
+        crate::elem::ClipPlane {
+            point: axes.map(|a| dot(d, a) * 1000.0),
+            normal: axes.map(|a| dot(plane.normal, a)),
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -231,6 +262,9 @@ pub struct SpecUnit {
     /// A lintel's: the ids of the openings it spans.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub openings: Vec<String>,
+    /// A raked unit's: the planes it is cut to; it keeps the part of its box inside all.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub cut_planes: Vec<SpecPlane>,
     /// `built` for a unit measured as laid (`asmc replan`); none for a planned unit.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub status: Option<UnitStatus>,
@@ -261,6 +295,7 @@ pub enum SpecGapKind {
     End,
     Shift,
     Pier,
+    Rake,
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -531,6 +566,30 @@ impl<W: Write + ?Sized> Out<'_, W> {
         self.raw(b"},\"supports\":[");
     }
 
+    /// `{"point":[…],"normal":[…]}` of the plane through `point` (wall-local, mm) with
+    /// `normal` (wall-local), in world coordinates.
+    fn plane(&mut self, frame: &crate::compile::WallFrame, point: [f64; 3], normal: [f64; 3]) {
+        let axes = frame.axes();
+        let world = [0, 1, 2].map(|k| (0..3).map(|a| normal[a] * axes[a][k]).sum::<f64>());
+        self.raw(b"{\"point\":");
+        self.metres3(frame.point_to_world(point));
+        self.raw(b",\"normal\":");
+        self.directions(&world);
+        self.raw(b"}");
+    }
+
+    /// `,` and the wall's member `key`: a list of `items`, one a line, each written by `record`.
+    fn wall_records<T>(&mut self, key: &str, items: &[T], mut record: impl FnMut(&mut Self, &T)) {
+        self.raw(b",\n");
+        self.key(b"    ", key);
+        self.raw(b"[");
+        for (i, item) in items.iter().enumerate() {
+            self.raw(if i == 0 { b"\n      " } else { b",\n      " });
+            record(self, item);
+        }
+        self.raw(b"\n    ]");
+    }
+
     /// `"c{course}u{index}"`.
     #[inline]
     fn unit_id(&mut self, course: u32, index: u32) {
@@ -640,15 +699,8 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     }
     // Only walls laid in a building have them: the specs of walls laid alone keep their bytes.
     if !layout.joins.is_empty() {
-        o.raw(b",\n");
-        o.key(b"    ", "joins");
-        o.raw(b"[");
-        for (i, join) in layout.joins.iter().enumerate() {
-            o.raw(if i == 0 {
-                b"\n      {\"with\":"
-            } else {
-                b",\n      {\"with\":"
-            });
+        o.wall_records("joins", &layout.joins, |o, join| {
+            o.raw(b"{\"with\":");
             o.string(&join.with);
             o.raw(b",\"x_min\":");
             o.metres(join.x[0]);
@@ -657,27 +709,30 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
             o.raw(b",\"courses\":");
             o.string(join.courses.name());
             o.raw(b"}");
-        }
-        o.raw(b"\n    ]");
+        });
     }
     if !layout.ties.is_empty() {
-        o.raw(b",\n");
-        o.key(b"    ", "ties");
-        o.raw(b"[");
-        for (i, tie) in layout.ties.iter().enumerate() {
-            o.raw(if i == 0 {
-                b"\n      {\"with\":"
-            } else {
-                b",\n      {\"with\":"
-            });
+        o.wall_records("ties", &layout.ties, |o, tie| {
+            o.raw(b"{\"with\":");
             o.string(&tie.with);
             o.raw(b",\"x\":");
             o.metres(tie.x);
             o.raw(b",\"z\":");
             o.metres(tie.z);
             o.raw(b"}");
+        });
+    }
+    if !layout.clips.is_empty() {
+        o.raw(b",\n");
+        o.key(b"    ", "clips");
+        o.raw(b"[");
+        for (i, clip) in layout.clips.iter().enumerate() {
+            if i > 0 {
+                o.raw(b",");
+            }
+            o.plane(&layout.frame, clip.point, clip.normal);
         }
-        o.raw(b"\n    ]");
+        o.raw(b"]");
     }
     o.raw(b"\n  },\n");
 }
@@ -744,6 +799,7 @@ fn cut_head(cut: Option<Cut>) -> &'static [u8] {
         Some(Cut::HalfBat) => b",\"kind\":\"cut\",\"cut\":\"half_bat\",\"size\":[",
         Some(Cut::QuarterBat) => b",\"kind\":\"cut\",\"cut\":\"quarter_bat\",\"size\":[",
         Some(Cut::Height) => b",\"kind\":\"cut\",\"cut\":\"height\",\"size\":[",
+        Some(Cut::Rake) => b",\"kind\":\"cut\",\"cut\":\"rake\",\"size\":[",
         Some(Cut::Length) | None => b",\"kind\":\"cut\",\"cut\":\"length\",\"size\":[",
     }
 }
@@ -979,6 +1035,7 @@ impl<'l> SharedParts<'l> {
         self.write_local(o, u, row);
         self.write_supports(o, u);
         self.write_openings(o, u);
+        self.write_cut_planes(o, u);
         if built.is_some() {
             o.raw(b",\"status\":\"built\"");
         }
@@ -1104,6 +1161,31 @@ impl<'l> SharedParts<'l> {
     }
 }
 
+impl SharedParts<'_> {
+    /// A raked unit's `cut_planes`, each through its point nearest the unit's centre;
+    /// nothing for other units.
+    #[inline]
+    fn write_cut_planes<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+        let layout = self.layout;
+        let planes = &layout.cut_planes[u.cut_planes.start as usize..u.cut_planes.end as usize];
+        if planes.is_empty() {
+            return;
+        }
+        o.raw(b",\"cut_planes\":[");
+        let centre = u.centre();
+        for (i, &p) in planes.iter().enumerate() {
+            if i > 0 {
+                o.raw(b",");
+            }
+            let clip = &layout.clips[p as usize];
+            let beyond = clip.beyond(centre);
+            let foot = [0, 1, 2].map(|k| centre[k] - beyond * clip.normal[k]);
+            o.plane(&layout.frame, foot, clip.normal);
+        }
+        o.raw(b"]");
+    }
+}
+
 fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) -> io::Result<()> {
     o.raw(b"  \"sequence\": [");
     let mut course = None;
@@ -1190,6 +1272,7 @@ fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
         o.raw(match g.kind {
             GapKind::Shift => b",\"kind\":\"shift\",\"x_min\":",
             GapKind::Pier => b",\"kind\":\"pier\",\"x_min\":",
+            GapKind::Rake => b",\"kind\":\"rake\",\"x_min\":",
         });
         o.metres(g.x_min);
         o.raw(b",\"x_max\":");

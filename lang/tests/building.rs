@@ -37,6 +37,7 @@ fn wall(id: &str, start: [f64; 2], heading: f64, length: f64, thickness: f64, he
         },
         openings: vec![],
         reference: None,
+        clips: Vec::new(),
     }
 }
 

@@ -101,6 +101,7 @@ fn rep(i: usize, (thickness, name, class): &(f64, String, &'static str)) -> Elem
         },
         openings: Vec::new(),
         reference: None,
+        clips: Vec::new(),
     }
 }
 

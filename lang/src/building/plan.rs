@@ -299,8 +299,8 @@ fn head_joint(rules: Option<&AsmRep>) -> f64 {
     rules.map_or(0.0, |r| r.pattern.head_joint)
 }
 
-/// Moves the wall's start by `start` along its axis and gives it `length`: its openings and
-/// reference face keep their place in the world.
+/// Moves the wall's start by `start` along its axis and gives it `length`: its openings,
+/// reference face and clips keep their place in the world.
 fn move_start(elem: &mut ElemRep, start: f64, length: f64) {
     let wall = &mut elem.wall;
     for k in 0..3 {
@@ -313,6 +313,9 @@ fn move_start(elem: &mut ElemRep, start: f64, length: f64) {
     }
     if let Some(r) = &mut elem.reference {
         r.face_x -= start;
+    }
+    for clip in &mut elem.clips {
+        clip.point[0] -= start;
     }
 }
 

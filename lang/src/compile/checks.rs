@@ -427,6 +427,8 @@ pub struct LayoutFacts<'a> {
     pub supports: &'a [u32],
     /// What other walls take of the courses ([`super::junction`]): their units carry too.
     pub joins: &'a super::junction::Joins,
+    /// The planes that cut the wall's top.
+    pub clips: &'a [crate::elem::ClipPlane],
 }
 
 pub fn after_layout(
@@ -768,7 +770,14 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
         })
     };
     // Along the wall, each carrier weighted by the share of the unit's width it is under: a
-    // header over two leaves bears once, not twice.
+    // header over two leaves bears once, not twice. Under a clipped top, the parts of bed and
+    // tops the clips keep.
+    let clipped = |u: &Unit| {
+        let carriers = facts.supports[u.supports.start as usize..u.supports.end as usize]
+            .iter()
+            .map(|&j| &facts.units[j as usize]);
+        super::clip::bearing(u, carriers, facts.clips)
+    };
     let borne = |u: &Unit, below: usize| -> f64 {
         // Plain comparisons, not f64::min and max (which mind NaN, absent here): every unit of
         // the wall passes here.
@@ -802,9 +811,13 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
             if u.kind == UnitKind::Lintel {
                 continue;
             }
-            let on = borne(u, below);
+            let (on, bed) = if facts.clips.is_empty() {
+                (borne(u, below), u.x[1] - u.x[0])
+            } else {
+                clipped(u)
+            };
             // The openings are looked at only for the few units that bear short.
-            if on < (u.x[1] - u.x[0]) / 2.0 - EPS && !over_opening(&pair[0], u) {
+            if on < bed / 2.0 - EPS && !over_opening(&pair[0], u) {
                 count += 1;
                 first_short.get_or_insert((u, on));
             }

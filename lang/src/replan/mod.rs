@@ -299,6 +299,8 @@ fn elem_of(spec: &TaskSpec) -> ElemRep {
             offset: 0.0,
             face_x: mm(x),
         }),
+        // The clipped top, to lay what is left under it as the compiler did.
+        clips: w.clips.iter().map(|p| w.local_plane(p)).collect(),
     }
 }
 
