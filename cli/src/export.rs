@@ -1,5 +1,6 @@
-//! `asmc export`: a task spec as a USD stage, a ROS PoseArray document, or a cut list; or
-//! task specs written into their IFC model (`--format ifc --model MODEL`).
+//! `asmc export`: a task spec as a USD stage, a ROS PoseArray document, or a cut list; a
+//! building as one USD stage; or task specs written into their IFC model (`--format ifc
+//! --model MODEL`).
 
 use asmrep::export::ifc::{IfcError, IfcOptions};
 use asmrep::export::ros::RosOptions;
@@ -77,7 +78,9 @@ impl clap::ValueEnum for Target {
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// The task spec (what `asmc compile` wrote); with `--format ifc`, one per wall of the model.
+    /// The task spec (what `asmc compile` wrote), or a building (the `building.json` of `asmc
+    /// build`, `--format usda`: one stage of all its walls); with `--format ifc`, one spec per
+    /// wall of the model.
     #[arg(required = true)]
     specs: Vec<PathBuf>,
     #[arg(long, value_enum)]
@@ -124,6 +127,9 @@ pub fn run(args: Args) -> ExitCode {
         eprintln!("error: --model and --tasks are for --format ifc");
         return ExitCode::from(2);
     }
+    if crate::inputs::is_building(spec_path) {
+        return export_building(spec_path, format, &args);
+    }
     let spec = match crate::inputs::read_spec(spec_path) {
         Ok(spec) => spec,
         Err(failure) => return ExitCode::from(failure.code()),
@@ -133,6 +139,27 @@ pub fn run(args: Args) -> ExitCode {
         return ExitCode::from(2);
     }
     let text = render(&spec, format, &args.options);
+    match crate::inputs::write_output(args.output.as_deref(), text.as_bytes()) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(failure) => ExitCode::from(failure.code()),
+    }
+}
+
+/// A building document (what `asmc build` writes) as one USD stage of all its walls.
+fn export_building(path: &Path, format: Format, args: &Args) -> ExitCode {
+    if format != Format::Usda {
+        eprintln!(
+            "error: {} is a building: it exports as --format usda (export its walls' specs one by one for --format {})",
+            path.display(),
+            format.extension()
+        );
+        return ExitCode::from(2);
+    }
+    let (building, specs) = match crate::inputs::read_building(path) {
+        Ok(read) => read,
+        Err(failure) => return ExitCode::from(failure.code()),
+    };
+    let text = asmrep::export::usda::to_usda_building(&building, &specs, args.options.with_wall);
     match crate::inputs::write_output(args.output.as_deref(), text.as_bytes()) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => ExitCode::from(failure.code()),

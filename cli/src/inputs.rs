@@ -5,7 +5,9 @@ use crate::files::{self, FileBytes, ModelError};
 use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::compile::input;
 use asmrep::elem::{ExtractOptions, LoadError};
+use asmrep::building::document::Building;
 use asmrep::pipeline::{Inputs, Wall};
+use asmrep::spec::TaskSpec;
 use asmrep::syntax::tree::UnitSystem;
 use asmrep::{Diagnostic, ElemRep, SourceFile};
 use std::io::IsTerminal;
@@ -36,7 +38,7 @@ impl RulesAndModel {
 
     /// The task spec to draw: the rules compiled on the model, or, with no model given, `rules`
     /// read as a task spec (what `compile` or `replan` wrote).
-    pub fn spec(&self) -> Result<asmrep::spec::TaskSpec, Failure> {
+    pub fn spec(&self) -> Result<TaskSpec, Failure> {
         if self.elem.is_none() && self.ifc.is_none() {
             if self.wall.is_some() {
                 eprintln!("error: --wall chooses a wall of --ifc or --elem; a task spec has one wall");
@@ -283,27 +285,81 @@ pub fn print_diagnostics(file: &SourceFile, diagnostics: &[Diagnostic]) {
 }
 
 /// Reads a task spec (what `asmc compile` wrote), for `verify` and `export`.
-pub fn read_spec(path: &Path) -> Result<asmrep::spec::TaskSpec, Failure> {
+pub fn read_spec(path: &Path) -> Result<TaskSpec, Failure> {
     read_spec_text(path).map(|(_, spec)| spec)
 }
 
 /// A task spec's text (without a byte-order mark) and the spec it holds, for `replan`.
-pub fn read_spec_text(path: &Path) -> Result<(String, asmrep::spec::TaskSpec), Failure> {
+pub fn read_spec_text(path: &Path) -> Result<(String, TaskSpec), Failure> {
     let text = files::read_text(path, files::Kind::Spec).map_err(|e| {
         eprintln!("error: cannot read {}: {e}", path.display());
         Failure::Usage
     })?;
-    match serde_json::from_str(&text) {
-        Ok(spec) => Ok((text, spec)),
-        Err(e) => {
+    parse_spec(path, &text).map(|spec| (text, spec))
+}
+
+/// The task spec in `text`, read from `path`.
+fn parse_spec(path: &Path, text: &str) -> Result<TaskSpec, Failure> {
+    serde_json::from_str(text).map_err(|e| {
+        eprintln!(
+            "error: {}:{}:{}: not a task spec: {e}",
+            path.display(),
+            e.line(),
+            e.column()
+        );
+        eprintln!("  hint: a task spec is what `asmc compile` writes (format asmrep.taskspec/1)");
+        Failure::Input
+    })
+}
+
+/// Whether the file is a building document (what `asmc build` writes): its `format` says so
+/// near its start.
+pub fn is_building(path: &Path) -> bool {
+    use std::io::Read;
+    let mut head = [0u8; 256];
+    let read = std::fs::File::open(path)
+        .and_then(|mut f| f.read(&mut head))
+        .unwrap_or(0);
+    String::from_utf8_lossy(&head[..read]).contains(asmrep::building::document::FORMAT)
+}
+
+/// A building document and its walls' specs, read relative to it, in the order of its walls
+/// (`None` for a wall errors stopped). A spec it names that cannot be read is bad input (exit
+/// 1): the building is not all there.
+pub fn read_building(path: &Path) -> Result<(Building, Vec<Option<TaskSpec>>), Failure> {
+    let text = files::read_text(path, files::Kind::Spec).map_err(|e| {
+        eprintln!("error: cannot read {}: {e}", path.display());
+        Failure::Usage
+    })?;
+    let building: Building = serde_json::from_str(&text).map_err(|e| {
+        eprintln!(
+            "error: {}:{}:{}: not a building document: {e}",
+            path.display(),
+            e.line(),
+            e.column()
+        );
+        eprintln!("  hint: a building document is what `asmc build` writes (format asmrep.building/1)");
+        Failure::Input
+    })?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    let mut specs = Vec::with_capacity(building.walls.len());
+    for wall in &building.walls {
+        let Some(name) = &wall.spec else {
+            specs.push(None);
+            continue;
+        };
+        let spec_path = dir.join(name);
+        let text = files::read_text(&spec_path, files::Kind::Spec).map_err(|e| {
             eprintln!(
-                "error: {}:{}:{}: not a task spec: {e}",
+                "error: {}: cannot read the spec of wall {}, {}: {e}",
                 path.display(),
-                e.line(),
-                e.column()
+                wall.id,
+                spec_path.display()
             );
-            eprintln!("  hint: a task spec is what `asmc compile` writes (format asmrep.taskspec/1)");
-            Err(Failure::Input)
-        }
+            eprintln!("  hint: a building's specs are beside it as `asmc build` wrote them; build it again");
+            Failure::Input
+        })?;
+        specs.push(Some(parse_spec(&spec_path, &text)?));
     }
+    Ok((building, specs))
 }

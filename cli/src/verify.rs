@@ -36,7 +36,7 @@ fn parse_length(text: &str) -> Result<f64, String> {
 const SHOWN: usize = 50;
 
 pub fn run(args: Args) -> ExitCode {
-    if is_building(&args.spec) {
+    if crate::inputs::is_building(&args.spec) {
         return verify_building(&args);
     }
     let spec = match crate::inputs::read_spec(&args.spec) {
@@ -49,56 +49,22 @@ pub fn run(args: Args) -> ExitCode {
     }
 }
 
-/// Whether the file is a building document: its `format` says so near its start.
-fn is_building(path: &std::path::Path) -> bool {
-    use std::io::Read;
-    let mut head = [0u8; 256];
-    let read = std::fs::File::open(path)
-        .and_then(|mut f| f.read(&mut head))
-        .unwrap_or(0);
-    String::from_utf8_lossy(&head[..read]).contains(asmrep::building::document::FORMAT)
-}
-
 /// Verifies each wall of the building, then the building across walls.
 fn verify_building(args: &Args) -> ExitCode {
-    let text = match crate::files::read_text(&args.spec, crate::files::Kind::Spec) {
-        Ok(text) => text,
-        Err(e) => {
-            eprintln!("error: cannot read {}: {e}", args.spec.display());
-            return ExitCode::from(2);
-        }
-    };
-    let building: asmrep::building::document::Building = match serde_json::from_str(&text) {
-        Ok(b) => b,
-        Err(e) => {
-            eprintln!(
-                "error: {}:{}:{}: not a building document: {e}",
-                args.spec.display(),
-                e.line(),
-                e.column()
-            );
-            eprintln!("  hint: a building document is what `asmc build` writes (format asmrep.building/1)");
-            return ExitCode::from(1);
-        }
+    let (building, specs) = match crate::inputs::read_building(&args.spec) {
+        Ok(read) => read,
+        Err(failure) => return ExitCode::from(failure.code()),
     };
     let dir = args.spec.parent().unwrap_or(std::path::Path::new(""));
     let mut failures = 0;
-    let mut specs = Vec::with_capacity(building.walls.len());
-    for wall in &building.walls {
-        let Some(name) = &wall.spec else {
-            specs.push(None);
+    for (wall, spec) in building.walls.iter().zip(&specs) {
+        let (Some(name), Some(spec)) = (&wall.spec, spec) else {
             continue;
         };
-        let path = dir.join(name);
-        let spec = match crate::inputs::read_spec(&path) {
-            Ok(spec) => spec,
-            Err(failure) => return ExitCode::from(failure.code()),
-        };
-        match print_report(&path, &spec, args.built_tolerance) {
+        match print_report(&dir.join(name), spec, args.built_tolerance) {
             Ok(n) => failures += n,
             Err(failure) => return ExitCode::from(failure.code()),
         }
-        specs.push(Some(spec));
     }
     let report = asmrep::verify::building::verify_building(&building, &specs);
     print_failures(&report);
