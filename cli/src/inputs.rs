@@ -3,9 +3,9 @@
 
 use crate::files::{self, FileBytes, ModelError};
 use asmrep::asmrep::{AsmRep, RuleSpans};
+use asmrep::building::document::Building;
 use asmrep::compile::input;
 use asmrep::elem::{ExtractOptions, LoadError};
-use asmrep::building::document::Building;
 use asmrep::pipeline::{Inputs, Wall};
 use asmrep::spec::TaskSpec;
 use asmrep::syntax::tree::UnitSystem;

@@ -105,7 +105,8 @@ pub fn to_usda_building(building: &Building, specs: &[Option<TaskSpec>], with_wa
 }
 
 /// What the stage's header says of its frame and its prims.
-const CONVENTIONS: &str = "metres, IFC world frame, z up; unit prims at their centroids, xformOp:orient as (w, x, y, z)";
+const CONVENTIONS: &str =
+    "metres, IFC world frame, z up; unit prims at their centroids, xformOp:orient as (w, x, y, z)";
 
 /// The layer's header: the default prim, the frame, `doc` and `customLayerData` (`asmrep:` keys).
 fn write_layer(out: &mut String, default_prim: &str, doc: &str, data: &[(&str, &str)]) -> std::fmt::Result {
@@ -170,7 +171,11 @@ fn write_wall(
             out,
             "{p}        uniform token[] xformOpOrder = [\"xformOp:translate\", \"xformOp:orient\"]"
         )?;
-        writeln!(out, "{p}        custom string asmrep:id = \"{}\"", escape(&unit.id))?;
+        writeln!(
+            out,
+            "{p}        custom string asmrep:id = \"{}\"",
+            escape(&unit.id)
+        )?;
         writeln!(out, "{p}        custom int asmrep:course = {}", unit.course)?;
         writeln!(
             out,
@@ -195,7 +200,15 @@ fn write_wall(
             WHOLE_COLOUR
         };
         let [l, w, h] = unit.size;
-        write_cube(out, "Brick", [l, w, h], None, colour, None, &format!("{p}        "))?;
+        write_cube(
+            out,
+            "Brick",
+            [l, w, h],
+            None,
+            colour,
+            None,
+            &format!("{p}        "),
+        )?;
         writeln!(out, "{p}    }}")?;
     }
     if with_wall {
@@ -206,7 +219,10 @@ fn write_wall(
 
 /// Each laid wall's units' places in the building's order (by their places in the wall's): the
 /// steps of `building.sequence` in turn, a step the units of its course in the wall's order.
-fn building_indices(building: &Building, laid: &[(&BuildingWall, &TaskSpec, Vec<&SpecUnit>)]) -> Vec<Vec<Option<usize>>> {
+fn building_indices(
+    building: &Building,
+    laid: &[(&BuildingWall, &TaskSpec, Vec<&SpecUnit>)],
+) -> Vec<Vec<Option<usize>>> {
     // Per wall id: its place in `laid`, and its units' places in its order by course.
     let mut courses: HashMap<&str, (usize, BTreeMap<u32, Vec<usize>>)> = HashMap::new();
     for (w, (wall, _, units)) in laid.iter().enumerate() {
@@ -216,7 +232,8 @@ fn building_indices(building: &Building, laid: &[(&BuildingWall, &TaskSpec, Vec<
         }
         courses.insert(wall.id.as_str(), (w, by_course));
     }
-    let mut indices: Vec<Vec<Option<usize>>> = laid.iter().map(|(_, _, units)| vec![None; units.len()]).collect();
+    let mut indices: Vec<Vec<Option<usize>>> =
+        laid.iter().map(|(_, _, units)| vec![None; units.len()]).collect();
     let mut next = 0;
     for step in &building.sequence {
         // A step twice, or of a wall not laid, adds nothing: `asmc verify` reports such orders.
@@ -235,7 +252,13 @@ fn building_indices(building: &Building, laid: &[(&BuildingWall, &TaskSpec, Vec<
 fn prim_name(name: &str, taken: &mut HashSet<String>) -> String {
     let base: String = name
         .chars()
-        .map(|c| if c.is_ascii_alphanumeric() || c == '_' { c } else { '_' })
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
         .collect();
     let mut candidate = base.clone();
     let mut n = 1;

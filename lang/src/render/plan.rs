@@ -65,12 +65,8 @@ fn footprint(u: &SpecUnit) -> [[f64; 2]; 4] {
     let (along, across) = (q * Vector3::x(), q * Vector3::y());
     let (l, t) = (u.size[0] / 2.0, u.size[1] / 2.0);
     let [cx, cy, _] = u.position;
-    [(-l, -t), (l, -t), (l, t), (-l, t)].map(|(a, b)| {
-        [
-            cx + along.x * a + across.x * b,
-            cy + along.y * a + across.y * b,
-        ]
-    })
+    [(-l, -t), (l, -t), (l, t), (-l, t)]
+        .map(|(a, b)| [cx + along.x * a + across.x * b, cy + along.y * a + across.y * b])
 }
 
 /// The wall's outline, world m: its box in the plane of its base.
@@ -200,11 +196,7 @@ pub fn storey_plan_svg(building: &Building, specs: &[Option<TaskSpec>], storey: 
             n(font / 10.0)
         );
         for (name, spec) in &walls {
-            let _ = writeln!(
-                s,
-                r#"<g class="wall" data-wall="{}">"#,
-                escape(&spec.wall.id)
-            );
+            let _ = writeln!(s, r#"<g class="wall" data-wall="{}">"#, escape(&spec.wall.id));
             for u in spec.units.iter().filter(|u| u.course == course) {
                 let fill = match u.kind {
                     SpecKind::Whole => WHOLE_FILL,
@@ -233,7 +225,11 @@ pub fn storey_plan_svg(building: &Building, specs: &[Option<TaskSpec>], storey: 
             // Labelled away from the middle of the storey: outside a room, clear of its walls.
             let (ax, ay) = (px - centre[0], py - centre[1]);
             let away = ax.hypot(ay);
-            let (ux, uy) = if away > 0.0 { (ax / away, ay / away) } else { (0.0, -1.0) };
+            let (ux, uy) = if away > 0.0 {
+                (ax / away, ay / away)
+            } else {
+                (0.0, -1.0)
+            };
             let _ = writeln!(
                 s,
                 r#"<circle cx="{}" cy="{}" r="{}"/><text x="{}" y="{}" text-anchor="{}">{} {}</text>"#,
@@ -334,7 +330,9 @@ mod tests {
         let corners = footprint(&u);
         let xs = corners.map(|c| c[0]);
         let ys = corners.map(|c| c[1]);
-        let spread = |v: [f64; 4]| v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min);
+        let spread = |v: [f64; 4]| {
+            v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+        };
         assert!((spread(xs) - 0.115).abs() < 1e-9, "{corners:?}");
         assert!((spread(ys) - 0.24).abs() < 1e-9, "{corners:?}");
     }
