@@ -10,10 +10,10 @@
 //!   window and a column each (`write_model`, 62.6 MB), laid by the compile benchmark's NF rules
 //!   as that benchmark lays them: what depends on the model's size.
 
-#[path = "../../lang/benches/support/mod.rs"]
-mod support;
 #[path = "support/rooms.rs"]
 mod rooms;
+#[path = "../../lang/benches/support/mod.rs"]
+mod support;
 
 use std::path::Path;
 use std::time::Instant;

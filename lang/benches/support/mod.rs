@@ -148,4 +148,3 @@ pub fn write_model(out: &mut impl Write, walls: usize) -> std::io::Result<usize>
     out.write_all(s.as_bytes())?;
     Ok(walls)
 }
-
