@@ -108,3 +108,46 @@ def test_csv_totals_agree_with_the_spec(compiled):
     assert count["all units"] == len(spec["units"])
     assert count["all cut"] == sum(1 for u in spec["units"] if u["kind"] == "cut")
     assert count.get("all lintel", 0) == sum(1 for u in spec["units"] if u["kind"] == "lintel")
+
+
+@pytest.mark.parametrize("case", ["l_corner", "cross", "two_storey"])
+def test_building_stage_opens_with_one_xform_per_wall_in_the_buildings_order(case, tmp_path):
+    out = tmp_path / case
+    subprocess.run([ASMC, "build", f"tests/building/{case}/asmrep.toml", "--out-dir", out], cwd=ROOT, check=True, capture_output=True)
+    building = json.loads((out / "building.json").read_text())
+    stage_path = tmp_path / "building.usda"
+    asmc("export", out / "building.json", "--format", "usda", "-o", stage_path)
+    stage = Usd.Stage.Open(str(stage_path))
+    assert stage, "USD could not open the stage"
+    assert UsdGeom.GetStageMetersPerUnit(stage) == 1.0 and UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.z
+    root = stage.GetDefaultPrim()
+    assert root.GetPath() == "/Building" and Usd.ModelAPI(root).GetKind() == "assembly"
+    assert stage.GetRootLayer().customLayerData["asmrep:project"] == building["source"]["project"]
+    storey = {w: s["name"] for s in building["storeys"] for w in s["walls"]}
+    laid = [w for w in building["walls"] if w["spec"]]
+    prims = {p.GetAttribute("asmrep:wallId").Get(): p for p in root.GetChildren()}
+    assert len(prims) == len(root.GetChildren()) == len(laid)
+    specs = {}
+    placed = {}
+    for wall in laid:
+        spec = json.loads((out / wall["spec"]).read_text())
+        specs[wall["id"]] = spec
+        prim = prims[wall["id"]]
+        assert prim.IsA(UsdGeom.Xform) and prim.GetName().startswith("Wall_")
+        assert prim.GetAttribute("asmrep:storey").Get() == storey[wall["id"]]
+        units = [p for p in prim.GetChildren() if p.GetName().startswith("Unit_")]
+        assert len(units) == len(spec["units"]) == wall["units"]
+        by_id = {u["id"]: u for u in spec["units"]}
+        for p in units:
+            index = p.GetAttribute("asmrep:buildingSequenceIndex").Get()
+            assert index not in placed
+            placed[index] = (wall["id"], p.GetAttribute("asmrep:id").Get())
+        p, unit = units[len(units) // 2], by_id[units[len(units) // 2].GetAttribute("asmrep:id").Get()]
+        world = UsdGeom.Xformable(p).ComputeLocalToWorldTransform(Usd.TimeCode.Default())
+        assert world.ExtractTranslation() == pytest.approx(Gf.Vec3d(*unit["position"]), abs=1e-9)
+    assert sorted(placed) == list(range(len(placed)))
+    # The building's order: each step one course of one wall, in the wall's own order.
+    course = {(w, u["id"]): u["course"] for w, spec in specs.items() for u in spec["units"]}
+    expected = [(step["wall"], i) for step in building["sequence"]
+                for i in specs[step["wall"]]["sequence"] if course[(step["wall"], i)] == step["course"]]
+    assert [placed[i] for i in range(len(placed))] == expected

@@ -3,8 +3,9 @@
 //! the material take-off for the site ([`csv`]); and the laid units written back into the IFC
 //! model as its parts ([`ifc`], which reads the model too).
 //!
-//! Every export reads only the [`TaskSpec`], so a spec can be exported wherever it was made,
-//! and states its units and frame conventions in its own header or metadata. Units are exported
+//! Every export reads only the [`TaskSpec`] (the building's stage: the building document and
+//! its walls' specs), so a spec can be exported wherever it was made, and states its units and
+//! frame conventions in its own header or metadata. Units are exported
 //! in sequence order: index `i` of every export is the `i`-th unit to lay.
 
 pub mod csv;

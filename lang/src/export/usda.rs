@@ -373,3 +373,18 @@ fn escape(text: &str) -> String {
         .replace('"', "\\\"")
         .replace('\n', "\\n")
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prim_names_are_usd_names_and_stay_apart() {
+        let mut taken = HashSet::new();
+        // IFC GlobalIds may hold `$`; two ids may become one name.
+        assert_eq!(prim_name("Wall_2BAfn5$ta6", &mut taken), "Wall_2BAfn5_ta6");
+        assert_eq!(prim_name("Wall_2BAfn5_ta6", &mut taken), "Wall_2BAfn5_ta6_2");
+        assert_eq!(prim_name("Wall_a-b.c d", &mut taken), "Wall_a_b_c_d");
+        assert_eq!(prim_name("Wall_2BAfn5$ta6", &mut taken), "Wall_2BAfn5_ta6_3");
+    }
+}
