@@ -78,9 +78,9 @@ pub fn run(args: Args) -> ExitCode {
     if let Some(source) = &loaded.source {
         eprint!("{}", render_human(source, &loaded.diagnostics, color));
     }
-    let graph = args
-        .junctions
-        .then(|| WallGraph::of(&loaded.elem.walls, args.junction_tolerance));
+    let graph = args.junctions.then(|| {
+        WallGraph::of(&loaded.elem.walls, args.junction_tolerance).with_connections(&loaded.elem.connections)
+    });
     let text = match (&graph, args.format) {
         (None, Format::Json) => elem::to_json(&loaded.elem),
         (None, Format::Table) => elem::to_table(&loaded.elem),

@@ -176,6 +176,8 @@ pub struct Model {
     pub name: String,
     pub bytes: FileBytes,
     pub walls: Vec<ElemRep>,
+    /// The junctions the model declares (`IfcRelConnectsPathElements`).
+    pub connections: Vec<asmrep::elem::Connection>,
 }
 
 /// Reads the geometry: an IFC model (`--ifc`) or ElemRep JSON (`--elem`), keeping only the
@@ -229,6 +231,7 @@ pub fn read_model_at(path: &Path, options: &ExtractOptions) -> Result<Model, Fai
         name: path.display().to_string(),
         bytes,
         walls: loaded.elem.walls,
+        connections: loaded.elem.connections,
     })
 }
 

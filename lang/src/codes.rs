@@ -234,6 +234,8 @@ codes! {
     stage "building — the wall graph", "10" {
         W1001: "two walls meet at an angle other than 90°: the junction will be laid as a butt joint",
         W1002: "two walls meet at right angles but cannot be bonded (their courses differ, their bases or heights differ, or one has no rules): laid as a butt joint",
+        W1003: "the model connects two walls at an end or along a path where their geometry meets otherwise: the geometry is laid",
+        W1004: "the model connects two walls that do not meet within the tolerance: no junction is laid there",
     }
     stage "project file", "11" {
         E1101: "the project file `asmrep.toml` is not TOML (a syntax error)",

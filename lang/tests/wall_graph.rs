@@ -147,3 +147,63 @@ proptest! {
         }
     }
 }
+
+/// The tee's model with its junction declared (`building_tee_connected.ifc`: the stem
+/// `ATSTART`, the through wall `ATPATH`): the reader keeps the connection, the graph marks the
+/// junction declared and has nothing to say; ends the model gives otherwise are W1003, a
+/// connection between walls that do not meet W1004.
+#[test]
+fn the_models_connections_are_read_and_checked_against_the_geometry() {
+    use asmrep::elem::{Connection, ConnectionEnd};
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/fixtures/ifc/building_tee_connected.ifc");
+    let loaded = support::load_model(&path, &ExtractOptions::default());
+    let (walls, connections) = (loaded.elem.walls, loaded.elem.connections);
+    let through = walls
+        .iter()
+        .find(|w| w.wall.name.as_deref() == Some("Wall-Through"))
+        .unwrap();
+    let stem = walls
+        .iter()
+        .find(|w| w.wall.name.as_deref() == Some("Wall-Stem"))
+        .unwrap();
+    assert_eq!(
+        connections,
+        [Connection {
+            relating: through.wall.id.clone(),
+            related: stem.wall.id.clone(),
+            relating_end: ConnectionEnd::AtPath,
+            related_end: ConnectionEnd::AtStart,
+        }]
+    );
+    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&connections);
+    assert!(graph.junctions[0].declared);
+    assert!(graph.diagnostics.is_empty(), "{:?}", graph.diagnostics);
+    // Undeclared, the graph is the geometry's alone.
+    assert!(!WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).junctions[0].declared);
+
+    let wrong = Connection {
+        related_end: ConnectionEnd::AtEnd,
+        ..connections[0].clone()
+    };
+    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&[wrong]);
+    let codes: Vec<String> = graph.diagnostics.iter().map(|d| d.code.to_string()).collect();
+    assert_eq!(codes, ["W1003"]);
+    assert!(
+        graph.diagnostics[0].message.contains("at its end"),
+        "{}",
+        graph.diagnostics[0].message
+    );
+
+    let far = wall([100_000.0, 0.0], [1.0, 0.0], 3000.0, 115.0);
+    let mut more = walls.clone();
+    more.push(far.clone());
+    let apart = Connection {
+        relating: through.wall.id.clone(),
+        related: far.wall.id.clone(),
+        relating_end: ConnectionEnd::AtEnd,
+        related_end: ConnectionEnd::AtStart,
+    };
+    let graph = WallGraph::of(&more, DEFAULT_TOLERANCE_MM).with_connections(&[apart]);
+    let codes: Vec<String> = graph.diagnostics.iter().map(|d| d.code.to_string()).collect();
+    assert_eq!(codes, ["W1004"]);
+}

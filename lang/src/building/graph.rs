@@ -6,15 +6,16 @@
 //! walls of different storeys, one standing on the other, never meet. Where along each wall the
 //! other one is comes from the other's footprint clipped to this wall's band (its thickness,
 //! along its whole axis line): a band piece that reaches the wall's start or end is a junction
-//! at that end, one in between is a junction on its path. `IfcRelConnectsPathElements` is not
-//! read yet: the graph is what the geometry says.
+//! at that end, one in between is a junction on its path. Where the model declares its
+//! junctions (`IfcRelConnectsPathElements`), [`WallGraph::with_connections`] checks the graph
+//! against them.
 //!
 //! Candidate pairs come from a uniform grid over the plan (each wall in the cells along it, in
 //! pieces at most a cell long), so a model of n walls costs about n cells and pairs, not n².
 
 use crate::codes::Code;
 use crate::diagnostic::Diagnostic;
-use crate::elem::ElemRep;
+use crate::elem::{Connection, ConnectionEnd, ElemRep};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -52,6 +53,9 @@ pub struct Junction {
     /// World mm, at the base of the higher wall: where the walls' centre lines cross, or for
     /// walls in line the middle of the gap between their ends.
     pub point: [f64; 3],
+    /// The model declares it (`IfcRelConnectsPathElements`); written only then.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub declared: bool,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -214,6 +218,63 @@ impl WallGraph {
         }
     }
 
+    /// The graph checked against the junctions the model declares (`connections`, from
+    /// `IfcRelConnectsPathElements`): a junction the model declares is marked so; one whose
+    /// ends the model gives otherwise than the geometry is laid as the geometry has it, with
+    /// W1003; a declared one the geometry does not find (the walls do not meet within the
+    /// tolerance) is not laid, with W1004.
+    pub fn with_connections(mut self, connections: &[Connection]) -> WallGraph {
+        for c in connections {
+            let pair = |j: &Junction| {
+                let ids = [j.walls[0].id.as_str(), j.walls[1].id.as_str()];
+                ids == [c.relating.as_str(), c.related.as_str()]
+                    || ids == [c.related.as_str(), c.relating.as_str()]
+            };
+            let Some(junction) = self.junctions.iter_mut().find(|j| pair(j)) else {
+                self.diagnostics.push(
+                    Diagnostic::warning(
+                        Code::W1004,
+                        None,
+                        format!(
+                            "the model connects walls {} and {}, but they do not meet within {} mm: no junction is laid there",
+                            c.relating, c.related, self.tolerance_mm
+                        ),
+                    )
+                    .with_hint("move the walls to touch, or give a larger --junction-tolerance"),
+                );
+                continue;
+            };
+            junction.declared = true;
+            for (id, end) in [(&c.relating, c.relating_end), (&c.related, c.related_end)] {
+                let meet = junction
+                    .walls
+                    .iter()
+                    .find(|m| &m.id == id)
+                    .expect("the pair's wall");
+                let agrees = matches!(
+                    (end, meet.at),
+                    (ConnectionEnd::NotDefined, _)
+                        | (ConnectionEnd::AtStart, At::Start)
+                        | (ConnectionEnd::AtEnd, At::End)
+                        | (ConnectionEnd::AtPath, At::Path { .. })
+                );
+                if !agrees {
+                    self.diagnostics.push(Diagnostic::warning(
+                        Code::W1003,
+                        None,
+                        format!(
+                            "the model connects wall {id} to {} {}, but its geometry meets it at {}: laid as the geometry has it",
+                            if id == &c.relating { &c.related } else { &c.relating },
+                            end_text(end),
+                            at_text(meet.at)
+                        ),
+                    ));
+                }
+            }
+        }
+        self
+    }
+
     /// What `asmc elem --junctions` prints.
     pub fn to_json(&self) -> String {
         let mut text = serde_json::to_string_pretty(self).expect("a wall graph serializes");
@@ -268,6 +329,15 @@ impl WallGraph {
             let _ = writeln!(out, "\nwarning[{}]: {}", d.code, d.message);
         }
         out
+    }
+}
+
+fn end_text(end: ConnectionEnd) -> &'static str {
+    match end {
+        ConnectionEnd::AtStart => "at its start",
+        ConnectionEnd::AtEnd => "at its end",
+        ConnectionEnd::AtPath => "along its path",
+        ConnectionEnd::NotDefined => "somewhere",
     }
 }
 
@@ -407,6 +477,7 @@ fn junction(
             angle_deg: round(angle),
             square: false,
             point: [round(x), round(y), round(z)],
+            declared: false,
         });
     }
     // The centre lines cross at a's local x `s` and b's local x `t`.
@@ -427,6 +498,7 @@ fn junction(
         angle_deg: round(angle),
         square: (angle - 90.0).abs() <= SQUARE_TOLERANCE_DEG,
         point: [round(x), round(y), round(z)],
+        declared: false,
     })
 }
 

@@ -28,6 +28,7 @@ pub fn from_json(text: &str) -> Result<ElemFile, Diagnostic> {
             length_unit_m: 0.001,
             walls: vec![serde_json::from_str::<ElemRep>(text).map_err(|e| json_error(text, &e))?],
             warnings: Vec::new(),
+            connections: Vec::new(),
         }
     } else {
         return Err(Diagnostic::error(

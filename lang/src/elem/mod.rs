@@ -15,7 +15,9 @@ pub mod table;
 
 pub use ifc::{ExtractError, ExtractOptions, Extraction};
 pub use json::{from_json, to_json};
-pub use rep::{ClipPlane, ElemFile, ElemRep, ElemWarning, Opening, Reference, Wall};
+pub use rep::{
+    ClipPlane, Connection, ConnectionEnd, ElemFile, ElemRep, ElemWarning, Opening, Reference, Wall,
+};
 pub use table::to_table;
 
 use crate::diagnostic::Diagnostic;

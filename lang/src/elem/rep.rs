@@ -16,6 +16,40 @@ pub struct ElemFile {
     pub walls: Vec<ElemRep>,
     #[serde(default)]
     pub warnings: Vec<ElemWarning>,
+    /// The junctions the model declares between its walls (`IfcRelConnectsPathElements`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub connections: Vec<Connection>,
+}
+
+/// Two walls the model says meet, by GlobalId, and where along each (IFC's
+/// `IfcConnectionTypeEnum`): the relating wall's end, the related wall's end.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Connection {
+    pub relating: String,
+    pub related: String,
+    pub relating_end: ConnectionEnd,
+    pub related_end: ConnectionEnd,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ConnectionEnd {
+    AtStart,
+    AtEnd,
+    AtPath,
+    NotDefined,
+}
+
+impl ConnectionEnd {
+    /// From the STEP enumeration's name (`ATSTART`); anything else is not defined.
+    pub fn of_step(name: Option<&str>) -> ConnectionEnd {
+        match name {
+            Some("ATSTART") => ConnectionEnd::AtStart,
+            Some("ATEND") => ConnectionEnd::AtEnd,
+            Some("ATPATH") => ConnectionEnd::AtPath,
+            _ => ConnectionEnd::NotDefined,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

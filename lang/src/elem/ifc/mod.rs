@@ -160,6 +160,7 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
     let mut model = Model::new(step, &units);
     let walls = selected_walls(step, options.wall.as_deref(), &mut diagnostics)?;
     let mut extracted = model.extract_walls(&walls, &relations, &mut diagnostics);
+    let connections = connections(step, &relations, &extracted.reps);
     // What the walls needed is not needed for their references: free it before the peak.
     drop(walls);
     drop(relations);
@@ -175,9 +176,33 @@ pub fn extract(step: &StepFile, options: &ExtractOptions) -> Result<Extraction, 
             length_unit_m: units.length_m,
             walls: reps,
             warnings,
+            connections,
         },
         diagnostics,
     })
+}
+
+/// The model's connections between walls that were read, by GlobalId: one whose element is
+/// not a wall read here (a column, a wall left out) is not the wall graph's.
+fn connections(step: &StepFile, relations: &Relations, reps: &[ElemRep]) -> Vec<crate::elem::Connection> {
+    if relations.path_connections.is_empty() {
+        return Vec::new();
+    }
+    let read: std::collections::HashSet<&str> = reps.iter().map(|r| r.wall.id.as_str()).collect();
+    let id_of = |id: u32| attr::ent(step, id, None).ok().map(|e| wall::global_id(&e));
+    relations
+        .path_connections
+        .iter()
+        .filter_map(|(relating, related, relating_end, related_end)| {
+            let (a, b) = (id_of(*relating)?, id_of(*related)?);
+            (read.contains(a.as_str()) && read.contains(b.as_str())).then(|| crate::elem::Connection {
+                relating: a,
+                related: b,
+                relating_end: crate::elem::ConnectionEnd::of_step(relating_end.as_deref()),
+                related_end: crate::elem::ConnectionEnd::of_step(related_end.as_deref()),
+            })
+        })
+        .collect()
 }
 
 /// The schema family of `step`, or the error that the reader does not know it.

@@ -1,6 +1,6 @@
 //! The objectified relationships extraction follows, read in one pass each: voids (wall →
 //! openings), fills (opening → window or door), material associations, type definitions,
-//! spatial containment and aggregation (both ways).
+//! spatial containment and aggregation (both ways), and the connections between walls.
 //!
 //! Only the ids are kept; the related instances are decoded when they are used, so that a
 //! dangling reference is reported where it matters, naming the relationship.
@@ -29,24 +29,28 @@ pub struct Relations {
     pub parts: FxHashMap<u32, Vec<Related>>,
     /// Part → its whole (IfcRelAggregates the other way): a space → its storey.
     pub whole: FxHashMap<u32, Related>,
+    /// Walls the model says meet (IfcRelConnectsPathElements): relating, related, and the
+    /// connection type at each (`ATSTART`, `ATEND`, `ATPATH`), in file order.
+    pub path_connections: Vec<(u32, u32, Option<String>, Option<String>)>,
 }
 
 impl Relations {
-    /// Reads every relationship of the six kinds. A malformed one is reported in `errors` and
+    /// Reads every relationship of the seven kinds. A malformed one is reported in `errors` and
     /// skipped, so that it only affects the elements it relates.
     pub fn read(step: &StepFile, errors: &mut Vec<Diagnostic>) -> Relations {
         let mut r = Relations::default();
         // (entity, relating attribute, related attribute)
-        let kinds: [(&str, usize, usize); 6] = [
+        let kinds: [(&str, usize, usize); 7] = [
             ("IFCRELVOIDSELEMENT", 4, 5),
             ("IFCRELFILLSELEMENT", 4, 5),
             ("IFCRELASSOCIATESMATERIAL", 5, 4),
             ("IFCRELDEFINESBYTYPE", 5, 4),
             ("IFCRELCONTAINEDINSPATIALSTRUCTURE", 5, 4),
             ("IFCRELAGGREGATES", 4, 5),
+            ("IFCRELCONNECTSPATHELEMENTS", 5, 6),
         ];
         let names = kinds.map(|k| k.0);
-        // One pass over the file's instances for all six kinds.
+        // One pass over the file's instances for all seven kinds.
         for inst in step.instances_of(&names) {
             let Some(&(name, relating_at, related_at)) = kinds.iter().find(|k| k.0 == inst.type_name) else {
                 continue;
@@ -63,6 +67,17 @@ impl Relations {
                 } else {
                     rel.opt_ref(related_at, "Related")?.into_iter().collect()
                 };
+                if name == "IFCRELCONNECTSPATHELEMENTS" {
+                    // RelatedConnectionType (9), then RelatingConnectionType (10).
+                    let at = |i: usize, what: &str| rel.opt_enum(i, what).map(|e| e.map(str::to_string));
+                    let (related_end, relating_end) =
+                        (at(9, "RelatedConnectionType")?, at(10, "RelatingConnectionType")?);
+                    for id in related {
+                        r.path_connections
+                            .push((relating, id, relating_end.clone(), related_end.clone()));
+                    }
+                    return Ok(());
+                }
                 for id in related {
                     match name {
                         "IFCRELVOIDSELEMENT" => r.voids.entry(relating).or_default().push((id, inst.id)),
