@@ -316,7 +316,7 @@ pub fn document(
         .map(|jp| {
             let j = &graph.junctions[jp.junction];
             BuildingJunction {
-                kind: kind_name(jp.kind).to_string(),
+                kind: jp.kind.name().to_string(),
                 bond: match jp.bond {
                     Bond::Bonded => "bonded",
                     Bond::Butt => "butt",
@@ -359,16 +359,6 @@ pub fn document(
         totals,
         carried_across: carried,
         sequence,
-    }
-}
-
-pub fn kind_name(kind: super::graph::JunctionKind) -> &'static str {
-    use super::graph::JunctionKind;
-    match kind {
-        JunctionKind::Corner => "corner",
-        JunctionKind::Tee => "tee",
-        JunctionKind::Cross => "cross",
-        JunctionKind::Inline => "inline",
     }
 }
 

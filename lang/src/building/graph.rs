@@ -71,6 +71,18 @@ pub enum JunctionKind {
     Inline,
 }
 
+impl JunctionKind {
+    /// As the graph's JSON, its table and `building.json` write it.
+    pub fn name(self) -> &'static str {
+        match self {
+            JunctionKind::Corner => "corner",
+            JunctionKind::Tee => "tee",
+            JunctionKind::Cross => "cross",
+            JunctionKind::Inline => "inline",
+        }
+    }
+}
+
 /// One wall at a junction.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Meet {
@@ -291,12 +303,11 @@ impl WallGraph {
             self.tolerance_mm
         );
         for j in &self.junctions {
-            let kind = serde_json::to_value(j.kind).expect("a kind serializes");
             let square = if j.square { "square" } else { "not square" };
             let _ = writeln!(
                 out,
                 "\n{:<7} {}°  {square}  at {}",
-                kind.as_str().unwrap_or_default(),
+                j.kind.name(),
                 j.angle_deg,
                 point_text(j.point)
             );

@@ -103,7 +103,7 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
                                     "walls {} and {} meet at a {}, laid as a butt joint: {reason}",
                                     j.walls[0].id,
                                     j.walls[1].id,
-                                    super::assemble::kind_name(j.kind)
+                                    j.kind.name()
                                 ),
                             )
                             .with_hint(
@@ -369,7 +369,7 @@ fn shared_gauge_rods(
                             "walls {} and {} meet at a {}, laid as a butt joint: one gauge rod for the walls bonded to {} leaves its opening edge at {} mm off the course lines",
                             walls[w].wall.id,
                             walls[other].wall.id,
-                            super::assemble::kind_name(jp.kind),
+                            jp.kind.name(),
                             walls[w].wall.id,
                             round_mm(z)
                         ),

@@ -55,10 +55,12 @@ fn boxes(spec: &TaskSpec) -> Vec<WorldBox> {
 /// their units within where the bounds meet.
 fn collisions(specs: &[&TaskSpec], r: &mut Report) {
     let all: Vec<Vec<WorldBox>> = specs.iter().map(|s| boxes(s)).collect();
-    let bounds: Vec<[f64; 6]> = all
+    // Each unit's world bounds once: the sweeps below compare them many times.
+    let unit_bounds: Vec<Vec<[f64; 6]>> = all
         .iter()
-        .map(|b| union(b.iter().map(WorldBox::bounds)))
+        .map(|b| b.iter().map(WorldBox::bounds).collect())
         .collect();
+    let bounds: Vec<[f64; 6]> = unit_bounds.iter().map(|b| union(b.iter().copied())).collect();
     // Sweep on x: walls sorted by their bounds' start.
     let mut order: Vec<usize> = (0..specs.len()).filter(|&k| !all[k].is_empty()).collect();
     order.sort_by(|&a, &b| bounds[a][0].total_cmp(&bounds[b][0]));
@@ -72,16 +74,15 @@ fn collisions(specs: &[&TaskSpec], r: &mut Report) {
             };
             let near = |k: usize| -> Vec<usize> {
                 (0..all[k].len())
-                    .filter(|&i| meet(all[k][i].bounds(), common).is_some())
+                    .filter(|&i| meet(unit_bounds[k][i], common).is_some())
                     .collect()
             };
             let (in_a, mut in_b) = (near(a), near(b));
-            in_b.sort_by(|&i, &j| all[b][i].bounds()[0].total_cmp(&all[b][j].bounds()[0]));
+            in_b.sort_by(|&i, &j| unit_bounds[b][i][0].total_cmp(&unit_bounds[b][j][0]));
             for &i in &in_a {
-                let bi = all[a][i].bounds();
+                let bi = unit_bounds[a][i];
                 for &j in &in_b {
-                    let bj = all[b][j].bounds();
-                    if bj[0] > bi[3] {
+                    if unit_bounds[b][j][0] > bi[3] {
                         break;
                     }
                     if all[a][i].intersects(&all[b][j], OVERLAP_TOL_MM) {
