@@ -27,6 +27,10 @@ pub struct Args {
     /// How far apart (mm) two walls' faces may be and still meet.
     #[arg(long, value_name = "MM", default_value_t = DEFAULT_TOLERANCE_MM)]
     junction_tolerance: f64,
+    /// Print every wall's warnings and advice in full (by default: each kind once per rule
+    /// file, with how many walls have it; errors are always printed in full).
+    #[arg(long)]
+    all_warnings: bool,
 }
 
 pub fn run(args: Args) -> ExitCode {
@@ -168,21 +172,32 @@ fn build(args: &Args) -> Result<ExitCode, Failure> {
     progress.done();
 
     let mut io_errors = 0;
+    let mut warned = Warned::default();
     for (w, result) in results.iter().enumerate() {
-        if result.diagnostics.is_empty() && result.written.is_ok() {
-            continue;
-        }
         let id = &model.walls[w].wall.id;
-        if !result.diagnostics.is_empty() {
-            eprintln!("wall {id}:");
-            let k = assignment[w].expect("only laid walls have diagnostics");
-            inputs::print_diagnostics(&rules[k].file, &result.diagnostics);
+        let (errors, warnings): (Vec<_>, Vec<_>) = result
+            .diagnostics
+            .iter()
+            .cloned()
+            .partition(asmrep::Diagnostic::is_error);
+        if let Some(k) = assignment[w] {
+            let shown = if args.all_warnings {
+                [errors, warnings].concat()
+            } else {
+                warned.note(k, id, warnings);
+                errors
+            };
+            if !shown.is_empty() {
+                eprintln!("wall {id}:");
+                inputs::print_diagnostics(&rules[k].file, &shown);
+            }
         }
         if let Err(e) = &result.written {
             io_errors += 1;
             eprintln!("error: wall {id}: {e}");
         }
     }
+    warned.print(&rules, &project);
     let outcomes: Vec<WallOutcome> = results.into_iter().map(|r| r.outcome).collect();
     let source = BuildingSource {
         project: project_path.display().to_string(),
@@ -222,6 +237,65 @@ fn build(args: &Args) -> Result<ExitCode, Failure> {
     } else {
         ExitCode::SUCCESS
     })
+}
+
+/// Each kind of warning of each rule file, once: the first in full, then how many there are and
+/// in which walls, so a building of a thousand walls does not print a thousand copies of one
+/// advice.
+#[derive(Default)]
+struct Warned {
+    /// (rule file, code) → the first diagnostic, how many, and the walls' ids.
+    kinds: std::collections::BTreeMap<(usize, String), Kind>,
+}
+
+struct Kind {
+    first: asmrep::Diagnostic,
+    count: usize,
+    walls: Vec<String>,
+}
+
+/// How many walls' ids a summary line names.
+const WALLS_NAMED: usize = 5;
+
+impl Warned {
+    fn note(&mut self, rules: usize, wall: &str, warnings: Vec<asmrep::Diagnostic>) {
+        for d in warnings {
+            let kind = self
+                .kinds
+                .entry((rules, d.code.to_string()))
+                .or_insert_with(|| Kind {
+                    first: d,
+                    count: 0,
+                    walls: Vec::new(),
+                });
+            kind.count += 1;
+            if kind.walls.last().map(String::as_str) != Some(wall) {
+                kind.walls.push(wall.to_string());
+            }
+        }
+    }
+
+    fn print(&self, rules: &[Rules], project: &project::Project) {
+        for ((k, code), kind) in &self.kinds {
+            eprintln!("wall {}:", kind.walls[0]);
+            inputs::print_diagnostics(&rules[*k].file, std::slice::from_ref(&kind.first));
+            if kind.count == 1 {
+                continue;
+            }
+            let named = kind.walls[..kind.walls.len().min(WALLS_NAMED)].join(", ");
+            let more = if kind.walls.len() > WALLS_NAMED {
+                ", …"
+            } else {
+                ""
+            };
+            eprintln!(
+                "  {code}: {} in {} wall(s) laid with {} ({named}{more}); the first above, --all-warnings prints each",
+                kind.count,
+                kind.walls.len(),
+                project.walls[*k].rules.value
+            );
+        }
+    }
 }
 
 /// `path` with `dir/..` pairs taken out, so that the spec names `tests/fixtures/x.ifc`, not

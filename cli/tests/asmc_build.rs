@@ -146,3 +146,39 @@ fn a_project_with_errors_stops_before_laying_anything() {
     );
     assert!(!dir.join("out").exists(), "nothing is written");
 }
+
+#[test]
+fn each_kind_of_warning_is_printed_once_per_rule_file_unless_all_are_asked_for() {
+    let case = workspace().join("tests/building/room");
+    let project = case.join("asmrep.toml");
+    let run = |extra: &[&str]| {
+        let dir = scratch(
+            "asmc-build-warnings",
+            if extra.is_empty() { "summary" } else { "all" },
+        );
+        let mut args = vec![
+            "build",
+            project.to_str().unwrap(),
+            "--out-dir",
+            dir.to_str().unwrap(),
+        ];
+        args.extend_from_slice(extra);
+        let out = asmc(&args);
+        assert_eq!(out.status.code(), Some(0));
+        String::from_utf8_lossy(&out.stderr).into_owned()
+    };
+    let count = |text: &str, what: &str| text.matches(what).count();
+    // The room's four walls share one gauge rod: each gets its advice, W0521 three times.
+    let all = run(&["--all-warnings"]);
+    assert_eq!(count(&all, "[W0521]"), 12, "{all}");
+    assert_eq!(count(&all, "the first above"), 0, "{all}");
+    let summary = run(&[]);
+    assert_eq!(count(&summary, "[W0521]"), 1, "{summary}");
+    assert!(
+        summary.contains("W0521: 12 in 4 wall(s) laid with ../../../examples/b_running_wall_center.asm ("),
+        "{summary}"
+    );
+    // The table still counts every warning.
+    let totals = |text: &str| text.lines().rev().nth(1).unwrap().to_string();
+    assert_eq!(totals(&all), totals(&summary));
+}

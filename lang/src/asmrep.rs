@@ -192,6 +192,30 @@ pub struct Layout {
     pub shift: f64,
     pub edge: Edge,
     pub gauge: Gauge,
+    /// How the wall meets the walls of a building it joins; written only when it is not
+    /// `bonded`, read as `bonded` from rules written before it.
+    #[serde(default, skip_serializing_if = "JunctionRule::is_bonded")]
+    pub junction: JunctionRule,
+}
+
+#[derive(
+    Debug, Clone, Copy, Default, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum JunctionRule {
+    /// Bonded (the walls take the shared square in turns) where the walls' units and levels
+    /// allow, else butted.
+    #[default]
+    Bonded,
+    /// Butted: the wall stops a joint short of the wall it meets, tied with wall ties (or runs
+    /// on, where it is the through wall).
+    Butt,
+}
+
+impl JunctionRule {
+    pub fn is_bonded(&self) -> bool {
+        *self == JunctionRule::Bonded
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Hash, Serialize, Deserialize, JsonSchema)]
@@ -453,6 +477,7 @@ rule_paths! {
     LayoutGaugeTolerance = "layout.gauge.tolerance" in LayoutGauge,
     LayoutGaugeTop = "layout.gauge.top" in LayoutGauge,
     LayoutGaugeRake = "layout.gauge.rake" in LayoutGauge,
+    LayoutJunction = "layout.junction" in Layout,
     Lintel = "lintel",
     LintelCourses = "lintel.courses" in Lintel,
     LintelBearing = "lintel.bearing" in Lintel,

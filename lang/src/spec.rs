@@ -134,7 +134,8 @@ pub struct SpecWall {
     /// The wall ties across the butt joints where it stops against another wall.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub ties: Vec<SpecTie>,
-    /// The planes that cut the wall's top, world coordinates; none for a box.
+    /// The planes that cut the wall (its top, its ends against walls met at an angle other
+    /// than 90°), world coordinates; none for a box.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub clips: Vec<SpecPlane>,
 }

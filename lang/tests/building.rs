@@ -5,14 +5,14 @@
 
 mod support;
 
-use asmrep::asmrep::{AsmRep, RuleSpans};
+use asmrep::asmrep::{AsmRep, JunctionRule, RuleSpans};
 use asmrep::building::assemble::{self, WallOutcome, WallSummary};
 use asmrep::building::document::{Building, BuildingSource};
 use asmrep::building::{graph::WallGraph, plan, DEFAULT_TOLERANCE_MM};
 use asmrep::elem::{ElemRep, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::source::SourceFile;
-use asmrep::spec::TaskSpec;
+use asmrep::spec::{SpecPlane, TaskSpec};
 use proptest::prelude::*;
 use std::path::Path;
 
@@ -50,13 +50,39 @@ fn rules() -> (SourceFile, AsmRep, RuleSpans) {
 
 /// Lays `walls` as `asmc build` does (in one thread), and returns the building and the specs.
 fn build(walls: &[ElemRep]) -> (Building, Vec<Option<TaskSpec>>) {
+    build_with(walls, &[])
+}
+
+/// As [`build`], the walls named in `butt` with rules that say `junction = butt`.
+fn build_with(walls: &[ElemRep], butt: &[&str]) -> (Building, Vec<Option<TaskSpec>>) {
     let (file, rules, spans) = rules();
+    let mut butt_rules = rules.clone();
+    butt_rules.layout.junction = JunctionRule::Butt;
+    let rules_of: Vec<&AsmRep> = walls
+        .iter()
+        .map(|w| {
+            if butt.contains(&w.wall.id.as_str()) {
+                &butt_rules
+            } else {
+                &rules
+            }
+        })
+        .collect();
     let graph = WallGraph::of(walls, DEFAULT_TOLERANCE_MM);
-    let plan = plan(walls, &graph, &vec![Some(&rules); walls.len()]);
-    let inputs = Inputs::new(&rules, &spans, &file, "model.json", b"{}");
+    let plan = plan(
+        walls,
+        &graph,
+        &rules_of.iter().map(|&r| Some(r)).collect::<Vec<_>>(),
+    );
+    assert!(
+        plan.diagnostics.iter().all(|d| d.code.to_string() != "W1002"),
+        "{:#?}",
+        plan.diagnostics
+    );
     let mut specs = Vec::new();
     let mut outcomes = Vec::new();
-    for wp in &plan.walls {
+    for (wp, rules) in plan.walls.iter().zip(&rules_of) {
+        let inputs = Inputs::new(rules, &spans, &file, "model.json", b"{}");
         let laid = assemble::lay_wall(&inputs, wp);
         let errors: Vec<_> = laid.diagnostics.iter().filter(|d| d.is_error()).collect();
         assert!(errors.is_empty(), "wall {}: {errors:#?}", wp.elem.wall.id);
@@ -191,6 +217,34 @@ fn the_cross_wall_verifier_sees_walls_laid_alone_collide() {
 }
 
 #[test]
+fn interior_walls_whose_rules_ask_for_butt_joints_are_butted_and_tied() {
+    let walls = room(4115.0, 3115.0, &[2000.0], 1000.0);
+    let (building, specs) = build_with(&walls, &["I0"]);
+    let bonds: Vec<(&str, &str)> = building
+        .junctions
+        .iter()
+        .map(|j| (j.kind.as_str(), j.bond.as_str()))
+        .collect();
+    assert_eq!(
+        bonds.iter().filter(|b| **b == ("corner", "bonded")).count(),
+        4,
+        "{bonds:?}"
+    );
+    assert_eq!(
+        bonds.iter().filter(|b| **b == ("tee", "butt")).count(),
+        2,
+        "{bonds:?}"
+    );
+    let interior = specs.iter().flatten().find(|s| s.wall.id == "I0").unwrap();
+    // Tied at both ends, every 450 mm or less up the wall.
+    let mut ends: Vec<f64> = interior.wall.ties.iter().map(|t| t.x).collect();
+    ends.dedup();
+    assert_eq!(ends.len(), 2, "{:?}", interior.wall.ties);
+    assert!(interior.wall.joins.is_empty());
+    verified(&building, &specs).unwrap();
+}
+
+#[test]
 fn walls_at_60_degrees_are_butted_and_tied() {
     let t = 115.0;
     let walls = vec![
@@ -207,6 +261,52 @@ fn walls_at_60_degrees_are_butted_and_tied() {
         .unwrap();
     assert!(!butting.wall.ties.is_empty());
     verified(&building, &specs).unwrap();
+
+    // Each wall's end is cut to the other's face: the one running on to the other's far face,
+    // the butting one a head joint (10 mm) from the face it meets.
+    let spec_of = |id: &str| specs.iter().flatten().find(|s| s.wall.id == id).unwrap();
+    let (a, b) = (spec_of("A"), spec_of("B"));
+    let face_distances = |plane: &SpecPlane, other: &TaskSpec| {
+        let w = &other.wall;
+        let d: Vec<f64> = (0..3).map(|k| plane.point[k] - w.origin[k]).collect();
+        let y: f64 = (0..3).map(|k| d[k] * w.y_axis[k]).sum();
+        let parallel: f64 = (0..3).map(|k| plane.normal[k] * w.y_axis[k]).sum();
+        (y * 1000.0, w.thickness * 1000.0 - y * 1000.0, parallel.abs())
+    };
+    let runs_on = if butting.wall.id == "A" { b } else { a };
+    for (wall, other, distance) in [(butting, runs_on, 10.0), (runs_on, butting, 0.0)] {
+        let [clip] = wall.wall.clips.as_slice() else {
+            panic!("wall {} has clips {:?}", wall.wall.id, wall.wall.clips);
+        };
+        let (to_right, to_left, parallel) = face_distances(clip, other);
+        assert!((parallel - 1.0).abs() < 1e-9, "wall {}: {clip:?}", wall.wall.id);
+        let nearest = if to_right.abs() < to_left.abs() {
+            -to_right
+        } else {
+            to_left
+        };
+        assert!(
+            (nearest.abs() - distance).abs() < 1e-3,
+            "wall {}: its end is {nearest} mm from {}'s face",
+            wall.wall.id,
+            other.wall.id
+        );
+        assert!(wall.units.iter().any(|u| !u.cut_planes.is_empty()));
+    }
+
+    // Laid square-ended (the cuts taken off), the units at the corner collide.
+    let mut square_ended = specs.clone();
+    for spec in square_ended.iter_mut().flatten() {
+        for u in &mut spec.units {
+            u.cut_planes.clear();
+        }
+    }
+    let report = asmrep::verify::building::verify_building(&building, &square_ended);
+    assert!(
+        report.failures.iter().any(|f| f.code.to_string() == "E0641"),
+        "{:#?}",
+        report.failures
+    );
 }
 
 proptest! {

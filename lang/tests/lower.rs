@@ -200,6 +200,7 @@ fn every_rule_written_out_lowers_as_written() {
     assert_eq!((gauge.levelling_min, gauge.tolerance), (30.0, 2.0));
     assert_eq!(gauge.top, asmrep::asmrep::Top::Open);
     assert_eq!(gauge.rake, asmrep::asmrep::Rake::Leave);
+    assert_eq!(rep.layout.junction, asmrep::asmrep::JunctionRule::Butt);
     assert_eq!(
         (
             rep.lintel.courses,

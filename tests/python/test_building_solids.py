@@ -25,14 +25,6 @@ CASES = sorted(p.parent.name for p in (ROOT / "tests" / "building").glob("*/asmr
 CORNER_WALLS = ROOT / "tests" / "fixtures" / "ifc" / "corner_walls.ifc"
 HALF_BRICK = ROOT / "examples" / "b_running_wall_center.asm"
 
-# What today's layout cannot do yet; each mark flips to a failure when it can (strict), and must
-# then be taken off.
-NOT_YET = {
-    "angle_60": "walls meeting at 60 deg are butted (W1001) with square-ended units: the wall "
-    "running on reaches the far point of the other's band and pokes out of the mitre by up to "
-    "100 mm; units cut to the angle are not laid yet",
-}
-
 # The fill: laid volume over the wall's own solid, at least MORTAR_SHARE of what the rules can
 # fill at best: (l / (l + j_h)) · (h / (h + j_b)) along and up the face, times the rows' share
 # of the rows and the collar joints between them (a one-brick wall of two 115 mm leaves and a
@@ -156,7 +148,7 @@ def test_a_cut_unit_keeps_the_part_behind_its_plane():
     assert oracle.intersect(whole, other)
 
 
-@pytest.mark.parametrize("case", [pytest.param(c, marks=pytest.mark.xfail(strict=True, reason=NOT_YET[c])) if c in NOT_YET else c for c in CASES])
+@pytest.mark.parametrize("case", CASES)
 def test_a_building_lies_in_its_walls(case, tmp_path):
     if not has_build():
         pytest.skip(f"{ASMC} has no `build` subcommand yet")

@@ -14,8 +14,9 @@
 //! pieces at most a cell long), so a model of n walls costs about n cells and pairs, not n².
 
 use crate::codes::Code;
+use crate::compile::clip::cut_polygon;
 use crate::diagnostic::Diagnostic;
-use crate::elem::{Connection, ConnectionEnd, ElemRep};
+use crate::elem::{ClipPlane, Connection, ConnectionEnd, ElemRep};
 use serde::Serialize;
 use std::collections::BTreeMap;
 use std::fmt::Write as _;
@@ -384,6 +385,37 @@ pub fn band_across(a: &ElemRep, b: &ElemRep) -> Option<[f64; 2]> {
     (!xs.is_empty()).then(|| [min(&xs), max(&xs)])
 }
 
+/// Wall `b`'s two faces as vertical planes in wall `a`'s frame (mm), the one crossing a's centre
+/// line nearer a's start first, each normal pointing along a's axis (towards its end): what a
+/// wall meeting `b` at an angle other than 90° is cut to. `None` as for [`band_across`].
+pub fn faces_across(a: &ElemRep, b: &ElemRep) -> Option<[ClipPlane; 2]> {
+    let (fa, fb) = (Footprint::of(a)?, Footprint::of(b)?);
+    let d = [dot(fb.u, fa.u), dot(fb.u, fa.v)];
+    if d[1].abs() < (PARALLEL_TOLERANCE_DEG.to_radians()).sin() {
+        return None;
+    }
+    let sign = if d[1] > 0.0 { 1.0 } else { -1.0 };
+    let normal = [sign * d[1], -sign * d[0], 0.0];
+    let face = |offset: f64| {
+        let p = fa.local(add(fb.origin, scale(fb.v, offset)));
+        // Where the face crosses a's centre line.
+        let x = p[0] + (fa.thickness / 2.0 - p[1]) * d[0] / d[1];
+        (
+            x,
+            ClipPlane {
+                point: [p[0], p[1], 0.0],
+                normal,
+            },
+        )
+    };
+    let (near, far) = (face(0.0), face(fb.thickness));
+    Some(if near.0 <= far.0 {
+        [near.1, far.1]
+    } else {
+        [far.1, near.1]
+    })
+}
+
 /// The pairs of walls whose bounding boxes, grown by half the tolerance each, overlap (lower
 /// index first, in order), and how many pairs sharing a grid cell were looked at to find them.
 /// Cells are as large as the median wall's box (or larger, so that the plan has at most 4096
@@ -579,24 +611,8 @@ fn meet_along(a: &Footprint, other: &Footprint, s: f64, tolerance: f64) -> Optio
 
 /// The convex polygon `corners` cut to `low <= y <= high` (Sutherland–Hodgman, two edges).
 fn clip_to_band(corners: &[[f64; 2]], low: f64, high: f64) -> Vec<[f64; 2]> {
-    let above = clip(corners, |p| p[1] - low);
-    clip(&above, |p| high - p[1])
-}
-
-/// The polygon's part where `inside(p) >= 0` (`inside` linear in p).
-fn clip(polygon: &[[f64; 2]], inside: impl Fn([f64; 2]) -> f64) -> Vec<[f64; 2]> {
-    let mut out = Vec::new();
-    for (k, &p) in polygon.iter().enumerate() {
-        let q = polygon[(k + 1) % polygon.len()];
-        let (dp, dq) = (inside(p), inside(q));
-        if dp >= 0.0 {
-            out.push(p);
-        }
-        if (dp >= 0.0) != (dq >= 0.0) {
-            out.push(add(p, scale(sub(q, p), dp / (dp - dq))));
-        }
-    }
-    out
+    let above = cut_polygon(corners, |p| low - p[1]);
+    cut_polygon(&above, |p| p[1] - high)
 }
 
 /// Each wall end that no junction holds.

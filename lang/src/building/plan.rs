@@ -11,22 +11,22 @@
 //!   anchored at its bonded end, so the bond turns the corner. Bonded walls share one gauge
 //!   rod: every sill and head of every wall bonded to them, so their courses are the same.
 //! * A **butt** joint: one wall runs to the other's far face, the other stops a head joint short
-//!   of its near face, tied to it with wall ties every few courses. Junctions not at 90°
-//!   (W1001), between walls whose courses cannot line up or where one wall has no rules
-//!   (W1002), are butted.
+//!   of its near face, tied to it with wall ties every few courses. Junctions where either
+//!   wall's rules say `junction = butt`, junctions not at 90° (W1001), between walls whose
+//!   courses cannot line up or where one wall has no rules (W1002), are butted.
 //! * Walls in line, end to end, are laid as they are: each end is a wall end.
 //!
 //! Where the model put a wall's end (at the other's axis, its face, a mitre) does not matter:
 //! each end at a junction is set from the other wall's band.
 
-use super::graph::{band_across, At, Junction, JunctionKind, WallGraph};
-use crate::asmrep::AsmRep;
+use super::graph::{band_across, faces_across, At, Junction, JunctionKind, WallGraph};
+use crate::asmrep::{AsmRep, JunctionRule};
 use crate::codes::Code;
 use crate::compile::grid::{CourseGrid, GaugeRules};
 use crate::compile::junction::{Courses, JoinAnchor, JoinStop, Joins};
 use crate::compile::LocalOpening;
 use crate::diagnostic::Diagnostic;
-use crate::elem::ElemRep;
+use crate::elem::{ClipPlane, ElemRep};
 use serde::Serialize;
 
 /// Walls whose bases or heights differ by more than this (mm) are not bonded.
@@ -90,7 +90,12 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
         .filter(|(_, j)| j.kind != JunctionKind::Inline)
         .map(|(k, j)| {
             let walls_of = [j.walls[0].wall, j.walls[1].wall];
+            let asked_butt = walls_of
+                .iter()
+                .any(|&w| rules[w].is_some_and(|r| r.layout.junction == JunctionRule::Butt));
             let bond = match bond_refused(walls, rules, j) {
+                // What the rules ask for needs no warning.
+                _ if asked_butt => Bond::Butt,
                 None => Bond::Bonded,
                 Some(reason) => {
                     // W1001 already says why a junction not at 90° is butted.
@@ -139,6 +144,8 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
     let mut ends: Vec<[Option<f64>; 2]> = vec![[None, None]; walls.len()];
     let mut anchors: Vec<[Option<usize>; 2]> = vec![[None, None]; walls.len()];
     let mut butt_ends: Vec<Vec<(String, usize)>> = vec![Vec::new(); walls.len()];
+    // The planes the ends at junctions not at 90° are cut to (the model's x).
+    let mut end_clips: Vec<Vec<ClipPlane>> = vec![Vec::new(); walls.len()];
     for jp in &junctions {
         let j = &graph.junctions[jp.junction];
         for (k, meet) in j.walls.iter().enumerate() {
@@ -181,6 +188,17 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
                         .stops
                         .push(stop([band[0] - joint, band[1] + joint], through.other()));
                 }
+                // At an angle the end is cut to the other's face (see `oblique_end`).
+                (Bond::Butt, Some(e)) if !j.square => {
+                    if let Some(faces) = faces_across(&walls[me], &walls[other]) {
+                        let (plane, x) = oblique_end(faces, e, leads, joint, walls[me].wall.thickness);
+                        ends[me][e] = Some(x);
+                        end_clips[me].push(plane);
+                    }
+                    if !leads {
+                        butt_ends[me].push((walls[other].wall.id.clone(), e));
+                    }
+                }
                 // It runs on: to the far side of the other's band.
                 (Bond::Butt, Some(e)) if leads => ends[me][e] = Some(band[e]),
                 // It butts: a joint short of the other's band.
@@ -205,6 +223,7 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
             // thickness): laid as modelled, the verifier across walls says what collides.
             continue;
         }
+        plan.elem.clips.append(&mut end_clips[w]);
         move_start(&mut plan.elem, start, end - start);
         plan.start_moved = start;
         for stop in &mut plan.joins.stops {
@@ -239,6 +258,32 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
         junctions,
         diagnostics,
     }
+}
+
+/// A wall ending at its end `e` (0 its start, 1 its end) against a wall at an angle other than
+/// 90°, given that wall's `faces` in its frame: the plane its units are cut to, and where its
+/// box then ends so that the plane crosses the box's end. A wall that runs on reaches the other's
+/// far face (the outer corner), the other stops a `joint` short of that wall's near face: a
+/// butt joint of even width along the face, as a mason cuts the units to the angle.
+fn oblique_end(
+    faces: [ClipPlane; 2],
+    e: usize,
+    runs_on: bool,
+    joint: f64,
+    thickness: f64,
+) -> (ClipPlane, f64) {
+    let outwards = if e == 0 { -1.0 } else { 1.0 };
+    let mut plane = faces[usize::from(runs_on == (e == 1))];
+    plane.normal = plane.normal.map(|n| n * outwards);
+    if !runs_on {
+        for k in 0..3 {
+            plane.point[k] -= plane.normal[k] * joint;
+        }
+    }
+    let [nx, ny, _] = plane.normal;
+    let x_at = |y: f64| plane.point[0] - ny * (y - plane.point[1]) / nx;
+    let (a, b) = (x_at(0.0), x_at(thickness));
+    (plane, if e == 0 { a.min(b) } else { a.max(b) })
 }
 
 /// Why the junction `j` cannot be bonded, if it cannot.

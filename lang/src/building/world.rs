@@ -1,7 +1,7 @@
 //! Units as boxes in the world, to compare units of different walls: what carries what across a
 //! junction, and whether two walls' units collide. Millimetres.
 
-use crate::spec::SpecUnit;
+use crate::spec::{SpecPlane, SpecUnit};
 
 /// An oriented box: its centre, its three unit axes and its half sizes along them.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -91,6 +91,118 @@ impl WorldBox {
     }
 }
 
+/// A plane a unit is cut to (world, mm): it keeps where (p − point) · normal ≤ 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cut {
+    pub point: [f64; 3],
+    pub normal: [f64; 3],
+}
+
+impl Cut {
+    /// A spec's cut plane (metres).
+    pub fn of_spec(plane: &SpecPlane) -> Cut {
+        Cut {
+            point: plane.point.map(|c| c * 1000.0),
+            normal: plane.normal,
+        }
+    }
+}
+
+/// A convex solid as half-spaces n · p ≤ d (n of unit length).
+struct Solid {
+    planes: Vec<([f64; 3], f64)>,
+    corners: Vec<[f64; 3]>,
+}
+
+impl Solid {
+    fn of(b: &WorldBox, cuts: &[Cut]) -> Solid {
+        let mut planes = Vec::with_capacity(6 + cuts.len());
+        for (axis, half) in b.axes.iter().zip(b.half) {
+            for n in [*axis, axis.map(|v| -v)] {
+                planes.push((n, dot(n, b.centre) + half));
+            }
+        }
+        for cut in cuts {
+            let length = dot(cut.normal, cut.normal).sqrt();
+            let n = cut.normal.map(|v| v / length);
+            planes.push((n, dot(n, cut.point)));
+        }
+        // Its corners: where three planes meet, kept by all (a handful of planes: every triple).
+        let mut corners = Vec::new();
+        for i in 0..planes.len() {
+            for j in i + 1..planes.len() {
+                for k in j + 1..planes.len() {
+                    let ((a, da), (b, db), (c, dc)) = (planes[i], planes[j], planes[k]);
+                    let (bc, ca, ab) = (cross(b, c), cross(c, a), cross(a, b));
+                    let det = dot(a, bc);
+                    if det.abs() < 1e-9 {
+                        continue;
+                    }
+                    let p = [0, 1, 2].map(|m| (da * bc[m] + db * ca[m] + dc * ab[m]) / det);
+                    if planes.iter().all(|&(n, d)| dot(n, p) <= d + 1e-6) {
+                        corners.push(p);
+                    }
+                }
+            }
+        }
+        Solid { planes, corners }
+    }
+
+    fn extent(&self, d: [f64; 3]) -> (f64, f64) {
+        self.corners.iter().fold((f64::MAX, f64::MIN), |(lo, hi), &p| {
+            let s = dot(p, d);
+            (lo.min(s), hi.max(s))
+        })
+    }
+
+    /// The directions its edges may run in: along the lines where two of its planes meet.
+    fn edges(&self) -> Vec<[f64; 3]> {
+        let mut out = Vec::new();
+        for (i, &(a, _)) in self.planes.iter().enumerate() {
+            for &(b, _) in &self.planes[i + 1..] {
+                if let Some(e) = normalised(cross(a, b)) {
+                    out.push(e);
+                }
+            }
+        }
+        out
+    }
+}
+
+impl WorldBox {
+    /// Whether the box cut to `cuts` and `other` cut to `other_cuts` share volume, reaching
+    /// into each other by more than `tolerance`: the separating-axis test of two convex solids
+    /// (the face normals of both, and the cross products of their edges). Without cuts it is
+    /// [`WorldBox::intersects`] with each box shrunk by half the tolerance.
+    pub fn intersects_cut(&self, cuts: &[Cut], other: &WorldBox, other_cuts: &[Cut], tolerance: f64) -> bool {
+        if cuts.is_empty() && other_cuts.is_empty() {
+            return self.intersects(other, tolerance / 2.0);
+        }
+        let (a, b) = (Solid::of(self, cuts), Solid::of(other, other_cuts));
+        if a.corners.is_empty() || b.corners.is_empty() {
+            return false;
+        }
+        let overlap = |d: [f64; 3]| {
+            let ((a0, a1), (b0, b1)) = (a.extent(d), b.extent(d));
+            a1.min(b1) - a0.max(b0) > tolerance
+        };
+        let normals = a.planes.iter().chain(&b.planes).map(|&(n, _)| n);
+        if !normals.into_iter().all(overlap) {
+            return false;
+        }
+        let edges_b = b.edges();
+        a.edges()
+            .iter()
+            .flat_map(|&p| edges_b.iter().filter_map(move |&q| normalised(cross(p, q))))
+            .all(overlap)
+    }
+}
+
+fn normalised(v: [f64; 3]) -> Option<[f64; 3]> {
+    let n = dot(v, v).sqrt();
+    (n > 1e-9).then(|| v.map(|c| c / n))
+}
+
 /// `v` rotated by the unit quaternion `q` = (x, y, z, w).
 fn rotate(q: [f64; 4], v: [f64; 3]) -> [f64; 3] {
     let u = [q[0], q[1], q[2]];
@@ -161,5 +273,37 @@ mod tests {
             ..b
         };
         assert!(a.intersects(&pushed, 0.0));
+    }
+
+    #[test]
+    fn boxes_cut_apart_do_not_intersect_and_the_cut_is_what_separates_them() {
+        let a = WorldBox::of_local([0.0; 3], AXES, [0.0, 240.0], [0.0, 115.0], [0.0, 71.0]);
+        let b = WorldBox::of_local([200.0, 0.0, 0.0], AXES, [0.0, 240.0], [0.0, 115.0], [0.0, 71.0]);
+        // A diagonal across both: a keeps what is left of it, b what is right of it, 1 mm apart.
+        let n = [0.6, 0.8, 0.0];
+        let (on_a, on_b) = ([220.0, 0.0, 0.0], [220.0 + 0.6, 0.8, 0.0]);
+        let cut_a = [Cut {
+            point: on_a,
+            normal: n,
+        }];
+        let cut_b = [Cut {
+            point: on_b,
+            normal: n.map(|v| -v),
+        }];
+        assert!(a.intersects_cut(&[], &b, &[], 0.1));
+        assert!(a.intersects_cut(&cut_a, &b, &[], 0.1));
+        assert!(!a.intersects_cut(&cut_a, &b, &cut_b, 0.1));
+        // The same cut on b's side of a's: they share the 1 mm strip and more.
+        let deeper = [Cut {
+            point: [210.0, 0.0, 0.0],
+            normal: n.map(|v| -v),
+        }];
+        assert!(a.intersects_cut(&cut_a, &b, &deeper, 0.1));
+        // Cut away whole: nothing to intersect.
+        let gone = [Cut {
+            point: [-1.0, 0.0, 0.0],
+            normal: [1.0, 0.0, 0.0],
+        }];
+        assert!(!a.intersects_cut(&gone, &b, &[], 0.1));
     }
 }

@@ -291,6 +291,7 @@ pub fn in_effect<'r>(rep: &'r AsmRep, field: &FieldSpec) -> Option<InEffect<'r>>
         (SectionKind::Layout, "anchor") => InEffect::Enum(enum_value(&schema::ANCHOR, &l.anchor)?),
         (SectionKind::Layout, "mode") => InEffect::Enum(enum_value(&schema::MODE, &l.mode)?),
         (SectionKind::Layout, "shift") => InEffect::Length(l.shift),
+        (SectionKind::Layout, "junction") => InEffect::Enum(enum_value(&schema::JUNCTION, &l.junction)?),
         (SectionKind::Edge, "min_cut") => InEffect::Length(l.edge.min_cut),
         (SectionKind::Edge, "joint_range") => InEffect::Range(l.edge.joint_range.min, l.edge.joint_range.max),
         (SectionKind::Edge, "absorb") => InEffect::Length(l.edge.absorb),
@@ -717,6 +718,7 @@ mod tests {
             [
                 "mode = grid",
                 "shift = 0 mm",
+                "junction = bonded",
                 "edge.min_cut = 50 mm",
                 "edge.joint_range = 8 mm .. 14 mm",
                 "edge.absorb = 5 mm",

@@ -54,6 +54,7 @@ pub fn rule_file(rules: &AsmRep) -> String {
     line(&mut t, "anchor", name(&l.anchor));
     line(&mut t, "mode", name(&l.mode));
     line(&mut t, "shift", mm(l.shift));
+    line(&mut t, "junction", name(&l.junction));
     t.push_str("    edge {\n");
     line(&mut t, "    min_cut", mm(edge.min_cut));
     line(

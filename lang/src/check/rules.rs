@@ -249,6 +249,7 @@ impl Checker<'_> {
             _ => None,
         };
         let shift = number_or(s.layout, "shift");
+        let junction = enum_or(s.layout, "junction");
         let opening = match s.layout.get("opening") {
             Some(
                 set @ Set {
@@ -277,6 +278,7 @@ impl Checker<'_> {
             anchor,
             mode,
             shift,
+            junction,
             opening,
             edge: edge_values(s.edge, size, s.pattern),
             gauge: GaugeValues {
@@ -751,6 +753,7 @@ struct Values {
     anchor: Option<&'static EnumValue>,
     mode: Option<&'static str>,
     shift: Option<Rational>,
+    junction: Option<&'static str>,
     opening: Option<String>,
     edge: EdgeValues,
     gauge: GaugeValues,
@@ -810,6 +813,7 @@ impl Values {
                     top: from_name(gauge.top?)?,
                     rake: from_name(gauge.rake?)?,
                 },
+                junction: from_name(self.junction?)?,
             },
             lintel: asmrep::Lintel {
                 courses: lintel.courses?,

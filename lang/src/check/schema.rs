@@ -728,6 +728,30 @@ pub static RAKE: EnumSpec = EnumSpec {
     ],
 };
 
+pub static JUNCTION: EnumSpec = EnumSpec {
+    name: "junction",
+    values: &[
+        EnumValue {
+            name: "bonded",
+            meaning: "at a corner, tee or crossing of a building the walls take the shared square in turns, course by course (a quoin), where both walls' units, courses and levels allow; else butted",
+            drawn_as: "units of the two walls interlocking at the corner or junction, alternate courses running through",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+        EnumValue {
+            name: "butt",
+            meaning: "the wall is butt-jointed to the walls it meets: it stops a head joint short of their face, tied with wall ties in the bed joints (or runs on, where it is the wall the other stops against)",
+            drawn_as: "a straight vertical joint the full height where the wall meets another, wall ties marked in the bed joints",
+            implies: &[],
+            fixes: &[],
+            excludes: &[],
+            discourages: &[],
+        },
+    ],
+};
+
 pub static STRATEGY: EnumSpec = EnumSpec {
     name: "strategy",
     values: &[
@@ -830,6 +854,7 @@ pub static ENUMS: &[&EnumSpec] = &[
     &LEVELLING,
     &TOP,
     &RAKE,
+    &JUNCTION,
     &STRATEGY,
 ];
 
@@ -1036,6 +1061,17 @@ pub static FIELDS: &[FieldSpec] = &[
         symbol: "δ",
         meaning: "moves the layout line along the wall (for `finish_face`, positive is away from the face): finish thickness or a design shift",
         drawn_as: "a dimension between the layout line and the face or line it is set out from (in the chain along the bottom)",
+    },
+    FieldSpec {
+        section: SectionKind::Layout,
+        name: "junction",
+        ty: FieldType::Enum(&JUNCTION),
+        bounds: Bounds::Any,
+        default: DefaultRule::Value(Literal::Enum("bonded")),
+        json_paths: &[RulePath::LayoutJunction],
+        symbol: "",
+        meaning: "how the wall meets the walls of a building it joins (`asmc build`): bonded where the units allow, or butt-jointed with wall ties; a junction is butted when either wall's rules say `butt`",
+        drawn_as: "at corners and junctions in the plan: interlocking courses (bonded) or a straight joint with wall ties (butt)",
     },
     FieldSpec {
         section: SectionKind::Layout,
@@ -1339,6 +1375,14 @@ mod tests {
                 value.name
             );
         }
+        for value in JUNCTION.values {
+            let json = serde_json::Value::String(value.name.into());
+            assert!(
+                serde_json::from_value::<crate::asmrep::JunctionRule>(json).is_ok(),
+                "{}",
+                value.name
+            );
+        }
         for value in STRATEGY.values {
             let json = serde_json::Value::String(value.name.into());
             assert!(
@@ -1364,6 +1408,7 @@ mod tests {
             ("Levelling", &LEVELLING),
             ("Top", &TOP),
             ("Rake", &RAKE),
+            ("JunctionRule", &JUNCTION),
             ("Strategy", &STRATEGY),
         ] {
             let variants = collect_enum(&defs[name]);

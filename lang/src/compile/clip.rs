@@ -1,12 +1,13 @@
 //! Walls that are not boxes: a clipped top (a gable, a sloped or stepped top) laid up to the
-//! clip.
+//! clip, and ends cut to the face of a wall met at an angle other than 90° (the building's plan
+//! adds those as vertical clips).
 //!
 //! The wall's clips (the ElemRep's `clips`, planes in the wall frame) are applied to the units
 //! laid as for the wall's box: a unit wholly beyond a clip is not laid (it would stand above the
 //! wall's real top); a unit a clip crosses is cut to it (`rake = cut`: it keeps its box and
 //! gains the planes, its cut a raking cut, [`Cut::Rake`]) or left out, its stretch of the course
 //! reported as a `rake` gap (`rake = leave`). A raked piece that keeps less than `min_cut` on its
-//! bed, or is a sliver (less than [`SLIVER`] of its face), is left out and reported too; a
+//! bed (its mean length), or is a sliver (less than [`SLIVER`] of its face), is left out and reported too; a
 //! lintel the slope crosses is cut, never left out for it (it carries what is over its
 //! opening). Last, a unit that bears on less than half its bed now (what carried it was left
 //! out or cut), or a lintel resting on nothing (its opening reaches through the slope) and
@@ -190,8 +191,12 @@ fn fate(u: &Unit, clips: &[ClipPlane], rules: &AsmRep) -> Fate {
         u.y.iter()
             .map(|&y| area(&cut_rectangle(&planes, u.x, y, u.z)))
             .fold(f64::MAX, f64::min);
-    let bed = kept_x(u.x, u.y, u.z[0], planes.iter().copied());
-    let short = bed[1] - bed[0] < rules.layout.edge.min_cut;
+    // The bed's mean length: a piece cut at an angle across the wall (at a junction not at 90°)
+    // is as long as the mean of its faces.
+    let bed =
+        u.y.map(|y| kept_x(u.x, [y, y], u.z[0], planes.iter().copied()))
+            .map(|x| x[1] - x[0]);
+    let short = (bed[0] + bed[1]) / 2.0 < rules.layout.edge.min_cut;
     if rules.layout.gauge.rake == Rake::Leave || short || kept_face < SLIVER * face {
         Fate::LeftOut
     } else {

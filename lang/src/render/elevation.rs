@@ -3,7 +3,9 @@
 //! names), lintels in grey with a dark outline, units measured as built (a re-planned spec)
 //! hatched in blue, each labelled with its place in the laying sequence; the openings, the layout line, the wall's dimensions and a legend with bond,
 //! layout and counts. A clipped top (a gable, a sloped top) is drawn as its raking line over the
-//! wall's box, and a unit cut to it (a raked unit) as the part of its face the cut keeps.
+//! wall's box, and a unit cut to it (a raked unit) as the part of its face the cut keeps. In a
+//! building, the stretches another wall lays in its courses (a bonded corner's quoins) are
+//! hatched, and the wall ties of a butt joint marked in their bed joints.
 //!
 //! Drawn from a [`TaskSpec`] alone, so any spec can be drawn. One SVG user unit is one
 //! millimetre of wall; coordinates are printed with one decimal, so the output is deterministic.
@@ -31,6 +33,12 @@ pub const LINTEL_FILL: &str = "#9a9a9a";
 const BUILT_HATCH: &str = "built-hatch";
 const BUILT_FILL: &str = "url(#built-hatch)";
 pub const BUILT_STROKE: &str = "#1d3f8a";
+/// Another wall's units in this wall's courses (a bonded junction), and wall ties.
+const JOIN_HATCH: &str = "join-hatch";
+const JOIN_FILL: &str = "url(#join-hatch)";
+const JOIN_STROKE: &str = "#7a5a2e";
+/// How far a wall tie's mark reaches into the wall from its end, mm.
+const TIE_MARK: f64 = 150.0;
 
 /// A coordinate in wall millimetres, to 0.1 mm.
 fn n(v: f64) -> String {
@@ -128,6 +136,8 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
         );
     }
     let _ = writeln!(s, "</g>");
+
+    joins_and_ties(&mut s, spec, y);
 
     let any_built = spec.units.iter().any(|u| u.status.is_some());
     if any_built {
@@ -243,6 +253,56 @@ pub fn elevation_svg(spec: &TaskSpec) -> String {
     legend(&mut s, spec, length, height);
     s.push_str("</svg>\n");
     s
+}
+
+/// Where another wall of the building lays its units in this wall's courses (a bonded
+/// junction's shared square, `wall.joins`): hatched in each course it takes, so the alternate
+/// courses of a quoin do not read as holes; and the wall ties of a butt joint (`wall.ties`) as
+/// short marks in their bed joints.
+fn joins_and_ties(s: &mut String, spec: &TaskSpec, y: impl Fn(f64) -> f64) {
+    let m = |metres: f64| metres * 1000.0;
+    let (joins, ties) = (&spec.wall.joins, &spec.wall.ties);
+    if joins.is_empty() && ties.is_empty() {
+        return;
+    }
+    let _ = writeln!(
+        s,
+        r##"<defs><pattern id="{JOIN_HATCH}" width="30" height="30" patternUnits="userSpaceOnUse" patternTransform="rotate(-45)"><rect width="30" height="30" fill="#ffffff"/><line x1="0" y1="0" x2="0" y2="30" stroke="{JOIN_STROKE}" stroke-width="5"/></pattern></defs>"##
+    );
+    let _ = writeln!(s, r##"<g id="joins" stroke="{JOIN_STROKE}" stroke-width="1.5">"##);
+    for join in joins {
+        for course in spec.courses.iter().filter(|c| join.courses.holds(c.index)) {
+            let (x0, x1, z0, z1) = (m(join.x_min), m(join.x_max), m(course.z_min), m(course.z_max));
+            let _ = write!(
+                s,
+                r#"<rect x="{}" y="{}" width="{}" height="{}" fill="{JOIN_FILL}"><title>course {}: wall {}'s units</title></rect>"#,
+                n(x0),
+                n(y(z1)),
+                n(x1 - x0),
+                n(z1 - z0),
+                course.index,
+                escape(&join.with)
+            );
+        }
+    }
+    let _ = writeln!(s, "</g>");
+    let _ = writeln!(s, r##"<g id="ties" stroke="{JOIN_STROKE}" stroke-width="12">"##);
+    for tie in ties {
+        let (x, z) = (m(tie.x), m(tie.z));
+        // Into the wall from its end, as the tie lies in the bed joint.
+        let inwards = if x < m(spec.wall.length) / 2.0 { 1.0 } else { -1.0 };
+        let _ = write!(
+            s,
+            r#"<line x1="{}" y1="{}" x2="{}" y2="{}"><title>wall tie to wall {} at {}</title></line>"#,
+            n(x),
+            n(y(z)),
+            n(x + inwards * TIE_MARK),
+            n(y(z)),
+            escape(&tie.with),
+            on_drawing(z)
+        );
+    }
+    let _ = writeln!(s, "</g>");
 }
 
 /// Whether each course (by index) is a levelling course.
@@ -390,8 +450,33 @@ fn legend(s: &mut String, spec: &TaskSpec, length: f64, height: f64) {
     ];
     // Only a re-planned spec has built units to tell apart.
     let built = spec.units.iter().any(|u| u.status.is_some());
-    let built_swatch = built.then_some((1560.0, BUILT_FILL, BUILT_STROKE, "built (measured)"));
-    for (x, fill, stroke, label) in swatches.into_iter().chain(built_swatch) {
+    // Then what only some specs have, each after the last.
+    let optional = [
+        (built, BUILT_FILL, BUILT_STROKE, "built (measured)", 460.0),
+        (
+            !spec.wall.joins.is_empty(),
+            JOIN_FILL,
+            JOIN_STROKE,
+            "another wall's units",
+            520.0,
+        ),
+        (
+            !spec.wall.ties.is_empty(),
+            JOIN_STROKE,
+            JOIN_STROKE,
+            "wall tie",
+            300.0,
+        ),
+    ];
+    let mut x = 1560.0;
+    let mut placed = Vec::new();
+    for (shown, fill, stroke, label, width) in optional {
+        if shown {
+            placed.push((x, fill, stroke, label));
+            x += width;
+        }
+    }
+    for (x, fill, stroke, label) in swatches.into_iter().chain(placed) {
         let _ = write!(
             s,
             r#"<rect x="{}" y="{}" width="60" height="36" fill="{fill}" stroke="{stroke}"/><text x="{}" y="{}">{label}</text>"#,
@@ -448,5 +533,43 @@ mod tests {
         assert!(svg.contains(&format!(r#"fill="{CUT_FILL}"><title>c1u0 cut"#)));
         assert!(svg.contains(" 1 lintel(s), in 4 courses (1 levelling);"), "{svg}");
         insta::assert_snapshot!(svg);
+    }
+
+    #[test]
+    fn another_walls_units_are_hatched_in_the_courses_it_takes_and_ties_are_marked() {
+        let mut spec: TaskSpec = serde_json::from_str(include_str!(
+            "../../../tests/verify/clean_wall_with_lintel/spec.json"
+        ))
+        .expect("the verify case parses");
+        assert!(!elevation_svg(&spec).contains("another wall's units"));
+        spec.wall.joins = vec![crate::spec::SpecJoin {
+            with: "B".into(),
+            x_min: 0.0,
+            x_max: 0.125,
+            courses: crate::spec::SpecCourses::Odd,
+        }];
+        spec.wall.ties = vec![crate::spec::SpecTie {
+            with: "C".into(),
+            x: spec.wall.length,
+            z: 0.083,
+        }];
+        let svg = elevation_svg(&spec);
+        let odd = spec.courses.iter().filter(|c| c.index % 2 == 1).count();
+        assert!(odd > 0);
+        assert_eq!(svg.matches("'s units</title>").count(), odd, "{svg}");
+        for c in spec.courses.iter().filter(|c| c.index % 2 == 1) {
+            assert!(svg.contains(&format!("<title>course {}: wall B's units</title>", c.index)));
+        }
+        assert_eq!(
+            svg.matches("<title>wall tie to wall C at 83 mm</title>").count(),
+            1,
+            "{svg}"
+        );
+        // The tie reaches into the wall from its end.
+        let end = n(spec.wall.length * 1000.0);
+        let into = n(spec.wall.length * 1000.0 - TIE_MARK);
+        assert!(svg.contains(&format!(r#"<line x1="{end}" y1="#)), "{svg}");
+        assert!(svg.contains(&format!(r#"x2="{into}""#)), "{svg}");
+        assert!(svg.contains("another wall's units") && svg.contains(">wall tie<"));
     }
 }

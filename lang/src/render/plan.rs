@@ -11,8 +11,9 @@
 use super::elevation::{CUT_FILL, LINTEL_FILL, WHOLE_FILL};
 use super::escape;
 use crate::building::document::{Building, BuildingJunction, Storey};
+use crate::compile::clip::cut_polygon;
 use crate::format_length::svg_number;
-use crate::spec::{SpecCourseKind, SpecKind, SpecUnit, TaskSpec};
+use crate::spec::{SpecCourseKind, SpecKind, SpecPlane, SpecUnit, TaskSpec};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
@@ -57,28 +58,48 @@ pub fn plan_courses(specs: &[&TaskSpec]) -> Vec<u32> {
         .collect()
 }
 
-/// The four corners of a unit's footprint, world m: its box turned by its orientation about
-/// its centroid, seen from above.
-fn footprint(u: &SpecUnit) -> [[f64; 2]; 4] {
+/// A unit's footprint, world m: its box turned by its orientation about its centroid, seen from
+/// above, cut where its cut planes cross it at half its height (a raking cut shows as it is laid).
+fn footprint(u: &SpecUnit) -> Vec<[f64; 2]> {
     let [x, y, z, w] = u.orientation;
     let q = UnitQuaternion::from_quaternion(Quaternion::new(w, x, y, z));
     let (along, across) = (q * Vector3::x(), q * Vector3::y());
     let (l, t) = (u.size[0] / 2.0, u.size[1] / 2.0);
-    let [cx, cy, _] = u.position;
-    [(-l, -t), (l, -t), (l, t), (-l, t)]
+    let [cx, cy, cz] = u.position;
+    let mut corners: Vec<[f64; 2]> = [(-l, -t), (l, -t), (l, t), (-l, t)]
+        .iter()
         .map(|(a, b)| [cx + along.x * a + across.x * b, cy + along.y * a + across.y * b])
+        .collect();
+    for plane in &u.cut_planes {
+        corners = cut_polygon(&corners, |c| section(plane, c, cz));
+    }
+    corners
 }
 
-/// The wall's outline, world m: its box in the plane of its base.
-fn outline(spec: &TaskSpec) -> [[f64; 2]; 4] {
+/// The wall's outline, world m: its box in the plane of its base, cut where its clips cross it
+/// there (its ends against walls met at an angle).
+fn outline(spec: &TaskSpec) -> Vec<[f64; 2]> {
     let w = &spec.wall;
     let (l, t) = (w.length, w.thickness);
-    [(0.0, 0.0), (l, 0.0), (l, t), (0.0, t)].map(|(a, b)| {
-        [
-            w.origin[0] + w.x_axis[0] * a + w.y_axis[0] * b,
-            w.origin[1] + w.x_axis[1] * a + w.y_axis[1] * b,
-        ]
-    })
+    let mut corners: Vec<[f64; 2]> = [(0.0, 0.0), (l, 0.0), (l, t), (0.0, t)]
+        .iter()
+        .map(|(a, b)| {
+            [
+                w.origin[0] + w.x_axis[0] * a + w.y_axis[0] * b,
+                w.origin[1] + w.x_axis[1] * a + w.y_axis[1] * b,
+            ]
+        })
+        .collect();
+    for clip in &w.clips {
+        corners = cut_polygon(&corners, |c| section(clip, c, w.origin[2]));
+    }
+    corners
+}
+
+/// How far the point `c` at height `z` (world m) lies beyond `plane`.
+fn section(plane: &SpecPlane, c: [f64; 2], z: f64) -> f64 {
+    let (p, n) = (plane.point, plane.normal);
+    (c[0] - p[0]) * n[0] + (c[1] - p[1]) * n[1] + (z - p[2]) * n[2]
 }
 
 fn points(corners: &[[f64; 2]]) -> String {
@@ -328,12 +349,37 @@ mod tests {
         let h = std::f64::consts::FRAC_1_SQRT_2;
         u.orientation = [0.0, 0.0, h, h];
         let corners = footprint(&u);
-        let xs = corners.map(|c| c[0]);
-        let ys = corners.map(|c| c[1]);
-        let spread = |v: [f64; 4]| {
-            v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
-        };
-        assert!((spread(xs) - 0.115).abs() < 1e-9, "{corners:?}");
-        assert!((spread(ys) - 0.24).abs() < 1e-9, "{corners:?}");
+        let xs: Vec<f64> = corners.iter().map(|c| c[0]).collect();
+        let ys: Vec<f64> = corners.iter().map(|c| c[1]).collect();
+        assert!((spread(&xs) - 0.115).abs() < 1e-9, "{corners:?}");
+        assert!((spread(&ys) - 0.24).abs() < 1e-9, "{corners:?}");
+    }
+
+    fn spread(v: &[f64]) -> f64 {
+        v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min)
+    }
+
+    #[test]
+    fn a_unit_cut_at_an_angle_shows_its_cut() {
+        let mut u = spec().units[0].clone();
+        u.position = [0.0, 0.0, 0.5];
+        u.size = [0.24, 0.115, 0.071];
+        u.orientation = [0.0, 0.0, 0.0, 1.0];
+        // Cut along the diagonal from (0.12, -0.0575) to (0.0, 0.0575): a triangle is gone.
+        let (dx, dy): (f64, f64) = (0.12, 0.115);
+        let norm = (dx * dx + dy * dy).sqrt();
+        u.cut_planes = vec![crate::spec::SpecPlane {
+            point: [0.12, -0.0575, 0.0],
+            normal: [dy / norm, dx / norm, 0.0],
+        }];
+        let corners = footprint(&u);
+        assert_eq!(corners.len(), 4, "{corners:?}");
+        let xs: Vec<f64> = corners.iter().map(|c| c[0]).collect();
+        assert!((spread(&xs) - 0.24).abs() < 1e-9, "{corners:?}");
+        let area = crate::compile::clip::area(&corners);
+        assert!(
+            (area - (0.24 * 0.115 - 0.12 * 0.115 / 2.0)).abs() < 1e-9,
+            "{area}"
+        );
     }
 }

@@ -410,10 +410,17 @@ pub fn format_asmrep(rep: &AsmRep) -> String {
         text.push_str(&format!("    opening = {}\n", quote(opening)));
     }
     text.push_str(&format!(
-        "    anchor = {}\n    mode = {}\n    shift = {}\n    edge {{\n        min_cut = {}\n        joint_range = {}\n        absorb = {}\n        narrow_pier = {}\n    }}\n",
+        "    anchor = {}\n    mode = {}\n    shift = {}\n",
         enum_text(&l.anchor),
         enum_text(&l.mode),
         length(l.shift),
+    ));
+    // Only walls of buildings meet others: written only when it is not the default.
+    if !l.junction.is_bonded() {
+        text.push_str(&format!("    junction = {}\n", enum_text(&l.junction)));
+    }
+    text.push_str(&format!(
+        "    edge {{\n        min_cut = {}\n        joint_range = {}\n        absorb = {}\n        narrow_pier = {}\n    }}\n",
         length(l.edge.min_cut),
         range(&l.edge.joint_range),
         length(l.edge.absorb),

@@ -8,14 +8,14 @@
 use super::Report;
 use crate::building::assemble::{carried_across, JoinedUnits};
 use crate::building::document::Building;
-use crate::building::world::WorldBox;
+use crate::building::world::{Cut, WorldBox};
 use crate::codes::Code;
 use crate::compile::junction::Courses;
 use crate::spec::{SpecCourses, TaskSpec};
 use std::collections::{HashMap, HashSet};
 
-/// How far two units may reach into each other, mm, before they overlap: the specs' rounding
-/// and more.
+/// How far two units may reach into each other, mm, before they overlap, half of it each: the
+/// specs' rounding and more.
 const OVERLAP_TOL_MM: f64 = 0.05;
 
 /// Checks `building` against its walls' specs (`specs[k]` is the spec of `building.walls[k]`,
@@ -55,6 +55,15 @@ fn boxes(spec: &TaskSpec) -> Vec<WorldBox> {
 /// their units within where the bounds meet.
 fn collisions(specs: &[&TaskSpec], r: &mut Report) {
     let all: Vec<Vec<WorldBox>> = specs.iter().map(|s| boxes(s)).collect();
+    let cuts: Vec<Vec<Vec<Cut>>> = specs
+        .iter()
+        .map(|s| {
+            s.units
+                .iter()
+                .map(|u| u.cut_planes.iter().map(Cut::of_spec).collect())
+                .collect()
+        })
+        .collect();
     // Each unit's world bounds once: the sweeps below compare them many times.
     let unit_bounds: Vec<Vec<[f64; 6]>> = all
         .iter()
@@ -85,7 +94,7 @@ fn collisions(specs: &[&TaskSpec], r: &mut Report) {
                     if unit_bounds[b][j][0] > bi[3] {
                         break;
                     }
-                    if all[a][i].intersects(&all[b][j], OVERLAP_TOL_MM) {
+                    if all[a][i].intersects_cut(&cuts[a][i], &all[b][j], &cuts[b][j], 2.0 * OVERLAP_TOL_MM) {
                         r.fail(
                             Code::E0641,
                             format_args!(

@@ -60,6 +60,7 @@ mod tests {
             (5, "course height h_u + j_b = 83 mm"),
             (6, "mode = linear"),
             (6, "shift = 0 mm"),
+            (6, "junction = bonded"),
             (6, "gauge.bed_joint_range = 10 mm .. 16 mm"),
             (6, "gauge.levelling = base"),
             (6, "gauge.levelling_min = 71/3 mm"),
@@ -89,6 +90,7 @@ mod tests {
             [
                 "mode = grid",
                 "shift = 0 mm",
+                "junction = bonded",
                 "edge.min_cut = 50 mm",
                 "edge.joint_range = 8 mm .. 14 mm",
                 "edge.absorb = 5 mm",

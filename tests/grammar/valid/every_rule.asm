@@ -14,15 +14,16 @@ pattern {
     offset     = 1/2
     head_joint = 10 mm
     bed_joint  = 12 mm
-    overlap    = 45 mm                # DIN EN 1996/NA: max(0.4 h_u, 45 mm)
+    overlap    = 45 mm            # DIN EN 1996/NA: max(0.4 h_u, 45 mm)
 }
 
 layout {
-    align   = opening_center
-    opening = "W1"
-    anchor  = joint_center
-    mode    = grid
-    shift   = 0 mm
+    align    = opening_center
+    opening  = "W1"
+    anchor   = joint_center
+    mode     = grid
+    shift    = 0 mm
+    junction = butt
     edge {
         min_cut     = 60 mm
         joint_range = 8 mm .. 14 mm
