@@ -127,6 +127,7 @@ codes! {
         E0409: "a profile or curve of a type this reader does not support",
         E0410: "an ElemRep JSON file that does not parse or describes an impossible wall",
         E0411: "a wall in the model that cannot be laid (a size not positive, a number not finite or beyond 1,000 km): it is left out",
+        E0412: "a shape's items contain themselves (a boolean or mapped item in a cycle), or nest too deep",
         W0401: "complex instances `#n=(A(…)B(…))` were skipped",
         W0402: "a wall is not a straight box: its axis, body and quantities disagree on the length",
         W0403: "a wall's body is cut in a way not read as clip planes (a solid cut out, a bounded half-space short of the wall): its box is used there",

@@ -246,6 +246,9 @@ pub mod codes {
     /// A wall read from the model that no layout can be made for: left out, so that what
     /// `elem` writes is what `compile --elem` reads.
     pub const UNLAYABLE_WALL: Code = Code::E0411;
+    /// A shape's items in a cycle (a boolean operand or mapped representation leading back to
+    /// itself), or nested deeper than the reader follows.
+    pub const SHAPE_CYCLE: Code = Code::E0412;
     /// Complex instances `#n=(A()B())` were skipped.
     pub const COMPLEX_SKIPPED: Code = Code::W0401;
     /// The wall's footprint is not a rectangle along its axis (mitred or irregular ends):

@@ -100,6 +100,9 @@ pub struct Axis {
 }
 
 const SHAPE_REPRESENTATIONS: &[&str] = &["IFCSHAPEREPRESENTATION"];
+/// How deep booleans and mapped items may nest in one shape: far more than any exporter writes,
+/// far less than the stack holds.
+pub const MAX_NESTING: usize = 64;
 
 impl<'f> Model<'f> {
     /// The product's IfcShapeRepresentation whose RepresentationIdentifier is `identifier`
@@ -142,19 +145,80 @@ impl<'f> Model<'f> {
     /// The body a `Body` representation describes.
     pub fn body_of(&self, rep: &Ent<'f>) -> Result<Body, Diagnostic> {
         let mut body = Body::default();
-        self.items(rep, &Matrix4::identity(), &mut body)?;
+        self.items(rep, &Matrix4::identity(), &mut body, &mut Vec::new())?;
         Ok(body)
     }
 
-    fn items(&self, rep: &Ent<'f>, transform: &Matrix4<f64>, body: &mut Body) -> Result<(), Diagnostic> {
+    /// `open`: the items being read, outermost first, that this one is part of.
+    fn items(
+        &self,
+        rep: &Ent<'f>,
+        transform: &Matrix4<f64>,
+        body: &mut Body,
+        open: &mut Vec<Ent<'f>>,
+    ) -> Result<(), Diagnostic> {
         for (id, span) in rep.refs(3, "Items")? {
             let item = rep.follow_item(self.step, id, span)?;
-            self.item(&item, transform, body)?;
+            self.item(&item, transform, body, open)?;
         }
         Ok(())
     }
 
-    fn item(&self, item: &Ent<'f>, transform: &Matrix4<f64>, body: &mut Body) -> Result<(), Diagnostic> {
+    /// Reads `item` into `body`, unless it is part of itself (a cycle) or nested deeper than
+    /// [`MAX_NESTING`]: either is an error, not a stack overflow.
+    fn item(
+        &self,
+        item: &Ent<'f>,
+        transform: &Matrix4<f64>,
+        body: &mut Body,
+        open: &mut Vec<Ent<'f>>,
+    ) -> Result<(), Diagnostic> {
+        if let Some(at) = open.iter().position(|o| o.id() == item.id()) {
+            let members: Vec<String> = open[at..].iter().map(|o| format!("#{}", o.id())).collect();
+            let mut d = Diagnostic::error(
+                codes::SHAPE_CYCLE,
+                item.inst.head_span(),
+                format!(
+                    "the shape's items {} → #{} form a cycle: each is part of the next",
+                    members.join(" → "),
+                    item.id()
+                ),
+            )
+            .with_hint("a boolean's operands and a mapped item's representation must not lead back to it; the file is broken");
+            for o in &open[at + 1..] {
+                d = d.with_label(o.inst.head_span(), "part of the cycle");
+            }
+            return Err(d);
+        }
+        if open.len() >= MAX_NESTING {
+            return Err(Diagnostic::error(
+                codes::SHAPE_CYCLE,
+                item.inst.head_span(),
+                format!(
+                    "#{} {} is nested {} items deep in the shape of #{}: more than this reader follows",
+                    item.id(),
+                    item.ty(),
+                    open.len(),
+                    open[0].id()
+                ),
+            )
+            .with_hint(format!(
+                "booleans and mapped items nested up to {MAX_NESTING} deep are read; simplify the shape on export"
+            )));
+        }
+        open.push(*item);
+        let read = self.read_item(item, transform, body, open);
+        open.pop();
+        read
+    }
+
+    fn read_item(
+        &self,
+        item: &Ent<'f>,
+        transform: &Matrix4<f64>,
+        body: &mut Body,
+        open: &mut Vec<Ent<'f>>,
+    ) -> Result<(), Diagnostic> {
         match item.ty() {
             "IFCEXTRUDEDAREASOLID" | "IFCEXTRUDEDAREASOLIDTAPERED" => {
                 let solid = self.extrusion(item, transform, body)?;
@@ -164,10 +228,10 @@ impl<'f> Model<'f> {
                 let operator = item.opt_enum(0, "Operator")?.unwrap_or("DIFFERENCE");
                 let first = item.follow(self.step, 1, "FirstOperand", &[])?;
                 let from = body.solids.len();
-                self.operand(&first, transform, body)?;
+                self.operand(&first, transform, body, open)?;
                 let second = item.follow(self.step, 2, "SecondOperand", &[])?;
                 if operator == "UNION" {
-                    self.operand(&second, transform, body)?;
+                    self.operand(&second, transform, body, open)?;
                 } else if second.ty().contains("HALFSPACE") {
                     self.half_space(&second, transform, operator == "INTERSECTION", from, body)?;
                 } else {
@@ -187,7 +251,7 @@ impl<'f> Model<'f> {
                 // IfcOpenShell's (and the standard's) order: target × origin.
                 let mapped = transform * self.transformation_operator(&target)? * self.axis_placement(&origin)?;
                 let rep = source.follow(self.step, 1, "MappedRepresentation", SHAPE_REPRESENTATIONS)?;
-                self.items(&rep, &mapped, body)?;
+                self.items(&rep, &mapped, body, open)?;
             }
             "IFCBOUNDINGBOX" => {
                 let corner = self.point_ref(item, 0, "Corner")?;
@@ -265,13 +329,14 @@ impl<'f> Model<'f> {
         operand: &Ent<'f>,
         transform: &Matrix4<f64>,
         body: &mut Body,
+        open: &mut Vec<Ent<'f>>,
     ) -> Result<(), Diagnostic> {
         if operand.ty().contains("HALFSPACE") {
             body.unread_cuts
                 .push(format!("#{} {} as a first operand", operand.id(), operand.ty()));
             return Ok(());
         }
-        self.item(operand, transform, body)
+        self.item(operand, transform, body, open)
     }
 
     /// The half-space a boolean cuts the solids `body.solids[from..]` by (or, `intersect`,
