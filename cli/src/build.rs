@@ -94,7 +94,8 @@ fn build(args: &Args) -> Result<ExitCode, Failure> {
     if failed {
         return Err(Failure::Input);
     }
-    let graph = WallGraph::of(&model.walls, args.junction_tolerance).with_connections(&model.connections);
+    let graph = WallGraph::of(&model.walls, args.junction_tolerance)
+        .with_connections(&model.walls, &model.connections);
     let rules_of: Vec<Option<&asmrep::AsmRep>> =
         assignment.iter().map(|a| a.map(|k| &rules[k].rules)).collect();
     let plan = plan(&model.walls, &graph, &rules_of);

@@ -79,7 +79,8 @@ pub fn run(args: Args) -> ExitCode {
         eprint!("{}", render_human(source, &loaded.diagnostics, color));
     }
     let graph = args.junctions.then(|| {
-        WallGraph::of(&loaded.elem.walls, args.junction_tolerance).with_connections(&loaded.elem.connections)
+        WallGraph::of(&loaded.elem.walls, args.junction_tolerance)
+            .with_connections(&loaded.elem.walls, &loaded.elem.connections)
     });
     let text = match (&graph, args.format) {
         (None, Format::Json) => elem::to_json(&loaded.elem),

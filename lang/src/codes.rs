@@ -236,7 +236,8 @@ codes! {
         W1001: "two walls meet at an angle other than 90°: the junction will be laid as a butt joint",
         W1002: "two walls meet at right angles but cannot be bonded (their courses differ, their bases or heights differ, or one has no rules): laid as a butt joint",
         W1003: "the model connects two walls at an end or along a path where their geometry meets otherwise: the geometry is laid",
-        W1004: "the model connects two walls that do not meet within the tolerance: no junction is laid there",
+        W1004: "the model connects two walls that are farther apart than a wall is thick: no junction is laid there",
+        W1005: "the model connects two walls that do not meet within the tolerance but are nearer than a wall is thick: the junction is laid as declared, the gap closed",
     }
     stage "project file", "11" {
         E1101: "the project file `asmrep.toml` is not TOML (a syntax error)",

@@ -604,6 +604,12 @@ impl<W: Write + ?Sized> Out<'_, W> {
     }
 }
 
+/// A unit's id in the spec, `c{course}u{index}` (the writer writes the same bytes without
+/// allocating, [`Out::unit_id`]).
+pub fn unit_id(course: u32, index: u32) -> String {
+    format!("c{course}u{index}")
+}
+
 /// Writes the spec of `layout`, compiled from `rules`. Streams: memory use does not grow with
 /// the number of units.
 pub fn write<W: Write + ?Sized>(

@@ -175,7 +175,7 @@ fn the_models_connections_are_read_and_checked_against_the_geometry() {
             related_end: ConnectionEnd::AtStart,
         }]
     );
-    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&connections);
+    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&walls, &connections);
     assert!(graph.junctions[0].declared);
     assert!(graph.diagnostics.is_empty(), "{:?}", graph.diagnostics);
     // Undeclared, the graph is the geometry's alone.
@@ -185,7 +185,7 @@ fn the_models_connections_are_read_and_checked_against_the_geometry() {
         related_end: ConnectionEnd::AtEnd,
         ..connections[0].clone()
     };
-    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&[wrong]);
+    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&walls, &[wrong]);
     let codes: Vec<String> = graph.diagnostics.iter().map(|d| d.code.to_string()).collect();
     assert_eq!(codes, ["W1003"]);
     assert!(
@@ -203,7 +203,71 @@ fn the_models_connections_are_read_and_checked_against_the_geometry() {
         relating_end: ConnectionEnd::AtEnd,
         related_end: ConnectionEnd::AtStart,
     };
-    let graph = WallGraph::of(&more, DEFAULT_TOLERANCE_MM).with_connections(&[apart]);
+    let graph = WallGraph::of(&more, DEFAULT_TOLERANCE_MM).with_connections(&more, &[apart]);
     let codes: Vec<String> = graph.diagnostics.iter().map(|d| d.code.to_string()).collect();
     assert_eq!(codes, ["W1004"]);
+}
+
+/// A stem the authoring tool stopped 40 mm short of the through wall, with the junction declared:
+/// laid as declared (W1005), its start no longer a free end; 200 mm short (more than either
+/// wall is thick) it is not (W1004); undeclared, a 40 mm gap is no junction at all.
+#[test]
+fn a_declared_junction_a_little_apart_is_laid_as_declared() {
+    use asmrep::elem::{Connection, ConnectionEnd};
+    // The through wall along x, its faces at y = 0 and 115; the stem from y = 155 (40 mm off).
+    let through = wall([0.0, 0.0], [1.0, 0.0], 3000.0, 115.0);
+    let stem_at = |gap: f64| {
+        let mut stem = wall([1500.0 + 57.5, 115.0 + gap], [0.0, 1.0], 2000.0, 115.0);
+        stem.wall.id = "stem".into();
+        stem
+    };
+    let declared = |stem: &ElemRep| Connection {
+        relating: through.wall.id.clone(),
+        related: stem.wall.id.clone(),
+        relating_end: ConnectionEnd::AtPath,
+        related_end: ConnectionEnd::AtStart,
+    };
+    let codes = |g: &WallGraph| -> Vec<String> { g.diagnostics.iter().map(|d| d.code.to_string()).collect() };
+
+    let walls = vec![through.clone(), stem_at(40.0)];
+    assert!(WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).junctions.is_empty());
+    let graph = WallGraph::of(&walls, DEFAULT_TOLERANCE_MM).with_connections(&walls, &[declared(&walls[1])]);
+    assert_eq!(codes(&graph), ["W1005"]);
+    let [junction] = graph.junctions.as_slice() else {
+        panic!("{:#?}", graph.junctions)
+    };
+    assert!(junction.declared && junction.square);
+    assert_eq!(junction.kind, JunctionKind::Tee);
+    assert!(
+        !graph
+            .free_ends
+            .iter()
+            .any(|e| e.id == "stem" && e.at == At::Start),
+        "{:?}",
+        graph.free_ends
+    );
+    // Laid, the gap is closed: the stem, bonded, runs into the through wall to its far face
+    // (y = 0) in its courses, and stops a joint short of its near face in the others.
+    let (_, analysis) = support::analyze_file(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/b_running_wall_center.asm"),
+    );
+    let rules = analysis.asmrep.unwrap();
+    let plan = asmrep::building::plan(&walls, &graph, &[Some(&rules), Some(&rules)]);
+    let stem = &plan.walls[1];
+    assert!(
+        stem.elem.wall.origin[1].abs() < 1e-6,
+        "{:?}",
+        stem.elem.wall.origin
+    );
+    assert_eq!(stem.joins.stops.len(), 1);
+    assert!(
+        (stem.joins.stops[0].x[1] - 125.0).abs() < 1e-6,
+        "{:?}",
+        stem.joins.stops
+    );
+
+    let far = vec![through.clone(), stem_at(200.0)];
+    let graph = WallGraph::of(&far, DEFAULT_TOLERANCE_MM).with_connections(&far, &[declared(&far[1])]);
+    assert_eq!(codes(&graph), ["W1004"]);
+    assert!(graph.junctions.is_empty());
 }

@@ -53,8 +53,9 @@ pub struct JoinedUnits {
     pub id: String,
     /// With whom, where (wall-local x, mm), in which courses.
     pub joins: Vec<(String, [f64; 2], Courses)>,
-    /// By course: (index in the course, box) of the units within a unit's length of a join.
-    pub units: BTreeMap<u32, Vec<(u32, WorldBox)>>,
+    /// By course: (the unit's id in the spec, box) of the units within a unit's length of a
+    /// join.
+    pub units: BTreeMap<u32, Vec<(String, WorldBox)>>,
     /// The widest bed joint the wall's rules allow, mm.
     pub bed_max: f64,
 }
@@ -69,7 +70,7 @@ impl JoinedUnits {
             .iter()
             .map(|j| (j.with.clone(), j.x, j.courses))
             .collect();
-        let mut units: BTreeMap<u32, Vec<(u32, WorldBox)>> = BTreeMap::new();
+        let mut units: BTreeMap<u32, Vec<(String, WorldBox)>> = BTreeMap::new();
         if !joins.is_empty() {
             let reach = layout.unit_length;
             for u in &layout.units {
@@ -77,10 +78,10 @@ impl JoinedUnits {
                     .iter()
                     .any(|(_, x, _)| u.x[0] < x[1] + reach && u.x[1] > x[0] - reach)
                 {
-                    units
-                        .entry(u.course)
-                        .or_default()
-                        .push((u.index, WorldBox::of_local(origin, axes, u.x, u.y, u.z)));
+                    units.entry(u.course).or_default().push((
+                        crate::spec::unit_id(u.course, u.index),
+                        WorldBox::of_local(origin, axes, u.x, u.y, u.z),
+                    ));
                 }
             }
         }
@@ -112,7 +113,7 @@ pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
     let mut out = Vec::new();
     for wall in walls {
         for (&course, units) in wall.units.range(1..) {
-            for (index, boxed) in units {
+            for (id, boxed) in units {
                 let mut on = Vec::new();
                 for (with, _, courses) in &wall.joins {
                     let Some(&other) = by_id.get(with.as_str()) else {
@@ -123,9 +124,9 @@ pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
                     }
                     let probe = under(boxed, wall.bed_max);
                     let other = &walls[other];
-                    for (j, carrier) in other.units.get(&(course - 1)).into_iter().flatten() {
+                    for (carrier_id, carrier) in other.units.get(&(course - 1)).into_iter().flatten() {
                         if probe.intersects(carrier, 0.0) {
-                            on.push(unit_name(&other.id, course - 1, *j));
+                            on.push(unit_name(&other.id, carrier_id));
                         }
                     }
                 }
@@ -133,7 +134,7 @@ pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
                     on.sort();
                     on.dedup();
                     out.push(Across {
-                        unit: unit_name(&wall.id, course, *index),
+                        unit: unit_name(&wall.id, id),
                         on,
                     });
                 }
@@ -163,8 +164,9 @@ fn under(boxed: &WorldBox, bed_max: f64) -> WorldBox {
     }
 }
 
-pub fn unit_name(wall: &str, course: u32, index: u32) -> String {
-    format!("{wall}/c{course}u{index}")
+/// `wall/c3u0`: a unit of the building, by its wall and its id in the wall's spec.
+pub fn unit_name(wall: &str, unit: &str) -> String {
+    format!("{wall}/{unit}")
 }
 
 /// One step of the building's order: a course of a wall.

@@ -206,23 +206,7 @@ impl WallGraph {
             }
         }
         let free_ends = free_ends(walls, &footprints, &junctions);
-        let diagnostics = junctions
-            .iter()
-            .filter(|j| !j.square && j.kind != JunctionKind::Inline)
-            .map(|j| {
-                Diagnostic::warning(
-                    Code::W1001,
-                    None,
-                    format!(
-                        "walls {} and {} meet at {}°, not 90°: the junction will be laid as a butt joint",
-                        j.walls[0].id, j.walls[1].id, j.angle_deg
-                    ),
-                )
-                .with_hint(
-                    "a bonded corner or tee needs walls at right angles; a butt joint needs ties across it",
-                )
-            })
-            .collect();
+        let diagnostics = junctions.iter().filter_map(not_square).collect();
         WallGraph {
             tolerance_mm,
             junctions,
@@ -231,32 +215,57 @@ impl WallGraph {
         }
     }
 
-    /// The graph checked against the junctions the model declares (`connections`, from
-    /// `IfcRelConnectsPathElements`): a junction the model declares is marked so; one whose
-    /// ends the model gives otherwise than the geometry is laid as the geometry has it, with
-    /// W1003; a declared one the geometry does not find (the walls do not meet within the
-    /// tolerance) is not laid, with W1004.
-    pub fn with_connections(mut self, connections: &[Connection]) -> WallGraph {
+    /// The graph of `walls` checked against the junctions the model declares (`connections`,
+    /// from `IfcRelConnectsPathElements`): a junction the model declares is marked so; one
+    /// whose ends the model gives otherwise than the geometry is laid as the geometry has it,
+    /// with W1003. A declared one the geometry does not find within the tolerance is laid as
+    /// declared, the gap closed, when the walls' faces are less than the thicker wall's
+    /// thickness apart (authoring tools connect walls whose bodies stop short), with W1005;
+    /// farther apart it is not laid, with W1004.
+    pub fn with_connections(mut self, walls: &[ElemRep], connections: &[Connection]) -> WallGraph {
+        let mut added = false;
         for c in connections {
             let pair = |j: &Junction| {
                 let ids = [j.walls[0].id.as_str(), j.walls[1].id.as_str()];
                 ids == [c.relating.as_str(), c.related.as_str()]
                     || ids == [c.related.as_str(), c.relating.as_str()]
             };
-            let Some(junction) = self.junctions.iter_mut().find(|j| pair(j)) else {
-                self.diagnostics.push(
-                    Diagnostic::warning(
-                        Code::W1004,
-                        None,
-                        format!(
-                            "the model connects walls {} and {}, but they do not meet within {} mm: no junction is laid there",
-                            c.relating, c.related, self.tolerance_mm
-                        ),
-                    )
-                    .with_hint("move the walls to touch, or give a larger --junction-tolerance"),
-                );
-                continue;
-            };
+            if !self.junctions.iter().any(pair) {
+                match self.declared_apart(walls, c) {
+                    Some(junction) => {
+                        self.diagnostics.push(Diagnostic::warning(
+                            Code::W1005,
+                            None,
+                            format!(
+                                "the model connects walls {} and {}, which do not meet within {} mm: laid as the model declares, the gap closed",
+                                c.relating, c.related, self.tolerance_mm
+                            ),
+                        ));
+                        self.diagnostics.extend(not_square(&junction));
+                        self.junctions.push(junction);
+                        added = true;
+                    }
+                    None => {
+                        self.diagnostics.push(
+                            Diagnostic::warning(
+                                Code::W1004,
+                                None,
+                                format!(
+                                    "the model connects walls {} and {}, but they are farther apart than a wall is thick: no junction is laid there",
+                                    c.relating, c.related
+                                ),
+                            )
+                            .with_hint("move the walls to touch, or give a larger --junction-tolerance"),
+                        );
+                        continue;
+                    }
+                }
+            }
+            let junction = self
+                .junctions
+                .iter_mut()
+                .find(|j| pair(j))
+                .expect("found or added above");
             junction.declared = true;
             for (id, end) in [(&c.relating, c.relating_end), (&c.related, c.related_end)] {
                 let meet = junction
@@ -285,7 +294,26 @@ impl WallGraph {
                 }
             }
         }
+        if added {
+            // In the order `of` gives, by the walls' indices; the ends they hold are no longer free.
+            self.junctions.sort_by_key(|j| (j.walls[0].wall, j.walls[1].wall));
+            let footprints: Vec<Option<Footprint>> = walls.iter().map(Footprint::of).collect();
+            self.free_ends = free_ends(walls, &footprints, &self.junctions);
+        }
         self
+    }
+
+    /// The junction the connection `c` declares between walls that do not meet within the
+    /// tolerance, found again with the thicker wall's thickness as the tolerance.
+    fn declared_apart(&self, walls: &[ElemRep], c: &Connection) -> Option<Junction> {
+        let index = |id: &str| walls.iter().position(|w| w.wall.id == id);
+        let (i, j) = (index(&c.relating)?, index(&c.related)?);
+        let (i, j) = (i.min(j), i.max(j));
+        let (a, b) = (Footprint::of(&walls[i])?, Footprint::of(&walls[j])?);
+        let reach = a.thickness.max(b.thickness).max(self.tolerance_mm);
+        let mut found = junction(walls, (i, &a), (j, &b), reach)?;
+        found.declared = true;
+        Some(found)
     }
 
     /// What `asmc elem --junctions` prints.
@@ -542,6 +570,21 @@ fn junction(
         square: (angle - 90.0).abs() <= SQUARE_TOLERANCE_DEG,
         point: [round(x), round(y), round(z)],
         declared: false,
+    })
+}
+
+/// W1001 for a junction not at 90° (walls in line are not a junction to bond).
+fn not_square(j: &Junction) -> Option<Diagnostic> {
+    (!j.square && j.kind != JunctionKind::Inline).then(|| {
+        Diagnostic::warning(
+            Code::W1001,
+            None,
+            format!(
+                "walls {} and {} meet at {}°, not 90°: the junction will be laid as a butt joint",
+                j.walls[0].id, j.walls[1].id, j.angle_deg
+            ),
+        )
+        .with_hint("a bonded corner or tee needs walls at right angles; a butt joint needs ties across it")
     })
 }
 

@@ -305,7 +305,7 @@ fn elem_of(spec: &TaskSpec) -> ElemRep {
 }
 
 fn id(u: &Unit) -> String {
-    format!("c{}u{}", u.course, u.index)
+    crate::spec::unit_id(u.course, u.index)
 }
 
 /// What was laid, per unit, and the measured course tops (wall-local z, mm); `None` when the

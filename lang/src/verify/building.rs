@@ -209,7 +209,7 @@ impl JoinedUnits {
             })
             .collect();
         let reach = spec.asmrep.block.length;
-        let mut units: std::collections::BTreeMap<u32, Vec<(u32, WorldBox)>> = Default::default();
+        let mut units: std::collections::BTreeMap<u32, Vec<(String, WorldBox)>> = Default::default();
         if !joins.is_empty() {
             for u in &spec.units {
                 let x = [mm(u.local.x_min), mm(u.local.x_max)];
@@ -217,11 +217,10 @@ impl JoinedUnits {
                     .iter()
                     .any(|(_, j, _)| x[0] < j[1] + reach && x[1] > j[0] - reach)
                 {
-                    let index = u.id.rsplit('u').next().and_then(|i| i.parse().ok()).unwrap_or(0);
                     units
                         .entry(u.course)
                         .or_default()
-                        .push((index, WorldBox::of_spec_unit(u)));
+                        .push((u.id.clone(), WorldBox::of_spec_unit(u)));
                 }
             }
         }
