@@ -312,6 +312,56 @@ fn walls_at_60_degrees_are_butted_and_tied() {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
+    /// Two walls meeting at an end at any angle but a right one: butted, each end cut to the
+    /// angle; nothing collides and both walls and the building verify.
+    #[test]
+    fn walls_at_any_angle_are_cut_to_it_and_verify(
+        turn in prop_oneof![25.0f64..80.0, 100.0f64..155.0],
+        a_modules in 8u32..20, b_modules in 6u32..16, courses in 4u32..10,
+    ) {
+        let t = 115.0;
+        let (a_length, b_length) = (a_modules as f64 * 125.0, b_modules as f64 * 125.0);
+        let walls = vec![
+            wall("A", [0.0, 0.0], 0.0, a_length, t, courses as f64 * 83.0),
+            wall("B", [a_length, 0.0], 180.0 - turn, b_length, t, courses as f64 * 83.0),
+        ];
+        let (building, specs) = build(&walls);
+        prop_assert_eq!(building.junctions.len(), 1);
+        prop_assert_eq!(building.junctions[0].bond.as_str(), "butt");
+        for spec in specs.iter().flatten() {
+            prop_assert_eq!(spec.wall.clips.len(), 1, "wall {}", spec.wall.id);
+        }
+        if let Err(e) = verified(&building, &specs) {
+            prop_assert!(false, "{}", e);
+        }
+    }
+
+    /// A wall meeting another's side at any angle but a right one (a tee): butted, the stem's
+    /// end cut to the through wall's face; nothing collides and the building verifies.
+    #[test]
+    fn a_stem_at_any_angle_is_cut_to_the_face_it_meets(
+        turn in prop_oneof![30.0f64..80.0, 100.0f64..150.0],
+        at_modules in 8u32..16, courses in 4u32..10,
+    ) {
+        let t = 115.0;
+        let height = courses as f64 * 83.0;
+        let at = at_modules as f64 * 125.0;
+        let (sin, cos) = turn.to_radians().sin_cos();
+        // The stem's axis starts 1 mm off the through wall's face (y = t / 2 from its axis), at
+        // `turn` to it: its square-ended body reaches into the through wall on one side.
+        let walls = vec![
+            wall("T", [0.0, 0.0], 0.0, 4000.0, t, height),
+            wall("S", [at + cos, t / 2.0 + sin], turn, 1500.0, t, height),
+        ];
+        let (building, specs) = build(&walls);
+        prop_assert_eq!(building.junctions.len(), 1, "{:?}", building.junctions);
+        prop_assert_eq!(building.junctions[0].kind.as_str(), "tee");
+        prop_assert_eq!(building.junctions[0].bond.as_str(), "butt");
+        if let Err(e) = verified(&building, &specs) {
+            prop_assert!(false, "{}", e);
+        }
+    }
+
     /// Random rooms with interior walls across them: nothing collides, the overlap rule holds
     /// across every corner and tee (each wall's verify checks its joints against the other
     /// wall's unit ends), and the building verifies.

@@ -17,7 +17,7 @@ use std::collections::{BTreeMap, HashMap};
 const CARRIES_MM: f64 = 1.0;
 
 /// Puts wall ties in the bed joints at the wall's butt joints, at most [`TIE_SPACING_MM`] apart
-/// up the joint (the first no higher than that over the base).
+/// up the joint (the first no higher than that over the base), and at least one.
 pub fn place_ties(layout: &mut WallLayout, plan: &WallPlan) {
     let joints: Vec<f64> = layout
         .courses
@@ -32,6 +32,10 @@ pub fn place_ties(layout: &mut WallLayout, plan: &WallPlan) {
             levels.push(z);
             last = z;
         }
+    }
+    // A wall lower than the spacing still gets one, in its middle bed joint.
+    if levels.is_empty() && !joints.is_empty() {
+        levels.push(joints[joints.len() / 2]);
     }
     layout.ties = plan
         .butts
@@ -115,6 +119,8 @@ pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
         for (&course, units) in wall.units.range(1..) {
             for (id, boxed) in units {
                 let mut on = Vec::new();
+                let probe = under(boxed, wall.bed_max);
+                let reach = probe.bounds();
                 for (with, _, courses) in &wall.joins {
                     let Some(&other) = by_id.get(with.as_str()) else {
                         continue;
@@ -122,10 +128,10 @@ pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
                     if !courses.holds(course as usize - 1) {
                         continue;
                     }
-                    let probe = under(boxed, wall.bed_max);
                     let other = &walls[other];
                     for (carrier_id, carrier) in other.units.get(&(course - 1)).into_iter().flatten() {
-                        if probe.intersects(carrier, 0.0) {
+                        // The world bounds first: most carriers are far off, and cheap to tell.
+                        if boxes_meet(&reach, &carrier.bounds()) && probe.intersects(carrier, 0.0) {
                             on.push(unit_name(&other.id, carrier_id));
                         }
                     }
@@ -142,6 +148,10 @@ pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
         }
     }
     out
+}
+
+fn boxes_meet(a: &[f64; 6], b: &[f64; 6]) -> bool {
+    (0..3).all(|k| a[k] < b[k + 3] && b[k] < a[k + 3])
 }
 
 /// The slab of space under a unit where what carries it has its top: the unit's footprint
