@@ -160,6 +160,17 @@ pub enum SpecCourses {
     All,
 }
 
+impl From<SpecCourses> for crate::compile::junction::Courses {
+    fn from(courses: SpecCourses) -> Self {
+        use crate::compile::junction::Courses;
+        match courses {
+            SpecCourses::Even => Courses::Even,
+            SpecCourses::Odd => Courses::Odd,
+            SpecCourses::All => Courses::All,
+        }
+    }
+}
+
 impl SpecCourses {
     pub fn holds(self, course: u32) -> bool {
         match self {

@@ -69,30 +69,51 @@ impl JoinedUnits {
     pub fn of_layout(layout: &WallLayout, bed_max: f64) -> JoinedUnits {
         let origin: [f64; 3] = layout.frame.origin();
         let axes = layout.frame.axes();
-        let joins: Vec<(String, [f64; 2], Courses)> = layout
+        let joins = layout
             .joins
             .iter()
             .map(|j| (j.with.clone(), j.x, j.courses))
             .collect();
-        let mut units: BTreeMap<u32, Vec<(String, WorldBox)>> = BTreeMap::new();
+        JoinedUnits::near(
+            layout.wall_id.clone(),
+            joins,
+            layout.unit_length,
+            bed_max,
+            layout.units.iter().map(|u| (u.course, u.x, u)),
+            |u| {
+                (
+                    crate::spec::unit_id(u.course, u.index),
+                    WorldBox::of_local(origin, axes, u.x, u.y, u.z),
+                )
+            },
+        )
+    }
+
+    /// The units (course, wall-local x in mm, the unit) within `reach` of a join, each with its
+    /// id and world box as `named` gives them: the one reading of a laid wall and of a spec.
+    pub fn near<U>(
+        id: String,
+        joins: Vec<(String, [f64; 2], Courses)>,
+        reach: f64,
+        bed_max: f64,
+        units: impl Iterator<Item = (u32, [f64; 2], U)>,
+        named: impl Fn(U) -> (String, WorldBox),
+    ) -> JoinedUnits {
+        let mut near: BTreeMap<u32, Vec<(String, WorldBox)>> = BTreeMap::new();
         if !joins.is_empty() {
-            let reach = layout.unit_length;
-            for u in &layout.units {
+            for (course, x, u) in units {
                 if joins
                     .iter()
-                    .any(|(_, x, _)| u.x[0] < x[1] + reach && u.x[1] > x[0] - reach)
+                    .any(|(_, j, _)| x[0] < j[1] + reach && x[1] > j[0] - reach)
                 {
-                    units.entry(u.course).or_default().push((
-                        crate::spec::unit_id(u.course, u.index),
-                        WorldBox::of_local(origin, axes, u.x, u.y, u.z),
-                    ));
+                    near.entry(course).or_default().push(named(u));
                 }
             }
         }
         JoinedUnits {
-            id: layout.wall_id.clone(),
+            id,
             joins,
-            units,
+            units: near,
             bed_max,
         }
     }
@@ -108,7 +129,7 @@ pub struct Across {
 
 /// What carries what across the walls' bonded junctions: each unit over a stretch another wall
 /// took in the course below, and that wall's units under it.
-pub fn carried_across(walls: &[JoinedUnits]) -> Vec<Across> {
+pub fn carried_across(walls: &[&JoinedUnits]) -> Vec<Across> {
     let by_id: HashMap<&str, usize> = walls
         .iter()
         .enumerate()
@@ -189,7 +210,7 @@ pub struct Step {
 /// The building's order: by the height of the courses' bottoms (to the micrometre), then by
 /// the walls' order in the model. `walls` gives each laid wall's id, the world height of its
 /// base and its courses' bottoms (wall-local, mm).
-pub fn building_sequence<'a>(walls: impl Iterator<Item = (&'a str, f64, Vec<f64>)>) -> Vec<Step> {
+pub fn building_sequence<'a>(walls: impl Iterator<Item = (&'a str, f64, &'a [f64])>) -> Vec<Step> {
     let mut keyed: Vec<(i64, usize, u32, &str)> = Vec::new();
     for (w, (id, base, bottoms)) in walls.enumerate() {
         for (c, z) in bottoms.iter().enumerate() {
@@ -266,13 +287,13 @@ pub fn document(
         .filter(|&w| outcomes[w].summary.is_some())
         .collect();
     let summary = |w: usize| outcomes[w].summary.as_ref().expect("a laid wall");
-    let joined: Vec<JoinedUnits> = laid.iter().map(|&w| summary(w).joined.clone()).collect();
+    let joined: Vec<&JoinedUnits> = laid.iter().map(|&w| &summary(w).joined).collect();
     let carried = carried_across(&joined);
     let sequence = building_sequence(laid.iter().map(|&w| {
         (
             walls[w].wall.id.as_str(),
             summary(w).base,
-            summary(w).bottoms.clone(),
+            summary(w).bottoms.as_slice(),
         )
     }));
     // Storeys by the model's storey of each wall, else by base to the millimetre; lowest first.
@@ -329,11 +350,7 @@ pub fn document(
             let j = &graph.junctions[jp.junction];
             BuildingJunction {
                 kind: jp.kind.name().to_string(),
-                bond: match jp.bond {
-                    Bond::Bonded => "bonded",
-                    Bond::Butt => "butt",
-                }
-                .to_string(),
+                bond: jp.bond.name().to_string(),
                 walls: [j.walls[0].id.clone(), j.walls[1].id.clone()],
                 angle_deg: j.angle_deg,
                 // To the micrometre, as the specs write lengths.

@@ -18,7 +18,7 @@ use crate::compile::clip::cut_polygon;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ClipPlane, Connection, ConnectionEnd, ElemRep};
 use serde::Serialize;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashMap};
 use std::fmt::Write as _;
 
 /// How far apart (mm) two wall faces may be and still meet, by default.
@@ -224,14 +224,31 @@ impl WallGraph {
     /// farther apart it is not laid, with W1004.
     pub fn with_connections(mut self, walls: &[ElemRep], connections: &[Connection]) -> WallGraph {
         let mut added = false;
+        // Each junction by its pair of wall ids, lower first: one lookup a connection, not a
+        // scan of every junction (a model may declare all of its thousands).
+        let key = |x: &str, y: &str| {
+            if x <= y {
+                (x.to_string(), y.to_string())
+            } else {
+                (y.to_string(), x.to_string())
+            }
+        };
+        let mut by_pair: HashMap<(String, String), usize> = self
+            .junctions
+            .iter()
+            .enumerate()
+            .map(|(k, j)| (key(&j.walls[0].id, &j.walls[1].id), k))
+            .collect();
+        let wall_index: HashMap<&str, usize> = walls
+            .iter()
+            .enumerate()
+            .map(|(k, w)| (w.wall.id.as_str(), k))
+            .collect();
         for c in connections {
-            let pair = |j: &Junction| {
-                let ids = [j.walls[0].id.as_str(), j.walls[1].id.as_str()];
-                ids == [c.relating.as_str(), c.related.as_str()]
-                    || ids == [c.related.as_str(), c.relating.as_str()]
-            };
-            if !self.junctions.iter().any(pair) {
-                match self.declared_apart(walls, c) {
+            let pair = key(&c.relating, &c.related);
+            let k = match by_pair.get(&pair) {
+                Some(&k) => k,
+                None => match self.declared_apart(walls, &wall_index, c) {
                     Some(junction) => {
                         self.diagnostics.push(Diagnostic::warning(
                             Code::W1005,
@@ -244,6 +261,8 @@ impl WallGraph {
                         self.diagnostics.extend(not_square(&junction));
                         self.junctions.push(junction);
                         added = true;
+                        by_pair.insert(pair, self.junctions.len() - 1);
+                        self.junctions.len() - 1
                     }
                     None => {
                         self.diagnostics.push(
@@ -259,13 +278,9 @@ impl WallGraph {
                         );
                         continue;
                     }
-                }
-            }
-            let junction = self
-                .junctions
-                .iter_mut()
-                .find(|j| pair(j))
-                .expect("found or added above");
+                },
+            };
+            let junction = &mut self.junctions[k];
             junction.declared = true;
             for (id, end) in [(&c.relating, c.relating_end), (&c.related, c.related_end)] {
                 let meet = junction
@@ -305,9 +320,13 @@ impl WallGraph {
 
     /// The junction the connection `c` declares between walls that do not meet within the
     /// tolerance, found again with the thicker wall's thickness as the tolerance.
-    fn declared_apart(&self, walls: &[ElemRep], c: &Connection) -> Option<Junction> {
-        let index = |id: &str| walls.iter().position(|w| w.wall.id == id);
-        let (i, j) = (index(&c.relating)?, index(&c.related)?);
+    fn declared_apart(
+        &self,
+        walls: &[ElemRep],
+        index: &HashMap<&str, usize>,
+        c: &Connection,
+    ) -> Option<Junction> {
+        let (i, j) = (*index.get(c.relating.as_str())?, *index.get(c.related.as_str())?);
         let (i, j) = (i.min(j), i.max(j));
         let (a, b) = (Footprint::of(&walls[i])?, Footprint::of(&walls[j])?);
         let reach = a.thickness.max(b.thickness).max(self.tolerance_mm);

@@ -42,6 +42,16 @@ pub enum Bond {
     Butt,
 }
 
+impl Bond {
+    /// As `building.json` and `verify` name it.
+    pub fn name(self) -> &'static str {
+        match self {
+            Bond::Bonded => "bonded",
+            Bond::Butt => "butt",
+        }
+    }
+}
+
 /// How one junction of the graph is laid.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct JunctionPlan {

@@ -8,9 +8,9 @@
 use super::Report;
 use crate::building::assemble::{carried_across, JoinedUnits};
 use crate::building::document::Building;
+use crate::building::plan::Bond;
 use crate::building::world::{Cut, WorldBox};
 use crate::codes::Code;
-use crate::compile::junction::Courses;
 use crate::spec::{SpecCourses, TaskSpec};
 use std::collections::{HashMap, HashSet};
 
@@ -158,8 +158,11 @@ fn junctions(building: &Building, specs: &[&TaskSpec], index: &HashMap<&str, usi
         };
         let tied = |from: usize, to: &str| specs[from].wall.ties.iter().any(|t| t.with == to);
         let (in_a, in_b) = (takes(sa, b), takes(sb, a));
-        let problem = match j.bond.as_str() {
-            "bonded" => {
+        let bond = [Bond::Bonded, Bond::Butt]
+            .into_iter()
+            .find(|b| b.name() == j.bond);
+        let problem = match bond {
+            Some(Bond::Bonded) => {
                 // Each takes from the other in the courses the other leaves: one the even
                 // courses, the other the odd ones.
                 let only = |x: &[SpecCourses], c: SpecCourses| !x.is_empty() && x.iter().all(|&y| y == c);
@@ -167,7 +170,7 @@ fn junctions(building: &Building, specs: &[&TaskSpec], index: &HashMap<&str, usi
                     || (only(&in_a, SpecCourses::Odd) && only(&in_b, SpecCourses::Even));
                 (!in_turns).then_some("the walls do not take the shared square in turns")
             }
-            "butt" => {
+            Some(Bond::Butt) => {
                 let stops = if j.first == *a { sb } else { sa };
                 let other = if j.first == *a { a } else { b };
                 let bonded = in_a.iter().chain(&in_b).any(|c| *c != SpecCourses::All);
@@ -180,7 +183,7 @@ fn junctions(building: &Building, specs: &[&TaskSpec], index: &HashMap<&str, usi
                     None
                 }
             }
-            _ => Some("its bond is neither `bonded` nor `butt`"),
+            None => Some("its bond is neither `bonded` nor `butt`"),
         };
         if let Some(problem) = problem {
             r.fail(
@@ -195,48 +198,29 @@ impl JoinedUnits {
     /// From a wall's task spec.
     pub fn of_spec(spec: &TaskSpec) -> JoinedUnits {
         let mm = |m: f64| m * 1000.0;
-        let joins: Vec<(String, [f64; 2], Courses)> = spec
+        let joins = spec
             .wall
             .joins
             .iter()
-            .map(|j| {
-                let courses = match j.courses {
-                    SpecCourses::Even => Courses::Even,
-                    SpecCourses::Odd => Courses::Odd,
-                    SpecCourses::All => Courses::All,
-                };
-                (j.with.clone(), [mm(j.x_min), mm(j.x_max)], courses)
-            })
+            .map(|j| (j.with.clone(), [mm(j.x_min), mm(j.x_max)], j.courses.into()))
             .collect();
-        let reach = spec.asmrep.block.length;
-        let mut units: std::collections::BTreeMap<u32, Vec<(String, WorldBox)>> = Default::default();
-        if !joins.is_empty() {
-            for u in &spec.units {
-                let x = [mm(u.local.x_min), mm(u.local.x_max)];
-                if joins
-                    .iter()
-                    .any(|(_, j, _)| x[0] < j[1] + reach && x[1] > j[0] - reach)
-                {
-                    units
-                        .entry(u.course)
-                        .or_default()
-                        .push((u.id.clone(), WorldBox::of_spec_unit(u)));
-                }
-            }
-        }
-        JoinedUnits {
-            id: spec.wall.id.clone(),
+        JoinedUnits::near(
+            spec.wall.id.clone(),
             joins,
-            units,
-            bed_max: spec.asmrep.layout.gauge.bed_joint_range.max,
-        }
+            spec.asmrep.block.length,
+            spec.asmrep.layout.gauge.bed_joint_range.max,
+            spec.units
+                .iter()
+                .map(|u| (u.course, [mm(u.local.x_min), mm(u.local.x_max)], u)),
+            |u| (u.id.clone(), WorldBox::of_spec_unit(u)),
+        )
     }
 }
 
 /// `carried_across` is what the specs' units say.
 fn across(building: &Building, specs: &[&TaskSpec], r: &mut Report) {
     let joined: Vec<JoinedUnits> = specs.iter().map(|s| JoinedUnits::of_spec(s)).collect();
-    let found = carried_across(&joined);
+    let found = carried_across(&joined.iter().collect::<Vec<_>>());
     let declared: HashSet<_> = building.carried_across.iter().collect();
     let measured: HashSet<_> = found.iter().collect();
     for missing in measured.difference(&declared) {
