@@ -1,8 +1,8 @@
 asmrep 1
 
-# Thin-bed mortar for calcium silicate blocks (KS-Plansteine): 2 mm joints, running bond 1/2;
-# the edge and gauge joints stay thin-bed joints. A library: the cases' rule files name the
-# block and use these.
+# Thin-bed mortar for calcium silicate blocks (KS-Plansteine): 2 mm joints, running bond 1/2,
+# laid from the wall's centre; the edge and gauge joints stay thin-bed joints. A library: the
+# cases' rule files name the block and use these.
 
 pattern thin_bed {
     bond       = running
@@ -11,12 +11,15 @@ pattern thin_bed {
     bed_joint  = 2 mm
 }
 
-edge thin_bed_edge {
-    min_cut     = 60 mm
-    joint_range = 1 mm .. 3 mm
-    absorb      = 1 mm
-}
-
-gauge thin_bed_gauge {
-    bed_joint_range = 1 mm .. 3 mm
+layout thin_bed_centre {
+    align  = wall_center
+    anchor = unit_center
+    edge {
+        min_cut     = 60 mm
+        joint_range = 1 mm .. 3 mm
+        absorb      = 1 mm
+    }
+    gauge {
+        bed_joint_range = 1 mm .. 3 mm
+    }
 }

@@ -1,7 +1,7 @@
 asmrep 1
 
 # Calcium silicate blocks (KS-Plansteine, 248 x 115 x 123 mm) in thin-bed mortar, laid from the
-# wall's centre.
+# wall's centre (../thin_bed.asm).
 
 use "../thin_bed.asm"
 
@@ -11,10 +11,4 @@ block {
 }
 
 pattern = thin_bed
-
-layout {
-    align  = wall_center
-    anchor = unit_center
-    edge   = thin_bed_edge
-    gauge  = thin_bed_gauge
-}
+layout  = thin_bed_centre
