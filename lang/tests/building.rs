@@ -12,7 +12,7 @@ use asmrep::building::{graph::WallGraph, plan, DEFAULT_TOLERANCE_MM};
 use asmrep::elem::{ElemRep, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::source::SourceFile;
-use asmrep::spec::{SpecPlane, TaskSpec};
+use asmrep::spec::{SpecGapKind, SpecPlane, TaskSpec};
 use proptest::prelude::*;
 use std::path::Path;
 
@@ -105,6 +105,26 @@ fn build_with(walls: &[ElemRep], butt: &[&str]) -> (Building, Vec<Option<TaskSpe
         model_sha256: String::new(),
     };
     (assemble::document(source, walls, &graph, &plan, &outcomes), specs)
+}
+
+/// The stretches of courses a wall leaves open under its clips (`rake` gaps): at a junction cut
+/// to an angle, the holes a mason would not leave.
+fn rake_gaps(specs: &[Option<TaskSpec>]) -> Vec<String> {
+    specs
+        .iter()
+        .flatten()
+        .flat_map(|s| {
+            s.gaps
+                .iter()
+                .filter(|g| g.kind == SpecGapKind::Rake)
+                .map(move |g| {
+                    format!(
+                        "wall {} course {}: {:.1}..{:.1} m",
+                        s.wall.id, g.course, g.x_min, g.x_max
+                    )
+                })
+        })
+        .collect()
 }
 
 /// Every wall verifies on its own, and the building across walls.
@@ -260,6 +280,8 @@ fn walls_at_60_degrees_are_butted_and_tied() {
         .find(|s| s.wall.id != building.junctions[0].first)
         .unwrap();
     assert!(!butting.wall.ties.is_empty());
+    // Every course is laid to the cut: no stretch left open at either end.
+    assert_eq!(rake_gaps(&specs), Vec::<String>::new());
     verified(&building, &specs).unwrap();
 
     // Each wall's end is cut to the other's face: the one running on to the other's far face,
@@ -309,6 +331,30 @@ fn walls_at_60_degrees_are_butted_and_tied() {
     );
 }
 
+/// A 4000 mm wall along x and a 1500 mm stem from its side at `turn` degrees, `at` along it.
+fn stem_at(turn: f64, at: f64, courses: u32) -> Vec<ElemRep> {
+    let t = 115.0;
+    let height = courses as f64 * 83.0;
+    let (sin, cos) = turn.to_radians().sin_cos();
+    // The stem's axis starts 1 mm off the through wall's face (y = t / 2 from its axis), at
+    // `turn` to it: its square-ended body reaches into the through wall on one side.
+    vec![
+        wall("T", [0.0, 0.0], 0.0, 4000.0, t, height),
+        wall("S", [at + cos, t / 2.0 + sin], turn, 1500.0, t, height),
+    ]
+}
+
+/// The fixture's stem at 60° (and its mirror at 120°): every course laid to the cut, none left
+/// open at the butt joint.
+#[test]
+fn a_stem_at_60_degrees_is_laid_to_its_cut_in_every_course() {
+    for turn in [60.0, 120.0] {
+        let (building, specs) = build(&stem_at(turn, 1000.0, 4));
+        assert_eq!(rake_gaps(&specs), Vec::<String>::new(), "at {turn}°");
+        verified(&building, &specs).unwrap();
+    }
+}
+
 proptest! {
     #![proptest_config(ProptestConfig { cases: 24, ..ProptestConfig::default() })]
 
@@ -331,6 +377,11 @@ proptest! {
         for spec in specs.iter().flatten() {
             prop_assert_eq!(spec.wall.clips.len(), 1, "wall {}", spec.wall.id);
         }
+        // Within 32° of square every course is laid to the cut; sharper, the edge policy plans
+        // the course to the box's end and the cut leaves stretches open (a known gap).
+        if (58.0..=122.0).contains(&turn) {
+            prop_assert_eq!(rake_gaps(&specs), Vec::<String>::new());
+        }
         if let Err(e) = verified(&building, &specs) {
             prop_assert!(false, "{}", e);
         }
@@ -343,20 +394,16 @@ proptest! {
         turn in prop_oneof![30.0f64..80.0, 100.0f64..150.0],
         at_modules in 8u32..16, courses in 4u32..10,
     ) {
-        let t = 115.0;
-        let height = courses as f64 * 83.0;
-        let at = at_modules as f64 * 125.0;
-        let (sin, cos) = turn.to_radians().sin_cos();
-        // The stem's axis starts 1 mm off the through wall's face (y = t / 2 from its axis), at
-        // `turn` to it: its square-ended body reaches into the through wall on one side.
-        let walls = vec![
-            wall("T", [0.0, 0.0], 0.0, 4000.0, t, height),
-            wall("S", [at + cos, t / 2.0 + sin], turn, 1500.0, t, height),
-        ];
+        let walls = stem_at(turn, at_modules as f64 * 125.0, courses);
         let (building, specs) = build(&walls);
         prop_assert_eq!(building.junctions.len(), 1, "{:?}", building.junctions);
         prop_assert_eq!(building.junctions[0].kind.as_str(), "tee");
         prop_assert_eq!(building.junctions[0].bond.as_str(), "butt");
+        // Within 32° of square every course is laid to the cut; sharper, the edge policy plans
+        // the course to the box's end and the cut leaves stretches open (a known gap).
+        if (58.0..=122.0).contains(&turn) {
+            prop_assert_eq!(rake_gaps(&specs), Vec::<String>::new());
+        }
         if let Err(e) = verified(&building, &specs) {
             prop_assert!(false, "{}", e);
         }

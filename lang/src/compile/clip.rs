@@ -7,7 +7,7 @@
 //! wall's real top); a unit a clip crosses is cut to it (`rake = cut`: it keeps its box and
 //! gains the planes, its cut a raking cut, [`Cut::Rake`]) or left out, its stretch of the course
 //! reported as a `rake` gap (`rake = leave`). A raked piece that keeps less than `min_cut` on its
-//! bed (its mean length), or is a sliver (less than [`SLIVER`] of its face), is left out and reported too; a
+//! bed (its longer edge), or is a sliver (less than [`SLIVER`] of its face), is left out and reported too; a
 //! lintel the slope crosses is cut, never left out for it (it carries what is over its
 //! opening). Last, a unit that bears on less than half its bed now (what carried it was left
 //! out or cut), or a lintel resting on nothing (its opening reaches through the slope) and
@@ -191,12 +191,13 @@ fn fate(u: &Unit, clips: &[ClipPlane], rules: &AsmRep) -> Fate {
         u.y.iter()
             .map(|&y| area(&cut_rectangle(&planes, u.x, y, u.z)))
             .fold(f64::MAX, f64::min);
-    // The bed's mean length: a piece cut at an angle across the wall (at a junction not at 90°)
-    // is as long as the mean of its faces.
+    // The bed's longer edge: a piece cut to an angle across the wall (at a junction not at
+    // 90°) tapers from one face to the other, and is as long to handle and lay as its longer
+    // face (under a top clip both faces keep the same).
     let bed =
         u.y.map(|y| kept_x(u.x, [y, y], u.z[0], planes.iter().copied()))
             .map(|x| x[1] - x[0]);
-    let short = (bed[0] + bed[1]) / 2.0 < rules.layout.edge.min_cut;
+    let short = bed[0].max(bed[1]) < rules.layout.edge.min_cut;
     if rules.layout.gauge.rake == Rake::Leave || short || kept_face < SLIVER * face {
         Fate::LeftOut
     } else {
