@@ -208,7 +208,7 @@ codes! {
         E0637: "a raked unit's cut planes are not the wall's clips, do not cross its box, or its cut is not `rake`",
         E0640: "the building document is not what its walls' specs say (a wall or spec missing, a junction naming a wall it does not have)",
         E0641: "units of two walls overlap",
-        E0642: "a junction is not laid as the building declares it: a bonded one without the walls taking the shared square in turns, a butt joint with a wall bonded into the other or without ties",
+        E0642: "a junction is not laid as the building declares it: a bonded one without the walls taking the shared square in turns, a butt joint with a wall bonded into the other or without ties, or a wall leaving part of a course to a lower wall that has no such course",
         E0643: "what carries what across walls (`carried_across`) is not what is under the units",
         E0644: "the building's sequence lays a course twice, never, or before a course of another wall that carries it",
     }
@@ -234,7 +234,7 @@ codes! {
     }
     stage "building — the wall graph", "10" {
         W1001: "two walls meet at an angle other than 90°: the junction will be laid as a butt joint",
-        W1002: "two walls meet at right angles but cannot be bonded (their courses differ, their bases or heights differ, or one has no rules): laid as a butt joint",
+        W1002: "two walls meet at right angles but cannot be bonded (their courses differ, their bases differ, a lower wall's top is not level or not on the higher one's course lines, or one has no rules): laid as a butt joint",
         W1003: "the model connects two walls at an end or along a path where their geometry meets otherwise: the geometry is laid",
         W1004: "the model connects two walls that are farther apart than a wall is thick: no junction is laid there",
         W1005: "the model connects two walls that do not meet within the tolerance but are nearer than a wall is thick: the junction is laid as declared, the gap closed",

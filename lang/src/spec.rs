@@ -150,6 +150,27 @@ pub struct SpecJoin {
     pub x_min: f64,
     pub x_max: f64,
     pub courses: SpecCourses,
+    /// `with` is lower: it has only the courses under this one, and above it this wall lays
+    /// the stretch itself (absent: the walls are as high).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub below_course: Option<u32>,
+}
+
+impl SpecJoin {
+    /// Whether `with` takes the stretch in course `course`.
+    pub fn holds(&self, course: u32) -> bool {
+        self.courses.holds(course) && self.below_course.is_none_or(|n| course < n)
+    }
+
+    /// As the compiler's [`JoinStop`](crate::compile::junction::JoinStop), x in mm.
+    pub fn stop(&self) -> crate::compile::junction::JoinStop {
+        crate::compile::junction::JoinStop {
+            with: self.with.clone(),
+            x: [self.x_min * 1000.0, self.x_max * 1000.0],
+            courses: self.courses.into(),
+            below: self.below_course.map(|n| n as usize),
+        }
+    }
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -726,6 +747,10 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
             o.metres(join.x[1]);
             o.raw(b",\"courses\":");
             o.string(join.courses.name());
+            if let Some(n) = join.below {
+                o.raw(b",\"below_course\":");
+                o.uint(n as u64);
+            }
             o.raw(b"}");
         });
     }

@@ -929,7 +929,7 @@ fn units_and_openings(spec: &TaskSpec, course: &CourseUnits, row: &Row) -> Vec<S
 
 /// The stretches other walls take in course `course`.
 fn joins_in(spec: &TaskSpec, course: u32) -> impl Iterator<Item = &crate::spec::SpecJoin> {
-    spec.wall.joins.iter().filter(move |j| j.courses.holds(course))
+    spec.wall.joins.iter().filter(move |j| j.holds(course))
 }
 
 /// The centres (mm) of the head joints between this wall's units and other walls' in course

@@ -210,6 +210,64 @@ fn a_room_of_four_walls_is_bonded_at_every_corner_and_verifies() {
     println!("{}", serde_json::to_string(&s.wall.joins).unwrap());
 }
 
+/// The room with its walls along y raised to `gable` (mm), as gables over the eaves walls.
+fn gabled_room(gable: f64) -> Vec<ElemRep> {
+    let mut walls = room(4990.0, 3740.0, &[], 1000.0);
+    for w in walls.iter_mut().filter(|w| w.wall.id == "E" || w.wall.id == "W") {
+        w.wall.height = gable;
+    }
+    walls
+}
+
+#[test]
+fn walls_higher_than_the_walls_they_meet_are_bonded_to_them_up_to_their_top() {
+    let walls = gabled_room(1500.0);
+    let (building, specs) = build(&walls);
+    assert!(
+        building.junctions.iter().all(|j| j.bond == "bonded"),
+        "{:#?}",
+        building.junctions
+    );
+    verified(&building, &specs).unwrap();
+    let spec = |id: &str| specs.iter().flatten().find(|s| s.wall.id == id).unwrap();
+    let (s, e) = (spec("S"), spec("E"));
+    let eaves = s.courses.len() as u32;
+    assert!(e.courses.len() as u32 > eaves + 4, "{} courses", e.courses.len());
+    // The courses are the same courses up to the lower wall's top.
+    for (a, b) in s.courses.iter().zip(&e.courses) {
+        assert_eq!((a.z_min, a.z_max), (b.z_min, b.z_max), "course {}", a.index);
+    }
+    assert!(
+        e.wall.joins.iter().all(|j| j.below_course == Some(eaves)),
+        "{:?}",
+        e.wall.joins
+    );
+    let reaches_the_corner = |c: u32| {
+        e.units
+            .iter()
+            .filter(|u| u.course == c)
+            .any(|u| u.local.x_min == 0.0)
+    };
+    // Under the eaves E takes the corner in odd courses (walls along y), over them in every one.
+    for c in 0..e.courses.len() as u32 {
+        assert_eq!(reaches_the_corner(c), c >= eaves || c % 2 == 1, "course {c}");
+    }
+    // A spec that leaves the corner to S over S's top is caught.
+    let mut corrupt = specs.clone();
+    for spec in corrupt.iter_mut().flatten().filter(|s| s.wall.id == "E") {
+        spec.wall.joins.iter_mut().for_each(|j| j.below_course = None);
+    }
+    let report = asmrep::verify::building::verify_building(&building, &corrupt);
+    assert!(
+        report
+            .failures
+            .iter()
+            .any(|f| f.code.to_string() == "E0642" && f.message.contains("which has")),
+        "{:#?}",
+        report.failures
+    );
+}
+
 #[test]
 fn an_interior_wall_is_bonded_into_the_walls_it_meets() {
     let walls = room(4990.0, 3740.0, &[2000.0], 1000.0);
@@ -409,21 +467,29 @@ proptest! {
         }
     }
 
-    /// Random rooms with interior walls across them: nothing collides, the overlap rule holds
-    /// across every corner and tee (each wall's verify checks its joints against the other
-    /// wall's unit ends), and the building verifies.
+    /// Random rooms with interior walls across them, some with their end walls raised as
+    /// gables: nothing collides, the overlap rule holds across every corner and tee (each
+    /// wall's verify checks its joints against the other wall's unit ends), and the building
+    /// verifies.
     #[test]
     fn random_floor_plans_verify(
         w_modules in 12u32..30, d_modules in 10u32..24,
         interior in proptest::collection::vec(0.2f64..0.8, 0..3),
         courses in 6u32..14,
+        gables in proptest::option::of(1u32..12),
     ) {
         let (w, d) = (w_modules as f64 * 125.0 + 115.0, d_modules as f64 * 125.0 + 115.0);
         let mut xs: Vec<f64> = interior.iter().map(|f| (f * w / 125.0).round() * 125.0).collect();
         xs.sort_by(f64::total_cmp);
         xs.dedup_by(|a, b| (*a - *b).abs() < 500.0);
         xs.retain(|&x| x > 500.0 && x < w - 500.0);
-        let walls = room(w, d, &xs, courses as f64 * 83.0);
+        let mut walls = room(w, d, &xs, courses as f64 * 83.0);
+        // The end walls raised as gables over the eaves walls, some courses higher.
+        if let Some(more) = gables {
+            for wall in walls.iter_mut().filter(|w| w.wall.id == "E" || w.wall.id == "W") {
+                wall.wall.height = (courses + more) as f64 * 83.0;
+            }
+        }
         let (building, specs) = build(&walls);
         prop_assert!(building.junctions.iter().all(|j| j.bond == "bonded"), "{:#?}", building.junctions);
         prop_assert_eq!(building.totals.bonded, 4 + 2 * xs.len());

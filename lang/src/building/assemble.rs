@@ -8,7 +8,7 @@
 
 use super::plan::{Bond, Plan, WallPlan, TIE_SPACING_MM};
 use super::world::WorldBox;
-use crate::compile::junction::{Courses, Tie};
+use crate::compile::junction::{JoinStop, Tie};
 use crate::compile::WallLayout;
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, HashMap};
@@ -55,8 +55,8 @@ pub fn place_ties(layout: &mut WallLayout, plan: &WallPlan) {
 #[derive(Debug, Clone, PartialEq)]
 pub struct JoinedUnits {
     pub id: String,
-    /// With whom, where (wall-local x, mm), in which courses.
-    pub joins: Vec<(String, [f64; 2], Courses)>,
+    /// What other walls take of it: with whom, where, in which courses.
+    pub joins: Vec<JoinStop>,
     /// By course: (the unit's id in the spec, box) of the units within a unit's length of a
     /// join.
     pub units: BTreeMap<u32, Vec<(String, WorldBox)>>,
@@ -69,14 +69,9 @@ impl JoinedUnits {
     pub fn of_layout(layout: &WallLayout, bed_max: f64) -> JoinedUnits {
         let origin: [f64; 3] = layout.frame.origin();
         let axes = layout.frame.axes();
-        let joins = layout
-            .joins
-            .iter()
-            .map(|j| (j.with.clone(), j.x, j.courses))
-            .collect();
         JoinedUnits::near(
             layout.wall_id.clone(),
-            joins,
+            layout.joins.clone(),
             layout.unit_length,
             bed_max,
             layout.units.iter().map(|u| (u.course, u.x, u)),
@@ -93,7 +88,7 @@ impl JoinedUnits {
     /// id and world box as `named` gives them: the one reading of a laid wall and of a spec.
     pub fn near<U>(
         id: String,
-        joins: Vec<(String, [f64; 2], Courses)>,
+        joins: Vec<JoinStop>,
         reach: f64,
         bed_max: f64,
         units: impl Iterator<Item = (u32, [f64; 2], U)>,
@@ -104,7 +99,7 @@ impl JoinedUnits {
             for (course, x, u) in units {
                 if joins
                     .iter()
-                    .any(|(_, j, _)| x[0] < j[1] + reach && x[1] > j[0] - reach)
+                    .any(|j| x[0] < j.x[1] + reach && x[1] > j.x[0] - reach)
                 {
                     near.entry(course).or_default().push(named(u));
                 }
@@ -142,11 +137,11 @@ pub fn carried_across(walls: &[&JoinedUnits]) -> Vec<Across> {
                 let mut on = Vec::new();
                 let probe = under(boxed, wall.bed_max);
                 let reach = probe.bounds();
-                for (with, _, courses) in &wall.joins {
-                    let Some(&other) = by_id.get(with.as_str()) else {
+                for join in &wall.joins {
+                    let Some(&other) = by_id.get(join.with.as_str()) else {
                         continue;
                     };
-                    if !courses.holds(course as usize - 1) {
+                    if !join.holds(course as usize - 1) {
                         continue;
                     }
                     let other = &walls[other];

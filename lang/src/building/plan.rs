@@ -10,6 +10,10 @@
 //!   along y in odd ones (a mason turns every corner of a course the same way), and a wall is
 //!   anchored at its bonded end, so the bond turns the corner. Bonded walls share one gauge
 //!   rod: every sill and head of every wall bonded to them, so their courses are the same.
+//!   Walls of different heights (a gable and the eaves walls it meets) are bonded up to the
+//!   lower wall's top, which the gauge rod of the higher one meets as its own; over it the
+//!   higher wall runs on to the corner alone. A lower wall whose top is not level, a higher one
+//!   cut under it, or a higher wall ending on the side of a lower one, is butted (W1002).
 //! * A **butt** joint: one wall runs to the other's far face, the other stops a head joint short
 //!   of its near face, tied to it with wall ties every few courses. Junctions where either
 //!   wall's rules say `junction = butt`, junctions not at 90° (W1001), between walls whose
@@ -22,14 +26,17 @@
 use super::graph::{band_across, faces_across, At, Junction, JunctionKind, WallGraph};
 use crate::asmrep::{AsmRep, JunctionRule};
 use crate::codes::Code;
+use crate::compile::clip;
 use crate::compile::grid::{CourseGrid, GaugeRules};
-use crate::compile::junction::{Courses, JoinAnchor, JoinStop, Joins};
+use crate::compile::junction::{Courses, GaugeLevel, JoinAnchor, JoinStop, Joins};
 use crate::compile::LocalOpening;
 use crate::diagnostic::Diagnostic;
 use crate::elem::{ClipPlane, ElemRep};
 use serde::Serialize;
+use std::collections::BTreeMap;
 
-/// Walls whose bases or heights differ by more than this (mm) are not bonded.
+/// Walls whose bases differ by more than this (mm) are not bonded; walls whose heights do are
+/// bonded up to the lower one's top.
 const SAME_LEVEL_MM: f64 = 0.5;
 /// The most a wall tie is apart from the next one up a butt joint, mm (EN 1996-1-1 asks ties
 /// at most 450 mm apart vertically at a butt joint between walls).
@@ -110,21 +117,7 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
                 Some(reason) => {
                     // W1001 already says why a junction not at 90° is butted.
                     if j.square {
-                        diagnostics.push(
-                            Diagnostic::warning(
-                                Code::W1002,
-                                None,
-                                format!(
-                                    "walls {} and {} meet at a {}, laid as a butt joint: {reason}",
-                                    j.walls[0].id,
-                                    j.walls[1].id,
-                                    j.kind.name()
-                                ),
-                            )
-                            .with_hint(
-                                "bonded walls need rules with the same courses, and the same base and height",
-                            ),
-                        );
+                        diagnostics.push(laid_butt([&j.walls[0].id, &j.walls[1].id], j.kind, &reason));
                     }
                     Bond::Butt
                 }
@@ -167,10 +160,15 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
             let leads = me == jp.first;
             // The courses this wall runs through, enters or passes in.
             let through = if leads { Courses::Even } else { Courses::Odd };
+            // A lower wall has only the courses under its top: over it this wall runs on.
+            let below = (jp.bond == Bond::Bonded)
+                .then(|| gauges.courses_below(me, other))
+                .flatten();
             let stop = |x: [f64; 2], courses: Courses| JoinStop {
                 with: walls[other].wall.id.clone(),
                 x,
                 courses,
+                below,
             };
             let end = match meet.at {
                 At::Start => Some(0),
@@ -260,14 +258,35 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
             [None, None] => None,
         };
     }
-    for (plan, gauge) in plans.iter_mut().zip(gauges) {
-        plan.joins.gauge_openings = gauge;
+    for (plan, (openings, levels)) in plans
+        .iter_mut()
+        .zip(gauges.openings.into_iter().zip(gauges.levels))
+    {
+        plan.joins.gauge_openings = openings;
+        plan.joins.gauge_levels = levels;
     }
     Plan {
         walls: plans,
         junctions,
         diagnostics,
     }
+}
+
+/// W1002: the junction of walls `ids` could not be bonded, for `reason`.
+fn laid_butt(ids: [&str; 2], kind: JunctionKind, reason: &str) -> Diagnostic {
+    Diagnostic::warning(
+        Code::W1002,
+        None,
+        format!(
+            "walls {} and {} meet at a {}, laid as a butt joint: {reason}",
+            ids[0],
+            ids[1],
+            kind.name()
+        ),
+    )
+    .with_hint(
+        "bonded walls need rules with the same courses, one base, and their sills, heads and a lower wall's level top on shared course lines",
+    )
 }
 
 /// A wall ending at its end `e` (0 its start, 1 its end) against a wall at an angle other than
@@ -317,13 +336,47 @@ fn bond_refused(walls: &[ElemRep], rules: &[Option<&AsmRep>], j: &Junction) -> O
         ));
     }
     if (wa.height - wb.height).abs() > SAME_LEVEL_MM {
-        return Some(format!(
-            "they are {} and {} mm high",
-            round_mm(wa.height),
-            round_mm(wb.height)
-        ));
+        // Bonded up to the lower wall's top, over which the higher one runs on alone.
+        let (high, low) = if wa.height > wb.height { (a, b) } else { (b, a) };
+        let passes = |w: usize| {
+            j.walls
+                .iter()
+                .any(|m| m.wall == w && matches!(m.at, At::Path { .. }))
+        };
+        // Over the lower wall's top the higher one would stand on it.
+        if !passes(high) && passes(low) {
+            return Some(format!(
+                "wall {}, which ends on the side of wall {}, is higher than it",
+                walls[high].wall.id, walls[low].wall.id
+            ));
+        }
+        if !walls[low].clips.is_empty() {
+            return Some(format!(
+                "they are {} and {} mm high, and the top of the lower, wall {}, is not level",
+                round_mm(wa.height),
+                round_mm(wb.height),
+                walls[low].wall.id
+            ));
+        }
+        if cut_under(&walls[high], &walls[low]) {
+            return Some(format!(
+                "the top of wall {} is cut lower than the top of wall {} where they meet",
+                walls[high].wall.id, walls[low].wall.id
+            ));
+        }
     }
     None
+}
+
+/// Whether `high`'s clips cut into it under `low`'s top where `low` stands across it.
+fn cut_under(high: &ElemRep, low: &ElemRep) -> bool {
+    let Some(band) = band_across(high, low) else {
+        return false;
+    };
+    let (y, z) = ([0.0, high.wall.thickness], [0.0, low.wall.height]);
+    high.clips
+        .iter()
+        .any(|c| clip::reach(band, y, z, c).1 > SAME_LEVEL_MM)
 }
 
 /// Which wall of `j` leads (see [`JunctionPlan::first`]). Bonded: the one nearer the world x
@@ -374,64 +427,138 @@ fn move_start(elem: &mut ElemRep, start: f64, length: f64) {
     }
 }
 
-/// Every wall bonded to others meets all their sills and heads: one gauge rod per group of
-/// walls bonded together. A wall whose own sill or head that gauge rod leaves off the course
-/// lines (where its own would not) is butted against the walls it was bonded to instead
-/// (W1002), until no wall is. Returns each wall's gauge openings (`None`: its own).
+/// What the shared gauge rods ask of each wall, and how many courses each has.
+struct Gauges {
+    /// The sills and heads its gauge rod meets (`None`: its own).
+    openings: Vec<Option<Vec<LocalOpening>>>,
+    /// The tops of lower walls bonded to it.
+    levels: Vec<Vec<GaugeLevel>>,
+    /// Its courses (`None`: a wall without rules).
+    courses: Vec<Option<usize>>,
+    heights: Vec<f64>,
+}
+
+impl Gauges {
+    /// How many courses `other` has when it is lower than `me`: those of `me`'s it shares.
+    fn courses_below(&self, me: usize, other: usize) -> Option<usize> {
+        (self.heights[me] - self.heights[other] > SAME_LEVEL_MM)
+            .then(|| self.courses[other])
+            .flatten()
+    }
+}
+
+/// The height the wall's courses reach to: its apex where clips cut its top.
+fn top_of(elem: &ElemRep) -> f64 {
+    let wall = &elem.wall;
+    clip::apex(&elem.clips, wall.length, wall.thickness, wall.height)
+}
+
+/// Every wall bonded to others meets all their sills and heads, and the tops of the lower ones:
+/// one gauge rod per group of walls bonded together. A wall whose own sill or head that gauge
+/// rod leaves off the course lines (where its own would not), and walls of different heights
+/// whose courses still differ under the lower one's top, are butted against the walls they were
+/// bonded to instead (W1002), until no wall is.
 fn shared_gauge_rods(
     walls: &[ElemRep],
     graph: &WallGraph,
     rules: &[Option<&AsmRep>],
     junctions: &mut [JunctionPlan],
     diagnostics: &mut Vec<Diagnostic>,
-) -> Vec<Option<Vec<LocalOpening>>> {
+) -> Gauges {
     loop {
-        let gauges = group_openings(walls, junctions);
-        let clashing: Vec<(usize, f64)> = (0..walls.len())
-            .filter_map(|w| {
-                let shared = gauges[w].as_ref()?;
+        let (openings, levels) = group_gauges(walls, junctions);
+        let grids: Vec<Option<CourseGrid>> = (0..walls.len())
+            .map(|w| {
                 let rules = GaugeRules::new(rules[w]?);
-                let own: Vec<LocalOpening> = walls[w].openings.iter().map(local).collect();
-                let missed = |openings: &[LocalOpening]| -> Vec<f64> {
-                    let grid = CourseGrid::new(&rules, walls[w].wall.height, openings);
-                    grid.missed.iter().map(|m| m.z).collect()
+                let own: Vec<LocalOpening>;
+                let openings = match &openings[w] {
+                    Some(shared) => shared.as_slice(),
+                    None => {
+                        own = walls[w].openings.iter().map(local).collect();
+                        own.as_slice()
+                    }
                 };
-                let (alone, together) = (missed(&own), missed(shared));
-                let levels = own.iter().flat_map(|o| [o.z_min, o.z_max]);
-                let lost = levels
-                    .filter(|z| together.iter().any(|m| (m - z).abs() < 1e-6))
-                    .find(|z| !alone.iter().any(|m| (m - z).abs() < 1e-6))?;
-                Some((w, lost))
+                let z: Vec<f64> = levels[w].iter().map(|l| l.z).collect();
+                Some(CourseGrid::with_levels(&rules, top_of(&walls[w]), openings, &z))
             })
             .collect();
-        if clashing.is_empty() {
-            return gauges;
-        }
-        for (w, z) in clashing {
-            for jp in junctions
-                .iter_mut()
-                .filter(|j| j.bond == Bond::Bonded && j.walls.contains(&w))
-            {
-                jp.bond = Bond::Butt;
-                // A tee's through wall runs on, whichever wall led the bond.
-                jp.first = first_of(walls, &graph.junctions[jp.junction], Bond::Butt);
-                let other = jp.walls[if jp.walls[0] == w { 1 } else { 0 }];
-                diagnostics.push(
-                    Diagnostic::warning(
-                        Code::W1002,
-                        None,
-                        format!(
-                            "walls {} and {} meet at a {}, laid as a butt joint: one gauge rod for the walls bonded to {} leaves its opening edge at {} mm off the course lines",
-                            walls[w].wall.id,
-                            walls[other].wall.id,
-                            jp.kind.name(),
-                            walls[w].wall.id,
-                            round_mm(z)
-                        ),
-                    )
-                    .with_hint("sills and heads on the same course lines in walls that meet let them be bonded"),
-                );
+        let mut butted: Vec<(usize, String)> = Vec::new();
+        for w in 0..walls.len() {
+            let (Some(together), Some(rules)) = (&grids[w], rules[w]) else {
+                continue;
+            };
+            if openings[w].is_none() {
+                continue;
             }
+            let own: Vec<LocalOpening> = walls[w].openings.iter().map(local).collect();
+            let alone = CourseGrid::new(&GaugeRules::new(rules), top_of(&walls[w]), &own);
+            let missed = |grid: &CourseGrid, z: f64| grid.missed.iter().any(|m| (m.z - z).abs() < 1e-6);
+            let lost = own
+                .iter()
+                .flat_map(|o| [o.z_min, o.z_max])
+                .find(|&z| missed(together, z) && !missed(&alone, z));
+            if let Some(z) = lost {
+                for (k, jp) in junctions.iter().enumerate() {
+                    if jp.bond == Bond::Bonded && jp.walls.contains(&w) {
+                        butted.push((
+                            k,
+                            format!(
+                                "one gauge rod for the walls bonded to {} leaves its opening edge at {} mm off the course lines",
+                                walls[w].wall.id,
+                                round_mm(z)
+                            ),
+                        ));
+                    }
+                }
+            }
+        }
+        for (k, jp) in junctions.iter().enumerate() {
+            let [a, b] = jp.walls;
+            if jp.bond != Bond::Bonded || (walls[a].wall.height - walls[b].wall.height).abs() <= SAME_LEVEL_MM
+            {
+                continue;
+            }
+            let (high, low) = if walls[a].wall.height > walls[b].wall.height {
+                (a, b)
+            } else {
+                (b, a)
+            };
+            let (Some(gh), Some(gl)) = (&grids[high], &grids[low]) else {
+                continue;
+            };
+            let same = |c: usize| {
+                let (p, q) = (gh.bands().get(c), gl.bands()[c]);
+                p.is_some_and(|p| {
+                    (p.z_min - q.z_min).abs() < 1e-6 && (p.z_max - q.z_max).abs() < 1e-6 && p.kind == q.kind
+                })
+            };
+            if gl.count == 0 || !(0..gl.count).all(same) {
+                butted.push((
+                    k,
+                    format!(
+                        "the courses of wall {} differ from those of the lower wall {} under its top",
+                        walls[high].wall.id, walls[low].wall.id
+                    ),
+                ));
+            }
+        }
+        if butted.is_empty() {
+            return Gauges {
+                openings,
+                levels,
+                courses: grids.iter().map(|g| g.as_ref().map(|g| g.count)).collect(),
+                heights: walls.iter().map(|w| w.wall.height).collect(),
+            };
+        }
+        butted.sort_by_key(|(k, _)| *k);
+        butted.dedup_by_key(|(k, _)| *k);
+        for (k, reason) in butted {
+            let jp = &mut junctions[k];
+            jp.bond = Bond::Butt;
+            // A tee's through wall runs on, whichever wall led the bond.
+            jp.first = first_of(walls, &graph.junctions[jp.junction], Bond::Butt);
+            let ids = jp.walls.map(|w| walls[w].wall.id.as_str());
+            diagnostics.push(laid_butt(ids, jp.kind, &reason));
         }
     }
 }
@@ -446,9 +573,14 @@ fn local(o: &crate::elem::Opening) -> LocalOpening {
     }
 }
 
-/// Each bonded wall's group's openings (the same levels in the same order for every wall of
-/// the group); `None` for a wall bonded to none.
-fn group_openings(walls: &[ElemRep], junctions: &[JunctionPlan]) -> Vec<Option<Vec<LocalOpening>>> {
+/// Each bonded wall's group's openings under its top (the same levels in the same order for
+/// every wall of the group; `None` for a wall bonded to none), and the tops of the group's walls
+/// lower than it.
+#[allow(clippy::type_complexity)]
+fn group_gauges(
+    walls: &[ElemRep],
+    junctions: &[JunctionPlan],
+) -> (Vec<Option<Vec<LocalOpening>>>, Vec<Vec<GaugeLevel>>) {
     fn root(group: &mut [usize], mut w: usize) -> usize {
         while group[w] != w {
             group[w] = group[group[w]];
@@ -464,21 +596,54 @@ fn group_openings(walls: &[ElemRep], junctions: &[JunctionPlan]) -> Vec<Option<V
         bonded[jp.walls[0]] = true;
         bonded[jp.walls[1]] = true;
     }
-    let mut levels: std::collections::BTreeMap<usize, Vec<LocalOpening>> = Default::default();
+    let mut openings: BTreeMap<usize, Vec<LocalOpening>> = BTreeMap::new();
+    let mut tops: BTreeMap<usize, Vec<GaugeLevel>> = BTreeMap::new();
     for (w, rep) in walls.iter().enumerate().filter(|(w, _)| bonded[*w]) {
         let g = root(&mut group, w);
-        levels
+        openings
             .entry(g)
             .or_default()
             .extend(rep.openings.iter().map(local));
+        tops.entry(g).or_default().push(GaugeLevel {
+            wall: rep.wall.id.clone(),
+            z: rep.wall.height,
+        });
     }
-    for openings in levels.values_mut() {
+    for openings in openings.values_mut() {
         openings.sort_by(|p, q| p.z_min.total_cmp(&q.z_min).then(p.z_max.total_cmp(&q.z_max)));
         openings.dedup_by(|p, q| p.z_min == q.z_min && p.z_max == q.z_max);
     }
-    (0..walls.len())
-        .map(|w| bonded[w].then(|| levels[&root(&mut group, w)].clone()))
-        .collect()
+    for levels in tops.values_mut() {
+        levels.sort_by(|p, q| p.z.total_cmp(&q.z));
+        levels.dedup_by(|p, q| (p.z - q.z).abs() <= SAME_LEVEL_MM);
+    }
+    let mut shared = Vec::with_capacity(walls.len());
+    let mut levels = Vec::with_capacity(walls.len());
+    for (w, rep) in walls.iter().enumerate() {
+        if !bonded[w] {
+            shared.push(None);
+            levels.push(Vec::new());
+            continue;
+        }
+        let g = root(&mut group, w);
+        let height = rep.wall.height;
+        // A higher wall's openings over this one's top are not this one's to meet.
+        shared.push(Some(
+            openings[&g]
+                .iter()
+                .filter(|o| o.z_min < height)
+                .cloned()
+                .collect(),
+        ));
+        levels.push(
+            tops[&g]
+                .iter()
+                .filter(|l| l.z < height - SAME_LEVEL_MM)
+                .cloned()
+                .collect(),
+        );
+    }
+    (shared, levels)
 }
 
 fn round_mm(v: f64) -> f64 {

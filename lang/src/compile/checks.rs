@@ -8,6 +8,7 @@
 
 use super::edge::Outcome;
 use super::grid::{Band, CourseGrid, Edge, Unmet};
+use super::junction::GaugeLevel;
 use super::leaves::{self, Misfit, Rows};
 use super::openings::LocalOpening;
 use super::sequence::SUPPORT_OVERLAP;
@@ -455,13 +456,14 @@ fn gap_allowed(grid: &CourseGrid) -> f64 {
 }
 
 /// `the sill of O-1 and the sill of O-2`, `the top of wall W-1`.
-fn edges_named(edges: &[Edge], openings: &[LocalOpening], wall: &str) -> String {
+fn edges_named(edges: &[Edge], openings: &[LocalOpening], levels: &[GaugeLevel], wall: &str) -> String {
     let names: Vec<String> = edges
         .iter()
         .map(|e| match *e {
             Edge::Sill(i) => format!("the sill of {}", openings[i].id),
             Edge::Head(i) => format!("the head of {}", openings[i].id),
             Edge::Top => format!("the top of wall {wall}"),
+            Edge::Level(i) => format!("the top of wall {}, bonded to it", levels[i].wall),
         })
         .collect();
     names.join(" and ")
@@ -473,7 +475,7 @@ fn gauge_reports(spans: &RuleSpans, elem: &ElemRep, facts: &LayoutFacts, out: &m
     let (grid, wall) = (facts.grid, &elem.wall.id);
     let g = &grid.rules;
     for s in &grid.stretches {
-        let what = edges_named(&s.edges, facts.gauge_openings, wall);
+        let what = edges_named(&s.edges, facts.gauge_openings, &facts.joins.gauge_levels, wall);
         let joints = if s.joints == 0 {
             String::new()
         } else {
@@ -534,7 +536,7 @@ fn gauge_reports(spans: &RuleSpans, elem: &ElemRep, facts: &LayoutFacts, out: &m
                 spans.get(RulePath::PatternBedJoint),
                 format!(
                     "the gauge rod leaves {} (z = {}) off the course lines: {why}",
-                    edges_named(&edges, facts.gauge_openings, wall),
+                    edges_named(&edges, facts.gauge_openings, &facts.joins.gauge_levels, wall),
                     in_message(m.z)
                 ),
             )
@@ -778,31 +780,34 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
             .map(|&j| &facts.units[j as usize]);
         super::clip::bearing(u, carriers, facts.clips)
     };
+    // Plain comparisons, not f64::min and max (which mind NaN, absent here): every unit of
+    // the wall passes here.
+    let common = |a: [f64; 2], b: [f64; 2]| {
+        let lo = if a[0] > b[0] { a[0] } else { b[0] };
+        let hi = if a[1] < b[1] { a[1] } else { b[1] };
+        if hi > lo {
+            hi - lo
+        } else {
+            0.0
+        }
+    };
+    // Another wall's units under it, at a bonded junction, carry it too.
+    let other_walls = |u: &Unit, below: usize| -> f64 {
+        facts
+            .joins
+            .stops
+            .iter()
+            .filter(|s| s.holds(below))
+            .map(|s| common(u.x, s.x))
+            .sum()
+    };
     let borne = |u: &Unit, below: usize| -> f64 {
-        // Plain comparisons, not f64::min and max (which mind NaN, absent here): every unit of
-        // the wall passes here.
-        let common = |a: [f64; 2], b: [f64; 2]| {
-            let lo = if a[0] > b[0] { a[0] } else { b[0] };
-            let hi = if a[1] < b[1] { a[1] } else { b[1] };
-            if hi > lo {
-                hi - lo
-            } else {
-                0.0
-            }
-        };
         let mut area = 0.0;
         for &j in &facts.supports[u.supports.start as usize..u.supports.end as usize] {
             let s = &facts.units[j as usize];
             area += common(u.x, s.x) * common(u.y, s.y);
         }
-        let other_walls: f64 = facts
-            .joins
-            .stops
-            .iter()
-            .filter(|s| s.courses.holds(below))
-            .map(|s| common(u.x, s.x))
-            .sum();
-        area / (u.y[1] - u.y[0]) + other_walls
+        area / (u.y[1] - u.y[0]) + other_walls(u, below)
     };
     // Counted in a loop, the first kept: every unit of the wall passes here.
     let (mut count, mut first_short) = (0, None);
@@ -814,7 +819,8 @@ fn bearing(spans: &RuleSpans, facts: &LayoutFacts, out: &mut Vec<Diagnostic>) {
             let (on, bed) = if facts.clips.is_empty() {
                 (borne(u, below), u.x[1] - u.x[0])
             } else {
-                clipped(u)
+                let (on, bed) = clipped(u);
+                (on + other_walls(u, below), bed)
             };
             // The openings are looked at only for the few units that bear short.
             if on < bed / 2.0 - EPS && !over_opening(&pair[0], u) {

@@ -162,6 +162,9 @@ pub enum Edge {
     Head(usize),
     /// The wall's top: the top course's top.
     Top,
+    /// Level `i`: the top of a lower wall bonded to this one, which the two walls' courses
+    /// share up to it (a gable over the eaves walls at its corners): a course's top.
+    Level(usize),
 }
 
 /// Which face of a course a line is. At one height a course's top lies under the next
@@ -176,7 +179,7 @@ impl Edge {
     fn side(self) -> Side {
         match self {
             Edge::Head(_) => Side::Bottom,
-            Edge::Sill(_) | Edge::Top => Side::Top,
+            Edge::Sill(_) | Edge::Top | Edge::Level(_) => Side::Top,
         }
     }
 }
@@ -273,7 +276,18 @@ const LEVELLING_FLOOR: f64 = 1.0;
 
 impl CourseGrid {
     pub fn new(rules: &GaugeRules, wall_height: f64, openings: &[LocalOpening]) -> CourseGrid {
-        let targets = targets(rules, wall_height, openings);
+        Self::with_levels(rules, wall_height, openings, &[])
+    }
+
+    /// The grid meeting `levels` (heights, mm) as well: each is met as the wall's top is, so a
+    /// lower wall's courses and this one's are the same courses up to its top.
+    pub fn with_levels(
+        rules: &GaugeRules,
+        wall_height: f64,
+        openings: &[LocalOpening],
+        levels: &[f64],
+    ) -> CourseGrid {
+        let targets = targets(rules, wall_height, openings, levels);
         let mut grid = CourseGrid {
             bands: Vec::new(),
             count: 0,
@@ -301,7 +315,11 @@ impl CourseGrid {
                 t += 1;
                 continue;
             }
-            let is_top = target.edges.contains(&Edge::Top);
+            // A level is a lower wall's top, whose grid gives up the line under it too.
+            let is_top = target
+                .edges
+                .iter()
+                .any(|e| matches!(e, Edge::Top | Edge::Level(_)));
             match met.pop() {
                 // The wall's top comes first: give up the line under it instead, and retry.
                 Some((before, start, _)) if is_top => {
@@ -389,15 +407,20 @@ impl CourseGrid {
 /// when it is closed. Edges of one side closer together than the tolerance are one line, which
 /// may lie anywhere within the tolerance of each (never over the wall's top) and should lie
 /// midway, or on the top.
-fn targets(rules: &GaugeRules, height: f64, openings: &[LocalOpening]) -> Vec<Target> {
+fn targets(rules: &GaugeRules, height: f64, openings: &[LocalOpening], levels: &[f64]) -> Vec<Target> {
     let tol = rules.tolerance;
-    let mut edges: Vec<(f64, Edge)> = Vec::with_capacity(2 * openings.len() + 1);
+    let mut edges: Vec<(f64, Edge)> = Vec::with_capacity(2 * openings.len() + levels.len() + 1);
     for (i, o) in openings.iter().enumerate() {
         if o.z_min > tol {
             edges.push((o.z_min, Edge::Sill(i)));
         }
         if o.z_max < height - tol {
             edges.push((o.z_max, Edge::Head(i)));
+        }
+    }
+    for (i, &z) in levels.iter().enumerate() {
+        if z > tol && z < height - tol {
+            edges.push((z, Edge::Level(i)));
         }
     }
     if rules.top == Top::Closed {
@@ -426,16 +449,18 @@ fn targets(rules: &GaugeRules, height: f64, openings: &[LocalOpening]) -> Vec<Ta
 fn merged(run: &[(f64, Edge)], side: Side, tol: f64, height: f64) -> Target {
     let (low, high) = (run[0].0, run[run.len() - 1].0);
     let edges: Vec<Edge> = run.iter().map(|e| e.1).collect();
-    let at = if edges.contains(&Edge::Top) {
-        height
-    } else {
-        (low + high) / 2.0
+    // A lower wall's top is met as that wall meets it: on it, or under it.
+    let level = run.iter().find(|e| matches!(e.1, Edge::Level(_))).map(|e| e.0);
+    let (at, ceiling) = match level {
+        _ if edges.contains(&Edge::Top) => (height, height),
+        Some(z) => (z, z),
+        None => ((low + high) / 2.0, height),
     };
     Target {
         side,
         edges,
         lo: (high - tol).max(0.0),
-        hi: (low + tol).min(height),
+        hi: (low + tol).min(ceiling),
         at,
     }
 }
@@ -622,6 +647,21 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn a_lower_walls_top_is_met_as_that_wall_meets_it() {
+        // Eaves walls of 2,740 mm (off the 83 mm pitch) with a sill at 900, and a gable over
+        // them to 4,620: the gable's courses are the eaves walls' up to their top.
+        let g = nf();
+        let sill = [opening("w", 900.0, 2100.0)];
+        let eaves = CourseGrid::new(&g, 2740.0, &sill);
+        let gable = CourseGrid::with_levels(&g, 4620.0, &sill, &[2740.0]);
+        assert!((eaves.top() - 2740.0).abs() < 1e-9, "{}", eaves.top());
+        assert_eq!(&gable.bands()[..eaves.count], eaves.bands());
+        assert!(gable.count > eaves.count + 20);
+        assert!(gable.stretches.iter().any(|s| s.edges == [Edge::Level(0)]));
+        assert_courses_legal(&gable, &g);
     }
 
     #[test]

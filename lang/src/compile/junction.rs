@@ -21,6 +21,17 @@ pub struct Joins {
     /// The sills and heads the gauge rod meets when the wall is bonded to others: theirs and
     /// its own, so that the courses of bonded walls are the same courses.
     pub gauge_openings: Option<Vec<LocalOpening>>,
+    /// The tops of lower walls bonded to it, which its courses meet too.
+    pub gauge_levels: Vec<GaugeLevel>,
+}
+
+/// The top of a lower wall bonded to this one: a course line of both walls.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GaugeLevel {
+    /// The lower wall's id.
+    pub wall: String,
+    /// Its top, wall-local z, mm.
+    pub z: f64,
 }
 
 /// A stretch of the wall's courses another wall's units take.
@@ -31,6 +42,9 @@ pub struct JoinStop {
     /// Wall-local x, mm: the other wall's band and the head joint(s) beside it.
     pub x: [f64; 2],
     pub courses: Courses,
+    /// The other wall is lower and has only the courses under this one: above it this wall
+    /// keeps its stretch (`None`: they are as high).
+    pub below: Option<usize>,
 }
 
 /// A wall tie in a bed joint across a butt joint: wall-local x of the wall end, z of the joint's
@@ -103,6 +117,11 @@ impl JoinAnchor {
 }
 
 impl JoinStop {
+    /// Whether the other wall takes the stretch in course `course`.
+    pub fn holds(&self, course: usize) -> bool {
+        self.courses.holds(course) && self.below.is_none_or(|n| course < n)
+    }
+
     /// The centres of the head joints between this wall's units and the other wall's at the
     /// stop's ends (`joint` wide, inside the stop), but at the laid stretch's own ends: joints
     /// the courses above and below must keep the overlap from, as from their own.
@@ -123,7 +142,7 @@ pub fn course_stop_joints(
     joins
         .stops
         .iter()
-        .filter(move |s| s.courses.holds(course))
+        .filter(move |s| s.holds(course))
         .flat_map(move |s| s.joints(joint, laid))
 }
 
@@ -133,7 +152,7 @@ pub fn course_stops(joins: &Joins, course: usize, out: &mut Vec<(f64, f64)>) {
         joins
             .stops
             .iter()
-            .filter(|s| s.courses.holds(course))
+            .filter(|s| s.holds(course))
             .map(|s| (s.x[0], s.x[1])),
     );
 }
@@ -174,18 +193,20 @@ mod tests {
     }
 
     #[test]
-    fn stops_hold_in_their_courses_only() {
+    fn stops_hold_in_their_courses_only_and_under_a_lower_walls_top() {
         let joins = Joins {
             stops: vec![
                 JoinStop {
                     with: "B".into(),
                     x: [0.0, 125.0],
                     courses: Courses::Odd,
+                    below: None,
                 },
                 JoinStop {
                     with: "C".into(),
                     x: [900.0, 1030.0],
                     courses: Courses::All,
+                    below: Some(3),
                 },
             ],
             ..Joins::default()
@@ -195,6 +216,10 @@ mod tests {
         assert_eq!(out, [(900.0, 1030.0)]);
         out.clear();
         course_stops(&joins, 3, &mut out);
+        assert_eq!(out, [(0.0, 125.0)]);
+        out.clear();
+        // C, a lower wall, has courses 0 to 2 only: this wall keeps its stretch above.
+        course_stops(&joins, 1, &mut out);
         assert_eq!(out, [(0.0, 125.0), (900.0, 1030.0)]);
     }
 }

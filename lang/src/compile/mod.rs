@@ -333,7 +333,8 @@ fn lay_wall(
     // heads too.
     let top = clip::apex(&elem.clips, wall.length, wall.thickness, wall.height);
     let gauge_openings = joins.gauge_openings.as_deref().unwrap_or(&openings);
-    let grid = grid::CourseGrid::new(&grid::GaugeRules::new(rules), top, gauge_openings);
+    let levels: Vec<f64> = joins.gauge_levels.iter().map(|l| l.z).collect();
+    let grid = grid::CourseGrid::with_levels(&grid::GaugeRules::new(rules), top, gauge_openings, &levels);
     let (x_lo, x_hi) = pattern::laid_extent(&line, wall.length);
     let edge_rules = edge::EdgeRules::for_lay(rules, CourseLay::Stretcher);
     let header_rules = edge::EdgeRules::for_lay(rules, CourseLay::Header);

@@ -271,7 +271,7 @@ fn joins_and_ties(s: &mut String, spec: &TaskSpec, y: impl Fn(f64) -> f64) {
     );
     let _ = writeln!(s, r##"<g id="joins" stroke="{JOIN_STROKE}" stroke-width="1.5">"##);
     for join in joins {
-        for course in spec.courses.iter().filter(|c| join.courses.holds(c.index)) {
+        for course in spec.courses.iter().filter(|c| join.holds(c.index)) {
             let (x0, x1, z0, z1) = (m(join.x_min), m(join.x_max), m(course.z_min), m(course.z_max));
             let _ = write!(
                 s,
@@ -547,6 +547,7 @@ mod tests {
             x_min: 0.0,
             x_max: 0.125,
             courses: crate::spec::SpecCourses::Odd,
+            below_course: None,
         }];
         spec.wall.ties = vec![crate::spec::SpecTie {
             with: "C".into(),

@@ -11,7 +11,7 @@ use crate::building::document::Building;
 use crate::building::plan::Bond;
 use crate::building::world::{Cut, WorldBox};
 use crate::codes::Code;
-use crate::spec::{SpecCourses, TaskSpec};
+use crate::spec::{SpecCourses, SpecJoin, TaskSpec};
 use std::collections::{HashMap, HashSet};
 
 /// How far two units may reach into each other, mm, before they overlap, half of it each: the
@@ -42,6 +42,7 @@ pub fn verify_building(building: &Building, specs: &[Option<TaskSpec>]) -> Repor
     }
     collisions(&laid, &mut r);
     junctions(building, &laid, &index, &mut r);
+    takers_have_the_courses(&laid, &index, &mut r);
     across(building, &laid, &mut r);
     sequence(building, &laid, &index, &mut r);
     r.finish()
@@ -194,19 +195,39 @@ fn junctions(building: &Building, specs: &[&TaskSpec], index: &HashMap<&str, usi
     }
 }
 
+/// A wall leaves a stretch of a course to another wall only where that wall has the course: a
+/// gable bonded to a lower eaves wall lays its corner itself over the eaves.
+fn takers_have_the_courses(specs: &[&TaskSpec], index: &HashMap<&str, usize>, r: &mut Report) {
+    for spec in specs {
+        for join in &spec.wall.joins {
+            let Some(&other) = index.get(join.with.as_str()) else {
+                continue;
+            };
+            let theirs = specs[other].courses.len() as u32;
+            if let Some(course) = spec
+                .courses
+                .iter()
+                .find(|c| c.index >= theirs && join.holds(c.index))
+            {
+                r.fail(
+                    Code::E0642,
+                    format_args!(
+                        "wall {} leaves x = {} .. {} m of its course {} to wall {}, which has {} courses: nothing is laid there",
+                        spec.wall.id, join.x_min, join.x_max, course.index, join.with, theirs
+                    ),
+                );
+            }
+        }
+    }
+}
+
 impl JoinedUnits {
     /// From a wall's task spec.
     pub fn of_spec(spec: &TaskSpec) -> JoinedUnits {
         let mm = |m: f64| m * 1000.0;
-        let joins = spec
-            .wall
-            .joins
-            .iter()
-            .map(|j| (j.with.clone(), [mm(j.x_min), mm(j.x_max)], j.courses.into()))
-            .collect();
         JoinedUnits::near(
             spec.wall.id.clone(),
-            joins,
+            spec.wall.joins.iter().map(SpecJoin::stop).collect(),
             spec.asmrep.block.length,
             spec.asmrep.layout.gauge.bed_joint_range.max,
             spec.units

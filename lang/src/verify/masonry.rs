@@ -265,7 +265,7 @@ fn stopped_ends<'s>(
         .wall
         .joins
         .iter()
-        .filter(move |j| j.courses.holds(course))
+        .filter(move |j| j.holds(course))
         .flat_map(|j| [mm(j.x_min), mm(j.x_max)]);
     [0.0, mm(spec.wall.length)]
         .into_iter()
@@ -803,7 +803,7 @@ pub(super) fn bearing(
                     .wall
                     .joins
                     .iter()
-                    .filter(|j| j.courses.holds(below.index as u32))
+                    .filter(|j| j.holds(below.index as u32))
                     .map(|j| overlap([mm(j.x_min), mm(j.x_max)], b.x).max(0.0))
                     .sum::<f64>();
             let length = bed[1] - bed[0];
