@@ -132,19 +132,21 @@ pub fn carried_across(walls: &[&JoinedUnits]) -> Vec<Across> {
         .collect();
     let mut out = Vec::new();
     for wall in walls {
+        // Each join's wall looked up once, not for every unit.
+        let joins: Vec<(&JoinStop, &JoinedUnits)> = wall
+            .joins
+            .iter()
+            .filter_map(|j| Some((j, walls[*by_id.get(j.with.as_str())?])))
+            .collect();
         for (&course, units) in wall.units.range(1..) {
             for (id, boxed) in units {
                 let mut on = Vec::new();
                 let probe = under(boxed, wall.bed_max);
                 let reach = probe.bounds();
-                for join in &wall.joins {
-                    let Some(&other) = by_id.get(join.with.as_str()) else {
-                        continue;
-                    };
+                for &(join, other) in &joins {
                     if !join.holds(course as usize - 1) {
                         continue;
                     }
-                    let other = &walls[other];
                     for (carrier_id, carrier) in other.units.get(&(course - 1)).into_iter().flatten() {
                         // The world bounds first: most carriers are far off, and cheap to tell.
                         if boxes_meet(&reach, &carrier.bounds()) && probe.intersects(carrier, 0.0) {
