@@ -144,11 +144,18 @@ const ONE_AND_A_HALF_BRICK_BONDS: [&str; 3] = [
     "bond_dutch_one_and_a_half_brick_window_column",
 ];
 
+/// The golden walls 2 bricks thick (490 mm in NF).
+const TWO_BRICK_BONDS: [&str; 2] = [
+    "bond_english_two_brick_window_column",
+    "bond_english_cross_two_brick_window_column",
+];
+
 #[test]
 fn both_faces_keep_the_overlap_in_every_bond() {
     let all = ONE_BRICK_BONDS
         .into_iter()
         .chain(ONE_AND_A_HALF_BRICK_BONDS)
+        .chain(TWO_BRICK_BONDS)
         .chain([DOUBLE_FLEMISH]);
     for name in all {
         let spec = compiled(name);
@@ -420,6 +427,31 @@ fn no_collar_joint_runs_through_more_courses_than_the_bond_allows() {
     }
 }
 
+/// English bond and English cross bond 2 bricks thick: both faces show the same course, a
+/// stretcher leaf on each face of a stretcher course and a header on each face of a header course.
+#[test]
+fn both_faces_of_a_two_brick_wall_show_the_same_course() {
+    for name in TWO_BRICK_BONDS {
+        let spec = compiled(name);
+        let (front, back) = (face(&spec, true), face(&spec, false));
+        let mut checked = 0;
+        for (&c, units) in front.iter().filter(|(&c, _)| regular(&spec, c)) {
+            let header_course = lay(&spec, c) == CourseLay::Header;
+            for (side, units) in [("front", units), ("back", &back[&c])] {
+                assert!(
+                    units
+                        .iter()
+                        .filter(|u| u.kind == SpecKind::Whole)
+                        .all(|u| is_whole_header(u) == header_course),
+                    "{name}, course {c}, {side} face"
+                );
+            }
+            checked += 1;
+        }
+        assert!(checked > 30, "{name}: {checked} courses");
+    }
+}
+
 /// English bond (and English cross, Dutch) 1½ bricks thick: the back face's header course
 /// lies behind the front's stretcher course and its stretcher course behind the front's header
 /// course (whole units of a course on each face: all stretchers or all headers).
@@ -458,21 +490,20 @@ fn the_back_face_of_english_bond_one_and_a_half_bricks_shows_headers_behind_the_
 
 /// Every collar joint (where two strips of a course meet across the thickness) is crossed, over
 /// each unit beside it, by a unit of the next course: the headers of the next course bond the
-/// leaf to the header row.
+/// leaf to the header row (in 2-brick walls, the face leaves to the middle row of headers, and
+/// the two header rows of a header course to each other).
 #[test]
 fn every_collar_joint_is_crossed_by_a_header_in_the_next_course() {
-    for name in ONE_AND_A_HALF_BRICK_BONDS {
+    for name in ONE_AND_A_HALF_BRICK_BONDS.into_iter().chain(TWO_BRICK_BONDS) {
         let spec = compiled(name);
         let thickness = spec.wall.thickness * 1000.0;
         let mut crossed = 0;
         for c in 0..spec.courses.len() as u32 - 1 {
             let here: Vec<&SpecUnit> = spec.units.iter().filter(|u| u.course == c).collect();
             let next: Vec<&SpecUnit> = spec.units.iter().filter(|u| u.course == c + 1).collect();
-            // The front strip's units end at the collar joint; it is the middle of the joint.
-            for u in here
-                .iter()
-                .filter(|u| y(u)[0].abs() < TOL && y(u)[1] < thickness - TOL)
-            {
+            // A strip's units short of the back face end at a collar joint; it is the middle
+            // of the joint.
+            for u in here.iter().filter(|u| y(u)[1] < thickness - TOL) {
                 let collar = y(u)[1] + spec.asmrep.pattern.head_joint / 2.0;
                 let over: Vec<&&SpecUnit> = next
                     .iter()

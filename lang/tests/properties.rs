@@ -628,13 +628,13 @@ prop_compose! {
 proptest! {
     #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
-    /// Random walls one brick or 1½ bricks thick in random bonds with headers: every spec
+    /// Random walls one, 1½ or 2 bricks thick in random bonds with headers: every spec
     /// verifies, compiles to the same bytes twice, and any strategy only reorders it.
     #[test]
     fn every_compiled_bond_with_headers_passes_verify(
         mut rules in bond_rules_strategy(),
         mut elem in elem_strategy(),
-        one_and_a_half in any::<bool>(),
+        halves in 0u8..3,
         sequence in sequence_strategy(),
     ) {
         let quarters: Vec<(bool, u8)> = rules
@@ -645,9 +645,13 @@ proptest! {
             .collect();
         prop_assume!(rules.pattern.bond == Bond::Flemish || bonded(&quarters));
         fit(&mut rules, &mut elem);
-        // One brick, or 1½: a brick, the collar joint and a leaf.
-        elem.wall.thickness = rules.block.length
-            + if one_and_a_half { rules.pattern.head_joint + rules.block.width } else { 0.0 };
+        // One brick; 1½: a brick, the collar joint and a leaf; 2: two bricks and the joint.
+        let (l, j, w) = (rules.block.length, rules.pattern.head_joint, rules.block.width);
+        elem.wall.thickness = match halves {
+            0 => l,
+            1 => l + j + w,
+            _ => 2.0 * l + j,
+        };
         // Courses a quarter brick apart: the overlap the codes ask, at most what that gives.
         let quarter = (rules.block.length + rules.pattern.head_joint) / 4.0;
         rules.pattern.overlap = rules.pattern.overlap.min(quarter - 2.0 * rules.layout.edge.joint_range.max);

@@ -262,34 +262,49 @@ pub fn rows(rules: &AsmRep, spans: &RuleSpans, wall: &Wall, out: &mut Vec<Diagno
         Misfit::Thickness {
             one_brick,
             one_and_a_half,
-        } => Diagnostic::error(
-            Code::E0515,
-            spans.get(RulePath::PatternBond),
-            format!(
-                "wall {} is {} thick: {bond} with units {} long lays walls one brick thick, {} (a header through the wall, or two leaves of stretchers and a collar joint){}",
-                wall.id,
-                in_message(wall.thickness),
-                in_message(b.length),
-                in_message(one_brick),
-                match one_and_a_half {
-                    Some(t) => format!(", or 1½ bricks thick, {} (a leaf and a row of headers, a collar joint between)", in_message(t)),
-                    None => String::new(),
-                }
-            ),
-        )
-        .with_hint(match one_and_a_half {
-            Some(t) => format!(
-                "the nearest thicknesses that can be made are {} (one brick, this bond), {} (1½ bricks, this bond) and {} (half a brick: a stretcher bond such as `std::bonds::running`)",
-                in_message(one_brick),
-                in_message(t),
-                in_message(b.width)
-            ),
-            None => format!(
-                "the nearest thicknesses that can be made are {} (one brick, this bond) and {} (half a brick: a stretcher bond such as `std::bonds::running`); walls of 1½ bricks are laid in bonds whose courses alternate stretchers and headers, such as `std::bonds::english`",
-                in_message(one_brick),
-                in_message(b.width)
-            ),
-        }),
+            two_bricks,
+        } => {
+            let thicker: Vec<String> = [
+                one_and_a_half.map(|t| format!("1½ bricks thick, {} (a leaf and a row of headers, a collar joint between)", in_message(t))),
+                two_bricks.map(|t| format!("2 bricks thick, {} (a leaf on each face with headers between, and two headers)", in_message(t))),
+            ]
+            .into_iter()
+            .flatten()
+            .collect();
+            let made: Vec<String> = [
+                Some(format!("{} (one brick, this bond)", in_message(one_brick))),
+                one_and_a_half.map(|t| format!("{} (1½ bricks, this bond)", in_message(t))),
+                two_bricks.map(|t| format!("{} (2 bricks, this bond)", in_message(t))),
+                Some(format!(
+                    "{} (half a brick: a stretcher bond such as `std::bonds::running`)",
+                    in_message(b.width)
+                )),
+            ]
+            .into_iter()
+            .flatten()
+            .collect();
+            let (last, first) = made.split_last().expect("one brick and half a brick");
+            let mut hint = format!(
+                "the nearest thicknesses that can be made are {} and {last}",
+                first.join(", ")
+            );
+            if one_and_a_half.is_none() {
+                hint.push_str("; walls of 1½ bricks are laid in bonds whose courses alternate stretchers and headers, such as `std::bonds::english`");
+            }
+            Diagnostic::error(
+                Code::E0515,
+                spans.get(RulePath::PatternBond),
+                format!(
+                    "wall {} is {} thick: {bond} with units {} long lays walls one brick thick, {} (a header through the wall, or two leaves of stretchers and a collar joint){}",
+                    wall.id,
+                    in_message(wall.thickness),
+                    in_message(b.length),
+                    in_message(one_brick),
+                    thicker.iter().map(|t| format!(", or {t}")).collect::<String>()
+                ),
+            )
+            .with_hint(hint)
+        }
         Misfit::Untied => Diagnostic::error(
             Code::E0515,
             spans.get(RulePath::PatternCourses),

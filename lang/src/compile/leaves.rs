@@ -427,6 +427,7 @@ pub enum Misfit {
     Thickness {
         one_brick: f64,
         one_and_a_half: Option<f64>,
+        two_bricks: Option<f64>,
     },
     /// Two widths and the collar joint are not the unit's length: the leaves of a stretcher
     /// course would not be as thick as the headers of the next.
@@ -484,6 +485,9 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
         });
     }
     let one_and_a_half = lays_one_and_a_half(courses).then_some(b.length + collar + b.width);
+    // English bond and its kin (not double Flemish) lay two bricks too.
+    let two_bricks =
+        (one_and_a_half.is_some() && courses[0].lay != CourseLay::Flemish).then_some(2.0 * b.length + collar);
     let fits = |t: f64| (thickness - t).abs() <= THICKNESS_TOLERANCE;
     if courses.iter().all(|c| c.lay == CourseLay::Stretcher) {
         if fits(b.length) {
@@ -563,9 +567,34 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
                 flemish: Vec::new(),
             })
         }
+        _ if two_bricks.is_some_and(fits) => {
+            // A stretcher course is a stretcher leaf on each face and a row of headers between
+            // them, across both collar joints; a header course a header on each face, meeting at
+            // the middle, which the stretcher course's headers cross. Every row's joints keep a
+            // quarter brick from the header rows' above and below, both faces show the bond.
+            let [y0, y1] = centred(2.0 * b.length + collar);
+            let (leaf, header) = (b.width, b.length);
+            let one = |lay: CourseLay, y: [f64; 2]| match lay {
+                CourseLay::Stretcher => strip(y, lay, vec![y], Vec::new()),
+                _ => strip(y, lay, Vec::new(), vec![y]),
+            };
+            Ok(Rows {
+                stretcher: vec![
+                    one(CourseLay::Stretcher, [y0, y0 + leaf]),
+                    one(CourseLay::Header, [y0 + leaf + collar, y1 - leaf - collar]),
+                    one(CourseLay::Stretcher, [y1 - leaf, y1]),
+                ],
+                header: vec![
+                    one(CourseLay::Header, [y0, y0 + header]),
+                    one(CourseLay::Header, [y1 - header, y1]),
+                ],
+                flemish: Vec::new(),
+            })
+        }
         _ => Err(Misfit::Thickness {
             one_brick: b.length,
             one_and_a_half,
+            two_bricks,
         }),
     }
 }
@@ -754,12 +783,44 @@ mod tests {
     }
 
     #[test]
-    fn a_wall_neither_one_nor_one_and_a_half_bricks_is_a_misfit_naming_both() {
+    fn a_wall_of_two_bricks_has_leaves_on_both_faces_with_headers_between_then_two_header_rows() {
+        let rows = rows(&english(), 490.0).unwrap();
+        let strips = |s: &[Strip]| -> Vec<(CourseLay, [f64; 2])> { s.iter().map(|s| (s.lay, s.y)).collect() };
+        assert_eq!(
+            strips(&rows.stretcher),
+            [
+                (CourseLay::Stretcher, [0.0, 115.0]),
+                (CourseLay::Header, [125.0, 365.0]),
+                (CourseLay::Stretcher, [375.0, 490.0])
+            ]
+        );
+        assert_eq!(
+            strips(&rows.header),
+            [
+                (CourseLay::Header, [0.0, 240.0]),
+                (CourseLay::Header, [250.0, 490.0])
+            ]
+        );
+        // Each course's rows cross the collar joints of the course below and above.
+        for (lower, upper) in [(&rows.stretcher, &rows.header), (&rows.header, &rows.stretcher)] {
+            for pair in lower.windows(2) {
+                let collar = [pair[0].y[1], pair[1].y[0]];
+                assert!(
+                    upper.iter().any(|s| s.y[0] < collar[0] && s.y[1] > collar[1]),
+                    "the collar joint {collar:?} runs on"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_wall_of_no_thickness_the_bond_lays_is_a_misfit_naming_those_it_does() {
         assert_eq!(
             rows(&english(), 250.0),
             Err(Misfit::Thickness {
                 one_brick: 240.0,
-                one_and_a_half: Some(365.0)
+                one_and_a_half: Some(365.0),
+                two_bricks: Some(490.0),
             })
         );
         // Two header courses in turn: their header rows would meet in the wall's core.
@@ -769,7 +830,8 @@ mod tests {
             rows(&header_bond, 365.0),
             Err(Misfit::Thickness {
                 one_brick: 240.0,
-                one_and_a_half: None
+                one_and_a_half: None,
+                two_bricks: None,
             })
         );
         let mut wide_collar = english();
