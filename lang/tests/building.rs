@@ -435,11 +435,8 @@ proptest! {
         for spec in specs.iter().flatten() {
             prop_assert_eq!(spec.wall.clips.len(), 1, "wall {}", spec.wall.id);
         }
-        // Within 32° of square every course is laid to the cut; sharper, the edge policy plans
-        // the course to the box's end and the cut leaves stretches open (a known gap).
-        if (58.0..=122.0).contains(&turn) {
-            prop_assert_eq!(rake_gaps(&specs), Vec::<String>::new());
-        }
+        // Every course is laid to the cut, whatever the angle.
+        prop_assert_eq!(rake_gaps(&specs), Vec::<String>::new());
         if let Err(e) = verified(&building, &specs) {
             prop_assert!(false, "{}", e);
         }
@@ -457,11 +454,8 @@ proptest! {
         prop_assert_eq!(building.junctions.len(), 1, "{:?}", building.junctions);
         prop_assert_eq!(building.junctions[0].kind.as_str(), "tee");
         prop_assert_eq!(building.junctions[0].bond.as_str(), "butt");
-        // Within 32° of square every course is laid to the cut; sharper, the edge policy plans
-        // the course to the box's end and the cut leaves stretches open (a known gap).
-        if (58.0..=122.0).contains(&turn) {
-            prop_assert_eq!(rake_gaps(&specs), Vec::<String>::new());
-        }
+        // Every course is laid to the cut, whatever the angle.
+        prop_assert_eq!(rake_gaps(&specs), Vec::<String>::new());
         if let Err(e) = verified(&building, &specs) {
             prop_assert!(false, "{}", e);
         }
@@ -520,4 +514,29 @@ fn a_wall_of_a_building_is_not_re_planned_alone() {
         "{}",
         replanned.diagnostics[0].message
     );
+}
+
+/// A bay window's walls: corners of 135° (the walls' axes 45° apart) and 45°. Each end is cut
+/// to the angle, a piece tapering to nothing on one face where the cut takes more than a head
+/// joint's worth: every course is laid to its cut, nothing left open, and the building verifies.
+#[test]
+fn corners_at_45_and_135_degrees_are_laid_to_their_cut_in_every_course() {
+    let t = 115.0;
+    for heading in [45.0, 135.0] {
+        let walls = vec![
+            wall("A", [0.0, 0.0], 0.0, 3000.0, t, 1000.0),
+            wall("B", [3000.0, 0.0], heading, 2000.0, t, 1000.0),
+        ];
+        let (building, specs) = build(&walls);
+        assert_eq!(building.junctions[0].bond, "butt", "heading {heading}");
+        assert_eq!(rake_gaps(&specs), Vec::<String>::new(), "heading {heading}");
+        verified(&building, &specs).unwrap();
+        let raked = specs
+            .iter()
+            .flatten()
+            .flat_map(|s| &s.units)
+            .filter(|u| !u.cut_planes.is_empty())
+            .count();
+        assert!(raked >= 24, "heading {heading}: {raked} raked pieces");
+    }
 }

@@ -186,14 +186,15 @@ fn fate(u: &Unit, clips: &[ClipPlane], rules: &AsmRep) -> Fate {
         return Fate::Raked(crossing);
     }
     let planes: Vec<&ClipPlane> = crossing.iter().map(|&i| &clips[i as usize]).collect();
+    // The bed's longer edge and the larger face: a piece cut to an angle across the wall (at a
+    // junction not at 90°) tapers from one face to the other, to nothing on one at a sharp
+    // angle, and is as long to handle and lay as its longer face (under a top clip both faces
+    // keep the same).
     let face = (u.x[1] - u.x[0]) * (u.z[1] - u.z[0]);
     let kept_face =
         u.y.iter()
             .map(|&y| area(&cut_rectangle(&planes, u.x, y, u.z)))
-            .fold(f64::MAX, f64::min);
-    // The bed's longer edge: a piece cut to an angle across the wall (at a junction not at
-    // 90°) tapers from one face to the other, and is as long to handle and lay as its longer
-    // face (under a top clip both faces keep the same).
+            .fold(0.0, f64::max);
     let bed =
         u.y.map(|y| kept_x(u.x, [y, y], u.z[0], planes.iter().copied()))
             .map(|x| x[1] - x[0]);
