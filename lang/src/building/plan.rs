@@ -433,7 +433,7 @@ struct Gauges {
     openings: Vec<Option<Vec<LocalOpening>>>,
     /// The tops of lower walls bonded to it.
     levels: Vec<Vec<GaugeLevel>>,
-    /// Its courses (`None`: a wall without rules).
+    /// Its courses, if it is bonded to another (and has rules).
     courses: Vec<Option<usize>>,
     heights: Vec<f64>,
 }
@@ -467,19 +467,18 @@ fn shared_gauge_rods(
 ) -> Gauges {
     loop {
         let (openings, levels) = group_gauges(walls, junctions);
+        // Each bonded wall's courses on its group's gauge rod (a wall bonded to none keeps its
+        // own, which nothing here needs).
         let grids: Vec<Option<CourseGrid>> = (0..walls.len())
             .map(|w| {
                 let rules = GaugeRules::new(rules[w]?);
-                let own: Vec<LocalOpening>;
-                let openings = match &openings[w] {
-                    Some(shared) => shared.as_slice(),
-                    None => {
-                        own = walls[w].openings.iter().map(local).collect();
-                        own.as_slice()
-                    }
-                };
                 let z: Vec<f64> = levels[w].iter().map(|l| l.z).collect();
-                Some(CourseGrid::with_levels(&rules, top_of(&walls[w]), openings, &z))
+                Some(CourseGrid::with_levels(
+                    &rules,
+                    top_of(&walls[w]),
+                    openings[w].as_ref()?,
+                    &z,
+                ))
             })
             .collect();
         let mut butted: Vec<(usize, String)> = Vec::new();
@@ -487,9 +486,6 @@ fn shared_gauge_rods(
             let (Some(together), Some(rules)) = (&grids[w], rules[w]) else {
                 continue;
             };
-            if openings[w].is_none() {
-                continue;
-            }
             let own: Vec<LocalOpening> = walls[w].openings.iter().map(local).collect();
             let alone = CourseGrid::new(&GaugeRules::new(rules), top_of(&walls[w]), &own);
             let missed = |grid: &CourseGrid, z: f64| grid.missed.iter().any(|m| (m.z - z).abs() < 1e-6);
