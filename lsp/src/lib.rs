@@ -7,6 +7,7 @@ pub mod config;
 pub mod documents;
 pub mod features;
 pub mod position;
+pub mod prepared;
 pub mod server;
 pub mod transport;
 

@@ -8,6 +8,7 @@ use crate::features::navigation::Place;
 use crate::features::preview::{Model, PreviewParams, PreviewResult};
 use crate::features::Files;
 use crate::position::{Encoding, PositionMap};
+use crate::prepared::Prepared;
 use asmrep::LineIndex;
 use std::collections::HashMap;
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -32,6 +33,8 @@ pub struct Backend {
     models: Arc<Models>,
     /// Set by `shutdown`: the process's exit code depends on it.
     shut_down: Arc<AtomicBool>,
+    /// Large answers written as JSON here, put in place by the transport.
+    prepared: Arc<Prepared>,
 }
 
 /// Runs `run`, turning a panic into the message that reports it.
@@ -63,7 +66,13 @@ impl Backend {
             settings: Arc::default(),
             models: Arc::default(),
             shut_down,
+            prepared: Arc::default(),
         }
+    }
+
+    /// Where the transport finds the answers the handlers wrote themselves.
+    pub fn prepared(&self) -> &Arc<Prepared> {
+        &self.prepared
     }
 
     fn encoding(&self) -> Encoding {
@@ -541,7 +550,18 @@ impl LanguageServer for Backend {
                 features::outline::document_symbols(&document, encoding)
             })
             .await?;
-        Ok(Some(DocumentSymbolResponse::Nested(symbols)))
+        if !self.prepared.enabled() {
+            return Ok(Some(DocumentSymbolResponse::Nested(symbols)));
+        }
+        // The outline as JSON, once (see `prepared`), answered by a marker the transport
+        // replaces with it.
+        let json = serde_json::to_vec(&symbols).map_err(|e| Error {
+            message: format!("asm-lsp: the outline does not serialise: {e}").into(),
+            ..Error::internal_error()
+        })?;
+        Ok(Some(DocumentSymbolResponse::Nested(vec![
+            features::outline::marker(self.prepared.stash(json)),
+        ])))
     }
 
     async fn folding_range(&self, params: FoldingRangeParams) -> Result<Option<Vec<FoldingRange>>> {

@@ -6,9 +6,11 @@
 //! The server's own output is re-framed and written by the same writer as these errors, so the
 //! two never interleave inside a message.
 
+use crate::server::Backend;
+use std::sync::Arc;
 use tokio::io::{AsyncBufReadExt, AsyncRead, AsyncReadExt, AsyncWrite, AsyncWriteExt, BufReader};
 use tokio::sync::mpsc::{unbounded_channel, UnboundedSender};
-use tower_lsp_server::{ClientSocket, LanguageServer, LspService, Server};
+use tower_lsp_server::{ClientSocket, LspService, Server};
 
 /// The pipe into the server: the client's messages are small.
 const PIPE: usize = 1 << 16;
@@ -21,12 +23,15 @@ const PARSE_ERROR: i64 = -32700;
 const INVALID_REQUEST: i64 = -32600;
 
 /// Serves `service` over `input` and `output` until `exit` or the end of the input.
-pub async fn serve<S: LanguageServer>(
+pub async fn serve(
     input: impl AsyncRead + Unpin,
     mut output: impl AsyncWrite + Unpin,
-    service: LspService<S>,
+    service: LspService<Backend>,
     socket: ClientSocket,
 ) {
+    // The answers the handlers write as JSON themselves are put in place on the way out.
+    let prepared = Arc::clone(service.inner().prepared());
+    prepared.enable();
     let (to_server, server_input) = tokio::io::duplex(PIPE);
     // The server writes an answer whole (a 2,000-line file's symbols are about a megabyte): a
     // pipe that takes it in one write spares the two tasks a switch for every 64 KB.
@@ -37,6 +42,7 @@ pub async fn serve<S: LanguageServer>(
     let server_to_client = async move {
         let mut from_server = BufReader::with_capacity(PIPE, from_server);
         while let Some(Frame::Message(body)) = read_frame(&mut from_server).await {
+            let body = prepared.splice(&body).unwrap_or(body);
             if frames.send(framed(&body)).is_err() {
                 break;
             }

@@ -101,6 +101,22 @@ fn symbol(
     }
 }
 
+/// The one-symbol outline a prepared answer is sent as (see [`crate::prepared`]): its name
+/// the marker, at the file's start.
+#[allow(deprecated)] // `DocumentSymbol::deprecated` must still be given
+pub fn marker(name: String) -> DocumentSymbol {
+    DocumentSymbol {
+        name,
+        detail: None,
+        kind: SymbolKind::FILE,
+        tags: None,
+        deprecated: None,
+        range: Default::default(),
+        selection_range: Default::default(),
+        children: None,
+    }
+}
+
 pub fn folding_ranges(document: &Document, encoding: Encoding) -> Vec<FoldingRange> {
     let map = PositionMap::new(document.text(), &document.line_index, encoding);
     let line = |offset: usize| map.position(offset).line;
