@@ -28,6 +28,8 @@ pub struct Prepared {
     /// Set by the transport: only it puts the answers in place.
     enabled: AtomicBool,
     nonce: String,
+    /// [`PREFIX`] as JSON writes it inside a string, to look for in an answer's bytes.
+    written_prefix: String,
     next: AtomicU64,
     answers: Mutex<VecDeque<(u64, Vec<u8>)>>,
 }
@@ -37,6 +39,7 @@ impl Default for Prepared {
         Prepared {
             enabled: AtomicBool::new(false),
             nonce: format!("{:016x}", RandomState::new().hash_one(std::process::id())),
+            written_prefix: PREFIX.replace('\u{0}', "\\u0000"),
             next: AtomicU64::new(0),
             answers: Mutex::new(VecDeque::new()),
         }
@@ -72,8 +75,7 @@ impl Prepared {
         }
         let text = std::str::from_utf8(body).ok()?;
         // A look for the marker as JSON writes it first: most short messages have none.
-        let escaped = serde_json::to_string(PREFIX).ok()?;
-        if !text.contains(&escaped[1..escaped.len() - 1]) {
+        if !text.contains(&self.written_prefix) {
             return None;
         }
         let message: serde_json::Value = serde_json::from_str(text).ok()?;
@@ -126,6 +128,12 @@ mod tests {
         assert_eq!(prepared.splice(&answer(8, "block")), None);
         let forged = format!("{PREFIX}0000000000000000 0");
         assert_eq!(prepared.splice(&answer(9, &forged)), None);
+    }
+
+    #[test]
+    fn the_prefix_looked_for_is_the_one_json_writes() {
+        let written = serde_json::to_string(PREFIX).unwrap();
+        assert_eq!(Prepared::default().written_prefix, written[1..written.len() - 1]);
     }
 
     #[test]
