@@ -49,6 +49,7 @@
 //!   are units under the slope left out (`rake = leave`, or too little of them under it).
 
 use crate::asmrep::{AsmRep, Strategy};
+use crate::compile::junction::{Courses, JoinStop};
 use crate::compile::{Built, CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
@@ -159,12 +160,12 @@ pub struct SpecJoin {
 impl SpecJoin {
     /// Whether `with` takes the stretch in course `course`.
     pub fn holds(&self, course: u32) -> bool {
-        self.courses.holds(course) && self.below_course.is_none_or(|n| course < n)
+        Courses::from(self.courses).holds_below(course as usize, self.below_course.map(|n| n as usize))
     }
 
-    /// As the compiler's [`JoinStop`](crate::compile::junction::JoinStop), x in mm.
-    pub fn stop(&self) -> crate::compile::junction::JoinStop {
-        crate::compile::junction::JoinStop {
+    /// As the compiler's [`JoinStop`], x in mm.
+    pub fn stop(&self) -> JoinStop {
+        JoinStop {
             with: self.with.clone(),
             x: [self.x_min * 1000.0, self.x_max * 1000.0],
             courses: self.courses.into(),
@@ -181,9 +182,8 @@ pub enum SpecCourses {
     All,
 }
 
-impl From<SpecCourses> for crate::compile::junction::Courses {
+impl From<SpecCourses> for Courses {
     fn from(courses: SpecCourses) -> Self {
-        use crate::compile::junction::Courses;
         match courses {
             SpecCourses::Even => Courses::Even,
             SpecCourses::Odd => Courses::Odd,
@@ -194,11 +194,7 @@ impl From<SpecCourses> for crate::compile::junction::Courses {
 
 impl SpecCourses {
     pub fn holds(self, course: u32) -> bool {
-        match self {
-            SpecCourses::Even => course % 2 == 0,
-            SpecCourses::Odd => course % 2 == 1,
-            SpecCourses::All => true,
-        }
+        Courses::from(self).holds(course as usize)
     }
 }
 

@@ -162,7 +162,7 @@ pub fn plan(walls: &[ElemRep], graph: &WallGraph, rules: &[Option<&AsmRep>]) -> 
             let through = if leads { Courses::Even } else { Courses::Odd };
             // A lower wall has only the courses under its top: over it this wall runs on.
             let below = (jp.bond == Bond::Bonded)
-                .then(|| gauges.courses_below(me, other))
+                .then(|| gauges.courses_below(walls, me, other))
                 .flatten();
             let stop = |x: [f64; 2], courses: Courses| JoinStop {
                 with: walls[other].wall.id.clone(),
@@ -335,9 +335,8 @@ fn bond_refused(walls: &[ElemRep], rules: &[Option<&AsmRep>], j: &Junction) -> O
             round_mm(wa.origin[2] - wb.origin[2]).abs()
         ));
     }
-    if (wa.height - wb.height).abs() > SAME_LEVEL_MM {
-        // Bonded up to the lower wall's top, over which the higher one runs on alone.
-        let (high, low) = if wa.height > wb.height { (a, b) } else { (b, a) };
+    // Bonded up to the lower wall's top, over which the higher one runs on alone.
+    if let Some((high, low)) = higher_and_lower(walls, [a, b]) {
         let passes = |w: usize| {
             j.walls
                 .iter()
@@ -435,15 +434,25 @@ struct Gauges {
     levels: Vec<Vec<GaugeLevel>>,
     /// Its courses, if it is bonded to another (and has rules).
     courses: Vec<Option<usize>>,
-    heights: Vec<f64>,
 }
 
 impl Gauges {
     /// How many courses `other` has when it is lower than `me`: those of `me`'s it shares.
-    fn courses_below(&self, me: usize, other: usize) -> Option<usize> {
-        (self.heights[me] - self.heights[other] > SAME_LEVEL_MM)
-            .then(|| self.courses[other])
-            .flatten()
+    fn courses_below(&self, walls: &[ElemRep], me: usize, other: usize) -> Option<usize> {
+        let (_, low) = higher_and_lower(walls, [me, other]).filter(|&(high, _)| high == me)?;
+        self.courses[low]
+    }
+}
+
+/// The higher and the lower of two walls, by index; `None` when they are as high.
+fn higher_and_lower(walls: &[ElemRep], [a, b]: [usize; 2]) -> Option<(usize, usize)> {
+    let (ha, hb) = (walls[a].wall.height, walls[b].wall.height);
+    if (ha - hb).abs() <= SAME_LEVEL_MM {
+        None
+    } else if ha > hb {
+        Some((a, b))
+    } else {
+        Some((b, a))
     }
 }
 
@@ -465,6 +474,21 @@ fn shared_gauge_rods(
     junctions: &mut [JunctionPlan],
     diagnostics: &mut Vec<Diagnostic>,
 ) -> Gauges {
+    // Where each wall's own gauge rod leaves its own sills and heads off: what the shared one
+    // may leave off too. The same in every round.
+    let own: Vec<Vec<LocalOpening>> = walls
+        .iter()
+        .map(|w| w.openings.iter().map(local).collect())
+        .collect();
+    let alone: Vec<Option<CourseGrid>> = (0..walls.len())
+        .map(|w| {
+            Some(CourseGrid::new(
+                &GaugeRules::new(rules[w]?),
+                top_of(&walls[w]),
+                &own[w],
+            ))
+        })
+        .collect();
     loop {
         let (openings, levels) = group_gauges(walls, junctions);
         // Each bonded wall's courses on its group's gauge rod (a wall bonded to none keeps its
@@ -483,16 +507,14 @@ fn shared_gauge_rods(
             .collect();
         let mut butted: Vec<(usize, String)> = Vec::new();
         for w in 0..walls.len() {
-            let (Some(together), Some(rules)) = (&grids[w], rules[w]) else {
+            let (Some(together), Some(alone)) = (&grids[w], &alone[w]) else {
                 continue;
             };
-            let own: Vec<LocalOpening> = walls[w].openings.iter().map(local).collect();
-            let alone = CourseGrid::new(&GaugeRules::new(rules), top_of(&walls[w]), &own);
             let missed = |grid: &CourseGrid, z: f64| grid.missed.iter().any(|m| (m.z - z).abs() < 1e-6);
-            let lost = own
+            let lost = own[w]
                 .iter()
                 .flat_map(|o| [o.z_min, o.z_max])
-                .find(|&z| missed(together, z) && !missed(&alone, z));
+                .find(|&z| missed(together, z) && !missed(alone, z));
             if let Some(z) = lost {
                 for (k, jp) in junctions.iter().enumerate() {
                     if jp.bond == Bond::Bonded && jp.walls.contains(&w) {
@@ -509,15 +531,11 @@ fn shared_gauge_rods(
             }
         }
         for (k, jp) in junctions.iter().enumerate() {
-            let [a, b] = jp.walls;
-            if jp.bond != Bond::Bonded || (walls[a].wall.height - walls[b].wall.height).abs() <= SAME_LEVEL_MM
-            {
+            if jp.bond != Bond::Bonded {
                 continue;
             }
-            let (high, low) = if walls[a].wall.height > walls[b].wall.height {
-                (a, b)
-            } else {
-                (b, a)
+            let Some((high, low)) = higher_and_lower(walls, jp.walls) else {
+                continue;
             };
             let (Some(gh), Some(gl)) = (&grids[high], &grids[low]) else {
                 continue;
@@ -543,7 +561,6 @@ fn shared_gauge_rods(
                 openings,
                 levels,
                 courses: grids.iter().map(|g| g.as_ref().map(|g| g.count)).collect(),
-                heights: walls.iter().map(|w| w.wall.height).collect(),
             };
         }
         butted.sort_by_key(|(k, _)| *k);

@@ -73,6 +73,11 @@ impl Courses {
         }
     }
 
+    /// [`Courses::holds`] in a wall whose courses reach only `below` (`None`: all of them).
+    pub fn holds_below(self, course: usize, below: Option<usize>) -> bool {
+        self.holds(course) && below.is_none_or(|n| course < n)
+    }
+
     /// As the spec writes it.
     pub fn name(self) -> &'static str {
         match self {
@@ -119,7 +124,7 @@ impl JoinAnchor {
 impl JoinStop {
     /// Whether the other wall takes the stretch in course `course`.
     pub fn holds(&self, course: usize) -> bool {
-        self.courses.holds(course) && self.below.is_none_or(|n| course < n)
+        self.courses.holds_below(course, self.below)
     }
 
     /// The centres of the head joints between this wall's units and the other wall's at the

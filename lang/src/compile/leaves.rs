@@ -463,6 +463,11 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
         stretchers,
         headers,
     };
+    // A strip of one row: a leaf of stretchers, or a row of headers through it.
+    let row = |lay: CourseLay, y: [f64; 2]| match lay {
+        CourseLay::Stretcher => strip(y, lay, vec![y], Vec::new()),
+        _ => strip(y, lay, Vec::new(), vec![y]),
+    };
     let courses = &rules.pattern.courses;
     if courses.is_empty() {
         return Ok(Rows {
@@ -548,17 +553,7 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
                     (front, [y0, y0 + front_depth], 0.0),
                     (back, [y1 - back_depth, y1], 0.5),
                 ]
-                .map(|(lay, y, shift)| {
-                    let only = vec![y];
-                    let (stretchers, headers) = match lay {
-                        CourseLay::Stretcher => (only, Vec::new()),
-                        _ => (Vec::new(), only),
-                    };
-                    Strip {
-                        shift,
-                        ..strip(y, lay, stretchers, headers)
-                    }
-                })
+                .map(|(lay, y, shift)| Strip { shift, ..row(lay, y) })
                 .to_vec()
             };
             Ok(Rows {
@@ -567,35 +562,33 @@ pub fn rows(rules: &AsmRep, thickness: f64) -> Result<Rows, Misfit> {
                 flemish: Vec::new(),
             })
         }
-        _ if two_bricks.is_some_and(fits) => {
+        _ => {
+            let Some(depth) = two_bricks.filter(|&t| fits(t)) else {
+                return Err(Misfit::Thickness {
+                    one_brick: b.length,
+                    one_and_a_half,
+                    two_bricks,
+                });
+            };
             // A stretcher course is a stretcher leaf on each face and a row of headers between
             // them, across both collar joints; a header course a header on each face, meeting at
             // the middle, which the stretcher course's headers cross. Every row's joints keep a
             // quarter brick from the header rows' above and below, both faces show the bond.
-            let [y0, y1] = centred(2.0 * b.length + collar);
+            let [y0, y1] = centred(depth);
             let (leaf, header) = (b.width, b.length);
-            let one = |lay: CourseLay, y: [f64; 2]| match lay {
-                CourseLay::Stretcher => strip(y, lay, vec![y], Vec::new()),
-                _ => strip(y, lay, Vec::new(), vec![y]),
-            };
             Ok(Rows {
                 stretcher: vec![
-                    one(CourseLay::Stretcher, [y0, y0 + leaf]),
-                    one(CourseLay::Header, [y0 + leaf + collar, y1 - leaf - collar]),
-                    one(CourseLay::Stretcher, [y1 - leaf, y1]),
+                    row(CourseLay::Stretcher, [y0, y0 + leaf]),
+                    row(CourseLay::Header, [y0 + leaf + collar, y1 - leaf - collar]),
+                    row(CourseLay::Stretcher, [y1 - leaf, y1]),
                 ],
                 header: vec![
-                    one(CourseLay::Header, [y0, y0 + header]),
-                    one(CourseLay::Header, [y1 - header, y1]),
+                    row(CourseLay::Header, [y0, y0 + header]),
+                    row(CourseLay::Header, [y1 - header, y1]),
                 ],
                 flemish: Vec::new(),
             })
         }
-        _ => Err(Misfit::Thickness {
-            one_brick: b.length,
-            one_and_a_half,
-            two_bricks,
-        }),
     }
 }
 
