@@ -150,8 +150,9 @@ fn build(args: &Args) -> Result<ExitCode, Failure> {
         let mut spec_name = None;
         if let Some(spec) = laid.spec() {
             let path = walls_dir.join(&names[w]);
-            written = crate::output::write_atomic_unsynced(&path, |out| spec.write(out))
-                .map_err(|e| format!("cannot write {}: {e}", path.display()));
+            written =
+                crate::output::write_atomic_unsynced(&path, |out| crate::spec_writer::write_spec(&spec, out))
+                    .map_err(|e| format!("cannot write {}: {e}", path.display()));
             spec_name = Some(format!("walls/{}", names[w]));
         }
         let errors = laid.diagnostics.iter().filter(|d| d.is_error()).count();

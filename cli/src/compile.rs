@@ -71,7 +71,7 @@ fn compile_walls(args: &Args) -> Result<ExitCode, Failure> {
             Some(spec) => {
                 summary = Some(laid(&spec));
                 let write = |w: &mut dyn Write| match args.format {
-                    None => spec.write(w),
+                    None => crate::spec_writer::write_spec(&spec, w),
                     Some(format) => {
                         w.write_all(crate::export::render(&spec.task_spec(), format, &args.export).as_bytes())
                     }

@@ -23,6 +23,7 @@ mod progress;
 mod raster;
 mod render;
 mod replan;
+mod spec_writer;
 mod verify;
 mod view;
 

@@ -1,18 +1,26 @@
 //! Compile + serialise throughput and memory: one 100 m × 3 m wall with openings, a model of
 //! 1,000 walls, and the 100 m wall one brick thick in Flemish bond (stretchers in two leaves and
-//! headers through the wall in every course), on one core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
+//! headers through the wall in every course). Each on one core (`Spec::write`), and as `asmc`
+//! compiles them: walls on every core, and each spec's pieces (a large wall's unit records)
+//! written on every core. Targets: ≥ 5 million units/s, ≤ 300 bytes of heap per unit.
 //!
 //! Peak heap is measured with a counting allocator around one untimed run of each workload and
 //! printed before criterion's timings (`peak heap … bytes/unit`).
 
 #[path = "support/rules.rs"]
 mod rules;
+/// How `asmc` writes a spec (a large wall's pieces on every core), measured as it is. (Its
+/// tests are built with the benchmark, as benchmarks are built as tests, and not run.)
+#[allow(dead_code)]
+#[path = "../../cli/src/spec_writer.rs"]
+mod spec_writer;
 
 use asmrep::asmrep::{AsmRep, RuleSpans};
 use asmrep::elem::{ElemRep, Opening, Wall};
 use asmrep::pipeline::Inputs;
 use asmrep::SourceFile;
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use rayon::prelude::*;
 use rules::rules;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -116,7 +124,8 @@ fn one_brick_wall() -> ElemRep {
 }
 
 /// Compiles and serialises `walls` into a discarding writer through the pipeline of `asmc
-/// compile` (empty files: hashing them is not the compiler's cost); returns the units laid.
+/// compile` (empty files: hashing them is not the compiler's cost), one after another on this
+/// thread; returns the units laid.
 fn compile_all(rules: &AsmRep, walls: &[ElemRep]) -> usize {
     let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
     let inputs = Inputs::new(rules, &spans, &rules_file, "model.json", b"");
@@ -130,6 +139,24 @@ fn compile_all(rules: &AsmRep, walls: &[ElemRep]) -> usize {
     units
 }
 
+/// [`compile_all`] as `asmc compile` runs it: several walls (`--all`) on rayon's threads, one
+/// wall's spec in pieces on every core.
+fn compile_all_on_every_core(rules: &AsmRep, walls: &[ElemRep]) -> usize {
+    let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
+    let inputs = Inputs::new(rules, &spans, &rules_file, "model.json", b"");
+    let one = |elem: &ElemRep| {
+        let wall = inputs.compile(elem);
+        let spec = wall.spec().expect("the benchmark walls compile");
+        spec_writer::write_spec(&spec, &mut std::io::sink()).unwrap();
+        spec.layout.units.len()
+    };
+    if walls.len() > 1 {
+        walls.par_iter().map(one).sum()
+    } else {
+        walls.iter().map(one).sum()
+    }
+}
+
 /// Bytes the spec takes per unit, to relate throughput to output size.
 fn bytes_per_unit(rules: &AsmRep, elem: &ElemRep) -> f64 {
     let (spans, rules_file) = (RuleSpans::default(), SourceFile::new("rules.json", ""));
@@ -139,12 +166,18 @@ fn bytes_per_unit(rules: &AsmRep, elem: &ElemRep) -> f64 {
     spec.to_vec().len() as f64 / spec.layout.units.len() as f64
 }
 
-/// Runs `walls` once under the counting allocator; prints the peak heap per unit of the
-/// largest wall (walls are compiled one after another, so the peak is one wall's).
-fn peak_heap(label: &str, rules: &AsmRep, walls: &[ElemRep]) -> usize {
+/// Runs `walls` once under the counting allocator, by `compile`; prints the peak heap per unit
+/// of the largest wall (walls compiled one after another peak at one wall's; on every core, at
+/// a few walls').
+fn peak_heap(
+    label: &str,
+    rules: &AsmRep,
+    walls: &[ElemRep],
+    compile: fn(&AsmRep, &[ElemRep]) -> usize,
+) -> usize {
     let base = CURRENT.load(Ordering::Relaxed);
     PEAK.store(base, Ordering::Relaxed);
-    let units = compile_all(rules, walls);
+    let units = compile(rules, walls);
     let peak = PEAK.load(Ordering::Relaxed) - base;
     let largest = walls
         .iter()
@@ -194,25 +227,37 @@ fn benches(c: &mut Criterion) {
     let flemish = flemish_rules();
     let one_brick = vec![one_brick_wall()];
 
-    let long_units = peak_heap("100 m wall", &rules, &long);
-    let model_units = peak_heap("1000 walls", &rules, &model);
-    let flemish_units = peak_heap("100 m one-brick wall, Flemish bond", &flemish, &one_brick);
-    cpu_throughput("100 m wall", &rules, &long, 200);
-    cpu_throughput("1000 walls", &rules, &model, 3);
-    cpu_throughput("100 m one-brick wall, Flemish bond", &flemish, &one_brick, 100);
+    let workloads = [
+        ("100 m x 3 m wall, 24 openings", &rules, &long, 200),
+        ("1000 walls", &rules, &model, 3),
+        (
+            "100 m x 3 m one-brick wall, Flemish bond",
+            &flemish,
+            &one_brick,
+            100,
+        ),
+    ];
+    let mut units = Vec::new();
+    for (label, rules, walls, repetitions) in workloads {
+        units.push(peak_heap(label, rules, walls, compile_all));
+        peak_heap(
+            &format!("{label}, on every core"),
+            rules,
+            walls,
+            compile_all_on_every_core,
+        );
+        cpu_throughput(label, rules, walls, repetitions);
+    }
 
     let mut group = c.benchmark_group("compile+serialise");
     group.sample_size(20);
-    group.throughput(Throughput::Elements(long_units as u64));
-    group.bench_function("100 m x 3 m wall, 24 openings", |b| {
-        b.iter(|| compile_all(&rules, &long))
-    });
-    group.throughput(Throughput::Elements(model_units as u64));
-    group.bench_function("1000 walls", |b| b.iter(|| compile_all(&rules, &model)));
-    group.throughput(Throughput::Elements(flemish_units as u64));
-    group.bench_function("100 m x 3 m one-brick wall, Flemish bond", |b| {
-        b.iter(|| compile_all(&flemish, &one_brick))
-    });
+    for ((label, rules, walls, _), units) in workloads.into_iter().zip(units) {
+        group.throughput(Throughput::Elements(units as u64));
+        group.bench_function(label, |b| b.iter(|| compile_all(rules, walls)));
+        group.bench_function(format!("{label}, on every core"), |b| {
+            b.iter(|| compile_all_on_every_core(rules, walls))
+        });
+    }
     group.finish();
 }
 

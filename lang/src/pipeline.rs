@@ -150,6 +150,11 @@ impl Spec<'_> {
         spec::write(w, &self.source, self.rules, self.layout, &self.diagnostics)
     }
 
+    /// The spec in pieces to write independently, on threads say (see [`spec::Pieces`]).
+    pub fn pieces(&self) -> spec::Pieces<'_> {
+        spec::Pieces::new(&self.source, self.rules, self.layout, &self.diagnostics)
+    }
+
     /// The spec's bytes in memory, for small walls (tests, tools).
     pub fn to_vec(&self) -> Vec<u8> {
         let mut out = Vec::new();

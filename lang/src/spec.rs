@@ -50,12 +50,15 @@
 
 use crate::asmrep::{AsmRep, Strategy};
 use crate::compile::junction::{Courses, JoinStop};
-use crate::compile::{Built, CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout};
+use crate::compile::{
+    Built, Course, CourseKind, Cut, Facing, GapKind, LocalOpening, Unit, UnitKind, WallLayout,
+};
 use crate::diagnostic::{Diagnostic, Severity};
 use crate::source::{LineIndex, SourceFile};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::io::{self, Write};
+use std::ops::Range;
 
 pub const FORMAT: &str = "asmrep.taskspec/1";
 /// Decimals of every length, in metres: 1 µm.
@@ -384,17 +387,13 @@ pub fn sha256_hex(bytes: &[u8]) -> String {
     hex
 }
 
-/// A byte buffer that is flushed to the writer in large blocks: the writer sees few calls, and
-/// the buffer stays small however large the wall.
-struct Out<'a, W: Write + ?Sized> {
-    w: &'a mut W,
+/// The bytes of a spec's piece as they are written.
+struct Out {
     buf: Vec<u8>,
     /// Where numbers are spelled before they are appended; kept, not zeroed for each number
     /// (every byte appended from it has just been written).
     scratch: Window,
 }
-
-const FLUSH_AT: usize = 1 << 16;
 
 /// "00" to "99", for writing two digits per division.
 static DIGIT_PAIRS: [u8; 200] = {
@@ -469,10 +468,9 @@ fn trailing_zeros<const D: u32>(w: &Window, at: usize) -> usize {
     }
 }
 
-impl<'a, W: Write + ?Sized> Out<'a, W> {
-    fn new(w: &'a mut W, buf: Vec<u8>) -> Self {
+impl Out {
+    fn new(buf: Vec<u8>) -> Self {
         Out {
-            w,
             buf,
             scratch: [0; MID + COPY],
         }
@@ -481,20 +479,6 @@ impl<'a, W: Write + ?Sized> Out<'a, W> {
     #[inline]
     fn raw(&mut self, s: &[u8]) {
         self.buf.extend_from_slice(s);
-    }
-
-    fn flush_if_full(&mut self) -> io::Result<()> {
-        if self.buf.len() >= FLUSH_AT {
-            self.w.write_all(&self.buf)?;
-            self.buf.clear();
-        }
-        Ok(())
-    }
-
-    fn finish(mut self) -> io::Result<()> {
-        self.w.write_all(&self.buf)?;
-        self.buf.clear();
-        self.w.flush()
     }
 
     /// Appends `scratch[start..end]` (`end - start` ≤ [`COPY`]): a fixed-size copy, then a
@@ -698,8 +682,8 @@ pub fn unit_id(course: u32, index: u32) -> String {
     format!("c{course}u{index}")
 }
 
-/// Writes the spec of `layout`, compiled from `rules`. Streams: memory use does not grow with
-/// the number of units.
+/// Writes the spec of `layout`, compiled from `rules`, a piece at a time ([`Pieces`]): memory
+/// use does not grow with the number of units.
 pub fn write<W: Write + ?Sized>(
     w: &mut W,
     source: &Source,
@@ -707,24 +691,183 @@ pub fn write<W: Write + ?Sized>(
     layout: &WallLayout,
     diagnostics: &[SpecDiagnostic],
 ) -> io::Result<()> {
-    let mut o = Out::new(w, Vec::with_capacity(FLUSH_AT + 4096));
-    o.raw(b"{\n");
-    write_header(&mut o, source, rules)?;
-    write_wall(&mut o, layout);
-    write_courses(&mut o, layout);
-    let ids = UnitIds::new(layout);
-    write_units(&mut o, layout, &ids)?;
-    write_laying(&mut o, rules, layout);
-    write_sequence(&mut o, layout, &ids)?;
-    write_precedence(&mut o, layout, &ids)?;
-    write_gaps(&mut o, layout);
-    write_diagnostics(&mut o, diagnostics)?;
-    o.raw(b"}\n");
-    o.finish()
+    let pieces = Pieces::new(source, rules, layout, diagnostics);
+    let mut bytes = Vec::new();
+    for piece in 0..pieces.len() {
+        bytes.clear();
+        pieces.write(piece, &mut bytes)?;
+        w.write_all(&bytes)?;
+    }
+    w.flush()
+}
+
+/// A spec cut into pieces that are written independently: the spec is their bytes in order.
+/// A caller with threads may write several at once (the core has none); [`write`] writes them
+/// one after another.
+pub struct Pieces<'s> {
+    context: Context<'s>,
+    parts: Vec<Part>,
+}
+
+impl<'s> Pieces<'s> {
+    pub fn new(
+        source: &'s Source,
+        rules: &'s AsmRep,
+        layout: &'s WallLayout,
+        diagnostics: &'s [SpecDiagnostic],
+    ) -> Self {
+        let context = Context {
+            source,
+            rules,
+            layout,
+            diagnostics,
+            ids: UnitIds::new(layout),
+            any_units: layout.courses.iter().any(|c| !c.units.is_empty()),
+        };
+        let parts = context.parts();
+        Pieces { context, parts }
+    }
+
+    /// How many pieces there are (never none).
+    pub fn len(&self) -> usize {
+        self.parts.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.parts.is_empty()
+    }
+
+    /// Appends the bytes of piece `piece` (`< len()`) to `out`.
+    pub fn write(&self, piece: usize, out: &mut Vec<u8>) -> io::Result<()> {
+        let mut o = Out::new(std::mem::take(out));
+        let written = self.context.write_part(&mut o, &self.parts[piece]);
+        *out = o.buf;
+        written
+    }
+}
+
+/// About how many bytes a piece of a spec is at most (but for a course of more): large enough
+/// that a piece is worth handing to a thread, small enough that a few of them are little memory.
+const PIECE_BYTES: usize = 1 << 16;
+/// What a unit takes in each part cut into pieces, about: its record, its id in the sequence,
+/// its line of the precedence graph.
+const RECORD_BYTES: usize = 256;
+const SEQUENCE_ID_BYTES: usize = 10;
+const PRECEDENCE_BYTES: usize = 32;
+
+/// A part of the spec's bytes: the spec is its parts in order. The units, the sequence and
+/// the precedence graph are cut into many (of whole courses, where a course's records share
+/// parts); the rest is a few.
+#[derive(Clone)]
+enum Part {
+    /// `{`, the conventions, the source, the rules, the wall, the courses, `"units": [`.
+    Head,
+    /// The records of the units of these courses.
+    Units(Range<usize>),
+    /// The end of `units`, `laying`, `"sequence": [`.
+    AfterUnits,
+    /// These entries of the sequence.
+    Sequence(Range<usize>),
+    /// The end of `sequence`, `"precedence": {`.
+    AfterSequence,
+    /// The precedence graph's lines of these courses.
+    Precedence(Range<usize>),
+    /// The end of `precedence`, the gaps, the diagnostics, `}`.
+    Tail,
+}
+
+/// What every piece of a spec is written from.
+struct Context<'s> {
+    source: &'s Source,
+    rules: &'s AsmRep,
+    layout: &'s WallLayout,
+    diagnostics: &'s [SpecDiagnostic],
+    ids: UnitIds,
+    any_units: bool,
+}
+
+impl Context<'_> {
+    fn parts(&self) -> Vec<Part> {
+        let layout = self.layout;
+        let mut parts = vec![Part::Head];
+        parts.extend(course_groups(&layout.courses, PIECE_BYTES / RECORD_BYTES).map(Part::Units));
+        parts.push(Part::AfterUnits);
+        let (entries, step) = (layout.sequence.len(), PIECE_BYTES / SEQUENCE_ID_BYTES);
+        parts.extend(
+            (0..entries)
+                .step_by(step)
+                .map(|from| Part::Sequence(from..(from + step).min(entries))),
+        );
+        parts.push(Part::AfterSequence);
+        parts.extend(course_groups(&layout.courses, PIECE_BYTES / PRECEDENCE_BYTES).map(Part::Precedence));
+        parts.push(Part::Tail);
+        parts
+    }
+
+    fn write_part(&self, o: &mut Out, part: &Part) -> io::Result<()> {
+        let layout = self.layout;
+        match part {
+            Part::Head => {
+                o.raw(b"{\n");
+                write_header(o, self.source, self.rules)?;
+                write_wall(o, layout);
+                write_courses(o, layout);
+                o.raw(b"  \"units\": [");
+            }
+            Part::Units(courses) => write_units(o, layout, &self.ids, courses.clone()),
+            Part::AfterUnits => {
+                o.raw(if self.any_units { b"\n  ],\n" } else { b"],\n" });
+                write_laying(o, self.rules, layout);
+                o.raw(b"  \"sequence\": [");
+            }
+            Part::Sequence(entries) => write_sequence(o, layout, &self.ids, entries.clone()),
+            Part::AfterSequence => {
+                o.raw(if layout.sequence.is_empty() {
+                    b"],\n"
+                } else {
+                    b"\n  ],\n"
+                });
+                o.raw(b"  \"precedence\": {");
+            }
+            Part::Precedence(courses) => write_precedence(o, layout, &self.ids, courses.clone()),
+            Part::Tail => {
+                o.raw(if self.any_units { b"\n  },\n" } else { b"},\n" });
+                write_gaps(o, layout);
+                write_diagnostics(o, self.diagnostics)?;
+                o.raw(b"}\n");
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Consecutive courses in groups of at most `units` units, or of one course that has more.
+fn course_groups(courses: &[Course], units: usize) -> impl Iterator<Item = Range<usize>> + '_ {
+    let mut start = 0;
+    std::iter::from_fn(move || {
+        if start == courses.len() {
+            return None;
+        }
+        let mut end = start + 1;
+        let mut count = courses[start].units.len();
+        while end < courses.len() && count + courses[end].units.len() <= units {
+            count += courses[end].units.len();
+            end += 1;
+        }
+        let group = start..end;
+        start = end;
+        Some(group)
+    })
+}
+
+/// Whether a unit lies in a course before `course`: a part that starts there does not write
+/// the first record of its list.
+fn units_before(layout: &WallLayout, course: usize) -> bool {
+    layout.courses[..course].iter().any(|c| !c.units.is_empty())
 }
 
 /// The conventions, the source and the rules.
-fn write_header<W: Write + ?Sized>(o: &mut Out<W>, source: &Source, rules: &AsmRep) -> io::Result<()> {
+fn write_header(o: &mut Out, source: &Source, rules: &AsmRep) -> io::Result<()> {
     for (name, value) in [
         ("format", FORMAT),
         ("length_unit", "m"),
@@ -743,7 +886,7 @@ fn write_header<W: Write + ?Sized>(o: &mut Out<W>, source: &Source, rules: &AsmR
     Ok(())
 }
 
-fn write_diagnostics<W: Write + ?Sized>(o: &mut Out<W>, diagnostics: &[SpecDiagnostic]) -> io::Result<()> {
+fn write_diagnostics(o: &mut Out, diagnostics: &[SpecDiagnostic]) -> io::Result<()> {
     o.raw(b"  \"diagnostics\": [");
     for (i, d) in diagnostics.iter().enumerate() {
         o.raw(if i == 0 { b"\n    " } else { b",\n    " });
@@ -757,7 +900,7 @@ fn write_diagnostics<W: Write + ?Sized>(o: &mut Out<W>, diagnostics: &[SpecDiagn
     Ok(())
 }
 
-fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+fn write_wall(o: &mut Out, layout: &WallLayout) {
     let frame = &layout.frame;
     let [x, y, z] = frame.axes();
     o.raw(b"  \"wall\": {\n");
@@ -834,7 +977,7 @@ fn write_wall<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
     o.raw(b"\n  },\n");
 }
 
-fn write_openings<W: Write + ?Sized>(o: &mut Out<W>, openings: &[LocalOpening]) {
+fn write_openings(o: &mut Out, openings: &[LocalOpening]) {
     o.key(b"    ", "openings");
     o.raw(b"[");
     for (i, op) in openings.iter().enumerate() {
@@ -862,7 +1005,7 @@ fn write_openings<W: Write + ?Sized>(o: &mut Out<W>, openings: &[LocalOpening]) 
     });
 }
 
-fn write_courses<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+fn write_courses(o: &mut Out, layout: &WallLayout) {
     o.raw(b"  \"courses\": [");
     for (i, c) in layout.courses.iter().enumerate() {
         o.raw(if i == 0 {
@@ -902,7 +1045,7 @@ fn cut_head(cut: Option<Cut>) -> &'static [u8] {
 }
 
 /// From the end of `position` to `"x_min":`, with the orientation `q`.
-fn orientation_between<W: Write + ?Sized>(o: &mut Out<W>, q: &[f64; 4]) {
+fn orientation_between(o: &mut Out, q: &[f64; 4]) {
     o.raw(b"],\"orientation\":");
     o.directions(q);
     o.raw(b",\"local\":{\"x_min\":");
@@ -924,7 +1067,7 @@ pub fn orientation_of(layout: &WallLayout, facing: Facing) -> [f64; 4] {
 }
 
 /// The bytes of `fill` on a scratch buffer (for the parts of a unit record that a wall shares).
-fn bytes_of(fill: impl FnOnce(&mut Out<io::Sink>)) -> Vec<u8> {
+fn bytes_of(fill: impl FnOnce(&mut Out)) -> Vec<u8> {
     let mut bytes = Vec::new();
     refill(&mut bytes, fill);
     bytes
@@ -932,22 +1075,24 @@ fn bytes_of(fill: impl FnOnce(&mut Out<io::Sink>)) -> Vec<u8> {
 
 /// Replaces the contents of `bytes` with what `fill` writes, reusing its capacity (for the parts
 /// of a unit record that a course shares: no allocation per course).
-fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out<io::Sink>)) {
-    let mut sink = io::sink();
-    let mut o = Out::new(&mut sink, std::mem::take(bytes));
+fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out)) {
+    let mut o = Out::new(std::mem::take(bytes));
     o.buf.clear();
     fill(&mut o);
     *bytes = o.buf;
 }
 
-/// `units`: one record per unit, course by course.
-fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout, unit_ids: &UnitIds) -> io::Result<()> {
+/// The records of the units of `courses`, course by course.
+fn write_units(o: &mut Out, layout: &WallLayout, unit_ids: &UnitIds, courses: Range<usize>) {
     let mut parts = SharedParts::new(layout, unit_ids);
+    let mut first = !units_before(layout, courses.start);
+    let courses = &layout.courses[courses];
     // Sorted by unit, as the units are written.
-    let mut built = layout.built.iter().peekable();
-    o.raw(b"  \"units\": [");
-    let mut first = true;
-    for course in &layout.courses {
+    let from = courses.first().map_or(0, |c| c.units.start);
+    let mut built = layout.built[layout.built.partition_point(|b| b.unit < from)..]
+        .iter()
+        .peekable();
+    for course in courses {
         let units = &layout.units[course.units.start as usize..course.units.end as usize];
         let Some(sample) = units.first() else { continue };
         parts.start_course(sample.course);
@@ -958,11 +1103,8 @@ fn write_units<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout, unit_ids:
             let built = built.next_if(|b| b.unit == i);
             let row = if built.is_some() { None } else { parts.row_of(u) };
             parts.write_unit(o, u, row, built);
-            o.flush_if_full()?;
         }
     }
-    o.raw(if first { b"],\n" } else { b"\n  ],\n" });
-    Ok(())
 }
 
 /// How many kinds of row a course shares parts for: a leaf of stretchers on each face and a row
@@ -1110,13 +1252,7 @@ impl<'l> SharedParts<'l> {
 
     /// The record of `u` after its start (up to its index), with the parts of row `row`.
     #[inline]
-    fn write_unit<W: Write + ?Sized>(
-        &self,
-        o: &mut Out<W>,
-        u: &Unit,
-        row: Option<usize>,
-        built: Option<&Built>,
-    ) {
+    fn write_unit(&self, o: &mut Out, u: &Unit, row: Option<usize>, built: Option<&Built>) {
         let row = row.map(|i| &self.rows[i]);
         o.uint(u.index as u64);
         self.write_course_kind_size(o, u, row);
@@ -1133,7 +1269,7 @@ impl<'l> SharedParts<'l> {
 
     /// From `","course":` to `"position":[`.
     #[inline]
-    fn write_course_kind_size<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, row: Option<&RowParts>) {
+    fn write_course_kind_size(&self, o: &mut Out, u: &Unit, row: Option<&RowParts>) {
         match row {
             Some(row) if u.kind == UnitKind::Whole => o.raw(&row.whole_head),
             Some(row) if u.kind == UnitKind::Cut && u.facing == Facing::Stretcher => {
@@ -1158,9 +1294,9 @@ impl<'l> SharedParts<'l> {
     /// The centre in world coordinates, the orientation (`measured`, else its facing's), up to
     /// `"x_min":`.
     #[inline]
-    fn write_position_orientation<W: Write + ?Sized>(
+    fn write_position_orientation(
         &self,
-        o: &mut Out<W>,
+        o: &mut Out,
         u: &Unit,
         row: Option<&RowParts>,
         measured: Option<[f64; 4]>,
@@ -1198,7 +1334,7 @@ impl<'l> SharedParts<'l> {
 
     /// The box in the wall frame from `x_min`'s value, up to `"supports":[`.
     #[inline]
-    fn write_local<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit, row: Option<&RowParts>) {
+    fn write_local(&self, o: &mut Out, u: &Unit, row: Option<&RowParts>) {
         o.metres(u.x[0]);
         o.raw(b",\"x_max\":");
         o.metres(u.x[1]);
@@ -1210,14 +1346,14 @@ impl<'l> SharedParts<'l> {
 
     /// The ids of the units that carry `u`, and the end of `supports`.
     #[inline]
-    fn write_supports<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+    fn write_supports(&self, o: &mut Out, u: &Unit) {
         o.ids(self.unit_ids, self.layout.supports_of(u));
         o.raw(b"]");
     }
 
     /// A lintel's `openings`; nothing for other units.
     #[inline]
-    fn write_openings<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+    fn write_openings(&self, o: &mut Out, u: &Unit) {
         let layout = self.layout;
         let spanned = &layout.lintel_openings[u.openings.start as usize..u.openings.end as usize];
         if spanned.is_empty() {
@@ -1238,7 +1374,7 @@ impl SharedParts<'_> {
     /// A raked unit's `cut_planes`, each through its point nearest the unit's centre;
     /// nothing for other units.
     #[inline]
-    fn write_cut_planes<W: Write + ?Sized>(&self, o: &mut Out<W>, u: &Unit) {
+    fn write_cut_planes(&self, o: &mut Out, u: &Unit) {
         let layout = self.layout;
         let planes = &layout.cut_planes[u.cut_planes.start as usize..u.cut_planes.end as usize];
         if planes.is_empty() {
@@ -1259,30 +1395,24 @@ impl SharedParts<'_> {
     }
 }
 
-fn write_sequence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout, ids: &UnitIds) -> io::Result<()> {
-    o.raw(b"  \"sequence\": [");
-    let mut course = None;
-    for (i, &unit) in layout.sequence.iter().enumerate() {
-        let u = &layout.units[unit as usize];
-        if course != Some(u.course) {
+/// The sequence's `entries`, the ids of a course a line.
+fn write_sequence(o: &mut Out, layout: &WallLayout, ids: &UnitIds, entries: Range<usize>) {
+    let course_of = |i: usize| layout.units[layout.sequence[i] as usize].course;
+    let mut course = entries.start.checked_sub(1).map(course_of);
+    for i in entries {
+        let here = course_of(i);
+        if course != Some(here) {
             o.raw(if i == 0 { b"\n    " } else { b",\n    " });
-            course = Some(u.course);
+            course = Some(here);
         } else {
             o.raw(b",");
         }
-        o.id(ids.of(unit));
-        o.flush_if_full()?;
+        o.id(ids.of(layout.sequence[i]));
     }
-    o.raw(if layout.sequence.is_empty() {
-        b"],\n"
-    } else {
-        b"\n  ],\n"
-    });
-    Ok(())
 }
 
 /// The strategy and what its order asks.
-fn write_laying<W: Write + ?Sized>(o: &mut Out<W>, rules: &AsmRep, layout: &WallLayout) {
+fn write_laying(o: &mut Out, rules: &AsmRep, layout: &WallLayout) {
     let laying = &layout.laying;
     o.raw(b"  \"laying\": {\"strategy\":");
     o.string(rules.sequence.strategy.name());
@@ -1297,12 +1427,11 @@ fn write_laying<W: Write + ?Sized>(o: &mut Out<W>, rules: &AsmRep, layout: &Wall
     o.raw(b"},\n");
 }
 
-/// For each unit, by course, the units that must be laid before it: what carries it (a
+/// For each unit of `courses`, the units that must be laid before it: what carries it (a
 /// lintel's: the units under its bearings). No strategy adds to it.
-fn write_precedence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout, ids: &UnitIds) -> io::Result<()> {
-    o.raw(b"  \"precedence\": {");
-    let mut any = false;
-    for course in &layout.courses {
+fn write_precedence(o: &mut Out, layout: &WallLayout, ids: &UnitIds, courses: Range<usize>) {
+    let mut any = units_before(layout, courses.start);
+    for course in &layout.courses[courses] {
         // A course a line; a course may be empty (a levelling course cut away under a sill).
         let mut line_open = false;
         for i in course.units.clone() {
@@ -1318,13 +1447,10 @@ fn write_precedence<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout, ids:
             o.ids(ids, layout.supports_of(u));
             o.raw(b"]");
         }
-        o.flush_if_full()?;
     }
-    o.raw(if any { b"\n  },\n" } else { b"},\n" });
-    Ok(())
 }
 
-fn write_gaps<W: Write + ?Sized>(o: &mut Out<W>, layout: &WallLayout) {
+fn write_gaps(o: &mut Out, layout: &WallLayout) {
     o.raw(b"  \"gaps\": [");
     for (i, g) in layout.gaps.iter().enumerate() {
         o.raw(if i == 0 {

@@ -15,8 +15,8 @@ mod support;
 use asmrep::spec::TaskSpec;
 use asmrep::SourceFile;
 use std::path::Path;
-use support::spec_bytes;
 use support::summary::{self, FULL_SNAPSHOT_MAX};
+use support::{spec_bytes, spec_written};
 
 /// Every unit is drawn once, titled with its id and kind (`<title>c0u1 cut 145 mm</title>`).
 fn check_elevation(svg: &str, spec: &TaskSpec) {
@@ -122,4 +122,72 @@ fn a_sweep_of_the_100_m_wall_travels_less_than_twice_its_length_a_course() {
             travel(&centre_out)
         );
     }
+}
+
+/// A spec's pieces share nothing: written in reverse order, or each on a thread of its own, and
+/// put together in order, they are the bytes `write` writes. On every compile golden, and on
+/// two 100 m walls cut into many pieces of every part (unit records, sequence, precedence):
+/// the shipped wall's, and a one-brick wall in Flemish bond of 24,000 units.
+#[test]
+fn a_spec_written_in_pieces_in_any_order_or_on_threads_is_the_same_bytes() {
+    let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/compile");
+    let read = |case: &str| {
+        let dir = cases.join(case);
+        let name = ["rules.asm", "rules.json"]
+            .into_iter()
+            .find(|name| dir.join(name).exists())
+            .expect("a case has rules");
+        let rules = SourceFile::new(name, std::fs::read_to_string(dir.join(name)).unwrap());
+        (rules, std::fs::read(dir.join("elem.json")).unwrap())
+    };
+    let mut walls: Vec<(String, SourceFile, Vec<u8>)> = std::fs::read_dir(&cases)
+        .unwrap()
+        .map(|entry| entry.unwrap().file_name().into_string().unwrap())
+        .filter(|case| !cases.join(case).join("diagnostics.snap").exists())
+        .map(|case| {
+            let (rules, model) = read(&case);
+            (case, rules, model)
+        })
+        .collect();
+    let (rules, model) = read("bond_flemish_one_brick_window_column");
+    let mut elem: serde_json::Value = serde_json::from_slice(&model).unwrap();
+    // The column's face stays at the wall's end.
+    elem["wall"]["length"] = 99_990.0.into();
+    elem["reference"]["face_x"] = 99_990.0.into();
+    walls.push(("flemish_100_m".into(), rules, serde_json::to_vec(&elem).unwrap()));
+    let mut most_pieces = 0;
+    for (case, rules, model) in &walls {
+        let Ok(whole) = spec_bytes(rules, model) else {
+            continue;
+        };
+        let reversed = spec_written(rules, model, |spec| {
+            let pieces = spec.pieces();
+            most_pieces = most_pieces.max(pieces.len());
+            let mut written: Vec<Vec<u8>> = vec![Vec::new(); pieces.len()];
+            for (k, bytes) in written.iter_mut().enumerate().rev() {
+                pieces.write(k, bytes).unwrap();
+            }
+            written.concat()
+        });
+        let threaded = spec_written(rules, model, |spec| {
+            let pieces = spec.pieces();
+            let mut written: Vec<Vec<u8>> = vec![Vec::new(); pieces.len()];
+            std::thread::scope(|s| {
+                for (k, bytes) in written.iter_mut().enumerate() {
+                    let pieces = &pieces;
+                    s.spawn(move || pieces.write(k, bytes).unwrap());
+                }
+            });
+            written.concat()
+        });
+        for (how, bytes) in [("reversed", reversed), ("on threads", threaded)] {
+            assert!(
+                bytes == Ok(whole.clone()),
+                "{case}: written {how}, not the same bytes"
+            );
+        }
+    }
+    // Unit records in pieces of up to 256 units (or a course), the sequence's of 6,553 ids, the
+    // precedence graph's of 2,048 units: the Flemish wall has some 60 pieces.
+    assert!(most_pieces > 40, "{most_pieces} pieces at most");
 }

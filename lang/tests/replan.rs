@@ -94,6 +94,31 @@ fn unit<'s>(spec: &'s TaskSpec, id: &str) -> &'s asmrep::spec::SpecUnit {
     spec.units.iter().find(|u| u.id == id).unwrap()
 }
 
+/// The paper's wall (c), its lower 30 courses laid as planned: more units than the writer puts
+/// in one piece of records (256), so the built units are found in each piece that holds them.
+#[test]
+fn every_unit_laid_is_marked_built_in_whichever_piece_of_the_spec_holds_it() {
+    let spec = compiled(&workspace().join("tests/compile/paper_c_running_opening_center"));
+    let plan: TaskSpec = serde_json::from_slice(&spec).unwrap();
+    let laid: Vec<&str> = plan
+        .units
+        .iter()
+        .filter(|u| u.course < 30)
+        .map(|u| u.id.as_str())
+        .collect();
+    assert!(laid.len() > 600, "{} units", laid.len());
+    let listed: Vec<(&str, Option<(f64, f64)>)> = laid.iter().map(|&id| (id, None)).collect();
+    let (_, out) = replanned(&spec, &as_built(&plan, &listed, &[]));
+    let new: TaskSpec = serde_json::from_slice(&out.spec.expect("re-planned")).unwrap();
+    let built: Vec<&str> = new
+        .units
+        .iter()
+        .filter(|u| u.status == Some(UnitStatus::Built))
+        .map(|u| u.id.as_str())
+        .collect();
+    assert_eq!(built, laid);
+}
+
 /// The head joints of course `c`, mm, by x.
 fn joints(spec: &TaskSpec, c: u32) -> Vec<f64> {
     let units: Vec<_> = spec.units.iter().filter(|u| u.course == c).collect();

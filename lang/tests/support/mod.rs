@@ -41,6 +41,15 @@ pub fn load_model(path: &Path, options: &ExtractOptions) -> Loaded {
 /// or the AsmRep JSON form), as `asmc compile` writes it; the diagnostics, rendered, when an
 /// error stops it.
 pub fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, String> {
+    spec_written(rules_file, model, |spec| spec.to_vec())
+}
+
+/// [`spec_bytes`], the spec written by `write`.
+pub fn spec_written(
+    rules_file: &SourceFile,
+    model: &[u8],
+    mut write: impl FnMut(&asmrep::pipeline::Spec) -> Vec<u8>,
+) -> Result<Vec<u8>, String> {
     let (rules, spans) = if rules_file.name.ends_with(".asm") {
         let analysis = asmrep::check::analyze(rules_file, &asmrep::check::StdlibOnly);
         match analysis.asmrep {
@@ -68,7 +77,7 @@ pub fn spec_bytes(rules_file: &SourceFile, model: &[u8]) -> Result<Vec<u8>, Stri
     let inputs = asmrep::pipeline::Inputs::new(&rules, &spans, rules_file, "elem.json", model);
     let wall = inputs.compile(&walls[0]);
     match wall.spec() {
-        Some(spec) => Ok(spec.to_vec()),
+        Some(spec) => Ok(write(&spec)),
         None => Err(asmrep::report::render_human(rules_file, &wall.diagnostics, false)),
     }
 }
