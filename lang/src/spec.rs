@@ -528,6 +528,7 @@ impl Out {
     }
 
     /// A length given in mm, written in metres.
+    #[inline(always)]
     fn metres(&mut self, mm: f64) {
         self.fixed::<LENGTH_DECIMALS>(mm / 1000.0);
     }
@@ -1078,9 +1079,15 @@ fn bytes_of(fill: impl FnOnce(&mut Out)) -> Vec<u8> {
 fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out)) {
     let mut o = Out::new(std::mem::take(bytes));
     o.buf.clear();
+    // Room for any shared part at once: each piece of a spec makes its own (a part grown a
+    // few bytes at a time is several reallocations).
+    o.buf.reserve(SHARED_PART_BYTES);
     fill(&mut o);
     *bytes = o.buf;
 }
+
+/// More than any part [`refill`] writes: a quaternion, a box, a size and their keys.
+const SHARED_PART_BYTES: usize = 128;
 
 /// The records of the units of `courses`, course by course.
 fn write_units(o: &mut Out, layout: &WallLayout, unit_ids: &UnitIds, courses: Range<usize>) {
