@@ -87,6 +87,36 @@ fn compiling_twice_writes_identical_bytes() {
     );
 }
 
+/// A wall large enough to be written on every core (the 100 m wall, some 50 pieces) gives, to a
+/// file and to standard output, the bytes its golden case pins by their SHA-256.
+#[test]
+fn a_large_wall_written_on_every_core_is_its_golden_bytes() {
+    use sha2::{Digest, Sha256};
+    let case = workspace().join("tests/compile/sequence_reach_windows_100_m_wall_with_openings");
+    let summary = std::fs::read_to_string(case.join("summary.snap")).unwrap();
+    let pinned = summary
+        .lines()
+        .find_map(|l| l.strip_prefix("sha256 spec.json "))
+        .expect("the summary pins the spec's digest");
+    // Run in the case's folder: the spec names its inputs as they are given.
+    let in_case = |args: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_asmc"))
+            .args(["compile", "rules.asm", "--elem", "elem.json"])
+            .args(args)
+            .current_dir(&case)
+            .output()
+            .expect("asmc runs")
+    };
+    let spec = scratch("large").join("spec.json");
+    let to_file = in_case(&["-o", &s(&spec)]);
+    assert_eq!(to_file.status.code(), Some(0), "{}", stderr(&to_file));
+    let to_stdout = in_case(&[]);
+    assert_eq!(to_stdout.status.code(), Some(0), "{}", stderr(&to_stdout));
+    for bytes in [std::fs::read(&spec).unwrap(), to_stdout.stdout] {
+        assert_eq!(format!("{:x}", Sha256::digest(&bytes)), pinned);
+    }
+}
+
 #[test]
 fn rules_with_errors_exit_1_and_write_nothing() {
     let dir = scratch("bad-rules");
