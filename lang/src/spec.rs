@@ -2,7 +2,9 @@
 //!
 //! [`TaskSpec`] is the serde struct of the format (what `asmc verify` and `asmc render` read);
 //! [`write`] is the writer of compiled layouts: hand-rolled, streaming, and deterministic, so
-//! that the same inputs give the same bytes and snapshots stay stable.
+//! that the same inputs give the same bytes and snapshots stay stable. It writes a spec as
+//! [`Pieces`], each written on its own: a caller with threads may write several at once and
+//! put them together in order (`asmc` does, for a large wall), for the same bytes.
 //!
 //! Conventions, stated in every spec's header as well:
 //! * lengths in metres (wall-local values too), printed rounded to [`LENGTH_DECIMALS`] decimals
