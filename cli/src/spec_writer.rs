@@ -20,13 +20,14 @@ const PARALLEL_FROM: usize = 12;
 const AHEAD_PER_THREAD: usize = 2;
 
 /// Writes `spec` to `w`; its pieces on every core when the wall is large and no other wall is
-/// being written beside it (`--all` and `build` keep the cores busy with walls already).
+/// being written beside it (`--all` and `build` keep the cores busy with walls already). As many
+/// threads as rayon's pool has, so that `RAYON_NUM_THREADS` bounds every thread `asmc` uses.
 pub fn write_spec(spec: &Spec, w: &mut dyn Write) -> io::Result<()> {
     let pieces = spec.pieces();
     let helpers = if rayon::current_thread_index().is_some() || pieces.len() < PARALLEL_FROM {
         0
     } else {
-        std::thread::available_parallelism().map_or(0, |n| n.get() - 1)
+        rayon::current_num_threads() - 1
     };
     write_pieces(&pieces, w, helpers)
 }
