@@ -1,7 +1,9 @@
 //! How `asmc` writes a task spec: a large wall's pieces ([`Pieces`]) on every core, sent to the
 //! output in order, so the bytes are those of writing them one after another, in the memory of
-//! a few pieces. The calling thread writes pieces too: a helper slow to start (on a loaded
-//! machine) costs its start and nothing more.
+//! a few pieces. The calling thread writes pieces too, so a helper that is slow to start does
+//! not hold the output up for long; but on a loaded machine, joining it can still cost a
+//! millisecond (the README's Performance section measures this; `RAYON_NUM_THREADS=1`
+//! avoids it).
 //!
 //! The core's compile benchmark includes this file, to measure what `asmc` does.
 
