@@ -26,11 +26,11 @@ const AHEAD_PER_THREAD: usize = 2;
 /// threads as rayon's pool has, so that `RAYON_NUM_THREADS` bounds every thread `asmc` uses.
 pub fn write_spec(spec: &Spec, w: &mut dyn Write) -> io::Result<()> {
     let pieces = spec.pieces();
-    let helpers = if rayon::current_thread_index().is_some() || pieces.len() < PARALLEL_FROM {
-        0
-    } else {
-        rayon::current_num_threads() - 1
-    };
+    let helpers = rayon::current_num_threads() - 1;
+    if rayon::current_thread_index().is_some() || pieces.count() < PARALLEL_FROM || helpers == 0 {
+        // One thread: the core's own writer, without the hand-over between threads.
+        return spec.write(w);
+    }
     write_pieces(&pieces, w, helpers)
 }
 
@@ -62,7 +62,7 @@ fn write_pieces(pieces: &Pieces, w: &mut dyn Write, helpers: usize) -> io::Resul
     let wait = |guard| changed.wait(guard).unwrap_or_else(PoisonError::into_inner);
     // The next piece, when it may be written ahead of the output now.
     let take = |state: &mut MutexGuard<State>| {
-        (!state.stopped && state.next < pieces.len() && state.next < state.sent + window).then(|| {
+        (!state.stopped && state.next < pieces.count() && state.next < state.sent + window).then(|| {
             state.next += 1;
             (state.next - 1, state.spare.pop().unwrap_or_default())
         })
@@ -84,7 +84,7 @@ fn write_pieces(pieces: &Pieces, w: &mut dyn Write, helpers: usize) -> io::Resul
             s.spawn(|| loop {
                 let mut guard = lock();
                 let job = loop {
-                    if guard.stopped || guard.next == pieces.len() {
+                    if guard.stopped || guard.next == pieces.count() {
                         return;
                     }
                     if let Some(job) = take(&mut guard) {
@@ -97,7 +97,7 @@ fn write_pieces(pieces: &Pieces, w: &mut dyn Write, helpers: usize) -> io::Resul
             });
         }
         let mut guard = lock();
-        while guard.sent < pieces.len() {
+        while guard.sent < pieces.count() {
             let slot = guard.sent % window;
             if let Some((bytes, written)) = guard.done[slot].take() {
                 drop(guard);
@@ -167,9 +167,9 @@ mod tests {
         let wall = inputs.compile(&walls[0]);
         let spec = wall.spec().expect("the wall is laid");
         assert!(
-            spec.pieces().len() > 3 * PARALLEL_FROM / 2,
+            spec.pieces().count() > 3 * PARALLEL_FROM / 2,
             "{} pieces",
-            spec.pieces().len()
+            spec.pieces().count()
         );
         run(&spec);
     }

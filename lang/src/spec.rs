@@ -696,7 +696,7 @@ pub fn write<W: Write + ?Sized>(
 ) -> io::Result<()> {
     let pieces = Pieces::new(source, rules, layout, diagnostics);
     let mut bytes = Vec::new();
-    for piece in 0..pieces.len() {
+    for piece in 0..pieces.count() {
         bytes.clear();
         pieces.write(piece, &mut bytes)?;
         w.write_all(&bytes)?;
@@ -725,6 +725,7 @@ impl<'s> Pieces<'s> {
             layout,
             diagnostics,
             ids: UnitIds::new(layout),
+            wall: WallParts::new(layout),
             any_units: layout.courses.iter().any(|c| !c.units.is_empty()),
         };
         let parts = context.parts();
@@ -732,15 +733,11 @@ impl<'s> Pieces<'s> {
     }
 
     /// How many pieces there are (never none).
-    pub fn len(&self) -> usize {
+    pub fn count(&self) -> usize {
         self.parts.len()
     }
 
-    pub fn is_empty(&self) -> bool {
-        self.parts.is_empty()
-    }
-
-    /// Appends the bytes of piece `piece` (`< len()`) to `out`.
+    /// Appends the bytes of piece `piece` (`< count()`) to `out`.
     pub fn write(&self, piece: usize, out: &mut Vec<u8>) -> io::Result<()> {
         let mut o = Out::new(std::mem::take(out));
         let written = self.context.write_part(&mut o, &self.parts[piece]);
@@ -786,6 +783,7 @@ struct Context<'s> {
     layout: &'s WallLayout,
     diagnostics: &'s [SpecDiagnostic],
     ids: UnitIds,
+    wall: WallParts,
     any_units: bool,
 }
 
@@ -817,7 +815,7 @@ impl Context<'_> {
                 write_courses(o, layout);
                 o.raw(b"  \"units\": [");
             }
-            Part::Units(courses) => write_units(o, layout, &self.ids, courses.clone()),
+            Part::Units(courses) => write_units(o, layout, &self.wall, &self.ids, courses.clone()),
             Part::AfterUnits => {
                 o.raw(if self.any_units { b"\n  ],\n" } else { b"],\n" });
                 write_laying(o, self.rules, layout);
@@ -1092,8 +1090,14 @@ fn refill(bytes: &mut Vec<u8>, fill: impl FnOnce(&mut Out)) {
 const SHARED_PART_BYTES: usize = 128;
 
 /// The records of the units of `courses`, course by course.
-fn write_units(o: &mut Out, layout: &WallLayout, unit_ids: &UnitIds, courses: Range<usize>) {
-    let mut parts = SharedParts::new(layout, unit_ids);
+fn write_units(
+    o: &mut Out,
+    layout: &WallLayout,
+    wall: &WallParts,
+    unit_ids: &UnitIds,
+    courses: Range<usize>,
+) {
+    let mut parts = SharedParts::new(layout, wall, unit_ids);
     let mut first = !units_before(layout, courses.start);
     let courses = &layout.courses[courses];
     // Sorted by unit, as the units are written.
@@ -1120,9 +1124,9 @@ fn write_units(o: &mut Out, layout: &WallLayout, unit_ids: &UnitIds, courses: Ra
 /// of headers, and a few more in thicker walls; the units of any further row are written whole.
 const SHARED_ROWS: usize = 8;
 
-/// The parts of unit records that many units share, written once and copied into each record.
-struct SharedParts<'l> {
-    layout: &'l WallLayout,
+/// The parts of unit records that every course of a wall shares: made once for its spec, not
+/// once for each of its pieces.
+struct WallParts {
     /// `],"orientation":[…],"local":{"x_min":` of a stretcher and of a header.
     stretcher: Vec<u8>,
     header: Vec<u8>,
@@ -1130,6 +1134,33 @@ struct SharedParts<'l> {
     /// A wall whose axis is level puts every unit of a row at the same world height (base +
     /// x · axis has no z part): its z and what follows it are shared too.
     level: bool,
+}
+
+impl WallParts {
+    fn new(layout: &WallLayout) -> Self {
+        let middle = |facing| bytes_of(|p| orientation_between(p, &orientation_of(layout, facing)));
+        let x_axis = layout.frame.axes()[0];
+        WallParts {
+            stretcher: middle(Facing::Stretcher),
+            header: middle(Facing::Header),
+            x_axis,
+            level: x_axis[2] == 0.0,
+        }
+    }
+
+    /// `],"orientation":[…],"local":{"x_min":` of a unit with `facing`.
+    fn middle(&self, facing: Facing) -> &[u8] {
+        match facing {
+            Facing::Stretcher => &self.stretcher,
+            Facing::Header => &self.header,
+        }
+    }
+}
+
+/// The parts of unit records that many units share, written once and copied into each record.
+struct SharedParts<'l> {
+    layout: &'l WallLayout,
+    wall: &'l WallParts,
     ids: CourseIds,
     unit_ids: &'l UnitIds,
     /// The course's rows met so far (`rows[..rows_used]`; the buffers beyond are reused).
@@ -1204,15 +1235,10 @@ impl RowParts {
 }
 
 impl<'l> SharedParts<'l> {
-    fn new(layout: &'l WallLayout, unit_ids: &'l UnitIds) -> Self {
-        let middle = |facing| bytes_of(|p| orientation_between(p, &orientation_of(layout, facing)));
-        let x_axis = layout.frame.axes()[0];
+    fn new(layout: &'l WallLayout, wall: &'l WallParts, unit_ids: &'l UnitIds) -> Self {
         SharedParts {
             layout,
-            stretcher: middle(Facing::Stretcher),
-            header: middle(Facing::Header),
-            x_axis,
-            level: x_axis[2] == 0.0,
+            wall,
             ids: CourseIds::default(),
             unit_ids,
             rows: Vec::new(),
@@ -1250,11 +1276,7 @@ impl<'l> SharedParts<'l> {
         if self.rows_used == self.rows.len() {
             self.rows.push(RowParts::default());
         }
-        let orientation = match u.facing {
-            Facing::Stretcher => &self.stretcher,
-            Facing::Header => &self.header,
-        };
-        self.rows[self.rows_used].rewrite(self.layout, u, &self.ids, orientation);
+        self.rows[self.rows_used].rewrite(self.layout, u, &self.ids, self.wall.middle(u.facing));
         self.rows_used += 1;
         Some(self.rows_used - 1)
     }
@@ -1312,7 +1334,7 @@ impl<'l> SharedParts<'l> {
     ) {
         let position = match row {
             Some(row) => {
-                let (base, x_axis) = (&row.base, &self.x_axis);
+                let (base, x_axis) = (&row.base, &self.wall.x_axis);
                 let xc = (u.x[0] + u.x[1]) / 2.0;
                 [
                     base[0] + xc * x_axis[0],
@@ -1326,16 +1348,13 @@ impl<'l> SharedParts<'l> {
         o.raw(b",");
         o.metres(position[1]);
         match row {
-            Some(row) if self.level => o.raw(&row.level_tail),
+            Some(row) if self.wall.level => o.raw(&row.level_tail),
             _ => {
                 o.raw(b",");
                 o.metres(position[2]);
                 match measured {
                     Some(q) => orientation_between(o, &q),
-                    None => o.raw(match u.facing {
-                        Facing::Stretcher => &self.stretcher,
-                        Facing::Header => &self.header,
-                    }),
+                    None => o.raw(self.wall.middle(u.facing)),
                 }
             }
         }

@@ -16,7 +16,7 @@ use asmrep::spec::TaskSpec;
 use asmrep::SourceFile;
 use std::path::Path;
 use support::summary::{self, FULL_SNAPSHOT_MAX};
-use support::{spec_bytes, spec_written};
+use support::{case_inputs, spec_bytes, spec_written};
 
 /// Every unit is drawn once, titled with its id and kind (`<title>c0u1 cut 145 mm</title>`).
 fn check_elevation(svg: &str, spec: &TaskSpec) {
@@ -48,14 +48,8 @@ fn check_elevation(svg: &str, spec: &TaskSpec) {
 }
 
 fn run_case(dir: &Path) {
-    let name = if dir.join("rules.asm").exists() {
-        "rules.asm"
-    } else {
-        "rules.json"
-    };
-    let rules_text = std::fs::read_to_string(dir.join(name)).expect("a case has rules.asm or rules.json");
-    let rules_file = SourceFile::new(name, rules_text);
-    let model = std::fs::read(dir.join("elem.json")).expect("a case has elem.json");
+    let (rules_file, model) = case_inputs(dir);
+    let name = rules_file.name.clone();
     let result = spec_bytes(&rules_file, &model);
     insta::with_settings!({snapshot_path => dir, prepend_module_to_snapshot => false, omit_expression => true}, {
         match &result {
@@ -131,15 +125,7 @@ fn a_sweep_of_the_100_m_wall_travels_less_than_twice_its_length_a_course() {
 #[test]
 fn a_spec_written_in_pieces_in_any_order_or_on_threads_is_the_same_bytes() {
     let cases = Path::new(env!("CARGO_MANIFEST_DIR")).join("../tests/compile");
-    let read = |case: &str| {
-        let dir = cases.join(case);
-        let name = ["rules.asm", "rules.json"]
-            .into_iter()
-            .find(|name| dir.join(name).exists())
-            .expect("a case has rules");
-        let rules = SourceFile::new(name, std::fs::read_to_string(dir.join(name)).unwrap());
-        (rules, std::fs::read(dir.join("elem.json")).unwrap())
-    };
+    let read = |case: &str| case_inputs(&cases.join(case));
     let mut walls: Vec<(String, SourceFile, Vec<u8>)> = std::fs::read_dir(&cases)
         .unwrap()
         .map(|entry| entry.unwrap().file_name().into_string().unwrap())
@@ -162,8 +148,8 @@ fn a_spec_written_in_pieces_in_any_order_or_on_threads_is_the_same_bytes() {
         };
         let reversed = spec_written(rules, model, |spec| {
             let pieces = spec.pieces();
-            most_pieces = most_pieces.max(pieces.len());
-            let mut written: Vec<Vec<u8>> = vec![Vec::new(); pieces.len()];
+            most_pieces = most_pieces.max(pieces.count());
+            let mut written: Vec<Vec<u8>> = vec![Vec::new(); pieces.count()];
             for (k, bytes) in written.iter_mut().enumerate().rev() {
                 pieces.write(k, bytes).unwrap();
             }
@@ -171,7 +157,7 @@ fn a_spec_written_in_pieces_in_any_order_or_on_threads_is_the_same_bytes() {
         });
         let threaded = spec_written(rules, model, |spec| {
             let pieces = spec.pieces();
-            let mut written: Vec<Vec<u8>> = vec![Vec::new(); pieces.len()];
+            let mut written: Vec<Vec<u8>> = vec![Vec::new(); pieces.count()];
             std::thread::scope(|s| {
                 for (k, bytes) in written.iter_mut().enumerate() {
                     let pieces = &pieces;

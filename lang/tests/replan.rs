@@ -23,13 +23,7 @@ fn workspace() -> PathBuf {
 
 /// The spec of the case in `dir` (`rules.asm` or `rules.json`, `elem.json`).
 fn compiled(dir: &Path) -> Vec<u8> {
-    let name = if dir.join("rules.asm").exists() {
-        "rules.asm"
-    } else {
-        "rules.json"
-    };
-    let rules = SourceFile::new(name, std::fs::read_to_string(dir.join(name)).unwrap());
-    let model = std::fs::read(dir.join("elem.json")).unwrap();
+    let (rules, model) = support::case_inputs(dir);
     spec_bytes(&rules, &model).unwrap_or_else(|d| panic!("{}: {d}", dir.display()))
 }
 

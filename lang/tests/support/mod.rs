@@ -30,6 +30,21 @@ pub fn analyze_file(path: &Path) -> (SourceFile, Analysis) {
     (file, analysis)
 }
 
+/// The inputs of the golden case in `dir`: its rules (`rules.asm`, or `rules.json` in the AsmRep
+/// JSON form), named as the spec names them, and the bytes of its `elem.json`.
+pub fn case_inputs(dir: &Path) -> (SourceFile, Vec<u8>) {
+    let name = if dir.join("rules.asm").exists() {
+        "rules.asm"
+    } else {
+        "rules.json"
+    };
+    let text = std::fs::read_to_string(dir.join(name))
+        .unwrap_or_else(|e| panic!("{}: a case has rules.asm or rules.json: {e}", dir.display()));
+    let model = std::fs::read(dir.join("elem.json"))
+        .unwrap_or_else(|e| panic!("{}: a case has elem.json: {e}", dir.display()));
+    (SourceFile::new(name, text), model)
+}
+
 /// Reads the model at `path` as `asmc` does.
 pub fn load_model(path: &Path, options: &ExtractOptions) -> Loaded {
     let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
